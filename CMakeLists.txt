@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.18)
+project(eomgen VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(EOM_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(EOM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GINAC IMPORTED_TARGET ginac cln)
+endif()
+if(NOT GINAC_FOUND)
+  message(FATAL_ERROR "eomgen needs GiNaC and CLN found through pkg-config. On Debian: "
+                      "apt-get install libginac-dev libcln-dev pkg-config")
+endif()
+find_package(Eigen3 3.3 NO_MODULE)
+if(NOT Eigen3_FOUND)
+  message(FATAL_ERROR "eomgen needs Eigen 3. On Debian: apt-get install libeigen3-dev")
+endif()
+
+# Warnings every emitted file must compile cleanly under (tests re-check them with -Werror).
+set(EOM_STRICT_C_FLAGS -Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion)
+
+add_subdirectory(gen)
+include(cmake/generate.cmake)
+add_subdirectory(runtime)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

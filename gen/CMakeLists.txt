@@ -1,0 +1,17 @@
+# The generator: C++17 on GiNaC and CLN (symbolics) and Eigen (numerics).
+add_executable(eomgen
+  main.cpp
+  lexer.cpp
+  parser.cpp
+  scope.cpp
+  functions.cpp
+  ode_model.cpp
+  derivative.cpp
+  jacobians.cpp
+  dag.cpp
+  c_printer.cpp
+  templates.cpp
+  emit.cpp
+  output_files.cpp)
+target_compile_options(eomgen PRIVATE -Wall -Wextra)
+target_link_libraries(eomgen PRIVATE PkgConfig::GINAC Eigen3::Eigen)

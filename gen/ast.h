@@ -1,0 +1,50 @@
+// ast.h - what the parser hands on: models as lists of declarations, expressions as trees with
+// positions. No meaning is attached here; the model stage resolves names and builds GiNaC.
+#ifndef EOMGEN_AST_H
+#define EOMGEN_AST_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "diagnostics.h"
+
+namespace eomgen {
+
+struct Expr;
+using ExprPtr = std::shared_ptr<const Expr>;
+
+struct Expr {
+    enum class Kind { Number, Name, Call, Negate, Binary };
+    Kind kind;
+    SourcePos pos;
+    std::string text;           // number spelling, name, function name, or binary operator
+    std::vector<ExprPtr> args;  // operands or call arguments
+};
+
+// One line of a model: `keyword name = value`, `der(name) = value`, `expect lhs == rhs`.
+struct Decl {
+    std::string keyword;
+    SourcePos pos;        // of the keyword
+    std::string name;     // declared name, empty where the form has none
+    SourcePos name_pos;
+    ExprPtr value;        // right-hand side, or the left side of an expect
+    ExprPtr rhs;          // the right side of an expect
+};
+
+struct ModelAst {
+    std::string name;
+    SourcePos pos;
+    std::string description;
+    std::vector<Decl> decls;
+    std::string source_text;  // the model's lines verbatim, for the regeneration cache
+};
+
+struct FileAst {
+    std::string path;
+    std::vector<ModelAst> models;
+};
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,205 @@
+#include "c_printer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace eomgen {
+
+std::string c_double_literal(double d)
+{
+    if (!std::isfinite(d)) throw std::runtime_error("non-finite constant in an expression");
+    char buf[40];
+    for (int prec = 1; prec <= 17; ++prec) {
+        std::snprintf(buf, sizeof buf, "%.*g", prec, d);
+        if (std::strtod(buf, nullptr) == d) break;
+    }
+    std::string s = buf;
+    // moderate magnitudes read better without an exponent (1000.0, not 1e+03)
+    if (s.find('e') != std::string::npos && std::fabs(d) >= 1e-4 && std::fabs(d) < 1e15) {
+        for (int decimals = 0; decimals <= 20; ++decimals) {
+            std::snprintf(buf, sizeof buf, "%.*f", decimals, d);
+            if (std::strtod(buf, nullptr) == d) {
+                if (std::strlen(buf) <= s.size() + 4) s = buf;
+                break;
+            }
+        }
+    }
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s;
+}
+
+namespace {
+
+class Printer {
+public:
+    Printer(Dag &dag, const std::string &prefix) : dag_(dag), prefix_(prefix) {}
+
+    FunctionBody run(const std::vector<Assignment> &outputs)
+    {
+        std::vector<int> roots;
+        for (const auto &o : outputs) roots.push_back(dag_.node_of(o.value));
+        uses_.assign(dag_.size(), 0);  // sized after node_of, which may add nodes
+        temp_.assign(dag_.size(), -1);
+        std::vector<char> seen(dag_.size(), 0);
+        for (int r : roots) count_uses(r, seen);
+        std::string assigns;
+        for (size_t i = 0; i < outputs.size(); ++i) {
+            emit_temporaries(roots[i]);
+            assigns += "    " + outputs[i].lhs + " = " + ref(roots[i]) + ";\n";
+        }
+        body_.code = temps_ + assigns;
+        return body_;
+    }
+
+private:
+    Dag &dag_;
+    std::string prefix_;
+    std::vector<int> uses_;
+    std::vector<int> temp_;  // temporary index of a node, or -1 while it is inline / not yet emitted
+    std::string temps_;
+    int ntemps_ = 0;
+    FunctionBody body_;
+
+    static bool is_leaf(const Node &n) { return n.op == NodeOp::Num || n.op == NodeOp::Var; }
+
+    // References from distinct parents; each node's own operands are counted only on its first visit.
+    void count_uses(int id, std::vector<char> &seen)
+    {
+        uses_[static_cast<size_t>(id)]++;
+        if (seen[static_cast<size_t>(id)]) return;
+        seen[static_cast<size_t>(id)] = 1;
+        const Node &n = dag_.at(id);
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            count_uses(n.kids[i], seen);
+            if (n.op == NodeOp::Mul && std::abs(n.exps[i]) > 1) uses_[static_cast<size_t>(n.kids[i])]++;
+        }
+    }
+
+    bool wants_temp(int id) const { return uses_[static_cast<size_t>(id)] > 1 && !is_leaf(dag_.at(id)); }
+
+    void emit_temporaries(int id)
+    {
+        if (temp_[static_cast<size_t>(id)] >= 0) return;
+        const Node &n = dag_.at(id);
+        for (int k : n.kids) emit_temporaries(k);
+        if (wants_temp(id)) {
+            std::string text = expr(id);
+            temp_[static_cast<size_t>(id)] = ntemps_;
+            temps_ += "    const double " + prefix_ + std::to_string(ntemps_++) + " = " + text + ";\n";
+        }
+    }
+
+    // The text of a node as an operand: temporaries by name, everything else inline.
+    std::string ref(int id)
+    {
+        int t = temp_[static_cast<size_t>(id)];
+        if (t >= 0) return prefix_ + std::to_string(t);
+        return expr(id);
+    }
+
+    // Does the operand text need parentheses as a factor of a product?
+    bool needs_parens_as_factor(int id) const
+    {
+        if (temp_[static_cast<size_t>(id)] >= 0) return false;
+        const Node &n = dag_.at(id);
+        if (n.op == NodeOp::Add) return true;
+        if (n.op == NodeOp::Num) return n.num < 0;
+        if (n.op == NodeOp::Mul) return true;  // a product with a coefficient or a division inside
+        return false;
+    }
+
+    std::string factor(int id)
+    {
+        std::string s = ref(id);
+        return needs_parens_as_factor(id) ? "(" + s + ")" : s;
+    }
+
+    std::string expr(int id)
+    {
+        const Node &n = dag_.at(id);
+        switch (n.op) {
+        case NodeOp::Num: return c_double_literal(n.num);
+        case NodeOp::Var: return n.name;
+        case NodeOp::Call: {
+            if (n.name == "eom_sign" || n.name == "eom_step") body_.helpers.insert(n.name);
+            std::string s = n.name + "(";
+            for (size_t i = 0; i < n.kids.size(); ++i) s += (i ? ", " : "") + ref(n.kids[i]);
+            body_.operations++;
+            return s + ")";
+        }
+        case NodeOp::Add: {
+            std::string s;
+            for (size_t i = 0; i < n.kids.size(); ++i) {
+                double c = n.coefs[i];
+                std::string term = term_text(std::fabs(c), n.kids[i]);
+                if (i == 0)
+                    s = (c < 0 ? "-" : "") + term;
+                else {
+                    s += (c < 0 ? " - " : " + ") + term;
+                    body_.operations++;
+                }
+            }
+            if (n.num != 0) {
+                s += (n.num < 0 ? " - " : " + ") + c_double_literal(std::fabs(n.num));
+                body_.operations++;
+            }
+            return s;
+        }
+        case NodeOp::Mul: return product(n.num, n);
+        }
+        throw std::runtime_error("internal error: unknown node");
+    }
+
+    // |c| * node as a term of a sum
+    std::string term_text(double c, int id)
+    {
+        if (c == 1) {
+            const Node &k = dag_.at(id);
+            if (temp_[static_cast<size_t>(id)] < 0 && k.op == NodeOp::Num && k.num < 0) return "(" + expr(id) + ")";
+            return ref(id);
+        }
+        body_.operations++;
+        return c_double_literal(c) + "*" + factor(id);
+    }
+
+    std::string product(double c, const Node &n)
+    {
+        std::vector<std::string> num, den;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            int e = n.exps[i];
+            std::string f = factor(n.kids[i]);
+            for (int k = 0; k < std::abs(e); ++k) (e > 0 ? num : den).push_back(f);
+        }
+        std::string s;
+        bool negative = c < 0;
+        double mag = std::fabs(c);
+        if (mag != 1 || num.empty()) s = c_double_literal(mag);
+        for (const auto &f : num) {
+            if (!s.empty()) body_.operations++;
+            s += (s.empty() ? "" : "*") + f;
+        }
+        if (!den.empty()) {
+            body_.operations += static_cast<long>(den.size());  // one division plus den.size()-1 products
+            std::string d;
+            for (const auto &f : den) d += (d.empty() ? "" : "*") + f;
+            s += den.size() > 1 ? "/(" + d + ")" : "/" + d;
+        }
+        if (negative) {
+            body_.operations++;
+            s = "-" + s;
+        }
+        return s;
+    }
+};
+
+}  // namespace
+
+FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix)
+{
+    Printer p(dag, temp_prefix);
+    return p.run(outputs);
+}
+
+}  // namespace eomgen

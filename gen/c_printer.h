@@ -1,0 +1,36 @@
+// c_printer.h - common-subexpression elimination over all outputs of one function together, and
+// the C text of its body.
+//
+// Every DAG node used more than once becomes a `const double` temporary, computed once, in the
+// order a depth-first walk from the outputs first needs it. Integer powers are printed as
+// multiplications (a base used in a power counts as used twice, so it is a temporary or a leaf).
+#ifndef EOMGEN_C_PRINTER_H
+#define EOMGEN_C_PRINTER_H
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dag.h"
+
+namespace eomgen {
+
+struct Assignment {
+    std::string lhs;  // e.g. "xdot[2]"
+    Scaled value;
+};
+
+struct FunctionBody {
+    std::string code;           // temporaries and assignments, indented by 4 spaces
+    long operations = 0;        // + - * / and calls, counted as printed
+    std::set<std::string> helpers;  // eom_sign / eom_step helpers the code calls
+};
+
+FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix = "t");
+
+// Shortest decimal that reads back as exactly d, always with a '.' or exponent (C double literal).
+std::string c_double_literal(double d);
+
+}  // namespace eomgen
+
+#endif

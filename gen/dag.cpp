@@ -1,0 +1,264 @@
+#include "dag.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace eomgen {
+
+using namespace GiNaC;
+
+namespace {
+
+uint64_t mix(uint64_t h, uint64_t v)
+{
+    // FNV-1a over the 8 bytes of v
+    for (int i = 0; i < 8; ++i) {
+        h ^= (v >> (8 * i)) & 0xff;
+        h *= 0x100000001b3ULL;
+    }
+    return h;
+}
+uint64_t mix_double(uint64_t h, double d)
+{
+    if (d == 0) d = 0;  // +0 and -0 hash alike
+    uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    return mix(h, bits);
+}
+uint64_t mix_string(uint64_t h, const std::string &s)
+{
+    for (unsigned char c : s) h = mix(h, c);
+    return mix(h, s.size());
+}
+
+uint64_t node_hash(const Node &n, const std::vector<Node> &all)
+{
+    uint64_t h = 0xcbf29ce484222325ULL;
+    h = mix(h, static_cast<uint64_t>(n.op));
+    h = mix_double(h, n.num);
+    h = mix_string(h, n.name);
+    for (size_t i = 0; i < n.kids.size(); ++i) {
+        h = mix(h, all[static_cast<size_t>(n.kids[i])].hash);
+        if (i < n.coefs.size()) h = mix_double(h, n.coefs[i]);
+        if (i < n.exps.size()) h = mix(h, static_cast<uint64_t>(static_cast<int64_t>(n.exps[i])));
+    }
+    return h;
+}
+
+bool same(const Node &a, const Node &b)
+{
+    return a.op == b.op && a.num == b.num && a.name == b.name && a.kids == b.kids && a.coefs == b.coefs &&
+           a.exps == b.exps;
+}
+
+}  // namespace
+
+Dag::Dag()
+{
+    Node one;
+    one.op = NodeOp::Num;
+    one.num = 1;
+    intern(one);
+}
+
+void Dag::bind(const symbol &s, const std::string &c_text) { binding_[s.get_name()] = c_text; }
+
+int Dag::intern(Node n)
+{
+    n.hash = node_hash(n, nodes_);
+    auto &bucket = by_hash_[n.hash];
+    for (int id : bucket)
+        if (same(nodes_[static_cast<size_t>(id)], n)) return id;
+    nodes_.push_back(n);
+    int id = static_cast<int>(nodes_.size() - 1);
+    bucket.push_back(id);
+    return id;
+}
+
+int Dag::var(const std::string &c_text)
+{
+    Node n;
+    n.op = NodeOp::Var;
+    n.name = c_text;
+    return intern(n);
+}
+
+int Dag::num(double v)
+{
+    Node n;
+    n.op = NodeOp::Num;
+    n.num = v;
+    return intern(n);
+}
+
+int Dag::call(const std::string &fn, std::vector<int> args)
+{
+    Node n;
+    n.op = NodeOp::Call;
+    n.name = fn;
+    n.kids = std::move(args);
+    return intern(n);
+}
+
+// Hash order, with a structural comparison for the (never yet seen) case of equal hashes.
+bool Dag::less(int a, int b) const
+{
+    if (a == b) return false;
+    const Node &x = at(a), &y = at(b);
+    if (x.hash != y.hash) return x.hash < y.hash;
+    if (x.op != y.op) return x.op < y.op;
+    if (x.num != y.num) return x.num < y.num;
+    if (x.name != y.name) return x.name < y.name;
+    if (x.kids.size() != y.kids.size()) return x.kids.size() < y.kids.size();
+    for (size_t i = 0; i < x.kids.size(); ++i) {
+        if (x.kids[i] != y.kids[i]) return less(x.kids[i], y.kids[i]);
+        if (i < x.coefs.size() && x.coefs[i] != y.coefs[i]) return x.coefs[i] < y.coefs[i];
+        if (i < x.exps.size() && x.exps[i] != y.exps[i]) return x.exps[i] < y.exps[i];
+    }
+    return false;
+}
+
+int Dag::node_of(Scaled s)
+{
+    if (s.node == kOne) return num(s.c);
+    if (s.c == 1) return s.node;
+    Node n;
+    n.op = NodeOp::Mul;
+    n.num = s.c;
+    n.kids = {s.node};
+    n.exps = {1};
+    return intern(n);
+}
+
+Scaled Dag::make_add(std::vector<Scaled> terms)
+{
+    double constant = 0;
+    std::map<int, double> merged;
+    for (const Scaled &t : terms) {
+        if (t.node == kOne)
+            constant += t.c;
+        else
+            merged[t.node] += t.c;
+    }
+    std::vector<std::pair<int, double>> items;
+    for (const auto &kv : merged)
+        if (kv.second != 0) items.push_back(kv);
+    if (items.empty()) return {constant, kOne};
+    if (items.size() == 1 && constant == 0) return {items[0].second, items[0].first};
+    std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
+    double sign = items[0].second < 0 ? -1 : 1;
+    Node n;
+    n.op = NodeOp::Add;
+    n.num = sign * constant;
+    for (const auto &it : items) {
+        n.kids.push_back(it.first);
+        n.coefs.push_back(sign * it.second);
+    }
+    return {sign, intern(n)};
+}
+
+Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
+{
+    std::map<int, int> merged;
+    for (const auto &f : factors) {
+        const Node &n = at(f.first);
+        if (f.first == kOne) continue;
+        if (n.op == NodeOp::Mul && n.num == 1) {  // flatten (a*b^-1)^k into a^k*b^-k
+            for (size_t i = 0; i < n.kids.size(); ++i) merged[n.kids[i]] += n.exps[i] * f.second;
+        } else {
+            merged[f.first] += f.second;
+        }
+    }
+    std::vector<std::pair<int, int>> items;
+    for (const auto &kv : merged)
+        if (kv.second != 0) items.push_back(kv);
+    if (c == 0 || items.empty()) return {c, kOne};
+    if (items.size() == 1 && items[0].second == 1) return {c, items[0].first};
+    std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
+    Node n;
+    n.op = NodeOp::Mul;
+    n.num = 1;
+    for (const auto &it : items) {
+        n.kids.push_back(it.first);
+        n.exps.push_back(it.second);
+    }
+    return {c, intern(n)};
+}
+
+Scaled Dag::from_ginac(const ex &e)
+{
+    const basic *key = &GiNaC::ex_to<GiNaC::basic>(e);
+    auto it = memo_.find(key);
+    if (it != memo_.end()) return it->second.second;
+    Scaled s = convert(e);
+    memo_.emplace(key, std::make_pair(e, s));
+    return s;
+}
+
+Scaled Dag::convert(const ex &e)
+{
+    if (is_a<numeric>(e)) {
+        const numeric &n = ex_to<numeric>(e);
+        if (!n.is_real()) throw std::runtime_error("complex number in an expression");
+        return {n.to_double(), kOne};
+    }
+    if (is_a<constant>(e)) return {ex_to<numeric>(e.evalf()).to_double(), kOne};
+    if (is_a<symbol>(e)) {
+        auto b = binding_.find(ex_to<symbol>(e).get_name());
+        if (b == binding_.end())
+            throw std::runtime_error("internal error: symbol '" + ex_to<symbol>(e).get_name() + "' has no C binding");
+        return {1, var(b->second)};
+    }
+    if (is_a<add>(e)) {
+        std::vector<Scaled> terms;
+        for (size_t i = 0; i < e.nops(); ++i) terms.push_back(from_ginac(e.op(i)));
+        return make_add(terms);
+    }
+    if (is_a<mul>(e)) {
+        double c = 1;
+        std::vector<std::pair<int, int>> factors;
+        for (size_t i = 0; i < e.nops(); ++i) {
+            ex f = e.op(i);
+            int k = 1;
+            if (is_a<power>(f) && f.op(1).info(info_flags::integer)) {
+                k = ex_to<numeric>(f.op(1)).to_int();
+                f = f.op(0);
+            }
+            Scaled s = from_ginac(f);
+            c *= std::pow(s.c, k);
+            factors.push_back({s.node, k});
+        }
+        return make_mul(c, factors);
+    }
+    if (is_a<power>(e)) {
+        ex b = e.op(0), x = e.op(1);
+        Scaled base = from_ginac(b);
+        if (x.info(info_flags::integer)) {
+            int k = ex_to<numeric>(x).to_int();
+            return make_mul(std::pow(base.c, k), {{base.node, k}});
+        }
+        if (x.is_equal(numeric(1, 2)) || x.is_equal(numeric(-1, 2))) {
+            int root = call("sqrt", {node_of(base)});
+            return make_mul(1, {{root, x.is_equal(numeric(1, 2)) ? 1 : -1}});
+        }
+        return {1, call("pow", {node_of(base), node_of(from_ginac(x))})};
+    }
+    if (is_a<function>(e)) {
+        static const std::map<std::string, std::string> c_name = {
+            {"sin", "sin"},   {"cos", "cos"},     {"tan", "tan"},   {"asin", "asin"}, {"acos", "acos"},
+            {"atan", "atan"}, {"atan2", "atan2"}, {"sinh", "sinh"}, {"cosh", "cosh"}, {"tanh", "tanh"},
+            {"exp", "exp"},   {"log", "log"},     {"abs", "fabs"},  {"min", "fmin"},  {"max", "fmax"},
+            {"csgn", "eom_sign"}, {"step", "eom_step"}};
+        std::string name = ex_to<function>(e).get_name();
+        auto cn = c_name.find(name);
+        if (cn == c_name.end()) throw std::runtime_error("function '" + name + "' cannot be emitted as C");
+        std::vector<int> args;
+        for (size_t i = 0; i < e.nops(); ++i) args.push_back(node_of(from_ginac(e.op(i))));
+        return {1, call(cn->second, args)};
+    }
+    throw std::runtime_error("expression of type " + std::string(GiNaC::ex_to<GiNaC::basic>(e).class_name()) + " cannot be emitted as C");
+}
+
+}  // namespace eomgen

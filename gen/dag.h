@@ -1,0 +1,71 @@
+// dag.h - the generator's own canonical expression DAG, between GiNaC and the C printer.
+//
+// GiNaC orders terms by hashes seeded from addresses, so its printed form changes from process to
+// process. Here every node is hash-consed under a hash computed from names and values only, sums
+// and products keep their operands sorted by that hash, and sums are sign-normalized (first term
+// positive, the sign moved to the parent). Equal expressions therefore become the same node, in
+// the same order, in every run: the basis of both deterministic output and CSE.
+#ifndef EOMGEN_DAG_H
+#define EOMGEN_DAG_H
+
+#include <ginac/ginac.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace eomgen {
+
+enum class NodeOp { Num, Var, Add, Mul, Call };
+
+struct Node {
+    NodeOp op;
+    double num = 0;             // Num: the value; Add: constant term; Mul: numeric coefficient
+    std::string name;           // Var: its C spelling; Call: the C function
+    std::vector<int> kids;      // operands, sorted for Add and Mul
+    std::vector<double> coefs;  // Add: coefficient of each operand
+    std::vector<int> exps;      // Mul: integer exponent of each operand (never 0)
+    uint64_t hash = 0;
+};
+
+// c * node; node == Dag::kOne means the plain constant c.
+struct Scaled {
+    double c;
+    int node;
+};
+
+class Dag {
+public:
+    static constexpr int kOne = 0;
+
+    Dag();
+    // Maps a GiNaC symbol to its C spelling (x[0], p->m, t, ...). Unmapped symbols are an error.
+    void bind(const GiNaC::symbol &s, const std::string &c_text);
+    Scaled from_ginac(const GiNaC::ex &e);
+    int node_of(Scaled s);  // a standalone node for c * node
+
+    const Node &at(int id) const { return nodes_[static_cast<size_t>(id)]; }
+    size_t size() const { return nodes_.size(); }
+
+private:
+    int intern(Node n);
+    int var(const std::string &c_text);
+    int num(double v);
+    int call(const std::string &fn, std::vector<int> args);
+    Scaled make_add(std::vector<Scaled> terms);
+    Scaled make_mul(double c, std::vector<std::pair<int, int>> factors);
+    Scaled convert(const GiNaC::ex &e);
+    bool less(int a, int b) const;  // canonical operand order
+
+    std::vector<Node> nodes_;
+    std::unordered_map<uint64_t, std::vector<int>> by_hash_;
+    std::map<std::string, int> vars_;
+    std::map<std::string, std::string> binding_;  // GiNaC symbol name -> C text
+    std::unordered_map<const GiNaC::basic *, std::pair<GiNaC::ex, Scaled>> memo_;
+};
+
+}  // namespace eomgen
+
+#endif

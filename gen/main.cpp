@@ -1,0 +1,154 @@
+// eomgen - derives equations of motion from models.def and emits C.
+//
+// Stages run in one direction: parse -> model -> derivation -> emission (in memory) -> files.
+// Nothing is written until every selected model has been generated, so a failure leaves every
+// existing output file untouched.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "emit.h"
+#include "jacobians.h"
+#include "ode_model.h"
+#include "output_files.h"
+#include "parser.h"
+
+using namespace eomgen;
+
+namespace {
+
+const char *const kUsage =
+    "usage: eomgen [options] MODELS.def\n"
+    "\n"
+    "Derives the equations of motion of every model in MODELS.def and emits C into the output\n"
+    "directory: <model>.h and <model>.c per model, and eom_models.c (the registry).\n"
+    "\n"
+    "options:\n"
+    "  -o DIR            output directory (default: generated)\n"
+    "  --model NAME      generate only this model (repeatable); the registry still lists all\n"
+    "  --check           parse and derive every model, write nothing\n"
+    "  --templates DIR   directory of the templates (default: templates)\n"
+    "  --cache-dir DIR   skip models whose text, templates and generator are unchanged since the\n"
+    "                    last run that used this cache\n"
+    "  --stats           print the operation count of each emitted function\n"
+    "  -h, --help        this text\n"
+    "\n"
+    "Exit status: 0 on success; 1 on an error in the model file (reported as file:line:col: message);\n"
+    "2 on bad usage or an I/O error.\n";
+
+struct Options {
+    std::string out_dir = "generated";
+    std::string templates = "templates";
+    std::string cache_dir;
+    std::string input;
+    std::vector<std::string> only;
+    bool check = false;
+    bool stats = false;
+};
+
+[[noreturn]] void usage_error(const std::string &msg)
+{
+    std::cerr << "eomgen: " << msg << "\n(see eomgen --help)\n";
+    std::exit(2);
+}
+
+Options parse_args(int argc, char **argv)
+{
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&](const char *flag) -> std::string {
+            if (i + 1 >= argc) usage_error(std::string("option ") + flag + " needs a value");
+            return argv[++i];
+        };
+        if (a == "-h" || a == "--help") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (a == "-o") {
+            o.out_dir = value("-o");
+        } else if (a == "--model") {
+            o.only.push_back(value("--model"));
+        } else if (a == "--templates") {
+            o.templates = value("--templates");
+        } else if (a == "--cache-dir") {
+            o.cache_dir = value("--cache-dir");
+        } else if (a == "--check") {
+            o.check = true;
+        } else if (a == "--stats") {
+            o.stats = true;
+        } else if (!a.empty() && a[0] == '-') {
+            usage_error("unknown option '" + a + "'");
+        } else if (o.input.empty()) {
+            o.input = a;
+        } else {
+            usage_error("more than one model file given");
+        }
+    }
+    if (o.input.empty()) usage_error("no model file given");
+    return o;
+}
+
+// The generator's own bytes: a rebuilt eomgen must not reuse output cached by an older one.
+std::string generator_digest()
+{
+    std::string self;
+    if (!read_whole_file("/proc/self/exe", &self)) return "unknown";
+    return hex64(fnv1a64(self));
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Options opt = parse_args(argc, argv);
+    std::string source;
+    if (!read_whole_file(opt.input, &source)) {
+        std::cerr << opt.input << ": cannot read the model file\n";
+        return 2;
+    }
+    try {
+        FileAst file = parse_models(opt.input, source);
+        std::set<std::string> known;
+        std::vector<std::string> all_names;
+        for (const auto &m : file.models) known.insert(m.name), all_names.push_back(m.name);
+        for (const auto &n : opt.only)
+            if (!known.count(n)) usage_error("no model named '" + n + "' in " + opt.input);
+
+        Templates tpl = load_templates(opt.templates);
+        GenerationCache cache(opt.check ? "" : opt.cache_dir);
+        const std::string gen_digest = opt.cache_dir.empty() ? "" : generator_digest();
+
+        std::vector<EmittedModel> emitted;
+        std::vector<std::string> digests;
+        for (const auto &ast : file.models) {
+            bool selected = opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), ast.name) != opt.only.end();
+            if (!selected && !opt.check) continue;
+            std::string digest = hex64(fnv1a64(ast.source_text + '\0' + tpl.digest_input + '\0' + gen_digest));
+            if (cache.is_fresh(ast.name, digest, opt.out_dir)) continue;
+            OdeSystem m = build_ode_model(ast);
+            OdeJacobians jac = derive_jacobians(m);
+            emitted.push_back(emit_model(m, jac, tpl));
+            digests.push_back(digest);
+            if (opt.stats)
+                for (const auto &s : emitted.back().stats)
+                    std::cout << ast.name << " " << s.name << " " << s.operations << " operations\n";
+        }
+        if (opt.check) return 0;
+
+        std::string registry = emit_registry(all_names, tpl);
+        for (const auto &e : emitted)
+            for (const auto &f : e.files) write_if_changed(opt.out_dir + "/" + f.first, f.second);
+        write_if_changed(opt.out_dir + "/eom_models.c", registry);
+        for (size_t i = 0; i < emitted.size(); ++i) cache.record(emitted[i].name, digests[i], emitted[i].files);
+        return 0;
+    } catch (const SourceError &e) {
+        std::cerr << format_error(opt.input, e) << "\n";
+        return 1;
+    } catch (const std::exception &e) {
+        std::cerr << "eomgen: " << e.what() << "\n";
+        return 2;
+    }
+}

@@ -1,0 +1,43 @@
+// ode_model.h - a model resolved into symbols and GiNaC expressions: the explicit first-order system
+// xdot = f(t, x, u, p) with outputs y = g(t, x, u, p). Every derivation method ends here.
+#ifndef EOMGEN_ODE_MODEL_H
+#define EOMGEN_ODE_MODEL_H
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "ast.h"
+
+namespace eomgen {
+
+struct Variable {
+    std::string name;
+    GiNaC::symbol sym;
+    GiNaC::numeric value;  // initial state, nominal input or default parameter value
+    SourcePos pos;
+};
+
+struct Output {
+    std::string name;
+    GiNaC::ex value;
+};
+
+struct OdeSystem {
+    std::string name, description;
+    std::string source_text;  // the model's text, for the regeneration cache
+    SourcePos pos;
+    GiNaC::symbol time{"t"};
+    std::vector<Variable> states, inputs, params;
+    std::vector<GiNaC::ex> rhs;  // rhs[i] = d states[i] / dt
+    std::vector<Output> outputs;
+    int nq = 0;                  // > 0 when x = [q; qdot] (rhs[i] == states[i + nq] for i < nq)
+};
+
+// Resolves a model of explicit first-order equations (`der(x) = ...`). Throws SourceError.
+OdeSystem build_ode_model(const ModelAst &ast);
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,270 @@
+#include "parser.h"
+
+#include <set>
+
+#include "lexer.h"
+
+namespace eomgen {
+namespace {
+
+// Keywords of the form `keyword NAME = EXPR`.
+const std::set<std::string> kNamedKeywords = {"state", "parameter", "constant", "input", "let", "output"};
+
+class Parser {
+public:
+    explicit Parser(std::vector<Token> toks) : toks_(std::move(toks)) {}
+
+    FileAst parse_file(const std::string &path, const std::string &source)
+    {
+        FileAst file;
+        file.path = path;
+        skip_newlines();
+        if (peek().kind == Tok::End) throw SourceError({1, 1}, "empty model file: no 'model' block");
+        std::set<std::string> names;
+        while (peek().kind != Tok::End) {
+            const Token &t = peek();
+            if (t.kind == Tok::Ident && t.text == "model") {
+                ModelAst m = parse_model(source);
+                if (!names.insert(m.name).second)
+                    throw SourceError(m.pos, "model '" + m.name + "' is defined twice");
+                file.models.push_back(std::move(m));
+            } else if (t.kind == Tok::Ident && t.text == "end") {
+                throw SourceError(t.pos, "'end' without an open 'model' block");
+            } else {
+                throw SourceError(t.pos, "expected 'model NAME \"description\"' but found " + describe(t));
+            }
+            skip_newlines();
+        }
+        return file;
+    }
+
+private:
+    std::vector<Token> toks_;
+    size_t at_ = 0;
+
+    const Token &peek(size_t ahead = 0) const { return toks_[std::min(at_ + ahead, toks_.size() - 1)]; }
+    const Token &next() { return toks_[at_ < toks_.size() - 1 ? at_++ : at_]; }
+    bool is_op(const char *op, size_t ahead = 0) const
+    {
+        return peek(ahead).kind == Tok::Op && peek(ahead).text == op;
+    }
+    void skip_newlines()
+    {
+        while (peek().kind == Tok::Newline) next();
+    }
+
+    static std::string describe(const Token &t)
+    {
+        switch (t.kind) {
+        case Tok::Ident: return "'" + t.text + "'";
+        case Tok::Number: return "number " + t.text;
+        case Tok::String: return "a string";
+        case Tok::Op: return "'" + t.text + "'";
+        case Tok::Newline: return "end of line";
+        case Tok::End: return "end of file";
+        }
+        return "?";
+    }
+
+    const Token &expect_ident(const std::string &what)
+    {
+        if (peek().kind != Tok::Ident) throw SourceError(peek().pos, "expected " + what + " but found " + describe(peek()));
+        return next();
+    }
+    void expect_op(const char *op, const std::string &context)
+    {
+        if (!is_op(op))
+            throw SourceError(peek().pos, "expected '" + std::string(op) + "' " + context + " but found " + describe(peek()));
+        next();
+    }
+    void expect_end_of_line()
+    {
+        if (peek().kind != Tok::Newline)
+            throw SourceError(peek().pos, "unexpected " + describe(peek()) + " after the end of the statement");
+        next();
+    }
+
+    ModelAst parse_model(const std::string &source)
+    {
+        ModelAst m;
+        const Token &kw = next();
+        m.pos = kw.pos;
+        const Token &name = expect_ident("a model name after 'model'");
+        m.name = name.text;
+        if (peek().kind != Tok::String)
+            throw SourceError(peek().pos, "expected a one-line description string after 'model " + m.name + "'");
+        m.description = next().text;
+        expect_end_of_line();
+        for (;;) {
+            skip_newlines();
+            const Token &t = peek();
+            if (t.kind == Tok::End)
+                throw SourceError(m.pos, "model '" + m.name + "' is not closed: 'end' missing before the end of the file");
+            if (t.kind != Tok::Ident)
+                throw SourceError(t.pos, "expected a declaration but found " + describe(t));
+            if (t.text == "end") {
+                int last_line = t.pos.line;
+                next();
+                expect_end_of_line();
+                m.source_text = lines(source, m.pos.line, last_line);
+                return m;
+            }
+            if (t.text == "model")
+                throw SourceError(t.pos, "'model' inside model '" + m.name + "': close it with 'end' first");
+            m.decls.push_back(parse_decl());
+        }
+    }
+
+    static std::string lines(const std::string &src, int first, int last)
+    {
+        size_t begin = 0;
+        for (int l = 1; l < first && begin != std::string::npos; ++l) begin = src.find('\n', begin) + 1;
+        size_t end = begin;
+        for (int l = first; l <= last && end != std::string::npos; ++l) {
+            end = src.find('\n', end);
+            if (end != std::string::npos) ++end;
+        }
+        return src.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    }
+
+    Decl parse_decl()
+    {
+        const Token &kw = next();
+        Decl d;
+        d.keyword = kw.text;
+        d.pos = kw.pos;
+        if (kw.text == "der") {
+            expect_op("(", "after 'der'");
+            const Token &name = expect_ident("a state name inside der( )");
+            d.name = name.text;
+            d.name_pos = name.pos;
+            expect_op(")", "to close der(");
+            expect_op("=", "after der(" + d.name + ")");
+            d.value = parse_expr();
+        } else if (kNamedKeywords.count(kw.text)) {
+            const Token &name = expect_ident("a name after '" + kw.text + "'");
+            d.name = name.text;
+            d.name_pos = name.pos;
+            expect_op("=", "after '" + kw.text + " " + d.name + "'");
+            d.value = parse_expr();
+        } else {
+            throw SourceError(kw.pos, "unknown keyword '" + kw.text +
+                                          "' (expected state, parameter, constant, input, let, output, der or end)");
+        }
+        expect_end_of_line();
+        return d;
+    }
+
+    // expr := term (('+'|'-') term)* ; term := unary (('*'|'/') unary)* ;
+    // unary := '-' unary | '+' unary | power ; power := primary ('^' unary)?   (right associative)
+    ExprPtr parse_expr()
+    {
+        ExprPtr lhs = parse_term();
+        while (is_op("+") || is_op("-")) {
+            const Token &op = next();
+            lhs = binary(op, lhs, parse_term());
+        }
+        return lhs;
+    }
+    ExprPtr parse_term()
+    {
+        ExprPtr lhs = parse_unary();
+        while (is_op("*") || is_op("/")) {
+            const Token &op = next();
+            lhs = binary(op, lhs, parse_unary());
+        }
+        return lhs;
+    }
+    ExprPtr parse_unary()
+    {
+        if (is_op("-")) {
+            SourcePos pos = next().pos;
+            auto e = std::make_shared<Expr>();
+            e->kind = Expr::Kind::Negate;
+            e->pos = pos;
+            e->args.push_back(parse_unary());
+            return e;
+        }
+        if (is_op("+")) {
+            next();
+            return parse_unary();
+        }
+        return parse_power();
+    }
+    ExprPtr parse_power()
+    {
+        ExprPtr base = parse_primary();
+        if (is_op("^")) {
+            const Token &op = next();
+            return binary(op, base, parse_unary());
+        }
+        return base;
+    }
+    ExprPtr parse_primary()
+    {
+        const Token &t = peek();
+        auto e = std::make_shared<Expr>();
+        e->pos = t.pos;
+        if (t.kind == Tok::Number) {
+            e->kind = Expr::Kind::Number;
+            e->text = next().text;
+            return e;
+        }
+        if (t.kind == Tok::Ident) {
+            e->text = next().text;
+            if (!is_op("(")) {
+                e->kind = Expr::Kind::Name;
+                return e;
+            }
+            e->kind = Expr::Kind::Call;
+            SourcePos open = next().pos;
+            if (!is_op(")")) {
+                for (;;) {
+                    e->args.push_back(parse_expr());
+                    if (is_op(",")) {
+                        next();
+                        continue;
+                    }
+                    break;
+                }
+            }
+            if (!is_op(")")) unbalanced(open);
+            next();
+            return e;
+        }
+        if (is_op("(")) {
+            SourcePos open = next().pos;
+            ExprPtr inner = parse_expr();
+            if (!is_op(")")) unbalanced(open);
+            next();
+            return inner;
+        }
+        if (is_op(")")) throw SourceError(t.pos, "unbalanced ')': no matching '('");
+        throw SourceError(t.pos, "expected an expression but found " + describe(t));
+    }
+    [[noreturn]] void unbalanced(SourcePos open)
+    {
+        if (peek().kind == Tok::Newline || peek().kind == Tok::End)
+            throw SourceError(open, "unbalanced '(': no matching ')' before the end of the line");
+        throw SourceError(peek().pos, "expected ',' or ')' but found " + describe(peek()));
+    }
+    static ExprPtr binary(const Token &op, ExprPtr a, ExprPtr b)
+    {
+        auto e = std::make_shared<Expr>();
+        e->kind = Expr::Kind::Binary;
+        e->pos = op.pos;
+        e->text = op.text;
+        e->args = {std::move(a), std::move(b)};
+        return e;
+    }
+};
+
+}  // namespace
+
+FileAst parse_models(const std::string &path, const std::string &source)
+{
+    Parser p(tokenize(source));
+    return p.parse_file(path, source);
+}
+
+}  // namespace eomgen

@@ -1,0 +1,42 @@
+// scope.h - names visible inside one model and what they stand for, and the conversion of parsed
+// expressions into GiNaC using them.
+#ifndef EOMGEN_SCOPE_H
+#define EOMGEN_SCOPE_H
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+
+#include "ast.h"
+
+namespace eomgen {
+
+struct ScopeEntry {
+    std::string kind;  // "state", "parameter", "constant", "input", "let", "time", ...
+    GiNaC::ex value;   // the symbol, or the folded value / definition
+    SourcePos pos;     // where it was declared (line 0 for built-ins)
+};
+
+class Scope {
+public:
+    Scope();
+    // Throws SourceError if the name is already declared (or is reserved).
+    void declare(const std::string &name, SourcePos pos, const std::string &kind, const GiNaC::ex &value);
+    const ScopeEntry *find(const std::string &name) const;
+    // Parsed expression to GiNaC; throws SourceError for unknown names and wrong arities.
+    GiNaC::ex build(const Expr &e) const;
+
+private:
+    std::map<std::string, ScopeEntry> entries_;
+};
+
+// Exact value of a numeric literal ("0.1" is 1/10, not the nearest double).
+GiNaC::numeric parse_number(const std::string &spelling);
+
+// A default value: a numeric literal, optionally negated. Throws SourceError otherwise.
+GiNaC::numeric literal_value(const Expr &e, const std::string &what);
+
+}  // namespace eomgen
+
+#endif

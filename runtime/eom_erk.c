@@ -1,0 +1,68 @@
+/* eom_erk.c - see eom_erk.h. */
+#include "eom_erk.h"
+#include "eom_vec.h"
+
+size_t eom_erk_work_size(const eom_rk_tableau *tab, int nx)
+{
+    if (tab == NULL || tab->stages < 1 || nx < 1)
+        return 0;
+    return (size_t)(tab->stages + 1) * (size_t)nx;
+}
+
+int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, double h, double *x,
+                 double *err, double *work, eom_step_stats *stats)
+{
+    const eom_model *m = sys->model;
+    const int nx = m->nx, s = tab->stages;
+    double *k = work;                      /* s stage slopes, k_i at k + i*nx */
+    double *xs = work + (size_t)s * (size_t)nx; /* stage argument, then the new state */
+    int i, j, n;
+
+    /* The engine reads only the strict lower triangle: a nonzero diagonal would be silently
+     * ignored, so an implicit tableau here is a caller error, not a different method. */
+    for (i = 0; i < s; ++i)
+        if (tab->a[i * s + i] != 0.0)
+            return EOM_ERR_BAD_ARGUMENT;
+
+    for (i = 0; i < s; ++i) {
+        double *ki = k + (size_t)i * (size_t)nx;
+        const double *arg = x; /* the first stage of an explicit method is evaluated at x itself */
+        int rc;
+        if (i > 0) {
+            for (n = 0; n < nx; ++n) {
+                double acc = 0.0;
+                for (j = 0; j < i; ++j)
+                    acc += tab->a[i * s + j] * k[(size_t)j * (size_t)nx + (size_t)n];
+                xs[n] = x[n] + h * acc;
+            }
+            arg = xs;
+        }
+        rc = m->rhs(t + tab->c[i] * h, arg, sys->u, sys->params, ki);
+        if (stats != NULL)
+            stats->rhs_calls++;
+        if (rc != EOM_OK)
+            return rc;
+    }
+
+    for (n = 0; n < nx; ++n) {
+        double acc = 0.0;
+        for (i = 0; i < s; ++i)
+            acc += tab->b[i] * k[(size_t)i * (size_t)nx + (size_t)n];
+        xs[n] = x[n] + h * acc;
+    }
+    if (!eom_vec_all_finite(nx, xs))
+        return EOM_ERR_NONFINITE;
+
+    if (err != NULL && tab->bhat != NULL) {
+        for (n = 0; n < nx; ++n) {
+            double acc = 0.0;
+            for (i = 0; i < s; ++i)
+                acc += (tab->b[i] - tab->bhat[i]) * k[(size_t)i * (size_t)nx + (size_t)n];
+            err[n] = h * acc;
+        }
+    }
+    eom_vec_copy(nx, xs, x);
+    if (stats != NULL)
+        stats->steps++;
+    return EOM_OK;
+}

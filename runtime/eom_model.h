@@ -1,0 +1,57 @@
+/* eom_model.h - the descriptor through which the runtime drives any generated model.
+ *
+ * Every generated model m emits `const eom_model m_model`. The runtime never sees the typed
+ * m_params struct: it passes an opaque parameter block whose size is params_size and whose
+ * fields (all double) sit at param_offsets[i]. Functions return EOM_OK or one of the codes below;
+ * nothing in generated or runtime code aborts.
+ */
+#ifndef EOM_MODEL_H
+#define EOM_MODEL_H
+
+#include <stddef.h>
+
+/* Return codes shared by generated functions and the runtime. Zero is success. */
+enum {
+    EOM_OK = 0,
+    EOM_ERR_NONFINITE = 1,      /* a generated function produced NaN or Inf */
+    EOM_ERR_SINGULAR_MASS = 2,  /* mass matrix not positive definite at this state */
+    EOM_ERR_BAD_ARGUMENT = 3,   /* NULL pointer, bad size, unknown name */
+    EOM_ERR_NO_FUNCTION = 4,    /* the model does not provide the requested function */
+    EOM_ERR_STEP_UNDERFLOW = 5, /* adaptive step size fell below the minimum */
+    EOM_ERR_NEWTON = 6,         /* implicit stage equations did not converge */
+    EOM_ERR_MAX_STEPS = 7,      /* step budget exhausted before the end time */
+    EOM_ERR_IO = 8,             /* writing output failed */
+    EOM_ERR_NO_MEMORY = 9       /* caller-supplied workspace too small (runtime never mallocs in a step) */
+};
+
+/* All generated functions share these shapes; p points at the model's m_params struct. */
+typedef int (*eom_rhs_fn)(double t, const double *x, const double *u, const void *p, double *xdot);
+typedef int (*eom_jac_fn)(double t, const double *x, const double *u, const void *p, double *J);
+typedef int (*eom_out_fn)(double t, const double *x, const double *u, const void *p, double *y);
+typedef void (*eom_defaults_fn)(void *p);
+
+typedef struct eom_model {
+    const char *name;
+    const char *description;
+    int nx, nu, np, ny;          /* states, inputs, parameters, outputs */
+    int nq;                      /* > 0 for second-order models: x = [q; qdot], nx == 2*nq */
+    size_t params_size;          /* sizeof(m_params) */
+    const size_t *param_offsets; /* byte offset of parameter i inside m_params (np entries) */
+    const double *x0;            /* default initial state (nx entries) */
+    const double *u0;            /* nominal inputs (nu entries; NULL when nu == 0) */
+    const char *const *state_names;
+    const char *const *input_names;
+    const char *const *param_names;
+    const char *const *output_names;
+    eom_defaults_fn default_params;
+    eom_rhs_fn rhs;              /* xdot = f(t, x, u, p) */
+    eom_jac_fn jac_x;            /* nx*nx row-major, J[i*nx+j] = d xdot_i / d x_j; NULL if absent */
+    eom_jac_fn jac_u;            /* nx*nu row-major; NULL if absent */
+    eom_out_fn outputs;          /* ny outputs; NULL when ny == 0 */
+} eom_model;
+
+/* Registry of every model generated from models.def (emitted as generated/eom_models.c). */
+extern const eom_model *const eom_all_models[];
+extern const int eom_all_models_count;
+
+#endif

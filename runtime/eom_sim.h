@@ -1,0 +1,79 @@
+/* eom_sim.h - simulation driver: integrate a model over [t0, t_end] with a fixed step and hand
+ * every output sample to an observer.
+ *
+ * The simulation starts from the model's defaults (x0, nominal inputs u0, default parameters),
+ * which can be overridden by name; inputs are held constant. All storage is one caller-provided
+ * block of doubles sized by eom_sim_work_size (eom_sim_create allocates it once, for programs that
+ * may use malloc); eom_sim_run itself never allocates.
+ */
+#ifndef EOM_SIM_H
+#define EOM_SIM_H
+
+#include <stddef.h>
+
+#include "eom_model.h"
+#include "eom_stepper.h"
+
+typedef struct eom_sim eom_sim;
+
+/* Called at t0, after every `every`-th step and after the last step. y holds the model's ny
+ * outputs at (t, x) (NULL when ny == 0). A nonzero return stops the run, which returns that code. */
+typedef int (*eom_observer_fn)(void *ctx, const eom_sim *sim, double t, const double *x,
+                               const double *y);
+
+struct eom_sim {
+    const eom_model *model;
+    const eom_method *method;
+    double *params; /* the parameter block (model->params_size bytes, double aligned) */
+    double *x0;     /* initial state, nx */
+    double *u;      /* inputs, nu (NULL when nu == 0) */
+    double *x;      /* current state, nx: after a run, the state at time t */
+    double *y;      /* outputs, ny (NULL when ny == 0) */
+    double t;       /* time of x */
+    eom_stepper stepper; /* its stats count the last run's steps and rhs calls */
+    double *owned;  /* the block eom_sim_create allocated, else NULL */
+    char message[256]; /* why the last call failed, one line; "" after success */
+};
+
+typedef struct eom_sim_span {
+    double t0, t_end; /* t_end >= t0 */
+    double h;         /* step, > 0; a last partial step lands exactly on t_end */
+    long every;       /* observe after every `every` steps (>= 1); t_end is always observed */
+} eom_sim_span;
+
+/* What eom_sim_assign sets. */
+typedef enum eom_sim_target { EOM_SIM_PARAM, EOM_SIM_X0, EOM_SIM_INPUT } eom_sim_target;
+
+/* Doubles needed by eom_sim_init for this model and method; 0 when the method cannot integrate
+ * the model or an argument is NULL. */
+size_t eom_sim_work_size(const eom_model *model, const eom_method *method);
+
+/* Set up sim in the caller's block and load the model's defaults. Codes: EOM_ERR_BAD_ARGUMENT
+ * (NULL, or a method that cannot integrate this model: see sim->message), EOM_ERR_NO_MEMORY
+ * (work_len < eom_sim_work_size). */
+int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method, double *work,
+                 size_t work_len);
+
+/* eom_sim_init with a block from one malloc; release with eom_sim_destroy. Returns
+ * EOM_ERR_NO_MEMORY when malloc fails. */
+int eom_sim_create(eom_sim *sim, const eom_model *model, const eom_method *method);
+void eom_sim_destroy(eom_sim *sim);
+
+/* Overrides by name. Unknown name or non-finite value: EOM_ERR_BAD_ARGUMENT with a message that
+ * lists the known names. */
+int eom_sim_set_param(eom_sim *sim, const char *name, double value);
+int eom_sim_set_x0(eom_sim *sim, const char *name, double value);
+int eom_sim_set_input(eom_sim *sim, const char *name, double value);
+
+/* Reads a parameter by name into *value (EOM_ERR_BAD_ARGUMENT for an unknown name). */
+int eom_sim_get_param(const eom_sim *sim, const char *name, double *value);
+
+/* Parses "name=value" (value as strtod reads it, nothing after it) and sets it. */
+int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment);
+
+/* Integrate from (span->t0, x0). Returns EOM_OK, EOM_ERR_BAD_ARGUMENT for a bad span, the
+ * stepper's or the outputs function's code (sim->x, sim->t then hold the last good state), or the
+ * observer's code. sim->message says what failed and when. */
+int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer, void *ctx);
+
+#endif

@@ -1,0 +1,35 @@
+/* eom_tableau.h - Runge-Kutta methods as Butcher tableaus (const data).
+ *
+ * A tableau is plain data so that one engine can drive every method of a family: the fixed-step
+ * explicit engine (eom_erk.h) reads the strictly lower triangle of a; the same struct carries the
+ * diagonally implicit and fully implicit tableaus (SDIRK, Radau IIA) of the implicit engine, and the
+ * embedded weights of adaptive pairs (Dormand-Prince), so adding a method means adding a table.
+ */
+#ifndef EOM_TABLEAU_H
+#define EOM_TABLEAU_H
+
+typedef struct eom_rk_tableau {
+    const char *name;
+    int stages;          /* s */
+    int order;           /* classical order of the weights b */
+    const double *a;     /* s*s row-major, a[i*s + j]; explicit methods: zero on and above the diagonal */
+    const double *b;     /* s weights */
+    const double *c;     /* s nodes; c[i] = sum_j a[i*s + j] */
+    const double *bhat;  /* s embedded weights for an error estimate, NULL when the method has none */
+    int order_hat;       /* order of bhat (0 when bhat is NULL) */
+} eom_rk_tableau;
+
+/* The explicit methods of the 2015 exam plus classical RK4. */
+extern const eom_rk_tableau eom_rk_euler;     /* explicit Euler, order 1 */
+extern const eom_rk_tableau eom_rk_midpoint;  /* modified Euler (explicit midpoint), order 2 */
+extern const eom_rk_tableau eom_rk_heun3;     /* Heun's third-order method (the exam's ERK3) */
+extern const eom_rk_tableau eom_rk_rk4;       /* classical fourth-order Runge-Kutta */
+
+/* 1 when the tableau is explicit: a is zero on and above the diagonal. */
+int eom_rk_tableau_is_explicit(const eom_rk_tableau *tab);
+
+/* Consistency of the data itself: sizes positive, c_i = sum_j a_ij and sum_i b_i = 1 (and the same
+ * for bhat) to within tol. Returns EOM_OK or EOM_ERR_BAD_ARGUMENT. Catches typos in new tables. */
+int eom_rk_tableau_check(const eom_rk_tableau *tab, double tol);
+
+#endif

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Byte-identical output: from separate processes (different address layouts, so GiNaC orders its
+# terms differently), with and without address randomisation, and with the models requested in a
+# different order. Also compares against the build's own generated directory.
+set -eu
+eomgen=$1 templates=$2 models=$3 reference_dir=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+names=$(sed -n 's/^[ \t]*model[ \t]\+\([A-Za-z_][A-Za-z0-9_]*\).*/\1/p' "$models")
+reversed=$(echo "$names" | tac)
+
+mkdir "$work/a" "$work/b" "$work/c"
+"$eomgen" --templates "$templates" -o "$work/a" "$models"
+args=()
+for n in $reversed; do args+=(--model "$n"); done
+"$eomgen" --templates "$templates" -o "$work/b" "${args[@]}" "$models"
+if command -v setarch >/dev/null 2>&1 && setarch "$(uname -m)" -R true 2>/dev/null; then
+  setarch "$(uname -m)" -R "$eomgen" --templates "$templates" -o "$work/c" "$models"
+else
+  "$eomgen" --templates "$templates" -o "$work/c" "$models"
+fi
+# and one model at a time, each in its own process
+mkdir "$work/d"
+for n in $names; do "$eomgen" --templates "$templates" -o "$work/d" --model "$n" "$models"; done
+
+status=0
+for d in b c d; do
+  if ! diff -r "$work/a" "$work/$d"; then echo "run $d differs from run a"; status=1; fi
+done
+for f in "$work/a"/*; do
+  if ! cmp -s "$f" "$reference_dir/$(basename "$f")"; then echo "$(basename "$f") differs from the build's copy"; status=1; fi
+done
+[ "$(ls "$work/a" | wc -l)" -gt 1 ] || { echo "nothing was generated"; status=1; }
+exit $status

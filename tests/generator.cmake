@@ -1,0 +1,20 @@
+# Generator tests: parser and model errors, staleness of generated/, determinism, regeneration
+# cache, strictness of the emitted C.
+set(EOM_GEN_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/gen)
+
+file(GLOB EOM_ERROR_CASES CONFIGURE_DEPENDS ${EOM_GEN_TESTS}/errors/*.def)
+foreach(case IN LISTS EOM_ERROR_CASES)
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME gen_error_${case_name}
+    COMMAND bash ${EOM_GEN_TESTS}/run_error_case.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${case})
+endforeach()
+
+add_test(NAME gen_generated_is_current
+  COMMAND bash ${EOM_GEN_TESTS}/staleness.sh ${PROJECT_SOURCE_DIR}/generated ${EOM_GENERATED_DIR})
+add_test(NAME gen_deterministic
+  COMMAND bash ${EOM_GEN_TESTS}/determinism.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
+          ${EOM_MODELS_DEF} ${EOM_GENERATED_DIR})
+add_test(NAME gen_regeneration_cache
+  COMMAND bash ${EOM_GEN_TESTS}/cache.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${EOM_MODELS_DEF})
+add_test(NAME gen_emitted_c_is_strict
+  COMMAND bash ${EOM_GEN_TESTS}/strict_c.sh ${CMAKE_C_COMPILER} ${EOM_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/runtime)
