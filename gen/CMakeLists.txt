@@ -6,6 +6,10 @@ add_executable(eomgen
   scope.cpp
   functions.cpp
   ode_model.cpp
+  mech_model.cpp
+  lagrange.cpp
+  expects.cpp
+  expect_check.cpp
   derivative.cpp
   jacobians.cpp
   dag.cpp

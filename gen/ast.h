@@ -15,20 +15,22 @@ struct Expr;
 using ExprPtr = std::shared_ptr<const Expr>;
 
 struct Expr {
-    enum class Kind { Number, Name, Call, Negate, Binary };
+    enum class Kind { Number, Name, Call, Negate, Binary, List };
     Kind kind;
     SourcePos pos;
     std::string text;           // number spelling, name, function name, or binary operator
-    std::vector<ExprPtr> args;  // operands or call arguments
+    std::vector<ExprPtr> args;  // operands, call arguments, or list elements ([a, b, c])
 };
 
-// One line of a model: `keyword name = value`, `der(name) = value`, `expect lhs == rhs`.
+// One line of a model: `keyword name = v1, v2, ...`, `keyword = value`, `der(name) = value`,
+// `expect lhs == rhs`, `option name`.
 struct Decl {
     std::string keyword;
     SourcePos pos;        // of the keyword
     std::string name;     // declared name, empty where the form has none
     SourcePos name_pos;
-    ExprPtr value;        // right-hand side, or the left side of an expect
+    ExprPtr value;        // the (first) right-hand side, or the left side of an expect
+    std::vector<ExprPtr> values;  // all comma-separated right-hand sides (values[0] == value)
     ExprPtr rhs;          // the right side of an expect
 };
 

@@ -36,21 +36,29 @@ class Printer {
 public:
     Printer(Dag &dag, const std::string &prefix) : dag_(dag), prefix_(prefix) {}
 
-    FunctionBody run(const std::vector<Assignment> &outputs)
+    SectionedBody run(const std::vector<std::vector<Assignment>> &sections)
     {
-        std::vector<int> roots;
-        for (const auto &o : outputs) roots.push_back(dag_.node_of(o.value));
+        std::vector<std::vector<int>> roots(sections.size());
+        for (size_t k = 0; k < sections.size(); ++k)
+            for (const auto &o : sections[k]) roots[k].push_back(dag_.node_of(o.value));
         uses_.assign(dag_.size(), 0);  // sized after node_of, which may add nodes
         temp_.assign(dag_.size(), -1);
         std::vector<char> seen(dag_.size(), 0);
-        for (int r : roots) count_uses(r, seen);
-        std::string assigns;
-        for (size_t i = 0; i < outputs.size(); ++i) {
-            emit_temporaries(roots[i]);
-            assigns += "    " + outputs[i].lhs + " = " + ref(roots[i]) + ";\n";
+        for (const auto &rs : roots)
+            for (int r : rs) count_uses(r, seen);
+        SectionedBody out;
+        for (size_t k = 0; k < sections.size(); ++k) {
+            temps_.clear();
+            std::string assigns;
+            for (size_t i = 0; i < sections[k].size(); ++i) {
+                emit_temporaries(roots[k][i]);
+                assigns += "    " + sections[k][i].lhs + " = " + ref(roots[k][i]) + ";\n";
+            }
+            out.code.push_back(temps_ + assigns);
         }
-        body_.code = temps_ + assigns;
-        return body_;
+        out.operations = body_.operations;
+        out.helpers = body_.helpers;
+        return out;
     }
 
 private:
@@ -196,10 +204,21 @@ private:
 
 }  // namespace
 
-FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix)
+SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
+                                      const std::string &temp_prefix)
 {
     Printer p(dag, temp_prefix);
-    return p.run(outputs);
+    return p.run(sections);
+}
+
+FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix)
+{
+    SectionedBody s = print_function_sections(dag, {outputs}, temp_prefix);
+    FunctionBody b;
+    b.code = s.code[0];
+    b.operations = s.operations;
+    b.helpers = s.helpers;
+    return b;
 }
 
 }  // namespace eomgen

@@ -28,6 +28,17 @@ struct FunctionBody {
 
 FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix = "t");
 
+// A function computed in stages with C code between them (e.g. factorize M, then use the solution):
+// CSE spans all sections, and a temporary is emitted in the first section that needs it, so later
+// sections may reuse it. code[k] is the text of section k; operations counts them all.
+struct SectionedBody {
+    std::vector<std::string> code;
+    long operations = 0;
+    std::set<std::string> helpers;
+};
+SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
+                                      const std::string &temp_prefix = "t");
+
 // Shortest decimal that reads back as exactly d, always with a '.' or exponent (C double literal).
 std::string c_double_literal(double d);
 

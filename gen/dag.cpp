@@ -63,7 +63,7 @@ Dag::Dag()
     intern(one);
 }
 
-void Dag::bind(const symbol &s, const std::string &c_text) { binding_[s.get_name()] = c_text; }
+void Dag::bind(const symbol &s, const std::string &c_text) { binding_[s] = c_text; }
 
 int Dag::intern(Node n)
 {
@@ -206,7 +206,7 @@ Scaled Dag::convert(const ex &e)
     }
     if (is_a<constant>(e)) return {ex_to<numeric>(e.evalf()).to_double(), kOne};
     if (is_a<symbol>(e)) {
-        auto b = binding_.find(ex_to<symbol>(e).get_name());
+        auto b = binding_.find(e);
         if (b == binding_.end())
             throw std::runtime_error("internal error: symbol '" + ex_to<symbol>(e).get_name() + "' has no C binding");
         return {1, var(b->second)};

@@ -62,7 +62,7 @@ private:
     std::vector<Node> nodes_;
     std::unordered_map<uint64_t, std::vector<int>> by_hash_;
     std::map<std::string, int> vars_;
-    std::map<std::string, std::string> binding_;  // GiNaC symbol name -> C text
+    std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> binding_;  // symbol -> C text
     std::unordered_map<const GiNaC::basic *, std::pair<GiNaC::ex, Scaled>> memo_;
 };
 

@@ -45,7 +45,7 @@ std::string join(const std::vector<std::string> &items, const std::string &sep)
 }
 
 // Binds every model symbol to its C spelling inside the generated functions.
-void bind_symbols(Dag &dag, const OdeSystem &m)
+void bind_symbols(Dag &dag, const SystemInterface &m)
 {
     dag.bind(m.time, "t");
     for (size_t i = 0; i < m.states.size(); ++i) dag.bind(m.states[i].sym, "x[" + std::to_string(i) + "]");
@@ -53,22 +53,36 @@ void bind_symbols(Dag &dag, const OdeSystem &m)
     for (const auto &p : m.params) dag.bind(p.sym, "p->" + p.name);
 }
 
+using Entries = std::vector<std::pair<std::string, GiNaC::ex>>;
+
 struct Body {
-    std::string code;
+    std::vector<std::string> code;  // one per section
     long ops;
 };
 
-// One function: CSE over all its assignments together; zero entries are written explicitly.
-Body function_body(const OdeSystem &m, const std::vector<std::pair<std::string, GiNaC::ex>> &entries,
-                   std::set<std::string> &helpers)
+// One function: CSE over all its sections together; zero entries are written explicitly.
+Body function_body(const SystemInterface &m, const std::vector<Entries> &sections, std::set<std::string> &helpers,
+                   const MechModel *mech = nullptr)
 {
     Dag dag;
     bind_symbols(dag, m);
-    std::vector<Assignment> assigns;
-    for (const auto &e : entries) assigns.push_back({e.first, dag.from_ginac(e.second)});
-    FunctionBody b = print_function_body(dag, assigns);
+    if (mech)
+        for (size_t i = 0; i < mech->accelerations.size(); ++i) dag.bind(mech->accelerations[i], "a[" + std::to_string(i) + "]");
+    std::vector<std::vector<Assignment>> assigns;
+    for (const auto &sec : sections) {
+        assigns.emplace_back();
+        for (const auto &e : sec) assigns.back().push_back({e.first, dag.from_ginac(e.second)});
+    }
+    SectionedBody b = print_function_sections(dag, assigns);
     helpers.insert(b.helpers.begin(), b.helpers.end());
     return {b.code, b.operations};
+}
+
+Entries indexed(const std::string &array, const std::vector<GiNaC::ex> &values)
+{
+    Entries e;
+    for (size_t i = 0; i < values.size(); ++i) e.push_back({array + "[" + std::to_string(i) + "]", values[i]});
+    return e;
 }
 
 std::string helper_code(const std::set<std::string> &helpers)
@@ -95,30 +109,25 @@ Templates load_templates(const std::string &dir)
     return t;
 }
 
-EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templates &tpl)
+namespace {
+
+// Names, defaults and layout shared by every kind of model.
+TemplateValues interface_values(const SystemInterface &m)
 {
     const size_t nx = m.states.size(), nu = m.inputs.size();
-    std::vector<std::pair<std::string, GiNaC::ex>> rhs, jx, ju, outs;
-    for (size_t i = 0; i < nx; ++i) rhs.push_back({"xdot[" + std::to_string(i) + "]", m.rhs[i]});
-    for (size_t i = 0; i < jac.jac_x.size(); ++i) jx.push_back({"J[" + std::to_string(i) + "]", jac.jac_x[i]});
-    for (size_t i = 0; i < jac.jac_u.size(); ++i) ju.push_back({"B[" + std::to_string(i) + "]", jac.jac_u[i]});
-    for (size_t k = 0; k < m.outputs.size(); ++k) outs.push_back({"y[" + std::to_string(k) + "]", m.outputs[k].value});
-
-    std::set<std::string> helpers;
-    Body b_rhs = function_body(m, rhs, helpers), b_jx = function_body(m, jx, helpers),
-         b_ju = function_body(m, ju, helpers), b_out = function_body(m, outs, helpers);
-
     std::vector<std::string> state_names, input_names, param_names, output_names, x0, u0, fields, defaults,
-        offsets, state_map, input_map;
+        offsets, state_map, input_map, state_list, input_list, output_list;
     for (size_t i = 0; i < nx; ++i) {
         state_names.push_back("\"" + m.states[i].name + "\"");
         x0.push_back(c_double_literal(m.states[i].value.to_double()));
         state_map.push_back("x[" + std::to_string(i) + "] " + m.states[i].name);
+        state_list.push_back(m.states[i].name);
     }
     for (size_t i = 0; i < nu; ++i) {
         input_names.push_back("\"" + m.inputs[i].name + "\"");
         u0.push_back(c_double_literal(m.inputs[i].value.to_double()));
         input_map.push_back("u[" + std::to_string(i) + "] " + m.inputs[i].name);
+        input_list.push_back(m.inputs[i].name);
     }
     for (const auto &p : m.params) {
         param_names.push_back("\"" + p.name + "\"");
@@ -130,12 +139,10 @@ EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templ
         fields.push_back("    char unused; /* C99 has no empty structs */");
         defaults.push_back("    p->unused = 0;");
     }
-    for (const auto &o : m.outputs) output_names.push_back("\"" + o.name + "\"");
-    std::vector<std::string> state_list, input_list, output_list;
-    for (const auto &s : m.states) state_list.push_back(s.name);
-    for (const auto &s : m.inputs) input_list.push_back(s.name);
-    for (const auto &s : m.outputs) output_list.push_back(s.name);
-
+    for (const auto &o : m.outputs) {
+        output_names.push_back("\"" + o.name + "\"");
+        output_list.push_back(o.name);
+    }
     TemplateValues v;
     v["MODEL"] = m.name;
     v["UPPER"] = upper(m.name);
@@ -148,6 +155,7 @@ EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templ
     v["NY"] = std::to_string(m.outputs.size());
     v["NQ"] = std::to_string(m.nq);
     v["NU_NONZERO"] = nu ? "1" : "";
+    v["NU_ZERO"] = nu ? "" : "1";
     v["NP_NONZERO"] = m.params.empty() ? "" : "1";
     v["NY_NONZERO"] = m.outputs.empty() ? "" : "1";
     v["STATE_LIST"] = join(state_list, ", ");
@@ -169,22 +177,108 @@ EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templ
     v["INPUT_NAMES_REF"] = nu ? m.name + "_input_names" : "NULL";
     v["PARAM_NAMES_REF"] = m.params.empty() ? "NULL" : m.name + "_param_names";
     v["OUTPUT_NAMES_REF"] = m.outputs.empty() ? "NULL" : m.name + "_output_names";
-    v["RHS_BODY"] = b_rhs.code;
-    v["JAC_X_BODY"] = b_jx.code;
-    v["JAC_U_BODY"] = b_ju.code;
-    v["OUTPUTS_BODY"] = b_out.code;
-    v["RHS_OPS"] = std::to_string(b_rhs.ops);
-    v["JAC_X_OPS"] = std::to_string(b_jx.ops);
-    v["JAC_U_OPS"] = std::to_string(b_ju.ops);
-    v["OUTPUTS_OPS"] = std::to_string(b_out.ops);
-    v["HELPERS"] = helper_code(helpers);
+    v["RHS_NOTE"] = "";
+    v["JAC_NOTE"] = "";
+    v["MECHANICAL"] = "";
+    v["NOT_MECHANICAL"] = "1";
+    return v;
+}
 
-    EmittedModel out;
+void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, const std::string &stat, const Body &b)
+{
+    v[key] = b.code[0];
+    for (size_t k = 1; k < b.code.size(); ++k) v[key + std::to_string(k + 1)] = b.code[k];
+    v[key.substr(0, key.size() - 5) + "_OPS"] = std::to_string(b.ops);  // FOO_BODY -> FOO_OPS
+    out.stats.push_back({stat, b.ops});
+}
+
+// The explicit-form functions xdot = f, J, B (ODE models and `option explicit`).
+void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
+                     const OdeJacobians &jac, std::set<std::string> &helpers)
+{
+    v["EXPLICIT_FORM"] = "1";
+    v["MASS_MATRIX_FORM"] = "";
+    set_body(v, out, "RHS_BODY", "rhs", function_body(m, {indexed("xdot", rhs)}, helpers));
+    set_body(v, out, "JAC_X_BODY", "jac_x", function_body(m, {indexed("J", jac.jac_x)}, helpers));
+    set_body(v, out, "JAC_U_BODY", "jac_u", function_body(m, {indexed("B", jac.jac_u)}, helpers));
+}
+
+EmittedModel finish(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Templates &tpl,
+                    std::set<std::string> &helpers)
+{
+    Entries outs;
+    for (size_t k = 0; k < m.outputs.size(); ++k) outs.push_back({"y[" + std::to_string(k) + "]", m.outputs[k].value});
+    set_body(v, out, "OUTPUTS_BODY", "outputs", function_body(m, {outs}, helpers));
+    v["HELPERS"] = helper_code(helpers);
     out.name = m.name;
     out.files[m.name + ".h"] = fill_template("model.h.in", tpl.model_h, v);
     out.files[m.name + ".c"] = fill_template("model.c.in", tpl.model_c, v);
-    out.stats = {{"rhs", b_rhs.ops}, {"jac_x", b_jx.ops}, {"jac_u", b_ju.ops}, {"outputs", b_out.ops}};
     return out;
+}
+
+}  // namespace
+
+EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templates &tpl)
+{
+    TemplateValues v = interface_values(m);
+    EmittedModel out;
+    std::set<std::string> helpers;
+    explicit_bodies(v, out, m, m.rhs, jac, helpers);
+    return finish(v, out, m, tpl, helpers);
+}
+
+EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, const Templates &tpl)
+{
+    TemplateValues v = interface_values(m);
+    EmittedModel out;
+    std::set<std::string> helpers;
+    const size_t n = s.n, nx = 2 * n, nu = m.inputs.size();
+    Entries M_lower, M_full, f = indexed("f", s.f);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j < n; ++j) {
+            std::string lhs = "M[" + std::to_string(i * n + j) + "]";
+            M_full.push_back({lhs, s.M[i * n + j]});
+            if (j <= i) M_lower.push_back({lhs, s.M[i * n + j]});  // the factorization reads only these
+        }
+    if (m.explicit_form) {
+        OdeSystem ode;
+        static_cast<SystemInterface &>(ode) = m;
+        std::vector<GiNaC::ex> qdd = explicit_accelerations(s);
+        for (const auto &sp : m.speeds) ode.rhs.push_back(sp.sym);
+        ode.rhs.insert(ode.rhs.end(), qdd.begin(), qdd.end());
+        explicit_bodies(v, out, m, ode.rhs, derive_jacobians(ode), helpers);
+    } else {
+        MassMatrixJacobians J = derive_mass_matrix_jacobians(s);
+        v["EXPLICIT_FORM"] = "";
+        v["MASS_MATRIX_FORM"] = "1";
+        Entries mf = M_lower;
+        mf.insert(mf.end(), f.begin(), f.end());
+        set_body(v, out, "RHS_BODY", "rhs", function_body(m, {mf}, helpers));
+        set_body(v, out, "JAC_X_BODY", "jac_x", function_body(m, {mf, indexed("G", J.Gx)}, helpers, &m));
+        set_body(v, out, "JAC_U_BODY", "jac_u", function_body(m, {M_lower, indexed("G", J.Gu)}, helpers, &m));
+        const std::string cholesky = " plus a Cholesky factorization of M (n = " + std::to_string(n) + ")";
+        v["RHS_NOTE"] = cholesky + " and one solve";
+        v["JAC_NOTE"] = cholesky + " and " + std::to_string(nx + 1) + " solves";
+        (void)nu;
+    }
+    Entries mf_full = M_full;
+    mf_full.insert(mf_full.end(), f.begin(), f.end());
+    set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers));
+    set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers));
+    Entries pos;
+    std::vector<std::string> point_names, point_list;
+    for (size_t k = 0; k < m.points.size(); ++k) {
+        for (unsigned c = 0; c < 3; ++c) pos.push_back({"r[" + std::to_string(3 * k + c) + "]", m.points[k].r(c, 0)});
+        point_names.push_back("\"" + m.points[k].name + "\"");
+        point_list.push_back(m.points[k].name);
+    }
+    set_body(v, out, "POSITIONS_BODY", "positions", function_body(m, {pos}, helpers));
+    v["MECHANICAL"] = "1";
+    v["NOT_MECHANICAL"] = "";
+    v["NPOINTS"] = std::to_string(m.points.size());
+    v["POINT_NAMES"] = join(point_names, ", ");
+    v["POINT_LIST"] = join(point_list, ", ");
+    return finish(v, out, m, tpl, helpers);
 }
 
 std::string emit_registry(const std::vector<std::string> &names, const Templates &tpl)

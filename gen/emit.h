@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "jacobians.h"
+#include "lagrange.h"
 #include "ode_model.h"
 
 namespace eomgen {
@@ -29,6 +30,7 @@ struct EmittedModel {
 };
 
 EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templates &t);
+EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, const Templates &t);
 std::string emit_registry(const std::vector<std::string> &model_names, const Templates &t);
 
 }  // namespace eomgen

@@ -1,9 +1,12 @@
-// functions.h - the functions the modelling language offers, and the two GiNaC lacks (min, max).
+// functions.h - the functions the modelling language offers: scalar functions, the two GiNaC
+// lacks (min, max), and the kinematic ones that build 4x4 homogeneous transforms, vectors and
+// matrices (GiNaC matrices held in an ex).
 #ifndef EOMGEN_FUNCTIONS_H
 #define EOMGEN_FUNCTIONS_H
 
 #include <ginac/ginac.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,11 +15,28 @@ namespace eomgen {
 DECLARE_FUNCTION_2P(eom_min)
 DECLARE_FUNCTION_2P(eom_max)
 
-// Builds f(args) for a language function; returns false if `name` is not one. `arity` is set to
-// the number of arguments the function takes (so the caller can report a wrong count).
-bool is_language_function(const std::string &name, size_t *arity);
+// Thrown by a builder when its arguments have the wrong shape; the caller adds the position.
+class ShapeError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+// Whether `name` is a language function, and how many arguments it takes.
+bool is_language_function(const std::string &name, size_t *min_arity, size_t *max_arity);
+// Throws ShapeError on wrongly shaped arguments.
 GiNaC::ex apply_language_function(const std::string &name, const std::vector<GiNaC::ex> &args);
 std::string language_function_list();
+
+// Shapes: a scalar is any ex that is not a GiNaC matrix.
+bool is_matrix(const GiNaC::ex &e, unsigned rows = 0, unsigned cols = 0);
+bool is_scalar(const GiNaC::ex &e);
+bool is_transform(const GiNaC::ex &e);  // 4x4
+bool is_vector3(const GiNaC::ex &e);    // 3x1
+std::string shape_name(const GiNaC::ex &e);
+
+// Parts of a homogeneous transform.
+GiNaC::matrix rotation_of(const GiNaC::ex &transform);  // 3x3
+GiNaC::matrix origin_of(const GiNaC::ex &transform);    // 3x1
 
 }  // namespace eomgen
 

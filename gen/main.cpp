@@ -11,7 +11,10 @@
 #include <vector>
 
 #include "emit.h"
+#include "expects.h"
 #include "jacobians.h"
+#include "lagrange.h"
+#include "mech_model.h"
 #include "ode_model.h"
 #include "output_files.h"
 #include "parser.h"
@@ -128,9 +131,20 @@ int main(int argc, char **argv)
             if (!selected && !opt.check) continue;
             std::string digest = hex64(fnv1a64(ast.source_text + '\0' + tpl.digest_input + '\0' + gen_digest));
             if (cache.is_fresh(ast.name, digest, opt.out_dir)) continue;
-            OdeSystem m = build_ode_model(ast);
-            OdeJacobians jac = derive_jacobians(m);
-            emitted.push_back(emit_model(m, jac, tpl));
+            if (is_mechanical(ast)) {
+                MechModel m = build_mech_model(ast);
+                MassMatrixSystem s = derive_lagrange(m);
+                ExpectSummary proved = check_expects(m, s);
+                if (opt.check && proved.lines)
+                    std::cout << ast.name << ": " << proved.lines << " expect line" << (proved.lines == 1 ? "" : "s")
+                              << " hold (" << proved.by_simplification << " by simplification, " << proved.by_sampling
+                              << " at random points)\n";
+                emitted.push_back(emit_mechanical(m, s, tpl));
+            } else {
+                OdeSystem m = build_ode_model(ast);
+                OdeJacobians jac = derive_jacobians(m);
+                emitted.push_back(emit_model(m, jac, tpl));
+            }
             digests.push_back(digest);
             if (opt.stats)
                 for (const auto &s : emitted.back().stats)

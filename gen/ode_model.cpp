@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "functions.h"
 #include "scope.h"
 
 namespace eomgen {
@@ -20,6 +21,12 @@ int second_order_split(const OdeSystem &m)
 }
 
 }  // namespace
+
+GiNaC::ex scalar_value(const GiNaC::ex &e, SourcePos pos, const std::string &what)
+{
+    if (!is_scalar(e)) throw SourceError(pos, what + " must be a scalar, not a " + shape_name(e));
+    return e;
+}
 
 OdeSystem build_ode_model(const ModelAst &ast)
 {
@@ -60,7 +67,7 @@ OdeSystem build_ode_model(const ModelAst &ast)
             if (scope.find(d.name) && scope.find(d.name)->kind != "let")
                 throw SourceError(d.name_pos, "output '" + d.name + "' has the name of a " + scope.find(d.name)->kind);
             output_names[d.name] = true;
-            m.outputs.push_back({d.name, scope.build(*d.value)});
+            m.outputs.push_back({d.name, scalar_value(scope.build(*d.value), d.value->pos, "output " + d.name)});
         } else if (k == "der") {
             auto it = state_index.find(d.name);
             if (it == state_index.end()) {
@@ -73,10 +80,10 @@ OdeSystem build_ode_model(const ModelAst &ast)
                                              std::to_string(der_seen[d.name].line) + ")");
             der_seen[d.name] = d.pos;
             if (rhs.size() < m.states.size()) rhs.resize(m.states.size()), has_rhs.resize(m.states.size());
-            rhs[it->second] = scope.build(*d.value);
+            rhs[it->second] = scalar_value(scope.build(*d.value), d.value->pos, "der(" + d.name + ")");
             has_rhs[it->second] = true;
         } else {
-            throw SourceError(d.pos, "'" + k + "' is not allowed in an explicit ODE model");
+            throw SourceError(d.pos, "'" + k + "' belongs in a mechanical model (one with 'coordinate' declarations)");
         }
     }
     if (m.states.empty()) throw SourceError(ast.pos, "model '" + m.name + "' declares no state");

@@ -24,16 +24,23 @@ struct Output {
     GiNaC::ex value;
 };
 
-struct OdeSystem {
+// What the emitted C exposes of any model: names, variables in order, defaults, outputs.
+struct SystemInterface {
     std::string name, description;
     std::string source_text;  // the model's text, for the regeneration cache
     SourcePos pos;
     GiNaC::symbol time{"t"};
     std::vector<Variable> states, inputs, params;
-    std::vector<GiNaC::ex> rhs;  // rhs[i] = d states[i] / dt
     std::vector<Output> outputs;
-    int nq = 0;                  // > 0 when x = [q; qdot] (rhs[i] == states[i + nq] for i < nq)
+    int nq = 0;  // > 0 when x = [q; qdot]
 };
+
+struct OdeSystem : SystemInterface {
+    std::vector<GiNaC::ex> rhs;  // rhs[i] = d states[i] / dt
+};
+
+// e, or a SourceError at pos if e is a vector or matrix.
+GiNaC::ex scalar_value(const GiNaC::ex &e, SourcePos pos, const std::string &what);
 
 // Resolves a model of explicit first-order equations (`der(x) = ...`). Throws SourceError.
 OdeSystem build_ode_model(const ModelAst &ast);

@@ -8,7 +8,12 @@ namespace eomgen {
 namespace {
 
 // Keywords of the form `keyword NAME = EXPR`.
-const std::set<std::string> kNamedKeywords = {"state", "parameter", "constant", "input", "let", "output"};
+const std::set<std::string> kNamedKeywords = {"state",    "parameter", "constant", "input",  "let",
+                                              "output",   "coordinate", "frame",   "point",  "particle",
+                                              "body",     "force",     "torque",   "potential", "dissipation",
+                                              "genforce"};
+// Keywords of the form `keyword = EXPR`.
+const std::set<std::string> kUnnamedKeywords = {"gravity"};
 
 class Parser {
 public:
@@ -141,15 +146,33 @@ private:
             expect_op(")", "to close der(");
             expect_op("=", "after der(" + d.name + ")");
             d.value = parse_expr();
+            d.values = {d.value};
         } else if (kNamedKeywords.count(kw.text)) {
             const Token &name = expect_ident("a name after '" + kw.text + "'");
             d.name = name.text;
             d.name_pos = name.pos;
             expect_op("=", "after '" + kw.text + " " + d.name + "'");
+            d.values.push_back(parse_expr());
+            while (is_op(",")) {
+                next();
+                d.values.push_back(parse_expr());
+            }
+            d.value = d.values[0];
+        } else if (kUnnamedKeywords.count(kw.text)) {
+            expect_op("=", "after '" + kw.text + "'");
             d.value = parse_expr();
+            d.values = {d.value};
+        } else if (kw.text == "expect") {
+            d.value = parse_expr();
+            expect_op("==", "between the two sides of an expect");
+            d.rhs = parse_expr();
+            d.values = {d.value};
+        } else if (kw.text == "option") {
+            const Token &name = expect_ident("an option name after 'option'");
+            d.name = name.text;
+            d.name_pos = name.pos;
         } else {
-            throw SourceError(kw.pos, "unknown keyword '" + kw.text +
-                                          "' (expected state, parameter, constant, input, let, output, der or end)");
+            throw SourceError(kw.pos, "unknown keyword '" + kw.text + "' (see docs/language.md for the declarations)");
         }
         expect_end_of_line();
         return d;
@@ -229,6 +252,22 @@ private:
                 }
             }
             if (!is_op(")")) unbalanced(open);
+            next();
+            return e;
+        }
+        if (is_op("[")) {
+            SourcePos open = next().pos;
+            e->kind = Expr::Kind::List;
+            for (;;) {
+                e->args.push_back(parse_expr());
+                if (!is_op(",")) break;
+                next();
+            }
+            if (!is_op("]")) {
+                if (peek().kind == Tok::Newline || peek().kind == Tok::End)
+                    throw SourceError(open, "unbalanced '[': no matching ']' before the end of the line");
+                throw SourceError(peek().pos, "expected ',' or ']' but found " + describe(peek()));
+            }
             next();
             return e;
         }

@@ -24,11 +24,16 @@ public:
     // Throws SourceError if the name is already declared (or is reserved).
     void declare(const std::string &name, SourcePos pos, const std::string &kind, const GiNaC::ex &value);
     const ScopeEntry *find(const std::string &name) const;
+    // der(name) and der(der(name)) of a coordinate: its speed and acceleration symbols.
+    void declare_derivatives(const std::string &coordinate, const GiNaC::ex &speed, const GiNaC::ex &acceleration);
     // Parsed expression to GiNaC; throws SourceError for unknown names and wrong arities.
     GiNaC::ex build(const Expr &e) const;
 
 private:
     std::map<std::string, ScopeEntry> entries_;
+    std::map<std::string, std::pair<GiNaC::ex, GiNaC::ex>> derivatives_;
+    GiNaC::ex build_call(const Expr &e) const;
+    GiNaC::ex build_der(const Expr &e) const;
 };
 
 // Exact value of a numeric literal ("0.1" is 1/10, not the nearest double).

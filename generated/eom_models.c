@@ -6,10 +6,16 @@
 
 extern const eom_model oscillator_model;
 extern const eom_model tank_model;
+extern const eom_model helicopter_model;
+extern const eom_model double_pendulum_model;
+extern const eom_model top_model;
 
 const eom_model *const eom_all_models[] = {
     &oscillator_model,
     &tank_model,
+    &helicopter_model,
+    &double_pendulum_model,
+    &top_model,
     NULL
 };
-const int eom_all_models_count = 2;
+const int eom_all_models_count = 5;

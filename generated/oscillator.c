@@ -96,5 +96,6 @@ const eom_model oscillator_model = {
     oscillator_rhs_any,
     oscillator_jac_x_any,
     oscillator_jac_u_any,
-    oscillator_outputs_any
+    oscillator_outputs_any,
+    0, NULL, NULL, NULL, NULL
 };

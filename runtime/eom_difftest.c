@@ -173,18 +173,18 @@ void eom_difftest_component_name(const eom_model *m, eom_fn_kind kind, int row, 
         return;
     switch (kind) {
     case EOM_FN_RHS:
-        snprintf(buf, len, "%s[%s]", p, eom_name_at(m->state_names, m->nx, row));
+        eom_format_message(buf, len, "%s[%s]", p, eom_name_at(m->state_names, m->nx, row));
         break;
     case EOM_FN_JAC_X:
-        snprintf(buf, len, "%s[%s][%s]", p, eom_name_at(m->state_names, m->nx, row),
+        eom_format_message(buf, len, "%s[%s][%s]", p, eom_name_at(m->state_names, m->nx, row),
                  eom_name_at(m->state_names, m->nx, col));
         break;
     case EOM_FN_JAC_U:
-        snprintf(buf, len, "%s[%s][%s]", p, eom_name_at(m->state_names, m->nx, row),
+        eom_format_message(buf, len, "%s[%s][%s]", p, eom_name_at(m->state_names, m->nx, row),
                  eom_name_at(m->input_names, m->nu, col));
         break;
     default:
-        snprintf(buf, len, "%s[%s]", p, eom_name_at(m->output_names, m->ny, row));
+        eom_format_message(buf, len, "%s[%s]", p, eom_name_at(m->output_names, m->ny, row));
         break;
     }
 }
@@ -257,18 +257,18 @@ static int prepare(const eom_model *m, eom_fn_kind kind, const eom_difftest_opti
         return EOM_ERR_BAD_ARGUMENT;
     report_reset(r);
     if (m == NULL || m->nx < 1 || m->nu < 0 || m->ny < 0 || !options_ok(m, o)) {
-        snprintf(r->message, sizeof r->message, "bad model descriptor or options");
+        eom_format_message(r->message, sizeof r->message, "bad model descriptor or options");
         return EOM_ERR_BAD_ARGUMENT;
     }
     *size = kind_size(m, kind, cols);
     if (*size == 0) {
-        snprintf(r->message, sizeof r->message, "%s of model %s has no entries to compare",
+        eom_format_message(r->message, sizeof r->message, "%s of model %s has no entries to compare",
                  kind_prefix(kind), m->name);
         return kind >= EOM_FN_RHS && kind <= EOM_FN_OUTPUTS ? EOM_ERR_NO_FUNCTION
                                                             : EOM_ERR_BAD_ARGUMENT;
     }
     if (work == NULL || work_len < eom_difftest_work_size(m)) {
-        snprintf(r->message, sizeof r->message, "workspace of %lu doubles, need %lu",
+        eom_format_message(r->message, sizeof r->message, "workspace of %lu doubles, need %lu",
                  (unsigned long)work_len, (unsigned long)eom_difftest_work_size(m));
         return EOM_ERR_NO_MEMORY;
     }
@@ -285,7 +285,7 @@ static void record(const eom_model *m, eom_fn_kind kind, eom_difftest_report *r,
     double tol = o->abs_tol + o->rel_tol * scale;
     double ratio;
     if (!isfinite(a) || !isfinite(b))
-        ratio = INFINITY; /* a NaN is never "close"; it is always the worst until another NaN */
+        ratio = (double)INFINITY; /* a NaN is never "close"; it is always the worst until another NaN */
     else
         ratio = diff == 0.0 ? 0.0 : diff / tol;
     r->compared++;
@@ -309,13 +309,13 @@ static void summarize(const eom_model *m, eom_difftest_report *r, const char *wh
 {
     r->pass = r->failures == 0;
     if (r->worst_point < 0) {
-        snprintf(r->message, sizeof r->message, "%s: nothing compared", what);
+        eom_format_message(r->message, sizeof r->message, "%s: nothing compared", what);
         return;
     }
-    snprintf(r->message, sizeof r->message,
-             "%s %s of %s: %ld of %ld components outside tolerance over %d points; worst %s at "
+    eom_format_message(r->message, sizeof r->message,
+             "%s: %s %s: %ld of %ld components outside tolerance over %d points; worst %s at "
              "point %d (t = %.6g): tested %.17g, reference %.17g, rel err %.3g (%.3g x tolerance)",
-             what, r->pass ? "passed" : "FAILED", m->name, r->failures, r->compared, r->points,
+             m->name, what, r->pass ? "passed" : "FAILED", r->failures, r->compared, r->points,
              r->worst_name, r->worst_point, r->worst_t, r->worst_tested, r->worst_reference,
              r->worst_rel_err, r->worst_ratio);
 }
@@ -325,7 +325,7 @@ static int call_failed(const eom_model *m, eom_difftest_report *r, const char *w
 {
     r->worst_point = point;
     r->worst_t = t;
-    snprintf(r->message, sizeof r->message, "%s function of %s returned %s at point %d (t = %.6g)",
+    eom_format_message(r->message, sizeof r->message, "%s function of %s returned %s at point %d (t = %.6g)",
              which, m->name, eom_error_name(rc), point, t);
     return rc;
 }
@@ -348,7 +348,7 @@ int eom_difftest_compare(const eom_model *m, eom_fn_kind kind, eom_rhs_fn tested
     if (tested == NULL)
         tested = model_fn(m, kind);
     if (tested == NULL || reference == NULL) {
-        snprintf(r->message, sizeof r->message, "no %s function to compare",
+        eom_format_message(r->message, sizeof r->message, "no %s function to compare",
                  tested == NULL ? "tested" : "reference");
         return tested == NULL ? EOM_ERR_NO_FUNCTION : EOM_ERR_BAD_ARGUMENT;
     }
@@ -360,7 +360,7 @@ int eom_difftest_compare(const eom_model *m, eom_fn_kind kind, eom_rhs_fn tested
         /* Poison the outputs so that an entry a function forgets to write cannot pass by
          * matching stale values from the previous point. */
         for (e = 0; e < size; ++e)
-            w.a[e] = w.b[e] = NAN;
+            w.a[e] = w.b[e] = (double)NAN;
         rc = tested(t, w.x, w.u, w.pp, w.a);
         if (rc != EOM_OK)
             return call_failed(m, r, "tested", k, t, rc);
@@ -375,7 +375,7 @@ int eom_difftest_compare(const eom_model *m, eom_fn_kind kind, eom_rhs_fn tested
             record(m, kind, r, k, t, row, col, w.a[e], w.b[e], mag, o);
         }
     }
-    snprintf(what, sizeof what, "diff test of %s", kind_prefix(kind));
+    eom_format_message(what, sizeof what, "diff test of %s", kind_prefix(kind));
     summarize(m, r, what);
     return EOM_OK;
 }
@@ -397,7 +397,7 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
     if (rc != EOM_OK)
         return rc;
     if (kind != EOM_FN_JAC_X && kind != EOM_FN_JAC_U) {
-        snprintf(r->message, sizeof r->message, "finite differences check jac_x or jac_u only");
+        eom_format_message(r->message, sizeof r->message, "finite differences check jac_x or jac_u only");
         return EOM_ERR_BAD_ARGUMENT;
     }
     if (rhs == NULL)
@@ -405,7 +405,7 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
     if (jac == NULL)
         jac = model_fn(m, kind);
     if (rhs == NULL || jac == NULL) {
-        snprintf(r->message, sizeof r->message, "model %s has no %s", m->name,
+        eom_format_message(r->message, sizeof r->message, "model %s has no %s", m->name,
                  rhs == NULL ? "rhs" : kind_prefix(kind));
         return EOM_ERR_NO_FUNCTION;
     }
@@ -417,7 +417,7 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
         size_t e;
         draw_point(m, o, k, pcentre, &t, w.x, w.u, w.pp);
         for (e = 0; e < size; ++e)
-            w.a[e] = NAN;
+            w.a[e] = (double)NAN;
         rc = jac(t, w.x, w.u, w.pp, w.a);
         if (rc != EOM_OK)
             return call_failed(m, r, "Jacobian", k, t, rc);
@@ -453,7 +453,7 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
         }
         r->points++;
     }
-    snprintf(what, sizeof what, "finite-difference check of %s", kind_prefix(kind));
+    eom_format_message(what, sizeof what, "finite-difference check of %s", kind_prefix(kind));
     summarize(m, r, what);
     return EOM_OK;
 }

@@ -2,6 +2,9 @@
 #include "eom_errors.h"
 #include "eom_model.h"
 
+#include <stdarg.h>
+#include <stdio.h>
+
 static const struct {
     int code;
     const char *name;
@@ -38,4 +41,14 @@ const char *eom_strerror(int code)
 {
     int i = find(code);
     return i < 0 ? "unknown error code" : error_table[i].text;
+}
+
+void eom_format_message(char *buf, size_t len, const char *fmt, ...)
+{
+    va_list ap;
+    if (buf == NULL || len == 0)
+        return;
+    va_start(ap, fmt);
+    (void)vsnprintf(buf, len, fmt, ap);
+    va_end(ap);
 }

@@ -29,6 +29,8 @@ typedef int (*eom_rhs_fn)(double t, const double *x, const double *u, const void
 typedef int (*eom_jac_fn)(double t, const double *x, const double *u, const void *p, double *J);
 typedef int (*eom_out_fn)(double t, const double *x, const double *u, const void *p, double *y);
 typedef void (*eom_defaults_fn)(void *p);
+typedef int (*eom_energy_fn)(double t, const double *x, const double *u, const void *p, double *T, double *U);
+typedef int (*eom_mass_forcing_fn)(double t, const double *x, const double *u, const void *p, double *M, double *f);
 
 typedef struct eom_model {
     const char *name;
@@ -48,6 +50,12 @@ typedef struct eom_model {
     eom_jac_fn jac_x;            /* nx*nx row-major, J[i*nx+j] = d xdot_i / d x_j; NULL if absent */
     eom_jac_fn jac_u;            /* nx*nu row-major; NULL if absent */
     eom_out_fn outputs;          /* ny outputs; NULL when ny == 0 */
+    /* Mechanical models only (0 / NULL for explicit ODE models): */
+    int npoints;                 /* named points: particles, body centres of mass, `point`s */
+    const char *const *point_names;
+    eom_out_fn positions;        /* 3*npoints: inertial x, y, z of each named point */
+    eom_energy_fn energy;        /* kinetic energy T and potential energy U (gravity included) */
+    eom_mass_forcing_fn mass_forcing; /* M (nq*nq row-major, symmetric) and f with M qdd = f */
 } eom_model;
 
 /* Registry of every model generated from models.def (emitted as generated/eom_models.c). */

@@ -5,7 +5,6 @@
 
 #include <errno.h>
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -47,12 +46,12 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
     sim->message[0] = '\0';
     sim->owned = NULL;
     if (!model_ok(model) || method == NULL) {
-        snprintf(sim->message, sizeof sim->message, "incomplete model descriptor or no method");
+        eom_format_message(sim->message, sizeof sim->message, "incomplete model descriptor or no method");
         return EOM_ERR_BAD_ARGUMENT;
     }
     need = eom_sim_work_size(model, method);
     if (need == 0) {
-        snprintf(sim->message, sizeof sim->message,
+        eom_format_message(sim->message, sizeof sim->message,
                  "method %s cannot integrate model %s%s", method->name, model->name,
                  (method->flags & EOM_METHOD_SECOND_ORDER) != 0u
                      ? ": it needs a second-order model (x = [q; qdot])"
@@ -60,7 +59,7 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
         return EOM_ERR_BAD_ARGUMENT;
     }
     if (work == NULL || work_len < need) {
-        snprintf(sim->message, sizeof sim->message, "workspace of %lu doubles, need %lu",
+        eom_format_message(sim->message, sizeof sim->message, "workspace of %lu doubles, need %lu",
                  (unsigned long)work_len, (unsigned long)need);
         return EOM_ERR_NO_MEMORY;
     }
@@ -91,7 +90,7 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
     sys.u = sim->u;
     rc = eom_stepper_init(&sim->stepper, method, &sys, work + off, work_len - off);
     if (rc != EOM_OK)
-        snprintf(sim->message, sizeof sim->message, "cannot bind method %s to model %s: %s",
+        eom_format_message(sim->message, sizeof sim->message, "cannot bind method %s to model %s: %s",
                  method->name, model->name, eom_strerror(rc));
     return rc;
 }
@@ -109,7 +108,7 @@ int eom_sim_create(eom_sim *sim, const eom_model *model, const eom_method *metho
         return eom_sim_init(sim, model, method, NULL, 0); /* reports why */
     block = malloc(need * sizeof *block);
     if (block == NULL) {
-        snprintf(sim->message, sizeof sim->message, "out of memory");
+        eom_format_message(sim->message, sizeof sim->message, "out of memory");
         return EOM_ERR_NO_MEMORY;
     }
     rc = eom_sim_init(sim, model, method, block, need);
@@ -151,7 +150,7 @@ static double *find_slot(eom_sim *sim, eom_sim_target target, const char *name)
     i = eom_name_index(names, n, name);
     if (i < 0) {
         eom_name_list(names, n, known, sizeof known);
-        snprintf(sim->message, sizeof sim->message, "model %s has no %s '%s' (%ss: %s)", m->name,
+        eom_format_message(sim->message, sizeof sim->message, "model %s has no %s '%s' (%ss: %s)", m->name,
                  what, name, what, known);
         return NULL;
     }
@@ -173,14 +172,14 @@ static int set_value(eom_sim *sim, eom_sim_target target, const char *name, doub
         return EOM_ERR_BAD_ARGUMENT;
     sim->message[0] = '\0';
     if (name == NULL) {
-        snprintf(sim->message, sizeof sim->message, "no name given");
+        eom_format_message(sim->message, sizeof sim->message, "no name given");
         return EOM_ERR_BAD_ARGUMENT;
     }
     slot = find_slot(sim, target, name);
     if (slot == NULL)
         return EOM_ERR_BAD_ARGUMENT;
     if (!isfinite(value)) {
-        snprintf(sim->message, sizeof sim->message, "value of '%s' is not finite", name);
+        eom_format_message(sim->message, sizeof sim->message, "value of '%s' is not finite", name);
         return EOM_ERR_BAD_ARGUMENT;
     }
     *slot = value;
@@ -224,13 +223,13 @@ int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment)
     if (sim == NULL || sim->model == NULL)
         return EOM_ERR_BAD_ARGUMENT;
     if (assignment == NULL || (eq = strchr(assignment, '=')) == NULL || eq == assignment) {
-        snprintf(sim->message, sizeof sim->message, "expected name=value, got '%s'",
+        eom_format_message(sim->message, sizeof sim->message, "expected name=value, got '%s'",
                  assignment != NULL ? assignment : "");
         return EOM_ERR_BAD_ARGUMENT;
     }
     len = (size_t)(eq - assignment);
     if (len >= sizeof name) {
-        snprintf(sim->message, sizeof sim->message, "name too long in '%s'", assignment);
+        eom_format_message(sim->message, sizeof sim->message, "name too long in '%s'", assignment);
         return EOM_ERR_BAD_ARGUMENT;
     }
     memcpy(name, assignment, len);
@@ -238,7 +237,7 @@ int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment)
     errno = 0;
     value = strtod(eq + 1, &end);
     if (end == eq + 1 || *end != '\0' || errno == ERANGE) {
-        snprintf(sim->message, sizeof sim->message, "bad number '%s' for %s", eq + 1, name);
+        eom_format_message(sim->message, sizeof sim->message, "bad number '%s' for %s", eq + 1, name);
         return EOM_ERR_BAD_ARGUMENT;
     }
     return set_value(sim, target, name, value);
@@ -251,7 +250,7 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
     if (m->ny > 0) {
         rc = m->outputs(t, sim->x, sim->u, sim->params, sim->y);
         if (rc != EOM_OK) {
-            snprintf(sim->message, sizeof sim->message, "outputs of %s failed at t = %.17g: %s",
+            eom_format_message(sim->message, sizeof sim->message, "outputs of %s failed at t = %.17g: %s",
                      m->name, t, eom_strerror(rc));
             return rc;
         }
@@ -260,7 +259,7 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
         return EOM_OK;
     rc = observer(ctx, sim, t, sim->x, sim->y);
     if (rc != EOM_OK)
-        snprintf(sim->message, sizeof sim->message, "%s at t = %.17g",
+        eom_format_message(sim->message, sizeof sim->message, "%s at t = %.17g",
                  rc == EOM_ERR_IO ? "writing output failed" : "the observer stopped the run", t);
     return rc;
 }
@@ -288,14 +287,14 @@ int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer
     sim->message[0] = '\0';
     if (span == NULL || !isfinite(span->t0) || !isfinite(span->t_end) || !isfinite(span->h) ||
         span->h <= 0.0 || span->t_end < span->t0 || span->every < 1) {
-        snprintf(sim->message, sizeof sim->message,
+        eom_format_message(sim->message, sizeof sim->message,
                  "bad time span: need finite t0 <= t_end, h > 0 and every >= 1");
         return EOM_ERR_BAD_ARGUMENT;
     }
     /* Time is t0 + k*h, never a running sum, so that rounding does not accumulate; the step count
      * must stay well inside the range where k*h is exact in a long and a double. */
     if ((span->t_end - span->t0) / span->h > 1e15) {
-        snprintf(sim->message, sizeof sim->message, "too many steps: (t_end - t0)/h > 1e15");
+        eom_format_message(sim->message, sizeof sim->message, "too many steps: (t_end - t0)/h > 1e15");
         return EOM_ERR_BAD_ARGUMENT;
     }
     n = step_count(span);
@@ -311,7 +310,7 @@ int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer
         double t_next = k == n ? span->t_end : span->t0 + (double)k * span->h;
         rc = eom_stepper_step(&sim->stepper, sim->t, t_next - sim->t, sim->x);
         if (rc != EOM_OK) {
-            snprintf(sim->message, sizeof sim->message,
+            eom_format_message(sim->message, sizeof sim->message,
                      "%s step %ld of %s from t = %.17g failed: %s", sim->method->name, k, m->name,
                      sim->t, eom_strerror(rc));
             return rc;

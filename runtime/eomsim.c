@@ -190,7 +190,7 @@ int main(int argc, char **argv)
     rc = eom_sim_run(&sim, &span, eom_csv_observer, &csv);
     if (rc == EOM_OK && fflush(stdout) != 0) {
         rc = EOM_ERR_IO;
-        snprintf(sim.message, sizeof sim.message, "writing the CSV failed");
+        eom_format_message(sim.message, sizeof sim.message, "writing the CSV failed");
     }
     if (rc != EOM_OK) {
         fprintf(stderr, "eomsim: %s\n", sim.message[0] != '\0' ? sim.message : eom_strerror(rc));

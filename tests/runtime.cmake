@@ -24,3 +24,46 @@ foreach(_t difftest_models fd_jacobians order stability errors sim)
   target_link_libraries(runtime_${_t} PRIVATE eom_test_support)
   add_test(NAME runtime_${_t} COMMAND runtime_${_t})
 endforeach()
+
+# eomsim from the outside: exit status, CSV on stdout, one plain line on stderr on failure.
+if(TARGET eomsim)
+  function(eom_cli_test name rc)
+    cmake_parse_arguments(_c "" "STDOUT;STDERR" "ARGS" ${ARGN})
+    list(JOIN _c_ARGS "|" _joined)
+    set(_defs -DEXE=$<TARGET_FILE:eomsim> "-DARGS=${_joined}" -DEXPECT_RC=${rc})
+    if(DEFINED _c_STDOUT)
+      list(APPEND _defs "-DSTDOUT_RE=${_c_STDOUT}")
+    endif()
+    if(DEFINED _c_STDERR)
+      list(APPEND _defs "-DSTDERR_RE=${_c_STDERR}")
+    endif()
+    add_test(NAME runtime_eomsim_${name}
+             COMMAND ${CMAKE_COMMAND} ${_defs} -P ${_rt_dir}/expect_cli.cmake)
+  endfunction()
+
+  eom_cli_test(list 0 ARGS --list STDOUT "(^|\n)oscillator .*\ntank ")
+  eom_cli_test(help 0 ARGS --help STDOUT "^usage: eomsim NAME.*symplectic-euler")
+  # One RK4 step from (1, 0) with h = 0.1: y = 1 - h^2/2 + h^4/24 = 0.99500416666..., v = -(h - h^3/6).
+  eom_cli_test(csv 0 ARGS oscillator --h 0.1 --t-end 0.1
+               STDOUT "^t,y,v,energy\n0,1,0,0\\.5\n0\\.1[0-9]*,0\\.9950041666666[0-9]*,-0\\.09983333333333[0-9]*,")
+  # w0 = 2 from (0, 2): y = sin(2t); at t = 1, sin 2 = 0.909297426825681695...
+  eom_cli_test(overrides 0 ARGS oscillator --set w0=2 --x0 y=0 --x0 v=2 --h 0.001 --t-end 1 --every 1000
+               STDOUT "^t,y,v,energy\n0,0,2,2\n1,0\\.9092974268[0-9]*,")
+  # Symplectic Euler at exactly h w0 = 2: (y, v) = (-1)^n (1 + 2n, 2n), the Jordan-block growth.
+  eom_cli_test(symplectic_two 0 ARGS oscillator --method symplectic-euler --h 2 --t-end 6
+               STDOUT "\n2,-3,-2,[^\n]*\n4,5,4,[^\n]*\n6,-7,-6,")
+  eom_cli_test(tank_inputs 0 ARGS tank --u w1=0 --u w3=0 --set G=0 --h 0.5 --t-end 1
+               STDOUT "^t,h,T,Tc,outflow,heat\n0,1,340,300,2,0\n")
+  eom_cli_test(unknown_model 2 ARGS nosuch STDERR "unknown model nosuch")
+  eom_cli_test(no_model 2 ARGS --h 0.1 STDERR "no model name")
+  eom_cli_test(unknown_option 2 ARGS oscillator --bogus STDERR "unknown option --bogus")
+  eom_cli_test(missing_value 2 ARGS oscillator --h STDERR "missing value after --h")
+  eom_cli_test(bad_method 2 ARGS oscillator --method rk5 STDERR "unknown method rk5")
+  eom_cli_test(bad_step 2 ARGS oscillator --h 0 STDERR "--h needs a positive number")
+  eom_cli_test(bad_number 2 ARGS oscillator --set w0=fast STDERR "bad number 'fast' for w0")
+  eom_cli_test(unknown_param 2 ARGS tank --set foo=1 STDERR "no parameter 'foo'.*rho_c")
+  eom_cli_test(unknown_state 2 ARGS tank --x0 q=1 STDERR "no state 'q'")
+  eom_cli_test(unknown_input 2 ARGS oscillator --u w1=1 STDERR "no input 'w1'")
+  eom_cli_test(method_model 2 ARGS tank --method symplectic-euler STDERR "second-order")
+  eom_cli_test(integration_error 1 ARGS tank --x0 h=-1 STDERR "non-finite")
+endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# One parser/model error case: eomgen must exit 1 with exactly the message in the case's
-# "# expect: LINE:COL: message" header, as "file:LINE:COL: message", and touch no output file.
+# One parser/model error case: eomgen must exit 1, its first line of output must be exactly the
+# case's "# expect: LINE:COL: message" header as "file:LINE:COL: message", every "# expect-also: TEXT"
+# line must appear in the rest of the message, and no output file may be touched.
 set -u
 eomgen=$1 templates=$2 case_file=$3
 expected="$case_file:$(sed -n '1s/^# expect: //p' "$case_file")"
@@ -20,8 +21,15 @@ after=$(cd "$out" && ls -lA --time-style=full-iso && md5sum ./*)
 
 fail=0
 if [ "$status" -ne 1 ]; then echo "exit status $status, expected 1"; fail=1; fi
-if [ "$stderr" != "$expected" ]; then
+first_line=$(printf '%s\n' "$stderr" | head -n 1)
+if [ "$first_line" != "$expected" ]; then
   printf 'message differs\n  expected: %s\n  got:      %s\n' "$expected" "$stderr"; fail=1
 fi
+while IFS= read -r also; do
+  case "$stderr" in
+    *"$also"*) ;;
+    *) printf 'message lacks: %s\n  got: %s\n' "$also" "$stderr"; fail=1 ;;
+  esac
+done < <(sed -n 's/^# expect-also: //p' "$case_file")
 if [ "$before" != "$after" ]; then echo "the output directory changed:"; diff <(echo "$before") <(echo "$after"); fail=1; fi
 exit $fail

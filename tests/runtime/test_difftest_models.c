@@ -70,7 +70,7 @@ static int tank_scaled_rhs(double t, const double *x, const double *u, const voi
 static int tank_nan_rhs(double t, const double *x, const double *u, const void *p, double *xdot)
 {
     int rc = tank_ref_rhs(t, x, u, p, xdot);
-    xdot[1] = NAN;
+    xdot[1] = (double)NAN;
     return rc;
 }
 
@@ -198,7 +198,10 @@ static void test_tolerance(void)
     CHECK(eom_difftest_compare(tank, EOM_FN_RHS, tank_scaled_rhs, tank_ref_rhs, &o, w,
                                eom_difftest_work_size(tank), &r) == EOM_OK,
           "%s", r.message);
-    CHECK(!r.pass && r.failures == r.compared, "%ld of %ld failed", r.failures, r.compared);
+    /* All but the few components so close to zero (dh/dt near the level's equilibrium) that
+     * abs_tol covers a 1e-6 relative difference. */
+    CHECK(!r.pass && r.failures > r.compared - r.compared / 100, "%ld of %ld failed", r.failures,
+          r.compared);
     CHECK(fabs(r.worst_rel_err - 1e-6) < 1e-9, "worst relative error %.17g", r.worst_rel_err);
     o.rel_tol = 2e-6;
     CHECK(eom_difftest_compare(tank, EOM_FN_RHS, tank_scaled_rhs, tank_ref_rhs, &o, w,

@@ -1,0 +1,49 @@
+// lagrange.h - Lagrange's equations of a mechanical model in mass-matrix form M(q) qdd = f.
+//
+// From each particle's and body's Jacobians (velocities v = J qdot + dr/dt, body angular velocity
+// from R^T dR/dt):  M = sum m Jv^T Jv + Jw^T I Jw,  and
+//   f = sum Jv^T (F + m g - m abar) + Jw^T (tau - I alphabar - w x I w) - dU/dq - dD/dqdot + Q,
+// where abar and alphabar are the accelerations at qdd = 0. This is d/dt dT/dqdot - dT/dq written
+// through the Jacobians, so T is never differentiated twice (the cost of textbook Lagrange).
+#ifndef EOMGEN_LAGRANGE_H
+#define EOMGEN_LAGRANGE_H
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "mech_model.h"
+
+namespace eomgen {
+
+struct MassMatrixSystem {
+    const MechModel *model;
+    size_t n;                      // coordinates
+    std::vector<GiNaC::ex> M;      // n*n row-major, symmetric
+    std::vector<GiNaC::ex> f;      // n
+    GiNaC::ex kinetic, potential;  // T and U (U includes gravity)
+    std::vector<GiNaC::ex> applied;  // generalized force of applied forces, torques and genforces
+};
+
+// The linearization pieces for the emitted Jacobians, without inverting M:
+//   d qdd / dx = M^-1 (df/dx - d(M a)/dx |a fixed),  d qdd / du = M^-1 df/du,
+// with a = qdd held as symbols (model->accelerations).
+struct MassMatrixJacobians {
+    std::vector<GiNaC::ex> Gx;  // n x 2n row-major
+    std::vector<GiNaC::ex> Gu;  // n x nu row-major
+};
+
+MassMatrixSystem derive_lagrange(const MechModel &m);
+MassMatrixJacobians derive_mass_matrix_jacobians(const MassMatrixSystem &s);
+
+// Velocity-level helpers shared with the expect checks.
+GiNaC::matrix point_velocity(const MechModel &m, const GiNaC::matrix &r);           // 3x1
+GiNaC::matrix point_jacobian(const MechModel &m, const GiNaC::matrix &r);           // 3xn
+GiNaC::matrix body_angular_velocity(const MechModel &m, const GiNaC::matrix &R);    // 3x1, body axes
+
+// Symbolic explicit form qdd = M^-1 f (only for `option explicit`, n <= 3).
+std::vector<GiNaC::ex> explicit_accelerations(const MassMatrixSystem &s);
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,179 @@
+#include "mech_model.h"
+
+#include <map>
+
+#include "functions.h"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::matrix;
+
+bool is_mechanical(const ModelAst &ast)
+{
+    for (const Decl &d : ast.decls)
+        if (d.keyword == "coordinate") return true;
+    return false;
+}
+
+namespace {
+
+void expect_count(const Decl &d, size_t lo, size_t hi, const std::string &form)
+{
+    if (d.values.size() < lo || d.values.size() > hi)
+        throw SourceError(d.pos, "'" + d.keyword + "' is written '" + form + "'");
+}
+
+matrix need_vector(const ex &e, const Expr &where, const std::string &what)
+{
+    if (!is_vector3(e)) throw SourceError(where.pos, what + " must be a 3-vector [x, y, z], not a " + shape_name(e));
+    return ex_to<matrix>(e);
+}
+
+matrix need_transform(const ex &e, const Expr &where, const std::string &what)
+{
+    if (!is_transform(e)) throw SourceError(where.pos, what + " must be a frame (a product of rotx, roty, rotz, rot, trans, dh), not a " + shape_name(e));
+    return ex_to<matrix>(e);
+}
+
+// A point is a 3-vector, or a frame standing for its origin.
+matrix need_point(const ex &e, const Expr &where, const std::string &what)
+{
+    if (is_transform(e)) return origin_of(e);
+    return need_vector(e, where, what);
+}
+
+}  // namespace
+
+MechModel build_mech_model(const ModelAst &ast)
+{
+    MechModel m;
+    m.name = ast.name;
+    m.description = ast.description;
+    m.source_text = ast.source_text;
+    m.pos = ast.pos;
+    Scope &scope = m.scope;
+    scope.declare("t", {}, "time", m.time);
+    std::map<std::string, size_t> coord_index;
+    std::map<std::string, bool> output_names;
+    std::vector<std::pair<size_t, const Decl *>> genforce_decls;
+
+    for (const Decl &d : ast.decls) {
+        const std::string &k = d.keyword;
+        auto build = [&](size_t i) { return scope.build(*d.values[i]); };
+        if (k == "coordinate") {
+            expect_count(d, 1, 2, "coordinate q = initial value[, initial speed]");
+            Variable q{d.name, GiNaC::symbol(d.name), literal_value(*d.values[0], "the initial value of '" + d.name + "'"), d.name_pos};
+            GiNaC::numeric v0 = d.values.size() > 1 ? literal_value(*d.values[1], "the initial speed of '" + d.name + "'") : 0;
+            Variable qd{d.name + "_dot", GiNaC::symbol(d.name + "_dot"), v0, d.name_pos};
+            scope.declare(d.name, d.name_pos, "coordinate", q.sym);
+            scope.declare(qd.name, d.name_pos, "speed", qd.sym);
+            GiNaC::symbol acc(d.name + "_ddot");
+            scope.declare_derivatives(d.name, qd.sym, acc);
+            coord_index[d.name] = m.coords.size();
+            m.coords.push_back(q);
+            m.speeds.push_back(qd);
+            m.accelerations.push_back(acc);
+        } else if (k == "parameter" || k == "input") {
+            expect_count(d, 1, 1, k + " name = value");
+            Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the default value of '" + d.name + "'"), d.name_pos};
+            scope.declare(d.name, d.name_pos, k, v.sym);
+            (k == "input" ? m.inputs : m.params).push_back(v);
+        } else if (k == "constant") {
+            expect_count(d, 1, 1, "constant name = value");
+            scope.declare(d.name, d.name_pos, k, literal_value(*d.value, "the value of constant '" + d.name + "'"));
+        } else if (k == "let") {
+            expect_count(d, 1, 1, "let name = expression");
+            scope.declare(d.name, d.name_pos, k, build(0));
+        } else if (k == "frame") {
+            expect_count(d, 1, 1, "frame F = transform");
+            matrix T = need_transform(build(0), *d.value, "frame " + d.name);
+            scope.declare(d.name, d.name_pos, k, T);
+            m.frames.push_back({d.name, rotation_of(T), origin_of(T)});
+        } else if (k == "point") {
+            expect_count(d, 1, 1, "point P = position (a 3-vector, F * [x, y, z], or a frame for its origin)");
+            matrix r = need_point(build(0), *d.value, "point " + d.name);
+            scope.declare(d.name, d.name_pos, k, r);
+            m.points.push_back({d.name, r});
+        } else if (k == "particle") {
+            expect_count(d, 2, 2, "particle name = point, mass");
+            matrix r = need_point(build(0), *d.values[0], "the position of particle " + d.name);
+            ex mass = scalar_value(build(1), d.values[1]->pos, "the mass of particle " + d.name);
+            scope.declare(d.name, d.name_pos, k, r);
+            m.particles.push_back({d.name, mass, r});
+            m.points.push_back({d.name, r});
+        } else if (k == "body") {
+            expect_count(d, 4, 4, "body name = frame, mass, centre of mass in the frame [x, y, z], inertia about it in the frame's axes");
+            matrix T = need_transform(build(0), *d.values[0], "the frame of body " + d.name);
+            ex mass = scalar_value(build(1), d.values[1]->pos, "the mass of body " + d.name);
+            matrix c = need_vector(build(2), *d.values[2], "the centre of mass of body " + d.name);
+            ex I = build(3);
+            if (!is_matrix(I, 3, 3)) throw SourceError(d.values[3]->pos, "the inertia of body " + d.name + " must be a 3x3 matrix, e.g. inertia(Ixx, Iyy, Izz), not a " + shape_name(I));
+            matrix R = rotation_of(T);
+            matrix r_com = R.mul(c).add(origin_of(T));
+            scope.declare(d.name, d.name_pos, k, T);
+            m.bodies.push_back({d.name, mass, R, r_com, ex_to<matrix>(I)});
+            m.points.push_back({d.name, r_com});
+        } else if (k == "force") {
+            expect_count(d, 2, 3, "force name = point, vector[, frame whose axes the vector is given in]");
+            matrix at = need_point(build(0), *d.values[0], "the point of force " + d.name);
+            matrix F = need_vector(build(1), *d.values[1], "force " + d.name);
+            if (d.values.size() == 3) F = rotation_of(need_transform(build(2), *d.values[2], "the frame of force " + d.name)).mul(F);
+            scope.declare(d.name, d.name_pos, k, F);
+            m.forces.push_back({d.name, at, F});
+        } else if (k == "torque") {
+            expect_count(d, 2, 3, "torque name = frame of the body, vector[, frame whose axes the vector is given in]");
+            matrix T = need_transform(build(0), *d.values[0], "the body frame of torque " + d.name);
+            matrix tau = need_vector(build(1), *d.values[1], "torque " + d.name);
+            if (d.values.size() == 3) tau = rotation_of(need_transform(build(2), *d.values[2], "the frame of torque " + d.name)).mul(tau);
+            scope.declare(d.name, d.name_pos, k, tau);
+            m.torques.push_back({d.name, rotation_of(T), tau});
+        } else if (k == "potential") {
+            expect_count(d, 1, 1, "potential name = expression");
+            m.potentials.push_back(scalar_value(build(0), d.value->pos, "potential " + d.name));
+            scope.declare(d.name, d.name_pos, k, m.potentials.back());
+        } else if (k == "dissipation") {
+            expect_count(d, 1, 1, "dissipation name = Rayleigh function of der(q)");
+            m.dissipations.push_back(scalar_value(build(0), d.value->pos, "dissipation " + d.name));
+            scope.declare(d.name, d.name_pos, k, m.dissipations.back());
+        } else if (k == "genforce") {
+            expect_count(d, 2, 2, "genforce name = coordinate, expression");
+            const Expr &q = *d.values[0];
+            if (q.kind != Expr::Kind::Name || !coord_index.count(q.text))
+                throw SourceError(q.pos, "genforce " + d.name + ": the first value must be a coordinate");
+            genforce_decls.push_back({coord_index[q.text], &d});
+            ex Q = scalar_value(build(1), d.values[1]->pos, "genforce " + d.name);
+            scope.declare(d.name, d.name_pos, k, Q);
+        } else if (k == "gravity") {
+            m.gravity = need_vector(build(0), *d.value, "gravity");
+        } else if (k == "output") {
+            if (output_names.count(d.name)) throw SourceError(d.name_pos, "output '" + d.name + "' is defined twice");
+            if (scope.find(d.name) && scope.find(d.name)->kind != "let")
+                throw SourceError(d.name_pos, "output '" + d.name + "' has the name of a " + scope.find(d.name)->kind);
+            output_names[d.name] = true;
+            m.outputs.push_back({d.name, scalar_value(build(0), d.value->pos, "output " + d.name)});
+        } else if (k == "expect") {
+            m.expects.push_back({d.pos, d.value, scope.build(*d.rhs), ""});
+        } else if (k == "option") {
+            if (d.name != "explicit") throw SourceError(d.name_pos, "unknown option '" + d.name + "' (known: explicit)");
+            m.explicit_form = true;
+        } else if (k == "state" || k == "der") {
+            throw SourceError(d.pos, "'" + k + "' is not allowed in a mechanical model: its states are the coordinates and their speeds");
+        } else {
+            throw SourceError(d.pos, "'" + k + "' is not allowed in a mechanical model");
+        }
+    }
+    m.genforces.assign(m.coords.size(), ex(0));
+    for (const auto &g : genforce_decls) m.genforces[g.first] += scope.build(*g.second->values[1]);
+    if (m.explicit_form && m.coords.size() > 3)
+        throw SourceError(m.pos, "option explicit inverts the mass matrix symbolically: allowed up to 3 coordinates, this model has " + std::to_string(m.coords.size()));
+    if (m.particles.empty() && m.bodies.empty())
+        throw SourceError(m.pos, "mechanical model '" + m.name + "' has no particle or body: it has no mass");
+    m.states = m.coords;
+    m.states.insert(m.states.end(), m.speeds.begin(), m.speeds.end());
+    m.nq = static_cast<int>(m.coords.size());
+    return m;
+}
+
+}  // namespace eomgen
