@@ -11,7 +11,7 @@ nothing from a previous case):
                printing that as a C99 function (C99CodePrinter)
   ops          sympy.count_ops of the cse replacements plus the reduced outputs
   ns_per_call  one call of that C function (gcc -O2) plus a small dense Cholesky solve of
-               M a = f, in a timing harness (best of 7 rounds)
+               M a = f, in a timing harness (best of 50 rounds of >= 2 ms)
   jac_f_s      (--jacobian) wall time of f.jacobian([q; u]) on the forcing vector
   compile_s    gcc -O2 -c time of the emitted function
 
@@ -139,8 +139,9 @@ def harness_c(func_name, nq, q0, u0, inputs, params, explicit=False):
     """A timing harness for `func_name(q, u, in, p, M, f)` (or `(q, u, in, p, a)` if explicit).
 
     Prints the accelerations at the base state (one per line, 'qdd k value') and then
-    'ns_per_call X': best of 7 rounds of (evaluate, Cholesky-solve M a = f) with q[0] jiggled by
-    1e-9 every other call so that nothing can be hoisted out of the loop.
+    'ns_per_call X': the best of 50 rounds (each >= 2 ms) of (evaluate, Cholesky-solve M a = f),
+    with q[0] jiggled by 1e-9 every other call so that nothing can be hoisted out of the loop.
+    Many short rounds and the minimum: on a shared, loaded machine some rounds run unpreempted.
     """
     nin = max(1, len(inputs))
     if explicit:
@@ -231,8 +232,8 @@ int main(void)
     err = step();
     if (err) {{ printf("error %d\\n", err); return 1; }}
     for (i = 0; i < NQ; ++i) printf("qdd %d %.17g\\n", i, a[i]);
-    for (iters = 16; run(iters, &sink) < 0.02 && iters < (1L << 40); iters *= 2) {{}}
-    for (r = 0; r < 7; ++r) {{
+    for (iters = 16; run(iters, &sink) < 0.002 && iters < (1L << 40); iters *= 2) {{}}
+    for (r = 0; r < 50; ++r) {{
         double t = run(iters, &sink);
         if (t < best) best = t;
     }}

@@ -27,7 +27,7 @@ add_custom_command(
   OUTPUT ${EOM_GENERATED_DIR}/.stamp
   BYPRODUCTS ${EOM_GENERATED_FILES}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${EOM_GENERATED_DIR}
-  COMMAND $<TARGET_FILE:eomgen> --templates ${PROJECT_SOURCE_DIR}/templates
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:eomgen> --templates ${PROJECT_SOURCE_DIR}/templates
           --cache-dir ${PROJECT_BINARY_DIR}/eomgen-cache -o ${EOM_GENERATED_DIR} ${EOM_MODELS_DEF}
   COMMAND ${CMAKE_COMMAND} -E touch ${EOM_GENERATED_DIR}/.stamp
   DEPENDS eomgen ${EOM_MODELS_DEF} ${EOM_TEMPLATE_FILES}

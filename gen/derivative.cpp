@@ -24,7 +24,6 @@ ex Differentiator::derive(const ex &e)
 {
     if (is_a<numeric>(e) || is_a<constant>(e)) return 0;
     if (is_a<symbol>(e)) return e.is_equal(var_) ? 1 : 0;
-    if (!e.has(var_)) return 0;
     if (is_a<add>(e)) {
         exvector terms;
         for (size_t i = 0; i < e.nops(); ++i) terms.push_back((*this)(e.op(i)));

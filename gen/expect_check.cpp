@@ -203,9 +203,14 @@ private:
         return charge(t);
     }
 
+    // Factors by text, parenthesized ones (sums) last: La*Lh*(a + b).
     std::string join_sorted(std::vector<std::string> v)
     {
-        std::sort(v.begin(), v.end());
+        std::sort(v.begin(), v.end(), [](const std::string &a, const std::string &b) {
+            bool pa = !a.empty() && a[0] == '(', pb = !b.empty() && b[0] == '(';
+            if (pa != pb) return pb;
+            return a < b;
+        });
         std::string t;
         for (size_t i = 0; i < v.size(); ++i) {
             t += (i ? "*" : "") + v[i];
@@ -395,6 +400,7 @@ bool zero_after_reduction(const ex &expanded, const ExpectOptions &o)
 bool symbolic_equal(const ex &a, const ex &b, const ExpectOptions &o)
 {
     try {
+        if (a.is_equal(b)) return true;  // cheap: hashes first, and GiNaC shares equal subtrees
         size_t n = tree_size(a, o.symbolic_max_nodes) + tree_size(b, o.symbolic_max_nodes);
         if (n > o.symbolic_max_nodes) return false;
         ex d = a - b;

@@ -3,6 +3,8 @@
 // Stages run in one direction: parse -> model -> derivation -> emission (in memory) -> files.
 // Nothing is written until every selected model has been generated, so a failure leaves every
 // existing output file untouched.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -37,6 +39,7 @@ const char *const kUsage =
     "  --cache-dir DIR   skip models whose text, templates and generator are unchanged since the\n"
     "                    last run that used this cache\n"
     "  --stats           print the operation count of each emitted function\n"
+    "  --timings         print the wall time of each generation stage (to stderr)\n"
     "  -h, --help        this text\n"
     "\n"
     "Exit status: 0 on success; 1 on an error in the model file (reported as file:line:col: message);\n"
@@ -50,6 +53,25 @@ struct Options {
     std::vector<std::string> only;
     bool check = false;
     bool stats = false;
+    bool timings = false;
+};
+
+// Wall time of each generation stage, printed to stderr with --timings.
+class Stopwatch {
+public:
+    Stopwatch(bool on, std::string model) : on_(on), model_(std::move(model)), last_(std::chrono::steady_clock::now()) {}
+    void lap(const char *stage)
+    {
+        if (!on_) return;
+        auto now = std::chrono::steady_clock::now();
+        std::cerr << model_ << " " << stage << " " << std::chrono::duration<double>(now - last_).count() << " s\n";
+        last_ = now;
+    }
+
+private:
+    bool on_;
+    std::string model_;
+    std::chrono::steady_clock::time_point last_;
 };
 
 [[noreturn]] void usage_error(const std::string &msg)
@@ -82,6 +104,8 @@ Options parse_args(int argc, char **argv)
             o.check = true;
         } else if (a == "--stats") {
             o.stats = true;
+        } else if (a == "--timings") {
+            o.timings = true;
         } else if (!a.empty() && a[0] == '-') {
             usage_error("unknown option '" + a + "'");
         } else if (o.input.empty()) {
@@ -131,19 +155,26 @@ int main(int argc, char **argv)
             if (!selected && !opt.check) continue;
             std::string digest = hex64(fnv1a64(ast.source_text + '\0' + tpl.digest_input + '\0' + gen_digest));
             if (cache.is_fresh(ast.name, digest, opt.out_dir)) continue;
+            Stopwatch clock(opt.timings, ast.name);
             if (is_mechanical(ast)) {
                 MechModel m = build_mech_model(ast);
+                clock.lap("model");
                 MassMatrixSystem s = derive_lagrange(m);
+                clock.lap("derive");
                 ExpectSummary proved = check_expects(m, s);
+                clock.lap("expects");
                 if (opt.check && proved.lines)
                     std::cout << ast.name << ": " << proved.lines << " expect line" << (proved.lines == 1 ? "" : "s")
                               << " hold (" << proved.by_simplification << " by simplification, " << proved.by_sampling
                               << " at random points)\n";
                 emitted.push_back(emit_mechanical(m, s, tpl));
+                clock.lap("jacobians+cse+emit");
             } else {
                 OdeSystem m = build_ode_model(ast);
                 OdeJacobians jac = derive_jacobians(m);
+                clock.lap("model+derive");
                 emitted.push_back(emit_model(m, jac, tpl));
+                clock.lap("cse+emit");
             }
             digests.push_back(digest);
             if (opt.stats)

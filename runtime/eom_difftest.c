@@ -34,10 +34,26 @@ static uint64_t point_state(const eom_difftest_options *o, int index)
     return st;
 }
 
+/* States and inputs spread by at least scale in absolute terms, since their centre is often 0
+ * (an angle, a torque) while the function is far from trivial there. */
 static double spread(double centre, double scale, uint64_t *st)
 {
     double width = scale * (fabs(centre) > 1.0 ? fabs(centre) : 1.0);
     return centre + width * uniform_pm1(st);
+}
+
+/* Parameters spread relative to their own size: a physical constant of 4e-4 (an inertia) must
+ * not be moved by 0.1 through zero. A parameter whose default is 0 spreads by scale. */
+static double spread_param(double centre, double scale, uint64_t *st)
+{
+    double width = scale * (centre != 0.0 ? fabs(centre) : 1.0);
+    return centre + width * uniform_pm1(st);
+}
+
+/* The scale of a variable for finite differences: max(1, |v|). */
+static double unit_scale(double v)
+{
+    return fabs(v) > 1.0 ? fabs(v) : 1.0;
 }
 
 static size_t param_doubles(const eom_model *m)
@@ -87,11 +103,11 @@ static void draw_point(const eom_model *m, const eom_difftest_options *o, int in
         memcpy(p, pcentre, m->params_size);
     for (i = 0; i < m->np; ++i) {
         size_t off = m->param_offsets[i];
-        param_set(p, off, spread(param_get(pcentre, off), o->scale_p, &st));
+        param_set(p, off, spread_param(param_get(pcentre, off), o->scale_p, &st));
     }
 }
 
-/* ---- shared set-up ----------------------------------------------------------------------------- */
+/* ---- shared set-up --------------------------------------------------------------------------- */
 
 static size_t out_len(const eom_model *m)
 {
@@ -108,13 +124,15 @@ size_t eom_difftest_work_size(const eom_model *m)
 {
     if (m == NULL || m->nx < 1 || m->nu < 0 || m->ny < 0)
         return 0;
-    /* centre and point parameter blocks, x, u, two result arrays, f(v+) and f(v-) */
-    return 2 * param_doubles(m) + (size_t)m->nx + (size_t)(m->nu > 0 ? m->nu : 1) +
-           2 * out_len(m) + 2 * (size_t)m->nx;
+    /* see layout below */
+    return 2 * param_doubles(m) + (size_t)m->nx + (size_t)(m->nu > 0 ? m->nu : 1) + 2 * out_len(m) +
+           2 * (size_t)m->nx;
 }
 
+/* Workspace: centre and point parameter blocks, x, u, the tested and reference results, one rhs
+ * evaluation (f) and a per-row maximum (fmax), both nx. */
 typedef struct layout {
-    double *pc, *pp, *x, *u, *a, *b, *fp, *fm;
+    double *pc, *pp, *x, *u, *a, *b, *f, *fmax;
 } layout;
 
 static void split_work(const eom_model *m, double *work, layout *w)
@@ -126,8 +144,8 @@ static void split_work(const eom_model *m, double *work, layout *w)
     w->u = w->x + m->nx;
     w->a = w->u + (m->nu > 0 ? m->nu : 1);
     w->b = w->a + l;
-    w->fp = w->b + l;
-    w->fm = w->fp + m->nx;
+    w->f = w->b + l;
+    w->fmax = w->f + m->nx;
 }
 
 void eom_difftest_defaults(eom_difftest_options *o)
@@ -177,11 +195,11 @@ void eom_difftest_component_name(const eom_model *m, eom_fn_kind kind, int row, 
         break;
     case EOM_FN_JAC_X:
         eom_format_message(buf, len, "%s[%s][%s]", p, eom_name_at(m->state_names, m->nx, row),
-                 eom_name_at(m->state_names, m->nx, col));
+                           eom_name_at(m->state_names, m->nx, col));
         break;
     case EOM_FN_JAC_U:
         eom_format_message(buf, len, "%s[%s][%s]", p, eom_name_at(m->state_names, m->nx, row),
-                 eom_name_at(m->input_names, m->nu, col));
+                           eom_name_at(m->input_names, m->nu, col));
         break;
     default:
         eom_format_message(buf, len, "%s[%s]", p, eom_name_at(m->output_names, m->ny, row));
@@ -262,14 +280,14 @@ static int prepare(const eom_model *m, eom_fn_kind kind, const eom_difftest_opti
     }
     *size = kind_size(m, kind, cols);
     if (*size == 0) {
-        eom_format_message(r->message, sizeof r->message, "%s of model %s has no entries to compare",
-                 kind_prefix(kind), m->name);
+        eom_format_message(r->message, sizeof r->message,
+                           "%s of model %s has no entries to compare", kind_prefix(kind), m->name);
         return kind >= EOM_FN_RHS && kind <= EOM_FN_OUTPUTS ? EOM_ERR_NO_FUNCTION
                                                             : EOM_ERR_BAD_ARGUMENT;
     }
     if (work == NULL || work_len < eom_difftest_work_size(m)) {
         eom_format_message(r->message, sizeof r->message, "workspace of %lu doubles, need %lu",
-                 (unsigned long)work_len, (unsigned long)eom_difftest_work_size(m));
+                           (unsigned long)work_len, (unsigned long)eom_difftest_work_size(m));
         return EOM_ERR_NO_MEMORY;
     }
     return EOM_OK;
@@ -285,7 +303,8 @@ static void record(const eom_model *m, eom_fn_kind kind, eom_difftest_report *r,
     double tol = o->abs_tol + o->rel_tol * scale;
     double ratio;
     if (!isfinite(a) || !isfinite(b))
-        ratio = (double)INFINITY; /* a NaN is never "close"; it is always the worst until another NaN */
+        ratio =
+            (double)INFINITY; /* a NaN is never "close"; it is always the worst until another NaN */
     else
         ratio = diff == 0.0 ? 0.0 : diff / tol;
     r->compared++;
@@ -312,12 +331,13 @@ static void summarize(const eom_model *m, eom_difftest_report *r, const char *wh
         eom_format_message(r->message, sizeof r->message, "%s: nothing compared", what);
         return;
     }
-    eom_format_message(r->message, sizeof r->message,
-             "%s: %s %s: %ld of %ld components outside tolerance over %d points; worst %s at "
-             "point %d (t = %.6g): tested %.17g, reference %.17g, rel err %.3g (%.3g x tolerance)",
-             m->name, what, r->pass ? "passed" : "FAILED", r->failures, r->compared, r->points,
-             r->worst_name, r->worst_point, r->worst_t, r->worst_tested, r->worst_reference,
-             r->worst_rel_err, r->worst_ratio);
+    eom_format_message(
+        r->message, sizeof r->message,
+        "%s: %s %s: %ld of %ld components outside tolerance over %d points; worst %s at "
+        "point %d (t = %.6g): tested %.17g, reference %.17g, rel err %.3g (%.3g x tolerance)",
+        m->name, what, r->pass ? "passed" : "FAILED", r->failures, r->compared, r->points,
+        r->worst_name, r->worst_point, r->worst_t, r->worst_tested, r->worst_reference,
+        r->worst_rel_err, r->worst_ratio);
 }
 
 static int call_failed(const eom_model *m, eom_difftest_report *r, const char *which, int point,
@@ -325,12 +345,13 @@ static int call_failed(const eom_model *m, eom_difftest_report *r, const char *w
 {
     r->worst_point = point;
     r->worst_t = t;
-    eom_format_message(r->message, sizeof r->message, "%s function of %s returned %s at point %d (t = %.6g)",
-             which, m->name, eom_error_name(rc), point, t);
+    eom_format_message(r->message, sizeof r->message,
+                       "%s function of %s returned %s at point %d (t = %.6g)", which, m->name,
+                       eom_error_name(rc), point, t);
     return rc;
 }
 
-/* ---- exact comparison -------------------------------------------------------------------------- */
+/* ---- exact comparison ------------------------------------------------------------------------ */
 
 int eom_difftest_compare(const eom_model *m, eom_fn_kind kind, eom_rhs_fn tested,
                          eom_rhs_fn reference, const eom_difftest_options *o, double *work,
@@ -349,7 +370,7 @@ int eom_difftest_compare(const eom_model *m, eom_fn_kind kind, eom_rhs_fn tested
         tested = model_fn(m, kind);
     if (tested == NULL || reference == NULL) {
         eom_format_message(r->message, sizeof r->message, "no %s function to compare",
-                 tested == NULL ? "tested" : "reference");
+                           tested == NULL ? "tested" : "reference");
         return tested == NULL ? EOM_ERR_NO_FUNCTION : EOM_ERR_BAD_ARGUMENT;
     }
     split_work(m, work, &w);
@@ -380,7 +401,7 @@ int eom_difftest_compare(const eom_model *m, eom_fn_kind kind, eom_rhs_fn tested
     return EOM_OK;
 }
 
-/* ---- finite differences ------------------------------------------------------------------------ */
+/* ---- finite differences ---------------------------------------------------------------------- */
 
 int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_jac_fn jac,
                     const eom_difftest_options *o, double *work, size_t work_len,
@@ -397,7 +418,8 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
     if (rc != EOM_OK)
         return rc;
     if (kind != EOM_FN_JAC_X && kind != EOM_FN_JAC_U) {
-        eom_format_message(r->message, sizeof r->message, "finite differences check jac_x or jac_u only");
+        eom_format_message(r->message, sizeof r->message,
+                           "finite differences check jac_x or jac_u only");
         return EOM_ERR_BAD_ARGUMENT;
     }
     if (rhs == NULL)
@@ -406,7 +428,7 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
         jac = model_fn(m, kind);
     if (rhs == NULL || jac == NULL) {
         eom_format_message(r->message, sizeof r->message, "model %s has no %s", m->name,
-                 rhs == NULL ? "rhs" : kind_prefix(kind));
+                           rhs == NULL ? "rhs" : kind_prefix(kind));
         return EOM_ERR_NO_FUNCTION;
     }
     split_work(m, work, &w);
@@ -422,28 +444,48 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
         if (rc != EOM_OK)
             return call_failed(m, r, "Jacobian", k, t, rc);
         v = kind == EOM_FN_JAC_X ? w.x : w.u;
+        /* All columns first (into b), since the tolerance of row i needs the whole row. */
+        for (i = 0; i < m->nx; ++i)
+            w.fmax[i] = 0.0; /* largest |f_i| over this point's evaluations */
         for (j = 0; j < cols; ++j) {
             const double vj = v[j];
-            const double sj = fabs(vj) > 1.0 ? fabs(vj) : 1.0;
+            const double sj = unit_scale(vj);
             double vp, vm, span;
             /* Make the steps exactly representable so that the divisor is the true distance. */
             vp = vj + cbrt_eps * sj;
             vm = vj - cbrt_eps * sj;
             span = (vp - vj) + (vj - vm);
             v[j] = vp;
-            rc = rhs(t, w.x, w.u, w.pp, w.fp);
+            rc = rhs(t, w.x, w.u, w.pp, w.f);
+            for (i = 0; rc == EOM_OK && i < m->nx; ++i) {
+                w.b[(size_t)i * (size_t)cols + (size_t)j] = w.f[i];
+                w.fmax[i] = fmax(w.fmax[i], fabs(w.f[i]));
+            }
             if (rc == EOM_OK) {
                 v[j] = vm;
-                rc = rhs(t, w.x, w.u, w.pp, w.fm);
+                rc = rhs(t, w.x, w.u, w.pp, w.f);
             }
             v[j] = vj;
             if (rc != EOM_OK)
                 return call_failed(m, r, "rhs", k, t, rc);
             for (i = 0; i < m->nx; ++i) {
-                const double d = (w.fp[i] - w.fm[i]) / span;
+                double *d = &w.b[(size_t)i * (size_t)cols + (size_t)j];
+                *d = (*d - w.f[i]) / span;
+                w.fmax[i] = fmax(w.fmax[i], fabs(w.f[i]));
+            }
+        }
+        /* Row scale: |f_i| plus the change of f_i over one unit of every variable's scale,
+         * sum_j |D_ij| s_j. Rounding in f_i is relative to the terms f_i is made of, and this
+         * sum sees those terms even where they cancel in f_i itself (a cyclic coordinate whose
+         * true derivative is 0 still moves every trigonometric term). */
+        for (i = 0; i < m->nx; ++i) {
+            double row = w.fmax[i];
+            for (j = 0; j < cols; ++j)
+                row += fabs(w.b[(size_t)i * (size_t)cols + (size_t)j]) * unit_scale(v[j]);
+            for (j = 0; j < cols; ++j) {
                 const double a = w.a[(size_t)i * (size_t)cols + (size_t)j];
-                double scale = fabs(w.fp[i]) > fabs(w.fm[i]) ? fabs(w.fp[i]) : fabs(w.fm[i]);
-                scale /= sj;
+                const double d = w.b[(size_t)i * (size_t)cols + (size_t)j];
+                double scale = row / unit_scale(v[j]);
                 if (fabs(a) > scale)
                     scale = fabs(a);
                 if (fabs(d) > scale)
@@ -458,7 +500,7 @@ int eom_difftest_fd(const eom_model *m, eom_fn_kind kind, eom_rhs_fn rhs, eom_ja
     return EOM_OK;
 }
 
-/* ---- reproduction ------------------------------------------------------------------------------ */
+/* ---- reproduction ---------------------------------------------------------------------------- */
 
 int eom_difftest_point(const eom_model *m, const eom_difftest_options *o, int index, double *t,
                        double *x, double *u, void *p)

@@ -29,9 +29,11 @@ typedef enum eom_fn_kind {
 
 typedef struct eom_difftest_options {
     unsigned long seed;
-    int points;      /* random points (>= 1) */
+    int points; /* random points (>= 1) */
     /* Component i of the state is drawn uniformly in c_i +- scale_x * max(|c_i|, 1), where c is
-     * x_center (or the model's x0); inputs and parameters likewise. A scale of 0 pins them. */
+     * x_center (or the model's x0); inputs likewise (c = u_center or u0). Parameter i is drawn in
+     * c_i +- scale_p * |c_i| (scale_p when c_i is 0), relative because physical constants can be
+     * tiny and must keep their sign. A scale of 0 pins them. */
     double scale_x, scale_u, scale_p;
     const double *x_center; /* nx values, or NULL for model->x0 */
     const double *u_center; /* nu values, or NULL for model->u0 */
@@ -51,14 +53,14 @@ void eom_difftest_defaults(eom_difftest_options *o);
 void eom_difftest_fd_defaults(eom_difftest_options *o);
 
 typedef struct eom_difftest_report {
-    int pass;          /* 1 when every component at every point is within tolerance */
-    int points;        /* points evaluated */
-    long compared;     /* components compared */
-    long failures;     /* components outside tolerance */
+    int pass;      /* 1 when every component at every point is within tolerance */
+    int points;    /* points evaluated */
+    long compared; /* components compared */
+    long failures; /* components outside tolerance */
     /* The worst component: largest |a - b| / tolerance over all points. */
-    int worst_point;   /* its point index (-1 when nothing was compared) */
-    int worst_row;     /* its row: state (rhs, Jacobians) or output index */
-    int worst_col;     /* its column: state (jac_x) or input (jac_u); -1 for vectors */
+    int worst_point;        /* its point index (-1 when nothing was compared) */
+    int worst_row;          /* its row: state (rhs, Jacobians) or output index */
+    int worst_col;          /* its column: state (jac_x) or input (jac_u); -1 for vectors */
     char worst_name[96];    /* "xdot[T]", "jac_x[T][h]", "jac_u[T][w1]", "y[heat]" */
     double worst_t;         /* the time of that point */
     double worst_tested;    /* the value of the function under test (the emitted one) */
@@ -83,11 +85,13 @@ int eom_difftest_compare(const eom_model *model, eom_fn_kind kind, eom_rhs_fn te
                          size_t work_len, eom_difftest_report *report);
 
 /* Check a Jacobian (kind EOM_FN_JAC_X or EOM_FN_JAC_U) against central differences of rhs:
- * column j uses the step h_j = cbrt(eps) * max(1, |v_j|) (rounded so that v_j +- h_j - v_j is
- * exact) on state or input j. Entry (i, j) passes when
- *   |J_ij - D_ij| <= abs_tol + rel_tol * max(|J_ij|, |D_ij|, max(|f_i(v+)|, |f_i(v-)|) / max(1, |v_j|)),
- * the last term being the size of a derivative of f_i over the scale of v_j, which is what both
- * the truncation and the rounding error of the difference are proportional to. rhs and jac may be
+ * column j uses the step h_j = cbrt(eps) * s_j, s_j = max(1, |v_j|), on state or input j (the
+ * divisor is the distance actually stepped, after rounding). Entry (i, j) passes when
+ *   |J_ij - D_ij| <= abs_tol + rel_tol * max(|J_ij|, |D_ij|, T_i / s_j),
+ *   T_i = max |f_i| over the evaluations + sum_k |D_ik| s_k,
+ * T_i being the size of the terms f_i is made of. The difference's rounding error is about
+ * eps T_i / h_j = eps^(2/3) T_i / s_j, and T_i sees terms that cancel in f_i (a cyclic
+ * coordinate, whose true derivative 0 still comes out as rounding noise). rhs and jac may be
  * NULL for the model's own. Codes as for eom_difftest_compare. */
 int eom_difftest_fd(const eom_model *model, eom_fn_kind kind, eom_rhs_fn rhs, eom_jac_fn jac,
                     const eom_difftest_options *o, double *work, size_t work_len,

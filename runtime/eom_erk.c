@@ -14,7 +14,7 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
 {
     const eom_model *m = sys->model;
     const int nx = m->nx, s = tab->stages;
-    double *k = work;                      /* s stage slopes, k_i at k + i*nx */
+    double *k = work;                           /* s stage slopes, k_i at k + i*nx */
     double *xs = work + (size_t)s * (size_t)nx; /* stage argument, then the new state */
     int i, j, n;
 

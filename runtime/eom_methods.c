@@ -32,21 +32,41 @@ static int symplectic_step(const eom_method *method, const eom_system *sys, doub
     return eom_symplectic_euler_step(sys, t, h, x, work, stats);
 }
 
-const eom_method eom_method_euler = {"euler", "explicit Euler (order 1)", 1, 0u, &eom_rk_euler,
-                                     erk_work_size, erk_step};
-const eom_method eom_method_midpoint = {"midpoint", "modified Euler / explicit midpoint (order 2)",
-                                        2, 0u, &eom_rk_midpoint, erk_work_size, erk_step};
-const eom_method eom_method_heun3 = {"heun3", "Heun's third-order Runge-Kutta (order 3)", 3, 0u,
-                                     &eom_rk_heun3, erk_work_size, erk_step};
-const eom_method eom_method_rk4 = {"rk4", "classical Runge-Kutta (order 4)", 4, 0u, &eom_rk_rk4,
-                                   erk_work_size, erk_step};
+const eom_method eom_method_euler = {.name = "euler",
+                                     .description = "explicit Euler (order 1)",
+                                     .order = 1,
+                                     .tableau = &eom_rk_euler,
+                                     .work_size = erk_work_size,
+                                     .step = erk_step};
+const eom_method eom_method_midpoint = {.name = "midpoint",
+                                        .description =
+                                            "modified Euler / explicit midpoint (order 2)",
+                                        .order = 2,
+                                        .tableau = &eom_rk_midpoint,
+                                        .work_size = erk_work_size,
+                                        .step = erk_step};
+const eom_method eom_method_heun3 = {.name = "heun3",
+                                     .description = "Heun's third-order Runge-Kutta (order 3)",
+                                     .order = 3,
+                                     .tableau = &eom_rk_heun3,
+                                     .work_size = erk_work_size,
+                                     .step = erk_step};
+const eom_method eom_method_rk4 = {.name = "rk4",
+                                   .description = "classical Runge-Kutta (order 4)",
+                                   .order = 4,
+                                   .tableau = &eom_rk_rk4,
+                                   .work_size = erk_work_size,
+                                   .step = erk_step};
 const eom_method eom_method_symplectic_euler = {
-    "symplectic-euler", "semi-implicit (symplectic) Euler, second-order models only (order 1)", 1,
-    EOM_METHOD_SECOND_ORDER, NULL, symplectic_work_size, symplectic_step};
+    .name = "symplectic-euler",
+    .description = "semi-implicit (symplectic) Euler, second-order models only (order 1)",
+    .order = 1,
+    .flags = EOM_METHOD_SECOND_ORDER,
+    .work_size = symplectic_work_size,
+    .step = symplectic_step};
 
-const eom_method *const eom_methods[] = {&eom_method_euler, &eom_method_midpoint,
-                                         &eom_method_heun3, &eom_method_rk4,
-                                         &eom_method_symplectic_euler};
+const eom_method *const eom_methods[] = {&eom_method_euler, &eom_method_midpoint, &eom_method_heun3,
+                                         &eom_method_rk4, &eom_method_symplectic_euler};
 const int eom_methods_count = (int)(sizeof eom_methods / sizeof eom_methods[0]);
 
 const eom_method *eom_method_find(const char *name)

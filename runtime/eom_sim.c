@@ -46,21 +46,22 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
     sim->message[0] = '\0';
     sim->owned = NULL;
     if (!model_ok(model) || method == NULL) {
-        eom_format_message(sim->message, sizeof sim->message, "incomplete model descriptor or no method");
+        eom_format_message(sim->message, sizeof sim->message,
+                           "incomplete model descriptor or no method");
         return EOM_ERR_BAD_ARGUMENT;
     }
     need = eom_sim_work_size(model, method);
     if (need == 0) {
         eom_format_message(sim->message, sizeof sim->message,
-                 "method %s cannot integrate model %s%s", method->name, model->name,
-                 (method->flags & EOM_METHOD_SECOND_ORDER) != 0u
-                     ? ": it needs a second-order model (x = [q; qdot])"
-                     : "");
+                           "method %s cannot integrate model %s%s", method->name, model->name,
+                           (method->flags & EOM_METHOD_SECOND_ORDER) != 0u
+                               ? ": it needs a second-order model (x = [q; qdot])"
+                               : "");
         return EOM_ERR_BAD_ARGUMENT;
     }
     if (work == NULL || work_len < need) {
         eom_format_message(sim->message, sizeof sim->message, "workspace of %lu doubles, need %lu",
-                 (unsigned long)work_len, (unsigned long)need);
+                           (unsigned long)work_len, (unsigned long)need);
         return EOM_ERR_NO_MEMORY;
     }
     sim->model = model;
@@ -90,8 +91,9 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
     sys.u = sim->u;
     rc = eom_stepper_init(&sim->stepper, method, &sys, work + off, work_len - off);
     if (rc != EOM_OK)
-        eom_format_message(sim->message, sizeof sim->message, "cannot bind method %s to model %s: %s",
-                 method->name, model->name, eom_strerror(rc));
+        eom_format_message(sim->message, sizeof sim->message,
+                           "cannot bind method %s to model %s: %s", method->name, model->name,
+                           eom_strerror(rc));
     return rc;
 }
 
@@ -150,8 +152,8 @@ static double *find_slot(eom_sim *sim, eom_sim_target target, const char *name)
     i = eom_name_index(names, n, name);
     if (i < 0) {
         eom_name_list(names, n, known, sizeof known);
-        eom_format_message(sim->message, sizeof sim->message, "model %s has no %s '%s' (%ss: %s)", m->name,
-                 what, name, what, known);
+        eom_format_message(sim->message, sizeof sim->message, "model %s has no %s '%s' (%ss: %s)",
+                           m->name, what, name, what, known);
         return NULL;
     }
     switch (target) {
@@ -224,7 +226,7 @@ int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment)
         return EOM_ERR_BAD_ARGUMENT;
     if (assignment == NULL || (eq = strchr(assignment, '=')) == NULL || eq == assignment) {
         eom_format_message(sim->message, sizeof sim->message, "expected name=value, got '%s'",
-                 assignment != NULL ? assignment : "");
+                           assignment != NULL ? assignment : "");
         return EOM_ERR_BAD_ARGUMENT;
     }
     len = (size_t)(eq - assignment);
@@ -237,7 +239,8 @@ int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment)
     errno = 0;
     value = strtod(eq + 1, &end);
     if (end == eq + 1 || *end != '\0' || errno == ERANGE) {
-        eom_format_message(sim->message, sizeof sim->message, "bad number '%s' for %s", eq + 1, name);
+        eom_format_message(sim->message, sizeof sim->message, "bad number '%s' for %s", eq + 1,
+                           name);
         return EOM_ERR_BAD_ARGUMENT;
     }
     return set_value(sim, target, name, value);
@@ -250,8 +253,9 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
     if (m->ny > 0) {
         rc = m->outputs(t, sim->x, sim->u, sim->params, sim->y);
         if (rc != EOM_OK) {
-            eom_format_message(sim->message, sizeof sim->message, "outputs of %s failed at t = %.17g: %s",
-                     m->name, t, eom_strerror(rc));
+            eom_format_message(sim->message, sizeof sim->message,
+                               "outputs of %s failed at t = %.17g: %s", m->name, t,
+                               eom_strerror(rc));
             return rc;
         }
     }
@@ -259,8 +263,9 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
         return EOM_OK;
     rc = observer(ctx, sim, t, sim->x, sim->y);
     if (rc != EOM_OK)
-        eom_format_message(sim->message, sizeof sim->message, "%s at t = %.17g",
-                 rc == EOM_ERR_IO ? "writing output failed" : "the observer stopped the run", t);
+        eom_format_message(
+            sim->message, sizeof sim->message, "%s at t = %.17g",
+            rc == EOM_ERR_IO ? "writing output failed" : "the observer stopped the run", t);
     return rc;
 }
 
@@ -288,13 +293,14 @@ int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer
     if (span == NULL || !isfinite(span->t0) || !isfinite(span->t_end) || !isfinite(span->h) ||
         span->h <= 0.0 || span->t_end < span->t0 || span->every < 1) {
         eom_format_message(sim->message, sizeof sim->message,
-                 "bad time span: need finite t0 <= t_end, h > 0 and every >= 1");
+                           "bad time span: need finite t0 <= t_end, h > 0 and every >= 1");
         return EOM_ERR_BAD_ARGUMENT;
     }
     /* Time is t0 + k*h, never a running sum, so that rounding does not accumulate; the step count
      * must stay well inside the range where k*h is exact in a long and a double. */
     if ((span->t_end - span->t0) / span->h > 1e15) {
-        eom_format_message(sim->message, sizeof sim->message, "too many steps: (t_end - t0)/h > 1e15");
+        eom_format_message(sim->message, sizeof sim->message,
+                           "too many steps: (t_end - t0)/h > 1e15");
         return EOM_ERR_BAD_ARGUMENT;
     }
     n = step_count(span);
@@ -311,8 +317,8 @@ int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer
         rc = eom_stepper_step(&sim->stepper, sim->t, t_next - sim->t, sim->x);
         if (rc != EOM_OK) {
             eom_format_message(sim->message, sizeof sim->message,
-                     "%s step %ld of %s from t = %.17g failed: %s", sim->method->name, k, m->name,
-                     sim->t, eom_strerror(rc));
+                               "%s step %ld of %s from t = %.17g failed: %s", sim->method->name, k,
+                               m->name, sim->t, eom_strerror(rc));
             return rc;
         }
         sim->t = t_next;

@@ -17,22 +17,22 @@
 typedef struct eom_sim eom_sim;
 
 /* Called at t0, after every `every`-th step and after the last step. y holds the model's ny
- * outputs at (t, x) (NULL when ny == 0). A nonzero return stops the run, which returns that code. */
+ * outputs at (t, x) (NULL when ny == 0). A nonzero return stops the run with that code. */
 typedef int (*eom_observer_fn)(void *ctx, const eom_sim *sim, double t, const double *x,
                                const double *y);
 
 struct eom_sim {
     const eom_model *model;
     const eom_method *method;
-    double *params; /* the parameter block (model->params_size bytes, double aligned) */
-    double *x0;     /* initial state, nx */
-    double *u;      /* inputs, nu (NULL when nu == 0) */
-    double *x;      /* current state, nx: after a run, the state at time t */
-    double *y;      /* outputs, ny (NULL when ny == 0) */
-    double t;       /* time of x */
+    double *params;      /* the parameter block (model->params_size bytes, double aligned) */
+    double *x0;          /* initial state, nx */
+    double *u;           /* inputs, nu (NULL when nu == 0) */
+    double *x;           /* current state, nx: after a run, the state at time t */
+    double *y;           /* outputs, ny (NULL when ny == 0) */
+    double t;            /* time of x */
     eom_stepper stepper; /* its stats count the last run's steps and rhs calls */
-    double *owned;  /* the block eom_sim_create allocated, else NULL */
-    char message[256]; /* why the last call failed, one line; "" after success */
+    double *owned;       /* the block eom_sim_create allocated, else NULL */
+    char message[256];   /* why the last call failed, one line; "" after success */
 };
 
 typedef struct eom_sim_span {

@@ -2,28 +2,50 @@
  *
  * A tableau is plain data so that one engine can drive every method of a family: the fixed-step
  * explicit engine (eom_erk.h) reads the strictly lower triangle of a; the same struct carries the
- * diagonally implicit and fully implicit tableaus (SDIRK, Radau IIA) of the implicit engine, and the
- * embedded weights of adaptive pairs (Dormand-Prince), so adding a method means adding a table.
+ * diagonally implicit and fully implicit tableaus (SDIRK, Radau IIA) of the implicit engine, and
+ * the embedded weights of adaptive pairs (Dormand-Prince), so adding a method means adding a table.
  */
 #ifndef EOM_TABLEAU_H
 #define EOM_TABLEAU_H
 
 typedef struct eom_rk_tableau {
     const char *name;
-    int stages;          /* s */
-    int order;           /* classical order of the weights b */
-    const double *a;     /* s*s row-major, a[i*s + j]; explicit methods: zero on and above the diagonal */
-    const double *b;     /* s weights */
-    const double *c;     /* s nodes; c[i] = sum_j a[i*s + j] */
-    const double *bhat;  /* s embedded weights for an error estimate, NULL when the method has none */
-    int order_hat;       /* order of bhat (0 when bhat is NULL) */
+    int stages; /* s */
+    int order;  /* classical order of the weights b */
+    const double
+        *a; /* s*s row-major, a[i*s + j]; explicit methods: zero on and above the diagonal */
+    const double *b; /* s weights */
+    const double *c; /* s nodes; c[i] = sum_j a[i*s + j] */
+    const double
+        *bhat;     /* s embedded weights for an error estimate, NULL when the method has none */
+    int order_hat; /* order of bhat (0 when bhat is NULL) */
 } eom_rk_tableau;
 
 /* The explicit methods of the 2015 exam plus classical RK4. */
-extern const eom_rk_tableau eom_rk_euler;     /* explicit Euler, order 1 */
-extern const eom_rk_tableau eom_rk_midpoint;  /* modified Euler (explicit midpoint), order 2 */
-extern const eom_rk_tableau eom_rk_heun3;     /* Heun's third-order method (the exam's ERK3) */
-extern const eom_rk_tableau eom_rk_rk4;       /* classical fourth-order Runge-Kutta */
+extern const eom_rk_tableau eom_rk_euler;    /* explicit Euler, order 1 */
+extern const eom_rk_tableau eom_rk_midpoint; /* modified Euler (explicit midpoint), order 2 */
+extern const eom_rk_tableau eom_rk_heun3;    /* Heun's third-order method (the exam's ERK3) */
+extern const eom_rk_tableau eom_rk_rk4;      /* classical fourth-order Runge-Kutta */
+
+/* Adaptive explicit pair. */
+extern const eom_rk_tableau eom_rk_dopri5; /* Dormand-Prince 5(4), FSAL, 7 stages */
+/* Dense output of Dormand-Prince (Hairer's DOPRI5): the weights d_i of the fifth interpolation
+ * coefficient h sum_i d_i k_i (7 entries). */
+extern const double eom_rk_dopri5_dense[7];
+
+/* Implicit methods. */
+extern const eom_rk_tableau eom_rk_implicit_euler; /* backward Euler, order 1, L-stable */
+extern const eom_rk_tableau eom_rk_trapezoid;      /* trapezoidal rule as ESDIRK, order 2, A-stable */
+extern const eom_rk_tableau eom_rk_sdirk4;         /* SDIRK 4(3), gamma = 1/4, L-stable */
+extern const eom_rk_tableau eom_rk_radau5;         /* Radau IIA, 3 stages, order 5, L-stable */
+
+/* Every shipped tableau (the ones runtime/tableaus.txt defines), for tests and the stability
+ * tools. */
+extern const eom_rk_tableau *const eom_rk_tableaus[];
+extern const int eom_rk_tableaus_count;
+
+/* 1 when the tableau is diagonally implicit: a is zero above the diagonal. */
+int eom_rk_tableau_is_diagonal(const eom_rk_tableau *tab);
 
 /* 1 when the tableau is explicit: a is zero on and above the diagonal. */
 int eom_rk_tableau_is_explicit(const eom_rk_tableau *tab);

@@ -10,18 +10,18 @@ set(_rt_dir ${CMAKE_CURRENT_LIST_DIR}/runtime)
 set(_ref_dir ${CMAKE_CURRENT_LIST_DIR}/reference)
 
 # Hand-written transcriptions of the printed equations, and the shared test helpers.
-add_library(eom_test_support STATIC
+add_library(eom_runtime_test_support STATIC
   ${_ref_dir}/oscillator_ref.c
   ${_ref_dir}/tank_ref.c
   ${_rt_dir}/test_util.c)
-target_include_directories(eom_test_support PUBLIC ${_ref_dir} ${_rt_dir})
-target_compile_options(eom_test_support PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(eom_test_support PUBLIC eom_runtime eom_generated)
+target_include_directories(eom_runtime_test_support PUBLIC ${_ref_dir} ${_rt_dir})
+target_compile_options(eom_runtime_test_support PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(eom_runtime_test_support PUBLIC eom_runtime eom_generated)
 
 foreach(_t difftest_models fd_jacobians order stability errors sim)
   add_executable(runtime_${_t} ${_rt_dir}/test_${_t}.c)
   target_compile_options(runtime_${_t} PRIVATE ${EOM_STRICT_C_FLAGS})
-  target_link_libraries(runtime_${_t} PRIVATE eom_test_support)
+  target_link_libraries(runtime_${_t} PRIVATE eom_runtime_test_support)
   add_test(NAME runtime_${_t} COMMAND runtime_${_t})
 endforeach()
 

@@ -291,8 +291,7 @@ int main(int argc, char **argv)
         expect_error("unknown symbol", check_expect(L * x, Lq * x, {{L, 0.1, 1}, {x, -1, 1}}), ExpectError::unknown_symbol,
                      "the expected value uses unknown symbol 'Lq'");
         expect_error("unknown symbols both sides", check_expect(z + y, Lq * x, {{x, -1, 1}}), ExpectError::unknown_symbol,
-                     "the derived value uses unknown symbols 'y', 'z'; the expected value uses unknown symbols 'Lq', 'x'"
-                     "");
+                     "the derived value uses unknown symbols 'y', 'z'; the expected value uses unknown symbol 'Lq'");
         symbol x2("x");  // same name, another symbol
         expect_error("same name, other symbol", check_expect(x, x2, vx), ExpectError::unknown_symbol, "'x'");
         expect_error("empty range", check_expect(x, x, {{x, 1, -1}}), ExpectError::bad_range, "'x'");
@@ -315,9 +314,10 @@ int main(int argc, char **argv)
         expect_equal("large product", r, "random points");
         CHECK(dt < 5, "large product took " + std::to_string(dt) + " s");
 
-        // a deep DAG: f_{k+1} = f_k (sin(f_k)^2 + cos(f_k)^2); tree size ~3^k, 40 distinct nodes
+        // a deep DAG: f_{k+1} = sin(f_k)^2 + cos(f_k)^2 + f_k - 1 = x; tree size ~3^k, a few hundred
+        // distinct nodes
         ex f = x;
-        for (int k = 0; k < 40; ++k) f = f * (pow(sin(f), 2) + pow(cos(f), 2));
+        for (int k = 0; k < 40; ++k) f = pow(sin(f), 2) + pow(cos(f), 2) + f - 1;
         t0 = std::chrono::steady_clock::now();
         ExpectResult deep = check_expect(f, x, {{x, -1, 1}});
         dt = seconds_since(t0);

@@ -19,10 +19,10 @@ int oscillator_ref_jac_x(double t, const double *x, const double *u, const void 
     (void)t;
     (void)x;
     (void)u;
-    J[0] = 0.0;  /* dy'/dy */
-    J[1] = 1.0;  /* dy'/dv */
+    J[0] = 0.0;            /* dy'/dy */
+    J[1] = 1.0;            /* dy'/dv */
     J[2] = -q->w0 * q->w0; /* dv'/dy */
-    J[3] = 0.0;  /* dv'/dv */
+    J[3] = 0.0;            /* dv'/dv */
     return 0;
 }
 

@@ -29,7 +29,7 @@ int tank_ref_jac_x(double t, const double *x, const double *u, const void *p, do
 {
     const tank_params *q = p;
     const double rA = q->rho * q->A;
-    const double kT = q->G / (q->rho * q->cp * q->A);     /* heat term of dT/dt per kelvin */
+    const double kT = q->G / (q->rho * q->cp * q->A);      /* heat term of dT/dt per kelvin */
     const double kc = q->G / (q->rho_c * q->cp_c * q->Vc); /* heat term of dTc/dt per m*K */
     (void)t;
     J[3 * H + H] = -q->C * u[U] / (2.0 * sqrt(x[H]) * rA);

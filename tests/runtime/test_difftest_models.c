@@ -86,8 +86,7 @@ static int tank_forgetful_rhs(double t, const double *x, const double *u, const 
 }
 
 /* Fails once the level is above 1.05. */
-static int tank_failing_rhs(double t, const double *x, const double *u, const void *p,
-                            double *xdot)
+static int tank_failing_rhs(double t, const double *x, const double *u, const void *p, double *xdot)
 {
     if (x[0] > 1.05)
         return EOM_ERR_SINGULAR_MASS;
@@ -151,8 +150,8 @@ static void expect_worst(const eom_model *m, eom_fn_kind kind, eom_rhs_fn ref, c
     CHECK(a[idx] == r.worst_tested && b[idx] == r.worst_reference,
           "reported values %.17g / %.17g, re-evaluated %.17g / %.17g", r.worst_tested,
           r.worst_reference, a[idx], b[idx]);
-    CHECK(test_close(r.worst_rel_err,
-                     fabs(a[idx] - b[idx]) / fmax(fabs(a[idx]), fabs(b[idx])), 1e-15),
+    CHECK(test_close(r.worst_rel_err, fabs(a[idx] - b[idx]) / fmax(fabs(a[idx]), fabs(b[idx])),
+                     1e-15),
           "relative error %.17g", r.worst_rel_err);
     free(w);
 }
@@ -251,7 +250,9 @@ static void test_points(void)
             double c = tank->u0[i], half = o.scale_u * fmax(fabs(c), 1.0);
             outside += u[i] < c - half || u[i] > c + half;
         }
-        outside += p.rho < 900 || p.rho > 1100 || p.G < 1800 || p.G > 2200;
+        /* parameters spread relative to themselves: Vc = 0.1 stays in [0.09, 0.11] */
+        outside +=
+            p.rho < 900 || p.rho > 1100 || p.G < 1800 || p.G > 2200 || p.Vc < 0.09 || p.Vc > 0.11;
     }
     CHECK(outside == 0, "%d draws outside the box", outside);
     for (i = 0; i < 3; ++i)
@@ -306,8 +307,8 @@ static void test_bad_values_and_errors(void)
     rc = eom_difftest_compare(osc, EOM_FN_JAC_U, NULL, oscillator_ref_rhs, &o, w,
                               eom_difftest_work_size(tank), &r);
     CHECK(rc == EOM_ERR_NO_FUNCTION, "jac_u of a model without inputs: %d", rc);
-    rc = eom_difftest_compare(tank, EOM_FN_RHS, NULL, NULL, &o, w, eom_difftest_work_size(tank),
-                              &r);
+    rc =
+        eom_difftest_compare(tank, EOM_FN_RHS, NULL, NULL, &o, w, eom_difftest_work_size(tank), &r);
     CHECK(rc == EOM_ERR_BAD_ARGUMENT, "NULL reference accepted: %d", rc);
     o.points = 0;
     rc = eom_difftest_compare(tank, EOM_FN_RHS, NULL, tank_ref_rhs, &o, w,

@@ -25,11 +25,8 @@ static int failing_rhs(double t, const double *x, const double *u, const void *p
     xdot[0] = 1.0;
     return EOM_OK;
 }
-static const eom_model failing = {.name = "failing",
-                                  .nx = 1,
-                                  .x0 = one_x0,
-                                  .state_names = one_state,
-                                  .rhs = failing_rhs};
+static const eom_model failing = {
+    .name = "failing", .nx = 1, .x0 = one_x0, .state_names = one_state, .rhs = failing_rhs};
 
 /* Second-order version for symplectic Euler: q'' = 0 until t = 0.5. */
 static int failing2_rhs(double t, const double *x, const double *u, const void *p, double *xdot)
@@ -58,11 +55,8 @@ static int sqrt_rhs(double t, const double *x, const double *u, const void *p, d
     xdot[0] = -sqrt(x[0]);
     return EOM_OK;
 }
-static const eom_model sqrt_model = {.name = "sqrt",
-                                     .nx = 1,
-                                     .x0 = one_x0,
-                                     .state_names = one_state,
-                                     .rhs = sqrt_rhs};
+static const eom_model sqrt_model = {
+    .name = "sqrt", .nx = 1, .x0 = one_x0, .state_names = one_state, .rhs = sqrt_rhs};
 
 /* x' = 1e200 x overflows to Inf on the second unit step. */
 static int huge_rhs(double t, const double *x, const double *u, const void *p, double *xdot)
@@ -73,11 +67,8 @@ static int huge_rhs(double t, const double *x, const double *u, const void *p, d
     xdot[0] = 1e200 * x[0];
     return EOM_OK;
 }
-static const eom_model huge_model = {.name = "huge",
-                                     .nx = 1,
-                                     .x0 = one_x0,
-                                     .state_names = one_state,
-                                     .rhs = huge_rhs};
+static const eom_model huge_model = {
+    .name = "huge", .nx = 1, .x0 = one_x0, .state_names = one_state, .rhs = huge_rhs};
 
 /* Outputs that fail from t = 0.25 on. */
 static int ok_rhs(double t, const double *x, const double *u, const void *p, double *xdot)
@@ -130,8 +121,7 @@ static void test_model_error_propagates(void)
     int i;
     for (i = 0; i < eom_methods_count; ++i) {
         const eom_method *m = eom_methods[i];
-        const eom_model *model =
-            (m->flags & EOM_METHOD_SECOND_ORDER) != 0u ? &failing2 : &failing;
+        const eom_model *model = (m->flags & EOM_METHOD_SECOND_ORDER) != 0u ? &failing2 : &failing;
         eom_sim sim;
         eom_sim_span span = {0.0, 1.0, 0.1, 1};
         double before[2];
@@ -147,8 +137,8 @@ static void test_model_error_propagates(void)
             if (m->tableau != NULL)
                 for (j = 0; j < m->tableau->stages; ++j)
                     cmax = fmax(cmax, m->tableau->c[j]);
-            CHECK(fabs(sim.t - 0.1 * ceil(5.0 - cmax - 1e-9)) <= 1e-12,
-                  "%s: stopped at t = %.17g", m->name, sim.t);
+            CHECK(fabs(sim.t - 0.1 * ceil(5.0 - cmax - 1e-9)) <= 1e-12, "%s: stopped at t = %.17g",
+                  m->name, sim.t);
         }
         CHECK(calls == (int)lround(sim.t / 0.1) + 1, "%s: %d observations up to t = %g", m->name,
               calls, sim.t);

@@ -36,8 +36,8 @@ static void check_model(const eom_model *m)
         if (m->jac_u != NULL) {
             rc = eom_difftest_fd(m, EOM_FN_JAC_U, NULL, NULL, &o, w, len, &r);
             CHECK(rc == EOM_OK && r.pass, "%s (rc %d)", r.message, rc);
-            CHECK(r.compared == (long)o.points * m->nx * m->nu, "%s: %ld entries compared",
-                  m->name, r.compared);
+            CHECK(r.compared == (long)o.points * m->nx * m->nu, "%s: %ld entries compared", m->name,
+                  r.compared);
             if (rc != EOM_OK || !r.pass)
                 eom_difftest_print(stderr, m, &o, &r, w, len);
             else
@@ -48,7 +48,8 @@ static void check_model(const eom_model *m)
 }
 
 /* The model's own jac_x with entry (row, col) off by one part in 1e4: far below what a diff test
- * by eye would notice, far above the finite-difference noise. */
+ * by eye would notice, far above the finite-difference noise. The function signature has no
+ * context pointer, so the entry to spoil is passed in file-scope variables (test code only). */
 static const eom_model *wrong_model;
 static int wrong_row, wrong_col;
 
@@ -77,10 +78,12 @@ static void check_detects_wrong_entry(const char *name, int row, int col, const 
     wrong_row = row;
     wrong_col = col;
     eom_difftest_fd_defaults(&o);
-    CHECK(eom_difftest_fd(m, EOM_FN_JAC_X, NULL, jac_x_off, &o, w, len, &r) == EOM_OK,
-          "%s", r.message);
+    CHECK(eom_difftest_fd(m, EOM_FN_JAC_X, NULL, jac_x_off, &o, w, len, &r) == EOM_OK, "%s",
+          r.message);
     CHECK(!r.pass && strcmp(r.worst_name, expect) == 0, "wrong entry %s not caught: %s", expect,
           r.message);
+    printf("%s: a 1e-4 relative error in %s fails at %.3g x tolerance\n", name, expect,
+           r.worst_ratio);
     free(w);
 }
 

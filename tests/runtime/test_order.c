@@ -130,8 +130,8 @@ static void test_one_symplectic_step(void)
  * Euler) must be refused by the explicit engine rather than silently run as something else. */
 static void test_embedded_estimate_and_implicit_refusal(void)
 {
-    static const double he_a[4] = {0.0, 0.0, 1.0, 0.0}, he_b[2] = {0.5, 0.5},
-                        he_c[2] = {0.0, 1.0}, he_bhat[2] = {1.0, 0.0};
+    static const double he_a[4] = {0.0, 0.0, 1.0, 0.0}, he_b[2] = {0.5, 0.5}, he_c[2] = {0.0, 1.0},
+                        he_bhat[2] = {1.0, 0.0};
     static const double ie_a[1] = {1.0}, ie_b[1] = {1.0}, ie_c[1] = {1.0};
     const eom_rk_tableau heun_euler = {"heun-euler", 2, 2, he_a, he_b, he_c, he_bhat, 1};
     const eom_rk_tableau implicit_euler = {"implicit-euler", 1, 1, ie_a, ie_b, ie_c, NULL, 0};

@@ -93,7 +93,8 @@ static void test_csv_oscillator(void)
     sys.u = NULL;
     eom_stepper_init(&s, &eom_method_rk4, &sys, work, 16);
     for (k = 1; k <= 10 && row < tab.rows; ++k) {
-        eom_stepper_step(&s, grid(k - 1, 0.1), (k == 10 ? 1.0 : grid(k, 0.1)) - grid(k - 1, 0.1), x);
+        eom_stepper_step(&s, grid(k - 1, 0.1), (k == 10 ? 1.0 : grid(k, 0.1)) - grid(k - 1, 0.1),
+                         x);
         if (k % 3 == 0 || k == 10) {
             CHECK(tab.v[row][1] == x[0] && tab.v[row][2] == x[1],
                   "row %d: (%.17g, %.17g) vs stepper (%.17g, %.17g)", row, tab.v[row][1],
@@ -101,8 +102,7 @@ static void test_csv_oscillator(void)
             CHECK(fabs(tab.v[row][1] - cos(tab.v[row][0])) < 1e-6 &&
                       fabs(tab.v[row][2] + sin(tab.v[row][0])) < 1e-6,
                   "row %d far from the analytic solution", row);
-            CHECK(tab.v[row][3] == 0.5 * (x[0] * x[0] + x[1] * x[1]), "energy column, row %d",
-                  row);
+            CHECK(tab.v[row][3] == 0.5 * (x[0] * x[0] + x[1] * x[1]), "energy column, row %d", row);
             ++row;
         }
     }
@@ -150,8 +150,8 @@ static void test_partial_last_step_and_edges(void)
     if (osc == NULL || eom_sim_create(&sim, osc, &eom_method_midpoint) != EOM_OK)
         return;
     CHECK(run_to_table(&sim, &span, &tab) == EOM_OK, "%s", sim.message);
-    CHECK(tab.rows == 12 && tab.v[11][0] == 1.05 && sim.t == 1.05,
-          "%d rows, last at %.17g", tab.rows, tab.v[tab.rows - 1][0]);
+    CHECK(tab.rows == 12 && tab.v[11][0] == 1.05 && sim.t == 1.05, "%d rows, last at %.17g",
+          tab.rows, tab.v[tab.rows - 1][0]);
     CHECK(sim.stepper.stats.steps == 11 && sim.stepper.stats.rhs_calls == 22,
           "%lu steps, %lu rhs calls", sim.stepper.stats.steps, sim.stepper.stats.rhs_calls);
     oscillator_default_params(&p);

@@ -57,8 +57,7 @@ static double amplitude(const run *r)
 
 /* Per-step amplification over n steps, and the largest deviation of any single step's factor
  * from that mean. */
-static double amplification(const eom_method *method, double w0, double h, int n,
-                            double *spread)
+static double amplification(const eom_method *method, double w0, double h, int n, double *spread)
 {
     run r;
     double a0, prev, lo = (double)INFINITY, hi = -(double)INFINITY;
@@ -151,8 +150,26 @@ static void test_heun3_boundary(void)
     }
 }
 
-/* I = v^2 + w0^2 y^2 - h w0^2 y v is invariant under the symplectic Euler map (M^T Q M = Q). It is
- * positive definite exactly when s = h w0 < 2, and then |z|^2 stays in [I/(1 + s/2), I/(1 - s/2)]. */
+/* RK4: |R(j s)|^2 = 1 - s^6/72 + s^8/576, at most 1 exactly for s <= 2 sqrt(2)
+ * (docs/runtime.md). */
+static void test_rk4_boundary(void)
+{
+    static const double s[] = {1.0, 2.0, 2.8, 2.85, 3.0};
+    int i;
+    for (i = 0; i < 5; ++i) {
+        double spread;
+        double expect = sqrt(1.0 - pow(s[i], 6) / 72.0 + pow(s[i], 8) / 576.0);
+        double a = amplification(&eom_method_rk4, 1.0, s[i], 200, &spread);
+        CHECK(fabs(a - expect) <= 1e-13 && (a < 1.0) == (s[i] < 2.0 * sqrt(2.0)),
+              "rk4 at h w0 = %g: %.17g, |R| = %.17g", s[i], a, expect);
+        CHECK(fabs(expect - modulus_R(4, s[i])) <= 1e-14, "closed form %.17g vs series %.17g",
+              expect, modulus_R(4, s[i]));
+    }
+}
+
+/* I = v^2 + w0^2 y^2 - h w0^2 y v is invariant under the symplectic Euler map (M^T Q M = Q). It
+ * is positive definite exactly when s = h w0 < 2, and then |z|^2 stays in
+ * [I/(1 + s/2), I/(1 - s/2)]. */
 static void test_symplectic_bounded_below_two(void)
 {
     static const double s[] = {0.1, 1.0, 1.9, 1.99};
@@ -236,7 +253,8 @@ static void test_symplectic_unbounded_above_two(void)
     static const double s[] = {2.01, 2.1, 2.5};
     int i, k;
     for (i = 0; i < 3; ++i) {
-        const double lam = fabs(1.0 - s[i] * s[i] / 2.0 - sqrt(s[i] * s[i] * (s[i] * s[i] - 4.0)) / 2.0);
+        const double lam =
+            fabs(1.0 - s[i] * s[i] / 2.0 - sqrt(s[i] * s[i] * (s[i] * s[i] - 4.0)) / 2.0);
         run r;
         double a50 = 0.0, rate;
         if (!run_start(&r, &eom_method_symplectic_euler, 1.0, s[i], 1.0, 0.0))
@@ -250,8 +268,8 @@ static void test_symplectic_unbounded_above_two(void)
                 a50 = amplitude(&r);
         }
         rate = pow(amplitude(&r) / a50, 1.0 / 100.0);
-        CHECK(rate > 1.0 && fabs(rate - lam) <= 1e-9 * lam, "h w0 = %g: growth %.17g, |lambda| %.17g",
-              s[i], rate, lam);
+        CHECK(rate > 1.0 && fabs(rate - lam) <= 1e-9 * lam,
+              "h w0 = %g: growth %.17g, |lambda| %.17g", s[i], rate, lam);
     }
 }
 
@@ -260,6 +278,7 @@ int main(void)
     test_heun3_at_one();
     test_euler_family_grows();
     test_heun3_boundary();
+    test_rk4_boundary();
     test_symplectic_bounded_below_two();
     test_symplectic_at_two();
     test_symplectic_unbounded_above_two();

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs (Debian, as root) what building and testing eomgen needs, only where it is missing.
+set -eu
+packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils util-linux"
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install-deps: missing Debian packages:$missing (run as root, or apt-get install them)" >&2
+    exit 1
+  fi
+  echo "install-deps: installing$missing"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null
+fi

@@ -1,0 +1,11 @@
+# Unit test of the expect comparison engine (gen/expect_check.*): a plain executable that returns
+# nonzero and prints what failed. Included from tests/CMakeLists.txt.
+add_executable(gen_expect_check_test
+  ${PROJECT_SOURCE_DIR}/tests/gen/expect_check_test.cpp
+  ${PROJECT_SOURCE_DIR}/gen/expect_check.cpp
+  ${PROJECT_SOURCE_DIR}/gen/functions.cpp)
+target_include_directories(gen_expect_check_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+target_compile_options(gen_expect_check_test PRIVATE -Wall -Wextra)
+target_link_libraries(gen_expect_check_test PRIVATE PkgConfig::GINAC)
+add_test(NAME gen_expect_check COMMAND gen_expect_check_test)
+set_tests_properties(gen_expect_check PROPERTIES TIMEOUT 120)
