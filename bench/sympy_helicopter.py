@@ -242,6 +242,8 @@ def main(argv=None):
         if not args.emit_dir:
             shutil.rmtree(workdir, ignore_errors=True)
 
+    for r in rows:
+        r.setdefault("load1", os.getloadavg()[0])
     print_table(rows)
     if len(rows) == 2 and rows[0].get("qdd") and rows[1].get("qdd"):
         d = max(abs(a - b) for a, b in zip(rows[0]["qdd"], rows[1]["qdd"]))

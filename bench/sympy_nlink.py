@@ -14,6 +14,7 @@ nothing from a previous case):
                M a = f, in a timing harness (best of 50 rounds of >= 2 ms)
   jac_f_s      (--jacobian) wall time of f.jacobian([q; u]) on the forcing vector
   compile_s    gcc -O2 -c time of the emitted function
+  load1        the machine's 1-minute load average when the case finished (to judge noise)
 
 Models (exact definitions in bench/README.md): point masses m_i at the ends of massless rods of
 length l_i, relative joint angles, generalized speeds u = qdot, uniform gravity g.
@@ -45,7 +46,7 @@ import sympy.physics.mechanics as me
 from sympy.printing.c import C99CodePrinter
 
 CSV_COLUMNS = ["model", "n", "method", "derive_s", "cse_c_s", "ops", "ns_per_call",
-               "jac_f_s", "compile_s", "status"]
+               "jac_f_s", "compile_s", "status", "load1"]
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-O2", "-std=c99"]
 
@@ -373,6 +374,7 @@ def worker(model, n, method, timeout, jacobian, emit_dir):
             res["derive_s"] = time.perf_counter() - t0
     except Timeout:
         res["status"] = "derive_timeout"
+        res["load1"] = os.getloadavg()[0]
         return res
 
     nq = M.shape[0]
@@ -414,6 +416,7 @@ def worker(model, n, method, timeout, jacobian, emit_dir):
     finally:
         if not emit_dir:
             shutil.rmtree(workdir, ignore_errors=True)
+    res["load1"] = os.getloadavg()[0]
     return res
 
 
@@ -425,19 +428,20 @@ def human_row(r):
     cells = [r["model"], str(r["n"]), r["method"]]
     for k in ("derive_s", "cse_c_s", "ops", "ns_per_call", "jac_f_s", "compile_s"):
         cells.append(fmt(r.get(k)))
+    cells.append(fmt(r.get("load1"), 2))
     cells.append(r.get("status", ""))
     return cells
 
 
 HUMAN_HEAD = ["model", "n", "method", "derive s", "cse+C s", "ops", "ns/call", "jac f s",
-              "gcc s", "status"]
+              "gcc s", "load", "status"]
 
 
 def print_table(rows, out=sys.stdout):
     cells = [HUMAN_HEAD] + [human_row(r) for r in rows]
     widths = [max(len(c[i]) for c in cells) for i in range(len(HUMAN_HEAD))]
     for k, c in enumerate(cells):
-        out.write("  ".join(x.rjust(w) if i not in (0, 2, 9) else x.ljust(w)
+        out.write("  ".join(x.rjust(w) if i not in (0, 2, 10) else x.ljust(w)
                             for i, (x, w) in enumerate(zip(c, widths))).rstrip() + "\n")
         if k == 0:
             out.write("  ".join("-" * w for w in widths) + "\n")
@@ -502,7 +506,8 @@ def main(argv=None):
     models = ["planar", "3d"] if args.model == "both" else [args.model]
     methods = ["kane", "lagrange"] if args.method == "both" else [args.method]
     print(f"# SymPy {sp.__version__}, Python {sys.version.split()[0]}, {CC} {' '.join(CFLAGS)}; "
-          f"timeout {args.timeout:g} s", flush=True)
+          f"timeout {args.timeout:g} s; load average {os.getloadavg()[0]:.2f} "
+          f"on {os.cpu_count()} cores", flush=True)
 
     rows = []
     for model in models:

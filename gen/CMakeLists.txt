@@ -6,12 +6,13 @@ add_executable(eomgen
   scope.cpp
   functions.cpp
   ode_model.cpp
+  chain.cpp
   mech_model.cpp
   lagrange.cpp
   expects.cpp
   expect_check.cpp
   derivative.cpp
-  jacobians.cpp
+  dag_jacobians.cpp
   dag.cpp
   c_printer.cpp
   templates.cpp

@@ -165,7 +165,9 @@ private:
     {
         if (c == 1) {
             const Node &k = dag_.at(id);
-            if (temp_[static_cast<size_t>(id)] < 0 && k.op == NodeOp::Num && k.num < 0) return "(" + expr(id) + ")";
+            // a sum inside a sum keeps its parentheses: "a - (b + c)"
+            if (temp_[static_cast<size_t>(id)] < 0 && (k.op == NodeOp::Add || (k.op == NodeOp::Num && k.num < 0)))
+                return "(" + expr(id) + ")";
             return ref(id);
         }
         body_.operations++;

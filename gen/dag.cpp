@@ -261,4 +261,104 @@ Scaled Dag::convert(const ex &e)
     throw std::runtime_error("expression of type " + std::string(GiNaC::ex_to<GiNaC::basic>(e).class_name()) + " cannot be emitted as C");
 }
 
+int Dag::variable(const symbol &s)
+{
+    auto b = binding_.find(s);
+    if (b == binding_.end()) throw std::runtime_error("internal error: symbol '" + s.get_name() + "' has no C binding");
+    return var(b->second);
+}
+
+Scaled Dag::product(const Scaled &a, const Scaled &b)
+{
+    return make_mul(a.c * b.c, {{a.node, 1}, {b.node, 1}});
+}
+
+Scaled Dag::derivative(const Scaled &s, int v)
+{
+    if (s.c == 0 || s.node == kOne) return {0, kOne};
+    uint64_t key = (static_cast<uint64_t>(s.node) << 32) | static_cast<uint32_t>(v);
+    auto it = derivative_memo_.find(key);
+    Scaled d;
+    if (it != derivative_memo_.end()) {
+        d = it->second;
+    } else {
+        d = derive(s.node, v);
+        derivative_memo_.emplace(key, d);
+    }
+    return {d.c * s.c, d.node};
+}
+
+Scaled Dag::derive(int id, int v)
+{
+    const Node n = at(id);  // a copy: nodes_ grows below
+    const Scaled zero{0, kOne};
+    switch (n.op) {
+    case NodeOp::Num: return zero;
+    case NodeOp::Var: return id == v ? Scaled{1, kOne} : zero;
+    case NodeOp::Add: {
+        std::vector<Scaled> terms;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            Scaled dk = derivative({n.coefs[i], n.kids[i]}, v);
+            if (dk.c != 0) terms.push_back(dk);
+        }
+        return make_add(terms);
+    }
+    case NodeOp::Mul: {
+        std::vector<Scaled> terms;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            Scaled dk = derivative({1, n.kids[i]}, v);
+            if (dk.c == 0) continue;
+            std::vector<std::pair<int, int>> factors;
+            for (size_t j = 0; j < n.kids.size(); ++j) factors.push_back({n.kids[j], n.exps[j] - (i == j ? 1 : 0)});
+            factors.push_back({dk.node, 1});
+            terms.push_back(make_mul(n.num * n.exps[i] * dk.c, factors));
+        }
+        return make_add(terms);
+    }
+    case NodeOp::Call: {
+        const std::string &f = n.name;
+        int a = n.kids[0];
+        if (f == "eom_sign" || f == "eom_step") return zero;
+        Scaled da = derivative({1, a}, v);
+        auto times_da = [&](Scaled outer) { return product(outer, da); };
+        if (n.kids.size() == 1 && da.c == 0) return zero;
+        if (f == "sin") return times_da(call_scaled("cos", {a}));
+        if (f == "cos") return times_da({-1, call("sin", {a})});
+        if (f == "exp") return times_da({1, id});
+        if (f == "log") return times_da(make_mul(1, {{a, -1}}));
+        if (f == "sqrt") return times_da(make_mul(0.5, {{id, -1}}));
+        if (f == "tan") return times_da(make_add({{1, kOne}, make_mul(1, {{id, 2}})}));
+        if (f == "sinh") return times_da(call_scaled("cosh", {a}));
+        if (f == "cosh") return times_da(call_scaled("sinh", {a}));
+        if (f == "tanh") return times_da(make_add({{1, kOne}, make_mul(-1, {{id, 2}})}));
+        if (f == "fabs") return times_da(call_scaled("eom_sign", {a}));
+        if (f == "asin" || f == "acos") {
+            int root = call("sqrt", {node_of(make_add({{1, kOne}, make_mul(-1, {{a, 2}})}))});
+            return times_da(make_mul(f == "asin" ? 1 : -1, {{root, -1}}));
+        }
+        if (f == "atan") return times_da(make_mul(1, {{node_of(make_add({{1, kOne}, make_mul(1, {{a, 2}})})), -1}}));
+        if (f == "atan2" || f == "fmin" || f == "fmax" || f == "pow") {
+            int b = n.kids[1];
+            Scaled db = derivative({1, b}, v);
+            if (da.c == 0 && db.c == 0) return zero;
+            if (f == "atan2") {  // (b da - a db) / (a^2 + b^2)
+                int r2 = node_of(make_add({make_mul(1, {{a, 2}}), make_mul(1, {{b, 2}})}));
+                Scaled num = make_add({product({1, b}, da), product({-1, a}, db)});
+                return make_mul(num.c, {{num.node, 1}, {r2, -1}});
+            }
+            if (f == "pow") {  // a^b (db log a + b da / a)
+                Scaled inner = make_add({product(call_scaled("log", {a}), db), product(make_mul(1, {{b, 1}, {a, -1}}), da)});
+                return product({1, id}, inner);
+            }
+            int ab = node_of(make_add({{1, a}, {-1, b}}));  // fmin: step(b - a) da + step(a - b) db
+            int ba = node_of(make_add({{1, b}, {-1, a}}));
+            int first = call("eom_step", {f == "fmin" ? ba : ab}), second = call("eom_step", {f == "fmin" ? ab : ba});
+            return make_add({product({1, first}, da), product({1, second}, db)});
+        }
+        throw std::runtime_error("no derivative rule for emitted function '" + f + "'");
+    }
+    }
+    throw std::runtime_error("internal error: unknown node");
+}
+
 }  // namespace eomgen

@@ -46,6 +46,14 @@ public:
     Scaled from_ginac(const GiNaC::ex &e);
     int node_of(Scaled s);  // a standalone node for c * node
 
+    // Building and differentiating directly on the DAG (for the large Jacobians, where GiNaC's
+    // re-canonicalization of every intermediate sum costs more than the derivative itself).
+    int variable(const GiNaC::symbol &s);  // the Var node of a bound symbol
+    Scaled sum(const std::vector<Scaled> &terms) { return make_add(terms); }
+    Scaled product(const Scaled &a, const Scaled &b);
+    // d/d(variable node) of s, memoized per (node, variable).
+    Scaled derivative(const Scaled &s, int var);
+
     const Node &at(int id) const { return nodes_[static_cast<size_t>(id)]; }
     size_t size() const { return nodes_.size(); }
 
@@ -57,6 +65,8 @@ private:
     Scaled make_add(std::vector<Scaled> terms);
     Scaled make_mul(double c, std::vector<std::pair<int, int>> factors);
     Scaled convert(const GiNaC::ex &e);
+    Scaled derive(int node, int var);
+    Scaled call_scaled(const std::string &fn, const std::vector<int> &args) { return {1, call(fn, args)}; }
     bool less(int a, int b) const;  // canonical operand order
 
     std::vector<Node> nodes_;
@@ -64,6 +74,7 @@ private:
     std::map<std::string, int> vars_;
     std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> binding_;  // symbol -> C text
     std::unordered_map<const GiNaC::basic *, std::pair<GiNaC::ex, Scaled>> memo_;
+    std::unordered_map<uint64_t, Scaled> derivative_memo_;  // key: node << 32 | var
 };
 
 }  // namespace eomgen

@@ -6,6 +6,7 @@
 
 #include "c_printer.h"
 #include "dag.h"
+#include "dag_jacobians.h"
 #include "templates.h"
 
 namespace eomgen {
@@ -61,13 +62,10 @@ struct Body {
 };
 
 // One function: CSE over all its sections together; zero entries are written explicitly.
-Body function_body(const SystemInterface &m, const std::vector<Entries> &sections, std::set<std::string> &helpers,
-                   const MechModel *mech = nullptr)
+Body function_body(const SystemInterface &m, const std::vector<Entries> &sections, std::set<std::string> &helpers)
 {
     Dag dag;
     bind_symbols(dag, m);
-    if (mech)
-        for (size_t i = 0; i < mech->accelerations.size(); ++i) dag.bind(mech->accelerations[i], "a[" + std::to_string(i) + "]");
     std::vector<std::vector<Assignment>> assigns;
     for (const auto &sec : sections) {
         assigns.emplace_back();
@@ -192,15 +190,53 @@ void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, cons
     out.stats.push_back({stat, b.ops});
 }
 
-// The explicit-form functions xdot = f, J, B (ODE models and `option explicit`).
+Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers)
+{
+    SectionedBody b = print_function_sections(dag, sections);
+    helpers.insert(b.helpers.begin(), b.helpers.end());
+    return {b.code, b.operations};
+}
+
+struct EmissionDag {
+    Dag dag;
+    std::vector<int> x, u, a;  // Var nodes of the states, inputs and (mechanical) accelerations
+    EmissionDag(const SystemInterface &m, const MechModel *mech = nullptr)
+    {
+        bind_symbols(dag, m);
+        if (mech)
+            for (size_t i = 0; i < mech->accelerations.size(); ++i)
+                dag.bind(mech->accelerations[i], "a[" + std::to_string(i) + "]");
+        for (const auto &s : m.states) x.push_back(dag.variable(s.sym));
+        for (const auto &in : m.inputs) u.push_back(dag.variable(in.sym));
+        if (mech)
+            for (const auto &acc : mech->accelerations) a.push_back(dag.variable(acc));
+    }
+    std::vector<Scaled> convert(const std::vector<GiNaC::ex> &v)
+    {
+        std::vector<Scaled> out;
+        for (const auto &e : v) out.push_back(dag.from_ginac(e));
+        return out;
+    }
+};
+
+std::vector<Assignment> assign(const std::string &array, const std::vector<Scaled> &values)
+{
+    std::vector<Assignment> out;
+    for (size_t i = 0; i < values.size(); ++i) out.push_back({array + "[" + std::to_string(i) + "]", values[i]});
+    return out;
+}
+
+// The explicit-form functions xdot = f, J, B (ODE models and `option explicit`); the Jacobians
+// are differentiated on the DAG of the function that prints them.
 void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
-                     const OdeJacobians &jac, std::set<std::string> &helpers)
+                     std::set<std::string> &helpers)
 {
     v["EXPLICIT_FORM"] = "1";
     v["MASS_MATRIX_FORM"] = "";
     set_body(v, out, "RHS_BODY", "rhs", function_body(m, {indexed("xdot", rhs)}, helpers));
-    set_body(v, out, "JAC_X_BODY", "jac_x", function_body(m, {indexed("J", jac.jac_x)}, helpers));
-    set_body(v, out, "JAC_U_BODY", "jac_u", function_body(m, {indexed("B", jac.jac_u)}, helpers));
+    EmissionDag jx(m), ju(m);
+    set_body(v, out, "JAC_X_BODY", "jac_x", print_sections(jx.dag, {dag_jacobian(jx.dag, jx.convert(rhs), jx.x, "J")}, helpers));
+    set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(ju.dag, {dag_jacobian(ju.dag, ju.convert(rhs), ju.u, "B")}, helpers));
 }
 
 EmittedModel finish(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Templates &tpl,
@@ -218,12 +254,12 @@ EmittedModel finish(TemplateValues &v, EmittedModel &out, const SystemInterface 
 
 }  // namespace
 
-EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templates &tpl)
+EmittedModel emit_model(const OdeSystem &m, const Templates &tpl)
 {
     TemplateValues v = interface_values(m);
     EmittedModel out;
     std::set<std::string> helpers;
-    explicit_bodies(v, out, m, m.rhs, jac, helpers);
+    explicit_bodies(v, out, m, m.rhs, helpers);
     return finish(v, out, m, tpl, helpers);
 }
 
@@ -241,21 +277,38 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
             if (j <= i) M_lower.push_back({lhs, s.M[i * n + j]});  // the factorization reads only these
         }
     if (m.explicit_form) {
-        OdeSystem ode;
-        static_cast<SystemInterface &>(ode) = m;
+        std::vector<GiNaC::ex> rhs;
+        for (const auto &sp : m.speeds) rhs.push_back(sp.sym);
         std::vector<GiNaC::ex> qdd = explicit_accelerations(s);
-        for (const auto &sp : m.speeds) ode.rhs.push_back(sp.sym);
-        ode.rhs.insert(ode.rhs.end(), qdd.begin(), qdd.end());
-        explicit_bodies(v, out, m, ode.rhs, derive_jacobians(ode), helpers);
+        rhs.insert(rhs.end(), qdd.begin(), qdd.end());
+        explicit_bodies(v, out, m, rhs, helpers);
     } else {
-        MassMatrixJacobians J = derive_mass_matrix_jacobians(s);
         v["EXPLICIT_FORM"] = "";
         v["MASS_MATRIX_FORM"] = "1";
         Entries mf = M_lower;
         mf.insert(mf.end(), f.begin(), f.end());
         set_body(v, out, "RHS_BODY", "rhs", function_body(m, {mf}, helpers));
-        set_body(v, out, "JAC_X_BODY", "jac_x", function_body(m, {mf, indexed("G", J.Gx)}, helpers, &m));
-        set_body(v, out, "JAC_U_BODY", "jac_u", function_body(m, {M_lower, indexed("G", J.Gu)}, helpers, &m));
+        // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
+        {
+            EmissionDag e(m, &m);
+            std::vector<Scaled> Ms = e.convert(s.M), fs = e.convert(s.f);
+            std::vector<Assignment> first;
+            for (size_t i = 0; i < n; ++i)
+                for (size_t j = 0; j <= i; ++j) first.push_back({"M[" + std::to_string(i * n + j) + "]", Ms[i * n + j]});
+            std::vector<Assignment> fa = assign("f", fs);
+            first.insert(first.end(), fa.begin(), fa.end());
+            std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
+            set_body(v, out, "JAC_X_BODY", "jac_x",
+                     print_sections(e.dag, {first, mass_matrix_state_bracket(e.dag, Ms, fs, e.a, q, qd, "G")}, helpers));
+        }
+        {
+            EmissionDag e(m, &m);
+            std::vector<Scaled> Ms = e.convert(s.M), fs = e.convert(s.f);
+            std::vector<Assignment> first;
+            for (size_t i = 0; i < n; ++i)
+                for (size_t j = 0; j <= i; ++j) first.push_back({"M[" + std::to_string(i * n + j) + "]", Ms[i * n + j]});
+            set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(e.dag, {first, dag_jacobian(e.dag, fs, e.u, "G")}, helpers));
+        }
         const std::string cholesky = " plus a Cholesky factorization of M (n = " + std::to_string(n) + ")";
         v["RHS_NOTE"] = cholesky + " and one solve";
         v["JAC_NOTE"] = cholesky + " and " + std::to_string(nx + 1) + " solves";

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "jacobians.h"
 #include "lagrange.h"
 #include "ode_model.h"
 
@@ -29,7 +28,7 @@ struct EmittedModel {
     std::vector<FunctionStats> stats;
 };
 
-EmittedModel emit_model(const OdeSystem &m, const OdeJacobians &jac, const Templates &t);
+EmittedModel emit_model(const OdeSystem &m, const Templates &t);
 EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, const Templates &t);
 std::string emit_registry(const std::vector<std::string> &model_names, const Templates &t);
 

@@ -1,6 +1,9 @@
 #include "expect_check.h"
 
 #include <cln/complex.h>
+#include <cln/integer_ring.h>
+#include <cln/rational_ring.h>
+#include <cln/real_ring.h>
 #include <cln/rational.h>
 #include <cln/real.h>
 
@@ -8,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -85,9 +89,13 @@ class Scanner {
 public:
     void scan(const ex &e, bool top = true)
     {
+        // A node only we hold (refcount 1: an operand op() just built) cannot be met again;
+        // anything else is remembered, and kept alive so that its address stays unique.
         const basic *k = key_of(e);
-        if (seen_.count(k)) return;
-        seen_.emplace(k, e);  // keeps temporaries (add/mul operands) alive so addresses stay unique
+        if (k->get_refcount() > 1) {
+            if (seen_.count(k)) return;
+            seen_.emplace(k, e);
+        }
         if (is_a<symbol>(e)) {
             symbols.insert(e);
             return;
@@ -422,88 +430,194 @@ bool symbolic_equal(const ex &a, const ex &b, const ExpectOptions &o)
 
 // ---------------------------------------------------------------------------------------------
 // Numeric stage
+//
+// All open components (both sides) are compiled once into a tape: the distinct nodes of their DAG
+// in post-order, children before parents. Each sample point is then one pass over the tape with
+// CLN numbers: no hashing, no GiNaC temporaries per point.
 
-struct BadPoint {};  // not real / not finite here: draw another point
 struct NotNumeric {
     std::string what;
 };
 
-numeric exact_of(const numeric &n)
+bool is_exact(const cln::cl_N &z) { return cln::instanceof(cln::realpart(z), cln::cl_RA_ring) &&
+                                           cln::instanceof(cln::imagpart(z), cln::cl_RA_ring); }
+
+// Exact numbers as floats at the current Digits (CLN would use its default format, far fewer digits).
+cln::cl_N to_float(const cln::cl_N &z)
 {
-    if (n.is_rational()) return n;
-    cln::cl_N z = n.to_cl_N();
-    cln::cl_RA re = cln::rational(cln::realpart(z));
-    cln::cl_RA im = cln::rational(cln::imagpart(z));
-    return numeric(cln::complex(re, im));
+    if (!is_exact(z)) return z;
+    return ex_to<numeric>(numeric(z).evalf()).to_cl_N();
 }
 
-numeric to_float(const numeric &n) { return n.is_rational() ? ex_to<numeric>(ex(n).evalf()) : n; }
+// Exact value of a literal: floats at their exact binary value, so they do not lower the precision.
+cln::cl_N exact_of(const numeric &n)
+{
+    if (n.is_rational()) return n.to_cl_N();
+    cln::cl_N z = n.to_cl_N();
+    return cln::complex(cln::rational(cln::realpart(z)), cln::rational(cln::imagpart(z)));
+}
 
-// Value of an expression at one point, each distinct DAG node evaluated once.
-class Evaluator {
+std::string short_text(const ex &e)
+{
+    std::ostringstream os;
+    os << e;
+    std::string t = os.str();
+    return t.size() > 80 ? t.substr(0, 77) + "..." : t;
+}
+
+class Tape {
 public:
-    explicit Evaluator(const std::map<ex, numeric, ex_is_less> &values) : values_(values) {}
+    explicit Tape(const std::map<ex, size_t, ex_is_less> &var_index) : var_index_(var_index) {}
 
-    numeric value(const ex &e)
+    uint32_t node(const ex &e)
     {
+        // Shared nodes once (remembered by address, kept alive so the address stays unique); a
+        // node only we hold (refcount 1: an operand op() just built) cannot be met again.
         const basic *k = key_of(e);
-        auto it = cache_.find(k);
-        if (it != cache_.end()) return it->second.second;
-        numeric v = compute(e);
-        cache_.emplace(k, std::make_pair(e, v));
-        return v;
+        const bool shared = k->get_refcount() > 1;
+        if (shared) {
+            auto it = index_.find(k);
+            if (it != index_.end()) return it->second;
+        }
+        Node n;
+        if (is_a<numeric>(e)) {
+            n.op = Op::Num;
+            n.num = exact_of(ex_to<numeric>(e));
+        } else if (is_a<symbol>(e)) {
+            auto v = var_index_.find(e);
+            if (v == var_index_.end()) throw NotNumeric{"symbol '" + ex_to<symbol>(e).get_name() + "' has no value"};
+            n.op = Op::Var;
+            n.var = v->second;
+        } else if (is_a<constant>(e)) {
+            ex f = e.evalf();
+            if (!is_a<numeric>(f)) throw NotNumeric{"'" + short_text(e) + "' does not evaluate to a number"};
+            n.op = Op::Num;
+            n.num = ex_to<numeric>(f).to_cl_N();
+        } else if (is_a<add>(e) || is_a<mul>(e) || is_a<power>(e) || is_a<function>(e)) {
+            n.op = is_a<add>(e) ? Op::Add : is_a<mul>(e) ? Op::Mul : is_a<power>(e) ? Op::Pow : Op::Fn;
+            if (n.op == Op::Fn) {
+                n.serial = ex_to<function>(e).get_serial();
+                n.fast = fast_kind(e);
+                n.source = e;  // for the message if it does not evaluate
+            }
+            for (size_t i = 0; i < e.nops(); ++i) n.kids.push_back(node(e.op(i)));
+        } else {
+            throw NotNumeric{std::string("cannot evaluate an object of type ") + ex_to<basic>(e).class_name()};
+        }
+        nodes_.push_back(std::move(n));
+        uint32_t id = static_cast<uint32_t>(nodes_.size() - 1);
+        if (shared) {
+            index_.emplace(k, id);
+            keep_.push_back(e);
+        }
+        return id;
     }
+
+    // Values of all nodes at one point. A node that cannot be computed there (division by zero,
+    // log(0), a pole, overflow) is marked bad, and so is everything above it. Throws NotNumeric.
+    void evaluate(const std::vector<cln::cl_N> &vars, std::vector<cln::cl_N> &v, std::vector<char> &bad) const
+    {
+        v.assign(nodes_.size(), cln::cl_N(0));
+        bad.assign(nodes_.size(), 0);
+        for (size_t i = 0; i < nodes_.size(); ++i) {
+            const Node &n = nodes_[i];
+            bool skip = false;
+            for (uint32_t k : n.kids) skip = skip || bad[k];
+            if (skip) {
+                bad[i] = 1;
+                continue;
+            }
+            try {
+                v[i] = compute(n, vars, v);
+            } catch (const NotNumeric &) {
+                throw;
+            } catch (const std::exception &) {
+                bad[i] = 1;
+            }
+        }
+    }
+
+    size_t size() const { return nodes_.size(); }
 
 private:
-    const std::map<ex, numeric, ex_is_less> &values_;
-    std::unordered_map<const basic *, std::pair<ex, numeric>> cache_;
+    enum class Op { Num, Var, Add, Mul, Pow, Fn };
+    enum class Fast { none, sin, cos, tan, exp, sinh, cosh, tanh };
+    struct Node {
+        Op op = Op::Num;
+        cln::cl_N num;
+        size_t var = 0;
+        unsigned serial = 0;
+        Fast fast = Fast::none;
+        std::vector<uint32_t> kids;
+        ex source;
+    };
 
-    numeric compute(const ex &e)
+    static Fast fast_kind(const ex &e)
     {
-        if (is_a<numeric>(e)) return exact_of(ex_to<numeric>(e));  // floats at their exact binary value
-        if (is_a<symbol>(e)) {
-            auto it = values_.find(e);
-            if (it == values_.end()) throw NotNumeric{"symbol '" + ex_to<symbol>(e).get_name() + "' has no value"};
-            return it->second;
-        }
-        if (is_a<constant>(e)) return as_number(e.evalf(), e);
-        if (is_a<add>(e)) {
-            numeric s = 0;
-            for (size_t i = 0; i < e.nops(); ++i) s += value(e.op(i));
+        if (is_ex_the_function(e, sin)) return Fast::sin;
+        if (is_ex_the_function(e, cos)) return Fast::cos;
+        if (is_ex_the_function(e, tan)) return Fast::tan;
+        if (is_ex_the_function(e, exp)) return Fast::exp;
+        if (is_ex_the_function(e, sinh)) return Fast::sinh;
+        if (is_ex_the_function(e, cosh)) return Fast::cosh;
+        if (is_ex_the_function(e, tanh)) return Fast::tanh;
+        return Fast::none;
+    }
+
+    static cln::cl_N compute(const Node &n, const std::vector<cln::cl_N> &vars, const std::vector<cln::cl_N> &v)
+    {
+        switch (n.op) {
+        case Op::Num:
+            return n.num;
+        case Op::Var:
+            return vars[n.var];
+        case Op::Add: {
+            cln::cl_N s = v[n.kids[0]];
+            for (size_t i = 1; i < n.kids.size(); ++i) s = s + v[n.kids[i]];
             return s;
         }
-        if (is_a<mul>(e)) {
-            numeric p = 1;
-            for (size_t i = 0; i < e.nops(); ++i) p *= value(e.op(i));
+        case Op::Mul: {
+            cln::cl_N p = v[n.kids[0]];
+            for (size_t i = 1; i < n.kids.size(); ++i) p = p * v[n.kids[i]];
             return p;
         }
-        if (is_a<power>(e)) {
-            numeric b = value(e.op(0)), x = value(e.op(1));
-            if (x.is_integer()) return b.power(x);  // exact integer powers: no complex detour
-            if (b.is_zero() && x.is_real() && x.is_positive()) return 0;
-            return to_float(b).power(x);
+        case Op::Pow: {
+            const cln::cl_N &b = v[n.kids[0]], &x = v[n.kids[1]];
+            if (cln::instanceof(x, cln::cl_I_ring)) return cln::expt(b, cln::the<cln::cl_I>(x));  // exact powers
+            if (cln::zerop(b) && cln::instanceof(x, cln::cl_R_ring) && cln::plusp(cln::the<cln::cl_R>(x))) return 0;
+            if (x == cln::cl_RA(1) / 2) return cln::sqrt(to_float(b));
+            if (x == cln::cl_RA(-1) / 2) return 1 / cln::sqrt(to_float(b));
+            return cln::expt(to_float(b), x);
         }
-        if (is_a<function>(e)) {
+        case Op::Fn: {
+            if (n.fast != Fast::none && n.kids.size() == 1) {
+                cln::cl_N a = to_float(v[n.kids[0]]);
+                switch (n.fast) {
+                case Fast::sin: return cln::sin(a);
+                case Fast::cos: return cln::cos(a);
+                case Fast::tan: return cln::tan(a);
+                case Fast::exp: return cln::exp(a);
+                case Fast::sinh: return cln::sinh(a);
+                case Fast::cosh: return cln::cosh(a);
+                case Fast::tanh: return cln::tanh(a);
+                case Fast::none: break;
+                }
+            }
             exvector args;
-            args.reserve(e.nops());
-            for (size_t i = 0; i < e.nops(); ++i) args.push_back(value(e.op(i)));
-            ex r = ex(function(ex_to<function>(e).get_serial(), args)).evalf();
-            return as_number(r, e);
+            args.reserve(n.kids.size());
+            for (uint32_t k : n.kids) args.push_back(numeric(v[k]));
+            ex r = ex(function(n.serial, args)).evalf();
+            if (!is_a<numeric>(r)) throw NotNumeric{"'" + short_text(n.source) + "' does not evaluate to a number"};
+            return ex_to<numeric>(r).to_cl_N();
         }
-        throw NotNumeric{std::string("cannot evaluate an object of type ") + ex_to<basic>(e).class_name()};
+        }
+        return 0;
     }
 
-    static numeric as_number(const ex &r, const ex &e)
-    {
-        if (!is_a<numeric>(r)) {
-            std::ostringstream os;
-            os << e;
-            std::string t = os.str();
-            if (t.size() > 80) t = t.substr(0, 77) + "...";
-            throw NotNumeric{"'" + t + "' does not evaluate to a number"};
-        }
-        return ex_to<numeric>(r);
-    }
+    const std::map<ex, size_t, ex_is_less> &var_index_;
+    std::deque<Node> nodes_;  // a deque: growing never copies the nodes
+    std::unordered_map<const basic *, uint32_t> index_;
+    std::vector<ex> keep_;
 };
 
 // A variable's sampling grid: values m * 10^k with m in [m_lo, m_hi].
@@ -727,43 +841,57 @@ ExpectResult check_expect(const ex &derived_in, const ex &expected_in, const std
         std::vector<std::string> var_text;
         std::vector<numeric> a, b;  // per open component
     };
+    std::map<ex, size_t, ex_is_less> var_index;
+    for (size_t i = 0; i < vars.size(); ++i) var_index.emplace(vars[i].sym, i);  // the first of duplicates
+    Tape tape(var_index);
+    std::vector<std::pair<uint32_t, uint32_t>> roots;
+    try {
+        for (size_t c : open) roots.push_back({tape.node(comps[c].a), tape.node(comps[c].b)});
+    } catch (const NotNumeric &n) {
+        res.error = ExpectError::not_numeric;
+        res.shape_error = "cannot evaluate numerically: " + n.what;
+        return res;
+    }
+
+    res.evaluated_nodes = tape.size();
     std::vector<Sample> samples;
     std::vector<size_t> bad(open.size(), 0);
+    std::vector<cln::cl_N> var_values(vars.size()), values;
+    std::vector<char> bad_node;
     size_t attempts = 0;
     while (samples.size() < want && attempts < max_attempts) {
         ++attempts;
-        std::map<ex, numeric, ex_is_less> values;
         Sample s;
         for (size_t i = 0; i < vars.size(); ++i) {
             const Grid &g = grids[i];
             uint64_t span = static_cast<uint64_t>(g.m_hi - g.m_lo) + 1;
             long long m = g.m_lo + static_cast<long long>(rng.next() % span);
-            values[vars[i].sym] = to_float(grid_value(m, g.k));
+            var_values[i] = to_float(grid_value(m, g.k).to_cl_N());
             s.var_text.push_back(vars[i].sym.get_name() + "=" + grid_text(m, g.k));
         }
-        Evaluator ev(values);
+        try {
+            tape.evaluate(var_values, values, bad_node);
+        } catch (const NotNumeric &n) {
+            res.error = ExpectError::not_numeric;
+            res.shape_error = "cannot evaluate numerically: " + n.what;
+            return res;
+        }
         bool ok = true;
-        for (size_t c = 0; c < open.size() && ok; ++c) {
-            const Component &comp = comps[open[c]];
-            try {
-                numeric a = ev.value(comp.a), b = ev.value(comp.b);
-                numeric scale = std::max(numeric(1), std::max(abs(a), abs(b)));
-                if (abs(a.imag()) > tol * scale || abs(b.imag()) > tol * scale) throw BadPoint();
-                s.a.push_back(a);
-                s.b.push_back(b);
-            } catch (const NotNumeric &n) {
-                res.error = ExpectError::not_numeric;
-                res.shape_error = std::string("cannot evaluate ") +
-                                  (comp.label.empty() ? "the expression" : "component " + comp.label) +
-                                  " numerically: " + n.what;
-                return res;
-            } catch (const BadPoint &) {
+        for (size_t c = 0; c < open.size(); ++c) {
+            if (bad_node[roots[c].first] || bad_node[roots[c].second]) {
                 ++bad[c];
                 ok = false;
-            } catch (const std::exception &) {  // division by zero, log(0), pole, overflow
-                ++bad[c];
-                ok = false;
+                continue;
             }
+            numeric a(values[roots[c].first]), b(values[roots[c].second]);
+            numeric scale = std::max(numeric(1), std::max(abs(a), abs(b)));
+            if (abs(a.imag()) > tol * scale || abs(b.imag()) > tol * scale) {
+                ++bad[c];
+                ok = false;
+                continue;
+            }
+            s.a.push_back(a);
+            s.b.push_back(b);
         }
         if (ok) samples.push_back(std::move(s));
     }

@@ -56,6 +56,7 @@ struct ExpectResult {
     size_t components = 0;            // number of components compared
     size_t proved_symbolically = 0;   // how many of them the symbolic stage proved
     size_t points = 0;                // random points used (0 if all were proved symbolically)
+    size_t evaluated_nodes = 0;       // distinct nodes evaluated per point (the cost of one point)
 };
 
 struct ExpectOptions {

@@ -45,6 +45,7 @@ public:
     ex dqd(size_t j, const ex &e) { return by_qd_[j](e); }
     ex dt(const ex &e) { return time_(e); }
     matrix dq(size_t j, const matrix &A) { return map(A, [&](const ex &e) { return dq(j, e); }); }
+    matrix dqd(size_t j, const matrix &A) { return map(A, [&](const ex &e) { return dqd(j, e); }); }
     matrix dt(const matrix &A) { return map(A, [&](const ex &e) { return dt(e); }); }
 
     // d/dt along the motion with qdd = 0: sum_j dA/dq_j qd_j + dA/dt (+ dA/dqd_j * 0)
@@ -102,16 +103,6 @@ matrix jacobian_of(Derivatives &d, const MechModel &m, const matrix &r)
     return J;
 }
 
-matrix angular_jacobian_of(Derivatives &d, const MechModel &m, const matrix &R)
-{
-    matrix J(3, static_cast<unsigned>(m.coords.size()));
-    for (size_t j = 0; j < m.coords.size(); ++j) {
-        matrix c = vee_of_RtdR(R, d.dq(j, R));
-        for (unsigned i = 0; i < 3; ++i) J(i, static_cast<unsigned>(j)) = c(i, 0);
-    }
-    return J;
-}
-
 matrix velocity_from(const MechModel &m, Derivatives &d, const matrix &J, const matrix &r)
 {
     matrix v = d.dt(r);
@@ -139,32 +130,102 @@ matrix body_angular_velocity(const MechModel &m, const matrix &R)
     return vee_of_RtdR(R, d.rate(m, R));
 }
 
+namespace {
+
+// Angular velocity, origin velocity and gravity of a frame, all in the frame's own axes.
+struct LinkState {
+    matrix w = matrix(3, 1), v = matrix(3, 1), g = matrix(3, 1);
+};
+
+// Propagates LinkState along chains, factor by factor, caching every prefix so that links shared
+// by several bodies are computed once:
+//   rotation R about k by theta:  w' = R^T w + k thetadot,  v' = R^T v,  g' = R^T g
+//   translation by p:             w' = w,  v' = v + w x p + pdot,  g' = g
+class ChainKinematics {
+public:
+    ChainKinematics(const MechModel &m, Derivatives &d) : m_(m), d_(d) {}
+
+    const LinkState &at(const Chain &c)
+    {
+        std::vector<int> key;
+        const LinkState *state = &root();
+        for (const Factor &f : c) {
+            key.push_back(f.id);
+            auto it = cache_.find(key);
+            if (it == cache_.end()) it = cache_.emplace(key, step(*state, f)).first;
+            state = &it->second;
+        }
+        return *state;
+    }
+
+    // Body-axes velocity of a point given in a frame's axes.
+    matrix velocity(const PointRef &p)
+    {
+        const LinkState &s = at(p.chain);
+        return s.v.add(cross3(s.w, p.offset)).add(d_.rate(m_, p.offset));
+    }
+
+private:
+    const LinkState &root()
+    {
+        if (!have_root_) {
+            root_.g = m_.gravity;
+            have_root_ = true;
+        }
+        return root_;
+    }
+    LinkState step(const LinkState &s, const Factor &f)
+    {
+        LinkState n;
+        if (f.rotation) {
+            matrix Rt = f.R.transpose();
+            ex rate = d_.dt(f.angle);
+            for (size_t j = 0; j < m_.coords.size(); ++j) rate += d_.dq(j, f.angle) * m_.speeds[j].sym;
+            n.w = Rt.mul(s.w).add(f.axis.mul_scalar(rate));
+            n.v = Rt.mul(s.v);
+            n.g = Rt.mul(s.g);
+        } else {
+            n.w = s.w;
+            n.v = s.v.add(cross3(s.w, f.offset)).add(d_.rate(m_, f.offset));
+            n.g = s.g;
+        }
+        return n;
+    }
+    const MechModel &m_;
+    Derivatives &d_;
+    LinkState root_;
+    bool have_root_ = false;
+    std::map<std::vector<int>, LinkState> cache_;
+};
+
+// A vector given in the axes of `from` expressed in the axes of `to`: up `from`'s own factors to
+// the common prefix of the two chains, then down `to`'s.
+matrix in_axes_of(const Chain &to, const FrameVector &given)
+{
+    const Chain &from = given.axes;
+    size_t common = 0;
+    while (common < to.size() && common < from.size() && to[common].id == from[common].id) ++common;
+    matrix v = given.v;
+    for (size_t i = from.size(); i-- > common;) v = from[i].R.mul(v);
+    for (size_t i = common; i < to.size(); ++i) v = to[i].R.transpose().mul(v);
+    return v;
+}
+
+// The coefficients of the speeds in a vector linear in them: partial velocities.
+std::vector<matrix> partials(Derivatives &d, size_t n, const matrix &v)
+{
+    std::vector<matrix> out;
+    for (size_t j = 0; j < n; ++j) out.push_back(d.dqd(j, v));
+    return out;
+}
+
+}  // namespace
+
 MassMatrixSystem derive_lagrange(const MechModel &m)
 {
     const size_t n = m.coords.size();
     Derivatives d(m);
-    std::vector<MassElement> elements;
-    for (const auto &p : m.particles) {
-        MassElement e;
-        e.mass = p.mass;
-        e.Jv = jacobian_of(d, m, p.r);
-        e.v = velocity_from(m, d, e.Jv, p.r);
-        e.abar = d.rate(m, e.v);
-        elements.push_back(e);
-    }
-    for (const auto &b : m.bodies) {
-        MassElement e;
-        e.mass = b.mass;
-        e.Jv = jacobian_of(d, m, b.r_com);
-        e.v = velocity_from(m, d, e.Jv, b.r_com);
-        e.abar = d.rate(m, e.v);
-        e.rigid = true;
-        e.Jw = angular_jacobian_of(d, m, b.R);
-        e.w = vee_of_RtdR(b.R, d.rate(m, b.R));
-        e.alphabar = d.rate(m, e.w);
-        e.I = b.inertia;
-        elements.push_back(e);
-    }
+    ChainKinematics kin(m, d);
 
     MassMatrixSystem s;
     s.model = &m;
@@ -173,43 +234,52 @@ MassMatrixSystem derive_lagrange(const MechModel &m)
     s.f.assign(n, ex(0));
     s.kinetic = 0;
     s.potential = 0;
-    for (const auto &e : elements) {
-        matrix load = m.gravity.mul_scalar(e.mass).sub(e.abar.mul_scalar(e.mass));  // m g - m abar
-        matrix Iw, moment;
-        if (e.rigid) {
-            Iw = e.I.mul(e.w);
-            moment = e.I.mul(e.alphabar).add(cross3(e.w, Iw)).mul_scalar(-1);  // -(I alphabar + w x I w)
+    s.applied = m.genforces;
+
+    // Each mass: partial velocities V_i (and angular Omega_i) in its own frame's axes;
+    // M_ij += m V_i.V_j + Omega_i.I Omega_j,  f_i += V_i.(m g - m a) + Omega_i.(-I alpha - w x I w)
+    auto add_mass = [&](const ex &mass, const PointRef &at, const matrix *inertia) {
+        const LinkState &link = kin.at(at.chain);
+        matrix v = kin.velocity(at);
+        matrix a = d.rate(m, v).add(cross3(link.w, v));  // inertial acceleration at qdd = 0, body axes
+        matrix load = link.g.sub(a).mul_scalar(mass);
+        std::vector<matrix> V = partials(d, n, v), W;
+        matrix moment(3, 1), Iw(3, 1);
+        if (inertia) {
+            W = partials(d, n, link.w);
+            Iw = inertia->mul(link.w);
+            moment = inertia->mul(d.rate(m, link.w)).add(cross3(link.w, Iw)).mul_scalar(-1);
         }
         for (size_t i = 0; i < n; ++i) {
-            matrix Ji = column(e.Jv, static_cast<unsigned>(i));
-            matrix Jwi = e.rigid ? column(e.Jw, static_cast<unsigned>(i)) : matrix(3, 1);
-            matrix IJwi = e.rigid ? e.I.mul(Jwi) : matrix(3, 1);
+            matrix IWi = inertia ? inertia->mul(W[i]) : matrix(3, 1);
             for (size_t j = i; j < n; ++j) {
-                ex mij = e.mass * dot3(Ji, column(e.Jv, static_cast<unsigned>(j)));
-                if (e.rigid) mij += dot3(column(e.Jw, static_cast<unsigned>(j)), IJwi);
+                ex mij = mass * dot3(V[i], V[j]);
+                if (inertia) mij += dot3(W[j], IWi);
                 s.M[i * n + j] += mij;
             }
-            s.f[i] += dot3(Ji, load);
-            if (e.rigid) s.f[i] += dot3(Jwi, moment);
+            s.f[i] += dot3(V[i], load);
+            if (inertia) s.f[i] += dot3(W[i], moment);
         }
-        s.kinetic += e.mass * dot3(e.v, e.v) / 2;
-        if (e.rigid) s.kinetic += dot3(e.w, Iw) / 2;
-    }
+        s.kinetic += mass * dot3(v, v) / 2;
+        if (inertia) s.kinetic += dot3(link.w, Iw) / 2;
+    };
+    for (const auto &p : m.particles) add_mass(p.mass, p.at, nullptr);
+    for (const auto &b : m.bodies) add_mass(b.mass, b.com, &b.inertia);
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < i; ++j) s.M[i * n + j] = s.M[j * n + i];
 
-    for (const auto &p : m.particles) s.potential -= p.mass * dot3(m.gravity, p.r);
-    for (const auto &b : m.bodies) s.potential -= b.mass * dot3(m.gravity, b.r_com);
-    s.applied = m.genforces;
     for (const auto &F : m.forces) {
-        matrix J = jacobian_of(d, m, F.point);
-        for (size_t i = 0; i < n; ++i) s.applied[i] += dot3(column(J, static_cast<unsigned>(i)), F.F);
+        std::vector<matrix> V = partials(d, n, kin.velocity(F.at));
+        matrix Fb = in_axes_of(F.at.chain, F.local);
+        for (size_t i = 0; i < n; ++i) s.applied[i] += dot3(V[i], Fb);
     }
     for (const auto &T : m.torques) {
-        matrix Jw = angular_jacobian_of(d, m, T.R_body);
-        matrix tau_body = T.R_body.transpose().mul(T.tau);
-        for (size_t i = 0; i < n; ++i) s.applied[i] += dot3(column(Jw, static_cast<unsigned>(i)), tau_body);
+        std::vector<matrix> W = partials(d, n, kin.at(T.body).w);
+        matrix tb = in_axes_of(T.body, T.local);
+        for (size_t i = 0; i < n; ++i) s.applied[i] += dot3(W[i], tb);
     }
+    for (const auto &p : m.particles) s.potential -= p.mass * dot3(m.gravity, p.r);
+    for (const auto &b : m.bodies) s.potential -= b.mass * dot3(m.gravity, b.r_com);
     for (size_t i = 0; i < n; ++i) {
         s.f[i] += s.applied[i];
         for (const auto &U : m.potentials) s.f[i] -= d.dq(i, U);
@@ -217,31 +287,6 @@ MassMatrixSystem derive_lagrange(const MechModel &m)
     }
     for (const auto &U : m.potentials) s.potential += U;
     return s;
-}
-
-MassMatrixJacobians derive_mass_matrix_jacobians(const MassMatrixSystem &s)
-{
-    const MechModel &m = *s.model;
-    const size_t n = s.n, nx = 2 * n, nu = m.inputs.size();
-    // r = f - M a with a fixed: dr/dx is exactly the bracket of d qdd/dx
-    std::vector<ex> r(n);
-    for (size_t i = 0; i < n; ++i) {
-        ex Ma = 0;
-        for (size_t j = 0; j < n; ++j) Ma += s.M[i * n + j] * m.accelerations[j];
-        r[i] = s.f[i] - Ma;
-    }
-    MassMatrixJacobians J;
-    J.Gx.assign(n * nx, ex(0));
-    J.Gu.assign(n * nu, ex(0));
-    for (size_t j = 0; j < nx; ++j) {
-        Differentiator d(j < n ? m.coords[j].sym : m.speeds[j - n].sym);
-        for (size_t i = 0; i < n; ++i) J.Gx[i * nx + j] = j < n ? d(r[i]) : d(s.f[i]);  // M does not depend on qdot
-    }
-    for (size_t j = 0; j < nu; ++j) {
-        Differentiator d(m.inputs[j].sym);
-        for (size_t i = 0; i < n; ++i) J.Gu[i * nu + j] = d(s.f[i]);
-    }
-    return J;
 }
 
 std::vector<ex> explicit_accelerations(const MassMatrixSystem &s)

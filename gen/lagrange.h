@@ -25,16 +25,7 @@ struct MassMatrixSystem {
     std::vector<GiNaC::ex> applied;  // generalized force of applied forces, torques and genforces
 };
 
-// The linearization pieces for the emitted Jacobians, without inverting M:
-//   d qdd / dx = M^-1 (df/dx - d(M a)/dx |a fixed),  d qdd / du = M^-1 df/du,
-// with a = qdd held as symbols (model->accelerations).
-struct MassMatrixJacobians {
-    std::vector<GiNaC::ex> Gx;  // n x 2n row-major
-    std::vector<GiNaC::ex> Gu;  // n x nu row-major
-};
-
 MassMatrixSystem derive_lagrange(const MechModel &m);
-MassMatrixJacobians derive_mass_matrix_jacobians(const MassMatrixSystem &s);
 
 // Velocity-level helpers shared with the expect checks.
 GiNaC::matrix point_velocity(const MechModel &m, const GiNaC::matrix &r);           // 3x1

@@ -14,7 +14,6 @@
 
 #include "emit.h"
 #include "expects.h"
-#include "jacobians.h"
 #include "lagrange.h"
 #include "mech_model.h"
 #include "ode_model.h"
@@ -171,10 +170,9 @@ int main(int argc, char **argv)
                 clock.lap("jacobians+cse+emit");
             } else {
                 OdeSystem m = build_ode_model(ast);
-                OdeJacobians jac = derive_jacobians(m);
-                clock.lap("model+derive");
-                emitted.push_back(emit_model(m, jac, tpl));
-                clock.lap("cse+emit");
+                clock.lap("model");
+                emitted.push_back(emit_model(m, tpl));
+                clock.lap("jacobians+cse+emit");
             }
             digests.push_back(digest);
             if (opt.stats)

@@ -55,6 +55,7 @@ MechModel build_mech_model(const ModelAst &ast)
     m.pos = ast.pos;
     Scope &scope = m.scope;
     scope.declare("t", {}, "time", m.time);
+    ChainBuilder chains(scope);
     std::map<std::string, size_t> coord_index;
     std::map<std::string, bool> output_names;
     std::vector<std::pair<size_t, const Decl *>> genforce_decls;
@@ -89,19 +90,24 @@ MechModel build_mech_model(const ModelAst &ast)
         } else if (k == "frame") {
             expect_count(d, 1, 1, "frame F = transform");
             matrix T = need_transform(build(0), *d.value, "frame " + d.name);
+            Chain c = chains.frame(*d.value);
             scope.declare(d.name, d.name_pos, k, T);
-            m.frames.push_back({d.name, rotation_of(T), origin_of(T)});
+            chains.name_frame(d.name, c);
+            m.frames.push_back({d.name, rotation_of(T), origin_of(T), c});
         } else if (k == "point") {
             expect_count(d, 1, 1, "point P = position (a 3-vector, F * [x, y, z], or a frame for its origin)");
             matrix r = need_point(build(0), *d.value, "point " + d.name);
+            chains.name_point(d.name, chains.point(*d.value));
             scope.declare(d.name, d.name_pos, k, r);
             m.points.push_back({d.name, r});
         } else if (k == "particle") {
             expect_count(d, 2, 2, "particle name = point, mass");
             matrix r = need_point(build(0), *d.values[0], "the position of particle " + d.name);
             ex mass = scalar_value(build(1), d.values[1]->pos, "the mass of particle " + d.name);
+            PointRef at = chains.point(*d.values[0]);
             scope.declare(d.name, d.name_pos, k, r);
-            m.particles.push_back({d.name, mass, r});
+            chains.name_point(d.name, at);
+            m.particles.push_back({d.name, mass, r, at});
             m.points.push_back({d.name, r});
         } else if (k == "body") {
             expect_count(d, 4, 4, "body name = frame, mass, centre of mass in the frame [x, y, z], inertia about it in the frame's axes");
@@ -112,23 +118,33 @@ MechModel build_mech_model(const ModelAst &ast)
             if (!is_matrix(I, 3, 3)) throw SourceError(d.values[3]->pos, "the inertia of body " + d.name + " must be a 3x3 matrix, e.g. inertia(Ixx, Iyy, Izz), not a " + shape_name(I));
             matrix R = rotation_of(T);
             matrix r_com = R.mul(c).add(origin_of(T));
+            PointRef com{chains.frame(*d.values[0]), c};
             scope.declare(d.name, d.name_pos, k, T);
-            m.bodies.push_back({d.name, mass, R, r_com, ex_to<matrix>(I)});
+            chains.name_frame(d.name, com.chain);
+            m.bodies.push_back({d.name, mass, R, r_com, ex_to<matrix>(I), com});
             m.points.push_back({d.name, r_com});
         } else if (k == "force") {
             expect_count(d, 2, 3, "force name = point, vector[, frame whose axes the vector is given in]");
             matrix at = need_point(build(0), *d.values[0], "the point of force " + d.name);
             matrix F = need_vector(build(1), *d.values[1], "force " + d.name);
-            if (d.values.size() == 3) F = rotation_of(need_transform(build(2), *d.values[2], "the frame of force " + d.name)).mul(F);
+            FrameVector local{Chain{}, F};
+            if (d.values.size() == 3) {
+                F = rotation_of(need_transform(build(2), *d.values[2], "the frame of force " + d.name)).mul(F);
+                local.axes = chains.frame(*d.values[2]);
+            }
             scope.declare(d.name, d.name_pos, k, F);
-            m.forces.push_back({d.name, at, F});
+            m.forces.push_back({d.name, at, F, chains.point(*d.values[0]), local});
         } else if (k == "torque") {
             expect_count(d, 2, 3, "torque name = frame of the body, vector[, frame whose axes the vector is given in]");
             matrix T = need_transform(build(0), *d.values[0], "the body frame of torque " + d.name);
             matrix tau = need_vector(build(1), *d.values[1], "torque " + d.name);
-            if (d.values.size() == 3) tau = rotation_of(need_transform(build(2), *d.values[2], "the frame of torque " + d.name)).mul(tau);
+            FrameVector local{Chain{}, tau};
+            if (d.values.size() == 3) {
+                tau = rotation_of(need_transform(build(2), *d.values[2], "the frame of torque " + d.name)).mul(tau);
+                local.axes = chains.frame(*d.values[2]);
+            }
             scope.declare(d.name, d.name_pos, k, tau);
-            m.torques.push_back({d.name, rotation_of(T), tau});
+            m.torques.push_back({d.name, rotation_of(T), tau, chains.frame(*d.values[0]), local});
         } else if (k == "potential") {
             expect_count(d, 1, 1, "potential name = expression");
             m.potentials.push_back(scalar_value(build(0), d.value->pos, "potential " + d.name));

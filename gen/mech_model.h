@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ast.h"
+#include "chain.h"
 #include "ode_model.h"
 #include "scope.h"
 
@@ -25,12 +26,14 @@ struct NamedFrame {
     std::string name;
     GiNaC::matrix R;  // rotation to inertial, 3x3
     GiNaC::matrix r;  // origin, 3x1
+    Chain chain;
 };
 
 struct Particle {
     std::string name;
     GiNaC::ex mass;
-    GiNaC::matrix r;
+    GiNaC::matrix r;  // inertial position
+    PointRef at;
 };
 
 struct RigidBody {
@@ -39,18 +42,29 @@ struct RigidBody {
     GiNaC::matrix R;        // body frame to inertial
     GiNaC::matrix r_com;    // inertial position of the centre of mass
     GiNaC::matrix inertia;  // about the centre of mass, in body axes
+    PointRef com;           // body frame chain and the centre of mass in its axes
+};
+
+// A vector given in the axes of a frame (empty chain: inertial axes).
+struct FrameVector {
+    Chain axes;
+    GiNaC::matrix v;
 };
 
 struct AppliedForce {
     std::string name;
     GiNaC::matrix point;  // inertial position of the point of application
     GiNaC::matrix F;      // inertial components
+    PointRef at;
+    FrameVector local;    // the same force in the axes it was given in
 };
 
 struct AppliedTorque {
     std::string name;
     GiNaC::matrix R_body;  // the frame the torque acts on
     GiNaC::matrix tau;     // inertial components
+    Chain body;
+    FrameVector local;
 };
 
 struct ExpectLine {

@@ -5,6 +5,10 @@ add_library(eom_runtime STATIC
   eom_vec.c
   eom_tableau.c
   eom_erk.c
+  eom_linalg.c
+  eom_implicit.c
+  eom_ode.c
+  eom_stability.c
   eom_symplectic.c
   eom_methods.c
   eom_sim.c

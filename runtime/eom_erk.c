@@ -66,3 +66,126 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
         stats->steps++;
     return EOM_OK;
 }
+
+#include <math.h>
+
+size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx)
+{
+    if (tab == NULL || tab->bhat == NULL || tab->stages < 1 || nx < 1)
+        return 0;
+    return (size_t)(tab->stages + 2) * (size_t)nx;
+}
+
+/* First same as last: the last stage is evaluated at the new state. */
+static int erk_fsal(const eom_rk_tableau *tab)
+{
+    int j, s = tab->stages;
+    if (tab->c[s - 1] != 1.0)
+        return 0;
+    for (j = 0; j < s; ++j)
+        if (tab->a[(s - 1) * s + j] != tab->b[j])
+            return 0;
+    return 1;
+}
+
+int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                    double *err_norm, double *h_factor)
+{
+    const eom_rk_tableau *tab = s->method->tableau;
+    const eom_model *m = s->sys.model;
+    const int nx = m->nx, st = tab->stages;
+    const double beta = 0.04, safe = 0.9;
+    const double expo = 1.0 / (double)(tab->order_hat + 1) - 0.75 * beta;
+    double *k = s->work, *xs = s->work + (size_t)st * (size_t)nx, *e = xs + nx;
+    double acc, err = 0.0, fac11, fac;
+    int i, j, n, rc;
+
+    if (s->f0_state == 2)
+        eom_vec_copy(nx, k + (size_t)(st - 1) * (size_t)nx, k);
+    if (s->f0_state == 0) {
+        rc = m->rhs(t, x, s->sys.u, s->sys.params, k);
+        s->stats.rhs_calls++;
+        if (rc != EOM_OK)
+            return rc;
+    }
+    s->f0_state = 1;
+    for (i = 1; i < st; ++i) {
+        double *ki = k + (size_t)i * (size_t)nx;
+        double *arg = (i == st - 1 && erk_fsal(tab)) ? xnew : xs;
+        for (n = 0; n < nx; ++n) {
+            acc = 0.0;
+            for (j = 0; j < i; ++j)
+                acc += tab->a[i * st + j] * k[(size_t)j * (size_t)nx + (size_t)n];
+            arg[n] = x[n] + h * acc;
+        }
+        rc = m->rhs(t + tab->c[i] * h, arg, s->sys.u, s->sys.params, ki);
+        s->stats.rhs_calls++;
+        if (rc != EOM_OK)
+            return rc;
+    }
+    if (!erk_fsal(tab))
+        for (n = 0; n < nx; ++n) {
+            acc = 0.0;
+            for (i = 0; i < st; ++i)
+                acc += tab->b[i] * k[(size_t)i * (size_t)nx + (size_t)n];
+            xnew[n] = x[n] + h * acc;
+        }
+    if (!eom_vec_all_finite(nx, xnew))
+        return EOM_ERR_NONFINITE;
+    for (n = 0; n < nx; ++n) {
+        double sk = s->atol + s->rtol * fmax(fabs(x[n]), fabs(xnew[n]));
+        acc = 0.0;
+        for (i = 0; i < st; ++i)
+            acc += (tab->b[i] - tab->bhat[i]) * k[(size_t)i * (size_t)nx + (size_t)n];
+        e[n] = h * acc / sk;
+        err += e[n] * e[n];
+    }
+    err = sqrt(err / (double)nx);
+    if (!isfinite(err))
+        return EOM_ERR_NONFINITE;
+    *err_norm = err;
+    s->nw.err_last = err;
+    fac11 = pow(err, expo);
+    if (err <= 1.0) {
+        fac = fac11 / pow(s->nw.err_acc, beta);
+        fac = fmax(0.1, fmin(5.0, fac / safe));
+        *h_factor = 1.0 / fac;
+        if (s->nw.rejected && *h_factor > 1.0)
+            *h_factor = 1.0;
+    } else {
+        *h_factor = 1.0 / fmin(5.0, fac11 / safe);
+        s->nw.rejected = 1;
+    }
+    return EOM_OK;
+}
+
+void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
+{
+    (void)t;
+    (void)x;
+    (void)xnew;
+    s->nw.err_acc = fmax(s->nw.err_last, 1e-4);
+    s->nw.rejected = 0;
+    s->h_prev = h;
+    s->f0_state = erk_fsal(s->method->tableau) ? 2 : 0;
+    s->stats.steps++;
+}
+
+void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                          const double *x_new, double *out)
+{
+    const int nx = s->sys.model->nx;
+    const double *k = s->work, *d = eom_rk_dopri5_dense;
+    const double th1 = 1.0 - theta;
+    int n, i;
+    for (n = 0; n < nx; ++n) {
+        const double ydiff = x_new[n] - x_old[n];
+        const double bspl = h * k[n] - ydiff;
+        const double r4 = ydiff - h * k[(size_t)6 * (size_t)nx + (size_t)n] - bspl;
+        double r5 = 0.0;
+        for (i = 0; i < 7; ++i)
+            r5 += d[i] * k[(size_t)i * (size_t)nx + (size_t)n];
+        r5 *= h;
+        out[n] = x_old[n] + theta * (ydiff + th1 * (bspl + theta * (r4 + th1 * r5)));
+    }
+}

@@ -24,3 +24,14 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
                  double *err, double *work, eom_step_stats *stats);
 
 #endif
+
+/* Adaptive explicit pairs (tableau with bhat) through the adaptive driver (eom_ode.h):
+ * workspace (stages + 2) nx; first-same-as-last reuse when the last node is 1 and the last row
+ * of a equals b; PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, ratio in
+ * [0.2, 10]). eom_erk_dopri5_dense is DOPRI5's fourth-order continuous extension. */
+size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx);
+int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                    double *err_norm, double *h_factor);
+void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
+void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                          const double *x_new, double *out);

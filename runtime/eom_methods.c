@@ -1,21 +1,28 @@
-/* eom_methods.c - the method descriptors of version 1, their registry, and the stepper that binds
- * a method to a system. */
+/* eom_methods.c - the method descriptors, their registry, and the stepper that binds a method to
+ * a system. */
 #include "eom_erk.h"
+#include "eom_implicit.h"
 #include "eom_stepper.h"
 #include "eom_symplectic.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
 static size_t erk_work_size(const eom_method *method, const eom_model *model)
 {
-    return eom_erk_work_size(method->tableau, model->nx);
+    size_t fixed = eom_erk_work_size(method->tableau, model->nx);
+    size_t adapt = (method->flags & EOM_METHOD_ADAPTIVE) != 0u
+                       ? eom_erk_adaptive_work_size(method->tableau, model->nx)
+                       : 0u;
+    return fixed > adapt ? fixed : adapt;
 }
 
-static int erk_step(const eom_method *method, const eom_system *sys, double t, double h, double *x,
-                    double *err, double *work, eom_step_stats *stats)
+static int erk_step(eom_stepper *s, double t, double h, double *x, double *err)
 {
-    return eom_erk_step(method->tableau, sys, t, h, x, err, work, stats);
+    int rc = eom_erk_step(s->method->tableau, &s->sys, t, h, x, err, s->work, &s->stats);
+    s->f0_state = 0; /* the fixed-step engine leaves no reusable slope behind */
+    return rc;
 }
 
 static size_t symplectic_work_size(const eom_method *method, const eom_model *model)
@@ -24,12 +31,10 @@ static size_t symplectic_work_size(const eom_method *method, const eom_model *mo
     return eom_symplectic_euler_work_size(model);
 }
 
-static int symplectic_step(const eom_method *method, const eom_system *sys, double t, double h,
-                           double *x, double *err, double *work, eom_step_stats *stats)
+static int symplectic_step(eom_stepper *s, double t, double h, double *x, double *err)
 {
-    (void)method;
     (void)err;
-    return eom_symplectic_euler_step(sys, t, h, x, work, stats);
+    return eom_symplectic_euler_step(&s->sys, t, h, x, s->work, &s->stats);
 }
 
 const eom_method eom_method_euler = {.name = "euler",
@@ -64,9 +69,63 @@ const eom_method eom_method_symplectic_euler = {
     .flags = EOM_METHOD_SECOND_ORDER,
     .work_size = symplectic_work_size,
     .step = symplectic_step};
+const eom_method eom_method_dopri5 = {
+    .name = "dopri5",
+    .description = "Dormand-Prince 5(4), adaptive, PI control, dense output (order 5)",
+    .order = 5,
+    .flags = EOM_METHOD_EMBEDDED | EOM_METHOD_DENSE | EOM_METHOD_ADAPTIVE,
+    .tableau = &eom_rk_dopri5,
+    .work_size = erk_work_size,
+    .step = erk_step,
+    .attempt = eom_erk_attempt,
+    .accept = eom_erk_accept,
+    .dense = eom_erk_dopri5_dense};
+const eom_method eom_method_implicit_euler = {
+    .name = "implicit-euler",
+    .description = "implicit (backward) Euler, fixed step, L-stable (order 1)",
+    .order = 1,
+    .flags = EOM_METHOD_IMPLICIT | EOM_METHOD_DENSE,
+    .tableau = &eom_rk_implicit_euler,
+    .work_size = eom_dirk_work_size,
+    .step = eom_dirk_step,
+    .dense = eom_dirk_dense};
+const eom_method eom_method_trapezoid = {
+    .name = "trapezoid",
+    .description = "trapezoidal rule, fixed step, A-stable (order 2)",
+    .order = 2,
+    .flags = EOM_METHOD_IMPLICIT | EOM_METHOD_DENSE,
+    .tableau = &eom_rk_trapezoid,
+    .work_size = eom_dirk_work_size,
+    .step = eom_dirk_step,
+    .dense = eom_dirk_dense};
+const eom_method eom_method_sdirk4 = {
+    .name = "sdirk4",
+    .description = "SDIRK 4(3), L-stable, stiffly accurate, adaptive (order 4)",
+    .order = 4,
+    .flags = EOM_METHOD_IMPLICIT | EOM_METHOD_EMBEDDED | EOM_METHOD_ADAPTIVE | EOM_METHOD_DENSE,
+    .tableau = &eom_rk_sdirk4,
+    .work_size = eom_dirk_work_size,
+    .step = eom_dirk_step,
+    .attempt = eom_dirk_attempt,
+    .accept = eom_dirk_accept,
+    .dense = eom_dirk_dense};
+const eom_method eom_method_radau5 = {
+    .name = "radau5",
+    .description = "Radau IIA (RADAU5), L-stable, adaptive, dense output (order 5)",
+    .order = 5,
+    .flags = EOM_METHOD_IMPLICIT | EOM_METHOD_EMBEDDED | EOM_METHOD_ADAPTIVE | EOM_METHOD_DENSE,
+    .tableau = &eom_rk_radau5,
+    .work_size = eom_radau5_work_size,
+    .step = eom_radau5_step,
+    .attempt = eom_radau5_attempt,
+    .accept = eom_radau5_accept,
+    .dense = eom_radau5_dense};
 
-const eom_method *const eom_methods[] = {&eom_method_euler, &eom_method_midpoint, &eom_method_heun3,
-                                         &eom_method_rk4, &eom_method_symplectic_euler};
+const eom_method *const eom_methods[] = {
+    &eom_method_euler,  &eom_method_midpoint,       &eom_method_heun3,
+    &eom_method_rk4,    &eom_method_symplectic_euler, &eom_method_dopri5,
+    &eom_method_implicit_euler, &eom_method_trapezoid, &eom_method_sdirk4,
+    &eom_method_radau5};
 const int eom_methods_count = (int)(sizeof eom_methods / sizeof eom_methods[0]);
 
 const eom_method *eom_method_find(const char *name)
@@ -85,6 +144,18 @@ size_t eom_stepper_work_size(const eom_method *method, const eom_model *model)
     if (method == NULL || model == NULL || method->work_size == NULL || model->nx < 1)
         return 0;
     return method->work_size(method, model);
+}
+
+void eom_stepper_reset(eom_stepper *s)
+{
+    if (s == NULL)
+        return;
+    s->f0_state = 0;
+    s->have_prev = 0;
+    s->h_prev = 0.0;
+    memset(&s->nw, 0, sizeof s->nw);
+    s->nw.err_acc = 1e-4;
+    s->nw.faccon = 1.0;
 }
 
 int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system *sys, double *work,
@@ -109,9 +180,10 @@ int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system 
     s->sys = *sys;
     s->work = work;
     s->work_len = work_len;
-    s->stats.steps = 0;
-    s->stats.rhs_calls = 0;
-    s->stats.jac_calls = 0;
+    memset(&s->stats, 0, sizeof s->stats);
+    s->rtol = 1e-10;
+    s->atol = 1e-10;
+    eom_stepper_reset(s);
     return EOM_OK;
 }
 
@@ -119,5 +191,45 @@ int eom_stepper_step(eom_stepper *s, double t, double h, double *x)
 {
     if (s == NULL || x == NULL || s->method == NULL || !isfinite(t) || !isfinite(h) || h == 0.0)
         return EOM_ERR_BAD_ARGUMENT;
-    return s->method->step(s->method, &s->sys, t, h, x, NULL, s->work, &s->stats);
+    return s->method->step(s, t, h, x, NULL);
+}
+
+int eom_stepper_jacobian(eom_stepper *s, double t, const double *x, const double *f0, double *J,
+                         double *tmp)
+{
+    const eom_model *m = s->sys.model;
+    const int n = m->nx;
+    double *xp = tmp, *fp = tmp + n;
+    int i, j, rc;
+    s->stats.jac_calls++;
+    if (m->jac_x != NULL) {
+        rc = m->jac_x(t, x, s->sys.u, s->sys.params, J);
+        if (rc == EOM_OK) {
+            for (i = 0; i < n * n; ++i)
+                if (!isfinite(J[i]))
+                    return EOM_ERR_NONFINITE;
+        }
+        return rc;
+    }
+    /* Forward differences, step sqrt(eps * max(1e-5, |x_j|)) as in RADAU5. */
+    for (i = 0; i < n; ++i)
+        if (!isfinite(f0[i]) || !isfinite(x[i]))
+            return EOM_ERR_NONFINITE;
+    for (j = 0; j < n; ++j)
+        xp[j] = x[j];
+    for (j = 0; j < n; ++j) {
+        const double delta = sqrt(DBL_EPSILON * fmax(1e-5, fabs(x[j])));
+        xp[j] = x[j] + delta;
+        rc = m->rhs(t, xp, s->sys.u, s->sys.params, fp);
+        s->stats.rhs_calls++;
+        xp[j] = x[j];
+        if (rc != EOM_OK)
+            return rc;
+        for (i = 0; i < n; ++i) {
+            J[i * n + j] = (fp[i] - f0[i]) / delta;
+            if (!isfinite(J[i * n + j]))
+                return EOM_ERR_NONFINITE;
+        }
+    }
+    return EOM_OK;
 }

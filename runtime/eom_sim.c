@@ -28,7 +28,8 @@ size_t eom_sim_work_size(const eom_model *model, const eom_method *method)
     size_t step;
     if (!model_ok(model) || method == NULL)
         return 0;
-    step = eom_stepper_work_size(method, model);
+    step = (method->flags & EOM_METHOD_ADAPTIVE) != 0u ? eom_ode_work_size(method, model)
+                                                         : eom_stepper_work_size(method, model);
     if (step == 0)
         return 0;
     return param_doubles(model) + 2u * (size_t)model->nx + (size_t)model->nu + (size_t)model->ny +
@@ -89,6 +90,11 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
     sys.model = model;
     sys.params = sim->params;
     sys.u = sim->u;
+    sim->step_work = work + off;
+    sim->step_work_len = work_len - off;
+    memset(&sim->ode_opt, 0, sizeof sim->ode_opt);
+    sim->ode_opt.rtol = 1e-6;
+    sim->ode_opt.atol = 1e-9;
     rc = eom_stepper_init(&sim->stepper, method, &sys, work + off, work_len - off);
     if (rc != EOM_OK)
         eom_format_message(sim->message, sizeof sim->message,
@@ -281,6 +287,46 @@ static long step_count(const eom_sim_span *span)
     return (long)ceil(r);
 }
 
+/* Adaptive methods: the driver chooses the steps; the grid points are dense-output samples. */
+static int run_adaptive(eom_sim *sim, const eom_sim_span *span, long n, eom_observer_fn observer,
+                        void *ctx)
+{
+    eom_system sys;
+    long k;
+    int rc;
+    sys.model = sim->model;
+    sys.params = sim->params;
+    sys.u = sim->u;
+    rc = eom_ode_init(&sim->ode, sim->method, &sys, &sim->ode_opt, sim->step_work,
+                      sim->step_work_len);
+    if (rc == EOM_OK)
+        rc = eom_ode_reset(&sim->ode, span->t0, sim->x0, span->t_end);
+    if (rc != EOM_OK) {
+        eom_format_message(sim->message, sizeof sim->message,
+                           "cannot start %s on %s: %s (check rtol, atol and h0)",
+                           sim->method->name, sim->model->name, eom_strerror(rc));
+        return rc;
+    }
+    for (k = 1; k <= n && rc == EOM_OK; ++k) {
+        double t_next = k == n ? span->t_end : span->t0 + (double)k * span->h;
+        if (k % span->every != 0 && k != n)
+            continue;
+        rc = eom_ode_advance(&sim->ode, t_next, sim->x);
+        if (rc != EOM_OK) {
+            int i;
+            sim->t = sim->ode.t;
+            for (i = 0; i < sim->model->nx; ++i)
+                sim->x[i] = sim->ode.x[i];
+            eom_format_message(sim->message, sizeof sim->message, "%s", sim->ode.message);
+            break;
+        }
+        sim->t = t_next;
+        rc = observe(sim, sim->t, observer, ctx);
+    }
+    sim->stepper.stats = sim->ode.st.stats;
+    return rc;
+}
+
 int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer, void *ctx)
 {
     const eom_model *m;
@@ -312,6 +358,8 @@ int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer
     rc = observe(sim, sim->t, observer, ctx);
     if (rc != EOM_OK)
         return rc;
+    if ((sim->method->flags & EOM_METHOD_ADAPTIVE) != 0u)
+        return run_adaptive(sim, span, n, observer, ctx);
     for (k = 1; k <= n; ++k) {
         double t_next = k == n ? span->t_end : span->t0 + (double)k * span->h;
         rc = eom_stepper_step(&sim->stepper, sim->t, t_next - sim->t, sim->x);

@@ -12,6 +12,7 @@
 #include <stddef.h>
 
 #include "eom_model.h"
+#include "eom_ode.h"
 #include "eom_stepper.h"
 
 typedef struct eom_sim eom_sim;
@@ -31,6 +32,13 @@ struct eom_sim {
     double *y;           /* outputs, ny (NULL when ny == 0) */
     double t;            /* time of x */
     eom_stepper stepper; /* its stats count the last run's steps and rhs calls */
+    /* Adaptive methods (EOM_METHOD_ADAPTIVE) run through the adaptive driver: tolerances and
+     * limits in ode_opt (eom_sim_init sets rtol 1e-6, atol 1e-9), and the samples at the span's
+     * grid come from dense output, so span.h is then the output spacing, not the step. */
+    eom_ode_options ode_opt;
+    eom_ode ode;
+    double *step_work;
+    size_t step_work_len;
     double *owned;       /* the block eom_sim_create allocated, else NULL */
     char message[256];   /* why the last call failed, one line; "" after success */
 };

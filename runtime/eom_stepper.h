@@ -30,8 +30,12 @@ typedef struct eom_system {
 
 typedef struct eom_step_stats {
     unsigned long steps;     /* accepted steps */
-    unsigned long rhs_calls; /* evaluations of the model's rhs */
-    unsigned long jac_calls; /* evaluations of jac_x (implicit methods) */
+    unsigned long rhs_calls; /* evaluations of the model's rhs (finite differences included) */
+    unsigned long jac_calls; /* evaluations of jac_x, or finite-difference Jacobians */
+    unsigned long rejected;  /* rejected step attempts (adaptive driver) */
+    unsigned long lu_count;  /* LU factorizations of a Newton matrix (real + complex count 1) */
+    unsigned long newton_iters;    /* simplified Newton iterations */
+    unsigned long newton_failures; /* Newton iterations that diverged or were too slow */
 } eom_step_stats;
 
 /* Method flags: what a method needs or offers. */
@@ -39,7 +43,10 @@ enum {
     EOM_METHOD_SECOND_ORDER = 1u << 0, /* needs a second-order model: nq > 0, x = [q; qdot] */
     EOM_METHOD_EMBEDDED = 1u << 1,     /* fills an error estimate (adaptive pairs) */
     EOM_METHOD_NEEDS_JAC = 1u << 2,    /* calls jac_x (implicit methods) */
-    EOM_METHOD_DENSE = 1u << 3         /* offers dense output over the last step */
+    EOM_METHOD_DENSE = 1u << 3,        /* offers dense output over the last step */
+    EOM_METHOD_IMPLICIT = 1u << 4,     /* solves stage equations by simplified Newton on jac_x
+                                          (a finite-difference Jacobian when jac_x is NULL) */
+    EOM_METHOD_ADAPTIVE = 1u << 5      /* has an error estimate and an adaptive step (eom_ode.h) */
 };
 
 typedef struct eom_method eom_method;
@@ -51,8 +58,23 @@ typedef size_t (*eom_work_size_fn)(const eom_method *method, const eom_model *mo
  * NULL and the method is EMBEDDED, err holds the local error estimate (nx entries). On failure x is
  * left unchanged and the code says why: the model's own code, or EOM_ERR_NONFINITE when the new
  * state is not finite. work has at least work_size(method, model) doubles. */
-typedef int (*eom_step_fn)(const eom_method *method, const eom_system *sys, double t, double h,
-                           double *x, double *err, double *work, eom_step_stats *stats);
+typedef struct eom_stepper eom_stepper;
+typedef int (*eom_step_fn)(eom_stepper *s, double t, double h, double *x, double *err);
+
+/* One attempt of an adaptive step of size h from (t, x) (eom_ode.h drives it): the candidate
+ * state goes to xnew and *err_norm receives the scaled RMS norm of the local error estimate
+ * (accept when <= 1; tolerances s->rtol, s->atol). EOM_ERR_NEWTON means the stage equations did
+ * not converge; *h_factor then suggests the factor for the retry. Other codes are the model's. */
+typedef int (*eom_attempt_fn)(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                              double *err_norm, double *h_factor);
+/* Called when the driver accepts the attempt (t, h, x -> xnew): prepares dense output and the
+ * state the next attempt starts from. */
+typedef void (*eom_accept_fn)(eom_stepper *s, double t, double h, const double *x,
+                              const double *xnew);
+/* Dense output over the last accepted step [t_old, t_old + h]: out = x(t_old + theta h),
+ * theta in [0, 1]. x_old and x_new are that step's end points. */
+typedef void (*eom_dense_fn)(const eom_stepper *s, double theta, double h, const double *x_old,
+                             const double *x_new, double *out);
 
 struct eom_method {
     const char *name;        /* command-line name: "rk4" */
@@ -61,7 +83,10 @@ struct eom_method {
     unsigned flags;
     const eom_rk_tableau *tableau; /* Runge-Kutta methods; NULL for others */
     eom_work_size_fn work_size;
-    eom_step_fn step;
+    eom_step_fn step;      /* one step of given size (every method) */
+    eom_attempt_fn attempt; /* adaptive methods (EOM_METHOD_ADAPTIVE), else NULL */
+    eom_accept_fn accept;   /* adaptive methods */
+    eom_dense_fn dense;     /* methods with EOM_METHOD_DENSE */
 };
 
 /* The methods of version 1 and a registry of them (for look-up by name). */
@@ -70,19 +95,48 @@ extern const eom_method eom_method_midpoint;
 extern const eom_method eom_method_heun3;
 extern const eom_method eom_method_rk4;
 extern const eom_method eom_method_symplectic_euler;
+extern const eom_method eom_method_dopri5;         /* adaptive, dense output */
+extern const eom_method eom_method_implicit_euler; /* fixed step */
+extern const eom_method eom_method_trapezoid;      /* fixed step */
+extern const eom_method eom_method_sdirk4;         /* fixed or adaptive */
+extern const eom_method eom_method_radau5;         /* fixed or adaptive, dense output */
 extern const eom_method *const eom_methods[];
 extern const int eom_methods_count;
 
 /* The method called name, or NULL. */
 const eom_method *eom_method_find(const char *name);
 
-typedef struct eom_stepper {
+/* State of the simplified Newton iteration of implicit methods, kept between steps so that the
+ * Jacobian and the LU factors are reused: the matrix is refactored only when the step size
+ * changed, and the Jacobian re-evaluated only when Newton converged slowly or failed. */
+typedef struct eom_newton_state {
+    int jac_valid;   /* the workspace holds a Jacobian */
+    int jac_current; /* ... evaluated at the start of the current step */
+    int jac_stale;   /* re-evaluate it before the next attempt (slow convergence seen) */
+    int lu_valid;    /* the workspace holds the factors of the Newton matrix for h_lu */
+    double h_lu;
+    double theta;    /* last observed contraction rate */
+    double faccon;   /* Radau's convergence factor, carried across steps */
+    int newt;        /* iterations of the last attempt */
+    int rejected;    /* the last attempt was rejected (no step-size increase right after) */
+    double err_last; /* error norm of the last attempt */
+    double h_acc, err_acc; /* last accepted step and its error (predictive / PI control) */
+} eom_newton_state;
+
+struct eom_stepper {
     const eom_method *method;
     eom_system sys;
     double *work;
     size_t work_len; /* doubles */
     eom_step_stats stats;
-} eom_stepper;
+    /* Tolerances: the adaptive error norm, and the Newton stopping test of implicit methods
+     * (fixed-step use too). eom_stepper_init sets rtol = atol = 1e-10. */
+    double rtol, atol;
+    int f0_state; /* method-private: what the workspace knows about f(t, x) at the step start */
+    int have_prev; /* method-private: the last accepted step's data is valid (Radau extrapolation) */
+    double h_prev; /* size of the last accepted step */
+    eom_newton_state nw;
+};
 
 /* Doubles of workspace eom_stepper_init needs; 0 when the method cannot integrate the model
  * (for example symplectic Euler on a first-order model). */
@@ -95,7 +149,19 @@ size_t eom_stepper_work_size(const eom_method *method, const eom_model *model);
 int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system *sys, double *work,
                      size_t work_len);
 
-/* One step of size h (finite, nonzero) from time t; see eom_step_fn for x and the codes. */
+/* One step of size h (finite, nonzero) from time t; see eom_step_fn for x and the codes.
+ * Implicit methods return EOM_ERR_NEWTON when the stage equations do not converge even with a
+ * fresh Jacobian (x unchanged). */
 int eom_stepper_step(eom_stepper *s, double t, double h, double *x);
+
+/* Forget everything carried between steps (f at the step start, the Jacobian and LU factors,
+ * Radau's extrapolation data): needed after the caller changes x or the parameters between
+ * steps. eom_stepper_init calls it. */
+void eom_stepper_reset(eom_stepper *s);
+
+/* The model's Jacobian at (t, x) into J (nx*nx), or, when the model has no jac_x, forward
+ * differences of the rhs (f0 = f(t, x) given; nx rhs calls; tmp has 2 nx doubles). */
+int eom_stepper_jacobian(eom_stepper *s, double t, const double *x, const double *f0, double *J,
+                         double *tmp);
 
 #endif

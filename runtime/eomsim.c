@@ -1,7 +1,10 @@
 /* eomsim - simulate any generated model from the command line and write CSV to stdout.
  *
  *   eomsim NAME [--method rk4] [--h 0.01] [--t0 0] [--t-end 10] [--every 1]
+ *               [--rtol 1e-6] [--atol 1e-9]
  *               [--set p=value]... [--x0 name=value]... [--u name=value]... > run.csv
+ * Adaptive methods (dopri5, sdirk4, radau5) choose their own steps within --rtol/--atol and
+ * write the samples t0 + k h (every --every-th) from dense output.
  *   eomsim --list | --help
  *
  * Exit status: 0 on success, 2 for bad usage (unknown option, model, name or method), 1 when the
@@ -26,7 +29,7 @@ static void print_help(FILE *f)
     int i;
     fputs("usage: eomsim NAME [options] > run.csv\n"
           "       eomsim --list | --help\n"
-          "Integrates model NAME with a fixed step from its default initial state, parameters and\n"
+          "Integrates model NAME from its default initial state, parameters and\n"
           "nominal inputs, and writes t, the states and the outputs as CSV to stdout.\n"
           "options:\n"
           "  --method M        integration method (default rk4), one of:\n",
@@ -34,7 +37,11 @@ static void print_help(FILE *f)
     for (i = 0; i < eom_methods_count; ++i)
         fprintf(f, "                      %-17s %s\n", eom_methods[i]->name,
                 eom_methods[i]->description);
-    fputs("  --h H             step size (default 0.01)\n"
+    fputs("  --h H             step size (default 0.01); for the adaptive methods (dopri5,\n"
+          "                    sdirk4, radau5) the output spacing, the steps being chosen\n"
+          "                    by the error control and the samples taken from dense output\n"
+          "  --rtol R          relative tolerance of adaptive methods (default 1e-6)\n"
+          "  --atol A          absolute tolerance of adaptive methods (default 1e-9)\n"
           "  --t0 T            start time (default 0)\n"
           "  --t-end T         end time (default 10)\n"
           "  --every N         write every N-th step (default 1); the end time is always written\n"
@@ -91,8 +98,8 @@ static int parse_long(const char *s, long *out)
 /* Options that take a value; the value is argv[i + 1]. */
 static int takes_value(const char *opt)
 {
-    static const char *const with_value[] = {"--method", "--h",   "--t0", "--t-end",
-                                             "--every",  "--set", "--x0", "--u"};
+    static const char *const with_value[] = {"--method", "--h",   "--t0", "--t-end", "--every",
+                                             "--set",    "--x0",  "--u",  "--rtol",  "--atol"};
     size_t i;
     for (i = 0; i < sizeof with_value / sizeof with_value[0]; ++i)
         if (strcmp(opt, with_value[i]) == 0)
@@ -106,6 +113,7 @@ int main(int argc, char **argv)
     const eom_method *method = &eom_method_rk4;
     const eom_model *model;
     eom_sim_span span = {0.0, 10.0, 0.01, 1};
+    double rtol = 1e-6, atol = 1e-9;
     eom_sim sim;
     eom_csv csv;
     int i, rc;
@@ -141,6 +149,12 @@ int main(int argc, char **argv)
             } else if (strcmp(a, "--t-end") == 0) {
                 if (!parse_double(v, &span.t_end))
                     return usage_error("--t-end needs a number, got", v);
+            } else if (strcmp(a, "--rtol") == 0) {
+                if (!parse_double(v, &rtol) || rtol <= 0.0)
+                    return usage_error("--rtol needs a positive number, got", v);
+            } else if (strcmp(a, "--atol") == 0) {
+                if (!parse_double(v, &atol) || atol <= 0.0)
+                    return usage_error("--atol needs a positive number, got", v);
             } else if (strcmp(a, "--every") == 0) {
                 if (!parse_long(v, &span.every) || span.every < 1)
                     return usage_error("--every needs a positive integer, got", v);
@@ -186,6 +200,8 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
 
+    sim.ode_opt.rtol = rtol;
+    sim.ode_opt.atol = atol;
     eom_csv_init(&csv, stdout);
     rc = eom_sim_run(&sim, &span, eom_csv_observer, &csv);
     if (rc == EOM_OK && fflush(stdout) != 0) {

@@ -18,12 +18,15 @@ target_include_directories(eom_runtime_test_support PUBLIC ${_ref_dir} ${_rt_dir
 target_compile_options(eom_runtime_test_support PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_runtime_test_support PUBLIC eom_runtime eom_generated)
 
-foreach(_t difftest_models fd_jacobians order stability errors sim)
+foreach(_t difftest_models fd_jacobians order stability errors sim adaptive stability_fn tableau_file)
   add_executable(runtime_${_t} ${_rt_dir}/test_${_t}.c)
   target_compile_options(runtime_${_t} PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(runtime_${_t} PRIVATE eom_runtime_test_support)
   add_test(NAME runtime_${_t} COMMAND runtime_${_t})
 endforeach()
+
+target_compile_definitions(runtime_tableau_file PRIVATE
+  EOM_TABLEAUS_TXT="${CMAKE_SOURCE_DIR}/runtime/tableaus.txt")
 
 # eomsim from the outside: exit status, CSV on stdout, one plain line on stderr on failure.
 if(TARGET eomsim)
@@ -42,7 +45,7 @@ if(TARGET eomsim)
   endfunction()
 
   eom_cli_test(list 0 ARGS --list STDOUT "(^|\n)oscillator .*\ntank ")
-  eom_cli_test(help 0 ARGS --help STDOUT "^usage: eomsim NAME.*symplectic-euler")
+  eom_cli_test(help 0 ARGS --help STDOUT "^usage: eomsim NAME.*symplectic-euler.*dopri5.*radau5.*--rtol")
   # One RK4 step from (1, 0) with h = 0.1: y = 1 - h^2/2 + h^4/24 = 0.99500416666..., v = -(h - h^3/6).
   eom_cli_test(csv 0 ARGS oscillator --h 0.1 --t-end 0.1
                STDOUT "^t,y,v,energy\n0,1,0,0\\.5\n0\\.1[0-9]*,0\\.9950041666666[0-9]*,-0\\.09983333333333[0-9]*,")
@@ -66,4 +69,24 @@ if(TARGET eomsim)
   eom_cli_test(unknown_input 2 ARGS oscillator --u w1=1 STDERR "no input 'w1'")
   eom_cli_test(method_model 2 ARGS tank --method symplectic-euler STDERR "second-order")
   eom_cli_test(integration_error 1 ARGS tank --x0 h=-1 STDERR "non-finite")
+  # Adaptive methods: samples at t0 + k h from dense output; cos 1 = 0.5403023058681398,
+  # -sin 2 = -0.9092974268256817 (9 digits at rtol 1e-11).
+  eom_cli_test(dopri5 0 ARGS oscillator --method dopri5 --rtol 1e-11 --atol 1e-13 --h 1 --t-end 2
+               STDOUT "^t,y,v,energy
+0,1,0,0\.5
+1,0\.54030230[5-6][0-9]*,-0\.84147098[0-9]*,[^
+]*
+2,-0\.416146836[0-9]*,-0\.909297426[0-9]*,")
+  eom_cli_test(radau5 0 ARGS oscillator --method radau5 --rtol 1e-10 --atol 1e-12 --h 0.5 --t-end 1
+               STDOUT "
+1,0\.5403023[0-9]*,-0\.8414709[0-9]*,")
+  eom_cli_test(sdirk4 0 ARGS oscillator --method sdirk4 --rtol 1e-9 --atol 1e-12 --h 1 --t-end 1
+               STDOUT "
+1,0\.5403023[0-9]*,-0\.8414709[0-9]*,")
+  # Implicit Euler at h = 1: one step from (1, 0) gives (1, -1) / 2.
+  eom_cli_test(implicit_euler 0 ARGS oscillator --method implicit-euler --h 1 --t-end 1
+               STDOUT "
+1,0\.5,-0\.5,")
+  eom_cli_test(bad_rtol 2 ARGS oscillator --method dopri5 --rtol 0 STDERR "--rtol needs a positive number")
+  eom_cli_test(adaptive_error 1 ARGS tank --method radau5 --x0 h=-1 STDERR "non-finite")
 endif()

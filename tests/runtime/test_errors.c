@@ -129,6 +129,16 @@ static void test_model_error_propagates(void)
         CHECK(eom_sim_create(&sim, model, m) == EOM_OK, "%s: %s", m->name, sim.message);
         rc = eom_sim_run(&sim, &span, count_calls, &calls);
         CHECK(rc == EOM_ERR_SINGULAR_MASS, "%s: run returned %d", m->name, rc);
+        if ((m->flags & EOM_METHOD_ADAPTIVE) != 0u) {
+            /* The adaptive driver stops inside a step: the last accepted state is exact. */
+            CHECK(sim.t <= 0.5 && sim.t > 0.0 && fabs(sim.x[0] - (model->nx == 1 ? 1.0 + sim.t
+                                                                                 : sim.t)) <= 1e-12,
+                  "%s: state %.17g at t = %g", m->name, sim.x[0], sim.t);
+            CHECK(strstr(sim.message, "mass matrix") != NULL && strstr(sim.message, m->name),
+                  "%s: message '%s'", m->name, sim.message);
+            eom_sim_destroy(&sim);
+            continue;
+        }
         /* The first failing step is the first one with a stage at t_k + c_max h >= 0.5: from
          * 0.4 for RK4 (c = 1), from 0.5 for the others (c_max = 0, 1/2, 2/3; symplectic 0). */
         {

@@ -1,0 +1,36 @@
+#include "dag_jacobians.h"
+
+namespace eomgen {
+
+std::vector<Assignment> dag_jacobian(Dag &dag, const std::vector<Scaled> &exprs, const std::vector<int> &vars,
+                                     const std::string &array)
+{
+    std::vector<Assignment> out;
+    for (size_t i = 0; i < exprs.size(); ++i)
+        for (size_t j = 0; j < vars.size(); ++j)
+            out.push_back({array + "[" + std::to_string(i * vars.size() + j) + "]", dag.derivative(exprs[i], vars[j])});
+    return out;
+}
+
+std::vector<Assignment> mass_matrix_state_bracket(Dag &dag, const std::vector<Scaled> &M, const std::vector<Scaled> &f,
+                                                  const std::vector<int> &a, const std::vector<int> &q,
+                                                  const std::vector<int> &qdot, const std::string &array)
+{
+    const size_t n = f.size();
+    std::vector<Scaled> residual;  // f - M a, with a held fixed
+    for (size_t i = 0; i < n; ++i) {
+        std::vector<Scaled> terms{f[i]};
+        for (size_t k = 0; k < n; ++k) terms.push_back(dag.product({-1, a[k]}, M[i * n + k]));
+        residual.push_back(dag.sum(terms));
+    }
+    std::vector<Assignment> out;
+    for (size_t i = 0; i < n; ++i) {
+        for (size_t j = 0; j < n; ++j)
+            out.push_back({array + "[" + std::to_string(i * 2 * n + j) + "]", dag.derivative(residual[i], q[j])});
+        for (size_t j = 0; j < n; ++j)  // M does not depend on the speeds
+            out.push_back({array + "[" + std::to_string(i * 2 * n + n + j) + "]", dag.derivative(f[i], qdot[j])});
+    }
+    return out;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,717 @@
+/* eom_implicit.c - see eom_implicit.h. */
+#include "eom_implicit.h"
+#include "eom_linalg.h"
+#include "eom_vec.h"
+
+#include <float.h>
+#include <math.h>
+
+#define UROUND DBL_EPSILON
+#define SZ(a) ((size_t)(a))
+
+/* Scaled RMS norm: sqrt(1/n sum (v_i / sc_i)^2). */
+static double rms(int n, const double *v, const double *sc)
+{
+    double acc = 0.0;
+    int i;
+    for (i = 0; i < n; ++i) {
+        double r = v[i] / sc[i];
+        acc += r * r;
+    }
+    return sqrt(acc / (double)n);
+}
+
+static int eval_rhs(eom_stepper *s, double t, const double *x, double *f)
+{
+    s->stats.rhs_calls++;
+    return s->sys.model->rhs(t, x, s->sys.u, s->sys.params, f);
+}
+
+/* Jacobian at the step start (t, x); f0 = f(t, x). */
+static int fresh_jacobian(eom_stepper *s, double t, const double *x, const double *f0, double *J,
+                          double *tmp)
+{
+    int rc = eom_stepper_jacobian(s, t, x, f0, J, tmp);
+    if (rc != EOM_OK)
+        return rc;
+    s->nw.jac_valid = 1;
+    s->nw.jac_current = 1;
+    s->nw.jac_stale = 0;
+    s->nw.lu_valid = 0;
+    return EOM_OK;
+}
+
+/* ================================ DIRK ======================================================= */
+
+/* Workspace: k (s n), g, z, arg, dz, fst, fprev, err, sc (8 n), J, LU (2 n^2), piv (n). */
+size_t eom_dirk_work_size(const eom_method *method, const eom_model *model)
+{
+    const eom_rk_tableau *tab = method->tableau;
+    size_t n = SZ(model->nx);
+    if (tab == NULL || !eom_rk_tableau_is_diagonal(tab))
+        return 0;
+    return (SZ(tab->stages) + 9u) * n + 2u * n * n;
+}
+
+typedef struct dirk_ws {
+    double *k, *g, *z, *arg, *dz, *fst, *fprev, *err, *sc, *J, *lu, *piv;
+} dirk_ws;
+
+static dirk_ws dirk_layout(const eom_stepper *s)
+{
+    const size_t n = SZ(s->sys.model->nx), st = SZ(s->method->tableau->stages);
+    double *w = s->work;
+    dirk_ws d;
+    d.k = w, w += st * n;
+    d.g = w, w += n;
+    d.z = w, w += n;
+    d.arg = w, w += n;
+    d.dz = w, w += n;
+    d.fst = w, w += n;
+    d.fprev = w, w += n;
+    d.err = w, w += n;
+    d.sc = w, w += n;
+    d.J = w, w += n * n;
+    d.lu = w, w += n * n;
+    d.piv = w;
+    return d;
+}
+
+/* The common nonzero diagonal entry, or 0 for an explicit tableau; -1 when they differ. */
+static double dirk_gamma(const eom_rk_tableau *tab)
+{
+    double gam = 0.0;
+    int i, s = tab->stages;
+    for (i = 0; i < s; ++i) {
+        double d = tab->a[i * s + i];
+        if (d != 0.0) {
+            if (gam != 0.0 && d != gam)
+                return -1.0;
+            gam = d;
+        }
+    }
+    return gam;
+}
+
+/* All stages and the new state (in d.arg on return: xnew). Returns EOM_OK, EOM_ERR_NEWTON (with
+ * the newton state updated) or the model's code. */
+static int dirk_stages(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                       int maxit, double kappa)
+{
+    const eom_rk_tableau *tab = s->method->tableau;
+    const eom_model *m = s->sys.model;
+    const int n = m->nx, st = tab->stages;
+    const double gam = dirk_gamma(tab);
+    dirk_ws d = dirk_layout(s);
+    int i, j, l, rc;
+    double theta_max = 0.0;
+
+    if (gam < 0.0)
+        return EOM_ERR_BAD_ARGUMENT;
+    if (s->f0_state == 0) {
+        rc = eval_rhs(s, t, x, d.fst);
+        if (rc != EOM_OK)
+            return rc;
+        s->f0_state = 1;
+    }
+    for (l = 0; l < n; ++l)
+        d.sc[l] = s->atol + s->rtol * fabs(x[l]);
+    if (gam > 0.0) {
+        if (!s->nw.jac_valid || s->nw.jac_stale) {
+            rc = fresh_jacobian(s, t, x, d.fst, d.J, d.arg); /* arg, dz: 2 n */
+            if (rc != EOM_OK)
+                return rc;
+        }
+        if (!s->nw.lu_valid || s->nw.h_lu != h) {
+            for (l = 0; l < n * n; ++l)
+                d.lu[l] = -h * gam * d.J[l];
+            for (l = 0; l < n; ++l)
+                d.lu[l * n + l] += 1.0;
+            s->stats.lu_count++;
+            s->nw.lu_valid = 0;
+            rc = eom_lu_factor(n, d.lu, d.piv);
+            if (rc != EOM_OK) {
+                s->stats.newton_failures++;
+                return EOM_ERR_NEWTON;
+            }
+            s->nw.lu_valid = 1;
+            s->nw.h_lu = h;
+        }
+    }
+    s->nw.newt = 0;
+    for (i = 0; i < st; ++i) {
+        const double aii = tab->a[i * st + i], ti = t + tab->c[i] * h;
+        double *ki = d.k + SZ(i) * SZ(n);
+        for (l = 0; l < n; ++l) {
+            double acc = 0.0;
+            for (j = 0; j < i; ++j)
+                acc += tab->a[i * st + j] * d.k[SZ(j) * SZ(n) + SZ(l)];
+            d.g[l] = h * acc;
+        }
+        if (aii == 0.0) {
+            if (i == 0) {
+                eom_vec_copy(n, d.fst, ki); /* f(t, x), known */
+                continue;
+            }
+            for (l = 0; l < n; ++l)
+                d.arg[l] = x[l] + d.g[l];
+            rc = eval_rhs(s, ti, d.arg, ki);
+            if (rc != EOM_OK)
+                return rc;
+            continue;
+        } else {
+            double norm_old = 0.0, eta = pow(fmax(s->nw.faccon, UROUND), 0.8);
+            int it, converged = 0;
+            /* Start from the explicit part plus h a_ii times the latest slope. */
+            const double *kprev = i > 0 ? d.k + SZ(i - 1) * SZ(n) : d.fst;
+            for (l = 0; l < n; ++l)
+                d.z[l] = d.g[l] + h * aii * kprev[l];
+            for (it = 0; it < maxit; ++it) {
+                double norm, theta;
+                for (l = 0; l < n; ++l)
+                    d.arg[l] = x[l] + d.z[l];
+                rc = eval_rhs(s, ti, d.arg, ki);
+                if (rc != EOM_OK)
+                    return rc;
+                for (l = 0; l < n; ++l)
+                    d.dz[l] = d.g[l] + h * aii * ki[l] - d.z[l];
+                eom_lu_solve(n, d.lu, d.piv, d.dz);
+                s->stats.newton_iters++;
+                s->nw.newt++;
+                for (l = 0; l < n; ++l)
+                    d.z[l] += d.dz[l];
+                norm = rms(n, d.dz, d.sc);
+                if (!isfinite(norm)) {
+                    if (!eom_vec_all_finite(n, ki))
+                        return EOM_ERR_NONFINITE; /* the rhs itself is not finite */
+                    break;
+                }
+                if (it > 0) {
+                    theta = norm_old > 0.0 ? norm / norm_old : 0.0;
+                    if (theta > theta_max)
+                        theta_max = theta;
+                    if (theta >= 0.99)
+                        break; /* diverging */
+                    eta = theta / (1.0 - theta);
+                    /* Predicted not to converge within the remaining iterations. */
+                    if (norm * pow(theta, (double)(maxit - 1 - it)) / (1.0 - theta) > kappa &&
+                        it + 1 < maxit && theta > 0.5)
+                        break;
+                }
+                if (eta * norm <= kappa || norm <= 4.0 * UROUND) {
+                    converged = 1;
+                    break;
+                }
+                norm_old = norm;
+            }
+            s->nw.faccon = eta;
+            if (!converged) {
+                s->stats.newton_failures++;
+                s->nw.theta = theta_max;
+                if (!s->nw.jac_current)
+                    s->nw.jac_stale = 1;
+                return EOM_ERR_NEWTON;
+            }
+            for (l = 0; l < n; ++l)
+                ki[l] = (d.z[l] - d.g[l]) / (h * aii);
+        }
+    }
+    s->nw.theta = theta_max;
+    for (l = 0; l < n; ++l) {
+        double acc = 0.0;
+        for (i = 0; i < st; ++i)
+            acc += tab->b[i] * d.k[SZ(i) * SZ(n) + SZ(l)];
+        xnew[l] = x[l] + h * acc;
+    }
+    if (!eom_vec_all_finite(n, xnew))
+        return EOM_ERR_NONFINITE;
+    return EOM_OK;
+}
+
+static void dirk_after_accept(eom_stepper *s, double theta_limit)
+{
+    const eom_rk_tableau *tab = s->method->tableau;
+    const int n = s->sys.model->nx;
+    dirk_ws d = dirk_layout(s);
+    /* Stiffly accurate: the last stage slope is f at the new point; keep the old one for the
+     * Hermite dense output. */
+    eom_vec_copy(n, d.fst, d.fprev);
+    eom_vec_copy(n, d.k + SZ(tab->stages - 1) * SZ(n), d.fst);
+    s->f0_state = 1;
+    s->nw.jac_current = 0;
+    if (s->nw.theta > theta_limit)
+        s->nw.jac_stale = 1;
+    s->stats.steps++;
+}
+
+int eom_dirk_step(eom_stepper *s, double t, double h, double *x, double *err)
+{
+    const int n = s->sys.model->nx;
+    dirk_ws d = dirk_layout(s);
+    int rc, attempt;
+    (void)err;
+    for (attempt = 0; attempt < 2; ++attempt) {
+        rc = dirk_stages(s, t, h, x, d.err, 10, 0.01);
+        if (rc != EOM_ERR_NEWTON || s->nw.jac_current)
+            break;
+        s->nw.jac_stale = 1; /* retry once with a Jacobian at this step's start */
+    }
+    if (rc != EOM_OK)
+        return rc;
+    dirk_after_accept(s, 0.3);
+    eom_vec_copy(n, d.err, x);
+    return EOM_OK;
+}
+
+int eom_dirk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                     double *err_norm, double *h_factor)
+{
+    const eom_rk_tableau *tab = s->method->tableau;
+    const int n = s->sys.model->nx, st = tab->stages;
+    const double safe = 0.9, expo = 1.0 / (double)(tab->order_hat + 1);
+    dirk_ws d = dirk_layout(s);
+    double err, fac, quot;
+    int i, l, rc;
+
+    rc = dirk_stages(s, t, h, x, xnew, 7, 0.03);
+    if (rc == EOM_ERR_NEWTON) {
+        *h_factor = 0.5;
+        s->nw.rejected = 1;
+        return rc;
+    }
+    if (rc != EOM_OK)
+        return rc;
+    /* Embedded estimate, filtered by (I - h gamma J)^-1 so that it stays bounded for stiff
+     * components. */
+    for (l = 0; l < n; ++l) {
+        double acc = 0.0;
+        for (i = 0; i < st; ++i)
+            acc += (tab->b[i] - tab->bhat[i]) * d.k[SZ(i) * SZ(n) + SZ(l)];
+        d.err[l] = h * acc;
+    }
+    eom_lu_solve(n, d.lu, d.piv, d.err);
+    for (l = 0; l < n; ++l)
+        d.sc[l] = s->atol + s->rtol * fmax(fabs(x[l]), fabs(xnew[l]));
+    err = fmax(rms(n, d.err, d.sc), 1e-10);
+    *err_norm = err;
+    s->nw.err_last = err;
+    fac = fmin(safe, safe * (double)(2 * 7 + 1) / (double)(s->nw.newt + 2 * 7));
+    quot = fmax(0.125, fmin(5.0, pow(err, expo) / fac));
+    if (err <= 1.0) {
+        if (s->nw.h_acc > 0.0) { /* Gustafsson's predictive controller */
+            double facgus = (s->nw.h_acc / h) * pow(err * err / s->nw.err_acc, expo) / safe;
+            quot = fmax(quot, fmax(0.125, fmin(5.0, facgus)));
+        }
+        *h_factor = 1.0 / quot;
+        if (s->nw.rejected && *h_factor > 1.0)
+            *h_factor = 1.0;
+        if (*h_factor >= 1.0 && *h_factor <= 1.2)
+            *h_factor = 1.0; /* keep h and the LU factors */
+    } else {
+        *h_factor = s->nw.h_acc > 0.0 ? 1.0 / quot : 0.1;
+        if (!s->nw.jac_current)
+            s->nw.jac_stale = 1;
+        s->nw.rejected = 1;
+    }
+    return EOM_OK;
+}
+
+void eom_dirk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
+{
+    (void)t;
+    (void)x;
+    (void)xnew;
+    s->nw.err_acc = fmax(1e-2, s->nw.err_last);
+    s->nw.h_acc = h;
+    s->nw.rejected = 0;
+    s->h_prev = h;
+    dirk_after_accept(s, 0.1);
+}
+
+/* Cubic Hermite interpolation between (x_old, f_old) and (x_new, f_new). */
+static void hermite(int n, double theta, double h, const double *x0, const double *f0,
+                    const double *x1, const double *f1, double *out)
+{
+    const double t2 = theta * theta, t3 = t2 * theta;
+    const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0, h10 = t3 - 2.0 * t2 + theta;
+    const double h01 = -2.0 * t3 + 3.0 * t2, h11 = t3 - t2;
+    int l;
+    for (l = 0; l < n; ++l)
+        out[l] = h00 * x0[l] + h01 * x1[l] + h * (h10 * f0[l] + h11 * f1[l]);
+}
+
+void eom_dirk_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                    const double *x_new, double *out)
+{
+    dirk_ws d = dirk_layout(s);
+    hermite(s->sys.model->nx, theta, h, x_old, d.fprev, x_new, d.fst, out);
+}
+
+/* ================================ Radau IIA 5 ================================================ */
+
+#define SQ6 2.4494897427831780982
+#define RC1 ((4.0 - SQ6) / 10.0)
+#define RC2 ((4.0 + SQ6) / 10.0)
+#define RC1M1 (RC1 - 1.0)
+#define RC2M1 (RC2 - 1.0)
+#define RC1MC2 (RC1 - RC2)
+#define RDD1 (-(13.0 + 7.0 * SQ6) / 3.0)
+#define RDD2 ((-13.0 + 7.0 * SQ6) / 3.0)
+#define RDD3 (-1.0 / 3.0)
+
+/* RADAU5's transformation (Hairer & Wanner, radau5.f); T32 = 1, T33 = 0. */
+static const double RT[9] = {9.1232394870892942792e-02, -0.14125529502095420843,
+                             -3.0029194105147424492e-02, 0.24171793270710701896,
+                             0.20412935229379993199,     0.38294211275726193779,
+                             0.96604818261509293619,     1.0,
+                             0.0};
+static const double RTI[9] = {4.3255798900631553510,     0.33919925181580986954,
+                              0.54177053993587487119,    -4.1787185915519047273,
+                              -0.32768282076106238708,   0.47662355450055045196,
+                              -0.50287263494578687595,   2.5719269498556054292,
+                              -0.59603920482822492497};
+
+static void radau_eigen(double *u1, double *alph, double *beta)
+{
+    const double c81 = cbrt(81.0), c9 = cbrt(9.0);
+    double g = (6.0 + c81 - c9) / 30.0, a = (12.0 - c81 + c9) / 60.0,
+           b = (c81 + c9) * sqrt(3.0) / 60.0, cno = a * a + b * b;
+    *u1 = 1.0 / g;
+    *alph = a / cno;
+    *beta = b / cno;
+}
+
+void eom_radau5_transform(double T[9], double TI[9], double *gamma, double *alpha, double *beta)
+{
+    int i;
+    for (i = 0; i < 9; ++i)
+        T[i] = RT[i], TI[i] = RTI[i];
+    radau_eigen(gamma, alpha, beta);
+}
+
+/* Workspace: z1..z3, f1..f3, cont1..cont3, y0, arg, e, f2e, scal (15 n), J, E1, E2r, E2i
+ * (4 n^2), piv1, piv2 (2 n). */
+size_t eom_radau5_work_size(const eom_method *method, const eom_model *model)
+{
+    size_t n = SZ(model->nx);
+    (void)method;
+    return 17u * n + 4u * n * n;
+}
+
+typedef struct radau_ws {
+    double *z1, *z2, *z3, *f1, *f2, *f3, *cont, *y0, *arg, *e, *f2e, *scal;
+    double *J, *E1, *E2r, *E2i, *piv1, *piv2;
+} radau_ws;
+
+static radau_ws radau_layout(const eom_stepper *s)
+{
+    const size_t n = SZ(s->sys.model->nx);
+    double *w = s->work;
+    radau_ws r;
+    r.z1 = w, w += n;
+    r.z2 = w, w += n;
+    r.z3 = w, w += n;
+    r.f1 = w, w += n;
+    r.f2 = w, w += n;
+    r.f3 = w, w += n;
+    r.cont = w, w += 3u * n;
+    r.y0 = w, w += n;
+    r.arg = w, w += n;
+    r.e = w, w += n;
+    r.f2e = w, w += n;
+    r.scal = w, w += n;
+    r.J = w, w += n * n;
+    r.E1 = w, w += n * n;
+    r.E2r = w, w += n * n;
+    r.E2i = w, w += n * n;
+    r.piv1 = w, w += n;
+    r.piv2 = w;
+    return r;
+}
+
+/* Newton for the stage increments Z; on success z1..z3 hold them. Tolerances: scal.
+ * Returns EOM_OK, EOM_ERR_NEWTON (*h_factor set) or the model's code. */
+static int radau_newton(eom_stepper *s, double t, double h, const double *x, int nit,
+                        double fnewt, double *h_factor)
+{
+    const int n = s->sys.model->nx;
+    radau_ws r = radau_layout(s);
+    double u1, alph, beta, fac1, alphn, betan, dynold = 0.0, thqold = 0.0, theta;
+    int l, rc, newt;
+
+    radau_eigen(&u1, &alph, &beta);
+    if (s->f0_state == 0) {
+        rc = eval_rhs(s, t, x, r.y0);
+        if (rc != EOM_OK)
+            return rc;
+        s->f0_state = 1;
+    }
+    if (!s->nw.jac_valid || s->nw.jac_stale) {
+        rc = fresh_jacobian(s, t, x, r.y0, r.J, r.e);
+        if (rc != EOM_OK)
+            return rc;
+    }
+    fac1 = u1 / h;
+    alphn = alph / h;
+    betan = beta / h;
+    if (!s->nw.lu_valid || s->nw.h_lu != h) {
+        for (l = 0; l < n * n; ++l) {
+            r.E1[l] = -r.J[l];
+            r.E2r[l] = -r.J[l];
+            r.E2i[l] = 0.0;
+        }
+        for (l = 0; l < n; ++l) {
+            r.E1[l * n + l] += fac1;
+            r.E2r[l * n + l] += alphn;
+            r.E2i[l * n + l] += betan;
+        }
+        s->stats.lu_count++;
+        s->nw.lu_valid = 0;
+        if (eom_lu_factor(n, r.E1, r.piv1) != EOM_OK ||
+            eom_lu_factor_complex(n, r.E2r, r.E2i, r.piv2) != EOM_OK) {
+            s->stats.newton_failures++;
+            *h_factor = 0.5;
+            return EOM_ERR_NEWTON;
+        }
+        s->nw.lu_valid = 1;
+        s->nw.h_lu = h;
+    }
+    /* Starting values: the previous step's collocation polynomial, extrapolated. */
+    if (s->have_prev) {
+        const double c3q = h / s->h_prev, c1q = RC1 * c3q, c2q = RC2 * c3q;
+        for (l = 0; l < n; ++l) {
+            const double ak1 = r.cont[l], ak2 = r.cont[n + l], ak3 = r.cont[2 * n + l];
+            const double z1 = c1q * (ak1 + (c1q - RC2M1) * (ak2 + (c1q - RC1M1) * ak3));
+            const double z2 = c2q * (ak1 + (c2q - RC2M1) * (ak2 + (c2q - RC1M1) * ak3));
+            const double z3 = c3q * (ak1 + (c3q - RC2M1) * (ak2 + (c3q - RC1M1) * ak3));
+            r.z1[l] = z1, r.z2[l] = z2, r.z3[l] = z3;
+            r.f1[l] = RTI[0] * z1 + RTI[1] * z2 + RTI[2] * z3;
+            r.f2[l] = RTI[3] * z1 + RTI[4] * z2 + RTI[5] * z3;
+            r.f3[l] = RTI[6] * z1 + RTI[7] * z2 + RTI[8] * z3;
+        }
+    } else {
+        for (l = 0; l < n; ++l)
+            r.z1[l] = r.z2[l] = r.z3[l] = r.f1[l] = r.f2[l] = r.f3[l] = 0.0;
+    }
+    s->nw.faccon = pow(fmax(s->nw.faccon, UROUND), 0.8);
+    theta = s->nw.theta;
+    for (newt = 0;;) {
+        double dyno = 0.0;
+        if (newt >= nit) {
+            *h_factor = 0.5;
+            break;
+        }
+        for (l = 0; l < n; ++l)
+            r.arg[l] = x[l] + r.z1[l];
+        if ((rc = eval_rhs(s, t + RC1 * h, r.arg, r.z1)) != EOM_OK)
+            return rc;
+        for (l = 0; l < n; ++l)
+            r.arg[l] = x[l] + r.z2[l];
+        if ((rc = eval_rhs(s, t + RC2 * h, r.arg, r.z2)) != EOM_OK)
+            return rc;
+        for (l = 0; l < n; ++l)
+            r.arg[l] = x[l] + r.z3[l];
+        if ((rc = eval_rhs(s, t + h, r.arg, r.z3)) != EOM_OK)
+            return rc;
+        for (l = 0; l < n; ++l) {
+            const double a1 = r.z1[l], a2 = r.z2[l], a3 = r.z3[l];
+            const double s2 = -r.f2[l], s3 = -r.f3[l];
+            r.z1[l] = RTI[0] * a1 + RTI[1] * a2 + RTI[2] * a3 - r.f1[l] * fac1;
+            r.z2[l] = RTI[3] * a1 + RTI[4] * a2 + RTI[5] * a3 + s2 * alphn - s3 * betan;
+            r.z3[l] = RTI[6] * a1 + RTI[7] * a2 + RTI[8] * a3 + s3 * alphn + s2 * betan;
+        }
+        eom_lu_solve(n, r.E1, r.piv1, r.z1);
+        eom_lu_solve_complex(n, r.E2r, r.E2i, r.piv2, r.z2, r.z3);
+        ++newt;
+        s->stats.newton_iters++;
+        for (l = 0; l < n; ++l) {
+            const double a = r.z1[l] / r.scal[l], b = r.z2[l] / r.scal[l],
+                         c = r.z3[l] / r.scal[l];
+            dyno += a * a + b * b + c * c;
+        }
+        dyno = sqrt(dyno / (double)(3 * n));
+        if (!isfinite(dyno) && !eom_vec_all_finite(n, r.f1))
+            return EOM_ERR_NONFINITE;
+        if (!isfinite(dyno)) {
+            *h_factor = 0.5;
+            break;
+        }
+        if (newt > 1 && newt < nit) {
+            const double thq = dyno / dynold;
+            theta = newt == 2 ? thq : sqrt(thq * thqold);
+            thqold = thq;
+            if (theta < 0.99) {
+                double dyth;
+                s->nw.faccon = theta / (1.0 - theta);
+                dyth = s->nw.faccon * dyno * pow(theta, (double)(nit - 1 - newt)) / fnewt;
+                if (dyth >= 1.0) {
+                    const double qnewt = fmax(1e-4, fmin(20.0, dyth));
+                    *h_factor = 0.8 * pow(qnewt, -1.0 / (4.0 + (double)(nit - 1 - newt)));
+                    break;
+                }
+            } else {
+                *h_factor = 0.5;
+                break;
+            }
+        }
+        dynold = fmax(dyno, UROUND);
+        for (l = 0; l < n; ++l) {
+            r.f1[l] += r.z1[l];
+            r.f2[l] += r.z2[l];
+            r.f3[l] += r.z3[l];
+            r.z1[l] = RT[0] * r.f1[l] + RT[1] * r.f2[l] + RT[2] * r.f3[l];
+            r.z2[l] = RT[3] * r.f1[l] + RT[4] * r.f2[l] + RT[5] * r.f3[l];
+            r.z3[l] = RT[6] * r.f1[l] + r.f2[l];
+        }
+        if (s->nw.faccon * dyno <= fnewt) {
+            s->nw.theta = theta;
+            s->nw.newt = newt;
+            return EOM_OK;
+        }
+    }
+    s->nw.theta = theta;
+    s->nw.newt = newt;
+    s->stats.newton_failures++;
+    if (!s->nw.jac_current)
+        s->nw.jac_stale = 1;
+    return EOM_ERR_NEWTON;
+}
+
+int eom_radau5_step(eom_stepper *s, double t, double h, double *x, double *err)
+{
+    const int n = s->sys.model->nx;
+    radau_ws r = radau_layout(s);
+    double hf;
+    int rc, attempt, l;
+    (void)err;
+    for (l = 0; l < n; ++l)
+        r.scal[l] = s->atol + s->rtol * fabs(x[l]);
+    for (attempt = 0; attempt < 2; ++attempt) {
+        rc = radau_newton(s, t, h, x, 12, 0.01, &hf);
+        if (rc != EOM_ERR_NEWTON || s->nw.jac_current)
+            break;
+        s->nw.jac_stale = 1;
+    }
+    if (rc != EOM_OK)
+        return rc;
+    for (l = 0; l < n; ++l)
+        r.e[l] = x[l] + r.z3[l];
+    if (!eom_vec_all_finite(n, r.e))
+        return EOM_ERR_NONFINITE;
+    eom_radau5_accept(s, t, h, x, r.e);
+    s->nw.rejected = 0;
+    eom_vec_copy(n, r.e, x);
+    if (s->nw.theta > 0.1)
+        s->nw.jac_stale = 1;
+    return EOM_OK;
+}
+
+int eom_radau5_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                       double *err_norm, double *h_factor)
+{
+    const int n = s->sys.model->nx, nit = 7;
+    const double safe = 0.9, thet = 0.001;
+    radau_ws r = radau_layout(s);
+    /* RADAU5 reads the tolerances as rtol' = 0.1 rtol^(2/3), atol' = rtol' atol / rtol, which
+     * makes the global error of the order of the requested rtol. */
+    const double rtol = 0.1 * pow(s->rtol, 2.0 / 3.0), atol = rtol * s->atol / s->rtol;
+    const double fnewt = fmax(10.0 * UROUND / rtol, fmin(0.03, sqrt(rtol)));
+    double err, fac, quot, u1, alph, beta;
+    int l, rc;
+
+    for (l = 0; l < n; ++l)
+        r.scal[l] = atol + rtol * fabs(x[l]);
+    rc = radau_newton(s, t, h, x, nit, fnewt, h_factor);
+    if (rc == EOM_ERR_NEWTON) {
+        s->nw.rejected = 1;
+        return rc;
+    }
+    if (rc != EOM_OK)
+        return rc;
+    /* Error estimate (ESTRAD): (fac1 I - J)^-1 (f0 + (e1 z1 + e2 z2 + e3 z3) / h). */
+    radau_eigen(&u1, &alph, &beta);
+    for (l = 0; l < n; ++l) {
+        r.f2e[l] = (RDD1 * r.z1[l] + RDD2 * r.z2[l] + RDD3 * r.z3[l]) / h;
+        r.e[l] = r.f2e[l] + r.y0[l];
+    }
+    eom_lu_solve(n, r.E1, r.piv1, r.e);
+    err = fmax(rms(n, r.e, r.scal), 1e-10);
+    if (err >= 1.0 && (!s->have_prev || s->nw.rejected)) {
+        /* One more evaluation removes the estimate's growth for very stiff components. */
+        for (l = 0; l < n; ++l)
+            r.arg[l] = x[l] + r.e[l];
+        if ((rc = eval_rhs(s, t, r.arg, r.e)) != EOM_OK)
+            return rc;
+        for (l = 0; l < n; ++l)
+            r.e[l] += r.f2e[l];
+        eom_lu_solve(n, r.E1, r.piv1, r.e);
+        err = fmax(rms(n, r.e, r.scal), 1e-10);
+    }
+    *err_norm = err;
+    s->nw.err_last = err;
+    for (l = 0; l < n; ++l)
+        xnew[l] = x[l] + r.z3[l];
+    if (!eom_vec_all_finite(n, xnew))
+        return EOM_ERR_NONFINITE;
+    fac = fmin(safe, safe * (double)(1 + 2 * nit) / (double)(s->nw.newt + 2 * nit));
+    quot = fmax(0.125, fmin(5.0, pow(err, 0.25) / fac));
+    if (err < 1.0) {
+        if (s->nw.h_acc > 0.0) {
+            double facgus = (s->nw.h_acc / h) * pow(err * err / s->nw.err_acc, 0.25) / safe;
+            quot = fmax(quot, fmax(0.125, fmin(5.0, facgus)));
+        }
+        *h_factor = 1.0 / quot;
+        if (s->nw.rejected && *h_factor > 1.0)
+            *h_factor = 1.0;
+        if (s->nw.theta <= thet && *h_factor >= 1.0 && *h_factor <= 1.2)
+            *h_factor = 1.0; /* keep h: the LU factors stay valid */
+    } else {
+        *h_factor = s->have_prev ? 1.0 / quot : 0.1;
+        s->nw.rejected = 1;
+        if (!s->nw.jac_current)
+            s->nw.jac_stale = 1;
+    }
+    return EOM_OK;
+}
+
+void eom_radau5_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
+{
+    const int n = s->sys.model->nx;
+    radau_ws r = radau_layout(s);
+    int l;
+    (void)t;
+    (void)x;
+    (void)xnew;
+    for (l = 0; l < n; ++l) {
+        const double z1 = r.z1[l], z2 = r.z2[l], z3 = r.z3[l];
+        const double c1 = (z2 - z3) / RC2M1, ak = (z1 - z2) / RC1MC2;
+        const double acont3 = (ak - z1 / RC1) / RC2, c2 = (ak - c1) / RC1M1;
+        r.cont[l] = c1;
+        r.cont[n + l] = c2;
+        r.cont[2 * n + l] = c2 - acont3;
+    }
+    s->have_prev = 1;
+    s->h_prev = h;
+    s->f0_state = 0; /* f at the new point: evaluated at the next step's start */
+    s->nw.err_acc = fmax(1e-2, s->nw.err_last);
+    s->nw.h_acc = h;
+    s->nw.rejected = 0;
+    s->nw.jac_current = 0;
+    if (s->nw.theta > 0.001)
+        s->nw.jac_stale = 1;
+    s->stats.steps++;
+}
+
+void eom_radau5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                      const double *x_new, double *out)
+{
+    const int n = s->sys.model->nx;
+    radau_ws r = radau_layout(s);
+    const double sv = theta - 1.0; /* (t - t_new) / h */
+    int l;
+    (void)h;
+    (void)x_old;
+    for (l = 0; l < n; ++l)
+        out[l] = x_new[l] + sv * (r.cont[l] + (sv - RC2M1) * (r.cont[n + l] +
+                                                             (sv - RC1M1) * r.cont[2 * n + l]));
+}

@@ -1,0 +1,481 @@
+/* eom_ode.c - see eom_ode.h. */
+#include "eom_ode.h"
+#include "eom_errors.h"
+#include "eom_vec.h"
+
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+static int is_adaptive(const eom_method *m)
+{
+    return (m->flags & EOM_METHOD_ADAPTIVE) != 0u && m->attempt != NULL && m->accept != NULL;
+}
+
+size_t eom_ode_work_size(const eom_method *method, const eom_model *model)
+{
+    size_t w = eom_stepper_work_size(method, model);
+    if (w == 0)
+        return 0;
+    return w + 6u * (size_t)model->nx;
+}
+
+int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
+                 const eom_ode_options *opt, double *work, size_t work_len)
+{
+    size_t need, sw;
+    int rc, nx;
+    if (o == NULL)
+        return EOM_ERR_BAD_ARGUMENT;
+    memset(o, 0, sizeof *o);
+    if (method == NULL || sys == NULL || sys->model == NULL)
+        return EOM_ERR_BAD_ARGUMENT;
+    need = eom_ode_work_size(method, sys->model);
+    if (need == 0)
+        return EOM_ERR_BAD_ARGUMENT;
+    if (work == NULL || work_len < need)
+        return EOM_ERR_NO_MEMORY;
+    sw = eom_stepper_work_size(method, sys->model);
+    rc = eom_stepper_init(&o->st, method, sys, work, sw);
+    if (rc != EOM_OK)
+        return rc;
+    o->opt.rtol = 1e-6;
+    o->opt.atol = 1e-9;
+    o->opt.max_steps = 100000ul;
+    if (opt != NULL) {
+        o->opt = *opt;
+        if (o->opt.max_steps == 0)
+            o->opt.max_steps = 100000ul;
+    }
+    if (is_adaptive(method)) {
+        if (!(o->opt.rtol > 0.0) || !(o->opt.atol > 0.0) || !isfinite(o->opt.rtol) ||
+            !isfinite(o->opt.atol))
+            return EOM_ERR_BAD_ARGUMENT;
+        o->st.rtol = o->opt.rtol;
+        o->st.atol = o->opt.atol;
+    } else if (!(o->opt.h0 > 0.0) || !isfinite(o->opt.h0)) {
+        return EOM_ERR_BAD_ARGUMENT;
+    }
+    if (!(o->opt.h_min >= 0.0) || !(o->opt.h_max >= 0.0) || !(o->opt.h0 >= 0.0))
+        return EOM_ERR_BAD_ARGUMENT;
+    nx = sys->model->nx;
+    o->x = work + sw;
+    o->x_old = o->x + nx;
+    o->xnew = o->x_old + nx;
+    o->f_old = o->xnew + nx;
+    o->f_new = o->f_old + nx;
+    o->tmp = o->f_new + nx;
+    o->event_index = -1;
+    return EOM_OK;
+}
+
+int eom_ode_reset(eom_ode *o, double t0, const double *x0, double t_stop)
+{
+    if (o == NULL || o->st.method == NULL || x0 == NULL || !isfinite(t0) || !isfinite(t_stop) ||
+        t_stop < t0)
+        return EOM_ERR_BAD_ARGUMENT;
+    eom_vec_copy(o->st.sys.model->nx, x0, o->x);
+    o->t = t0;
+    o->t_old = t0;
+    o->t_stop = t_stop;
+    o->h = 0.0;
+    o->h_last = 0.0;
+    o->dense_valid = 0;
+    o->started = 0;
+    o->need_f = 1;
+    o->consecutive_failures = 0;
+    o->attempts = 0;
+    o->events = NULL;
+    o->nevents = 0;
+    o->event_pending = 0;
+    o->event_index = -1;
+    o->event_count = 0;
+    o->stopped = 0;
+    o->message[0] = '\0';
+    memset(&o->st.stats, 0, sizeof o->st.stats);
+    eom_stepper_reset(&o->st);
+    return EOM_OK;
+}
+
+static int eval_events(eom_ode *o, double t, const double *x, double *g)
+{
+    int i, rc;
+    for (i = 0; i < o->nevents; ++i) {
+        rc = o->events[i].g(o->events[i].ctx, t, x, &g[i]);
+        if (rc != EOM_OK)
+            return rc;
+        if (!isfinite(g[i]))
+            return EOM_ERR_NONFINITE;
+    }
+    return EOM_OK;
+}
+
+int eom_ode_set_events(eom_ode *o, const eom_event *events, int n)
+{
+    int i, rc;
+    if (o == NULL || n < 0 || n > EOM_ODE_MAX_EVENTS || (n > 0 && events == NULL))
+        return EOM_ERR_BAD_ARGUMENT;
+    for (i = 0; i < n; ++i)
+        if (events[i].g == NULL)
+            return EOM_ERR_BAD_ARGUMENT;
+    o->events = events;
+    o->nevents = n;
+    rc = eval_events(o, o->t, o->x, o->g_old);
+    if (rc != EOM_OK)
+        eom_format_message(o->message, sizeof o->message,
+                           "event function failed at t = %.17g: %s", o->t, eom_strerror(rc));
+    return rc;
+}
+
+/* Scaled RMS norm with weights atol + rtol |x|. */
+static double wrms(const eom_ode *o, const double *v, const double *x)
+{
+    const int n = o->st.sys.model->nx;
+    double acc = 0.0;
+    int i;
+    for (i = 0; i < n; ++i) {
+        double r = v[i] / (o->st.atol + o->st.rtol * fabs(x[i]));
+        acc += r * r;
+    }
+    return sqrt(acc / (double)n);
+}
+
+static int rhs(eom_ode *o, double t, const double *x, double *f)
+{
+    o->st.stats.rhs_calls++;
+    return o->st.sys.model->rhs(t, x, o->st.sys.u, o->st.sys.params, f);
+}
+
+/* Hairer's starting step (HINIT): two rhs calls. */
+static int initial_step(eom_ode *o, double hmax, double *h_out)
+{
+    const int n = o->st.sys.model->nx, iord = o->st.method->order;
+    double dnf, dny, h, der2, der12, h1;
+    int i, rc;
+    rc = rhs(o, o->t, o->x, o->f_old);
+    if (rc != EOM_OK)
+        return rc;
+    dnf = wrms(o, o->f_old, o->x);
+    dny = wrms(o, o->x, o->x);
+    h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : 0.01 * dny / dnf;
+    h = fmin(h, hmax);
+    for (i = 0; i < n; ++i)
+        o->xnew[i] = o->x[i] + h * o->f_old[i];
+    rc = rhs(o, o->t + h, o->xnew, o->f_new);
+    if (rc != EOM_OK)
+        return rc;
+    for (i = 0; i < n; ++i)
+        o->tmp[i] = o->f_new[i] - o->f_old[i];
+    der2 = wrms(o, o->tmp, o->x) / h;
+    der12 = fmax(der2, sqrt(dnf));
+    h1 = der12 <= 1e-15 ? fmax(1e-6, h * 1e-3) : pow(0.01 / der12, 1.0 / (double)iord);
+    *h_out = fmin(fmin(100.0 * h, h1), hmax);
+    return EOM_OK;
+}
+
+static void fail(eom_ode *o, int rc, const char *what)
+{
+    eom_format_message(o->message, sizeof o->message, "%s on %s at t = %.17g (h = %.3g): %s",
+                       o->st.method->name, o->st.sys.model->name, o->t, o->h,
+                       what != NULL ? what : eom_strerror(rc));
+}
+
+/* Locate the earliest event in the last step; returns its index or -1, the time in *te. */
+static int locate_events(eom_ode *o, const double *g_new, double *te, int *rc_out)
+{
+    int i, best = -1, it, rc;
+    double tbest = o->t;
+    *rc_out = EOM_OK;
+    for (i = 0; i < o->nevents; ++i) {
+        const eom_event *ev = &o->events[i];
+        double ga = o->g_old[i], gb = g_new[i], ta = o->t_old, tb = o->t, g;
+        int side = 0;
+        int rising = ga < 0.0 && gb >= 0.0, falling = ga > 0.0 && gb <= 0.0;
+        if (!((rising && ev->direction >= 0) || (falling && ev->direction <= 0)))
+            continue;
+        /* Illinois variant of regula falsi on g(dense(t)). */
+        for (it = 0; it < 200 && tb - ta > 4.0 * DBL_EPSILON * fmax(fabs(ta), fabs(tb)); ++it) {
+            double tm = tb - gb * (tb - ta) / (gb - ga);
+            if (!(tm > ta && tm < tb))
+                tm = 0.5 * (ta + tb);
+            rc = eom_ode_dense(o, tm, o->tmp);
+            if (rc == EOM_OK)
+                rc = ev->g(ev->ctx, tm, o->tmp, &g);
+            if (rc == EOM_OK && !isfinite(g))
+                rc = EOM_ERR_NONFINITE;
+            if (rc != EOM_OK) {
+                *rc_out = rc;
+                return -1;
+            }
+            if ((g < 0.0) == (gb < 0.0) && g != 0.0) {
+                tb = tm, gb = g;
+                if (side == 1)
+                    ga *= 0.5;
+                side = 1;
+            } else if (g == 0.0) {
+                ta = tb = tm;
+                break;
+            } else {
+                ta = tm, ga = g;
+                if (side == -1)
+                    gb *= 0.5;
+                side = -1;
+            }
+        }
+        /* tb: the first point at or past the crossing. */
+        if (best < 0 || tb < tbest)
+            best = i, tbest = tb;
+    }
+    *te = tbest;
+    return best;
+}
+
+int eom_ode_step(eom_ode *o)
+{
+    const eom_method *m;
+    const int nx = o != NULL && o->st.sys.model != NULL ? o->st.sys.model->nx : 0;
+    double h, err = 0.0, fac = 1.0;
+    int rc, adaptive;
+    if (o == NULL || o->st.method == NULL)
+        return EOM_ERR_BAD_ARGUMENT;
+    m = o->st.method;
+    adaptive = is_adaptive(m);
+    if (o->stopped || o->event_pending || o->t >= o->t_stop)
+        return EOM_ERR_BAD_ARGUMENT;
+    o->message[0] = '\0';
+    if (!o->started) {
+        double hmax = o->opt.h_max > 0.0 ? o->opt.h_max : o->t_stop - o->t;
+        if (adaptive) {
+            if (o->opt.h0 > 0.0)
+                o->h = o->opt.h0;
+            else if ((rc = initial_step(o, hmax, &o->h)) != EOM_OK) {
+                fail(o, rc, NULL);
+                return rc;
+            }
+        } else {
+            o->h = o->opt.h0;
+        }
+        o->started = 1;
+    }
+    if (!adaptive && m->dense == NULL && o->need_f) {
+        rc = rhs(o, o->t, o->x, o->f_new);
+        if (rc != EOM_OK) {
+            fail(o, rc, NULL);
+            return rc;
+        }
+        o->need_f = 0;
+    }
+    for (;;) {
+        const double left = o->t_stop - o->t;
+        const double hmin =
+            fmax(o->opt.h_min, fmax(16.0 * DBL_EPSILON * fabs(o->t), 1e-300));
+        int last = 0;
+        if (o->attempts >= o->opt.max_steps) {
+            fail(o, EOM_ERR_MAX_STEPS, "step budget exhausted");
+            return EOM_ERR_MAX_STEPS;
+        }
+        h = o->h;
+        if (o->opt.h_max > 0.0 && h > o->opt.h_max)
+            h = o->opt.h_max;
+        if (h >= left || (adaptive && h * 1.01 >= left) ||
+            (!adaptive && left - h <= 1e-9 * h)) {
+            h = left;
+            last = 1;
+        }
+        if (h < hmin && !last) {
+            o->h = h;
+            fail(o, EOM_ERR_STEP_UNDERFLOW, "step size fell below the minimum");
+            return EOM_ERR_STEP_UNDERFLOW;
+        }
+        o->attempts++;
+        if (adaptive) {
+            rc = m->attempt(&o->st, o->t, h, o->x, o->xnew, &err, &fac);
+        } else {
+            eom_vec_copy(nx, o->x, o->xnew);
+            rc = m->step(&o->st, o->t, h, o->xnew, NULL);
+            err = 0.0;
+            fac = 1.0;
+        }
+        if (rc == EOM_ERR_NEWTON || rc == EOM_ERR_NONFINITE) {
+            o->st.stats.rejected++;
+            if (++o->consecutive_failures >= 20 || !adaptive) {
+                o->h = h;
+                fail(o, rc,
+                     rc == EOM_ERR_NEWTON ? "Newton iteration did not converge"
+                                          : "non-finite state");
+                return rc;
+            }
+            o->h = h * (rc == EOM_ERR_NEWTON ? fac : 0.25);
+            o->st.f0_state = o->st.f0_state == 2 ? 0 : o->st.f0_state;
+            continue;
+        }
+        if (rc != EOM_OK) {
+            o->h = h;
+            fail(o, rc, NULL);
+            return rc;
+        }
+        if (adaptive && !(err <= 1.0)) {
+            o->st.stats.rejected++;
+            o->h = h * fac;
+            continue;
+        }
+        /* Accepted. */
+        o->consecutive_failures = 0;
+        if (adaptive)
+            m->accept(&o->st, o->t, h, o->x, o->xnew);
+        eom_vec_copy(nx, o->x, o->x_old);
+        eom_vec_copy(nx, o->xnew, o->x);
+        o->t_old = o->t;
+        o->t = last ? o->t_stop : o->t + h;
+        o->h_last = h;
+        o->dense_valid = 1;
+        if (!adaptive && m->dense == NULL) {
+            eom_vec_copy(nx, o->f_new, o->f_old);
+            rc = rhs(o, o->t, o->x, o->f_new);
+            if (rc != EOM_OK) {
+                fail(o, rc, NULL);
+                return rc;
+            }
+        }
+        if (adaptive && !last)
+            o->h = h * fac;
+        else if (adaptive)
+            o->h = fmax(o->h, h); /* the next run (if any) starts from a sensible size */
+        break;
+    }
+    if (o->nevents > 0) {
+        double g_new[EOM_ODE_MAX_EVENTS], te;
+        int k;
+        rc = eval_events(o, o->t, o->x, g_new);
+        if (rc == EOM_OK) {
+            k = locate_events(o, g_new, &te, &rc);
+            if (rc == EOM_OK && k >= 0) {
+                rc = eom_ode_dense(o, te, o->tmp);
+                if (rc == EOM_OK) {
+                    /* The step now ends at the event; dense output keeps the full polynomial. */
+                    eom_vec_copy(nx, o->tmp, o->x);
+                    o->t = te;
+                    o->event_pending = 1;
+                    o->event_index = k;
+                    o->event_t = te;
+                    o->event_count++;
+                    rc = eval_events(o, o->t, o->x, g_new);
+                    g_new[k] = 0.0; /* on the surface: no event until it is left */
+                    /* The step's end slopes and history belong to the uncut step. */
+                    o->st.f0_state = 0;
+                    o->st.have_prev = 0;
+                    o->need_f = 1;
+                }
+            }
+        }
+        if (rc != EOM_OK) {
+            fail(o, rc, "event function failed");
+            return rc;
+        }
+        memcpy(o->g_old, g_new, sizeof(double) * (size_t)o->nevents);
+    }
+    return EOM_OK;
+}
+
+int eom_ode_dense(const eom_ode *o, double t, double *out)
+{
+    const eom_method *m;
+    int nx;
+    double theta, tend;
+    if (o == NULL || out == NULL || o->st.method == NULL)
+        return EOM_ERR_BAD_ARGUMENT;
+    m = o->st.method;
+    nx = o->st.sys.model->nx;
+    if (t == o->t) {
+        eom_vec_copy(nx, o->x, out);
+        return EOM_OK;
+    }
+    tend = o->t_old + o->h_last;
+    if (!o->dense_valid || !(t >= o->t_old && t <= tend))
+        return EOM_ERR_BAD_ARGUMENT;
+    /* After an event the step was cut at o->t: the polynomial (x_old .. xnew) still spans the
+     * whole step. */
+    theta = (t - o->t_old) / o->h_last;
+    if (m->dense != NULL) {
+        m->dense(&o->st, theta, o->h_last, o->x_old, o->xnew, out);
+    } else {
+        /* Cubic Hermite on the end points and slopes. */
+        const double t2 = theta * theta, t3 = t2 * theta, h = o->h_last;
+        const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0, h10 = t3 - 2.0 * t2 + theta;
+        const double h01 = -2.0 * t3 + 3.0 * t2, h11 = t3 - t2;
+        int i;
+        for (i = 0; i < nx; ++i)
+            out[i] = h00 * o->x_old[i] + h01 * o->xnew[i] +
+                     h * (h10 * o->f_old[i] + h11 * o->f_new[i]);
+    }
+    return EOM_OK;
+}
+
+/* Run the pending event's action; restart when it changed the state. */
+static int handle_event(eom_ode *o)
+{
+    const eom_event *ev = &o->events[o->event_index];
+    const int nx = o->st.sys.model->nx;
+    int rc = 0, changed = 0, i;
+    o->event_pending = 0;
+    if (ev->action != NULL) {
+        eom_vec_copy(nx, o->x, o->tmp);
+        rc = ev->action(ev->ctx, o->t, o->x);
+        if (rc != 0 && rc != 1) {
+            fail(o, rc, "event action failed");
+            return rc;
+        }
+        for (i = 0; i < nx; ++i)
+            if (o->x[i] != o->tmp[i])
+                changed = 1;
+        if (!eom_vec_all_finite(nx, o->x)) {
+            fail(o, EOM_ERR_NONFINITE, "event action made the state non-finite");
+            return EOM_ERR_NONFINITE;
+        }
+    }
+    if (rc == 1 || ev->terminal) {
+        o->stopped = 1;
+        return EOM_OK;
+    }
+    if (changed) {
+        /* A new initial value problem from (t, x): forget slopes, Jacobian, history, and let
+         * the adaptive methods choose a new first step. */
+        eom_stepper_reset(&o->st);
+        o->started = 0;
+        o->need_f = 1;
+        rc = eval_events(o, o->t, o->x, o->g_old);
+        if (rc != EOM_OK) {
+            fail(o, rc, "event function failed");
+            return rc;
+        }
+        o->g_old[o->event_index] = 0.0; /* on the surface: no event until it is left */
+    }
+    return EOM_OK;
+}
+
+int eom_ode_advance(eom_ode *o, double t_out, double *x_out)
+{
+    int rc;
+    if (o == NULL || x_out == NULL || !isfinite(t_out) || t_out > o->t_stop)
+        return EOM_ERR_BAD_ARGUMENT;
+    for (;;) {
+        if (o->stopped) {
+            eom_vec_copy(o->st.sys.model->nx, o->x, x_out);
+            return EOM_OK;
+        }
+        if (t_out <= o->t) {
+            if (t_out < o->t && !(o->dense_valid && t_out >= o->t_old))
+                return EOM_ERR_BAD_ARGUMENT;
+            return eom_ode_dense(o, t_out, x_out);
+        }
+        if (o->event_pending) {
+            rc = handle_event(o);
+            if (rc != EOM_OK)
+                return rc;
+            continue;
+        }
+        rc = eom_ode_step(o);
+        if (rc != EOM_OK)
+            return rc;
+    }
+}

@@ -1,0 +1,104 @@
+/* eom_ode.h - the adaptive driver ("evolve" layer): step-size control, dense output, events.
+ *
+ * Binds any method to a system like eom_stepper, but owns time and the step size:
+ *   - adaptive methods (EOM_METHOD_ADAPTIVE: dopri5, sdirk4, radau5) take steps whose local error
+ *     estimate is within rtol, atol (scaled RMS norm <= 1), each method with its own controller
+ *     (PI for dopri5, predictive Gustafsson for the implicit ones);
+ *   - every other method takes fixed steps of options.h0 (the last one shortened to land on the
+ *     stop time); dense output is then cubic Hermite (one extra rhs call per step for explicit
+ *     methods) unless the method has its own;
+ *   - eom_ode_advance(t_out) steps past t_out and interpolates, so output times cost no steps;
+ *   - events: sign changes of user functions g(t, x), located on the dense output to within a few
+ *     ulps of t, with an optional action that may change the state (then the integrator
+ *     restarts) and stop or continue.
+ * Everything lives in one caller-provided block (eom_ode_work_size doubles); nothing allocates.
+ * Failures: EOM_ERR_STEP_UNDERFLOW (h below h_min), EOM_ERR_MAX_STEPS (budget exhausted),
+ * EOM_ERR_NEWTON (stage equations failed to converge 20 times in a row), EOM_ERR_NONFINITE
+ * (non-finite candidates 20 times in a row, or a non-finite event function), or the model's own
+ * code, passed through. o->message then says what happened and when.
+ */
+#ifndef EOM_ODE_H
+#define EOM_ODE_H
+
+#include <stddef.h>
+
+#include "eom_stepper.h"
+
+enum { EOM_ODE_MAX_EVENTS = 8 };
+
+typedef struct eom_ode_options {
+    double rtol, atol;       /* adaptive methods; defaults 1e-6, 1e-9 */
+    double h0;               /* adaptive: first step (0: automatic); fixed-step methods: the step */
+    double h_min;            /* smallest step allowed (0: 16 eps |t|) */
+    double h_max;            /* largest step (0: unlimited) */
+    unsigned long max_steps; /* accepted + rejected attempts since the last reset (0: 100000) */
+} eom_ode_options;
+
+/* Event function: *g = g(t, x); a sign change of g inside a step is an event. Return 0 or a code. */
+typedef int (*eom_event_fn)(void *ctx, double t, const double *x, double *g);
+/* Called at the located event time with the state there; may change x (the integrator then
+ * restarts from it). Return 1 to stop the integration, 0 to continue; any other value is an
+ * error code, passed through. */
+typedef int (*eom_event_action_fn)(void *ctx, double t, double *x);
+
+typedef struct eom_event {
+    eom_event_fn g;
+    int direction;              /* +1: rising crossings only, -1: falling only, 0: both */
+    int terminal;               /* 1: stop at the event (after the action, if any) */
+    eom_event_action_fn action; /* NULL: none */
+    void *ctx;
+} eom_event;
+
+typedef struct eom_ode {
+    eom_stepper st; /* method, system, method workspace and the counts (st.stats) */
+    eom_ode_options opt;
+    double t;       /* time of x */
+    double h;       /* next step size to try */
+    double t_old;   /* the last accepted step is [t_old, t_old + h_last] */
+    double h_last;
+    double t_stop;  /* no step goes past it */
+    double *x, *x_old, *xnew, *f_old, *f_new, *tmp; /* nx each */
+    int dense_valid;
+    int started;
+    int need_f;     /* fixed-step Hermite: f at (t, x) not yet evaluated */
+    int consecutive_failures;
+    unsigned long attempts;
+    const eom_event *events;
+    int nevents;
+    double g_old[EOM_ODE_MAX_EVENTS];
+    int event_pending;   /* an event was located and the state set to it; action not yet run */
+    int event_index;     /* the last located event (-1: none yet) */
+    double event_t;      /* its time */
+    unsigned long event_count;
+    int stopped;         /* a terminal event stopped the integration */
+    char message[256];
+} eom_ode;
+
+/* Doubles needed for method on model; 0 when the method cannot integrate it. */
+size_t eom_ode_work_size(const eom_method *method, const eom_model *model);
+
+/* Bind; opt may be NULL (defaults). Codes as eom_stepper_init, plus EOM_ERR_BAD_ARGUMENT for
+ * bad tolerances (rtol, atol must be > 0 and finite for adaptive methods) or a fixed-step method
+ * without options.h0 > 0. */
+int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
+                 const eom_ode_options *opt, double *work, size_t work_len);
+
+/* Start (again) at (t0, x0); no step goes past t_stop (>= t0). */
+int eom_ode_reset(eom_ode *o, double t0, const double *x0, double t_stop);
+
+/* Watch n (<= EOM_ODE_MAX_EVENTS) events; the array must outlive the integration. Call after
+ * eom_ode_reset (which clears them) and before the first step. */
+int eom_ode_set_events(eom_ode *o, const eom_event *events, int n);
+
+/* One accepted step (shortened at t_stop, or at an event, which is then pending). */
+int eom_ode_step(eom_ode *o);
+
+/* x(t) for t within the last accepted step [t_old, t]. EOM_ERR_BAD_ARGUMENT outside it. */
+int eom_ode_dense(const eom_ode *o, double t, double *out);
+
+/* Integrate until t_out (<= t_stop, not before the current step's start) and write x(t_out) to
+ * x_out. Pending events are handled first. If a terminal event stops the integration before
+ * t_out, returns EOM_OK with o->stopped = 1, o->t the event time and x_out the state there. */
+int eom_ode_advance(eom_ode *o, double t_out, double *x_out);
+
+#endif

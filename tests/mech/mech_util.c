@@ -1,0 +1,145 @@
+/* mech_util.c - see mech_util.h. */
+#include "mech_util.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int mech_failures = 0;
+
+int mech_exit(const char *program)
+{
+    if (mech_failures == 0) {
+        printf("%s: all checks passed\n", program);
+        return 0;
+    }
+    fprintf(stderr, "%s: %d check(s) FAILED\n", program, mech_failures);
+    return 1;
+}
+
+eom_model mech_view(const eom_model *base, int ny, const char *const *names, eom_out_fn fn)
+{
+    eom_model v = *base;
+    v.ny = ny;
+    v.output_names = names;
+    v.outputs = fn;
+    return v;
+}
+
+static size_t entries_of(const eom_model *m, eom_fn_kind kind)
+{
+    switch (kind) {
+    case EOM_FN_RHS:
+        return (size_t)m->nx;
+    case EOM_FN_JAC_X:
+        return (size_t)m->nx * (size_t)m->nx;
+    case EOM_FN_JAC_U:
+        return (size_t)m->nx * (size_t)m->nu;
+    case EOM_FN_OUTPUTS:
+        return (size_t)m->ny;
+    }
+    return 0;
+}
+
+static double run(const char *label, const eom_model *m, eom_fn_kind kind, int fd,
+                  eom_rhs_fn tested, eom_rhs_fn reference, const eom_difftest_options *o,
+                  int expect_pass, const char *worst)
+{
+    eom_difftest_report r;
+    size_t len = eom_difftest_work_size(m);
+    double *w = malloc(len * sizeof *w);
+    int rc;
+    MECH_CHECK(w != NULL && len > 0, "%s: no workspace", label);
+    if (w == NULL)
+        return -1.0;
+    if (fd)
+        rc = eom_difftest_fd(m, kind, reference, tested, o, w, len, &r);
+    else
+        rc = eom_difftest_compare(m, kind, tested, reference, o, w, len, &r);
+    MECH_CHECK(rc == EOM_OK, "%s: the comparison did not run (rc %d): %s", label, rc, r.message);
+    if (rc != EOM_OK) {
+        free(w);
+        return -1.0;
+    }
+    MECH_CHECK(r.points == o->points, "%s: %d points evaluated, %d asked", label, r.points,
+               o->points);
+    MECH_CHECK(r.compared == (long)((size_t)o->points * entries_of(m, kind)),
+               "%s: %ld components compared", label, r.compared);
+    if (expect_pass) {
+        MECH_CHECK(r.pass, "%s: %s", label, r.message);
+        if (!r.pass)
+            eom_difftest_print(stderr, m, o, &r, w, len);
+        printf("%s: %d points, %ld components, worst %s: rel err %.3g, abs err %.3g (%.3g x "
+               "tolerance)\n",
+               label, r.points, r.compared, r.worst_name, r.worst_rel_err, r.worst_abs_err,
+               r.worst_ratio);
+    } else {
+        MECH_CHECK(!r.pass, "%s: a deliberately wrong reference passed: %s", label, r.message);
+        if (worst != NULL)
+            MECH_CHECK(strcmp(r.worst_name, worst) == 0, "%s: worst component %s, expected %s",
+                       label, r.worst_name, worst);
+        printf("%s (wrong reference, must fail): %ld of %ld components fail, worst %s: tested "
+               "%.10g, reference %.10g\n",
+               label, r.failures, r.compared, r.worst_name, r.worst_tested, r.worst_reference);
+    }
+    free(w);
+    return rc == EOM_OK ? r.worst_rel_err : -1.0;
+}
+
+double mech_difftest(const char *label, const eom_model *m, eom_fn_kind kind, int fd,
+                     eom_rhs_fn tested, eom_rhs_fn reference, const eom_difftest_options *o)
+{
+    return run(label, m, kind, fd, tested, reference, o, 1, NULL);
+}
+
+void mech_difftest_must_fail(const char *label, const eom_model *m, eom_fn_kind kind, int fd,
+                             eom_rhs_fn tested, eom_rhs_fn reference,
+                             const eom_difftest_options *o, const char *worst)
+{
+    (void)run(label, m, kind, fd, tested, reference, o, 0, worst);
+}
+
+int mech_solve(int n, double *A, double *b)
+{
+    int i, j, k;
+    for (k = 0; k < n; ++k) {
+        int piv = k;
+        for (i = k + 1; i < n; ++i)
+            if (fabs(A[i * n + k]) > fabs(A[piv * n + k]))
+                piv = i;
+        if (!(fabs(A[piv * n + k]) > 0.0))
+            return 1;
+        if (piv != k) {
+            double tmp;
+            for (j = 0; j < n; ++j) {
+                tmp = A[k * n + j];
+                A[k * n + j] = A[piv * n + j];
+                A[piv * n + j] = tmp;
+            }
+            tmp = b[k];
+            b[k] = b[piv];
+            b[piv] = tmp;
+        }
+        for (i = k + 1; i < n; ++i) {
+            double l = A[i * n + k] / A[k * n + k];
+            for (j = k; j < n; ++j)
+                A[i * n + j] -= l * A[k * n + j];
+            b[i] -= l * b[k];
+        }
+    }
+    for (i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (j = i + 1; j < n; ++j)
+            s -= A[i * n + j] * b[j];
+        b[i] = s / A[i * n + i];
+    }
+    return 0;
+}
+
+int mech_close(double a, double b, double tol)
+{
+    double s = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
+    if (s < 1.0)
+        s = 1.0;
+    return fabs(a - b) <= tol * s;
+}

@@ -1,0 +1,603 @@
+/* test_adaptive.c - the adaptive, implicit and event machinery against independent references:
+ *   - empirical order (log-log slope) of every new method at fixed step on x' = cos(t) x
+ *     (analytic exp(sin t)) and on the oscillator (analytic cos, sin);
+ *   - implicit Euler on the oscillator: amplitude factor exactly 1/sqrt(1 + (h w)^2) for all h;
+ *   - adaptive dopri5 / sdirk4 / radau5: error against the analytic solution within a small
+ *     multiple of the tolerance, decreasing with it; dense output at off-step times;
+ *   - events: falling body and bouncing ball against the analytic impact times;
+ *   - stiff problems: Van der Pol mu = 1000, Robertson, a damped 4-dof M,C,K system with
+ *     eigenvalues from 1e-4 to 3e3 (modal analytic solution); work bounds;
+ *   - finite-difference Jacobian when jac_x is NULL; Jacobian reuse on a linear problem;
+ *   - every error path: underflow, max steps, Newton, non-finite, model codes, bad arguments. */
+#include "eom_ode.h"
+#include "eom_stepper.h"
+#include "test_util.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+static const char *const names8[] = {"a", "b", "c", "d", "e", "f", "g", "h"};
+static double zero8[8];
+
+/* ---- models -------------------------------------------------------------------------------- */
+static int tv_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)u, (void)p;
+    f[0] = cos(t) * x[0];
+    return 0;
+}
+static int tv_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    (void)x, (void)u, (void)p;
+    J[0] = cos(t);
+    return 0;
+}
+static const double one[] = {1.0};
+static const eom_model tv = {.name = "tv", .nx = 1, .x0 = one, .state_names = names8,
+                             .rhs = tv_rhs, .jac_x = tv_jac};
+
+/* Oscillator y'' = -w^2 y with w = 1 (x = [y, v]). */
+static int osc_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p;
+    f[0] = x[1];
+    f[1] = -x[0];
+    return 0;
+}
+static int osc_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    (void)t, (void)x, (void)u, (void)p;
+    J[0] = 0, J[1] = 1, J[2] = -1, J[3] = 0;
+    return 0;
+}
+static const double osc_x0[] = {1.0, 0.0};
+static const eom_model osc = {.name = "osc", .nx = 2, .x0 = osc_x0, .state_names = names8,
+                              .rhs = osc_rhs, .jac_x = osc_jac};
+
+/* Van der Pol, mu in the parameter block. */
+static int vdp_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    const double mu = *(const double *)p;
+    (void)t, (void)u;
+    f[0] = x[1];
+    f[1] = mu * (1.0 - x[0] * x[0]) * x[1] - x[0];
+    return 0;
+}
+static int vdp_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    const double mu = *(const double *)p;
+    (void)t, (void)u;
+    J[0] = 0.0, J[1] = 1.0;
+    J[2] = -2.0 * mu * x[0] * x[1] - 1.0, J[3] = mu * (1.0 - x[0] * x[0]);
+    return 0;
+}
+static const double vdp_x0[] = {2.0, 0.0};
+static const size_t off0[] = {0};
+static const eom_model vdp = {.name = "vdp", .nx = 2, .np = 1, .params_size = sizeof(double),
+                              .param_offsets = off0, .x0 = vdp_x0, .state_names = names8,
+                              .param_names = names8, .rhs = vdp_rhs, .jac_x = vdp_jac};
+static const eom_model vdp_nojac = {.name = "vdp-fd", .nx = 2, .np = 1,
+                                    .params_size = sizeof(double), .param_offsets = off0,
+                                    .x0 = vdp_x0, .state_names = names8, .param_names = names8,
+                                    .rhs = vdp_rhs};
+
+/* Robertson's kinetics. */
+static int rob_rhs(double t, const double *y, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p;
+    f[0] = -0.04 * y[0] + 1e4 * y[1] * y[2];
+    f[2] = 3e7 * y[1] * y[1];
+    f[1] = -f[0] - f[2];
+    return 0;
+}
+static int rob_jac(double t, const double *y, const double *u, const void *p, double *J)
+{
+    (void)t, (void)u, (void)p;
+    J[0] = -0.04, J[1] = 1e4 * y[2], J[2] = 1e4 * y[1];
+    J[6] = 0.0, J[7] = 6e7 * y[1], J[8] = 0.0;
+    J[3] = -J[0] - J[6], J[4] = -J[1] - J[7], J[5] = -J[2] - J[8];
+    return 0;
+}
+static const double rob_x0[] = {1.0, 0.0, 0.0};
+static const eom_model rob = {.name = "robertson", .nx = 3, .x0 = rob_x0, .state_names = names8,
+                              .rhs = rob_rhs, .jac_x = rob_jac};
+
+/* Gyrocompass-like damped 4-dof system q'' + C q' + K q = 0 with K = Q diag(k) Q^T,
+ * C = Q diag(c) Q^T, Q a Householder reflection: four decoupled modes with eigenvalues
+ * from about -1e-4 (slow overdamped) to -3e3 (fast overdamped) and two oscillatory ones. */
+static const double gk[4] = {0.3, 1.0, 100.0, 500.0}, gc[4] = {3000.0, 0.1, 2.0, 40.0};
+static double gK[16], gC[16], gQ[16];
+static void gyro_setup(void)
+{
+    const double v[4] = {1.0, 2.0, 3.0, 4.0};
+    int i, j, l;
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j)
+            gQ[i * 4 + j] = (i == j ? 1.0 : 0.0) - 2.0 * v[i] * v[j] / 30.0;
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j) {
+            gK[i * 4 + j] = gC[i * 4 + j] = 0.0;
+            for (l = 0; l < 4; ++l) {
+                gK[i * 4 + j] += gQ[i * 4 + l] * gk[l] * gQ[j * 4 + l];
+                gC[i * 4 + j] += gQ[i * 4 + l] * gc[l] * gQ[j * 4 + l];
+            }
+        }
+}
+static int gyro_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    int i, j;
+    (void)t, (void)u, (void)p;
+    for (i = 0; i < 4; ++i) {
+        double a = 0.0;
+        for (j = 0; j < 4; ++j)
+            a -= gK[i * 4 + j] * x[j] + gC[i * 4 + j] * x[4 + j];
+        f[i] = x[4 + i];
+        f[4 + i] = a;
+    }
+    return 0;
+}
+static int gyro_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    int i, j;
+    (void)t, (void)x, (void)u, (void)p;
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j) {
+            J[i * 8 + j] = 0.0;
+            J[i * 8 + 4 + j] = i == j ? 1.0 : 0.0;
+            J[(4 + i) * 8 + j] = -gK[i * 4 + j];
+            J[(4 + i) * 8 + 4 + j] = -gC[i * 4 + j];
+        }
+    return 0;
+}
+static const double gyro_x0[8] = {1.0, -1.0, 0.5, 2.0, 0.0, 1.0, 0.0, -3.0};
+static const eom_model gyro = {.name = "gyro", .nx = 8, .x0 = gyro_x0, .state_names = names8,
+                               .rhs = gyro_rhs, .jac_x = gyro_jac};
+/* Analytic solution: modal coordinates m = Q^T q, each m'' + c m' + k m = 0. */
+static void gyro_exact(double t, double *x)
+{
+    double m0[4], md0[4], m[4], md[4];
+    int i, j;
+    for (i = 0; i < 4; ++i) {
+        m0[i] = md0[i] = 0.0;
+        for (j = 0; j < 4; ++j) {
+            m0[i] += gQ[j * 4 + i] * gyro_x0[j];
+            md0[i] += gQ[j * 4 + i] * gyro_x0[4 + j];
+        }
+    }
+    for (i = 0; i < 4; ++i) {
+        const double c = gc[i], k = gk[i], disc = c * c - 4.0 * k;
+        if (disc > 0.0) {
+            const double sq = sqrt(disc), l1 = (-c + sq) / 2.0, l2 = (-c - sq) / 2.0;
+            const double a = (md0[i] - l2 * m0[i]) / (l1 - l2), b = m0[i] - a;
+            m[i] = a * exp(l1 * t) + b * exp(l2 * t);
+            md[i] = a * l1 * exp(l1 * t) + b * l2 * exp(l2 * t);
+        } else {
+            const double s = -c / 2.0, w = sqrt(-disc) / 2.0, e = exp(s * t);
+            const double A = m0[i], B = (md0[i] - s * m0[i]) / w;
+            m[i] = e * (A * cos(w * t) + B * sin(w * t));
+            md[i] = s * m[i] + e * w * (-A * sin(w * t) + B * cos(w * t));
+        }
+    }
+    for (i = 0; i < 4; ++i) {
+        x[i] = x[4 + i] = 0.0;
+        for (j = 0; j < 4; ++j) {
+            x[i] += gQ[i * 4 + j] * m[j];
+            x[4 + i] += gQ[i * 4 + j] * md[j];
+        }
+    }
+}
+
+/* ---- helpers -------------------------------------------------------------------------------- */
+static double work[40000];
+
+static int run_ode(const eom_method *m, const eom_model *mod, const void *par, double rtol,
+                   double atol, double h0, double t1, double *x, eom_ode *o)
+{
+    eom_system sys = {mod, par, NULL};
+    eom_ode_options opt;
+    int rc;
+    memset(&opt, 0, sizeof opt);
+    opt.rtol = rtol, opt.atol = atol, opt.h0 = h0, opt.max_steps = 200000;
+    rc = eom_ode_init(o, m, &sys, &opt, work, sizeof work / sizeof work[0]);
+    if (rc == EOM_OK)
+        rc = eom_ode_reset(o, 0.0, mod->x0, t1);
+    if (rc == EOM_OK)
+        rc = eom_ode_advance(o, t1, x);
+    return rc;
+}
+
+static double maxabs_diff(int n, const double *a, const double *b)
+{
+    double d = 0.0;
+    int i;
+    for (i = 0; i < n; ++i) {
+        double e = fabs(a[i] - b[i]);
+        d = (e > d || e != e) ? e : d; /* NaN propagates */
+    }
+    return d;
+}
+
+/* ---- orders --------------------------------------------------------------------------------- */
+static void test_orders(void)
+{
+    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_implicit_euler,
+                              &eom_method_trapezoid, &eom_method_sdirk4, &eom_method_radau5};
+    int i, k, mdl;
+    for (mdl = 0; mdl < 2; ++mdl) {
+        const eom_model *mod = mdl == 0 ? &tv : &osc;
+        const double T = 2.0;
+        for (i = 0; i < 5; ++i) {
+            double hs[4], errs[4], slope;
+            int p = ms[i]->order;
+            for (k = 0; k < 4; ++k) {
+                eom_system sys = {mod, NULL, NULL};
+                eom_stepper s;
+                double x[2], ex[2];
+                int n = (p >= 4 ? 8 : 40) << k, j, rc;
+                double h = T / n;
+                x[0] = mod->x0[0], x[1] = mdl == 1 ? mod->x0[1] : 0.0;
+                rc = eom_stepper_init(&s, ms[i], &sys, work, sizeof work / sizeof work[0]);
+                s.rtol = s.atol = 1e-15; /* Newton well below the discretization error */
+                for (j = 0; j < n && rc == EOM_OK; ++j)
+                    rc = eom_stepper_step(&s, j * h, h, x);
+                CHECK(rc == EOM_OK, "%s on %s: rc %d", ms[i]->name, mod->name, rc);
+                if (mdl == 0) {
+                    ex[0] = exp(sin(T));
+                    errs[k] = fabs(x[0] - ex[0]);
+                } else {
+                    ex[0] = cos(T), ex[1] = -sin(T);
+                    errs[k] = maxabs_diff(2, x, ex);
+                }
+                hs[k] = h;
+            }
+            slope = test_loglog_slope(4, hs, errs);
+            CHECK(fabs(slope - p) < 0.25, "%s on %s: slope %.3f, order %d (errors %.2e .. %.2e)",
+                  ms[i]->name, mod->name, slope, p, errs[0], errs[3]);
+        }
+    }
+}
+
+/* Implicit Euler on the oscillator: one step multiplies the amplitude by 1/sqrt(1 + h^2). */
+static void test_implicit_euler_stable(void)
+{
+    const double hs[] = {0.01, 0.5, 1.0, 10.0, 1e3, 1e6};
+    int i, j;
+    for (i = 0; i < 6; ++i) {
+        eom_system sys = {&osc, NULL, NULL};
+        eom_stepper s;
+        double x[2] = {1.0, 0.0}, amp = 1.0;
+        eom_stepper_init(&s, &eom_method_implicit_euler, &sys, work, 1000);
+        for (j = 0; j < 20; ++j) {
+            double a;
+            CHECK(eom_stepper_step(&s, j * hs[i], hs[i], x) == EOM_OK, "h %g", hs[i]);
+            a = sqrt(x[0] * x[0] + x[1] * x[1]);
+            CHECK(test_close(a, amp / sqrt(1.0 + hs[i] * hs[i]), 1e-12), "h %g step %d: %g",
+                  hs[i], j, a);
+            CHECK(a < amp, "amplitude grew at h = %g", hs[i]);
+            amp = a;
+        }
+    }
+}
+
+/* ---- adaptive accuracy and dense output ------------------------------------------------------ */
+static void test_adaptive_accuracy(void)
+{
+    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5};
+    int i, k;
+    for (i = 0; i < 3; ++i) {
+        double prev = 1.0;
+        for (k = 0; k < 3; ++k) {
+            const double tol = k == 0 ? 1e-4 : k == 1 ? 1e-7 : 1e-10;
+            eom_ode o;
+            double x[2], ex[2] = {cos(10.0), -sin(10.0)}, e, dmax = 0.0;
+            int rc = run_ode(ms[i], &osc, NULL, tol, tol, 0.0, 10.0, x, &o);
+            CHECK(rc == EOM_OK, "%s tol %g: %s", ms[i]->name, tol, o.message);
+            e = maxabs_diff(2, x, ex);
+            CHECK(e < 200.0 * tol, "%s tol %g: error %.3e", ms[i]->name, tol, e);
+            CHECK(e < prev, "%s: error %.3e did not decrease with tol %g", ms[i]->name, e, tol);
+            prev = e;
+            /* Dense output: 37 off-grid times, each within the tolerance scale too. */
+            rc = eom_ode_reset(&o, 0.0, osc.x0, 10.0);
+            {
+                int j;
+                for (j = 1; j <= 37 && rc == EOM_OK; ++j) {
+                    double t = 10.0 * j / 37.0 - 0.013 * (j % 3);
+                    double ed[2] = {cos(t), -sin(t)};
+                    rc = eom_ode_advance(&o, t, x);
+                    dmax = fmax(dmax, maxabs_diff(2, x, ed));
+                }
+            }
+            CHECK(rc == EOM_OK && dmax < 400.0 * tol, "%s tol %g: dense error %.3e",
+                  ms[i]->name, tol, dmax);
+            if (i == 0 && k == 1)
+                printf("dopri5 tol 1e-7 on the oscillator: %lu steps, %lu rejected, %lu rhs, "
+                       "end error %.2e, dense error %.2e\n",
+                       o.st.stats.steps, o.st.stats.rejected, o.st.stats.rhs_calls, e, dmax);
+        }
+    }
+}
+
+/* ---- events --------------------------------------------------------------------------------- */
+/* Falling body / bouncing ball: x = [y, v], y' = v, v' = -g. */
+static int fall_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p;
+    f[0] = x[1];
+    f[1] = -9.81;
+    return 0;
+}
+static const double fall_x0[] = {10.0, 0.0};
+static const eom_model fall = {.name = "fall", .nx = 2, .x0 = fall_x0, .state_names = names8,
+                               .rhs = fall_rhs};
+static int height(void *ctx, double t, const double *x, double *g)
+{
+    (void)ctx, (void)t;
+    *g = x[0];
+    return 0;
+}
+static int bounce(void *ctx, double t, double *x)
+{
+    (void)t;
+    x[1] = -*(const double *)ctx * x[1];
+    x[0] = 0.0;
+    return 0;
+}
+
+static void test_events(void)
+{
+    const double g = 9.81, t_hit = sqrt(2.0 * 10.0 / g), e = 0.8;
+    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_radau5, &eom_method_sdirk4,
+                              &eom_method_rk4};
+    int i;
+    for (i = 0; i < 4; ++i) {
+        eom_system sys = {&fall, NULL, NULL};
+        eom_ode_options opt = {1e-8, 1e-8, 0.0, 0.0, 0.0, 0};
+        eom_event stop = {height, -1, 1, NULL, NULL};
+        eom_ode o;
+        double x[2];
+        int rc;
+        opt.h0 = i == 3 ? 0.1 : 0.0;
+        rc = eom_ode_init(&o, ms[i], &sys, &opt, work, sizeof work / sizeof work[0]);
+        rc = rc ? rc : eom_ode_reset(&o, 0.0, fall_x0, 5.0);
+        rc = rc ? rc : eom_ode_set_events(&o, &stop, 1);
+        rc = rc ? rc : eom_ode_advance(&o, 5.0, x);
+        CHECK(rc == EOM_OK && o.stopped && o.event_index == 0, "%s: rc %d stopped %d",
+              ms[i]->name, rc, o.stopped);
+        CHECK(fabs(o.t - t_hit) < 1e-12, "%s: impact at %.17g, exact %.17g", ms[i]->name, o.t,
+              t_hit);
+        CHECK(fabs(x[1] + g * t_hit) < 1e-9, "%s: impact speed %.17g", ms[i]->name, x[1]);
+    }
+    { /* bouncing ball: impacts at t1 = sqrt(2 h / g), then intervals 2 e^k v1 / g */
+        eom_system sys = {&fall, NULL, NULL};
+        eom_ode_options opt = {1e-9, 1e-9, 0.0, 0.0, 0.0, 0};
+        eom_event ev = {height, -1, 0, bounce, NULL};
+        eom_ode o;
+        double x[2], t_exact = t_hit, v1 = g * t_hit, ee = e;
+        int k, rc;
+        ev.ctx = &ee;
+        rc = eom_ode_init(&o, &eom_method_dopri5, &sys, &opt, work, sizeof work / sizeof work[0]);
+        rc = rc ? rc : eom_ode_reset(&o, 0.0, fall_x0, 20.0);
+        rc = rc ? rc : eom_ode_set_events(&o, &ev, 1);
+        for (k = 0; k < 4 && rc == EOM_OK; ++k) {
+            /* Advance just past the next impact and check the time of the last event. */
+            double t_next = t_exact + (k < 3 ? 1e-3 : 0.0);
+            rc = eom_ode_advance(&o, t_next, x);
+            CHECK(rc == EOM_OK && (int)o.event_count == k + 1, "bounce %d: count %lu", k,
+                  o.event_count);
+            CHECK(fabs(o.event_t - t_exact) < 1e-9 * (k + 1), "bounce %d at %.15g, exact %.15g",
+                  k, o.event_t, t_exact);
+            t_exact += 2.0 * pow(e, k + 1) * v1 / g;
+        }
+    }
+}
+
+/* ---- stiff problems ------------------------------------------------------------------------- */
+static void test_stiff(void)
+{
+    eom_ode o;
+    double mu = 1000.0, x[8], ref[8], ex[8];
+    int rc;
+    /* Van der Pol mu = 1000 on [0, 3000]: radau5 at 1e-6 vs a reference from sdirk4 at 1e-10. */
+    rc = run_ode(&eom_method_sdirk4, &vdp, &mu, 1e-10, 1e-10, 0.0, 3000.0, ref, &o);
+    CHECK(rc == EOM_OK, "vdp reference: %s", o.message);
+    rc = run_ode(&eom_method_radau5, &vdp, &mu, 1e-6, 1e-6, 0.0, 3000.0, x, &o);
+    CHECK(rc == EOM_OK, "vdp radau5: %s", o.message);
+    printf("vdp mu=1000 radau5 1e-6: %lu steps %lu rej %lu rhs %lu jac %lu lu, y1 %.10g ref %.10g\n",
+           o.st.stats.steps, o.st.stats.rejected, o.st.stats.rhs_calls, o.st.stats.jac_calls,
+           o.st.stats.lu_count, x[0], ref[0]);
+    CHECK(fabs(x[0] - ref[0]) < 1e-3 * fabs(ref[0]), "vdp y1 %.10g ref %.10g", x[0], ref[0]);
+    CHECK(o.st.stats.steps < 2000, "vdp radau5 took %lu steps", o.st.stats.steps);
+    {
+        double xf[2];
+        eom_ode o2;
+        rc = run_ode(&eom_method_radau5, &vdp_nojac, &mu, 1e-6, 1e-6, 0.0, 3000.0, xf, &o2);
+        CHECK(rc == EOM_OK && fabs(xf[0] - ref[0]) < 1e-3 * fabs(ref[0]),
+              "vdp radau5 with finite-difference Jacobian: %s y1 %.10g", o2.message, xf[0]);
+        CHECK(o2.st.stats.rhs_calls >= o.st.stats.rhs_calls + 2 * o2.st.stats.jac_calls,
+              "finite differences cost rhs calls");
+    }
+    rc = run_ode(&eom_method_sdirk4, &vdp, &mu, 1e-6, 1e-6, 0.0, 3000.0, x, &o);
+    CHECK(rc == EOM_OK && fabs(x[0] - ref[0]) < 1e-3 * fabs(ref[0]),
+          "vdp sdirk4 1e-6: %s y1 %.10g", o.message, x[0]);
+    printf("vdp mu=1000 sdirk4 1e-6: %lu steps %lu rhs\n", o.st.stats.steps,
+           o.st.stats.rhs_calls);
+
+    /* Robertson to 4e10: radau5 at 1e-6 vs radau5 at 1e-11 and sdirk4 at 1e-10 (which must
+     * agree with each other); mass y1 + y2 + y3 = 1 is a linear invariant. */
+    rc = run_ode(&eom_method_sdirk4, &rob, NULL, 1e-10, 1e-14, 0.0, 4e10, ref, &o);
+    CHECK(rc == EOM_OK, "robertson reference: %s", o.message);
+    rc = run_ode(&eom_method_radau5, &rob, NULL, 1e-11, 1e-16, 0.0, 4e10, ex, &o);
+    CHECK(rc == EOM_OK && fabs(ex[0] - ref[0]) < 2e-5 * ref[0] && fabs(ex[2] - ref[2]) < 1e-12,
+          "robertson: two references differ: %.10g %.10g / %.10g %.10g", ex[0], ref[0], ex[2],
+          ref[2]);
+    rc = run_ode(&eom_method_radau5, &rob, NULL, 1e-6, 1e-10, 0.0, 4e10, x, &o);
+    printf("robertson radau5 1e-6: %lu steps %lu rhs, y = %.6e %.6e %.6e (ref %.6e %.6e %.6e)\n",
+           o.st.stats.steps, o.st.stats.rhs_calls, x[0], x[1], x[2], ref[0], ref[1], ref[2]);
+    CHECK(rc == EOM_OK && fabs(x[0] - ref[0]) < 1e-4 * ref[0] + 1e-10 &&
+              fabs(x[2] - ref[2]) < 1e-6,
+          "robertson radau5 1e-6: %.10g vs %.10g", x[0], ref[0]);
+    CHECK(fabs(x[0] + x[1] + x[2] - 1.0) < 1e-12, "mass %.17g", x[0] + x[1] + x[2]);
+    CHECK(x[0] >= 0.0 && x[1] >= 0.0 && x[2] >= 0.0, "negative concentration");
+    CHECK(o.st.stats.steps < 500, "robertson: %lu steps", o.st.stats.steps);
+
+    /* Damped 4-dof system on [0, 20] against the modal solution. */
+    gyro_setup();
+    gyro_exact(20.0, ex);
+    {
+        const eom_method *ms[] = {&eom_method_radau5, &eom_method_sdirk4};
+        int i;
+        for (i = 0; i < 2; ++i) {
+            rc = run_ode(ms[i], &gyro, NULL, 1e-6, 1e-8, 0.0, 20.0, x, &o);
+            CHECK(rc == EOM_OK && maxabs_diff(8, x, ex) < 1e-5, "gyro %s: %s error %.3e",
+                  ms[i]->name, o.message, maxabs_diff(8, x, ex));
+            CHECK(o.st.stats.steps < (i == 0 ? 600u : 1500u), "gyro %s: %lu steps", ms[i]->name,
+                  o.st.stats.steps);
+            CHECK(5 * o.st.stats.jac_calls < o.st.stats.steps &&
+                      o.st.stats.lu_count < o.st.stats.steps,
+                  "linear problem: %lu Jacobians, %lu LU for %lu steps", o.st.stats.jac_calls,
+                  o.st.stats.lu_count, o.st.stats.steps);
+            printf("gyro %s 1e-6: %lu steps %lu rhs %lu jac %lu lu, error %.2e\n", ms[i]->name,
+                   o.st.stats.steps, o.st.stats.rhs_calls, o.st.stats.jac_calls,
+                   o.st.stats.lu_count, maxabs_diff(8, x, ex));
+        }
+        /* Explicit dopri5 is stable-step bound here: many more steps. */
+        rc = run_ode(&eom_method_dopri5, &gyro, NULL, 1e-6, 1e-6, 0.0, 20.0, x, &o);
+        CHECK(rc == EOM_OK && o.st.stats.steps > 5000, "gyro dopri5: %lu steps",
+              o.st.stats.steps);
+    }
+}
+
+/* ---- error paths ---------------------------------------------------------------------------- */
+static int blow_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p;
+    f[0] = x[0] * x[0];
+    return 0;
+}
+static int blow_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    (void)t, (void)u, (void)p;
+    J[0] = 2.0 * x[0];
+    return 0;
+}
+static int stiff_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p;
+    f[0] = -1000.0 * x[0];
+    return 0;
+}
+static int wrong_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    (void)t, (void)x, (void)u, (void)p;
+    J[0] = 1000.0; /* wrong sign: the simplified Newton iteration diverges */
+    return 0;
+}
+static int nan_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p, (void)x;
+    f[0] = NAN;
+    return 0;
+}
+static int code_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)u, (void)p;
+    f[0] = 1.0 + 0.0 * x[0];
+    return t > 0.5 ? EOM_ERR_SINGULAR_MASS : 0;
+}
+static const eom_model blow = {.name = "blow", .nx = 1, .x0 = one, .state_names = names8,
+                               .rhs = blow_rhs, .jac_x = blow_jac};
+static const eom_model blow_wrong = {.name = "wrongjac", .nx = 1, .x0 = one,
+                                     .state_names = names8, .rhs = stiff_rhs,
+                                     .jac_x = wrong_jac};
+static const eom_model nanm = {.name = "nan", .nx = 1, .x0 = one, .state_names = names8,
+                               .rhs = nan_rhs};
+static const eom_model codem = {.name = "code", .nx = 1, .x0 = one, .state_names = names8,
+                                .rhs = code_rhs};
+
+static void test_errors(void)
+{
+    eom_ode o;
+    eom_system sys = {&osc, NULL, NULL};
+    eom_ode_options opt = {0.0, 1e-6, 0.0, 0.0, 0.0, 0};
+    double x[2];
+    int rc, i;
+    const eom_method *adaptive[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5};
+    for (i = 0; i < 3; ++i) {
+        /* x' = x^2, x(0) = 1 blows up at t = 1. */
+        rc = run_ode(adaptive[i], &blow, NULL, 1e-6, 1e-6, 0.0, 2.0, x, &o);
+        CHECK(rc == EOM_ERR_STEP_UNDERFLOW || rc == EOM_ERR_NONFINITE,
+              "%s blow-up: rc %d (%s)", adaptive[i]->name, rc, o.message);
+        CHECK(o.t < 1.01 && o.t > 0.99, "%s stopped at t = %.17g", adaptive[i]->name, o.t);
+        CHECK(strstr(o.message, adaptive[i]->name) != NULL, "message: %s", o.message);
+        /* the step budget */
+        memset(&opt, 0, sizeof opt);
+        opt.rtol = opt.atol = 1e-8, opt.max_steps = 10;
+        rc = eom_ode_init(&o, adaptive[i], &sys, &opt, work, sizeof work / sizeof work[0]);
+        rc = rc ? rc : eom_ode_reset(&o, 0.0, osc_x0, 100.0);
+        rc = rc ? rc : eom_ode_advance(&o, 100.0, x);
+        CHECK(rc == EOM_ERR_MAX_STEPS && strstr(o.message, "budget") != NULL, "%s: rc %d %s",
+              adaptive[i]->name, rc, o.message);
+        /* non-finite rhs values */
+        rc = run_ode(adaptive[i], &nanm, NULL, 1e-6, 1e-6, 0.0, 1.0, x, &o);
+        CHECK(rc == EOM_ERR_NONFINITE, "%s NaN rhs: rc %d", adaptive[i]->name, rc);
+        /* a model error code is passed through, with the time */
+        rc = run_ode(adaptive[i], &codem, NULL, 1e-6, 1e-6, 0.0, 1.0, x, &o);
+        CHECK(rc == EOM_ERR_SINGULAR_MASS && o.t <= 0.5, "%s model code: rc %d at %g",
+              adaptive[i]->name, rc, o.t);
+        /* bad tolerances */
+        memset(&opt, 0, sizeof opt);
+        opt.rtol = -1.0, opt.atol = 1e-6;
+        CHECK(eom_ode_init(&o, adaptive[i], &sys, &opt, work, 40000) == EOM_ERR_BAD_ARGUMENT,
+              "negative rtol accepted");
+        CHECK(eom_ode_init(&o, adaptive[i], &sys, NULL, work, 3) == EOM_ERR_NO_MEMORY,
+              "small workspace accepted");
+    }
+    /* fixed-step method without a step */
+    CHECK(eom_ode_init(&o, &eom_method_rk4, &sys, NULL, work, 40000) == EOM_ERR_BAD_ARGUMENT,
+          "rk4 without h0");
+    /* Newton divergence at a fixed step (wrong Jacobian), both implicit engines */
+    {
+        const eom_method *im[] = {&eom_method_implicit_euler, &eom_method_sdirk4,
+                                  &eom_method_radau5};
+        eom_system bs = {&blow_wrong, NULL, NULL};
+        eom_stepper s;
+        for (i = 0; i < 3; ++i) {
+            double y = 1.0;
+            eom_stepper_init(&s, im[i], &bs, work, 40000);
+            rc = eom_stepper_step(&s, 0.0, 0.1, &y);
+            CHECK(rc == EOM_ERR_NEWTON && y == 1.0, "%s wrong Jacobian: rc %d, y %g",
+                  im[i]->name, rc, y);
+            CHECK(s.stats.newton_failures >= 1, "%s: no Newton failure counted", im[i]->name);
+        }
+        /* singular Newton matrix: x' = x^2 at x = 1, implicit Euler with h = 1/2: 1 - h*2 = 0 */
+        bs.model = &blow;
+        eom_stepper_init(&s, &eom_method_implicit_euler, &bs, work, 40000);
+        {
+            double y = 1.0;
+            rc = eom_stepper_step(&s, 0.0, 0.5, &y);
+            CHECK(rc == EOM_ERR_NEWTON && y == 1.0, "singular Newton matrix: rc %d", rc);
+        }
+    }
+    /* fixed-step explicit overflow: non-finite */
+    {
+        eom_system bs = {&blow, NULL, NULL};
+        eom_stepper s;
+        double y = 1e200;
+        eom_stepper_init(&s, &eom_method_rk4, &bs, work, 100);
+        CHECK(eom_stepper_step(&s, 0.0, 1.0, &y) == EOM_ERR_NONFINITE && y == 1e200,
+              "overflow not reported");
+    }
+}
+
+int main(void)
+{
+    (void)zero8;
+    test_orders();
+    test_implicit_euler_stable();
+    test_adaptive_accuracy();
+    test_events();
+    test_stiff();
+    test_errors();
+    return test_exit_status("runtime_adaptive");
+}
