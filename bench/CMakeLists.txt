@@ -1,1 +1,28 @@
 # benchmarks (not tests)
+
+# Work-precision benchmark of the runtime's integrators against SUNDIALS (CVODE, ARKODE) and GSL
+# odeiv2 (bench/integrators.md). Optional: built only when both are found.
+find_path(EOM_SUNDIALS_INCLUDE cvode/cvode.h)
+find_library(EOM_SUNDIALS_CVODE sundials_cvode)
+find_library(EOM_SUNDIALS_ARKODE sundials_arkode)
+find_library(EOM_SUNDIALS_NVECSERIAL sundials_nvecserial)
+find_path(EOM_GSL_INCLUDE gsl/gsl_odeiv2.h)
+find_library(EOM_GSL gsl)
+find_library(EOM_GSLCBLAS gslcblas)
+if(TARGET eom_generated AND EOM_SUNDIALS_INCLUDE AND EOM_SUNDIALS_CVODE AND EOM_SUNDIALS_ARKODE
+   AND EOM_SUNDIALS_NVECSERIAL AND EOM_GSL_INCLUDE AND EOM_GSL AND EOM_GSLCBLAS)
+  add_executable(bench_integrators integrators.c)
+  target_include_directories(bench_integrators PRIVATE ${EOM_SUNDIALS_INCLUDE} ${EOM_GSL_INCLUDE})
+  target_compile_options(bench_integrators PRIVATE -Wall -Wextra)
+  target_link_libraries(bench_integrators PRIVATE eom_runtime eom_generated
+    ${EOM_SUNDIALS_CVODE} ${EOM_SUNDIALS_ARKODE} ${EOM_SUNDIALS_NVECSERIAL}
+    ${EOM_GSL} ${EOM_GSLCBLAS} m)
+else()
+  message(STATUS "bench_integrators needs SUNDIALS (cvode, arkode, nvecserial) and GSL; not built "
+                 "(bench/setup.sh installs them)")
+endif()
+
+# Stability-region grids for bench/stability_plots.sh (runtime only).
+add_executable(bench_integrators_regions integrators_regions.c)
+target_compile_options(bench_integrators_regions PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(bench_integrators_regions PRIVATE eom_runtime m)

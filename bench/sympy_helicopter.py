@@ -33,6 +33,7 @@ import time
 import sympy as sp
 import sympy.physics.mechanics as me
 
+sys.dont_write_bytecode = True    # importing the shared machinery leaves no __pycache__ in bench/
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sympy_nlink import (CC, CFLAGS, Timeout, compile_and_time, cse_and_c,  # noqa: E402
                          dynamic_to_plain, harness_c, plain_symbols, print_table, test_state,

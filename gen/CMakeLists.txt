@@ -17,6 +17,9 @@ add_executable(eomgen
   c_printer.cpp
   templates.cpp
   emit.cpp
-  output_files.cpp)
+  output_files.cpp
+  stability.cpp)
 target_compile_options(eomgen PRIVATE -Wall -Wextra)
+# the runtime's tableaus are the one definition of every method's coefficients
+target_compile_definitions(eomgen PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")
 target_link_libraries(eomgen PRIVATE PkgConfig::GINAC Eigen3::Eigen)

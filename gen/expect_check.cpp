@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <deque>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -571,15 +572,31 @@ private:
             return n.num;
         case Op::Var:
             return vars[n.var];
-        case Op::Add: {
-            cln::cl_N s = v[n.kids[0]];
-            for (size_t i = 1; i < n.kids.size(); ++i) s = s + v[n.kids[i]];
-            return s;
-        }
+        case Op::Add:
         case Op::Mul: {
-            cln::cl_N p = v[n.kids[0]];
-            for (size_t i = 1; i < n.kids.size(); ++i) p = p * v[n.kids[i]];
-            return p;
+            if (n.kids.size() < 3) {  // a + b and a * b round alike in either order
+                const cln::cl_N &x = v[n.kids[0]], &y = v[n.kids[1]];
+                return n.op == Op::Add ? x + y : x * y;
+            }
+            // GiNaC's operand order follows its hashes, which change from process to process;
+            // combining the operands in an order fixed by their values makes every rounding, and
+            // so every result, the same in every process. By magnitude first, so that a sum and
+            // its negation (GiNaC may keep either) round symmetrically.
+            std::vector<std::pair<cln::cl_R, const cln::cl_N *>> ops;
+            ops.reserve(n.kids.size());
+            for (uint32_t k : n.kids) {
+                const cln::cl_N &z = v[k];
+                ops.emplace_back(cln::abs(cln::realpart(z)) + cln::abs(cln::imagpart(z)), &z);
+            }
+            std::sort(ops.begin(), ops.end(), [](const auto &a, const auto &b) {
+                if (a.first != b.first) return a.first < b.first;
+                cln::cl_R ra = cln::realpart(*a.second), rb = cln::realpart(*b.second);
+                if (ra != rb) return ra < rb;
+                return cln::imagpart(*a.second) < cln::imagpart(*b.second);
+            });
+            cln::cl_N r = *ops[0].second;
+            for (size_t i = 1; i < ops.size(); ++i) r = n.op == Op::Add ? r + *ops[i].second : r * *ops[i].second;
+            return r;
         }
         case Op::Pow: {
             const cln::cl_N &b = v[n.kids[0]], &x = v[n.kids[1]];
@@ -738,19 +755,30 @@ ExpectResult check_expect(const ex &derived, const ex &expected, const std::vect
     return check_expect(derived, expected, vars, ExpectOptions());
 }
 
-ExpectResult check_expect(const ex &derived_in, const ex &expected_in, const std::vector<ExpectVariable> &vars,
-                          const ExpectOptions &o)
+namespace {
+
+ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, const std::vector<ExpectVariable> &vars,
+                               const ExpectOptions &o)
 {
     ExpectResult res;
-    DigitsGuard digits(o.digits);
 
     // Symbols, and unevaluated matrix products.
     Scanner sd, se;
     sd.scan(derived_in);
     se.scan(expected_in);
     ex derived = derived_in, expected = expected_in;
-    if (sd.nested_matrix && !is_a<matrix>(derived)) derived = derived.evalm();
-    if (se.nested_matrix && !is_a<matrix>(expected)) expected = expected.evalm();
+    for (int side = 0; side < 2; ++side) {
+        ex &e = side == 0 ? derived : expected;
+        if (!(side == 0 ? sd : se).nested_matrix || is_a<matrix>(e)) continue;
+        try {
+            e = e.evalm();
+        } catch (const std::exception &x) {
+            res.error = ExpectError::shape;
+            res.shape_error = std::string("the ") + (side == 0 ? "derived" : "expected") +
+                              " value is not a valid matrix expression: " + x.what();
+            return res;
+        }
+    }
 
     // Shapes.
     Shape shd = shape_of(derived), she = shape_of(expected);
@@ -764,10 +792,17 @@ ExpectResult check_expect(const ex &derived_in, const ex &expected_in, const std
     // Unknown symbols.
     exset known;
     for (const auto &v : vars) known.insert(v.sym);
+    std::set<std::string> known_names;
+    for (const auto &v : vars) known_names.insert(v.sym.get_name());
     auto unknown_names = [&](const exset &syms) {
         std::vector<std::string> names;
-        for (const ex &s : syms)
-            if (!known.count(s)) names.push_back(ex_to<symbol>(s).get_name());
+        for (const ex &s : syms) {
+            if (known.count(s)) continue;
+            std::string name = ex_to<symbol>(s).get_name();
+            std::string shown = "'" + name + "'";
+            if (known_names.count(name)) shown += " (another symbol of the same name as a variable)";
+            names.push_back(shown);
+        }
         std::sort(names.begin(), names.end());
         names.erase(std::unique(names.begin(), names.end()), names.end());
         return names;
@@ -776,7 +811,7 @@ ExpectResult check_expect(const ex &derived_in, const ex &expected_in, const std
     if (!ud.empty() || !ue.empty()) {
         auto list = [](const std::vector<std::string> &v) {
             std::string t;
-            for (size_t i = 0; i < v.size(); ++i) t += (i ? ", '" : "'") + v[i] + "'";
+            for (size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + v[i];
             return t;
         };
         std::string msg;
@@ -907,19 +942,20 @@ ExpectResult check_expect(const ex &derived_in, const ex &expected_in, const std
         return res;
     }
     res.points = samples.size();
-    res.method = std::to_string(samples.size()) + " random points at " + std::to_string(o.digits) + " digits";
+    res.method = std::to_string(samples.size()) + plural(samples.size(), " random point", " random points") + " at " +
+                 std::to_string(o.digits) + " digits";
 
     size_t first_fail = SIZE_MAX, first_worst = 0;
     for (size_t c = 0; c < open.size(); ++c) {
         bool pass = true;
         size_t worst = 0;
-        numeric worst_rel = -1;
+        double worst_rel = -1;  // as a double: rounding noise cannot pick another point
         for (size_t p = 0; p < samples.size(); ++p) {
             const numeric &a = samples[p].a[c], &b = samples[p].b[c];
             numeric scale = std::max(numeric(1), std::max(abs(a), abs(b)));
             numeric d = abs(a - b);
             if (d > tol * scale) pass = false;
-            numeric rel = d / scale;
+            double rel = (d / scale).to_double();  // in [0, 2]
             if (rel > worst_rel) {
                 worst_rel = rel;
                 worst = p;
@@ -961,6 +997,22 @@ ExpectResult check_expect(const ex &derived_in, const ex &expected_in, const std
     res.point_text = point;
     res.residual_text = residual_number((a - b).real()) + (point.empty() ? " (at every point)" : " at " + point);
     return res;
+}
+
+}  // namespace
+
+ExpectResult check_expect(const ex &derived, const ex &expected, const std::vector<ExpectVariable> &vars,
+                          const ExpectOptions &o)
+{
+    DigitsGuard digits(o.digits);
+    try {
+        return check_expect_impl(derived, expected, vars, o);
+    } catch (const std::exception &x) {  // nothing expected here; never let GiNaC or CLN abort the caller
+        ExpectResult res;
+        res.error = ExpectError::internal;
+        res.shape_error = std::string("the comparison failed: ") + x.what();
+        return res;
+    }
 }
 
 }  // namespace eomgen

@@ -36,6 +36,7 @@ enum class ExpectError {
     bad_range,       // a variable's range is empty or not finite
     no_valid_points, // too few points where both sides of every unproved component are real and finite
     not_numeric,     // a component does not evaluate to a number (unsupported function or object)
+    internal,        // GiNaC or CLN threw where nothing should (the message says what)
 };
 
 struct ExpectResult {

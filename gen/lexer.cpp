@@ -1,6 +1,7 @@
 #include "lexer.h"
 
 #include <cctype>
+#include <cstdio>
 
 namespace eomgen {
 
@@ -34,9 +35,9 @@ std::vector<Token> tokenize(const std::string &src)
             advance(1);
         } else if (c == '#') {
             while (i < src.size() && src[i] != '\n') advance(1);
-        } else if (c == '\\' && i + 1 < src.size() && src[i + 1] == '\n') {
+        } else if (c == '\\' && (src.compare(i + 1, 1, "\n") == 0 || src.compare(i + 1, 2, "\r\n") == 0)) {
             // line continuation: the next line belongs to this statement
-            i += 2, ++line, col = 1;
+            i += src[i + 1] == '\r' ? 3 : 2, ++line, col = 1;
         } else if (is_ident_start(c)) {
             size_t j = i;
             while (j < src.size() && is_ident_char(src[j])) ++j;
@@ -73,9 +74,9 @@ std::vector<Token> tokenize(const std::string &src)
             for (const char *t : two_char)
                 if (src.compare(i, 2, t) == 0) op = t;
             if (op.size() == 1 && std::string("+-*/^(),=[]<>;:").find(c) == std::string::npos) {
-                std::string shown = std::isprint(static_cast<unsigned char>(c))
-                                        ? std::string(1, c)
-                                        : "\\x" + std::to_string(static_cast<unsigned char>(c));
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+                std::string shown = std::isprint(static_cast<unsigned char>(c)) ? std::string(1, c) : std::string(hex);
                 throw SourceError(pos, "unexpected character '" + shown + "'");
             }
             out.push_back({Tok::Op, op, pos});

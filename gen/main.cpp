@@ -19,6 +19,7 @@
 #include "ode_model.h"
 #include "output_files.h"
 #include "parser.h"
+#include "stability.h"
 
 using namespace eomgen;
 
@@ -26,6 +27,7 @@ namespace {
 
 const char *const kUsage =
     "usage: eomgen [options] MODELS.def\n"
+    "       eomgen stability [--method NAME | --all] [--tableaus FILE]   (see eomgen stability --help)\n"
     "\n"
     "Derives the equations of motion of every model in MODELS.def and emits C into the output\n"
     "directory: <model>.h and <model>.c per model, and eom_models.c (the registry).\n"
@@ -129,6 +131,7 @@ std::string generator_digest()
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && std::string(argv[1]) == "stability") return eomgen_stability_command(argc - 1, argv + 1);
     Options opt = parse_args(argc, argv);
     std::string source;
     if (!read_whole_file(opt.input, &source)) {
@@ -143,7 +146,8 @@ int main(int argc, char **argv)
         for (const auto &n : opt.only)
             if (!known.count(n)) usage_error("no model named '" + n + "' in " + opt.input);
 
-        Templates tpl = load_templates(opt.templates);
+        Templates tpl;
+        if (!opt.check) tpl = load_templates(opt.templates);  // --check writes nothing and needs none
         GenerationCache cache(opt.check ? "" : opt.cache_dir);
         const std::string gen_digest = opt.cache_dir.empty() ? "" : generator_digest();
 
@@ -163,8 +167,8 @@ int main(int argc, char **argv)
                 ExpectSummary proved = check_expects(m, s);
                 clock.lap("expects");
                 if (opt.check && proved.lines)
-                    std::cout << ast.name << ": " << proved.lines << " expect line" << (proved.lines == 1 ? "" : "s")
-                              << " hold (" << proved.by_simplification << " by simplification, " << proved.by_sampling
+                    std::cout << ast.name << ": " << proved.lines << " expect line" << (proved.lines == 1 ? " holds (" : "s hold (")
+                              << proved.by_simplification << " by simplification, " << proved.by_sampling
                               << " at random points)\n";
                 emitted.push_back(emit_mechanical(m, s, tpl));
                 clock.lap("jacobians+cse+emit");

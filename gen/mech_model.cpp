@@ -59,10 +59,18 @@ MechModel build_mech_model(const ModelAst &ast)
     std::map<std::string, size_t> coord_index;
     std::map<std::string, bool> output_names;
     std::vector<std::pair<size_t, const Decl *>> genforce_decls;
+    SourcePos gravity_pos;
 
     for (const Decl &d : ast.decls) {
         const std::string &k = d.keyword;
-        auto build = [&](size_t i) { return scope.build(*d.values[i]); };
+        auto build = [&](size_t i) {
+            ex e = scope.build(*d.values[i]);
+            for (const auto &acc : m.accelerations)
+                if (e.has(acc))
+                    throw SourceError(d.values[i]->pos, "der(der(" + acc.get_name().substr(0, acc.get_name().size() - 5) +
+                                                            ")) (an acceleration) is only allowed in expect lines");
+            return e;
+        };
         if (k == "coordinate") {
             expect_count(d, 1, 2, "coordinate q = initial value[, initial speed]");
             Variable q{d.name, GiNaC::symbol(d.name), literal_value(*d.values[0], "the initial value of '" + d.name + "'"), d.name_pos};
@@ -162,12 +170,15 @@ MechModel build_mech_model(const ModelAst &ast)
             ex Q = scalar_value(build(1), d.values[1]->pos, "genforce " + d.name);
             scope.declare(d.name, d.name_pos, k, Q);
         } else if (k == "gravity") {
+            if (gravity_pos.line) throw SourceError(d.pos, "gravity is given twice (first on line " + std::to_string(gravity_pos.line) + ")");
+            gravity_pos = d.pos;
             m.gravity = need_vector(build(0), *d.value, "gravity");
         } else if (k == "output") {
             if (output_names.count(d.name)) throw SourceError(d.name_pos, "output '" + d.name + "' is defined twice");
             if (scope.find(d.name) && scope.find(d.name)->kind != "let")
                 throw SourceError(d.name_pos, "output '" + d.name + "' has the name of a " + scope.find(d.name)->kind);
             output_names[d.name] = true;
+            expect_count(d, 1, 1, "output name = expression");
             m.outputs.push_back({d.name, scalar_value(build(0), d.value->pos, "output " + d.name)});
         } else if (k == "expect") {
             m.expects.push_back({d.pos, d.value, scope.build(*d.rhs), ""});

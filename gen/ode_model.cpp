@@ -46,6 +46,7 @@ OdeSystem build_ode_model(const ModelAst &ast)
 
     for (const Decl &d : ast.decls) {
         const std::string &k = d.keyword;
+        if (d.values.size() > 1) throw SourceError(d.values[1]->pos, "'" + k + "' takes one value");
         if (k == "state" || k == "parameter" || k == "input") {
             Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the initial/default value of '" + d.name + "'"),
                        d.name_pos};

@@ -3,6 +3,7 @@
 #include "functions.h"
 
 #include <algorithm>
+#include <set>
 
 namespace eomgen {
 
@@ -13,8 +14,20 @@ Scope::Scope()
     entries_["pi"] = {"constant", GiNaC::Pi, {}};
 }
 
+bool is_reserved_c_name(const std::string &name)
+{
+    static const std::set<std::string> reserved = {
+        "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum", "extern",
+        "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return", "short", "signed",
+        "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void", "volatile", "while",
+        "_Bool", "_Complex", "_Imaginary", "bool", "true", "false", "NULL"};
+    return reserved.count(name) > 0 || name.rfind("eom_", 0) == 0 || name.rfind("EOM_", 0) == 0;
+}
+
 void Scope::declare(const std::string &name, SourcePos pos, const std::string &kind, const ex &value)
 {
+    if (is_reserved_c_name(name))
+        throw SourceError(pos, "'" + name + "' is reserved in the emitted C (a C keyword or the eom_ prefix); choose another name");
     size_t lo = 0, hi = 0;
     if (is_language_function(name, &lo, &hi) || name == "der")
         throw SourceError(pos, "'" + name + "' is a built-in function and cannot be declared");

@@ -36,6 +36,9 @@ private:
     GiNaC::ex build_der(const Expr &e) const;
 };
 
+// C keywords and the runtime's eom_ prefix: names the emitted C cannot use.
+bool is_reserved_c_name(const std::string &name);
+
 // Exact value of a numeric literal ("0.1" is 1/10, not the nearest double).
 GiNaC::numeric parse_number(const std::string &spelling);
 

@@ -342,14 +342,45 @@ int analyse(const Tableau &t)
             IA(i, j) = d - z * t.a[i * s + j];
             IAeb(i, j) = d - z * t.a[i * s + j] + z * t.b[j];
         }
-    // R = det(I - zA + z 1 b^T) / det(I - zA)  (matrix determinant lemma)
-    Poly P = to_poly(IAeb.determinant(), z), Q = to_poly(IA.determinant(), z);
-    {   // cancel a common factor
-        ex g = GiNaC::gcd(GiNaC::expand(IAeb.determinant()), GiNaC::expand(IA.determinant()));
-        if (GiNaC::expand(g).degree(z) > 0) {
-            P = to_poly(GiNaC::quo(GiNaC::expand(IAeb.determinant()), g, z), z);
-            Q = to_poly(GiNaC::quo(GiNaC::expand(IA.determinant()), g, z), z);
+    bool explicit_method = true;
+    for (int i = 0; i < s; ++i)
+        for (int j = i; j < s; ++j)
+            if (!t.a[i * s + j].is_zero())
+                explicit_method = false;
+    Poly P, Q;
+    if (explicit_method) {
+        // A is nilpotent: R = 1 + sum_k z^(k+1) b^T A^k 1, exact in rationals.
+        std::vector<ex> v(s, 1);
+        P.push_back(1);
+        for (int k = 0; k < s; ++k) {
+            ex acc = 0;
+            for (int i = 0; i < s; ++i)
+                acc += t.b[i] * v[i];
+            P.push_back(GiNaC::ex_to<numeric>(GiNaC::expand(acc)));
+            std::vector<ex> nv(s, 0);
+            for (int i = 0; i < s; ++i)
+                for (int j = 0; j < s; ++j)
+                    nv[i] += t.a[i * s + j] * v[j];
+            for (auto &e : nv)
+                e = GiNaC::expand(e);
+            v = nv;
         }
+        while (P.size() > 1 && P.back().is_zero())
+            P.pop_back();
+        Q.push_back(1);
+    } else {
+        // R = det(I - zA + z 1 b^T) / det(I - zA)  (matrix determinant lemma)
+        ex num = GiNaC::expand(IAeb.determinant(GiNaC::determinant_algo::bareiss));
+        ex den = GiNaC::expand(IA.determinant(GiNaC::determinant_algo::bareiss));
+        ex g = GiNaC::gcd(num, den);
+        if (GiNaC::expand(g).degree(z) > 0) {
+            num = GiNaC::quo(num, g, z);
+            den = GiNaC::quo(den, g, z);
+        }
+        P = to_poly(num, z);
+        Q = to_poly(den, z);
+    }
+    {
         numeric q0 = Q[0];
         for (auto &c : P)
             c = c / q0;
@@ -377,11 +408,24 @@ int analyse(const Tableau &t)
         Ew.push_back(GiNaC::ex_to<numeric>(GiNaC::expand(E.coeff(y, k))));
     while (Ew.size() > 1 && Ew.back().is_zero())
         Ew.pop_back();
-    std::cout << "  |Q(iy)|^2 - |P(iy)|^2 = " << poly_str(Ew, "y^2") << "\n";
+    {
+        Poly Ey;
+        for (const auto &c : Ew) {
+            Ey.push_back(c);
+            Ey.push_back(0);
+        }
+        Ey.pop_back();
+        std::cout << "  |Q(iy)|^2 - |P(iy)|^2 = " << poly_str(Ey, "y") << "\n";
+    }
 
     bool axis_ok = true;
     numeric first_bad = -1; // smallest w > 0 where E turns negative
     if (!is_zero_poly(Ew)) {
+        // E = w^m E1(w) with E1(0) != 0: same sign as E for w > 0, and Sturm-friendly at 0.
+        size_t m = 0;
+        while (Ew[m].is_zero())
+            ++m;
+        Ew.erase(Ew.begin(), Ew.begin() + (long)m);
         numeric bound = 1;
         for (const auto &c : Ew)
             bound += abs(c / Ew.back());
@@ -408,7 +452,7 @@ int analyse(const Tableau &t)
     bool poles_ok = poles_in_right_half_plane(Q);
     bool a_stable = axis_ok && poles_ok;
     bool l_stable = a_stable && P.size() < Q.size();
-    std::cout << "  poles in Re z > 0: " << (poles_ok ? "yes" : "no") << "\n";
+    std::cout << "  every pole in Re z > 0: " << (poles_ok ? "yes" : "no") << (Q.size() <= 1 ? " (no poles)" : "") << "\n";
     std::cout << "  A-stable: " << (a_stable ? "yes" : "no") << "\n";
     std::cout << "  L-stable: " << (l_stable ? "yes" : "no") << "\n";
     if (axis_ok) {

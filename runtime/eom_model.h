@@ -47,7 +47,7 @@ typedef struct eom_model {
     const char *const *output_names;
     eom_defaults_fn default_params;
     eom_rhs_fn rhs;              /* xdot = f(t, x, u, p) */
-    eom_jac_fn jac_x;            /* nx*nx row-major, J[i*nx+j] = d xdot_i / d x_j; NULL if absent */
+    eom_jac_fn jac_x;            /* nx*nx row-major, J[i*nx+j] = d xdot_i / d x_j (generated models always have it; NULL in hand-written descriptors without one) */
     eom_jac_fn jac_u;            /* nx*nu row-major; NULL if absent */
     eom_out_fn outputs;          /* ny outputs; NULL when ny == 0 */
     /* Mechanical models only (0 / NULL for explicit ODE models): */

@@ -2,3 +2,4 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/generator.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mech.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/gen/expect_check.cmake)

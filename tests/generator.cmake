@@ -18,3 +18,16 @@ add_test(NAME gen_regeneration_cache
   COMMAND bash ${EOM_GEN_TESTS}/cache.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${EOM_MODELS_DEF})
 add_test(NAME gen_emitted_c_is_strict
   COMMAND bash ${EOM_GEN_TESTS}/strict_c.sh ${CMAKE_C_COMPILER} ${EOM_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/runtime)
+
+# `eomgen stability`: the exact stability functions and verdicts of the runtime's tableaus.
+add_test(NAME gen_stability_heun3 COMMAND eomgen stability --method heun3)
+set_tests_properties(gen_stability_heun3 PROPERTIES PASS_REGULAR_EXPRESSION
+  "R\\(z\\) = 1 \\+ z \\+ 1/2\\*z\\^2 \\+ 1/6\\*z\\^3\n.*A-stable: no\n.*interval: \\|y\\| <= sqrt\\(3\\)")
+add_test(NAME gen_stability_rk4 COMMAND eomgen stability --method rk4)
+set_tests_properties(gen_stability_rk4 PROPERTIES PASS_REGULAR_EXPRESSION "interval: \\|y\\| <= sqrt\\(8\\)")
+add_test(NAME gen_stability_radau5 COMMAND eomgen stability --method radau5)
+set_tests_properties(gen_stability_radau5 PROPERTIES PASS_REGULAR_EXPRESSION "A-stable: yes\n  L-stable: yes")
+add_test(NAME gen_stability_trapezoid COMMAND eomgen stability --method trapezoid)
+set_tests_properties(gen_stability_trapezoid PROPERTIES PASS_REGULAR_EXPRESSION "A-stable: yes\n  L-stable: no")
+add_test(NAME gen_stability_unknown_method COMMAND eomgen stability --method nosuch)
+set_tests_properties(gen_stability_unknown_method PROPERTIES WILL_FAIL TRUE)

@@ -7,5 +7,8 @@ add_executable(gen_expect_check_test
 target_include_directories(gen_expect_check_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(gen_expect_check_test PRIVATE -Wall -Wextra)
 target_link_libraries(gen_expect_check_test PRIVATE PkgConfig::GINAC)
-add_test(NAME gen_expect_check COMMAND gen_expect_check_test)
+# The test re-runs itself twice (--dump) to compare texts across processes. CLN leaks one static
+# allocation at start-up, so leak checking is off under EOM_SANITIZE, as for eomgen.
+add_test(NAME gen_expect_check
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_expect_check_test>)
 set_tests_properties(gen_expect_check PROPERTIES TIMEOUT 120)

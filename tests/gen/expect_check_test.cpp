@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -51,13 +50,28 @@ void expect_equal(const char *name, const ExpectResult &r, const char *method_pa
           std::string(name) + ": method should contain '" + method_part + "': " + describe(r));
 }
 
+// "d.de[-]N at name=value, ..." or "d.de[-]N (at every point)"
+bool residual_form(const std::string &s)
+{
+    size_t i = 0;
+    auto digit = [&](size_t k) { return k < s.size() && s[k] >= '0' && s[k] <= '9'; };
+    if (i < s.size() && s[i] == '-') ++i;
+    if (!digit(i) || s.compare(i + 1, 1, ".") != 0 || !digit(i + 2) || s.compare(i + 3, 1, "e") != 0) return false;
+    i += 4;
+    if (i < s.size() && s[i] == '-') ++i;
+    if (!digit(i)) return false;
+    while (digit(i)) ++i;
+    std::string rest = s.substr(i);
+    if (rest == " (at every point)") return true;
+    return rest.rfind(" at ", 0) == 0 && rest.find('=') != std::string::npos;
+}
+
 void expect_unequal(const char *name, const ExpectResult &r, const std::string &component)
 {
-    static const std::regex residual_form(R"(^-?[0-9]\.[0-9]e-?[0-9]+ (at .+=.+|\(at every point\))$)");
     CHECK(!r.equal, std::string(name) + ": should differ: " + describe(r));
     CHECK(r.shape_error.empty(), std::string(name) + ": no error expected: " + describe(r));
     CHECK(r.component == component, std::string(name) + ": component should be '" + component + "': " + describe(r));
-    CHECK(!r.residual_text.empty() && std::regex_match(r.residual_text, residual_form),
+    CHECK(residual_form(r.residual_text),
           std::string(name) + ": residual text: " + describe(r));
     CHECK(!r.derived_text.empty() && !r.expected_text.empty(), std::string(name) + ": both sides printed");
 }
@@ -293,7 +307,10 @@ int main(int argc, char **argv)
         expect_error("unknown symbols both sides", check_expect(z + y, Lq * x, {{x, -1, 1}}), ExpectError::unknown_symbol,
                      "the derived value uses unknown symbols 'y', 'z'; the expected value uses unknown symbol 'Lq'");
         symbol x2("x");  // same name, another symbol
-        expect_error("same name, other symbol", check_expect(x, x2, vx), ExpectError::unknown_symbol, "'x'");
+        expect_error("same name, other symbol", check_expect(x, x2, vx), ExpectError::unknown_symbol,
+                     "'x' (another symbol of the same name as a variable)");
+        expect_error("inconsistent matrix product", check_expect(ex(col(x, 0, 0)) * ex(col(x, 0, 0)), x, vx),
+                     ExpectError::shape, "the derived value is not a valid matrix expression");
         expect_error("empty range", check_expect(x, x, {{x, 1, -1}}), ExpectError::bad_range, "'x'");
         expect_error("no valid points", check_expect(sqrt(-1 - x * x), x, vx), ExpectError::no_valid_points,
                      "sample points give real, finite values");

@@ -68,7 +68,8 @@ static int ref_energy(double t, const double *x, const double *u, const void *p,
     return 0;
 }
 
-static const char *const pos_names[6] = {"bob1.x", "bob1.y", "bob1.z", "bob2.x", "bob2.y", "bob2.z"};
+static const char *const pos_names[6] = {"bob1.x", "bob1.y", "bob1.z",
+                                         "bob2.x", "bob2.y", "bob2.z"};
 
 static int gen_pos(double t, const double *x, const double *u, const void *p, double *y)
 {
@@ -205,7 +206,7 @@ int main(void)
     options_for(&o, &regions[0], 0, 61ul);
     mech_difftest_must_fail("double pendulum positions vs absolute-angle reference", &po,
                             EOM_FN_OUTPUTS, 0, NULL, ref_pos_absolute, &o, NULL);
-    mech_difftest_must_fail("double pendulum rhs vs reference with 2 q1' q2' halved",
+    mech_difftest_must_fail("double pendulum rhs vs reference with 2 q1' q2' as q1' q2'",
                             &double_pendulum_model, EOM_FN_RHS, 0, NULL, ref_rhs_lost_two, &o,
                             NULL);
     options_for(&o, &regions[0], 1, 62ul);

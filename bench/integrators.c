@@ -1,0 +1,735 @@
+/* integrators.c - work-precision benchmark: eomgen's integrators against SUNDIALS (CVODE, ARKODE)
+ * and GSL odeiv2 on the same rhs and Jacobian functions (eom_model descriptors), in one run.
+ *
+ * For every problem and tolerance tol in 1e-3 ... 1e-10 (rtol = tol, atol = tol * atol_scale of
+ * the problem) each solver integrates from t0 to T once per repetition; the error is
+ *   max_i |x_i(T) - ref_i| / max(|ref_i|, floor)
+ * against an analytic solution (oscillator, damped 4-dof system) or a tight-tolerance reference
+ * computed at start-up by two codes (the printed disagreement bounds its own error). Time is the
+ * minimum over 5 repetitions of (batch time / runs), each batch repeating the run until it lasts
+ * at least 20 ms. rhs and Jacobian calls are counted in the callbacks (SUNDIALS, GSL) or by the
+ * runtime's stats (ours). Not a test: figures go to stdout; see bench/integrators.md.
+ */
+#define _POSIX_C_SOURCE 199309L
+#include "eom_ode.h"
+#include "eom_stepper.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_version.h>
+#include <gsl/gsl_odeiv2.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+enum { MAXN = 8, NTOL = 8, MAXRUNS = 1024 };
+
+/* ---- problems ------------------------------------------------------------------------------ */
+static const char *const names8[] = {"a", "b", "c", "d", "e", "f", "g", "h"};
+
+static int osc_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p;
+    f[0] = x[1];
+    f[1] = -x[0];
+    return 0;
+}
+static int osc_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    (void)t, (void)x, (void)u, (void)p;
+    J[0] = 0, J[1] = 1, J[2] = -1, J[3] = 0;
+    return 0;
+}
+static const double osc_x0[] = {1.0, 0.0};
+static const eom_model osc = {.name = "oscillator", .nx = 2, .x0 = osc_x0, .state_names = names8,
+                              .rhs = osc_rhs, .jac_x = osc_jac};
+
+static int vdp_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    const double mu = *(const double *)p;
+    (void)t, (void)u;
+    f[0] = x[1];
+    f[1] = mu * (1.0 - x[0] * x[0]) * x[1] - x[0];
+    return 0;
+}
+static int vdp_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    const double mu = *(const double *)p;
+    (void)t, (void)u;
+    J[0] = 0.0, J[1] = 1.0;
+    J[2] = -2.0 * mu * x[0] * x[1] - 1.0, J[3] = mu * (1.0 - x[0] * x[0]);
+    return 0;
+}
+static const double vdp_x0[] = {2.0, 0.0};
+static const size_t off0[] = {0};
+static const eom_model vdp = {.name = "vdp1000", .nx = 2, .np = 1, .params_size = sizeof(double),
+                              .param_offsets = off0, .x0 = vdp_x0, .state_names = names8,
+                              .param_names = names8, .rhs = vdp_rhs, .jac_x = vdp_jac};
+
+static int rob_rhs(double t, const double *y, const double *u, const void *p, double *f)
+{
+    (void)t, (void)u, (void)p;
+    f[0] = -0.04 * y[0] + 1e4 * y[1] * y[2];
+    f[2] = 3e7 * y[1] * y[1];
+    f[1] = -f[0] - f[2];
+    return 0;
+}
+static int rob_jac(double t, const double *y, const double *u, const void *p, double *J)
+{
+    (void)t, (void)u, (void)p;
+    J[0] = -0.04, J[1] = 1e4 * y[2], J[2] = 1e4 * y[1];
+    J[6] = 0.0, J[7] = 6e7 * y[1], J[8] = 0.0;
+    J[3] = -J[0] - J[6], J[4] = -J[1] - J[7], J[5] = -J[2] - J[8];
+    return 0;
+}
+static const double rob_x0[] = {1.0, 0.0, 0.0};
+static const eom_model rob = {.name = "robertson", .nx = 3, .x0 = rob_x0, .state_names = names8,
+                              .rhs = rob_rhs, .jac_x = rob_jac};
+
+/* The damped gyrocompass-like 4-dof system of tests/runtime/test_adaptive.c:
+ * q'' + C q' + K q = 0, K = Q diag(k) Q^T, C = Q diag(c) Q^T, Q a Householder reflection. */
+typedef struct gyro_params {
+    double K[16], C[16], Q[16];
+} gyro_params;
+static const double gk[4] = {0.3, 1.0, 100.0, 500.0}, gc[4] = {3000.0, 0.1, 2.0, 40.0};
+static void gyro_setup(gyro_params *g)
+{
+    const double v[4] = {1.0, 2.0, 3.0, 4.0};
+    int i, j, l;
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j)
+            g->Q[i * 4 + j] = (i == j ? 1.0 : 0.0) - 2.0 * v[i] * v[j] / 30.0;
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j) {
+            g->K[i * 4 + j] = g->C[i * 4 + j] = 0.0;
+            for (l = 0; l < 4; ++l) {
+                g->K[i * 4 + j] += g->Q[i * 4 + l] * gk[l] * g->Q[j * 4 + l];
+                g->C[i * 4 + j] += g->Q[i * 4 + l] * gc[l] * g->Q[j * 4 + l];
+            }
+        }
+}
+static int gyro_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    const gyro_params *g = (const gyro_params *)p;
+    int i, j;
+    (void)t, (void)u;
+    for (i = 0; i < 4; ++i) {
+        double a = 0.0;
+        for (j = 0; j < 4; ++j)
+            a -= g->K[i * 4 + j] * x[j] + g->C[i * 4 + j] * x[4 + j];
+        f[i] = x[4 + i];
+        f[4 + i] = a;
+    }
+    return 0;
+}
+static int gyro_jac(double t, const double *x, const double *u, const void *p, double *J)
+{
+    const gyro_params *g = (const gyro_params *)p;
+    int i, j;
+    (void)t, (void)x, (void)u;
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j) {
+            J[i * 8 + j] = 0.0;
+            J[i * 8 + 4 + j] = i == j ? 1.0 : 0.0;
+            J[(4 + i) * 8 + j] = -g->K[i * 4 + j];
+            J[(4 + i) * 8 + 4 + j] = -g->C[i * 4 + j];
+        }
+    return 0;
+}
+static const double gyro_x0[8] = {1.0, -1.0, 0.5, 2.0, 0.0, 1.0, 0.0, -3.0};
+static const eom_model gyro = {.name = "gyro4dof", .nx = 8, .x0 = gyro_x0, .state_names = names8,
+                               .rhs = gyro_rhs, .jac_x = gyro_jac};
+static void gyro_exact(const gyro_params *g, double t, double *x)
+{
+    double m0[4], md0[4], m[4], md[4];
+    int i, j;
+    for (i = 0; i < 4; ++i) {
+        m0[i] = md0[i] = 0.0;
+        for (j = 0; j < 4; ++j) {
+            m0[i] += g->Q[j * 4 + i] * gyro_x0[j];
+            md0[i] += g->Q[j * 4 + i] * gyro_x0[4 + j];
+        }
+    }
+    for (i = 0; i < 4; ++i) {
+        const double c = gc[i], k = gk[i], disc = c * c - 4.0 * k;
+        if (disc > 0.0) {
+            const double sq = sqrt(disc), l1 = (-c + sq) / 2.0, l2 = (-c - sq) / 2.0;
+            const double a = (md0[i] - l2 * m0[i]) / (l1 - l2), b = m0[i] - a;
+            m[i] = a * exp(l1 * t) + b * exp(l2 * t);
+            md[i] = a * l1 * exp(l1 * t) + b * l2 * exp(l2 * t);
+        } else {
+            const double s = -c / 2.0, w = sqrt(-disc) / 2.0, e = exp(s * t);
+            const double A = m0[i], B = (md0[i] - s * m0[i]) / w;
+            m[i] = e * (A * cos(w * t) + B * sin(w * t));
+            md[i] = s * m[i] + e * w * (-A * sin(w * t) + B * cos(w * t));
+        }
+    }
+    for (i = 0; i < 4; ++i) {
+        x[i] = x[4 + i] = 0.0;
+        for (j = 0; j < 4; ++j) {
+            x[i] += g->Q[i * 4 + j] * m[j];
+            x[4 + i] += g->Q[i * 4 + j] * md[j];
+        }
+    }
+}
+
+static void osc_exact(const void *p, double t, double *x)
+{
+    (void)p;
+    x[0] = cos(t);
+    x[1] = -sin(t);
+}
+static void gyro_exact_p(const void *p, double t, double *x)
+{
+    gyro_exact((const gyro_params *)p, t, x);
+}
+
+typedef struct problem problem;
+struct problem {
+    const char *title;
+    const eom_model *model;
+    const void *params;
+    const double *u;
+    double t1;
+    double atol_scale; /* atol = tol * atol_scale */
+    double floor;      /* error normalisation: max(|ref_i|, floor) */
+    int stiff;         /* 1: explicit solvers and Adams are not run */
+    double rk4_h;      /* largest rk4 step (0: rk4 not run) */
+    double ref[MAXN];
+    const char *ref_note;
+    void (*exact)(const void *params, double t, double *x); /* analytic solution, or NULL */
+};
+
+/* ---- solver plumbing ----------------------------------------------------------------------- */
+typedef struct ctx {
+    const problem *pb;
+    unsigned long nrhs, njac;
+    double Jrow[MAXN * MAXN];
+} ctx;
+
+typedef struct result {
+    double err, ms;
+    unsigned long rhs, jac, steps;
+    int ok;
+} result;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Our methods through eom_ode. */
+typedef struct ours {
+    eom_ode o;
+    double work[4096];
+} ours;
+
+static int run_ours(ours *w, const eom_method *m, const problem *pb, double tol, double h,
+                    double *x, unsigned long *rhs, unsigned long *jac, unsigned long *steps)
+{
+    eom_system sys = {pb->model, pb->params, pb->u};
+    eom_ode_options opt;
+    int rc;
+    memset(&opt, 0, sizeof opt);
+    opt.rtol = tol;
+    opt.atol = tol * pb->atol_scale;
+    opt.h0 = h;
+    opt.max_steps = 50000000ul;
+    rc = eom_ode_init(&w->o, m, &sys, &opt, w->work, sizeof w->work / sizeof w->work[0]);
+    if (rc == EOM_OK)
+        rc = eom_ode_reset(&w->o, 0.0, pb->model->x0, pb->t1);
+    if (rc == EOM_OK)
+        rc = eom_ode_advance(&w->o, pb->t1, x);
+    *rhs = w->o.st.stats.rhs_calls;
+    *jac = w->o.st.stats.jac_calls;
+    *steps = w->o.st.stats.steps;
+    return rc;
+}
+
+/* SUNDIALS callbacks: the same model functions, arrays in and out. */
+static int sun_rhs(realtype t, N_Vector y, N_Vector yd, void *ud)
+{
+    ctx *c = (ctx *)ud;
+    c->nrhs++;
+    return c->pb->model->rhs(t, N_VGetArrayPointer(y), c->pb->u, c->pb->params,
+                             N_VGetArrayPointer(yd)) == 0
+               ? 0
+               : -1;
+}
+static int sun_jac(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_Vector t1,
+                   N_Vector t2, N_Vector t3)
+{
+    ctx *c = (ctx *)ud;
+    const int n = c->pb->model->nx;
+    realtype *d = SUNDenseMatrix_Data(J);
+    int i, j;
+    (void)fy, (void)t1, (void)t2, (void)t3;
+    c->njac++;
+    if (c->pb->model->jac_x(t, N_VGetArrayPointer(y), c->pb->u, c->pb->params, c->Jrow) != 0)
+        return -1;
+    for (j = 0; j < n; ++j) /* column-major */
+        for (i = 0; i < n; ++i)
+            d[j * n + i] = c->Jrow[i * n + j];
+    return 0;
+}
+
+enum { S_CV_BDF, S_CV_ADAMS, S_ARK_ERK, S_ARK_DIRK };
+typedef struct sun {
+    SUNContext sctx;
+    N_Vector y;
+    SUNMatrix A;
+    SUNLinearSolver LS;
+    SUNNonlinearSolver NLS;
+    void *mem;
+    int kind, n;
+    ctx c;
+} sun;
+
+static void sun_free(sun *s)
+{
+    if (s->mem != NULL) {
+        if (s->kind == S_CV_BDF || s->kind == S_CV_ADAMS)
+            CVodeFree(&s->mem);
+        else if (s->kind == S_ARK_ERK)
+            ERKStepFree(&s->mem);
+        else
+            ARKStepFree(&s->mem);
+    }
+    if (s->NLS != NULL)
+        SUNNonlinSolFree(s->NLS);
+    if (s->LS != NULL)
+        SUNLinSolFree(s->LS);
+    if (s->A != NULL)
+        SUNMatDestroy(s->A);
+    if (s->y != NULL)
+        N_VDestroy(s->y);
+    if (s->sctx != NULL)
+        SUNContext_Free(&s->sctx);
+    memset(s, 0, sizeof *s);
+}
+
+static int sun_setup(sun *s, int kind, const problem *pb)
+{
+    const int n = pb->model->nx;
+    memset(s, 0, sizeof *s);
+    s->kind = kind;
+    s->n = n;
+    s->c.pb = pb;
+    if (SUNContext_Create(NULL, &s->sctx) != 0)
+        return -1;
+    s->y = N_VNew_Serial(n, s->sctx);
+    memcpy(N_VGetArrayPointer(s->y), pb->model->x0, (size_t)n * sizeof(double));
+    if (kind == S_CV_BDF || kind == S_CV_ADAMS) {
+        s->mem = CVodeCreate(kind == S_CV_BDF ? CV_BDF : CV_ADAMS, s->sctx);
+        if (CVodeInit(s->mem, sun_rhs, 0.0, s->y) != 0)
+            return -1;
+        CVodeSetUserData(s->mem, &s->c);
+        CVodeSStolerances(s->mem, 1e-6, 1e-6);
+        CVodeSetMaxNumSteps(s->mem, 50000000L);
+        if (kind == S_CV_BDF) {
+            s->A = SUNDenseMatrix(n, n, s->sctx);
+            s->LS = SUNLinSol_Dense(s->y, s->A, s->sctx);
+            CVodeSetLinearSolver(s->mem, s->LS, s->A);
+            CVodeSetJacFn(s->mem, sun_jac);
+        } else {
+            s->NLS = SUNNonlinSol_FixedPoint(s->y, 0, s->sctx);
+            CVodeSetNonlinearSolver(s->mem, s->NLS);
+        }
+    } else if (kind == S_ARK_ERK) {
+        s->mem = ERKStepCreate(sun_rhs, 0.0, s->y, s->sctx);
+        ERKStepSetUserData(s->mem, &s->c);
+        ERKStepSStolerances(s->mem, 1e-6, 1e-6);
+        ERKStepSetMaxNumSteps(s->mem, 50000000L);
+    } else {
+        s->mem = ARKStepCreate(NULL, sun_rhs, 0.0, s->y, s->sctx);
+        ARKStepSetUserData(s->mem, &s->c);
+        ARKStepSStolerances(s->mem, 1e-6, 1e-6);
+        ARKStepSetMaxNumSteps(s->mem, 50000000L);
+        s->A = SUNDenseMatrix(n, n, s->sctx);
+        s->LS = SUNLinSol_Dense(s->y, s->A, s->sctx);
+        ARKStepSetLinearSolver(s->mem, s->LS, s->A);
+        ARKStepSetJacFn(s->mem, sun_jac);
+    }
+    return s->mem != NULL ? 0 : -1;
+}
+
+static int sun_run(sun *s, double tol, double *x, unsigned long *rhs, unsigned long *jac,
+                   unsigned long *steps)
+{
+    const problem *pb = s->c.pb;
+    const double rtol = tol, atol = tol * pb->atol_scale;
+    realtype t = 0.0;
+    long ns = 0;
+    int rc;
+    memcpy(N_VGetArrayPointer(s->y), pb->model->x0, (size_t)s->n * sizeof(double));
+    s->c.nrhs = s->c.njac = 0;
+    if (s->kind == S_CV_BDF || s->kind == S_CV_ADAMS) {
+        CVodeReInit(s->mem, 0.0, s->y);
+        CVodeSStolerances(s->mem, rtol, atol);
+        rc = CVode(s->mem, pb->t1, s->y, &t, CV_NORMAL);
+        CVodeGetNumSteps(s->mem, &ns);
+    } else if (s->kind == S_ARK_ERK) {
+        ERKStepReInit(s->mem, sun_rhs, 0.0, s->y);
+        ERKStepSStolerances(s->mem, rtol, atol);
+        rc = ERKStepEvolve(s->mem, pb->t1, s->y, &t, ARK_NORMAL);
+        ERKStepGetNumSteps(s->mem, &ns);
+    } else {
+        ARKStepReInit(s->mem, NULL, sun_rhs, 0.0, s->y);
+        ARKStepSStolerances(s->mem, rtol, atol);
+        rc = ARKStepEvolve(s->mem, pb->t1, s->y, &t, ARK_NORMAL);
+        ARKStepGetNumSteps(s->mem, &ns);
+    }
+    memcpy(x, N_VGetArrayPointer(s->y), (size_t)s->n * sizeof(double));
+    *rhs = s->c.nrhs;
+    *jac = s->c.njac;
+    *steps = (unsigned long)ns;
+    return rc < 0 ? rc : 0;
+}
+
+/* GSL callbacks. */
+static int gsl_rhs(double t, const double y[], double f[], void *ud)
+{
+    ctx *c = (ctx *)ud;
+    c->nrhs++;
+    return c->pb->model->rhs(t, y, c->pb->u, c->pb->params, f) == 0 ? GSL_SUCCESS : GSL_EBADFUNC;
+}
+static int gsl_jac(double t, const double y[], double *dfdy, double dfdt[], void *ud)
+{
+    ctx *c = (ctx *)ud;
+    int i;
+    c->njac++;
+    for (i = 0; i < c->pb->model->nx; ++i)
+        dfdt[i] = 0.0; /* every problem here is autonomous */
+    return c->pb->model->jac_x(t, y, c->pb->u, c->pb->params, dfdy) == 0 ? GSL_SUCCESS
+                                                                         : GSL_EBADFUNC;
+}
+
+typedef struct gsl {
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_driver *d;
+    const gsl_odeiv2_step_type *type;
+    ctx c;
+    double tol;
+} gsl;
+
+static int gsl_run(gsl *g, const problem *pb, double tol, double *x, unsigned long *rhs,
+                   unsigned long *jac, unsigned long *steps)
+{
+    double t = 0.0;
+    int rc;
+    g->c.nrhs = g->c.njac = 0;
+    if (g->d == NULL || g->tol != tol) {
+        if (g->d != NULL)
+            gsl_odeiv2_driver_free(g->d);
+        g->c.pb = pb;
+        g->sys.function = gsl_rhs;
+        g->sys.jacobian = gsl_jac;
+        g->sys.dimension = (size_t)pb->model->nx;
+        g->sys.params = &g->c;
+        g->d = gsl_odeiv2_driver_alloc_y_new(&g->sys, g->type, 1e-6, tol * pb->atol_scale, tol);
+        gsl_odeiv2_driver_set_nmax(g->d, 50000000ul);
+        g->tol = tol;
+    }
+    gsl_odeiv2_driver_reset(g->d);
+    gsl_odeiv2_driver_reset_hstart(g->d, 1e-6);
+    memcpy(x, pb->model->x0, (size_t)pb->model->nx * sizeof(double));
+    rc = gsl_odeiv2_driver_apply(g->d, &t, pb->t1, x);
+    *rhs = g->c.nrhs;
+    *jac = g->c.njac;
+    *steps = (unsigned long)g->d->n;
+    return rc == GSL_SUCCESS ? 0 : -1;
+}
+
+/* ---- the solver list ----------------------------------------------------------------------- */
+enum { K_OURS, K_SUN, K_GSL };
+typedef struct solver {
+    const char *name;
+    int kind, family; /* family: 0 ours, 1 SUNDIALS CVODE, 2 ARKODE, 3 GSL */
+    int explicit_;    /* not run on stiff problems */
+    const eom_method *m;
+    int sun_kind;
+    const gsl_odeiv2_step_type *const *gsl_type;
+    int fixed; /* rk4: fixed step */
+} solver;
+
+static const solver solvers[] = {
+    {"eom dopri5", K_OURS, 0, 1, &eom_method_dopri5, 0, NULL, 0},
+#ifdef EOM_HAVE_DOP853
+    {"eom dop853", K_OURS, 0, 1, &eom_method_dop853, 0, NULL, 0},
+#endif
+    {"eom sdirk4", K_OURS, 0, 0, &eom_method_sdirk4, 0, NULL, 0},
+    {"eom radau5", K_OURS, 0, 0, &eom_method_radau5, 0, NULL, 0},
+    {"eom rk4 (fixed h)", K_OURS, 0, 1, &eom_method_rk4, 0, NULL, 1},
+    {"CVODE BDF", K_SUN, 1, 0, NULL, S_CV_BDF, NULL, 0},
+    {"CVODE Adams", K_SUN, 1, 1, NULL, S_CV_ADAMS, NULL, 0},
+    {"ARKODE ERK", K_SUN, 2, 1, NULL, S_ARK_ERK, NULL, 0},
+    {"ARKODE DIRK", K_SUN, 2, 0, NULL, S_ARK_DIRK, NULL, 0},
+    {"GSL rk8pd", K_GSL, 3, 1, NULL, 0, &gsl_odeiv2_step_rk8pd, 0},
+    {"GSL msbdf", K_GSL, 3, 0, NULL, 0, &gsl_odeiv2_step_msbdf, 0},
+    {"GSL rk4imp", K_GSL, 3, 0, NULL, 0, &gsl_odeiv2_step_rk4imp, 0},
+};
+enum { NSOLV = (int)(sizeof solvers / sizeof solvers[0]) };
+
+typedef struct runner {
+    ours w;
+    sun s;
+    gsl g;
+} runner;
+
+static int run_once(runner *r, const solver *sv, const problem *pb, double tol, double h,
+                    double *x, unsigned long *rhs, unsigned long *jac, unsigned long *steps)
+{
+    if (sv->kind == K_OURS)
+        return run_ours(&r->w, sv->m, pb, tol, h, x, rhs, jac, steps);
+    if (sv->kind == K_SUN)
+        return sun_run(&r->s, tol, x, rhs, jac, steps);
+    return gsl_run(&r->g, pb, tol, x, rhs, jac, steps);
+}
+
+static double error_of(const problem *pb, const double *x)
+{
+    double e = 0.0;
+    int i;
+    for (i = 0; i < pb->model->nx; ++i) {
+        double d = fabs(x[i] - pb->ref[i]) / fmax(fabs(pb->ref[i]), pb->floor);
+        e = (d > e || d != d) ? d : e;
+    }
+    return e;
+}
+
+static result measure(runner *r, const solver *sv, const problem *pb, double tol, double h)
+{
+    result res;
+    double x[MAXN], t0, t, best = 1e300;
+    int rep, k, runs = 1, rc;
+    memset(&res, 0, sizeof res);
+    t0 = now_s();
+    rc = run_once(r, sv, pb, tol, h, x, &res.rhs, &res.jac, &res.steps);
+    t = now_s() - t0;
+    res.ok = rc == 0;
+    res.err = error_of(pb, x);
+    if (!res.ok) {
+        res.ms = t * 1e3;
+        return res;
+    }
+    /* Enough runs per batch for >= 20 ms, minimum of 5 batches. */
+    if (t > 0.5) { /* long runs: one timing is enough */
+        res.ms = t * 1e3;
+        return res;
+    }
+    runs = t > 0.02 ? 1 : (int)fmin((double)MAXRUNS, ceil(0.02 / fmax(t, 1e-7)));
+    for (rep = 0; rep < 5; ++rep) {
+        unsigned long a, b, c;
+        double tb;
+        tb = now_s();
+        for (k = 0; k < runs; ++k)
+            run_once(r, sv, pb, tol, h, x, &a, &b, &c);
+        tb = (now_s() - tb) / (double)runs;
+        best = fmin(best, tb);
+    }
+    res.ms = best * 1e3;
+    return res;
+}
+
+/* ---- references ---------------------------------------------------------------------------- */
+static int reference_pair(runner *r, problem *pb)
+{
+    /* ours: radau5 at rtol 1e-14 (stiff) or dopri5 at 1e-13 (non-stiff); other: GSL rk8pd at
+     * 1e-14 (non-stiff) or CVODE BDF at 1e-12 (stiff). The first is the reference. */
+    double xa[MAXN], xb[MAXN], save = pb->atol_scale, d = 0.0;
+    unsigned long a, b, c;
+    int i, rc1, rc2;
+    solver other;
+    pb->atol_scale = pb->stiff ? save : 1.0;
+    if (pb->stiff) {
+        rc1 = run_ours(&r->w, &eom_method_radau5, pb, 1e-14, 0.0, xa, &a, &b, &c);
+        sun_setup(&r->s, S_CV_BDF, pb);
+        rc2 = sun_run(&r->s, 1e-12, xb, &a, &b, &c);
+        sun_free(&r->s);
+        other.name = "CVODE BDF 1e-12";
+    } else {
+        rc1 = gsl_run(&r->g, pb, 1e-14, xa, &a, &b, &c);
+        gsl_odeiv2_driver_free(r->g.d);
+        r->g.d = NULL;
+        rc2 = run_ours(&r->w, &eom_method_dopri5, pb, 1e-13, 0.0, xb, &a, &b, &c);
+        other.name = "eom dopri5 1e-13";
+    }
+    pb->atol_scale = save;
+    for (i = 0; i < pb->model->nx; ++i) {
+        pb->ref[i] = xa[i];
+        d = fmax(d, fabs(xa[i] - xb[i]) / fmax(fabs(xa[i]), pb->floor));
+    }
+    printf("reference: %s (%s), %s differs by %.1e (rc %d, %d)\n",
+           pb->stiff ? "eom radau5 rtol 1e-14" : "GSL rk8pd rtol 1e-14", "tight tolerance",
+           other.name, d, rc1, rc2);
+    return rc1 == 0 ? 0 : -1;
+}
+
+/* ---- main ---------------------------------------------------------------------------------- */
+typedef struct table {
+    result res[NSOLV][NTOL];
+    int ran[NSOLV];
+} table;
+
+static const double tols[NTOL] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
+
+/* Least time (and, separately, fewest rhs calls) of a family reaching err <= target. */
+static void frontier(const table *tb, int family, int ours_only, double target, double *ms,
+                     unsigned long *rhs, const char **who_ms)
+{
+    int i, k;
+    *ms = INFINITY;
+    *rhs = 0ul;
+    *who_ms = "-";
+    for (i = 0; i < NSOLV; ++i) {
+        if (!tb->ran[i])
+            continue;
+        if (ours_only ? solvers[i].family != 0 : solvers[i].family != family)
+            continue;
+        for (k = 0; k < NTOL; ++k) {
+            const result *r = &tb->res[i][k];
+            if (!r->ok || !(r->err <= target))
+                continue;
+            if (r->ms < *ms) {
+                *ms = r->ms;
+                *who_ms = solvers[i].name;
+            }
+            if (*rhs == 0ul || r->rhs < *rhs)
+                *rhs = r->rhs;
+        }
+    }
+}
+
+static void bench_problem(runner *r, problem *pb)
+{
+    static table tb;
+    const double targets[] = {1e-3, 1e-4, 1e-6, 1e-8};
+    int i, k;
+    memset(&tb, 0, sizeof tb);
+    printf("\n## %s: nx = %d, t in [0, %g], rtol = tol, atol = %g tol, error = max_i |x_i - "
+           "ref_i| / max(|ref_i|, %g)\n",
+           pb->title, pb->model->nx, pb->t1, pb->atol_scale, pb->floor);
+    if (pb->exact != NULL) {
+        pb->exact(pb->params, pb->t1, pb->ref);
+        printf("reference: analytic solution\n");
+    } else if (reference_pair(r, pb) != 0) {
+        printf("reference failed; problem skipped\n");
+        return;
+    }
+    if (pb->ref_note != NULL)
+        printf("%s\n", pb->ref_note);
+    printf("%-18s %8s %10s %10s %10s %8s %9s\n", "solver", "tol", "error", "ms", "rhs", "jac",
+           "steps");
+    for (i = 0; i < NSOLV; ++i) {
+        const solver *sv = &solvers[i];
+        if (pb->stiff && sv->explicit_)
+            continue;
+        if (sv->fixed && pb->rk4_h <= 0.0)
+            continue;
+        tb.ran[i] = 1;
+        if (sv->kind == K_SUN && sun_setup(&r->s, sv->sun_kind, pb) != 0) {
+            printf("%-18s setup failed\n", sv->name);
+            sun_free(&r->s);
+            tb.ran[i] = 0;
+            continue;
+        }
+        if (sv->kind == K_GSL) {
+            r->g.type = *sv->gsl_type;
+            r->g.d = NULL;
+        }
+        for (k = 0; k < NTOL; ++k) {
+            const double h = sv->fixed ? pb->rk4_h / pow(2.0, (double)k) : 0.0;
+            result *res = &tb.res[i][k];
+            *res = measure(r, sv, pb, tols[k], h);
+            if (sv->fixed)
+                printf("%-18s h=%-6.2g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, h, res->err,
+                       res->ms, res->rhs, res->jac, res->steps, res->ok ? "" : "  FAILED");
+            else
+                printf("%-18s %8.0e %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, tols[k],
+                       res->err, res->ms, res->rhs, res->jac, res->steps,
+                       res->ok ? "" : "  FAILED");
+        }
+        if (sv->kind == K_SUN)
+            sun_free(&r->s);
+        if (sv->kind == K_GSL && r->g.d != NULL) {
+            gsl_odeiv2_driver_free(r->g.d);
+            r->g.d = NULL;
+        }
+    }
+    printf("ratios at equal accuracy (least time of any run with error <= target; "
+           "< 1 means ours is faster):\n");
+    printf("%8s  %-20s %10s  %-14s %10s  %-14s %10s %8s %8s %9s %9s\n", "target", "our best",
+           "ms", "CVODE best", "ms", "GSL best", "ms", "t/CVODE", "t/GSL", "rhs/CVODE",
+           "rhs/GSL");
+    for (k = 0; k < (int)(sizeof targets / sizeof targets[0]); ++k) {
+        double mo, mc, mg;
+        unsigned long ro, rc, rg;
+        const char *wo, *wc, *wg;
+        frontier(&tb, 0, 1, targets[k], &mo, &ro, &wo);
+        frontier(&tb, 1, 0, targets[k], &mc, &rc, &wc);
+        frontier(&tb, 3, 0, targets[k], &mg, &rg, &wg);
+        printf("%8.0e  %-20s %10.4f  %-14s %10.4f  %-14s %10.4f %8.2f %8.2f %9.2f %9.2f\n",
+               targets[k], wo, mo, wc, mc, wg, mg, mo / mc, mo / mg,
+               rc ? (double)ro / (double)rc : NAN, rg ? (double)ro / (double)rg : NAN);
+    }
+}
+
+int main(void)
+{
+    static runner r;
+    static gyro_params gp;
+    static double mu = 1000.0;
+    static double dp_params[64];
+    static problem pbs[5];
+    const eom_model *dp = NULL;
+    int i, n = 0;
+
+    gyro_setup(&gp);
+    for (i = 0; i < eom_all_models_count; ++i)
+        if (strcmp(eom_all_models[i]->name, "double_pendulum") == 0)
+            dp = eom_all_models[i];
+
+    printf("# eomgen work-precision benchmark (SUNDIALS %s, GSL %s)\n", SUNDIALS_VERSION,
+           GSL_VERSION);
+    printf("# time: minimum over 5 batches of >= 20 ms each, per run; tolerances 1e-3 ... 1e-10\n");
+
+    pbs[n] = (problem){"harmonic oscillator", &osc, NULL, NULL, 100.0, 1.0, 1.0, 0, 0.5,
+                       {0}, NULL, osc_exact};
+    ++n;
+    pbs[n] = (problem){"Van der Pol mu = 1000", &vdp, &mu, NULL, 3000.0, 1.0, 1.0, 1, 0.0,
+                       {0}, NULL, NULL};
+    ++n;
+    pbs[n] = (problem){"Robertson", &rob, NULL, NULL, 4e10, 1e-6, 1e-20, 1, 0.0, {0},
+                       "error is componentwise relative (floor 1e-20)", NULL};
+    ++n;
+    pbs[n] = (problem){"damped gyrocompass-like 4-dof", &gyro, &gp, NULL, 20.0, 1e-2, 1e-2, 0,
+                       8e-4, {0}, NULL, gyro_exact_p};
+    ++n;
+    if (dp != NULL && dp->params_size <= sizeof dp_params) {
+        dp->default_params(dp_params);
+        pbs[n] = (problem){"double_pendulum (generated, through its descriptor)", dp, dp_params,
+                           dp->u0, 10.0, 1.0, 1.0, 0, 0.02, {0}, NULL, NULL};
+        ++n;
+    } else {
+        printf("double_pendulum not in eom_all_models: skipped\n");
+    }
+
+    gsl_set_error_handler_off();
+    for (i = 0; i < n; ++i) {
+        problem *pb = &pbs[i];
+        bench_problem(&r, pb);
+    }
+    return 0;
+}
