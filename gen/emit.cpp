@@ -1,5 +1,6 @@
 #include "emit.h"
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -182,12 +183,19 @@ TemplateValues interface_values(const SystemInterface &m)
     return v;
 }
 
+using Clock = std::chrono::steady_clock;
+
+// Functions are emitted one after another; each one's time runs from the previous set_body.
+void start_function(EmittedModel &out) { out.mark = Clock::now(); }
+
 void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, const std::string &stat, const Body &b)
 {
+    double seconds = std::chrono::duration<double>(Clock::now() - out.mark).count();
     v[key] = b.code[0];
     for (size_t k = 1; k < b.code.size(); ++k) v[key + std::to_string(k + 1)] = b.code[k];
     v[key.substr(0, key.size() - 5) + "_OPS"] = std::to_string(b.ops);  // FOO_BODY -> FOO_OPS
-    out.stats.push_back({stat, b.ops});
+    out.stats.push_back({stat, b.ops, seconds});
+    start_function(out);
 }
 
 Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers)
@@ -259,6 +267,7 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl)
     TemplateValues v = interface_values(m);
     EmittedModel out;
     std::set<std::string> helpers;
+    start_function(out);
     explicit_bodies(v, out, m, m.rhs, helpers);
     return finish(v, out, m, tpl, helpers);
 }
@@ -268,6 +277,7 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
     TemplateValues v = interface_values(m);
     EmittedModel out;
     std::set<std::string> helpers;
+    start_function(out);
     const size_t n = s.n, nx = 2 * n, nu = m.inputs.size();
     Entries M_lower, M_full, f = indexed("f", s.f);
     for (size_t i = 0; i < n; ++i)

@@ -2,6 +2,7 @@
 #ifndef EOMGEN_EMIT_H
 #define EOMGEN_EMIT_H
 
+#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,12 +21,14 @@ Templates load_templates(const std::string &dir);  // throws std::runtime_error
 struct FunctionStats {
     std::string name;
     long operations;
+    double seconds = 0;  // wall time spent deriving (Jacobians) and printing this function
 };
 
 struct EmittedModel {
     std::string name;
     std::map<std::string, std::string> files;  // file name -> content
     std::vector<FunctionStats> stats;
+    std::chrono::steady_clock::time_point mark;  // start of the function being emitted
 };
 
 EmittedModel emit_model(const OdeSystem &m, const Templates &t);

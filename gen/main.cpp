@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <sys/resource.h>
 #include <iostream>
 #include <set>
 #include <string>
@@ -182,6 +183,9 @@ int main(int argc, char **argv)
             if (opt.stats)
                 for (const auto &s : emitted.back().stats)
                     std::cout << ast.name << " " << s.name << " " << s.operations << " operations\n";
+            if (opt.timings)
+                for (const auto &s : emitted.back().stats)
+                    std::cerr << ast.name << " emit:" << s.name << " " << s.seconds << " s\n";
         }
         if (opt.check) return 0;
 
@@ -190,6 +194,11 @@ int main(int argc, char **argv)
             for (const auto &f : e.files) write_if_changed(opt.out_dir + "/" + f.first, f.second);
         write_if_changed(opt.out_dir + "/eom_models.c", registry);
         for (size_t i = 0; i < emitted.size(); ++i) cache.record(emitted[i].name, digests[i], emitted[i].files);
+        if (opt.timings) {
+            struct rusage usage;
+            getrusage(RUSAGE_SELF, &usage);
+            std::cerr << "peak memory " << usage.ru_maxrss / 1024.0 << " MiB\n";
+        }
         return 0;
     } catch (const SourceError &e) {
         std::cerr << format_error(opt.input, e) << "\n";

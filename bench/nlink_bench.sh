@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# The n-link pendulum benchmark of eomgen (not a test): for each n, generation wall time by stage,
+# peak memory, operation counts of rhs and jac_x, gcc -O2 compile time, and ns per call of the
+# emitted rhs and jac_x; then, where Debian's python3-sympy is installed (bench/setup.sh), SymPy's
+# KanesMethod on the same models in the same run, and the ratios.
+#   bench/nlink_bench.sh [--n 1,2,5,10,20,30] [--kind planar|3d] [--compile-max-ops N] [--sympy-n 1,2,5,10]
+# Models come from scripts/nlink.sh; eomgen from build/ (cmake --build build first).
+set -eu
+cd "$(dirname "$0")/.."
+ns="1,2,3,5,10,15,20,30" kind=planar compile_max=40000 sympy_ns="1,2,3,5,10"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --n) ns=$2; shift 2 ;;
+    --kind) kind=$2; shift 2 ;;
+    --compile-max-ops) compile_max=$2; shift 2 ;;
+    --sympy-n) sympy_ns=$2; shift 2 ;;
+    *) echo "usage: $0 [--n LIST] [--kind planar|3d] [--compile-max-ops N] [--sympy-n LIST]" >&2; exit 2 ;;
+  esac
+done
+eomgen=build/gen/eomgen
+[ -x "$eomgen" ] || { echo "build eomgen first: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cc=${CC:-gcc}
+
+printf '%-4s %9s %9s %9s %9s %9s %8s %8s %9s %9s %9s\n' n derive_s emit_s total_s mf_only_s peak_MiB rhs_ops jac_ops compile_s rhs_ns jac_ns
+declare -A ours_total ours_mf ours_rhs_ns
+for n in ${ns//,/ }; do
+  d="$work/$n"; mkdir -p "$d"
+  bash scripts/nlink.sh "$n" "$kind" m > "$d/m.def"
+  "$eomgen" --templates templates --timings --stats -o "$d" "$d/m.def" > "$d/stats" 2> "$d/timings"
+  # in-process stage times (no process start-up, as for SymPy's figures)
+  derive=$(awk '$2 == "model" || $2 == "derive" {s += $3} END {print s}' "$d/timings")
+  emit=$(awk '$2 == "jacobians+cse+emit" {print $3}' "$d/timings")
+  total=$(awk '$2 == "model" || $2 == "derive" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$d/timings")
+  mf=$(awk '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" {s += $3} END {print s}' "$d/timings")
+  peak=$(awk '/peak memory/ {print $3}' "$d/timings")
+  rhs_ops=$(awk '$2 == "rhs" {print $3}' "$d/stats")
+  jac_ops=$(awk '$2 == "jac_x" {print $3}' "$d/stats")
+  compile="-" rhs_ns="-" jac_ns="-"
+  if [ "$jac_ops" -le "$compile_max" ]; then
+    c0=$(date +%s.%N)
+    $cc -O2 -std=c99 -Iruntime -I"$d" -c "$d/m.c" -o "$d/m.o"
+    compile=$(printf '%.2f' "$(echo "$(date +%s.%N) - $c0" | bc -l)")
+    $cc -O2 -std=c99 -Iruntime -I"$d" bench/eom_timing.c "$d/m.o" "$d/eom_models.c" -lm -o "$d/timing"
+    read -r rhs_ns jac_ns < <("$d/timing" $((2000000 / (rhs_ops + 10) + 100)))
+  fi
+  ours_total[$n]=$total
+  ours_mf[$n]=$mf
+  ours_rhs_ns[$n]=$rhs_ns
+  printf '%-4s %9.3f %9.3f %9.3f %9.3f %9.1f %8s %8s %9s %9s %9s\n' "$n" "$derive" "$emit" "$total" "$mf" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$rhs_ns" "$jac_ns"
+done
+echo "(derive_s: parse, model and Lagrange; emit_s: Jacobians, CSE and printing of every function; mf_only_s: what"
+echo " SymPy's figure covers, derivation plus M, f and rhs; rhs_ns: M, f and the Cholesky solve; jac_x is not"
+echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time grows faster than linearly with function size)"
+
+if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
+  echo
+  echo "SymPy KanesMethod on the same $kind models (bench/sympy_nlink.py), same run:"
+  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --csv "$work/sympy.csv" > "$work/sympy.log" 2>&1 || true
+  printf '%-4s %12s %12s %10s %12s %10s %12s %12s %10s\n' n sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
+  tail -n +2 "$work/sympy.csv" | while IFS=, read -r model n method derive cse ops sns rest; do
+    ours=${ours_total[$n]:-}
+    [ -n "$ours" ] || continue
+    case "$derive" in ''|*[!0-9.e-]*) continue ;; esac
+    sympy_total=$(echo "$derive + ${cse:-0}" | bc -l)
+    mf=${ours_mf[$n]}
+    ratio=$(echo "$sympy_total / $ours" | bc -l)
+    mf_ratio=$(echo "$sympy_total / $mf" | bc -l)
+    our_ns=${ours_rhs_ns[$n]}
+    ns_ratio="-"
+    case "$sns$our_ns" in *-*|'') ;; *) ns_ratio=$(printf '%.2f' "$(echo "$sns / $our_ns" | bc -l)") ;; esac
+    printf '%-4s %12.3f %12.3f %9.0fx %12.3f %9.0fx %12s %12s %10s\n' "$n" "$sympy_total" "$mf" "$mf_ratio" "$ours" "$ratio" "$sns" "$our_ns" "$ns_ratio"
+  done
+  echo "(sympy_gen_s: SymPy Kane derive + cse/C of M and f; mf_ratio compares it with eomgen's derivation and rhs,"
+  echo " all_ratio with eomgen's whole run including both Jacobians; ns_ratio = SymPy ns per call over eomgen's, > 1: eomgen faster)"
+else
+  echo
+  echo "SymPy not installed (bash bench/setup.sh installs python3-sympy): no side-by-side figures"
+fi
