@@ -696,6 +696,7 @@ int main(void)
     const eom_model *dp = NULL;
     int i, n = 0;
 
+    setvbuf(stdout, NULL, _IOLBF, 0); /* progress is visible when piped */
     gyro_setup(&gp);
     for (i = 0; i < eom_all_models_count; ++i)
         if (strcmp(eom_all_models[i]->name, "double_pendulum") == 0)

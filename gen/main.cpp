@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <cerrno>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <iostream>
 #include <set>
 #include <string>
@@ -190,6 +192,10 @@ int main(int argc, char **argv)
         if (opt.check) return 0;
 
         std::string registry = emit_registry(all_names, tpl);
+        if (mkdir(opt.out_dir.c_str(), 0777) != 0 && errno != EEXIST) {
+            std::cerr << "eomgen: cannot create the output directory " << opt.out_dir << ": " << std::strerror(errno) << "\n";
+            return 2;
+        }
         for (const auto &e : emitted)
             for (const auto &f : e.files) write_if_changed(opt.out_dir + "/" + f.first, f.second);
         write_if_changed(opt.out_dir + "/eom_models.c", registry);

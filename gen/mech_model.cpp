@@ -49,10 +49,7 @@ matrix need_point(const ex &e, const Expr &where, const std::string &what)
 MechModel build_mech_model(const ModelAst &ast)
 {
     MechModel m;
-    m.name = ast.name;
-    m.description = ast.description;
-    m.source_text = ast.source_text;
-    m.pos = ast.pos;
+    init_interface(m, ast);
     Scope &scope = m.scope;
     scope.declare("t", {}, "time", m.time);
     ChainBuilder chains(scope);
@@ -63,13 +60,17 @@ MechModel build_mech_model(const ModelAst &ast)
 
     for (const Decl &d : ast.decls) {
         const std::string &k = d.keyword;
-        auto build = [&](size_t i) {
-            ex e = scope.build(*d.values[i]);
-            for (const auto &acc : m.accelerations)
-                if (e.has(acc))
-                    throw SourceError(d.values[i]->pos, "der(der(" + acc.get_name().substr(0, acc.get_name().size() - 5) +
-                                                            ")) (an acceleration) is only allowed in expect lines");
-            return e;
+        auto build = [&](size_t i) { return scope.build(*d.values[i]); };
+        // values[1] given in the axes of the frame values[2] (inertial axes without one): the
+        // vector as written, for the body-axes dynamics, and in inertial axes in *inertial.
+        auto vector_in_axes = [&](const Decl &decl, const std::string &what, matrix *inertial) {
+            FrameVector local{Chain{}, need_vector(build(1), *decl.values[1], what)};
+            *inertial = local.v;
+            if (decl.values.size() == 3) {
+                *inertial = rotation_of(need_transform(build(2), *decl.values[2], "the frame of " + what)).mul(local.v);
+                local.axes = chains.frame(*decl.values[2]);
+            }
+            return local;
         };
         if (k == "coordinate") {
             expect_count(d, 1, 2, "coordinate q = initial value[, initial speed]");
@@ -134,23 +135,15 @@ MechModel build_mech_model(const ModelAst &ast)
         } else if (k == "force") {
             expect_count(d, 2, 3, "force name = point, vector[, frame whose axes the vector is given in]");
             matrix at = need_point(build(0), *d.values[0], "the point of force " + d.name);
-            matrix F = need_vector(build(1), *d.values[1], "force " + d.name);
-            FrameVector local{Chain{}, F};
-            if (d.values.size() == 3) {
-                F = rotation_of(need_transform(build(2), *d.values[2], "the frame of force " + d.name)).mul(F);
-                local.axes = chains.frame(*d.values[2]);
-            }
+            matrix F;
+            FrameVector local = vector_in_axes(d, "force " + d.name, &F);
             scope.declare(d.name, d.name_pos, k, F);
             m.forces.push_back({d.name, at, F, chains.point(*d.values[0]), local});
         } else if (k == "torque") {
             expect_count(d, 2, 3, "torque name = frame of the body, vector[, frame whose axes the vector is given in]");
             matrix T = need_transform(build(0), *d.values[0], "the body frame of torque " + d.name);
-            matrix tau = need_vector(build(1), *d.values[1], "torque " + d.name);
-            FrameVector local{Chain{}, tau};
-            if (d.values.size() == 3) {
-                tau = rotation_of(need_transform(build(2), *d.values[2], "the frame of torque " + d.name)).mul(tau);
-                local.axes = chains.frame(*d.values[2]);
-            }
+            matrix tau;
+            FrameVector local = vector_in_axes(d, "torque " + d.name, &tau);
             scope.declare(d.name, d.name_pos, k, tau);
             m.torques.push_back({d.name, rotation_of(T), tau, chains.frame(*d.values[0]), local});
         } else if (k == "potential") {
@@ -181,7 +174,9 @@ MechModel build_mech_model(const ModelAst &ast)
             expect_count(d, 1, 1, "output name = expression");
             m.outputs.push_back({d.name, scalar_value(build(0), d.value->pos, "output " + d.name)});
         } else if (k == "expect") {
+            scope.allow_accelerations(true);  // eom(q) expects are written with der(der(q))
             m.expects.push_back({d.pos, d.value, scope.build(*d.rhs), ""});
+            scope.allow_accelerations(false);
         } else if (k == "option") {
             if (d.name != "explicit") throw SourceError(d.name_pos, "unknown option '" + d.name + "' (known: explicit)");
             m.explicit_form = true;

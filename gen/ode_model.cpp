@@ -28,13 +28,18 @@ GiNaC::ex scalar_value(const GiNaC::ex &e, SourcePos pos, const std::string &wha
     return e;
 }
 
-OdeSystem build_ode_model(const ModelAst &ast)
+void init_interface(SystemInterface &m, const ModelAst &ast)
 {
-    OdeSystem m;
     m.name = ast.name;
     m.description = ast.description;
     m.source_text = ast.source_text;
     m.pos = ast.pos;
+}
+
+OdeSystem build_ode_model(const ModelAst &ast)
+{
+    OdeSystem m;
+    init_interface(m, ast);
     Scope scope;
     scope.declare("t", {}, "time", m.time);
 

@@ -39,6 +39,9 @@ struct OdeSystem : SystemInterface {
     std::vector<GiNaC::ex> rhs;  // rhs[i] = d states[i] / dt
 };
 
+// Name, description, text and position of the model.
+void init_interface(SystemInterface &m, const ModelAst &ast);
+
 // e, or a SourceError at pos if e is a vector or matrix.
 GiNaC::ex scalar_value(const GiNaC::ex &e, SourcePos pos, const std::string &what);
 

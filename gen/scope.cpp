@@ -124,6 +124,8 @@ ex Scope::build_der(const Expr &e) const
         if (it == derivatives_.end())
             throw SourceError(a.args[0]->pos, "der(der(" + a.args[0]->text + ")): '" + a.args[0]->text +
                                                   "' is not a coordinate of a mechanical model");
+        if (!accelerations_allowed_)
+            throw SourceError(e.pos, "der(der(" + a.args[0]->text + ")) (an acceleration) is only allowed in expect lines");
         return it->second.second;
     }
     throw SourceError(a.pos, "der() takes the name of a coordinate (or der(der(q)) for its acceleration)");

@@ -26,12 +26,15 @@ public:
     const ScopeEntry *find(const std::string &name) const;
     // der(name) and der(der(name)) of a coordinate: its speed and acceleration symbols.
     void declare_derivatives(const std::string &coordinate, const GiNaC::ex &speed, const GiNaC::ex &acceleration);
+    // der(der(q)) is an error unless allowed (only the right side of an expect may use it).
+    void allow_accelerations(bool allowed) { accelerations_allowed_ = allowed; }
     // Parsed expression to GiNaC; throws SourceError for unknown names and wrong arities.
     GiNaC::ex build(const Expr &e) const;
 
 private:
     std::map<std::string, ScopeEntry> entries_;
     std::map<std::string, std::pair<GiNaC::ex, GiNaC::ex>> derivatives_;
+    bool accelerations_allowed_ = false;
     GiNaC::ex build_call(const Expr &e) const;
     GiNaC::ex build_der(const Expr &e) const;
 };

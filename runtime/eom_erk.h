@@ -35,3 +35,19 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
 void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
 void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
                           const double *x_new, double *out);
+
+/* Dormand-Prince 8(5,3) (Hairer's DOP853) through the adaptive driver: workspace 17 nx (16 stage
+ * slopes, stage 13 = f at the new point, reused as the next first stage; one stage argument).
+ * Error norm as DOP853: err5^2 / sqrt(err5^2 + 0.01 err3^2) from the 5th- and 3rd-order
+ * estimates; controller exponent 1/8 (beta = 0), safety 0.9, ratio in [1/6, 3]. f at the new
+ * point is evaluated only for attempts that pass the error test (12 rhs calls per accepted
+ * step, 11 per rejected one); the three dense-output stages only when dense output is used. */
+size_t eom_erk_dop853_work_size(const eom_method *method, const eom_model *model);
+int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                           double *err_norm, double *h_factor);
+void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
+                           const double *xnew);
+int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
+                                 const double *x_new);
+void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                          const double *x_new, double *out);

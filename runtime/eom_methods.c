@@ -80,6 +80,18 @@ const eom_method eom_method_dopri5 = {
     .attempt = eom_erk_attempt,
     .accept = eom_erk_accept,
     .dense = eom_erk_dopri5_dense};
+const eom_method eom_method_dop853 = {
+    .name = "dop853",
+    .description = "Dormand-Prince 8(5,3) (DOP853), adaptive, dense output (order 8)",
+    .order = 8,
+    .flags = EOM_METHOD_EMBEDDED | EOM_METHOD_DENSE | EOM_METHOD_ADAPTIVE,
+    .tableau = &eom_rk_dop853,
+    .work_size = eom_erk_dop853_work_size,
+    .step = erk_step,
+    .attempt = eom_erk_dop853_attempt,
+    .accept = eom_erk_dop853_accept,
+    .dense = eom_erk_dop853_dense,
+    .dense_prepare = eom_erk_dop853_dense_prepare};
 const eom_method eom_method_implicit_euler = {
     .name = "implicit-euler",
     .description = "implicit (backward) Euler, fixed step, L-stable (order 1)",
@@ -124,6 +136,7 @@ const eom_method eom_method_radau5 = {
 const eom_method *const eom_methods[] = {
     &eom_method_euler,  &eom_method_midpoint,       &eom_method_heun3,
     &eom_method_rk4,    &eom_method_symplectic_euler, &eom_method_dopri5,
+    &eom_method_dop853,
     &eom_method_implicit_euler, &eom_method_trapezoid, &eom_method_sdirk4,
     &eom_method_radau5};
 const int eom_methods_count = (int)(sizeof eom_methods / sizeof eom_methods[0]);

@@ -323,6 +323,15 @@ int eom_ode_step(eom_ode *o)
         o->consecutive_failures = 0;
         if (adaptive)
             m->accept(&o->st, o->t, h, o->x, o->xnew);
+        if (m->dense_prepare != NULL && o->nevents > 0) {
+            /* events read the dense output of every step */
+            rc = m->dense_prepare(&o->st, o->t, h, o->x, o->xnew);
+            if (rc != EOM_OK) {
+                o->h = h;
+                fail(o, rc, NULL);
+                return rc;
+            }
+        }
         eom_vec_copy(nx, o->x, o->x_old);
         eom_vec_copy(nx, o->xnew, o->x);
         o->t_old = o->t;
@@ -377,6 +386,21 @@ int eom_ode_step(eom_ode *o)
     return EOM_OK;
 }
 
+int eom_ode_prepare_dense(eom_ode *o)
+{
+    const eom_method *m;
+    int rc;
+    if (o == NULL || o->st.method == NULL)
+        return EOM_ERR_BAD_ARGUMENT;
+    m = o->st.method;
+    if (m->dense_prepare == NULL || !o->dense_valid || o->st.have_prev)
+        return EOM_OK;
+    rc = m->dense_prepare(&o->st, o->t_old, o->h_last, o->x_old, o->xnew);
+    if (rc != EOM_OK)
+        fail(o, rc, "dense output stages failed");
+    return rc;
+}
+
 int eom_ode_dense(const eom_ode *o, double t, double *out)
 {
     const eom_method *m;
@@ -396,6 +420,8 @@ int eom_ode_dense(const eom_ode *o, double t, double *out)
     /* After an event the step was cut at o->t: the polynomial (x_old .. xnew) still spans the
      * whole step. */
     theta = (t - o->t_old) / o->h_last;
+    if (m->dense_prepare != NULL && !o->st.have_prev)
+        return EOM_ERR_BAD_ARGUMENT; /* eom_ode_prepare_dense first */
     if (m->dense != NULL) {
         m->dense(&o->st, theta, o->h_last, o->x_old, o->xnew, out);
     } else {
@@ -466,6 +492,11 @@ int eom_ode_advance(eom_ode *o, double t_out, double *x_out)
         if (t_out <= o->t) {
             if (t_out < o->t && !(o->dense_valid && t_out >= o->t_old))
                 return EOM_ERR_BAD_ARGUMENT;
+            if (t_out < o->t) {
+                rc = eom_ode_prepare_dense(o);
+                if (rc != EOM_OK)
+                    return rc;
+            }
             return eom_ode_dense(o, t_out, x_out);
         }
         if (o->event_pending) {

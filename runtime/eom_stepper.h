@@ -75,6 +75,11 @@ typedef void (*eom_accept_fn)(eom_stepper *s, double t, double h, const double *
  * theta in [0, 1]. x_old and x_new are that step's end points. */
 typedef void (*eom_dense_fn)(const eom_stepper *s, double theta, double h, const double *x_old,
                              const double *x_new, double *out);
+/* Methods whose dense output needs extra rhs evaluations (dop853: three stages) compute them
+ * here, once per accepted step and only when dense output is used (eom_ode calls it before the
+ * first eom_dense_fn call of a step). Returns EOM_OK or the rhs's code. */
+typedef int (*eom_dense_prepare_fn)(eom_stepper *s, double t, double h, const double *x_old,
+                                    const double *x_new);
 
 struct eom_method {
     const char *name;        /* command-line name: "rk4" */
@@ -87,6 +92,7 @@ struct eom_method {
     eom_attempt_fn attempt; /* adaptive methods (EOM_METHOD_ADAPTIVE), else NULL */
     eom_accept_fn accept;   /* adaptive methods */
     eom_dense_fn dense;     /* methods with EOM_METHOD_DENSE */
+    eom_dense_prepare_fn dense_prepare; /* NULL unless dense output needs extra stages */
 };
 
 /* The methods of version 1 and a registry of them (for look-up by name). */
@@ -96,6 +102,7 @@ extern const eom_method eom_method_heun3;
 extern const eom_method eom_method_rk4;
 extern const eom_method eom_method_symplectic_euler;
 extern const eom_method eom_method_dopri5;         /* adaptive, dense output */
+extern const eom_method eom_method_dop853;         /* adaptive, 7th-order dense output */
 extern const eom_method eom_method_implicit_euler; /* fixed step */
 extern const eom_method eom_method_trapezoid;      /* fixed step */
 extern const eom_method eom_method_sdirk4;         /* fixed or adaptive */
@@ -133,7 +140,8 @@ struct eom_stepper {
      * (fixed-step use too). eom_stepper_init sets rtol = atol = 1e-10. */
     double rtol, atol;
     int f0_state; /* method-private: what the workspace knows about f(t, x) at the step start */
-    int have_prev; /* method-private: the last accepted step's data is valid (Radau extrapolation) */
+    int have_prev; /* method-private: the last accepted step's data is valid (Radau extrapolation;
+                      dop853: the dense-output stages of the last accepted step are computed) */
     double h_prev; /* size of the last accepted step */
     eom_newton_state nw;
 };

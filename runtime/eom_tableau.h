@@ -32,6 +32,16 @@ extern const eom_rk_tableau eom_rk_dopri5; /* Dormand-Prince 5(4), FSAL, 7 stage
 /* Dense output of Dormand-Prince (Hairer's DOPRI5): the weights d_i of the fifth interpolation
  * coefficient h sum_i d_i k_i (7 entries). */
 extern const double eom_rk_dopri5_dense[7];
+/* Dormand-Prince 8(5,3), Hairer's DOP853: 12 stages, order 8, bhat the 5th-order estimator. */
+extern const eom_rk_tableau eom_rk_dop853;
+/* Its 3rd-order estimator weights (12): the error norm combines both estimates as DOP853 does. */
+extern const double eom_rk_dop853_bhat3[12];
+/* Dense output (7th order): three extra stages 14..16 (rows of 16 entries over stages 1..16,
+ * stage 13 being f at the new point), their nodes, and the 4 x 16 weights of the interpolation
+ * coefficients 5..8. */
+extern const double eom_rk_dop853_extra_a[48];
+extern const double eom_rk_dop853_extra_c[3];
+extern const double eom_rk_dop853_dense[64];
 
 /* Implicit methods. */
 extern const eom_rk_tableau eom_rk_implicit_euler; /* backward Euler, order 1, L-stable */

@@ -258,6 +258,58 @@ static void test_orders(void)
     }
 }
 
+/* DOP853 at fixed step: slope 8 on x' = cos(t) x and on the oscillator, at steps where the error
+ * (1e-3 .. 1e-11) stays far above round-off. */
+static void test_dop853_order(void)
+{
+    int k, mdl;
+    CHECK(eom_method_dop853.order == 8 && eom_rk_dop853.stages == 12, "dop853 descriptor");
+    /* Row sums of entries up to 44 in magnitude: rounding of the sum alone is ~1e-14. */
+    CHECK(eom_rk_tableau_check(&eom_rk_dop853, 1e-13) == EOM_OK, "dop853 tableau");
+    {
+        /* The 3rd-order estimator weights: 31/127, 12675/17272, 3/136, summing to one. */
+        double sum = 0.0;
+        for (k = 0; k < 12; ++k)
+            sum += eom_rk_dop853_bhat3[k];
+        CHECK(fabs(sum - 1.0) < 1e-15 && eom_rk_dop853_bhat3[0] == 31.0 / 127.0 &&
+                  fabs(eom_rk_dop853_bhat3[8] - 12675.0 / 17272.0) < 1e-16 &&
+                  eom_rk_dop853_bhat3[11] == 3.0 / 136.0,
+              "dop853 bhat3");
+    }
+    for (mdl = 0; mdl < 2; ++mdl) {
+        const eom_model *mod = mdl == 0 ? &tv : &osc;
+        const double T = mdl == 0 ? 2.0 : 8.0;
+        double hs[4], errs[4], slope;
+        for (k = 0; k < 4; ++k) {
+            eom_system sys = {mod, NULL, NULL};
+            eom_stepper s;
+            double x[2], ex[2];
+            int n = (mdl == 0 ? 2 : 4) << k, j, rc;
+            double h = T / n;
+            x[0] = mod->x0[0], x[1] = mdl == 1 ? mod->x0[1] : 0.0;
+            rc = eom_stepper_init(&s, &eom_method_dop853, &sys, work, sizeof work / sizeof work[0]);
+            for (j = 0; j < n && rc == EOM_OK; ++j)
+                rc = eom_stepper_step(&s, j * h, h, x);
+            CHECK(rc == EOM_OK, "dop853 on %s: rc %d", mod->name, rc);
+            if (mdl == 0) {
+                errs[k] = fabs(x[0] - exp(sin(T)));
+            } else {
+                ex[0] = cos(T), ex[1] = -sin(T);
+                errs[k] = maxabs_diff(2, x, ex);
+            }
+            hs[k] = h;
+        }
+        slope = test_loglog_slope(4, hs, errs);
+        /* Round-off of n steps is about n eps |x| (|x| <= e = 2.72 here): stay 10x above it. */
+        CHECK(errs[3] > 10.0 * (double)((mdl == 0 ? 2 : 4) << 3) * 2.2e-16 * 2.72,
+              "dop853 on %s: smallest error %.2e is near round-off", mod->name, errs[3]);
+        CHECK(fabs(slope - 8.0) < 0.3, "dop853 on %s: slope %.3f (errors %.2e .. %.2e)",
+              mod->name, slope, errs[0], errs[3]);
+        printf("dop853 on %s: slope %.3f, errors %.2e .. %.2e\n", mod->name, slope, errs[0],
+               errs[3]);
+    }
+}
+
 /* Implicit Euler on the oscillator: one step multiplies the amplitude by 1/sqrt(1 + h^2). */
 static void test_implicit_euler_stable(void)
 {
@@ -283,9 +335,10 @@ static void test_implicit_euler_stable(void)
 /* ---- adaptive accuracy and dense output ------------------------------------------------------ */
 static void test_adaptive_accuracy(void)
 {
-    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5};
+    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5,
+                              &eom_method_dop853};
     int i, k;
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < 4; ++i) {
         double prev = 1.0;
         for (k = 0; k < 3; ++k) {
             const double tol = k == 0 ? 1e-4 : k == 1 ? 1e-7 : 1e-10;
@@ -310,6 +363,10 @@ static void test_adaptive_accuracy(void)
             }
             CHECK(rc == EOM_OK && dmax < 400.0 * tol, "%s tol %g: dense error %.3e",
                   ms[i]->name, tol, dmax);
+            if (i == 3)
+                printf("dop853 tol %g on the oscillator: %lu steps, %lu rejected, %lu rhs, "
+                       "end error %.2e, dense error %.2e\n",
+                       tol, o.st.stats.steps, o.st.stats.rejected, o.st.stats.rhs_calls, e, dmax);
             if (i == 0 && k == 1)
                 printf("dopri5 tol 1e-7 on the oscillator: %lu steps, %lu rejected, %lu rhs, "
                        "end error %.2e, dense error %.2e\n",
@@ -348,9 +405,9 @@ static void test_events(void)
 {
     const double g = 9.81, t_hit = sqrt(2.0 * 10.0 / g), e = 0.8;
     const eom_method *ms[] = {&eom_method_dopri5, &eom_method_radau5, &eom_method_sdirk4,
-                              &eom_method_rk4};
+                              &eom_method_rk4, &eom_method_dop853};
     int i;
-    for (i = 0; i < 4; ++i) {
+    for (i = 0; i < 5; ++i) {
         eom_system sys = {&fall, NULL, NULL};
         eom_ode_options opt = {1e-8, 1e-8, 0.0, 0.0, 0.0, 0};
         eom_event stop = {height, -1, 1, NULL, NULL};
@@ -594,6 +651,7 @@ int main(void)
 {
     (void)zero8;
     test_orders();
+    test_dop853_order();
     test_implicit_euler_stable();
     test_adaptive_accuracy();
     test_events();
