@@ -24,10 +24,6 @@ if(NOT GINAC_FOUND)
   message(FATAL_ERROR "eomgen needs GiNaC and CLN found through pkg-config. On Debian: "
                       "apt-get install libginac-dev libcln-dev pkg-config")
 endif()
-find_package(Eigen3 3.3 NO_MODULE)
-if(NOT Eigen3_FOUND)
-  message(FATAL_ERROR "eomgen needs Eigen 3. On Debian: apt-get install libeigen3-dev")
-endif()
 
 # Warnings every emitted file must compile cleanly under (tests re-check them with -Werror).
 set(EOM_STRICT_C_FLAGS -Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion)

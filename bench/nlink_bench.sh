@@ -7,7 +7,7 @@
 # Models come from scripts/nlink.sh; eomgen from build/ (cmake --build build first).
 set -eu
 cd "$(dirname "$0")/.."
-ns="1,2,3,5,10,15,20,30" kind=planar compile_max=40000 sympy_ns="1,2,3,5,10"
+ns="1,2,3,5,10,15,20,30" kind=planar compile_max=120000 sympy_ns="1,2,3,5,10"
 while [ $# -gt 0 ]; do
   case "$1" in
     --n) ns=$2; shift 2 ;;

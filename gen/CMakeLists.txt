@@ -1,4 +1,4 @@
-# The generator: C++17 on GiNaC and CLN (symbolics) and Eigen (numerics).
+# The generator: C++17 on GiNaC and CLN (symbolics; the expect checks' high-precision numerics are CLN's).
 add_executable(eomgen
   main.cpp
   lexer.cpp
@@ -22,4 +22,4 @@ add_executable(eomgen
 target_compile_options(eomgen PRIVATE -Wall -Wextra)
 # the runtime's tableaus are the one definition of every method's coefficients
 target_compile_definitions(eomgen PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")
-target_link_libraries(eomgen PRIVATE PkgConfig::GINAC Eigen3::Eigen)
+target_link_libraries(eomgen PRIVATE PkgConfig::GINAC)

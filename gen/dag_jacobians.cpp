@@ -14,7 +14,7 @@ std::vector<Assignment> dag_jacobian(Dag &dag, const std::vector<Scaled> &exprs,
 
 std::vector<Assignment> mass_matrix_state_bracket(Dag &dag, const std::vector<Scaled> &M, const std::vector<Scaled> &f,
                                                   const std::vector<int> &a, const std::vector<int> &q,
-                                                  const std::vector<int> &qdot, const std::string &array)
+                                                  const std::vector<int> &qdot, const std::string &array, int column)
 {
     const size_t n = f.size();
     std::vector<Scaled> residual;  // f - M a, with a held fixed
@@ -24,12 +24,13 @@ std::vector<Assignment> mass_matrix_state_bracket(Dag &dag, const std::vector<Sc
         residual.push_back(dag.sum(terms));
     }
     std::vector<Assignment> out;
-    for (size_t i = 0; i < n; ++i) {
-        for (size_t j = 0; j < n; ++j)
-            out.push_back({array + "[" + std::to_string(i * 2 * n + j) + "]", dag.derivative(residual[i], q[j])});
-        for (size_t j = 0; j < n; ++j)  // M does not depend on the speeds
-            out.push_back({array + "[" + std::to_string(i * 2 * n + n + j) + "]", dag.derivative(f[i], qdot[j])});
-    }
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j < 2 * n; ++j) {
+            if (column >= 0 && j != static_cast<size_t>(column)) continue;
+            // M does not depend on the speeds
+            Scaled d = j < n ? dag.derivative(residual[i], q[j]) : dag.derivative(f[i], qdot[j - n]);
+            out.push_back({array + "[" + std::to_string(i * 2 * n + j) + "]", d});
+        }
     return out;
 }
 

@@ -104,7 +104,8 @@ Templates load_templates(const std::string &dir)
     t.model_h = read_file(dir + "/model.h.in");
     t.model_c = read_file(dir + "/model.c.in");
     t.registry_c = read_file(dir + "/registry.c.in");
-    t.digest_input = t.model_h + '\0' + t.model_c + '\0' + t.registry_c;
+    t.piece_c = read_file(dir + "/piece.c.in");
+    t.digest_input = t.model_h + '\0' + t.model_c + '\0' + t.registry_c + '\0' + t.piece_c;
     return t;
 }
 
@@ -180,6 +181,7 @@ TemplateValues interface_values(const SystemInterface &m)
     v["JAC_NOTE"] = "";
     v["MECHANICAL"] = "";
     v["NOT_MECHANICAL"] = "1";
+    v["JAC_X_PIECES"] = "";
     return v;
 }
 
@@ -272,6 +274,42 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl)
     return finish(v, out, m, tpl, helpers);
 }
 
+// Compilers take time superlinear in the length of one function (gcc -O2: 30 s for 17k operations),
+// so a larger jac_x is emitted as one function per column of the bracket G, each with its own CSE.
+// That recomputes some kinematics per column but keeps compile time linear in the model size.
+const long kMaxOperationsPerFunction = 12000;
+
+Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixSystem &s, const Templates &tpl,
+                        std::set<std::string> &helpers)
+{
+    const size_t n = s.n;
+    // one DAG (conversion and derivatives shared), printed piece by piece: CSE runs per piece
+    EmissionDag e(m, &m);
+    std::vector<Scaled> Ms = e.convert(s.M), fs = e.convert(s.f);
+    std::vector<Assignment> first;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j <= i; ++j) first.push_back({"M[" + std::to_string(i * n + j) + "]", Ms[i * n + j]});
+    std::vector<Assignment> fa = assign("f", fs);
+    first.insert(first.end(), fa.begin(), fa.end());
+    Body main_body = print_sections(e.dag, {first}, helpers);
+    std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
+    std::string pieces, calls;
+    for (size_t j = 0; j < 2 * n; ++j) {
+        Body b = print_sections(e.dag, {mass_matrix_state_bracket(e.dag, Ms, fs, e.a, q, qd, "G", static_cast<int>(j))}, helpers);
+        TemplateValues pv = v;
+        pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
+        pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of the jac_x bracket G; " +
+                              std::to_string(b.ops) + " operations";
+        pv["PIECE_BODY"] = b.code[0];
+        pieces += fill_template("piece.c.in", tpl.piece_c, pv);
+        calls += "    " + pv["PIECE_NAME"] + "(t, x, u, p, a, G);\n";
+        main_body.ops += b.ops;
+    }
+    v["JAC_X_PIECES"] = pieces;
+    main_body.code.push_back(calls);
+    return main_body;
+}
+
 EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, const Templates &tpl)
 {
     TemplateValues v = interface_values(m);
@@ -308,8 +346,15 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
             std::vector<Assignment> fa = assign("f", fs);
             first.insert(first.end(), fa.begin(), fa.end());
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
-            set_body(v, out, "JAC_X_BODY", "jac_x",
-                     print_sections(e.dag, {first, mass_matrix_state_bracket(e.dag, Ms, fs, e.a, q, qd, "G")}, helpers));
+            std::set<std::string> jac_helpers;
+            Body whole = print_sections(e.dag, {first, mass_matrix_state_bracket(e.dag, Ms, fs, e.a, q, qd, "G")}, jac_helpers);
+            v["JAC_X_PIECES"] = "";
+            if (whole.ops <= kMaxOperationsPerFunction) {
+                helpers.insert(jac_helpers.begin(), jac_helpers.end());
+                set_body(v, out, "JAC_X_BODY", "jac_x", whole);
+            } else {
+                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, tpl, helpers));
+            }
         }
         {
             EmissionDag e(m, &m);

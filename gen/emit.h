@@ -13,7 +13,7 @@
 namespace eomgen {
 
 struct Templates {
-    std::string model_h, model_c, registry_c;
+    std::string model_h, model_c, registry_c, piece_c;
     std::string digest_input;  // all template text, for the regeneration cache
 };
 Templates load_templates(const std::string &dir);  // throws std::runtime_error
