@@ -9,6 +9,8 @@ extern const eom_model tank_model;
 extern const eom_model helicopter_model;
 extern const eom_model double_pendulum_model;
 extern const eom_model top_model;
+extern const eom_model damped_pendulum_model;
+extern const eom_model kapitza_model;
 
 const eom_model *const eom_all_models[] = {
     &oscillator_model,
@@ -16,6 +18,8 @@ const eom_model *const eom_all_models[] = {
     &helicopter_model,
     &double_pendulum_model,
     &top_model,
+    &damped_pendulum_model,
+    &kapitza_model,
     NULL
 };
-const int eom_all_models_count = 5;
+const int eom_all_models_count = 7;
