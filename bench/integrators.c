@@ -1,4 +1,4 @@
-/* integrators.c - work-precision benchmark: eomgen's integrators against SUNDIALS (CVODE, ARKODE)
+/* integrators.c - work-precision benchmark (usage: bench_integrators [TITLE-SUBSTRING]...): eomgen's integrators against SUNDIALS (CVODE, ARKODE)
  * and GSL odeiv2 on the same rhs and Jacobian functions (eom_model descriptors), in one run.
  *
  * For every problem and tolerance tol in 1e-3 ... 1e-10 (rtol = tol, atol = tol * atol_scale of
@@ -8,7 +8,8 @@
  * computed at start-up by two codes (the printed disagreement bounds its own error). Time is the
  * minimum over 5 repetitions of (batch time / runs), each batch repeating the run until it lasts
  * at least 20 ms. rhs and Jacobian calls are counted in the callbacks (SUNDIALS, GSL) or by the
- * runtime's stats (ours). Not a test: figures go to stdout; see bench/integrators.md.
+ * runtime's stats (ours). Step budget: 1e6 steps per run for SUNDIALS and GSL (5e7 for ours);
+ * a solver whose run took over 2 s is not run at tighter tolerances. Not a test: figures go to stdout; see bench/integrators.md.
  */
 #define _POSIX_C_SOURCE 199309L
 #include "eom_ode.h"
@@ -337,7 +338,7 @@ static int sun_setup(sun *s, int kind, const problem *pb)
             return -1;
         CVodeSetUserData(s->mem, &s->c);
         CVodeSStolerances(s->mem, 1e-6, 1e-6);
-        CVodeSetMaxNumSteps(s->mem, 50000000L);
+        CVodeSetMaxNumSteps(s->mem, 1000000L);
         if (kind == S_CV_BDF) {
             s->A = SUNDenseMatrix(n, n, s->sctx);
             s->LS = SUNLinSol_Dense(s->y, s->A, s->sctx);
@@ -351,12 +352,12 @@ static int sun_setup(sun *s, int kind, const problem *pb)
         s->mem = ERKStepCreate(sun_rhs, 0.0, s->y, s->sctx);
         ERKStepSetUserData(s->mem, &s->c);
         ERKStepSStolerances(s->mem, 1e-6, 1e-6);
-        ERKStepSetMaxNumSteps(s->mem, 50000000L);
+        ERKStepSetMaxNumSteps(s->mem, 1000000L);
     } else {
         s->mem = ARKStepCreate(NULL, sun_rhs, 0.0, s->y, s->sctx);
         ARKStepSetUserData(s->mem, &s->c);
         ARKStepSStolerances(s->mem, 1e-6, 1e-6);
-        ARKStepSetMaxNumSteps(s->mem, 50000000L);
+        ARKStepSetMaxNumSteps(s->mem, 1000000L);
         s->A = SUNDenseMatrix(n, n, s->sctx);
         s->LS = SUNLinSol_Dense(s->y, s->A, s->sctx);
         ARKStepSetLinearSolver(s->mem, s->LS, s->A);
@@ -439,7 +440,7 @@ static int gsl_run(gsl *g, const problem *pb, double tol, double *x, unsigned lo
         g->sys.dimension = (size_t)pb->model->nx;
         g->sys.params = &g->c;
         g->d = gsl_odeiv2_driver_alloc_y_new(&g->sys, g->type, 1e-6, tol * pb->atol_scale, tol);
-        gsl_odeiv2_driver_set_nmax(g->d, 50000000ul);
+        gsl_odeiv2_driver_set_nmax(g->d, 1000000ul); /* step budget per run */
         g->tol = tol;
     }
     gsl_odeiv2_driver_reset(g->d);
@@ -466,9 +467,7 @@ typedef struct solver {
 
 static const solver solvers[] = {
     {"eom dopri5", K_OURS, 0, 1, &eom_method_dopri5, 0, NULL, 0},
-#ifdef EOM_HAVE_DOP853
     {"eom dop853", K_OURS, 0, 1, &eom_method_dop853, 0, NULL, 0},
-#endif
     {"eom sdirk4", K_OURS, 0, 0, &eom_method_sdirk4, 0, NULL, 0},
     {"eom radau5", K_OURS, 0, 0, &eom_method_radau5, 0, NULL, 0},
     {"eom rk4 (fixed h)", K_OURS, 0, 1, &eom_method_rk4, 0, NULL, 1},
@@ -530,7 +529,7 @@ static result measure(runner *r, const solver *sv, const problem *pb, double tol
         return res;
     }
     runs = t > 0.02 ? 1 : (int)fmin((double)MAXRUNS, ceil(0.02 / fmax(t, 1e-7)));
-    for (rep = 0; rep < 5; ++rep) {
+    for (rep = 0; rep < (t > 0.1 ? 3 : 5); ++rep) {
         unsigned long a, b, c;
         double tb;
         tb = now_s();
@@ -612,6 +611,15 @@ static void frontier(const table *tb, int family, int ours_only, double target, 
     }
 }
 
+/* a / b, or "-" when either side never reached the target. */
+static void fmt_ratio(char *buf, double a, double b)
+{
+    if (isfinite(a) && isfinite(b) && b > 0.0)
+        snprintf(buf, 32, "%.2f", a / b);
+    else
+        snprintf(buf, 32, "-");
+}
+
 static void bench_problem(runner *r, problem *pb)
 {
     static table tb;
@@ -652,6 +660,11 @@ static void bench_problem(runner *r, problem *pb)
         for (k = 0; k < NTOL; ++k) {
             const double h = sv->fixed ? pb->rk4_h / pow(2.0, (double)k) : 0.0;
             result *res = &tb.res[i][k];
+            if (k > 0 && tb.res[i][k - 1].ms > 2000.0) {
+                printf("%-18s %8.0e  not run: the previous tolerance took over 2 s\n", sv->name,
+                       tols[k]);
+                continue;
+            }
             *res = measure(r, sv, pb, tols[k], h);
             if (sv->fixed)
                 printf("%-18s h=%-6.2g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, h, res->err,
@@ -680,13 +693,17 @@ static void bench_problem(runner *r, problem *pb)
         frontier(&tb, 0, 1, targets[k], &mo, &ro, &wo);
         frontier(&tb, 1, 0, targets[k], &mc, &rc, &wc);
         frontier(&tb, 3, 0, targets[k], &mg, &rg, &wg);
-        printf("%8.0e  %-20s %10.4f  %-14s %10.4f  %-14s %10.4f %8.2f %8.2f %9.2f %9.2f\n",
-               targets[k], wo, mo, wc, mc, wg, mg, mo / mc, mo / mg,
-               rc ? (double)ro / (double)rc : NAN, rg ? (double)ro / (double)rg : NAN);
+        char r1[32], r2[32], r3[32], r4[32];
+        fmt_ratio(r1, mo, mc);
+        fmt_ratio(r2, mo, mg);
+        fmt_ratio(r3, ro ? (double)ro : INFINITY, rc ? (double)rc : INFINITY);
+        fmt_ratio(r4, ro ? (double)ro : INFINITY, rg ? (double)rg : INFINITY);
+        printf("%8.0e  %-20s %10.4f  %-14s %10.4f  %-14s %10.4f %8s %8s %9s %9s\n", targets[k],
+               wo, mo, wc, mc, wg, mg, r1, r2, r3, r4);
     }
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     static runner r;
     static gyro_params gp;
@@ -704,7 +721,7 @@ int main(void)
 
     printf("# eomgen work-precision benchmark (SUNDIALS %s, GSL %s)\n", SUNDIALS_VERSION,
            GSL_VERSION);
-    printf("# time: minimum over 5 batches of >= 20 ms each, per run; tolerances 1e-3 ... 1e-10\n");
+    printf("# time: minimum over 5 batches (3 for runs over 0.1 s; one timing for runs over 0.5 s) of >= 20 ms each, per run; tolerances 1e-3 ... 1e-10\n");
 
     pbs[n] = (problem){"harmonic oscillator", &osc, NULL, NULL, 100.0, 1.0, 1.0, 0, 0.5,
                        {0}, NULL, osc_exact};
@@ -730,7 +747,12 @@ int main(void)
     gsl_set_error_handler_off();
     for (i = 0; i < n; ++i) {
         problem *pb = &pbs[i];
-        bench_problem(&r, pb);
+        int k, want = argc < 2;
+        for (k = 1; k < argc; ++k) /* optional filters: substrings of the problem titles */
+            if (strstr(pb->title, argv[k]) != NULL)
+                want = 1;
+        if (want)
+            bench_problem(&r, pb);
     }
     return 0;
 }

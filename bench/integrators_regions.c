@@ -31,13 +31,31 @@ int main(int argc, char **argv)
     for (t = 0; t < eom_rk_tableaus_count; ++t) {
         const eom_rk_tableau *tab = eom_rk_tableaus[t];
         const int expl = eom_rk_tableau_is_explicit(tab);
-        /* Explicit regions are bounded (dop853 reaches about -6.8 on the real axis); implicit
-         * ones are unbounded and their instability regions lie in the right half-plane. */
-        const double re0 = expl ? -7.5 : -12.0, re1 = expl ? 2.5 : 18.0;
-        const double im0 = expl ? -5.5 : -15.0, im1 = expl ? 5.5 : 15.0;
+        /* Explicit regions are bounded: frame the farthest stable point along 360 rays from the
+         * origin (radius steps of 0.01 up to 20), with a margin. Implicit regions are unbounded
+         * and their instability regions lie in the right half-plane: a fixed frame. */
+        double re0 = -12.0, re1 = 18.0, im0 = -15.0, im1 = 15.0;
         char path[4096];
         FILE *f;
         int i, j;
+        if (expl) {
+            double xmin = -1.0, xmax = 0.5, ymax = 1.0, pad;
+            int ray, step;
+            for (ray = 0; ray < 360; ++ray) {
+                const double phi = 2.0 * 3.14159265358979323846 * (double)ray / 360.0;
+                for (step = 2000; step > 0; --step) { /* outermost stable radius */
+                    const double r = 0.01 * (double)step;
+                    if (eom_stability_abs(tab, r * cos(phi), r * sin(phi)) <= 1.0) {
+                        xmin = fmin(xmin, r * cos(phi));
+                        xmax = fmax(xmax, r * cos(phi));
+                        ymax = fmax(ymax, fabs(r * sin(phi)));
+                        break;
+                    }
+                }
+            }
+            pad = 0.15 * fmax(xmax - xmin, 2.0 * ymax);
+            re0 = xmin - pad, re1 = xmax + pad, im0 = -ymax - pad, im1 = ymax + pad;
+        }
         snprintf(path, sizeof path, "%s/%s.dat", argv[1], tab->name);
         f = fopen(path, "w");
         if (f == NULL) {

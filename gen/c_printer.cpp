@@ -213,6 +213,45 @@ SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<As
     return p.run(sections);
 }
 
+std::string unrolled_cholesky_factor(int n)
+{
+    auto at = [n](const char *a, int i, int j) { return std::string(a) + "[" + std::to_string(i * n + j) + "]"; };
+    std::string s = "    double d;\n";
+    for (int j = 0; j < n; ++j) {
+        s += "    d = " + at("M", j, j);
+        for (int k = 0; k < j; ++k) s += " - " + at("M", j, k) + "*" + at("M", j, k);
+        s += ";\n    if (!(d > 1e-13 * " + at("M", j, j) + ") || !(" + at("M", j, j) +
+             " > 0.0)) return EOM_ERR_SINGULAR_MASS;\n";
+        s += "    " + at("M", j, j) + " = sqrt(d);\n";
+        for (int i = j + 1; i < n; ++i) {
+            s += "    " + at("M", i, j) + " = ";
+            std::string num = at("M", i, j);
+            for (int k = 0; k < j; ++k) num += " - " + at("M", i, k) + "*" + at("M", j, k);
+            s += (j ? "(" + num + ")" : num) + " / " + at("M", j, j) + ";\n";
+        }
+    }
+    return s + "    return EOM_OK;";
+}
+
+std::string unrolled_cholesky_solve(int n)
+{
+    auto L = [n](int i, int j) { return "L[" + std::to_string(i * n + j) + "]"; };
+    auto b = [](int i) { return "b[" + std::to_string(i) + "]"; };
+    std::string s;
+    for (int i = 0; i < n; ++i) {
+        std::string num = b(i);
+        for (int k = 0; k < i; ++k) num += " - " + L(i, k) + "*" + b(k);
+        s += "    " + b(i) + " = " + (i ? "(" + num + ")" : num) + " / " + L(i, i) + ";\n";
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        std::string num = b(i);
+        for (int k = i + 1; k < n; ++k) num += " - " + L(k, i) + "*" + b(k);
+        s += "    " + b(i) + " = " + (i < n - 1 ? "(" + num + ")" : num) + " / " + L(i, i) + ";\n";
+    }
+    s.pop_back();
+    return s;
+}
+
 FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix)
 {
     SectionedBody s = print_function_sections(dag, {outputs}, temp_prefix);

@@ -111,6 +111,9 @@ Templates load_templates(const std::string &dir)
 
 namespace {
 
+// Beyond this many coordinates the factorization is emitted as loops (its size grows as n^3).
+const int kCholeskyUnrollMax = 8;
+
 // Names, defaults and layout shared by every kind of model.
 TemplateValues interface_values(const SystemInterface &m)
 {
@@ -182,6 +185,9 @@ TemplateValues interface_values(const SystemInterface &m)
     v["MECHANICAL"] = "";
     v["NOT_MECHANICAL"] = "1";
     v["JAC_X_PIECES"] = "";
+    v["CHOLESKY_UNROLLED"] = "";
+    v["CHOLESKY_LOOPS"] = "";
+    v["CHOLESKY_UNROLL_MAX"] = std::to_string(kCholeskyUnrollMax);
     return v;
 }
 
@@ -333,6 +339,11 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
     } else {
         v["EXPLICIT_FORM"] = "";
         v["MASS_MATRIX_FORM"] = "1";
+        const bool unrolled = static_cast<int>(n) <= kCholeskyUnrollMax;
+        v["CHOLESKY_UNROLLED"] = unrolled ? "1" : "";
+        v["CHOLESKY_LOOPS"] = unrolled ? "" : "1";
+        v["FACTOR_BODY"] = unrolled ? unrolled_cholesky_factor(static_cast<int>(n)) : "";
+        v["SOLVE_BODY"] = unrolled ? unrolled_cholesky_solve(static_cast<int>(n)) : "";
         Entries mf = M_lower;
         mf.insert(mf.end(), f.begin(), f.end());
         set_body(v, out, "RHS_BODY", "rhs", function_body(m, {mf}, helpers));

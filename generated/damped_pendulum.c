@@ -27,42 +27,23 @@ void damped_pendulum_default_params(damped_pendulum_params *p)
     p->g = 9.81;
 }
 
-/* Cholesky factorization M = L L^T in place (lower triangle, row-major); the upper triangle is
- * not read. A pivot that is not positive relative to its diagonal entry means M is singular or
+/* Cholesky factorization M = L L^T in place (lower triangle, row-major; straight-line code up to
+ * 8 coordinates, loops over the constant NQ above); the upper triangle is not read. A pivot that is not positive relative to its diagonal entry means M is singular or
  * indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int damped_pendulum_factor(double *M)
 {
-    int i, j, k;
-    for (j = 0; j < DAMPED_PENDULUM_NQ; ++j) {
-        double d = M[j * DAMPED_PENDULUM_NQ + j];
-        const double diagonal = d;
-        for (k = 0; k < j; ++k) d -= M[j * DAMPED_PENDULUM_NQ + k] * M[j * DAMPED_PENDULUM_NQ + k];
-        if (!(d > 1e-13 * diagonal) || !(diagonal > 0.0)) return EOM_ERR_SINGULAR_MASS;
-        d = sqrt(d);
-        M[j * DAMPED_PENDULUM_NQ + j] = d;
-        for (i = j + 1; i < DAMPED_PENDULUM_NQ; ++i) {
-            double s = M[i * DAMPED_PENDULUM_NQ + j];
-            for (k = 0; k < j; ++k) s -= M[i * DAMPED_PENDULUM_NQ + k] * M[j * DAMPED_PENDULUM_NQ + k];
-            M[i * DAMPED_PENDULUM_NQ + j] = s / d;
-        }
-    }
+    double d;
+    d = M[0];
+    if (!(d > 1e-13 * M[0]) || !(M[0] > 0.0)) return EOM_ERR_SINGULAR_MASS;
+    M[0] = sqrt(d);
     return EOM_OK;
 }
 
 /* b := (L L^T)^-1 b with L from damped_pendulum_factor. */
 static void damped_pendulum_solve(const double *L, double *b)
 {
-    int i, k;
-    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) s -= L[i * DAMPED_PENDULUM_NQ + k] * b[k];
-        b[i] = s / L[i * DAMPED_PENDULUM_NQ + i];
-    }
-    for (i = DAMPED_PENDULUM_NQ - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < DAMPED_PENDULUM_NQ; ++k) s -= L[k * DAMPED_PENDULUM_NQ + i] * b[k];
-        b[i] = s / L[i * DAMPED_PENDULUM_NQ + i];
-    }
+    b[0] = b[0] / L[0];
+    b[0] = b[0] / L[0];
 }
 
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */

@@ -26,42 +26,36 @@ void top_default_params(top_params *p)
     p->g = 9.81;
 }
 
-/* Cholesky factorization M = L L^T in place (lower triangle, row-major); the upper triangle is
- * not read. A pivot that is not positive relative to its diagonal entry means M is singular or
+/* Cholesky factorization M = L L^T in place (lower triangle, row-major; straight-line code up to
+ * 8 coordinates, loops over the constant NQ above); the upper triangle is not read. A pivot that is not positive relative to its diagonal entry means M is singular or
  * indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int top_factor(double *M)
 {
-    int i, j, k;
-    for (j = 0; j < TOP_NQ; ++j) {
-        double d = M[j * TOP_NQ + j];
-        const double diagonal = d;
-        for (k = 0; k < j; ++k) d -= M[j * TOP_NQ + k] * M[j * TOP_NQ + k];
-        if (!(d > 1e-13 * diagonal) || !(diagonal > 0.0)) return EOM_ERR_SINGULAR_MASS;
-        d = sqrt(d);
-        M[j * TOP_NQ + j] = d;
-        for (i = j + 1; i < TOP_NQ; ++i) {
-            double s = M[i * TOP_NQ + j];
-            for (k = 0; k < j; ++k) s -= M[i * TOP_NQ + k] * M[j * TOP_NQ + k];
-            M[i * TOP_NQ + j] = s / d;
-        }
-    }
+    double d;
+    d = M[0];
+    if (!(d > 1e-13 * M[0]) || !(M[0] > 0.0)) return EOM_ERR_SINGULAR_MASS;
+    M[0] = sqrt(d);
+    M[3] = M[3] / M[0];
+    M[6] = M[6] / M[0];
+    d = M[4] - M[3]*M[3];
+    if (!(d > 1e-13 * M[4]) || !(M[4] > 0.0)) return EOM_ERR_SINGULAR_MASS;
+    M[4] = sqrt(d);
+    M[7] = (M[7] - M[6]*M[3]) / M[4];
+    d = M[8] - M[6]*M[6] - M[7]*M[7];
+    if (!(d > 1e-13 * M[8]) || !(M[8] > 0.0)) return EOM_ERR_SINGULAR_MASS;
+    M[8] = sqrt(d);
     return EOM_OK;
 }
 
 /* b := (L L^T)^-1 b with L from top_factor. */
 static void top_solve(const double *L, double *b)
 {
-    int i, k;
-    for (i = 0; i < TOP_NQ; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) s -= L[i * TOP_NQ + k] * b[k];
-        b[i] = s / L[i * TOP_NQ + i];
-    }
-    for (i = TOP_NQ - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < TOP_NQ; ++k) s -= L[k * TOP_NQ + i] * b[k];
-        b[i] = s / L[i * TOP_NQ + i];
-    }
+    b[0] = b[0] / L[0];
+    b[1] = (b[1] - L[3]*b[0]) / L[4];
+    b[2] = (b[2] - L[6]*b[0] - L[7]*b[1]) / L[8];
+    b[2] = b[2] / L[8];
+    b[1] = (b[1] - L[7]*b[2]) / L[4];
+    b[0] = (b[0] - L[3]*b[1] - L[6]*b[2]) / L[0];
 }
 
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */

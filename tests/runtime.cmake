@@ -77,6 +77,12 @@ if(TARGET eomsim)
 1,0\.54030230[5-6][0-9]*,-0\.84147098[0-9]*,[^
 ]*
 2,-0\.416146836[0-9]*,-0\.909297426[0-9]*,")
+  eom_cli_test(dop853 0 ARGS oscillator --method dop853 --rtol 1e-11 --atol 1e-13 --h 1 --t-end 2
+               STDOUT "^t,y,v,energy
+0,1,0,0\.5
+1,0\.54030230[5-6][0-9]*,-0\.84147098[0-9]*,[^
+]*
+2,-0\.416146836[0-9]*,-0\.909297426[0-9]*,")
   eom_cli_test(radau5 0 ARGS oscillator --method radau5 --rtol 1e-10 --atol 1e-12 --h 0.5 --t-end 1
                STDOUT "
 1,0\.5403023[0-9]*,-0\.8414709[0-9]*,")

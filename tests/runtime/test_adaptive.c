@@ -276,6 +276,44 @@ static void test_dop853_order(void)
                   eom_rk_dop853_bhat3[11] == 3.0 / 136.0,
               "dop853 bhat3");
     }
+    {
+        /* Work: 12 rhs calls per accepted step (11 new stages + f at the new point, reused),
+         * 11 per rejected attempt, 3 to start (two for the initial step size, f(t0, x0)); no
+         * dense-output stages when no output time falls inside a step. */
+        eom_ode o;
+        double x[2];
+        int rc = run_ode(&eom_method_dop853, &osc, NULL, 1e-9, 1e-9, 0.0, 10.0, x, &o);
+        CHECK(rc == EOM_OK, "dop853: %s", o.message);
+        CHECK(o.st.stats.rhs_calls == 3u + 12u * o.st.stats.steps + 11u * o.st.stats.rejected,
+              "dop853: %lu rhs for %lu steps, %lu rejected", o.st.stats.rhs_calls,
+              o.st.stats.steps, o.st.stats.rejected);
+    }
+    {
+        /* Dense output by hand: refused until the extra stages are computed, then accurate;
+         * the three stages cost exactly three rhs calls, once. */
+        eom_system sys = {&osc, NULL, NULL};
+        eom_ode_options opt = {1e-10, 1e-10, 0.0, 0.0, 0.0, 0};
+        eom_ode o;
+        double xm[2];
+        unsigned long before;
+        int rc = eom_ode_init(&o, &eom_method_dop853, &sys, &opt, work,
+                              sizeof work / sizeof work[0]);
+        rc = rc ? rc : eom_ode_reset(&o, 0.0, osc.x0, 10.0);
+        rc = rc ? rc : eom_ode_step(&o);
+        CHECK(rc == EOM_OK && o.t > 0.0, "dop853 step: rc %d", rc);
+        {
+            const double tm = 0.5 * (o.t_old + o.t);
+            CHECK(eom_ode_dense(&o, tm, xm) == EOM_ERR_BAD_ARGUMENT, "dop853 dense unprepared");
+            before = o.st.stats.rhs_calls;
+            CHECK(eom_ode_prepare_dense(&o) == EOM_OK && eom_ode_prepare_dense(&o) == EOM_OK,
+                  "dop853 prepare");
+            CHECK(o.st.stats.rhs_calls == before + 3u, "dop853 prepare: %lu rhs",
+                  o.st.stats.rhs_calls - before);
+            CHECK(eom_ode_dense(&o, tm, xm) == EOM_OK &&
+                      fabs(xm[0] - cos(tm)) < 1e-9 && fabs(xm[1] + sin(tm)) < 1e-9,
+                  "dop853 dense at %g: %.17g %.17g", tm, xm[0], xm[1]);
+        }
+    }
     for (mdl = 0; mdl < 2; ++mdl) {
         const eom_model *mod = mdl == 0 ? &tv : &osc;
         const double T = mdl == 0 ? 2.0 : 8.0;
