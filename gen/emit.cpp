@@ -367,22 +367,25 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
                 set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, tpl, helpers));
             }
         }
-        {
+        {  // M and f come from <model>_mass_forcing_lower; only G = df/du is printed here
             EmissionDag e(m, &m);
-            std::vector<Scaled> Ms = e.convert(s.M), fs = e.convert(s.f);
-            std::vector<Assignment> first;
-            for (size_t i = 0; i < n; ++i)
-                for (size_t j = 0; j <= i; ++j) first.push_back({"M[" + std::to_string(i * n + j) + "]", Ms[i * n + j]});
-            set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(e.dag, {first, dag_jacobian(e.dag, fs, e.u, "G")}, helpers));
+            Body G = print_sections(e.dag, {dag_jacobian(e.dag, e.convert(s.f), e.u, "G")}, helpers);
+            G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
+            set_body(v, out, "JAC_U_BODY", "jac_u", G);
         }
         const std::string cholesky = " plus a Cholesky factorization of M (n = " + std::to_string(n) + ")";
         v["RHS_NOTE"] = cholesky + " and one solve";
         v["JAC_NOTE"] = cholesky + " and " + std::to_string(nx + 1) + " solves";
         (void)nu;
     }
-    Entries mf_full = M_full;
-    mf_full.insert(mf_full.end(), f.begin(), f.end());
-    set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers));
+    if (m.explicit_form) {
+        Entries mf_full = M_full;
+        mf_full.insert(mf_full.end(), f.begin(), f.end());
+        set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers));
+    } else {  // calls <model>_mass_forcing_lower and mirrors the upper triangle
+        v["MASS_FORCING_BODY"] = "";
+        v["MASS_FORCING_OPS"] = v["RHS_OPS"];
+    }
     set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers));
     Entries pos;
     std::vector<std::string> point_names, point_list;

@@ -46,14 +46,21 @@ static void damped_pendulum_solve(const double *L, double *b)
     b[0] = b[0] / L[0];
 }
 
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 13 operations. */
+static void damped_pendulum_mass_forcing_lower(double t, const double *x, const double *u, const damped_pendulum_params *p,
+                                         double *M, double *f)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    M[0] = p->J + p->m*p->l*p->l;
+    f[0] = -(p->c*x[1] + p->g*p->m*p->l*sin(x[0]) + x[0]*p->k - u[0]);
+}
+
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
 int damped_pendulum_rhs(double t, const double *x, const double *u, const damped_pendulum_params *p, double *xdot)
 {
     double M[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ], f[DAMPED_PENDULUM_NQ];
     int i, status;
-    (void)t; (void)x; (void)u; (void)p;
-    M[0] = p->J + p->m*p->l*p->l;
-    f[0] = -(p->c*x[1] + p->g*p->m*p->l*sin(x[0]) + x[0]*p->k - u[0]);
+    damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     status = damped_pendulum_factor(M);
     if (status != EOM_OK) return status;
     damped_pendulum_solve(M, f);
@@ -93,10 +100,9 @@ int damped_pendulum_jac_x(double t, const double *x, const double *u, const damp
 /* d qdd/du = M^-1 df/du. */
 int damped_pendulum_jac_u(double t, const double *x, const double *u, const damped_pendulum_params *p, double *B)
 {
-    double M[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ], G[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NU], column[DAMPED_PENDULUM_NQ];
+    double M[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ], f[DAMPED_PENDULUM_NQ], G[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NU], column[DAMPED_PENDULUM_NQ];
     int i, j, status;
-    (void)t; (void)x; (void)u; (void)p;
-    M[0] = p->J + p->m*p->l*p->l;
+    damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     G[0] = 1.0;
     status = damped_pendulum_factor(M);
     if (status != EOM_OK) return status;
@@ -120,9 +126,10 @@ int damped_pendulum_outputs(double t, const double *x, const double *u, const da
 /* M (full, symmetric) and f of M qdd = f. */
 int damped_pendulum_mass_forcing(double t, const double *x, const double *u, const damped_pendulum_params *p, double *M, double *f)
 {
-    (void)t; (void)x; (void)u; (void)p;
-    M[0] = p->J + p->m*p->l*p->l;
-    f[0] = -(p->c*x[1] + p->g*p->m*p->l*sin(x[0]) + x[0]*p->k - u[0]);
+    int i, j;
+    damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
+    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i)
+        for (j = i + 1; j < DAMPED_PENDULUM_NQ; ++j) M[i * DAMPED_PENDULUM_NQ + j] = M[j * DAMPED_PENDULUM_NQ + i];
     {
         int status = damped_pendulum_all_finite(M, DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ);
         return status != EOM_OK ? status : damped_pendulum_all_finite(f, DAMPED_PENDULUM_NQ);

@@ -51,11 +51,10 @@ static void double_pendulum_solve(const double *L, double *b)
     b[0] = (b[0] - L[2]*b[1]) / L[0];
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
-int double_pendulum_rhs(double t, const double *x, const double *u, const double_pendulum_params *p, double *xdot)
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 63 operations. */
+static void double_pendulum_mass_forcing_lower(double t, const double *x, const double *u, const double_pendulum_params *p,
+                                         double *M, double *f)
 {
-    double M[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ], f[DOUBLE_PENDULUM_NQ];
-    int i, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[1]);
     const double t1 = p->l2 + t0*p->l1;
@@ -69,6 +68,14 @@ int double_pendulum_rhs(double t, const double *x, const double *u, const double
     M[3] = p->l2*p->l2*p->m2;
     f[0] = -(t2*p->m2*(p->g*t2*t3 - t4*(t0*x[2]*p->l1 + t4*p->l2) + t0*x[2]*p->l1*x[3] - p->g*t0*t5)*p->l1 + t6*p->m2*t1 - u[0] + p->g*p->m1*p->l1*t3);
     f[1] = u[1] - p->l2*t6*p->m2;
+}
+
+/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+int double_pendulum_rhs(double t, const double *x, const double *u, const double_pendulum_params *p, double *xdot)
+{
+    double M[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ], f[DOUBLE_PENDULUM_NQ];
+    int i, status;
+    double_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     status = double_pendulum_factor(M);
     if (status != EOM_OK) return status;
     double_pendulum_solve(M, f);
@@ -137,14 +144,9 @@ int double_pendulum_jac_x(double t, const double *x, const double *u, const doub
 /* d qdd/du = M^-1 df/du. */
 int double_pendulum_jac_u(double t, const double *x, const double *u, const double_pendulum_params *p, double *B)
 {
-    double M[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ], G[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NU], column[DOUBLE_PENDULUM_NQ];
+    double M[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ], f[DOUBLE_PENDULUM_NQ], G[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NU], column[DOUBLE_PENDULUM_NQ];
     int i, j, status;
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = p->l2 + cos(x[1])*p->l1;
-    const double t1 = sin(x[1]);
-    M[0] = p->m2*(t0*t0 + t1*t1*p->l1*p->l1) + p->m1*p->l1*p->l1;
-    M[2] = p->l2*p->m2*t0;
-    M[3] = p->l2*p->l2*p->m2;
+    double_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     G[0] = 1.0;
     G[1] = -0.0;
     G[2] = -0.0;
@@ -171,21 +173,10 @@ int double_pendulum_outputs(double t, const double *x, const double *u, const do
 /* M (full, symmetric) and f of M qdd = f. */
 int double_pendulum_mass_forcing(double t, const double *x, const double *u, const double_pendulum_params *p, double *M, double *f)
 {
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = cos(x[1]);
-    const double t1 = p->l2 + t0*p->l1;
-    const double t2 = sin(x[1]);
-    const double t3 = p->l2*p->m2*t1;
-    const double t4 = sin(x[0]);
-    const double t5 = x[2] + x[3];
-    const double t6 = cos(x[0]);
-    const double t7 = p->g*t0*t4 + p->g*t2*t6 - t2*x[2]*p->l1*x[3] + t2*t5*x[2]*p->l1;
-    M[0] = p->m2*(t1*t1 + t2*t2*p->l1*p->l1) + p->m1*p->l1*p->l1;
-    M[1] = t3;
-    M[2] = t3;
-    M[3] = p->l2*p->l2*p->m2;
-    f[0] = -(t2*p->m2*(p->g*t2*t4 - t5*(t0*x[2]*p->l1 + t5*p->l2) + t0*x[2]*p->l1*x[3] - p->g*t0*t6)*p->l1 + t7*p->m2*t1 - u[0] + p->g*p->m1*p->l1*t4);
-    f[1] = u[1] - p->l2*t7*p->m2;
+    int i, j;
+    double_pendulum_mass_forcing_lower(t, x, u, p, M, f);
+    for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i)
+        for (j = i + 1; j < DOUBLE_PENDULUM_NQ; ++j) M[i * DOUBLE_PENDULUM_NQ + j] = M[j * DOUBLE_PENDULUM_NQ + i];
     {
         int status = double_pendulum_all_finite(M, DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ);
         return status != EOM_OK ? status : double_pendulum_all_finite(f, DOUBLE_PENDULUM_NQ);

@@ -36,7 +36,7 @@ void double_pendulum_default_params(double_pendulum_params *p);
 int double_pendulum_rhs(double t, const double *x, const double *u, const double_pendulum_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 145 operations plus a Cholesky factorization of M (n = 2) and 5 solves. */
 int double_pendulum_jac_x(double t, const double *x, const double *u, const double_pendulum_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 17 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 63 operations. */
 int double_pendulum_jac_u(double t, const double *x, const double *u, const double_pendulum_params *p, double *B);
 /* y = []; 0 operations. */
 int double_pendulum_outputs(double t, const double *x, const double *u, const double_pendulum_params *p, double *y);

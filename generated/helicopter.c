@@ -60,11 +60,10 @@ static void helicopter_solve(const double *L, double *b)
     b[0] = (b[0] - L[3]*b[1] - L[6]*b[2]) / L[0];
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
-int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p, double *xdot)
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 259 operations. */
+static void helicopter_mass_forcing_lower(double t, const double *x, const double *u, const helicopter_params *p,
+                                         double *M, double *f)
 {
-    double M[HELICOPTER_NQ * HELICOPTER_NQ], f[HELICOPTER_NQ];
-    int i, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[1]);
     const double t1 = cos(x[2]);
@@ -117,6 +116,14 @@ int helicopter_rhs(double t, const double *x, const double *u, const helicopter_
     f[0] = t23*t7*p->m_b - u[1]*t7 + t24*p->m_f*t9 + t0*t1*p->Lh*p->m_f*t33 - t35*t0*t1*p->Lh*p->m_b + 2.0*(x[4]*t5*t0*p->Lw*p->Lw*p->m_c*x[3]) + p->La*t0*t1*t40*p->m_b - p->La*t0*t1*p->m_f*t41 - u[0]*t9;
     f[1] = p->La*t40*t3*p->m_b - t35*p->Lh*t3*p->m_b - (t5*t0*p->Lw*x[3]*x[3] - p->g*t0)*p->Lw*p->m_c + p->La*u[1]*t1 + p->Lh*p->m_f*t3*t33 - p->La*t24*t1*p->m_f - p->La*p->m_f*t3*t41 - p->La*t23*t1*p->m_b + p->La*t1*u[0];
     f[2] = t24*p->Lh*p->m_f + u[1]*p->Lh - t23*p->Lh*p->m_b - p->Lh*u[0];
+}
+
+/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p, double *xdot)
+{
+    double M[HELICOPTER_NQ * HELICOPTER_NQ], f[HELICOPTER_NQ];
+    int i, status;
+    helicopter_mass_forcing_lower(t, x, u, p, M, f);
     status = helicopter_factor(M);
     if (status != EOM_OK) return status;
     helicopter_solve(M, f);
@@ -309,32 +316,16 @@ int helicopter_jac_x(double t, const double *x, const double *u, const helicopte
 /* d qdd/du = M^-1 df/du. */
 int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p, double *B)
 {
-    double M[HELICOPTER_NQ * HELICOPTER_NQ], G[HELICOPTER_NQ * HELICOPTER_NU], column[HELICOPTER_NQ];
+    double M[HELICOPTER_NQ * HELICOPTER_NQ], f[HELICOPTER_NQ], G[HELICOPTER_NQ * HELICOPTER_NU], column[HELICOPTER_NQ];
     int i, j, status;
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = cos(x[1]);
-    const double t1 = cos(x[2]);
-    const double t2 = p->La*p->La*t0*t0*t1*t1;
-    const double t3 = sin(x[2]);
-    const double t4 = p->La*t0*t3;
-    const double t5 = sin(x[1])*p->Lh;
-    const double t6 = t4 - t5;
-    const double t7 = t0*t0*t1*t1*p->Lh*p->Lh;
-    const double t8 = t4 + t5;
-    const double t9 = p->La*p->La*t0*t1*t3;
-    const double t10 = t0*t1*p->Lh*p->Lh*t3;
-    const double t11 = p->La*p->La*t1*t1 + p->Lh*p->Lh*t3*t3 + p->La*p->La*t3*t3;
-    M[0] = (t2 + t6*t6 + t7)*p->m_b + t0*t0*p->Lw*p->Lw*p->m_c + (t2 + t8*t8 + t7)*p->m_f;
-    M[3] = -((p->La*t1*t8 - t9 - t10)*p->m_f - p->m_b*(t9 - p->La*t1*t6 + t10));
-    M[4] = t11*p->m_f + t11*p->m_b + p->Lw*p->Lw*p->m_c;
-    M[6] = p->Lh*p->m_f*t8 - p->Lh*t6*p->m_b;
-    M[7] = -(p->La*t1*p->Lh*p->m_f - p->La*t1*p->Lh*p->m_b);
-    M[8] = p->Lh*p->Lh*p->m_b + p->Lh*p->Lh*p->m_f;
-    const double t12 = p->La*t1;
-    G[0] = -t8;
-    G[1] = -t6;
-    G[2] = t12;
-    G[3] = t12;
+    helicopter_mass_forcing_lower(t, x, u, p, M, f);
+    const double t0 = p->La*cos(x[1])*sin(x[2]);
+    const double t1 = sin(x[1])*p->Lh;
+    const double t2 = p->La*cos(x[2]);
+    G[0] = -(t0 + t1);
+    G[1] = -(t0 - t1);
+    G[2] = t2;
+    G[3] = t2;
     G[4] = -p->Lh;
     G[5] = p->Lh;
     status = helicopter_factor(M);
@@ -359,64 +350,10 @@ int helicopter_outputs(double t, const double *x, const double *u, const helicop
 /* M (full, symmetric) and f of M qdd = f. */
 int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p, double *M, double *f)
 {
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = cos(x[1]);
-    const double t1 = cos(x[2]);
-    const double t2 = p->La*p->La*t0*t0*t1*t1;
-    const double t3 = sin(x[2]);
-    const double t4 = p->La*t0*t3;
-    const double t5 = sin(x[1]);
-    const double t6 = t5*p->Lh;
-    const double t7 = t4 - t6;
-    const double t8 = t0*t0*t1*t1*p->Lh*p->Lh;
-    const double t9 = t4 + t6;
-    const double t10 = p->La*p->La*t0*t1*t3;
-    const double t11 = t0*t1*p->Lh*p->Lh*t3;
-    const double t12 = -((p->La*t1*t9 - t10 - t11)*p->m_f - p->m_b*(t10 - p->La*t1*t7 + t11));
-    const double t13 = p->Lh*p->m_f*t9 - p->Lh*t7*p->m_b;
-    const double t14 = p->La*p->La*t1*t1 + p->Lh*p->Lh*t3*t3 + p->La*p->La*t3*t3;
-    const double t15 = -(p->La*t1*p->Lh*p->m_f - p->La*t1*p->Lh*p->m_b);
-    const double t16 = p->La*t5*t3*x[3];
-    const double t17 = t0*p->Lh*x[3];
-    const double t18 = x[4]*t3 + t0*t1*x[3];
-    const double t19 = x[4]*t1 - t0*t3*x[3];
-    const double t20 = t18*p->Lh*t19;
-    const double t21 = x[5] + t5*x[3];
-    const double t22 = p->La*t0*t1*x[3] + p->La*x[4]*t3;
-    const double t23 = t21*t22;
-    const double t24 = x[5]*t22;
-    const double t25 = p->g*t0*t1;
-    const double t26 = x[4]*(t16 + t17) - t20 + t23 - t24 + t25;
-    const double t27 = x[4]*(t16 - t17) + t20 + t23 - t24 + t25;
-    const double t28 = x[4]*t5*t1*p->Lh*x[3];
-    const double t29 = x[5]*p->Lh*t19;
-    const double t30 = p->g*t5;
-    const double t31 = p->La*x[4]*t1;
-    const double t32 = t21*p->Lh;
-    const double t33 = p->La*t0*t3*x[3];
-    const double t34 = t31 - t32 - t33;
-    const double t35 = t18*t22;
-    const double t36 = t28 - t29 - t30 + t19*t34 + t35;
-    const double t37 = t31 + t32 - t33;
-    const double t38 = t37*t19 - t28 + t29 - t30 + t35;
-    const double t39 = t18*t18*p->Lh;
-    const double t40 = p->g*t0*t3;
-    const double t41 = x[5]*(t31 - t33);
-    const double t42 = p->La*x[4]*t5*t1*x[3];
-    const double t43 = t39 - t40 + t21*t37 - t41 + t42;
-    const double t44 = t39 - t21*t34 + t40 + t41 - t42;
-    M[0] = (t2 + t7*t7 + t8)*p->m_b + t0*t0*p->Lw*p->Lw*p->m_c + (t2 + t9*t9 + t8)*p->m_f;
-    M[1] = t12;
-    M[2] = t13;
-    M[3] = t12;
-    M[4] = t14*p->m_f + t14*p->m_b + p->Lw*p->Lw*p->m_c;
-    M[5] = t15;
-    M[6] = t13;
-    M[7] = t15;
-    M[8] = p->Lh*p->Lh*p->m_b + p->Lh*p->Lh*p->m_f;
-    f[0] = t26*t7*p->m_b - u[1]*t7 + t27*p->m_f*t9 + t0*t1*p->Lh*p->m_f*t36 - t38*t0*t1*p->Lh*p->m_b + 2.0*(x[4]*t5*t0*p->Lw*p->Lw*p->m_c*x[3]) + p->La*t0*t1*t43*p->m_b - p->La*t0*t1*p->m_f*t44 - u[0]*t9;
-    f[1] = p->La*t43*t3*p->m_b - t38*p->Lh*t3*p->m_b - (t5*t0*p->Lw*x[3]*x[3] - p->g*t0)*p->Lw*p->m_c + p->La*u[1]*t1 + p->Lh*p->m_f*t3*t36 - p->La*t27*t1*p->m_f - p->La*p->m_f*t3*t44 - p->La*t26*t1*p->m_b + p->La*t1*u[0];
-    f[2] = t27*p->Lh*p->m_f + u[1]*p->Lh - t26*p->Lh*p->m_b - p->Lh*u[0];
+    int i, j;
+    helicopter_mass_forcing_lower(t, x, u, p, M, f);
+    for (i = 0; i < HELICOPTER_NQ; ++i)
+        for (j = i + 1; j < HELICOPTER_NQ; ++j) M[i * HELICOPTER_NQ + j] = M[j * HELICOPTER_NQ + i];
     {
         int status = helicopter_all_finite(M, HELICOPTER_NQ * HELICOPTER_NQ);
         return status != EOM_OK ? status : helicopter_all_finite(f, HELICOPTER_NQ);

@@ -38,7 +38,7 @@ void helicopter_default_params(helicopter_params *p);
 int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 1111 operations plus a Cholesky factorization of M (n = 3) and 7 solves. */
 int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 92 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 272 operations. */
 int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p, double *B);
 /* y = [travel_rate]; 0 operations. */
 int helicopter_outputs(double t, const double *x, const double *u, const helicopter_params *p, double *y);

@@ -45,15 +45,22 @@ static void kapitza_solve(const double *L, double *b)
     b[0] = b[0] / L[0];
 }
 
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 13 operations. */
+static void kapitza_mass_forcing_lower(double t, const double *x, const double *u, const kapitza_params *p,
+                                         double *M, double *f)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = sin(x[0]);
+    M[0] = p->m*p->l*p->l;
+    f[0] = p->m*p->l*(p->A*cos(t*p->w)*t0*p->w*p->w - p->g*t0);
+}
+
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
 int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params *p, double *xdot)
 {
     double M[KAPITZA_NQ * KAPITZA_NQ], f[KAPITZA_NQ];
     int i, status;
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = sin(x[0]);
-    M[0] = p->m*p->l*p->l;
-    f[0] = p->m*p->l*(p->A*cos(t*p->w)*t0*p->w*p->w - p->g*t0);
+    kapitza_mass_forcing_lower(t, x, u, p, M, f);
     status = kapitza_factor(M);
     if (status != EOM_OK) return status;
     kapitza_solve(M, f);
@@ -109,10 +116,10 @@ int kapitza_outputs(double t, const double *x, const double *u, const kapitza_pa
 /* M (full, symmetric) and f of M qdd = f. */
 int kapitza_mass_forcing(double t, const double *x, const double *u, const kapitza_params *p, double *M, double *f)
 {
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = sin(x[0]);
-    M[0] = p->m*p->l*p->l;
-    f[0] = p->m*p->l*(p->A*cos(t*p->w)*t0*p->w*p->w - p->g*t0);
+    int i, j;
+    kapitza_mass_forcing_lower(t, x, u, p, M, f);
+    for (i = 0; i < KAPITZA_NQ; ++i)
+        for (j = i + 1; j < KAPITZA_NQ; ++j) M[i * KAPITZA_NQ + j] = M[j * KAPITZA_NQ + i];
     {
         int status = kapitza_all_finite(M, KAPITZA_NQ * KAPITZA_NQ);
         return status != EOM_OK ? status : kapitza_all_finite(f, KAPITZA_NQ);

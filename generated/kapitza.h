@@ -36,7 +36,7 @@ void kapitza_default_params(kapitza_params *p);
 int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 22 operations plus a Cholesky factorization of M (n = 1) and 3 solves. */
 int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 2 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations. */
 int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_params *p, double *B);
 /* y = []; 0 operations. */
 int kapitza_outputs(double t, const double *x, const double *u, const kapitza_params *p, double *y);

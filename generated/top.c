@@ -58,11 +58,10 @@ static void top_solve(const double *L, double *b)
     b[0] = (b[0] - L[3]*b[1] - L[6]*b[2]) / L[0];
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
-int top_rhs(double t, const double *x, const double *u, const top_params *p, double *xdot)
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 139 operations. */
+static void top_mass_forcing_lower(double t, const double *x, const double *u, const top_params *p,
+                                         double *M, double *f)
 {
-    double M[TOP_NQ * TOP_NQ], f[TOP_NQ];
-    int i, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = sin(x[1]);
     const double t1 = sin(x[2]);
@@ -84,6 +83,14 @@ int top_rhs(double t, const double *x, const double *u, const top_params *p, dou
     f[0] = -(t0*p->m*t6*p->l*t2 + t0*t8*t1 - x[4]*t0*p->I3*t3*x[3] + t0*p->m*p->l*t9*t1 - t0*t10*t2);
     f[1] = p->m*t6*p->l*t1 - t2*t8 - p->m*p->l*t2*t9 - t10*t1;
     f[2] = x[4]*t0*p->I3*x[3];
+}
+
+/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+int top_rhs(double t, const double *x, const double *u, const top_params *p, double *xdot)
+{
+    double M[TOP_NQ * TOP_NQ], f[TOP_NQ];
+    int i, status;
+    top_mass_forcing_lower(t, x, u, p, M, f);
     status = top_factor(M);
     if (status != EOM_OK) return status;
     top_solve(M, f);
@@ -182,31 +189,10 @@ int top_outputs(double t, const double *x, const double *u, const top_params *p,
 /* M (full, symmetric) and f of M qdd = f. */
 int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M, double *f)
 {
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = sin(x[1]);
-    const double t1 = sin(x[2]);
-    const double t2 = cos(x[2]);
-    const double t3 = cos(x[1]);
-    const double t4 = p->I3*t3;
-    const double t5 = t3*x[3] + x[5];
-    const double t6 = t0*t1*x[3] + x[4]*t2;
-    const double t7 = x[4]*t3*p->l*t2*x[3] + p->g*t0*t1 + t5*p->l*t6 - p->l*x[5]*t6;
-    const double t8 = x[4]*t1 - t0*t2*x[3];
-    const double t9 = (x[4]*t3*t1*x[3] - x[5]*t8)*p->I1 - t5*p->I3*t8 + t5*p->I1*t8;
-    const double t10 = x[4]*t3*p->l*t1*x[3] - p->l*x[5]*t8 - p->g*t0*t2 + t5*p->l*t8;
-    const double t11 = t5*p->I3*t6 - t5*t6*p->I1 + p->I1*(x[5]*t6 - x[4]*t3*t2*x[3]);
-    M[0] = p->m*(t0*t0*p->l*p->l*t1*t1 + t0*t0*p->l*p->l*t2*t2) + p->I3*t3*t3 + t0*t0*t2*t2*p->I1 + t0*t0*p->I1*t1*t1;
-    M[1] = 0.0;
-    M[2] = t4;
-    M[3] = 0.0;
-    M[4] = p->I1*t1*t1 + p->m*(p->l*p->l*t1*t1 + p->l*p->l*t2*t2) + t2*t2*p->I1;
-    M[5] = 0.0;
-    M[6] = t4;
-    M[7] = 0.0;
-    M[8] = p->I3;
-    f[0] = -(t0*p->m*t7*p->l*t2 + t0*t9*t1 - x[4]*t0*p->I3*t3*x[3] + t0*p->m*p->l*t10*t1 - t0*t11*t2);
-    f[1] = p->m*t7*p->l*t1 - t2*t9 - p->m*p->l*t2*t10 - t11*t1;
-    f[2] = x[4]*t0*p->I3*x[3];
+    int i, j;
+    top_mass_forcing_lower(t, x, u, p, M, f);
+    for (i = 0; i < TOP_NQ; ++i)
+        for (j = i + 1; j < TOP_NQ; ++j) M[i * TOP_NQ + j] = M[j * TOP_NQ + i];
     {
         int status = top_all_finite(M, TOP_NQ * TOP_NQ);
         return status != EOM_OK ? status : top_all_finite(f, TOP_NQ);

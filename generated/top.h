@@ -36,7 +36,7 @@ void top_default_params(top_params *p);
 int top_rhs(double t, const double *x, const double *u, const top_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 511 operations plus a Cholesky factorization of M (n = 3) and 7 solves. */
 int top_jac_x(double t, const double *x, const double *u, const top_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 44 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 139 operations. */
 int top_jac_u(double t, const double *x, const double *u, const top_params *p, double *B);
 /* y = []; 0 operations. */
 int top_outputs(double t, const double *x, const double *u, const top_params *p, double *y);
