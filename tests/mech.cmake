@@ -19,7 +19,7 @@ target_include_directories(eom_mech_support PUBLIC ${_mech_ref_dir} ${_mech_dir}
 target_compile_options(eom_mech_support PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_mech_support PUBLIC eom_runtime m)
 
-foreach(_t helicopter_difftest double_pendulum_difftest energy errors helicopter_physics)
+foreach(_t helicopter_difftest double_pendulum_difftest energy errors helicopter_physics kapitza)
   add_executable(mech_${_t} ${_mech_dir}/test_${_t}.c)
   target_compile_options(mech_${_t} PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(mech_${_t} PRIVATE eom_mech_support eom_generated)
