@@ -322,7 +322,7 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
     EmittedModel out;
     std::set<std::string> helpers;
     start_function(out);
-    const size_t n = s.n, nx = 2 * n, nu = m.inputs.size();
+    const size_t n = s.n, nx = 2 * n;
     Entries M_lower, M_full, f = indexed("f", s.f);
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < n; ++j) {
@@ -376,7 +376,6 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
         const std::string cholesky = " plus a Cholesky factorization of M (n = " + std::to_string(n) + ")";
         v["RHS_NOTE"] = cholesky + " and one solve";
         v["JAC_NOTE"] = cholesky + " and " + std::to_string(nx + 1) + " solves";
-        (void)nu;
     }
     if (m.explicit_form) {
         Entries mf_full = M_full;
