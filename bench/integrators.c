@@ -559,6 +559,10 @@ static int reference_pair(runner *r, problem *pb)
         sun_free(&r->s);
         other.name = "CVODE BDF 1e-12";
     } else {
+        /* a fresh rk8pd driver: r->g otherwise keeps the type of the last GSL solver run */
+        if (r->g.d != NULL) gsl_odeiv2_driver_free(r->g.d);
+        r->g.d = NULL;
+        r->g.type = gsl_odeiv2_step_rk8pd;
         rc1 = gsl_run(&r->g, pb, 1e-14, xa, &a, &b, &c);
         gsl_odeiv2_driver_free(r->g.d);
         r->g.d = NULL;
