@@ -33,7 +33,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-enum { MAXN = 8, NTOL = 8, MAXRUNS = 1024 };
+enum { MAXN = 8, NTOL = 15, MAXRUNS = 1024 };
 
 /* ---- problems ------------------------------------------------------------------------------ */
 static const char *const names8[] = {"a", "b", "c", "d", "e", "f", "g", "h"};
@@ -586,33 +586,86 @@ typedef struct table {
     int ran[NSOLV];
 } table;
 
-static const double tols[NTOL] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
+/* Half decades: with whole decades, which run happens to land just under a target decided the
+ * ratios more than the solvers did. */
+static const double tols[NTOL] = {1e-3,   3.16e-4, 1e-4, 3.16e-5, 1e-5,   3.16e-6, 1e-6,  3.16e-7,
+                                  1e-7,   3.16e-8, 1e-8, 3.16e-9, 1e-9,   3.16e-10, 1e-10};
 
 /* Least time (and, separately, fewest rhs calls) of a family reaching err <= target. */
+/* The runs of a family (ours_only: all of ours) that finished, one by one: *i, *k start at 0 and
+ * 0, -1; returns NULL after the last. */
+static const result *next_run(const table *tb, int family, int ours_only, int *i, int *k)
+{
+    for (;;) {
+        if (++*k >= NTOL) {
+            *k = 0;
+            ++*i;
+        }
+        if (*i >= NSOLV)
+            return NULL;
+        if (!tb->ran[*i] ||
+            (ours_only ? solvers[*i].family != 0 : solvers[*i].family != family)) {
+            *k = NTOL;
+            continue;
+        }
+        if (tb->res[*i][*k].ok)
+            return &tb->res[*i][*k];
+    }
+}
+
 static void frontier(const table *tb, int family, int ours_only, double target, double *ms,
                      unsigned long *rhs, const char **who_ms)
 {
-    int i, k;
+    const result *r;
+    int i = 0, k = -1;
     *ms = INFINITY;
     *rhs = 0ul;
     *who_ms = "-";
-    for (i = 0; i < NSOLV; ++i) {
-        if (!tb->ran[i])
+    while ((r = next_run(tb, family, ours_only, &i, &k)) != NULL) {
+        if (!(r->err <= target))
             continue;
-        if (ours_only ? solvers[i].family != 0 : solvers[i].family != family)
-            continue;
-        for (k = 0; k < NTOL; ++k) {
-            const result *r = &tb->res[i][k];
-            if (!r->ok || !(r->err <= target))
-                continue;
-            if (r->ms < *ms) {
-                *ms = r->ms;
-                *who_ms = solvers[i].name;
-            }
-            if (*rhs == 0ul || r->rhs < *rhs)
-                *rhs = r->rhs;
+        if (r->ms < *ms) {
+            *ms = r->ms;
+            *who_ms = solvers[i].name;
         }
+        if (*rhs == 0ul || r->rhs < *rhs)
+            *rhs = r->rhs;
     }
+}
+
+/* The work-precision curve of a family read at a target error: among its Pareto-efficient runs
+ * (no other run both cheaper and more accurate), log(cost) interpolated linearly in log(error)
+ * between the two runs that bracket the target. The cheapest run at or under the target when
+ * every run is more accurate than the target (no extrapolation); INFINITY when none reaches it.
+ * which: 0 time, 1 rhs calls. */
+static double curve_at(const table *tb, int family, int ours_only, double target, int which)
+{
+    double best_under = INFINITY, best_over = INFINITY, e_under = 0.0, e_over = 0.0;
+    const result *r;
+    int i = 0, k = -1;
+    /* the cheapest run at or under the target (on equal cost the less accurate) */
+    while ((r = next_run(tb, family, ours_only, &i, &k)) != NULL) {
+        const double cost = which == 0 ? r->ms : (double)r->rhs;
+        if (!(r->err > 0.0))
+            continue; /* exact: no place on a log scale */
+        if (r->err <= target && (cost < best_under || (cost == best_under && r->err > e_under)))
+            best_under = cost, e_under = r->err;
+    }
+    if (!isfinite(best_under))
+        return INFINITY;
+    /* its neighbour on the Pareto front: the most accurate cheaper run over the target */
+    i = 0, k = -1;
+    while ((r = next_run(tb, family, ours_only, &i, &k)) != NULL) {
+        const double cost = which == 0 ? r->ms : (double)r->rhs;
+        if (!(r->err > target) || !(cost < best_under) || !isfinite(r->err))
+            continue;
+        if (!isfinite(best_over) || r->err < e_over || (r->err == e_over && cost < best_over))
+            best_over = cost, e_over = r->err;
+    }
+    if (!isfinite(best_over) || !(e_over > e_under))
+        return best_under;
+    return exp(log(best_over) + (log(best_under) - log(best_over)) *
+                                    (log(target) - log(e_over)) / (log(e_under) - log(e_over)));
 }
 
 /* a / b, or "-" when either side never reached the target. */
@@ -627,7 +680,7 @@ static void fmt_ratio(char *buf, double a, double b)
 static void bench_problem(runner *r, problem *pb)
 {
     static table tb;
-    const double targets[] = {1e-3, 1e-4, 1e-6, 1e-8};
+    const double targets[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
     int i, k;
     memset(&tb, 0, sizeof tb);
     printf("\n## %s: nx = %d, t in [0, %g], rtol = tol, atol = %g tol, error = max_i |x_i - "
@@ -665,7 +718,7 @@ static void bench_problem(runner *r, problem *pb)
             const double h = sv->fixed ? pb->rk4_h / pow(2.0, (double)k) : 0.0;
             result *res = &tb.res[i][k];
             if (k > 0 && tb.res[i][k - 1].ms > 2000.0) {
-                printf("%-18s %8.0e  not run: the previous tolerance took over 2 s\n", sv->name,
+                printf("%-18s %8.3g  not run: the previous tolerance took over 2 s\n", sv->name,
                        tols[k]);
                 continue;
             }
@@ -674,7 +727,7 @@ static void bench_problem(runner *r, problem *pb)
                 printf("%-18s h=%-6.2g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, h, res->err,
                        res->ms, res->rhs, res->jac, res->steps, res->ok ? "" : "  FAILED");
             else
-                printf("%-18s %8.0e %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, tols[k],
+                printf("%-18s %8.3g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, tols[k],
                        res->err, res->ms, res->rhs, res->jac, res->steps,
                        res->ok ? "" : "  FAILED");
         }
@@ -685,25 +738,39 @@ static void bench_problem(runner *r, problem *pb)
             r->g.d = NULL;
         }
     }
-    printf("ratios at equal accuracy (least time of any run with error <= target; "
-           "< 1 means ours is faster):\n");
-    printf("%8s  %-20s %10s  %-14s %10s  %-14s %10s %8s %8s %9s %9s\n", "target", "our best",
+    printf("ratios at equal accuracy, < 1 means ours is faster. runs: least time (fewest rhs calls) of\n"
+           "any run with error <= target; curve: the work-precision curves read at the target "
+           "(curve_at)\n");
+    printf("%8s  %-20s %10s  %-14s %10s  %-14s %10s %13s %13s %13s %13s\n", "target", "our best",
            "ms", "CVODE best", "ms", "GSL best", "ms", "t/CVODE", "t/GSL", "rhs/CVODE",
            "rhs/GSL");
+    printf("%8s  %-20s %10s  %-14s %10s  %-14s %10s %13s %13s %13s %13s\n", "", "", "", "", "",
+           "", "", "runs curve", "runs curve", "runs curve", "runs curve");
     for (k = 0; k < (int)(sizeof targets / sizeof targets[0]); ++k) {
-        double mo, mc, mg;
+        double mo, mc, mg, c[2][3];
         unsigned long ro, rc, rg;
         const char *wo, *wc, *wg;
+        char r[4][2][32];
+        int w;
         frontier(&tb, 0, 1, targets[k], &mo, &ro, &wo);
         frontier(&tb, 1, 0, targets[k], &mc, &rc, &wc);
         frontier(&tb, 3, 0, targets[k], &mg, &rg, &wg);
-        char r1[32], r2[32], r3[32], r4[32];
-        fmt_ratio(r1, mo, mc);
-        fmt_ratio(r2, mo, mg);
-        fmt_ratio(r3, ro ? (double)ro : INFINITY, rc ? (double)rc : INFINITY);
-        fmt_ratio(r4, ro ? (double)ro : INFINITY, rg ? (double)rg : INFINITY);
-        printf("%8.0e  %-20s %10.4f  %-14s %10.4f  %-14s %10.4f %8s %8s %9s %9s\n", targets[k],
-               wo, mo, wc, mc, wg, mg, r1, r2, r3, r4);
+        for (w = 0; w < 2; ++w) {
+            c[w][0] = curve_at(&tb, 0, 1, targets[k], w);
+            c[w][1] = curve_at(&tb, 1, 0, targets[k], w);
+            c[w][2] = curve_at(&tb, 3, 0, targets[k], w);
+        }
+        fmt_ratio(r[0][0], mo, mc);
+        fmt_ratio(r[1][0], mo, mg);
+        fmt_ratio(r[2][0], ro ? (double)ro : INFINITY, rc ? (double)rc : INFINITY);
+        fmt_ratio(r[3][0], ro ? (double)ro : INFINITY, rg ? (double)rg : INFINITY);
+        fmt_ratio(r[0][1], c[0][0], c[0][1]);
+        fmt_ratio(r[1][1], c[0][0], c[0][2]);
+        fmt_ratio(r[2][1], c[1][0], c[1][1]);
+        fmt_ratio(r[3][1], c[1][0], c[1][2]);
+        printf("%8.0e  %-20s %10.4f  %-14s %10.4f  %-14s %10.4f %6s %6s %6s %6s %6s %6s %6s %6s\n",
+               targets[k], wo, mo, wc, mc, wg, mg, r[0][0], r[0][1], r[1][0], r[1][1], r[2][0],
+               r[2][1], r[3][0], r[3][1]);
     }
 }
 
@@ -725,7 +792,7 @@ int main(int argc, char **argv)
 
     printf("# eomgen work-precision benchmark (SUNDIALS %s, GSL %s)\n", SUNDIALS_VERSION,
            GSL_VERSION);
-    printf("# time: minimum over 5 batches (3 for runs over 0.1 s; one timing for runs over 0.5 s) of >= 20 ms each, per run; tolerances 1e-3 ... 1e-10\n");
+    printf("# time: minimum over 5 batches (3 for runs over 0.1 s; one timing for runs over 0.5 s) of >= 20 ms each, per run; tolerances 1e-3 ... 1e-10 in half decades\n");
 
     pbs[n] = (problem){"harmonic oscillator", &osc, NULL, NULL, 100.0, 1.0, 1.0, 0, 0.5,
                        {0}, NULL, osc_exact};

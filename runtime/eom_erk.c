@@ -88,18 +88,58 @@ static int erk_fsal(const eom_rk_tableau *tab)
     return 1;
 }
 
+/* The step loops below run once per rhs call, so on small models they cost as much as the model:
+ * libm's fmax is an out-of-line call (it must order NaNs), and NaNs are caught by the finiteness
+ * test of the new state anyway. */
+static double max2(double a, double b)
+{
+    return a > b ? a : b;
+}
+static double min2(double a, double b)
+{
+    return a < b ? a : b;
+}
+
+/* out = x + h sum_{j < i} a_j k_j (i >= 1). On small models this sum, not the model, is most of a
+ * step, and what costs is latency: stage i cannot start before k_{i-1} is known. So the older
+ * slopes are summed first, in two independent chains, and the newest slope is added last, alone
+ * on the critical path. The methods below call this with a constant i, so the loops unroll. */
+static void stage_argument(int nx, int i, const double *a, double h, const double *x,
+                           const double *k, double *out)
+{
+    const size_t stride = (size_t)nx;
+    const double h_last = h * a[i - 1];
+    int j, n;
+    for (n = 0; n < nx; ++n) {
+        const double *p = k + n;
+        double s0 = 0.0, s1 = 0.0;
+        for (j = 0; j + 1 < i - 1; j += 2) {
+            s0 += a[j] * p[(size_t)j * stride];
+            s1 += a[j + 1] * p[(size_t)(j + 1) * stride];
+        }
+        if (j < i - 1)
+            s0 += a[j] * p[(size_t)j * stride];
+        out[n] = (x[n] + h * (s0 + s1)) + h_last * p[(size_t)(i - 1) * stride];
+    }
+}
+
 int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
                     double *err_norm, double *h_factor)
 {
+    enum { MAX_STAGES = 16 };
     const eom_rk_tableau *tab = s->method->tableau;
     const eom_model *m = s->sys.model;
-    const int nx = m->nx, st = tab->stages;
-    const double beta = 0.04, safe = 0.9;
-    const double expo = 1.0 / (double)(tab->order_hat + 1) - 0.75 * beta;
-    double *k = s->work, *xs = s->work + (size_t)st * (size_t)nx, *e = xs + nx;
-    double acc, err = 0.0, fac11, fac;
-    int i, j, n, rc;
+    const int nx = m->nx, st = tab->stages, fsal = erk_fsal(tab);
+    const double safe = 0.9;
+    const double expo = 1.0 / (double)(tab->order_hat + 1) - 0.75 * EOM_ERK_PI_BETA;
+    double *k = s->work, *xs = s->work + (size_t)st * (size_t)nx;
+    double e[MAX_STAGES], acc, err = 0.0, fac11, fac;
+    int i, n, rc;
 
+    if (st > MAX_STAGES)
+        return EOM_ERR_BAD_ARGUMENT;
+    for (i = 0; i < st; ++i)
+        e[i] = h * (tab->b[i] - tab->bhat[i]);
     if (s->f0_state == 2)
         eom_vec_copy(nx, k + (size_t)(st - 1) * (size_t)nx, k);
     if (s->f0_state == 0) {
@@ -110,20 +150,14 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     }
     s->f0_state = 1;
     for (i = 1; i < st; ++i) {
-        double *ki = k + (size_t)i * (size_t)nx;
-        double *arg = (i == st - 1 && erk_fsal(tab)) ? xnew : xs;
-        for (n = 0; n < nx; ++n) {
-            acc = 0.0;
-            for (j = 0; j < i; ++j)
-                acc += tab->a[i * st + j] * k[(size_t)j * (size_t)nx + (size_t)n];
-            arg[n] = x[n] + h * acc;
-        }
-        rc = m->rhs(t + tab->c[i] * h, arg, s->sys.u, s->sys.params, ki);
+        double *arg = (i == st - 1 && fsal) ? xnew : xs;
+        stage_argument(nx, i, tab->a + i * st, h, x, k, arg);
+        rc = m->rhs(t + tab->c[i] * h, arg, s->sys.u, s->sys.params, k + (size_t)i * (size_t)nx);
         s->stats.rhs_calls++;
         if (rc != EOM_OK)
             return rc;
     }
-    if (!erk_fsal(tab))
+    if (!fsal)
         for (n = 0; n < nx; ++n) {
             acc = 0.0;
             for (i = 0; i < st; ++i)
@@ -133,27 +167,29 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
     for (n = 0; n < nx; ++n) {
-        double sk = s->atol + s->rtol * fmax(fabs(x[n]), fabs(xnew[n]));
+        const double sk = s->atol + s->rtol * max2(fabs(x[n]), fabs(xnew[n]));
         acc = 0.0;
         for (i = 0; i < st; ++i)
-            acc += (tab->b[i] - tab->bhat[i]) * k[(size_t)i * (size_t)nx + (size_t)n];
-        e[n] = h * acc / sk;
-        err += e[n] * e[n];
+            acc += e[i] * k[(size_t)i * (size_t)nx + (size_t)n];
+        acc /= sk;
+        err += acc * acc;
     }
     err = sqrt(err / (double)nx);
     if (!isfinite(err))
         return EOM_ERR_NONFINITE;
     *err_norm = err;
     s->nw.err_last = err;
+    /* Hairer's PI control: h_new = h / (err^expo / err_acc^beta / safe), factor in [0.2, 10];
+     * err_acc^beta is computed once per accepted step (eom_erk_accept). */
     fac11 = pow(err, expo);
     if (err <= 1.0) {
-        fac = fac11 / pow(s->nw.err_acc, beta);
-        fac = fmax(0.1, fmin(5.0, fac / safe));
+        fac = fac11 / s->nw.err_acc_beta;
+        fac = max2(0.1, min2(5.0, fac / safe));
         *h_factor = 1.0 / fac;
         if (s->nw.rejected && *h_factor > 1.0)
             *h_factor = 1.0;
     } else {
-        *h_factor = 1.0 / fmin(5.0, fac11 / safe);
+        *h_factor = 1.0 / min2(5.0, fac11 / safe);
         s->nw.rejected = 1;
     }
     return EOM_OK;
@@ -164,7 +200,8 @@ void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const d
     (void)t;
     (void)x;
     (void)xnew;
-    s->nw.err_acc = fmax(s->nw.err_last, 1e-4);
+    s->nw.err_acc = max2(s->nw.err_last, 1e-4);
+    s->nw.err_acc_beta = pow(s->nw.err_acc, EOM_ERK_PI_BETA);
     s->nw.rejected = 0;
     s->h_prev = h;
     s->f0_state = erk_fsal(s->method->tableau) ? 2 : 0;
@@ -207,11 +244,16 @@ int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, 
     const eom_rk_tableau *tab = &eom_rk_dop853;
     const eom_model *m = s->sys.model;
     const int nx = m->nx, st = tab->stages; /* 12 */
-    const double safe = 0.9, expo = 1.0 / 8.0;
+    const double safe = 0.9;
     double *k = s->work, *xs = s->work + (size_t)DOP853_SLOTS * (size_t)nx;
-    double acc, e5 = 0.0, e3 = 0.0, deno, err, fac11, fac;
-    int i, j, n, rc;
+    double w[12], w5[12], w3[12], e5 = 0.0, e3 = 0.0, deno, err, fac11, fac;
+    int i, n, rc;
 
+    for (i = 0; i < st; ++i) {
+        w[i] = h * tab->b[i];
+        w5[i] = tab->b[i] - tab->bhat[i];
+        w3[i] = tab->b[i] - eom_rk_dop853_bhat3[i];
+    }
     if (s->f0_state == 2)
         eom_vec_copy(nx, k + (size_t)st * (size_t)nx, k);
     if (s->f0_state == 0) {
@@ -222,32 +264,38 @@ int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, 
     }
     s->f0_state = 1;
     s->have_prev = 0;
-    for (i = 1; i < st; ++i) {
-        for (n = 0; n < nx; ++n) {
-            acc = 0.0;
-            for (j = 0; j < i; ++j)
-                acc += tab->a[i * st + j] * k[(size_t)j * (size_t)nx + (size_t)n];
-            xs[n] = x[n] + h * acc;
-        }
-        rc = m->rhs(t + tab->c[i] * h, xs, s->sys.u, s->sys.params,
-                    k + (size_t)i * (size_t)nx);
-        s->stats.rhs_calls++;
-        if (rc != EOM_OK)
-            return rc;
-    }
+#define DOP853_STAGE(I)                                                                         \
+    stage_argument(nx, I, tab->a + (I) * 12, h, x, k, xs);                                      \
+    rc = m->rhs(t + tab->c[I] * h, xs, s->sys.u, s->sys.params, k + (size_t)(I) * (size_t)nx); \
+    s->stats.rhs_calls++;                                                                       \
+    if (rc != EOM_OK)                                                                           \
+        return rc;
+    DOP853_STAGE(1)
+    DOP853_STAGE(2)
+    DOP853_STAGE(3)
+    DOP853_STAGE(4)
+    DOP853_STAGE(5)
+    DOP853_STAGE(6)
+    DOP853_STAGE(7)
+    DOP853_STAGE(8)
+    DOP853_STAGE(9)
+    DOP853_STAGE(10)
+    DOP853_STAGE(11)
+#undef DOP853_STAGE
     for (n = 0; n < nx; ++n) {
-        double d5 = 0.0, d3 = 0.0, sk;
-        acc = 0.0;
+        double d5 = 0.0, d3 = 0.0, acc = 0.0, isk;
         for (i = 0; i < st; ++i) {
             const double ki = k[(size_t)i * (size_t)nx + (size_t)n];
-            acc += tab->b[i] * ki;
-            d5 += (tab->b[i] - tab->bhat[i]) * ki;
-            d3 += (tab->b[i] - eom_rk_dop853_bhat3[i]) * ki;
+            acc += w[i] * ki;
+            d5 += w5[i] * ki;
+            d3 += w3[i] * ki;
         }
-        xnew[n] = x[n] + h * acc;
-        sk = s->atol + s->rtol * fmax(fabs(x[n]), fabs(xnew[n]));
-        e5 += (d5 / sk) * (d5 / sk);
-        e3 += (d3 / sk) * (d3 / sk);
+        xnew[n] = x[n] + acc;
+        isk = 1.0 / (s->atol + s->rtol * max2(fabs(x[n]), fabs(xnew[n])));
+        d5 *= isk;
+        d3 *= isk;
+        e5 += d5 * d5;
+        e3 += d3 * d3;
     }
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
@@ -259,9 +307,13 @@ int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, 
         return EOM_ERR_NONFINITE;
     *err_norm = err;
     s->nw.err_last = err;
-    fac11 = pow(err, expo);
+    /* Hairer's stabilized (PI) control with his DOP853 exponents; beta = 0.04 is the top of the
+     * range he recommends. It cut rejected steps on the double pendulum without costing accuracy
+     * (bench/integrators.md). */
+    fac11 = pow(err, 0.125 - 0.2 * EOM_ERK_PI_BETA);
     if (err <= 1.0) {
-        fac = fmax(1.0 / 6.0, fmin(3.0, fac11 / safe));
+        fac = fac11 / s->nw.err_acc_beta;
+        fac = max2(1.0 / 6.0, min2(3.0, fac / safe));
         *h_factor = 1.0 / fac;
         if (s->nw.rejected && *h_factor > 1.0)
             *h_factor = 1.0;
@@ -271,7 +323,7 @@ int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, 
         if (rc != EOM_OK)
             return rc;
     } else {
-        *h_factor = 1.0 / fmin(3.0, fac11 / safe);
+        *h_factor = 1.0 / min2(3.0, fac11 / safe);
         s->nw.rejected = 1;
     }
     return EOM_OK;
@@ -283,7 +335,8 @@ void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
     (void)t;
     (void)x;
     (void)xnew;
-    s->nw.err_acc = fmax(s->nw.err_last, 1e-4);
+    s->nw.err_acc = max2(s->nw.err_last, 1e-4);
+    s->nw.err_acc_beta = pow(s->nw.err_acc, EOM_ERK_PI_BETA);
     s->nw.rejected = 0;
     s->h_prev = h;
     s->f0_state = 2;

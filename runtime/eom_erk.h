@@ -30,6 +30,8 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
  * of a equals b; PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, ratio in
  * [0.2, 10]). eom_erk_dopri5_dense is DOPRI5's fourth-order continuous extension. */
 size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx);
+/* The memory exponent beta of the PI controller (err_acc^beta in the step-size ratio). */
+#define EOM_ERK_PI_BETA 0.04
 int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
                     double *err_norm, double *h_factor);
 void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
@@ -39,7 +41,8 @@ void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const do
 /* Dormand-Prince 8(5,3) (Hairer's DOP853) through the adaptive driver: workspace 17 nx (16 stage
  * slopes, stage 13 = f at the new point, reused as the next first stage; one stage argument).
  * Error norm as DOP853: err5^2 / sqrt(err5^2 + 0.01 err3^2) from the 5th- and 3rd-order
- * estimates; controller exponent 1/8 (beta = 0), safety 0.9, ratio in [1/6, 3]. f at the new
+ * estimates; Hairer's stabilized (PI) control, exponent 1/8 - 0.2 beta with beta =
+ * EOM_ERK_PI_BETA, safety 0.9, h_new / h in [1/3, 6] (no increase right after a rejection). f at the new
  * point is evaluated only for attempts that pass the error test (12 rhs calls per accepted
  * step, 11 per rejected one); the three dense-output stages only when dense output is used. */
 size_t eom_erk_dop853_work_size(const eom_method *method, const eom_model *model);

@@ -168,6 +168,7 @@ void eom_stepper_reset(eom_stepper *s)
     s->h_prev = 0.0;
     memset(&s->nw, 0, sizeof s->nw);
     s->nw.err_acc = 1e-4;
+    s->nw.err_acc_beta = pow(1e-4, EOM_ERK_PI_BETA);
     s->nw.faccon = 1.0;
 }
 

@@ -267,8 +267,8 @@ int eom_ode_step(eom_ode *o)
     }
     for (;;) {
         const double left = o->t_stop - o->t;
-        const double hmin =
-            fmax(o->opt.h_min, fmax(16.0 * DBL_EPSILON * fabs(o->t), 1e-300));
+        const double h_round = 16.0 * DBL_EPSILON * fabs(o->t); /* h below this moves t by ~0 */
+        const double hmin = o->opt.h_min > h_round ? o->opt.h_min : (h_round > 1e-300 ? h_round : 1e-300);
         int last = 0;
         if (o->attempts >= o->opt.max_steps) {
             fail(o, EOM_ERR_MAX_STEPS, "step budget exhausted");
