@@ -57,7 +57,7 @@ echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time gr
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
   echo
   echo "SymPy KanesMethod on the same $kind models (bench/sympy_nlink.py), same run:"
-  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --csv "$work/sympy.csv" > "$work/sympy.log" 2>&1 || true
+  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --csv "$work/sympy.csv" --emit-dir "$work/sympy_c" > "$work/sympy.log" 2>&1 || true
   printf '%-4s %12s %12s %10s %12s %10s %12s %12s %10s\n' n sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
   tail -n +2 "$work/sympy.csv" | while IFS=, read -r model n method derive cse ops sns rest; do
     ours=${ours_total[$n]:-}
@@ -67,13 +67,27 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
     mf=${ours_mf[$n]}
     ratio=$(echo "$sympy_total / $ours" | bc -l)
     mf_ratio=$(echo "$sympy_total / $mf" | bc -l)
-    our_ns=${ours_rhs_ns[$n]}
-    ns_ratio="-"
-    case "$sns$our_ns" in *-*|'') ;; *) ns_ratio=$(printf '%.2f' "$(echo "$sns / $our_ns" | bc -l)") ;; esac
+    # ns per call of both emitted codes in one binary (bench/peer_timing.c), which also checks
+    # that the two derivations give the same accelerations
+    sns="-" our_ns="-" ns_ratio="-"
+    nq=$n; [ "$kind" = 3d ] && nq=$((2 * n))
+    peer_c="$work/sympy_c/nlink_${kind}_n${n}_kane.c"
+    if [ -f "$peer_c" ] && [ -f "$work/$n/m.c" ] &&
+       $cc -O2 -std=c99 -DNQ="$nq" -DPEER_MF="nlink_${kind}_n${n}_kane_mf" -Iruntime -I"$work/$n" \
+         bench/peer_timing.c "$peer_c" "$work/$n/m.c" "$work/$n/eom_models.c" -lm -o "$work/peer$n" 2> "$work/peer$n.log"; then
+      if "$work/peer$n" > "$work/peer$n.out"; then
+        read -r _ _ our_ns _ sns _ ns_ratio < <(grep '^ns ' "$work/peer$n.out")
+        ns_ratio=$(printf '%.2f' "$ns_ratio")
+      else
+        echo "n = $n: eomgen and SymPy disagree:" >&2; cat "$work/peer$n.out" >&2
+      fi
+    fi
     printf '%-4s %12.3f %12.3f %9.0fx %12.3f %9.0fx %12s %12s %10s\n' "$n" "$sympy_total" "$mf" "$mf_ratio" "$ours" "$ratio" "$sns" "$our_ns" "$ns_ratio"
   done
   echo "(sympy_gen_s: SymPy Kane derive + cse/C of M and f; mf_ratio compares it with eomgen's derivation and rhs,"
-  echo " all_ratio with eomgen's whole run including both Jacobians; ns_ratio = SymPy ns per call over eomgen's, > 1: eomgen faster)"
+  echo " all_ratio with eomgen's whole run including both Jacobians; sympy_ns, eomgen_ns: both emitted codes timed in one"
+  echo " binary at one state (bench/peer_timing.c, which first checks that their accelerations agree to 1e-9);"
+  echo " ns_ratio = SymPy ns per call over eomgen's, > 1: eomgen faster)"
 else
   echo
   echo "SymPy not installed (bash bench/setup.sh installs python3-sympy): no side-by-side figures"

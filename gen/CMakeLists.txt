@@ -9,6 +9,7 @@ add_executable(eomgen
   chain.cpp
   mech_model.cpp
   lagrange.cpp
+  expanded_form.cpp
   expects.cpp
   expect_check.cpp
   derivative.cpp

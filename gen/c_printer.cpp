@@ -213,40 +213,48 @@ SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<As
     return p.run(sections);
 }
 
-std::string unrolled_cholesky_factor(int n)
+// M = L D L^T in place: L (unit lower triangular) below the diagonal, 1 / d_j on it, and the
+// unscaled column entries e_ij = L_ij d_j, which the later columns read, above it. No square roots
+// and one division per pivot: both sit on the dependency chain from M to the accelerations.
+// d_j = M_jj - sum_k L_jk^2 d_k never exceeds M_jj while the earlier pivots are positive, so the one
+// test d_j > 1e-13 M_jj also rejects M_jj <= 0 (and NaN).
+std::string unrolled_ldlt_factor(int n)
 {
-    auto at = [n](const char *a, int i, int j) { return std::string(a) + "[" + std::to_string(i * n + j) + "]"; };
+    auto at = [n](int i, int j) { return "M[" + std::to_string(i * n + j) + "]"; };
     std::string s = "    double d;\n";
     for (int j = 0; j < n; ++j) {
-        s += "    d = " + at("M", j, j);
-        for (int k = 0; k < j; ++k) s += " - " + at("M", j, k) + "*" + at("M", j, k);
-        s += ";\n    if (!(d > 1e-13 * " + at("M", j, j) + ") || !(" + at("M", j, j) +
-             " > 0.0)) return EOM_ERR_SINGULAR_MASS;\n";
-        s += "    " + at("M", j, j) + " = sqrt(d);\n";
+        // e_ij = M_ij - sum_k L_ik e_jk for i >= j; e_jk sits above the diagonal at (k, j)
+        auto column_entry = [&](int i) {
+            std::string e = at(i, j);
+            for (int k = 0; k < j; ++k) e += " - " + at(i, k) + "*" + at(k, j);
+            return e;
+        };
+        s += "    d = " + column_entry(j) + ";\n";
+        s += "    if (!(d > 1e-13 * " + at(j, j) + ")) return EOM_ERR_SINGULAR_MASS;\n";
+        s += "    " + at(j, j) + " = 1.0 / d;\n";
         for (int i = j + 1; i < n; ++i) {
-            s += "    " + at("M", i, j) + " = ";
-            std::string num = at("M", i, j);
-            for (int k = 0; k < j; ++k) num += " - " + at("M", i, k) + "*" + at("M", j, k);
-            s += (j ? "(" + num + ")" : num) + " / " + at("M", j, j) + ";\n";
+            s += "    " + at(j, i) + " = " + column_entry(i) + ";\n";
+            s += "    " + at(i, j) + " = " + at(j, i) + " * " + at(j, j) + ";\n";
         }
     }
     return s + "    return EOM_OK;";
 }
 
-std::string unrolled_cholesky_solve(int n)
+std::string unrolled_ldlt_solve(int n)
 {
     auto L = [n](int i, int j) { return "L[" + std::to_string(i * n + j) + "]"; };
     auto b = [](int i) { return "b[" + std::to_string(i) + "]"; };
     std::string s;
-    for (int i = 0; i < n; ++i) {
-        std::string num = b(i);
-        for (int k = 0; k < i; ++k) num += " - " + L(i, k) + "*" + b(k);
-        s += "    " + b(i) + " = " + (i ? "(" + num + ")" : num) + " / " + L(i, i) + ";\n";
+    for (int i = 1; i < n; ++i) {  // L y = b
+        s += "    " + b(i) + " = " + b(i);
+        for (int k = 0; k < i; ++k) s += " - " + L(i, k) + "*" + b(k);
+        s += ";\n";
     }
-    for (int i = n - 1; i >= 0; --i) {
-        std::string num = b(i);
-        for (int k = i + 1; k < n; ++k) num += " - " + L(k, i) + "*" + b(k);
-        s += "    " + b(i) + " = " + (i < n - 1 ? "(" + num + ")" : num) + " / " + L(i, i) + ";\n";
+    for (int i = 0; i < n; ++i) s += "    " + b(i) + " *= " + L(i, i) + ";\n";  // D z = y
+    for (int i = n - 2; i >= 0; --i) {  // L^T x = z
+        s += "    " + b(i) + " = " + b(i);
+        for (int k = i + 1; k < n; ++k) s += " - " + L(k, i) + "*" + b(k);
+        s += ";\n";
     }
     s.pop_back();
     return s;

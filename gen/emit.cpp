@@ -8,6 +8,7 @@
 #include "c_printer.h"
 #include "dag.h"
 #include "dag_jacobians.h"
+#include "expanded_form.h"
 #include "templates.h"
 
 namespace eomgen {
@@ -112,7 +113,7 @@ Templates load_templates(const std::string &dir)
 namespace {
 
 // Beyond this many coordinates the factorization is emitted as loops (its size grows as n^3).
-const int kCholeskyUnrollMax = 8;
+const int kFactorUnrollMax = 8;
 
 // Names, defaults and layout shared by every kind of model.
 TemplateValues interface_values(const SystemInterface &m)
@@ -185,9 +186,9 @@ TemplateValues interface_values(const SystemInterface &m)
     v["MECHANICAL"] = "";
     v["NOT_MECHANICAL"] = "1";
     v["JAC_X_PIECES"] = "";
-    v["CHOLESKY_UNROLLED"] = "";
-    v["CHOLESKY_LOOPS"] = "";
-    v["CHOLESKY_UNROLL_MAX"] = std::to_string(kCholeskyUnrollMax);
+    v["FACTOR_UNROLLED"] = "";
+    v["FACTOR_LOOPS"] = "";
+    v["FACTOR_UNROLL_MAX"] = std::to_string(kFactorUnrollMax);
     return v;
 }
 
@@ -316,8 +317,48 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixS
     return main_body;
 }
 
-EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, const Templates &tpl)
+namespace {
+
+// Models up to this many coordinates also try the expanded spelling of M and f (expanded_form.h),
+// with at most this many monomials per entry.
+const size_t kExpandedFormMaxCoordinates = 4;
+const size_t kExpandedFormMaxTerms = 400;
+
+// Lower triangle of M, then f: what <model>_mass_forcing_lower computes.
+Entries mass_forcing_entries(const MassMatrixSystem &s)
 {
+    Entries mf;
+    for (size_t i = 0; i < s.n; ++i)
+        for (size_t j = 0; j <= i; ++j) mf.push_back({"M[" + std::to_string(i * s.n + j) + "]", s.M[i * s.n + j]});
+    for (size_t i = 0; i < s.n; ++i) mf.push_back({"f[" + std::to_string(i) + "]", s.f[i]});
+    return mf;
+}
+
+// s, or s with M and f in their expanded spelling when that prints with fewer operations.
+MassMatrixSystem cheaper_spelling(const MechModel &m, const MassMatrixSystem &s)
+{
+    if (s.n > kExpandedFormMaxCoordinates) return s;
+    auto M = expanded_form(s.M, kExpandedFormMaxTerms);
+    auto f = M ? expanded_form(s.f, kExpandedFormMaxTerms) : std::nullopt;
+    if (!M || !f) return s;
+    EmissionDag keys(m, &m);
+    AtomKey key = [&keys](const GiNaC::ex &a) { return keys.dag.at(keys.dag.node_of(keys.dag.from_ginac(a))).hash; };
+    for (auto &e : *M) e = horner_form(e, key);
+    for (auto &e : *f) e = horner_form(e, key);
+    MassMatrixSystem alt = s;
+    alt.M = *M;
+    alt.f = *f;
+    std::set<std::string> scratch;
+    long nested = function_body(m, {mass_forcing_entries(s)}, scratch).ops;
+    long expanded = function_body(m, {mass_forcing_entries(alt)}, scratch).ops;
+    return expanded < nested ? alt : s;
+}
+
+}  // namespace
+
+EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &derived, const Templates &tpl)
+{
+    const MassMatrixSystem s = m.explicit_form ? derived : cheaper_spelling(m, derived);
     TemplateValues v = interface_values(m);
     EmittedModel out;
     std::set<std::string> helpers;
@@ -339,11 +380,11 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
     } else {
         v["EXPLICIT_FORM"] = "";
         v["MASS_MATRIX_FORM"] = "1";
-        const bool unrolled = static_cast<int>(n) <= kCholeskyUnrollMax;
-        v["CHOLESKY_UNROLLED"] = unrolled ? "1" : "";
-        v["CHOLESKY_LOOPS"] = unrolled ? "" : "1";
-        v["FACTOR_BODY"] = unrolled ? unrolled_cholesky_factor(static_cast<int>(n)) : "";
-        v["SOLVE_BODY"] = unrolled ? unrolled_cholesky_solve(static_cast<int>(n)) : "";
+        const bool unrolled = static_cast<int>(n) <= kFactorUnrollMax;
+        v["FACTOR_UNROLLED"] = unrolled ? "1" : "";
+        v["FACTOR_LOOPS"] = unrolled ? "" : "1";
+        v["FACTOR_BODY"] = unrolled ? unrolled_ldlt_factor(static_cast<int>(n)) : "";
+        v["SOLVE_BODY"] = unrolled ? unrolled_ldlt_solve(static_cast<int>(n)) : "";
         Entries mf = M_lower;
         mf.insert(mf.end(), f.begin(), f.end());
         set_body(v, out, "RHS_BODY", "rhs", function_body(m, {mf}, helpers));
@@ -373,9 +414,9 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
             G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
             set_body(v, out, "JAC_U_BODY", "jac_u", G);
         }
-        const std::string cholesky = " plus a Cholesky factorization of M (n = " + std::to_string(n) + ")";
-        v["RHS_NOTE"] = cholesky + " and one solve";
-        v["JAC_NOTE"] = cholesky + " and " + std::to_string(nx + 1) + " solves";
+        const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
+        v["RHS_NOTE"] = factorization + " and one solve";
+        v["JAC_NOTE"] = factorization + " and " + std::to_string(nx + 1) + " solves";
     }
     if (m.explicit_form) {
         Entries mf_full = M_full;

@@ -27,23 +27,23 @@ void damped_pendulum_default_params(damped_pendulum_params *p)
     p->g = 9.81;
 }
 
-/* Cholesky factorization M = L L^T in place (lower triangle, row-major; straight-line code up to
- * 8 coordinates, loops over the constant NQ above); the upper triangle is not read. A pivot that is not positive relative to its diagonal entry means M is singular or
- * indefinite at this state: EOM_ERR_SINGULAR_MASS. */
+/* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
+ * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
+ * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int damped_pendulum_factor(double *M)
 {
     double d;
     d = M[0];
-    if (!(d > 1e-13 * M[0]) || !(M[0] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    M[0] = sqrt(d);
+    if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
+    M[0] = 1.0 / d;
     return EOM_OK;
 }
 
-/* b := (L L^T)^-1 b with L from damped_pendulum_factor. */
+/* b := (L D L^T)^-1 b with the factors from damped_pendulum_factor. */
 static void damped_pendulum_solve(const double *L, double *b)
 {
-    b[0] = b[0] / L[0];
-    b[0] = b[0] / L[0];
+    b[0] *= L[0];
 }
 
 /* M (lower triangle, all the factorization reads) and f of M qdd = f; 13 operations. */

@@ -26,48 +26,48 @@ void double_pendulum_default_params(double_pendulum_params *p)
     p->g = 9.81;
 }
 
-/* Cholesky factorization M = L L^T in place (lower triangle, row-major; straight-line code up to
- * 8 coordinates, loops over the constant NQ above); the upper triangle is not read. A pivot that is not positive relative to its diagonal entry means M is singular or
- * indefinite at this state: EOM_ERR_SINGULAR_MASS. */
+/* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
+ * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
+ * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int double_pendulum_factor(double *M)
 {
     double d;
     d = M[0];
-    if (!(d > 1e-13 * M[0]) || !(M[0] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    M[0] = sqrt(d);
-    M[2] = M[2] / M[0];
-    d = M[3] - M[2]*M[2];
-    if (!(d > 1e-13 * M[3]) || !(M[3] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    M[3] = sqrt(d);
+    if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
+    M[0] = 1.0 / d;
+    M[1] = M[2];
+    M[2] = M[1] * M[0];
+    d = M[3] - M[2]*M[1];
+    if (!(d > 1e-13 * M[3])) return EOM_ERR_SINGULAR_MASS;
+    M[3] = 1.0 / d;
     return EOM_OK;
 }
 
-/* b := (L L^T)^-1 b with L from double_pendulum_factor. */
+/* b := (L D L^T)^-1 b with the factors from double_pendulum_factor. */
 static void double_pendulum_solve(const double *L, double *b)
 {
-    b[0] = b[0] / L[0];
-    b[1] = (b[1] - L[2]*b[0]) / L[3];
-    b[1] = b[1] / L[3];
-    b[0] = (b[0] - L[2]*b[1]) / L[0];
+    b[1] = b[1] - L[2]*b[0];
+    b[0] *= L[0];
+    b[1] *= L[3];
+    b[0] = b[0] - L[2]*b[1];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 63 operations. */
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 52 operations. */
 static void double_pendulum_mass_forcing_lower(double t, const double *x, const double *u, const double_pendulum_params *p,
                                          double *M, double *f)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[1]);
-    const double t1 = p->l2 + t0*p->l1;
-    const double t2 = sin(x[1]);
-    const double t3 = sin(x[0]);
-    const double t4 = x[2] + x[3];
-    const double t5 = cos(x[0]);
-    const double t6 = p->g*t0*t3 + p->g*t2*t5 - t2*x[2]*p->l1*x[3] + t2*t4*x[2]*p->l1;
-    M[0] = p->m2*(t1*t1 + t2*t2*p->l1*p->l1) + p->m1*p->l1*p->l1;
-    M[2] = p->l2*p->m2*t1;
+    const double t1 = t0*p->l1;
+    const double t2 = sin(x[0]);
+    const double t3 = sin(x[1]);
+    const double t4 = cos(x[0]);
+    M[0] = p->m2*(p->l1*p->l1 + p->l2*(p->l2 + 2.0*t1)) + p->m1*p->l1*p->l1;
+    M[2] = p->l2*p->m2*(p->l2 + t1);
     M[3] = p->l2*p->l2*p->m2;
-    f[0] = -(t2*p->m2*(p->g*t2*t3 - t4*(t0*x[2]*p->l1 + t4*p->l2) + t0*x[2]*p->l1*x[3] - p->g*t0*t5)*p->l1 + t6*p->m2*t1 - u[0] + p->g*p->m1*p->l1*t3);
-    f[1] = u[1] - p->l2*t6*p->m2;
+    f[0] = -((p->g*p->l1*t2 + p->l2*(p->g*t0*t2 - t3*((2.0*x[2] + x[3])*p->l1*x[3] - p->g*t4)))*p->m2 - u[0] + p->g*p->m1*p->l1*t2);
+    f[1] = -(p->l2*p->m2*(t3*x[2]*x[2]*p->l1 + p->g*(t3*t4 + t0*t2)) - u[1]);
 }
 
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
@@ -94,42 +94,32 @@ int double_pendulum_jac_x(double t, const double *x, const double *u, const doub
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[1]);
-    const double t1 = p->l2 + t0*p->l1;
-    const double t2 = sin(x[1]);
-    const double t3 = sin(x[0]);
-    const double t4 = p->g*t2*t3;
-    const double t5 = x[2] + x[3];
-    const double t6 = t0*x[2]*p->l1;
-    const double t7 = t5*p->l2;
-    const double t8 = t6 + t7;
-    const double t9 = t0*x[2]*p->l1*x[3];
-    const double t10 = cos(x[0]);
-    const double t11 = p->g*t0*t10;
-    const double t12 = t4 - t5*t8 + t9 - t11;
-    const double t13 = p->g*t0*t3;
-    const double t14 = p->g*t2*t10;
-    const double t15 = t13 + t14 - t2*x[2]*p->l1*x[3] + t2*t5*x[2]*p->l1;
-    M[0] = p->m2*(t1*t1 + t2*t2*p->l1*p->l1) + p->m1*p->l1*p->l1;
-    M[2] = p->l2*p->m2*t1;
+    const double t1 = t0*p->l1;
+    const double t2 = sin(x[0]);
+    const double t3 = sin(x[1]);
+    const double t4 = 2.0*x[2] + x[3];
+    const double t5 = cos(x[0]);
+    const double t6 = t4*p->l1*x[3] - p->g*t5;
+    M[0] = p->m2*(p->l1*p->l1 + p->l2*(p->l2 + 2.0*t1)) + p->m1*p->l1*p->l1;
+    M[2] = p->l2*p->m2*(p->l2 + t1);
     M[3] = p->l2*p->l2*p->m2;
-    f[0] = -(t2*p->m2*t12*p->l1 + t15*p->m2*t1 - u[0] + p->g*p->m1*p->l1*t3);
-    f[1] = u[1] - p->l2*t15*p->m2;
+    f[0] = -((p->g*p->l1*t2 + p->l2*(p->g*t0*t2 - t3*t6))*p->m2 - u[0] + p->g*p->m1*p->l1*t2);
+    f[1] = -(p->l2*p->m2*(t3*x[2]*x[2]*p->l1 + p->g*(t3*t5 + t0*t2)) - u[1]);
     status = double_pendulum_factor(M);
     if (status != EOM_OK) return status;
     for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) a[i] = f[i];
     double_pendulum_solve(M, a);
-    const double t16 = t4 - t11;
-    const double t17 = t4 + t9 - t11 - t5*t0*x[2]*p->l1;
-    const double t18 = t2*t15*p->m2*p->l1;
-    const double t19 = t2*p->l1*x[3] - (t2*x[2]*p->l1 + t2*t5*p->l1);
-    G[0] = -(t2*(t13 + t14)*p->m2*p->l1 - p->m2*t16*t1 + p->g*p->m1*t10*p->l1);
-    G[1] = p->m2*(2.0*(t2*p->l1*t1) - 2.0*(t2*t0*p->l1*p->l1))*a[0] + t2*a[1]*p->l2*p->m2*p->l1 + ((p->m2*t17*t1 + t18) - (t0*p->m2*t12*p->l1 + t18));
-    G[2] = t19*p->m2*t1 + t2*p->m2*((t5*t1 + t8) - t0*p->l1*x[3])*p->l1;
-    G[3] = -(t2*p->m2*p->l1*(t6 - (t7 + t8)));
-    G[4] = p->l2*p->m2*t16;
-    G[5] = t2*p->l2*p->m2*a[0]*p->l1 + p->l2*p->m2*t17;
-    G[6] = t19*p->l2*p->m2;
-    G[7] = 0.0;
+    const double t7 = p->g*t3*t2;
+    const double t8 = t3*p->l2*p->m2*a[0]*p->l1;
+    const double t9 = t0*t5 - t3*t2;
+    G[0] = -((p->g*t5*p->l1 - p->l2*(t7 - p->g*t0*t5))*p->m2 + p->g*p->m1*t5*p->l1);
+    G[1] = p->l2*p->m2*(t7 + t0*t6) + t3*a[1]*p->l2*p->m2*p->l1 + 2.0*t8;
+    G[2] = 2.0*(t3*p->l2*p->m2*p->l1*x[3]);
+    G[3] = t3*(t4*p->l1 + p->l1*x[3])*p->l2*p->m2;
+    G[4] = -(p->g*p->l2*p->m2*t9);
+    G[5] = t8 - p->l2*(p->g*t9 + t0*x[2]*x[2]*p->l1)*p->m2;
+    G[6] = -2.0*(t3*p->l2*x[2]*p->m2*p->l1);
+    G[7] = -0.0;
     for (j = 0; j < DOUBLE_PENDULUM_NX; ++j) {
         for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) column[i] = G[i * DOUBLE_PENDULUM_NX + j];
         double_pendulum_solve(M, column);

@@ -26,63 +26,63 @@ void top_default_params(top_params *p)
     p->g = 9.81;
 }
 
-/* Cholesky factorization M = L L^T in place (lower triangle, row-major; straight-line code up to
- * 8 coordinates, loops over the constant NQ above); the upper triangle is not read. A pivot that is not positive relative to its diagonal entry means M is singular or
- * indefinite at this state: EOM_ERR_SINGULAR_MASS. */
+/* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
+ * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
+ * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int top_factor(double *M)
 {
     double d;
     d = M[0];
-    if (!(d > 1e-13 * M[0]) || !(M[0] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    M[0] = sqrt(d);
-    M[3] = M[3] / M[0];
-    M[6] = M[6] / M[0];
-    d = M[4] - M[3]*M[3];
-    if (!(d > 1e-13 * M[4]) || !(M[4] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    M[4] = sqrt(d);
-    M[7] = (M[7] - M[6]*M[3]) / M[4];
-    d = M[8] - M[6]*M[6] - M[7]*M[7];
-    if (!(d > 1e-13 * M[8]) || !(M[8] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    M[8] = sqrt(d);
+    if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
+    M[0] = 1.0 / d;
+    M[1] = M[3];
+    M[3] = M[1] * M[0];
+    M[2] = M[6];
+    M[6] = M[2] * M[0];
+    d = M[4] - M[3]*M[1];
+    if (!(d > 1e-13 * M[4])) return EOM_ERR_SINGULAR_MASS;
+    M[4] = 1.0 / d;
+    M[5] = M[7] - M[6]*M[1];
+    M[7] = M[5] * M[4];
+    d = M[8] - M[6]*M[2] - M[7]*M[5];
+    if (!(d > 1e-13 * M[8])) return EOM_ERR_SINGULAR_MASS;
+    M[8] = 1.0 / d;
     return EOM_OK;
 }
 
-/* b := (L L^T)^-1 b with L from top_factor. */
+/* b := (L D L^T)^-1 b with the factors from top_factor. */
 static void top_solve(const double *L, double *b)
 {
-    b[0] = b[0] / L[0];
-    b[1] = (b[1] - L[3]*b[0]) / L[4];
-    b[2] = (b[2] - L[6]*b[0] - L[7]*b[1]) / L[8];
-    b[2] = b[2] / L[8];
-    b[1] = (b[1] - L[7]*b[2]) / L[4];
-    b[0] = (b[0] - L[3]*b[1] - L[6]*b[2]) / L[0];
+    b[1] = b[1] - L[3]*b[0];
+    b[2] = b[2] - L[6]*b[0] - L[7]*b[1];
+    b[0] *= L[0];
+    b[1] *= L[4];
+    b[2] *= L[8];
+    b[1] = b[1] - L[7]*b[2];
+    b[0] = b[0] - L[3]*b[1] - L[6]*b[2];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 139 operations. */
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 29 operations. */
 static void top_mass_forcing_lower(double t, const double *x, const double *u, const top_params *p,
                                          double *M, double *f)
 {
     (void)t; (void)x; (void)u; (void)p;
-    const double t0 = sin(x[1]);
-    const double t1 = sin(x[2]);
-    const double t2 = cos(x[2]);
-    const double t3 = cos(x[1]);
-    const double t4 = t3*x[3] + x[5];
-    const double t5 = t0*t1*x[3] + x[4]*t2;
-    const double t6 = x[4]*t3*p->l*t2*x[3] + p->g*t0*t1 + t4*p->l*t5 - p->l*x[5]*t5;
-    const double t7 = x[4]*t1 - t0*t2*x[3];
-    const double t8 = (x[4]*t3*t1*x[3] - x[5]*t7)*p->I1 - t4*p->I3*t7 + t4*p->I1*t7;
-    const double t9 = x[4]*t3*p->l*t1*x[3] - p->l*x[5]*t7 - p->g*t0*t2 + t4*p->l*t7;
-    const double t10 = t4*p->I3*t5 - t4*t5*p->I1 + p->I1*(x[5]*t5 - x[4]*t3*t2*x[3]);
-    M[0] = p->m*(t0*t0*p->l*p->l*t1*t1 + t0*t0*p->l*p->l*t2*t2) + p->I3*t3*t3 + t0*t0*t2*t2*p->I1 + t0*t0*p->I1*t1*t1;
+    const double t0 = p->m*p->l*p->l;
+    const double t1 = p->I3 - t0 - p->I1;
+    const double t2 = cos(x[1]);
+    const double t3 = sin(x[1]);
+    const double t4 = p->I3*x[5];
+    const double t5 = t1*t2*x[3];
+    M[0] = t1*t2*t2 + t0 + p->I1;
     M[3] = 0.0;
-    M[4] = p->I1*t1*t1 + p->m*(p->l*p->l*t1*t1 + p->l*p->l*t2*t2) + t2*t2*p->I1;
-    M[6] = p->I3*t3;
+    M[4] = t0 + p->I1;
+    M[6] = p->I3*t2;
     M[7] = 0.0;
     M[8] = p->I3;
-    f[0] = -(t0*p->m*t6*p->l*t2 + t0*t8*t1 - x[4]*t0*p->I3*t3*x[3] + t0*p->m*p->l*t9*t1 - t0*t10*t2);
-    f[1] = p->m*t6*p->l*t1 - t2*t8 - p->m*p->l*t2*t9 - t10*t1;
-    f[2] = x[4]*t0*p->I3*x[3];
+    f[0] = x[4]*t3*(t4 + 2.0*t5);
+    f[1] = -(t3*((t4 + t5)*x[3] - p->g*p->m*p->l));
+    f[2] = x[4]*t3*p->I3*x[3];
 }
 
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
@@ -108,59 +108,47 @@ int top_jac_x(double t, const double *x, const double *u, const top_params *p, d
     double column[TOP_NQ];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
-    const double t0 = sin(x[1]);
-    const double t1 = sin(x[2]);
-    const double t2 = cos(x[2]);
-    const double t3 = cos(x[1]);
-    const double t4 = t3*x[3] + x[5];
-    const double t5 = t0*t1*x[3] + x[4]*t2;
-    const double t6 = x[4]*t3*p->l*t2*x[3] + p->g*t0*t1 + t4*p->l*t5 - p->l*x[5]*t5;
-    const double t7 = x[4]*t1 - t0*t2*x[3];
-    const double t8 = (x[4]*t3*t1*x[3] - x[5]*t7)*p->I1 - t4*p->I3*t7 + t4*p->I1*t7;
-    const double t9 = x[4]*t3*p->l*t1*x[3] - p->l*x[5]*t7 - p->g*t0*t2 + t4*p->l*t7;
-    const double t10 = t4*p->I3*t5 - t4*t5*p->I1 + p->I1*(x[5]*t5 - x[4]*t3*t2*x[3]);
-    M[0] = p->m*(t0*t0*p->l*p->l*t1*t1 + t0*t0*p->l*p->l*t2*t2) + p->I3*t3*t3 + t0*t0*t2*t2*p->I1 + t0*t0*p->I1*t1*t1;
+    const double t0 = p->m*p->l*p->l;
+    const double t1 = p->I3 - t0 - p->I1;
+    const double t2 = cos(x[1]);
+    const double t3 = sin(x[1]);
+    const double t4 = p->I3*x[5];
+    const double t5 = t1*t2*x[3];
+    const double t6 = t4 + 2.0*t5;
+    const double t7 = t4 + t5;
+    const double t8 = t7*x[3] - p->g*p->m*p->l;
+    M[0] = t1*t2*t2 + t0 + p->I1;
     M[3] = 0.0;
-    M[4] = p->I1*t1*t1 + p->m*(p->l*p->l*t1*t1 + p->l*p->l*t2*t2) + t2*t2*p->I1;
-    M[6] = p->I3*t3;
+    M[4] = t0 + p->I1;
+    M[6] = p->I3*t2;
     M[7] = 0.0;
     M[8] = p->I3;
-    f[0] = -(t0*p->m*t6*p->l*t2 + t0*t8*t1 - x[4]*t0*p->I3*t3*x[3] + t0*p->m*p->l*t9*t1 - t0*t10*t2);
-    f[1] = p->m*t6*p->l*t1 - t2*t8 - p->m*p->l*t2*t9 - t10*t1;
-    f[2] = x[4]*t0*p->I3*x[3];
+    f[0] = x[4]*t3*t6;
+    f[1] = -(t3*t8);
+    f[2] = x[4]*t3*p->I3*x[3];
     status = top_factor(M);
     if (status != EOM_OK) return status;
     for (i = 0; i < TOP_NQ; ++i) a[i] = f[i];
     top_solve(M, a);
-    const double t11 = (t4*t3*p->l*t2*x[3] + t0*p->l*x[3]*t7) - t3*p->l*t2*x[5]*x[3] + x[4]*t0*p->l*t1*x[3] + p->g*t3*t2;
-    const double t12 = t3*p->l*x[5]*t1*x[3] - (t4*t3*p->l*t1*x[3] - t0*p->l*t5*x[3]) - p->g*t3*t1 + x[4]*t0*p->l*t2*x[3];
-    const double t13 = (t0*p->I3*x[3]*t7 + t4*p->I3*t3*t2*x[3]) - (t4*t3*t2*p->I1*x[3] + t0*p->I1*x[3]*t7) + (t3*t2*x[5]*x[3] - x[4]*t0*t1*x[3])*p->I1;
-    const double t14 = p->I1*(x[4]*t0*t2*x[3] + t3*x[5]*t1*x[3]) + (t4*p->I3*t3*t1*x[3] - t0*p->I3*t5*x[3]) - (t4*t3*p->I1*t1*x[3] - t0*t5*p->I1*x[3]);
-    const double t15 = p->I1*(t0*x[5]*t1 - x[4]*t3*t2) + (t4*t0*p->I3*t1 + p->I3*t3*t5) - (t4*t0*p->I1*t1 + t3*t5*p->I1);
-    const double t16 = (t4*t0*t2*p->I1 - t3*p->I1*t7) - p->I1*(t0*t2*x[5] + x[4]*t3*t1) - (t4*t0*p->I3*t2 - p->I3*t3*t7);
-    const double t17 = x[4]*t3*p->l*t1 + t0*p->l*t2*x[5] + (t3*p->l*t7 - t4*t0*p->l*t2);
-    const double t18 = (t4*t0*p->l*t1 + t3*p->l*t5) + x[4]*t3*p->l*t2 - t0*p->l*x[5]*t1;
-    const double t19 = t4*p->I3*t2 + (t2*x[5] - t3*t2*x[3])*p->I1 - t4*t2*p->I1;
-    const double t20 = (x[5]*t1 - t3*t1*x[3])*p->I1 + t4*p->I3*t1 - t4*p->I1*t1;
-    const double t21 = p->l*x[5]*t1 - t3*p->l*t1*x[3] - t4*p->l*t1;
-    const double t22 = t4*p->l*t2 + t3*p->l*t2*x[3] - p->l*t2*x[5];
+    const double t9 = x[4]*t3*p->I3;
+    const double t10 = t3*p->I3*x[3];
     G[0] = 0.0;
-    G[1] = a[0]*(2.0*(t0*p->I3*t3) - 2.0*(t0*t3*t2*t2*p->I1) - 2.0*(t0*t3*p->I1*t1*t1) - p->m*(2.0*(t0*t3*p->l*p->l*t1*t1) + 2.0*(t0*t3*p->l*p->l*t2*t2))) + t0*p->I3*a[2] + ((t0*p->m*p->l*t11*t1 - p->m*t3*p->l*t9*t1) + (t0*p->m*t12*p->l*t2 - p->m*t6*t3*p->l*t2) - (x[4]*t0*t0*p->I3*x[3] - x[4]*p->I3*t3*t3*x[3]) - (t0*t13*t1 + t3*t8*t1) + (t0*t2*t14 + t3*t10*t2));
+    G[1] = 2.0*(t1*t3*t2*a[0]) - (2.0*(t1*x[4]*t3*t3*x[3]) - x[4]*t2*t6) + t3*p->I3*a[2];
     G[2] = 0.0;
-    G[3] = t0*t2*t15 + t0*t16*t1 + x[4]*t0*p->I3*t3 - t0*p->m*p->l*t1*t17 - t0*p->m*p->l*t2*t18;
-    G[4] = t0*t2*t19 + t0*t20*t1 + t0*p->m*t21*p->l*t1 - t0*p->m*p->l*t2*t22 + t0*p->I3*t3*x[3];
-    G[5] = t0*p->I3*t1*t7 + t0*p->I3*t2*t5;
+    G[3] = 2.0*(t1*x[4]*t3*t2);
+    G[4] = t3*t6;
+    G[5] = t9;
     G[6] = 0.0;
-    G[7] = p->m*p->l*t2*t11 - t2*t13 - t1*t14 - p->m*t12*p->l*t1;
+    G[7] = t1*t3*t3*x[3]*x[3] - t2*t8;
     G[8] = 0.0;
-    G[9] = p->m*p->l*t1*t18 - p->m*p->l*t2*t17 - t1*t15 + t2*t16;
-    G[10] = t2*t20 + p->m*t21*p->l*t2 - t19*t1 + p->m*p->l*t1*t22;
-    G[11] = -(p->I3*t5*t1 - p->I3*t2*t7);
+    G[9] = -(t3*(t5 + t7));
+    G[10] = 0.0;
+    G[11] = -t10;
     G[12] = 0.0;
-    G[13] = t0*p->I3*a[0] + x[4]*p->I3*t3*x[3];
+    G[13] = t3*p->I3*a[0] + x[4]*p->I3*t2*x[3];
     G[14] = 0.0;
-    G[15] = x[4]*t0*p->I3;
-    G[16] = t0*p->I3*x[3];
+    G[15] = t9;
+    G[16] = t10;
     G[17] = 0.0;
     for (j = 0; j < TOP_NX; ++j) {
         for (i = 0; i < TOP_NQ; ++i) column[i] = G[i * TOP_NX + j];

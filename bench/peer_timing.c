@@ -1,0 +1,161 @@
+/* peer_timing.c - eomgen's emitted rhs against SymPy's emitted M, f (plus the Cholesky solve that
+ * bench/sympy_nlink.py's own harness uses), in one binary, at one state, with one method of
+ * timing, so that the ratio compares the emitted code and nothing else. Not a test: figures only.
+ *
+ * Build (bench/nlink_bench.sh does): cc -O2 -DNQ=3 -DPEER_MF=nlink_planar_n3_kane_mf
+ *   peer_timing.c <sympy .c> <eomgen model .c> <eomgen eom_models.c> -lm
+ * The eomgen model is the first of the registry; both use their default parameters (all masses and
+ * lengths 1, g = 9.81, in SymPy's order [m1..mn, l1..ln, g]). The state is sympy_nlink.py's
+ * test_state: q_k = 0.5 sin(k + 1), qdot_k = 0.3 cos(k + 1).
+ *
+ * Prints "agree <max relative difference of qdd>" (exit 1 above 1e-9: the two derivations differ),
+ * then "ns ours <x> peer <y> ratio <peer / ours>" (> 1: eomgen faster): for each, the best of 50
+ * rounds of >= 2 ms, the rounds of the two alternating, q[0] jiggled by 1e-9 on every other call.
+ */
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "eom_model.h"
+
+#ifndef NQ
+#error "define NQ (coordinates) and PEER_MF (the SymPy function)"
+#endif
+
+void PEER_MF(const double *restrict q, const double *restrict u, const double *restrict in,
+             const double *restrict p, double *restrict M, double *restrict f);
+
+/* The same in-place Cholesky solve as sympy_nlink.py's harness. */
+static int chol_solve(double *M, double *f, double *a)
+{
+    int i, j, k;
+    for (j = 0; j < NQ; ++j) {
+        double d = M[j * NQ + j];
+        for (k = 0; k < j; ++k)
+            d -= M[j * NQ + k] * M[j * NQ + k];
+        if (!(d > 0.0))
+            return 1;
+        d = sqrt(d);
+        M[j * NQ + j] = d;
+        for (i = j + 1; i < NQ; ++i) {
+            double s = M[i * NQ + j];
+            for (k = 0; k < j; ++k)
+                s -= M[i * NQ + k] * M[j * NQ + k];
+            M[i * NQ + j] = s / d;
+        }
+    }
+    for (i = 0; i < NQ; ++i) {
+        double s = f[i];
+        for (k = 0; k < i; ++k)
+            s -= M[i * NQ + k] * a[k];
+        a[i] = s / M[i * NQ + i];
+    }
+    for (i = NQ - 1; i >= 0; --i) {
+        double s = a[i];
+        for (k = i + 1; k < NQ; ++k)
+            s -= M[k * NQ + i] * a[k];
+        a[i] = s / M[i * NQ + i];
+    }
+    return 0;
+}
+
+static const eom_model *model;
+static double x[2 * NQ], xdot[2 * NQ], params_ours[4 * NQ + 8];
+static double q[NQ], u[NQ], p_peer[2 * NQ + 1], M[NQ * NQ], f[NQ], a[NQ], q0_base;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double run_ours(long iters, double *sink)
+{
+    long i;
+    double t0 = now();
+    for (i = 0; i < iters; ++i) {
+        x[0] = q0_base + ((i & 1) ? 1e-9 : 0.0);
+        if (model->rhs(0.0, x, model->u0, params_ours, xdot) != EOM_OK)
+            exit(2);
+        *sink += xdot[2 * NQ - 1];
+    }
+    return now() - t0;
+}
+
+static double run_peer(long iters, double *sink)
+{
+    static const double in[1] = {0.0};
+    long i;
+    double t0 = now();
+    for (i = 0; i < iters; ++i) {
+        q[0] = q0_base + ((i & 1) ? 1e-9 : 0.0);
+        PEER_MF(q, u, in, p_peer, M, f);
+        if (chol_solve(M, f, a) != 0)
+            exit(2);
+        *sink += a[NQ - 1];
+    }
+    return now() - t0;
+}
+
+static long calibrate(double (*run)(long, double *), double *sink)
+{
+    long iters;
+    for (iters = 16; run(iters, sink) < 0.002 && iters < (1L << 40); iters *= 2) {
+    }
+    return iters;
+}
+
+int main(void)
+{
+    double sink = 0.0, best_ours = 1e300, best_peer = 1e300, worst = 0.0;
+    long it_ours, it_peer;
+    int i, r;
+    model = eom_all_models[0];
+    if (model->nq != NQ || model->nx != 2 * NQ || model->params_size > sizeof params_ours) {
+        fprintf(stderr, "peer_timing: %s has nq = %d, built for NQ = %d\n", model->name,
+                model->nq, NQ);
+        return 2;
+    }
+    model->default_params(params_ours);
+    for (i = 0; i < NQ; ++i) {
+        q[i] = x[i] = 0.5 * sin((double)(i + 1));
+        u[i] = x[NQ + i] = 0.3 * cos((double)(i + 1));
+    }
+    for (i = 0; i < 2 * NQ; ++i)
+        p_peer[i] = 1.0;
+    p_peer[2 * NQ] = 9.81;
+    q0_base = q[0];
+
+    if (model->rhs(0.0, x, model->u0, params_ours, xdot) != EOM_OK)
+        return 2;
+    {
+        static const double in[1] = {0.0};
+        PEER_MF(q, u, in, p_peer, M, f);
+        if (chol_solve(M, f, a) != 0)
+            return 2;
+    }
+    for (i = 0; i < NQ; ++i) {
+        double d = fabs(xdot[NQ + i] - a[i]) / fmax(1.0, fabs(a[i]));
+        worst = d > worst ? d : worst;
+    }
+    printf("agree %.2e\n", worst);
+    if (!(worst <= 1e-9)) {
+        for (i = 0; i < NQ; ++i)
+            printf("qdd %d eomgen %.17g sympy %.17g\n", i, xdot[NQ + i], a[i]);
+        return 1;
+    }
+
+    it_ours = calibrate(run_ours, &sink);
+    it_peer = calibrate(run_peer, &sink);
+    for (r = 0; r < 50; ++r) {
+        best_ours = fmin(best_ours, run_ours(it_ours, &sink) / (double)it_ours);
+        best_peer = fmin(best_peer, run_peer(it_peer, &sink) / (double)it_peer);
+    }
+    printf("ns ours %.2f peer %.2f ratio %.3f\n", 1e9 * best_ours, 1e9 * best_peer,
+           best_peer / best_ours);
+    printf("sink %g\n", sink);
+    return 0;
+}
