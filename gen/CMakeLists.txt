@@ -8,7 +8,9 @@ add_executable(eomgen
   ode_model.cpp
   chain.cpp
   mech_model.cpp
+  kinematics.cpp
   lagrange.cpp
+  newton_euler.cpp
   expanded_form.cpp
   expects.cpp
   expect_check.cpp

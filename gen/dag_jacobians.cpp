@@ -12,23 +12,27 @@ std::vector<Assignment> dag_jacobian(Dag &dag, const std::vector<Scaled> &exprs,
     return out;
 }
 
-std::vector<Assignment> mass_matrix_state_bracket(Dag &dag, const std::vector<Scaled> &M, const std::vector<Scaled> &f,
-                                                  const std::vector<int> &a, const std::vector<int> &q,
-                                                  const std::vector<int> &qdot, const std::string &array, int column)
+std::vector<Scaled> residual_of(Dag &dag, const std::vector<Scaled> &M, const std::vector<Scaled> &f, const std::vector<int> &a)
 {
-    const size_t n = f.size();
-    std::vector<Scaled> residual;  // f - M a, with a held fixed
+    const size_t n = a.size();
+    std::vector<Scaled> out;
     for (size_t i = 0; i < n; ++i) {
         std::vector<Scaled> terms{f[i]};
         for (size_t k = 0; k < n; ++k) terms.push_back(dag.product({-1, a[k]}, M[i * n + k]));
-        residual.push_back(dag.sum(terms));
+        out.push_back(dag.sum(terms));
     }
+    return out;
+}
+
+std::vector<Assignment> state_bracket(Dag &dag, const std::vector<Scaled> &residual, const std::vector<int> &q,
+                                      const std::vector<int> &qdot, const std::string &array, int column)
+{
+    const size_t n = residual.size();
     std::vector<Assignment> out;
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < 2 * n; ++j) {
             if (column >= 0 && j != static_cast<size_t>(column)) continue;
-            // M does not depend on the speeds
-            Scaled d = j < n ? dag.derivative(residual[i], q[j]) : dag.derivative(f[i], qdot[j - n]);
+            Scaled d = dag.derivative(residual[i], j < n ? q[j] : qdot[j - n]);
             out.push_back({array + "[" + std::to_string(i * 2 * n + j) + "]", d});
         }
     return out;

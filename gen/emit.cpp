@@ -301,8 +301,9 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixS
     Body main_body = print_sections(e.dag, {first}, helpers);
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
     std::string pieces, calls;
+    std::vector<Scaled> residual = e.convert(s.residual);
     for (size_t j = 0; j < 2 * n; ++j) {
-        Body b = print_sections(e.dag, {mass_matrix_state_bracket(e.dag, Ms, fs, e.a, q, qd, "G", static_cast<int>(j))}, helpers);
+        Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers);
         TemplateValues pv = v;
         pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
         pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of the jac_x bracket G; " +
@@ -398,8 +399,16 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &derived
             std::vector<Assignment> fa = assign("f", fs);
             first.insert(first.end(), fa.begin(), fa.end());
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
+            // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
+            // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
-            Body whole = print_sections(e.dag, {first, mass_matrix_state_bracket(e.dag, Ms, fs, e.a, q, qd, "G")}, jac_helpers);
+            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, e.convert(s.residual), q, qd, "G")}, jac_helpers);
+            if (n <= kExpandedFormMaxCoordinates) {
+                std::set<std::string> product_helpers;
+                Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, Ms, fs, e.a), q, qd, "G")},
+                                              product_helpers);
+                if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
+            }
             v["JAC_X_PIECES"] = "";
             if (whole.ops <= kMaxOperationsPerFunction) {
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());

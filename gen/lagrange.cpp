@@ -1,8 +1,7 @@
 #include "lagrange.h"
 
-#include <map>
-
-#include "derivative.h"
+#include "kinematics.h"
+#include "newton_euler.h"
 
 namespace eomgen {
 
@@ -11,63 +10,12 @@ using GiNaC::matrix;
 
 namespace {
 
-ex dot3(const matrix &a, const matrix &b)
-{
-    return a(0, 0) * b(0, 0) + a(1, 0) * b(1, 0) + a(2, 0) * b(2, 0);
-}
-
-matrix cross3(const matrix &a, const matrix &b)
-{
-    matrix c(3, 1);
-    c(0, 0) = a(1, 0) * b(2, 0) - a(2, 0) * b(1, 0);
-    c(1, 0) = a(2, 0) * b(0, 0) - a(0, 0) * b(2, 0);
-    c(2, 0) = a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0);
-    return c;
-}
-
 matrix column(const matrix &A, unsigned j)
 {
     matrix c(A.rows(), 1);
     for (unsigned i = 0; i < A.rows(); ++i) c(i, 0) = A(i, j);
     return c;
 }
-
-// One memoizing differentiator per coordinate, per speed and for time, shared by every quantity of
-// the model, so that kinematics shared between bodies are differentiated once.
-class Derivatives {
-public:
-    explicit Derivatives(const MechModel &m) : time_(m.time)
-    {
-        for (const auto &q : m.coords) by_q_.emplace_back(q.sym);
-        for (const auto &v : m.speeds) by_qd_.emplace_back(v.sym);
-    }
-    ex dq(size_t j, const ex &e) { return by_q_[j](e); }
-    ex dqd(size_t j, const ex &e) { return by_qd_[j](e); }
-    ex dt(const ex &e) { return time_(e); }
-    matrix dq(size_t j, const matrix &A) { return map(A, [&](const ex &e) { return dq(j, e); }); }
-    matrix dqd(size_t j, const matrix &A) { return map(A, [&](const ex &e) { return dqd(j, e); }); }
-    matrix dt(const matrix &A) { return map(A, [&](const ex &e) { return dt(e); }); }
-
-    // d/dt along the motion with qdd = 0: sum_j dA/dq_j qd_j + dA/dt (+ dA/dqd_j * 0)
-    matrix rate(const MechModel &m, const matrix &A)
-    {
-        matrix out = dt(A);
-        for (size_t j = 0; j < m.coords.size(); ++j) out = out.add(dq(j, A).mul_scalar(m.speeds[j].sym));
-        return out;
-    }
-
-private:
-    template <class F>
-    static matrix map(const matrix &A, F f)
-    {
-        matrix out(A.rows(), A.cols());
-        for (unsigned i = 0; i < A.rows(); ++i)
-            for (unsigned k = 0; k < A.cols(); ++k) out(i, k) = f(A(i, k));
-        return out;
-    }
-    std::vector<Differentiator> by_q_, by_qd_;
-    Differentiator time_;
-};
 
 // Body-axes angular velocity pieces from R: w = vee(R^T Rdot).
 matrix vee_of_RtdR(const matrix &R, const matrix &dR)
@@ -81,17 +29,6 @@ matrix vee_of_RtdR(const matrix &R, const matrix &dR)
     return w;
 }
 
-struct MassElement {
-    ex mass;
-    matrix Jv;       // 3xn
-    matrix v;        // 3x1 velocity
-    matrix abar;     // 3x1 acceleration at qdd = 0
-    bool rigid = false;
-    matrix Jw;       // 3xn body axes
-    matrix w;        // 3x1 body axes
-    matrix alphabar; // 3x1
-    matrix I;        // 3x3 body axes
-};
 
 matrix jacobian_of(Derivatives &d, const MechModel &m, const matrix &r)
 {
@@ -127,99 +64,8 @@ matrix point_velocity(const MechModel &m, const matrix &r)
 matrix body_angular_velocity(const MechModel &m, const matrix &R)
 {
     Derivatives d(m);
-    return vee_of_RtdR(R, d.rate(m, R));
+    return vee_of_RtdR(R, d.rate(R));
 }
-
-namespace {
-
-// Angular velocity, origin velocity and gravity of a frame, all in the frame's own axes.
-struct LinkState {
-    matrix w = matrix(3, 1), v = matrix(3, 1), g = matrix(3, 1);
-};
-
-// Propagates LinkState along chains, factor by factor, caching every prefix so that links shared
-// by several bodies are computed once:
-//   rotation R about k by theta:  w' = R^T w + k thetadot,  v' = R^T v,  g' = R^T g
-//   translation by p:             w' = w,  v' = v + w x p + pdot,  g' = g
-class ChainKinematics {
-public:
-    ChainKinematics(const MechModel &m, Derivatives &d) : m_(m), d_(d) {}
-
-    const LinkState &at(const Chain &c)
-    {
-        std::vector<int> key;
-        const LinkState *state = &root();
-        for (const Factor &f : c) {
-            key.push_back(f.id);
-            auto it = cache_.find(key);
-            if (it == cache_.end()) it = cache_.emplace(key, step(*state, f)).first;
-            state = &it->second;
-        }
-        return *state;
-    }
-
-    // Body-axes velocity of a point given in a frame's axes.
-    matrix velocity(const PointRef &p)
-    {
-        const LinkState &s = at(p.chain);
-        return s.v.add(cross3(s.w, p.offset)).add(d_.rate(m_, p.offset));
-    }
-
-private:
-    const LinkState &root()
-    {
-        if (!have_root_) {
-            root_.g = m_.gravity;
-            have_root_ = true;
-        }
-        return root_;
-    }
-    LinkState step(const LinkState &s, const Factor &f)
-    {
-        LinkState n;
-        if (f.rotation) {
-            matrix Rt = f.R.transpose();
-            ex rate = d_.dt(f.angle);
-            for (size_t j = 0; j < m_.coords.size(); ++j) rate += d_.dq(j, f.angle) * m_.speeds[j].sym;
-            n.w = Rt.mul(s.w).add(f.axis.mul_scalar(rate));
-            n.v = Rt.mul(s.v);
-            n.g = Rt.mul(s.g);
-        } else {
-            n.w = s.w;
-            n.v = s.v.add(cross3(s.w, f.offset)).add(d_.rate(m_, f.offset));
-            n.g = s.g;
-        }
-        return n;
-    }
-    const MechModel &m_;
-    Derivatives &d_;
-    LinkState root_;
-    bool have_root_ = false;
-    std::map<std::vector<int>, LinkState> cache_;
-};
-
-// A vector given in the axes of `from` expressed in the axes of `to`: up `from`'s own factors to
-// the common prefix of the two chains, then down `to`'s.
-matrix in_axes_of(const Chain &to, const FrameVector &given)
-{
-    const Chain &from = given.axes;
-    size_t common = 0;
-    while (common < to.size() && common < from.size() && to[common].id == from[common].id) ++common;
-    matrix v = given.v;
-    for (size_t i = from.size(); i-- > common;) v = from[i].R.mul(v);
-    for (size_t i = common; i < to.size(); ++i) v = to[i].R.transpose().mul(v);
-    return v;
-}
-
-// The coefficients of the speeds in a vector linear in them: partial velocities.
-std::vector<matrix> partials(Derivatives &d, size_t n, const matrix &v)
-{
-    std::vector<matrix> out;
-    for (size_t j = 0; j < n; ++j) out.push_back(d.dqd(j, v));
-    return out;
-}
-
-}  // namespace
 
 MassMatrixSystem derive_lagrange(const MechModel &m)
 {
@@ -241,14 +87,14 @@ MassMatrixSystem derive_lagrange(const MechModel &m)
     auto add_mass = [&](const ex &mass, const PointRef &at, const matrix *inertia) {
         const LinkState &link = kin.at(at.chain);
         matrix v = kin.velocity(at);
-        matrix a = d.rate(m, v).add(cross3(link.w, v));  // inertial acceleration at qdd = 0, body axes
+        matrix a = d.rate(v).add(cross3(link.w, v));  // inertial acceleration at qdd = 0, body axes
         matrix load = link.g.sub(a).mul_scalar(mass);
         std::vector<matrix> V = partials(d, n, v), W;
         matrix moment(3, 1), Iw(3, 1);
         if (inertia) {
             W = partials(d, n, link.w);
             Iw = inertia->mul(link.w);
-            moment = inertia->mul(d.rate(m, link.w)).add(cross3(link.w, Iw)).mul_scalar(-1);
+            moment = inertia->mul(d.rate(link.w)).add(cross3(link.w, Iw)).mul_scalar(-1);
         }
         for (size_t i = 0; i < n; ++i) {
             matrix IWi = inertia ? inertia->mul(W[i]) : matrix(3, 1);
@@ -280,10 +126,13 @@ MassMatrixSystem derive_lagrange(const MechModel &m)
     }
     for (const auto &p : m.particles) s.potential -= p.mass * dot3(m.gravity, p.r);
     for (const auto &b : m.bodies) s.potential -= b.mass * dot3(m.gravity, b.r_com);
+    s.residual = newton_euler_residual(m, d, kin);
     for (size_t i = 0; i < n; ++i) {
-        s.f[i] += s.applied[i];
-        for (const auto &U : m.potentials) s.f[i] -= d.dq(i, U);
-        for (const auto &D : m.dissipations) s.f[i] -= d.dqd(i, D);
+        ex potential_dissipative = 0;  // -dU/dq - dD/dqdot
+        for (const auto &U : m.potentials) potential_dissipative -= d.dq(i, U);
+        for (const auto &D : m.dissipations) potential_dissipative -= d.dqd(i, D);
+        s.f[i] += s.applied[i] + potential_dissipative;  // applied: genforces, forces, torques
+        s.residual[i] += m.genforces[i] + potential_dissipative;  // forces and torques are in it
     }
     for (const auto &U : m.potentials) s.potential += U;
     return s;

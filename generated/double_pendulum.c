@@ -119,7 +119,7 @@ int double_pendulum_jac_x(double t, const double *x, const double *u, const doub
     G[4] = -(p->g*p->l2*p->m2*t9);
     G[5] = t8 - p->l2*(p->g*t9 + t0*x[2]*x[2]*p->l1)*p->m2;
     G[6] = -2.0*(t3*p->l2*x[2]*p->m2*p->l1);
-    G[7] = -0.0;
+    G[7] = 0.0;
     for (j = 0; j < DOUBLE_PENDULUM_NX; ++j) {
         for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) column[i] = G[i * DOUBLE_PENDULUM_NX + j];
         double_pendulum_solve(M, column);

@@ -32,7 +32,7 @@ endforeach()
 # eom_all_models registry) is NOT compiled: the pairs are used through their descriptors only.
 set(_pair_dir ${CMAKE_CURRENT_BINARY_DIR}/mech_pairs)
 set(_pair_def ${_mech_dir}/explicit_pair.def)
-set(_pair_models dp_mm dp_ex heli_mm heli_ex top_mm top_ex)
+set(_pair_models dp_mm dp_ex heli_mm heli_ex top_mm top_ex ks_mm ks_ex)
 set(_pair_args "")
 set(_pair_sources "")
 set(_pair_files ${_pair_dir}/eom_models.c)

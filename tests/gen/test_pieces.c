@@ -5,11 +5,11 @@
 #include <stdlib.h>
 
 #include "eom_difftest.h"
-#include "nlink_planar_10.h"
+#include "nlink_planar_15.h"
 
 int main(void)
 {
-    const eom_model *m = &nlink_planar_10_model;
+    const eom_model *m = &nlink_planar_15_model;
     eom_difftest_options o;
     eom_difftest_report r;
     size_t len = eom_difftest_work_size(m);

@@ -1,5 +1,7 @@
 /* test_explicit_pair.c - mass-matrix form against the symbolic explicit form. Each pair in
- * tests/mech/explicit_pair.def is one model emitted twice: `<name>_mm` computes M and f and
+ * tests/mech/explicit_pair.def is one model emitted twice (the double pendulum, the top, the
+ * helicopter, and a kitchen-sink model for every path of the kinematics and of the Newton-Euler
+ * residual that the mass-matrix jac_x differentiates): `<name>_mm` computes M and f and
  * solves M qdd = f with the emitted Cholesky; `<name>_ex` has `option explicit` (qdd = M^-1 f
  * solved by GiNaC, its Jacobians differentiated from that). The two derivations share only the
  * model text, so rhs, jac_x and jac_u must agree at every random point to rounding.
@@ -18,6 +20,8 @@
 #include "dp_mm.h"
 #include "eom_difftest.h"
 #include "heli_mm.h"
+#include "ks_ex.h"
+#include "ks_mm.h"
 #include "mech_util.h"
 #include "top_ex.h"
 #include "top_mm.h"
@@ -158,6 +162,13 @@ int main(void)
         compare_pair(&top_mm_model, &top_ex_model, a, 0.75, 0.0, 73ul, "box A");
         compare_pair(&top_mm_model, &top_ex_model, b, 0.5, 0.0, 74ul, "box B");
         check_singular(&top_mm_model, &top_ex_model, sing, NULL);
+    }
+    {
+        /* the prismatic joint and the moving points are exercised far from x0 too */
+        static const double a[6] = {0.3, 0.5, -0.4, 0.2, -0.1, 0.3};
+        static const double b[6] = {-2.0, -1.5, 2.5, 3.0, -2.0, -3.0};
+        compare_pair(&ks_mm_model, &ks_ex_model, a, 1.0, 2.0, 78ul, "box A");
+        compare_pair(&ks_mm_model, &ks_ex_model, b, 0.8, 2.0, 79ul, "box B");
     }
 #ifdef MECH_HAVE_HELI_EX
     {

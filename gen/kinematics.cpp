@@ -1,0 +1,108 @@
+#include "kinematics.h"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+ex dot3(const matrix &a, const matrix &b) { return a(0, 0) * b(0, 0) + a(1, 0) * b(1, 0) + a(2, 0) * b(2, 0); }
+
+matrix cross3(const matrix &a, const matrix &b)
+{
+    matrix c(3, 1);
+    c(0, 0) = a(1, 0) * b(2, 0) - a(2, 0) * b(1, 0);
+    c(1, 0) = a(2, 0) * b(0, 0) - a(0, 0) * b(2, 0);
+    c(2, 0) = a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0);
+    return c;
+}
+
+namespace {
+
+template <class F>
+matrix map_entries(const matrix &A, F f)
+{
+    matrix out(A.rows(), A.cols());
+    for (unsigned i = 0; i < A.rows(); ++i)
+        for (unsigned k = 0; k < A.cols(); ++k) out(i, k) = f(A(i, k));
+    return out;
+}
+
+}  // namespace
+
+Derivatives::Derivatives(const MechModel &m) : m_(m), time_(m.time)
+{
+    for (const auto &q : m.coords) by_q_.emplace_back(q.sym);
+    for (const auto &v : m.speeds) by_qd_.emplace_back(v.sym);
+}
+
+matrix Derivatives::dq(size_t j, const matrix &A) { return map_entries(A, [&](const ex &e) { return dq(j, e); }); }
+matrix Derivatives::dqd(size_t j, const matrix &A) { return map_entries(A, [&](const ex &e) { return dqd(j, e); }); }
+matrix Derivatives::dt(const matrix &A) { return map_entries(A, [&](const ex &e) { return dt(e); }); }
+
+ex Derivatives::rate(const ex &e)
+{
+    ex out = dt(e);
+    for (size_t j = 0; j < m_.coords.size(); ++j) out += dq(j, e) * m_.speeds[j].sym;
+    return out;
+}
+
+matrix Derivatives::rate(const matrix &A) { return map_entries(A, [&](const ex &e) { return rate(e); }); }
+
+const LinkState &ChainKinematics::at(const Chain &c)
+{
+    if (!have_root_) {
+        root_.g = m_.gravity;
+        have_root_ = true;
+    }
+    std::vector<int> key;
+    const LinkState *state = &root_;
+    for (const Factor &f : c) {
+        key.push_back(f.id);
+        auto it = cache_.find(key);
+        if (it == cache_.end()) it = cache_.emplace(key, step(*state, f)).first;
+        state = &it->second;
+    }
+    return *state;
+}
+
+matrix ChainKinematics::velocity(const PointRef &p)
+{
+    const LinkState &s = at(p.chain);
+    return s.v.add(cross3(s.w, p.offset)).add(d_.rate(p.offset));
+}
+
+LinkState ChainKinematics::step(const LinkState &s, const Factor &f)
+{
+    LinkState n;
+    if (f.rotation) {
+        matrix Rt = f.R.transpose();
+        n.w = Rt.mul(s.w).add(f.axis.mul_scalar(d_.rate(f.angle)));
+        n.v = Rt.mul(s.v);
+        n.g = Rt.mul(s.g);
+    } else {
+        n.w = s.w;
+        n.v = s.v.add(cross3(s.w, f.offset)).add(d_.rate(f.offset));
+        n.g = s.g;
+    }
+    return n;
+}
+
+matrix in_axes_of(const Chain &to, const FrameVector &given)
+{
+    const Chain &from = given.axes;
+    size_t common = 0;
+    while (common < to.size() && common < from.size() && to[common].id == from[common].id) ++common;
+    matrix v = given.v;
+    for (size_t i = from.size(); i-- > common;) v = from[i].R.mul(v);
+    for (size_t i = common; i < to.size(); ++i) v = to[i].R.transpose().mul(v);
+    return v;
+}
+
+std::vector<matrix> partials(Derivatives &d, size_t n, const matrix &v)
+{
+    std::vector<matrix> out;
+    for (size_t j = 0; j < n; ++j) out.push_back(d.dqd(j, v));
+    return out;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,75 @@
+// kinematics.h - what the derivations share (lagrange.cpp, newton_euler.cpp): memoized
+// derivatives of the model's quantities, and link-by-link kinematics along frame chains, in each
+// link's own axes.
+#ifndef EOMGEN_KINEMATICS_H
+#define EOMGEN_KINEMATICS_H
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <vector>
+
+#include "derivative.h"
+#include "mech_model.h"
+
+namespace eomgen {
+
+GiNaC::ex dot3(const GiNaC::matrix &a, const GiNaC::matrix &b);
+GiNaC::matrix cross3(const GiNaC::matrix &a, const GiNaC::matrix &b);
+
+// One memoizing differentiator per coordinate, per speed and for time, shared by every quantity of
+// the model, so that kinematics shared between bodies are differentiated once.
+class Derivatives {
+public:
+    explicit Derivatives(const MechModel &m);
+    GiNaC::ex dq(size_t j, const GiNaC::ex &e) { return by_q_[j](e); }
+    GiNaC::ex dqd(size_t j, const GiNaC::ex &e) { return by_qd_[j](e); }
+    GiNaC::ex dt(const GiNaC::ex &e) { return time_(e); }
+    GiNaC::matrix dq(size_t j, const GiNaC::matrix &A);
+    GiNaC::matrix dqd(size_t j, const GiNaC::matrix &A);
+    GiNaC::matrix dt(const GiNaC::matrix &A);
+    // d/dt along the motion with qdd = 0: sum_j dA/dq_j qd_j + dA/dt
+    GiNaC::ex rate(const GiNaC::ex &e);
+    GiNaC::matrix rate(const GiNaC::matrix &A);
+
+private:
+    const MechModel &m_;
+    std::vector<Differentiator> by_q_, by_qd_;
+    Differentiator time_;
+};
+
+// Angular velocity, origin velocity and gravity of a frame, all in the frame's own axes.
+struct LinkState {
+    GiNaC::matrix w = GiNaC::matrix(3, 1), v = GiNaC::matrix(3, 1), g = GiNaC::matrix(3, 1);
+};
+
+// Propagates LinkState along chains, factor by factor, caching every prefix so that links shared
+// by several bodies are computed once:
+//   rotation R about k by theta:  w' = R^T w + k thetadot,  v' = R^T v,  g' = R^T g
+//   translation by p:             w' = w,  v' = v + w x p + pdot,  g' = g
+class ChainKinematics {
+public:
+    ChainKinematics(const MechModel &m, Derivatives &d) : m_(m), d_(d) {}
+    const LinkState &at(const Chain &c);
+    // Body-axes velocity of a point given in a frame's axes.
+    GiNaC::matrix velocity(const PointRef &p);
+
+private:
+    LinkState step(const LinkState &s, const Factor &f);
+    const MechModel &m_;
+    Derivatives &d_;
+    LinkState root_;
+    bool have_root_ = false;
+    std::map<std::vector<int>, LinkState> cache_;
+};
+
+// A vector given in the axes of `from` expressed in the axes of `to`: up `from`'s own factors to
+// the common prefix of the two chains, then down `to`'s.
+GiNaC::matrix in_axes_of(const Chain &to, const FrameVector &given);
+
+// The coefficients of the speeds in a vector linear in them: partial velocities.
+std::vector<GiNaC::matrix> partials(Derivatives &d, size_t n, const GiNaC::matrix &v);
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,175 @@
+#include "newton_euler.h"
+
+#include <algorithm>
+#include <map>
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+// Inertial angular acceleration and origin acceleration of a frame, in its own axes, with qdd = a.
+struct LinkAcceleration {
+    matrix alpha = matrix(3, 1), acc = matrix(3, 1);
+};
+
+// Force and moment (about the frame's origin) that a subtree exerts, in the frame's axes.
+struct LinkLoad {
+    matrix force = matrix(3, 1), moment = matrix(3, 1);
+};
+
+class NewtonEuler {
+public:
+    NewtonEuler(const MechModel &m, Derivatives &d, ChainKinematics &kin) : m_(m), d_(d), kin_(kin), residual_(m.coords.size(), ex(0)) {}
+
+    std::vector<ex> run()
+    {
+        for (const auto &p : m_.particles) add_mass(p.mass, p.at, nullptr);
+        for (const auto &b : m_.bodies) add_mass(b.mass, b.com, &b.inertia);
+        for (const auto &F : m_.forces) {
+            matrix Fc = in_axes_of(F.at.chain, F.local);
+            add_load(F.at, Fc, matrix(3, 1));
+        }
+        for (const auto &T : m_.torques) add_load(PointRef{T.body, matrix(3, 1)}, matrix(3, 1), in_axes_of(T.body, T.local));
+        backward();
+        return residual_;
+    }
+
+private:
+    // d2/dt2 of an expression (or vector) along the motion with qdd = a.
+    ex second_rate(const ex &e)
+    {
+        ex first = d_.rate(e), out = d_.rate(first);
+        for (size_t j = 0; j < m_.coords.size(); ++j) out += d_.dqd(j, first) * m_.accelerations[j];
+        return out;
+    }
+    matrix second_rate(const matrix &A)
+    {
+        matrix out(A.rows(), A.cols());
+        for (unsigned i = 0; i < A.rows(); ++i) out(i, 0) = second_rate(A(i, 0));
+        return out;
+    }
+
+    // Acceleration of a point moving in a frame: acc + alpha x r + w x (w x r) + 2 w x rdot + rddot.
+    matrix point_acceleration(const LinkState &s, const LinkAcceleration &a, const matrix &r)
+    {
+        return a.acc.add(cross3(a.alpha, r)).add(cross3(s.w, cross3(s.w, r))).add(cross3(s.w, d_.rate(r)).mul_scalar(2)).add(second_rate(r));
+    }
+
+    const LinkAcceleration &acceleration(const Chain &c)
+    {
+        std::vector<int> key;
+        const LinkAcceleration *state = &root_;
+        Chain prefix;
+        for (const Factor &f : c) {
+            const LinkState &parent = kin_.at(prefix);
+            key.push_back(f.id);
+            prefix.push_back(f);
+            auto it = accelerations_.find(key);
+            if (it == accelerations_.end()) it = accelerations_.emplace(key, step(parent, *state, f)).first;
+            if (!nodes_.count(key)) nodes_.emplace(key, Node{f, LinkLoad{}});
+            state = &it->second;
+        }
+        return *state;
+    }
+
+    //   rotation R about k by theta: alpha' = R^T alpha + k thetaddot + (R^T w) x k thetadot, acc' = R^T acc
+    //   translation by p:            alpha' = alpha, acc' = acc + alpha x p + w x (w x p) + 2 w x pdot + pddot
+    LinkAcceleration step(const LinkState &parent, const LinkAcceleration &a, const Factor &f)
+    {
+        LinkAcceleration n;
+        if (f.rotation) {
+            matrix Rt = f.R.transpose();
+            ex rate = d_.rate(f.angle);
+            n.alpha = Rt.mul(a.alpha).add(f.axis.mul_scalar(second_rate(f.angle))).add(cross3(Rt.mul(parent.w), f.axis.mul_scalar(rate)));
+            n.acc = Rt.mul(a.acc);
+        } else {
+            n.alpha = a.alpha;
+            n.acc = point_acceleration(parent, a, f.offset);
+        }
+        return n;
+    }
+
+    // A load applied at a point of a frame; a point that moves in its frame takes its share of
+    // the virtual work directly.
+    void add_load(const PointRef &at, const matrix &force, const matrix &moment)
+    {
+        acceleration(at.chain);  // registers the chain's prefixes
+        LinkLoad &l = at.chain.empty() ? root_load_ : nodes_.at(key_of(at.chain)).load;
+        l.force = l.force.add(force);
+        l.moment = l.moment.add(cross3(at.offset, force)).add(moment);
+        for (size_t i = 0; i < residual_.size(); ++i) residual_[i] += dot3(d_.dq(i, at.offset), force);
+    }
+
+    // load = m (g - acc), moment about the centre of mass -(I alpha + w x I w)
+    void add_mass(const ex &mass, const PointRef &at, const matrix *inertia)
+    {
+        const LinkState &s = kin_.at(at.chain);
+        const LinkAcceleration &a = acceleration(at.chain);
+        matrix load = s.g.sub(point_acceleration(s, a, at.offset)).mul_scalar(mass), moment(3, 1);
+        if (inertia) moment = inertia->mul(a.alpha).add(cross3(s.w, inertia->mul(s.w))).mul_scalar(-1);
+        add_load(at, load, moment);
+    }
+
+    // From the tips to the root: each factor takes the virtual work of the subtree it carries,
+    // then hands the subtree's load to its parent frame.
+    void backward()
+    {
+        std::vector<std::vector<int>> keys;
+        for (const auto &kv : nodes_) keys.push_back(kv.first);
+        std::stable_sort(keys.begin(), keys.end(), [](const auto &a, const auto &b) { return a.size() > b.size(); });
+        for (const auto &key : keys) {
+            const Node &node = nodes_.at(key);
+            const Factor &f = node.factor;
+            const LinkLoad &l = node.load;
+            std::vector<int> parent_key(key.begin(), key.end() - 1);
+            LinkLoad &up = parent_key.empty() ? root_load_ : nodes_.at(parent_key).load;
+            for (size_t i = 0; i < residual_.size(); ++i) {
+                if (f.rotation) {
+                    ex c = d_.dq(i, f.angle);
+                    if (!c.is_zero()) residual_[i] += c * dot3(f.axis, l.moment);
+                } else {
+                    residual_[i] += dot3(d_.dq(i, f.offset), l.force);
+                }
+            }
+            if (f.rotation) {
+                up.force = up.force.add(f.R.mul(l.force));
+                up.moment = up.moment.add(f.R.mul(l.moment));
+            } else {
+                up.force = up.force.add(l.force);
+                up.moment = up.moment.add(l.moment).add(cross3(f.offset, l.force));
+            }
+        }
+    }
+
+    static std::vector<int> key_of(const Chain &c)
+    {
+        std::vector<int> key;
+        for (const Factor &f : c) key.push_back(f.id);
+        return key;
+    }
+
+    struct Node {
+        Factor factor;  // the last factor of the prefix
+        LinkLoad load;
+    };
+    const MechModel &m_;
+    Derivatives &d_;
+    ChainKinematics &kin_;
+    std::vector<ex> residual_;
+    LinkAcceleration root_;
+    LinkLoad root_load_;
+    std::map<std::vector<int>, LinkAcceleration> accelerations_;
+    std::map<std::vector<int>, Node> nodes_;
+};
+
+}  // namespace
+
+std::vector<ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainKinematics &kin)
+{
+    return NewtonEuler(m, d, kin).run();
+}
+
+}  // namespace eomgen

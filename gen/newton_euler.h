@@ -1,0 +1,27 @@
+// newton_euler.h - f - M a by the recursive Newton-Euler method, with the accelerations a as symbols.
+//
+// The residual of M(q) qdd = f at qdd = a is what the state Jacobian differentiates:
+// d qdd/dx = M^-1 d(f - M a)/dx. Spelled as lagrange.cpp spells f and M, it is a sum over every
+// pair (coordinate, body): O(n^2) terms on an n-link chain, and its Jacobian O(n^3). Here the
+// accelerations go out along the chains (one step per factor), the inertial loads come back from
+// the tips as one force and one moment per link, and each coordinate takes the load of its own
+// factor(s): O(n) terms, O(n^2) in the Jacobian.
+#ifndef EOMGEN_NEWTON_EULER_H
+#define EOMGEN_NEWTON_EULER_H
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "kinematics.h"
+
+namespace eomgen {
+
+// sum over the masses, forces and torques of their virtual work per coordinate, with the masses'
+// full accelerations (qdd = m.accelerations): f - M a less the genforce, potential and dissipation
+// terms, which do not involve a.
+std::vector<GiNaC::ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainKinematics &kin);
+
+}  // namespace eomgen
+
+#endif
