@@ -7,7 +7,7 @@
 # Models come from scripts/nlink.sh; eomgen from build/ (cmake --build build first).
 set -eu
 cd "$(dirname "$0")/.."
-ns="1,2,3,5,10,15,20,30" kind=planar compile_max=120000 sympy_ns="1,2,3,5,10"
+ns="1,2,3,5,10,15,20,30" kind=planar compile_max=200000 sympy_ns="1,2,3,5,10"
 while [ $# -gt 0 ]; do
   case "$1" in
     --n) ns=$2; shift 2 ;;
@@ -51,7 +51,7 @@ for n in ${ns//,/ }; do
   printf '%-4s %9.3f %9.3f %9.3f %9.3f %9.1f %8s %8s %9s %9s %9s\n' "$n" "$derive" "$emit" "$total" "$mf" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$rhs_ns" "$jac_ns"
 done
 echo "(derive_s: parse, model and Lagrange; emit_s: Jacobians, CSE and printing of every function; mf_only_s: what"
-echo " SymPy's figure covers, derivation plus M, f and rhs; rhs_ns: M, f and the Cholesky solve; jac_x is not"
+echo " SymPy's figure covers, derivation plus M, f and rhs; rhs_ns: M, f and the LDL^T solve; jac_x is not"
 echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time grows faster than linearly with function size)"
 
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
