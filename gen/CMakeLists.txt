@@ -19,6 +19,8 @@ add_executable(eomgen
   dag.cpp
   c_printer.cpp
   templates.cpp
+  emission_dag.cpp
+  spelling.cpp
   emit.cpp
   output_files.cpp
   stability.cpp)

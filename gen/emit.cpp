@@ -8,7 +8,8 @@
 #include "c_printer.h"
 #include "dag.h"
 #include "dag_jacobians.h"
-#include "expanded_form.h"
+#include "emission_dag.h"
+#include "spelling.h"
 #include "templates.h"
 
 namespace eomgen {
@@ -47,21 +48,7 @@ std::string join(const std::vector<std::string> &items, const std::string &sep)
     return s;
 }
 
-// Binds every model symbol to its C spelling inside the generated functions.
-void bind_symbols(Dag &dag, const SystemInterface &m)
-{
-    dag.bind(m.time, "t");
-    for (size_t i = 0; i < m.states.size(); ++i) dag.bind(m.states[i].sym, "x[" + std::to_string(i) + "]");
-    for (size_t i = 0; i < m.inputs.size(); ++i) dag.bind(m.inputs[i].sym, "u[" + std::to_string(i) + "]");
-    for (const auto &p : m.params) dag.bind(p.sym, "p->" + p.name);
-}
-
 using Entries = std::vector<std::pair<std::string, GiNaC::ex>>;
-
-struct Body {
-    std::vector<std::string> code;  // one per section
-    long ops;
-};
 
 // One function: CSE over all its sections together; zero entries are written explicitly.
 Body function_body(const SystemInterface &m, const std::vector<Entries> &sections, std::set<std::string> &helpers)
@@ -207,42 +194,6 @@ void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, cons
     start_function(out);
 }
 
-Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers)
-{
-    SectionedBody b = print_function_sections(dag, sections);
-    helpers.insert(b.helpers.begin(), b.helpers.end());
-    return {b.code, b.operations};
-}
-
-struct EmissionDag {
-    Dag dag;
-    std::vector<int> x, u, a;  // Var nodes of the states, inputs and (mechanical) accelerations
-    EmissionDag(const SystemInterface &m, const MechModel *mech = nullptr)
-    {
-        bind_symbols(dag, m);
-        if (mech)
-            for (size_t i = 0; i < mech->accelerations.size(); ++i)
-                dag.bind(mech->accelerations[i], "a[" + std::to_string(i) + "]");
-        for (const auto &s : m.states) x.push_back(dag.variable(s.sym));
-        for (const auto &in : m.inputs) u.push_back(dag.variable(in.sym));
-        if (mech)
-            for (const auto &acc : mech->accelerations) a.push_back(dag.variable(acc));
-    }
-    std::vector<Scaled> convert(const std::vector<GiNaC::ex> &v)
-    {
-        std::vector<Scaled> out;
-        for (const auto &e : v) out.push_back(dag.from_ginac(e));
-        return out;
-    }
-};
-
-std::vector<Assignment> assign(const std::string &array, const std::vector<Scaled> &values)
-{
-    std::vector<Assignment> out;
-    for (size_t i = 0; i < values.size(); ++i) out.push_back({array + "[" + std::to_string(i) + "]", values[i]});
-    return out;
-}
-
 // The explicit-form functions xdot = f, J, B (ODE models and `option explicit`); the Jacobians
 // are differentiated on the DAG of the function that prints them.
 void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
@@ -286,19 +237,13 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl)
 // That recomputes some kinematics per column but keeps compile time linear in the model size.
 const long kMaxOperationsPerFunction = 12000;
 
-Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixSystem &s, const Templates &tpl,
-                        std::set<std::string> &helpers)
+Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixSystem &s, const Spellings &spellings,
+                        Spelling spelling, const Templates &tpl, std::set<std::string> &helpers)
 {
     const size_t n = s.n;
     // one DAG (conversion and derivatives shared), printed piece by piece: CSE runs per piece
     EmissionDag e(m, &m);
-    std::vector<Scaled> Ms = e.convert(s.M), fs = e.convert(s.f);
-    std::vector<Assignment> first;
-    for (size_t i = 0; i < n; ++i)
-        for (size_t j = 0; j <= i; ++j) first.push_back({"M[" + std::to_string(i * n + j) + "]", Ms[i * n + j]});
-    std::vector<Assignment> fa = assign("f", fs);
-    first.insert(first.end(), fa.begin(), fa.end());
-    Body main_body = print_sections(e.dag, {first}, helpers);
+    Body main_body = print_sections(e.dag, {mass_forcing_assignments(spellings.on(e, spelling), n)}, helpers);
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
     std::string pieces, calls;
     std::vector<Scaled> residual = e.convert(s.residual);
@@ -318,60 +263,16 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixS
     return main_body;
 }
 
-namespace {
-
-// Models up to this many coordinates also try the expanded spelling of M and f (expanded_form.h),
-// with at most this many monomials per entry.
-const size_t kExpandedFormMaxCoordinates = 4;
-const size_t kExpandedFormMaxTerms = 400;
-
-// Lower triangle of M, then f: what <model>_mass_forcing_lower computes.
-Entries mass_forcing_entries(const MassMatrixSystem &s)
+EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, const Templates &tpl)
 {
-    Entries mf;
-    for (size_t i = 0; i < s.n; ++i)
-        for (size_t j = 0; j <= i; ++j) mf.push_back({"M[" + std::to_string(i * s.n + j) + "]", s.M[i * s.n + j]});
-    for (size_t i = 0; i < s.n; ++i) mf.push_back({"f[" + std::to_string(i) + "]", s.f[i]});
-    return mf;
-}
-
-// s, or s with M and f in their expanded spelling when that prints with fewer operations.
-MassMatrixSystem cheaper_spelling(const MechModel &m, const MassMatrixSystem &s)
-{
-    if (s.n > kExpandedFormMaxCoordinates) return s;
-    auto M = expanded_form(s.M, kExpandedFormMaxTerms);
-    auto f = M ? expanded_form(s.f, kExpandedFormMaxTerms) : std::nullopt;
-    if (!M || !f) return s;
-    EmissionDag keys(m, &m);
-    AtomKey key = [&keys](const GiNaC::ex &a) { return keys.dag.at(keys.dag.node_of(keys.dag.from_ginac(a))).hash; };
-    for (auto &e : *M) e = horner_form(e, key);
-    for (auto &e : *f) e = horner_form(e, key);
-    MassMatrixSystem alt = s;
-    alt.M = *M;
-    alt.f = *f;
-    std::set<std::string> scratch;
-    long nested = function_body(m, {mass_forcing_entries(s)}, scratch).ops;
-    long expanded = function_body(m, {mass_forcing_entries(alt)}, scratch).ops;
-    return expanded < nested ? alt : s;
-}
-
-}  // namespace
-
-EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &derived, const Templates &tpl)
-{
-    const MassMatrixSystem s = m.explicit_form ? derived : cheaper_spelling(m, derived);
     TemplateValues v = interface_values(m);
     EmittedModel out;
     std::set<std::string> helpers;
     start_function(out);
     const size_t n = s.n, nx = 2 * n;
-    Entries M_lower, M_full, f = indexed("f", s.f);
+    Entries M_full, f = indexed("f", s.f);
     for (size_t i = 0; i < n; ++i)
-        for (size_t j = 0; j < n; ++j) {
-            std::string lhs = "M[" + std::to_string(i * n + j) + "]";
-            M_full.push_back({lhs, s.M[i * n + j]});
-            if (j <= i) M_lower.push_back({lhs, s.M[i * n + j]});  // the factorization reads only these
-        }
+        for (size_t j = 0; j < n; ++j) M_full.push_back({"M[" + std::to_string(i * n + j) + "]", s.M[i * n + j]});
     if (m.explicit_form) {
         std::vector<GiNaC::ex> rhs;
         for (const auto &sp : m.speeds) rhs.push_back(sp.sym);
@@ -386,26 +287,25 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &derived
         v["FACTOR_LOOPS"] = unrolled ? "" : "1";
         v["FACTOR_BODY"] = unrolled ? unrolled_ldlt_factor(static_cast<int>(n)) : "";
         v["SOLVE_BODY"] = unrolled ? unrolled_ldlt_solve(static_cast<int>(n)) : "";
-        Entries mf = M_lower;
-        mf.insert(mf.end(), f.begin(), f.end());
-        set_body(v, out, "RHS_BODY", "rhs", function_body(m, {mf}, helpers));
+        // <model>_mass_forcing_lower, shared by rhs, jac_u and mass_forcing, in the spelling of
+        // fewest operations; jac_x computes M and f in the same spelling
+        const Spellings spellings(m, s);
+        Body mass_forcing;
+        const Spelling spelling = spellings.cheapest(mass_forcing, helpers);
+        set_body(v, out, "RHS_BODY", "rhs", mass_forcing);
         // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
         {
             EmissionDag e(m, &m);
-            std::vector<Scaled> Ms = e.convert(s.M), fs = e.convert(s.f);
-            std::vector<Assignment> first;
-            for (size_t i = 0; i < n; ++i)
-                for (size_t j = 0; j <= i; ++j) first.push_back({"M[" + std::to_string(i * n + j) + "]", Ms[i * n + j]});
-            std::vector<Assignment> fa = assign("f", fs);
-            first.insert(first.end(), fa.begin(), fa.end());
+            SpelledSystem sp = spellings.on(e, spelling);
+            std::vector<Assignment> first = mass_forcing_assignments(sp, n);
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
             // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
             Body whole = print_sections(e.dag, {first, state_bracket(e.dag, e.convert(s.residual), q, qd, "G")}, jac_helpers);
-            if (n <= kExpandedFormMaxCoordinates) {
+            if (n <= 4) {
                 std::set<std::string> product_helpers;
-                Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, Ms, fs, e.a), q, qd, "G")},
+                Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
                                               product_helpers);
                 if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
             }
@@ -414,12 +314,12 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &derived
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", whole);
             } else {
-                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, tpl, helpers));
+                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, spellings, spelling, tpl, helpers));
             }
         }
         {  // M and f come from <model>_mass_forcing_lower; only G = df/du is printed here
             EmissionDag e(m, &m);
-            Body G = print_sections(e.dag, {dag_jacobian(e.dag, e.convert(s.f), e.u, "G")}, helpers);
+            Body G = print_sections(e.dag, {dag_jacobian(e.dag, spellings.on(e, spelling).f, e.u, "G")}, helpers);
             G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
             set_body(v, out, "JAC_U_BODY", "jac_u", G);
         }

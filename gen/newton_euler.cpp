@@ -22,7 +22,10 @@ struct LinkLoad {
 
 class NewtonEuler {
 public:
-    NewtonEuler(const MechModel &m, Derivatives &d, ChainKinematics &kin) : m_(m), d_(d), kin_(kin), residual_(m.coords.size(), ex(0)) {}
+    NewtonEuler(const MechModel &m, Derivatives &d, ChainKinematics &kin, const std::vector<ex> &qdd)
+        : m_(m), d_(d), kin_(kin), qdd_(qdd), residual_(m.coords.size(), ex(0))
+    {
+    }
 
     std::vector<ex> run()
     {
@@ -42,7 +45,7 @@ private:
     ex second_rate(const ex &e)
     {
         ex first = d_.rate(e), out = d_.rate(first);
-        for (size_t j = 0; j < m_.coords.size(); ++j) out += d_.dqd(j, first) * m_.accelerations[j];
+        for (size_t j = 0; j < m_.coords.size(); ++j) out += d_.dqd(j, first) * qdd_[j];
         return out;
     }
     matrix second_rate(const matrix &A)
@@ -158,6 +161,7 @@ private:
     const MechModel &m_;
     Derivatives &d_;
     ChainKinematics &kin_;
+    const std::vector<ex> &qdd_;
     std::vector<ex> residual_;
     LinkAcceleration root_;
     LinkLoad root_load_;
@@ -167,9 +171,9 @@ private:
 
 }  // namespace
 
-std::vector<ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainKinematics &kin)
+std::vector<ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainKinematics &kin, const std::vector<ex> &qdd_values)
 {
-    return NewtonEuler(m, d, kin).run();
+    return NewtonEuler(m, d, kin, qdd_values).run();
 }
 
 }  // namespace eomgen

@@ -18,9 +18,10 @@
 namespace eomgen {
 
 // sum over the masses, forces and torques of their virtual work per coordinate, with the masses'
-// full accelerations (qdd = m.accelerations): f - M a less the genforce, potential and dissipation
-// terms, which do not involve a.
-std::vector<GiNaC::ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainKinematics &kin);
+// full accelerations at qdd = qdd_values (m.accelerations: f - M a; zeros: f): less the genforce,
+// potential and dissipation terms, which do not involve the accelerations.
+std::vector<GiNaC::ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainKinematics &kin,
+                                             const std::vector<GiNaC::ex> &qdd_values);
 
 }  // namespace eomgen
 

@@ -1,0 +1,48 @@
+// spelling.h - the equivalent ways a mass-matrix model's M and f can be written into the emitted C,
+// and the choice among them.
+//
+//   nested        as derived link by link (lagrange.cpp)
+//   expanded      expanded, sin^2 = 1 - cos^2, greedy Horner (expanded_form.h); up to 4 coordinates
+//   newton_euler  f = the Newton-Euler residual at a = 0, M_ij = -d residual_i / d a_j on the DAG:
+//                 O(n) terms for f on an n-link chain where the nested f has O(n^2)
+//
+// Every emitted function that computes M and f (rhs, mass_forcing, jac_x, jac_u) uses the spelling
+// whose M (lower triangle) and f print with the fewest operations.
+#ifndef EOMGEN_SPELLING_H
+#define EOMGEN_SPELLING_H
+
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "emission_dag.h"
+#include "lagrange.h"
+
+namespace eomgen {
+
+enum class Spelling { nested, expanded, newton_euler };
+
+// M (n x n row-major; only the lower triangle is filled) and f on one DAG.
+struct SpelledSystem {
+    std::vector<Scaled> M, f;
+};
+
+class Spellings {
+public:
+    Spellings(const MechModel &m, const MassMatrixSystem &s);
+    SpelledSystem on(EmissionDag &e, Spelling which) const;
+    // The spelling of fewest operations and its printed <model>_mass_forcing_lower body.
+    Spelling cheapest(Body &body, std::set<std::string> &helpers) const;
+
+private:
+    const MechModel &m_;
+    const MassMatrixSystem &s_;
+    std::optional<std::vector<GiNaC::ex>> expanded_M_, expanded_f_;
+};
+
+// The assignments M[i*n+j] (j <= i) and f[i] of a spelled system.
+std::vector<Assignment> mass_forcing_assignments(const SpelledSystem &sp, size_t n);
+
+}  // namespace eomgen
+
+#endif
