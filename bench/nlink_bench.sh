@@ -4,17 +4,19 @@
 # emitted rhs and jac_x; then, where Debian's python3-sympy is installed (bench/setup.sh), SymPy's
 # KanesMethod on the same models in the same run, and the ratios.
 #   bench/nlink_bench.sh [--n 1,2,5,10,20,30] [--kind planar|3d] [--compile-max-ops N] [--sympy-n 1,2,5,10]
+#                        [--sympy-lagrange-n 1,2,3,5]
 # Models come from scripts/nlink.sh; eomgen from build/ (cmake --build build first).
 set -eu
 cd "$(dirname "$0")/.."
-ns="1,2,3,5,10,15,20,30" kind=planar compile_max=200000 sympy_ns="1,2,3,5,10"
+ns="1,2,3,5,10,15,20,30" kind=planar compile_max=200000 sympy_ns="1,2,3,5,10" sympy_lagrange_ns="1,2,3,5"
 while [ $# -gt 0 ]; do
   case "$1" in
     --n) ns=$2; shift 2 ;;
     --kind) kind=$2; shift 2 ;;
     --compile-max-ops) compile_max=$2; shift 2 ;;
     --sympy-n) sympy_ns=$2; shift 2 ;;
-    *) echo "usage: $0 [--n LIST] [--kind planar|3d] [--compile-max-ops N] [--sympy-n LIST]" >&2; exit 2 ;;
+    --sympy-lagrange-n) sympy_lagrange_ns=$2; shift 2 ;;
+    *) echo "usage: $0 [--n LIST] [--kind planar|3d] [--compile-max-ops N] [--sympy-n LIST] [--sympy-lagrange-n LIST]" >&2; exit 2 ;;
   esac
 done
 eomgen=build/gen/eomgen
@@ -56,10 +58,12 @@ echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time gr
 
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
   echo
-  echo "SymPy KanesMethod on the same $kind models (bench/sympy_nlink.py), same run:"
-  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --csv "$work/sympy.csv" --emit-dir "$work/sympy_c" > "$work/sympy.log" 2>&1 || true
-  printf '%-4s %12s %12s %10s %12s %10s %12s %12s %10s\n' n sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
-  tail -n +2 "$work/sympy.csv" | while IFS=, read -r model n method derive cse ops sns rest; do
+  echo "SymPy KanesMethod (n = $sympy_ns) and LagrangesMethod (n = $sympy_lagrange_ns) on the same $kind models (bench/sympy_nlink.py), same run:"
+  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --csv "$work/sympy_kane.csv" --emit-dir "$work/sympy_c" > "$work/sympy.log" 2>&1 || true
+  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method lagrange --n "$sympy_lagrange_ns" --timeout 300 --csv "$work/sympy_lagrange.csv" --emit-dir "$work/sympy_c" >> "$work/sympy.log" 2>&1 || true
+  { tail -n +2 "$work/sympy_kane.csv"; tail -n +2 "$work/sympy_lagrange.csv"; } > "$work/sympy.csv" 2>/dev/null || true
+  printf '%-4s %-9s %12s %12s %10s %12s %10s %12s %12s %10s\n' n method sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
+  while IFS=, read -r model n method derive cse ops sns rest; do
     ours=${ours_total[$n]:-}
     [ -n "$ours" ] || continue
     case "$derive" in ''|*[!0-9.e-]*) continue ;; esac
@@ -71,20 +75,21 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
     # that the two derivations give the same accelerations
     sns="-" our_ns="-" ns_ratio="-"
     nq=$n; [ "$kind" = 3d ] && nq=$((2 * n))
-    peer_c="$work/sympy_c/nlink_${kind}_n${n}_kane.c"
+    stem="nlink_${kind}_n${n}_${method}"
+    peer_c="$work/sympy_c/$stem.c" peer="$work/peer_$stem"
     if [ -f "$peer_c" ] && [ -f "$work/$n/m.c" ] &&
-       $cc -O2 -std=c99 -DNQ="$nq" -DPEER_MF="nlink_${kind}_n${n}_kane_mf" -Iruntime -I"$work/$n" \
-         bench/peer_timing.c "$peer_c" "$work/$n/m.c" "$work/$n/eom_models.c" -lm -o "$work/peer$n" 2> "$work/peer$n.log"; then
-      if "$work/peer$n" > "$work/peer$n.out"; then
-        read -r _ _ our_ns _ sns _ ns_ratio < <(grep '^ns ' "$work/peer$n.out")
+       $cc -O2 -std=c99 -DNQ="$nq" -DPEER_MF="${stem}_mf" -Iruntime -I"$work/$n" \
+         bench/peer_timing.c "$peer_c" "$work/$n/m.c" "$work/$n/eom_models.c" -lm -o "$peer" 2> "$peer.log"; then
+      if "$peer" > "$peer.out"; then
+        read -r _ _ our_ns _ sns _ ns_ratio < <(grep '^ns ' "$peer.out")
         ns_ratio=$(printf '%.2f' "$ns_ratio")
       else
-        echo "n = $n: eomgen and SymPy disagree:" >&2; cat "$work/peer$n.out" >&2
+        echo "n = $n ($method): eomgen and SymPy disagree:" >&2; cat "$peer.out" >&2
       fi
     fi
-    printf '%-4s %12.3f %12.3f %9.0fx %12.3f %9.0fx %12s %12s %10s\n' "$n" "$sympy_total" "$mf" "$mf_ratio" "$ours" "$ratio" "$sns" "$our_ns" "$ns_ratio"
-  done
-  echo "(sympy_gen_s: SymPy Kane derive + cse/C of M and f; mf_ratio compares it with eomgen's derivation and rhs,"
+    printf '%-4s %-9s %12.3f %12.3f %9.0fx %12.3f %9.0fx %12s %12s %10s\n' "$n" "$method" "$sympy_total" "$mf" "$mf_ratio" "$ours" "$ratio" "$sns" "$our_ns" "$ns_ratio"
+  done < "$work/sympy.csv"
+  echo "(sympy_gen_s: SymPy derive + cse/C of M and f; mf_ratio compares it with eomgen's derivation and rhs,"
   echo " all_ratio with eomgen's whole run including both Jacobians; sympy_ns, eomgen_ns: both emitted codes timed in one"
   echo " binary at one state (bench/peer_timing.c, which first checks that their accelerations agree to 1e-9);"
   echo " ns_ratio = SymPy ns per call over eomgen's, > 1: eomgen faster)"

@@ -148,15 +148,24 @@ Scaled Dag::make_add(std::vector<Scaled> terms)
     if (items.empty()) return {constant, kOne};
     if (items.size() == 1 && constant == 0) return {items[0].second, items[0].first};
     std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
-    double sign = items[0].second < 0 ? -1 : 1;
+    // Normalized: first coefficient +1 when every coefficient is an exact integer multiple of it
+    // (2a - 2b and a - b are then one node), else only its sign (-a + b is -(a - b)).
+    double scale = items[0].second;
+    auto multiple = [&](double c) {
+        double r = c / scale;
+        return r == std::floor(r) && r * scale == c;
+    };
+    bool integral = multiple(constant);
+    for (const auto &it : items) integral = integral && multiple(it.second);
+    if (!integral) scale = scale < 0 ? -1 : 1;
     Node n;
     n.op = NodeOp::Add;
-    n.num = sign * constant;
+    n.num = constant / scale;
     for (const auto &it : items) {
         n.kids.push_back(it.first);
-        n.coefs.push_back(sign * it.second);
+        n.coefs.push_back(it.second / scale);
     }
-    return {sign, intern(n)};
+    return {scale, intern(n)};
 }
 
 Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
@@ -286,6 +295,42 @@ Scaled Dag::derivative(const Scaled &s, int v)
         derivative_memo_.emplace(key, d);
     }
     return {d.c * s.c, d.node};
+}
+
+Scaled Dag::with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo)
+{
+    if (s.c == 0 || s.node == kOne) return s;
+    auto it = memo.find(s.node);
+    if (it == memo.end()) {
+        const Node n = at(s.node);  // a copy: nodes_ grows below
+        Scaled r{1, s.node};
+        if (n.op == NodeOp::Var) {
+            if (std::find(vars.begin(), vars.end(), s.node) != vars.end()) r = {0, kOne};
+        } else if (n.op == NodeOp::Add) {
+            std::vector<Scaled> terms{{n.num, kOne}};
+            for (size_t i = 0; i < n.kids.size(); ++i) {
+                Scaled k = with_zero({n.coefs[i], n.kids[i]}, vars, memo);
+                if (k.c != 0) terms.push_back(k);
+            }
+            r = make_add(terms);
+        } else if (n.op == NodeOp::Mul) {
+            double c = n.num;
+            std::vector<std::pair<int, int>> factors;
+            for (size_t i = 0; i < n.kids.size() && c != 0; ++i) {
+                Scaled k = with_zero({1, n.kids[i]}, vars, memo);
+                if (k.c == 0 && n.exps[i] < 0) throw std::runtime_error("internal error: division by a variable set to zero");
+                c *= std::pow(k.c, n.exps[i]);
+                factors.push_back({k.node, n.exps[i]});
+            }
+            r = c == 0 ? Scaled{0, kOne} : make_mul(c, factors);
+        } else if (n.op == NodeOp::Call) {
+            std::vector<int> args;
+            for (int kid : n.kids) args.push_back(node_of(with_zero({1, kid}, vars, memo)));
+            r = {1, call(n.name, args)};
+        }
+        it = memo.emplace(s.node, r).first;
+    }
+    return {s.c * it->second.c, it->second.node};
 }
 
 Scaled Dag::derive(int id, int v)

@@ -2,8 +2,9 @@
 //
 // GiNaC orders terms by hashes seeded from addresses, so its printed form changes from process to
 // process. Here every node is hash-consed under a hash computed from names and values only, sums
-// and products keep their operands sorted by that hash, and sums are sign-normalized (first term
-// positive, the sign moved to the parent). Equal expressions therefore become the same node, in
+// and products keep their operands sorted by that hash, and sums are normalized (first coefficient
+// 1 when the others are exact integer multiples of it, else only positive; the factor moves to the
+// parent). Equal expressions therefore become the same node, in
 // the same order, in every run: the basis of both deterministic output and CSE.
 #ifndef EOMGEN_DAG_H
 #define EOMGEN_DAG_H
@@ -51,8 +52,13 @@ public:
     int variable(const GiNaC::symbol &s);  // the Var node of a bound symbol
     Scaled sum(const std::vector<Scaled> &terms) { return make_add(terms); }
     Scaled product(const Scaled &a, const Scaled &b);
+    Scaled raised(int node, int exponent) { return make_mul(1, {{node, exponent}}); }
+    Scaled apply(const std::string &fn, const std::vector<int> &args) { return {1, call(fn, args)}; }
     // d/d(variable node) of s, memoized per (node, variable).
     Scaled derivative(const Scaled &s, int var);
+    // s with the given variable nodes set to zero (one memo per call: pass the same map for a
+    // family of expressions that share nodes).
+    Scaled with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo);
 
     const Node &at(int id) const { return nodes_[static_cast<size_t>(id)]; }
     size_t size() const { return nodes_.size(); }

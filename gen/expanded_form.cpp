@@ -1,149 +1,201 @@
 #include "expanded_form.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
 
 namespace eomgen {
 
-using namespace GiNaC;
-
 namespace {
 
-size_t terms_of(const ex &e) { return is_a<add>(e) ? e.nops() : 1; }
+using Monomial = std::vector<std::pair<int, int>>;  // (atom node, exponent != 0), sorted by node
+using Poly = std::map<Monomial, double>;
 
-// Expansion that gives up early: products are expanded factor by factor, so a blow-up is seen
-// before it is built.
-std::optional<ex> bounded_expand(const ex &e, size_t max_terms)
-{
-    if (is_a<add>(e)) {
-        ex sum = 0;
-        size_t terms = 0;
-        for (size_t i = 0; i < e.nops(); ++i) {
-            auto t = bounded_expand(e.op(i), max_terms);
-            if (!t) return std::nullopt;
-            terms += terms_of(*t);
-            if (terms > max_terms) return std::nullopt;
-            sum += *t;
-        }
-        return sum;
+struct TooLarge {};
+
+class Expander {
+public:
+    Expander(Dag &dag, size_t max_terms) : dag_(dag), max_terms_(max_terms) {}
+
+    const Poly &expand(int id)
+    {
+        auto it = memo_.find(id);
+        if (it != memo_.end()) return it->second;
+        Poly p = build(id);
+        return memo_.emplace(id, std::move(p)).first->second;
     }
-    if (is_a<mul>(e)) {
-        ex product = 1;
-        for (size_t i = 0; i < e.nops(); ++i) {
-            auto f = bounded_expand(e.op(i), max_terms);
-            if (!f || terms_of(product) * terms_of(*f) > max_terms) return std::nullopt;
-            product = expand(product * *f);
-        }
-        return product;
+
+    Poly expand(const Scaled &s)
+    {
+        Poly p = s.node == Dag::kOne ? Poly{{Monomial{}, 1.0}} : expand(s.node);
+        for (auto &t : p) t.second *= s.c;
+        prune(p);
+        return p;
     }
-    if (is_a<power>(e) && e.op(1).info(info_flags::posint)) {
-        auto base = bounded_expand(e.op(0), max_terms);
-        if (!base) return std::nullopt;
-        ex result = 1;
-        for (int k = ex_to<numeric>(e.op(1)).to_int(); k > 0; --k) {
-            if (terms_of(result) * terms_of(*base) > max_terms) return std::nullopt;
-            result = expand(result * *base);
-        }
-        return result;
-    }
-    return e;  // symbols, numbers, functions (their arguments stay as they are)
-}
 
-// A monomial: numeric coefficient times atoms to positive integer powers.
-struct Monomial {
-    ex coefficient = 1;
-    std::vector<std::pair<ex, int>> atoms;  // atom, exponent >= 1
-};
-
-void add_factor(Monomial &m, const ex &f)
-{
-    if (is_a<numeric>(f)) {
-        m.coefficient *= f;
-    } else if (is_a<power>(f) && f.op(1).info(info_flags::posint)) {
-        m.atoms.push_back({f.op(0), ex_to<numeric>(f.op(1)).to_int()});
-    } else {
-        m.atoms.push_back({f, 1});
-    }
-}
-
-Monomial monomial_of(const ex &term)
-{
-    Monomial m;
-    if (is_a<mul>(term))
-        for (size_t i = 0; i < term.nops(); ++i) add_factor(m, term.op(i));
-    else
-        add_factor(m, term);
-    return m;
-}
-
-ex product_of(const Monomial &m)
-{
-    ex p = m.coefficient;
-    for (const auto &a : m.atoms) p *= pow(a.first, a.second);
-    return p;
-}
-
-ex horner(std::vector<Monomial> terms, const AtomKey &key)
-{
-    // the atom in most terms; ties go to the smaller key (deterministic)
-    std::vector<std::pair<ex, uint64_t>> seen;  // distinct atoms and their keys
-    std::vector<size_t> count;
-    for (const Monomial &m : terms)
-        for (const auto &a : m.atoms) {
-            size_t k = 0;
-            while (k < seen.size() && !seen[k].first.is_equal(a.first)) ++k;
-            if (k == seen.size()) {
-                seen.push_back({a.first, key(a.first)});
-                count.push_back(0);
+    // sin(x)^k with k >= 2 -> sin(x)^(k-2) (1 - cos(x)^2), until no such power is left.
+    Poly reduce_trig(Poly p)
+    {
+        for (bool changed = true; changed;) {
+            changed = false;
+            Poly out;
+            for (const auto &t : p) {
+                auto s = std::find_if(t.first.begin(), t.first.end(), [&](const auto &a) { return a.second >= 2 && is_sin(a.first); });
+                if (s == t.first.end()) {
+                    out[t.first] += t.second;
+                    continue;
+                }
+                changed = true;
+                Monomial rest = t.first;
+                auto &e = rest[static_cast<size_t>(s - t.first.begin())];
+                const int cos_node = cos_of(e.first);
+                e.second -= 2;
+                if (e.second == 0) rest.erase(rest.begin() + (s - t.first.begin()));
+                out[rest] += t.second;
+                out[multiply(rest, {{cos_node, 2}})] -= t.second;
             }
-            ++count[k];
+            prune(out);
+            p = std::move(out);
+            check(p);
         }
-    size_t best = seen.size();
-    for (size_t k = 0; k < seen.size(); ++k)
-        if (count[k] >= 2 && (best == seen.size() || count[k] > count[best] ||
-                              (count[k] == count[best] && seen[k].second < seen[best].second)))
-            best = k;
-    if (best == seen.size()) {
-        ex sum = 0;
-        for (const Monomial &m : terms) sum += product_of(m);
-        return sum;
+        return p;
     }
-    const ex atom = seen[best].first;
-    std::vector<Monomial> with, without;
-    for (Monomial &m : terms) {
-        auto it = std::find_if(m.atoms.begin(), m.atoms.end(), [&](const auto &a) { return a.first.is_equal(atom); });
-        if (it == m.atoms.end()) {
-            without.push_back(m);
-            continue;
+
+    Scaled horner(const Poly &p)
+    {
+        // the atom (with a positive power) in most monomials; ties go to the smaller hash
+        std::map<int, size_t> count;
+        for (const auto &t : p)
+            for (const auto &a : t.first)
+                if (a.second > 0) ++count[a.first];
+        int best = -1;
+        for (const auto &c : count)
+            if (c.second >= 2 && (best < 0 || c.second > count[best] ||
+                                  (c.second == count[best] && dag_.at(c.first).hash < dag_.at(best).hash)))
+                best = c.first;
+        if (best < 0) {
+            std::vector<Scaled> terms;
+            for (const auto &t : p) terms.push_back(monomial_node(t.first, t.second));
+            return dag_.sum(terms);
         }
-        if (--it->second == 0) m.atoms.erase(it);
-        with.push_back(m);
+        Poly with, without;
+        for (const auto &t : p) {
+            auto a = std::find_if(t.first.begin(), t.first.end(), [&](const auto &x) { return x.first == best && x.second > 0; });
+            if (a == t.first.end()) {
+                without.insert(t);
+                continue;
+            }
+            with[multiply(t.first, {{best, -1}})] += t.second;
+        }
+        Scaled factored = dag_.product({1, best}, horner(with));
+        return without.empty() ? factored : dag_.sum({factored, horner(without)});
     }
-    ex factored = atom * horner(with, key);
-    return without.empty() ? factored : factored + horner(without, key);
-}
+
+private:
+    Poly build(int id)
+    {
+        const Node n = dag_.at(id);  // a copy: the DAG may grow
+        switch (n.op) {
+        case NodeOp::Num: return Poly{{Monomial{}, n.num}};
+        case NodeOp::Var:
+        case NodeOp::Call: return Poly{{Monomial{{id, 1}}, 1.0}};
+        case NodeOp::Add: {
+            Poly sum;
+            if (n.num != 0) sum[Monomial{}] += n.num;
+            for (size_t i = 0; i < n.kids.size(); ++i)
+                for (const auto &t : expand(n.kids[i])) sum[t.first] += n.coefs[i] * t.second;
+            prune(sum);
+            check(sum);
+            return sum;
+        }
+        case NodeOp::Mul: {
+            Poly product{{Monomial{}, n.num}};
+            for (size_t i = 0; i < n.kids.size(); ++i) {
+                const Node &kid = dag_.at(n.kids[i]);
+                if (n.exps[i] < 0 || kid.op != NodeOp::Add) {  // an atom: a variable, a call, 1/(a sum)
+                    product = times(product, Poly{{Monomial{{n.kids[i], n.exps[i]}}, 1.0}});
+                    continue;
+                }
+                const Poly base = expand(n.kids[i]);
+                for (int k = 0; k < n.exps[i]; ++k) product = times(product, base);
+            }
+            return product;
+        }
+        }
+        return Poly{{Monomial{{id, 1}}, 1.0}};
+    }
+
+    Poly times(const Poly &a, const Poly &b)
+    {
+        if (a.size() * b.size() > max_terms_ * max_terms_) throw TooLarge{};
+        Poly out;
+        for (const auto &x : a)
+            for (const auto &y : b) out[multiply(x.first, y.first)] += x.second * y.second;
+        prune(out);
+        check(out);
+        return out;
+    }
+
+    static Monomial multiply(const Monomial &a, const Monomial &b)
+    {
+        Monomial out;
+        size_t i = 0, j = 0;
+        while (i < a.size() || j < b.size()) {
+            if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
+                out.push_back(a[i++]);
+            } else if (i == a.size() || b[j].first < a[i].first) {
+                out.push_back(b[j++]);
+            } else {
+                int e = a[i].second + b[j].second;
+                if (e != 0) out.push_back({a[i].first, e});
+                ++i, ++j;
+            }
+        }
+        return out;
+    }
+
+    static void prune(Poly &p)
+    {
+        for (auto it = p.begin(); it != p.end();) it = it->second == 0 ? p.erase(it) : std::next(it);
+    }
+    void check(const Poly &p) const
+    {
+        if (p.size() > max_terms_) throw TooLarge{};
+    }
+
+    bool is_sin(int id) const
+    {
+        const Node &n = dag_.at(id);
+        return n.op == NodeOp::Call && n.name == "sin";
+    }
+    int cos_of(int sin_node) { return dag_.apply("cos", {dag_.at(sin_node).kids[0]}).node; }
+
+    Scaled monomial_node(const Monomial &m, double c)
+    {
+        Scaled s{c, Dag::kOne};
+        for (const auto &a : m) {
+            Scaled f = a.second == 1 ? Scaled{1, a.first} : dag_.raised(a.first, a.second);
+            s = dag_.product(s, f);
+        }
+        return s;
+    }
+
+    Dag &dag_;
+    size_t max_terms_;
+    std::unordered_map<int, Poly> memo_;
+};
 
 }  // namespace
 
-ex horner_form(const ex &e, const AtomKey &key)
+std::optional<std::vector<Scaled>> expanded_spelling(Dag &dag, const std::vector<Scaled> &entries, size_t max_terms)
 {
-    if (!is_a<add>(e)) return e;
-    std::vector<Monomial> terms;
-    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(monomial_of(e.op(i)));
-    return horner(terms, key);
-}
-
-std::optional<std::vector<ex>> expanded_form(const std::vector<ex> &entries, size_t max_terms)
-{
-    const ex sin_squared = pow(sin(wild(0)), 2) == 1 - pow(cos(wild(0)), 2);
-    std::vector<ex> out;
-    out.reserve(entries.size());
-    for (const ex &e : entries) {
-        auto expanded = bounded_expand(e, max_terms);
-        if (!expanded) return std::nullopt;
-        // algebraic: also sin(x)^3 = sin(x) (1 - cos(x)^2) and sin(x)^2 inside products
-        auto reduced = bounded_expand(expanded->subs(sin_squared, subs_options::algebraic), max_terms);
-        if (!reduced) return std::nullopt;
-        out.push_back(*reduced);
+    Expander x(dag, max_terms);
+    std::vector<Scaled> out;
+    try {
+        for (const Scaled &e : entries) out.push_back(x.horner(x.reduce_trig(x.expand(e))));
+    } catch (const TooLarge &) {
+        return std::nullopt;
     }
     return out;
 }

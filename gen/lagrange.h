@@ -27,7 +27,6 @@ struct MassMatrixSystem {
     // (newton_euler.h): O(n) terms on an n-link chain where f - M a spelled with M and f has O(n^3).
     // jac_x differentiates this one.
     std::vector<GiNaC::ex> residual;
-    std::vector<GiNaC::ex> forcing_ne;  // f by the same method (the residual at a = 0)
 };
 
 MassMatrixSystem derive_lagrange(const MechModel &m);

@@ -2,6 +2,9 @@
 
 #include "expanded_form.h"
 
+#include <optional>
+#include <stdexcept>
+
 namespace eomgen {
 
 namespace {
@@ -13,19 +16,7 @@ const size_t kExpandedFormMaxTerms = 400;
 
 }  // namespace
 
-Spellings::Spellings(const MechModel &m, const MassMatrixSystem &s) : m_(m), s_(s)
-{
-    if (s.n > kExpandedFormMaxCoordinates) return;
-    auto M = expanded_form(s.M, kExpandedFormMaxTerms);
-    auto f = M ? expanded_form(s.f, kExpandedFormMaxTerms) : std::nullopt;
-    if (!M || !f) return;
-    EmissionDag keys(m, &m);
-    AtomKey key = [&keys](const GiNaC::ex &a) { return keys.dag.at(keys.dag.node_of(keys.dag.from_ginac(a))).hash; };
-    for (auto &e : *M) e = horner_form(e, key);
-    for (auto &e : *f) e = horner_form(e, key);
-    expanded_M_ = M;
-    expanded_f_ = f;
-}
+Spellings::Spellings(const MechModel &m, const MassMatrixSystem &s) : m_(m), s_(s) {}
 
 SpelledSystem Spellings::on(EmissionDag &e, Spelling which) const
 {
@@ -39,10 +30,14 @@ SpelledSystem Spellings::on(EmissionDag &e, Spelling which) const
                 Scaled d = e.dag.derivative(R[i], e.a[j]);
                 sp.M[i * n + j] = {-d.c, d.node};
             }
-        sp.f = e.convert(s_.forcing_ne);
+        std::unordered_map<int, Scaled> memo;
+        for (const Scaled &r : R) sp.f.push_back(e.dag.with_zero(r, e.a, memo));
     } else if (which == Spelling::expanded) {
-        sp.M = e.convert(*expanded_M_);
-        sp.f = e.convert(*expanded_f_);
+        auto M = expanded_spelling(e.dag, e.convert(s_.M), kExpandedFormMaxTerms);
+        auto f = expanded_spelling(e.dag, e.convert(s_.f), kExpandedFormMaxTerms);
+        if (!M || !f) throw std::runtime_error("internal error: the expanded spelling is not available");
+        sp.M = *M;
+        sp.f = *f;
     } else {
         sp.M = e.convert(s_.M);
         sp.f = e.convert(s_.f);
@@ -62,16 +57,23 @@ std::vector<Assignment> mass_forcing_assignments(const SpelledSystem &sp, size_t
 
 Spelling Spellings::cheapest(Body &body, std::set<std::string> &helpers) const
 {
-    std::vector<Spelling> candidates{Spelling::nested, Spelling::newton_euler};
-    if (expanded_M_) candidates.push_back(Spelling::expanded);
+    // all candidates on one DAG: converted once, printed one by one (CSE sees only what each
+    // candidate's assignments reach)
+    EmissionDag e(m_, &m_);
+    std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)},
+                                                               {Spelling::newton_euler, on(e, Spelling::newton_euler)}};
+    if (s_.n <= kExpandedFormMaxCoordinates) {
+        auto M = expanded_spelling(e.dag, candidates[0].second.M, kExpandedFormMaxTerms);
+        auto f = M ? expanded_spelling(e.dag, candidates[0].second.f, kExpandedFormMaxTerms) : std::nullopt;
+        if (M && f) candidates.push_back({Spelling::expanded, SpelledSystem{*M, *f}});
+    }
     Spelling best = Spelling::nested;
     std::set<std::string> best_helpers;
     bool have = false;
-    for (Spelling c : candidates) {
-        EmissionDag e(m_, &m_);
+    for (const auto &c : candidates) {
         std::set<std::string> h;
-        Body b = print_sections(e.dag, {mass_forcing_assignments(on(e, c), s_.n)}, h);
-        if (!have || b.ops < body.ops) body = b, best = c, best_helpers = h, have = true;
+        Body b = print_sections(e.dag, {mass_forcing_assignments(c.second, s_.n)}, h);
+        if (!have || b.ops < body.ops) body = b, best = c.first, best_helpers = h, have = true;
     }
     helpers.insert(best_helpers.begin(), best_helpers.end());
     return best;

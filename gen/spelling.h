@@ -11,7 +11,6 @@
 #ifndef EOMGEN_SPELLING_H
 #define EOMGEN_SPELLING_H
 
-#include <optional>
 #include <set>
 #include <vector>
 
@@ -37,7 +36,7 @@ public:
 private:
     const MechModel &m_;
     const MassMatrixSystem &s_;
-    std::optional<std::vector<GiNaC::ex>> expanded_M_, expanded_f_;
+    bool expandable_ = false;  // small enough, and the expansion stays under its term limit
 };
 
 // The assignments M[i*n+j] (j <= i) and f[i] of a spelled system.

@@ -139,8 +139,8 @@ int damped_pendulum_mass_forcing(double t, const double *x, const double *u, con
 int damped_pendulum_energy(double t, const double *x, const double *u, const damped_pendulum_params *p, double *T, double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
-    *T = 0.5*(p->m*p->l*p->l*x[1]*x[1]) + 0.5*(p->J*x[1]*x[1]);
-    *U = 0.5*(x[0]*x[0]*p->k) - p->g*p->m*p->l*cos(x[0]);
+    *T = 0.5*(p->m*p->l*p->l*x[1]*x[1] + p->J*x[1]*x[1]);
+    *U = 0.5*(x[0]*x[0]*p->k - 2.0*(p->g*p->m*p->l*cos(x[0])));
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }
 

@@ -53,7 +53,7 @@ static void double_pendulum_solve(const double *L, double *b)
     b[0] = b[0] - L[2]*b[1];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 52 operations. */
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 51 operations. */
 static void double_pendulum_mass_forcing_lower(double t, const double *x, const double *u, const double_pendulum_params *p,
                                          double *M, double *f)
 {
@@ -66,7 +66,7 @@ static void double_pendulum_mass_forcing_lower(double t, const double *x, const 
     M[0] = p->m2*(p->l1*p->l1 + p->l2*(p->l2 + 2.0*t1)) + p->m1*p->l1*p->l1;
     M[2] = p->l2*p->m2*(p->l2 + t1);
     M[3] = p->l2*p->l2*p->m2;
-    f[0] = -((p->g*p->l1*t2 + p->l2*(p->g*t0*t2 - t3*((2.0*x[2] + x[3])*p->l1*x[3] - p->g*t4)))*p->m2 - u[0] + p->g*p->m1*p->l1*t2);
+    f[0] = (u[0] - p->g*p->m1*p->l1*t2) - (p->g*p->l1*t2 + p->l2*(p->g*t0*t2 - t3*((2.0*x[2] + x[3])*p->l1*x[3] - p->g*t4)))*p->m2;
     f[1] = -(p->l2*p->m2*(t3*x[2]*x[2]*p->l1 + p->g*(t3*t4 + t0*t2)) - u[1]);
 }
 
@@ -103,7 +103,7 @@ int double_pendulum_jac_x(double t, const double *x, const double *u, const doub
     M[0] = p->m2*(p->l1*p->l1 + p->l2*(p->l2 + 2.0*t1)) + p->m1*p->l1*p->l1;
     M[2] = p->l2*p->m2*(p->l2 + t1);
     M[3] = p->l2*p->l2*p->m2;
-    f[0] = -((p->g*p->l1*t2 + p->l2*(p->g*t0*t2 - t3*t6))*p->m2 - u[0] + p->g*p->m1*p->l1*t2);
+    f[0] = (u[0] - p->g*p->m1*p->l1*t2) - (p->g*p->l1*t2 + p->l2*(p->g*t0*t2 - t3*t6))*p->m2;
     f[1] = -(p->l2*p->m2*(t3*x[2]*x[2]*p->l1 + p->g*(t3*t5 + t0*t2)) - u[1]);
     status = double_pendulum_factor(M);
     if (status != EOM_OK) return status;
@@ -138,8 +138,8 @@ int double_pendulum_jac_u(double t, const double *x, const double *u, const doub
     int i, j, status;
     double_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     G[0] = 1.0;
-    G[1] = -0.0;
-    G[2] = -0.0;
+    G[1] = 0.0;
+    G[2] = 0.0;
     G[3] = 1.0;
     status = double_pendulum_factor(M);
     if (status != EOM_OK) return status;
@@ -180,7 +180,7 @@ int double_pendulum_energy(double t, const double *x, const double *u, const dou
     const double t1 = cos(x[1]);
     const double t2 = t1*x[2]*p->l1 + (x[2] + x[3])*p->l2;
     const double t3 = cos(x[0]);
-    *T = 0.5*((t0*t0*x[2]*x[2]*p->l1*p->l1 + t2*t2)*p->m2) + 0.5*(p->m1*x[2]*x[2]*p->l1*p->l1);
+    *T = 0.5*((t0*t0*x[2]*x[2]*p->l1*p->l1 + t2*t2)*p->m2 + p->m1*x[2]*x[2]*p->l1*p->l1);
     *U = -(p->g*p->m2*(t3*p->l1 + p->l2*(t1*t3 - t0*sin(x[0]))) + p->g*p->m1*t3*p->l1);
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }

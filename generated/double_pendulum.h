@@ -32,19 +32,19 @@ typedef struct double_pendulum_params {
 /* Fills p with the default values from models.def. */
 void double_pendulum_default_params(double_pendulum_params *p);
 
-/* xdot = f(t, x, u, p); 52 operations plus an LDL^T factorization of M (n = 2) and one solve. */
+/* xdot = f(t, x, u, p); 51 operations plus an LDL^T factorization of M (n = 2) and one solve. */
 int double_pendulum_rhs(double t, const double *x, const double *u, const double_pendulum_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 114 operations plus an LDL^T factorization of M (n = 2) and 5 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 113 operations plus an LDL^T factorization of M (n = 2) and 5 solves. */
 int double_pendulum_jac_x(double t, const double *x, const double *u, const double_pendulum_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 52 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 51 operations. */
 int double_pendulum_jac_u(double t, const double *x, const double *u, const double_pendulum_params *p, double *B);
 /* y = []; 0 operations. */
 int double_pendulum_outputs(double t, const double *x, const double *u, const double_pendulum_params *p, double *y);
 
 /* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
- * 52 operations. */
+ * 51 operations. */
 int double_pendulum_mass_forcing(double t, const double *x, const double *u, const double_pendulum_params *p, double *M, double *f);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 37 operations. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 36 operations. */
 int double_pendulum_energy(double t, const double *x, const double *u, const double_pendulum_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (bob1, bob2); 18 operations. */
 int double_pendulum_positions(double t, const double *x, const double *u, const double_pendulum_params *p, double *r);

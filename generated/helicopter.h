@@ -34,19 +34,19 @@ typedef struct helicopter_params {
 /* Fills p with the default values from models.def. */
 void helicopter_default_params(helicopter_params *p);
 
-/* xdot = f(t, x, u, p); 200 operations plus an LDL^T factorization of M (n = 3) and one solve. */
+/* xdot = f(t, x, u, p); 197 operations plus an LDL^T factorization of M (n = 3) and one solve. */
 int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 661 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 639 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
 int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 213 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 210 operations. */
 int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p, double *B);
 /* y = [travel_rate]; 0 operations. */
 int helicopter_outputs(double t, const double *x, const double *u, const helicopter_params *p, double *y);
 
 /* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
- * 200 operations. */
+ * 197 operations. */
 int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p, double *M, double *f);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 68 operations. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 66 operations. */
 int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38 operations. */
 int helicopter_positions(double t, const double *x, const double *u, const helicopter_params *p, double *r);

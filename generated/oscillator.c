@@ -50,7 +50,7 @@ int oscillator_jac_u(double t, const double *x, const double *u, const oscillato
 int oscillator_outputs(double t, const double *x, const double *u, const oscillator_params *p, double *y)
 {
     (void)t; (void)x; (void)u; (void)p; (void)y;
-    y[0] = 0.5*(x[0]*x[0]*p->w0*p->w0) + 0.5*(x[1]*x[1]);
+    y[0] = 0.5*(x[0]*x[0]*p->w0*p->w0 + x[1]*x[1]);
     return oscillator_all_finite(y, OSCILLATOR_NY);
 }
 

@@ -32,7 +32,7 @@ int oscillator_rhs(double t, const double *x, const double *u, const oscillator_
 int oscillator_jac_x(double t, const double *x, const double *u, const oscillator_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations. */
 int oscillator_jac_u(double t, const double *x, const double *u, const oscillator_params *p, double *B);
-/* y = [energy]; 7 operations. */
+/* y = [energy]; 6 operations. */
 int oscillator_outputs(double t, const double *x, const double *u, const oscillator_params *p, double *y);
 
 /* Default initial state. */

@@ -63,7 +63,7 @@ static void top_solve(const double *L, double *b)
     b[0] = b[0] - L[3]*b[1] - L[6]*b[2];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 29 operations. */
+/* M (lower triangle, all the factorization reads) and f of M qdd = f; 28 operations. */
 static void top_mass_forcing_lower(double t, const double *x, const double *u, const top_params *p,
                                          double *M, double *f)
 {
@@ -71,18 +71,19 @@ static void top_mass_forcing_lower(double t, const double *x, const double *u, c
     const double t0 = p->m*p->l*p->l;
     const double t1 = p->I3 - t0 - p->I1;
     const double t2 = cos(x[1]);
-    const double t3 = sin(x[1]);
-    const double t4 = p->I3*x[5];
-    const double t5 = t1*t2*x[3];
-    M[0] = t1*t2*t2 + t0 + p->I1;
+    const double t3 = t0 + p->I1;
+    const double t4 = sin(x[1]);
+    const double t5 = p->I3*x[5];
+    const double t6 = t1*t2*x[3];
+    M[0] = t1*t2*t2 + t3;
     M[3] = 0.0;
-    M[4] = t0 + p->I1;
+    M[4] = t3;
     M[6] = p->I3*t2;
     M[7] = 0.0;
     M[8] = p->I3;
-    f[0] = x[4]*t3*(t4 + 2.0*t5);
-    f[1] = -(t3*((t4 + t5)*x[3] - p->g*p->m*p->l));
-    f[2] = x[4]*t3*p->I3*x[3];
+    f[0] = x[4]*t4*(t5 + 2.0*t6);
+    f[1] = -(t4*((t5 + t6)*x[3] - p->g*p->m*p->l));
+    f[2] = x[4]*t4*p->I3*x[3];
 }
 
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
@@ -111,44 +112,45 @@ int top_jac_x(double t, const double *x, const double *u, const top_params *p, d
     const double t0 = p->m*p->l*p->l;
     const double t1 = p->I3 - t0 - p->I1;
     const double t2 = cos(x[1]);
-    const double t3 = sin(x[1]);
-    const double t4 = p->I3*x[5];
-    const double t5 = t1*t2*x[3];
-    const double t6 = t4 + 2.0*t5;
-    const double t7 = t4 + t5;
-    const double t8 = t7*x[3] - p->g*p->m*p->l;
-    M[0] = t1*t2*t2 + t0 + p->I1;
+    const double t3 = t0 + p->I1;
+    const double t4 = sin(x[1]);
+    const double t5 = p->I3*x[5];
+    const double t6 = t1*t2*x[3];
+    const double t7 = t5 + 2.0*t6;
+    const double t8 = t5 + t6;
+    const double t9 = t8*x[3] - p->g*p->m*p->l;
+    M[0] = t1*t2*t2 + t3;
     M[3] = 0.0;
-    M[4] = t0 + p->I1;
+    M[4] = t3;
     M[6] = p->I3*t2;
     M[7] = 0.0;
     M[8] = p->I3;
-    f[0] = x[4]*t3*t6;
-    f[1] = -(t3*t8);
-    f[2] = x[4]*t3*p->I3*x[3];
+    f[0] = x[4]*t4*t7;
+    f[1] = -(t4*t9);
+    f[2] = x[4]*t4*p->I3*x[3];
     status = top_factor(M);
     if (status != EOM_OK) return status;
     for (i = 0; i < TOP_NQ; ++i) a[i] = f[i];
     top_solve(M, a);
-    const double t9 = x[4]*t3*p->I3;
-    const double t10 = t3*p->I3*x[3];
+    const double t10 = x[4]*t4*p->I3;
+    const double t11 = t4*p->I3*x[3];
     G[0] = 0.0;
-    G[1] = 2.0*(t1*t3*t2*a[0]) - (2.0*(t1*x[4]*t3*t3*x[3]) - x[4]*t2*t6) + t3*p->I3*a[2];
+    G[1] = 2.0*(t1*t4*t2*a[0]) - (2.0*(t1*x[4]*t4*t4*x[3]) - x[4]*t2*t7) + t4*p->I3*a[2];
     G[2] = 0.0;
-    G[3] = 2.0*(t1*x[4]*t3*t2);
-    G[4] = t3*t6;
-    G[5] = t9;
+    G[3] = 2.0*(t1*x[4]*t4*t2);
+    G[4] = t4*t7;
+    G[5] = t10;
     G[6] = 0.0;
-    G[7] = t1*t3*t3*x[3]*x[3] - t2*t8;
+    G[7] = t1*t4*t4*x[3]*x[3] - t2*t9;
     G[8] = 0.0;
-    G[9] = -(t3*(t5 + t7));
+    G[9] = -(t4*(t6 + t8));
     G[10] = 0.0;
-    G[11] = -t10;
+    G[11] = -t11;
     G[12] = 0.0;
-    G[13] = t3*p->I3*a[0] + x[4]*p->I3*t2*x[3];
+    G[13] = t4*p->I3*a[0] + x[4]*p->I3*t2*x[3];
     G[14] = 0.0;
-    G[15] = t9;
-    G[16] = t10;
+    G[15] = t10;
+    G[16] = t11;
     G[17] = 0.0;
     for (j = 0; j < TOP_NX; ++j) {
         for (i = 0; i < TOP_NQ; ++i) column[i] = G[i * TOP_NX + j];
@@ -197,7 +199,7 @@ int top_energy(double t, const double *x, const double *u, const top_params *p, 
     const double t4 = x[4]*t1 - t0*t2*x[3];
     const double t5 = cos(x[1]);
     const double t6 = t5*x[3] + x[5];
-    *T = 0.5*(p->m*(p->l*p->l*t3*t3 + p->l*p->l*t4*t4)) + 0.5*(p->I1*t4*t4) + 0.5*(t3*t3*p->I1) + 0.5*(t6*t6*p->I3);
+    *T = 0.5*(p->m*(p->l*p->l*t3*t3 + p->l*p->l*t4*t4) + p->I1*t4*t4 + t3*t3*p->I1 + t6*t6*p->I3);
     *U = p->g*p->m*t5*p->l;
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }

@@ -32,19 +32,19 @@ typedef struct top_params {
 /* Fills p with the default values from models.def. */
 void top_default_params(top_params *p);
 
-/* xdot = f(t, x, u, p); 29 operations plus an LDL^T factorization of M (n = 3) and one solve. */
+/* xdot = f(t, x, u, p); 28 operations plus an LDL^T factorization of M (n = 3) and one solve. */
 int top_rhs(double t, const double *x, const double *u, const top_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 70 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 69 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
 int top_jac_x(double t, const double *x, const double *u, const top_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 29 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 28 operations. */
 int top_jac_u(double t, const double *x, const double *u, const top_params *p, double *B);
 /* y = []; 0 operations. */
 int top_outputs(double t, const double *x, const double *u, const top_params *p, double *y);
 
 /* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
- * 29 operations. */
+ * 28 operations. */
 int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M, double *f);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 38 operations. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 35 operations. */
 int top_energy(double t, const double *x, const double *u, const top_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations. */
 int top_positions(double t, const double *x, const double *u, const top_params *p, double *r);
