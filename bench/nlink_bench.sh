@@ -32,10 +32,12 @@ for n in ${ns//,/ }; do
   bash scripts/nlink.sh "$n" "$kind" m > "$d/m.def"
   "$eomgen" --templates templates --timings --stats -o "$d" "$d/m.def" > "$d/stats" 2> "$d/timings"
   # in-process stage times (no process start-up, as for SymPy's figures)
-  derive=$(awk '$2 == "model" || $2 == "derive" {s += $3} END {print s}' "$d/timings")
+  derive=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" {s += $3} END {print s}' "$d/timings")
   emit=$(awk '$2 == "jacobians+cse+emit" {print $3}' "$d/timings")
-  total=$(awk '$2 == "model" || $2 == "derive" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$d/timings")
-  mf=$(awk '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" {s += $3} END {print s}' "$d/timings")
+  total=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$d/timings")
+  # M and f only: the Newton-Euler residual counts where it is a candidate spelling of M and f
+  # (more than 4 coordinates, gen/spelling.cpp); below, only jac_x uses it
+  mf=$(awk -v nq="$n" '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" || ($2 == "residual" && nq > 4) {s += $3} END {print s}' "$d/timings")
   peak=$(awk '/peak memory/ {print $3}' "$d/timings")
   rhs_ops=$(awk '$2 == "rhs" {print $3}' "$d/stats")
   jac_ops=$(awk '$2 == "jac_x" {print $3}' "$d/stats")
@@ -52,7 +54,7 @@ for n in ${ns//,/ }; do
   ours_rhs_ns[$n]=$rhs_ns
   printf '%-4s %9.3f %9.3f %9.3f %9.3f %9.1f %8s %8s %9s %9s %9s\n' "$n" "$derive" "$emit" "$total" "$mf" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$rhs_ns" "$jac_ns"
 done
-echo "(derive_s: parse, model and Lagrange; emit_s: Jacobians, CSE and printing of every function; mf_only_s: what"
+echo "(derive_s: parse, model, Lagrange and the Newton-Euler residual; emit_s: Jacobians, CSE and printing of every function; mf_only_s: what"
 echo " SymPy's figure covers, derivation plus M, f and rhs; rhs_ns: M, f and the LDL^T solve; jac_x is not"
 echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time grows faster than linearly with function size)"
 

@@ -27,4 +27,18 @@ add_executable(eomgen
 target_compile_options(eomgen PRIVATE -Wall -Wextra)
 # the runtime's tableaus are the one definition of every method's coefficients
 target_compile_definitions(eomgen PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")
-target_link_libraries(eomgen PRIVATE PkgConfig::GINAC)
+# GiNaC and CLN are linked statically when their archives are installed (Debian's libginac-dev
+# and libcln-dev ship them): a dynamic GiNaC costs the loader thousands of relocations and the
+# first call of every function a symbol lookup, which is most of what a small model takes
+# (bench/README.md). -DEOM_STATIC_GINAC=OFF links the shared libraries.
+option(EOM_STATIC_GINAC "link GiNaC and CLN statically when their archives exist" ON)
+find_library(EOM_GINAC_ARCHIVE NAMES libginac.a)
+find_library(EOM_CLN_ARCHIVE NAMES libcln.a)
+find_library(EOM_GMP_LIBRARY NAMES gmp)
+if(EOM_STATIC_GINAC AND EOM_GINAC_ARCHIVE AND EOM_CLN_ARCHIVE AND EOM_GMP_LIBRARY)
+  target_include_directories(eomgen PRIVATE ${GINAC_INCLUDE_DIRS})
+  target_compile_options(eomgen PRIVATE ${GINAC_CFLAGS_OTHER})
+  target_link_libraries(eomgen PRIVATE ${EOM_GINAC_ARCHIVE} ${EOM_CLN_ARCHIVE} ${EOM_GMP_LIBRARY})
+else()
+  target_link_libraries(eomgen PRIVATE PkgConfig::GINAC)
+endif()

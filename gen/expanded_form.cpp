@@ -64,35 +64,50 @@ public:
 
     Scaled horner(const Poly &p)
     {
-        // the atom (with a positive power) in most monomials; ties go to the smaller hash
-        std::map<int, size_t> count;
-        for (const auto &t : p)
-            for (const auto &a : t.first)
-                if (a.second > 0) ++count[a.first];
+        std::vector<Term> terms(p.begin(), p.end());
+        return horner(terms);
+    }
+
+private:
+    using Term = std::pair<Monomial, double>;
+
+    // the atom (with a positive power) in most terms; ties go to the smaller hash
+    Scaled horner(std::vector<Term> &terms)
+    {
+        std::vector<std::pair<int, size_t>> count;  // atom, terms containing it
+        for (const auto &t : terms)
+            for (const auto &a : t.first) {
+                if (a.second <= 0) continue;
+                auto c = std::find_if(count.begin(), count.end(), [&](const auto &x) { return x.first == a.first; });
+                if (c == count.end())
+                    count.push_back({a.first, 1});
+                else
+                    ++c->second;
+            }
         int best = -1;
+        size_t best_count = 1;
         for (const auto &c : count)
-            if (c.second >= 2 && (best < 0 || c.second > count[best] ||
-                                  (c.second == count[best] && dag_.at(c.first).hash < dag_.at(best).hash)))
-                best = c.first;
+            if (c.second > best_count || (c.second == best_count && best >= 0 && dag_.at(c.first).hash < dag_.at(best).hash))
+                best = c.first, best_count = c.second;
         if (best < 0) {
-            std::vector<Scaled> terms;
-            for (const auto &t : p) terms.push_back(monomial_node(t.first, t.second));
-            return dag_.sum(terms);
+            std::vector<Scaled> sum;
+            for (const auto &t : terms) sum.push_back(monomial_node(t.first, t.second));
+            return dag_.sum(sum);
         }
-        Poly with, without;
-        for (const auto &t : p) {
+        std::vector<Term> with, without;
+        for (auto &t : terms) {
             auto a = std::find_if(t.first.begin(), t.first.end(), [&](const auto &x) { return x.first == best && x.second > 0; });
             if (a == t.first.end()) {
-                without.insert(t);
+                without.push_back(std::move(t));
                 continue;
             }
-            with[multiply(t.first, {{best, -1}})] += t.second;
+            if (--a->second == 0) t.first.erase(a);
+            with.push_back(std::move(t));
         }
         Scaled factored = dag_.product({1, best}, horner(with));
         return without.empty() ? factored : dag_.sum({factored, horner(without)});
     }
 
-private:
     Poly build(int id)
     {
         const Node n = dag_.at(id);  // a copy: the DAG may grow

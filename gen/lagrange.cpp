@@ -1,7 +1,6 @@
 #include "lagrange.h"
 
 #include "kinematics.h"
-#include "newton_euler.h"
 
 namespace eomgen {
 
@@ -126,13 +125,11 @@ MassMatrixSystem derive_lagrange(const MechModel &m)
     }
     for (const auto &p : m.particles) s.potential -= p.mass * dot3(m.gravity, p.r);
     for (const auto &b : m.bodies) s.potential -= b.mass * dot3(m.gravity, b.r_com);
-    s.residual = newton_euler_residual(m, d, kin, std::vector<ex>(m.accelerations.begin(), m.accelerations.end()));
     for (size_t i = 0; i < n; ++i) {
         ex potential_dissipative = 0;  // -dU/dq - dD/dqdot
         for (const auto &U : m.potentials) potential_dissipative -= d.dq(i, U);
         for (const auto &D : m.dissipations) potential_dissipative -= d.dqd(i, D);
         s.f[i] += s.applied[i] + potential_dissipative;  // applied: genforces, forces, torques
-        s.residual[i] += m.genforces[i] + potential_dissipative;  // forces and torques are in it
     }
     for (const auto &U : m.potentials) s.potential += U;
     return s;

@@ -23,9 +23,8 @@ struct MassMatrixSystem {
     std::vector<GiNaC::ex> f;      // n
     GiNaC::ex kinetic, potential;  // T and U (U includes gravity)
     std::vector<GiNaC::ex> applied;  // generalized force of applied forces, torques and genforces
-    // f - M a with a = the model's acceleration symbols, by the recursive Newton-Euler method
-    // (newton_euler.h): O(n) terms on an n-link chain where f - M a spelled with M and f has O(n^3).
-    // jac_x differentiates this one.
+    // f - M a with a = the model's acceleration symbols, by the recursive Newton-Euler method:
+    // filled by add_newton_euler_residual (newton_euler.h), a stage of its own after the derivation.
     std::vector<GiNaC::ex> residual;
 };
 

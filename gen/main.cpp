@@ -18,6 +18,7 @@
 #include "emit.h"
 #include "expects.h"
 #include "lagrange.h"
+#include "newton_euler.h"
 #include "mech_model.h"
 #include "ode_model.h"
 #include "output_files.h"
@@ -167,6 +168,8 @@ int main(int argc, char **argv)
                 clock.lap("model");
                 MassMatrixSystem s = derive_lagrange(m);
                 clock.lap("derive");
+                if (!m.explicit_form) add_newton_euler_residual(m, s);
+                clock.lap("residual");
                 ExpectSummary proved = check_expects(m, s);
                 clock.lap("expects");
                 if (opt.check && proved.lines)

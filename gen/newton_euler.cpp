@@ -176,4 +176,16 @@ std::vector<ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainK
     return NewtonEuler(m, d, kin, qdd_values).run();
 }
 
+void add_newton_euler_residual(const MechModel &m, MassMatrixSystem &s)
+{
+    Derivatives d(m);
+    ChainKinematics kin(m, d);
+    s.residual = newton_euler_residual(m, d, kin, std::vector<ex>(m.accelerations.begin(), m.accelerations.end()));
+    for (size_t i = 0; i < s.residual.size(); ++i) {
+        s.residual[i] += m.genforces[i];  // the forces and torques are in it
+        for (const auto &U : m.potentials) s.residual[i] -= d.dq(i, U);
+        for (const auto &D : m.dissipations) s.residual[i] -= d.dqd(i, D);
+    }
+}
+
 }  // namespace eomgen

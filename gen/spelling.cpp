@@ -60,9 +60,12 @@ Spelling Spellings::cheapest(Body &body, std::set<std::string> &helpers) const
     // all candidates on one DAG: converted once, printed one by one (CSE sees only what each
     // candidate's assignments reach)
     EmissionDag e(m_, &m_);
-    std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)},
-                                                               {Spelling::newton_euler, on(e, Spelling::newton_euler)}};
-    if (s_.n <= kExpandedFormMaxCoordinates) {
+    // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
+    // operations); longer ones: nested or Newton-Euler
+    std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)}};
+    if (s_.n > kExpandedFormMaxCoordinates) {
+        candidates.push_back({Spelling::newton_euler, on(e, Spelling::newton_euler)});
+    } else {
         auto M = expanded_spelling(e.dag, candidates[0].second.M, kExpandedFormMaxTerms);
         auto f = M ? expanded_spelling(e.dag, candidates[0].second.f, kExpandedFormMaxTerms) : std::nullopt;
         if (M && f) candidates.push_back({Spelling::expanded, SpelledSystem{*M, *f}});
