@@ -80,7 +80,7 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
     stem="nlink_${kind}_n${n}_${method}"
     peer_c="$work/sympy_c/$stem.c" peer="$work/peer_$stem"
     if [ -f "$peer_c" ] && [ -f "$work/$n/m.c" ] &&
-       $cc -O2 -std=c99 -DNQ="$nq" -DPEER_MF="${stem}_mf" -Iruntime -I"$work/$n" \
+       $cc -O2 -std=c99 -DNQ="$nq" -DNLINKS="$n" -DPEER_MF="${stem}_mf" -Iruntime -I"$work/$n" \
          bench/peer_timing.c "$peer_c" "$work/$n/m.c" "$work/$n/eom_models.c" -lm -o "$peer" 2> "$peer.log"; then
       if "$peer" > "$peer.out"; then
         read -r _ _ our_ns _ sns _ ns_ratio < <(grep '^ns ' "$peer.out")

@@ -2,10 +2,11 @@
  * bench/sympy_nlink.py's own harness uses), in one binary, at one state, with one method of
  * timing, so that the ratio compares the emitted code and nothing else. Not a test: figures only.
  *
- * Build (bench/nlink_bench.sh does): cc -O2 -DNQ=3 -DPEER_MF=nlink_planar_n3_kane_mf
+ * Build (bench/nlink_bench.sh does): cc -O2 -DNQ=3 -DNLINKS=3 -DPEER_MF=nlink_planar_n3_kane_mf
  *   peer_timing.c <sympy .c> <eomgen model .c> <eomgen eom_models.c> -lm
- * The eomgen model is the first of the registry; both use their default parameters (all masses and
- * lengths 1, g = 9.81, in SymPy's order [m1..mn, l1..ln, g]). The state is sympy_nlink.py's
+ * NQ is the number of coordinates, NLINKS of links (planar: NQ, 3-D: NQ / 2). The eomgen model is
+ * the first of the registry; both use their default parameters (all masses and lengths 1,
+ * g = 9.81, in SymPy's order [m1..mn, l1..ln, g] for n = NLINKS links). The state is sympy_nlink.py's
  * test_state: q_k = 0.5 sin(k + 1), qdot_k = 0.3 cos(k + 1).
  *
  * Prints "agree <max relative difference of qdd>" (exit 1 above 1e-9: the two derivations differ),
@@ -20,8 +21,8 @@
 
 #include "eom_model.h"
 
-#ifndef NQ
-#error "define NQ (coordinates) and PEER_MF (the SymPy function)"
+#if !defined(NQ) || !defined(NLINKS)
+#error "define NQ (coordinates), NLINKS (links) and PEER_MF (the SymPy function)"
 #endif
 
 void PEER_MF(const double *restrict q, const double *restrict u, const double *restrict in,
@@ -63,7 +64,7 @@ static int chol_solve(double *M, double *f, double *a)
 
 static const eom_model *model;
 static double x[2 * NQ], xdot[2 * NQ], params_ours[4 * NQ + 8];
-static double q[NQ], u[NQ], p_peer[2 * NQ + 1], M[NQ * NQ], f[NQ], a[NQ], q0_base;
+static double q[NQ], u[NQ], p_peer[2 * NLINKS + 1], M[NQ * NQ], f[NQ], a[NQ], q0_base;
 
 static double now(void)
 {
@@ -124,9 +125,9 @@ int main(void)
         q[i] = x[i] = 0.5 * sin((double)(i + 1));
         u[i] = x[NQ + i] = 0.3 * cos((double)(i + 1));
     }
-    for (i = 0; i < 2 * NQ; ++i)
+    for (i = 0; i < 2 * NLINKS; ++i)
         p_peer[i] = 1.0;
-    p_peer[2 * NQ] = 9.81;
+    p_peer[2 * NLINKS] = 9.81;
     q0_base = q[0];
 
     if (model->rhs(0.0, x, model->u0, params_ours, xdot) != EOM_OK)
