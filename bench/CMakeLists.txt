@@ -14,7 +14,7 @@ if(TARGET eom_generated AND EOM_SUNDIALS_INCLUDE AND EOM_SUNDIALS_CVODE AND EOM_
   add_executable(bench_integrators integrators.c)
   target_include_directories(bench_integrators PRIVATE ${EOM_SUNDIALS_INCLUDE} ${EOM_GSL_INCLUDE})
   target_compile_options(bench_integrators PRIVATE -Wall -Wextra)
-  target_link_libraries(bench_integrators PRIVATE eom_runtime eom_generated
+  target_link_libraries(bench_integrators PRIVATE eom_runtime eom_generated eom_ode_problems
     ${EOM_SUNDIALS_CVODE} ${EOM_SUNDIALS_ARKODE} ${EOM_SUNDIALS_NVECSERIAL}
     ${EOM_GSL} ${EOM_GSLCBLAS} m)
 else()

@@ -14,6 +14,7 @@
 #define _POSIX_C_SOURCE 199309L
 #include "eom_ode.h"
 #include "eom_stepper.h"
+#include "ode_problems.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -36,163 +37,15 @@
 enum { MAXN = 8, NTOL = 15, MAXRUNS = 1024 };
 
 /* ---- problems ------------------------------------------------------------------------------ */
-static const char *const names8[] = {"a", "b", "c", "d", "e", "f", "g", "h"};
-
-static int osc_rhs(double t, const double *x, const double *u, const void *p, double *f)
-{
-    (void)t, (void)u, (void)p;
-    f[0] = x[1];
-    f[1] = -x[0];
-    return 0;
-}
-static int osc_jac(double t, const double *x, const double *u, const void *p, double *J)
-{
-    (void)t, (void)x, (void)u, (void)p;
-    J[0] = 0, J[1] = 1, J[2] = -1, J[3] = 0;
-    return 0;
-}
-static const double osc_x0[] = {1.0, 0.0};
-static const eom_model osc = {.name = "oscillator", .nx = 2, .x0 = osc_x0, .state_names = names8,
-                              .rhs = osc_rhs, .jac_x = osc_jac};
-
-static int vdp_rhs(double t, const double *x, const double *u, const void *p, double *f)
-{
-    const double mu = *(const double *)p;
-    (void)t, (void)u;
-    f[0] = x[1];
-    f[1] = mu * (1.0 - x[0] * x[0]) * x[1] - x[0];
-    return 0;
-}
-static int vdp_jac(double t, const double *x, const double *u, const void *p, double *J)
-{
-    const double mu = *(const double *)p;
-    (void)t, (void)u;
-    J[0] = 0.0, J[1] = 1.0;
-    J[2] = -2.0 * mu * x[0] * x[1] - 1.0, J[3] = mu * (1.0 - x[0] * x[0]);
-    return 0;
-}
-static const double vdp_x0[] = {2.0, 0.0};
-static const size_t off0[] = {0};
-static const eom_model vdp = {.name = "vdp1000", .nx = 2, .np = 1, .params_size = sizeof(double),
-                              .param_offsets = off0, .x0 = vdp_x0, .state_names = names8,
-                              .param_names = names8, .rhs = vdp_rhs, .jac_x = vdp_jac};
-
-static int rob_rhs(double t, const double *y, const double *u, const void *p, double *f)
-{
-    (void)t, (void)u, (void)p;
-    f[0] = -0.04 * y[0] + 1e4 * y[1] * y[2];
-    f[2] = 3e7 * y[1] * y[1];
-    f[1] = -f[0] - f[2];
-    return 0;
-}
-static int rob_jac(double t, const double *y, const double *u, const void *p, double *J)
-{
-    (void)t, (void)u, (void)p;
-    J[0] = -0.04, J[1] = 1e4 * y[2], J[2] = 1e4 * y[1];
-    J[6] = 0.0, J[7] = 6e7 * y[1], J[8] = 0.0;
-    J[3] = -J[0] - J[6], J[4] = -J[1] - J[7], J[5] = -J[2] - J[8];
-    return 0;
-}
-static const double rob_x0[] = {1.0, 0.0, 0.0};
-static const eom_model rob = {.name = "robertson", .nx = 3, .x0 = rob_x0, .state_names = names8,
-                              .rhs = rob_rhs, .jac_x = rob_jac};
-
-/* The damped gyrocompass-like 4-dof system of tests/runtime/test_adaptive.c:
- * q'' + C q' + K q = 0, K = Q diag(k) Q^T, C = Q diag(c) Q^T, Q a Householder reflection. */
-typedef struct gyro_params {
-    double K[16], C[16], Q[16];
-} gyro_params;
-static const double gk[4] = {0.3, 1.0, 100.0, 500.0}, gc[4] = {3000.0, 0.1, 2.0, 40.0};
-static void gyro_setup(gyro_params *g)
-{
-    const double v[4] = {1.0, 2.0, 3.0, 4.0};
-    int i, j, l;
-    for (i = 0; i < 4; ++i)
-        for (j = 0; j < 4; ++j)
-            g->Q[i * 4 + j] = (i == j ? 1.0 : 0.0) - 2.0 * v[i] * v[j] / 30.0;
-    for (i = 0; i < 4; ++i)
-        for (j = 0; j < 4; ++j) {
-            g->K[i * 4 + j] = g->C[i * 4 + j] = 0.0;
-            for (l = 0; l < 4; ++l) {
-                g->K[i * 4 + j] += g->Q[i * 4 + l] * gk[l] * g->Q[j * 4 + l];
-                g->C[i * 4 + j] += g->Q[i * 4 + l] * gc[l] * g->Q[j * 4 + l];
-            }
-        }
-}
-static int gyro_rhs(double t, const double *x, const double *u, const void *p, double *f)
-{
-    const gyro_params *g = (const gyro_params *)p;
-    int i, j;
-    (void)t, (void)u;
-    for (i = 0; i < 4; ++i) {
-        double a = 0.0;
-        for (j = 0; j < 4; ++j)
-            a -= g->K[i * 4 + j] * x[j] + g->C[i * 4 + j] * x[4 + j];
-        f[i] = x[4 + i];
-        f[4 + i] = a;
-    }
-    return 0;
-}
-static int gyro_jac(double t, const double *x, const double *u, const void *p, double *J)
-{
-    const gyro_params *g = (const gyro_params *)p;
-    int i, j;
-    (void)t, (void)x, (void)u;
-    for (i = 0; i < 4; ++i)
-        for (j = 0; j < 4; ++j) {
-            J[i * 8 + j] = 0.0;
-            J[i * 8 + 4 + j] = i == j ? 1.0 : 0.0;
-            J[(4 + i) * 8 + j] = -g->K[i * 4 + j];
-            J[(4 + i) * 8 + 4 + j] = -g->C[i * 4 + j];
-        }
-    return 0;
-}
-static const double gyro_x0[8] = {1.0, -1.0, 0.5, 2.0, 0.0, 1.0, 0.0, -3.0};
-static const eom_model gyro = {.name = "gyro4dof", .nx = 8, .x0 = gyro_x0, .state_names = names8,
-                               .rhs = gyro_rhs, .jac_x = gyro_jac};
-static void gyro_exact(const gyro_params *g, double t, double *x)
-{
-    double m0[4], md0[4], m[4], md[4];
-    int i, j;
-    for (i = 0; i < 4; ++i) {
-        m0[i] = md0[i] = 0.0;
-        for (j = 0; j < 4; ++j) {
-            m0[i] += g->Q[j * 4 + i] * gyro_x0[j];
-            md0[i] += g->Q[j * 4 + i] * gyro_x0[4 + j];
-        }
-    }
-    for (i = 0; i < 4; ++i) {
-        const double c = gc[i], k = gk[i], disc = c * c - 4.0 * k;
-        if (disc > 0.0) {
-            const double sq = sqrt(disc), l1 = (-c + sq) / 2.0, l2 = (-c - sq) / 2.0;
-            const double a = (md0[i] - l2 * m0[i]) / (l1 - l2), b = m0[i] - a;
-            m[i] = a * exp(l1 * t) + b * exp(l2 * t);
-            md[i] = a * l1 * exp(l1 * t) + b * l2 * exp(l2 * t);
-        } else {
-            const double s = -c / 2.0, w = sqrt(-disc) / 2.0, e = exp(s * t);
-            const double A = m0[i], B = (md0[i] - s * m0[i]) / w;
-            m[i] = e * (A * cos(w * t) + B * sin(w * t));
-            md[i] = s * m[i] + e * w * (-A * sin(w * t) + B * cos(w * t));
-        }
-    }
-    for (i = 0; i < 4; ++i) {
-        x[i] = x[4 + i] = 0.0;
-        for (j = 0; j < 4; ++j) {
-            x[i] += g->Q[i * 4 + j] * m[j];
-            x[4 + i] += g->Q[i * 4 + j] * md[j];
-        }
-    }
-}
 
 static void osc_exact(const void *p, double t, double *x)
 {
     (void)p;
-    x[0] = cos(t);
-    x[1] = -sin(t);
+    eom_problem_oscillator_exact(t, x);
 }
 static void gyro_exact_p(const void *p, double t, double *x)
 {
-    gyro_exact((const gyro_params *)p, t, x);
+    eom_gyro_exact((const eom_gyro_params *)p, t, x);
 }
 
 typedef struct problem problem;
@@ -777,7 +630,7 @@ static void bench_problem(runner *r, problem *pb)
 int main(int argc, char **argv)
 {
     static runner r;
-    static gyro_params gp;
+    static eom_gyro_params gp;
     static double mu = 1000.0;
     static double dp_params[64];
     static problem pbs[5];
@@ -785,7 +638,7 @@ int main(int argc, char **argv)
     int i, n = 0;
 
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress is visible when piped */
-    gyro_setup(&gp);
+    eom_gyro_setup(&gp);
     for (i = 0; i < eom_all_models_count; ++i)
         if (strcmp(eom_all_models[i]->name, "double_pendulum") == 0)
             dp = eom_all_models[i];
@@ -794,16 +647,16 @@ int main(int argc, char **argv)
            GSL_VERSION);
     printf("# time: minimum over 5 batches (3 for runs over 0.1 s; one timing for runs over 0.5 s) of >= 20 ms each, per run; tolerances 1e-3 ... 1e-10 in half decades\n");
 
-    pbs[n] = (problem){"harmonic oscillator", &osc, NULL, NULL, 100.0, 1.0, 1.0, 0, 0.5,
+    pbs[n] = (problem){"harmonic oscillator", &eom_problem_oscillator, NULL, NULL, 100.0, 1.0, 1.0, 0, 0.5,
                        {0}, NULL, osc_exact};
     ++n;
-    pbs[n] = (problem){"Van der Pol mu = 1000", &vdp, &mu, NULL, 3000.0, 1.0, 1.0, 1, 0.0,
+    pbs[n] = (problem){"Van der Pol mu = 1000", &eom_problem_vdp, &mu, NULL, 3000.0, 1.0, 1.0, 1, 0.0,
                        {0}, NULL, NULL};
     ++n;
-    pbs[n] = (problem){"Robertson", &rob, NULL, NULL, 4e10, 1e-6, 1e-20, 1, 0.0, {0},
+    pbs[n] = (problem){"Robertson", &eom_problem_robertson, NULL, NULL, 4e10, 1e-6, 1e-20, 1, 0.0, {0},
                        "error is componentwise relative (floor 1e-20)", NULL};
     ++n;
-    pbs[n] = (problem){"damped gyrocompass-like 4-dof", &gyro, &gp, NULL, 20.0, 1e-2, 1e-2, 0,
+    pbs[n] = (problem){"damped gyrocompass-like 4-dof", &eom_problem_gyro, &gp, NULL, 20.0, 1e-2, 1e-2, 0,
                        8e-4, {0}, NULL, gyro_exact_p};
     ++n;
     if (dp != NULL && dp->params_size <= sizeof dp_params) {

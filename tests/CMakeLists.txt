@@ -1,4 +1,11 @@
 # ctest suite. Each area keeps its own file so that they can change independently.
+
+# Reference ODE problems shared by the runtime tests and bench/integrators.c.
+add_library(eom_ode_problems STATIC ${CMAKE_CURRENT_SOURCE_DIR}/problems/ode_problems.c)
+target_include_directories(eom_ode_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/problems)
+target_compile_options(eom_ode_problems PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(eom_ode_problems PUBLIC eom_runtime m)
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/generator.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mech.cmake)

@@ -24,6 +24,7 @@ foreach(_t difftest_models fd_jacobians order stability errors sim adaptive stab
   target_link_libraries(runtime_${_t} PRIVATE eom_runtime_test_support)
   add_test(NAME runtime_${_t} COMMAND runtime_${_t})
 endforeach()
+target_link_libraries(runtime_adaptive PRIVATE eom_ode_problems)
 
 target_compile_definitions(runtime_tableau_file PRIVATE
   EOM_TABLEAUS_TXT="${CMAKE_SOURCE_DIR}/runtime/tableaus.txt")

@@ -11,6 +11,7 @@
  *   - every error path: underflow, max steps, Newton, non-finite, model codes, bad arguments. */
 #include "eom_ode.h"
 #include "eom_stepper.h"
+#include "ode_problems.h"
 #include "test_util.h"
 
 #include <math.h>
@@ -37,156 +38,9 @@ static const double one[] = {1.0};
 static const eom_model tv = {.name = "tv", .nx = 1, .x0 = one, .state_names = names8,
                              .rhs = tv_rhs, .jac_x = tv_jac};
 
-/* Oscillator y'' = -w^2 y with w = 1 (x = [y, v]). */
-static int osc_rhs(double t, const double *x, const double *u, const void *p, double *f)
-{
-    (void)t, (void)u, (void)p;
-    f[0] = x[1];
-    f[1] = -x[0];
-    return 0;
-}
-static int osc_jac(double t, const double *x, const double *u, const void *p, double *J)
-{
-    (void)t, (void)x, (void)u, (void)p;
-    J[0] = 0, J[1] = 1, J[2] = -1, J[3] = 0;
-    return 0;
-}
-static const double osc_x0[] = {1.0, 0.0};
-static const eom_model osc = {.name = "osc", .nx = 2, .x0 = osc_x0, .state_names = names8,
-                              .rhs = osc_rhs, .jac_x = osc_jac};
+/* The oscillator, Van der Pol, Robertson and the damped 4-dof system: tests/problems/. */
+static eom_gyro_params gp;
 
-/* Van der Pol, mu in the parameter block. */
-static int vdp_rhs(double t, const double *x, const double *u, const void *p, double *f)
-{
-    const double mu = *(const double *)p;
-    (void)t, (void)u;
-    f[0] = x[1];
-    f[1] = mu * (1.0 - x[0] * x[0]) * x[1] - x[0];
-    return 0;
-}
-static int vdp_jac(double t, const double *x, const double *u, const void *p, double *J)
-{
-    const double mu = *(const double *)p;
-    (void)t, (void)u;
-    J[0] = 0.0, J[1] = 1.0;
-    J[2] = -2.0 * mu * x[0] * x[1] - 1.0, J[3] = mu * (1.0 - x[0] * x[0]);
-    return 0;
-}
-static const double vdp_x0[] = {2.0, 0.0};
-static const size_t off0[] = {0};
-static const eom_model vdp = {.name = "vdp", .nx = 2, .np = 1, .params_size = sizeof(double),
-                              .param_offsets = off0, .x0 = vdp_x0, .state_names = names8,
-                              .param_names = names8, .rhs = vdp_rhs, .jac_x = vdp_jac};
-static const eom_model vdp_nojac = {.name = "vdp-fd", .nx = 2, .np = 1,
-                                    .params_size = sizeof(double), .param_offsets = off0,
-                                    .x0 = vdp_x0, .state_names = names8, .param_names = names8,
-                                    .rhs = vdp_rhs};
-
-/* Robertson's kinetics. */
-static int rob_rhs(double t, const double *y, const double *u, const void *p, double *f)
-{
-    (void)t, (void)u, (void)p;
-    f[0] = -0.04 * y[0] + 1e4 * y[1] * y[2];
-    f[2] = 3e7 * y[1] * y[1];
-    f[1] = -f[0] - f[2];
-    return 0;
-}
-static int rob_jac(double t, const double *y, const double *u, const void *p, double *J)
-{
-    (void)t, (void)u, (void)p;
-    J[0] = -0.04, J[1] = 1e4 * y[2], J[2] = 1e4 * y[1];
-    J[6] = 0.0, J[7] = 6e7 * y[1], J[8] = 0.0;
-    J[3] = -J[0] - J[6], J[4] = -J[1] - J[7], J[5] = -J[2] - J[8];
-    return 0;
-}
-static const double rob_x0[] = {1.0, 0.0, 0.0};
-static const eom_model rob = {.name = "robertson", .nx = 3, .x0 = rob_x0, .state_names = names8,
-                              .rhs = rob_rhs, .jac_x = rob_jac};
-
-/* Gyrocompass-like damped 4-dof system q'' + C q' + K q = 0 with K = Q diag(k) Q^T,
- * C = Q diag(c) Q^T, Q a Householder reflection: four decoupled modes with eigenvalues
- * from about -1e-4 (slow overdamped) to -3e3 (fast overdamped) and two oscillatory ones. */
-static const double gk[4] = {0.3, 1.0, 100.0, 500.0}, gc[4] = {3000.0, 0.1, 2.0, 40.0};
-static double gK[16], gC[16], gQ[16];
-static void gyro_setup(void)
-{
-    const double v[4] = {1.0, 2.0, 3.0, 4.0};
-    int i, j, l;
-    for (i = 0; i < 4; ++i)
-        for (j = 0; j < 4; ++j)
-            gQ[i * 4 + j] = (i == j ? 1.0 : 0.0) - 2.0 * v[i] * v[j] / 30.0;
-    for (i = 0; i < 4; ++i)
-        for (j = 0; j < 4; ++j) {
-            gK[i * 4 + j] = gC[i * 4 + j] = 0.0;
-            for (l = 0; l < 4; ++l) {
-                gK[i * 4 + j] += gQ[i * 4 + l] * gk[l] * gQ[j * 4 + l];
-                gC[i * 4 + j] += gQ[i * 4 + l] * gc[l] * gQ[j * 4 + l];
-            }
-        }
-}
-static int gyro_rhs(double t, const double *x, const double *u, const void *p, double *f)
-{
-    int i, j;
-    (void)t, (void)u, (void)p;
-    for (i = 0; i < 4; ++i) {
-        double a = 0.0;
-        for (j = 0; j < 4; ++j)
-            a -= gK[i * 4 + j] * x[j] + gC[i * 4 + j] * x[4 + j];
-        f[i] = x[4 + i];
-        f[4 + i] = a;
-    }
-    return 0;
-}
-static int gyro_jac(double t, const double *x, const double *u, const void *p, double *J)
-{
-    int i, j;
-    (void)t, (void)x, (void)u, (void)p;
-    for (i = 0; i < 4; ++i)
-        for (j = 0; j < 4; ++j) {
-            J[i * 8 + j] = 0.0;
-            J[i * 8 + 4 + j] = i == j ? 1.0 : 0.0;
-            J[(4 + i) * 8 + j] = -gK[i * 4 + j];
-            J[(4 + i) * 8 + 4 + j] = -gC[i * 4 + j];
-        }
-    return 0;
-}
-static const double gyro_x0[8] = {1.0, -1.0, 0.5, 2.0, 0.0, 1.0, 0.0, -3.0};
-static const eom_model gyro = {.name = "gyro", .nx = 8, .x0 = gyro_x0, .state_names = names8,
-                               .rhs = gyro_rhs, .jac_x = gyro_jac};
-/* Analytic solution: modal coordinates m = Q^T q, each m'' + c m' + k m = 0. */
-static void gyro_exact(double t, double *x)
-{
-    double m0[4], md0[4], m[4], md[4];
-    int i, j;
-    for (i = 0; i < 4; ++i) {
-        m0[i] = md0[i] = 0.0;
-        for (j = 0; j < 4; ++j) {
-            m0[i] += gQ[j * 4 + i] * gyro_x0[j];
-            md0[i] += gQ[j * 4 + i] * gyro_x0[4 + j];
-        }
-    }
-    for (i = 0; i < 4; ++i) {
-        const double c = gc[i], k = gk[i], disc = c * c - 4.0 * k;
-        if (disc > 0.0) {
-            const double sq = sqrt(disc), l1 = (-c + sq) / 2.0, l2 = (-c - sq) / 2.0;
-            const double a = (md0[i] - l2 * m0[i]) / (l1 - l2), b = m0[i] - a;
-            m[i] = a * exp(l1 * t) + b * exp(l2 * t);
-            md[i] = a * l1 * exp(l1 * t) + b * l2 * exp(l2 * t);
-        } else {
-            const double s = -c / 2.0, w = sqrt(-disc) / 2.0, e = exp(s * t);
-            const double A = m0[i], B = (md0[i] - s * m0[i]) / w;
-            m[i] = e * (A * cos(w * t) + B * sin(w * t));
-            md[i] = s * m[i] + e * w * (-A * sin(w * t) + B * cos(w * t));
-        }
-    }
-    for (i = 0; i < 4; ++i) {
-        x[i] = x[4 + i] = 0.0;
-        for (j = 0; j < 4; ++j) {
-            x[i] += gQ[i * 4 + j] * m[j];
-            x[4 + i] += gQ[i * 4 + j] * md[j];
-        }
-    }
-}
 
 /* ---- helpers -------------------------------------------------------------------------------- */
 static double work[40000];
@@ -225,7 +79,7 @@ static void test_orders(void)
                               &eom_method_trapezoid, &eom_method_sdirk4, &eom_method_radau5};
     int i, k, mdl;
     for (mdl = 0; mdl < 2; ++mdl) {
-        const eom_model *mod = mdl == 0 ? &tv : &osc;
+        const eom_model *mod = mdl == 0 ? &tv : &eom_problem_oscillator;
         const double T = 2.0;
         for (i = 0; i < 5; ++i) {
             double hs[4], errs[4], slope;
@@ -282,7 +136,7 @@ static void test_dop853_order(void)
          * dense-output stages when no output time falls inside a step. */
         eom_ode o;
         double x[2];
-        int rc = run_ode(&eom_method_dop853, &osc, NULL, 1e-9, 1e-9, 0.0, 10.0, x, &o);
+        int rc = run_ode(&eom_method_dop853, &eom_problem_oscillator, NULL, 1e-9, 1e-9, 0.0, 10.0, x, &o);
         CHECK(rc == EOM_OK, "dop853: %s", o.message);
         CHECK(o.st.stats.rhs_calls == 3u + 12u * o.st.stats.steps + 11u * o.st.stats.rejected,
               "dop853: %lu rhs for %lu steps, %lu rejected", o.st.stats.rhs_calls,
@@ -291,14 +145,14 @@ static void test_dop853_order(void)
     {
         /* Dense output by hand: refused until the extra stages are computed, then accurate;
          * the three stages cost exactly three rhs calls, once. */
-        eom_system sys = {&osc, NULL, NULL};
+        eom_system sys = {&eom_problem_oscillator, NULL, NULL};
         eom_ode_options opt = {1e-10, 1e-10, 0.0, 0.0, 0.0, 0};
         eom_ode o;
         double xm[2];
         unsigned long before;
         int rc = eom_ode_init(&o, &eom_method_dop853, &sys, &opt, work,
                               sizeof work / sizeof work[0]);
-        rc = rc ? rc : eom_ode_reset(&o, 0.0, osc.x0, 10.0);
+        rc = rc ? rc : eom_ode_reset(&o, 0.0, eom_problem_oscillator.x0, 10.0);
         rc = rc ? rc : eom_ode_step(&o);
         CHECK(rc == EOM_OK && o.t > 0.0, "dop853 step: rc %d", rc);
         {
@@ -315,7 +169,7 @@ static void test_dop853_order(void)
         }
     }
     for (mdl = 0; mdl < 2; ++mdl) {
-        const eom_model *mod = mdl == 0 ? &tv : &osc;
+        const eom_model *mod = mdl == 0 ? &tv : &eom_problem_oscillator;
         const double T = mdl == 0 ? 2.0 : 8.0;
         double hs[4], errs[4], slope;
         for (k = 0; k < 4; ++k) {
@@ -354,7 +208,7 @@ static void test_implicit_euler_stable(void)
     const double hs[] = {0.01, 0.5, 1.0, 10.0, 1e3, 1e6};
     int i, j;
     for (i = 0; i < 6; ++i) {
-        eom_system sys = {&osc, NULL, NULL};
+        eom_system sys = {&eom_problem_oscillator, NULL, NULL};
         eom_stepper s;
         double x[2] = {1.0, 0.0}, amp = 1.0;
         eom_stepper_init(&s, &eom_method_implicit_euler, &sys, work, 1000);
@@ -382,14 +236,14 @@ static void test_adaptive_accuracy(void)
             const double tol = k == 0 ? 1e-4 : k == 1 ? 1e-7 : 1e-10;
             eom_ode o;
             double x[2], ex[2] = {cos(10.0), -sin(10.0)}, e, dmax = 0.0;
-            int rc = run_ode(ms[i], &osc, NULL, tol, tol, 0.0, 10.0, x, &o);
+            int rc = run_ode(ms[i], &eom_problem_oscillator, NULL, tol, tol, 0.0, 10.0, x, &o);
             CHECK(rc == EOM_OK, "%s tol %g: %s", ms[i]->name, tol, o.message);
             e = maxabs_diff(2, x, ex);
             CHECK(e < 200.0 * tol, "%s tol %g: error %.3e", ms[i]->name, tol, e);
             CHECK(e < prev, "%s: error %.3e did not decrease with tol %g", ms[i]->name, e, tol);
             prev = e;
             /* Dense output: 37 off-grid times, each within the tolerance scale too. */
-            rc = eom_ode_reset(&o, 0.0, osc.x0, 10.0);
+            rc = eom_ode_reset(&o, 0.0, eom_problem_oscillator.x0, 10.0);
             {
                 int j;
                 for (j = 1; j <= 37 && rc == EOM_OK; ++j) {
@@ -494,9 +348,9 @@ static void test_stiff(void)
     double mu = 1000.0, x[8], ref[8], ex[8];
     int rc;
     /* Van der Pol mu = 1000 on [0, 3000]: radau5 at 1e-6 vs a reference from sdirk4 at 1e-10. */
-    rc = run_ode(&eom_method_sdirk4, &vdp, &mu, 1e-10, 1e-10, 0.0, 3000.0, ref, &o);
+    rc = run_ode(&eom_method_sdirk4, &eom_problem_vdp, &mu, 1e-10, 1e-10, 0.0, 3000.0, ref, &o);
     CHECK(rc == EOM_OK, "vdp reference: %s", o.message);
-    rc = run_ode(&eom_method_radau5, &vdp, &mu, 1e-6, 1e-6, 0.0, 3000.0, x, &o);
+    rc = run_ode(&eom_method_radau5, &eom_problem_vdp, &mu, 1e-6, 1e-6, 0.0, 3000.0, x, &o);
     CHECK(rc == EOM_OK, "vdp radau5: %s", o.message);
     printf("vdp mu=1000 radau5 1e-6: %lu steps %lu rej %lu rhs %lu jac %lu lu, y1 %.10g ref %.10g\n",
            o.st.stats.steps, o.st.stats.rejected, o.st.stats.rhs_calls, o.st.stats.jac_calls,
@@ -506,13 +360,13 @@ static void test_stiff(void)
     {
         double xf[2];
         eom_ode o2;
-        rc = run_ode(&eom_method_radau5, &vdp_nojac, &mu, 1e-6, 1e-6, 0.0, 3000.0, xf, &o2);
+        rc = run_ode(&eom_method_radau5, &eom_problem_vdp_nojac, &mu, 1e-6, 1e-6, 0.0, 3000.0, xf, &o2);
         CHECK(rc == EOM_OK && fabs(xf[0] - ref[0]) < 1e-3 * fabs(ref[0]),
               "vdp radau5 with finite-difference Jacobian: %s y1 %.10g", o2.message, xf[0]);
         CHECK(o2.st.stats.rhs_calls >= o.st.stats.rhs_calls + 2 * o2.st.stats.jac_calls,
               "finite differences cost rhs calls");
     }
-    rc = run_ode(&eom_method_sdirk4, &vdp, &mu, 1e-6, 1e-6, 0.0, 3000.0, x, &o);
+    rc = run_ode(&eom_method_sdirk4, &eom_problem_vdp, &mu, 1e-6, 1e-6, 0.0, 3000.0, x, &o);
     CHECK(rc == EOM_OK && fabs(x[0] - ref[0]) < 1e-3 * fabs(ref[0]),
           "vdp sdirk4 1e-6: %s y1 %.10g", o.message, x[0]);
     printf("vdp mu=1000 sdirk4 1e-6: %lu steps %lu rhs\n", o.st.stats.steps,
@@ -520,13 +374,13 @@ static void test_stiff(void)
 
     /* Robertson to 4e10: radau5 at 1e-6 vs radau5 at 1e-11 and sdirk4 at 1e-10 (which must
      * agree with each other); mass y1 + y2 + y3 = 1 is a linear invariant. */
-    rc = run_ode(&eom_method_sdirk4, &rob, NULL, 1e-10, 1e-14, 0.0, 4e10, ref, &o);
+    rc = run_ode(&eom_method_sdirk4, &eom_problem_robertson, NULL, 1e-10, 1e-14, 0.0, 4e10, ref, &o);
     CHECK(rc == EOM_OK, "robertson reference: %s", o.message);
-    rc = run_ode(&eom_method_radau5, &rob, NULL, 1e-11, 1e-16, 0.0, 4e10, ex, &o);
+    rc = run_ode(&eom_method_radau5, &eom_problem_robertson, NULL, 1e-11, 1e-16, 0.0, 4e10, ex, &o);
     CHECK(rc == EOM_OK && fabs(ex[0] - ref[0]) < 2e-5 * ref[0] && fabs(ex[2] - ref[2]) < 1e-12,
           "robertson: two references differ: %.10g %.10g / %.10g %.10g", ex[0], ref[0], ex[2],
           ref[2]);
-    rc = run_ode(&eom_method_radau5, &rob, NULL, 1e-6, 1e-10, 0.0, 4e10, x, &o);
+    rc = run_ode(&eom_method_radau5, &eom_problem_robertson, NULL, 1e-6, 1e-10, 0.0, 4e10, x, &o);
     printf("robertson radau5 1e-6: %lu steps %lu rhs, y = %.6e %.6e %.6e (ref %.6e %.6e %.6e)\n",
            o.st.stats.steps, o.st.stats.rhs_calls, x[0], x[1], x[2], ref[0], ref[1], ref[2]);
     CHECK(rc == EOM_OK && fabs(x[0] - ref[0]) < 1e-4 * ref[0] + 1e-10 &&
@@ -537,13 +391,13 @@ static void test_stiff(void)
     CHECK(o.st.stats.steps < 500, "robertson: %lu steps", o.st.stats.steps);
 
     /* Damped 4-dof system on [0, 20] against the modal solution. */
-    gyro_setup();
-    gyro_exact(20.0, ex);
+    eom_gyro_setup(&gp);
+    eom_gyro_exact(&gp, 20.0, ex);
     {
         const eom_method *ms[] = {&eom_method_radau5, &eom_method_sdirk4};
         int i;
         for (i = 0; i < 2; ++i) {
-            rc = run_ode(ms[i], &gyro, NULL, 1e-6, 1e-8, 0.0, 20.0, x, &o);
+            rc = run_ode(ms[i], &eom_problem_gyro, &gp, 1e-6, 1e-8, 0.0, 20.0, x, &o);
             CHECK(rc == EOM_OK && maxabs_diff(8, x, ex) < 1e-5, "gyro %s: %s error %.3e",
                   ms[i]->name, o.message, maxabs_diff(8, x, ex));
             CHECK(o.st.stats.steps < (i == 0 ? 600u : 1500u), "gyro %s: %lu steps", ms[i]->name,
@@ -557,7 +411,7 @@ static void test_stiff(void)
                    o.st.stats.lu_count, maxabs_diff(8, x, ex));
         }
         /* Explicit dopri5 is stable-step bound here: many more steps. */
-        rc = run_ode(&eom_method_dopri5, &gyro, NULL, 1e-6, 1e-6, 0.0, 20.0, x, &o);
+        rc = run_ode(&eom_method_dopri5, &eom_problem_gyro, &gp, 1e-6, 1e-6, 0.0, 20.0, x, &o);
         CHECK(rc == EOM_OK && o.st.stats.steps > 5000, "gyro dopri5: %lu steps",
               o.st.stats.steps);
     }
@@ -613,7 +467,7 @@ static const eom_model codem = {.name = "code", .nx = 1, .x0 = one, .state_names
 static void test_errors(void)
 {
     eom_ode o;
-    eom_system sys = {&osc, NULL, NULL};
+    eom_system sys = {&eom_problem_oscillator, NULL, NULL};
     eom_ode_options opt = {0.0, 1e-6, 0.0, 0.0, 0.0, 0};
     double x[2];
     int rc, i;
@@ -629,7 +483,7 @@ static void test_errors(void)
         memset(&opt, 0, sizeof opt);
         opt.rtol = opt.atol = 1e-8, opt.max_steps = 10;
         rc = eom_ode_init(&o, adaptive[i], &sys, &opt, work, sizeof work / sizeof work[0]);
-        rc = rc ? rc : eom_ode_reset(&o, 0.0, osc_x0, 100.0);
+        rc = rc ? rc : eom_ode_reset(&o, 0.0, eom_problem_oscillator.x0, 100.0);
         rc = rc ? rc : eom_ode_advance(&o, 100.0, x);
         CHECK(rc == EOM_ERR_MAX_STEPS && strstr(o.message, "budget") != NULL, "%s: rc %d %s",
               adaptive[i]->name, rc, o.message);
