@@ -26,6 +26,57 @@ eom_model mech_view(const eom_model *base, int ny, const char *const *names, eom
     return v;
 }
 
+enum { VIEW_MAX_NQ = 8, VIEW_MAX_POINTS = 16, VIEW_NAME = 48 };
+static const eom_model *viewed;
+static char mf_name_text[VIEW_MAX_NQ * (VIEW_MAX_NQ + 1)][VIEW_NAME];
+static char pos_name_text[3 * VIEW_MAX_POINTS][VIEW_NAME];
+static const char *mf_names[VIEW_MAX_NQ * (VIEW_MAX_NQ + 1)], *pos_names[3 * VIEW_MAX_POINTS];
+static const char *const energy_names[1] = {"T+U"};
+
+static int view_mf(double t, const double *x, const double *u, const void *p, double *y)
+{
+    return viewed->mass_forcing(t, x, u, p, y, y + viewed->nq * viewed->nq);
+}
+
+static int view_energy(double t, const double *x, const double *u, const void *p, double *y)
+{
+    double T, U;
+    int rc = viewed->energy(t, x, u, p, &T, &U);
+    y[0] = T + U;
+    return rc;
+}
+
+static int view_positions(double t, const double *x, const double *u, const void *p, double *y)
+{
+    return viewed->positions(t, x, u, p, y);
+}
+
+mech_views mech_model_views(const eom_model *m)
+{
+    mech_views v;
+    const int nq = m->nq;
+    int i, j, k = 0;
+    viewed = m;
+    MECH_CHECK(nq <= VIEW_MAX_NQ && m->npoints <= VIEW_MAX_POINTS, "%s: too large for the views",
+               m->name);
+    for (i = 0; i < nq && nq <= VIEW_MAX_NQ; ++i)
+        for (j = 0; j < nq; ++j, ++k)
+            snprintf(mf_name_text[k], VIEW_NAME, "M[%s,%s]", m->state_names[i], m->state_names[j]);
+    for (i = 0; i < nq && nq <= VIEW_MAX_NQ; ++i, ++k)
+        snprintf(mf_name_text[k], VIEW_NAME, "f[%s]", m->state_names[i]);
+    for (i = 0; i < k; ++i)
+        mf_names[i] = mf_name_text[i];
+    for (i = 0; i < m->npoints && m->npoints <= VIEW_MAX_POINTS; ++i)
+        for (j = 0; j < 3; ++j) {
+            snprintf(pos_name_text[3 * i + j], VIEW_NAME, "%s.%c", m->point_names[i], "xyz"[j]);
+            pos_names[3 * i + j] = pos_name_text[3 * i + j];
+        }
+    v.mass_forcing = mech_view(m, nq * (nq + 1), mf_names, view_mf);
+    v.energy = mech_view(m, 1, energy_names, view_energy);
+    v.positions = mech_view(m, 3 * m->npoints, pos_names, view_positions);
+    return v;
+}
+
 static size_t entries_of(const eom_model *m, eom_fn_kind kind)
 {
     switch (kind) {

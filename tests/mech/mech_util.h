@@ -31,6 +31,15 @@ int mech_exit(const char *program);
  * compares "y[name]" of fn against a reference of the same shape at base's random points. */
 eom_model mech_view(const eom_model *base, int ny, const char *const *names, eom_out_fn fn);
 
+/* Views of a mechanical model's own mass_forcing, energy and positions for the harness: M (row-
+ * major) and f as one output vector named "M[qi,qj]" and "f[qi]", T + U as "T+U", and the
+ * positions as "<point>.x" etc. One model at a time (the adapters have no context pointer): a new
+ * call replaces the previous views' model. nq <= 8, npoints <= 16. */
+typedef struct mech_views {
+    eom_model mass_forcing, energy, positions;
+} mech_views;
+mech_views mech_model_views(const eom_model *m);
+
 /* Runs a diff test (kind and functions as for eom_difftest_compare, or eom_difftest_fd with
  * reference as the rhs and tested as the Jacobian when fd is nonzero; NULL tested is the model's
  * own function), checks that it ran over every point and component and passed, and prints

@@ -34,29 +34,11 @@ static int ref_rhs(double t, const double *x, const double *u, const void *p, do
     return dpend_ref_rhs(t, x, u, &q, xdot);
 }
 
-static const char *const mf_names[6] = {"M[q1,q1]", "M[q1,q2]", "M[q2,q1]", "M[q2,q2]", "f[q1]",
-                                        "f[q2]"};
-
-static int gen_mf(double t, const double *x, const double *u, const void *p, double *y)
-{
-    return double_pendulum_mass_forcing(t, x, u, p, y, y + 4);
-}
-
 static int ref_mf(double t, const double *x, const double *u, const void *p, double *y)
 {
     dpend_ref_params q = ref_params(p);
     (void)t;
     return dpend_ref_mass_forcing(x, u, &q, y, y + 4);
-}
-
-static const char *const energy_names[1] = {"T+U"};
-
-static int gen_energy(double t, const double *x, const double *u, const void *p, double *y)
-{
-    double T, U;
-    int rc = double_pendulum_energy(t, x, u, p, &T, &U);
-    y[0] = T + U;
-    return rc;
 }
 
 static int ref_energy(double t, const double *x, const double *u, const void *p, double *y)
@@ -66,14 +48,6 @@ static int ref_energy(double t, const double *x, const double *u, const void *p,
     (void)u;
     y[0] = dpend_ref_energy(x, &q);
     return 0;
-}
-
-static const char *const pos_names[6] = {"bob1.x", "bob1.y", "bob1.z",
-                                         "bob2.x", "bob2.y", "bob2.z"};
-
-static int gen_pos(double t, const double *x, const double *u, const void *p, double *y)
-{
-    return double_pendulum_positions(t, x, u, p, y);
 }
 
 /* The plane positions, with z = 0. */
@@ -163,9 +137,8 @@ static void check_planar(const eom_difftest_options *o)
 
 int main(void)
 {
-    eom_model mf = mech_view(&double_pendulum_model, 6, mf_names, gen_mf);
-    eom_model en = mech_view(&double_pendulum_model, 1, energy_names, gen_energy);
-    eom_model po = mech_view(&double_pendulum_model, 6, pos_names, gen_pos);
+    mech_views views = mech_model_views(&double_pendulum_model);
+    eom_model mf = views.mass_forcing, en = views.energy, po = views.positions;
     eom_difftest_options o;
     double worst[6] = {0, 0, 0, 0, 0, 0};
     int k;

@@ -37,33 +37,11 @@ static int ref_rhs(double t, const double *x, const double *u, const void *p, do
     return heli_ref_rhs(t, x, u, &q, xdot);
 }
 
-/* M (9, row-major) and f (3) as one output vector. */
-static const char *const mf_names[12] = {
-    "M[lambda,lambda]", "M[lambda,epsilon]", "M[lambda,p]",
-    "M[epsilon,lambda]", "M[epsilon,epsilon]", "M[epsilon,p]",
-    "M[p,lambda]", "M[p,epsilon]", "M[p,p]",
-    "f[lambda]", "f[epsilon]", "f[p]"};
-
-static int gen_mf(double t, const double *x, const double *u, const void *p, double *y)
-{
-    return helicopter_mass_forcing(t, x, u, p, y, y + 9);
-}
-
 static int ref_mf(double t, const double *x, const double *u, const void *p, double *y)
 {
     heli_ref_params q = ref_params(p);
     (void)t;
     return heli_ref_mass_forcing(x, u, &q, y, y + 9);
-}
-
-static const char *const energy_names[1] = {"T+U"};
-
-static int gen_energy(double t, const double *x, const double *u, const void *p, double *y)
-{
-    double T, U;
-    int rc = helicopter_energy(t, x, u, p, &T, &U);
-    y[0] = T + U;
-    return rc;
 }
 
 static int ref_energy(double t, const double *x, const double *u, const void *p, double *y)
@@ -73,16 +51,6 @@ static int ref_energy(double t, const double *x, const double *u, const void *p,
     (void)u;
     y[0] = heli_ref_energy(x, &q);
     return 0;
-}
-
-static const char *const pos_names[9] = {
-    "front_rotor.x", "front_rotor.y", "front_rotor.z",
-    "back_rotor.x", "back_rotor.y", "back_rotor.z",
-    "counterweight.x", "counterweight.y", "counterweight.z"};
-
-static int gen_pos(double t, const double *x, const double *u, const void *p, double *y)
-{
-    return helicopter_positions(t, x, u, p, y);
 }
 
 static int ref_pos(double t, const double *x, const double *u, const void *p, double *y)
@@ -149,9 +117,8 @@ static void options_for(eom_difftest_options *o, const region *g, int fd, unsign
 
 int main(void)
 {
-    eom_model mf = mech_view(&helicopter_model, 12, mf_names, gen_mf);
-    eom_model en = mech_view(&helicopter_model, 1, energy_names, gen_energy);
-    eom_model po = mech_view(&helicopter_model, 9, pos_names, gen_pos);
+    mech_views views = mech_model_views(&helicopter_model);
+    eom_model mf = views.mass_forcing, en = views.energy, po = views.positions;
     eom_difftest_options o;
     double worst[6] = {0, 0, 0, 0, 0, 0};
     int k;
