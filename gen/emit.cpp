@@ -237,6 +237,8 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl)
 // That recomputes some kinematics per column but keeps compile time linear in the model size.
 const long kMaxOperationsPerFunction = 12000;
 
+namespace {
+
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixSystem &s, const Spellings &spellings,
                         Spelling spelling, const Templates &tpl, std::set<std::string> &helpers)
 {
@@ -262,6 +264,8 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const MassMatrixS
     main_body.code.push_back(calls);
     return main_body;
 }
+
+}  // namespace
 
 EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, const Templates &tpl)
 {
@@ -303,7 +307,7 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
             Body whole = print_sections(e.dag, {first, state_bracket(e.dag, e.convert(s.residual), q, qd, "G")}, jac_helpers);
-            if (n <= 4) {
+            if (n <= kSmallModelCoordinates) {
                 std::set<std::string> product_helpers;
                 Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
                                               product_helpers);

@@ -9,9 +9,7 @@ namespace eomgen {
 
 namespace {
 
-// Models up to this many coordinates also try the expanded spelling, with at most this many
-// monomials per entry.
-const size_t kExpandedFormMaxCoordinates = 4;
+// The expanded spelling gives up above this many monomials per entry.
 const size_t kExpandedFormMaxTerms = 400;
 
 }  // namespace
@@ -63,7 +61,7 @@ Spelling Spellings::cheapest(Body &body, std::set<std::string> &helpers) const
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
     // operations); longer ones: nested or Newton-Euler
     std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)}};
-    if (s_.n > kExpandedFormMaxCoordinates) {
+    if (s_.n > kSmallModelCoordinates) {
         candidates.push_back({Spelling::newton_euler, on(e, Spelling::newton_euler)});
     } else {
         auto M = expanded_spelling(e.dag, candidates[0].second.M, kExpandedFormMaxTerms);

@@ -21,6 +21,10 @@ namespace eomgen {
 
 enum class Spelling { nested, expanded, newton_euler };
 
+// Models of up to this many coordinates count as small: they try the expanded spelling (and jac_x
+// also tries f - M a spelled with M and f); longer ones the Newton-Euler spelling.
+constexpr size_t kSmallModelCoordinates = 4;
+
 // M (n x n row-major; only the lower triangle is filled) and f on one DAG.
 struct SpelledSystem {
     std::vector<Scaled> M, f;
