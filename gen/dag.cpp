@@ -297,6 +297,36 @@ Scaled Dag::derivative(const Scaled &s, int v)
     return {d.c * s.c, d.node};
 }
 
+long Dag::operation_count(const std::vector<Scaled> &roots) const
+{
+    std::vector<char> seen(nodes_.size(), 0);
+    std::vector<int> stack;
+    long ops = 0;
+    for (const Scaled &r : roots) {
+        if (r.node != kOne && r.c != 1 && r.c != -1) ++ops;
+        stack.push_back(r.node);
+    }
+    while (!stack.empty()) {
+        const int id = stack.back();
+        stack.pop_back();
+        if (seen[static_cast<size_t>(id)]) continue;
+        seen[static_cast<size_t>(id)] = 1;
+        const Node &n = at(id);
+        if (n.op == NodeOp::Add) {
+            ops += static_cast<long>(n.kids.size()) - 1 + (n.num != 0 ? 1 : 0);
+            for (double c : n.coefs) ops += (c != 1 && c != -1) ? 1 : 0;
+        } else if (n.op == NodeOp::Mul) {
+            long factors = 0;
+            for (int e : n.exps) factors += e > 0 ? e : -e;
+            ops += factors - 1 + ((n.num != 1 && n.num != -1) ? 1 : 0);
+        } else if (n.op == NodeOp::Call) {
+            ++ops;
+        }
+        for (int kid : n.kids) stack.push_back(kid);
+    }
+    return ops;
+}
+
 Scaled Dag::with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo)
 {
     if (s.c == 0 || s.node == kOne) return s;

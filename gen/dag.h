@@ -60,6 +60,11 @@ public:
     // family of expressions that share nodes).
     Scaled with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo);
 
+    // Arithmetic operations to evaluate all of roots with every node computed once (what CSE
+    // prints, up to how the printer spells signs and powers): a cheap estimate for choosing
+    // between equivalent spellings before printing any.
+    long operation_count(const std::vector<Scaled> &roots) const;
+
     const Node &at(int id) const { return nodes_[static_cast<size_t>(id)]; }
     size_t size() const { return nodes_.size(); }
 

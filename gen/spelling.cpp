@@ -68,16 +68,20 @@ Spelling Spellings::cheapest(Body &body, std::set<std::string> &helpers) const
         auto f = M ? expanded_spelling(e.dag, candidates[0].second.f, kExpandedFormMaxTerms) : std::nullopt;
         if (M && f) candidates.push_back({Spelling::expanded, SpelledSystem{*M, *f}});
     }
-    Spelling best = Spelling::nested;
-    std::set<std::string> best_helpers;
-    bool have = false;
-    for (const auto &c : candidates) {
-        std::set<std::string> h;
-        Body b = print_sections(e.dag, {mass_forcing_assignments(c.second, s_.n)}, h);
-        if (!have || b.ops < body.ops) body = b, best = c.first, best_helpers = h, have = true;
+    // chosen by the DAG's operation count, then only the winner is printed
+    size_t best = 0;
+    long best_ops = 0;
+    for (size_t c = 0; c < candidates.size(); ++c) {
+        std::vector<Scaled> roots = candidates[c].second.f;
+        for (size_t i = 0; i < s_.n; ++i)
+            for (size_t j = 0; j <= i; ++j) roots.push_back(candidates[c].second.M[i * s_.n + j]);
+        long ops = e.dag.operation_count(roots);
+        if (c == 0 || ops < best_ops) best = c, best_ops = ops;
     }
+    std::set<std::string> best_helpers;
+    body = print_sections(e.dag, {mass_forcing_assignments(candidates[best].second, s_.n)}, best_helpers);
     helpers.insert(best_helpers.begin(), best_helpers.end());
-    return best;
+    return candidates[best].first;
 }
 
 }  // namespace eomgen

@@ -50,9 +50,8 @@ static void kapitza_mass_forcing_lower(double t, const double *x, const double *
                                          double *M, double *f)
 {
     (void)t; (void)x; (void)u; (void)p;
-    const double t0 = sin(x[0]);
     M[0] = p->m*p->l*p->l;
-    f[0] = p->m*p->l*(p->A*cos(t*p->w)*t0*p->w*p->w - p->g*t0);
+    f[0] = -(p->m*(p->g - p->A*cos(t*p->w)*p->w*p->w)*p->l*sin(x[0]));
 }
 
 /* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
@@ -78,16 +77,14 @@ int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_para
     double column[KAPITZA_NQ];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
-    const double t0 = cos(t*p->w);
-    const double t1 = sin(x[0]);
+    const double t0 = p->g - p->A*cos(t*p->w)*p->w*p->w;
     M[0] = p->m*p->l*p->l;
-    f[0] = p->m*p->l*(p->A*t0*t1*p->w*p->w - p->g*t1);
+    f[0] = -(p->m*t0*p->l*sin(x[0]));
     status = kapitza_factor(M);
     if (status != EOM_OK) return status;
     for (i = 0; i < KAPITZA_NQ; ++i) a[i] = f[i];
     kapitza_solve(M, a);
-    const double t2 = cos(x[0]);
-    G[0] = p->m*p->l*(p->A*t2*t0*p->w*p->w - p->g*t2);
+    G[0] = -(p->m*t0*p->l*cos(x[0]));
     G[1] = 0.0;
     for (j = 0; j < KAPITZA_NX; ++j) {
         for (i = 0; i < KAPITZA_NQ; ++i) column[i] = G[i * KAPITZA_NX + j];

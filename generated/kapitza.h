@@ -34,7 +34,7 @@ void kapitza_default_params(kapitza_params *p);
 
 /* xdot = f(t, x, u, p); 13 operations plus an LDL^T factorization of M (n = 1) and one solve. */
 int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 22 operations plus an LDL^T factorization of M (n = 1) and 3 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 18 operations plus an LDL^T factorization of M (n = 1) and 3 solves. */
 int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations. */
 int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_params *p, double *B);
