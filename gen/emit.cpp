@@ -294,13 +294,13 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
         // <model>_mass_forcing_lower, shared by rhs, jac_u and mass_forcing, in the spelling of
         // fewest operations; jac_x computes M and f in the same spelling
         const Spellings spellings(m, s);
+        EmissionDag e(m, &m);  // rhs, jac_x and jac_u print on one DAG: M and f are spelled once
+        SpelledSystem sp;
         Body mass_forcing;
-        const Spelling spelling = spellings.cheapest(mass_forcing, helpers);
+        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers);
         set_body(v, out, "RHS_BODY", "rhs", mass_forcing);
         // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
         {
-            EmissionDag e(m, &m);
-            SpelledSystem sp = spellings.on(e, spelling);
             std::vector<Assignment> first = mass_forcing_assignments(sp, n);
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
             // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
@@ -322,8 +322,7 @@ EmittedModel emit_mechanical(const MechModel &m, const MassMatrixSystem &s, cons
             }
         }
         {  // M and f come from <model>_mass_forcing_lower; only G = df/du is printed here
-            EmissionDag e(m, &m);
-            Body G = print_sections(e.dag, {dag_jacobian(e.dag, spellings.on(e, spelling).f, e.u, "G")}, helpers);
+            Body G = print_sections(e.dag, {dag_jacobian(e.dag, sp.f, e.u, "G")}, helpers);
             G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
             set_body(v, out, "JAC_U_BODY", "jac_u", G);
         }

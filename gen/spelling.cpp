@@ -53,11 +53,9 @@ std::vector<Assignment> mass_forcing_assignments(const SpelledSystem &sp, size_t
     return out;
 }
 
-Spelling Spellings::cheapest(Body &body, std::set<std::string> &helpers) const
+Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers) const
 {
-    // all candidates on one DAG: converted once, printed one by one (CSE sees only what each
-    // candidate's assignments reach)
-    EmissionDag e(m_, &m_);
+    // all candidates on one DAG, converted once; CSE sees only what the printed assignments reach
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
     // operations); longer ones: nested or Newton-Euler
     std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)}};
@@ -79,7 +77,8 @@ Spelling Spellings::cheapest(Body &body, std::set<std::string> &helpers) const
         if (c == 0 || ops < best_ops) best = c, best_ops = ops;
     }
     std::set<std::string> best_helpers;
-    body = print_sections(e.dag, {mass_forcing_assignments(candidates[best].second, s_.n)}, best_helpers);
+    winner = candidates[best].second;
+    body = print_sections(e.dag, {mass_forcing_assignments(winner, s_.n)}, best_helpers);
     helpers.insert(best_helpers.begin(), best_helpers.end());
     return candidates[best].first;
 }

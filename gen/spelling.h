@@ -34,8 +34,9 @@ class Spellings {
 public:
     Spellings(const MechModel &m, const MassMatrixSystem &s);
     SpelledSystem on(EmissionDag &e, Spelling which) const;
-    // The spelling of fewest operations and its printed <model>_mass_forcing_lower body.
-    Spelling cheapest(Body &body, std::set<std::string> &helpers) const;
+    // The spelling of fewest operations on e (winner: its M and f there) and its printed
+    // <model>_mass_forcing_lower body. The other functions can then print on the same DAG.
+    Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers) const;
 
 private:
     const MechModel &m_;
