@@ -53,6 +53,23 @@ bool same(const Node &a, const Node &b)
            a.exps == b.exps;
 }
 
+// Sums the values of equal nodes (in the order given, so rounding is that of a running sum)
+// and drops zeros; the result is sorted by node id.
+template <class V>
+void merge_equal(std::vector<std::pair<int, V>> &items)
+{
+    std::stable_sort(items.begin(), items.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    size_t out = 0;
+    for (size_t i = 0; i < items.size(); ++i) {
+        if (out > 0 && items[out - 1].first == items[i].first)
+            items[out - 1].second += items[i].second;
+        else
+            items[out++] = items[i];
+    }
+    items.resize(out);
+    items.erase(std::remove_if(items.begin(), items.end(), [](const auto &x) { return x.second == 0; }), items.end());
+}
+
 }  // namespace
 
 Dag::Dag()
@@ -135,16 +152,15 @@ int Dag::node_of(Scaled s)
 Scaled Dag::make_add(std::vector<Scaled> terms)
 {
     double constant = 0;
-    std::map<int, double> merged;
+    std::vector<std::pair<int, double>> items;
+    items.reserve(terms.size());
     for (const Scaled &t : terms) {
         if (t.node == kOne)
             constant += t.c;
         else
-            merged[t.node] += t.c;
+            items.push_back({t.node, t.c});
     }
-    std::vector<std::pair<int, double>> items;
-    for (const auto &kv : merged)
-        if (kv.second != 0) items.push_back(kv);
+    merge_equal(items);
     if (items.empty()) return {constant, kOne};
     if (items.size() == 1 && constant == 0) return {items[0].second, items[0].first};
     std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
@@ -170,19 +186,18 @@ Scaled Dag::make_add(std::vector<Scaled> terms)
 
 Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
 {
-    std::map<int, int> merged;
+    std::vector<std::pair<int, int>> items;
+    items.reserve(factors.size());
     for (const auto &f : factors) {
         const Node &n = at(f.first);
         if (f.first == kOne) continue;
         if (n.op == NodeOp::Mul && n.num == 1) {  // flatten (a*b^-1)^k into a^k*b^-k
-            for (size_t i = 0; i < n.kids.size(); ++i) merged[n.kids[i]] += n.exps[i] * f.second;
+            for (size_t i = 0; i < n.kids.size(); ++i) items.push_back({n.kids[i], n.exps[i] * f.second});
         } else {
-            merged[f.first] += f.second;
+            items.push_back(f);
         }
     }
-    std::vector<std::pair<int, int>> items;
-    for (const auto &kv : merged)
-        if (kv.second != 0) items.push_back(kv);
+    merge_equal(items);
     if (c == 0 || items.empty()) return {c, kOne};
     if (items.size() == 1 && items[0].second == 1) return {c, items[0].first};
     std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
