@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <unordered_map>
 
 namespace eomgen {
@@ -10,7 +9,26 @@ namespace eomgen {
 namespace {
 
 using Monomial = std::vector<std::pair<int, int>>;  // (atom node, exponent != 0), sorted by node
-using Poly = std::map<Monomial, double>;
+// Sorted by monomial, each monomial once, no zero coefficients (see normalize).
+using Poly = std::vector<std::pair<Monomial, double>>;
+
+// Sorts, adds the coefficients of equal monomials in the order given (a running sum, as a map
+// would) and drops zeros.
+void normalize(Poly &p)
+{
+    std::stable_sort(p.begin(), p.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    size_t out = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        if (out > 0 && p[out - 1].first == p[i].first)
+            p[out - 1].second += p[i].second;
+        else if (out != i)
+            p[out++] = std::move(p[i]);
+        else
+            ++out;
+    }
+    p.resize(out);
+    p.erase(std::remove_if(p.begin(), p.end(), [](const auto &t) { return t.second == 0; }), p.end());
+}
 
 struct TooLarge {};
 
@@ -30,7 +48,7 @@ public:
     {
         Poly p = s.node == Dag::kOne ? Poly{{Monomial{}, 1.0}} : expand(s.node);
         for (auto &t : p) t.second *= s.c;
-        prune(p);
+        normalize(p);
         return p;
     }
 
@@ -43,7 +61,7 @@ public:
             for (const auto &t : p) {
                 auto s = std::find_if(t.first.begin(), t.first.end(), [&](const auto &a) { return a.second >= 2 && is_sin(a.first); });
                 if (s == t.first.end()) {
-                    out[t.first] += t.second;
+                    out.push_back(t);
                     continue;
                 }
                 changed = true;
@@ -52,10 +70,11 @@ public:
                 const int cos_node = cos_of(e.first);
                 e.second -= 2;
                 if (e.second == 0) rest.erase(rest.begin() + (s - t.first.begin()));
-                out[rest] += t.second;
-                out[multiply(rest, {{cos_node, 2}})] -= t.second;
+                Monomial with_cos = multiply(rest, {{cos_node, 2}});
+                out.push_back({std::move(rest), t.second});
+                out.push_back({std::move(with_cos), -t.second});
             }
-            prune(out);
+            normalize(out);
             p = std::move(out);
             check(p);
         }
@@ -117,10 +136,10 @@ private:
         case NodeOp::Call: return Poly{{Monomial{{id, 1}}, 1.0}};
         case NodeOp::Add: {
             Poly sum;
-            if (n.num != 0) sum[Monomial{}] += n.num;
+            if (n.num != 0) sum.push_back({Monomial{}, n.num});
             for (size_t i = 0; i < n.kids.size(); ++i)
-                for (const auto &t : expand(n.kids[i])) sum[t.first] += n.coefs[i] * t.second;
-            prune(sum);
+                for (const auto &t : expand(n.kids[i])) sum.push_back({t.first, n.coefs[i] * t.second});
+            normalize(sum);
             check(sum);
             return sum;
         }
@@ -146,8 +165,8 @@ private:
         if (a.size() * b.size() > max_terms_ * max_terms_) throw TooLarge{};
         Poly out;
         for (const auto &x : a)
-            for (const auto &y : b) out[multiply(x.first, y.first)] += x.second * y.second;
-        prune(out);
+            for (const auto &y : b) out.push_back({multiply(x.first, y.first), x.second * y.second});
+        normalize(out);
         check(out);
         return out;
     }
@@ -170,10 +189,6 @@ private:
         return out;
     }
 
-    static void prune(Poly &p)
-    {
-        for (auto it = p.begin(); it != p.end();) it = it->second == 0 ? p.erase(it) : std::next(it);
-    }
     void check(const Poly &p) const
     {
         if (p.size() > max_terms_) throw TooLarge{};
