@@ -21,7 +21,7 @@
 #include "eom_difftest.h"
 #include "eom_stepper.h"
 #include "helicopter.h"
-#include "helicopter_ref.h"
+#include "heli_ref_binding.h"
 #include "mech_util.h"
 #include "top.h"
 
@@ -69,19 +69,6 @@ static int honours_contract(int rc, const double *out, int n)
     }
 }
 
-static heli_ref_params ref_params(const helicopter_params *g)
-{
-    heli_ref_params q;
-    q.La = g->La;
-    q.Lh = g->Lh;
-    q.Lw = g->Lw;
-    q.m_f = g->m_f;
-    q.m_b = g->m_b;
-    q.m_c = g->m_c;
-    q.g = g->g;
-    return q;
-}
-
 /* rhs, jac_x, jac_u at one point; returns the three codes, checks each honours its contract. */
 static void eval3(const double *x, const double *u, const helicopter_params *p, int rc[3],
                   double out[3][NOUT], const char *what)
@@ -124,7 +111,7 @@ static void check_gimbal_lock(void)
             int rc[3], rr, i;
             char what[64];
             eom_difftest_point(&helicopter_model, &o, k, &t, x, u, &p);
-            q = ref_params(&p);
+            q = heli_ref_params_of(&p);
             x[1] = s * half_pi;
             snprintf(what, sizeof what, "point %d at epsilon = %+g", k, x[1]);
             eval3(x, u, &p, rc, out, what);

@@ -13,22 +13,12 @@
 
 #include "eom_difftest.h"
 #include "helicopter.h"
-#include "helicopter_ref.h"
+#include "heli_ref_binding.h"
 #include "mech_util.h"
 
-/* The generated parameter block mapped field by field (by name, not by layout). */
 static heli_ref_params ref_params(const void *p)
 {
-    const helicopter_params *g = p;
-    heli_ref_params q;
-    q.La = g->La;
-    q.Lh = g->Lh;
-    q.Lw = g->Lw;
-    q.m_f = g->m_f;
-    q.m_b = g->m_b;
-    q.m_c = g->m_c;
-    q.g = g->g;
-    return q;
+    return heli_ref_params_of((const helicopter_params *)p);
 }
 
 static int ref_rhs(double t, const double *x, const double *u, const void *p, double *xdot)
