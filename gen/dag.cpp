@@ -168,8 +168,8 @@ Scaled Dag::make_add(std::vector<Scaled> terms)
     // (2a - 2b and a - b are then one node), else only its sign (-a + b is -(a - b)).
     double scale = items[0].second;
     auto multiple = [&](double c) {
-        double r = c / scale;
-        return r == std::floor(r) && r * scale == c;
+        double r = c / scale;  // small integers only: huge ratios would make odd, overflowing literals
+        return r == std::floor(r) && std::fabs(r) <= 2147483648.0 && r * scale == c;
     };
     bool integral = multiple(constant);
     for (const auto &it : items) integral = integral && multiple(it.second);

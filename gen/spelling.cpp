@@ -26,7 +26,7 @@ SpelledSystem Spellings::on(EmissionDag &e, Spelling which) const
         for (size_t i = 0; i < n; ++i)
             for (size_t j = 0; j <= i; ++j) {
                 Scaled d = e.dag.derivative(R[i], e.a[j]);
-                sp.M[i * n + j] = {-d.c, d.node};
+                sp.M[i * n + j] = sp.M[j * n + i] = {-d.c, d.node};  // full, like the other spellings
             }
         std::unordered_map<int, Scaled> memo;
         for (const Scaled &r : R) sp.f.push_back(e.dag.with_zero(r, e.a, memo));

@@ -7,7 +7,8 @@
 //                 O(n) terms for f on an n-link chain where the nested f has O(n^2)
 //
 // Every emitted function that computes M and f (rhs, mass_forcing, jac_x, jac_u) uses the spelling
-// whose M (lower triangle) and f print with the fewest operations.
+// whose M (lower triangle) and f need the fewest operations, as estimated on the DAG
+// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties).
 #ifndef EOMGEN_SPELLING_H
 #define EOMGEN_SPELLING_H
 
@@ -25,7 +26,7 @@ enum class Spelling { nested, expanded, newton_euler };
 // also tries f - M a spelled with M and f); longer ones the Newton-Euler spelling.
 constexpr size_t kSmallModelCoordinates = 4;
 
-// M (n x n row-major; only the lower triangle is filled) and f on one DAG.
+// M (n x n row-major, both triangles) and f on one DAG.
 struct SpelledSystem {
     std::vector<Scaled> M, f;
 };
@@ -34,14 +35,13 @@ class Spellings {
 public:
     Spellings(const MechModel &m, const MassMatrixSystem &s);
     SpelledSystem on(EmissionDag &e, Spelling which) const;
-    // The spelling of fewest operations on e (winner: its M and f there) and its printed
+    // The spelling of fewest estimated operations on e (winner: its M and f there) and its printed
     // <model>_mass_forcing_lower body. The other functions can then print on the same DAG.
     Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers) const;
 
 private:
     const MechModel &m_;
     const MassMatrixSystem &s_;
-    bool expandable_ = false;  // small enough, and the expansion stays under its term limit
 };
 
 // The assignments M[i*n+j] (j <= i) and f[i] of a spelled system.

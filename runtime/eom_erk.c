@@ -71,9 +71,10 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
 
 size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx)
 {
-    if (tab == NULL || tab->bhat == NULL || tab->stages < 1 || nx < 1)
+    if (tab == NULL || tab->bhat == NULL || tab->stages < 1 || tab->stages > EOM_ERK_MAX_STAGES ||
+        nx < 1)
         return 0;
-    return (size_t)(tab->stages + 2) * (size_t)nx;
+    return (size_t)(tab->stages + 1) * (size_t)nx;
 }
 
 /* First same as last: the last stage is evaluated at the new state. */
@@ -103,7 +104,7 @@ static double min2(double a, double b)
 /* out = x + h sum_{j < i} a_j k_j (i >= 1). On small models this sum, not the model, is most of a
  * step, and what costs is latency: stage i cannot start before k_{i-1} is known. So the older
  * slopes are summed first, in two independent chains, and the newest slope is added last, alone
- * on the critical path. The methods below call this with a constant i, so the loops unroll. */
+ * on the critical path. DOP853 calls it with a constant i, so there the loops unroll. */
 static void stage_argument(int nx, int i, const double *a, double h, const double *x,
                            const double *k, double *out)
 {
@@ -126,17 +127,16 @@ static void stage_argument(int nx, int i, const double *a, double h, const doubl
 int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
                     double *err_norm, double *h_factor)
 {
-    enum { MAX_STAGES = 16 };
     const eom_rk_tableau *tab = s->method->tableau;
     const eom_model *m = s->sys.model;
     const int nx = m->nx, st = tab->stages, fsal = erk_fsal(tab);
     const double safe = 0.9;
     const double expo = 1.0 / (double)(tab->order_hat + 1) - 0.75 * EOM_ERK_PI_BETA;
     double *k = s->work, *xs = s->work + (size_t)st * (size_t)nx;
-    double e[MAX_STAGES], acc, err = 0.0, fac11, fac;
+    double e[EOM_ERK_MAX_STAGES], acc, err = 0.0, fac11, fac;
     int i, n, rc;
 
-    if (st > MAX_STAGES)
+    if (st > EOM_ERK_MAX_STAGES)
         return EOM_ERR_BAD_ARGUMENT;
     for (i = 0; i < st; ++i)
         e[i] = h * (tab->b[i] - tab->bhat[i]);

@@ -26,10 +26,12 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
 #endif
 
 /* Adaptive explicit pairs (tableau with bhat) through the adaptive driver (eom_ode.h):
- * workspace (stages + 2) nx; first-same-as-last reuse when the last node is 1 and the last row
+ * workspace (stages + 1) nx; first-same-as-last reuse when the last node is 1 and the last row
  * of a equals b; PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, ratio in
  * [0.2, 10]). eom_erk_dopri5_dense is DOPRI5's fourth-order continuous extension. */
 size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx);
+/* Adaptive pairs with more stages than this are rejected by eom_erk_adaptive_work_size. */
+#define EOM_ERK_MAX_STAGES 16
 /* The memory exponent beta of the PI controller (err_acc^beta in the step-size ratio). */
 #define EOM_ERK_PI_BETA 0.04
 int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,

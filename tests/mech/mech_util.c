@@ -57,16 +57,21 @@ mech_views mech_model_views(const eom_model *m)
     const int nq = m->nq;
     int i, j, k = 0;
     viewed = m;
-    MECH_CHECK(nq <= VIEW_MAX_NQ && m->npoints <= VIEW_MAX_POINTS, "%s: too large for the views",
-               m->name);
-    for (i = 0; i < nq && nq <= VIEW_MAX_NQ; ++i)
+    if (nq > VIEW_MAX_NQ || m->npoints > VIEW_MAX_POINTS) {
+        MECH_CHECK(0, "%s: too large for the views", m->name);
+        v.mass_forcing = mech_view(m, 0, mf_names, view_mf);
+        v.energy = mech_view(m, 0, energy_names, view_energy);
+        v.positions = mech_view(m, 0, pos_names, view_positions);
+        return v;
+    }
+    for (i = 0; i < nq; ++i)
         for (j = 0; j < nq; ++j, ++k)
             snprintf(mf_name_text[k], VIEW_NAME, "M[%s,%s]", m->state_names[i], m->state_names[j]);
-    for (i = 0; i < nq && nq <= VIEW_MAX_NQ; ++i, ++k)
+    for (i = 0; i < nq; ++i, ++k)
         snprintf(mf_name_text[k], VIEW_NAME, "f[%s]", m->state_names[i]);
     for (i = 0; i < k; ++i)
         mf_names[i] = mf_name_text[i];
-    for (i = 0; i < m->npoints && m->npoints <= VIEW_MAX_POINTS; ++i)
+    for (i = 0; i < m->npoints; ++i)
         for (j = 0; j < 3; ++j) {
             snprintf(pos_name_text[3 * i + j], VIEW_NAME, "%s.%c", m->point_names[i], "xyz"[j]);
             pos_names[3 * i + j] = pos_name_text[3 * i + j];
