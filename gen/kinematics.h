@@ -63,6 +63,14 @@ private:
     std::map<std::vector<int>, LinkState> cache_;
 };
 
+// The derivatives and chain kinematics of one model, built once and shared by the derivations
+// (lagrange.cpp, then newton_euler.cpp) so that neither recomputes what the other has.
+struct ModelKinematics {
+    explicit ModelKinematics(const MechModel &m) : d(m), kin(m, d) {}
+    Derivatives d;
+    ChainKinematics kin;  // refers to d: declared after it
+};
+
 // A vector given in the axes of `from` expressed in the axes of `to`: up `from`'s own factors to
 // the common prefix of the two chains, then down `to`'s.
 GiNaC::matrix in_axes_of(const Chain &to, const FrameVector &given);

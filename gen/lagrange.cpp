@@ -66,11 +66,11 @@ matrix body_angular_velocity(const MechModel &m, const matrix &R)
     return vee_of_RtdR(R, d.rate(R));
 }
 
-MassMatrixSystem derive_lagrange(const MechModel &m)
+MassMatrixSystem derive_lagrange(const MechModel &m, ModelKinematics &k)
 {
     const size_t n = m.coords.size();
-    Derivatives d(m);
-    ChainKinematics kin(m, d);
+    Derivatives &d = k.d;
+    ChainKinematics &kin = k.kin;
 
     MassMatrixSystem s;
     s.model = &m;

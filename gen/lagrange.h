@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "kinematics.h"
 #include "mech_model.h"
 
 namespace eomgen {
@@ -28,7 +29,8 @@ struct MassMatrixSystem {
     std::vector<GiNaC::ex> residual;
 };
 
-MassMatrixSystem derive_lagrange(const MechModel &m);
+// k: the model's kinematics, shared with add_newton_euler_residual.
+MassMatrixSystem derive_lagrange(const MechModel &m, ModelKinematics &k);
 
 // Velocity-level helpers shared with the expect checks.
 GiNaC::matrix point_velocity(const MechModel &m, const GiNaC::matrix &r);           // 3x1

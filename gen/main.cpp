@@ -166,9 +166,10 @@ int main(int argc, char **argv)
             if (is_mechanical(ast)) {
                 MechModel m = build_mech_model(ast);
                 clock.lap("model");
-                MassMatrixSystem s = derive_lagrange(m);
+                ModelKinematics kinematics(m);
+                MassMatrixSystem s = derive_lagrange(m, kinematics);
                 clock.lap("derive");
-                if (!m.explicit_form) add_newton_euler_residual(m, s);
+                if (!m.explicit_form) add_newton_euler_residual(m, kinematics, s);
                 clock.lap("residual");
                 ExpectSummary proved = check_expects(m, s);
                 clock.lap("expects");

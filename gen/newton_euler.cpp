@@ -176,10 +176,10 @@ std::vector<ex> newton_euler_residual(const MechModel &m, Derivatives &d, ChainK
     return NewtonEuler(m, d, kin, qdd_values).run();
 }
 
-void add_newton_euler_residual(const MechModel &m, MassMatrixSystem &s)
+void add_newton_euler_residual(const MechModel &m, ModelKinematics &k, MassMatrixSystem &s)
 {
-    Derivatives d(m);
-    ChainKinematics kin(m, d);
+    Derivatives &d = k.d;
+    ChainKinematics &kin = k.kin;
     s.residual = newton_euler_residual(m, d, kin, std::vector<ex>(m.accelerations.begin(), m.accelerations.end()));
     for (size_t i = 0; i < s.residual.size(); ++i) {
         s.residual[i] += m.genforces[i];  // the forces and torques are in it

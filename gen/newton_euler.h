@@ -20,7 +20,7 @@ namespace eomgen {
 
 // s.residual = f - M a (genforces, potentials and dissipation included), for the state Jacobian
 // and the Newton-Euler spelling of M and f (spelling.h).
-void add_newton_euler_residual(const MechModel &m, MassMatrixSystem &s);
+void add_newton_euler_residual(const MechModel &m, ModelKinematics &k, MassMatrixSystem &s);
 
 // sum over the masses, forces and torques of their virtual work per coordinate, with the masses'
 // full accelerations at qdd = qdd_values (m.accelerations: f - M a; zeros: f): less the genforce,

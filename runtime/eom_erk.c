@@ -124,6 +124,23 @@ static void stage_argument(int nx, int i, const double *a, double h, const doubl
     }
 }
 
+/* k_1 = f(t, x) into k: copied from the slope the last accepted step left in slot `saved`
+ * (f0_state 2: f at its end point), kept (1), or evaluated (0). */
+static int first_slope(eom_stepper *s, double t, const double *x, double *k, int saved)
+{
+    const int nx = s->sys.model->nx;
+    if (s->f0_state == 2)
+        eom_vec_copy(nx, k + (size_t)saved * (size_t)nx, k);
+    if (s->f0_state == 0) {
+        int rc = s->sys.model->rhs(t, x, s->sys.u, s->sys.params, k);
+        s->stats.rhs_calls++;
+        if (rc != EOM_OK)
+            return rc;
+    }
+    s->f0_state = 1;
+    return EOM_OK;
+}
+
 int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
                     double *err_norm, double *h_factor)
 {
@@ -140,15 +157,9 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
         return EOM_ERR_BAD_ARGUMENT;
     for (i = 0; i < st; ++i)
         e[i] = h * (tab->b[i] - tab->bhat[i]);
-    if (s->f0_state == 2)
-        eom_vec_copy(nx, k + (size_t)(st - 1) * (size_t)nx, k);
-    if (s->f0_state == 0) {
-        rc = m->rhs(t, x, s->sys.u, s->sys.params, k);
-        s->stats.rhs_calls++;
-        if (rc != EOM_OK)
-            return rc;
-    }
-    s->f0_state = 1;
+    rc = first_slope(s, t, x, k, st - 1);
+    if (rc != EOM_OK)
+        return rc;
     for (i = 1; i < st; ++i) {
         double *arg = (i == st - 1 && fsal) ? xnew : xs;
         stage_argument(nx, i, tab->a + i * st, h, x, k, arg);
@@ -254,15 +265,9 @@ int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, 
         w5[i] = tab->b[i] - tab->bhat[i];
         w3[i] = tab->b[i] - eom_rk_dop853_bhat3[i];
     }
-    if (s->f0_state == 2)
-        eom_vec_copy(nx, k + (size_t)st * (size_t)nx, k);
-    if (s->f0_state == 0) {
-        rc = m->rhs(t, x, s->sys.u, s->sys.params, k);
-        s->stats.rhs_calls++;
-        if (rc != EOM_OK)
-            return rc;
-    }
-    s->f0_state = 1;
+    rc = first_slope(s, t, x, k, st);
+    if (rc != EOM_OK)
+        return rc;
     s->have_prev = 0;
 #define DOP853_STAGE(I)                                                                         \
     stage_argument(nx, I, tab->a + (I) * 12, h, x, k, xs);                                      \
