@@ -23,7 +23,9 @@ add_executable(eomgen
   spelling.cpp
   emit.cpp
   output_files.cpp
-  stability.cpp)
+  tableau_file.cpp
+  stability.cpp
+  erk_kernels.cpp)
 target_compile_options(eomgen PRIVATE -Wall -Wextra)
 # the runtime's tableaus are the one definition of every method's coefficients
 target_compile_definitions(eomgen PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")

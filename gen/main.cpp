@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "emit.h"
+#include "erk_kernels.h"
 #include "expects.h"
 #include "lagrange.h"
 #include "newton_euler.h"
@@ -32,6 +33,7 @@ namespace {
 const char *const kUsage =
     "usage: eomgen [options] MODELS.def\n"
     "       eomgen stability [--method NAME | --all] [--tableaus FILE]   (see eomgen stability --help)\n"
+    "       eomgen erk-kernels [--tableaus FILE] [-o DIR]   (see eomgen erk-kernels --help)\n"
     "\n"
     "Derives the equations of motion of every model in MODELS.def and emits C into the output\n"
     "directory: <model>.h and <model>.c per model, and eom_models.c (the registry).\n"
@@ -136,6 +138,7 @@ std::string generator_digest()
 int main(int argc, char **argv)
 {
     if (argc > 1 && std::string(argv[1]) == "stability") return eomgen_stability_command(argc - 1, argv + 1);
+    if (argc > 1 && std::string(argv[1]) == "erk-kernels") return eomgen_erk_kernels_command(argc - 1, argv + 1);
     Options opt = parse_args(argc, argv);
     std::string source;
     if (!read_whole_file(opt.input, &source)) {

@@ -5,6 +5,7 @@ add_library(eom_runtime STATIC
   eom_vec.c
   eom_tableau.c
   eom_erk.c
+  eom_erk_kernels.c
   eom_linalg.c
   eom_implicit.c
   eom_ode.c
@@ -24,9 +25,9 @@ target_link_libraries(eom_runtime PUBLIC m)
 # with gcc -O3 and clang -O3 (bench/integrators.md). Embedders compiling the runtime themselves
 # should do the same.
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(eom_erk.c PROPERTIES COMPILE_OPTIONS -fno-tree-loop-vectorize)
+  set_source_files_properties(eom_erk.c eom_erk_kernels.c PROPERTIES COMPILE_OPTIONS -fno-tree-loop-vectorize)
 elseif(CMAKE_C_COMPILER_ID MATCHES "Clang")
-  set_source_files_properties(eom_erk.c PROPERTIES COMPILE_OPTIONS -fno-vectorize)
+  set_source_files_properties(eom_erk.c eom_erk_kernels.c PROPERTIES COMPILE_OPTIONS -fno-vectorize)
 endif()
 
 # The command-line simulator needs the generated models (through eom_all_models).

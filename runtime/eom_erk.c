@@ -1,6 +1,9 @@
 /* eom_erk.c - see eom_erk.h. */
 #include "eom_erk.h"
+#include "eom_erk_kernels.h"
 #include "eom_vec.h"
+
+#include <math.h>
 
 size_t eom_erk_work_size(const eom_rk_tableau *tab, int nx)
 {
@@ -67,8 +70,6 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
     return EOM_OK;
 }
 
-#include <math.h>
-
 size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx)
 {
     if (tab == NULL || tab->bhat == NULL || tab->stages < 1 || tab->stages > EOM_ERK_MAX_STAGES ||
@@ -101,10 +102,11 @@ static double min2(double a, double b)
     return a < b ? a : b;
 }
 
-/* out = x + h sum_{j < i} a_j k_j (i >= 1). On small models this sum, not the model, is most of a
- * step, and what costs is latency: stage i cannot start before k_{i-1} is known. So the older
+/* out = x + h sum_{j < i} a_j k_j (i >= 1), for tableaus read as data (the shipped pairs use the
+ * printed kernels of eom_erk_kernels.c instead). On small models this sum, not the model, is most
+ * of a step, and what costs is latency: stage i cannot start before k_{i-1} is known. So the older
  * slopes are summed first, in two independent chains, and the newest slope is added last, alone
- * on the critical path. DOP853 calls it with a constant i, so there the loops unroll. */
+ * on the critical path. */
 static void stage_argument(int nx, int i, const double *a, double h, const double *x,
                            const double *k, double *out)
 {
@@ -122,6 +124,47 @@ static void stage_argument(int nx, int i, const double *a, double h, const doubl
             s0 += a[j] * p[(size_t)j * stride];
         out[n] = (x[n] + h * (s0 + s1)) + h_last * p[(size_t)(i - 1) * stride];
     }
+}
+
+/* Hairer's stabilized (PI) step-size control, shared by the explicit pairs: the step ratio is
+ * 1 / fac with fac = err^expo / err_acc^beta / 0.9 held in [fac_min, fac_max], and no increase
+ * right after a rejection; a rejected step shrinks by at most 1 / fac_max.
+ *
+ * On small models this is on the critical path of every step (the next stages wait for h), so it
+ * is computed in the fewest dependent operations: the ratio itself, 0.9 err^-expo err_acc^beta,
+ * from log_err (the callers take it from the pieces of err, beside err's own division and square
+ * root) through one expf, without divisions. Single precision is plenty for a step ratio
+ * (relative error about 1e-7) and costs half the latency of log and exp. err_acc^beta is kept as
+ * beta log(err_acc) (pi_accept). */
+static double pi_step_factor(eom_stepper *s, double err, float log_err, double expo,
+                             double fac_min, double fac_max)
+{
+    const double safe = 0.9;
+    s->nw.err_last = err;
+    s->nw.log_err_last = (double)log_err;
+    if (err <= 1.0) {
+        const double ratio =
+            safe * (double)expf((float)(s->nw.beta_log_err_acc - expo * (double)log_err));
+        const double r = max2(1.0 / fac_max, min2(1.0 / fac_min, ratio));
+        return s->nw.rejected ? min2(1.0, r) : r;
+    }
+    s->nw.rejected = 1;
+    return max2(1.0 / fac_max, safe * (double)expf((float)(-expo * (double)log_err)));
+}
+
+/* logf(v) with v first held in [1e-30, 1e30] (a double outside float's range must not be
+ * converted): every step ratio from an error outside that range is already at a limit. */
+static float log_clamped(double v)
+{
+    return logf((float)min2(1e30, max2(1e-30, v)));
+}
+
+/* After an accepted step: err_acc = max(err, 1e-4) (Hairer's floor), kept as beta log(err_acc). */
+static void pi_accept(eom_stepper *s)
+{
+    s->nw.err_acc = max2(s->nw.err_last, 1e-4);
+    s->nw.beta_log_err_acc = EOM_ERK_PI_BETA * max2(s->nw.log_err_last, log(1e-4));
+    s->nw.rejected = 0;
 }
 
 /* k_1 = f(t, x) into k: copied from the slope the last accepted step left in slot `saved`
@@ -147,10 +190,9 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     const eom_rk_tableau *tab = s->method->tableau;
     const eom_model *m = s->sys.model;
     const int nx = m->nx, st = tab->stages, fsal = erk_fsal(tab);
-    const double safe = 0.9;
     const double expo = 1.0 / (double)(tab->order_hat + 1) - 0.75 * EOM_ERK_PI_BETA;
     double *k = s->work, *xs = s->work + (size_t)st * (size_t)nx;
-    double e[EOM_ERK_MAX_STAGES], acc, err = 0.0, fac11, fac;
+    double e[EOM_ERK_MAX_STAGES], acc, err = 0.0;
     int i, n, rc;
 
     if (st > EOM_ERK_MAX_STAGES)
@@ -189,20 +231,31 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     if (!isfinite(err))
         return EOM_ERR_NONFINITE;
     *err_norm = err;
-    s->nw.err_last = err;
-    /* Hairer's PI control: h_new = h / (err^expo / err_acc^beta / safe), factor in [0.2, 10];
-     * err_acc^beta is computed once per accepted step (eom_erk_accept). */
-    fac11 = pow(err, expo);
-    if (err <= 1.0) {
-        fac = fac11 / s->nw.err_acc_beta;
-        fac = max2(0.1, min2(5.0, fac / safe));
-        *h_factor = 1.0 / fac;
-        if (s->nw.rejected && *h_factor > 1.0)
-            *h_factor = 1.0;
-    } else {
-        *h_factor = 1.0 / min2(5.0, fac11 / safe);
-        s->nw.rejected = 1;
-    }
+    *h_factor = pi_step_factor(s, err, log_clamped(err), expo, 0.1, 5.0);
+    return EOM_OK;
+}
+
+int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                           double *err_norm, double *h_factor)
+{
+    const int nx = s->sys.model->nx;
+    double *k = s->work, *xs = s->work + (size_t)7 * (size_t)nx;
+    double sq, err;
+    int rc = first_slope(s, t, x, k, 6);
+    if (rc != EOM_OK)
+        return rc;
+    rc = eom_erk_kernel_dopri5_stages(&s->sys, t, h, x, k, xs, xnew, &s->stats.rhs_calls);
+    if (rc != EOM_OK)
+        return rc;
+    if (!eom_vec_all_finite(nx, xnew))
+        return EOM_ERR_NONFINITE;
+    eom_erk_kernel_dopri5_combine(nx, h, s->atol, s->rtol, x, k, xnew, &sq);
+    err = fabs(h) * sqrt(sq / (double)nx);
+    if (!isfinite(err))
+        return EOM_ERR_NONFINITE;
+    *err_norm = err;
+    *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * sq / (double)nx),
+                               0.2 - 0.75 * EOM_ERK_PI_BETA, 0.1, 5.0);
     return EOM_OK;
 }
 
@@ -211,9 +264,7 @@ void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const d
     (void)t;
     (void)x;
     (void)xnew;
-    s->nw.err_acc = max2(s->nw.err_last, 1e-4);
-    s->nw.err_acc_beta = pow(s->nw.err_acc, EOM_ERK_PI_BETA);
-    s->nw.rejected = 0;
+    pi_accept(s);
     s->h_prev = h;
     s->f0_state = erk_fsal(s->method->tableau) ? 2 : 0;
     s->stats.steps++;
@@ -252,84 +303,41 @@ size_t eom_erk_dop853_work_size(const eom_method *method, const eom_model *model
 int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
                            double *err_norm, double *h_factor)
 {
-    const eom_rk_tableau *tab = &eom_rk_dop853;
     const eom_model *m = s->sys.model;
-    const int nx = m->nx, st = tab->stages; /* 12 */
-    const double safe = 0.9;
+    const int nx = m->nx;
     double *k = s->work, *xs = s->work + (size_t)DOP853_SLOTS * (size_t)nx;
-    double w[12], w5[12], w3[12], e5 = 0.0, e3 = 0.0, deno, err, fac11, fac;
-    int i, n, rc;
+    double sq[2], deno, err;
+    int rc;
 
-    for (i = 0; i < st; ++i) {
-        w[i] = h * tab->b[i];
-        w5[i] = tab->b[i] - tab->bhat[i];
-        w3[i] = tab->b[i] - eom_rk_dop853_bhat3[i];
-    }
-    rc = first_slope(s, t, x, k, st);
+    rc = first_slope(s, t, x, k, 12);
     if (rc != EOM_OK)
         return rc;
     s->have_prev = 0;
-#define DOP853_STAGE(I)                                                                         \
-    stage_argument(nx, I, tab->a + (I) * 12, h, x, k, xs);                                      \
-    rc = m->rhs(t + tab->c[I] * h, xs, s->sys.u, s->sys.params, k + (size_t)(I) * (size_t)nx); \
-    s->stats.rhs_calls++;                                                                       \
-    if (rc != EOM_OK)                                                                           \
+    rc = eom_erk_kernel_dop853_stages(&s->sys, t, h, x, k, xs, xnew, &s->stats.rhs_calls);
+    if (rc != EOM_OK)
         return rc;
-    DOP853_STAGE(1)
-    DOP853_STAGE(2)
-    DOP853_STAGE(3)
-    DOP853_STAGE(4)
-    DOP853_STAGE(5)
-    DOP853_STAGE(6)
-    DOP853_STAGE(7)
-    DOP853_STAGE(8)
-    DOP853_STAGE(9)
-    DOP853_STAGE(10)
-    DOP853_STAGE(11)
-#undef DOP853_STAGE
-    for (n = 0; n < nx; ++n) {
-        double d5 = 0.0, d3 = 0.0, acc = 0.0, isk;
-        for (i = 0; i < st; ++i) {
-            const double ki = k[(size_t)i * (size_t)nx + (size_t)n];
-            acc += w[i] * ki;
-            d5 += w5[i] * ki;
-            d3 += w3[i] * ki;
-        }
-        xnew[n] = x[n] + acc;
-        isk = 1.0 / (s->atol + s->rtol * max2(fabs(x[n]), fabs(xnew[n])));
-        d5 *= isk;
-        d3 *= isk;
-        e5 += d5 * d5;
-        e3 += d3 * d3;
-    }
+    eom_erk_kernel_dop853_combine(nx, h, s->atol, s->rtol, x, k, xnew, sq);
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
-    deno = e5 + 0.01 * e3;
+    deno = sq[0] + 0.01 * sq[1];
     if (!(deno > 0.0))
         deno = 1.0;
-    err = fabs(h) * e5 * sqrt(1.0 / ((double)nx * deno));
+    deno *= (double)nx;
+    err = fabs(h) * sq[0] * sqrt(1.0 / deno);
     if (!isfinite(err))
         return EOM_ERR_NONFINITE;
     *err_norm = err;
-    s->nw.err_last = err;
     /* Hairer's stabilized (PI) control with his DOP853 exponents; beta = 0.04 is the top of the
      * range he recommends. It cut rejected steps on the double pendulum without costing accuracy
      * (bench/integrators.md). */
-    fac11 = pow(err, 0.125 - 0.2 * EOM_ERK_PI_BETA);
+    *h_factor = pi_step_factor(s, err, log_clamped(fabs(h) * sq[0]) - 0.5f * log_clamped(deno),
+                               0.125 - 0.2 * EOM_ERK_PI_BETA, 1.0 / 6.0, 3.0);
     if (err <= 1.0) {
-        fac = fac11 / s->nw.err_acc_beta;
-        fac = max2(1.0 / 6.0, min2(3.0, fac / safe));
-        *h_factor = 1.0 / fac;
-        if (s->nw.rejected && *h_factor > 1.0)
-            *h_factor = 1.0;
         /* Stage 13: f at the new point (next first stage, dense output). */
-        rc = m->rhs(t + h, xnew, s->sys.u, s->sys.params, k + (size_t)st * (size_t)nx);
+        rc = m->rhs(t + h, xnew, s->sys.u, s->sys.params, k + (size_t)12 * (size_t)nx);
         s->stats.rhs_calls++;
         if (rc != EOM_OK)
             return rc;
-    } else {
-        *h_factor = 1.0 / min2(3.0, fac11 / safe);
-        s->nw.rejected = 1;
     }
     return EOM_OK;
 }
@@ -340,9 +348,7 @@ void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
     (void)t;
     (void)x;
     (void)xnew;
-    s->nw.err_acc = max2(s->nw.err_last, 1e-4);
-    s->nw.err_acc_beta = pow(s->nw.err_acc, EOM_ERK_PI_BETA);
-    s->nw.rejected = 0;
+    pi_accept(s);
     s->h_prev = h;
     s->f0_state = 2;
     s->have_prev = 0; /* dense stages not computed yet */

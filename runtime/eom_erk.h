@@ -37,6 +37,9 @@ size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx);
 int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
                     double *err_norm, double *h_factor);
 void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
+/* eom_erk_attempt for DOPRI5, on its constant-coefficient kernel (eom_erk_kernels.c). */
+int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                           double *err_norm, double *h_factor);
 void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
                           const double *x_new, double *out);
 

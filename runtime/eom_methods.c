@@ -77,7 +77,7 @@ const eom_method eom_method_dopri5 = {
     .tableau = &eom_rk_dopri5,
     .work_size = erk_work_size,
     .step = erk_step,
-    .attempt = eom_erk_attempt,
+    .attempt = eom_erk_dopri5_attempt,
     .accept = eom_erk_accept,
     .dense = eom_erk_dopri5_dense};
 const eom_method eom_method_dop853 = {
@@ -168,7 +168,7 @@ void eom_stepper_reset(eom_stepper *s)
     s->h_prev = 0.0;
     memset(&s->nw, 0, sizeof s->nw);
     s->nw.err_acc = 1e-4;
-    s->nw.err_acc_beta = pow(1e-4, EOM_ERK_PI_BETA);
+    s->nw.beta_log_err_acc = EOM_ERK_PI_BETA * log(1e-4);
     s->nw.faccon = 1.0;
 }
 

@@ -128,7 +128,8 @@ typedef struct eom_newton_state {
     int rejected;    /* the last attempt was rejected (no step-size increase right after) */
     double err_last; /* error norm of the last attempt */
     double h_acc, err_acc; /* last accepted step and its error (predictive / PI control) */
-    double err_acc_beta;   /* explicit pairs: err_acc^0.04, the PI controller's memory term */
+    /* explicit pairs' PI control: log(err_last), and beta log(err_acc), its memory term */
+    double log_err_last, beta_log_err_acc;
 } eom_newton_state;
 
 struct eom_stepper {

@@ -11,6 +11,8 @@ endforeach()
 
 add_test(NAME gen_generated_is_current
   COMMAND bash ${EOM_GEN_TESTS}/staleness.sh ${PROJECT_SOURCE_DIR}/generated ${EOM_GENERATED_DIR})
+add_test(NAME runtime_erk_kernels_current
+  COMMAND bash ${EOM_GEN_TESTS}/erk_kernels_current.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/runtime)
 add_test(NAME gen_deterministic
   COMMAND bash ${EOM_GEN_TESTS}/determinism.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
           ${EOM_MODELS_DEF} ${EOM_GENERATED_DIR})

@@ -9,6 +9,7 @@
  *     eigenvalues from 1e-4 to 3e3 (modal analytic solution); work bounds;
  *   - finite-difference Jacobian when jac_x is NULL; Jacobian reuse on a linear problem;
  *   - every error path: underflow, max steps, Newton, non-finite, model codes, bad arguments. */
+#include "eom_erk.h"
 #include "eom_ode.h"
 #include "eom_stepper.h"
 #include "ode_problems.h"
@@ -539,11 +540,79 @@ static void test_errors(void)
     }
 }
 
+/* The printed kernels of eom_erk_kernels.c against the tableau tables of eom_tableau.c read by
+ * the generic engine, on one attempt of the 4-dof system (nonlinear enough in t and coupled in
+ * every component) from a state away from the start: the new state to rounding, the error norm,
+ * and the step ratio of the single-precision controller against Hairer's formula in double. */
+static void test_kernels_match_tables(void)
+{
+    static double w1[400], w2[400];
+    const double h = 4e-4, t = 0.3; /* h times the fastest eigenvalue (3e3): 1.2 */
+    const eom_system sys = {&eom_problem_gyro, &gp, NULL};
+    double x[8], xa[8], xb[8], err_a, err_b, fac_a, fac_b, expect;
+    eom_stepper a, b;
+    eom_method generic = eom_method_dopri5;
+    int i, k, n, rc;
+    generic.attempt = eom_erk_attempt;
+    eom_gyro_setup(&gp);
+    for (i = 0; i < 8; ++i)
+        x[i] = eom_problem_gyro.x0[i] + 0.1 * (double)(i + 1);
+
+    /* DOPRI5: kernel against the generic engine on the same tableau. */
+    rc = eom_stepper_init(&a, &eom_method_dopri5, &sys, w1, 400);
+    rc |= eom_stepper_init(&b, &generic, &sys, w2, 400);
+    a.rtol = b.rtol = 1e-3, a.atol = b.atol = 1e-3; /* an accepted attempt (err about 0.5) */
+    rc |= eom_method_dopri5.attempt(&a, t, h, x, xa, &err_a, &fac_a);
+    rc |= generic.attempt(&b, t, h, x, xb, &err_b, &fac_b);
+    CHECK(rc == EOM_OK, "dopri5 attempts: %d", rc);
+    CHECK(maxabs_diff(8, xa, xb) < 1e-14 * 10.0, "dopri5 kernel state differs by %.2e",
+          maxabs_diff(8, xa, xb));
+    CHECK(fabs(err_a - err_b) < 1e-10 * err_b, "dopri5 kernel error %.17g, tables %.17g", err_a,
+          err_b);
+    expect = 0.9 * pow(err_a, -(0.2 - 0.75 * EOM_ERK_PI_BETA)) * pow(1e-4, EOM_ERK_PI_BETA);
+    expect = expect > 10.0 ? 10.0 : expect < 0.2 ? 0.2 : expect;
+    CHECK(err_a <= 1.0 && fabs(fac_a - expect) < 1e-6 * expect,
+          "dopri5 step ratio %.9g, Hairer's %.9g (err %.3g)", fac_a, expect, err_a);
+
+    /* DOP853: kernel against eom_erk_step on its tables, and its error norm recomputed here from
+     * b, bhat and the 3rd-order weights. */
+    rc = eom_stepper_init(&a, &eom_method_dop853, &sys, w1, 400);
+    a.rtol = 1e-6, a.atol = 1e-6;
+    rc |= eom_method_dop853.attempt(&a, t, h, x, xa, &err_a, &fac_a);
+    memcpy(xb, x, sizeof x);
+    rc |= eom_erk_step(&eom_rk_dop853, &sys, t, h, xb, NULL, w2, NULL);
+    CHECK(rc == EOM_OK, "dop853 attempts: %d", rc);
+    CHECK(maxabs_diff(8, xa, xb) < 1e-14 * 10.0, "dop853 kernel state differs by %.2e",
+          maxabs_diff(8, xa, xb));
+    {
+        double e5 = 0.0, e3 = 0.0, deno;
+        for (n = 0; n < 8; ++n) {
+            const double sk = 1e-6 + 1e-6 * fmax(fabs(x[n]), fabs(xa[n]));
+            double d5 = 0.0, d3 = 0.0;
+            for (k = 0; k < 12; ++k) {
+                d5 += (eom_rk_dop853.b[k] - eom_rk_dop853.bhat[k]) * w2[k * 8 + n];
+                d3 += (eom_rk_dop853.b[k] - eom_rk_dop853_bhat3[k]) * w2[k * 8 + n];
+            }
+            e5 += (d5 / sk) * (d5 / sk);
+            e3 += (d3 / sk) * (d3 / sk);
+        }
+        deno = e5 + 0.01 * e3;
+        err_b = h * e5 / sqrt(8.0 * deno);
+    }
+    CHECK(fabs(err_a - err_b) < 1e-9 * err_b, "dop853 kernel error %.17g, tables %.17g", err_a,
+          err_b);
+    expect = 0.9 * pow(err_a, -(0.125 - 0.2 * EOM_ERK_PI_BETA)) * pow(1e-4, EOM_ERK_PI_BETA);
+    expect = expect > 6.0 ? 6.0 : expect < 1.0 / 3.0 ? 1.0 / 3.0 : expect;
+    CHECK(err_a <= 1.0 && fabs(fac_a - expect) < 1e-6 * expect,
+          "dop853 step ratio %.9g, Hairer's %.9g (err %.3g)", fac_a, expect, err_a);
+}
+
 int main(void)
 {
     (void)zero8;
     test_orders();
     test_dop853_order();
+    test_kernels_match_tables();
     test_implicit_euler_stable();
     test_adaptive_accuracy();
     test_events();

@@ -144,6 +144,11 @@ int main(void)
             CHECK(cur->bhat != NULL, "%s: the file has bhat, the C table not", cur->name);
             if (cur->bhat != NULL)
                 compare_row("bhat", cur->name, 0, strtok(NULL, ""), cur->bhat, cur->stages);
+        } else if (strcmp(key, "bhat2") == 0) {
+            /* DOP853's second (3rd-order) estimator is the only one shipped */
+            CHECK(strcmp(cur->name, "dop853") == 0, "%s: bhat2 has no C table", cur->name);
+            if (strcmp(cur->name, "dop853") == 0)
+                compare_row("bhat2", cur->name, 0, strtok(NULL, ""), eom_rk_dop853_bhat3, 12);
         } else if (strcmp(key, "end") == 0) {
             CHECK(arow == cur->stages, "%s: %d rows of a", cur->name, arow);
             cur = NULL;
