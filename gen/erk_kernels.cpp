@@ -11,10 +11,6 @@
 #include <string>
 #include <vector>
 
-#ifndef EOM_TABLEAUS_DEFAULT
-#define EOM_TABLEAUS_DEFAULT "runtime/tableaus.txt"
-#endif
-
 namespace {
 
 using GiNaC::ex;

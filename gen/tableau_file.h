@@ -17,6 +17,11 @@ struct Tableau {
     std::vector<GiNaC::ex> bhat2;   // a second embedded solution (DOP853's 3rd-order estimator)
 };
 
+// The runtime's tableau file, where the build puts it (else relative to the project root).
+#ifndef EOM_TABLEAUS_DEFAULT
+#define EOM_TABLEAUS_DEFAULT "runtime/tableaus.txt"
+#endif
+
 // Appends the file's methods to out. On failure prints `file:line: message` on stderr and
 // returns false.
 bool read_tableaus(const std::string &path, std::vector<Tableau> &out);

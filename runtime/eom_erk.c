@@ -159,10 +159,15 @@ static float log_clamped(double v)
     return logf((float)min2(1e30, max2(1e-30, v)));
 }
 
+/* The error exponent of the PI control for an embedded order p: 1 / (p + 1) - 0.75 beta. */
+static double pi_exponent(int order_hat)
+{
+    return 1.0 / (double)(order_hat + 1) - 0.75 * EOM_ERK_PI_BETA;
+}
+
 /* After an accepted step: err_acc = max(err, 1e-4) (Hairer's floor), kept as beta log(err_acc). */
 static void pi_accept(eom_stepper *s)
 {
-    s->nw.err_acc = max2(s->nw.err_last, 1e-4);
     s->nw.beta_log_err_acc = EOM_ERK_PI_BETA * max2(s->nw.log_err_last, log(1e-4));
     s->nw.rejected = 0;
 }
@@ -190,7 +195,7 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     const eom_rk_tableau *tab = s->method->tableau;
     const eom_model *m = s->sys.model;
     const int nx = m->nx, st = tab->stages, fsal = erk_fsal(tab);
-    const double expo = 1.0 / (double)(tab->order_hat + 1) - 0.75 * EOM_ERK_PI_BETA;
+    const double expo = pi_exponent(tab->order_hat);
     double *k = s->work, *xs = s->work + (size_t)st * (size_t)nx;
     double e[EOM_ERK_MAX_STAGES], acc, err = 0.0;
     int i, n, rc;
@@ -240,7 +245,7 @@ int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, 
 {
     const int nx = s->sys.model->nx;
     double *k = s->work, *xs = s->work + (size_t)7 * (size_t)nx;
-    double sq, err;
+    double sq, mean_sq, err;
     int rc = first_slope(s, t, x, k, 6);
     if (rc != EOM_OK)
         return rc;
@@ -250,12 +255,13 @@ int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, 
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
     eom_erk_kernel_dopri5_combine(nx, h, s->atol, s->rtol, x, k, xnew, &sq);
-    err = fabs(h) * sqrt(sq / (double)nx);
+    mean_sq = sq / (double)nx;
+    err = fabs(h) * sqrt(mean_sq);
     if (!isfinite(err))
         return EOM_ERR_NONFINITE;
     *err_norm = err;
-    *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * sq / (double)nx),
-                               0.2 - 0.75 * EOM_ERK_PI_BETA, 0.1, 5.0);
+    *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * mean_sq),
+                               pi_exponent(eom_rk_dopri5.order_hat), 0.1, 5.0);
     return EOM_OK;
 }
 

@@ -127,7 +127,7 @@ typedef struct eom_newton_state {
     int newt;        /* iterations of the last attempt */
     int rejected;    /* the last attempt was rejected (no step-size increase right after) */
     double err_last; /* error norm of the last attempt */
-    double h_acc, err_acc; /* last accepted step and its error (predictive / PI control) */
+    double h_acc, err_acc; /* implicit methods: last accepted step and its error (predictive control) */
     /* explicit pairs' PI control: log(err_last), and beta log(err_acc), its memory term */
     double log_err_last, beta_log_err_acc;
 } eom_newton_state;
