@@ -5,9 +5,11 @@
  * the problem) each solver integrates from t0 to T once per repetition; the error is
  *   max_i |x_i(T) - ref_i| / max(|ref_i|, floor)
  * against an analytic solution (oscillator, damped 4-dof system) or a tight-tolerance reference
- * computed at start-up by two codes (the printed disagreement bounds its own error). Time is the
- * minimum over 5 repetitions of (batch time / runs), each batch repeating the run until it lasts
- * at least 20 ms. rhs and Jacobian calls are counted in the callbacks (SUNDIALS, GSL) or by the
+ * computed at start-up by two codes (the printed disagreement bounds its own error). Time per run
+ * is the least over ROUNDS interleaved rounds of (batch time / runs), a batch repeating the run
+ * for at least BATCH_S; every round times all solvers and tolerances of the problem, so that the
+ * machine's drift does not fall on one solver (see "Timing" below). rhs and Jacobian calls are
+ * counted in the callbacks (SUNDIALS, GSL) or by the
  * runtime's stats (ours). Step budget: 1e6 steps per run for SUNDIALS and GSL (5e7 for ours);
  * a solver whose run took over 2 s is not run at tighter tolerances. Not a test: figures go to stdout; see bench/integrators.md.
  */
@@ -334,20 +336,22 @@ static const solver solvers[] = {
 };
 enum { NSOLV = (int)(sizeof solvers / sizeof solvers[0]) };
 
+/* One solver's state for one problem: interleaved timing keeps every solver of a problem alive at
+ * once, and GSL gets one driver per tolerance so that no batch re-allocates one. */
 typedef struct runner {
     ours w;
     sun s;
-    gsl g;
+    gsl g[NTOL];
 } runner;
 
-static int run_once(runner *r, const solver *sv, const problem *pb, double tol, double h,
+static int run_once(runner *r, const solver *sv, const problem *pb, int k, double tol, double h,
                     double *x, unsigned long *rhs, unsigned long *jac, unsigned long *steps)
 {
     if (sv->kind == K_OURS)
         return run_ours(&r->w, sv->m, pb, tol, h, x, rhs, jac, steps);
     if (sv->kind == K_SUN)
         return sun_run(&r->s, tol, x, rhs, jac, steps);
-    return gsl_run(&r->g, pb, tol, x, rhs, jac, steps);
+    return gsl_run(&r->g[k], pb, tol, x, rhs, jac, steps);
 }
 
 static double error_of(const problem *pb, const double *x)
@@ -361,38 +365,56 @@ static double error_of(const problem *pb, const double *x)
     return e;
 }
 
-static result measure(runner *r, const solver *sv, const problem *pb, double tol, double h)
+/* Timing: ROUNDS rounds, each of which times one batch of every (solver, tolerance) of a problem,
+ * the solvers of one tolerance back to back; a run's figure is its least batch time per run. The
+ * machine's speed drifts by tens of percent over a minute, so solvers timed one after another
+ * (each in its own minute) compared the minutes as much as the solvers; interleaved, every
+ * solver sees the same drift. A batch repeats the run until it lasts BATCH_S; runs over
+ * LONG_RUN_S are timed in the first LONG_ROUNDS rounds only, runs over ONCE_S once (the
+ * calibration run). */
+#define ROUNDS 11
+#define LONG_ROUNDS 3
+#define BATCH_S 0.007
+#define LONG_RUN_S 0.1
+#define ONCE_S 0.5
+
+typedef struct timing {
+    double first_s; /* the calibration run */
+    int runs;       /* per batch; 0: not timed in rounds */
+} timing;
+
+/* The calibration run: error, calls, steps, and how many runs make a batch. */
+static result calibrate(runner *r, const solver *sv, const problem *pb, int k, double tol,
+                        double h, timing *tm)
 {
     result res;
-    double x[MAXN], t0, t, best = 1e300;
-    int rep, k, runs = 1, rc;
+    double x[MAXN], t0, t;
+    int rc;
     memset(&res, 0, sizeof res);
     t0 = now_s();
-    rc = run_once(r, sv, pb, tol, h, x, &res.rhs, &res.jac, &res.steps);
+    rc = run_once(r, sv, pb, k, tol, h, x, &res.rhs, &res.jac, &res.steps);
     t = now_s() - t0;
     res.ok = rc == 0;
     res.err = error_of(pb, x);
-    if (!res.ok) {
-        res.ms = t * 1e3;
-        return res;
-    }
-    /* Enough runs per batch for >= 20 ms, minimum of 5 batches. */
-    if (t > 0.5) { /* long runs: one timing is enough */
-        res.ms = t * 1e3;
-        return res;
-    }
-    runs = t > 0.02 ? 1 : (int)fmin((double)MAXRUNS, ceil(0.02 / fmax(t, 1e-7)));
-    for (rep = 0; rep < (t > 0.1 ? 3 : 5); ++rep) {
-        unsigned long a, b, c;
-        double tb;
-        tb = now_s();
-        for (k = 0; k < runs; ++k)
-            run_once(r, sv, pb, tol, h, x, &a, &b, &c);
-        tb = (now_s() - tb) / (double)runs;
-        best = fmin(best, tb);
-    }
-    res.ms = best * 1e3;
+    res.ms = t * 1e3;
+    tm->first_s = t;
+    tm->runs = !res.ok || t > ONCE_S ? 0
+               : t > BATCH_S         ? 1
+                                     : (int)fmin((double)MAXRUNS, ceil(BATCH_S / fmax(t, 1e-7)));
     return res;
+}
+
+/* One batch; returns seconds per run. */
+static double time_batch(runner *r, const solver *sv, const problem *pb, int k, double tol, double h,
+                         int runs)
+{
+    double x[MAXN], t0;
+    unsigned long a, b, c;
+    int j;
+    t0 = now_s();
+    for (j = 0; j < runs; ++j)
+        run_once(r, sv, pb, k, tol, h, x, &a, &b, &c);
+    return (now_s() - t0) / (double)runs;
 }
 
 /* ---- references ---------------------------------------------------------------------------- */
@@ -412,13 +434,11 @@ static int reference_pair(runner *r, problem *pb)
         sun_free(&r->s);
         other.name = "CVODE BDF 1e-12";
     } else {
-        /* a fresh rk8pd driver: r->g otherwise keeps the type of the last GSL solver run */
-        if (r->g.d != NULL) gsl_odeiv2_driver_free(r->g.d);
-        r->g.d = NULL;
-        r->g.type = gsl_odeiv2_step_rk8pd;
-        rc1 = gsl_run(&r->g, pb, 1e-14, xa, &a, &b, &c);
-        gsl_odeiv2_driver_free(r->g.d);
-        r->g.d = NULL;
+        gsl g; /* a fresh rk8pd driver, freed here */
+        memset(&g, 0, sizeof g);
+        g.type = gsl_odeiv2_step_rk8pd;
+        rc1 = gsl_run(&g, pb, 1e-14, xa, &a, &b, &c);
+        gsl_odeiv2_driver_free(g.d);
         rc2 = run_ours(&r->w, &eom_method_dopri5, pb, 1e-13, 0.0, xb, &a, &b, &c);
         other.name = "eom dopri5 1e-13";
     }
@@ -530,28 +550,54 @@ static void fmt_ratio(char *buf, double a, double b)
         snprintf(buf, 32, "-");
 }
 
-static void bench_problem(runner *r, problem *pb)
+static void print_run(const solver *sv, const problem *pb, int k, const result *res)
+{
+    if (sv->fixed)
+        printf("%-18s h=%-6.2g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name,
+               pb->rk4_h / pow(2.0, (double)k), res->err, res->ms, res->rhs, res->jac, res->steps,
+               res->ok ? "" : "  FAILED");
+    else
+        printf("%-18s %8.3g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, tols[k], res->err,
+               res->ms, res->rhs, res->jac, res->steps, res->ok ? "" : "  FAILED");
+}
+
+static void release(runner *r, const solver *sv)
+{
+    int k;
+    if (sv->kind == K_SUN)
+        sun_free(&r->s);
+    if (sv->kind == K_GSL)
+        for (k = 0; k < NTOL; ++k)
+            if (r->g[k].d != NULL) {
+                gsl_odeiv2_driver_free(r->g[k].d);
+                r->g[k].d = NULL;
+            }
+}
+
+static void bench_problem(runner *rs, problem *pb)
 {
     static table tb;
+    static timing tm[NSOLV][NTOL];
     const double targets[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
-    int i, k;
+    int i, k, round;
     memset(&tb, 0, sizeof tb);
+    memset(tm, 0, sizeof tm);
     printf("\n## %s: nx = %d, t in [0, %g], rtol = tol, atol = %g tol, error = max_i |x_i - "
            "ref_i| / max(|ref_i|, %g)\n",
            pb->title, pb->model->nx, pb->t1, pb->atol_scale, pb->floor);
     if (pb->exact != NULL) {
         pb->exact(pb->params, pb->t1, pb->ref);
         printf("reference: analytic solution\n");
-    } else if (reference_pair(r, pb) != 0) {
+    } else if (reference_pair(&rs[NSOLV], pb) != 0) {
         printf("reference failed; problem skipped\n");
         return;
     }
     if (pb->ref_note != NULL)
         printf("%s\n", pb->ref_note);
-    printf("%-18s %8s %10s %10s %10s %8s %9s\n", "solver", "tol", "error", "ms", "rhs", "jac",
-           "steps");
+    /* set-up and calibration: one run of each solver at each tolerance */
     for (i = 0; i < NSOLV; ++i) {
         const solver *sv = &solvers[i];
+        runner *r = &rs[i];
         if (pb->stiff && sv->explicit_)
             continue;
         if (sv->fixed && pb->rk4_h <= 0.0)
@@ -563,33 +609,46 @@ static void bench_problem(runner *r, problem *pb)
             tb.ran[i] = 0;
             continue;
         }
-        if (sv->kind == K_GSL) {
-            r->g.type = *sv->gsl_type;
-            r->g.d = NULL;
-        }
+        if (sv->kind == K_GSL)
+            for (k = 0; k < NTOL; ++k) {
+                r->g[k].type = *sv->gsl_type;
+                r->g[k].d = NULL;
+            }
         for (k = 0; k < NTOL; ++k) {
             const double h = sv->fixed ? pb->rk4_h / pow(2.0, (double)k) : 0.0;
-            result *res = &tb.res[i][k];
-            if (k > 0 && tb.res[i][k - 1].ms > 2000.0) {
-                printf("%-18s %8.3g  not run: the previous tolerance took over 2 s\n", sv->name,
-                       tols[k]);
-                continue;
+            if (k > 0 && tb.res[i][k - 1].ms > 2000.0)
+                break; /* printed below */
+            tb.res[i][k] = calibrate(r, sv, pb, k, tols[k], h, &tm[i][k]);
+        }
+    }
+    /* interleaved timing rounds */
+    for (round = 0; round < ROUNDS; ++round)
+        for (k = 0; k < NTOL; ++k)
+            for (i = 0; i < NSOLV; ++i) {
+                const solver *sv = &solvers[i];
+                const double h = sv->fixed ? pb->rk4_h / pow(2.0, (double)k) : 0.0;
+                double t;
+                if (!tb.ran[i] || tm[i][k].runs == 0 ||
+                    (tm[i][k].first_s > LONG_RUN_S && round >= LONG_ROUNDS))
+                    continue;
+                t = time_batch(&rs[i], sv, pb, k, tols[k], h, tm[i][k].runs);
+                if (round == 0 || t * 1e3 < tb.res[i][k].ms)
+                    tb.res[i][k].ms = t * 1e3;
             }
-            *res = measure(r, sv, pb, tols[k], h);
-            if (sv->fixed)
-                printf("%-18s h=%-6.2g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, h, res->err,
-                       res->ms, res->rhs, res->jac, res->steps, res->ok ? "" : "  FAILED");
-            else
-                printf("%-18s %8.3g %10.2e %10.4f %10lu %8lu %9lu%s\n", sv->name, tols[k],
-                       res->err, res->ms, res->rhs, res->jac, res->steps,
-                       res->ok ? "" : "  FAILED");
+    printf("%-18s %8s %10s %10s %10s %8s %9s\n", "solver", "tol", "error", "ms", "rhs", "jac",
+           "steps");
+    for (i = 0; i < NSOLV; ++i) {
+        if (!tb.ran[i])
+            continue;
+        for (k = 0; k < NTOL; ++k) {
+            if (k > 0 && tb.res[i][k - 1].ms > 2000.0) {
+                printf("%-18s %8.3g  not run: the previous tolerance took over 2 s\n",
+                       solvers[i].name, tols[k]);
+                break;
+            }
+            print_run(&solvers[i], pb, k, &tb.res[i][k]);
         }
-        if (sv->kind == K_SUN)
-            sun_free(&r->s);
-        if (sv->kind == K_GSL && r->g.d != NULL) {
-            gsl_odeiv2_driver_free(r->g.d);
-            r->g.d = NULL;
-        }
+        release(&rs[i], &solvers[i]);
     }
     printf("ratios at equal accuracy, < 1 means ours is faster. runs: least time (fewest rhs calls) of\n"
            "any run with error <= target; curve: the work-precision curves read at the target "
@@ -629,7 +688,7 @@ static void bench_problem(runner *r, problem *pb)
 
 int main(int argc, char **argv)
 {
-    static runner r;
+    static runner r[NSOLV + 1]; /* one per solver, and one for the reference runs */
     static eom_gyro_params gp;
     static double mu = 1000.0;
     static double dp_params[64];
@@ -645,7 +704,10 @@ int main(int argc, char **argv)
 
     printf("# eomgen work-precision benchmark (SUNDIALS %s, GSL %s)\n", SUNDIALS_VERSION,
            GSL_VERSION);
-    printf("# time: minimum over 5 batches (3 for runs over 0.1 s; one timing for runs over 0.5 s) of >= 20 ms each, per run; tolerances 1e-3 ... 1e-10 in half decades\n");
+    printf("# time per run: least over %d interleaved rounds (each times every solver and tolerance "
+           "of a problem) of a batch of >= %g ms; runs over %g s in %d rounds, over %g s once; "
+           "tolerances 1e-3 ... 1e-10 in half decades\n",
+           ROUNDS, BATCH_S * 1e3, LONG_RUN_S, LONG_ROUNDS, ONCE_S);
 
     pbs[n] = (problem){"harmonic oscillator", &eom_problem_oscillator, NULL, NULL, 100.0, 1.0, 1.0, 0, 0.5,
                        {0}, NULL, osc_exact};
@@ -676,7 +738,7 @@ int main(int argc, char **argv)
             if (strstr(pb->title, argv[k]) != NULL)
                 want = 1;
         if (want)
-            bench_problem(&r, pb);
+            bench_problem(r, pb);
     }
     return 0;
 }
