@@ -6,12 +6,14 @@
 #ifndef EOMGEN_TEMPLATES_H
 #define EOMGEN_TEMPLATES_H
 
+#include <functional>
 #include <map>
 #include <string>
 
 namespace eomgen {
 
-using TemplateValues = std::map<std::string, std::string>;
+// std::less<> lets the filler look keys up by string_view, without copying them.
+using TemplateValues = std::map<std::string, std::string, std::less<>>;
 
 // Throws std::runtime_error naming the template and line on an unknown key or unbalanced block.
 std::string fill_template(const std::string &name, const std::string &text, const TemplateValues &values);

@@ -18,6 +18,8 @@ add_test(NAME gen_deterministic
           ${EOM_MODELS_DEF} ${EOM_GENERATED_DIR})
 add_test(NAME gen_regeneration_cache
   COMMAND bash ${EOM_GEN_TESTS}/cache.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${EOM_MODELS_DEF})
+add_test(NAME gen_template_errors
+  COMMAND bash ${EOM_GEN_TESTS}/template_errors.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${EOM_MODELS_DEF})
 add_test(NAME gen_emitted_c_is_strict
   COMMAND bash ${EOM_GEN_TESTS}/strict_c.sh ${CMAKE_C_COMPILER} ${EOM_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/runtime)
 
