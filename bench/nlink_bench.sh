@@ -4,11 +4,13 @@
 # emitted rhs and jac_x; then, where Debian's python3-sympy is installed (bench/setup.sh), SymPy's
 # KanesMethod on the same models in the same run, and the ratios.
 #   bench/nlink_bench.sh [--n 1,2,5,10,20,30] [--kind planar|3d] [--compile-max-ops N] [--sympy-n 1,2,5,10]
-#                        [--sympy-lagrange-n 1,2,3,5]
+#                        [--sympy-lagrange-n 1,2,3,5] [--repeat K]
+# --repeat K (default 5): both sides run each case K times in fresh processes and keep their least
+# time (SymPy: only cases under 5 s); single runs of a millisecond-long generation spread by 1.5x.
 # Models come from scripts/nlink.sh; eomgen from build/ (cmake --build build first).
 set -eu
 cd "$(dirname "$0")/.."
-ns="1,2,3,5,10,15,20,30" kind=planar compile_max=200000 sympy_ns="1,2,3,5,10" sympy_lagrange_ns="1,2,3,5"
+ns="1,2,3,5,10,15,20,30" kind=planar compile_max=200000 sympy_ns="1,2,3,5,10" sympy_lagrange_ns="1,2,3,5" repeat=5
 while [ $# -gt 0 ]; do
   case "$1" in
     --n) ns=$2; shift 2 ;;
@@ -16,7 +18,8 @@ while [ $# -gt 0 ]; do
     --compile-max-ops) compile_max=$2; shift 2 ;;
     --sympy-n) sympy_ns=$2; shift 2 ;;
     --sympy-lagrange-n) sympy_lagrange_ns=$2; shift 2 ;;
-    *) echo "usage: $0 [--n LIST] [--kind planar|3d] [--compile-max-ops N] [--sympy-n LIST] [--sympy-lagrange-n LIST]" >&2; exit 2 ;;
+    --repeat) repeat=$2; shift 2 ;;
+    *) echo "usage: $0 [--n LIST] [--kind planar|3d] [--compile-max-ops N] [--sympy-n LIST] [--sympy-lagrange-n LIST] [--repeat K]" >&2; exit 2 ;;
   esac
 done
 eomgen=build/gen/eomgen
@@ -27,17 +30,25 @@ cc=${CC:-gcc}
 
 printf '%-4s %9s %9s %9s %9s %9s %8s %8s %9s %9s %9s\n' n derive_s emit_s total_s mf_only_s peak_MiB rhs_ops jac_ops compile_s rhs_ns jac_ns
 declare -A ours_total ours_mf ours_rhs_ns
+lesser() { awk -v a="$1" -v b="$2" 'BEGIN {print (a == "" || b + 0 < a + 0) ? b : a}'; }
 for n in ${ns//,/ }; do
   d="$work/$n"; mkdir -p "$d"
   bash scripts/nlink.sh "$n" "$kind" m > "$d/m.def"
-  "$eomgen" --templates templates --timings --stats -o "$d" "$d/m.def" > "$d/stats" 2> "$d/timings"
-  # in-process stage times (no process start-up, as for SymPy's figures)
-  derive=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" {s += $3} END {print s}' "$d/timings")
-  emit=$(awk '$2 == "jacobians+cse+emit" {print $3}' "$d/timings")
-  total=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$d/timings")
-  # M and f only: the Newton-Euler residual counts where it is a candidate spelling of M and f
-  # (more than 4 coordinates, gen/spelling.cpp); below, only jac_x uses it
-  mf=$(awk -v nq="$n" '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" || ($2 == "residual" && nq > 4) {s += $3} END {print s}' "$d/timings")
+  # in-process stage times (no process start-up, as for SymPy's figures); of K runs, each figure's least
+  derive= emit= total= mf= nq=$n
+  [ "$kind" = 3d ] && nq=$((2 * n))
+  for r in $(seq "$repeat"); do
+    "$eomgen" --templates templates --timings --stats -o "$d" "$d/m.def" > "$d/stats" 2> "$d/timings.$r"
+    t=$d/timings.$r
+    dr=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" {s += $3} END {print s}' "$t")
+    em=$(awk '$2 == "jacobians+cse+emit" {print $3}' "$t")
+    to=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$t")
+    # M and f only: the Newton-Euler residual counts where it is a candidate spelling of M and f
+    # (more than 4 coordinates, gen/spelling.cpp); below, only jac_x uses it
+    m_f=$(awk -v nq="$nq" '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" || ($2 == "residual" && nq > 4) {s += $3} END {print s}' "$t")
+    derive=$(lesser "$derive" "$dr") emit=$(lesser "$emit" "$em") total=$(lesser "$total" "$to") mf=$(lesser "$mf" "$m_f")
+  done
+  cp "$d/timings.1" "$d/timings"
   peak=$(awk '/peak memory/ {print $3}' "$d/timings")
   rhs_ops=$(awk '$2 == "rhs" {print $3}' "$d/stats")
   jac_ops=$(awk '$2 == "jac_x" {print $3}' "$d/stats")
@@ -61,8 +72,8 @@ echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time gr
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
   echo
   echo "SymPy KanesMethod (n = $sympy_ns) and LagrangesMethod (n = $sympy_lagrange_ns) on the same $kind models (bench/sympy_nlink.py), same run:"
-  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --csv "$work/sympy_kane.csv" --emit-dir "$work/sympy_c" > "$work/sympy.log" 2>&1 || true
-  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method lagrange --n "$sympy_lagrange_ns" --timeout 300 --csv "$work/sympy_lagrange.csv" --emit-dir "$work/sympy_c" >> "$work/sympy.log" 2>&1 || true
+  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --repeat "$repeat" --csv "$work/sympy_kane.csv" --emit-dir "$work/sympy_c" > "$work/sympy.log" 2>&1 || true
+  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method lagrange --n "$sympy_lagrange_ns" --timeout 300 --repeat "$repeat" --csv "$work/sympy_lagrange.csv" --emit-dir "$work/sympy_c" >> "$work/sympy.log" 2>&1 || true
   { tail -n +2 "$work/sympy_kane.csv"; tail -n +2 "$work/sympy_lagrange.csv"; } > "$work/sympy.csv" 2>/dev/null || true
   printf '%-4s %-9s %12s %12s %10s %12s %10s %12s %12s %10s\n' n method sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
   while IFS=, read -r model n method derive cse ops sns rest; do

@@ -15,6 +15,8 @@ nothing from a previous case):
   jac_f_s      (--jacobian) wall time of f.jacobian([q; u]) on the forcing vector
   compile_s    gcc -O2 -c time of the emitted function
   load1        the machine's 1-minute load average when the case finished (to judge noise)
+  runs         how many times the case ran (--repeat K: the row is the run with the least
+               derive_s + cse_c_s; cases over --repeat-max-s run once)
 
 Models (exact definitions in bench/README.md): point masses m_i at the ends of massless rods of
 length l_i, relative joint angles, generalized speeds u = qdot, uniform gravity g.
@@ -46,7 +48,7 @@ import sympy.physics.mechanics as me
 from sympy.printing.c import C99CodePrinter
 
 CSV_COLUMNS = ["model", "n", "method", "derive_s", "cse_c_s", "ops", "ns_per_call",
-               "jac_f_s", "compile_s", "status", "load1"]
+               "jac_f_s", "compile_s", "status", "load1", "runs"]
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-O2", "-std=c99"]
 
@@ -476,6 +478,24 @@ def compare_methods(rows):
     return warn
 
 
+def run_case(cmd, model, n, method, timeout):
+    """One case in a fresh interpreter (SymPy's cache starts empty); its result row."""
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=4 * timeout + 900)
+        line = [x for x in r.stdout.splitlines() if x.startswith("RESULT ")]
+        if line:
+            return json.loads(line[-1][7:])
+        return {"model": f"nlink_{model}", "n": n, "method": method,
+                "status": "error", "error": r.stderr[-500:]}
+    except subprocess.TimeoutExpired:
+        return {"model": f"nlink_{model}", "n": n, "method": method, "status": "killed"}
+
+
+def gen_seconds(res):
+    """What the generation-time comparison uses: derivation plus cse and C printing."""
+    return float(res.get("derive_s") or 0.0) + float(res.get("cse_c_s") or 0.0)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(
         description="SymPy physics.mechanics n-link pendulum benchmark (peer of eomgen).")
@@ -489,6 +509,11 @@ def main(argv=None):
                     help="also time the Jacobian of the forcing vector w.r.t. [q; u]")
     ap.add_argument("--csv", metavar="FILE", help="write the machine-readable table here")
     ap.add_argument("--emit-dir", metavar="DIR", help="keep the emitted C and harnesses here")
+    ap.add_argument("--repeat", type=int, default=1, metavar="K",
+                    help="run each case up to K times (fresh processes) and keep the run with the "
+                         "least derive + cse/C time; only cases whose first run took under "
+                         "--repeat-max-s are repeated")
+    ap.add_argument("--repeat-max-s", type=float, default=5.0, metavar="S")
     ap.add_argument("--worker", nargs=3, metavar=("MODEL", "N", "METHOD"), help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
 
@@ -525,18 +550,15 @@ def main(argv=None):
                     cmd.append("--jacobian")
                 if args.emit_dir:
                     cmd += ["--emit-dir", args.emit_dir]
-                try:
-                    r = subprocess.run(cmd, capture_output=True, text=True,
-                                       timeout=4 * args.timeout + 900)
-                    line = [x for x in r.stdout.splitlines() if x.startswith("RESULT ")]
-                    if line:
-                        res = json.loads(line[-1][7:])
-                    else:
-                        res = {"model": f"nlink_{model}", "n": n, "method": method,
-                               "status": "error", "error": r.stderr[-500:]}
-                except subprocess.TimeoutExpired:
-                    res = {"model": f"nlink_{model}", "n": n, "method": method,
-                           "status": "killed"}
+                res = run_case(cmd, model, n, method, args.timeout)
+                runs = 1
+                while (runs < args.repeat and res["status"] == "ok"
+                       and gen_seconds(res) < args.repeat_max_s):
+                    again = run_case(cmd, model, n, method, args.timeout)
+                    runs += 1
+                    if again["status"] == "ok" and gen_seconds(again) < gen_seconds(res):
+                        res = again
+                res["runs"] = runs
                 if res["status"] == "derive_timeout":
                     res["derive_s"] = f">{args.timeout:g}"
                     skip = True
