@@ -36,7 +36,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-enum { MAXN = 8, NTOL = 15, MAXRUNS = 1024 };
+enum { MAXN = 8, NTOL = 15, MAXRUNS = 1 << 16 };
 
 /* ---- problems ------------------------------------------------------------------------------ */
 
@@ -366,7 +366,8 @@ static double error_of(const problem *pb, const double *x)
 }
 
 /* Timing: ROUNDS rounds, each of which times one batch of every (solver, tolerance) of a problem,
- * the solvers of one tolerance back to back; a run's figure is its least batch time per run. The
+ * the solvers of one tolerance back to back (reversed on odd rounds); a run's figure is its least
+ * batch time per run. The
  * machine's speed drifts by tens of percent over a minute, so solvers timed one after another
  * (each in its own minute) compared the minutes as much as the solvers; interleaved, every
  * solver sees the same drift. A batch repeats the run until it lasts BATCH_S; runs over
@@ -579,7 +580,7 @@ static void bench_problem(runner *rs, problem *pb)
     static table tb;
     static timing tm[NSOLV][NTOL];
     const double targets[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
-    int i, k, round;
+    int i, j, k, round;
     memset(&tb, 0, sizeof tb);
     memset(tm, 0, sizeof tm);
     printf("\n## %s: nx = %d, t in [0, %g], rtol = tol, atol = %g tol, error = max_i |x_i - "
@@ -616,15 +617,17 @@ static void bench_problem(runner *rs, problem *pb)
             }
         for (k = 0; k < NTOL; ++k) {
             const double h = sv->fixed ? pb->rk4_h / pow(2.0, (double)k) : 0.0;
-            if (k > 0 && tb.res[i][k - 1].ms > 2000.0)
+            if (k > 0 && tm[i][k - 1].first_s > 2.0)
                 break; /* printed below */
             tb.res[i][k] = calibrate(r, sv, pb, k, tols[k], h, &tm[i][k]);
         }
     }
-    /* interleaved timing rounds */
+    /* interleaved timing rounds; odd rounds take the solvers in reverse order, so that none
+     * always runs first (or right after the same neighbour) */
     for (round = 0; round < ROUNDS; ++round)
         for (k = 0; k < NTOL; ++k)
-            for (i = 0; i < NSOLV; ++i) {
+            for (j = 0; j < NSOLV; ++j) {
+                const int i = round % 2 == 0 ? j : NSOLV - 1 - j;
                 const solver *sv = &solvers[i];
                 const double h = sv->fixed ? pb->rk4_h / pow(2.0, (double)k) : 0.0;
                 double t;
@@ -641,7 +644,7 @@ static void bench_problem(runner *rs, problem *pb)
         if (!tb.ran[i])
             continue;
         for (k = 0; k < NTOL; ++k) {
-            if (k > 0 && tb.res[i][k - 1].ms > 2000.0) {
+            if (k > 0 && tm[i][k - 1].first_s > 2.0) {
                 printf("%-18s %8.3g  not run: the previous tolerance took over 2 s\n",
                        solvers[i].name, tols[k]);
                 break;

@@ -22,6 +22,7 @@ while [ $# -gt 0 ]; do
     *) echo "usage: $0 [--n LIST] [--kind planar|3d] [--compile-max-ops N] [--sympy-n LIST] [--sympy-lagrange-n LIST] [--repeat K]" >&2; exit 2 ;;
   esac
 done
+case "$repeat" in ''|*[!0-9]*|0) echo "--repeat takes a whole number >= 1, not '$repeat'" >&2; exit 2 ;; esac
 eomgen=build/gen/eomgen
 [ -x "$eomgen" ] || { echo "build eomgen first: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build" >&2; exit 1; }
 work=$(mktemp -d)
@@ -30,7 +31,7 @@ cc=${CC:-gcc}
 
 printf '%-4s %9s %9s %9s %9s %9s %8s %8s %9s %9s %9s\n' n derive_s emit_s total_s mf_only_s peak_MiB rhs_ops jac_ops compile_s rhs_ns jac_ns
 declare -A ours_total ours_mf ours_rhs_ns
-lesser() { awk -v a="$1" -v b="$2" 'BEGIN {print (a == "" || b + 0 < a + 0) ? b : a}'; }
+lesser() { awk -v a="$1" -v b="$2" 'BEGIN {print (b != "" && (a == "" || b + 0 < a + 0)) ? b : a}'; }
 for n in ${ns//,/ }; do
   d="$work/$n"; mkdir -p "$d"
   bash scripts/nlink.sh "$n" "$kind" m > "$d/m.def"

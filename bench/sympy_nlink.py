@@ -516,6 +516,8 @@ def main(argv=None):
     ap.add_argument("--repeat-max-s", type=float, default=5.0, metavar="S")
     ap.add_argument("--worker", nargs=3, metavar=("MODEL", "N", "METHOD"), help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.repeat < 1:
+        ap.error("--repeat takes a whole number >= 1")
 
     if args.emit_dir:
         os.makedirs(args.emit_dir, exist_ok=True)

@@ -54,3 +54,9 @@ target_compile_options(gen_pieces_test PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(gen_pieces_test PRIVATE eom_runtime)
 add_test(NAME gen_jac_x_in_pieces COMMAND gen_pieces_test)
 add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_15_jac_x_column29(" ${_pieces_dir}/nlink_planar_15.c)
+
+# Unit test of the template filler (gen/templates.*): edge cases of lines, blocks and errors.
+add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp ${PROJECT_SOURCE_DIR}/gen/templates.cpp)
+target_include_directories(gen_templates_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+target_compile_options(gen_templates_test PRIVATE -Wall -Wextra)
+add_test(NAME gen_templates COMMAND gen_templates_test)

@@ -27,6 +27,8 @@ break_case() {
 break_case unknown_placeholder '3s/$/ {{NO_SUCH_KEY}}/' "^eomgen: template model\.c\.in:3: unknown placeholder 'NO_SUCH_KEY'$"
 break_case unclosed_braces '3s/$/ {{MODEL/' "^eomgen: template model\.c\.in:3: '\{\{' without '\}\}'$"
 break_case stray_endif '3s/$/\n{{\/if}}/' "^eomgen: template model\.c\.in:4: \{\{/if\}\} without \{\{#if\}\}$"
-break_case unclosed_if '3s/$/\n{{#if MECHANICAL}}/' "template model\.c\.in:[0-9]+: \{\{#if\}\} without \{\{/if\}\}$"
+# reported at the last line: the template's own lines plus the inserted one
+last=$(( $(wc -l < "$templates/model.c.in") + 1 ))
+break_case unclosed_if '3s/$/\n{{#if MECHANICAL}}/' "^eomgen: template model\.c\.in:$last: \{\{#if\}\} without \{\{/if\}\}$"
 break_case unknown_if_key '3s/$/\n{{#if NO_SUCH_FLAG}}\n{{\/if}}/' "^eomgen: template model\.c\.in:4: unknown placeholder 'NO_SUCH_FLAG'$"
 echo "template errors reported"
