@@ -361,31 +361,44 @@ void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
     s->stats.steps++;
 }
 
-int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
-                                 const double *x_new)
+/* Dense-output stages first .. first + count - 1 into their slots: stage first + e is f at
+ * t + c[e] h and x_old + h sum_{j < first + e} a[stride e + j] k_j. */
+static int extra_stages(eom_stepper *s, double t, double h, const double *x_old, double *xs,
+                        int first, int count, const double *a, int stride, const double *c)
 {
     const eom_model *m = s->sys.model;
     const int nx = m->nx;
-    double *k = s->work, *xs = s->work + (size_t)DOP853_SLOTS * (size_t)nx;
+    double *k = s->work;
     int e, j, n, rc;
-    (void)x_new;
-    if (s->have_prev)
-        return EOM_OK;
-    for (e = 0; e < 3; ++e) {
-        const int i = 13 + e;
-        const double *a = eom_rk_dop853_extra_a + 16 * e;
+    for (e = 0; e < count; ++e) {
+        const int i = first + e;
+        const double *row = a + stride * e;
         for (n = 0; n < nx; ++n) {
             double acc = 0.0;
             for (j = 0; j < i; ++j)
-                acc += a[j] * k[(size_t)j * (size_t)nx + (size_t)n];
+                acc += row[j] * k[(size_t)j * (size_t)nx + (size_t)n];
             xs[n] = x_old[n] + h * acc;
         }
-        rc = m->rhs(t + eom_rk_dop853_extra_c[e] * h, xs, s->sys.u, s->sys.params,
-                    k + (size_t)i * (size_t)nx);
+        rc = m->rhs(t + c[e] * h, xs, s->sys.u, s->sys.params, k + (size_t)i * (size_t)nx);
         s->stats.rhs_calls++;
         if (rc != EOM_OK)
             return rc;
     }
+    return EOM_OK;
+}
+
+int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
+                                 const double *x_new)
+{
+    double *xs = s->work + (size_t)DOP853_SLOTS * (size_t)s->sys.model->nx;
+    int rc;
+    (void)x_new;
+    if (s->have_prev)
+        return EOM_OK;
+    rc = extra_stages(s, t, h, x_old, xs, 13, 3, eom_rk_dop853_extra_a, 16,
+                      eom_rk_dop853_extra_c);
+    if (rc != EOM_OK)
+        return rc;
     s->have_prev = 1;
     return EOM_OK;
 }
@@ -410,5 +423,99 @@ void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const do
         }
         conpar = rc[0] + theta * (rc[1] + th1 * (rc[2] + theta * rc[3]));
         out[n] = x_old[n] + theta * (ydiff + th1 * (bspl + theta * (r4 + th1 * conpar)));
+    }
+}
+
+/* ---- Verner 9(8) ----------------------------------------------------------------------------- */
+enum { VERN9_SLOTS = 26 };
+
+size_t eom_erk_vern9_work_size(const eom_method *method, const eom_model *model)
+{
+    (void)method;
+    if (model == NULL || model->nx < 1)
+        return 0;
+    return (size_t)(VERN9_SLOTS + 1) * (size_t)model->nx;
+}
+
+int eom_erk_vern9_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                          double *err_norm, double *h_factor)
+{
+    const int nx = s->sys.model->nx;
+    double *k = s->work, *xs = s->work + (size_t)VERN9_SLOTS * (size_t)nx;
+    double sq, mean_sq, err;
+    /* slot 16 holds the first dense-output stage, f at the last step's end point */
+    int rc = first_slope(s, t, x, k, 16);
+    if (rc != EOM_OK)
+        return rc;
+    s->have_prev = 0;
+    rc = eom_erk_kernel_vern9_stages(&s->sys, t, h, x, k, xs, xnew, &s->stats.rhs_calls);
+    if (rc != EOM_OK)
+        return rc;
+    eom_erk_kernel_vern9_combine(nx, h, s->atol, s->rtol, x, k, xnew, &sq);
+    if (!eom_vec_all_finite(nx, xnew))
+        return EOM_ERR_NONFINITE;
+    mean_sq = sq / (double)nx;
+    err = fabs(h) * sqrt(mean_sq);
+    if (!isfinite(err))
+        return EOM_ERR_NONFINITE;
+    *err_norm = err;
+    *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * mean_sq),
+                               pi_exponent(eom_rk_vern9.order_hat), 1.0 / 6.0, 3.0);
+    return EOM_OK;
+}
+
+void eom_erk_vern9_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
+{
+    (void)t;
+    (void)x;
+    (void)xnew;
+    pi_accept(s);
+    s->h_prev = h;
+    s->f0_state = 0; /* f at the new point comes with the dense-output stages, or next attempt */
+    s->have_prev = 0;
+    s->stats.steps++;
+}
+
+int eom_erk_vern9_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
+                                const double *x_new)
+{
+    const eom_model *m = s->sys.model;
+    const int nx = m->nx;
+    double *xs = s->work + (size_t)VERN9_SLOTS * (size_t)nx;
+    int rc;
+    if (s->have_prev)
+        return EOM_OK;
+    /* stage 17's row is b: f at the accepted state itself */
+    rc = m->rhs(t + h, x_new, s->sys.u, s->sys.params, s->work + (size_t)16 * (size_t)nx);
+    s->stats.rhs_calls++;
+    if (rc == EOM_OK)
+        rc = extra_stages(s, t, h, x_old, xs, 17, 9, eom_rk_vern9_extra_a + 26, 26,
+                          eom_rk_vern9_extra_c + 1);
+    if (rc != EOM_OK)
+        return rc;
+    s->have_prev = 1;
+    s->f0_state = 2; /* slot 16 is the next step's first slope */
+    return EOM_OK;
+}
+
+void eom_erk_vern9_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                         const double *x_new, double *out)
+{
+    const int nx = s->sys.model->nx;
+    const double *k = s->work, *d = eom_rk_vern9_dense;
+    double w[VERN9_SLOTS];
+    int n, i, p;
+    (void)x_new;
+    for (i = 0; i < VERN9_SLOTS; ++i) {
+        double acc = d[9 * i + 8];
+        for (p = 7; p >= 0; --p)
+            acc = acc * theta + d[9 * i + p];
+        w[i] = h * theta * acc;
+    }
+    for (n = 0; n < nx; ++n) {
+        double acc = 0.0;
+        for (i = 0; i < VERN9_SLOTS; ++i)
+            acc += w[i] * k[(size_t)i * (size_t)nx + (size_t)n];
+        out[n] = x_old[n] + acc;
     }
 }

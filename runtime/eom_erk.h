@@ -59,3 +59,18 @@ int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const doubl
                                  const double *x_new);
 void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const double *x_old,
                           const double *x_new, double *out);
+
+/* Verner's most efficient 9(8) pair through the adaptive driver: workspace 27 nx (16 stage slopes,
+ * 10 dense-output stages, one stage argument). Error norm: the RMS of the 8th-order estimate;
+ * PI control with exponent 1/9 - 0.75 beta, safety 0.9, h_new / h in [1/3, 6]. 16 rhs calls per
+ * accepted step (f at the new point is the next step's first stage) and 15 per rejected one.
+ * The dense output's ten extra stages, evaluated only when dense output is used, include that f
+ * at the new point, which the next step then reuses (9 extra calls in effect). */
+size_t eom_erk_vern9_work_size(const eom_method *method, const eom_model *model);
+int eom_erk_vern9_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                          double *err_norm, double *h_factor);
+void eom_erk_vern9_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
+int eom_erk_vern9_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
+                                const double *x_new);
+void eom_erk_vern9_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                         const double *x_new, double *out);

@@ -253,3 +253,193 @@ void eom_erk_kernel_dop853_combine(int nx, double h, double atol, double rtol, c
     sq[0] = sq0;
     sq[1] = sq1;
 }
+
+/* ---- vern9 ---- */
+int eom_erk_kernel_vern9_stages(const eom_system *sys, double t, double h, const double *x, double *k,
+    double *xs, double *xnew, unsigned long *rhs_calls)
+{
+    const eom_model *m = sys->model;
+    const int nx = m->nx;
+    const size_t st = (size_t)nx;
+    double *const k0 = k;
+    double *const k1 = k + 1 * st;
+    double *const k2 = k + 2 * st;
+    double *const k3 = k + 3 * st;
+    double *const k4 = k + 4 * st;
+    double *const k5 = k + 5 * st;
+    double *const k6 = k + 6 * st;
+    double *const k7 = k + 7 * st;
+    double *const k8 = k + 8 * st;
+    double *const k9 = k + 9 * st;
+    double *const k10 = k + 10 * st;
+    double *const k11 = k + 11 * st;
+    double *const k12 = k + 12 * st;
+    double *const k13 = k + 13 * st;
+    double *const k14 = k + 14 * st;
+    double *const k15 = k + 15 * st;
+    double h_last;
+    int n, rc;
+    (void)xnew;
+
+    /* stage 2 */
+    h_last = h * 0.034619999999999998;
+    for (n = 0; n < nx; ++n)
+        xs[n] = x[n] + h_last * k0[n];
+    rc = m->rhs(t + 0.034619999999999998 * h, xs, sys->u, sys->params, k1);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 3 */
+    h_last = h * 0.13595789452450918;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * -0.038933543885728734 * k0[n]) + h_last * k1[n];
+    rc = m->rhs(t + 0.097024350638780441 * h, xs, sys->u, sys->params, k2);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 4 */
+    h_last = h * 0.109152394468628;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * 0.03638413148954267 * k0[n]) + h_last * k2[n];
+    rc = m->rhs(t + 0.14553652595817068 * h, xs, sys->u, sys->params, k3);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 5 */
+    h_last = h * 6.1732599221023223;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (2.0257639143939699 * k0[n] - 7.6380238364962922 * k2[n])) + h_last * k3[n];
+    rc = m->rhs(t + 0.56100000000000005 * h, xs, sys->u, sys->params, k4);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 6 */
+    h_last = h * 0.00080277624092225019;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (0.051122755894060609 * k0[n] + 0.17708237945550215 * k3[n])) + h_last * k4[n];
+    rc = m->rhs(t + 0.229007911590485 * h, xs, sys->u, sys->params, k5);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 7 */
+    h_last = h * 0.6213052975225275;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * ((0.13160063579752163 * k0[n] - 0.29572762526696367 * k3[n]) + 0.087813780356429519 * k4[n])) + h_last * k5[n];
+    rc = m->rhs(t + 0.54499208840951496 * h, xs, sys->u, sys->params, k6);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 8 */
+    h_last = h * 0.24277997544180138;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (0.07166666666666667 * k0[n] + 0.33055335789153195 * k5[n])) + h_last * k6[n];
+    rc = m->rhs(t + 0.64500000000000002 * h, xs, sys->u, sys->params, k7);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 9 */
+    h_last = h * -0.034013671874999998;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * ((0.071806640625000001 * k0[n] + 0.32943802832281771 * k5[n]) + 0.11651900292718229 * k6[n])) + h_last * k7[n];
+    rc = m->rhs(t + 0.48375000000000001 * h, xs, sys->u, sys->params, k8);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 10 */
+    h_last = h * -0.10412291746271944;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * ((0.048367576463406468 * k0[n] + 0.039289899256761643 * k5[n]) + (0.10547409458903446 * k6[n] - 0.021438652846483126 * k7[n]))) + h_last * k8[n];
+    rc = m->rhs(t + 0.067570000000000005 * h, xs, sys->u, sys->params, k9);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 11 */
+    h_last = h * 0.21522674780318796;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((-0.026645614872014785 * k0[n] + 0.033333333333333333 * k5[n]) - 0.16310722448724671 * k6[n]) + (0.033960816841277615 * k7[n] + 0.1572319413814626 * k8[n]))) + h_last * k9[n];
+    rc = m->rhs(t + 0.25 * h, xs, sys->u, sys->params, k10);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 12 */
+    h_last = h * 0.43838406519683376;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((0.036890092487086225 * k0[n] - 0.1465181576725543 * k5[n]) + 0.22425777681720244 * k6[n]) + ((0.022944057170660725 * k7[n] - 0.0035850052905728761 * k8[n]) + 0.086692233164443855 * k9[n]))) + h_last * k10[n];
+    rc = m->rhs(t + 0.65906506187309988 * h, xs, sys->u, sys->params, k11);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 13 */
+    h_last = h * 2.8028087862720628;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((-0.48660122151133406 * k0[n] - 6.3046026502828534 * k5[n]) + (-0.28124561828947259 * k6[n] - 2.6790192362198493 * k7[n])) + ((0.51881566392415757 * k8[n] + 1.3653531876033418 * k9[n]) + 5.8850910885039465 * k10[n]))) + h_last * k11[n];
+    rc = m->rhs(t + 0.8206 * h, xs, sys->u, sys->params, k12);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 14 */
+    h_last = h * 0.25532025294434457;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((0.41853674577534716 * k0[n] + 6.7245475819064593 * k5[n]) + (-0.42544428016461178 * k6[n] + 3.3432791530012658 * k7[n])) + ((0.61708166311753776 * k8[n] - 0.92996612393993283 * k9[n]) + (-6.0999488047510111 * k10[n] - 3.0022061878893989 * k11[n])))) + h_last * k12[n];
+    rc = m->rhs(t + 0.9012 * h, xs, sys->u, sys->params, k13);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 15 */
+    h_last = h * 0.44093537095342777;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * ((((-0.77937408612288461 * k0[n] - 13.937342538107776 * k5[n]) + 1.2520488533793572 * k6[n]) + (-14.69150040801687 * k7[n] - 0.49470505853314167 * k8[n])) + ((2.2429749091462368 * k9[n] + 13.367893803828643 * k10[n]) + (14.396650486650687 * k11[n] - 0.79758133317767999 * k12[n])))) + h_last * k13[n];
+    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k14);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 16 */
+    for (n = 0; n < nx; ++n)
+        xs[n] = x[n] + h * ((((2.0580513374668863 * k0[n] + 22.357937727968032 * k5[n]) + 0.90949810997556335 * k6[n]) + (35.891100982402641 * k7[n] - 3.4425150276244536 * k8[n])) + ((-4.8654813580363685 * k9[n] - 18.909803813543427 * k10[n]) + (-34.263544480304517 * k11[n] + 1.2647565216956427 * k12[n])));
+    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k15);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+    return EOM_OK;
+}
+
+void eom_erk_kernel_vern9_combine(int nx, double h, double atol, double rtol, const double *x,
+    const double *k, double *xnew, double *sq)
+{
+    const size_t st = (size_t)nx;
+    const double *const k0 = k;
+    const double *const k7 = k + 7 * st;
+    const double *const k8 = k + 8 * st;
+    const double *const k9 = k + 9 * st;
+    const double *const k10 = k + 10 * st;
+    const double *const k11 = k + 11 * st;
+    const double *const k12 = k + 12 * st;
+    const double *const k13 = k + 13 * st;
+    const double *const k14 = k + 14 * st;
+    const double *const k15 = k + 15 * st;
+    double sq0 = 0.0;
+    int n;
+    for (n = 0; n < nx; ++n) {
+        const double xn = x[n] + h * ((((0.014611976858423152 * k0[n] - 0.39152118623313392 * k7[n]) + 0.23109325002895065 * k8[n]) + (0.12747667699928525 * k9[n] + 0.22464341762041579 * k10[n])) + ((0.5684352689748513 * k11[n] + 0.058258715572158275 * k12[n]) + (0.13643174034822156 * k13[n] + 0.030570139830827976 * k14[n])));
+        const double ax = fabs(x[n]), an = fabs(xn);
+        const double isk = 1.0 / (atol + rtol * (ax > an ? ax : an));
+        const double d0 = ((((-0.0053579882904445783 * k0[n] - 2.5830204911824639 * k7[n]) + 0.14252253154686625 * k8[n]) + (0.013420653512688676 * k9[n] - 0.028672962914094935 * k10[n])) + (((2.6249996552157921 * k11[n] - 0.28255096432915372 * k12[n]) + 0.13643174034822156 * k13[n]) + (0.030570139830827976 * k14[n] - 0.048342313738239585 * k15[n]))) * isk;
+        xnew[n] = xn;
+        sq0 += d0 * d0;
+    }
+    sq[0] = sq0;
+}

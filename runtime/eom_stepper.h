@@ -103,6 +103,7 @@ extern const eom_method eom_method_rk4;
 extern const eom_method eom_method_symplectic_euler;
 extern const eom_method eom_method_dopri5;         /* adaptive, dense output */
 extern const eom_method eom_method_dop853;         /* adaptive, 7th-order dense output */
+extern const eom_method eom_method_vern9;          /* adaptive, 9th-order dense output */
 extern const eom_method eom_method_implicit_euler; /* fixed step */
 extern const eom_method eom_method_trapezoid;      /* fixed step */
 extern const eom_method eom_method_sdirk4;         /* fixed or adaptive */

@@ -42,6 +42,15 @@ extern const double eom_rk_dop853_bhat3[12];
 extern const double eom_rk_dop853_extra_a[48];
 extern const double eom_rk_dop853_extra_c[3];
 extern const double eom_rk_dop853_dense[64];
+/* Verner's most efficient 9(8) pair: 16 stages, order 9, bhat of order 8, not first same as
+ * last. */
+extern const eom_rk_tableau eom_rk_vern9;
+/* Dense output (9th order): ten extra stages 17..26 (rows of 26 entries over stages 1..26; stage
+ * 17 is f at the new point), their nodes, and the weights b_i(theta) = sum_{p=1..9}
+ * dense[9 i + p - 1] theta^p of stages i = 0..25 (zero rows for stages 2..7 and 16). */
+extern const double eom_rk_vern9_extra_a[260];
+extern const double eom_rk_vern9_extra_c[10];
+extern const double eom_rk_vern9_dense[234];
 
 /* Implicit methods. */
 extern const eom_rk_tableau eom_rk_implicit_euler; /* backward Euler, order 1, L-stable */

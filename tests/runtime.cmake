@@ -18,7 +18,8 @@ target_include_directories(eom_runtime_test_support PUBLIC ${_ref_dir} ${_rt_dir
 target_compile_options(eom_runtime_test_support PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_runtime_test_support PUBLIC eom_runtime eom_generated)
 
-foreach(_t difftest_models fd_jacobians order stability errors sim adaptive stability_fn tableau_file)
+foreach(_t difftest_models fd_jacobians order stability errors sim adaptive stability_fn tableau_file
+    order_conditions)
   add_executable(runtime_${_t} ${_rt_dir}/test_${_t}.c)
   target_compile_options(runtime_${_t} PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(runtime_${_t} PRIVATE eom_runtime_test_support)

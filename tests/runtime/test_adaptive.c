@@ -113,6 +113,36 @@ static void test_orders(void)
     }
 }
 
+/* Fixed steps of method m over [0, T] on x' = cos(t) x (mdl 0) or the oscillator (mdl 1), with
+ * steps[k] steps: the errors at T against the exact solutions, and their log-log slope. */
+static double fixed_step_slope(const eom_method *m, int mdl, const int steps[4], double T,
+                               double errs[4])
+{
+    const eom_model *mod = mdl == 0 ? &tv : &eom_problem_oscillator;
+    double hs[4];
+    int k;
+    for (k = 0; k < 4; ++k) {
+        eom_system sys = {mod, NULL, NULL};
+        eom_stepper s;
+        double x[2], ex[2];
+        int j, rc;
+        const double h = T / steps[k];
+        x[0] = mod->x0[0], x[1] = mdl == 1 ? mod->x0[1] : 0.0;
+        rc = eom_stepper_init(&s, m, &sys, work, sizeof work / sizeof work[0]);
+        for (j = 0; j < steps[k] && rc == EOM_OK; ++j)
+            rc = eom_stepper_step(&s, j * h, h, x);
+        CHECK(rc == EOM_OK, "%s on %s: rc %d", m->name, mod->name, rc);
+        if (mdl == 0) {
+            errs[k] = fabs(x[0] - exp(sin(T)));
+        } else {
+            ex[0] = cos(T), ex[1] = -sin(T);
+            errs[k] = maxabs_diff(2, x, ex);
+        }
+        hs[k] = h;
+    }
+    return test_loglog_slope(4, hs, errs);
+}
+
 /* DOP853 at fixed step: slope 8 on x' = cos(t) x and on the oscillator, at steps where the error
  * (1e-3 .. 1e-11) stays far above round-off. */
 static void test_dop853_order(void)
@@ -170,36 +200,142 @@ static void test_dop853_order(void)
         }
     }
     for (mdl = 0; mdl < 2; ++mdl) {
-        const eom_model *mod = mdl == 0 ? &tv : &eom_problem_oscillator;
-        const double T = mdl == 0 ? 2.0 : 8.0;
+        static const int steps[2][4] = {{2, 4, 8, 16}, {4, 8, 16, 32}};
+        const char *name = mdl == 0 ? tv.name : eom_problem_oscillator.name;
+        double errs[4];
+        const double slope =
+            fixed_step_slope(&eom_method_dop853, mdl, steps[mdl], mdl == 0 ? 2.0 : 8.0, errs);
+        /* Round-off of n steps is about n eps |x| (|x| <= e = 2.72 here): stay 10x above it. */
+        CHECK(errs[3] > 10.0 * (double)steps[mdl][3] * 2.2e-16 * 2.72,
+              "dop853 on %s: smallest error %.2e is near round-off", name, errs[3]);
+        CHECK(fabs(slope - 8.0) < 0.3, "dop853 on %s: slope %.3f (errors %.2e .. %.2e)", name,
+              slope, errs[0], errs[3]);
+        printf("dop853 on %s: slope %.3f, errors %.2e .. %.2e\n", name, slope, errs[0], errs[3]);
+    }
+}
+
+/* Verner 9(8): its tables, the work per step, dense output by hand (10 extra stages, the first of
+ * which the next step reuses), the fixed-step convergence of the solution, and that of the dense
+ * output at an interior point of one step from the exact state. */
+static void test_vern9(void)
+{
+    int k, mdl;
+    CHECK(eom_method_vern9.order == 9 && eom_rk_vern9.stages == 16 && eom_rk_vern9.order_hat == 8,
+          "vern9 descriptor");
+    /* Row sums of entries up to 36 in magnitude (stage 16): rounding alone is ~1e-14. */
+    CHECK(eom_rk_tableau_check(&eom_rk_vern9, 1e-13) == EOM_OK, "vern9 tableau");
+    {
+        /* the extra stages' rows sum to their nodes; the first row is b (f at the new point) */
+        int e, j;
+        double worst = 0.0, first = 0.0;
+        for (e = 0; e < 10; ++e) {
+            double sum = 0.0;
+            for (j = 0; j < 26; ++j)
+                sum += eom_rk_vern9_extra_a[26 * e + j];
+            worst = fmax(worst, fabs(sum - eom_rk_vern9_extra_c[e]));
+        }
+        for (j = 0; j < 16; ++j)
+            first = fmax(first, fabs(eom_rk_vern9_extra_a[j] - eom_rk_vern9.b[j]));
+        CHECK(worst < 1e-14 && first == 0.0 && eom_rk_vern9_extra_c[0] == 1.0,
+              "vern9 extra stages: row sums off by %.2e, first row off b by %.2e", worst, first);
+        /* the interpolant ends at the solution: b_i(1) = b_i */
+        worst = 0.0;
+        for (j = 0; j < 26; ++j) {
+            double sum = 0.0;
+            int p;
+            for (p = 0; p < 9; ++p)
+                sum += eom_rk_vern9_dense[9 * j + p];
+            worst = fmax(worst, fabs(sum - (j < 16 ? eom_rk_vern9.b[j] : 0.0)));
+        }
+        CHECK(worst < 1e-12, "vern9 dense weights at theta = 1 differ from b by %.2e", worst);
+    }
+    {
+        /* Work: 16 rhs calls per accepted step (15 new stages + the first slope at its start), 15
+         * per rejected attempt, 2 to start (the initial step size); no dense stages without
+         * output inside a step. */
+        eom_ode o;
+        double x[2];
+        int rc = run_ode(&eom_method_vern9, &eom_problem_oscillator, NULL, 1e-9, 1e-9, 0.0, 10.0, x, &o);
+        CHECK(rc == EOM_OK, "vern9: %s", o.message);
+        CHECK(o.st.stats.rhs_calls == 2u + 16u * o.st.stats.steps + 15u * o.st.stats.rejected,
+              "vern9: %lu rhs for %lu steps, %lu rejected", o.st.stats.rhs_calls,
+              o.st.stats.steps, o.st.stats.rejected);
+        CHECK(fabs(x[0] - cos(10.0)) < 1e-8 && fabs(x[1] + sin(10.0)) < 1e-8,
+              "vern9 at 1e-9: %.17g %.17g", x[0], x[1]);
+    }
+    {
+        /* Dense output by hand: refused until prepared; 10 calls, once; accurate; and the next
+         * step starts from the prepared slope (15 calls instead of 16). */
+        eom_system sys = {&eom_problem_oscillator, NULL, NULL};
+        eom_ode_options opt = {1e-10, 1e-10, 0.0, 0.0, 0.0, 0};
+        eom_ode o;
+        double xm[2];
+        unsigned long before;
+        int rc = eom_ode_init(&o, &eom_method_vern9, &sys, &opt, work, sizeof work / sizeof work[0]);
+        rc = rc ? rc : eom_ode_reset(&o, 0.0, eom_problem_oscillator.x0, 10.0);
+        rc = rc ? rc : eom_ode_step(&o);
+        CHECK(rc == EOM_OK && o.t > 0.0, "vern9 step: rc %d", rc);
+        {
+            const double tm = 0.3 * o.t_old + 0.7 * o.t;
+            unsigned long rej;
+            CHECK(eom_ode_dense(&o, tm, xm) == EOM_ERR_BAD_ARGUMENT, "vern9 dense unprepared");
+            before = o.st.stats.rhs_calls;
+            CHECK(eom_ode_prepare_dense(&o) == EOM_OK && eom_ode_prepare_dense(&o) == EOM_OK,
+                  "vern9 prepare");
+            CHECK(o.st.stats.rhs_calls == before + 10u, "vern9 prepare: %lu rhs",
+                  o.st.stats.rhs_calls - before);
+            CHECK(eom_ode_dense(&o, tm, xm) == EOM_OK && fabs(xm[0] - cos(tm)) < 1e-10 &&
+                      fabs(xm[1] + sin(tm)) < 1e-10,
+                  "vern9 dense at %g: %.17g %.17g", tm, xm[0], xm[1]);
+            before = o.st.stats.rhs_calls;
+            rej = o.st.stats.rejected;
+            CHECK(eom_ode_step(&o) == EOM_OK, "vern9 second step");
+            CHECK(o.st.stats.rhs_calls - before == 15u + 15u * (o.st.stats.rejected - rej),
+                  "vern9 step after dense output: %lu rhs", o.st.stats.rhs_calls - before);
+        }
+    }
+    for (mdl = 0; mdl < 2; ++mdl) {
+        /* steps in ratios of about 1.5: halving would go from the pre-asymptotic range to
+         * round-off in four steps at order 9 */
+        static const int steps[2][4] = {{3, 5, 7, 10}, {6, 9, 13, 20}};
+        const char *name = mdl == 0 ? tv.name : eom_problem_oscillator.name;
+        double errs[4];
+        const double slope =
+            fixed_step_slope(&eom_method_vern9, mdl, steps[mdl], mdl == 0 ? 6.0 : 8.0, errs);
+        CHECK(errs[3] > 10.0 * (double)steps[mdl][3] * 2.2e-16 * 2.72,
+              "vern9 on %s: smallest error %.2e is near round-off", name, errs[3]);
+        /* Between the pre-asymptotic steps and round-off the observed slope runs 9.5-10.5 on
+         * these problems (small leading error terms); the order itself is checked exactly
+         * against Butcher's conditions in test_order_conditions.c. Here: at least 9. */
+        CHECK(slope > 8.7 && slope < 11.0, "vern9 on %s: slope %.3f (errors %.2e .. %.2e)", name,
+              slope, errs[0], errs[3]);
+        printf("vern9 on %s: slope %.3f, errors %.2e .. %.2e\n", name, slope, errs[0], errs[3]);
+    }
+    {
+        /* Dense output of one step of size h from the exact state of x' = cos(t) x at t = 0.4:
+         * the error at theta = 0.37 falls as h^10. */
         double hs[4], errs[4], slope;
+        eom_system sys = {&tv, NULL, NULL};
         for (k = 0; k < 4; ++k) {
-            eom_system sys = {mod, NULL, NULL};
             eom_stepper s;
-            double x[2], ex[2];
-            int n = (mdl == 0 ? 2 : 4) << k, j, rc;
-            double h = T / n;
-            x[0] = mod->x0[0], x[1] = mdl == 1 ? mod->x0[1] : 0.0;
-            rc = eom_stepper_init(&s, &eom_method_dop853, &sys, work, sizeof work / sizeof work[0]);
-            for (j = 0; j < n && rc == EOM_OK; ++j)
-                rc = eom_stepper_step(&s, j * h, h, x);
-            CHECK(rc == EOM_OK, "dop853 on %s: rc %d", mod->name, rc);
-            if (mdl == 0) {
-                errs[k] = fabs(x[0] - exp(sin(T)));
-            } else {
-                ex[0] = cos(T), ex[1] = -sin(T);
-                errs[k] = maxabs_diff(2, x, ex);
-            }
+            const double t0 = 0.4, h = 2.0 / pow(1.5, (double)k), theta = 0.37;
+            double x[1] = {exp(sin(t0))}, xn[1], xd[1], err, fac;
+            int rc = eom_stepper_init(&s, &eom_method_vern9, &sys, work, sizeof work / sizeof work[0]);
+            s.rtol = s.atol = 1.0; /* any step passes */
+            rc = rc ? rc : eom_method_vern9.attempt(&s, t0, h, x, xn, &err, &fac);
+            if (rc == EOM_OK)
+                eom_method_vern9.accept(&s, t0, h, x, xn);
+            rc = rc ? rc : eom_method_vern9.dense_prepare(&s, t0, h, x, xn);
+            CHECK(rc == EOM_OK, "vern9 dense step: rc %d", rc);
+            eom_method_vern9.dense(&s, theta, h, x, xn, xd);
+            errs[k] = fabs(xd[0] - exp(sin(t0 + theta * h)));
             hs[k] = h;
         }
         slope = test_loglog_slope(4, hs, errs);
-        /* Round-off of n steps is about n eps |x| (|x| <= e = 2.72 here): stay 10x above it. */
-        CHECK(errs[3] > 10.0 * (double)((mdl == 0 ? 2 : 4) << 3) * 2.2e-16 * 2.72,
-              "dop853 on %s: smallest error %.2e is near round-off", mod->name, errs[3]);
-        CHECK(fabs(slope - 8.0) < 0.3, "dop853 on %s: slope %.3f (errors %.2e .. %.2e)",
-              mod->name, slope, errs[0], errs[3]);
-        printf("dop853 on %s: slope %.3f, errors %.2e .. %.2e\n", mod->name, slope, errs[0],
-               errs[3]);
+        /* local error of a 9th-order interpolant: O(h^10), observed steeper at these steps */
+        CHECK(errs[3] > 1e-13 && slope > 9.7 && slope < 13.0,
+              "vern9 dense output: local slope %.3f (errors %.2e .. %.2e)", slope, errs[0], errs[3]);
+        printf("vern9 dense output: local slope %.3f, errors %.2e .. %.2e\n", slope, errs[0], errs[3]);
     }
 }
 
@@ -229,9 +365,9 @@ static void test_implicit_euler_stable(void)
 static void test_adaptive_accuracy(void)
 {
     const eom_method *ms[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5,
-                              &eom_method_dop853};
+                              &eom_method_dop853, &eom_method_vern9};
     int i, k;
-    for (i = 0; i < 4; ++i) {
+    for (i = 0; i < 5; ++i) {
         double prev = 1.0;
         for (k = 0; k < 3; ++k) {
             const double tol = k == 0 ? 1e-4 : k == 1 ? 1e-7 : 1e-10;
@@ -298,9 +434,9 @@ static void test_events(void)
 {
     const double g = 9.81, t_hit = sqrt(2.0 * 10.0 / g), e = 0.8;
     const eom_method *ms[] = {&eom_method_dopri5, &eom_method_radau5, &eom_method_sdirk4,
-                              &eom_method_rk4, &eom_method_dop853};
+                              &eom_method_rk4, &eom_method_dop853, &eom_method_vern9};
     int i;
-    for (i = 0; i < 5; ++i) {
+    for (i = 0; i < 6; ++i) {
         eom_system sys = {&fall, NULL, NULL};
         eom_ode_options opt = {1e-8, 1e-8, 0.0, 0.0, 0.0, 0};
         eom_event stop = {height, -1, 1, NULL, NULL};
@@ -605,6 +741,34 @@ static void test_kernels_match_tables(void)
     expect = expect > 6.0 ? 6.0 : expect < 1.0 / 3.0 ? 1.0 / 3.0 : expect;
     CHECK(err_a <= 1.0 && fabs(fac_a - expect) < 1e-6 * expect,
           "dop853 step ratio %.9g, Hairer's %.9g (err %.3g)", fac_a, expect, err_a);
+
+    /* Verner 9(8): kernel against eom_erk_step on its tables, the RMS error of the 8th-order
+     * estimate recomputed from b and bhat, and the step ratio against the PI formula. */
+    rc = eom_stepper_init(&a, &eom_method_vern9, &sys, w1, 400);
+    a.rtol = 1e-6, a.atol = 1e-6;
+    rc |= eom_method_vern9.attempt(&a, t, h, x, xa, &err_a, &fac_a);
+    memcpy(xb, x, sizeof x);
+    rc |= eom_erk_step(&eom_rk_vern9, &sys, t, h, xb, NULL, w2, NULL);
+    CHECK(rc == EOM_OK, "vern9 attempts: %d", rc);
+    CHECK(maxabs_diff(8, xa, xb) < 1e-14 * 10.0, "vern9 kernel state differs by %.2e",
+          maxabs_diff(8, xa, xb));
+    {
+        double e8 = 0.0;
+        for (n = 0; n < 8; ++n) {
+            const double sk = 1e-6 + 1e-6 * fmax(fabs(x[n]), fabs(xa[n]));
+            double d = 0.0;
+            for (k = 0; k < 16; ++k)
+                d += (eom_rk_vern9.b[k] - eom_rk_vern9.bhat[k]) * w2[k * 8 + n];
+            e8 += (d / sk) * (d / sk);
+        }
+        err_b = h * sqrt(e8 / 8.0);
+    }
+    CHECK(fabs(err_a - err_b) < 1e-9 * err_b, "vern9 kernel error %.17g, tables %.17g", err_a,
+          err_b);
+    expect = 0.9 * pow(err_a, -(1.0 / 9.0 - 0.75 * EOM_ERK_PI_BETA)) * pow(1e-4, EOM_ERK_PI_BETA);
+    expect = expect > 6.0 ? 6.0 : expect < 1.0 / 3.0 ? 1.0 / 3.0 : expect;
+    CHECK(err_a <= 1.0 && fabs(fac_a - expect) < 1e-6 * expect,
+          "vern9 step ratio %.9g, PI formula %.9g (err %.3g)", fac_a, expect, err_a);
 }
 
 int main(void)
@@ -612,6 +776,7 @@ int main(void)
     (void)zero8;
     test_orders();
     test_dop853_order();
+    test_vern9();
     test_kernels_match_tables();
     test_implicit_euler_stable();
     test_adaptive_accuracy();
