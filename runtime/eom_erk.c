@@ -173,13 +173,14 @@ static void pi_accept(eom_stepper *s)
 }
 
 /* k_1 = f(t, x) into k: copied from the slope the last accepted step left in slot `saved`
- * (f0_state 2: f at its end point), kept (1), or evaluated (0). */
+ * (f0_state 2: f at its end point), kept (1), or evaluated (0, and 3: a step was just accepted
+ * whose dense-output stages, when computed, provide f at its end point; see vern9). */
 static int first_slope(eom_stepper *s, double t, const double *x, double *k, int saved)
 {
     const int nx = s->sys.model->nx;
     if (s->f0_state == 2)
         eom_vec_copy(nx, k + (size_t)saved * (size_t)nx, k);
-    if (s->f0_state == 0) {
+    if (s->f0_state == 0 || s->f0_state == 3) {
         int rc = s->sys.model->rhs(t, x, s->sys.u, s->sys.params, k);
         s->stats.rhs_calls++;
         if (rc != EOM_OK)
@@ -471,7 +472,7 @@ void eom_erk_vern9_accept(eom_stepper *s, double t, double h, const double *x, c
     (void)xnew;
     pi_accept(s);
     s->h_prev = h;
-    s->f0_state = 0; /* f at the new point comes with the dense-output stages, or next attempt */
+    s->f0_state = 3; /* f at the new point: from the dense-output stages, or the next attempt */
     s->have_prev = 0;
     s->stats.steps++;
 }
@@ -494,7 +495,11 @@ int eom_erk_vern9_dense_prepare(eom_stepper *s, double t, double h, const double
     if (rc != EOM_OK)
         return rc;
     s->have_prev = 1;
-    s->f0_state = 2; /* slot 16 is the next step's first slope */
+    /* Slot 16 is the next step's first slope only while the step just accepted still ends where
+     * it did: an event that cut it (the driver then sets f0_state 0) or a later attempt (1)
+     * leave the slot's point behind. */
+    if (s->f0_state == 3)
+        s->f0_state = 2;
     return EOM_OK;
 }
 
@@ -503,14 +508,15 @@ void eom_erk_vern9_dense(const eom_stepper *s, double theta, double h, const dou
 {
     const int nx = s->sys.model->nx;
     const double *k = s->work, *d = eom_rk_vern9_dense;
+    const double u = 2.0 * theta - 1.0;
     double w[VERN9_SLOTS];
-    int n, i, p;
+    int n, i, j;
     (void)x_new;
     for (i = 0; i < VERN9_SLOTS; ++i) {
-        double acc = d[9 * i + 8];
-        for (p = 7; p >= 0; --p)
-            acc = acc * theta + d[9 * i + p];
-        w[i] = h * theta * acc;
+        double acc = d[8 * i + 7];
+        for (j = 6; j >= 0; --j)
+            acc = acc * u + d[8 * i + j];
+        w[i] = h * theta * ((i < 16 ? eom_rk_vern9.b[i] : 0.0) + (theta - 1.0) * acc);
     }
     for (n = 0; n < nx; ++n) {
         double acc = 0.0;

@@ -93,13 +93,13 @@ int eom_ode_set_events(eom_ode *o, const eom_event *events, int n);
 /* One accepted step (shortened at t_stop, or at an event, which is then pending). */
 int eom_ode_step(eom_ode *o);
 
-/* Methods whose dense output needs extra stages (dop853) compute them here, once per step;
+/* Methods whose dense output needs extra stages (dop853, vern9) compute them here, once per step;
  * eom_ode_advance and event location call it themselves. Call it before eom_ode_dense when
  * interpolating by hand. EOM_OK (also for every other method) or the rhs's code. */
 int eom_ode_prepare_dense(eom_ode *o);
 
 /* x(t) for t within the last accepted step [t_old, t]. EOM_ERR_BAD_ARGUMENT outside it (and for
- * dop853 before eom_ode_prepare_dense). */
+ * dop853 and vern9 before eom_ode_prepare_dense). */
 int eom_ode_dense(const eom_ode *o, double t, double *out);
 
 /* Integrate until t_out (<= t_stop, not before the current step's start) and write x(t_out) to

@@ -75,9 +75,10 @@ typedef void (*eom_accept_fn)(eom_stepper *s, double t, double h, const double *
  * theta in [0, 1]. x_old and x_new are that step's end points. */
 typedef void (*eom_dense_fn)(const eom_stepper *s, double theta, double h, const double *x_old,
                              const double *x_new, double *out);
-/* Methods whose dense output needs extra rhs evaluations (dop853: three stages) compute them
- * here, once per accepted step and only when dense output is used (eom_ode calls it before the
- * first eom_dense_fn call of a step). Returns EOM_OK or the rhs's code. */
+/* Methods whose dense output needs extra rhs evaluations (dop853: three stages, vern9: ten)
+ * compute them here, once per accepted step and only when dense output is used (eom_ode calls it
+ * before the first eom_dense_fn call of a step). vern9's first extra stage is f at the step's end
+ * point, which its next step then reuses (f0_state). Returns EOM_OK or the rhs's code. */
 typedef int (*eom_dense_prepare_fn)(eom_stepper *s, double t, double h, const double *x_old,
                                     const double *x_new);
 
@@ -144,7 +145,8 @@ struct eom_stepper {
     double rtol, atol;
     int f0_state; /* method-private: what the workspace knows about f(t, x) at the step start */
     int have_prev; /* method-private: the last accepted step's data is valid (Radau extrapolation;
-                      dop853: the dense-output stages of the last accepted step are computed) */
+                      dop853, vern9: the dense-output stages of the last accepted step are
+                      computed) */
     double h_prev; /* size of the last accepted step */
     eom_newton_state nw;
 };

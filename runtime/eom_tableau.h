@@ -46,11 +46,13 @@ extern const double eom_rk_dop853_dense[64];
  * last. */
 extern const eom_rk_tableau eom_rk_vern9;
 /* Dense output (9th order): ten extra stages 17..26 (rows of 26 entries over stages 1..26; stage
- * 17 is f at the new point), their nodes, and the weights b_i(theta) = sum_{p=1..9}
- * dense[9 i + p - 1] theta^p of stages i = 0..25 (zero rows for stages 2..7 and 16). */
+ * 17 is f at the new point), their nodes, and the weights of slots i = 0..25,
+ * b_i(theta) = theta (b_i + (theta - 1) sum_{j=0..7} dense[8 i + j] (2 theta - 1)^j), with
+ * b_i = 0 beyond stage 16 (zero rows for stages 2..7 and 16). This form ends at b exactly and
+ * keeps the coefficients under 23; in powers of theta they reach 1e4. */
 extern const double eom_rk_vern9_extra_a[260];
 extern const double eom_rk_vern9_extra_c[10];
-extern const double eom_rk_vern9_dense[234];
+extern const double eom_rk_vern9_dense[208];
 
 /* Implicit methods. */
 extern const eom_rk_tableau eom_rk_implicit_euler; /* backward Euler, order 1, L-stable */

@@ -2,16 +2,23 @@
 """Derives the weights of vern9's 9th-order dense output (eom_rk_vern9_dense in
 runtime/eom_tableau.c) and prints them as that C array.
 
-The interpolant is x(t + theta h) ~ x + h sum_i b_i(theta) k_i with b_i(theta) = sum_{p=1..9}
-d_ip theta^p over stages 1, 8..15 (Verner's 16, from runtime/tableaus.txt) and the ten extra stages
-17..26 (eom_rk_vern9_extra_a and _extra_c in runtime/eom_tableau.c). For every power p, Butcher's
-continuous order conditions
+The interpolant is x(t + theta h) ~ x + h sum_i b_i(theta) k_i over stages 1, 8..15 (Verner's 16,
+from runtime/tableaus.txt) and the ten extra stages 17..26 (eom_rk_vern9_extra_a and _extra_c in
+runtime/eom_tableau.c), each b_i a polynomial of degree 9 with b_i(0) = 0. For every power p of
+theta, Butcher's continuous order conditions
 
-    sum_i d_ip Phi_i(t) = (1 / gamma(t) if |t| = p else 0)   for all rooted trees t, |t| <= 9
+    sum_i [theta^p] b_i(theta) Phi_i(t) = (1 / gamma(t) if |t| = p else 0)   for all rooted trees t, |t| <= 9
 
 form a linear system with 19 unknowns over 486 trees. It is solved here by least squares in
-50-digit arithmetic. The script prints the residuals (consistent to rounding of the extra stages'
-doubles when the data is right) and b_i(1) - b_i (zero for a continuous interpolant).
+50-digit arithmetic; the script prints the residuals (consistent to rounding of the extra stages'
+doubles when the data is right) and b_i(1) - b_i (zero: the interpolant ends at the solution).
+
+The monomial coefficients reach 1e4 with alternating signs, which would cost four digits in double
+precision, so the array holds another form of the same polynomials:
+
+    b_i(theta) = theta (b_i + (theta - 1) sum_{j=0..7} e_ij (2 theta - 1)^j)
+
+with |e_ij| <= 23; it ends at b_i exactly. eom_rk_vern9_dense[8 i + j] = e_ij for slots i = 0..25.
 
 Needs mpmath (Debian's python3-mpmath, which python3-sympy pulls in; bench/setup.sh installs it).
 Usage: /usr/bin/python3 scripts/derive_vern9_dense.py [> weights.c]
@@ -122,11 +129,28 @@ def main():
         print(f"/* stage {i + 1}: b_i(1) - b_i = {mp.nstr(end - bi, 3)} */", file=sys.stderr)
     values = []
     for i in range(s):
-        for p in range(1, 10):
-            values.append(repr(float(d[p][stages.index(i)])) if i in stages else "0.0")
-    print("const double eom_rk_vern9_dense[234] = {")
-    print(",\n".join("    " + ", ".join(values[k:k + 3]) for k in range(0, len(values), 3)) + "};")
-
+        if i not in stages:
+            values += ["0.0"] * 8
+            continue
+        k = stages.index(i)
+        bi = mp.mpf(b[i].numerator) / b[i].denominator if i < 16 else mp.mpf(0)
+        # (b_i(theta) / theta - b_i) / (theta - 1), by synthetic division of the degree-8 quotient
+        quotient = [d[p][k] for p in range(1, 10)]  # b_i(theta) / theta, ascending powers
+        quotient[0] -= bi
+        q, acc = [], mp.mpf(0)
+        for c in reversed(quotient):
+            acc = acc + c
+            q.append(acc)
+        q.pop()  # the remainder, b_i(1) - b_i
+        q = q[::-1]  # ascending, degree 7
+        # in powers of u = 2 theta - 1: theta^m = ((u + 1) / 2)^m
+        e = [mp.mpf(0)] * 8
+        for m, c in enumerate(q):
+            for j in range(m + 1):
+                e[j] += c / mp.mpf(2) ** m * mp.binomial(m, j)
+        values += [repr(float(v)) for v in e]
+    print("const double eom_rk_vern9_dense[208] = {")
+    print(",\n".join("    " + ", ".join(values[k:k + 4]) for k in range(0, len(values), 4)) + "};")
 
 if __name__ == "__main__":
     main()

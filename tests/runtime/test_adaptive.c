@@ -238,16 +238,6 @@ static void test_vern9(void)
             first = fmax(first, fabs(eom_rk_vern9_extra_a[j] - eom_rk_vern9.b[j]));
         CHECK(worst < 1e-14 && first == 0.0 && eom_rk_vern9_extra_c[0] == 1.0,
               "vern9 extra stages: row sums off by %.2e, first row off b by %.2e", worst, first);
-        /* the interpolant ends at the solution: b_i(1) = b_i */
-        worst = 0.0;
-        for (j = 0; j < 26; ++j) {
-            double sum = 0.0;
-            int p;
-            for (p = 0; p < 9; ++p)
-                sum += eom_rk_vern9_dense[9 * j + p];
-            worst = fmax(worst, fabs(sum - (j < 16 ? eom_rk_vern9.b[j] : 0.0)));
-        }
-        CHECK(worst < 1e-12, "vern9 dense weights at theta = 1 differ from b by %.2e", worst);
     }
     {
         /* Work: 16 rhs calls per accepted step (15 new stages + the first slope at its start), 15
@@ -330,6 +320,15 @@ static void test_vern9(void)
             eom_method_vern9.dense(&s, theta, h, x, xn, xd);
             errs[k] = fabs(xd[0] - exp(sin(t0 + theta * h)));
             hs[k] = h;
+            {
+                /* the interpolant starts at x and ends at the new state (to rounding) */
+                double x0d[1], x1d[1];
+                eom_method_vern9.dense(&s, 0.0, h, x, xn, x0d);
+                eom_method_vern9.dense(&s, 1.0, h, x, xn, x1d);
+                CHECK(x0d[0] == x[0] && fabs(x1d[0] - xn[0]) < 4e-16 * fabs(xn[0]),
+                      "vern9 dense ends: %.17g vs %.17g, %.17g vs %.17g", x0d[0], x[0], x1d[0],
+                      xn[0]);
+            }
         }
         slope = test_loglog_slope(4, hs, errs);
         /* local error of a 9th-order interpolant: O(h^10), observed steeper at these steps */
@@ -475,6 +474,50 @@ static void test_events(void)
                   k, o.event_t, t_exact);
             t_exact += 2.0 * pow(e, k + 1) * v1 / g;
         }
+    }
+}
+
+/* A non-terminal event without action cuts a step; dense output asked for before the event time
+ * must not leave the cut step's end slope (at its uncut end point) for the next step to start
+ * from. Output times cost no steps, so with or without an output at 1.2345 (before the event at
+ * 1.234567) the runs take the same steps to the same end state. x' = cos(t) x. */
+static int at_time(void *ctx, double t, const double *x, double *g)
+{
+    (void)x;
+    *g = t - *(const double *)ctx;
+    return 0;
+}
+
+static void test_event_cut_then_dense(void)
+{
+    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_dop853, &eom_method_vern9};
+    static const double te = 1.234567;
+    int i, with_output;
+    for (i = 0; i < 3; ++i) {
+        double end[2];
+        unsigned long steps[2];
+        for (with_output = 0; with_output < 2; ++with_output) {
+            eom_system sys = {&tv, NULL, NULL};
+            eom_ode_options opt = {1e-10, 1e-10, 0.0, 0.0, 0.0, 0};
+            eom_event ev = {at_time, 0, 0, NULL, (void *)&te};
+            eom_ode o;
+            double x[1];
+            int rc = eom_ode_init(&o, ms[i], &sys, &opt, work, sizeof work / sizeof work[0]);
+            rc = rc ? rc : eom_ode_reset(&o, 0.0, tv.x0, 3.0);
+            rc = rc ? rc : eom_ode_set_events(&o, &ev, 1);
+            if (with_output)
+                rc = rc ? rc : eom_ode_advance(&o, 1.2345, x);
+            rc = rc ? rc : eom_ode_advance(&o, 3.0, x);
+            CHECK(rc == EOM_OK && o.event_count == 1, "%s event cut: rc %d, %lu events", ms[i]->name,
+                  rc, o.event_count);
+            end[with_output] = x[0];
+            steps[with_output] = o.st.stats.steps;
+        }
+        CHECK(end[1] == end[0] && steps[1] == steps[0],
+              "%s after an event cut: an output before the event changed the run (%lu -> %lu "
+              "steps, end error %.2e -> %.2e)",
+              ms[i]->name, steps[0], steps[1], fabs(end[0] - exp(sin(3.0))),
+              fabs(end[1] - exp(sin(3.0))));
     }
 }
 
@@ -781,6 +824,7 @@ int main(void)
     test_implicit_euler_stable();
     test_adaptive_accuracy();
     test_events();
+    test_event_cut_then_dense();
     test_stiff();
     test_errors();
     return test_exit_status("runtime_adaptive");

@@ -2,7 +2,7 @@
  * for each rooted tree t with at most p nodes, sum_i w_i Phi_i(t) = 1 / gamma(t), where p is the
  * order the tableau claims for its weights w (b, bhat, DOP853's 3rd-order weights), and at least
  * one tree with p + 1 nodes fails (so the claimed order is the order). Vern9's dense output is
- * checked the same way at several theta: sum_i b_i(theta) Phi_i(t) = theta^|t| / gamma(t) up to
+ * checked the same way at ten theta: sum_i b_i(theta) Phi_i(t) = theta^|t| / gamma(t) up to
  * |t| = 9, over its 26 stages. The trees are enumerated here (1205 of them up to 10 nodes), so
  * the test depends on no table of conditions. */
 #include "eom_tableau.h"
@@ -121,7 +121,9 @@ static void check_order(const char *what, int s, const double *w, int p, double 
 static void check_vern9_dense(void)
 {
     static double a[MAX_S * MAX_S];
-    static const double thetas[] = {0.1, 0.37, 0.5, 0.81, 1.0};
+    /* each residual is a polynomial of degree <= 9 in theta, zero at theta = 0: zero at nine
+     * more points, it is zero */
+    static const double thetas[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
     const eom_rk_tableau *t = &eom_rk_vern9;
     double w[MAX_S];
     int i, j, q, k, p;
@@ -133,20 +135,21 @@ static void check_vern9_dense(void)
         for (j = 0; j < MAX_S; ++j)
             a[(16 + i) * MAX_S + j] = eom_rk_vern9_extra_a[26 * i + j];
     stage_values(MAX_S, a);
-    for (k = 0; k < 5; ++k) {
+    for (k = 0; k < 10; ++k) {
         double worst = 0.0;
+        /* b_i(theta) = theta (b_i + (theta - 1) sum_j d_ij (2 theta - 1)^j), eom_tableau.h */
         for (i = 0; i < MAX_S; ++i) {
-            double acc = 0.0;
-            for (p = 8; p >= 0; --p)
-                acc = acc * thetas[k] + eom_rk_vern9_dense[9 * i + p];
-            w[i] = thetas[k] * acc;
+            const double u = 2.0 * thetas[k] - 1.0;
+            double acc = 0.0, uj = 1.0;
+            for (p = 0; p < 8; ++p, uj *= u)
+                acc += eom_rk_vern9_dense[8 * i + p] * uj;
+            w[i] = thetas[k] * ((i < 16 ? t->b[i] : 0.0) + (thetas[k] - 1.0) * acc);
         }
         for (q = 1; q <= 9; ++q) {
             double r = worst_residual(MAX_S, w, q, thetas[k]);
             worst = r > worst ? r : worst;
         }
-        /* dense weights reach 1e4 in size with alternating signs: rounding of their sums */
-        CHECK(worst < 1e-11, "vern9 dense output at theta %g: a condition fails by %.2e",
+        CHECK(worst < 1e-14, "vern9 dense output at theta %g: a condition fails by %.2e",
               thetas[k], worst);
         printf("vern9 dense, theta %.2f: worst residual of orders 1..9 %.1e\n", thetas[k], worst);
     }
