@@ -288,6 +288,9 @@ int eom_ode_step(eom_ode *o)
             return EOM_ERR_STEP_UNDERFLOW;
         }
         o->attempts++;
+        /* an attempt overwrites the stage slopes that the last step's dense output reads: from
+         * here until a step is accepted there is none (eom_ode_dense: EOM_ERR_BAD_ARGUMENT) */
+        o->dense_valid = 0;
         if (adaptive) {
             rc = m->attempt(&o->st, o->t, h, o->x, o->xnew, &err, &fac);
         } else {

@@ -98,8 +98,9 @@ int eom_ode_step(eom_ode *o);
  * interpolating by hand. EOM_OK (also for every other method) or the rhs's code. */
 int eom_ode_prepare_dense(eom_ode *o);
 
-/* x(t) for t within the last accepted step [t_old, t]. EOM_ERR_BAD_ARGUMENT outside it (and for
- * dop853 and vern9 before eom_ode_prepare_dense). */
+/* x(t) for t within the last accepted step [t_old, t]. EOM_ERR_BAD_ARGUMENT outside it, for
+ * dop853 and vern9 before eom_ode_prepare_dense, and after a failed eom_ode_step (its attempts
+ * overwrote what the interpolant reads; x at t itself stays available). */
 int eom_ode_dense(const eom_ode *o, double t, double *out);
 
 /* Integrate until t_out (<= t_stop, not before the current step's start) and write x(t_out) to

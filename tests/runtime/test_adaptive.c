@@ -651,8 +651,9 @@ static void test_errors(void)
     eom_ode_options opt = {0.0, 1e-6, 0.0, 0.0, 0.0, 0};
     double x[2];
     int rc, i;
-    const eom_method *adaptive[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5};
-    for (i = 0; i < 3; ++i) {
+    const eom_method *adaptive[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5,
+                                    &eom_method_dop853, &eom_method_vern9};
+    for (i = 0; i < 5; ++i) {
         /* x' = x^2, x(0) = 1 blows up at t = 1. */
         rc = run_ode(adaptive[i], &blow, NULL, 1e-6, 1e-6, 0.0, 2.0, x, &o);
         CHECK(rc == EOM_ERR_STEP_UNDERFLOW || rc == EOM_ERR_NONFINITE,
@@ -674,6 +675,15 @@ static void test_errors(void)
         rc = run_ode(adaptive[i], &codem, NULL, 1e-6, 1e-6, 0.0, 1.0, x, &o);
         CHECK(rc == EOM_ERR_SINGULAR_MASS && o.t <= 0.5, "%s model code: rc %d at %g",
               adaptive[i]->name, rc, o.t);
+        /* the failed attempts overwrote what the last step's dense output reads: none is
+         * given (the state at o.t stays available) */
+        {
+            double xm[1];
+            CHECK(o.t > o.t_old &&
+                      eom_ode_dense(&o, 0.5 * (o.t_old + o.t), xm) == EOM_ERR_BAD_ARGUMENT &&
+                      eom_ode_dense(&o, o.t, xm) == EOM_OK && xm[0] == o.x[0],
+                  "%s dense output after a failed step", adaptive[i]->name);
+        }
         /* bad tolerances */
         memset(&opt, 0, sizeof opt);
         opt.rtol = -1.0, opt.atol = 1e-6;
