@@ -99,16 +99,34 @@ Poly deriv(const Poly &p)
     return d;
 }
 
+// p times the positive rational that makes its coefficients coprime integers. Sign counts are
+// unchanged, and the remainder sequence below stays small: without it, the coefficients of a
+// tableau published as long decimals (Verner's 9(8) pair) grow to thousands of digits.
+Poly primitive(Poly p)
+{
+    numeric den = 1, num = 0;
+    for (const auto &c : p)
+        den = GiNaC::lcm(den, c.denom());
+    for (auto &c : p) {
+        c = c * den;
+        num = GiNaC::gcd(num, c.numer());
+    }
+    if (!num.is_zero())
+        for (auto &c : p)
+            c = c / abs(num);
+    return p;
+}
+
 std::vector<Poly> sturm(const Poly &p)
 {
-    std::vector<Poly> s{p, deriv(p)};
+    std::vector<Poly> s{primitive(p), primitive(deriv(p))};
     while (!is_zero_poly(s.back()) && s.back().size() > 1) {
         Poly r = prem(s[s.size() - 2], s.back());
         for (auto &c : r)
             c = -c;
         if (is_zero_poly(r))
             break;
-        s.push_back(r);
+        s.push_back(primitive(r));
     }
     return s;
 }
