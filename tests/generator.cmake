@@ -33,6 +33,15 @@ add_test(NAME gen_stability_radau5 COMMAND eomgen stability --method radau5)
 set_tests_properties(gen_stability_radau5 PROPERTIES PASS_REGULAR_EXPRESSION "A-stable: yes\n  L-stable: yes")
 add_test(NAME gen_stability_trapezoid COMMAND eomgen stability --method trapezoid)
 set_tests_properties(gen_stability_trapezoid PROPERTIES PASS_REGULAR_EXPRESSION "A-stable: yes\n  L-stable: no")
+# The long-decimal tableaus (rationals of hundreds of digits): the exact analysis finishes (primitive
+# Sturm sequences) and its intervals agree with the runtime's complex evaluation of R(iy)
+# (5.9603..., 2.7569...: runtime_stability_fn scans |R| on the axis).
+add_test(NAME gen_stability_dop853 COMMAND eomgen stability --method dop853)
+set_tests_properties(gen_stability_dop853 PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
+  "A-stable: no\n  L-stable: no\n  imaginary-axis stability interval: \\|y\\| <= 5\\.9603")
+add_test(NAME gen_stability_vern9 COMMAND eomgen stability --method vern9)
+set_tests_properties(gen_stability_vern9 PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+  "A-stable: no\n  L-stable: no\n  imaginary-axis stability interval: \\|y\\| <= 2\\.7569")
 add_test(NAME gen_stability_unknown_method COMMAND eomgen stability --method nosuch)
 set_tests_properties(gen_stability_unknown_method PROPERTIES WILL_FAIL TRUE)
 
