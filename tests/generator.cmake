@@ -35,7 +35,7 @@ add_test(NAME gen_stability_trapezoid COMMAND eomgen stability --method trapezoi
 set_tests_properties(gen_stability_trapezoid PROPERTIES PASS_REGULAR_EXPRESSION "A-stable: yes\n  L-stable: no")
 # The long-decimal tableaus (rationals of hundreds of digits): the exact analysis finishes (primitive
 # Sturm sequences) and its intervals agree with the runtime's complex evaluation of R(iy)
-# (5.9603..., 2.7569...: runtime_stability_fn scans |R| on the axis).
+# (eom_stability_eval scanned along the axis gives 5.9603 and 2.7569).
 add_test(NAME gen_stability_dop853 COMMAND eomgen stability --method dop853)
 set_tests_properties(gen_stability_dop853 PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
   "A-stable: no\n  L-stable: no\n  imaginary-axis stability interval: \\|y\\| <= 5\\.9603")
