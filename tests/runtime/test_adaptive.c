@@ -729,6 +729,25 @@ static void test_errors(void)
     }
 }
 
+/* One attempt of method m's printed kernel from (t, x) with tolerance tol, and one step of the
+ * table-driven eom_erk_step on its tableau from the same state (its stage slopes left in w2):
+ * the two new states agree to rounding. The attempt's error norm and step ratio are returned. */
+static void kernel_against_tables(const eom_method *m, const eom_system *sys, double t, double h,
+                                  double tol, const double *x, double *xa, double *w1, double *w2,
+                                  double *err, double *fac)
+{
+    eom_stepper a;
+    double xb[8];
+    int rc = eom_stepper_init(&a, m, sys, w1, 400);
+    a.rtol = tol, a.atol = tol;
+    rc |= m->attempt(&a, t, h, x, xa, err, fac);
+    memcpy(xb, x, sizeof xb);
+    rc |= eom_erk_step(m->tableau, sys, t, h, xb, NULL, w2, NULL);
+    CHECK(rc == EOM_OK, "%s attempts: %d", m->name, rc);
+    CHECK(maxabs_diff(8, xa, xb) < 1e-14 * 10.0, "%s kernel state differs by %.2e", m->name,
+          maxabs_diff(8, xa, xb));
+}
+
 /* The printed kernels of eom_erk_kernels.c against the tableau tables of eom_tableau.c read by
  * the generic engine, on one attempt of the 4-dof system (nonlinear enough in t and coupled in
  * every component) from a state away from the start: the new state to rounding, the error norm,
@@ -765,14 +784,7 @@ static void test_kernels_match_tables(void)
 
     /* DOP853: kernel against eom_erk_step on its tables, and its error norm recomputed here from
      * b, bhat and the 3rd-order weights. */
-    rc = eom_stepper_init(&a, &eom_method_dop853, &sys, w1, 400);
-    a.rtol = 1e-6, a.atol = 1e-6;
-    rc |= eom_method_dop853.attempt(&a, t, h, x, xa, &err_a, &fac_a);
-    memcpy(xb, x, sizeof x);
-    rc |= eom_erk_step(&eom_rk_dop853, &sys, t, h, xb, NULL, w2, NULL);
-    CHECK(rc == EOM_OK, "dop853 attempts: %d", rc);
-    CHECK(maxabs_diff(8, xa, xb) < 1e-14 * 10.0, "dop853 kernel state differs by %.2e",
-          maxabs_diff(8, xa, xb));
+    kernel_against_tables(&eom_method_dop853, &sys, t, h, 1e-6, x, xa, w1, w2, &err_a, &fac_a);
     {
         double e5 = 0.0, e3 = 0.0, deno;
         for (n = 0; n < 8; ++n) {
@@ -797,14 +809,7 @@ static void test_kernels_match_tables(void)
 
     /* Verner 9(8): kernel against eom_erk_step on its tables, the RMS error of the 8th-order
      * estimate recomputed from b and bhat, and the step ratio against the PI formula. */
-    rc = eom_stepper_init(&a, &eom_method_vern9, &sys, w1, 400);
-    a.rtol = 1e-6, a.atol = 1e-6;
-    rc |= eom_method_vern9.attempt(&a, t, h, x, xa, &err_a, &fac_a);
-    memcpy(xb, x, sizeof x);
-    rc |= eom_erk_step(&eom_rk_vern9, &sys, t, h, xb, NULL, w2, NULL);
-    CHECK(rc == EOM_OK, "vern9 attempts: %d", rc);
-    CHECK(maxabs_diff(8, xa, xb) < 1e-14 * 10.0, "vern9 kernel state differs by %.2e",
-          maxabs_diff(8, xa, xb));
+    kernel_against_tables(&eom_method_vern9, &sys, t, h, 1e-6, x, xa, w1, w2, &err_a, &fac_a);
     {
         double e8 = 0.0;
         for (n = 0; n < 8; ++n) {
