@@ -266,15 +266,24 @@ int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, 
     return EOM_OK;
 }
 
+/* The bookkeeping of an accepted step of an explicit pair; f0_state says where the next step's
+ * first slope comes from (first_slope). The dense-output stages of the new step are not
+ * computed yet. */
+static void accepted(eom_stepper *s, double h, int f0_state)
+{
+    pi_accept(s);
+    s->h_prev = h;
+    s->f0_state = f0_state;
+    s->have_prev = 0;
+    s->stats.steps++;
+}
+
 void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
 {
     (void)t;
     (void)x;
     (void)xnew;
-    pi_accept(s);
-    s->h_prev = h;
-    s->f0_state = erk_fsal(s->method->tableau) ? 2 : 0;
-    s->stats.steps++;
+    accepted(s, h, erk_fsal(s->method->tableau) ? 2 : 0);
 }
 
 void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
@@ -299,12 +308,18 @@ void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const do
 /* ---- DOP853 ---------------------------------------------------------------------------------- */
 enum { DOP853_SLOTS = 16 };
 
+/* slots stage slopes and one stage argument of nx each */
+static size_t slots_work_size(const eom_model *model, int slots)
+{
+    if (model == NULL || model->nx < 1)
+        return 0;
+    return (size_t)(slots + 1) * (size_t)model->nx;
+}
+
 size_t eom_erk_dop853_work_size(const eom_method *method, const eom_model *model)
 {
     (void)method;
-    if (model == NULL || model->nx < 1)
-        return 0;
-    return (size_t)(DOP853_SLOTS + 1) * (size_t)model->nx;
+    return slots_work_size(model, DOP853_SLOTS);
 }
 
 int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
@@ -355,11 +370,7 @@ void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
     (void)t;
     (void)x;
     (void)xnew;
-    pi_accept(s);
-    s->h_prev = h;
-    s->f0_state = 2;
-    s->have_prev = 0; /* dense stages not computed yet */
-    s->stats.steps++;
+    accepted(s, h, 2); /* slot 12 is f at the new point */
 }
 
 /* Dense-output stages first .. first + count - 1 into their slots: stage first + e is f at
@@ -433,9 +444,7 @@ enum { VERN9_SLOTS = 26 };
 size_t eom_erk_vern9_work_size(const eom_method *method, const eom_model *model)
 {
     (void)method;
-    if (model == NULL || model->nx < 1)
-        return 0;
-    return (size_t)(VERN9_SLOTS + 1) * (size_t)model->nx;
+    return slots_work_size(model, VERN9_SLOTS);
 }
 
 int eom_erk_vern9_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
@@ -470,11 +479,7 @@ void eom_erk_vern9_accept(eom_stepper *s, double t, double h, const double *x, c
     (void)t;
     (void)x;
     (void)xnew;
-    pi_accept(s);
-    s->h_prev = h;
-    s->f0_state = 3; /* f at the new point: from the dense-output stages, or the next attempt */
-    s->have_prev = 0;
-    s->stats.steps++;
+    accepted(s, h, 3); /* f at the new point: from the dense-output stages, or the next attempt */
 }
 
 int eom_erk_vern9_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
