@@ -201,6 +201,35 @@ bool poles_in_right_half_plane(const Poly &Q)
     return true;
 }
 
+// A tableau published as long decimals (Verner's pairs, DOP853) satisfies its order conditions
+// only to the decimals' rounding, so the coefficients of z^k, k <= order, of its R(z) miss 1/k! by
+// about 1e-38. That noise decides the sign of |R(iy)|^2 - 1 near y = 0 (vern8's comes out
+// negative: "interval 0"), though the method the decimals round has those coefficients exactly.
+// So differences below 1e-20 relative are taken as rounding and the coefficients as 1/k!; larger
+// ones (a tableau of too few digits, or of lower order than declared) are left alone. Returns the
+// largest relative difference snapped (0: none).
+numeric snap_taylor_coefficients(Poly &P, int order)
+{
+    numeric worst = 0, factorial = 1;
+    const numeric limit = numeric(1) / numeric(10).power(20); // 1e-20
+    for (int k = 1; k <= order && k < (int)P.size(); ++k) {
+        factorial *= k;
+        const numeric exact = numeric(1) / factorial;
+        const numeric rel = abs(P[k] - exact) / exact;
+        if (rel.is_zero())
+            continue;
+        if (rel >= limit)
+            return 0;
+        worst = rel > worst ? rel : worst;
+    }
+    factorial = 1;
+    for (int k = 1; k <= order && k < (int)P.size() && !worst.is_zero(); ++k) {
+        factorial *= k;
+        P[k] = numeric(1) / factorial;
+    }
+    return worst;
+}
+
 int analyse(const Tableau &t)
 {
     GiNaC::symbol z("z"), y("y"), w("w");
@@ -218,6 +247,7 @@ int analyse(const Tableau &t)
             if (!t.a[i * s + j].is_zero())
                 explicit_method = false;
     Poly P, Q;
+    numeric snapped = 0;
     if (explicit_method) {
         // A is nilpotent: R = 1 + sum_k z^(k+1) b^T A^k 1, exact in rationals.
         std::vector<ex> v(s, 1);
@@ -238,6 +268,7 @@ int analyse(const Tableau &t)
         while (P.size() > 1 && P.back().is_zero())
             P.pop_back();
         Q.push_back(1);
+        snapped = snap_taylor_coefficients(P, t.order);
     } else {
         // R = det(I - zA + z 1 b^T) / det(I - zA)  (matrix determinant lemma)
         ex num = GiNaC::expand(IAeb.determinant(GiNaC::determinant_algo::bareiss));
@@ -258,6 +289,10 @@ int analyse(const Tableau &t)
             c = c / q0;
     }
     std::cout << "method " << t.name << " (" << s << " stages, order " << t.order << ")\n";
+    if (!snapped.is_zero())
+        std::cout << "  coefficients of z^1..z^" << t.order << " within "
+                  << GiNaC::evalf(ex(snapped)) << " of 1/k! (relative), the rounding of the "
+                  << "tableau's decimals: taken as 1/k! exactly\n";
     if (Q.size() == 1)
         std::cout << "  R(z) = " << poly_str(P, "z") << "\n";
     else

@@ -438,30 +438,63 @@ void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const do
     }
 }
 
-/* ---- Verner 9(8) ----------------------------------------------------------------------------- */
-enum { VERN9_SLOTS = 26 };
+/* ---- Verner's pairs: vern8 (8(7), 13 stages), vern9 (9(8), 16 stages) -------------------------- */
+/* Both run the same way: printed stage kernels, the RMS of the embedded estimate, and a dense
+ * output whose first extra stage is f at the new point; that stage is the next step's first slope
+ * when dense output was used, and evaluated by the next attempt otherwise. */
+typedef struct verner_pair {
+    const eom_rk_tableau *tab;
+    int (*stages)(const eom_system *sys, double t, double h, const double *x, double *k,
+                  double *xs, double *xnew, unsigned long *rhs_calls);
+    void (*combine)(int nx, double h, double atol, double rtol, const double *x, const double *k,
+                    double *xnew, double *sq);
+    const double *extra_a, *extra_c; /* extra stages: rows of `slots` entries, and their nodes */
+    const double *dense;             /* order - 1 coefficients per slot (eom_tableau.h) */
+    int extras;                      /* extra stages; the first is f at the new point */
+} verner_pair;
 
-size_t eom_erk_vern9_work_size(const eom_method *method, const eom_model *model)
+enum { VERNER_MAX_SLOTS = 26 };
+
+static const verner_pair vern8_pair = {&eom_rk_vern8,          eom_erk_kernel_vern8_stages,
+                                       eom_erk_kernel_vern8_combine, eom_rk_vern8_extra_a,
+                                       eom_rk_vern8_extra_c,   eom_rk_vern8_dense, 8};
+static const verner_pair vern9_pair = {&eom_rk_vern9,          eom_erk_kernel_vern9_stages,
+                                       eom_erk_kernel_vern9_combine, eom_rk_vern9_extra_a,
+                                       eom_rk_vern9_extra_c,   eom_rk_vern9_dense, 10};
+
+static const verner_pair *verner_of(const eom_method *method)
 {
-    (void)method;
-    return slots_work_size(model, VERN9_SLOTS);
+    return method->tableau == &eom_rk_vern8 ? &vern8_pair : &vern9_pair;
 }
 
-int eom_erk_vern9_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                          double *err_norm, double *h_factor)
+static int verner_slots(const verner_pair *vp)
 {
-    const int nx = s->sys.model->nx;
-    double *k = s->work, *xs = s->work + (size_t)VERN9_SLOTS * (size_t)nx;
+    return vp->tab->stages + vp->extras;
+}
+
+size_t eom_erk_verner_work_size(const eom_method *method, const eom_model *model)
+{
+    if (method == NULL || (method->tableau != &eom_rk_vern8 && method->tableau != &eom_rk_vern9))
+        return 0;
+    return slots_work_size(model, verner_slots(verner_of(method)));
+}
+
+int eom_erk_verner_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                           double *err_norm, double *h_factor)
+{
+    const verner_pair *vp = verner_of(s->method);
+    const int nx = s->sys.model->nx, st = vp->tab->stages;
+    double *k = s->work, *xs = s->work + (size_t)verner_slots(vp) * (size_t)nx;
     double sq, mean_sq, err;
-    /* slot 16 holds the first dense-output stage, f at the last step's end point */
-    int rc = first_slope(s, t, x, k, 16);
+    /* slot `st` holds the first dense-output stage, f at the last step's end point */
+    int rc = first_slope(s, t, x, k, st);
     if (rc != EOM_OK)
         return rc;
     s->have_prev = 0;
-    rc = eom_erk_kernel_vern9_stages(&s->sys, t, h, x, k, xs, xnew, &s->stats.rhs_calls);
+    rc = vp->stages(&s->sys, t, h, x, k, xs, xnew, &s->stats.rhs_calls);
     if (rc != EOM_OK)
         return rc;
-    eom_erk_kernel_vern9_combine(nx, h, s->atol, s->rtol, x, k, xnew, &sq);
+    vp->combine(nx, h, s->atol, s->rtol, x, k, xnew, &sq);
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
     mean_sq = sq / (double)nx;
@@ -470,11 +503,11 @@ int eom_erk_vern9_attempt(eom_stepper *s, double t, double h, const double *x, d
         return EOM_ERR_NONFINITE;
     *err_norm = err;
     *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * mean_sq),
-                               pi_exponent(eom_rk_vern9.order_hat), 1.0 / 6.0, 3.0);
+                               pi_exponent(vp->tab->order_hat), 1.0 / 6.0, 3.0);
     return EOM_OK;
 }
 
-void eom_erk_vern9_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
+void eom_erk_verner_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
 {
     (void)t;
     (void)x;
@@ -482,25 +515,26 @@ void eom_erk_vern9_accept(eom_stepper *s, double t, double h, const double *x, c
     accepted(s, h, 3); /* f at the new point: from the dense-output stages, or the next attempt */
 }
 
-int eom_erk_vern9_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
-                                const double *x_new)
+int eom_erk_verner_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
+                                 const double *x_new)
 {
+    const verner_pair *vp = verner_of(s->method);
     const eom_model *m = s->sys.model;
-    const int nx = m->nx;
-    double *xs = s->work + (size_t)VERN9_SLOTS * (size_t)nx;
+    const int nx = m->nx, st = vp->tab->stages, slots = verner_slots(vp);
+    double *xs = s->work + (size_t)slots * (size_t)nx;
     int rc;
     if (s->have_prev)
         return EOM_OK;
-    /* stage 17's row is b: f at the accepted state itself */
-    rc = m->rhs(t + h, x_new, s->sys.u, s->sys.params, s->work + (size_t)16 * (size_t)nx);
+    /* the first extra stage's row is b: f at the accepted state itself */
+    rc = m->rhs(t + h, x_new, s->sys.u, s->sys.params, s->work + (size_t)st * (size_t)nx);
     s->stats.rhs_calls++;
     if (rc == EOM_OK)
-        rc = extra_stages(s, t, h, x_old, xs, 17, 9, eom_rk_vern9_extra_a + 26, 26,
-                          eom_rk_vern9_extra_c + 1);
+        rc = extra_stages(s, t, h, x_old, xs, st + 1, vp->extras - 1, vp->extra_a + slots, slots,
+                          vp->extra_c + 1);
     if (rc != EOM_OK)
         return rc;
     s->have_prev = 1;
-    /* Slot 16 is the next step's first slope only while the step just accepted still ends where
+    /* Slot `st` is the next step's first slope only while the step just accepted still ends where
      * it did: an event that cut it (the driver then sets f0_state 0) or a later attempt (1)
      * leave the slot's point behind. */
     if (s->f0_state == 3)
@@ -508,24 +542,26 @@ int eom_erk_vern9_dense_prepare(eom_stepper *s, double t, double h, const double
     return EOM_OK;
 }
 
-void eom_erk_vern9_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                         const double *x_new, double *out)
+void eom_erk_verner_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                          const double *x_new, double *out)
 {
-    const int nx = s->sys.model->nx;
-    const double *k = s->work, *d = eom_rk_vern9_dense;
+    const verner_pair *vp = verner_of(s->method);
+    const int nx = s->sys.model->nx, st = vp->tab->stages, slots = verner_slots(vp);
+    const int terms = vp->tab->order - 1;
+    const double *k = s->work, *d = vp->dense;
     const double u = 2.0 * theta - 1.0;
-    double w[VERN9_SLOTS];
+    double w[VERNER_MAX_SLOTS];
     int n, i, j;
     (void)x_new;
-    for (i = 0; i < VERN9_SLOTS; ++i) {
-        double acc = d[8 * i + 7];
-        for (j = 6; j >= 0; --j)
-            acc = acc * u + d[8 * i + j];
-        w[i] = h * theta * ((i < 16 ? eom_rk_vern9.b[i] : 0.0) + (theta - 1.0) * acc);
+    for (i = 0; i < slots; ++i) {
+        double acc = d[terms * i + terms - 1];
+        for (j = terms - 2; j >= 0; --j)
+            acc = acc * u + d[terms * i + j];
+        w[i] = h * theta * ((i < st ? vp->tab->b[i] : 0.0) + (theta - 1.0) * acc);
     }
     for (n = 0; n < nx; ++n) {
         double acc = 0.0;
-        for (i = 0; i < VERN9_SLOTS; ++i)
+        for (i = 0; i < slots; ++i)
             acc += w[i] * k[(size_t)i * (size_t)nx + (size_t)n];
         out[n] = x_old[n] + acc;
     }

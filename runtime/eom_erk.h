@@ -60,17 +60,22 @@ int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const doubl
 void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const double *x_old,
                           const double *x_new, double *out);
 
-/* Verner's most efficient 9(8) pair through the adaptive driver: workspace 27 nx (16 stage slopes,
- * 10 dense-output stages, one stage argument). Error norm: the RMS of the 8th-order estimate;
- * PI control with exponent 1/9 - 0.75 beta, safety 0.9, h_new / h in [1/3, 6]. 16 rhs calls per
- * accepted step (f at the new point is the next step's first stage) and 15 per rejected one.
- * The dense output's ten extra stages, evaluated only when dense output is used, include that f
- * at the new point, which the next step then reuses (9 extra calls in effect). */
-size_t eom_erk_vern9_work_size(const eom_method *method, const eom_model *model);
-int eom_erk_vern9_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                          double *err_norm, double *h_factor);
-void eom_erk_vern9_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
-int eom_erk_vern9_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
-                                const double *x_new);
-void eom_erk_vern9_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                         const double *x_new, double *out);
+/* Verner's most efficient pairs through the adaptive driver, one implementation for both (the
+ * method's tableau, eom_rk_vern8 or eom_rk_vern9, selects the pair). Error norm: the RMS of the
+ * embedded estimate; PI control with exponent 1 / (order_hat + 1) - 0.75 beta, safety 0.9,
+ * h_new / h in [1/3, 6].
+ * - vern8, 8(7): workspace 22 nx (13 stage slopes, 8 dense-output stages, one stage argument);
+ *   13 rhs calls per accepted step (f at the new point is the next step's first stage), 12 per
+ *   rejected one; 8th-order dense output from 8 extra stages.
+ * - vern9, 9(8): workspace 27 nx (16 + 10 + 1); 16 calls per accepted step, 15 per rejected one;
+ *   9th-order dense output from 10 extra stages.
+ * The extra stages are evaluated only when dense output is used. The first of them is f at the
+ * new point, which the next step then reuses (7 and 9 extra calls in effect). */
+size_t eom_erk_verner_work_size(const eom_method *method, const eom_model *model);
+int eom_erk_verner_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
+                           double *err_norm, double *h_factor);
+void eom_erk_verner_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
+int eom_erk_verner_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
+                                 const double *x_new);
+void eom_erk_verner_dense(const eom_stepper *s, double theta, double h, const double *x_old,
+                          const double *x_new, double *out);

@@ -254,6 +254,165 @@ void eom_erk_kernel_dop853_combine(int nx, double h, double atol, double rtol, c
     sq[1] = sq1;
 }
 
+/* ---- vern8 ---- */
+int eom_erk_kernel_vern8_stages(const eom_system *sys, double t, double h, const double *x, double *k,
+    double *xs, double *xnew, unsigned long *rhs_calls)
+{
+    const eom_model *m = sys->model;
+    const int nx = m->nx;
+    const size_t st = (size_t)nx;
+    double *const k0 = k;
+    double *const k1 = k + 1 * st;
+    double *const k2 = k + 2 * st;
+    double *const k3 = k + 3 * st;
+    double *const k4 = k + 4 * st;
+    double *const k5 = k + 5 * st;
+    double *const k6 = k + 6 * st;
+    double *const k7 = k + 7 * st;
+    double *const k8 = k + 8 * st;
+    double *const k9 = k + 9 * st;
+    double *const k10 = k + 10 * st;
+    double *const k11 = k + 11 * st;
+    double *const k12 = k + 12 * st;
+    double h_last;
+    int n, rc;
+    (void)xnew;
+
+    /* stage 2 */
+    h_last = h * 0.050000000000000003;
+    for (n = 0; n < nx; ++n)
+        xs[n] = x[n] + h_last * k0[n];
+    rc = m->rhs(t + 0.050000000000000003 * h, xs, sys->u, sys->params, k1);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 3 */
+    h_last = h * 0.11355566406250001;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * -0.0069931640624999996 * k0[n]) + h_last * k1[n];
+    rc = m->rhs(t + 0.1065625 * h, xs, sys->u, sys->params, k2);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 4 */
+    h_last = h * 0.1198828125;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * 0.039960937500000002 * k0[n]) + h_last * k2[n];
+    rc = m->rhs(t + 0.15984375000000001 * h, xs, sys->u, sys->params, k3);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 5 */
+    h_last = h * 1.3701265039000352;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (0.36139756280045754 * k0[n] - 1.3415240667004928 * k2[n])) + h_last * k3[n];
+    rc = m->rhs(t + 0.39000000000000001 * h, xs, sys->u, sys->params, k4);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 6 */
+    h_last = h * 0.18085559298135673;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (0.049047202797202795 * k0[n] + 0.23509720422144048 * k3[n])) + h_last * k4[n];
+    rc = m->rhs(t + 0.46500000000000002 * h, xs, sys->u, sys->params, k5);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 7 */
+    h_last = h * 0.01979188712522046;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * ((0.06169289044289044 * k0[n] + 0.11236568314640277 * k3[n]) - 0.038850460714513667 * k4[n])) + h_last * k5[n];
+    rc = m->rhs(t + 0.155 * h, xs, sys->u, sys->params, k6);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 8 */
+    h_last = h * 65.621696419376235;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * ((-1.767630240222327 * k0[n] - 62.5 * k3[n]) + (-6.0618893773766693 * k4[n] + 5.6508231982227635 * k5[n]))) + h_last * k6[n];
+    rc = m->rhs(t + 0.94299999999999995 * h, xs, sys->u, sys->params, k7);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 9 */
+    h_last = h * 0.00787142548991231;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((-1.1809450665549708 * k0[n] - 41.504734411143211 * k3[n]) - 4.4344383191037249 * k4[n]) + (4.2604081885861333 * k5[n] + 43.753640224461719 * k6[n]))) + h_last * k7[n];
+    rc = m->rhs(t + 0.90180204173585699 * h, xs, sys->u, sys->params, k8);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 10 */
+    h_last = h * -0.0057468422638446166;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((-1.2814059994414884 * k0[n] - 45.047139960139866 * k3[n]) - 4.7313620694495766 * k4[n]) + ((4.5149670165938076 * k5[n] + 47.449095571729849 * k6[n]) + 0.010592282971116612 * k7[n]))) + h_last * k8[n];
+    rc = m->rhs(t + 0.90900000000000003 * h, xs, sys->u, sys->params, k9);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 11 */
+    h_last = h * -0.079303231690088793;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((-1.7244701342624853 * k0[n] - 60.92349008483054 * k3[n]) + (-5.9515183762223929 * k4[n] + 5.5565237306984558 * k5[n])) + ((63.983011980333053 * k6[n] + 0.014642028250414961 * k7[n]) + 0.064604087723582032 * k8[n]))) + h_last * k9[n];
+    rc = m->rhs(t + 0.93999999999999995 * h, xs, sys->u, sys->params, k10);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 12 */
+    h_last = h * -5.8284954858116231;
+    for (n = 0; n < nx; ++n)
+        xs[n] = (x[n] + h * (((-3.301622667747079 * k0[n] - 118.01127235975251 * k3[n]) + (-10.141422388456112 * k4[n] + 9.139311332232058 * k5[n])) + ((123.37594282840426 * k6[n] + 4.6232443788745803 * k7[n]) + (-3.3832777380682018 * k8[n] + 4.5275921003246182 * k9[n])))) + h_last * k10[n];
+    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k11);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+
+    /* stage 13 */
+    for (n = 0; n < nx; ++n)
+        xs[n] = x[n] + h * (((-3.039515033766309 * k0[n] - 109.26086808941763 * k3[n]) + (-9.2906424974002935 * k4[n] + 8.4305049817649103 * k5[n])) + ((114.20100103783314 * k6[n] - 0.96372713421454792 * k7[n]) + (-5.0348840888021895 * k8[n] + 5.9581308240029234 * k9[n])));
+    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k12);
+    ++*rhs_calls;
+    if (rc != EOM_OK)
+        return rc;
+    return EOM_OK;
+}
+
+void eom_erk_kernel_vern8_combine(int nx, double h, double atol, double rtol, const double *x,
+    const double *k, double *xnew, double *sq)
+{
+    const size_t st = (size_t)nx;
+    const double *const k0 = k;
+    const double *const k5 = k + 5 * st;
+    const double *const k6 = k + 6 * st;
+    const double *const k7 = k + 7 * st;
+    const double *const k8 = k + 8 * st;
+    const double *const k9 = k + 9 * st;
+    const double *const k10 = k + 10 * st;
+    const double *const k11 = k + 11 * st;
+    const double *const k12 = k + 12 * st;
+    double sq0 = 0.0;
+    int n;
+    for (n = 0; n < nx; ++n) {
+        const double xn = x[n] + h * (((0.044279894190079508 * k0[n] + 0.3541049391724449 * k5[n]) + (0.2479692154956438 * k6[n] - 15.694202038838084 * k7[n])) + ((25.084064965558564 * k8[n] - 31.738367786260277 * k9[n]) + (22.938283273988784 * k10[n] - 0.23613246330715421 * k11[n])));
+        const double ax = fabs(x[n]), an = fabs(xn);
+        const double isk = 1.0 / (atol + rtol * (ax > an ? ax : an));
+        const double d0 = ((((-3.2721039010281375e-05 * k0[n] - 0.00050462506187777035 * k5[n]) + 0.0001211723589784759 * k6[n]) + (-20.142336771313868 * k7[n] + 5.2371785994398286 * k8[n])) + ((-8.1567444087946583 * k9[n] + 22.938283273988784 * k10[n]) + (-0.23613246330715421 * k11[n] + 0.36016794372897754 * k12[n]))) * isk;
+        xnew[n] = xn;
+        sq0 += d0 * d0;
+    }
+    sq[0] = sq0;
+}
+
 /* ---- vern9 ---- */
 int eom_erk_kernel_vern9_stages(const eom_system *sys, double t, double h, const double *x, double *k,
     double *xs, double *xnew, unsigned long *rhs_calls)

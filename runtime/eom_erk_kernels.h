@@ -26,6 +26,12 @@ int eom_erk_kernel_dop853_stages(const eom_system *sys, double t, double h, cons
 void eom_erk_kernel_dop853_combine(int nx, double h, double atol, double rtol, const double *x,
     const double *k, double *xnew, double *sq);
 
+/* vern8: 13 stages, order 8(7), 1 error estimate */
+int eom_erk_kernel_vern8_stages(const eom_system *sys, double t, double h, const double *x, double *k,
+    double *xs, double *xnew, unsigned long *rhs_calls);
+void eom_erk_kernel_vern8_combine(int nx, double h, double atol, double rtol, const double *x,
+    const double *k, double *xnew, double *sq);
+
 /* vern9: 16 stages, order 9(8), 1 error estimate */
 int eom_erk_kernel_vern9_stages(const eom_system *sys, double t, double h, const double *x, double *k,
     double *xs, double *xnew, unsigned long *rhs_calls);

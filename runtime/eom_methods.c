@@ -92,18 +92,30 @@ const eom_method eom_method_dop853 = {
     .accept = eom_erk_dop853_accept,
     .dense = eom_erk_dop853_dense,
     .dense_prepare = eom_erk_dop853_dense_prepare};
+const eom_method eom_method_vern8 = {
+    .name = "vern8",
+    .description = "Verner 8(7), adaptive, dense output (order 8)",
+    .order = 8,
+    .flags = EOM_METHOD_EMBEDDED | EOM_METHOD_DENSE | EOM_METHOD_ADAPTIVE,
+    .tableau = &eom_rk_vern8,
+    .work_size = eom_erk_verner_work_size,
+    .step = erk_step,
+    .attempt = eom_erk_verner_attempt,
+    .accept = eom_erk_verner_accept,
+    .dense = eom_erk_verner_dense,
+    .dense_prepare = eom_erk_verner_dense_prepare};
 const eom_method eom_method_vern9 = {
     .name = "vern9",
     .description = "Verner 9(8), adaptive, dense output (order 9)",
     .order = 9,
     .flags = EOM_METHOD_EMBEDDED | EOM_METHOD_DENSE | EOM_METHOD_ADAPTIVE,
     .tableau = &eom_rk_vern9,
-    .work_size = eom_erk_vern9_work_size,
+    .work_size = eom_erk_verner_work_size,
     .step = erk_step,
-    .attempt = eom_erk_vern9_attempt,
-    .accept = eom_erk_vern9_accept,
-    .dense = eom_erk_vern9_dense,
-    .dense_prepare = eom_erk_vern9_dense_prepare};
+    .attempt = eom_erk_verner_attempt,
+    .accept = eom_erk_verner_accept,
+    .dense = eom_erk_verner_dense,
+    .dense_prepare = eom_erk_verner_dense_prepare};
 const eom_method eom_method_implicit_euler = {
     .name = "implicit-euler",
     .description = "implicit (backward) Euler, fixed step, L-stable (order 1)",
@@ -148,7 +160,7 @@ const eom_method eom_method_radau5 = {
 const eom_method *const eom_methods[] = {
     &eom_method_euler,  &eom_method_midpoint,       &eom_method_heun3,
     &eom_method_rk4,    &eom_method_symplectic_euler, &eom_method_dopri5,
-    &eom_method_dop853, &eom_method_vern9,
+    &eom_method_dop853, &eom_method_vern8, &eom_method_vern9,
     &eom_method_implicit_euler, &eom_method_trapezoid, &eom_method_sdirk4,
     &eom_method_radau5};
 const int eom_methods_count = (int)(sizeof eom_methods / sizeof eom_methods[0]);

@@ -75,10 +75,11 @@ typedef void (*eom_accept_fn)(eom_stepper *s, double t, double h, const double *
  * theta in [0, 1]. x_old and x_new are that step's end points. */
 typedef void (*eom_dense_fn)(const eom_stepper *s, double theta, double h, const double *x_old,
                              const double *x_new, double *out);
-/* Methods whose dense output needs extra rhs evaluations (dop853: three stages, vern9: ten)
- * compute them here, once per accepted step and only when dense output is used (eom_ode calls it
- * before the first eom_dense_fn call of a step). vern9's first extra stage is f at the step's end
- * point, which its next step then reuses (f0_state). Returns EOM_OK or the rhs's code. */
+/* Methods whose dense output needs extra rhs evaluations (dop853: three stages, vern8: eight,
+ * vern9: ten) compute them here, once per accepted step and only when dense output is used
+ * (eom_ode calls it before the first eom_dense_fn call of a step). The Verner pairs' first extra
+ * stage is f at the step's end point, which their next step then reuses (f0_state). Returns
+ * EOM_OK or the rhs's code. */
 typedef int (*eom_dense_prepare_fn)(eom_stepper *s, double t, double h, const double *x_old,
                                     const double *x_new);
 
@@ -104,6 +105,7 @@ extern const eom_method eom_method_rk4;
 extern const eom_method eom_method_symplectic_euler;
 extern const eom_method eom_method_dopri5;         /* adaptive, dense output */
 extern const eom_method eom_method_dop853;         /* adaptive, 7th-order dense output */
+extern const eom_method eom_method_vern8;          /* adaptive, 8th-order dense output */
 extern const eom_method eom_method_vern9;          /* adaptive, 9th-order dense output */
 extern const eom_method eom_method_implicit_euler; /* fixed step */
 extern const eom_method eom_method_trapezoid;      /* fixed step */
@@ -145,7 +147,7 @@ struct eom_stepper {
     double rtol, atol;
     int f0_state; /* method-private: what the workspace knows about f(t, x) at the step start */
     int have_prev; /* method-private: the last accepted step's data is valid (Radau extrapolation;
-                      dop853, vern9: the dense-output stages of the last accepted step are
+                      dop853, vern8, vern9: the dense-output stages of the last accepted step are
                       computed) */
     double h_prev; /* size of the last accepted step */
     eom_newton_state nw;

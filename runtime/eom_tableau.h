@@ -42,6 +42,16 @@ extern const double eom_rk_dop853_bhat3[12];
 extern const double eom_rk_dop853_extra_a[48];
 extern const double eom_rk_dop853_extra_c[3];
 extern const double eom_rk_dop853_dense[64];
+/* Verner's most efficient 8(7) pair: 13 stages, order 8, bhat of order 7, not first same as
+ * last. */
+extern const eom_rk_tableau eom_rk_vern8;
+/* Dense output (8th order): eight extra stages 14..21 (rows of 21 entries over stages 1..21; stage
+ * 14 is f at the new point), their nodes, and the weights of slots i = 0..20,
+ * b_i(theta) = theta (b_i + (theta - 1) sum_{j=0..6} dense[7 i + j] (2 theta - 1)^j), with
+ * b_i = 0 beyond stage 13 (zero rows for stages 2..5 and 13). */
+extern const double eom_rk_vern8_extra_a[168];
+extern const double eom_rk_vern8_extra_c[8];
+extern const double eom_rk_vern8_dense[147];
 /* Verner's most efficient 9(8) pair: 16 stages, order 9, bhat of order 8, not first same as
  * last. */
 extern const eom_rk_tableau eom_rk_vern9;

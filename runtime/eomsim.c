@@ -3,8 +3,8 @@
  *   eomsim NAME [--method rk4] [--h 0.01] [--t0 0] [--t-end 10] [--every 1]
  *               [--rtol 1e-6] [--atol 1e-9]
  *               [--set p=value]... [--x0 name=value]... [--u name=value]... > run.csv
- * Adaptive methods (dopri5, dop853, vern9, sdirk4, radau5) choose their own steps within --rtol/--atol and
- * write the samples t0 + k h (every --every-th) from dense output.
+ * Adaptive methods (dopri5, dop853, vern8, vern9, sdirk4, radau5) choose their own steps within
+ * --rtol/--atol and write the samples t0 + k h (every --every-th) from dense output.
  *   eomsim --list | --help
  *
  * Exit status: 0 on success, 2 for bad usage (unknown option, model, name or method), 1 when the
@@ -38,7 +38,7 @@ static void print_help(FILE *f)
         fprintf(f, "                      %-17s %s\n", eom_methods[i]->name,
                 eom_methods[i]->description);
     fputs("  --h H             step size (default 0.01); for the adaptive methods (dopri5,\n"
-          "                    dop853, vern9, sdirk4, radau5) the output spacing, the steps being\n"
+          "                    dop853, vern8, vern9, sdirk4, radau5) the output spacing, the steps being\n"
           "                    chosen by the error control and the samples taken from dense\n"
           "                    output\n"
           "  --rtol R          relative tolerance of adaptive methods (default 1e-6)\n"

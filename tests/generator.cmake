@@ -42,6 +42,12 @@ set_tests_properties(gen_stability_dop853 PROPERTIES TIMEOUT 60 PASS_REGULAR_EXP
 add_test(NAME gen_stability_vern9 COMMAND eomgen stability --method vern9)
 set_tests_properties(gen_stability_vern9 PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
   "A-stable: no\n  L-stable: no\n  imaginary-axis stability interval: \\|y\\| <= 2\\.7569")
+# vern8: its decimals' rounding in the Taylor coefficients is taken as such (and said so), and its
+# |R(iy)| exceeds 1 for every y > 0 (by 1e-18 at y = 0.1): interval 0, exactly; a tableau of 16
+# digits is analysed as written.
+add_test(NAME gen_stability_rounding
+  COMMAND bash ${EOM_GEN_TESTS}/stability_rounding.sh $<TARGET_FILE:eomgen>)
+set_tests_properties(gen_stability_rounding PROPERTIES TIMEOUT 60)
 add_test(NAME gen_stability_unknown_method COMMAND eomgen stability --method nosuch)
 set_tests_properties(gen_stability_unknown_method PROPERTIES WILL_FAIL TRUE)
 

@@ -15,6 +15,7 @@
 #include "ode_problems.h"
 #include "test_util.h"
 
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -214,128 +215,167 @@ static void test_dop853_order(void)
     }
 }
 
-/* Verner 9(8): its tables, the work per step, dense output by hand (10 extra stages, the first of
+/* One of Verner's pairs and what the tests expect of it. */
+typedef struct verner_case {
+    const eom_method *m;
+    const double *extra_a, *extra_c;
+    int extras;                  /* dense-output stages, the first f at the new point */
+    int steps[2][4];             /* fixed steps on x' = cos(t) x (t in [0, 6]) and the oscillator */
+    double slope_lo, slope_hi;   /* observed fixed-step slopes */
+    double dense_h0;             /* the largest of the four steps of the dense-output test */
+    double dense_lo, dense_hi;   /* observed local slopes of the dense output */
+} verner_case;
+
+/* A Verner pair: its tables, the work per step, dense output by hand (extra stages, the first of
  * which the next step reuses), the fixed-step convergence of the solution, and that of the dense
  * output at an interior point of one step from the exact state. */
-static void test_vern9(void)
+static void test_verner(const verner_case *vc)
 {
+    const eom_method *m = vc->m;
+    const eom_rk_tableau *tab = m->tableau;
+    const int st = tab->stages, slots = st + vc->extras;
+    const unsigned long per_step = (unsigned long)st;
+    double sum_abs_b = 0.0;
     int k, mdl;
-    CHECK(eom_method_vern9.order == 9 && eom_rk_vern9.stages == 16 && eom_rk_vern9.order_hat == 8,
-          "vern9 descriptor");
-    /* Row sums of entries up to 36 in magnitude (stage 16): rounding alone is ~1e-14. */
-    CHECK(eom_rk_tableau_check(&eom_rk_vern9, 1e-13) == EOM_OK, "vern9 tableau");
+    for (k = 0; k < st; ++k)
+        sum_abs_b += fabs(tab->b[k]);
+    CHECK(m->order == tab->order && tab->order_hat == tab->order - 1, "%s descriptor", m->name);
+    /* Row sums of entries up to 118 in magnitude (vern8's stage 12): rounding alone is ~1e-14. */
+    CHECK(eom_rk_tableau_check(tab, 1e-13) == EOM_OK, "%s tableau", m->name);
     {
         /* the extra stages' rows sum to their nodes; the first row is b (f at the new point) */
         int e, j;
         double worst = 0.0, first = 0.0;
-        for (e = 0; e < 10; ++e) {
+        for (e = 0; e < vc->extras; ++e) {
             double sum = 0.0;
-            for (j = 0; j < 26; ++j)
-                sum += eom_rk_vern9_extra_a[26 * e + j];
-            worst = fmax(worst, fabs(sum - eom_rk_vern9_extra_c[e]));
+            for (j = 0; j < slots; ++j)
+                sum += vc->extra_a[slots * e + j];
+            worst = fmax(worst, fabs(sum - vc->extra_c[e]));
         }
-        for (j = 0; j < 16; ++j)
-            first = fmax(first, fabs(eom_rk_vern9_extra_a[j] - eom_rk_vern9.b[j]));
-        CHECK(worst < 1e-14 && first == 0.0 && eom_rk_vern9_extra_c[0] == 1.0,
-              "vern9 extra stages: row sums off by %.2e, first row off b by %.2e", worst, first);
+        for (j = 0; j < st; ++j)
+            first = fmax(first, fabs(vc->extra_a[j] - tab->b[j]));
+        CHECK(worst < 1e-14 && first == 0.0 && vc->extra_c[0] == 1.0,
+              "%s extra stages: row sums off by %.2e, first row off b by %.2e", m->name, worst,
+              first);
     }
     {
-        /* Work: 16 rhs calls per accepted step (15 new stages + the first slope at its start), 15
-         * per rejected attempt, 2 to start (the initial step size); no dense stages without
-         * output inside a step. */
+        /* Work: s rhs calls per accepted step (s - 1 new stages + the first slope at its start),
+         * s - 1 per rejected attempt, 2 to start (the initial step size); no dense stages
+         * without output inside a step. */
         eom_ode o;
         double x[2];
-        int rc = run_ode(&eom_method_vern9, &eom_problem_oscillator, NULL, 1e-9, 1e-9, 0.0, 10.0, x, &o);
-        CHECK(rc == EOM_OK, "vern9: %s", o.message);
-        CHECK(o.st.stats.rhs_calls == 2u + 16u * o.st.stats.steps + 15u * o.st.stats.rejected,
-              "vern9: %lu rhs for %lu steps, %lu rejected", o.st.stats.rhs_calls,
+        int rc = run_ode(m, &eom_problem_oscillator, NULL, 1e-9, 1e-9, 0.0, 10.0, x, &o);
+        CHECK(rc == EOM_OK, "%s: %s", m->name, o.message);
+        CHECK(o.st.stats.rhs_calls ==
+                  2u + per_step * o.st.stats.steps + (per_step - 1u) * o.st.stats.rejected,
+              "%s: %lu rhs for %lu steps, %lu rejected", m->name, o.st.stats.rhs_calls,
               o.st.stats.steps, o.st.stats.rejected);
         CHECK(fabs(x[0] - cos(10.0)) < 1e-8 && fabs(x[1] + sin(10.0)) < 1e-8,
-              "vern9 at 1e-9: %.17g %.17g", x[0], x[1]);
+              "%s at 1e-9: %.17g %.17g", m->name, x[0], x[1]);
     }
     {
-        /* Dense output by hand: refused until prepared; 10 calls, once; accurate; and the next
-         * step starts from the prepared slope (15 calls instead of 16). */
+        /* Dense output by hand: refused until prepared; one call per extra stage, once;
+         * accurate; and the next step starts from the prepared slope (s - 1 calls instead of s). */
         eom_system sys = {&eom_problem_oscillator, NULL, NULL};
         eom_ode_options opt = {1e-10, 1e-10, 0.0, 0.0, 0.0, 0};
         eom_ode o;
         double xm[2];
         unsigned long before;
-        int rc = eom_ode_init(&o, &eom_method_vern9, &sys, &opt, work, sizeof work / sizeof work[0]);
+        int rc = eom_ode_init(&o, m, &sys, &opt, work, sizeof work / sizeof work[0]);
         rc = rc ? rc : eom_ode_reset(&o, 0.0, eom_problem_oscillator.x0, 10.0);
         rc = rc ? rc : eom_ode_step(&o);
-        CHECK(rc == EOM_OK && o.t > 0.0, "vern9 step: rc %d", rc);
+        CHECK(rc == EOM_OK && o.t > 0.0, "%s step: rc %d", m->name, rc);
         {
             const double tm = 0.3 * o.t_old + 0.7 * o.t;
             unsigned long rej;
-            CHECK(eom_ode_dense(&o, tm, xm) == EOM_ERR_BAD_ARGUMENT, "vern9 dense unprepared");
+            CHECK(eom_ode_dense(&o, tm, xm) == EOM_ERR_BAD_ARGUMENT, "%s dense unprepared", m->name);
             before = o.st.stats.rhs_calls;
             CHECK(eom_ode_prepare_dense(&o) == EOM_OK && eom_ode_prepare_dense(&o) == EOM_OK,
-                  "vern9 prepare");
-            CHECK(o.st.stats.rhs_calls == before + 10u, "vern9 prepare: %lu rhs",
-                  o.st.stats.rhs_calls - before);
+                  "%s prepare", m->name);
+            CHECK(o.st.stats.rhs_calls == before + (unsigned long)vc->extras,
+                  "%s prepare: %lu rhs", m->name, o.st.stats.rhs_calls - before);
             CHECK(eom_ode_dense(&o, tm, xm) == EOM_OK && fabs(xm[0] - cos(tm)) < 1e-10 &&
                       fabs(xm[1] + sin(tm)) < 1e-10,
-                  "vern9 dense at %g: %.17g %.17g", tm, xm[0], xm[1]);
+                  "%s dense at %g: %.17g %.17g", m->name, tm, xm[0], xm[1]);
             before = o.st.stats.rhs_calls;
             rej = o.st.stats.rejected;
-            CHECK(eom_ode_step(&o) == EOM_OK, "vern9 second step");
-            CHECK(o.st.stats.rhs_calls - before == 15u + 15u * (o.st.stats.rejected - rej),
-                  "vern9 step after dense output: %lu rhs", o.st.stats.rhs_calls - before);
+            CHECK(eom_ode_step(&o) == EOM_OK, "%s second step", m->name);
+            CHECK(o.st.stats.rhs_calls - before ==
+                      (per_step - 1u) * (1u + o.st.stats.rejected - rej),
+                  "%s step after dense output: %lu rhs", m->name, o.st.stats.rhs_calls - before);
         }
     }
     for (mdl = 0; mdl < 2; ++mdl) {
         /* steps in ratios of about 1.5: halving would go from the pre-asymptotic range to
-         * round-off in four steps at order 9 */
-        static const int steps[2][4] = {{3, 5, 7, 10}, {6, 9, 13, 20}};
+         * round-off in four steps at these orders */
         const char *name = mdl == 0 ? tv.name : eom_problem_oscillator.name;
         double errs[4];
         const double slope =
-            fixed_step_slope(&eom_method_vern9, mdl, steps[mdl], mdl == 0 ? 6.0 : 8.0, errs);
-        CHECK(errs[3] > 10.0 * (double)steps[mdl][3] * 2.2e-16 * 2.72,
-              "vern9 on %s: smallest error %.2e is near round-off", name, errs[3]);
-        /* Between the pre-asymptotic steps and round-off the observed slope runs 9.5-10.5 on
-         * these problems (small leading error terms); the order itself is checked exactly
-         * against Butcher's conditions in test_order_conditions.c. Here: at least 9. */
-        CHECK(slope > 8.7 && slope < 11.0, "vern9 on %s: slope %.3f (errors %.2e .. %.2e)", name,
-              slope, errs[0], errs[3]);
-        printf("vern9 on %s: slope %.3f, errors %.2e .. %.2e\n", name, slope, errs[0], errs[3]);
+            fixed_step_slope(m, mdl, vc->steps[mdl], mdl == 0 ? 6.0 : 8.0, errs);
+        CHECK(errs[3] > 10.0 * (double)vc->steps[mdl][3] * 2.2e-16 * 2.72,
+              "%s on %s: smallest error %.2e is near round-off", m->name, name, errs[3]);
+        /* Between the pre-asymptotic steps and round-off the observed slope runs above the order
+         * on these problems (small leading error terms); the order itself is checked exactly
+         * against Butcher's conditions in test_order_conditions.c. */
+        CHECK(slope > vc->slope_lo && slope < vc->slope_hi,
+              "%s on %s: slope %.3f (errors %.2e .. %.2e)", m->name, name, slope, errs[0],
+              errs[3]);
+        printf("%s on %s: slope %.3f, errors %.2e .. %.2e\n", m->name, name, slope, errs[0],
+               errs[3]);
     }
     {
         /* Dense output of one step of size h from the exact state of x' = cos(t) x at t = 0.4:
-         * the error at theta = 0.37 falls as h^10. */
+         * the error at theta = 0.37 falls as h^(p + 1). */
         double hs[4], errs[4], slope;
         eom_system sys = {&tv, NULL, NULL};
         for (k = 0; k < 4; ++k) {
             eom_stepper s;
-            const double t0 = 0.4, h = 2.0 / pow(1.5, (double)k), theta = 0.37;
+            const double t0 = 0.4, h = vc->dense_h0 / pow(1.5, (double)k), theta = 0.37;
             double x[1] = {exp(sin(t0))}, xn[1], xd[1], err, fac;
-            int rc = eom_stepper_init(&s, &eom_method_vern9, &sys, work, sizeof work / sizeof work[0]);
+            int rc = eom_stepper_init(&s, m, &sys, work, sizeof work / sizeof work[0]);
             s.rtol = s.atol = 1.0; /* any step passes */
-            rc = rc ? rc : eom_method_vern9.attempt(&s, t0, h, x, xn, &err, &fac);
+            rc = rc ? rc : m->attempt(&s, t0, h, x, xn, &err, &fac);
             if (rc == EOM_OK)
-                eom_method_vern9.accept(&s, t0, h, x, xn);
-            rc = rc ? rc : eom_method_vern9.dense_prepare(&s, t0, h, x, xn);
-            CHECK(rc == EOM_OK, "vern9 dense step: rc %d", rc);
-            eom_method_vern9.dense(&s, theta, h, x, xn, xd);
+                m->accept(&s, t0, h, x, xn);
+            rc = rc ? rc : m->dense_prepare(&s, t0, h, x, xn);
+            CHECK(rc == EOM_OK, "%s dense step: rc %d", m->name, rc);
+            m->dense(&s, theta, h, x, xn, xd);
             errs[k] = fabs(xd[0] - exp(sin(t0 + theta * h)));
             hs[k] = h;
             {
-                /* the interpolant starts at x and ends at the new state (to rounding) */
+                /* the interpolant starts at x and ends at the new state (to the rounding of sums with
+         * weights b, of which vern8's reach 32) */
                 double x0d[1], x1d[1];
-                eom_method_vern9.dense(&s, 0.0, h, x, xn, x0d);
-                eom_method_vern9.dense(&s, 1.0, h, x, xn, x1d);
-                CHECK(x0d[0] == x[0] && fabs(x1d[0] - xn[0]) < 4e-16 * fabs(xn[0]),
-                      "vern9 dense ends: %.17g vs %.17g, %.17g vs %.17g", x0d[0], x[0], x1d[0],
-                      xn[0]);
+                m->dense(&s, 0.0, h, x, xn, x0d);
+                m->dense(&s, 1.0, h, x, xn, x1d);
+                CHECK(x0d[0] == x[0] && fabs(x1d[0] - xn[0]) < 4e-16 * sum_abs_b * fabs(xn[0]),
+                      "%s dense ends: %.17g vs %.17g, %.17g vs %.17g", m->name, x0d[0], x[0],
+                      x1d[0], xn[0]);
             }
         }
         slope = test_loglog_slope(4, hs, errs);
-        /* local error of a 9th-order interpolant: O(h^10), observed steeper at these steps */
-        CHECK(errs[3] > 1e-13 && slope > 9.7 && slope < 13.0,
-              "vern9 dense output: local slope %.3f (errors %.2e .. %.2e)", slope, errs[0], errs[3]);
-        printf("vern9 dense output: local slope %.3f, errors %.2e .. %.2e\n", slope, errs[0], errs[3]);
+        /* local error of an interpolant of order p: O(h^(p + 1)), observed steeper at these
+         * steps */
+        CHECK(errs[3] > 1e-13 && slope > vc->dense_lo && slope < vc->dense_hi,
+              "%s dense output: local slope %.3f (errors %.2e .. %.2e)", m->name, slope, errs[0],
+              errs[3]);
+        printf("%s dense output: local slope %.3f, errors %.2e .. %.2e\n", m->name, slope,
+               errs[0], errs[3]);
     }
+}
+
+static void test_verner_pairs(void)
+{
+    /* Observed slopes: vern9 9.5-10.5 at fixed steps, 11.4 for its dense output; vern8 8.0-10.4,
+     * and its dense output approaches h^9 from below: 7.7 at h = 2 .. 0.6, 8.4 at 0.9 .. 0.27,
+     * 8.8 at 0.6 .. 0.18 (the error ratio per step ratio 1.5 grows 19, 31, 37, 37, 41, against
+     * 1.5^9 = 38). Above 8.5 tells an 8th-order interpolant from a 7th-order one (slope 8). */
+    static const verner_case vern9 = {&eom_method_vern9, eom_rk_vern9_extra_a, eom_rk_vern9_extra_c,
+                                      10, {{3, 5, 7, 10}, {6, 9, 13, 20}}, 8.7, 11.0, 2.0, 9.7, 13.0};
+    static const verner_case vern8 = {&eom_method_vern8, eom_rk_vern8_extra_a, eom_rk_vern8_extra_c,
+                                      8, {{3, 5, 7, 10}, {6, 9, 13, 20}}, 7.7, 11.0, 0.6, 8.5, 11.0};
+    test_verner(&vern9);
+    test_verner(&vern8);
 }
 
 /* Implicit Euler on the oscillator: one step multiplies the amplitude by 1/sqrt(1 + h^2). */
@@ -364,9 +404,9 @@ static void test_implicit_euler_stable(void)
 static void test_adaptive_accuracy(void)
 {
     const eom_method *ms[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5,
-                              &eom_method_dop853, &eom_method_vern9};
+                              &eom_method_dop853, &eom_method_vern8, &eom_method_vern9};
     int i, k;
-    for (i = 0; i < 5; ++i) {
+    for (i = 0; i < (int)(sizeof ms / sizeof ms[0]); ++i) {
         double prev = 1.0;
         for (k = 0; k < 3; ++k) {
             const double tol = k == 0 ? 1e-4 : k == 1 ? 1e-7 : 1e-10;
@@ -433,9 +473,10 @@ static void test_events(void)
 {
     const double g = 9.81, t_hit = sqrt(2.0 * 10.0 / g), e = 0.8;
     const eom_method *ms[] = {&eom_method_dopri5, &eom_method_radau5, &eom_method_sdirk4,
-                              &eom_method_rk4, &eom_method_dop853, &eom_method_vern9};
+                              &eom_method_rk4, &eom_method_dop853, &eom_method_vern8,
+                              &eom_method_vern9};
     int i;
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < (int)(sizeof ms / sizeof ms[0]); ++i) {
         eom_system sys = {&fall, NULL, NULL};
         eom_ode_options opt = {1e-8, 1e-8, 0.0, 0.0, 0.0, 0};
         eom_event stop = {height, -1, 1, NULL, NULL};
@@ -490,10 +531,11 @@ static int at_time(void *ctx, double t, const double *x, double *g)
 
 static void test_event_cut_then_dense(void)
 {
-    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_dop853, &eom_method_vern9};
+    const eom_method *ms[] = {&eom_method_dopri5, &eom_method_dop853, &eom_method_vern8,
+                              &eom_method_vern9};
     static const double te = 1.234567;
     int i, with_output;
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < (int)(sizeof ms / sizeof ms[0]); ++i) {
         double end[2];
         unsigned long steps[2];
         for (with_output = 0; with_output < 2; ++with_output) {
@@ -652,8 +694,9 @@ static void test_errors(void)
     double x[2];
     int rc, i;
     const eom_method *adaptive[] = {&eom_method_dopri5, &eom_method_sdirk4, &eom_method_radau5,
-                                    &eom_method_dop853, &eom_method_vern9};
-    for (i = 0; i < 5; ++i) {
+                                    &eom_method_dop853, &eom_method_vern8, &eom_method_vern9};
+    const int n_adaptive = (int)(sizeof adaptive / sizeof adaptive[0]);
+    for (i = 0; i < n_adaptive; ++i) {
         /* x' = x^2, x(0) = 1 blows up at t = 1. */
         rc = run_ode(adaptive[i], &blow, NULL, 1e-6, 1e-6, 0.0, 2.0, x, &o);
         CHECK(rc == EOM_ERR_STEP_UNDERFLOW || rc == EOM_ERR_NONFINITE,
@@ -738,13 +781,16 @@ static void kernel_against_tables(const eom_method *m, const eom_system *sys, do
 {
     eom_stepper a;
     double xb[8];
+    /* The two sum in different orders, so they differ by a few roundings of the largest terms:
+     * rows of vern8's A reach 282 in absolute sum (vern9's 124) for nodes under 1. */
+    const double state_tol = m->tableau == &eom_rk_vern8 ? 3e-13 : 1e-13;
     int rc = eom_stepper_init(&a, m, sys, w1, 400);
     a.rtol = tol, a.atol = tol;
     rc |= m->attempt(&a, t, h, x, xa, err, fac);
     memcpy(xb, x, sizeof xb);
     rc |= eom_erk_step(m->tableau, sys, t, h, xb, NULL, w2, NULL);
     CHECK(rc == EOM_OK, "%s attempts: %d", m->name, rc);
-    CHECK(maxabs_diff(8, xa, xb) < 1e-14 * 10.0, "%s kernel state differs by %.2e", m->name,
+    CHECK(maxabs_diff(8, xa, xb) < state_tol, "%s kernel state differs by %.2e", m->name,
           maxabs_diff(8, xa, xb));
 }
 
@@ -807,26 +853,40 @@ static void test_kernels_match_tables(void)
     CHECK(err_a <= 1.0 && fabs(fac_a - expect) < 1e-6 * expect,
           "dop853 step ratio %.9g, Hairer's %.9g (err %.3g)", fac_a, expect, err_a);
 
-    /* Verner 9(8): kernel against eom_erk_step on its tables, the RMS error of the 8th-order
+    /* Verner's pairs: kernel against eom_erk_step on their tables, the RMS error of the embedded
      * estimate recomputed from b and bhat, and the step ratio against the PI formula. */
-    kernel_against_tables(&eom_method_vern9, &sys, t, h, 1e-6, x, xa, w1, w2, &err_a, &fac_a);
     {
-        double e8 = 0.0;
-        for (n = 0; n < 8; ++n) {
-            const double sk = 1e-6 + 1e-6 * fmax(fabs(x[n]), fabs(xa[n]));
-            double d = 0.0;
-            for (k = 0; k < 16; ++k)
-                d += (eom_rk_vern9.b[k] - eom_rk_vern9.bhat[k]) * w2[k * 8 + n];
-            e8 += (d / sk) * (d / sk);
+        const eom_method *pairs[] = {&eom_method_vern8, &eom_method_vern9};
+        for (i = 0; i < 2; ++i) {
+            const eom_method *m = pairs[i];
+            const eom_rk_tableau *tab = m->tableau;
+            double e = 0.0, e_abs = 0.0;
+            kernel_against_tables(m, &sys, t, h, 1e-6, x, xa, w1, w2, &err_a, &fac_a);
+            for (n = 0; n < 8; ++n) {
+                const double sk = 1e-6 + 1e-6 * fmax(fabs(x[n]), fabs(xa[n]));
+                double d = 0.0, d_abs = 0.0;
+                for (k = 0; k < tab->stages; ++k) {
+                    d += (tab->b[k] - tab->bhat[k]) * w1[k * 8 + n];
+                    d_abs += fabs((tab->b[k] - tab->bhat[k]) * w1[k * 8 + n]);
+                }
+                e += (d / sk) * (d / sk);
+                e_abs += (d_abs / sk) * (d_abs / sk);
+            }
+            err_b = h * sqrt(e / 8.0);
+            /* Recomputed from the kernel's own slopes (w1; the stages themselves were compared
+             * with the tables' above): the estimate is a difference of terms up to 1e8 times
+             * larger (vern8's b - bhat reach 23), so the two orders of summation may differ by a
+             * few roundings of the terms' absolute sum. */
+            CHECK(fabs(err_a - err_b) < 1e-9 * err_b + 16.0 * DBL_EPSILON * h * sqrt(e_abs / 8.0),
+                  "%s kernel error %.17g, tables %.17g (terms %.3g)", m->name, err_a, err_b,
+                  h * sqrt(e_abs / 8.0));
+            expect = 0.9 * pow(err_a, -(1.0 / (double)(tab->order_hat + 1) - 0.75 * EOM_ERK_PI_BETA)) *
+                     pow(1e-4, EOM_ERK_PI_BETA);
+            expect = expect > 6.0 ? 6.0 : expect < 1.0 / 3.0 ? 1.0 / 3.0 : expect;
+            CHECK(err_a <= 1.0 && fabs(fac_a - expect) < 1e-6 * expect,
+                  "%s step ratio %.9g, PI formula %.9g (err %.3g)", m->name, fac_a, expect, err_a);
         }
-        err_b = h * sqrt(e8 / 8.0);
     }
-    CHECK(fabs(err_a - err_b) < 1e-9 * err_b, "vern9 kernel error %.17g, tables %.17g", err_a,
-          err_b);
-    expect = 0.9 * pow(err_a, -(1.0 / 9.0 - 0.75 * EOM_ERK_PI_BETA)) * pow(1e-4, EOM_ERK_PI_BETA);
-    expect = expect > 6.0 ? 6.0 : expect < 1.0 / 3.0 ? 1.0 / 3.0 : expect;
-    CHECK(err_a <= 1.0 && fabs(fac_a - expect) < 1e-6 * expect,
-          "vern9 step ratio %.9g, PI formula %.9g (err %.3g)", fac_a, expect, err_a);
 }
 
 int main(void)
@@ -834,7 +894,7 @@ int main(void)
     (void)zero8;
     test_orders();
     test_dop853_order();
-    test_vern9();
+    test_verner_pairs();
     test_kernels_match_tables();
     test_implicit_euler_stable();
     test_adaptive_accuracy();

@@ -118,40 +118,43 @@ static void check_order(const char *what, int s, const double *w, int p, double 
     printf("%-22s order %d: worst residual %.1e; order %d: %.1e\n", what, p, worst, p + 1, next);
 }
 
-static void check_vern9_dense(void)
+/* A Verner pair's dense output: stages, then `extras` extra stages (rows of `slots` entries over
+ * all slots), weights b_i(theta) = theta (b_i + (theta - 1) sum_j d_ij (2 theta - 1)^j) with
+ * order - 1 coefficients per slot (eom_tableau.h). Each residual is a polynomial of degree <= p in
+ * theta, zero at theta = 0: zero at the ten points below, it is zero. */
+static void check_verner_dense(const eom_rk_tableau *t, const double *extra_a, int extras,
+                               const double *dense, double tol)
 {
     static double a[MAX_S * MAX_S];
-    /* each residual is a polynomial of degree <= 9 in theta, zero at theta = 0: zero at nine
-     * more points, it is zero */
     static const double thetas[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
-    const eom_rk_tableau *t = &eom_rk_vern9;
+    const int st = t->stages, slots = st + extras, terms = t->order - 1;
     double w[MAX_S];
     int i, j, q, k, p;
     memset(a, 0, sizeof a);
-    for (i = 0; i < 16; ++i)
-        for (j = 0; j < 16; ++j)
-            a[i * MAX_S + j] = t->a[i * 16 + j];
-    for (i = 0; i < 10; ++i)
-        for (j = 0; j < MAX_S; ++j)
-            a[(16 + i) * MAX_S + j] = eom_rk_vern9_extra_a[26 * i + j];
+    for (i = 0; i < st; ++i)
+        for (j = 0; j < st; ++j)
+            a[i * MAX_S + j] = t->a[i * st + j];
+    for (i = 0; i < extras; ++i)
+        for (j = 0; j < slots; ++j)
+            a[(st + i) * MAX_S + j] = extra_a[slots * i + j];
     stage_values(MAX_S, a);
     for (k = 0; k < 10; ++k) {
+        const double u = 2.0 * thetas[k] - 1.0;
         double worst = 0.0;
-        /* b_i(theta) = theta (b_i + (theta - 1) sum_j d_ij (2 theta - 1)^j), eom_tableau.h */
         for (i = 0; i < MAX_S; ++i) {
-            const double u = 2.0 * thetas[k] - 1.0;
             double acc = 0.0, uj = 1.0;
-            for (p = 0; p < 8; ++p, uj *= u)
-                acc += eom_rk_vern9_dense[8 * i + p] * uj;
-            w[i] = thetas[k] * ((i < 16 ? t->b[i] : 0.0) + (thetas[k] - 1.0) * acc);
+            for (p = 0; p < terms && i < slots; ++p, uj *= u)
+                acc += dense[terms * i + p] * uj;
+            w[i] = thetas[k] * ((i < st ? t->b[i] : 0.0) + (thetas[k] - 1.0) * acc);
         }
-        for (q = 1; q <= 9; ++q) {
+        for (q = 1; q <= t->order; ++q) {
             double r = worst_residual(MAX_S, w, q, thetas[k]);
             worst = r > worst ? r : worst;
         }
-        CHECK(worst < 1e-14, "vern9 dense output at theta %g: a condition fails by %.2e",
+        CHECK(worst < tol, "%s dense output at theta %g: a condition fails by %.2e", t->name,
               thetas[k], worst);
-        printf("vern9 dense, theta %.2f: worst residual of orders 1..9 %.1e\n", thetas[k], worst);
+        printf("%s dense, theta %.2f: worst residual of orders 1..%d %.1e\n", t->name, thetas[k],
+               t->order, worst);
     }
 }
 
@@ -184,6 +187,8 @@ int main(void)
         if (t == &eom_rk_dop853)
             check_order("dop853 3rd-order bhat", t->stages, eom_rk_dop853_bhat3, 3, 1e-13);
     }
-    check_vern9_dense();
+    /* vern8's coefficients reach 118 (vern9's 36), and its b alone leaves residuals of 1e-14 */
+    check_verner_dense(&eom_rk_vern9, eom_rk_vern9_extra_a, 10, eom_rk_vern9_dense, 1e-14);
+    check_verner_dense(&eom_rk_vern8, eom_rk_vern8_extra_a, 8, eom_rk_vern8_dense, 1e-13);
     return test_exit_status("runtime_order_conditions");
 }
