@@ -174,7 +174,7 @@ static void pi_accept(eom_stepper *s)
 
 /* k_1 = f(t, x) into k: copied from the slope the last accepted step left in slot `saved`
  * (f0_state 2: f at its end point), kept (1), or evaluated (0, and 3: a step was just accepted
- * whose dense-output stages, when computed, provide f at its end point; see vern9). */
+ * whose dense-output stages, when computed, provide f at its end point; the Verner pairs). */
 static int first_slope(eom_stepper *s, double t, const double *x, double *k, int saved)
 {
     const int nx = s->sys.model->nx;
