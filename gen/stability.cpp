@@ -212,7 +212,9 @@ numeric snap_taylor_coefficients(Poly &P, int order)
 {
     numeric worst = 0, factorial = 1;
     const numeric limit = numeric(1) / numeric(10).power(20); // 1e-20
-    for (int k = 1; k <= order && k < (int)P.size(); ++k) {
+    for (int k = 1; k <= order; ++k) {
+        if (k >= (int)P.size())
+            return 0; // a coefficient of z^k, k <= order, is zero: not a rounding
         factorial *= k;
         const numeric exact = numeric(1) / factorial;
         const numeric rel = abs(P[k] - exact) / exact;
@@ -223,7 +225,7 @@ numeric snap_taylor_coefficients(Poly &P, int order)
         worst = rel > worst ? rel : worst;
     }
     factorial = 1;
-    for (int k = 1; k <= order && k < (int)P.size() && !worst.is_zero(); ++k) {
+    for (int k = 1; k <= order && !worst.is_zero(); ++k) {
         factorial *= k;
         P[k] = numeric(1) / factorial;
     }

@@ -454,6 +454,8 @@ typedef struct verner_pair {
 } verner_pair;
 
 enum { VERNER_MAX_SLOTS = 26 };
+/* the weights of eom_erk_verner_dense live on the stack: both pairs must fit */
+typedef char verner_slots_fit[(13 + 8 <= VERNER_MAX_SLOTS && 16 + 10 <= VERNER_MAX_SLOTS) ? 1 : -1];
 
 static const verner_pair vern8_pair = {&eom_rk_vern8,          eom_erk_kernel_vern8_stages,
                                        eom_erk_kernel_vern8_combine, eom_rk_vern8_extra_a,

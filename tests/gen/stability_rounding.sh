@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `eomgen stability` and tableaus published as long decimals: coefficients of z^k (k <= order)
 # that miss 1/k! by the decimals' rounding (below 1e-20 relative) are taken as 1/k! and said so;
-# a tableau of too few digits (rk4 in 16 digits, 1e-16 off) is analysed as written, unsnapped.
+# a tableau of too few digits (rk4 in 16 digits, 1e-16 off), or one whose R(z) lacks a power up to
+# its declared order, is analysed as written, unsnapped.
 set -eu
 eomgen=$1
 work=$(mktemp -d)
@@ -29,4 +30,16 @@ T
 if grep -q 'taken as 1/k!' "$work/short"; then echo "rk4short: snapped 1e-16 differences"; exit 1; fi
 grep -q '^  R(z) = 1 + z + 1/2\*z^2 + 1/6\*z^3 + 1/24\*z^4$' "$work/short" &&
   { echo "rk4short: R(z) printed as if exact"; exit 1; }
+# a coefficient of z^k (k <= declared order) that is zero is no rounding: Heun's 2-stage method
+# declared of order 3, its z^2 coefficient 2e-30 off 1/2 and no z^3 term
+cat > "$work/t2.txt" <<'T'
+method two 2 3
+c 0 1
+a 0 0
+a 1 0
+b 0.500000000000000000000000000001 0.499999999999999999999999999999
+end
+T
+"$eomgen" stability --tableaus "$work/t2.txt" --method two > "$work/two"
+if grep -q 'taken as 1/k!' "$work/two"; then echo "two: snapped a missing z^3 term"; exit 1; fi
 echo "stability_rounding: ok"

@@ -792,6 +792,21 @@ static void kernel_against_tables(const eom_method *m, const eom_system *sys, do
     CHECK(rc == EOM_OK, "%s attempts: %d", m->name, rc);
     CHECK(maxabs_diff(8, xa, xb) < state_tol, "%s kernel state differs by %.2e", m->name,
           maxabs_diff(8, xa, xb));
+    {
+        /* Every stage slope, those of weight 0 in b too (vern8's stage 13, vern9's 16, which
+         * only the error estimate uses), against the tables'. The slopes inherit the stage
+         * arguments' rounding gaps (up to 3e-13) times the fastest eigenvalue (3e3): observed
+         * gaps are up to 1e-13 of the largest slope (dop853, vern8). */
+        double kmax = 0.0, dmax = 0.0;
+        int i;
+        for (i = 0; i < m->tableau->stages * 8; ++i) {
+            kmax = fmax(kmax, fabs(w2[i]));
+            dmax = fmax(dmax, fabs(w1[i] - w2[i]));
+        }
+        CHECK(dmax <= 1e-12 * kmax, "%s kernel slopes differ from the tables' by %.2e (of %.2e)",
+              m->name, dmax, kmax);
+        printf("%s kernel slopes: largest gap %.2e of %.2e\n", m->name, dmax, kmax);
+    }
 }
 
 /* The printed kernels of eom_erk_kernels.c against the tableau tables of eom_tableau.c read by
