@@ -37,10 +37,29 @@ option(EOM_STATIC_GINAC "link GiNaC and CLN statically when their archives exist
 find_library(EOM_GINAC_ARCHIVE NAMES libginac.a)
 find_library(EOM_CLN_ARCHIVE NAMES libcln.a)
 find_library(EOM_GMP_LIBRARY NAMES gmp)
+# Beyond that, eomgen is linked fully statically (libstdc++, libc, libm and GMP too) when the
+# toolchain can and no sanitizer is on (ASan needs the dynamic loader): the loader then has no
+# relocations or symbol look-ups left to do, and the library code a run touches sits in one
+# image. Measured on a 1-link model: M, f and rhs 17-21 % faster, a whole run 12.6 -> 8.0 ms; 30
+# links level (bench/README.md). -DEOM_STATIC_EOMGEN=OFF keeps libc and libstdc++ shared.
+option(EOM_STATIC_EOMGEN "link eomgen fully statically when the toolchain can" ON)
+find_library(EOM_GMP_ARCHIVE NAMES libgmp.a)
 if(EOM_STATIC_GINAC AND EOM_GINAC_ARCHIVE AND EOM_CLN_ARCHIVE AND EOM_GMP_LIBRARY)
+  set(_eom_gmp ${EOM_GMP_LIBRARY})
+  if(EOM_STATIC_EOMGEN AND NOT EOM_SANITIZE AND EOM_GMP_ARCHIVE)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+    check_cxx_source_compiles("#include <string>
+int main() { std::string s(\"x\"); return static_cast<int>(s.size()) - 1; }" EOM_CAN_LINK_STATIC)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    if(EOM_CAN_LINK_STATIC)
+      target_link_options(eomgen PRIVATE -static)
+      set(_eom_gmp ${EOM_GMP_ARCHIVE})
+    endif()
+  endif()
   target_include_directories(eomgen PRIVATE ${GINAC_INCLUDE_DIRS})
   target_compile_options(eomgen PRIVATE ${GINAC_CFLAGS_OTHER})
-  target_link_libraries(eomgen PRIVATE ${EOM_GINAC_ARCHIVE} ${EOM_CLN_ARCHIVE} ${EOM_GMP_LIBRARY})
+  target_link_libraries(eomgen PRIVATE ${EOM_GINAC_ARCHIVE} ${EOM_CLN_ARCHIVE} ${_eom_gmp})
 else()
   target_link_libraries(eomgen PRIVATE PkgConfig::GINAC)
 endif()
