@@ -421,7 +421,7 @@ static double time_batch(runner *r, const solver *sv, const problem *pb, int k, 
 }
 
 /* ---- references ---------------------------------------------------------------------------- */
-static int reference_pair(runner *r, problem *pb)
+static int reference_pair(runner *r, problem *pb, double *spread)
 {
     /* ours: radau5 at rtol 1e-14 (stiff) or dopri5 at 1e-13 (non-stiff); other: GSL rk8pd at
      * 1e-14 (non-stiff) or CVODE BDF at 1e-12 (stiff). The first is the reference. */
@@ -450,6 +450,7 @@ static int reference_pair(runner *r, problem *pb)
         pb->ref[i] = xa[i];
         d = fmax(d, fabs(xa[i] - xb[i]) / fmax(fabs(xa[i]), pb->floor));
     }
+    *spread = d;
     printf("reference: %s (%s), %s differs by %.1e (rc %d, %d)\n",
            pb->stiff ? "eom radau5 rtol 1e-14" : "GSL rk8pd rtol 1e-14", "tight tolerance",
            other.name, d, rc1, rc2);
@@ -581,17 +582,18 @@ static void bench_problem(runner *rs, problem *pb)
 {
     static table tb;
     static timing tm[NSOLV][NTOL];
-    const double targets[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+    const double targets[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
     int i, j, k, round;
     memset(&tb, 0, sizeof tb);
     memset(tm, 0, sizeof tm);
     printf("\n## %s: nx = %d, t in [0, %g], rtol = tol, atol = %g tol, error = max_i |x_i - "
            "ref_i| / max(|ref_i|, %g)\n",
            pb->title, pb->model->nx, pb->t1, pb->atol_scale, pb->floor);
+    double spread = 0.0; /* the two reference codes' disagreement (0: analytic reference) */
     if (pb->exact != NULL) {
         pb->exact(pb->params, pb->t1, pb->ref);
         printf("reference: analytic solution\n");
-    } else if (reference_pair(&rs[NSOLV], pb) != 0) {
+    } else if (reference_pair(&rs[NSOLV], pb, &spread) != 0) {
         printf("reference failed; problem skipped\n");
         return;
     }
@@ -669,6 +671,12 @@ static void bench_problem(runner *rs, problem *pb)
         const char *wo, *wc, *wg;
         char r[4][2][32];
         int w;
+        if (targets[k] < 10.0 * spread) {
+            /* the references themselves disagree by more than a tenth of it */
+            printf("%8.0e  not compared: under 10x the references' disagreement (%.1e)\n",
+                   targets[k], spread);
+            continue;
+        }
         frontier(&tb, 0, 1, targets[k], &mo, &ro, &wo);
         frontier(&tb, 1, 0, targets[k], &mc, &rc, &wc);
         frontier(&tb, 3, 0, targets[k], &mg, &rg, &wg);
