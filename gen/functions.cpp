@@ -1,6 +1,6 @@
 #include "functions.h"
 
-#include <map>
+#include <algorithm>
 
 namespace eomgen {
 
@@ -102,12 +102,17 @@ struct Entry {
     Builder build;
 };
 
+struct NamedEntry {
+    const char *name;
+    Entry entry;
+};
+
 #define SCALAR1(NAME, FN) \
     {NAME, {1, 1, [](const Args &a) -> ex { return FN(scalar(NAME, a[0])); }}}
 
-const std::map<std::string, Entry> &table()
-{
-    static const std::map<std::string, Entry> t = {
+// A constant array, not a map built on first use: a small model runs this code once, and building
+// 32 map nodes with their strings was 6 KB of code and as many allocations.
+const NamedEntry kFunctions[] = {
         SCALAR1("sin", GiNaC::sin),   SCALAR1("cos", GiNaC::cos),   SCALAR1("tan", GiNaC::tan),
         SCALAR1("asin", GiNaC::asin), SCALAR1("acos", GiNaC::acos), SCALAR1("atan", GiNaC::atan),
         SCALAR1("sinh", GiNaC::sinh), SCALAR1("cosh", GiNaC::cosh), SCALAR1("tanh", GiNaC::tanh),
@@ -166,8 +171,13 @@ const std::map<std::string, Entry> &table()
              }
              return I;
          }}},
-    };
-    return t;
+};
+
+const Entry *find_function(const std::string &name)
+{
+    for (const auto &f : kFunctions)
+        if (name == f.name) return &f.entry;
+    return nullptr;
 }
 
 }  // namespace
@@ -213,22 +223,28 @@ matrix origin_of(const ex &t)
 
 bool is_language_function(const std::string &name, size_t *min_arity, size_t *max_arity)
 {
-    auto it = table().find(name);
-    if (it == table().end()) return false;
-    *min_arity = it->second.min_arity;
-    *max_arity = it->second.max_arity;
+    const Entry *f = find_function(name);
+    if (f == nullptr) return false;
+    *min_arity = f->min_arity;
+    *max_arity = f->max_arity;
     return true;
 }
 
 ex apply_language_function(const std::string &name, const std::vector<ex> &args)
 {
-    return table().at(name).build(args);
+    const Entry *f = find_function(name);
+    if (f == nullptr) throw std::out_of_range("no language function " + name);
+    return f->build(args);
 }
 
 std::string language_function_list()
 {
+    // alphabetical, whatever the order of the table
+    std::vector<std::string> names;
+    for (const auto &f : kFunctions) names.emplace_back(f.name);
+    std::sort(names.begin(), names.end());
     std::string s;
-    for (const auto &kv : table()) s += (s.empty() ? "" : " ") + kv.first;
+    for (const auto &n : names) s += (s.empty() ? "" : " ") + n;
     return s;
 }
 
