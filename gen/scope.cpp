@@ -59,7 +59,15 @@ GiNaC::numeric parse_number(const std::string &s)
     size_t dot = s.find('.');
     if (dot != std::string::npos) scale = -static_cast<long>((i - dot - 1));
     if (i < s.size()) scale += std::stol(s.substr(i + 1));
-    GiNaC::numeric value(digits.c_str());
+    // The digits in chunks of 18 through machine integers: GiNaC's numeric(const char *) reads
+    // any number syntax through CLN's reader, code a small model would run for nothing else.
+    GiNaC::numeric value = 0;
+    for (size_t k = 0; k < digits.size(); k += 18) {
+        const size_t len = std::min<size_t>(18, digits.size() - k);
+        long chunk = 0, base = 1;
+        for (size_t j = k; j < k + len; ++j) chunk = chunk * 10 + (digits[j] - '0'), base *= 10;
+        value = value * GiNaC::numeric(base) + GiNaC::numeric(chunk);
+    }
     return value * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(scale));
 }
 

@@ -75,3 +75,9 @@ add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp ${PROJECT_
 target_include_directories(gen_templates_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(gen_templates_test PRIVATE -Wall -Wextra)
 add_test(NAME gen_templates COMMAND gen_templates_test)
+add_executable(gen_parse_number_test ${EOM_GEN_TESTS}/parse_number_test.cpp ${PROJECT_SOURCE_DIR}/gen/scope.cpp
+  ${PROJECT_SOURCE_DIR}/gen/functions.cpp)
+target_include_directories(gen_parse_number_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+target_compile_options(gen_parse_number_test PRIVATE -Wall -Wextra)
+target_link_libraries(gen_parse_number_test PRIVATE PkgConfig::GINAC)
+add_test(NAME gen_parse_number COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_parse_number_test>)
