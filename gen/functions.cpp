@@ -113,64 +113,64 @@ struct NamedEntry {
 // A constant array, not a map built on first use: a small model runs this code once, and building
 // 32 map nodes with their strings was 6 KB of code and as many allocations.
 const NamedEntry kFunctions[] = {
-        SCALAR1("sin", GiNaC::sin),   SCALAR1("cos", GiNaC::cos),   SCALAR1("tan", GiNaC::tan),
-        SCALAR1("asin", GiNaC::asin), SCALAR1("acos", GiNaC::acos), SCALAR1("atan", GiNaC::atan),
-        SCALAR1("sinh", GiNaC::sinh), SCALAR1("cosh", GiNaC::cosh), SCALAR1("tanh", GiNaC::tanh),
-        SCALAR1("exp", GiNaC::exp),   SCALAR1("log", GiNaC::log),   SCALAR1("sqrt", GiNaC::sqrt),
-        SCALAR1("abs", GiNaC::abs),   SCALAR1("sign", GiNaC::csgn), SCALAR1("step", GiNaC::step),
-        {"atan2", {2, 2, [](const Args &a) -> ex { return GiNaC::atan2(scalar("atan2", a[0]), scalar("atan2", a[1])); }}},
-        {"min", {2, 2, [](const Args &a) -> ex { return eom_min(scalar("min", a[0]), scalar("min", a[1])); }}},
-        {"max", {2, 2, [](const Args &a) -> ex { return eom_max(scalar("max", a[0]), scalar("max", a[1])); }}},
-        // kinematics
-        {"rotx", {1, 1, [](const Args &a) -> ex { return axis_rotation(0, scalar("rotx", a[0])); }}},
-        {"roty", {1, 1, [](const Args &a) -> ex { return axis_rotation(1, scalar("roty", a[0])); }}},
-        {"rotz", {1, 1, [](const Args &a) -> ex { return axis_rotation(2, scalar("rotz", a[0])); }}},
-        {"rot", {2, 2, [](const Args &a) -> ex { return rodrigues(vec3("rot", a[0]), scalar("rot", a[1])); }}},
-        {"trans", {1, 3, [](const Args &a) -> ex {
-             if (a.size() == 1) {
-                 const matrix &v = vec3("trans", a[0]);
-                 return translation(v(0, 0), v(1, 0), v(2, 0));
-             }
-             if (a.size() != 3) throw ShapeError("trans() takes x, y, z or one 3-vector");
-             return translation(scalar("trans", a[0]), scalar("trans", a[1]), scalar("trans", a[2]));
-         }}},
-        // Denavit-Hartenberg (standard): rotz(theta) * trans(0, 0, d) * trans(a, 0, 0) * rotx(alpha)
-        {"dh", {4, 4, [](const Args &a) -> ex {
-             matrix T = axis_rotation(2, scalar("dh", a[0]));
-             T = T.mul(translation(GiNaC::ex(0), GiNaC::ex(0), scalar("dh", a[1])));
-             T = T.mul(translation(scalar("dh", a[2]), GiNaC::ex(0), GiNaC::ex(0)));
-             return T.mul(axis_rotation(0, scalar("dh", a[3])));
-         }}},
-        {"origin", {1, 1, [](const Args &a) -> ex { return origin_of(transform("origin", a[0])); }}},
-        {"rotation", {1, 1, [](const Args &a) -> ex { return rotation_of(transform("rotation", a[0])); }}},
-        {"dot", {2, 2, [](const Args &a) -> ex {
-             const matrix &x = vec3("dot", a[0]), &y = vec3("dot", a[1]);
-             return x(0, 0) * y(0, 0) + x(1, 0) * y(1, 0) + x(2, 0) * y(2, 0);
-         }}},
-        {"cross", {2, 2, [](const Args &a) -> ex {
-             const matrix &x = vec3("cross", a[0]), &y = vec3("cross", a[1]);
-             matrix c(3, 1);
-             c(0, 0) = x(1, 0) * y(2, 0) - x(2, 0) * y(1, 0);
-             c(1, 0) = x(2, 0) * y(0, 0) - x(0, 0) * y(2, 0);
-             c(2, 0) = x(0, 0) * y(1, 0) - x(1, 0) * y(0, 0);
-             return c;
-         }}},
-        {"transpose", {1, 1, [](const Args &a) -> ex {
-             if (!is_matrix(a[0])) throw ShapeError("transpose() takes a matrix, not a " + shape_name(a[0]));
-             return GiNaC::ex_to<matrix>(a[0]).transpose();
-         }}},
-        // inertia(Ixx, Iyy, Izz) or inertia(Ixx, Iyy, Izz, Ixy, Ixz, Iyz): a symmetric 3x3 tensor
-        {"inertia", {3, 6, [](const Args &a) -> ex {
-             if (a.size() != 3 && a.size() != 6) throw ShapeError("inertia() takes 3 (principal) or 6 components");
-             matrix I(3, 3);
-             I(0, 0) = scalar("inertia", a[0]), I(1, 1) = scalar("inertia", a[1]), I(2, 2) = scalar("inertia", a[2]);
-             if (a.size() == 6) {
-                 I(0, 1) = I(1, 0) = scalar("inertia", a[3]);
-                 I(0, 2) = I(2, 0) = scalar("inertia", a[4]);
-                 I(1, 2) = I(2, 1) = scalar("inertia", a[5]);
-             }
-             return I;
-         }}},
+    SCALAR1("sin", GiNaC::sin),   SCALAR1("cos", GiNaC::cos),   SCALAR1("tan", GiNaC::tan),
+    SCALAR1("asin", GiNaC::asin), SCALAR1("acos", GiNaC::acos), SCALAR1("atan", GiNaC::atan),
+    SCALAR1("sinh", GiNaC::sinh), SCALAR1("cosh", GiNaC::cosh), SCALAR1("tanh", GiNaC::tanh),
+    SCALAR1("exp", GiNaC::exp),   SCALAR1("log", GiNaC::log),   SCALAR1("sqrt", GiNaC::sqrt),
+    SCALAR1("abs", GiNaC::abs),   SCALAR1("sign", GiNaC::csgn), SCALAR1("step", GiNaC::step),
+    {"atan2", {2, 2, [](const Args &a) -> ex { return GiNaC::atan2(scalar("atan2", a[0]), scalar("atan2", a[1])); }}},
+    {"min", {2, 2, [](const Args &a) -> ex { return eom_min(scalar("min", a[0]), scalar("min", a[1])); }}},
+    {"max", {2, 2, [](const Args &a) -> ex { return eom_max(scalar("max", a[0]), scalar("max", a[1])); }}},
+    // kinematics
+    {"rotx", {1, 1, [](const Args &a) -> ex { return axis_rotation(0, scalar("rotx", a[0])); }}},
+    {"roty", {1, 1, [](const Args &a) -> ex { return axis_rotation(1, scalar("roty", a[0])); }}},
+    {"rotz", {1, 1, [](const Args &a) -> ex { return axis_rotation(2, scalar("rotz", a[0])); }}},
+    {"rot", {2, 2, [](const Args &a) -> ex { return rodrigues(vec3("rot", a[0]), scalar("rot", a[1])); }}},
+    {"trans", {1, 3, [](const Args &a) -> ex {
+         if (a.size() == 1) {
+             const matrix &v = vec3("trans", a[0]);
+             return translation(v(0, 0), v(1, 0), v(2, 0));
+         }
+         if (a.size() != 3) throw ShapeError("trans() takes x, y, z or one 3-vector");
+         return translation(scalar("trans", a[0]), scalar("trans", a[1]), scalar("trans", a[2]));
+     }}},
+    // Denavit-Hartenberg (standard): rotz(theta) * trans(0, 0, d) * trans(a, 0, 0) * rotx(alpha)
+    {"dh", {4, 4, [](const Args &a) -> ex {
+         matrix T = axis_rotation(2, scalar("dh", a[0]));
+         T = T.mul(translation(GiNaC::ex(0), GiNaC::ex(0), scalar("dh", a[1])));
+         T = T.mul(translation(scalar("dh", a[2]), GiNaC::ex(0), GiNaC::ex(0)));
+         return T.mul(axis_rotation(0, scalar("dh", a[3])));
+     }}},
+    {"origin", {1, 1, [](const Args &a) -> ex { return origin_of(transform("origin", a[0])); }}},
+    {"rotation", {1, 1, [](const Args &a) -> ex { return rotation_of(transform("rotation", a[0])); }}},
+    {"dot", {2, 2, [](const Args &a) -> ex {
+         const matrix &x = vec3("dot", a[0]), &y = vec3("dot", a[1]);
+         return x(0, 0) * y(0, 0) + x(1, 0) * y(1, 0) + x(2, 0) * y(2, 0);
+     }}},
+    {"cross", {2, 2, [](const Args &a) -> ex {
+         const matrix &x = vec3("cross", a[0]), &y = vec3("cross", a[1]);
+         matrix c(3, 1);
+         c(0, 0) = x(1, 0) * y(2, 0) - x(2, 0) * y(1, 0);
+         c(1, 0) = x(2, 0) * y(0, 0) - x(0, 0) * y(2, 0);
+         c(2, 0) = x(0, 0) * y(1, 0) - x(1, 0) * y(0, 0);
+         return c;
+     }}},
+    {"transpose", {1, 1, [](const Args &a) -> ex {
+         if (!is_matrix(a[0])) throw ShapeError("transpose() takes a matrix, not a " + shape_name(a[0]));
+         return GiNaC::ex_to<matrix>(a[0]).transpose();
+     }}},
+    // inertia(Ixx, Iyy, Izz) or inertia(Ixx, Iyy, Izz, Ixy, Ixz, Iyz): a symmetric 3x3 tensor
+    {"inertia", {3, 6, [](const Args &a) -> ex {
+         if (a.size() != 3 && a.size() != 6) throw ShapeError("inertia() takes 3 (principal) or 6 components");
+         matrix I(3, 3);
+         I(0, 0) = scalar("inertia", a[0]), I(1, 1) = scalar("inertia", a[1]), I(2, 2) = scalar("inertia", a[2]);
+         if (a.size() == 6) {
+             I(0, 1) = I(1, 0) = scalar("inertia", a[3]);
+             I(0, 2) = I(2, 0) = scalar("inertia", a[4]);
+             I(1, 2) = I(2, 1) = scalar("inertia", a[5]);
+         }
+         return I;
+     }}},
 };
 
 const Entry *find_function(const std::string &name)
