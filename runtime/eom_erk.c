@@ -241,12 +241,26 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     return EOM_OK;
 }
 
+/* The error norm of the pairs whose kernels return the sum of squares sq of the scaled
+ * estimate (dopri5, vern8, vern9): err = |h| sqrt(sq / nx), and the PI step ratio from it. */
+static int rms_step_control(eom_stepper *s, double h, int nx, double sq, int order_hat,
+                            double fac_min, double fac_max, double *err_norm, double *h_factor)
+{
+    const double mean_sq = sq / (double)nx, err = fabs(h) * sqrt(mean_sq);
+    if (!isfinite(err))
+        return EOM_ERR_NONFINITE;
+    *err_norm = err;
+    *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * mean_sq), pi_exponent(order_hat),
+                               fac_min, fac_max);
+    return EOM_OK;
+}
+
 int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
                            double *err_norm, double *h_factor)
 {
     const int nx = s->sys.model->nx;
     double *k = s->work, *xs = s->work + (size_t)7 * (size_t)nx;
-    double sq, mean_sq, err;
+    double sq;
     int rc = first_slope(s, t, x, k, 6);
     if (rc != EOM_OK)
         return rc;
@@ -256,14 +270,7 @@ int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, 
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
     eom_erk_kernel_dopri5_combine(nx, h, s->atol, s->rtol, x, k, xnew, &sq);
-    mean_sq = sq / (double)nx;
-    err = fabs(h) * sqrt(mean_sq);
-    if (!isfinite(err))
-        return EOM_ERR_NONFINITE;
-    *err_norm = err;
-    *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * mean_sq),
-                               pi_exponent(eom_rk_dopri5.order_hat), 0.1, 5.0);
-    return EOM_OK;
+    return rms_step_control(s, h, nx, sq, eom_rk_dopri5.order_hat, 0.1, 5.0, err_norm, h_factor);
 }
 
 /* The bookkeeping of an accepted step of an explicit pair; f0_state says where the next step's
@@ -487,7 +494,7 @@ int eom_erk_verner_attempt(eom_stepper *s, double t, double h, const double *x, 
     const verner_pair *vp = verner_of(s->method);
     const int nx = s->sys.model->nx, st = vp->tab->stages;
     double *k = s->work, *xs = s->work + (size_t)verner_slots(vp) * (size_t)nx;
-    double sq, mean_sq, err;
+    double sq;
     /* slot `st` holds the first dense-output stage, f at the last step's end point */
     int rc = first_slope(s, t, x, k, st);
     if (rc != EOM_OK)
@@ -499,14 +506,7 @@ int eom_erk_verner_attempt(eom_stepper *s, double t, double h, const double *x, 
     vp->combine(nx, h, s->atol, s->rtol, x, k, xnew, &sq);
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
-    mean_sq = sq / (double)nx;
-    err = fabs(h) * sqrt(mean_sq);
-    if (!isfinite(err))
-        return EOM_ERR_NONFINITE;
-    *err_norm = err;
-    *h_factor = pi_step_factor(s, err, 0.5f * log_clamped(h * h * mean_sq),
-                               pi_exponent(vp->tab->order_hat), 1.0 / 6.0, 3.0);
-    return EOM_OK;
+    return rms_step_control(s, h, nx, sq, vp->tab->order_hat, 1.0 / 6.0, 3.0, err_norm, h_factor);
 }
 
 void eom_erk_verner_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
