@@ -55,6 +55,20 @@ int main() { std::string s(\"x\"); return static_cast<int>(s.size()) - 1; }" EOM
     if(EOM_CAN_LINK_STATIC)
       target_link_options(eomgen PRIVATE -static)
       set(_eom_gmp ${EOM_GMP_ARCHIVE})
+      # GNU ld gathers every archive's .text.unlikely, .text.startup and .text.hot sections into
+      # regions of their own; lld keeps each next to the rest of its object. In a small model's run
+      # the "unlikely" code of GiNaC, CLN and libstdc++ (first-use initialization, mostly) runs once,
+      # and fetching it from its own region is what the difference costs: M, f and rhs of a 1-link
+      # model 15-20 % faster with lld, 10 and 30 links level (bench/README.md). The lld package is
+      # in scripts/install-deps.sh; without it, the default linker. -DEOM_LLD=OFF forces that.
+      option(EOM_LLD "link the static eomgen with lld when the compiler driver can" ON)
+      if(EOM_LLD)
+        include(CheckLinkerFlag)
+        check_linker_flag(CXX -fuse-ld=lld EOM_CAN_USE_LLD)
+        if(EOM_CAN_USE_LLD)
+          target_link_options(eomgen PRIVATE -fuse-ld=lld)
+        endif()
+      endif()
     endif()
   endif()
   target_include_directories(eomgen PRIVATE ${GINAC_INCLUDE_DIRS})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs (Debian, as root) what building and testing eomgen needs, only where it is missing.
 set -eu
-packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev gnuplot-nox binutils util-linux"
+packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev gnuplot-nox binutils lld util-linux"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
