@@ -27,11 +27,13 @@ add_executable(eomgen
   stability.cpp
   erk_kernels.cpp)
 target_compile_options(eomgen PRIVATE -Wall -Wextra)
-# -O2, not the Release -O3: the generator's time is GiNaC's and the DAG's pointer chasing, which
-# -O3's extra inlining and unrolling do not speed up, while a small model's run is mostly the
-# fetching of code it runs once, which they enlarge. Interleaved runs (M, f and rhs): 1 link
-# 6-10 % faster, 2 to 30 links level or faster (bench/README.md).
-target_compile_options(eomgen PRIVATE $<$<CONFIG:Release>:-O2>)
+# -O2, not the Release -O3, and no alignment padding: the generator's time is GiNaC's and the
+# DAG's pointer chasing, which -O3's extra inlining and unrolling and aligned branch targets do not
+# speed up, while a small model's run is mostly the fetching of code it runs once, which they
+# enlarge. Interleaved runs (M, f and rhs): 1 link 6-10 % faster for each of the two, 2 to 30 links
+# and the 3-D pendulum level or faster (bench/README.md).
+target_compile_options(eomgen PRIVATE $<$<CONFIG:Release>:-O2 -falign-functions=1 -falign-jumps=1 -falign-loops=1
+                                      -falign-labels=1>)
 # the runtime's tableaus are the one definition of every method's coefficients
 target_compile_definitions(eomgen PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")
 # GiNaC and CLN are linked statically when their archives are installed (Debian's libginac-dev
