@@ -1,6 +1,7 @@
 #include "functions.h"
 
 #include <algorithm>
+#include <string_view>
 
 namespace eomgen {
 
@@ -103,7 +104,7 @@ struct Entry {
 };
 
 struct NamedEntry {
-    const char *name;
+    std::string_view name;  // compared by length first: most identifiers a model declares are no function's
     Entry entry;
 };
 
@@ -175,8 +176,9 @@ const NamedEntry kFunctions[] = {
 
 const Entry *find_function(const std::string &name)
 {
+    const std::string_view wanted(name);
     for (const auto &f : kFunctions)
-        if (name == f.name) return &f.entry;
+        if (wanted == f.name) return &f.entry;
     return nullptr;
 }
 
