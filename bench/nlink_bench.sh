@@ -7,6 +7,8 @@
 #                        [--sympy-lagrange-n 1,2,3,5] [--repeat K]
 # --repeat K (default 5): both sides run each case K times in fresh processes and keep their least
 # time (SymPy: only cases under 5 s); single runs of a millisecond-long generation spread by 1.5x.
+# In the side-by-side table, each SymPy run is followed by one more eomgen run on the same model,
+# and eomgen's figure is its least over those and the first table's runs.
 # Models come from scripts/nlink.sh; eomgen from build/ (cmake --build build first).
 set -eu
 cd "$(dirname "$0")/.."
@@ -32,6 +34,11 @@ cc=${CC:-gcc}
 printf '%-4s %9s %9s %9s %9s %9s %8s %8s %9s %9s %9s\n' n derive_s emit_s total_s mf_only_s peak_MiB rhs_ops jac_ops compile_s rhs_ns jac_ns
 declare -A ours_total ours_mf ours_rhs_ns
 lesser() { awk -v a="$1" -v b="$2" 'BEGIN {print (b != "" && (a == "" || b + 0 < a + 0)) ? b : a}'; }
+# From a --timings file: the whole generation, and M and f only (what SymPy's figure covers). The
+# Newton-Euler residual counts where it is a candidate spelling of M and f (more than 4
+# coordinates, gen/spelling.cpp); below, only jac_x uses it.
+total_seconds() { awk '$2 == "model" || $2 == "derive" || $2 == "residual" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$1"; }
+mf_seconds() { awk -v nq="$2" '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" || ($2 == "residual" && nq > 4) {s += $3} END {print s}' "$1"; }
 for n in ${ns//,/ }; do
   d="$work/$n"; mkdir -p "$d"
   bash scripts/nlink.sh "$n" "$kind" m > "$d/m.def"
@@ -43,10 +50,8 @@ for n in ${ns//,/ }; do
     t=$d/timings.$r
     dr=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" {s += $3} END {print s}' "$t")
     em=$(awk '$2 == "jacobians+cse+emit" {print $3}' "$t")
-    to=$(awk '$2 == "model" || $2 == "derive" || $2 == "residual" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$t")
-    # M and f only: the Newton-Euler residual counts where it is a candidate spelling of M and f
-    # (more than 4 coordinates, gen/spelling.cpp); below, only jac_x uses it
-    m_f=$(awk -v nq="$nq" '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" || ($2 == "residual" && nq > 4) {s += $3} END {print s}' "$t")
+    to=$(total_seconds "$t")
+    m_f=$(mf_seconds "$t" "$nq")
     derive=$(lesser "$derive" "$dr") emit=$(lesser "$emit" "$em") total=$(lesser "$total" "$to") mf=$(lesser "$mf" "$m_f")
   done
   cp "$d/timings.1" "$d/timings"
@@ -73,9 +78,39 @@ echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time gr
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
   echo
   echo "SymPy KanesMethod (n = $sympy_ns) and LagrangesMethod (n = $sympy_lagrange_ns) on the same $kind models (bench/sympy_nlink.py), same run:"
-  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method kane --n "$sympy_ns" --timeout 300 --repeat "$repeat" --csv "$work/sympy_kane.csv" --emit-dir "$work/sympy_c" > "$work/sympy.log" 2>&1 || true
-  /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method lagrange --n "$sympy_lagrange_ns" --timeout 300 --repeat "$repeat" --csv "$work/sympy_lagrange.csv" --emit-dir "$work/sympy_c" >> "$work/sympy.log" 2>&1 || true
-  { tail -n +2 "$work/sympy_kane.csv"; tail -n +2 "$work/sympy_lagrange.csv"; } > "$work/sympy.csv" 2>/dev/null || true
+  # Each SymPy run (a fresh process) is followed by one more eomgen run on the same model, and
+  # each side keeps its least: the two sides' figures then come from the same stretch of time.
+  # Run apart, a burst of load on this shared machine during eomgen's tenth of a second moved the
+  # small-n ratios by 20 % or more.
+  : > "$work/sympy.csv"
+  sympy_side() {  # method, list of n
+    local method=$1 n r t0 secs nq
+    for n in ${2//,/ }; do
+      nq=$n; [ "$kind" = 3d ] && nq=$((2 * n))
+      : > "$work/runs.csv"
+      for r in $(seq "$repeat"); do
+        t0=$(date +%s.%N)
+        rm -f "$work/one.csv"
+        /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method "$method" --n "$n" --timeout 300 \
+          --csv "$work/one.csv" --emit-dir "$work/sympy_c" >> "$work/sympy.log" 2>&1 || true
+        tail -n +2 "$work/one.csv" >> "$work/runs.csv" 2>/dev/null || true
+        if [ -f "$work/$n/m.def" ]; then
+          "$eomgen" --templates templates --timings -o "$work/$n/again" "$work/$n/m.def" > /dev/null 2> "$work/$n/again.t"
+          ours_mf[$n]=$(lesser "${ours_mf[$n]:-}" "$(mf_seconds "$work/$n/again.t" "$nq")")
+          ours_total[$n]=$(lesser "${ours_total[$n]:-}" "$(total_seconds "$work/$n/again.t")")
+        fi
+        secs=$(echo "$(date +%s.%N) - $t0" | bc -l)
+        # as sympy_nlink.py --repeat does: a case over 5 s, or one that did not finish, runs once
+        if [ "$(echo "$secs > 5" | bc -l)" = 1 ] || ! grep -q ',ok,' "$work/runs.csv"; then break; fi
+      done
+      # the run with the least derive_s + cse_c_s (columns 4 and 5)
+      awk -F, '$10 == "ok" {t = $4 + $5; if (best == "" || t < best) {best = t; row = $0}} END {if (row != "") print row}' \
+        "$work/runs.csv" >> "$work/sympy.csv"
+      grep -q ',ok,' "$work/runs.csv" || { echo "SymPy $method n = $n did not finish (see the log); larger n not run" >&2; break; }
+    done
+  }
+  sympy_side kane "$sympy_ns"
+  sympy_side lagrange "$sympy_lagrange_ns"
   printf '%-4s %-9s %12s %12s %10s %12s %10s %12s %12s %10s\n' n method sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
   while IFS=, read -r model n method derive cse ops sns rest; do
     ours=${ours_total[$n]:-}
@@ -93,7 +128,7 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
     peer_c="$work/sympy_c/$stem.c" peer="$work/peer_$stem"
     if [ -f "$peer_c" ] && [ -f "$work/$n/m.c" ] &&
        $cc -O2 -std=c99 -DNQ="$nq" -DNLINKS="$n" -DPEER_MF="${stem}_mf" -Iruntime -I"$work/$n" \
-         bench/peer_timing.c "$peer_c" "$work/$n/m.c" "$work/$n/eom_models.c" -lm -o "$peer" 2> "$peer.log"; then
+         bench/peer_timing.c "$peer_c" "$work/$n/m.c" -lm -o "$peer" 2> "$peer.log"; then
       if "$peer" > "$peer.out"; then
         read -r _ _ our_ns _ sns _ ns_ratio < <(grep '^ns ' "$peer.out")
         ns_ratio=$(printf '%.2f' "$ns_ratio")

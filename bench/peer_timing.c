@@ -3,9 +3,11 @@
  * timing, so that the ratio compares the emitted code and nothing else. Not a test: figures only.
  *
  * Build (bench/nlink_bench.sh does): cc -O2 -DNQ=3 -DNLINKS=3 -DPEER_MF=nlink_planar_n3_kane_mf
- *   peer_timing.c <sympy .c> <eomgen model .c> <eomgen eom_models.c> -lm
+ *   peer_timing.c <sympy .c> <eomgen model .c> -lm
  * NQ is the number of coordinates, NLINKS of links (planar: NQ, 3-D: NQ / 2). The eomgen model is
- * the first of the registry; both use their default parameters (all masses and lengths 1,
+ * the one nlink_bench.sh generates, named m (m.h, m_rhs); both functions are called directly, as a
+ * controller calls them, not through a table of function pointers, and both use their default
+ * parameters (all masses and lengths 1,
  * g = 9.81, in SymPy's order [m1..mn, l1..ln, g] for n = NLINKS links). The state is sympy_nlink.py's
  * test_state: q_k = 0.5 sin(k + 1), qdot_k = 0.3 cos(k + 1).
  *
@@ -19,7 +21,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "eom_model.h"
+#include "m.h"
 
 #if !defined(NQ) || !defined(NLINKS)
 #error "define NQ (coordinates), NLINKS (links) and PEER_MF (the SymPy function)"
@@ -62,8 +64,8 @@ static int chol_solve(double *M, double *f, double *a)
     return 0;
 }
 
-static const eom_model *model;
-static double x[2 * NQ], xdot[2 * NQ], params_ours[4 * NQ + 8];
+static m_params params_ours;
+static double x[2 * NQ], xdot[2 * NQ];
 static double q[NQ], u[NQ], p_peer[2 * NLINKS + 1], M[NQ * NQ], f[NQ], a[NQ], q0_base;
 
 static double now(void)
@@ -79,7 +81,7 @@ static double run_ours(long iters, double *sink)
     double t0 = now();
     for (i = 0; i < iters; ++i) {
         x[0] = q0_base + ((i & 1) ? 1e-9 : 0.0);
-        if (model->rhs(0.0, x, model->u0, params_ours, xdot) != EOM_OK)
+        if (m_rhs(0.0, x, NULL, &params_ours, xdot) != EOM_OK)
             exit(2);
         *sink += xdot[2 * NQ - 1];
     }
@@ -114,13 +116,11 @@ int main(void)
     double sink = 0.0, best_ours = 1e300, best_peer = 1e300, worst = 0.0;
     long it_ours, it_peer;
     int i, r;
-    model = eom_all_models[0];
-    if (model->nq != NQ || model->nx != 2 * NQ || model->params_size > sizeof params_ours) {
-        fprintf(stderr, "peer_timing: %s has nq = %d, built for NQ = %d\n", model->name,
-                model->nq, NQ);
+    if (M_NQ != NQ || M_NX != 2 * NQ || M_NU != 0) {
+        fprintf(stderr, "peer_timing: the model has nq = %d, built for NQ = %d\n", (int)M_NQ, NQ);
         return 2;
     }
-    model->default_params(params_ours);
+    m_default_params(&params_ours);
     for (i = 0; i < NQ; ++i) {
         q[i] = x[i] = 0.5 * sin((double)(i + 1));
         u[i] = x[NQ + i] = 0.3 * cos((double)(i + 1));
@@ -130,7 +130,7 @@ int main(void)
     p_peer[2 * NLINKS] = 9.81;
     q0_base = q[0];
 
-    if (model->rhs(0.0, x, model->u0, params_ours, xdot) != EOM_OK)
+    if (m_rhs(0.0, x, NULL, &params_ours, xdot) != EOM_OK)
         return 2;
     {
         static const double in[1] = {0.0};
