@@ -7,8 +7,8 @@
 #                        [--sympy-lagrange-n 1,2,3,5] [--repeat K]
 # --repeat K (default 5): both sides run each case K times in fresh processes and keep their least
 # time (SymPy: only cases under 5 s); single runs of a millisecond-long generation spread by 1.5x.
-# In the side-by-side table, each SymPy run is followed by one more eomgen run on the same model,
-# and eomgen's figure is its least over those and the first table's runs.
+# In the side-by-side table, each SymPy run is followed by one eomgen run on the same model, and
+# both figures are the least of those K runs.
 # Models come from scripts/nlink.sh; eomgen from build/ (cmake --build build first).
 set -eu
 cd "$(dirname "$0")/.."
@@ -32,7 +32,6 @@ trap 'rm -rf "$work"' EXIT
 cc=${CC:-gcc}
 
 printf '%-4s %9s %9s %9s %9s %9s %8s %8s %9s %9s %9s\n' n derive_s emit_s total_s mf_only_s peak_MiB rhs_ops jac_ops compile_s rhs_ns jac_ns
-declare -A ours_total ours_mf ours_rhs_ns
 lesser() { awk -v a="$1" -v b="$2" 'BEGIN {print (b != "" && (a == "" || b + 0 < a + 0)) ? b : a}'; }
 # From a --timings file: the whole generation, and M and f only (what SymPy's figure covers). The
 # Newton-Euler residual counts where it is a candidate spelling of M and f (more than 4
@@ -66,10 +65,7 @@ for n in ${ns//,/ }; do
     $cc -O2 -std=c99 -Iruntime -I"$d" bench/eom_timing.c "$d/m.o" "$d/eom_models.c" -lm -o "$d/timing"
     read -r rhs_ns jac_ns < <("$d/timing" $((2000000 / (rhs_ops + 10) + 100)))
   fi
-  ours_total[$n]=$total
-  ours_mf[$n]=$mf
-  ours_rhs_ns[$n]=$rhs_ns
-  printf '%-4s %9.3f %9.3f %9.3f %9.3f %9.1f %8s %8s %9s %9s %9s\n' "$n" "$derive" "$emit" "$total" "$mf" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$rhs_ns" "$jac_ns"
+  printf '%-4s %9.5f %9.5f %9.5f %9.5f %9.1f %8s %8s %9s %9s %9s\n' "$n" "$derive" "$emit" "$total" "$mf" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$rhs_ns" "$jac_ns"
 done
 echo "(derive_s: parse, model, Lagrange and the Newton-Euler residual; emit_s: Jacobians, CSE and printing of every function; mf_only_s: what"
 echo " SymPy's figure covers, derivation plus M, f and rhs; rhs_ns: M, f and the LDL^T solve; jac_x is not"
@@ -78,16 +74,17 @@ echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time gr
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
   echo
   echo "SymPy KanesMethod (n = $sympy_ns) and LagrangesMethod (n = $sympy_lagrange_ns) on the same $kind models (bench/sympy_nlink.py), same run:"
-  # Each SymPy run (a fresh process) is followed by one more eomgen run on the same model, and
-  # each side keeps its least: the two sides' figures then come from the same stretch of time.
-  # Run apart, a burst of load on this shared machine during eomgen's tenth of a second moved the
-  # small-n ratios by 20 % or more.
+  # Each SymPy run (a fresh process) is followed by one eomgen run on the same model, and each
+  # side keeps its least of these K runs: the two figures come from the same stretch of time and
+  # from as many runs. Taken apart, a burst of load on this shared machine during eomgen's tenth
+  # of a second moved the small-n ratios by 20 % or more.
   : > "$work/sympy.csv"
   sympy_side() {  # method, list of n
-    local method=$1 n r t0 secs nq
+    local method=$1 n r t0 secs nq case_mf case_total
     for n in ${2//,/ }; do
       nq=$n; [ "$kind" = 3d ] && nq=$((2 * n))
       : > "$work/runs.csv"
+      case_mf= case_total=
       for r in $(seq "$repeat"); do
         t0=$(date +%s.%N)
         rm -f "$work/one.csv"
@@ -96,28 +93,26 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
         tail -n +2 "$work/one.csv" >> "$work/runs.csv" 2>/dev/null || true
         if [ -f "$work/$n/m.def" ]; then
           "$eomgen" --templates templates --timings -o "$work/$n/again" "$work/$n/m.def" > /dev/null 2> "$work/$n/again.t"
-          ours_mf[$n]=$(lesser "${ours_mf[$n]:-}" "$(mf_seconds "$work/$n/again.t" "$nq")")
-          ours_total[$n]=$(lesser "${ours_total[$n]:-}" "$(total_seconds "$work/$n/again.t")")
+          case_mf=$(lesser "$case_mf" "$(mf_seconds "$work/$n/again.t" "$nq")")
+          case_total=$(lesser "$case_total" "$(total_seconds "$work/$n/again.t")")
         fi
         secs=$(echo "$(date +%s.%N) - $t0" | bc -l)
         # as sympy_nlink.py --repeat does: a case over 5 s, or one that did not finish, runs once
         if [ "$(echo "$secs > 5" | bc -l)" = 1 ] || ! grep -q ',ok,' "$work/runs.csv"; then break; fi
       done
-      # the run with the least derive_s + cse_c_s (columns 4 and 5)
-      awk -F, '$10 == "ok" {t = $4 + $5; if (best == "" || t < best) {best = t; row = $0}} END {if (row != "") print row}' \
-        "$work/runs.csv" >> "$work/sympy.csv"
+      # the run with the least derive_s + cse_c_s (columns 4 and 5), then eomgen's two figures
+      [ -n "$case_mf" ] &&
+        awk -F, -v mf="$case_mf" -v total="$case_total" '$10 == "ok" {t = $4 + $5; if (best == "" || t < best) {best = t; row = $0}}
+          END {if (row != "") print row "," mf "," total}' "$work/runs.csv" >> "$work/sympy.csv"
       grep -q ',ok,' "$work/runs.csv" || { echo "SymPy $method n = $n did not finish (see the log); larger n not run" >&2; break; }
     done
   }
   sympy_side kane "$sympy_ns"
   sympy_side lagrange "$sympy_lagrange_ns"
   printf '%-4s %-9s %12s %12s %10s %12s %10s %12s %12s %10s\n' n method sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
-  while IFS=, read -r model n method derive cse ops sns rest; do
-    ours=${ours_total[$n]:-}
-    [ -n "$ours" ] || continue
+  while IFS=, read -r model n method derive cse ops sns jac compile status load runs mf ours; do
     case "$derive" in ''|*[!0-9.e-]*) continue ;; esac
     sympy_total=$(echo "$derive + ${cse:-0}" | bc -l)
-    mf=${ours_mf[$n]}
     ratio=$(echo "$sympy_total / $ours" | bc -l)
     mf_ratio=$(echo "$sympy_total / $mf" | bc -l)
     # ns per call of both emitted codes in one binary (bench/peer_timing.c), which also checks
@@ -136,7 +131,7 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
         echo "n = $n ($method): eomgen and SymPy disagree:" >&2; cat "$peer.out" >&2
       fi
     fi
-    printf '%-4s %-9s %12.3f %12.3f %9.0fx %12.3f %9.0fx %12s %12s %10s\n' "$n" "$method" "$sympy_total" "$mf" "$mf_ratio" "$ours" "$ratio" "$sns" "$our_ns" "$ns_ratio"
+    printf '%-4s %-9s %12.4f %12.6f %9.0fx %12.6f %9.0fx %12s %12s %10s\n' "$n" "$method" "$sympy_total" "$mf" "$mf_ratio" "$ours" "$ratio" "$sns" "$our_ns" "$ns_ratio"
   done < "$work/sympy.csv"
   echo "(sympy_gen_s: SymPy derive + cse/C of M and f; mf_ratio compares it with eomgen's derivation and rhs,"
   echo " all_ratio with eomgen's whole run including both Jacobians; sympy_ns, eomgen_ns: both emitted codes timed in one"
