@@ -79,31 +79,32 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
   # from as many runs. Taken apart, a burst of load on this shared machine during eomgen's tenth
   # of a second moved the small-n ratios by 20 % or more.
   : > "$work/sympy.csv"
-  sympy_side() {  # method, list of n
-    local method=$1 n r t0 secs nq case_mf case_total
-    for n in ${2//,/ }; do
+  sympy_side() {  # method, list of n (sorted and de-duplicated here, as sympy_nlink.py does)
+    local method=$1 n r nq case_mf case_total
+    for n in $(echo "${2//,/ }" | tr ' ' '\n' | sort -n | uniq); do
+      if [ ! -f "$work/$n/m.def" ]; then
+        echo "SymPy $method n = $n skipped: not among eomgen's --n" >&2
+        continue
+      fi
       nq=$n; [ "$kind" = 3d ] && nq=$((2 * n))
       : > "$work/runs.csv"
       case_mf= case_total=
       for r in $(seq "$repeat"); do
-        t0=$(date +%s.%N)
         rm -f "$work/one.csv"
         /usr/bin/python3 bench/sympy_nlink.py --model "$kind" --method "$method" --n "$n" --timeout 300 \
           --csv "$work/one.csv" --emit-dir "$work/sympy_c" >> "$work/sympy.log" 2>&1 || true
-        tail -n +2 "$work/one.csv" >> "$work/runs.csv" 2>/dev/null || true
-        if [ -f "$work/$n/m.def" ]; then
-          "$eomgen" --templates templates --timings -o "$work/$n/again" "$work/$n/m.def" > /dev/null 2> "$work/$n/again.t"
-          case_mf=$(lesser "$case_mf" "$(mf_seconds "$work/$n/again.t" "$nq")")
-          case_total=$(lesser "$case_total" "$(total_seconds "$work/$n/again.t")")
-        fi
-        secs=$(echo "$(date +%s.%N) - $t0" | bc -l)
-        # as sympy_nlink.py --repeat does: a case over 5 s, or one that did not finish, runs once
-        if [ "$(echo "$secs > 5" | bc -l)" = 1 ] || ! grep -q ',ok,' "$work/runs.csv"; then break; fi
+        # (Python's csv module ends rows with CR LF)
+        tail -n +2 "$work/one.csv" 2>/dev/null | tr -d '\r' >> "$work/runs.csv" || true
+        "$eomgen" --templates templates --timings -o "$work/$n/again" "$work/$n/m.def" > /dev/null 2> "$work/$n/again.t"
+        case_mf=$(lesser "$case_mf" "$(mf_seconds "$work/$n/again.t" "$nq")")
+        case_total=$(lesser "$case_total" "$(total_seconds "$work/$n/again.t")")
+        # as sympy_nlink.py --repeat does: a case whose derivation and C took over 5 s, or one
+        # that did not finish, runs once
+        if ! awk -F, 'END {exit !($10 == "ok" && $4 + $5 <= 5)}' "$work/runs.csv"; then break; fi
       done
       # the run with the least derive_s + cse_c_s (columns 4 and 5), then eomgen's two figures
-      [ -n "$case_mf" ] &&
-        awk -F, -v mf="$case_mf" -v total="$case_total" '$10 == "ok" {t = $4 + $5; if (best == "" || t < best) {best = t; row = $0}}
-          END {if (row != "") print row "," mf "," total}' "$work/runs.csv" >> "$work/sympy.csv"
+      awk -F, -v mf="$case_mf" -v total="$case_total" '$10 == "ok" {t = $4 + $5; if (best == "" || t < best) {best = t; row = $0}}
+        END {if (row != "") print row "," mf "," total}' "$work/runs.csv" >> "$work/sympy.csv"
       grep -q ',ok,' "$work/runs.csv" || { echo "SymPy $method n = $n did not finish (see the log); larger n not run" >&2; break; }
     done
   }

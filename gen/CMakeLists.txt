@@ -50,14 +50,17 @@ find_library(EOM_GMP_LIBRARY NAMES gmp)
 # image. Measured on a 1-link model: M, f and rhs 17-21 % faster, a whole run 12.6 -> 8.0 ms; 30
 # links level (bench/README.md). -DEOM_STATIC_EOMGEN=OFF keeps libc and libstdc++ shared.
 option(EOM_STATIC_EOMGEN "link eomgen fully statically when the toolchain can" ON)
+option(EOM_LLD "link the static eomgen with lld when the compiler driver can (see below)" ON)
 find_library(EOM_GMP_ARCHIVE NAMES libgmp.a)
 if(EOM_STATIC_GINAC AND EOM_GINAC_ARCHIVE AND EOM_CLN_ARCHIVE AND EOM_GMP_LIBRARY)
   set(_eom_gmp ${EOM_GMP_LIBRARY})
   if(EOM_STATIC_EOMGEN AND NOT EOM_SANITIZE AND EOM_GMP_ARCHIVE)
     include(CheckCXXSourceCompiles)
+    # a program that needs libstdc++, linked the way eomgen would be
+    set(_eom_link_probe "#include <string>
+int main() { std::string s(\"x\"); return static_cast<int>(s.size()) - 1; }")
     set(CMAKE_REQUIRED_LINK_OPTIONS -static)
-    check_cxx_source_compiles("#include <string>
-int main() { std::string s(\"x\"); return static_cast<int>(s.size()) - 1; }" EOM_CAN_LINK_STATIC)
+    check_cxx_source_compiles("${_eom_link_probe}" EOM_CAN_LINK_STATIC)
     unset(CMAKE_REQUIRED_LINK_OPTIONS)
     if(EOM_CAN_LINK_STATIC)
       target_link_options(eomgen PRIVATE -static)
@@ -68,11 +71,11 @@ int main() { std::string s(\"x\"); return static_cast<int>(s.size()) - 1; }" EOM
       # and fetching it from its own region is what the difference costs: M, f and rhs of a 1-link
       # model 15-20 % faster with lld, 10 and 30 links level (bench/README.md). The lld package is
       # in scripts/install-deps.sh; without it, the default linker. -DEOM_LLD=OFF forces that.
-      option(EOM_LLD "link the static eomgen with lld when the compiler driver can" ON)
       if(EOM_LLD)
-        include(CheckLinkerFlag)
-        check_linker_flag(CXX -fuse-ld=lld EOM_CAN_USE_LLD)
-        if(EOM_CAN_USE_LLD)
+        set(CMAKE_REQUIRED_LINK_OPTIONS -static -fuse-ld=lld)
+        check_cxx_source_compiles("${_eom_link_probe}" EOM_CAN_LINK_STATIC_LLD)
+        unset(CMAKE_REQUIRED_LINK_OPTIONS)
+        if(EOM_CAN_LINK_STATIC_LLD)
           target_link_options(eomgen PRIVATE -fuse-ld=lld)
         endif()
       endif()
