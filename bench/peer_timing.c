@@ -7,9 +7,9 @@
  * NQ is the number of coordinates, NLINKS of links (planar: NQ, 3-D: NQ / 2). The eomgen model is
  * the one nlink_bench.sh generates, named m (m.h, m_rhs); both functions are called directly, as a
  * controller calls them, not through a table of function pointers, and both use their default
- * parameters (all masses and lengths 1,
- * g = 9.81, in SymPy's order [m1..mn, l1..ln, g] for n = NLINKS links). The state is sympy_nlink.py's
- * test_state: q_k = 0.5 sin(k + 1), qdot_k = 0.3 cos(k + 1).
+ * parameters (all masses and lengths 1, g = 9.81, in SymPy's order [m1..mn, l1..ln, g] for
+ * n = NLINKS links). The state is sympy_nlink.py's test_state: q_k = 0.5 sin(k + 1),
+ * qdot_k = 0.3 cos(k + 1).
  *
  * Prints "agree <max relative difference of qdd>" (exit 1 above 1e-9: the two derivations differ),
  * then "ns ours <x> peer <y> ratio <peer / ours>" (> 1: eomgen faster): for each, the best of 50
