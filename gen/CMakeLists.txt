@@ -9,6 +9,7 @@ add_executable(eomgen
   chain.cpp
   mech_model.cpp
   kinematics.cpp
+  matrix_ops.cpp
   lagrange.cpp
   newton_euler.cpp
   expanded_form.cpp

@@ -1,18 +1,42 @@
 #include "kinematics.h"
 
+#include "matrix_ops.h"
+
 namespace eomgen {
 
 using GiNaC::ex;
 using GiNaC::matrix;
 
-ex dot3(const matrix &a, const matrix &b) { return a(0, 0) * b(0, 0) + a(1, 0) * b(1, 0) + a(2, 0) * b(2, 0); }
+namespace {
+
+// a*b - c*d, with the products of a zero factor left out: most components of planar and
+// single-axis kinematics are zero, and GiNaC builds and evaluates a node for every product and sum
+ex product_difference(const ex &a, const ex &b, const ex &c, const ex &d)
+{
+    bool left = !a.is_zero() && !b.is_zero(), right = !c.is_zero() && !d.is_zero();
+    if (left && right) return a * b - c * d;
+    if (left) return a * b;
+    if (right) return -(c * d);
+    return 0;
+}
+
+}  // namespace
+
+ex dot3(const matrix &a, const matrix &b)
+{
+    GiNaC::exvector terms;
+    for (unsigned i = 0; i < 3; ++i)
+        if (!a(i, 0).is_zero() && !b(i, 0).is_zero()) terms.push_back(a(i, 0) * b(i, 0));
+    if (terms.empty()) return 0;
+    return terms.size() == 1 ? terms[0] : GiNaC::add(terms);
+}
 
 matrix cross3(const matrix &a, const matrix &b)
 {
     matrix c(3, 1);
-    c(0, 0) = a(1, 0) * b(2, 0) - a(2, 0) * b(1, 0);
-    c(1, 0) = a(2, 0) * b(0, 0) - a(0, 0) * b(2, 0);
-    c(2, 0) = a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0);
+    c(0, 0) = product_difference(a(1, 0), b(2, 0), a(2, 0), b(1, 0));
+    c(1, 0) = product_difference(a(2, 0), b(0, 0), a(0, 0), b(2, 0));
+    c(2, 0) = product_difference(a(0, 0), b(1, 0), a(1, 0), b(0, 0));
     return c;
 }
 
@@ -42,7 +66,10 @@ matrix Derivatives::dt(const matrix &A) { return map_entries(A, [&](const ex &e)
 ex Derivatives::rate(const ex &e)
 {
     ex out = dt(e);
-    for (size_t j = 0; j < m_.coords.size(); ++j) out += dq(j, e) * m_.speeds[j].sym;
+    for (size_t j = 0; j < m_.coords.size(); ++j) {
+        ex d = dq(j, e);
+        if (!d.is_zero()) out += d * m_.speeds[j].sym;
+    }
     return out;
 }
 
@@ -68,7 +95,7 @@ const LinkState &ChainKinematics::at(const Chain &c)
 matrix ChainKinematics::velocity(const PointRef &p)
 {
     const LinkState &s = at(p.chain);
-    return s.v.add(cross3(s.w, p.offset)).add(d_.rate(p.offset));
+    return sum(sum(s.v, cross3(s.w, p.offset)), d_.rate(p.offset));
 }
 
 LinkState ChainKinematics::step(const LinkState &s, const Factor &f)
@@ -76,12 +103,12 @@ LinkState ChainKinematics::step(const LinkState &s, const Factor &f)
     LinkState n;
     if (f.rotation) {
         matrix Rt = f.R.transpose();
-        n.w = Rt.mul(s.w).add(f.axis.mul_scalar(d_.rate(f.angle)));
-        n.v = Rt.mul(s.v);
-        n.g = Rt.mul(s.g);
+        n.w = sum(product(Rt, s.w), scaled(f.axis, d_.rate(f.angle)));
+        n.v = product(Rt, s.v);
+        n.g = product(Rt, s.g);
     } else {
         n.w = s.w;
-        n.v = s.v.add(cross3(s.w, f.offset)).add(d_.rate(f.offset));
+        n.v = sum(sum(s.v, cross3(s.w, f.offset)), d_.rate(f.offset));
         n.g = s.g;
     }
     return n;
@@ -93,8 +120,8 @@ matrix in_axes_of(const Chain &to, const FrameVector &given)
     size_t common = 0;
     while (common < to.size() && common < from.size() && to[common].id == from[common].id) ++common;
     matrix v = given.v;
-    for (size_t i = from.size(); i-- > common;) v = from[i].R.mul(v);
-    for (size_t i = common; i < to.size(); ++i) v = to[i].R.transpose().mul(v);
+    for (size_t i = from.size(); i-- > common;) v = product(from[i].R, v);
+    for (size_t i = common; i < to.size(); ++i) v = product(to[i].R.transpose(), v);
     return v;
 }
 

@@ -1,6 +1,7 @@
 #include "lagrange.h"
 
 #include "kinematics.h"
+#include "matrix_ops.h"
 
 namespace eomgen {
 
@@ -86,17 +87,17 @@ MassMatrixSystem derive_lagrange(const MechModel &m, ModelKinematics &k)
     auto add_mass = [&](const ex &mass, const PointRef &at, const matrix *inertia) {
         const LinkState &link = kin.at(at.chain);
         matrix v = kin.velocity(at);
-        matrix a = d.rate(v).add(cross3(link.w, v));  // inertial acceleration at qdd = 0, body axes
-        matrix load = link.g.sub(a).mul_scalar(mass);
+        matrix a = sum(d.rate(v), cross3(link.w, v));  // inertial acceleration at qdd = 0, body axes
+        matrix load = scaled(difference(link.g, a), mass);
         std::vector<matrix> V = partials(d, n, v), W;
         matrix moment(3, 1), Iw(3, 1);
         if (inertia) {
             W = partials(d, n, link.w);
-            Iw = inertia->mul(link.w);
-            moment = inertia->mul(d.rate(link.w)).add(cross3(link.w, Iw)).mul_scalar(-1);
+            Iw = product(*inertia, link.w);
+            moment = scaled(sum(product(*inertia, d.rate(link.w)), cross3(link.w, Iw)), -1);
         }
         for (size_t i = 0; i < n; ++i) {
-            matrix IWi = inertia ? inertia->mul(W[i]) : matrix(3, 1);
+            matrix IWi = inertia ? product(*inertia, W[i]) : matrix(3, 1);
             for (size_t j = i; j < n; ++j) {
                 ex mij = mass * dot3(V[i], V[j]);
                 if (inertia) mij += dot3(W[j], IWi);

@@ -1,5 +1,7 @@
 #include "newton_euler.h"
 
+#include "matrix_ops.h"
+
 #include <algorithm>
 #include <map>
 
@@ -45,7 +47,10 @@ private:
     ex second_rate(const ex &e)
     {
         ex first = d_.rate(e), out = d_.rate(first);
-        for (size_t j = 0; j < m_.coords.size(); ++j) out += d_.dqd(j, first) * qdd_[j];
+        for (size_t j = 0; j < m_.coords.size(); ++j) {
+            ex d = d_.dqd(j, first);
+            if (!d.is_zero()) out += d * qdd_[j];
+        }
         return out;
     }
     matrix second_rate(const matrix &A)
@@ -58,7 +63,8 @@ private:
     // Acceleration of a point moving in a frame: acc + alpha x r + w x (w x r) + 2 w x rdot + rddot.
     matrix point_acceleration(const LinkState &s, const LinkAcceleration &a, const matrix &r)
     {
-        return a.acc.add(cross3(a.alpha, r)).add(cross3(s.w, cross3(s.w, r))).add(cross3(s.w, d_.rate(r)).mul_scalar(2)).add(second_rate(r));
+        matrix acc = sum(sum(a.acc, cross3(a.alpha, r)), cross3(s.w, cross3(s.w, r)));
+        return sum(sum(acc, scaled(cross3(s.w, d_.rate(r)), 2)), second_rate(r));
     }
 
     const LinkAcceleration &acceleration(const Chain &c)
@@ -86,8 +92,8 @@ private:
         if (f.rotation) {
             matrix Rt = f.R.transpose();
             ex rate = d_.rate(f.angle);
-            n.alpha = Rt.mul(a.alpha).add(f.axis.mul_scalar(second_rate(f.angle))).add(cross3(Rt.mul(parent.w), f.axis.mul_scalar(rate)));
-            n.acc = Rt.mul(a.acc);
+            n.alpha = sum(sum(product(Rt, a.alpha), scaled(f.axis, second_rate(f.angle))), cross3(product(Rt, parent.w), scaled(f.axis, rate)));
+            n.acc = product(Rt, a.acc);
         } else {
             n.alpha = a.alpha;
             n.acc = point_acceleration(parent, a, f.offset);
@@ -101,8 +107,8 @@ private:
     {
         acceleration(at.chain);  // registers the chain's prefixes
         LinkLoad &l = at.chain.empty() ? root_load_ : nodes_.at(key_of(at.chain)).load;
-        l.force = l.force.add(force);
-        l.moment = l.moment.add(cross3(at.offset, force)).add(moment);
+        l.force = sum(l.force, force);
+        l.moment = sum(sum(l.moment, cross3(at.offset, force)), moment);
         for (size_t i = 0; i < residual_.size(); ++i) residual_[i] += dot3(d_.dq(i, at.offset), force);
     }
 
@@ -111,8 +117,8 @@ private:
     {
         const LinkState &s = kin_.at(at.chain);
         const LinkAcceleration &a = acceleration(at.chain);
-        matrix load = s.g.sub(point_acceleration(s, a, at.offset)).mul_scalar(mass), moment(3, 1);
-        if (inertia) moment = inertia->mul(a.alpha).add(cross3(s.w, inertia->mul(s.w))).mul_scalar(-1);
+        matrix load = scaled(difference(s.g, point_acceleration(s, a, at.offset)), mass), moment(3, 1);
+        if (inertia) moment = scaled(sum(product(*inertia, a.alpha), cross3(s.w, product(*inertia, s.w))), -1);
         add_load(at, load, moment);
     }
 
@@ -138,11 +144,11 @@ private:
                 }
             }
             if (f.rotation) {
-                up.force = up.force.add(f.R.mul(l.force));
-                up.moment = up.moment.add(f.R.mul(l.moment));
+                up.force = sum(up.force, product(f.R, l.force));
+                up.moment = sum(up.moment, product(f.R, l.moment));
             } else {
-                up.force = up.force.add(l.force);
-                up.moment = up.moment.add(l.moment).add(cross3(f.offset, l.force));
+                up.force = sum(up.force, l.force);
+                up.moment = sum(sum(up.moment, l.moment), cross3(f.offset, l.force));
             }
         }
     }

@@ -1,0 +1,22 @@
+// matrix_ops.h - products and sums of small GiNaC matrices that leave out every term with a zero
+// operand.
+//
+// Kinematics of planar and single-axis chains are mostly zeros: a rotation about z has five
+// nonzero entries of nine, a planar velocity one or two of three. GiNaC builds, evaluates and frees
+// a node for every product and sum, 0 * x and 0 + 0 included (matrix::mul skips zeros only on its
+// left, matrix::add not at all). The results are the same expressions GiNaC would give.
+#ifndef EOMGEN_MATRIX_OPS_H
+#define EOMGEN_MATRIX_OPS_H
+
+#include <ginac/ginac.h>
+
+namespace eomgen {
+
+GiNaC::matrix product(const GiNaC::matrix &A, const GiNaC::matrix &B);  // A B; shapes must agree
+GiNaC::matrix sum(const GiNaC::matrix &A, const GiNaC::matrix &B);      // same shapes
+GiNaC::matrix difference(const GiNaC::matrix &A, const GiNaC::matrix &B);
+GiNaC::matrix scaled(const GiNaC::matrix &A, const GiNaC::ex &s);
+
+}  // namespace eomgen
+
+#endif
