@@ -72,7 +72,9 @@ public:
         if (!on_) return;
         auto now = std::chrono::steady_clock::now();
         std::cerr << model_ << " " << stage << " " << std::chrono::duration<double>(now - last_).count() << " s\n";
-        last_ = now;
+        // the next stage starts after the printing: the first print of a double runs code the
+        // stages do not
+        last_ = std::chrono::steady_clock::now();
     }
 
 private:
