@@ -218,6 +218,21 @@ private:
 
 }  // namespace
 
+bool expansion_may_change(const Dag &dag, const std::vector<Scaled> &entries)
+{
+    for (const Scaled &e : entries) {
+        const Node &n = dag.at(e.node);
+        if (n.op == NodeOp::Add) return true;
+        if (n.op != NodeOp::Mul) continue;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            const Node &kid = dag.at(n.kids[i]);
+            if (n.exps[i] > 0 && kid.op == NodeOp::Add) return true;                        // a sum to multiply out
+            if (n.exps[i] >= 2 && kid.op == NodeOp::Call && kid.name == "sin") return true;  // to reduce
+        }
+    }
+    return false;
+}
+
 std::optional<std::vector<Scaled>> expanded_spelling(Dag &dag, const std::vector<Scaled> &entries, size_t max_terms)
 {
     Expander x(dag, max_terms);

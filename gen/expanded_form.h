@@ -24,6 +24,10 @@ namespace eomgen {
 // depth of a chain.
 std::optional<std::vector<Scaled>> expanded_spelling(Dag &dag, const std::vector<Scaled> &entries, size_t max_terms);
 
+// False when every entry is already a single monomial with no sin(x)^k, k >= 2, as the expander
+// sees it (calls and 1/(a sum) are atoms): its expanded spelling is then the entry itself.
+bool expansion_may_change(const Dag &dag, const std::vector<Scaled> &entries);
+
 }  // namespace eomgen
 
 #endif

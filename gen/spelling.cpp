@@ -57,11 +57,12 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
 {
     // all candidates on one DAG, converted once; CSE sees only what the printed assignments reach
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
-    // operations); longer ones: nested or Newton-Euler
+    // operations), unless every entry is a monomial (nothing to cancel or factor); longer ones:
+    // nested or Newton-Euler
     std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)}};
     if (s_.n > kSmallModelCoordinates) {
         candidates.push_back({Spelling::newton_euler, on(e, Spelling::newton_euler)});
-    } else {
+    } else if (expansion_may_change(e.dag, candidates[0].second.M) || expansion_may_change(e.dag, candidates[0].second.f)) {
         auto M = expanded_spelling(e.dag, candidates[0].second.M, kExpandedFormMaxTerms);
         auto f = M ? expanded_spelling(e.dag, candidates[0].second.f, kExpandedFormMaxTerms) : std::nullopt;
         if (M && f) candidates.push_back({Spelling::expanded, SpelledSystem{*M, *f}});
@@ -69,7 +70,7 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
     // chosen by the DAG's operation count, then only the winner is printed
     size_t best = 0;
     long best_ops = 0;
-    for (size_t c = 0; c < candidates.size(); ++c) {
+    for (size_t c = 0; c < candidates.size() && candidates.size() > 1; ++c) {
         std::vector<Scaled> roots = candidates[c].second.f;
         for (size_t i = 0; i < s_.n; ++i)
             for (size_t j = 0; j <= i; ++j) roots.push_back(candidates[c].second.M[i * s_.n + j]);
