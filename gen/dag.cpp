@@ -88,8 +88,8 @@ int Dag::intern(Node n)
     auto &bucket = by_hash_[n.hash];
     for (int id : bucket)
         if (same(nodes_[static_cast<size_t>(id)], n)) return id;
-    nodes_.push_back(n);
-    int id = static_cast<int>(nodes_.size() - 1);
+    int id = static_cast<int>(nodes_.size());
+    nodes_.push_back(std::move(n));
     bucket.push_back(id);
     return id;
 }
@@ -99,7 +99,7 @@ int Dag::var(const std::string &c_text)
     Node n;
     n.op = NodeOp::Var;
     n.name = c_text;
-    return intern(n);
+    return intern(std::move(n));
 }
 
 int Dag::num(double v)
@@ -107,7 +107,7 @@ int Dag::num(double v)
     Node n;
     n.op = NodeOp::Num;
     n.num = v;
-    return intern(n);
+    return intern(std::move(n));
 }
 
 int Dag::call(const std::string &fn, std::vector<int> args)
@@ -116,7 +116,7 @@ int Dag::call(const std::string &fn, std::vector<int> args)
     n.op = NodeOp::Call;
     n.name = fn;
     n.kids = std::move(args);
-    return intern(n);
+    return intern(std::move(n));
 }
 
 // Hash order, with a structural comparison for the (never yet seen) case of equal hashes.
@@ -146,7 +146,7 @@ int Dag::node_of(Scaled s)
     n.num = s.c;
     n.kids = {s.node};
     n.exps = {1};
-    return intern(n);
+    return intern(std::move(n));
 }
 
 Scaled Dag::make_add(std::vector<Scaled> terms)
@@ -177,11 +177,13 @@ Scaled Dag::make_add(std::vector<Scaled> terms)
     Node n;
     n.op = NodeOp::Add;
     n.num = constant / scale;
+    n.kids.reserve(items.size());
+    n.coefs.reserve(items.size());
     for (const auto &it : items) {
         n.kids.push_back(it.first);
         n.coefs.push_back(it.second / scale);
     }
-    return {scale, intern(n)};
+    return {scale, intern(std::move(n))};
 }
 
 Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
@@ -204,11 +206,13 @@ Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
     Node n;
     n.op = NodeOp::Mul;
     n.num = 1;
+    n.kids.reserve(items.size());
+    n.exps.reserve(items.size());
     for (const auto &it : items) {
         n.kids.push_back(it.first);
         n.exps.push_back(it.second);
     }
-    return {c, intern(n)};
+    return {c, intern(std::move(n))};
 }
 
 Scaled Dag::from_ginac(const ex &e)

@@ -81,17 +81,13 @@ public:
         return p;
     }
 
-    Scaled horner(const Poly &p)
-    {
-        std::vector<Term> terms(p.begin(), p.end());
-        return horner(terms);
-    }
+    Scaled horner(Poly p) { return horner_terms(p); }
 
 private:
     using Term = std::pair<Monomial, double>;
 
     // the atom (with a positive power) in most terms; ties go to the smaller hash
-    Scaled horner(std::vector<Term> &terms)
+    Scaled horner_terms(std::vector<Term> &terms)
     {
         std::vector<std::pair<int, size_t>> count;  // atom, terms containing it
         for (const auto &t : terms)
@@ -123,13 +119,13 @@ private:
             if (--a->second == 0) t.first.erase(a);
             with.push_back(std::move(t));
         }
-        Scaled factored = dag_.product({1, best}, horner(with));
-        return without.empty() ? factored : dag_.sum({factored, horner(without)});
+        Scaled factored = dag_.product({1, best}, horner_terms(with));
+        return without.empty() ? factored : dag_.sum({factored, horner_terms(without)});
     }
 
     Poly build(int id)
     {
-        const Node n = dag_.at(id);  // a copy: the DAG may grow
+        const Node &n = dag_.at(id);  // expansion only reads the DAG: the reference stays valid
         switch (n.op) {
         case NodeOp::Num: return Poly{{Monomial{}, n.num}};
         case NodeOp::Var:
@@ -164,6 +160,7 @@ private:
     {
         if (a.size() * b.size() > max_terms_ * max_terms_) throw TooLarge{};
         Poly out;
+        out.reserve(a.size() * b.size());
         for (const auto &x : a)
             for (const auto &y : b) out.push_back({multiply(x.first, y.first), x.second * y.second});
         normalize(out);
@@ -174,6 +171,7 @@ private:
     static Monomial multiply(const Monomial &a, const Monomial &b)
     {
         Monomial out;
+        out.reserve(a.size() + b.size());
         size_t i = 0, j = 0;
         while (i < a.size() || j < b.size()) {
             if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
