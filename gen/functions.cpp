@@ -1,5 +1,7 @@
 #include "functions.h"
 
+#include "matrix_ops.h"
+
 #include <algorithm>
 #include <string_view>
 
@@ -138,9 +140,9 @@ const NamedEntry kFunctions[] = {
     // Denavit-Hartenberg (standard): rotz(theta) * trans(0, 0, d) * trans(a, 0, 0) * rotx(alpha)
     {"dh", {4, 4, [](const Args &a) -> ex {
          matrix T = axis_rotation(2, scalar("dh", a[0]));
-         T = T.mul(translation(GiNaC::ex(0), GiNaC::ex(0), scalar("dh", a[1])));
-         T = T.mul(translation(scalar("dh", a[2]), GiNaC::ex(0), GiNaC::ex(0)));
-         return T.mul(axis_rotation(0, scalar("dh", a[3])));
+         T = product(T, translation(GiNaC::ex(0), GiNaC::ex(0), scalar("dh", a[1])));
+         T = product(T, translation(scalar("dh", a[2]), GiNaC::ex(0), GiNaC::ex(0)));
+         return product(T, axis_rotation(0, scalar("dh", a[3])));
      }}},
     {"origin", {1, 1, [](const Args &a) -> ex { return origin_of(transform("origin", a[0])); }}},
     {"rotation", {1, 1, [](const Args &a) -> ex { return rotation_of(transform("rotation", a[0])); }}},

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "functions.h"
+#include "matrix_ops.h"
 
 namespace eomgen {
 
@@ -67,7 +68,7 @@ MechModel build_mech_model(const ModelAst &ast)
             FrameVector local{Chain{}, need_vector(build(1), *decl.values[1], what)};
             *inertial = local.v;
             if (decl.values.size() == 3) {
-                *inertial = rotation_of(need_transform(build(2), *decl.values[2], "the frame of " + what)).mul(local.v);
+                *inertial = product(rotation_of(need_transform(build(2), *decl.values[2], "the frame of " + what)), local.v);
                 local.axes = chains.frame(*decl.values[2]);
             }
             return local;
@@ -126,7 +127,7 @@ MechModel build_mech_model(const ModelAst &ast)
             ex I = build(3);
             if (!is_matrix(I, 3, 3)) throw SourceError(d.values[3]->pos, "the inertia of body " + d.name + " must be a 3x3 matrix, e.g. inertia(Ixx, Iyy, Izz), not a " + shape_name(I));
             matrix R = rotation_of(T);
-            matrix r_com = R.mul(c).add(origin_of(T));
+            matrix r_com = sum(product(R, c), origin_of(T));
             PointRef com{chains.frame(*d.values[0]), c};
             scope.declare(d.name, d.name_pos, k, T);
             chains.name_frame(d.name, com.chain);

@@ -1,6 +1,7 @@
 #include "scope.h"
 
 #include "functions.h"
+#include "matrix_ops.h"
 
 #include <algorithm>
 #include <set>
@@ -92,16 +93,15 @@ using GiNaC::matrix;
 ex multiply(const Expr &e, const ex &a, const ex &b)
 {
     if (is_scalar(a) && is_scalar(b)) return a * b;
-    if (is_scalar(a)) return GiNaC::ex_to<matrix>(b).mul_scalar(a);
-    if (is_scalar(b)) return GiNaC::ex_to<matrix>(a).mul_scalar(b);
+    if (is_scalar(a)) return scaled(GiNaC::ex_to<matrix>(b), a);
+    if (is_scalar(b)) return scaled(GiNaC::ex_to<matrix>(a), b);
     const matrix &A = GiNaC::ex_to<matrix>(a), &B = GiNaC::ex_to<matrix>(b);
     if (is_transform(a) && is_vector3(b)) {  // a point given in frame a, to the frame a is relative to
-        matrix r = rotation_of(a).mul(B);
-        return r.add(origin_of(a));
+        return sum(product(rotation_of(a), B), origin_of(a));
     }
     if (A.cols() != B.rows())
         shape_error(e, "cannot multiply a " + shape_name(a) + " by a " + shape_name(b));
-    return A.mul(B);
+    return product(A, B);
 }
 
 ex add_or_subtract(const Expr &e, const ex &a, const ex &b, bool subtract)
@@ -112,7 +112,7 @@ ex add_or_subtract(const Expr &e, const ex &a, const ex &b, bool subtract)
         shape_error(e, std::string("cannot ") + (subtract ? "subtract" : "add") + " a " + shape_name(b) +
                            (subtract ? " from" : " to") + " a " + shape_name(a));
     const matrix &A = GiNaC::ex_to<matrix>(a), &B = GiNaC::ex_to<matrix>(b);
-    return subtract ? A.sub(B) : A.add(B);
+    return subtract ? difference(A, B) : sum(A, B);
 }
 
 }  // namespace

@@ -75,8 +75,14 @@ add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp ${PROJECT_
 target_include_directories(gen_templates_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(gen_templates_test PRIVATE -Wall -Wextra)
 add_test(NAME gen_templates COMMAND gen_templates_test)
+add_executable(gen_matrix_ops_test ${EOM_GEN_TESTS}/matrix_ops_test.cpp ${PROJECT_SOURCE_DIR}/gen/matrix_ops.cpp)
+target_include_directories(gen_matrix_ops_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+target_compile_options(gen_matrix_ops_test PRIVATE -Wall -Wextra)
+target_link_libraries(gen_matrix_ops_test PRIVATE PkgConfig::GINAC)
+add_test(NAME gen_matrix_ops COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_matrix_ops_test>)
 add_executable(gen_parse_number_test ${EOM_GEN_TESTS}/parse_number_test.cpp ${PROJECT_SOURCE_DIR}/gen/scope.cpp
-  ${PROJECT_SOURCE_DIR}/gen/functions.cpp)
+  ${PROJECT_SOURCE_DIR}/gen/functions.cpp
+  ${PROJECT_SOURCE_DIR}/gen/matrix_ops.cpp)
 target_include_directories(gen_parse_number_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(gen_parse_number_test PRIVATE -Wall -Wextra)
 target_link_libraries(gen_parse_number_test PRIVATE PkgConfig::GINAC)

@@ -3,7 +3,8 @@
 add_executable(gen_expect_check_test
   ${PROJECT_SOURCE_DIR}/tests/gen/expect_check_test.cpp
   ${PROJECT_SOURCE_DIR}/gen/expect_check.cpp
-  ${PROJECT_SOURCE_DIR}/gen/functions.cpp)
+  ${PROJECT_SOURCE_DIR}/gen/functions.cpp
+  ${PROJECT_SOURCE_DIR}/gen/matrix_ops.cpp)
 target_include_directories(gen_expect_check_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(gen_expect_check_test PRIVATE -Wall -Wextra)
 target_link_libraries(gen_expect_check_test PRIVATE PkgConfig::GINAC)
