@@ -225,32 +225,27 @@ Scaled Dag::from_ginac(const ex &e)
     return s;
 }
 
+// is_exactly_a (a type_info comparison) where GiNaC has no subclasses: is_a is a dynamic_cast,
+// which walks the class hierarchy (a fifth of the conversion's instructions, 3-link pendulum).
 Scaled Dag::convert(const ex &e)
 {
-    if (is_a<numeric>(e)) {
+    if (is_exactly_a<numeric>(e)) {
         const numeric &n = ex_to<numeric>(e);
         if (!n.is_real()) throw std::runtime_error("complex number in an expression");
         return {n.to_double(), kOne};
     }
-    if (is_a<constant>(e)) return {ex_to<numeric>(e.evalf()).to_double(), kOne};
-    if (is_a<symbol>(e)) {
-        auto b = binding_.find(e);
-        if (b == binding_.end())
-            throw std::runtime_error("internal error: symbol '" + ex_to<symbol>(e).get_name() + "' has no C binding");
-        return {1, var(b->second)};
-    }
-    if (is_a<add>(e)) {
+    if (is_exactly_a<add>(e)) {
         std::vector<Scaled> terms;
         for (size_t i = 0; i < e.nops(); ++i) terms.push_back(from_ginac(e.op(i)));
         return make_add(terms);
     }
-    if (is_a<mul>(e)) {
+    if (is_exactly_a<mul>(e)) {
         double c = 1;
         std::vector<std::pair<int, int>> factors;
         for (size_t i = 0; i < e.nops(); ++i) {
             ex f = e.op(i);
             int k = 1;
-            if (is_a<power>(f) && f.op(1).info(info_flags::integer)) {
+            if (is_exactly_a<power>(f) && f.op(1).info(info_flags::integer)) {
                 k = ex_to<numeric>(f.op(1)).to_int();
                 f = f.op(0);
             }
@@ -260,7 +255,7 @@ Scaled Dag::convert(const ex &e)
         }
         return make_mul(c, factors);
     }
-    if (is_a<power>(e)) {
+    if (is_exactly_a<power>(e)) {
         ex b = e.op(0), x = e.op(1);
         Scaled base = from_ginac(b);
         if (x.info(info_flags::integer)) {
@@ -273,6 +268,13 @@ Scaled Dag::convert(const ex &e)
         }
         return {1, call("pow", {node_of(base), node_of(from_ginac(x))})};
     }
+    if (is_a<symbol>(e)) {
+        auto b = binding_.find(e);
+        if (b == binding_.end())
+            throw std::runtime_error("internal error: symbol '" + ex_to<symbol>(e).get_name() + "' has no C binding");
+        return {1, var(b->second)};
+    }
+    if (is_a<constant>(e)) return {ex_to<numeric>(e.evalf()).to_double(), kOne};
     if (is_a<function>(e)) {
         static const std::map<std::string, std::string> c_name = {
             {"sin", "sin"},   {"cos", "cos"},     {"tan", "tan"},   {"asin", "asin"}, {"acos", "acos"},

@@ -22,14 +22,14 @@ ex Differentiator::operator()(const ex &e)
 
 ex Differentiator::derive(const ex &e)
 {
-    if (is_a<numeric>(e) || is_a<constant>(e)) return 0;
-    if (is_a<symbol>(e)) return e.is_equal(var_) ? 1 : 0;
-    if (is_a<add>(e)) {
+    // is_exactly_a (a type_info comparison) where GiNaC has no subclasses; is_a is a dynamic_cast
+    if (is_exactly_a<numeric>(e)) return 0;
+    if (is_exactly_a<add>(e)) {
         exvector terms;
         for (size_t i = 0; i < e.nops(); ++i) terms.push_back((*this)(e.op(i)));
         return add(terms);
     }
-    if (is_a<mul>(e)) {
+    if (is_exactly_a<mul>(e)) {
         exvector terms;
         for (size_t i = 0; i < e.nops(); ++i) {
             ex di = (*this)(e.op(i));
@@ -40,13 +40,15 @@ ex Differentiator::derive(const ex &e)
         }
         return add(terms);
     }
-    if (is_a<power>(e)) {
+    if (is_exactly_a<power>(e)) {
         ex b = e.op(0), x = e.op(1);
         ex db = (*this)(b);
         if (is_a<numeric>(x)) return x * pow(b, x - 1) * db;
         ex dx = (*this)(x);
         return e * (dx * log(b) + x * db / b);
     }
+    if (is_a<symbol>(e)) return e.is_equal(var_) ? 1 : 0;
+    if (is_a<constant>(e)) return 0;
     if (is_a<function>(e)) {
         const std::string name = ex_to<function>(e).get_name();
         if (e.nops() == 1) {
