@@ -1,5 +1,7 @@
 #include "dag.h"
 
+#include "stable_sort_small.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -58,7 +60,7 @@ bool same(const Node &a, const Node &b)
 template <class V>
 void merge_equal(std::vector<std::pair<int, V>> &items)
 {
-    std::stable_sort(items.begin(), items.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    stable_sort_small(items.begin(), items.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
     size_t out = 0;
     for (size_t i = 0; i < items.size(); ++i) {
         if (out > 0 && items[out - 1].first == items[i].first)
@@ -85,12 +87,13 @@ void Dag::bind(const symbol &s, const std::string &c_text) { binding_[s] = c_tex
 int Dag::intern(Node n)
 {
     n.hash = node_hash(n, nodes_);
-    auto &bucket = by_hash_[n.hash];
-    for (int id : bucket)
+    auto first = first_with_hash_.emplace(n.hash, -1).first;
+    for (int id = first->second; id >= 0; id = next_with_hash_[static_cast<size_t>(id)])
         if (same(nodes_[static_cast<size_t>(id)], n)) return id;
     int id = static_cast<int>(nodes_.size());
     nodes_.push_back(std::move(n));
-    bucket.push_back(id);
+    next_with_hash_.push_back(first->second);  // chained in front of the others of its hash
+    first->second = id;
     return id;
 }
 

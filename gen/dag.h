@@ -81,7 +81,10 @@ private:
     bool less(int a, int b) const;  // canonical operand order
 
     std::vector<Node> nodes_;
-    std::unordered_map<uint64_t, std::vector<int>> by_hash_;
+    // nodes by hash: the latest node of each hash, and for every node the one before it of the
+    // same hash (-1: none), so that interning allocates no bucket per node
+    std::unordered_map<uint64_t, int> first_with_hash_;
+    std::vector<int> next_with_hash_;
     std::map<std::string, int> vars_;
     std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> binding_;  // symbol -> C text
     std::unordered_map<const GiNaC::basic *, std::pair<GiNaC::ex, Scaled>> memo_;

@@ -1,5 +1,7 @@
 #include "expanded_form.h"
 
+#include "stable_sort_small.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -16,7 +18,7 @@ using Poly = std::vector<std::pair<Monomial, double>>;
 // would) and drops zeros.
 void normalize(Poly &p)
 {
-    std::stable_sort(p.begin(), p.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    stable_sort_small(p.begin(), p.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
     size_t out = 0;
     for (size_t i = 0; i < p.size(); ++i) {
         if (out > 0 && p[out - 1].first == p[i].first)
