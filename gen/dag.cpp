@@ -84,10 +84,10 @@ Dag::Dag()
 
 void Dag::bind(const symbol &s, const std::string &c_text) { binding_[s] = c_text; }
 
-int Dag::intern(Node n)
+int Dag::intern(Node &n)
 {
     n.hash = node_hash(n, nodes_);
-    auto first = first_with_hash_.emplace(n.hash, -1).first;
+    auto first = first_with_hash_.try_emplace(n.hash, -1).first;
     for (int id = first->second; id >= 0; id = next_with_hash_[static_cast<size_t>(id)])
         if (same(nodes_[static_cast<size_t>(id)], n)) return id;
     int id = static_cast<int>(nodes_.size());
@@ -97,12 +97,22 @@ int Dag::intern(Node n)
     return id;
 }
 
+Node &Dag::cleared_scratch()
+{
+    scratch_.num = 0;
+    scratch_.name.clear();
+    scratch_.kids.clear();
+    scratch_.coefs.clear();
+    scratch_.exps.clear();
+    return scratch_;
+}
+
 int Dag::var(const std::string &c_text)
 {
     Node n;
     n.op = NodeOp::Var;
     n.name = c_text;
-    return intern(std::move(n));
+    return intern(n);
 }
 
 int Dag::num(double v)
@@ -110,7 +120,7 @@ int Dag::num(double v)
     Node n;
     n.op = NodeOp::Num;
     n.num = v;
-    return intern(std::move(n));
+    return intern(n);
 }
 
 int Dag::call(const std::string &fn, std::vector<int> args)
@@ -119,7 +129,7 @@ int Dag::call(const std::string &fn, std::vector<int> args)
     n.op = NodeOp::Call;
     n.name = fn;
     n.kids = std::move(args);
-    return intern(std::move(n));
+    return intern(n);
 }
 
 // Hash order, with a structural comparison for the (never yet seen) case of equal hashes.
@@ -149,7 +159,7 @@ int Dag::node_of(Scaled s)
     n.num = s.c;
     n.kids = {s.node};
     n.exps = {1};
-    return intern(std::move(n));
+    return intern(n);
 }
 
 Scaled Dag::make_add(std::vector<Scaled> terms)
@@ -177,7 +187,7 @@ Scaled Dag::make_add(std::vector<Scaled> terms)
     bool integral = multiple(constant);
     for (const auto &it : items) integral = integral && multiple(it.second);
     if (!integral) scale = scale < 0 ? -1 : 1;
-    Node n;
+    Node &n = cleared_scratch();
     n.op = NodeOp::Add;
     n.num = constant / scale;
     n.kids.reserve(items.size());
@@ -186,7 +196,7 @@ Scaled Dag::make_add(std::vector<Scaled> terms)
         n.kids.push_back(it.first);
         n.coefs.push_back(it.second / scale);
     }
-    return {scale, intern(std::move(n))};
+    return {scale, intern(n)};
 }
 
 Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
@@ -206,7 +216,7 @@ Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
     if (c == 0 || items.empty()) return {c, kOne};
     if (items.size() == 1 && items[0].second == 1) return {c, items[0].first};
     std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
-    Node n;
+    Node &n = cleared_scratch();
     n.op = NodeOp::Mul;
     n.num = 1;
     n.kids.reserve(items.size());
@@ -215,7 +225,7 @@ Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
         n.kids.push_back(it.first);
         n.exps.push_back(it.second);
     }
-    return {c, intern(std::move(n))};
+    return {c, intern(n)};
 }
 
 Scaled Dag::from_ginac(const ex &e)

@@ -69,7 +69,11 @@ public:
     size_t size() const { return nodes_.size(); }
 
 private:
-    int intern(Node n);
+    // The id of the node equal to n, or of n itself, moved in as a new node.
+    int intern(Node &n);
+    // Sums and products are built in this node, whose vectors keep their capacity: most of them
+    // already exist, and finding one then allocates nothing.
+    Node &cleared_scratch();
     int var(const std::string &c_text);
     int num(double v);
     int call(const std::string &fn, std::vector<int> args);
@@ -81,6 +85,7 @@ private:
     bool less(int a, int b) const;  // canonical operand order
 
     std::vector<Node> nodes_;
+    Node scratch_;
     // nodes by hash: the latest node of each hash, and for every node the one before it of the
     // same hash (-1: none), so that interning allocates no bucket per node
     std::unordered_map<uint64_t, int> first_with_hash_;
