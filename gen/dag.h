@@ -53,6 +53,8 @@ public:
     Scaled sum(const std::vector<Scaled> &terms) { return make_add(terms); }
     Scaled product(const Scaled &a, const Scaled &b);
     Scaled raised(int node, int exponent) { return make_mul(1, {{node, exponent}}); }
+    // c * prod node^exponent, as one product (the same node as multiplying the powers in turn)
+    Scaled monomial(double c, std::vector<std::pair<int, int>> factors) { return make_mul(c, std::move(factors)); }
     Scaled apply(const std::string &fn, const std::vector<int> &args) { return {1, call(fn, args)}; }
     // d/d(variable node) of s, memoized per (node, variable).
     Scaled derivative(const Scaled &s, int var);

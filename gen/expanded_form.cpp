@@ -201,15 +201,7 @@ private:
     }
     int cos_of(int sin_node) { return dag_.apply("cos", {dag_.at(sin_node).kids[0]}).node; }
 
-    Scaled monomial_node(const Monomial &m, double c)
-    {
-        Scaled s{c, Dag::kOne};
-        for (const auto &a : m) {
-            Scaled f = a.second == 1 ? Scaled{1, a.first} : dag_.raised(a.first, a.second);
-            s = dag_.product(s, f);
-        }
-        return s;
-    }
+    Scaled monomial_node(const Monomial &m, double c) { return dag_.monomial(c, m); }
 
     Dag &dag_;
     size_t max_terms_;
