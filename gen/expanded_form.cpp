@@ -32,6 +32,12 @@ void normalize(Poly &p)
     p.erase(std::remove_if(p.begin(), p.end(), [](const auto &t) { return t.second == 0; }), p.end());
 }
 
+// The expander's two rules, shared with expansion_may_change: a power of a sum with a positive
+// exponent is multiplied out (anything else in a product is an atom: a variable, a call,
+// 1/(a sum)), and sin(x)^k with k >= 2 is reduced.
+bool multiplies_out(const Node &base, int exponent) { return exponent > 0 && base.op == NodeOp::Add; }
+bool is_sin_call(const Node &n) { return n.op == NodeOp::Call && n.name == "sin"; }
+
 struct TooLarge {};
 
 class Expander {
@@ -145,11 +151,11 @@ private:
             Poly product{{Monomial{}, n.num}};
             for (size_t i = 0; i < n.kids.size(); ++i) {
                 const Node &kid = dag_.at(n.kids[i]);
-                if (n.exps[i] < 0 || kid.op != NodeOp::Add) {  // an atom: a variable, a call, 1/(a sum)
+                if (!multiplies_out(kid, n.exps[i])) {  // an atom
                     product = times(product, Poly{{Monomial{{n.kids[i], n.exps[i]}}, 1.0}});
                     continue;
                 }
-                const Poly base = expand(n.kids[i]);
+                const Poly &base = expand(n.kids[i]);  // memo_ entries stay put while times() runs
                 for (int k = 0; k < n.exps[i]; ++k) product = times(product, base);
             }
             return product;
@@ -194,11 +200,7 @@ private:
         if (p.size() > max_terms_) throw TooLarge{};
     }
 
-    bool is_sin(int id) const
-    {
-        const Node &n = dag_.at(id);
-        return n.op == NodeOp::Call && n.name == "sin";
-    }
+    bool is_sin(int id) const { return is_sin_call(dag_.at(id)); }
     int cos_of(int sin_node) { return dag_.apply("cos", {dag_.at(sin_node).kids[0]}).node; }
 
     Scaled monomial_node(const Monomial &m, double c) { return dag_.monomial(c, m); }
@@ -216,10 +218,10 @@ bool expansion_may_change(const Dag &dag, const std::vector<Scaled> &entries)
         const Node &n = dag.at(e.node);
         if (n.op == NodeOp::Add) return true;
         if (n.op != NodeOp::Mul) continue;
+        if (n.num != 1) return true;  // the expander folds a product's own coefficient into the term's
         for (size_t i = 0; i < n.kids.size(); ++i) {
             const Node &kid = dag.at(n.kids[i]);
-            if (n.exps[i] > 0 && kid.op == NodeOp::Add) return true;                        // a sum to multiply out
-            if (n.exps[i] >= 2 && kid.op == NodeOp::Call && kid.name == "sin") return true;  // to reduce
+            if (multiplies_out(kid, n.exps[i]) || (n.exps[i] >= 2 && is_sin_call(kid))) return true;
         }
     }
     return false;

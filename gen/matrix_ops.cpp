@@ -1,11 +1,20 @@
 #include "matrix_ops.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace eomgen {
 
 using GiNaC::ex;
 using GiNaC::matrix;
 
 namespace {
+
+// GiNaC's own operations throw for mismatched shapes; these must not quietly read past an edge
+void need_shapes(bool ok, const char *what)
+{
+    if (!ok) throw std::logic_error(std::string("internal error: ") + what + " of matrices of mismatched shapes");
+}
 
 // a + b with a zero operand left out
 ex plus(const ex &a, const ex &b)
@@ -19,6 +28,7 @@ ex plus(const ex &a, const ex &b)
 
 matrix product(const matrix &A, const matrix &B)
 {
+    need_shapes(A.cols() == B.rows(), "product");
     matrix C(A.rows(), B.cols());
     for (unsigned i = 0; i < A.rows(); ++i)
         for (unsigned j = 0; j < B.cols(); ++j) {
@@ -33,6 +43,7 @@ matrix product(const matrix &A, const matrix &B)
 
 matrix sum(const matrix &A, const matrix &B)
 {
+    need_shapes(A.rows() == B.rows() && A.cols() == B.cols(), "sum");
     matrix C(A.rows(), A.cols());
     for (unsigned i = 0; i < A.rows(); ++i)
         for (unsigned j = 0; j < A.cols(); ++j) C(i, j) = plus(A(i, j), B(i, j));
@@ -41,6 +52,7 @@ matrix sum(const matrix &A, const matrix &B)
 
 matrix difference(const matrix &A, const matrix &B)
 {
+    need_shapes(A.rows() == B.rows() && A.cols() == B.cols(), "difference");
     matrix C(A.rows(), A.cols());
     for (unsigned i = 0; i < A.rows(); ++i)
         for (unsigned j = 0; j < A.cols(); ++j) C(i, j) = B(i, j).is_zero() ? A(i, j) : plus(A(i, j), -B(i, j));

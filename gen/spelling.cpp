@@ -67,16 +67,18 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
         auto f = M ? expanded_spelling(e.dag, candidates[0].second.f, kExpandedFormMaxTerms) : std::nullopt;
         if (M && f) candidates.push_back({Spelling::expanded, SpelledSystem{*M, *f}});
     }
-    // chosen by the DAG's operation count, then only the winner is printed
+    // chosen by the DAG's operation count (a lone candidate is not counted), then only the
+    // winner is printed
     size_t best = 0;
     long best_ops = 0;
-    for (size_t c = 0; c < candidates.size() && candidates.size() > 1; ++c) {
-        std::vector<Scaled> roots = candidates[c].second.f;
-        for (size_t i = 0; i < s_.n; ++i)
-            for (size_t j = 0; j <= i; ++j) roots.push_back(candidates[c].second.M[i * s_.n + j]);
-        long ops = e.dag.operation_count(roots);
-        if (c == 0 || ops < best_ops) best = c, best_ops = ops;
-    }
+    if (candidates.size() > 1)
+        for (size_t c = 0; c < candidates.size(); ++c) {
+            std::vector<Scaled> roots = candidates[c].second.f;
+            for (size_t i = 0; i < s_.n; ++i)
+                for (size_t j = 0; j <= i; ++j) roots.push_back(candidates[c].second.M[i * s_.n + j]);
+            long ops = e.dag.operation_count(roots);
+            if (c == 0 || ops < best_ops) best = c, best_ops = ops;
+        }
     std::set<std::string> best_helpers;
     winner = candidates[best].second;
     body = print_sections(e.dag, {mass_forcing_assignments(winner, s_.n)}, best_helpers);

@@ -75,6 +75,7 @@ add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp ${PROJECT_
 target_include_directories(gen_templates_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(gen_templates_test PRIVATE -Wall -Wextra)
 add_test(NAME gen_templates COMMAND gen_templates_test)
+# Unit test of the zero-skipping matrix arithmetic (gen/matrix_ops.*) against GiNaC's own.
 add_executable(gen_matrix_ops_test ${EOM_GEN_TESTS}/matrix_ops_test.cpp ${PROJECT_SOURCE_DIR}/gen/matrix_ops.cpp)
 target_include_directories(gen_matrix_ops_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(gen_matrix_ops_test PRIVATE -Wall -Wextra)

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -22,7 +23,7 @@ void expect_same(const GiNaC::matrix &got, const GiNaC::matrix &want, const std:
     }
 }
 
-// Entries drawn from zero, small integers, symbols, products and sums: about half zero.
+// Entries drawn from zero, small integers, symbols, products and sums: three in eight zero.
 GiNaC::matrix random_matrix(std::mt19937 &rng, unsigned rows, unsigned cols, const GiNaC::symbol &x,
                             const GiNaC::symbol &y)
 {
@@ -63,6 +64,17 @@ int main()
     P(0, 0) = x;
     Q(0, 0) = x;
     expect_same(eomgen::difference(P, Q), P.sub(Q), "x - x");
+    // mismatched shapes are an internal error, as in GiNaC, not a silently wrong result
+    bool threw = false;
+    try {
+        eomgen::product(GiNaC::matrix(2, 3), GiNaC::matrix(2, 2));
+    } catch (const std::logic_error &) {
+        threw = true;
+    }
+    if (!threw) {
+        std::printf("product of a 2x3 and a 2x2 matrix did not throw\n");
+        ++failures;
+    }
     if (failures) std::printf("%d failures\n", failures);
     return failures ? 1 : 0;
 }
