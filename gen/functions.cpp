@@ -146,18 +146,8 @@ const NamedEntry kFunctions[] = {
      }}},
     {"origin", {1, 1, [](const Args &a) -> ex { return origin_of(transform("origin", a[0])); }}},
     {"rotation", {1, 1, [](const Args &a) -> ex { return rotation_of(transform("rotation", a[0])); }}},
-    {"dot", {2, 2, [](const Args &a) -> ex {
-         const matrix &x = vec3("dot", a[0]), &y = vec3("dot", a[1]);
-         return x(0, 0) * y(0, 0) + x(1, 0) * y(1, 0) + x(2, 0) * y(2, 0);
-     }}},
-    {"cross", {2, 2, [](const Args &a) -> ex {
-         const matrix &x = vec3("cross", a[0]), &y = vec3("cross", a[1]);
-         matrix c(3, 1);
-         c(0, 0) = x(1, 0) * y(2, 0) - x(2, 0) * y(1, 0);
-         c(1, 0) = x(2, 0) * y(0, 0) - x(0, 0) * y(2, 0);
-         c(2, 0) = x(0, 0) * y(1, 0) - x(1, 0) * y(0, 0);
-         return c;
-     }}},
+    {"dot", {2, 2, [](const Args &a) -> ex { return dot3(vec3("dot", a[0]), vec3("dot", a[1])); }}},
+    {"cross", {2, 2, [](const Args &a) -> ex { return cross3(vec3("cross", a[0]), vec3("cross", a[1])); }}},
     {"transpose", {1, 1, [](const Args &a) -> ex {
          if (!is_matrix(a[0])) throw ShapeError("transpose() takes a matrix, not a " + shape_name(a[0]));
          return GiNaC::ex_to<matrix>(a[0]).transpose();

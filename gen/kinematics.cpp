@@ -9,39 +9,6 @@ using GiNaC::matrix;
 
 namespace {
 
-// a*b - c*d, with the products of a zero factor left out: most components of planar and
-// single-axis kinematics are zero, and GiNaC builds and evaluates a node for every product and sum
-ex product_difference(const ex &a, const ex &b, const ex &c, const ex &d)
-{
-    bool left = !a.is_zero() && !b.is_zero(), right = !c.is_zero() && !d.is_zero();
-    if (left && right) return a * b - c * d;
-    if (left) return a * b;
-    if (right) return -(c * d);
-    return 0;
-}
-
-}  // namespace
-
-ex dot3(const matrix &a, const matrix &b)
-{
-    GiNaC::exvector terms;
-    for (unsigned i = 0; i < 3; ++i)
-        if (!a(i, 0).is_zero() && !b(i, 0).is_zero()) terms.push_back(a(i, 0) * b(i, 0));
-    if (terms.empty()) return 0;
-    return terms.size() == 1 ? terms[0] : GiNaC::add(terms);
-}
-
-matrix cross3(const matrix &a, const matrix &b)
-{
-    matrix c(3, 1);
-    c(0, 0) = product_difference(a(1, 0), b(2, 0), a(2, 0), b(1, 0));
-    c(1, 0) = product_difference(a(2, 0), b(0, 0), a(0, 0), b(2, 0));
-    c(2, 0) = product_difference(a(0, 0), b(1, 0), a(1, 0), b(0, 0));
-    return c;
-}
-
-namespace {
-
 template <class F>
 matrix map_entries(const matrix &A, F f)
 {

@@ -10,12 +10,11 @@
 #include <vector>
 
 #include "derivative.h"
+#include "matrix_ops.h"  // dot3, cross3
 #include "mech_model.h"
 
 namespace eomgen {
 
-GiNaC::ex dot3(const GiNaC::matrix &a, const GiNaC::matrix &b);
-GiNaC::matrix cross3(const GiNaC::matrix &a, const GiNaC::matrix &b);
 
 // One memoizing differentiator per coordinate, per speed and for time, shared by every quantity of
 // the model, so that kinematics shared between bodies are differentiated once.

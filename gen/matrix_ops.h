@@ -1,5 +1,5 @@
-// matrix_ops.h - products and sums of small GiNaC matrices that leave out every term with a zero
-// operand.
+// matrix_ops.h - products and sums of small GiNaC matrices, and dot and cross products of
+// 3-vectors, that leave out every term with a zero operand.
 //
 // Kinematics of planar and single-axis chains are mostly zeros: a rotation about z has five
 // nonzero entries of nine, a planar velocity one or two of three. GiNaC builds, evaluates and frees
@@ -16,6 +16,8 @@ GiNaC::matrix product(const GiNaC::matrix &A, const GiNaC::matrix &B);  // A B; 
 GiNaC::matrix sum(const GiNaC::matrix &A, const GiNaC::matrix &B);      // same shapes
 GiNaC::matrix difference(const GiNaC::matrix &A, const GiNaC::matrix &B);
 GiNaC::matrix scaled(const GiNaC::matrix &A, const GiNaC::ex &s);
+GiNaC::ex dot3(const GiNaC::matrix &a, const GiNaC::matrix &b);       // 3x1 columns
+GiNaC::matrix cross3(const GiNaC::matrix &a, const GiNaC::matrix &b);
 
 }  // namespace eomgen
 
