@@ -92,10 +92,8 @@ public:
     Scaled horner(Poly p) { return horner_terms(p); }
 
 private:
-    using Term = std::pair<Monomial, double>;
-
     // the atom (with a positive power) in most terms; ties go to the smaller hash
-    Scaled horner_terms(std::vector<Term> &terms)
+    Scaled horner_terms(Poly &terms)
     {
         std::vector<std::pair<int, size_t>> count;  // atom, terms containing it
         for (const auto &t : terms)
@@ -114,10 +112,10 @@ private:
                 best = c.first, best_count = c.second;
         if (best < 0) {
             std::vector<Scaled> sum;
-            for (const auto &t : terms) sum.push_back(monomial_node(t.first, t.second));
+            for (const auto &t : terms) sum.push_back(dag_.monomial(t.second, t.first));
             return dag_.sum(sum);
         }
-        std::vector<Term> with, without;
+        Poly with, without;
         for (auto &t : terms) {
             auto a = std::find_if(t.first.begin(), t.first.end(), [&](const auto &x) { return x.first == best && x.second > 0; });
             if (a == t.first.end()) {
@@ -202,8 +200,6 @@ private:
 
     bool is_sin(int id) const { return is_sin_call(dag_.at(id)); }
     int cos_of(int sin_node) { return dag_.apply("cos", {dag_.at(sin_node).kids[0]}).node; }
-
-    Scaled monomial_node(const Monomial &m, double c) { return dag_.monomial(c, m); }
 
     Dag &dag_;
     size_t max_terms_;
