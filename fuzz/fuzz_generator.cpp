@@ -14,9 +14,9 @@
 #include <fstream>
 #include <string>
 
-#include "budget.h"
-#include "parser.h"
-#include "pipeline.h"
+#include "lang/budget.h"
+#include "lang/parser.h"
+#include "app/pipeline.h"
 
 using namespace eomgen;
 

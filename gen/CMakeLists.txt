@@ -1,43 +1,46 @@
 # The generator: C++17 on GiNaC and CLN (symbolics; the expect checks' high-precision numerics are CLN's).
-add_executable(eomgen
-  main.cpp
-  lexer.cpp
-  parser.cpp
-  scope.cpp
-  functions.cpp
-  ode_model.cpp
-  chain.cpp
-  mech_model.cpp
-  kinematics.cpp
-  matrix_ops.cpp
-  lagrange.cpp
-  newton_euler.cpp
-  expanded_form.cpp
-  expects.cpp
-  expect_check.cpp
-  derivative.cpp
-  dag_jacobians.cpp
-  dag.cpp
-  c_printer.cpp
-  templates.cpp
-  emission_dag.cpp
-  spelling.cpp
-  emit.cpp
-  output_files.cpp
-  pipeline.cpp
-  tableau_file.cpp
-  stability.cpp
-  erk_kernels.cpp)
-target_compile_options(eomgen PRIVATE -Wall -Wextra)
+# One static library per stage folder (each folder's README.md says what it owns and what it may
+# include); eomgen and the tests link them. Data flows one way:
+#   lang -> symbolic -> model -> mechanics -> check -> ir -> emit -> output;  rk -> output;  app -> all.
+
+# GiNaC and CLN as an interface the stage libraries and every program linking them share.
+add_library(eom_ginac INTERFACE)
+
+set(EOM_GEN_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# eom_gen_library(NAME folder SOURCES... [DEPENDS lib...])
+function(eom_gen_library name folder)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND ${EOM_GEN_DIR}/${folder}/)
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${EOM_GEN_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPENDS} eom_ginac)
+  target_compile_options(${name} PRIVATE -Wall -Wextra ${EOM_GEN_OPT})
+endfunction()
+
 # -O2, not the Release -O3, and no alignment padding: the generator's time is GiNaC's and the
 # DAG's pointer chasing, which -O3's extra inlining and unrolling and aligned branch targets do not
 # speed up, while a small model's run is mostly the fetching of code it runs once, which they
 # enlarge. Interleaved runs (M, f and rhs): 1 link 6-10 % faster for each of the two, 2 to 30 links
 # and the 3-D pendulum level or faster (bench/README.md).
-target_compile_options(eomgen PRIVATE $<$<CONFIG:Release>:-O2 -falign-functions=1 -falign-jumps=1 -falign-loops=1
-                                      -falign-labels=1>)
+set(EOM_GEN_OPT $<$<CONFIG:Release>:-O2 -falign-functions=1 -falign-jumps=1 -falign-loops=1 -falign-labels=1>)
+
+eom_gen_library(eom_lang lang SOURCES lexer.cpp parser.cpp c_names.cpp)
+eom_gen_library(eom_symbolic symbolic SOURCES functions.cpp scope.cpp derivative.cpp matrix_ops.cpp DEPENDS eom_lang)
+eom_gen_library(eom_model model SOURCES ode_model.cpp chain.cpp mech_model.cpp DEPENDS eom_symbolic)
+eom_gen_library(eom_mechanics mechanics SOURCES kinematics.cpp lagrange.cpp newton_euler.cpp DEPENDS eom_model)
+eom_gen_library(eom_check check SOURCES expects.cpp expect_check.cpp DEPENDS eom_mechanics)
+eom_gen_library(eom_ir ir SOURCES dag.cpp dag_jacobians.cpp expanded_form.cpp DEPENDS eom_symbolic)
+eom_gen_library(eom_emit emit SOURCES c_printer.cpp emission_dag.cpp spelling.cpp templates.cpp emit.cpp
+                DEPENDS eom_ir eom_mechanics)
+eom_gen_library(eom_output output SOURCES output_files.cpp)
+eom_gen_library(eom_rk rk SOURCES tableau_file.cpp stability.cpp erk_kernels.cpp DEPENDS eom_output)
 # the runtime's tableaus are the one definition of every method's coefficients
-target_compile_definitions(eomgen PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")
+target_compile_definitions(eom_rk PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")
+eom_gen_library(eom_app app SOURCES pipeline.cpp DEPENDS eom_check eom_emit eom_output eom_rk)
+
+add_executable(eomgen app/main.cpp)
+target_link_libraries(eomgen PRIVATE eom_app)
+target_compile_options(eomgen PRIVATE -Wall -Wextra ${EOM_GEN_OPT})
 # GiNaC and CLN are linked statically when their archives are installed (Debian's libginac-dev
 # and libcln-dev ship them): a dynamic GiNaC costs the loader thousands of relocations and the
 # first call of every function a symbol lookup, which is most of what a small model takes
@@ -83,9 +86,9 @@ int main() { std::string s(\"x\"); return static_cast<int>(s.size()) - 1; }")
       endif()
     endif()
   endif()
-  target_include_directories(eomgen PRIVATE ${GINAC_INCLUDE_DIRS})
-  target_compile_options(eomgen PRIVATE ${GINAC_CFLAGS_OTHER})
-  target_link_libraries(eomgen PRIVATE ${EOM_GINAC_ARCHIVE} ${EOM_CLN_ARCHIVE} ${_eom_gmp})
+  target_include_directories(eom_ginac INTERFACE ${GINAC_INCLUDE_DIRS})
+  target_compile_options(eom_ginac INTERFACE ${GINAC_CFLAGS_OTHER})
+  target_link_libraries(eom_ginac INTERFACE ${EOM_GINAC_ARCHIVE} ${EOM_CLN_ARCHIVE} ${_eom_gmp})
 else()
-  target_link_libraries(eomgen PRIVATE PkgConfig::GINAC)
+  target_link_libraries(eom_ginac INTERFACE PkgConfig::GINAC)
 endif()

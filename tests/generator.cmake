@@ -70,23 +70,19 @@ target_link_libraries(gen_pieces_test PRIVATE eom_runtime)
 add_test(NAME gen_jac_x_in_pieces COMMAND gen_pieces_test)
 add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_15_jac_x_column29(" ${_pieces_dir}/nlink_planar_15.c)
 
-# Unit test of the template filler (gen/templates.*): edge cases of lines, blocks and errors.
-add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp ${PROJECT_SOURCE_DIR}/gen/templates.cpp)
-target_include_directories(gen_templates_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+# Unit test of the template filler (gen/emit/templates.*): edge cases of lines, blocks and errors.
+add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp)
+target_link_libraries(gen_templates_test PRIVATE eom_emit)
 target_compile_options(gen_templates_test PRIVATE -Wall -Wextra)
 add_test(NAME gen_templates COMMAND gen_templates_test)
-# Unit test of the zero-skipping matrix arithmetic (gen/matrix_ops.*) against GiNaC's own.
-add_executable(gen_matrix_ops_test ${EOM_GEN_TESTS}/matrix_ops_test.cpp ${PROJECT_SOURCE_DIR}/gen/matrix_ops.cpp)
-target_include_directories(gen_matrix_ops_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+# Unit test of the zero-skipping matrix arithmetic (gen/symbolic/matrix_ops.*) against GiNaC's own.
+add_executable(gen_matrix_ops_test ${EOM_GEN_TESTS}/matrix_ops_test.cpp)
 target_compile_options(gen_matrix_ops_test PRIVATE -Wall -Wextra)
-target_link_libraries(gen_matrix_ops_test PRIVATE PkgConfig::GINAC)
+target_link_libraries(gen_matrix_ops_test PRIVATE eom_symbolic)
 add_test(NAME gen_matrix_ops COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_matrix_ops_test>)
-add_executable(gen_parse_number_test ${EOM_GEN_TESTS}/parse_number_test.cpp ${PROJECT_SOURCE_DIR}/gen/scope.cpp
-  ${PROJECT_SOURCE_DIR}/gen/functions.cpp
-  ${PROJECT_SOURCE_DIR}/gen/matrix_ops.cpp)
-target_include_directories(gen_parse_number_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+add_executable(gen_parse_number_test ${EOM_GEN_TESTS}/parse_number_test.cpp)
 target_compile_options(gen_parse_number_test PRIVATE -Wall -Wextra)
-target_link_libraries(gen_parse_number_test PRIVATE PkgConfig::GINAC)
+target_link_libraries(gen_parse_number_test PRIVATE eom_symbolic)
 add_test(NAME gen_parse_number COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_parse_number_test>)
 
 # Hostile input: lexical edge cases (CRLF, byte-order mark, descriptions that would break C

@@ -8,28 +8,24 @@ if(NOT TARGET eom_mech_pairs)
   return()
 endif()
 set(_tb_dir ${CMAKE_CURRENT_LIST_DIR}/mech)
-set(_tb_gen ${PROJECT_SOURCE_DIR}/gen)
-# The textbook derivation and the model stage of the generator (parse -> MechModel; kinematics.cpp
-# and derivative.cpp only for the inertias the model stage turns into body axes), nothing after it.
+# The textbook derivation on the model stage of the generator (gen/lang, symbolic, model: parse ->
+# MechModel), nothing after it.
 add_library(eom_textbook_objects OBJECT
-  ${_tb_dir}/textbook_lagrange.cpp ${_tb_dir}/expression_tape.cpp ${_tb_dir}/textbook_point.cpp
-  ${_tb_gen}/lexer.cpp ${_tb_gen}/parser.cpp ${_tb_gen}/scope.cpp ${_tb_gen}/functions.cpp
-  ${_tb_gen}/matrix_ops.cpp ${_tb_gen}/ode_model.cpp ${_tb_gen}/chain.cpp ${_tb_gen}/mech_model.cpp
-  ${_tb_gen}/kinematics.cpp ${_tb_gen}/derivative.cpp)
-target_include_directories(eom_textbook_objects PRIVATE ${_tb_gen} ${PROJECT_SOURCE_DIR}/runtime)
+  ${_tb_dir}/textbook_lagrange.cpp ${_tb_dir}/expression_tape.cpp ${_tb_dir}/textbook_point.cpp)
+target_include_directories(eom_textbook_objects PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_compile_options(eom_textbook_objects PRIVATE -Wall -Wextra)
-target_link_libraries(eom_textbook_objects PRIVATE PkgConfig::GINAC)
+target_link_libraries(eom_textbook_objects PRIVATE eom_model)
 add_library(eom_textbook_main OBJECT ${_tb_dir}/test_textbook.cpp)
-target_include_directories(eom_textbook_main PRIVATE ${_tb_gen} ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(eom_textbook_main PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_compile_options(eom_textbook_main PRIVATE -Wall -Wextra)
-target_link_libraries(eom_textbook_main PRIVATE PkgConfig::GINAC)
+target_link_libraries(eom_textbook_main PRIVATE eom_model)
 
 # mech_textbook_<name>: DEF's models against the C in LIBS and SOURCES (which hold its registry).
 function(eom_textbook_test name def)
   cmake_parse_arguments(ARG "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(mech_textbook_${name} $<TARGET_OBJECTS:eom_textbook_main> $<TARGET_OBJECTS:eom_textbook_objects>
     ${ARG_SOURCES})
-  target_link_libraries(mech_textbook_${name} PRIVATE ${ARG_LIBS} PkgConfig::GINAC m)
+  target_link_libraries(mech_textbook_${name} PRIVATE ${ARG_LIBS} eom_model m)
   add_test(NAME mech_textbook_${name}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:mech_textbook_${name}> ${def})
   # GiNaC's diff under ASan/UBSan, beside the rest of the suite, takes a while
@@ -57,9 +53,8 @@ eom_textbook_test(coverage ${_tb_dir}/coverage.def LIBS eom_textbook_coverage_c)
 # The textbook derivation itself against hand-derived equations: models.def's expect lines on the
 # equations and the variable-mass models' equations (tests/mech/test_textbook_self.cpp).
 add_executable(mech_textbook_self ${_tb_dir}/test_textbook_self.cpp $<TARGET_OBJECTS:eom_textbook_objects>)
-target_include_directories(mech_textbook_self PRIVATE ${_tb_gen})
 target_compile_options(mech_textbook_self PRIVATE -Wall -Wextra)
-target_link_libraries(mech_textbook_self PRIVATE PkgConfig::GINAC)
+target_link_libraries(mech_textbook_self PRIVATE eom_model)
 add_test(NAME mech_textbook_self
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:mech_textbook_self>
           ${EOM_MODELS_DEF} ${_tb_dir}/textbook_variable_mass.def)

@@ -1,13 +1,8 @@
-# Unit test of the expect comparison engine (gen/expect_check.*): a plain executable that returns
+# Unit test of the expect comparison engine (gen/check/expect_check.*): a plain executable that returns
 # nonzero and prints what failed. Included from tests/CMakeLists.txt.
-add_executable(gen_expect_check_test
-  ${PROJECT_SOURCE_DIR}/tests/gen/expect_check_test.cpp
-  ${PROJECT_SOURCE_DIR}/gen/expect_check.cpp
-  ${PROJECT_SOURCE_DIR}/gen/functions.cpp
-  ${PROJECT_SOURCE_DIR}/gen/matrix_ops.cpp)
-target_include_directories(gen_expect_check_test PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+add_executable(gen_expect_check_test ${PROJECT_SOURCE_DIR}/tests/gen/expect_check_test.cpp)
 target_compile_options(gen_expect_check_test PRIVATE -Wall -Wextra)
-target_link_libraries(gen_expect_check_test PRIVATE PkgConfig::GINAC)
+target_link_libraries(gen_expect_check_test PRIVATE eom_check)
 # The test re-runs itself twice (--dump) to compare texts across processes. CLN leaks one static
 # allocation at start-up, so leak checking is off under EOM_SANITIZE, as for eomgen.
 add_test(NAME gen_expect_check

@@ -1,8 +1,8 @@
 // expect_check_test.cpp - unit test of the expect comparison engine (gen/expect_check.*).
 // Plain main(): prints every failed check and returns nonzero if any failed.
 // Run with --dump to print the texts of one failing check (used to compare two processes).
-#include "expect_check.h"
-#include "functions.h"
+#include "check/expect_check.h"
+#include "symbolic/functions.h"
 
 #include <chrono>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // matrix_ops_test.cpp - the zero-skipping matrix arithmetic (gen/matrix_ops.cpp) against GiNaC's
 // own matrix::mul, add, sub and mul_scalar, on matrices with zeros in every pattern: each result
 // must be the same expression (is_equal after GiNaC's canonical evaluation, no expansion).
-#include "matrix_ops.h"
+#include "symbolic/matrix_ops.h"
 
 #include <cstdio>
 #include <random>

@@ -1,6 +1,6 @@
 // parse_number_test.cpp - numeric literals of the model language read exactly (gen/scope.cpp):
 // each against the rational it spells, including digit strings longer than a machine integer.
-#include "scope.h"
+#include "symbolic/scope.h"
 
 #include <cstdio>
 #include <sstream>

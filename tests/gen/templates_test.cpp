@@ -2,7 +2,7 @@
 // templates do not exercise (no final newline, CRLF, blank lines, empty text), placeholders, nested
 // {{#if}} blocks, values' trailing newlines, and the errors with their line numbers. Expected
 // outputs are written out by hand from the rules in gen/templates.h.
-#include "templates.h"
+#include "emit/templates.h"
 
 #include <cstdio>
 #include <stdexcept>

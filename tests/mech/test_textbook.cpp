@@ -39,8 +39,8 @@
 #include <vector>
 
 #include "expression_tape.h"
-#include "mech_model.h"
-#include "parser.h"
+#include "model/mech_model.h"
+#include "lang/parser.h"
 #include "textbook_lagrange.h"
 #include "textbook_point.h"
 

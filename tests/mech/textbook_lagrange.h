@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "mech_model.h"
+#include "model/mech_model.h"
 
 namespace eomgen {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mech_model.h"
+#include "model/mech_model.h"
 
 namespace eomgen {
 

@@ -1,0 +1,255 @@
+// eomgen - derives equations of motion from models.def and emits C.
+//
+// Stages run in one direction: parse -> model -> derivation -> emission (in memory) -> files.
+// Nothing is written until every selected model has been generated, so a failure leaves every
+// existing output file untouched.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <cerrno>
+#include <pthread.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "lang/budget.h"
+#include "emit/emit.h"
+#include "rk/erk_kernels.h"
+#include "output/output_files.h"
+#include "lang/parser.h"
+#include "app/pipeline.h"
+#include "rk/stability.h"
+
+using namespace eomgen;
+
+namespace {
+
+const char *const kUsage =
+    "usage: eomgen [options] MODELS.def\n"
+    "       eomgen stability [--method NAME | --all] [--tableaus FILE]   (see eomgen stability --help)\n"
+    "       eomgen erk-kernels [--tableaus FILE] [-o DIR]   (see eomgen erk-kernels --help)\n"
+    "\n"
+    "Derives the equations of motion of every model in MODELS.def and emits C into the output\n"
+    "directory: <model>.h and <model>.c per model, and eom_models.c (the registry).\n"
+    "\n"
+    "options:\n"
+    "  -o DIR            output directory (default: generated)\n"
+    "  --model NAME      generate only this model (repeatable); the registry still lists all\n"
+    "  --check           parse and derive every model, write nothing\n"
+    "  --templates DIR   directory of the templates (default: templates)\n"
+    "  --cache-dir DIR   skip models whose text, templates and generator are unchanged since the\n"
+    "                    last run that used this cache\n"
+    "  --stats           print the operation count of each emitted function\n"
+    "  --timings         print the wall time of each generation stage (to stderr)\n"
+    "  -h, --help        this text\n"
+    "\n"
+    "Exit status: 0 on success; 1 on an error in the model file (reported as file:line:col: message);\n"
+    "2 on bad usage or an I/O error.\n";
+
+struct Options {
+    std::string out_dir = "generated";
+    std::string templates = "templates";
+    std::string cache_dir;
+    std::string input;
+    std::vector<std::string> only;
+    bool check = false;
+    bool stats = false;
+    bool timings = false;
+};
+
+// Wall time of each generation stage, printed to stderr with --timings.
+class Stopwatch {
+public:
+    Stopwatch(bool on, std::string model) : on_(on), model_(std::move(model)), last_(std::chrono::steady_clock::now()) {}
+    void lap(const char *stage)
+    {
+        if (!on_) return;
+        auto now = std::chrono::steady_clock::now();
+        std::cerr << model_ << " " << stage << " " << std::chrono::duration<double>(now - last_).count() << " s\n";
+        // the next stage starts after the printing: the first print of a double runs code the
+        // stages do not
+        last_ = std::chrono::steady_clock::now();
+    }
+
+private:
+    bool on_;
+    std::string model_;
+    std::chrono::steady_clock::time_point last_;
+};
+
+[[noreturn]] void usage_error(const std::string &msg)
+{
+    std::cerr << "eomgen: " << msg << "\n(see eomgen --help)\n";
+    std::exit(2);
+}
+
+Options parse_args(int argc, char **argv)
+{
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&](const char *flag) -> std::string {
+            if (i + 1 >= argc) usage_error(std::string("option ") + flag + " needs a value");
+            return argv[++i];
+        };
+        if (a == "-h" || a == "--help") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (a == "-o") {
+            o.out_dir = value("-o");
+        } else if (a == "--model") {
+            o.only.push_back(value("--model"));
+        } else if (a == "--templates") {
+            o.templates = value("--templates");
+        } else if (a == "--cache-dir") {
+            o.cache_dir = value("--cache-dir");
+        } else if (a == "--check") {
+            o.check = true;
+        } else if (a == "--stats") {
+            o.stats = true;
+        } else if (a == "--timings") {
+            o.timings = true;
+        } else if (!a.empty() && a[0] == '-') {
+            usage_error("unknown option '" + a + "'");
+        } else if (o.input.empty()) {
+            o.input = a;
+        } else {
+            usage_error("more than one model file given");
+        }
+    }
+    if (o.input.empty()) usage_error("no model file given");
+    return o;
+}
+
+// The generator's own bytes: a rebuilt eomgen must not reuse output cached by an older one.
+std::string generator_digest()
+{
+    std::string self;
+    if (!read_whole_file("/proc/self/exe", &self)) return "unknown";
+    return hex64(fnv1a64(self));
+}
+
+// The file name without its directories: what the generated comments call the model file, the
+// same wherever the checkout lies.
+std::string base_name(const std::string &path)
+{
+    size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+int generate(const Options &opt)
+{
+    std::string source;
+    struct stat input_stat;
+    if (stat(opt.input.c_str(), &input_stat) == 0 && S_ISDIR(input_stat.st_mode)) {
+        std::cerr << opt.input << ": is a directory, not a model file\n";
+        return 2;
+    }
+    if (!read_whole_file(opt.input, &source)) {
+        std::cerr << opt.input << ": cannot read the model file\n";
+        return 2;
+    }
+    try {
+        FileAst file = parse_models(opt.input, source);
+        std::set<std::string> known;
+        std::vector<std::string> all_names;
+        for (const auto &m : file.models) known.insert(m.name), all_names.push_back(m.name);
+        for (const auto &n : opt.only)
+            if (!known.count(n)) usage_error("no model named '" + n + "' in " + opt.input);
+
+        Templates tpl;
+        if (!opt.check) tpl = load_templates(opt.templates);  // --check writes nothing and needs none
+        tpl.source_name = base_name(opt.input);
+        tpl.digest_input += '\0' + tpl.source_name;
+        GenerationCache cache(opt.check ? "" : opt.cache_dir);
+        const std::string gen_digest = opt.cache_dir.empty() ? "" : generator_digest();
+
+        std::vector<EmittedModel> emitted;
+        std::vector<std::string> digests;
+        for (const auto &ast : file.models) {
+            bool selected = opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), ast.name) != opt.only.end();
+            if (!selected && !opt.check) continue;
+            std::string digest = hex64(fnv1a64(ast.source_text + '\0' + tpl.digest_input + '\0' + gen_digest));
+            if (cache.is_fresh(ast.name, digest, opt.out_dir)) continue;
+            Stopwatch clock(opt.timings, ast.name);
+            ExpectSummary proved;
+            emitted.push_back(generate_model(ast, tpl, [&](const char *stage) { clock.lap(stage); }, &proved));
+            if (opt.check && proved.lines)
+                std::cout << ast.name << ": " << proved.lines << " expect line" << (proved.lines == 1 ? " holds (" : "s hold (")
+                          << proved.by_simplification << " by simplification, " << proved.by_sampling
+                          << " at random points)\n";
+            digests.push_back(digest);
+            if (opt.stats)
+                for (const auto &s : emitted.back().stats)
+                    std::cout << ast.name << " " << s.name << " " << s.operations << " operations\n";
+            if (opt.timings)
+                for (const auto &s : emitted.back().stats)
+                    std::cerr << ast.name << " emit:" << s.name << " " << s.seconds << " s\n";
+        }
+        if (opt.check) return 0;
+
+        std::string registry = emit_registry(all_names, tpl);
+        if (mkdir(opt.out_dir.c_str(), 0777) != 0 && errno != EEXIST) {
+            std::cerr << "eomgen: cannot create the output directory " << opt.out_dir << ": " << std::strerror(errno) << "\n";
+            return 2;
+        }
+        recover_output_dir(opt.out_dir);
+        std::vector<std::pair<std::string, std::string>> files;
+        for (const auto &e : emitted)
+            for (const auto &f : e.files) files.push_back(f);
+        files.push_back({"eom_models.c", registry});  // last: it names the models written before it
+        commit_files(opt.out_dir, files);
+        for (size_t i = 0; i < emitted.size(); ++i) cache.record(emitted[i].name, digests[i], emitted[i].files);
+        if (opt.timings) {
+            struct rusage usage;
+            getrusage(RUSAGE_SELF, &usage);
+            std::cerr << "peak memory " << usage.ru_maxrss / 1024.0 << " MiB\n";
+        }
+        return 0;
+    } catch (const SourceError &e) {
+        std::cerr << format_error(opt.input, e) << "\n";
+        return 1;
+    } catch (const std::exception &e) {
+        std::cerr << "eomgen: " << e.what() << "\n";
+        return 2;
+    }
+}
+
+// The stages recurse as deep as the model's expressions (GiNaC, the derivation, the DAG): they run
+// on a thread whose stack is kGeneratorStackBytes, reserved but committed only as it is touched.
+// The parser bounds the depth to what that stack holds (budget.h).
+struct Job {
+    const Options *opt;
+    int status;
+};
+
+void *generate_on_thread(void *arg)
+{
+    Job *job = static_cast<Job *>(arg);
+    job->status = generate(*job->opt);
+    return nullptr;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc > 1 && std::string(argv[1]) == "stability") return eomgen_stability_command(argc - 1, argv + 1);
+    if (argc > 1 && std::string(argv[1]) == "erk-kernels") return eomgen_erk_kernels_command(argc - 1, argv + 1);
+    Options opt = parse_args(argc, argv);
+    Job job{&opt, 2};
+    pthread_attr_t attr;
+    pthread_t thread;
+    if (pthread_attr_init(&attr) != 0 || pthread_attr_setstacksize(&attr, kGeneratorStackBytes) != 0 ||
+        pthread_create(&thread, &attr, generate_on_thread, &job) != 0) {
+        std::cerr << "eomgen: cannot start the generator thread with a stack of " << (kGeneratorStackBytes >> 20) << " MiB\n";
+        return 2;
+    }
+    pthread_join(thread, nullptr);
+    pthread_attr_destroy(&attr);
+    return job.status;
+}

@@ -1,0 +1,35 @@
+#include "app/pipeline.h"
+
+#include "mechanics/lagrange.h"
+#include "model/mech_model.h"
+#include "mechanics/newton_euler.h"
+#include "model/ode_model.h"
+
+namespace eomgen {
+
+EmittedModel generate_model(const ModelAst &ast, const Templates &tpl, const std::function<void(const char *)> &lap,
+                            ExpectSummary *proved)
+{
+    *proved = ExpectSummary();
+    if (!is_mechanical(ast)) {
+        OdeSystem m = build_ode_model(ast);
+        lap("model");
+        EmittedModel e = emit_model(m, tpl);
+        lap("jacobians+cse+emit");
+        return e;
+    }
+    MechModel m = build_mech_model(ast);
+    lap("model");
+    ModelKinematics kinematics(m);
+    EquationsOfMotion s = derive_lagrange(m, kinematics);
+    lap("derive");
+    if (!m.explicit_form) add_newton_euler_residual(m, kinematics, s);
+    lap("residual");
+    *proved = check_expects(m, s);
+    lap("expects");
+    EmittedModel e = emit_mechanical(m, s, tpl);
+    lap("jacobians+cse+emit");
+    return e;
+}
+
+}  // namespace eomgen

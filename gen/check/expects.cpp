@@ -1,0 +1,154 @@
+#include "check/expects.h"
+
+#include <cmath>
+
+#include "check/expect_check.h"
+#include "symbolic/functions.h"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::matrix;
+
+namespace {
+
+const char *const kQueries =
+    "position(P), rotation(F), jacobian(P), velocity(P), angular_velocity(F), kinetic(), kinetic(X), potential(), "
+    "genforce(q), mass(q1, q2), forcing(q), eom(q)";
+
+size_t coordinate_index(const MechModel &m, const Expr &arg, const std::string &query)
+{
+    if (arg.kind == Expr::Kind::Name)
+        for (size_t i = 0; i < m.coords.size(); ++i)
+            if (m.coords[i].name == arg.text) return i;
+    throw SourceError(arg.pos, query + "() takes a coordinate name");
+}
+
+const ScopeEntry &named(const MechModel &m, const Expr &arg, const std::string &query, const std::string &kinds)
+{
+    const ScopeEntry *e = arg.kind == Expr::Kind::Name ? m.scope.find(arg.text) : nullptr;
+    if (!e || kinds.find(e->kind) == std::string::npos)
+        throw SourceError(arg.pos, query + "() takes the name of a " + kinds);
+    return *e;
+}
+
+matrix position_of(const MechModel &m, const Expr &arg, const std::string &query)
+{
+    const ScopeEntry &e = named(m, arg, query, "point, particle, body or frame");
+    if (e.kind == "body")
+        for (const auto &b : m.bodies)
+            if (b.name == arg.text) return b.r_com;
+    if (is_transform(e.value)) return origin_of(e.value);
+    return ex_to<matrix>(e.value);
+}
+
+matrix rotation_named(const MechModel &m, const Expr &arg, const std::string &query)
+{
+    return rotation_of(named(m, arg, query, "frame or body").value);
+}
+
+ex kinetic_of(const MechModel &m, const EquationsOfMotion &s, const Expr *arg)
+{
+    if (!arg) return s.kinetic;
+    for (const auto &p : m.particles)
+        if (p.name == arg->text) {
+            matrix v = point_velocity(m, p.r);
+            return p.mass * (v.transpose().mul(v))(0, 0) / 2;
+        }
+    for (const auto &b : m.bodies)
+        if (b.name == arg->text) {
+            matrix v = point_velocity(m, b.r_com), w = body_angular_velocity(m, b.R);
+            return b.mass * (v.transpose().mul(v))(0, 0) / 2 + (w.transpose().mul(b.inertia).mul(w))(0, 0) / 2;
+        }
+    throw SourceError(arg->pos, "kinetic() takes the name of a particle or body, or nothing for the total");
+}
+
+ex resolve(const MechModel &m, const EquationsOfMotion &s, const Expr &q)
+{
+    if (q.kind != Expr::Kind::Call) throw SourceError(q.pos, std::string("the left side of an expect is a query: ") + kQueries);
+    const std::string &f = q.text;
+    auto args = [&](size_t k) {
+        if (q.args.size() != k)
+            throw SourceError(q.pos, f + "() takes " + std::to_string(k) + " argument" + (k == 1 ? "" : "s"));
+    };
+    const size_t n = s.n;
+    if (f == "position") return args(1), position_of(m, *q.args[0], f);
+    if (f == "rotation") return args(1), rotation_named(m, *q.args[0], f);
+    if (f == "jacobian") return args(1), point_jacobian(m, position_of(m, *q.args[0], f));
+    if (f == "velocity") return args(1), point_velocity(m, position_of(m, *q.args[0], f));
+    if (f == "angular_velocity") return args(1), body_angular_velocity(m, rotation_named(m, *q.args[0], f));
+    if (f == "kinetic") {
+        if (q.args.size() > 1) throw SourceError(q.pos, "kinetic() takes at most one name");
+        return kinetic_of(m, s, q.args.empty() ? nullptr : q.args[0].get());
+    }
+    if (f == "potential") return args(0), s.potential;
+    if (f == "genforce") return args(1), s.applied[coordinate_index(m, *q.args[0], f)];
+    if (f == "forcing") return args(1), s.f[coordinate_index(m, *q.args[0], f)];
+    if (f == "mass") {
+        args(2);
+        return s.M[coordinate_index(m, *q.args[0], f) * n + coordinate_index(m, *q.args[1], f)];
+    }
+    if (f == "eom") {
+        args(1);
+        size_t i = coordinate_index(m, *q.args[0], f);
+        ex r = -s.f[i];
+        for (size_t j = 0; j < n; ++j) r += s.M[i * n + j] * m.accelerations[j];
+        return r;
+    }
+    throw SourceError(q.pos, "unknown expect query '" + f + "' (known: " + kQueries + ")");
+}
+
+// Sampling ranges: angles over a full turn, rates moderate, inputs and parameters around their
+// defaults with their sign kept (masses and lengths stay positive).
+std::vector<ExpectVariable> sample_ranges(const MechModel &m)
+{
+    std::vector<ExpectVariable> v;
+    for (const auto &q : m.coords) v.push_back({q.sym, -3.0, 3.0});
+    for (const auto &qd : m.speeds) v.push_back({qd.sym, -2.0, 2.0});
+    for (const auto &a : m.accelerations) v.push_back({a, -2.0, 2.0});
+    for (const auto &u : m.inputs) {
+        double c = u.value.to_double();
+        v.push_back({u.sym, c - 1 - std::fabs(c), c + 1 + std::fabs(c)});
+    }
+    for (const auto &p : m.params) {
+        double c = p.value.to_double();
+        if (c > 0) v.push_back({p.sym, 0.5 * c, 1.5 * c});
+        else if (c < 0) v.push_back({p.sym, 1.5 * c, 0.5 * c});
+        else v.push_back({p.sym, -1.0, 1.0});
+    }
+    v.push_back({m.time, 0.0, 10.0});
+    return v;
+}
+
+std::string query_text(const Expr &q)
+{
+    std::string s = q.text + "(";
+    for (size_t i = 0; i < q.args.size(); ++i) s += (i ? ", " : "") + q.args[i]->text;
+    return s + ")";
+}
+
+}  // namespace
+
+ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s)
+{
+    ExpectSummary sum;
+    std::vector<ExpectVariable> vars = sample_ranges(m);
+    for (const auto &line : m.expects) {
+        ex derived = resolve(m, s, *line.query);
+        ExpectResult r = check_expect(without_groups(derived), without_groups(line.expected), vars);
+        std::string what = query_text(*line.query);
+        if (!r.shape_error.empty()) throw SourceError(line.pos, "expect " + what + ": " + r.shape_error);
+        if (!r.equal) {
+            throw SourceError(line.pos, "expect " + what + r.component + " does not hold (" + r.method + ")\n" +
+                                            "  derived:  " + r.derived_text + "\n" +
+                                            "  expected: " + r.expected_text + "\n" +
+                                            "  residual: " + r.residual_text);
+        }
+        ++sum.lines;
+        (r.points == 0 ? sum.by_simplification : sum.by_sampling)++;
+    }
+    return sum;
+}
+
+}  // namespace eomgen

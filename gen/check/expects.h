@@ -1,0 +1,22 @@
+// expects.h - the `expect` lines of a mechanical model: each query (position(P), mass(q1, q2),
+// genforce(q), eom(q), ...) is resolved against the derivation and proved equal to the user's
+// expression (expect_check.h), or reported as a SourceError at the expect line.
+#ifndef EOMGEN_EXPECTS_H
+#define EOMGEN_EXPECTS_H
+
+#include <string>
+
+#include "mechanics/lagrange.h"
+
+namespace eomgen {
+
+struct ExpectSummary {
+    size_t lines = 0, by_simplification = 0, by_sampling = 0;
+};
+
+// Throws SourceError (with the component, both sides and the residual) at the first failing line.
+ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s);
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,317 @@
+#include "emit/c_printer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace eomgen {
+
+std::string c_double_literal(double d)
+{
+    if (!std::isfinite(d)) throw std::runtime_error("non-finite constant in an expression");
+    char buf[40];
+    for (int prec = 1; prec <= 17; ++prec) {
+        std::snprintf(buf, sizeof buf, "%.*g", prec, d);
+        if (std::strtod(buf, nullptr) == d) break;
+    }
+    std::string s = buf;
+    // moderate magnitudes read better without an exponent (1000.0, not 1e+03)
+    if (s.find('e') != std::string::npos && std::fabs(d) >= 1e-4 && std::fabs(d) < 1e15) {
+        for (int decimals = 0; decimals <= 20; ++decimals) {
+            std::snprintf(buf, sizeof buf, "%.*f", decimals, d);
+            if (std::strtod(buf, nullptr) == d) {
+                if (std::strlen(buf) <= s.size() + 4) s = buf;
+                break;
+            }
+        }
+    }
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s;
+}
+
+namespace {
+
+class Printer {
+public:
+    Printer(Dag &dag, const std::string &prefix) : dag_(dag), prefix_(prefix) {}
+
+    SectionedBody run(const std::vector<std::vector<Assignment>> &sections)
+    {
+        std::vector<std::vector<int>> roots(sections.size());
+        for (size_t k = 0; k < sections.size(); ++k)
+            for (const auto &o : sections[k]) roots[k].push_back(dag_.node_of(o.value));
+        uses_.assign(dag_.size(), 0);  // sized after node_of, which may add nodes
+        temp_.assign(dag_.size(), -1);
+        wants_temp_.assign(dag_.size(), 0);
+        std::vector<char> seen(dag_.size(), 0);
+        for (const auto &rs : roots)
+            for (int r : rs) count_uses(r, seen);
+        choose_temporaries(roots);
+        SectionedBody out;
+        for (size_t k = 0; k < sections.size(); ++k) {
+            temps_.clear();
+            std::string assigns;
+            for (size_t i = 0; i < sections[k].size(); ++i) {
+                emit_temporaries(roots[k][i]);
+                assigns += "    " + sections[k][i].lhs + " = " + ref(roots[k][i]) + ";\n";
+            }
+            out.code.push_back(temps_ + assigns);
+        }
+        out.operations = body_.operations;
+        out.helpers = body_.helpers;
+        return out;
+    }
+
+private:
+    Dag &dag_;
+    std::string prefix_;
+    std::vector<int> uses_;
+    std::vector<int> temp_;  // temporary index of a node, or -1 while it is inline / not yet emitted
+    std::vector<char> wants_temp_;
+    std::string temps_;
+    int ntemps_ = 0;
+    FunctionBody body_;
+
+    static bool is_leaf(const Node &n) { return n.op == NodeOp::Num || n.op == NodeOp::Var; }
+
+    // References from distinct parents; each node's own operands are counted only on its first visit.
+    void count_uses(int root, std::vector<char> &seen)
+    {
+        std::vector<int> stack{root};
+        while (!stack.empty()) {
+            const int id = stack.back();
+            stack.pop_back();
+            uses_[static_cast<size_t>(id)]++;
+            if (seen[static_cast<size_t>(id)]) continue;
+            seen[static_cast<size_t>(id)] = 1;
+            const Node &n = dag_.at(id);
+            for (size_t i = 0; i < n.kids.size(); ++i) {
+                stack.push_back(n.kids[i]);
+                if (n.op == NodeOp::Mul && std::abs(n.exps[i]) > 1) uses_[static_cast<size_t>(n.kids[i])]++;
+            }
+        }
+    }
+
+    // A temporary for every node used more than once, and for a node whose inline text would nest
+    // deeper than kMaxInlineDepth: compilers limit the nesting of parentheses (clang at 256), and
+    // the printing recurses only as deep as the text nests.
+    void choose_temporaries(const std::vector<std::vector<int>> &roots)
+    {
+        static const int kMaxInlineDepth = 64;
+        std::vector<int> depth(dag_.size(), -1);  // of the inline text; 0 for a temporary or a leaf
+        auto done = [&](int id) { return depth[static_cast<size_t>(id)] >= 0; };
+        auto all = [](int, size_t) { return true; };
+        for (const auto &rs : roots)
+            for (int r : rs)
+                post_order(dag_, r, done, all, [&](int id) {
+                    const Node &n = dag_.at(id);
+                    int d = 0;
+                    for (int k : n.kids) d = std::max(d, depth[static_cast<size_t>(k)] + 1);
+                    const bool temp = !is_leaf(n) && (uses_[static_cast<size_t>(id)] > 1 || d > kMaxInlineDepth);
+                    wants_temp_[static_cast<size_t>(id)] = temp;
+                    depth[static_cast<size_t>(id)] = temp ? 0 : d;
+                });
+    }
+
+    bool wants_temp(int id) const { return wants_temp_[static_cast<size_t>(id)] != 0; }
+
+    // Emits, kids first, the temporaries id needs that are not emitted yet.
+    void emit_temporaries(int root)
+    {
+        auto done = [&](int id) { return temp_[static_cast<size_t>(id)] >= 0; };
+        auto all = [](int, size_t) { return true; };
+        post_order(dag_, root, done, all, [&](int id) {
+            if (!wants_temp(id)) return;
+            std::string text = expr(id);
+            temp_[static_cast<size_t>(id)] = ntemps_;
+            temps_ += "    const double " + prefix_ + std::to_string(ntemps_++) + " = " + text + ";\n";
+        });
+    }
+
+    // The text of a node as an operand: temporaries by name, everything else inline.
+    std::string ref(int id)
+    {
+        int t = temp_[static_cast<size_t>(id)];
+        if (t >= 0) return prefix_ + std::to_string(t);
+        return expr(id);
+    }
+
+    // Does the operand text need parentheses as a factor of a product?
+    bool needs_parens_as_factor(int id) const
+    {
+        if (temp_[static_cast<size_t>(id)] >= 0) return false;
+        const Node &n = dag_.at(id);
+        if (n.op == NodeOp::Add) return true;
+        if (n.op == NodeOp::Num) return n.num < 0;
+        if (n.op == NodeOp::Mul) return true;  // a product with a coefficient or a division inside
+        return false;
+    }
+
+    std::string factor(int id)
+    {
+        std::string s = ref(id);
+        return needs_parens_as_factor(id) ? "(" + s + ")" : s;
+    }
+
+    std::string expr(int id)
+    {
+        const Node &n = dag_.at(id);
+        switch (n.op) {
+        case NodeOp::Num: return c_double_literal(n.num);
+        case NodeOp::Var: return n.name;
+        case NodeOp::Call: {
+            if (n.name == "eom_sign" || n.name == "eom_step") body_.helpers.insert(n.name);
+            std::string s = n.name + "(";
+            for (size_t i = 0; i < n.kids.size(); ++i) s += (i ? ", " : "") + ref(n.kids[i]);
+            body_.operations++;
+            return s + ")";
+        }
+        case NodeOp::Add: {
+            // A long sum is cut into statements of kMaxSumTerms terms, t = t + ... in the same
+            // order: C adds left to right, so the value is the same, and compilers take time
+            // superlinear in the length of one expression (gcc -O0: 20 s for 20,000 terms).
+            static const size_t kMaxSumTerms = 64;
+            std::string s;
+            for (size_t i = 0; i < n.kids.size(); ++i) {
+                double c = n.coefs[i];
+                std::string term = term_text(std::fabs(c), n.kids[i]);
+                if (i == 0)
+                    s = (c < 0 ? "-" : "") + term;
+                else {
+                    if (i % kMaxSumTerms == 0) s = partial_sum(s);
+                    s += (c < 0 ? " - " : " + ") + term;
+                    body_.operations++;
+                }
+            }
+            if (n.num != 0) {
+                s += (n.num < 0 ? " - " : " + ") + c_double_literal(std::fabs(n.num));
+                body_.operations++;
+            }
+            return s;
+        }
+        case NodeOp::Mul: return product(n.num, n);
+        }
+        throw std::runtime_error("internal error: unknown node");
+    }
+
+    // The name of a new temporary holding text (the sum so far).
+    std::string partial_sum(const std::string &text)
+    {
+        const std::string name = prefix_ + std::to_string(ntemps_++);
+        temps_ += "    const double " + name + " = " + text + ";\n";
+        return name;
+    }
+
+    // |c| * node as a term of a sum
+    std::string term_text(double c, int id)
+    {
+        if (c == 1) {
+            const Node &k = dag_.at(id);
+            // a sum inside a sum keeps its parentheses: "a - (b + c)"
+            if (temp_[static_cast<size_t>(id)] < 0 && (k.op == NodeOp::Add || (k.op == NodeOp::Num && k.num < 0)))
+                return "(" + expr(id) + ")";
+            return ref(id);
+        }
+        body_.operations++;
+        return c_double_literal(c) + "*" + factor(id);
+    }
+
+    std::string product(double c, const Node &n)
+    {
+        std::vector<std::string> num, den;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            int e = n.exps[i];
+            std::string f = factor(n.kids[i]);
+            for (int k = 0; k < std::abs(e); ++k) (e > 0 ? num : den).push_back(f);
+        }
+        std::string s;
+        bool negative = c < 0;
+        double mag = std::fabs(c);
+        if (mag != 1 || num.empty()) s = c_double_literal(mag);
+        for (const auto &f : num) {
+            if (!s.empty()) body_.operations++;
+            s += (s.empty() ? "" : "*") + f;
+        }
+        if (!den.empty()) {
+            body_.operations += static_cast<long>(den.size());  // one division plus den.size()-1 products
+            std::string d;
+            for (const auto &f : den) d += (d.empty() ? "" : "*") + f;
+            s += den.size() > 1 ? "/(" + d + ")" : "/" + d;
+        }
+        if (negative) {
+            body_.operations++;
+            s = "-" + s;
+        }
+        return s;
+    }
+};
+
+}  // namespace
+
+SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
+                                      const std::string &temp_prefix)
+{
+    Printer p(dag, temp_prefix);
+    return p.run(sections);
+}
+
+// M = L D L^T in place: L (unit lower triangular) below the diagonal, 1 / d_j on it, and the
+// unscaled column entries e_ij = L_ij d_j, which the later columns read, above it. No square roots
+// and one division per pivot: both sit on the dependency chain from M to the accelerations.
+// d_j = M_jj - sum_k L_jk^2 d_k never exceeds M_jj while the earlier pivots are positive, so the one
+// test d_j > 1e-13 M_jj also rejects M_jj <= 0 (and NaN).
+std::string unrolled_ldlt_factor(int n)
+{
+    auto at = [n](int i, int j) { return "M[" + std::to_string(i * n + j) + "]"; };
+    std::string s = "    double d;\n";
+    for (int j = 0; j < n; ++j) {
+        // e_ij = M_ij - sum_k L_ik e_jk for i >= j; e_jk sits above the diagonal at (k, j)
+        auto column_entry = [&](int i) {
+            std::string e = at(i, j);
+            for (int k = 0; k < j; ++k) e += " - " + at(i, k) + "*" + at(k, j);
+            return e;
+        };
+        s += "    d = " + column_entry(j) + ";\n";
+        s += "    if (!(d > 1e-13 * " + at(j, j) + ")) return EOM_ERR_SINGULAR_MASS;\n";
+        s += "    " + at(j, j) + " = 1.0 / d;\n";
+        for (int i = j + 1; i < n; ++i) {
+            s += "    " + at(j, i) + " = " + column_entry(i) + ";\n";
+            s += "    " + at(i, j) + " = " + at(j, i) + " * " + at(j, j) + ";\n";
+        }
+    }
+    return s + "    return EOM_OK;";
+}
+
+std::string unrolled_ldlt_solve(int n)
+{
+    auto L = [n](int i, int j) { return "L[" + std::to_string(i * n + j) + "]"; };
+    auto b = [](int i) { return "b[" + std::to_string(i) + "]"; };
+    std::string s;
+    for (int i = 1; i < n; ++i) {  // L y = b
+        s += "    " + b(i) + " = " + b(i);
+        for (int k = 0; k < i; ++k) s += " - " + L(i, k) + "*" + b(k);
+        s += ";\n";
+    }
+    for (int i = 0; i < n; ++i) s += "    " + b(i) + " *= " + L(i, i) + ";\n";  // D z = y
+    for (int i = n - 2; i >= 0; --i) {  // L^T x = z
+        s += "    " + b(i) + " = " + b(i);
+        for (int k = i + 1; k < n; ++k) s += " - " + L(k, i) + "*" + b(k);
+        s += ";\n";
+    }
+    s.pop_back();
+    return s;
+}
+
+FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix)
+{
+    SectionedBody s = print_function_sections(dag, {outputs}, temp_prefix);
+    FunctionBody b;
+    b.code = s.code[0];
+    b.operations = s.operations;
+    b.helpers = s.helpers;
+    return b;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,50 @@
+// c_printer.h - common-subexpression elimination over all outputs of one function together, and
+// the C text of its body.
+//
+// Every DAG node used more than once becomes a `const double` temporary, computed once, in the
+// order a depth-first walk from the outputs first needs it. Integer powers are printed as
+// multiplications (a base used in a power counts as used twice, so it is a temporary or a leaf).
+#ifndef EOMGEN_C_PRINTER_H
+#define EOMGEN_C_PRINTER_H
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ir/dag.h"
+
+namespace eomgen {
+
+struct FunctionBody {
+    std::string code;           // temporaries and assignments, indented by 4 spaces
+    long operations = 0;        // + - * / and calls, counted as printed
+    std::set<std::string> helpers;  // eom_sign / eom_step helpers the code calls
+};
+
+FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix = "t");
+
+// A function computed in stages with C code between them (e.g. factorize M, then use the solution):
+// CSE spans all sections, and a temporary is emitted in the first section that needs it, so later
+// sections may reuse it. code[k] is the text of section k; operations counts them all.
+struct SectionedBody {
+    std::vector<std::string> code;
+    long operations = 0;
+    std::set<std::string> helpers;
+};
+SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
+                                      const std::string &temp_prefix = "t");
+
+// Straight-line LDL^T factorization (in place in the n x n row-major M, of which it reads the lower
+// triangle; see c_printer.cpp for the layout) and the solve, for small fixed n: the bodies of the
+// emitted <model>_factor / _solve. Same operations in the same order as the loop versions in
+// templates/model.c.in (in the source: a compiler that contracts a*b - c into fused
+// multiply-adds may round the two differently).
+std::string unrolled_ldlt_factor(int n);
+std::string unrolled_ldlt_solve(int n);
+
+// Shortest decimal that reads back as exactly d, always with a '.' or exponent (C double literal).
+std::string c_double_literal(double d);
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,393 @@
+#include "emit/emit.h"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "emit/c_printer.h"
+#include "ir/dag.h"
+#include "ir/dag_jacobians.h"
+#include "emit/emission_dag.h"
+#include "emit/spelling.h"
+#include "emit/templates.h"
+
+namespace eomgen {
+
+namespace {
+
+std::string read_file(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read template " + path);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string upper(std::string s)
+{
+    for (char &c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+// The contents of a C string literal spelling s: quotes and backslashes escaped, and the second
+// '?' of every "??" escaped so that no trigraph forms (C99 reads "??=" as '#').
+std::string c_string(const std::string &s)
+{
+    std::string out;
+    for (size_t i = 0; i < s.size(); ++i) {
+        const char c = s[i];
+        if (c == '"' || c == '\\' || (c == '?' && i > 0 && s[i - 1] == '?')) out += '\\';
+        out += c;
+    }
+    return out;
+}
+
+// Text for the inside of a C block comment: "*/" and "/*" are broken by a space, trigraphs by a
+// space ("??/" is a backslash), and a control character (the lexer admits none in a description,
+// but a file name may hold one) becomes '?'.
+std::string c_comment_text(const std::string &s)
+{
+    std::string out;
+    for (size_t i = 0; i < s.size(); ++i) {
+        const char c = s[i];
+        const unsigned char u = static_cast<unsigned char>(c);
+        out += (u < 0x20 && c != '\t') || u == 0x7f ? '?' : c;
+        const char n = i + 1 < s.size() ? s[i + 1] : '\0';
+        if ((c == '*' && n == '/') || (c == '/' && n == '*') || (c == '?' && n == '?')) out += ' ';
+    }
+    return out;
+}
+
+std::string join(const std::vector<std::string> &items, const std::string &sep)
+{
+    std::string s;
+    for (size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
+    return s;
+}
+
+using Entries = std::vector<std::pair<std::string, GiNaC::ex>>;
+
+// One function: CSE over all its sections together; zero entries are written explicitly.
+Body function_body(const SystemInterface &m, const std::vector<Entries> &sections, std::set<std::string> &helpers)
+{
+    Dag dag;
+    bind_symbols(dag, m);
+    std::vector<std::vector<Assignment>> assigns;
+    for (const auto &sec : sections) {
+        assigns.emplace_back();
+        for (const auto &e : sec) assigns.back().push_back({e.first, dag.from_ginac(e.second)});
+    }
+    SectionedBody b = print_function_sections(dag, assigns);
+    helpers.insert(b.helpers.begin(), b.helpers.end());
+    return {b.code, b.operations};
+}
+
+Entries indexed(const std::string &array, const std::vector<GiNaC::ex> &values)
+{
+    Entries e;
+    for (size_t i = 0; i < values.size(); ++i) e.push_back({array + "[" + std::to_string(i) + "]", values[i]});
+    return e;
+}
+
+std::string helper_code(const std::set<std::string> &helpers)
+{
+    std::string s;
+    if (helpers.count("eom_sign"))
+        s += "/* sign(v): -1, 0 or 1 (the derivative of abs) */\n"
+             "static double eom_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }\n";
+    if (helpers.count("eom_step"))
+        s += "/* Heaviside step, 1/2 at 0 (the derivative of min and max) */\n"
+             "static double eom_step(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : 0.5); }\n";
+    return s;
+}
+
+}  // namespace
+
+Templates load_templates(const std::string &dir)
+{
+    Templates t;
+    t.model_h = read_file(dir + "/model.h.in");
+    t.model_c = read_file(dir + "/model.c.in");
+    t.registry_c = read_file(dir + "/registry.c.in");
+    t.piece_c = read_file(dir + "/piece.c.in");
+    t.digest_input = t.model_h + '\0' + t.model_c + '\0' + t.registry_c + '\0' + t.piece_c;
+    return t;
+}
+
+namespace {
+
+// Beyond this many coordinates the factorization is emitted as loops (its size grows as n^3).
+const int kFactorUnrollMax = 8;
+
+// Names, defaults and layout shared by every kind of model.
+TemplateValues interface_values(const SystemInterface &m)
+{
+    const size_t nx = m.states.size(), nu = m.inputs.size();
+    std::vector<std::string> state_names, input_names, param_names, output_names, x0, u0, fields, defaults,
+        offsets, state_map, input_map, state_list, input_list, output_list;
+    for (size_t i = 0; i < nx; ++i) {
+        state_names.push_back("\"" + m.states[i].name + "\"");
+        x0.push_back(c_double_literal(m.states[i].value.to_double()));
+        state_map.push_back("x[" + std::to_string(i) + "] " + m.states[i].name);
+        state_list.push_back(m.states[i].name);
+    }
+    for (size_t i = 0; i < nu; ++i) {
+        input_names.push_back("\"" + m.inputs[i].name + "\"");
+        u0.push_back(c_double_literal(m.inputs[i].value.to_double()));
+        input_map.push_back("u[" + std::to_string(i) + "] " + m.inputs[i].name);
+        input_list.push_back(m.inputs[i].name);
+    }
+    for (const auto &p : m.params) {
+        param_names.push_back("\"" + p.name + "\"");
+        fields.push_back("    double " + p.name + ";");
+        defaults.push_back("    p->" + p.name + " = " + c_double_literal(p.value.to_double()) + ";");
+        offsets.push_back("offsetof(" + m.name + "_params, " + p.name + ")");
+    }
+    if (m.params.empty()) {
+        fields.push_back("    char unused; /* C99 has no empty structs */");
+        defaults.push_back("    p->unused = 0;");
+    }
+    for (const auto &o : m.outputs) {
+        output_names.push_back("\"" + o.name + "\"");
+        output_list.push_back(o.name);
+    }
+    TemplateValues v;
+    v["MODEL"] = m.name;
+    v["UPPER"] = upper(m.name);
+    v["GUARD"] = "EOMGEN_" + upper(m.name) + "_H";
+    v["DESCRIPTION"] = c_comment_text(m.description);
+    v["DESCRIPTION_C"] = c_string(m.description);
+    v["NX"] = std::to_string(nx);
+    v["NU"] = std::to_string(nu);
+    v["NP"] = std::to_string(m.params.size());
+    v["NY"] = std::to_string(m.outputs.size());
+    v["NQ"] = std::to_string(m.nq);
+    v["NU_NONZERO"] = nu ? "1" : "";
+    v["NU_ZERO"] = nu ? "" : "1";
+    v["NP_NONZERO"] = m.params.empty() ? "" : "1";
+    v["NY_NONZERO"] = m.outputs.empty() ? "" : "1";
+    v["STATE_LIST"] = join(state_list, ", ");
+    v["INPUT_LIST"] = join(input_list, ", ");
+    v["OUTPUT_LIST"] = join(output_list, ", ");
+    v["STATE_MAP"] = join(state_map, ", ");
+    v["INPUT_MAP"] = nu ? join(input_map, ", ") : "(none)";
+    v["PARAM_FIELDS"] = join(fields, "\n");
+    v["DEFAULT_PARAMS"] = join(defaults, "\n");
+    v["X0"] = join(x0, ", ");
+    v["U0"] = join(u0, ", ");
+    v["STATE_NAMES"] = join(state_names, ", ");
+    v["INPUT_NAMES"] = join(input_names, ", ");
+    v["PARAM_NAMES"] = join(param_names, ", ");
+    v["OUTPUT_NAMES"] = join(output_names, ", ");
+    v["PARAM_OFFSETS"] = join(offsets, ", ");
+    v["PARAM_OFFSETS_REF"] = m.params.empty() ? "NULL" : m.name + "_param_offsets";
+    v["U0_REF"] = nu ? m.name + "_u0" : "NULL";
+    v["INPUT_NAMES_REF"] = nu ? m.name + "_input_names" : "NULL";
+    v["PARAM_NAMES_REF"] = m.params.empty() ? "NULL" : m.name + "_param_names";
+    v["OUTPUT_NAMES_REF"] = m.outputs.empty() ? "NULL" : m.name + "_output_names";
+    v["RHS_NOTE"] = "";
+    v["JAC_NOTE"] = "";
+    v["MECHANICAL"] = "";
+    v["NOT_MECHANICAL"] = "1";
+    v["JAC_X_PIECES"] = "";
+    v["FACTOR_UNROLLED"] = "";
+    v["FACTOR_LOOPS"] = "";
+    v["FACTOR_UNROLL_MAX"] = std::to_string(kFactorUnrollMax);
+    return v;
+}
+
+using Clock = std::chrono::steady_clock;
+
+// Functions are emitted one after another; each one's time runs from the previous set_body.
+void start_function(EmittedModel &out) { out.mark = Clock::now(); }
+
+void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, const std::string &stat, const Body &b)
+{
+    double seconds = std::chrono::duration<double>(Clock::now() - out.mark).count();
+    v[key] = b.code[0];
+    for (size_t k = 1; k < b.code.size(); ++k) v[key + std::to_string(k + 1)] = b.code[k];
+    v[key.substr(0, key.size() - 5) + "_OPS"] = std::to_string(b.ops);  // FOO_BODY -> FOO_OPS
+    out.stats.push_back({stat, b.ops, seconds});
+    start_function(out);
+}
+
+// The explicit-form functions xdot = f, J, B (ODE models and `option explicit`); the Jacobians
+// are differentiated on the DAG of the function that prints them.
+void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
+                     std::set<std::string> &helpers)
+{
+    v["EXPLICIT_FORM"] = "1";
+    v["MASS_MATRIX_FORM"] = "";
+    set_body(v, out, "RHS_BODY", "rhs", function_body(m, {indexed("xdot", rhs)}, helpers));
+    EmissionDag jx(m), ju(m);
+    set_body(v, out, "JAC_X_BODY", "jac_x", print_sections(jx.dag, {dag_jacobian(jx.dag, jx.convert(rhs), jx.x, "J")}, helpers));
+    set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(ju.dag, {dag_jacobian(ju.dag, ju.convert(rhs), ju.u, "B")}, helpers));
+}
+
+EmittedModel finish(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Templates &tpl,
+                    std::set<std::string> &helpers)
+{
+    Entries outs;
+    for (size_t k = 0; k < m.outputs.size(); ++k) outs.push_back({"y[" + std::to_string(k) + "]", m.outputs[k].value});
+    set_body(v, out, "OUTPUTS_BODY", "outputs", function_body(m, {outs}, helpers));
+    v["HELPERS"] = helper_code(helpers);
+    out.name = m.name;
+    v["SOURCE"] = c_comment_text(tpl.source_name);
+    out.files[m.name + ".h"] = fill_template("model.h.in", tpl.model_h, v);
+    out.files[m.name + ".c"] = fill_template("model.c.in", tpl.model_c, v);
+    return out;
+}
+
+}  // namespace
+
+EmittedModel emit_model(const OdeSystem &m, const Templates &tpl)
+{
+    TemplateValues v = interface_values(m);
+    EmittedModel out;
+    std::set<std::string> helpers;
+    start_function(out);
+    explicit_bodies(v, out, m, m.rhs, helpers);
+    return finish(v, out, m, tpl, helpers);
+}
+
+// Compilers take time superlinear in the length of one function (gcc -O2: 30 s for 17k operations),
+// so a larger jac_x is emitted as one function per column of the bracket G, each with its own CSE.
+// That recomputes some kinematics per column but keeps compile time linear in the model size.
+const long kMaxOperationsPerFunction = 12000;
+
+namespace {
+
+Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
+                        Spelling spelling, const Templates &tpl, std::set<std::string> &helpers)
+{
+    const size_t n = s.n;
+    // one DAG (conversion and derivatives shared), printed piece by piece: CSE runs per piece
+    EmissionDag e(m, &m);
+    Body main_body = print_sections(e.dag, {mass_forcing_assignments(spellings.on(e, spelling), n)}, helpers);
+    std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
+    std::string pieces, calls;
+    std::vector<Scaled> residual = e.convert(s.residual);
+    for (size_t j = 0; j < 2 * n; ++j) {
+        Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers);
+        TemplateValues pv = v;
+        pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
+        pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of the jac_x bracket G; " +
+                              std::to_string(b.ops) + " operations";
+        pv["PIECE_BODY"] = b.code[0];
+        pieces += fill_template("piece.c.in", tpl.piece_c, pv);
+        calls += "    " + pv["PIECE_NAME"] + "(t, x, u, p, a, G);\n";
+        main_body.ops += b.ops;
+    }
+    v["JAC_X_PIECES"] = pieces;
+    main_body.code.push_back(calls);
+    return main_body;
+}
+
+}  // namespace
+
+EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, const Templates &tpl)
+{
+    TemplateValues v = interface_values(m);
+    EmittedModel out;
+    std::set<std::string> helpers;
+    start_function(out);
+    const size_t n = s.n, nx = 2 * n;
+    Entries M_full, f = indexed("f", s.f);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j < n; ++j) M_full.push_back({"M[" + std::to_string(i * n + j) + "]", s.M[i * n + j]});
+    if (m.explicit_form) {
+        std::vector<GiNaC::ex> rhs;
+        for (const auto &sp : m.speeds) rhs.push_back(sp.sym);
+        std::vector<GiNaC::ex> qdd = explicit_accelerations(s);
+        rhs.insert(rhs.end(), qdd.begin(), qdd.end());
+        explicit_bodies(v, out, m, rhs, helpers);
+    } else {
+        v["EXPLICIT_FORM"] = "";
+        v["MASS_MATRIX_FORM"] = "1";
+        const bool unrolled = static_cast<int>(n) <= kFactorUnrollMax;
+        v["FACTOR_UNROLLED"] = unrolled ? "1" : "";
+        v["FACTOR_LOOPS"] = unrolled ? "" : "1";
+        v["FACTOR_BODY"] = unrolled ? unrolled_ldlt_factor(static_cast<int>(n)) : "";
+        v["SOLVE_BODY"] = unrolled ? unrolled_ldlt_solve(static_cast<int>(n)) : "";
+        // <model>_mass_forcing_lower, shared by rhs, jac_u and mass_forcing, in the spelling of
+        // fewest operations; jac_x computes M and f in the same spelling
+        const Spellings spellings(m, s);
+        EmissionDag e(m, &m);  // rhs, jac_x and jac_u print on one DAG: M and f are spelled once
+        SpelledSystem sp;
+        Body mass_forcing;
+        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers);
+        set_body(v, out, "RHS_BODY", "rhs", mass_forcing);
+        // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
+        {
+            std::vector<Assignment> first = mass_forcing_assignments(sp, n);
+            std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
+            // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
+            // on small models, where M and f may be spelled expanded, whichever prints shorter
+            std::set<std::string> jac_helpers;
+            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, e.convert(s.residual), q, qd, "G")}, jac_helpers);
+            if (n <= kSmallModelCoordinates) {
+                std::set<std::string> product_helpers;
+                Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
+                                              product_helpers);
+                if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
+            }
+            v["JAC_X_PIECES"] = "";
+            if (whole.ops <= kMaxOperationsPerFunction) {
+                helpers.insert(jac_helpers.begin(), jac_helpers.end());
+                set_body(v, out, "JAC_X_BODY", "jac_x", whole);
+            } else {
+                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, spellings, spelling, tpl, helpers));
+            }
+        }
+        {  // M and f come from <model>_mass_forcing_lower; only G = df/du is printed here
+            Body G = print_sections(e.dag, {dag_jacobian(e.dag, sp.f, e.u, "G")}, helpers);
+            G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
+            set_body(v, out, "JAC_U_BODY", "jac_u", G);
+        }
+        const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
+        v["RHS_NOTE"] = factorization + " and one solve";
+        v["JAC_NOTE"] = factorization + " and " + std::to_string(nx + 1) + " solves";
+    }
+    if (m.explicit_form) {
+        Entries mf_full = M_full;
+        mf_full.insert(mf_full.end(), f.begin(), f.end());
+        set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers));
+    } else {  // calls <model>_mass_forcing_lower and mirrors the upper triangle
+        v["MASS_FORCING_BODY"] = "";
+        v["MASS_FORCING_OPS"] = v["RHS_OPS"];
+    }
+    set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers));
+    Entries pos;
+    std::vector<std::string> point_names, point_list;
+    for (size_t k = 0; k < m.points.size(); ++k) {
+        for (unsigned c = 0; c < 3; ++c) pos.push_back({"r[" + std::to_string(3 * k + c) + "]", m.points[k].r(c, 0)});
+        point_names.push_back("\"" + m.points[k].name + "\"");
+        point_list.push_back(m.points[k].name);
+    }
+    set_body(v, out, "POSITIONS_BODY", "positions", function_body(m, {pos}, helpers));
+    v["MECHANICAL"] = "1";
+    v["NOT_MECHANICAL"] = "";
+    v["NPOINTS"] = std::to_string(m.points.size());
+    v["POINT_NAMES"] = join(point_names, ", ");
+    v["POINT_LIST"] = join(point_list, ", ");
+    return finish(v, out, m, tpl, helpers);
+}
+
+std::string emit_registry(const std::vector<std::string> &names, const Templates &tpl)
+{
+    std::vector<std::string> externs, entries;
+    for (const auto &n : names) {
+        externs.push_back("extern const eom_model " + n + "_model;");
+        entries.push_back("    &" + n + "_model,");
+    }
+    TemplateValues v;
+    v["EXTERNS"] = join(externs, "\n");
+    v["ENTRIES"] = join(entries, "\n");
+    v["COUNT"] = std::to_string(names.size());
+    v["SOURCE"] = c_comment_text(tpl.source_name);
+    return fill_template("registry.c.in", tpl.registry_c, v);
+}
+
+}  // namespace eomgen

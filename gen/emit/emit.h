@@ -1,0 +1,41 @@
+// emit.h - an OdeSystem to the text of its generated header and source (through templates/).
+#ifndef EOMGEN_EMIT_H
+#define EOMGEN_EMIT_H
+
+#include <chrono>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mechanics/lagrange.h"
+#include "model/ode_model.h"
+
+namespace eomgen {
+
+struct Templates {
+    std::string model_h, model_c, registry_c, piece_c;
+    std::string digest_input;  // all template text, for the regeneration cache
+    std::string source_name = "models.def";  // the model file's name, for the generated comments
+};
+Templates load_templates(const std::string &dir);  // throws std::runtime_error
+
+struct FunctionStats {
+    std::string name;
+    long operations;
+    double seconds = 0;  // wall time spent deriving (Jacobians) and printing this function
+};
+
+struct EmittedModel {
+    std::string name;
+    std::map<std::string, std::string> files;  // file name -> content
+    std::vector<FunctionStats> stats;
+    std::chrono::steady_clock::time_point mark;  // start of the function being emitted
+};
+
+EmittedModel emit_model(const OdeSystem &m, const Templates &t);
+EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, const Templates &t);
+std::string emit_registry(const std::vector<std::string> &model_names, const Templates &t);
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,52 @@
+// spelling.h - the equivalent ways a mass-matrix model's M and f can be written into the emitted C,
+// and the choice among them.
+//
+//   nested        as derived link by link (lagrange.cpp)
+//   expanded      expanded, sin^2 = 1 - cos^2, greedy Horner (expanded_form.h); up to 4 coordinates
+//   newton_euler  f = the Newton-Euler residual at a = 0, M_ij = -d residual_i / d a_j on the DAG:
+//                 O(n) terms for f on an n-link chain where the nested f has O(n^2)
+//
+// Every emitted function that computes M and f (rhs, mass_forcing, jac_x, jac_u) uses the spelling
+// whose M (lower triangle) and f need the fewest operations, as estimated on the DAG
+// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties).
+#ifndef EOMGEN_SPELLING_H
+#define EOMGEN_SPELLING_H
+
+#include <set>
+#include <vector>
+
+#include "emit/emission_dag.h"
+#include "mechanics/lagrange.h"
+
+namespace eomgen {
+
+enum class Spelling { nested, expanded, newton_euler };
+
+// Models of up to this many coordinates count as small: they try the expanded spelling (and jac_x
+// also tries f - M a spelled with M and f); longer ones the Newton-Euler spelling.
+constexpr size_t kSmallModelCoordinates = 4;
+
+// M (n x n row-major, both triangles) and f on one DAG.
+struct SpelledSystem {
+    std::vector<Scaled> M, f;
+};
+
+class Spellings {
+public:
+    Spellings(const MechModel &m, const EquationsOfMotion &s);
+    SpelledSystem on(EmissionDag &e, Spelling which) const;
+    // The spelling of fewest estimated operations on e (winner: its M and f there) and its printed
+    // <model>_mass_forcing_lower body. The other functions can then print on the same DAG.
+    Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers) const;
+
+private:
+    const MechModel &m_;
+    const EquationsOfMotion &s_;
+};
+
+// The assignments M[i*n+j] (j <= i) and f[i] of a spelled system.
+std::vector<Assignment> mass_forcing_assignments(const SpelledSystem &sp, size_t n);
+
+}  // namespace eomgen
+
+#endif

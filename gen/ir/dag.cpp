@@ -1,0 +1,548 @@
+#include "ir/dag.h"
+
+#include "symbolic/functions.h"
+#include "ir/stable_sort_small.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace eomgen {
+
+using namespace GiNaC;
+
+namespace {
+
+uint64_t mix(uint64_t h, uint64_t v)
+{
+    // FNV-1a over the 8 bytes of v
+    for (int i = 0; i < 8; ++i) {
+        h ^= (v >> (8 * i)) & 0xff;
+        h *= 0x100000001b3ULL;
+    }
+    return h;
+}
+uint64_t mix_double(uint64_t h, double d)
+{
+    if (d == 0) d = 0;  // +0 and -0 hash alike
+    uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    return mix(h, bits);
+}
+uint64_t mix_string(uint64_t h, const std::string &s)
+{
+    for (unsigned char c : s) h = mix(h, c);
+    return mix(h, s.size());
+}
+
+uint64_t node_hash(const Node &n, const std::vector<Node> &all)
+{
+    uint64_t h = 0xcbf29ce484222325ULL;
+    h = mix(h, static_cast<uint64_t>(n.op));
+    h = mix_double(h, n.num);
+    h = mix_string(h, n.name);
+    if (n.group) h = mix(h, 1);  // (other nodes hash as without the flag)
+    for (size_t i = 0; i < n.kids.size(); ++i) {
+        h = mix(h, all[static_cast<size_t>(n.kids[i])].hash);
+        if (i < n.coefs.size()) h = mix_double(h, n.coefs[i]);
+        if (i < n.exps.size()) h = mix(h, static_cast<uint64_t>(static_cast<int64_t>(n.exps[i])));
+    }
+    return h;
+}
+
+bool same(const Node &a, const Node &b)
+{
+    return a.op == b.op && a.num == b.num && a.name == b.name && a.group == b.group && a.kids == b.kids &&
+           a.coefs == b.coefs && a.exps == b.exps;
+}
+
+// Sums the values of equal nodes (in the order given, so rounding is that of a running sum)
+// and drops zeros; the result is sorted by node id.
+template <class V>
+void merge_equal(std::vector<std::pair<int, V>> &items)
+{
+    stable_sort_small(items.begin(), items.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    size_t out = 0;
+    for (size_t i = 0; i < items.size(); ++i) {
+        if (out > 0 && items[out - 1].first == items[i].first)
+            items[out - 1].second += items[i].second;
+        else
+            items[out++] = items[i];
+    }
+    items.resize(out);
+    items.erase(std::remove_if(items.begin(), items.end(), [](const auto &x) { return x.second == 0; }), items.end());
+}
+
+}  // namespace
+
+Dag::Dag()
+{
+    Node one;
+    one.op = NodeOp::Num;
+    one.num = 1;
+    intern(one);
+}
+
+void Dag::bind(const symbol &s, const std::string &c_text) { binding_[s] = c_text; }
+
+int Dag::intern(Node &n)
+{
+    n.hash = node_hash(n, nodes_);
+    auto first = first_with_hash_.try_emplace(n.hash, -1).first;
+    for (int id = first->second; id >= 0; id = next_with_hash_[static_cast<size_t>(id)])
+        if (same(nodes_[static_cast<size_t>(id)], n)) return id;
+    int id = static_cast<int>(nodes_.size());
+    nodes_.push_back(std::move(n));
+    next_with_hash_.push_back(first->second);  // chained in front of the others of its hash
+    first->second = id;
+    return id;
+}
+
+Node &Dag::cleared_scratch()
+{
+    scratch_.num = 0;
+    scratch_.group = false;
+    scratch_.name.clear();
+    scratch_.kids.clear();
+    scratch_.coefs.clear();
+    scratch_.exps.clear();
+    return scratch_;
+}
+
+int Dag::var(const std::string &c_text)
+{
+    Node n;
+    n.op = NodeOp::Var;
+    n.name = c_text;
+    return intern(n);
+}
+
+int Dag::num(double v)
+{
+    Node n;
+    n.op = NodeOp::Num;
+    n.num = v;
+    return intern(n);
+}
+
+int Dag::call(const std::string &fn, std::vector<int> args)
+{
+    Node n;
+    n.op = NodeOp::Call;
+    n.name = fn;
+    n.kids = std::move(args);
+    return intern(n);
+}
+
+// Hash order, with a structural comparison for the (never yet seen) case of equal hashes.
+bool Dag::less(int a, int b) const
+{
+    if (a == b) return false;
+    const Node &x = at(a), &y = at(b);
+    if (x.hash != y.hash) return x.hash < y.hash;
+    if (x.op != y.op) return x.op < y.op;
+    if (x.num != y.num) return x.num < y.num;
+    if (x.name != y.name) return x.name < y.name;
+    if (x.group != y.group) return x.group < y.group;
+    if (x.kids.size() != y.kids.size()) return x.kids.size() < y.kids.size();
+    for (size_t i = 0; i < x.kids.size(); ++i) {
+        if (x.kids[i] != y.kids[i]) return less(x.kids[i], y.kids[i]);
+        if (i < x.coefs.size() && x.coefs[i] != y.coefs[i]) return x.coefs[i] < y.coefs[i];
+        if (i < x.exps.size() && x.exps[i] != y.exps[i]) return x.exps[i] < y.exps[i];
+    }
+    return false;
+}
+
+int Dag::node_of(Scaled s)
+{
+    if (s.node == kOne) return num(s.c);
+    if (s.c == 1) return s.node;
+    Node n;
+    n.op = NodeOp::Mul;
+    n.num = s.c;
+    n.kids = {s.node};
+    n.exps = {1};
+    return intern(n);
+}
+
+Scaled Dag::make_add(std::vector<Scaled> terms, bool group)
+{
+    double constant = 0;
+    std::vector<std::pair<int, double>> items;
+    items.reserve(terms.size());
+    for (const Scaled &t : terms) {
+        if (t.node == kOne)
+            constant += t.c;
+        else
+            items.push_back({t.node, t.c});
+    }
+    merge_equal(items);
+    if (items.empty()) return {constant, kOne};
+    if (items.size() == 1 && constant == 0) return {items[0].second, items[0].first};
+    std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
+    // Normalized: first coefficient +1 when every coefficient is an exact integer multiple of it
+    // (2a - 2b and a - b are then one node), else only its sign (-a + b is -(a - b)).
+    double scale = items[0].second;
+    auto multiple = [&](double c) {
+        double r = c / scale;  // small integers only: huge ratios would make odd, overflowing literals
+        return r == std::floor(r) && std::fabs(r) <= 2147483648.0 && r * scale == c;
+    };
+    bool integral = multiple(constant);
+    for (const auto &it : items) integral = integral && multiple(it.second);
+    if (!integral) scale = scale < 0 ? -1 : 1;
+    Node &n = cleared_scratch();
+    n.op = NodeOp::Add;
+    n.group = group;
+    n.num = constant / scale;
+    n.kids.reserve(items.size());
+    n.coefs.reserve(items.size());
+    for (const auto &it : items) {
+        n.kids.push_back(it.first);
+        n.coefs.push_back(it.second / scale);
+    }
+    return {scale, intern(n)};
+}
+
+Scaled Dag::make_mul(double c, std::vector<std::pair<int, int>> factors)
+{
+    static const size_t kMaxFlattenedFactors = 64;
+    std::vector<std::pair<int, int>> items;
+    items.reserve(factors.size());
+    for (const auto &f : factors) {
+        const Node &n = at(f.first);
+        if (f.first == kOne) continue;
+        // flatten (a*b^-1)^k into a^k*b^-k, unless the product is long: the chain rule through
+        // a chain of lets would make a product of k factors at depth k (memory quadratic in depth)
+        if (n.op == NodeOp::Mul && n.num == 1 && n.kids.size() <= kMaxFlattenedFactors) {
+            for (size_t i = 0; i < n.kids.size(); ++i) items.push_back({n.kids[i], n.exps[i] * f.second});
+        } else {
+            items.push_back(f);
+        }
+    }
+    merge_equal(items);
+    if (c == 0 || items.empty()) return {c, kOne};
+    if (items.size() == 1 && items[0].second == 1) return {c, items[0].first};
+    std::sort(items.begin(), items.end(), [&](const auto &a, const auto &b) { return less(a.first, b.first); });
+    Node &n = cleared_scratch();
+    n.op = NodeOp::Mul;
+    n.num = 1;
+    n.kids.reserve(items.size());
+    n.exps.reserve(items.size());
+    for (const auto &it : items) {
+        n.kids.push_back(it.first);
+        n.exps.push_back(it.second);
+    }
+    return {c, intern(n)};
+}
+
+namespace {
+
+bool is_group(const ex &e)
+{
+    return is_exactly_a<function>(e) && ex_to<function>(e).get_serial() == eom_group_SERIAL::serial;
+}
+
+// The subexpressions Dag::convert reads, in its order: a product's integer powers are read as
+// base and exponent, a square root as its base, a group as the terms of its sum.
+exvector operands_to_convert(const ex &e)
+{
+    exvector v;
+    if (is_exactly_a<add>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i) v.push_back(e.op(i));
+    } else if (is_exactly_a<mul>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i) {
+            const ex f = e.op(i);
+            v.push_back(is_exactly_a<power>(f) && f.op(1).info(info_flags::integer) ? f.op(0) : f);
+        }
+    } else if (is_exactly_a<power>(e)) {
+        v.push_back(e.op(0));
+        const ex x = e.op(1);
+        if (!x.info(info_flags::integer) && !x.is_equal(numeric(1, 2)) && !x.is_equal(numeric(-1, 2))) v.push_back(x);
+    } else if (is_group(e)) {
+        return operands_to_convert(e.op(0));
+    } else if (is_a<function>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i) v.push_back(e.op(i));
+    }
+    return v;
+}
+
+}  // namespace
+
+// Post-order with an explicit stack (a chain of lets is as deep as it is long). The memo is a
+// cache by address: GiNaC may make an expression share the object of an equal one, so a lookup
+// may miss, and the operands' conversions travel on the stack instead.
+Scaled Dag::from_ginac(const ex &root)
+{
+    struct Frame {
+        ex e;
+        exvector operands;
+        std::vector<Scaled> converted;  // of operands[0 .. converted.size())
+    };
+    auto cached = [&](const ex &e) { return memo_.find(&GiNaC::ex_to<GiNaC::basic>(e)); };
+    if (cached(root) != memo_.end()) return cached(root)->second.second;
+    std::vector<Frame> stack;
+    stack.push_back({root, operands_to_convert(root), {}});
+    while (true) {
+        Frame &f = stack.back();
+        if (f.converted.size() < f.operands.size()) {
+            const ex kid = f.operands[f.converted.size()];
+            auto it = cached(kid);
+            if (it != memo_.end())
+                f.converted.push_back(it->second.second);
+            else
+                stack.push_back({kid, operands_to_convert(kid), {}});  // f is invalid from here
+            continue;
+        }
+        const Scaled s = convert(f.e, f.converted);
+        memo_.emplace(&GiNaC::ex_to<GiNaC::basic>(f.e), std::make_pair(f.e, s));
+        stack.pop_back();
+        if (stack.empty()) return s;
+        stack.back().converted.push_back(s);
+    }
+}
+
+// is_exactly_a (a type_info comparison) where GiNaC has no subclasses: is_a is a dynamic_cast,
+// which walks the class hierarchy (a fifth of the conversion's instructions, 3-link pendulum).
+Scaled Dag::convert(const ex &e, const std::vector<Scaled> &operands)
+{
+    if (is_exactly_a<numeric>(e)) {
+        const numeric &n = ex_to<numeric>(e);
+        if (!n.is_real()) throw std::runtime_error("complex number in an expression");
+        return {n.to_double(), kOne};
+    }
+    if (is_exactly_a<add>(e) || is_group(e)) {
+        std::vector<Scaled> terms;
+        terms = operands;
+        return make_add(terms, is_group(e));
+    }
+    if (is_exactly_a<mul>(e)) {
+        double c = 1;
+        std::vector<std::pair<int, int>> factors;
+        for (size_t i = 0; i < e.nops(); ++i) {
+            const ex f = e.op(i);
+            const int k = is_exactly_a<power>(f) && f.op(1).info(info_flags::integer) ? ex_to<numeric>(f.op(1)).to_int() : 1;
+            const Scaled &s = operands[i];
+            c *= std::pow(s.c, k);
+            factors.push_back({s.node, k});
+        }
+        return make_mul(c, factors);
+    }
+    if (is_exactly_a<power>(e)) {
+        const ex x = e.op(1);
+        const Scaled base = operands[0];
+        if (x.info(info_flags::integer)) {
+            int k = ex_to<numeric>(x).to_int();
+            return make_mul(std::pow(base.c, k), {{base.node, k}});
+        }
+        if (x.is_equal(numeric(1, 2)) || x.is_equal(numeric(-1, 2))) {
+            int root = call("sqrt", {node_of(base)});
+            return make_mul(1, {{root, x.is_equal(numeric(1, 2)) ? 1 : -1}});
+        }
+        return {1, call("pow", {node_of(base), node_of(operands[1])})};
+    }
+    if (is_a<symbol>(e)) {
+        auto b = binding_.find(e);
+        if (b == binding_.end())
+            throw std::runtime_error("internal error: symbol '" + ex_to<symbol>(e).get_name() + "' has no C binding");
+        return {1, var(b->second)};
+    }
+    if (is_a<constant>(e)) return {ex_to<numeric>(e.evalf()).to_double(), kOne};
+    if (is_a<function>(e)) {
+        static const std::map<std::string, std::string> c_name = {
+            {"sin", "sin"},   {"cos", "cos"},     {"tan", "tan"},   {"asin", "asin"}, {"acos", "acos"},
+            {"atan", "atan"}, {"atan2", "atan2"}, {"sinh", "sinh"}, {"cosh", "cosh"}, {"tanh", "tanh"},
+            {"exp", "exp"},   {"log", "log"},     {"abs", "fabs"},  {"min", "fmin"},  {"max", "fmax"},
+            {"csgn", "eom_sign"}, {"step", "eom_step"}};
+        std::string name = ex_to<function>(e).get_name();
+        // GiNaC writes abs(x)^2 as x*conjugate(x); every value of a model is real
+        if (name == "conjugate") return operands[0];
+        auto cn = c_name.find(name);
+        if (cn == c_name.end()) throw std::runtime_error("function '" + name + "' cannot be emitted as C");
+        std::vector<int> args;
+        for (const Scaled &a : operands) args.push_back(node_of(a));
+        return {1, call(cn->second, args)};
+    }
+    throw std::runtime_error("expression of type " + std::string(GiNaC::ex_to<GiNaC::basic>(e).class_name()) + " cannot be emitted as C");
+}
+
+int Dag::variable(const symbol &s)
+{
+    auto b = binding_.find(s);
+    if (b == binding_.end()) throw std::runtime_error("internal error: symbol '" + s.get_name() + "' has no C binding");
+    return var(b->second);
+}
+
+Scaled Dag::product(const Scaled &a, const Scaled &b)
+{
+    return make_mul(a.c * b.c, {{a.node, 1}, {b.node, 1}});
+}
+
+Scaled Dag::derivative(const Scaled &s, int v)
+{
+    if (s.c == 0 || s.node == kOne) return {0, kOne};
+    uint64_t key = (static_cast<uint64_t>(s.node) << 32) | static_cast<uint32_t>(v);
+    auto it = derivative_memo_.find(key);
+    Scaled d;
+    if (it != derivative_memo_.end()) {
+        d = it->second;
+    } else {
+        auto key_of = [v](int id) { return (static_cast<uint64_t>(id) << 32) | static_cast<uint32_t>(v); };
+        auto done = [&](int id) { return derivative_memo_.count(key_of(id)) > 0; };
+        auto descend = [&](int id, size_t) {  // derive() reads no derivative of a sign or step argument
+            const Node &n = at(id);
+            return !(n.op == NodeOp::Call && (n.name == "eom_sign" || n.name == "eom_step"));
+        };
+        post_order(*this, s.node, done, descend, [&](int id) { derivative_memo_.emplace(key_of(id), derive(id, v)); });
+        d = derivative_memo_.at(key);
+    }
+    return {d.c * s.c, d.node};
+}
+
+long Dag::operation_count(const std::vector<Scaled> &roots) const
+{
+    std::vector<char> seen(nodes_.size(), 0);
+    std::vector<int> stack;
+    long ops = 0;
+    for (const Scaled &r : roots) {
+        if (r.node != kOne && r.c != 1 && r.c != -1) ++ops;
+        stack.push_back(r.node);
+    }
+    while (!stack.empty()) {
+        const int id = stack.back();
+        stack.pop_back();
+        if (seen[static_cast<size_t>(id)]) continue;
+        seen[static_cast<size_t>(id)] = 1;
+        const Node &n = at(id);
+        if (n.op == NodeOp::Add) {
+            ops += static_cast<long>(n.kids.size()) - 1 + (n.num != 0 ? 1 : 0);
+            for (double c : n.coefs) ops += (c != 1 && c != -1) ? 1 : 0;
+        } else if (n.op == NodeOp::Mul) {
+            long factors = 0;
+            for (int e : n.exps) factors += e > 0 ? e : -e;
+            ops += factors - 1 + ((n.num != 1 && n.num != -1) ? 1 : 0);
+        } else if (n.op == NodeOp::Call) {
+            ++ops;
+        }
+        for (int kid : n.kids) stack.push_back(kid);
+    }
+    return ops;
+}
+
+Scaled Dag::with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo)
+{
+    if (s.c == 0 || s.node == kOne) return s;
+    auto done = [&](int id) { return memo.count(id) > 0; };
+    auto all = [](int, size_t) { return true; };
+    post_order(*this, s.node, done, all, [&](int id) { memo.emplace(id, zeroed(id, vars, memo)); });
+    const Scaled r = memo.at(s.node);
+    return {s.c * r.c, r.node};
+}
+
+// with_zero of one node whose operands are in memo
+Scaled Dag::zeroed(int id, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo)
+{
+    const Node n = at(id);  // a copy: nodes_ grows below
+    auto kid = [&](size_t i) { return memo.at(n.kids[i]); };
+    if (n.op == NodeOp::Var) return std::find(vars.begin(), vars.end(), id) != vars.end() ? Scaled{0, kOne} : Scaled{1, id};
+    if (n.op == NodeOp::Add) {
+        std::vector<Scaled> terms{{n.num, kOne}};
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            Scaled k = kid(i);
+            if (k.c != 0) terms.push_back({k.c * n.coefs[i], k.node});
+        }
+        return make_add(terms, n.group);
+    }
+    if (n.op == NodeOp::Mul) {
+        double c = n.num;
+        std::vector<std::pair<int, int>> factors;
+        for (size_t i = 0; i < n.kids.size() && c != 0; ++i) {
+            Scaled k = kid(i);
+            if (k.c == 0 && n.exps[i] < 0) throw std::runtime_error("internal error: division by a variable set to zero");
+            c *= std::pow(k.c, n.exps[i]);
+            factors.push_back({k.node, n.exps[i]});
+        }
+        return c == 0 ? Scaled{0, kOne} : make_mul(c, factors);
+    }
+    if (n.op == NodeOp::Call) {
+        std::vector<int> args;
+        for (size_t i = 0; i < n.kids.size(); ++i) args.push_back(node_of(kid(i)));
+        return {1, call(n.name, args)};
+    }
+    return {1, id};
+}
+
+Scaled Dag::derive(int id, int v)
+{
+    const Node n = at(id);  // a copy: nodes_ grows below
+    const Scaled zero{0, kOne};
+    switch (n.op) {
+    case NodeOp::Num: return zero;
+    case NodeOp::Var: return id == v ? Scaled{1, kOne} : zero;
+    case NodeOp::Add: {
+        std::vector<Scaled> terms;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            Scaled dk = derivative({n.coefs[i], n.kids[i]}, v);
+            if (dk.c != 0) terms.push_back(dk);
+        }
+        return make_add(terms);
+    }
+    case NodeOp::Mul: {
+        std::vector<Scaled> terms;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            Scaled dk = derivative({1, n.kids[i]}, v);
+            if (dk.c == 0) continue;
+            std::vector<std::pair<int, int>> factors;
+            for (size_t j = 0; j < n.kids.size(); ++j) factors.push_back({n.kids[j], n.exps[j] - (i == j ? 1 : 0)});
+            factors.push_back({dk.node, 1});
+            terms.push_back(make_mul(n.num * n.exps[i] * dk.c, factors));
+        }
+        return make_add(terms);
+    }
+    case NodeOp::Call: {
+        const std::string &f = n.name;
+        int a = n.kids[0];
+        if (f == "eom_sign" || f == "eom_step") return zero;
+        Scaled da = derivative({1, a}, v);
+        auto times_da = [&](Scaled outer) { return product(outer, da); };
+        if (n.kids.size() == 1 && da.c == 0) return zero;
+        if (f == "sin") return times_da(call_scaled("cos", {a}));
+        if (f == "cos") return times_da({-1, call("sin", {a})});
+        if (f == "exp") return times_da({1, id});
+        if (f == "log") return times_da(make_mul(1, {{a, -1}}));
+        if (f == "sqrt") return times_da(make_mul(0.5, {{id, -1}}));
+        if (f == "tan") return times_da(make_add({{1, kOne}, make_mul(1, {{id, 2}})}));
+        if (f == "sinh") return times_da(call_scaled("cosh", {a}));
+        if (f == "cosh") return times_da(call_scaled("sinh", {a}));
+        if (f == "tanh") return times_da(make_add({{1, kOne}, make_mul(-1, {{id, 2}})}));
+        if (f == "fabs") return times_da(call_scaled("eom_sign", {a}));
+        if (f == "asin" || f == "acos") {
+            int root = call("sqrt", {node_of(make_add({{1, kOne}, make_mul(-1, {{a, 2}})}))});
+            return times_da(make_mul(f == "asin" ? 1 : -1, {{root, -1}}));
+        }
+        if (f == "atan") return times_da(make_mul(1, {{node_of(make_add({{1, kOne}, make_mul(1, {{a, 2}})})), -1}}));
+        if (f == "atan2" || f == "fmin" || f == "fmax" || f == "pow") {
+            int b = n.kids[1];
+            Scaled db = derivative({1, b}, v);
+            if (da.c == 0 && db.c == 0) return zero;
+            if (f == "atan2") {  // (b da - a db) / (a^2 + b^2)
+                int r2 = node_of(make_add({make_mul(1, {{a, 2}}), make_mul(1, {{b, 2}})}));
+                Scaled num = make_add({product({1, b}, da), product({-1, a}, db)});
+                return make_mul(num.c, {{num.node, 1}, {r2, -1}});
+            }
+            if (f == "pow") {  // a^b (db log a + b da / a)
+                Scaled inner = make_add({product(call_scaled("log", {a}), db), product(make_mul(1, {{b, 1}, {a, -1}}), da)});
+                return product({1, id}, inner);
+            }
+            int ab = node_of(make_add({{1, a}, {-1, b}}));  // fmin: step(b - a) da + step(a - b) db
+            int ba = node_of(make_add({{1, b}, {-1, a}}));
+            int first = call("eom_step", {f == "fmin" ? ba : ab}), second = call("eom_step", {f == "fmin" ? ab : ba});
+            return make_add({product({1, first}, da), product({1, second}, db)});
+        }
+        throw std::runtime_error("no derivative rule for emitted function '" + f + "'");
+    }
+    }
+    throw std::runtime_error("internal error: unknown node");
+}
+
+}  // namespace eomgen

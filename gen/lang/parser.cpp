@@ -1,0 +1,402 @@
+#include "lang/parser.h"
+
+#include <map>
+#include <set>
+
+#include "lang/budget.h"
+#include "lang/lexer.h"
+#include "lang/c_names.h"
+
+namespace eomgen {
+namespace {
+
+// Keywords of the form `keyword NAME = EXPR`.
+const std::set<std::string> kNamedKeywords = {"state",    "parameter", "constant", "input",  "let",
+                                              "output",   "coordinate", "frame",   "point",  "particle",
+                                              "body",     "force",     "torque",   "potential", "dissipation",
+                                              "genforce"};
+// Keywords of the form `keyword = EXPR`.
+const std::set<std::string> kUnnamedKeywords = {"gravity"};
+
+class Parser {
+public:
+    explicit Parser(std::vector<Token> toks) : toks_(std::move(toks)) {}
+
+    FileAst parse_file(const std::string &path, const std::string &source)
+    {
+        FileAst file;
+        file.path = path;
+        skip_newlines();
+        if (peek().kind == Tok::End) throw SourceError({1, 1}, "empty model file: no 'model' block");
+        std::set<std::string> names;
+        while (peek().kind != Tok::End) {
+            const Token &t = peek();
+            if (t.kind == Tok::Ident && t.text == "model") {
+                ModelAst m = parse_model(source);
+                if (!names.insert(m.name).second)
+                    throw SourceError(m.pos, "model '" + m.name + "' is defined twice");
+                file.models.push_back(std::move(m));
+            } else if (t.kind == Tok::Ident && t.text == "end") {
+                throw SourceError(t.pos, "'end' without an open 'model' block");
+            } else {
+                throw SourceError(t.pos, "expected 'model NAME \"description\"' but found " + describe(t));
+            }
+            skip_newlines();
+        }
+        return file;
+    }
+
+private:
+    std::vector<Token> toks_;
+    size_t at_ = 0;
+    int nesting_ = 0;                       // active parse_unary frames: the expression's nesting
+    std::map<std::string, int> composed_;   // declared name -> composed depth of its definition
+
+    // Counts one level of nesting for the life of a parse_unary frame; the limit keeps the
+    // parser's own recursion (and every later stage's, per expression) bounded.
+    struct NestingGuard {
+        Parser &p;
+        explicit NestingGuard(Parser &parser) : p(parser)
+        {
+            if (++p.nesting_ > kMaxNesting) {
+                --p.nesting_;
+                throw SourceError(p.peek().pos, "expression nested more than " + std::to_string(kMaxNesting) +
+                                                    " levels deep (parentheses, brackets, calls, signs and powers)");
+            }
+        }
+        ~NestingGuard() { --p.nesting_; }
+        NestingGuard(const NestingGuard &) = delete;
+        NestingGuard &operator=(const NestingGuard &) = delete;
+    };
+
+    const Token &peek(size_t ahead = 0) const { return toks_[std::min(at_ + ahead, toks_.size() - 1)]; }
+    const Token &next() { return toks_[at_ < toks_.size() - 1 ? at_++ : at_]; }
+    bool is_op(const char *op, size_t ahead = 0) const
+    {
+        return peek(ahead).kind == Tok::Op && peek(ahead).text == op;
+    }
+    void skip_newlines()
+    {
+        while (peek().kind == Tok::Newline) next();
+    }
+
+    static std::string describe(const Token &t)
+    {
+        switch (t.kind) {
+        case Tok::Ident: return "'" + t.text + "'";
+        case Tok::Number: return "number " + t.text;
+        case Tok::String: return "a string";
+        case Tok::Op: return "'" + t.text + "'";
+        case Tok::Newline: return "end of line";
+        case Tok::End: return "end of file";
+        }
+        return "?";
+    }
+
+    const Token &expect_ident(const std::string &what)
+    {
+        if (peek().kind != Tok::Ident) throw SourceError(peek().pos, "expected " + what + " but found " + describe(peek()));
+        return next();
+    }
+    void expect_op(const char *op, const std::string &context)
+    {
+        if (!is_op(op))
+            throw SourceError(peek().pos, "expected '" + std::string(op) + "' " + context + " but found " + describe(peek()));
+        next();
+    }
+    void expect_end_of_line()
+    {
+        if (peek().kind != Tok::Newline)
+            throw SourceError(peek().pos, "unexpected " + describe(peek()) + " after the end of the statement");
+        next();
+    }
+
+    ModelAst parse_model(const std::string &source)
+    {
+        ModelAst m;
+        const Token &kw = next();
+        m.pos = kw.pos;
+        const Token &name = expect_ident("a model name after 'model'");
+        m.name = name.text;
+        if (is_reserved_c_name(m.name))
+            throw SourceError(name.pos, "'" + m.name + "' is reserved in the emitted C (a C keyword or the eom_ prefix); choose another model name");
+        if (peek().kind != Tok::String)
+            throw SourceError(peek().pos, "expected a one-line description string after 'model " + m.name + "'");
+        m.description = next().text;
+        expect_end_of_line();
+        composed_.clear();
+        for (;;) {
+            skip_newlines();
+            const Token &t = peek();
+            if (t.kind == Tok::End)
+                throw SourceError(m.pos, "model '" + m.name + "' is not closed: 'end' missing before the end of the file");
+            if (t.kind != Tok::Ident)
+                throw SourceError(t.pos, "expected a declaration but found " + describe(t));
+            if (t.text == "end") {
+                int last_line = t.pos.line;
+                next();
+                expect_end_of_line();
+                m.source_text = lines(source, m.pos.line, last_line);
+                return m;
+            }
+            if (t.text == "model")
+                throw SourceError(t.pos, "'model' inside model '" + m.name + "': close it with 'end' first");
+            m.decls.push_back(parse_decl());
+            check_composed_depth(m.decls.back());
+        }
+    }
+
+    // The depth of each value with the definitions of the names it uses substituted (a +/- chain
+    // is one level: the later stages handle long sums iteratively), rejected beyond
+    // kMaxComposedDepth at the value; a declared name remembers its depth for later uses.
+    void check_composed_depth(const Decl &d)
+    {
+        int depth = 0;
+        std::vector<ExprPtr> values = d.values;
+        if (d.rhs) values.push_back(d.rhs);
+        for (const auto &v : values) {
+            int k = composed_depth(*v);
+            if (k > kMaxComposedDepth)
+                throw SourceError(start_pos(*v), "expression " + std::to_string(k) +
+                                              " levels deep with the definitions of the names it uses substituted: at most " +
+                                              std::to_string(kMaxComposedDepth) + " are allowed (split a chain of lets into independent parts)");
+            depth = std::max(depth, k);
+        }
+        if (!d.name.empty() && d.keyword != "der") composed_[d.name] = depth;  // der(x) defines no name
+    }
+
+    // Where the text of e begins: its leftmost operand's position.
+    static SourcePos start_pos(const Expr &e)
+    {
+        const Expr *at = &e;
+        while (at->kind == Expr::Kind::Binary) at = at->args[0].get();
+        return at->pos;
+    }
+
+    // Iterative post-order walk: an expression may be a chain of millions of operators.
+    int composed_depth(const Expr &root) const
+    {
+        struct Frame {
+            const Expr *e;
+            size_t next;  // the next child to visit
+            int depth;    // the deepest child so far, as it counts for e
+        };
+        std::vector<Frame> stack{{&root, 0, 0}};
+        int result = 0;
+        auto is_sum = [](const Expr *e) { return e->kind == Expr::Kind::Binary && (e->text == "+" || e->text == "-"); };
+        while (!stack.empty()) {
+            Frame &f = stack.back();
+            if (f.next < f.e->args.size()) {
+                const Expr *child = f.e->args[f.next++].get();
+                stack.push_back({child, 0, 0});
+                continue;
+            }
+            int own = 1 + f.depth;
+            if (f.e->kind == Expr::Kind::Name) {
+                auto it = composed_.find(f.e->text);
+                if (it != composed_.end()) own += it->second;
+            }
+            const Expr *done = f.e;
+            stack.pop_back();
+            if (stack.empty()) {
+                result = own;
+                break;
+            }
+            Frame &parent = stack.back();
+            // the left operand of a sum that is itself a sum continues the parent's chain
+            bool chain = is_sum(parent.e) && is_sum(done) && parent.next == 1;
+            parent.depth = std::max(parent.depth, chain ? own - 1 : own);
+        }
+        return result;
+    }
+
+    static std::string lines(const std::string &src, int first, int last)
+    {
+        size_t begin = 0;
+        for (int l = 1; l < first && begin != std::string::npos; ++l) begin = src.find('\n', begin) + 1;
+        size_t end = begin;
+        for (int l = first; l <= last && end != std::string::npos; ++l) {
+            end = src.find('\n', end);
+            if (end != std::string::npos) ++end;
+        }
+        return src.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    }
+
+    Decl parse_decl()
+    {
+        const Token &kw = next();
+        Decl d;
+        d.keyword = kw.text;
+        d.pos = kw.pos;
+        if (kw.text == "der") {
+            expect_op("(", "after 'der'");
+            const Token &name = expect_ident("a state name inside der( )");
+            d.name = name.text;
+            d.name_pos = name.pos;
+            expect_op(")", "to close der(");
+            expect_op("=", "after der(" + d.name + ")");
+            d.value = parse_expr();
+            d.values = {d.value};
+        } else if (kNamedKeywords.count(kw.text)) {
+            const Token &name = expect_ident("a name after '" + kw.text + "'");
+            d.name = name.text;
+            d.name_pos = name.pos;
+            expect_op("=", "after '" + kw.text + " " + d.name + "'");
+            d.values.push_back(parse_expr());
+            while (is_op(",")) {
+                next();
+                d.values.push_back(parse_expr());
+            }
+            d.value = d.values[0];
+        } else if (kUnnamedKeywords.count(kw.text)) {
+            expect_op("=", "after '" + kw.text + "'");
+            d.value = parse_expr();
+            d.values = {d.value};
+        } else if (kw.text == "expect") {
+            d.value = parse_expr();
+            expect_op("==", "between the two sides of an expect");
+            d.rhs = parse_expr();
+            d.values = {d.value};
+        } else if (kw.text == "option") {
+            const Token &name = expect_ident("an option name after 'option'");
+            d.name = name.text;
+            d.name_pos = name.pos;
+        } else {
+            throw SourceError(kw.pos, "unknown keyword '" + kw.text + "' (see docs/language.md for the declarations)");
+        }
+        expect_end_of_line();
+        return d;
+    }
+
+    // expr := term (('+'|'-') term)* ; term := unary (('*'|'/') unary)* ;
+    // unary := '-' unary | '+' unary | power ; power := primary ('^' unary)?   (right associative)
+    ExprPtr parse_expr()
+    {
+        ExprPtr lhs = parse_term();
+        while (is_op("+") || is_op("-")) {
+            const Token &op = next();
+            lhs = binary(op, lhs, parse_term());
+        }
+        return lhs;
+    }
+    ExprPtr parse_term()
+    {
+        ExprPtr lhs = parse_unary();
+        while (is_op("*") || is_op("/")) {
+            const Token &op = next();
+            lhs = binary(op, lhs, parse_unary());
+        }
+        return lhs;
+    }
+    ExprPtr parse_unary()
+    {
+        NestingGuard level(*this);
+        if (is_op("-")) {
+            SourcePos pos = next().pos;
+            auto e = std::make_shared<Expr>();
+            e->kind = Expr::Kind::Negate;
+            e->pos = pos;
+            e->args.push_back(parse_unary());
+            return e;
+        }
+        if (is_op("+")) {
+            next();
+            return parse_unary();
+        }
+        return parse_power();
+    }
+    ExprPtr parse_power()
+    {
+        ExprPtr base = parse_primary();
+        if (is_op("^")) {
+            const Token &op = next();
+            return binary(op, base, parse_unary());
+        }
+        return base;
+    }
+    ExprPtr parse_primary()
+    {
+        const Token &t = peek();
+        auto e = std::make_shared<Expr>();
+        e->pos = t.pos;
+        if (t.kind == Tok::Number) {
+            e->kind = Expr::Kind::Number;
+            e->text = next().text;
+            return e;
+        }
+        if (t.kind == Tok::Ident) {
+            e->text = next().text;
+            if (!is_op("(")) {
+                e->kind = Expr::Kind::Name;
+                return e;
+            }
+            e->kind = Expr::Kind::Call;
+            SourcePos open = next().pos;
+            if (!is_op(")")) {
+                for (;;) {
+                    e->args.push_back(parse_expr());
+                    if (is_op(",")) {
+                        next();
+                        continue;
+                    }
+                    break;
+                }
+            }
+            if (!is_op(")")) unbalanced(open);
+            next();
+            return e;
+        }
+        if (is_op("[")) {
+            SourcePos open = next().pos;
+            e->kind = Expr::Kind::List;
+            for (;;) {
+                e->args.push_back(parse_expr());
+                if (!is_op(",")) break;
+                next();
+            }
+            if (!is_op("]")) {
+                if (peek().kind == Tok::Newline || peek().kind == Tok::End)
+                    throw SourceError(open, "unbalanced '[': no matching ']' before the end of the line");
+                throw SourceError(peek().pos, "expected ',' or ']' but found " + describe(peek()));
+            }
+            next();
+            return e;
+        }
+        if (is_op("(")) {
+            SourcePos open = next().pos;
+            ExprPtr inner = parse_expr();
+            if (!is_op(")")) unbalanced(open);
+            next();
+            auto group = std::make_shared<Expr>(*inner);
+            group->parenthesized = true;
+            return group;
+        }
+        if (is_op(")")) throw SourceError(t.pos, "unbalanced ')': no matching '('");
+        throw SourceError(t.pos, "expected an expression but found " + describe(t));
+    }
+    [[noreturn]] void unbalanced(SourcePos open)
+    {
+        if (peek().kind == Tok::Newline || peek().kind == Tok::End)
+            throw SourceError(open, "unbalanced '(': no matching ')' before the end of the line");
+        throw SourceError(peek().pos, "expected ',' or ')' but found " + describe(peek()));
+    }
+    static ExprPtr binary(const Token &op, ExprPtr a, ExprPtr b)
+    {
+        auto e = std::make_shared<Expr>();
+        e->kind = Expr::Kind::Binary;
+        e->pos = op.pos;
+        e->text = op.text;
+        e->args = {std::move(a), std::move(b)};
+        return e;
+    }
+};
+
+}  // namespace
+
+FileAst parse_models(const std::string &path, const std::string &source)
+{
+    Parser p(tokenize(source));
+    return p.parse_file(path, source);
+}
+
+}  // namespace eomgen

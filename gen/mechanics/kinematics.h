@@ -1,0 +1,97 @@
+// kinematics.h - what the derivations share (lagrange.cpp, newton_euler.cpp): memoized
+// derivatives of the model's quantities, and link-by-link kinematics along frame chains, in each
+// link's own axes.
+#ifndef EOMGEN_KINEMATICS_H
+#define EOMGEN_KINEMATICS_H
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <vector>
+
+#include "symbolic/derivative.h"
+#include "symbolic/matrix_ops.h"  // dot3, cross3
+#include "model/mech_model.h"
+
+namespace eomgen {
+
+
+// One memoizing differentiator per coordinate, per speed and for time, shared by every quantity of
+// the model, so that kinematics shared between bodies are differentiated once.
+class Derivatives {
+public:
+    explicit Derivatives(const MechModel &m);
+    GiNaC::ex dq(size_t j, const GiNaC::ex &e) { return by_q_[j](e); }
+    GiNaC::ex dqd(size_t j, const GiNaC::ex &e) { return by_qd_[j](e); }
+    GiNaC::ex dt(const GiNaC::ex &e) { return time_(e); }
+    GiNaC::matrix dq(size_t j, const GiNaC::matrix &A);
+    GiNaC::matrix dqd(size_t j, const GiNaC::matrix &A);
+    GiNaC::matrix dt(const GiNaC::matrix &A);
+    // d/dt along the motion with qdd = 0: sum_j dA/dq_j qd_j + dA/dt
+    GiNaC::ex rate(const GiNaC::ex &e);
+    GiNaC::matrix rate(const GiNaC::matrix &A);
+
+private:
+    const MechModel &m_;
+    std::vector<Differentiator> by_q_, by_qd_;
+    Differentiator time_;
+};
+
+// Angular velocity, origin velocity and gravity of a frame, all in the frame's own axes.
+struct LinkState {
+    GiNaC::matrix w = GiNaC::matrix(3, 1), v = GiNaC::matrix(3, 1), g = GiNaC::matrix(3, 1);
+};
+
+// Propagates LinkState along chains, factor by factor, caching every prefix so that links shared
+// by several bodies are computed once:
+//   rotation R about k by theta:  w' = R^T w + k thetadot,  v' = R^T v,  g' = R^T g
+//   translation by p:             w' = w,  v' = v + w x p + pdot,  g' = g
+class ChainKinematics {
+public:
+    ChainKinematics(const MechModel &m, Derivatives &d) : m_(m), d_(d) {}
+    const LinkState &at(const Chain &c);
+    // Body-axes velocity of a point given in a frame's axes.
+    GiNaC::matrix velocity(const PointRef &p);
+
+private:
+    LinkState step(const LinkState &s, const Factor &f);
+    const MechModel &m_;
+    Derivatives &d_;
+    LinkState root_;
+    bool have_root_ = false;
+    std::map<std::vector<int>, LinkState> cache_;
+};
+
+// The derivatives and chain kinematics of one model, built once and shared by the derivations
+// (lagrange.cpp, then newton_euler.cpp) so that neither recomputes what the other has.
+struct ModelKinematics {
+    explicit ModelKinematics(const MechModel &m) : d(m), kin(m, d) {}
+    Derivatives d;
+    ChainKinematics kin;  // refers to d: declared after it
+};
+
+// The coefficients of the speeds in a vector linear in them: partial velocities.
+std::vector<GiNaC::matrix> partials(Derivatives &d, size_t n, const GiNaC::matrix &v);
+
+// One particle or body as Lagrange's equations see it: mass m and inertia I (body axes, about the
+// centre of mass; null for a particle) as functions of q and t, the centre's velocity v and the
+// angular velocity w in the axes of its frame.
+struct MassElement {
+    const GiNaC::ex &mass;
+    const GiNaC::matrix *inertia;
+    const GiNaC::matrix &v, &w;
+};
+
+// What a mass or inertia that changes with q or t adds to f in Lagrange's equations on
+// T = m v.v/2 + w.I w/2 (zeros when both are constant), per coordinate i:
+//   -mdot V_i.v + (dm/dq_i) v.v/2 - W_i.(Idot w) + w.(dI/dq_i) w/2
+// with mdot = dm/dt along the motion (sum_j dm/dq_j qdot_j + dm/dt), likewise Idot, and V_i, W_i
+// the partial velocities. The terms that do not differentiate m or I are the usual ones, with m
+// and I at their current values.
+// Gravity stays the applied force m g (its generalized force m g.V_i is among the usual terms):
+// the potential -m g.r would add (dm/dq_i) g.r, which depends on where the origin is.
+std::vector<GiNaC::ex> changing_mass_forcing(Derivatives &d, size_t n, const MassElement &e);
+
+}  // namespace eomgen
+
+#endif

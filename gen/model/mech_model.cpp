@@ -1,0 +1,310 @@
+#include "model/mech_model.h"
+
+#include <map>
+
+#include "symbolic/functions.h"
+#include "symbolic/matrix_ops.h"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::matrix;
+
+bool is_mechanical(const ModelAst &ast)
+{
+    for (const Decl &d : ast.decls)
+        if (d.keyword == "coordinate") return true;
+    return false;
+}
+
+namespace {
+
+void expect_count(const Decl &d, size_t lo, size_t hi, const std::string &form)
+{
+    if (d.values.size() < lo || d.values.size() > hi)
+        throw SourceError(d.pos, "'" + d.keyword + "' is written '" + form + "'");
+}
+
+matrix need_vector(const ex &e, const Expr &where, const std::string &what)
+{
+    if (!is_vector3(e)) throw SourceError(where.pos, what + " must be a 3-vector [x, y, z], not a " + shape_name(e));
+    return ex_to<matrix>(e);
+}
+
+matrix need_transform(const ex &e, const Expr &where, const std::string &what)
+{
+    if (!is_transform(e)) throw SourceError(where.pos, what + " must be a frame (a product of rotx, roty, rotz, rot, trans, dh), not a " + shape_name(e));
+    return ex_to<matrix>(e);
+}
+
+// A point is a 3-vector, or a frame standing for its origin.
+matrix need_point(const ex &e, const Expr &where, const std::string &what)
+{
+    if (is_transform(e)) return origin_of(e);
+    return need_vector(e, where, what);
+}
+
+// The leftmost position of an expression (a binary expression is positioned at its operator).
+SourcePos start_of(const Expr &e)
+{
+    return e.kind == Expr::Kind::Binary ? start_of(*e.args[0]) : e.pos;
+}
+
+// A value that must be a vector of coordinates or components, written as a position the language
+// can recognise (a frame, frame * vector, a named point, origin()): the error says what to write.
+void not_a_position(const Expr &e, const ChainBuilder &chains, const Scope &scope, const std::string &what,
+                    const std::string &instead)
+{
+    bool frame_product = e.kind == Expr::Kind::Binary && e.text == "*" && chains.is_frame_expr(*e.args[0]);
+    const ScopeEntry *named = e.kind == Expr::Kind::Name ? scope.find(e.text) : nullptr;
+    bool point = named && (named->kind == "point" || named->kind == "particle");
+    bool origin = e.kind == Expr::Kind::Call && e.text == "origin";
+    if (frame_product || point || origin)
+        throw SourceError(start_of(e), what + " " + instead + "; " +
+                                           (frame_product ? "frame * [x, y, z]" : point ? "'" + e.text + "'" : "origin()") +
+                                           " is an inertial position");
+}
+
+// The inertia as written: a symmetric 3x3 matrix (a non-symmetric entry of a written matrix is
+// the error's position).
+matrix need_inertia(const ex &I, const Expr &where, const std::string &body)
+{
+    if (!is_matrix(I, 3, 3))
+        throw SourceError(where.pos, "the inertia of body " + body + " must be a 3x3 matrix, e.g. inertia(Ixx, Iyy, Izz), not a " + shape_name(I));
+    const matrix &M = ex_to<matrix>(I);
+    for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < i; ++j) {
+            ex diff = (M(i, j) - M(j, i)).expand();
+            if (!diff.is_zero() && !GiNaC::normal(diff).is_zero()) {
+                bool written = where.kind == Expr::Kind::List && where.args.size() == 3 && where.args[i]->kind == Expr::Kind::List;
+                SourcePos at = written ? start_of(*where.args[i]->args[j]) : where.pos;
+                std::string ij = std::to_string(i + 1) + "," + std::to_string(j + 1), ji = std::to_string(j + 1) + "," + std::to_string(i + 1);
+                throw SourceError(at, "the inertia of body " + body + " must be symmetric: entry [" + ij + "] differs from entry [" + ji + "]");
+            }
+        }
+    return M;
+}
+
+}  // namespace
+
+MechModel build_mech_model(const ModelAst &ast)
+{
+    MechModel m;
+    init_interface(m, ast);
+    Scope &scope = m.scope;
+    scope.declare("t", {}, "time", m.time);
+    ChainBuilder chains(scope);
+    std::map<std::string, size_t> coord_index;
+    std::map<std::string, bool> output_names;
+    std::vector<std::pair<size_t, const Decl *>> genforce_decls;
+    SourcePos gravity_pos;
+
+    for (const Decl &d : ast.decls) {
+        const std::string &k = d.keyword;
+        auto build = [&](size_t i) { return scope.build(*d.values[i]); };
+        // Positions, frames, masses, inertias, gravity and potentials are functions of q and t:
+        // the derivation differentiates them along the motion and takes M free of the speeds.
+        auto no_speeds = [&](const ex &v, const Expr &where, const std::string &what) {
+            auto has_speed = [&](const ex &x) {
+                for (const auto &qd : m.speeds)
+                    if (x.has(qd.sym)) return true;
+                return false;
+            };
+            if (!has_speed(v)) return;
+            const Expr &culprit = first_use(where, scope, has_speed);
+            std::string speed;
+            for (const auto &qd : m.speeds)
+                if (speed.empty() && scope.build(culprit).has(qd.sym)) speed = qd.name;
+            throw SourceError(start_of(culprit), what + " depends on the speed " + speed +
+                                                     ": positions, frames, masses, inertias, gravity and potentials may depend on "
+                                                     "the coordinates and t, not on the speeds (forces, torques, genforces, "
+                                                     "dissipation and outputs may)");
+        };
+        auto transform_value = [&](size_t i, const std::string &what) {
+            matrix T = need_transform(build(i), *d.values[i], what);
+            no_speeds(T, *d.values[i], what);
+            return T;
+        };
+        auto point_value = [&](size_t i, const std::string &what) {
+            matrix r = need_point(build(i), *d.values[i], what);
+            no_speeds(r, *d.values[i], what);
+            return r;
+        };
+        auto no_speed_scalar = [&](size_t i, const std::string &what) {
+            ex v = scalar_value(build(i), d.values[i]->pos, what);
+            no_speeds(v, *d.values[i], what);
+            return v;
+        };
+        // values[1] given in the axes of the frame values[2] (inertial axes without one): the
+        // vector as written, for the body-axes dynamics, and in inertial axes in *inertial.
+        auto vector_in_axes = [&](const Decl &decl, const std::string &what, matrix *inertial) {
+            not_a_position(*decl.values[1], chains, scope, "the vector of " + what,
+                           "is given by its components: write [x, y, z], followed by the frame A of its axes ('" + decl.keyword +
+                               " " + decl.name + " = ..., [x, y, z], A') if they are not inertial");
+            FrameVector local{Chain{}, need_vector(build(1), *decl.values[1], what)};
+            *inertial = local.v;
+            if (decl.values.size() == 3) {
+                *inertial = product(rotation_of(transform_value(2, "the frame of " + what)), local.v);
+                local.axes = chains.frame(*decl.values[2]);
+            }
+            return local;
+        };
+        if (k == "coordinate") {
+            expect_count(d, 1, 2, "coordinate q = initial value[, initial speed]");
+            Variable q{d.name, GiNaC::symbol(d.name), literal_value(*d.values[0], "the initial value of '" + d.name + "'"), d.name_pos};
+            GiNaC::numeric v0 = d.values.size() > 1 ? literal_value(*d.values[1], "the initial speed of '" + d.name + "'") : 0;
+            Variable qd{d.name + "_dot", GiNaC::symbol(d.name + "_dot"), v0, d.name_pos};
+            scope.declare(d.name, d.name_pos, "coordinate", q.sym);
+            scope.declare(qd.name, d.name_pos, "speed", qd.sym);
+            GiNaC::symbol acc(d.name + "_ddot");
+            scope.declare_derivatives(d.name, qd.sym, acc);
+            coord_index[d.name] = m.coords.size();
+            m.coords.push_back(q);
+            m.speeds.push_back(qd);
+            m.accelerations.push_back(acc);
+        } else if (k == "parameter" || k == "input") {
+            expect_count(d, 1, 1, k + " name = value");
+            Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the default value of '" + d.name + "'"), d.name_pos};
+            scope.declare(d.name, d.name_pos, k, v.sym);
+            (k == "input" ? m.inputs : m.params).push_back(v);
+        } else if (k == "constant") {
+            expect_count(d, 1, 1, "constant name = value");
+            scope.declare(d.name, d.name_pos, k, constant_value(*d.value, scope, d.name));
+        } else if (k == "let") {
+            expect_count(d, 1, 1, "let name = expression");
+            scope.declare(d.name, d.name_pos, k, build(0));
+        } else if (k == "frame") {
+            expect_count(d, 1, 1, "frame F = transform");
+            matrix T = transform_value(0, "frame " + d.name);
+            Chain c = chains.frame(*d.value);
+            scope.declare(d.name, d.name_pos, k, T);
+            chains.name_frame(d.name, c);
+            m.frames.push_back({d.name, rotation_of(T), origin_of(T), c});
+        } else if (k == "point") {
+            expect_count(d, 1, 1, "point P = position (a 3-vector, F * [x, y, z], or a frame for its origin)");
+            matrix r = point_value(0, "point " + d.name);
+            chains.name_point(d.name, chains.point(*d.value));
+            scope.declare(d.name, d.name_pos, k, r);
+            m.points.push_back({d.name, r});
+        } else if (k == "particle") {
+            expect_count(d, 2, 2, "particle name = point, mass");
+            matrix r = point_value(0, "the position of particle " + d.name);
+            ex mass = no_speed_scalar(1, "the mass of particle " + d.name);
+            PointRef at = chains.point(*d.values[0]);
+            scope.declare(d.name, d.name_pos, k, r);
+            chains.name_point(d.name, at);
+            m.particles.push_back({d.name, mass, r, at});
+            m.points.push_back({d.name, r});
+        } else if (k == "body") {
+            expect_count(d, 4, 6, "body name = frame, mass, centre of mass in the frame [x, y, z], inertia[, frame of its axes[, point it is about]]");
+            matrix T = transform_value(0, "the frame of body " + d.name);
+            ex mass = no_speed_scalar(1, "the mass of body " + d.name);
+            not_a_position(*d.values[2], chains, scope, "the centre of mass of body " + d.name,
+                           "is given by its coordinates in the body's frame: write the vector [x, y, z] alone");
+            matrix c = need_vector(build(2), *d.values[2], "the centre of mass of body " + d.name);
+            no_speeds(c, *d.values[2], "the centre of mass of body " + d.name);
+            matrix I = need_inertia(build(3), *d.values[3], d.name);
+            no_speeds(I, *d.values[3], "the inertia of body " + d.name);
+            PointRef com{chains.frame(*d.values[0]), c};
+            if (d.values.size() >= 5) {
+                // I is given in the axes of frame A (and about point P): the parallel-axis
+                // theorem moves it to the centre of mass, then A's axes turn into the body's
+                transform_value(4, "the frame of the axes of the inertia of body " + d.name);
+                Chain axes = chains.frame(*d.values[4]);
+                if (d.values.size() == 6) {
+                    point_value(5, "the point the inertia of body " + d.name + " is about");
+                    matrix r = difference(position_in(axes, com), position_in(axes, chains.point(*d.values[5])));
+                    ex rr = dot3(r, r);
+                    for (unsigned i = 0; i < 3; ++i)
+                        for (unsigned j = 0; j < 3; ++j) I(i, j) -= mass * ((i == j ? rr : ex(0)) - r(i, 0) * r(j, 0));
+                }
+                matrix to_body(3, 3);  // A's axes to the body's: column k is A's k-th unit vector
+                for (unsigned k = 0; k < 3; ++k) {
+                    matrix e(3, 1);
+                    e(k, 0) = 1;
+                    matrix col = in_axes_of(com.chain, FrameVector{axes, e});
+                    for (unsigned i = 0; i < 3; ++i) to_body(i, k) = col(i, 0);
+                }
+                I = product(product(to_body, I), to_body.transpose());
+            }
+            matrix R = rotation_of(T);
+            matrix r_com = sum(product(R, c), origin_of(T));
+            scope.declare(d.name, d.name_pos, k, T);
+            chains.name_frame(d.name, com.chain);
+            m.bodies.push_back({d.name, mass, R, r_com, I, com});
+            m.points.push_back({d.name, r_com});
+        } else if (k == "force") {
+            expect_count(d, 2, 3, "force name = point, vector[, frame whose axes the vector is given in]");
+            matrix at = point_value(0, "the point of force " + d.name);
+            matrix F;
+            FrameVector local = vector_in_axes(d, "force " + d.name, &F);
+            scope.declare(d.name, d.name_pos, k, F);
+            m.forces.push_back({d.name, at, F, chains.point(*d.values[0]), local});
+        } else if (k == "torque") {
+            expect_count(d, 2, 3, "torque name = frame of the body, vector[, frame whose axes the vector is given in]");
+            matrix T = transform_value(0, "the body frame of torque " + d.name);
+            matrix tau;
+            FrameVector local = vector_in_axes(d, "torque " + d.name, &tau);
+            scope.declare(d.name, d.name_pos, k, tau);
+            m.torques.push_back({d.name, rotation_of(T), tau, chains.frame(*d.values[0]), local});
+        } else if (k == "potential") {
+            expect_count(d, 1, 1, "potential name = expression");
+            m.potentials.push_back(no_speed_scalar(0, "potential " + d.name));
+            scope.declare(d.name, d.name_pos, k, m.potentials.back());
+        } else if (k == "dissipation") {
+            expect_count(d, 1, 1, "dissipation name = Rayleigh function of der(q)");
+            m.dissipations.push_back(scalar_value(build(0), d.value->pos, "dissipation " + d.name));
+            scope.declare(d.name, d.name_pos, k, m.dissipations.back());
+        } else if (k == "genforce") {
+            expect_count(d, 2, 2, "genforce name = coordinate, expression");
+            const Expr &q = *d.values[0];
+            if (q.kind != Expr::Kind::Name || !coord_index.count(q.text))
+                throw SourceError(q.pos, "genforce " + d.name + ": the first value must be a coordinate");
+            genforce_decls.push_back({coord_index[q.text], &d});
+            ex Q = scalar_value(build(1), d.values[1]->pos, "genforce " + d.name);
+            scope.declare(d.name, d.name_pos, k, Q);
+        } else if (k == "gravity") {
+            if (gravity_pos.line) throw SourceError(d.pos, "gravity is given twice (first on line " + std::to_string(gravity_pos.line) + ")");
+            gravity_pos = d.pos;
+            m.gravity = need_vector(build(0), *d.value, "gravity");
+            // U = -m g.r is gravity's potential only for a field uniform in space
+            for (const auto &q : m.coords)
+                if (m.gravity.has(q.sym))
+                    throw SourceError(start_of(first_use(*d.value, scope, [&](const ex &x) { return x.has(q.sym); })),
+                                      "gravity must not depend on the coordinates (it is uniform in space; write a field "
+                                      "that varies with position as a potential or a force)");
+            no_speeds(m.gravity, *d.value, "gravity");
+        } else if (k == "output") {
+            if (output_names.count(d.name)) throw SourceError(d.name_pos, "output '" + d.name + "' is defined twice");
+            if (scope.find(d.name) && scope.find(d.name)->kind != "let")
+                throw SourceError(d.name_pos, "output '" + d.name + "' has the name of a " + scope.find(d.name)->kind);
+            output_names[d.name] = true;
+            expect_count(d, 1, 1, "output name = expression");
+            m.outputs.push_back({d.name, scalar_value(build(0), d.value->pos, "output " + d.name)});
+        } else if (k == "expect") {
+            scope.allow_accelerations(true);  // eom(q) expects are written with der(der(q))
+            m.expects.push_back({d.pos, d.value, scope.build(*d.rhs), ""});
+            scope.allow_accelerations(false);
+        } else if (k == "option") {
+            if (d.name != "explicit") throw SourceError(d.name_pos, "unknown option '" + d.name + "' (known: explicit)");
+            m.explicit_form = true;
+        } else if (k == "state" || k == "der") {
+            throw SourceError(d.pos, "'" + k + "' is not allowed in a mechanical model: its states are the coordinates and their speeds");
+        } else {
+            throw SourceError(d.pos, "'" + k + "' is not allowed in a mechanical model");
+        }
+    }
+    m.genforces.assign(m.coords.size(), ex(0));
+    for (const auto &g : genforce_decls) m.genforces[g.first] += scope.build(*g.second->values[1]);
+    if (m.explicit_form && m.coords.size() > 3)
+        throw SourceError(m.pos, "option explicit inverts the mass matrix symbolically: allowed up to 3 coordinates, this model has " + std::to_string(m.coords.size()));
+    if (m.particles.empty() && m.bodies.empty())
+        throw SourceError(m.pos, "mechanical model '" + m.name + "' has no particle or body: it has no mass");
+    m.states = m.coords;
+    m.states.insert(m.states.end(), m.speeds.begin(), m.speeds.end());
+    m.nq = static_cast<int>(m.coords.size());
+    return m;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,93 @@
+// mech_model.h - a mechanical model resolved into GiNaC: generalized coordinates, frames as 4x4
+// homogeneous transforms from the inertial frame, points, particles, rigid bodies, applied forces
+// and torques, potentials, a Rayleigh dissipation function, generalized forces and expect lines.
+// Nothing is derived here (see lagrange.h).
+#ifndef EOMGEN_MECH_MODEL_H
+#define EOMGEN_MECH_MODEL_H
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "lang/ast.h"
+#include "model/chain.h"
+#include "model/ode_model.h"
+#include "symbolic/scope.h"
+
+namespace eomgen {
+
+struct NamedPoint {
+    std::string name;
+    GiNaC::matrix r;  // inertial position, 3x1
+};
+
+struct NamedFrame {
+    std::string name;
+    GiNaC::matrix R;  // rotation to inertial, 3x3
+    GiNaC::matrix r;  // origin, 3x1
+    Chain chain;
+};
+
+struct Particle {
+    std::string name;
+    GiNaC::ex mass;
+    GiNaC::matrix r;  // inertial position
+    PointRef at;
+};
+
+struct RigidBody {
+    std::string name;
+    GiNaC::ex mass;
+    GiNaC::matrix R;        // body frame to inertial
+    GiNaC::matrix r_com;    // inertial position of the centre of mass
+    GiNaC::matrix inertia;  // about the centre of mass, in body axes
+    PointRef com;           // body frame chain and the centre of mass in its axes
+};
+
+struct AppliedForce {
+    std::string name;
+    GiNaC::matrix point;  // inertial position of the point of application
+    GiNaC::matrix F;      // inertial components
+    PointRef at;
+    FrameVector local;    // the same force in the axes it was given in
+};
+
+struct AppliedTorque {
+    std::string name;
+    GiNaC::matrix R_body;  // the frame the torque acts on
+    GiNaC::matrix tau;     // inertial components
+    Chain body;
+    FrameVector local;
+};
+
+struct ExpectLine {
+    SourcePos pos;
+    ExprPtr query;          // position(P), mass(q1, q2), ... resolved after the derivation
+    GiNaC::ex expected;     // the user's expression
+    std::string source;     // the line's text, for messages
+};
+
+struct MechModel : SystemInterface {
+    std::vector<Variable> coords, speeds;      // q and qdot (states are [coords; speeds])
+    std::vector<GiNaC::symbol> accelerations;  // qddot, for eom() expects and the Jacobian
+    std::vector<NamedFrame> frames;
+    std::vector<NamedPoint> points;            // every named point, particle and body centre
+    std::vector<Particle> particles;
+    std::vector<RigidBody> bodies;
+    std::vector<AppliedForce> forces;
+    std::vector<AppliedTorque> torques;
+    std::vector<GiNaC::ex> potentials, dissipations;
+    std::vector<GiNaC::ex> genforces;  // per coordinate, the sum of its genforce lines
+    GiNaC::matrix gravity = GiNaC::matrix(3, 1);
+    bool explicit_form = false;        // `option explicit`: solve M qdd = f symbolically (n <= 3)
+    std::vector<ExpectLine> expects;
+    Scope scope;                       // for resolving expect queries by name
+};
+
+bool is_mechanical(const ModelAst &ast);  // has a 'coordinate' declaration
+MechModel build_mech_model(const ModelAst &ast);  // throws SourceError
+
+}  // namespace eomgen
+
+#endif

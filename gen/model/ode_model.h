@@ -1,0 +1,64 @@
+// ode_model.h - a model resolved into symbols and GiNaC expressions: the explicit first-order system
+// xdot = f(t, x, u, p) with outputs y = g(t, x, u, p). Every derivation method ends here.
+#ifndef EOMGEN_ODE_MODEL_H
+#define EOMGEN_ODE_MODEL_H
+
+#include <ginac/ginac.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lang/ast.h"
+#include "symbolic/scope.h"
+
+namespace eomgen {
+
+struct Variable {
+    std::string name;
+    GiNaC::symbol sym;
+    GiNaC::numeric value;  // initial state, nominal input or default parameter value
+    SourcePos pos;
+};
+
+struct Output {
+    std::string name;
+    GiNaC::ex value;
+};
+
+// What the emitted C exposes of any model: names, variables in order, defaults, outputs.
+struct SystemInterface {
+    std::string name, description;
+    std::string source_text;  // the model's text, for the regeneration cache
+    SourcePos pos;
+    GiNaC::symbol time{"t"};
+    std::vector<Variable> states, inputs, params;
+    std::vector<Output> outputs;
+    int nq = 0;  // > 0 when x = [q; qdot]
+};
+
+struct OdeSystem : SystemInterface {
+    std::vector<GiNaC::ex> rhs;  // rhs[i] = d states[i] / dt
+};
+
+// Name, description, text and position of the model.
+void init_interface(SystemInterface &m, const ModelAst &ast);
+
+// e, or a SourceError at pos if e is a vector or matrix.
+GiNaC::ex scalar_value(const GiNaC::ex &e, SourcePos pos, const std::string &what);
+
+// The innermost subexpression of e whose value satisfies `uses` while none of its operands' does
+// (a name, or a call such as der(q)), for an error positioned at the culprit; e if none does.
+const Expr &first_use(const Expr &e, const Scope &scope, const std::function<bool(const GiNaC::ex &)> &uses);
+
+// The exact value of `constant name = e`: numbers, pi and earlier constants, combined by any
+// operator or function (folded by GiNaC). Throws SourceError at the first name that is not a
+// constant, or if the value is not a finite real number.
+GiNaC::ex constant_value(const Expr &e, const Scope &scope, const std::string &name);
+
+// Resolves a model of explicit first-order equations (`der(x) = ...`). Throws SourceError.
+OdeSystem build_ode_model(const ModelAst &ast);
+
+}  // namespace eomgen
+
+#endif
