@@ -27,8 +27,15 @@ void damped_pendulum_default_params(damped_pendulum_params *p)
     p->g = 9.81;
 }
 
+/* qdot = the kinematic differential equations at x; 0 operations. */
+static void damped_pendulum_kinematic_rows(double t, const double *x, const double *u, const damped_pendulum_params *p, double *qdot)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    qdot[0] = x[1];
+}
+
 /* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
  * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
  * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int damped_pendulum_factor(double *M)
@@ -46,7 +53,7 @@ static void damped_pendulum_solve(const double *L, double *b)
     b[0] *= L[0];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 13 operations. */
+/* M (lower triangle, all the factorization reads) and f of M udot = f; 13 operations. */
 static void damped_pendulum_mass_forcing_lower(double t, const double *x, const double *u, const damped_pendulum_params *p,
                                          double *M, double *f)
 {
@@ -55,10 +62,10 @@ static void damped_pendulum_mass_forcing_lower(double t, const double *x, const 
     f[0] = -(p->c*x[1] + p->g*p->m*p->l*sin(x[0]) + x[0]*p->k - u[0]);
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
 int damped_pendulum_rhs(double t, const double *x, const double *u, const damped_pendulum_params *p, double *xdot)
 {
-    double M[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ], f[DAMPED_PENDULUM_NQ];
+    double M[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NSPEEDS], f[DAMPED_PENDULUM_NSPEEDS];
     int i, status;
     damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     status = damped_pendulum_factor(M);
@@ -71,23 +78,23 @@ int damped_pendulum_rhs(double t, const double *x, const double *u, const damped
     return damped_pendulum_all_finite(xdot, DAMPED_PENDULUM_NX);
 }
 
-/* d qdd/dx = M^-1 (df/dx - d(M a)/dx |a = qdd fixed), reusing the factorization of M. */
+/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int damped_pendulum_jac_x(double t, const double *x, const double *u, const damped_pendulum_params *p, double *J)
 {
-    double M[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ], f[DAMPED_PENDULUM_NQ], a[DAMPED_PENDULUM_NQ], G[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NX];
-    double column[DAMPED_PENDULUM_NQ];
+    double M[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NSPEEDS], f[DAMPED_PENDULUM_NSPEEDS], a[DAMPED_PENDULUM_NSPEEDS], G[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NX];
+    double column[DAMPED_PENDULUM_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
     M[0] = p->J + p->m*p->l*p->l;
     f[0] = -(p->c*x[1] + p->g*p->m*p->l*sin(x[0]) + x[0]*p->k - u[0]);
     status = damped_pendulum_factor(M);
     if (status != EOM_OK) return status;
-    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) a[i] = f[i];
+    for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i) a[i] = f[i];
     damped_pendulum_solve(M, a);
     G[0] = -(p->k + p->g*p->m*p->l*cos(x[0]));
     G[1] = -p->c;
     for (j = 0; j < DAMPED_PENDULUM_NX; ++j) {
-        for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) column[i] = G[i * DAMPED_PENDULUM_NX + j];
+        for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i) column[i] = G[i * DAMPED_PENDULUM_NX + j];
         damped_pendulum_solve(M, column);
         for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) {
             J[i * DAMPED_PENDULUM_NX + j] = (j == DAMPED_PENDULUM_NQ + i) ? 1.0 : 0.0;
@@ -97,17 +104,17 @@ int damped_pendulum_jac_x(double t, const double *x, const double *u, const damp
     return damped_pendulum_all_finite(J, DAMPED_PENDULUM_NX * DAMPED_PENDULUM_NX);
 }
 
-/* d qdd/du = M^-1 df/du. */
+/* d udot/du = M^-1 df/du. */
 int damped_pendulum_jac_u(double t, const double *x, const double *u, const damped_pendulum_params *p, double *B)
 {
-    double M[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ], f[DAMPED_PENDULUM_NQ], G[DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NU], column[DAMPED_PENDULUM_NQ];
+    double M[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NSPEEDS], f[DAMPED_PENDULUM_NSPEEDS], G[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NU], column[DAMPED_PENDULUM_NSPEEDS];
     int i, j, status;
     damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     G[0] = 1.0;
     status = damped_pendulum_factor(M);
     if (status != EOM_OK) return status;
     for (j = 0; j < DAMPED_PENDULUM_NU; ++j) {
-        for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) column[i] = G[i * DAMPED_PENDULUM_NU + j];
+        for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i) column[i] = G[i * DAMPED_PENDULUM_NU + j];
         damped_pendulum_solve(M, column);
         for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) {
             B[i * DAMPED_PENDULUM_NU + j] = 0.0;
@@ -123,17 +130,23 @@ int damped_pendulum_outputs(double t, const double *x, const double *u, const da
     return damped_pendulum_all_finite(y, DAMPED_PENDULUM_NY);
 }
 
-/* M (full, symmetric) and f of M qdd = f. */
+/* M (full, symmetric) and f of M udot = f. */
 int damped_pendulum_mass_forcing(double t, const double *x, const double *u, const damped_pendulum_params *p, double *M, double *f)
 {
     int i, j;
     damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
-    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i)
-        for (j = i + 1; j < DAMPED_PENDULUM_NQ; ++j) M[i * DAMPED_PENDULUM_NQ + j] = M[j * DAMPED_PENDULUM_NQ + i];
+    for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i)
+        for (j = i + 1; j < DAMPED_PENDULUM_NSPEEDS; ++j) M[i * DAMPED_PENDULUM_NSPEEDS + j] = M[j * DAMPED_PENDULUM_NSPEEDS + i];
     {
-        int status = damped_pendulum_all_finite(M, DAMPED_PENDULUM_NQ * DAMPED_PENDULUM_NQ);
-        return status != EOM_OK ? status : damped_pendulum_all_finite(f, DAMPED_PENDULUM_NQ);
+        int status = damped_pendulum_all_finite(M, DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NSPEEDS);
+        return status != EOM_OK ? status : damped_pendulum_all_finite(f, DAMPED_PENDULUM_NSPEEDS);
     }
+}
+
+int damped_pendulum_kinematic(double t, const double *x, const double *u, const damped_pendulum_params *p, double *qdot)
+{
+    damped_pendulum_kinematic_rows(t, x, u, p, qdot);
+    return damped_pendulum_all_finite(qdot, DAMPED_PENDULUM_NQ);
 }
 
 int damped_pendulum_energy(double t, const double *x, const double *u, const damped_pendulum_params *p, double *T, double *U)
@@ -188,6 +201,10 @@ static int damped_pendulum_energy_any(double t, const double *x, const double *u
 {
     return damped_pendulum_energy(t, x, u, (const damped_pendulum_params *)p, T, U);
 }
+static int damped_pendulum_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+{
+    return damped_pendulum_kinematic(t, x, u, (const damped_pendulum_params *)p, qdot);
+}
 static int damped_pendulum_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
 {
     return damped_pendulum_mass_forcing(t, x, u, (const damped_pendulum_params *)p, M, f);
@@ -215,5 +232,10 @@ const eom_model damped_pendulum_model = {
     damped_pendulum_point_names,
     damped_pendulum_positions_any,
     damped_pendulum_energy_any,
-    damped_pendulum_mass_forcing_any
+    damped_pendulum_mass_forcing_any,
+    DAMPED_PENDULUM_NQ, DAMPED_PENDULUM_NSPEEDS,
+    damped_pendulum_kinematic_any,
+    0,
+    NULL,
+    NULL
 };

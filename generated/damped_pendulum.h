@@ -17,8 +17,9 @@ extern "C" {
 #endif
 
 enum { DAMPED_PENDULUM_NX = 2, DAMPED_PENDULUM_NU = 1, DAMPED_PENDULUM_NP = 6, DAMPED_PENDULUM_NY = 0 };
-/* Mechanical model: x = [q; qdot] with NQ coordinates; NPOINTS named points. */
-enum { DAMPED_PENDULUM_NQ = 1, DAMPED_PENDULUM_NPOINTS = 1 };
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+ * NPOINTS named points. */
+enum { DAMPED_PENDULUM_NQ = 1, DAMPED_PENDULUM_NSPEEDS = 1, DAMPED_PENDULUM_NPOINTS = 1 };
 
 /* One field per parameter, in declaration order. */
 typedef struct damped_pendulum_params {
@@ -42,9 +43,11 @@ int damped_pendulum_jac_u(double t, const double *x, const double *u, const damp
 /* y = []; 0 operations. */
 int damped_pendulum_outputs(double t, const double *x, const double *u, const damped_pendulum_params *p, double *y);
 
-/* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
+/* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
  * 13 operations. */
 int damped_pendulum_mass_forcing(double t, const double *x, const double *u, const damped_pendulum_params *p, double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
+int damped_pendulum_kinematic(double t, const double *x, const double *u, const damped_pendulum_params *p, double *qdot);
 /* Kinetic energy T and potential energy U (gravity and potential terms); 17 operations. */
 int damped_pendulum_energy(double t, const double *x, const double *u, const damped_pendulum_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (rod); 5 operations. */

@@ -26,8 +26,16 @@ void double_pendulum_default_params(double_pendulum_params *p)
     p->g = 9.81;
 }
 
+/* qdot = the kinematic differential equations at x; 0 operations. */
+static void double_pendulum_kinematic_rows(double t, const double *x, const double *u, const double_pendulum_params *p, double *qdot)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    qdot[0] = x[2];
+    qdot[1] = x[3];
+}
+
 /* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
  * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
  * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int double_pendulum_factor(double *M)
@@ -53,7 +61,7 @@ static void double_pendulum_solve(const double *L, double *b)
     b[0] = b[0] - L[2]*b[1];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 51 operations. */
+/* M (lower triangle, all the factorization reads) and f of M udot = f; 51 operations. */
 static void double_pendulum_mass_forcing_lower(double t, const double *x, const double *u, const double_pendulum_params *p,
                                          double *M, double *f)
 {
@@ -70,10 +78,10 @@ static void double_pendulum_mass_forcing_lower(double t, const double *x, const 
     f[1] = -(p->l2*p->m2*(t3*x[2]*x[2]*p->l1 + p->g*(t3*t4 + t0*t2)) - u[1]);
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
 int double_pendulum_rhs(double t, const double *x, const double *u, const double_pendulum_params *p, double *xdot)
 {
-    double M[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ], f[DOUBLE_PENDULUM_NQ];
+    double M[DOUBLE_PENDULUM_NSPEEDS * DOUBLE_PENDULUM_NSPEEDS], f[DOUBLE_PENDULUM_NSPEEDS];
     int i, status;
     double_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     status = double_pendulum_factor(M);
@@ -86,11 +94,11 @@ int double_pendulum_rhs(double t, const double *x, const double *u, const double
     return double_pendulum_all_finite(xdot, DOUBLE_PENDULUM_NX);
 }
 
-/* d qdd/dx = M^-1 (df/dx - d(M a)/dx |a = qdd fixed), reusing the factorization of M. */
+/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int double_pendulum_jac_x(double t, const double *x, const double *u, const double_pendulum_params *p, double *J)
 {
-    double M[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ], f[DOUBLE_PENDULUM_NQ], a[DOUBLE_PENDULUM_NQ], G[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NX];
-    double column[DOUBLE_PENDULUM_NQ];
+    double M[DOUBLE_PENDULUM_NSPEEDS * DOUBLE_PENDULUM_NSPEEDS], f[DOUBLE_PENDULUM_NSPEEDS], a[DOUBLE_PENDULUM_NSPEEDS], G[DOUBLE_PENDULUM_NSPEEDS * DOUBLE_PENDULUM_NX];
+    double column[DOUBLE_PENDULUM_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[1]);
@@ -107,7 +115,7 @@ int double_pendulum_jac_x(double t, const double *x, const double *u, const doub
     f[1] = -(p->l2*p->m2*(t3*x[2]*x[2]*p->l1 + p->g*(t3*t5 + t0*t2)) - u[1]);
     status = double_pendulum_factor(M);
     if (status != EOM_OK) return status;
-    for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) a[i] = f[i];
+    for (i = 0; i < DOUBLE_PENDULUM_NSPEEDS; ++i) a[i] = f[i];
     double_pendulum_solve(M, a);
     const double t7 = p->g*t3*t2;
     const double t8 = t3*p->l2*p->m2*a[0]*p->l1;
@@ -121,7 +129,7 @@ int double_pendulum_jac_x(double t, const double *x, const double *u, const doub
     G[6] = -2.0*(t3*p->l2*x[2]*p->m2*p->l1);
     G[7] = 0.0;
     for (j = 0; j < DOUBLE_PENDULUM_NX; ++j) {
-        for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) column[i] = G[i * DOUBLE_PENDULUM_NX + j];
+        for (i = 0; i < DOUBLE_PENDULUM_NSPEEDS; ++i) column[i] = G[i * DOUBLE_PENDULUM_NX + j];
         double_pendulum_solve(M, column);
         for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) {
             J[i * DOUBLE_PENDULUM_NX + j] = (j == DOUBLE_PENDULUM_NQ + i) ? 1.0 : 0.0;
@@ -131,10 +139,10 @@ int double_pendulum_jac_x(double t, const double *x, const double *u, const doub
     return double_pendulum_all_finite(J, DOUBLE_PENDULUM_NX * DOUBLE_PENDULUM_NX);
 }
 
-/* d qdd/du = M^-1 df/du. */
+/* d udot/du = M^-1 df/du. */
 int double_pendulum_jac_u(double t, const double *x, const double *u, const double_pendulum_params *p, double *B)
 {
-    double M[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ], f[DOUBLE_PENDULUM_NQ], G[DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NU], column[DOUBLE_PENDULUM_NQ];
+    double M[DOUBLE_PENDULUM_NSPEEDS * DOUBLE_PENDULUM_NSPEEDS], f[DOUBLE_PENDULUM_NSPEEDS], G[DOUBLE_PENDULUM_NSPEEDS * DOUBLE_PENDULUM_NU], column[DOUBLE_PENDULUM_NSPEEDS];
     int i, j, status;
     double_pendulum_mass_forcing_lower(t, x, u, p, M, f);
     G[0] = 1.0;
@@ -144,7 +152,7 @@ int double_pendulum_jac_u(double t, const double *x, const double *u, const doub
     status = double_pendulum_factor(M);
     if (status != EOM_OK) return status;
     for (j = 0; j < DOUBLE_PENDULUM_NU; ++j) {
-        for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) column[i] = G[i * DOUBLE_PENDULUM_NU + j];
+        for (i = 0; i < DOUBLE_PENDULUM_NSPEEDS; ++i) column[i] = G[i * DOUBLE_PENDULUM_NU + j];
         double_pendulum_solve(M, column);
         for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i) {
             B[i * DOUBLE_PENDULUM_NU + j] = 0.0;
@@ -160,17 +168,23 @@ int double_pendulum_outputs(double t, const double *x, const double *u, const do
     return double_pendulum_all_finite(y, DOUBLE_PENDULUM_NY);
 }
 
-/* M (full, symmetric) and f of M qdd = f. */
+/* M (full, symmetric) and f of M udot = f. */
 int double_pendulum_mass_forcing(double t, const double *x, const double *u, const double_pendulum_params *p, double *M, double *f)
 {
     int i, j;
     double_pendulum_mass_forcing_lower(t, x, u, p, M, f);
-    for (i = 0; i < DOUBLE_PENDULUM_NQ; ++i)
-        for (j = i + 1; j < DOUBLE_PENDULUM_NQ; ++j) M[i * DOUBLE_PENDULUM_NQ + j] = M[j * DOUBLE_PENDULUM_NQ + i];
+    for (i = 0; i < DOUBLE_PENDULUM_NSPEEDS; ++i)
+        for (j = i + 1; j < DOUBLE_PENDULUM_NSPEEDS; ++j) M[i * DOUBLE_PENDULUM_NSPEEDS + j] = M[j * DOUBLE_PENDULUM_NSPEEDS + i];
     {
-        int status = double_pendulum_all_finite(M, DOUBLE_PENDULUM_NQ * DOUBLE_PENDULUM_NQ);
-        return status != EOM_OK ? status : double_pendulum_all_finite(f, DOUBLE_PENDULUM_NQ);
+        int status = double_pendulum_all_finite(M, DOUBLE_PENDULUM_NSPEEDS * DOUBLE_PENDULUM_NSPEEDS);
+        return status != EOM_OK ? status : double_pendulum_all_finite(f, DOUBLE_PENDULUM_NSPEEDS);
     }
+}
+
+int double_pendulum_kinematic(double t, const double *x, const double *u, const double_pendulum_params *p, double *qdot)
+{
+    double_pendulum_kinematic_rows(t, x, u, p, qdot);
+    return double_pendulum_all_finite(qdot, DOUBLE_PENDULUM_NQ);
 }
 
 int double_pendulum_energy(double t, const double *x, const double *u, const double_pendulum_params *p, double *T, double *U)
@@ -238,6 +252,10 @@ static int double_pendulum_energy_any(double t, const double *x, const double *u
 {
     return double_pendulum_energy(t, x, u, (const double_pendulum_params *)p, T, U);
 }
+static int double_pendulum_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+{
+    return double_pendulum_kinematic(t, x, u, (const double_pendulum_params *)p, qdot);
+}
 static int double_pendulum_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
 {
     return double_pendulum_mass_forcing(t, x, u, (const double_pendulum_params *)p, M, f);
@@ -265,5 +283,10 @@ const eom_model double_pendulum_model = {
     double_pendulum_point_names,
     double_pendulum_positions_any,
     double_pendulum_energy_any,
-    double_pendulum_mass_forcing_any
+    double_pendulum_mass_forcing_any,
+    DOUBLE_PENDULUM_NQ, DOUBLE_PENDULUM_NSPEEDS,
+    double_pendulum_kinematic_any,
+    0,
+    NULL,
+    NULL
 };

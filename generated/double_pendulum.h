@@ -17,8 +17,9 @@ extern "C" {
 #endif
 
 enum { DOUBLE_PENDULUM_NX = 4, DOUBLE_PENDULUM_NU = 2, DOUBLE_PENDULUM_NP = 5, DOUBLE_PENDULUM_NY = 0 };
-/* Mechanical model: x = [q; qdot] with NQ coordinates; NPOINTS named points. */
-enum { DOUBLE_PENDULUM_NQ = 2, DOUBLE_PENDULUM_NPOINTS = 2 };
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+ * NPOINTS named points. */
+enum { DOUBLE_PENDULUM_NQ = 2, DOUBLE_PENDULUM_NSPEEDS = 2, DOUBLE_PENDULUM_NPOINTS = 2 };
 
 /* One field per parameter, in declaration order. */
 typedef struct double_pendulum_params {
@@ -41,9 +42,11 @@ int double_pendulum_jac_u(double t, const double *x, const double *u, const doub
 /* y = []; 0 operations. */
 int double_pendulum_outputs(double t, const double *x, const double *u, const double_pendulum_params *p, double *y);
 
-/* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
+/* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
  * 51 operations. */
 int double_pendulum_mass_forcing(double t, const double *x, const double *u, const double_pendulum_params *p, double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
+int double_pendulum_kinematic(double t, const double *x, const double *u, const double_pendulum_params *p, double *qdot);
 /* Kinetic energy T and potential energy U (gravity and potential terms); 36 operations. */
 int double_pendulum_energy(double t, const double *x, const double *u, const double_pendulum_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (bob1, bob2); 18 operations. */

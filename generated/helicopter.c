@@ -28,8 +28,17 @@ void helicopter_default_params(helicopter_params *p)
     p->g = 9.81;
 }
 
+/* qdot = the kinematic differential equations at x; 0 operations. */
+static void helicopter_kinematic_rows(double t, const double *x, const double *u, const helicopter_params *p, double *qdot)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    qdot[0] = x[3];
+    qdot[1] = x[4];
+    qdot[2] = x[5];
+}
+
 /* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
  * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
  * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int helicopter_factor(double *M)
@@ -65,7 +74,7 @@ static void helicopter_solve(const double *L, double *b)
     b[0] = b[0] - L[3]*b[1] - L[6]*b[2];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 197 operations. */
+/* M (lower triangle, all the factorization reads) and f of M udot = f; 197 operations. */
 static void helicopter_mass_forcing_lower(double t, const double *x, const double *u, const helicopter_params *p,
                                          double *M, double *f)
 {
@@ -99,10 +108,10 @@ static void helicopter_mass_forcing_lower(double t, const double *x, const doubl
     f[2] = -((t8*(2.0*(x[4]*t3*p->Lh*x[3]) - t4*(p->g*t1 + (t17 + (2.0*t12 - t13)*p->Lh)*x[3])) - (x[4]*(2.0*t17 + t16)*t2 + t14))*p->Lh);
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
 int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p, double *xdot)
 {
-    double M[HELICOPTER_NQ * HELICOPTER_NQ], f[HELICOPTER_NQ];
+    double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS];
     int i, status;
     helicopter_mass_forcing_lower(t, x, u, p, M, f);
     status = helicopter_factor(M);
@@ -115,11 +124,11 @@ int helicopter_rhs(double t, const double *x, const double *u, const helicopter_
     return helicopter_all_finite(xdot, HELICOPTER_NX);
 }
 
-/* d qdd/dx = M^-1 (df/dx - d(M a)/dx |a = qdd fixed), reusing the factorization of M. */
+/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p, double *J)
 {
-    double M[HELICOPTER_NQ * HELICOPTER_NQ], f[HELICOPTER_NQ], a[HELICOPTER_NQ], G[HELICOPTER_NQ * HELICOPTER_NX];
-    double column[HELICOPTER_NQ];
+    double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS], a[HELICOPTER_NSPEEDS], G[HELICOPTER_NSPEEDS * HELICOPTER_NX];
+    double column[HELICOPTER_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = sin(x[1]);
@@ -175,7 +184,7 @@ int helicopter_jac_x(double t, const double *x, const double *u, const helicopte
     f[2] = -((t9*t40 - (x[4]*t41*t2 + t23))*p->Lh);
     status = helicopter_factor(M);
     if (status != EOM_OK) return status;
-    for (i = 0; i < HELICOPTER_NQ; ++i) a[i] = f[i];
+    for (i = 0; i < HELICOPTER_NSPEEDS; ++i) a[i] = f[i];
     helicopter_solve(M, a);
     const double t42 = p->La*t1*t9 + t0*t3*p->Lh*t2;
     const double t43 = t3*t9*p->Lh;
@@ -203,7 +212,7 @@ int helicopter_jac_x(double t, const double *x, const double *u, const helicopte
     G[16] = p->Lh*(2.0*(t9*(t3*t4*t4*p->Lh*x[3] - t3*p->Lh*x[3])) + (x[4]*t3*t4*p->Lh*t2 + t41*t2));
     G[17] = -0.0;
     for (j = 0; j < HELICOPTER_NX; ++j) {
-        for (i = 0; i < HELICOPTER_NQ; ++i) column[i] = G[i * HELICOPTER_NX + j];
+        for (i = 0; i < HELICOPTER_NSPEEDS; ++i) column[i] = G[i * HELICOPTER_NX + j];
         helicopter_solve(M, column);
         for (i = 0; i < HELICOPTER_NQ; ++i) {
             J[i * HELICOPTER_NX + j] = (j == HELICOPTER_NQ + i) ? 1.0 : 0.0;
@@ -213,10 +222,10 @@ int helicopter_jac_x(double t, const double *x, const double *u, const helicopte
     return helicopter_all_finite(J, HELICOPTER_NX * HELICOPTER_NX);
 }
 
-/* d qdd/du = M^-1 df/du. */
+/* d udot/du = M^-1 df/du. */
 int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p, double *B)
 {
-    double M[HELICOPTER_NQ * HELICOPTER_NQ], f[HELICOPTER_NQ], G[HELICOPTER_NQ * HELICOPTER_NU], column[HELICOPTER_NQ];
+    double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS], G[HELICOPTER_NSPEEDS * HELICOPTER_NU], column[HELICOPTER_NSPEEDS];
     int i, j, status;
     helicopter_mass_forcing_lower(t, x, u, p, M, f);
     const double t0 = p->La*cos(x[1])*sin(x[2]);
@@ -231,7 +240,7 @@ int helicopter_jac_u(double t, const double *x, const double *u, const helicopte
     status = helicopter_factor(M);
     if (status != EOM_OK) return status;
     for (j = 0; j < HELICOPTER_NU; ++j) {
-        for (i = 0; i < HELICOPTER_NQ; ++i) column[i] = G[i * HELICOPTER_NU + j];
+        for (i = 0; i < HELICOPTER_NSPEEDS; ++i) column[i] = G[i * HELICOPTER_NU + j];
         helicopter_solve(M, column);
         for (i = 0; i < HELICOPTER_NQ; ++i) {
             B[i * HELICOPTER_NU + j] = 0.0;
@@ -247,17 +256,23 @@ int helicopter_outputs(double t, const double *x, const double *u, const helicop
     return helicopter_all_finite(y, HELICOPTER_NY);
 }
 
-/* M (full, symmetric) and f of M qdd = f. */
+/* M (full, symmetric) and f of M udot = f. */
 int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p, double *M, double *f)
 {
     int i, j;
     helicopter_mass_forcing_lower(t, x, u, p, M, f);
-    for (i = 0; i < HELICOPTER_NQ; ++i)
-        for (j = i + 1; j < HELICOPTER_NQ; ++j) M[i * HELICOPTER_NQ + j] = M[j * HELICOPTER_NQ + i];
+    for (i = 0; i < HELICOPTER_NSPEEDS; ++i)
+        for (j = i + 1; j < HELICOPTER_NSPEEDS; ++j) M[i * HELICOPTER_NSPEEDS + j] = M[j * HELICOPTER_NSPEEDS + i];
     {
-        int status = helicopter_all_finite(M, HELICOPTER_NQ * HELICOPTER_NQ);
-        return status != EOM_OK ? status : helicopter_all_finite(f, HELICOPTER_NQ);
+        int status = helicopter_all_finite(M, HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS);
+        return status != EOM_OK ? status : helicopter_all_finite(f, HELICOPTER_NSPEEDS);
     }
+}
+
+int helicopter_kinematic(double t, const double *x, const double *u, const helicopter_params *p, double *qdot)
+{
+    helicopter_kinematic_rows(t, x, u, p, qdot);
+    return helicopter_all_finite(qdot, HELICOPTER_NQ);
 }
 
 int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p, double *T, double *U)
@@ -346,6 +361,10 @@ static int helicopter_energy_any(double t, const double *x, const double *u, con
 {
     return helicopter_energy(t, x, u, (const helicopter_params *)p, T, U);
 }
+static int helicopter_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+{
+    return helicopter_kinematic(t, x, u, (const helicopter_params *)p, qdot);
+}
 static int helicopter_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
 {
     return helicopter_mass_forcing(t, x, u, (const helicopter_params *)p, M, f);
@@ -373,5 +392,10 @@ const eom_model helicopter_model = {
     helicopter_point_names,
     helicopter_positions_any,
     helicopter_energy_any,
-    helicopter_mass_forcing_any
+    helicopter_mass_forcing_any,
+    HELICOPTER_NQ, HELICOPTER_NSPEEDS,
+    helicopter_kinematic_any,
+    0,
+    NULL,
+    NULL
 };

@@ -17,8 +17,9 @@ extern "C" {
 #endif
 
 enum { HELICOPTER_NX = 6, HELICOPTER_NU = 2, HELICOPTER_NP = 7, HELICOPTER_NY = 1 };
-/* Mechanical model: x = [q; qdot] with NQ coordinates; NPOINTS named points. */
-enum { HELICOPTER_NQ = 3, HELICOPTER_NPOINTS = 3 };
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+ * NPOINTS named points. */
+enum { HELICOPTER_NQ = 3, HELICOPTER_NSPEEDS = 3, HELICOPTER_NPOINTS = 3 };
 
 /* One field per parameter, in declaration order. */
 typedef struct helicopter_params {
@@ -43,9 +44,11 @@ int helicopter_jac_u(double t, const double *x, const double *u, const helicopte
 /* y = [travel_rate]; 0 operations. */
 int helicopter_outputs(double t, const double *x, const double *u, const helicopter_params *p, double *y);
 
-/* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
+/* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
  * 197 operations. */
 int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p, double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
+int helicopter_kinematic(double t, const double *x, const double *u, const helicopter_params *p, double *qdot);
 /* Kinetic energy T and potential energy U (gravity and potential terms); 66 operations. */
 int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38 operations. */

@@ -26,8 +26,15 @@ void kapitza_default_params(kapitza_params *p)
     p->g = 9.81;
 }
 
+/* qdot = the kinematic differential equations at x; 0 operations. */
+static void kapitza_kinematic_rows(double t, const double *x, const double *u, const kapitza_params *p, double *qdot)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    qdot[0] = x[1];
+}
+
 /* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
  * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
  * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int kapitza_factor(double *M)
@@ -45,7 +52,7 @@ static void kapitza_solve(const double *L, double *b)
     b[0] *= L[0];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 13 operations. */
+/* M (lower triangle, all the factorization reads) and f of M udot = f; 13 operations. */
 static void kapitza_mass_forcing_lower(double t, const double *x, const double *u, const kapitza_params *p,
                                          double *M, double *f)
 {
@@ -54,10 +61,10 @@ static void kapitza_mass_forcing_lower(double t, const double *x, const double *
     f[0] = -(p->m*(p->g - p->A*cos(t*p->w)*p->w*p->w)*p->l*sin(x[0]));
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
 int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params *p, double *xdot)
 {
-    double M[KAPITZA_NQ * KAPITZA_NQ], f[KAPITZA_NQ];
+    double M[KAPITZA_NSPEEDS * KAPITZA_NSPEEDS], f[KAPITZA_NSPEEDS];
     int i, status;
     kapitza_mass_forcing_lower(t, x, u, p, M, f);
     status = kapitza_factor(M);
@@ -70,11 +77,11 @@ int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params
     return kapitza_all_finite(xdot, KAPITZA_NX);
 }
 
-/* d qdd/dx = M^-1 (df/dx - d(M a)/dx |a = qdd fixed), reusing the factorization of M. */
+/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_params *p, double *J)
 {
-    double M[KAPITZA_NQ * KAPITZA_NQ], f[KAPITZA_NQ], a[KAPITZA_NQ], G[KAPITZA_NQ * KAPITZA_NX];
-    double column[KAPITZA_NQ];
+    double M[KAPITZA_NSPEEDS * KAPITZA_NSPEEDS], f[KAPITZA_NSPEEDS], a[KAPITZA_NSPEEDS], G[KAPITZA_NSPEEDS * KAPITZA_NX];
+    double column[KAPITZA_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = p->g - p->A*cos(t*p->w)*p->w*p->w;
@@ -82,12 +89,12 @@ int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_para
     f[0] = -(p->m*t0*p->l*sin(x[0]));
     status = kapitza_factor(M);
     if (status != EOM_OK) return status;
-    for (i = 0; i < KAPITZA_NQ; ++i) a[i] = f[i];
+    for (i = 0; i < KAPITZA_NSPEEDS; ++i) a[i] = f[i];
     kapitza_solve(M, a);
     G[0] = -(p->m*t0*p->l*cos(x[0]));
     G[1] = 0.0;
     for (j = 0; j < KAPITZA_NX; ++j) {
-        for (i = 0; i < KAPITZA_NQ; ++i) column[i] = G[i * KAPITZA_NX + j];
+        for (i = 0; i < KAPITZA_NSPEEDS; ++i) column[i] = G[i * KAPITZA_NX + j];
         kapitza_solve(M, column);
         for (i = 0; i < KAPITZA_NQ; ++i) {
             J[i * KAPITZA_NX + j] = (j == KAPITZA_NQ + i) ? 1.0 : 0.0;
@@ -97,7 +104,7 @@ int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_para
     return kapitza_all_finite(J, KAPITZA_NX * KAPITZA_NX);
 }
 
-/* d qdd/du = M^-1 df/du. */
+/* d udot/du = M^-1 df/du. */
 int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_params *p, double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;
@@ -110,17 +117,23 @@ int kapitza_outputs(double t, const double *x, const double *u, const kapitza_pa
     return kapitza_all_finite(y, KAPITZA_NY);
 }
 
-/* M (full, symmetric) and f of M qdd = f. */
+/* M (full, symmetric) and f of M udot = f. */
 int kapitza_mass_forcing(double t, const double *x, const double *u, const kapitza_params *p, double *M, double *f)
 {
     int i, j;
     kapitza_mass_forcing_lower(t, x, u, p, M, f);
-    for (i = 0; i < KAPITZA_NQ; ++i)
-        for (j = i + 1; j < KAPITZA_NQ; ++j) M[i * KAPITZA_NQ + j] = M[j * KAPITZA_NQ + i];
+    for (i = 0; i < KAPITZA_NSPEEDS; ++i)
+        for (j = i + 1; j < KAPITZA_NSPEEDS; ++j) M[i * KAPITZA_NSPEEDS + j] = M[j * KAPITZA_NSPEEDS + i];
     {
-        int status = kapitza_all_finite(M, KAPITZA_NQ * KAPITZA_NQ);
-        return status != EOM_OK ? status : kapitza_all_finite(f, KAPITZA_NQ);
+        int status = kapitza_all_finite(M, KAPITZA_NSPEEDS * KAPITZA_NSPEEDS);
+        return status != EOM_OK ? status : kapitza_all_finite(f, KAPITZA_NSPEEDS);
     }
+}
+
+int kapitza_kinematic(double t, const double *x, const double *u, const kapitza_params *p, double *qdot)
+{
+    kapitza_kinematic_rows(t, x, u, p, qdot);
+    return kapitza_all_finite(qdot, KAPITZA_NQ);
 }
 
 int kapitza_energy(double t, const double *x, const double *u, const kapitza_params *p, double *T, double *U)
@@ -177,6 +190,10 @@ static int kapitza_energy_any(double t, const double *x, const double *u, const 
 {
     return kapitza_energy(t, x, u, (const kapitza_params *)p, T, U);
 }
+static int kapitza_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+{
+    return kapitza_kinematic(t, x, u, (const kapitza_params *)p, qdot);
+}
 static int kapitza_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
 {
     return kapitza_mass_forcing(t, x, u, (const kapitza_params *)p, M, f);
@@ -204,5 +221,10 @@ const eom_model kapitza_model = {
     kapitza_point_names,
     kapitza_positions_any,
     kapitza_energy_any,
-    kapitza_mass_forcing_any
+    kapitza_mass_forcing_any,
+    KAPITZA_NQ, KAPITZA_NSPEEDS,
+    kapitza_kinematic_any,
+    0,
+    NULL,
+    NULL
 };

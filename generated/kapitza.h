@@ -17,8 +17,9 @@ extern "C" {
 #endif
 
 enum { KAPITZA_NX = 2, KAPITZA_NU = 0, KAPITZA_NP = 5, KAPITZA_NY = 0 };
-/* Mechanical model: x = [q; qdot] with NQ coordinates; NPOINTS named points. */
-enum { KAPITZA_NQ = 1, KAPITZA_NPOINTS = 1 };
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+ * NPOINTS named points. */
+enum { KAPITZA_NQ = 1, KAPITZA_NSPEEDS = 1, KAPITZA_NPOINTS = 1 };
 
 /* One field per parameter, in declaration order. */
 typedef struct kapitza_params {
@@ -41,9 +42,11 @@ int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_para
 /* y = []; 0 operations. */
 int kapitza_outputs(double t, const double *x, const double *u, const kapitza_params *p, double *y);
 
-/* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
+/* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
  * 13 operations. */
 int kapitza_mass_forcing(double t, const double *x, const double *u, const kapitza_params *p, double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
+int kapitza_kinematic(double t, const double *x, const double *u, const kapitza_params *p, double *qdot);
 /* Kinetic energy T and potential energy U (gravity and potential terms); 26 operations. */
 int kapitza_energy(double t, const double *x, const double *u, const kapitza_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (bob); 9 operations. */

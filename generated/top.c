@@ -26,8 +26,17 @@ void top_default_params(top_params *p)
     p->g = 9.81;
 }
 
+/* qdot = the kinematic differential equations at x; 0 operations. */
+static void top_kinematic_rows(double t, const double *x, const double *u, const top_params *p, double *qdot)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    qdot[0] = x[3];
+    qdot[1] = x[4];
+    qdot[2] = x[5];
+}
+
 /* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NQ above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
+ * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
  * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
  * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
 static int top_factor(double *M)
@@ -63,7 +72,7 @@ static void top_solve(const double *L, double *b)
     b[0] = b[0] - L[3]*b[1] - L[6]*b[2];
 }
 
-/* M (lower triangle, all the factorization reads) and f of M qdd = f; 28 operations. */
+/* M (lower triangle, all the factorization reads) and f of M udot = f; 28 operations. */
 static void top_mass_forcing_lower(double t, const double *x, const double *u, const top_params *p,
                                          double *M, double *f)
 {
@@ -86,10 +95,10 @@ static void top_mass_forcing_lower(double t, const double *x, const double *u, c
     f[2] = x[4]*t4*p->I3*x[3];
 }
 
-/* Solves M qdd = f: M and f are computed, M is factorized, qdd is never formed symbolically. */
+/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
 int top_rhs(double t, const double *x, const double *u, const top_params *p, double *xdot)
 {
-    double M[TOP_NQ * TOP_NQ], f[TOP_NQ];
+    double M[TOP_NSPEEDS * TOP_NSPEEDS], f[TOP_NSPEEDS];
     int i, status;
     top_mass_forcing_lower(t, x, u, p, M, f);
     status = top_factor(M);
@@ -102,11 +111,11 @@ int top_rhs(double t, const double *x, const double *u, const top_params *p, dou
     return top_all_finite(xdot, TOP_NX);
 }
 
-/* d qdd/dx = M^-1 (df/dx - d(M a)/dx |a = qdd fixed), reusing the factorization of M. */
+/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int top_jac_x(double t, const double *x, const double *u, const top_params *p, double *J)
 {
-    double M[TOP_NQ * TOP_NQ], f[TOP_NQ], a[TOP_NQ], G[TOP_NQ * TOP_NX];
-    double column[TOP_NQ];
+    double M[TOP_NSPEEDS * TOP_NSPEEDS], f[TOP_NSPEEDS], a[TOP_NSPEEDS], G[TOP_NSPEEDS * TOP_NX];
+    double column[TOP_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = p->m*p->l*p->l;
@@ -130,7 +139,7 @@ int top_jac_x(double t, const double *x, const double *u, const top_params *p, d
     f[2] = x[4]*t4*p->I3*x[3];
     status = top_factor(M);
     if (status != EOM_OK) return status;
-    for (i = 0; i < TOP_NQ; ++i) a[i] = f[i];
+    for (i = 0; i < TOP_NSPEEDS; ++i) a[i] = f[i];
     top_solve(M, a);
     const double t10 = x[4]*t4*p->I3;
     const double t11 = t4*p->I3*x[3];
@@ -153,7 +162,7 @@ int top_jac_x(double t, const double *x, const double *u, const top_params *p, d
     G[16] = t11;
     G[17] = 0.0;
     for (j = 0; j < TOP_NX; ++j) {
-        for (i = 0; i < TOP_NQ; ++i) column[i] = G[i * TOP_NX + j];
+        for (i = 0; i < TOP_NSPEEDS; ++i) column[i] = G[i * TOP_NX + j];
         top_solve(M, column);
         for (i = 0; i < TOP_NQ; ++i) {
             J[i * TOP_NX + j] = (j == TOP_NQ + i) ? 1.0 : 0.0;
@@ -163,7 +172,7 @@ int top_jac_x(double t, const double *x, const double *u, const top_params *p, d
     return top_all_finite(J, TOP_NX * TOP_NX);
 }
 
-/* d qdd/du = M^-1 df/du. */
+/* d udot/du = M^-1 df/du. */
 int top_jac_u(double t, const double *x, const double *u, const top_params *p, double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;
@@ -176,17 +185,23 @@ int top_outputs(double t, const double *x, const double *u, const top_params *p,
     return top_all_finite(y, TOP_NY);
 }
 
-/* M (full, symmetric) and f of M qdd = f. */
+/* M (full, symmetric) and f of M udot = f. */
 int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M, double *f)
 {
     int i, j;
     top_mass_forcing_lower(t, x, u, p, M, f);
-    for (i = 0; i < TOP_NQ; ++i)
-        for (j = i + 1; j < TOP_NQ; ++j) M[i * TOP_NQ + j] = M[j * TOP_NQ + i];
+    for (i = 0; i < TOP_NSPEEDS; ++i)
+        for (j = i + 1; j < TOP_NSPEEDS; ++j) M[i * TOP_NSPEEDS + j] = M[j * TOP_NSPEEDS + i];
     {
-        int status = top_all_finite(M, TOP_NQ * TOP_NQ);
-        return status != EOM_OK ? status : top_all_finite(f, TOP_NQ);
+        int status = top_all_finite(M, TOP_NSPEEDS * TOP_NSPEEDS);
+        return status != EOM_OK ? status : top_all_finite(f, TOP_NSPEEDS);
     }
+}
+
+int top_kinematic(double t, const double *x, const double *u, const top_params *p, double *qdot)
+{
+    top_kinematic_rows(t, x, u, p, qdot);
+    return top_all_finite(qdot, TOP_NQ);
 }
 
 int top_energy(double t, const double *x, const double *u, const top_params *p, double *T, double *U)
@@ -247,6 +262,10 @@ static int top_energy_any(double t, const double *x, const double *u, const void
 {
     return top_energy(t, x, u, (const top_params *)p, T, U);
 }
+static int top_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+{
+    return top_kinematic(t, x, u, (const top_params *)p, qdot);
+}
 static int top_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
 {
     return top_mass_forcing(t, x, u, (const top_params *)p, M, f);
@@ -274,5 +293,10 @@ const eom_model top_model = {
     top_point_names,
     top_positions_any,
     top_energy_any,
-    top_mass_forcing_any
+    top_mass_forcing_any,
+    TOP_NQ, TOP_NSPEEDS,
+    top_kinematic_any,
+    0,
+    NULL,
+    NULL
 };

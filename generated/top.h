@@ -17,8 +17,9 @@ extern "C" {
 #endif
 
 enum { TOP_NX = 6, TOP_NU = 0, TOP_NP = 5, TOP_NY = 0 };
-/* Mechanical model: x = [q; qdot] with NQ coordinates; NPOINTS named points. */
-enum { TOP_NQ = 3, TOP_NPOINTS = 1 };
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+ * NPOINTS named points. */
+enum { TOP_NQ = 3, TOP_NSPEEDS = 3, TOP_NPOINTS = 1 };
 
 /* One field per parameter, in declaration order. */
 typedef struct top_params {
@@ -41,9 +42,11 @@ int top_jac_u(double t, const double *x, const double *u, const top_params *p, d
 /* y = []; 0 operations. */
 int top_outputs(double t, const double *x, const double *u, const top_params *p, double *y);
 
-/* M (NQ*NQ row-major, symmetric) and f of the equations of motion M(q) qdd = f(q, qdot, t, u);
+/* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
  * 28 operations. */
 int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
+int top_kinematic(double t, const double *x, const double *u, const top_params *p, double *qdot);
 /* Kinetic energy T and potential energy U (gravity and potential terms); 35 operations. */
 int top_energy(double t, const double *x, const double *u, const top_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations. */

@@ -36,7 +36,7 @@ typedef struct eom_model {
     const char *name;
     const char *description;
     int nx, nu, np, ny;          /* states, inputs, parameters, outputs */
-    int nq;                      /* > 0 for second-order models: x = [q; qdot], nx == 2*nq */
+    int nq;                      /* > 0 for second-order models: x = [q; qdot], nx == 2*nq (0 when the speeds are not the rates) */
     size_t params_size;          /* sizeof(m_params) */
     const size_t *param_offsets; /* byte offset of parameter i inside m_params (np entries) */
     const double *x0;            /* default initial state (nx entries) */
@@ -55,7 +55,14 @@ typedef struct eom_model {
     const char *const *point_names;
     eom_out_fn positions;        /* 3*npoints: inertial x, y, z of each named point */
     eom_energy_fn energy;        /* kinetic energy T and potential energy U (gravity included) */
-    eom_mass_forcing_fn mass_forcing; /* M (nq*nq row-major, symmetric) and f with M qdd = f */
+    eom_mass_forcing_fn mass_forcing; /* M (nspeeds*nspeeds row-major, symmetric) and f with M udot = f */
+    /* x = [q; u]: ncoords coordinates, then nspeeds independent generalized speeds (Kane's method
+     * with speed lines: any speeds; otherwise the coordinate rates, and nq == ncoords). */
+    int ncoords, nspeeds;
+    eom_out_fn kinematic;        /* the kinematic differential equations: qdot (ncoords entries) */
+    int ndependent;              /* speeds eliminated by motion constraints */
+    const char *const *dependent_names;
+    eom_out_fn dependent_speeds; /* their values (ndependent entries) at x; NULL when ndependent == 0 */
 } eom_model;
 
 /* Registry of every model generated from models.def (emitted as generated/eom_models.c). */

@@ -195,6 +195,14 @@ TemplateValues interface_values(const SystemInterface &m)
     v["FACTOR_UNROLLED"] = "";
     v["FACTOR_LOOPS"] = "";
     v["FACTOR_UNROLL_MAX"] = std::to_string(kFactorUnrollMax);
+    v["SECOND_ORDER_NQ"] = std::to_string(m.nq);
+    for (const char *key : {"NSPEEDS", "SPEEDS_NOTE", "KINEMATIC_BODY", "KINEMATIC_OPS", "SPEEDS_ARE_RATES", "KINEMATIC_ROWS",
+                            "JAC_X_KINEMATIC_NOTE", "DEPENDENT", "DEPENDENT_LIST", "DEPENDENT_BODY", "DEPENDENT_OPS",
+                            "DEPENDENT_NAMES"})
+        v[key] = "";
+    v["NDEPENDENT"] = "0";
+    v["DEPENDENT_NAMES_REF"] = "NULL";
+    v["DEPENDENT_FN_REF"] = "NULL";
     return v;
 }
 
@@ -259,17 +267,39 @@ const long kMaxOperationsPerFunction = 12000;
 
 namespace {
 
+// The derivative of the kinematic differential equations, rows 0..nq-1 of jac_x (J) or jac_u (B):
+// empty when the speeds are the rates (the template writes those rows).
+std::vector<Assignment> kinematic_rows(EmissionDag &e, const EquationsOfMotion &s, const std::vector<int> &vars,
+                                       const std::string &array)
+{
+    if (s.speeds_are_rates) return {};
+    return dag_jacobian(e.dag, e.convert(s.kinematic), vars, array);
+}
+
+// f - M a: the derivation's own (Newton-Euler) residual, or formed from the spelled M and f.
+std::vector<Scaled> residual_on(EmissionDag &e, const EquationsOfMotion &s, const SpelledSystem &sp)
+{
+    return s.residual.empty() ? residual_of(e.dag, sp.M, sp.f, e.a) : e.convert(s.residual);
+}
+
+std::vector<Assignment> concatenated(std::vector<Assignment> a, const std::vector<Assignment> &b)
+{
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
                         Spelling spelling, const Templates &tpl, std::set<std::string> &helpers)
 {
-    const size_t n = s.n;
+    const size_t n = s.n, nq = m.coords.size();
     // one DAG (conversion and derivatives shared), printed piece by piece: CSE runs per piece
     EmissionDag e(m, &m);
-    Body main_body = print_sections(e.dag, {mass_forcing_assignments(spellings.on(e, spelling), n)}, helpers);
-    std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
+    const SpelledSystem sp = spellings.on(e, spelling);
+    Body main_body = print_sections(e.dag, {concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"))}, helpers);
+    std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
     std::string pieces, calls;
-    std::vector<Scaled> residual = e.convert(s.residual);
-    for (size_t j = 0; j < 2 * n; ++j) {
+    std::vector<Scaled> residual = residual_on(e, s, sp);
+    for (size_t j = 0; j < e.x.size(); ++j) {
         Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers);
         TemplateValues pv = v;
         pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
@@ -293,13 +323,12 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     EmittedModel out;
     std::set<std::string> helpers;
     start_function(out);
-    const size_t n = s.n, nx = 2 * n;
+    const size_t n = s.n, nq = m.coords.size(), nx = nq + n;
     Entries M_full, f = indexed("f", s.f);
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < n; ++j) M_full.push_back({"M[" + std::to_string(i * n + j) + "]", s.M[i * n + j]});
     if (m.explicit_form) {
-        std::vector<GiNaC::ex> rhs;
-        for (const auto &sp : m.speeds) rhs.push_back(sp.sym);
+        std::vector<GiNaC::ex> rhs = s.kinematic;
         std::vector<GiNaC::ex> qdd = explicit_accelerations(s);
         rhs.insert(rhs.end(), qdd.begin(), qdd.end());
         explicit_bodies(v, out, m, rhs, helpers);
@@ -321,13 +350,13 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         set_body(v, out, "RHS_BODY", "rhs", mass_forcing);
         // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
         {
-            std::vector<Assignment> first = mass_forcing_assignments(sp, n);
-            std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(n)), qd(e.x.begin() + static_cast<long>(n), e.x.end());
+            std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
+            std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
             // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
-            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, e.convert(s.residual), q, qd, "G")}, jac_helpers);
-            if (n <= kSmallModelCoordinates) {
+            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G")}, jac_helpers);
+            if (n <= kSmallModelCoordinates && !s.residual.empty()) {
                 std::set<std::string> product_helpers;
                 Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
                                               product_helpers);
@@ -342,7 +371,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             }
         }
         {  // M and f come from <model>_mass_forcing_lower; only G = df/du is printed here
-            Body G = print_sections(e.dag, {dag_jacobian(e.dag, sp.f, e.u, "G")}, helpers);
+            Body G = print_sections(e.dag, {concatenated(dag_jacobian(e.dag, sp.f, e.u, "G"), kinematic_rows(e, s, e.u, "B"))}, helpers);
             G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
             set_body(v, out, "JAC_U_BODY", "jac_u", G);
         }
@@ -359,6 +388,30 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["MASS_FORCING_OPS"] = v["RHS_OPS"];
     }
     set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers));
+    set_body(v, out, "KINEMATIC_BODY", "kinematic", function_body(m, {indexed("qdot", s.kinematic)}, helpers));
+    v["NQ"] = std::to_string(nq);
+    v["NSPEEDS"] = std::to_string(n);
+    v["SECOND_ORDER_NQ"] = std::to_string(s.speeds_are_rates ? nq : 0);
+    v["SPEEDS_ARE_RATES"] = s.speeds_are_rates ? "1" : "";
+    v["KINEMATIC_ROWS"] = s.speeds_are_rates ? "" : "1";
+    v["SPEEDS_NOTE"] = s.speeds_are_rates ? " (the coordinate rates)" : "";
+    v["JAC_X_KINEMATIC_NOTE"] = s.speeds_are_rates ? "" : "; the rows of qdot differentiated directly";
+    if (!s.dependent.empty()) {
+        std::vector<GiNaC::ex> values;
+        std::vector<std::string> names, list;
+        for (const auto &d : s.dependent) {
+            values.push_back(d.value);
+            names.push_back("\"" + d.name + "\"");
+            list.push_back(d.name);
+        }
+        set_body(v, out, "DEPENDENT_BODY", "dependent_speeds", function_body(m, {indexed("ud", values)}, helpers));
+        v["DEPENDENT"] = "1";
+        v["NDEPENDENT"] = std::to_string(s.dependent.size());
+        v["DEPENDENT_LIST"] = join(list, ", ");
+        v["DEPENDENT_NAMES"] = join(names, ", ");
+        v["DEPENDENT_NAMES_REF"] = m.name + "_dependent_names";
+        v["DEPENDENT_FN_REF"] = m.name + "_dependent_any";
+    }
     Entries pos;
     std::vector<std::string> point_names, point_list;
     for (size_t k = 0; k < m.points.size(); ++k) {

@@ -61,7 +61,7 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
     // nested or Newton-Euler
     std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)}};
     if (s_.n > kSmallModelCoordinates) {
-        candidates.push_back({Spelling::newton_euler, on(e, Spelling::newton_euler)});
+        if (!s_.residual.empty()) candidates.push_back({Spelling::newton_euler, on(e, Spelling::newton_euler)});
     } else if (expansion_may_change(e.dag, candidates[0].second.M) || expansion_may_change(e.dag, candidates[0].second.f)) {
         auto M = expanded_spelling(e.dag, candidates[0].second.M, kExpandedFormMaxTerms);
         auto f = M ? expanded_spelling(e.dag, candidates[0].second.f, kExpandedFormMaxTerms) : std::nullopt;

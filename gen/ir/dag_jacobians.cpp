@@ -25,15 +25,15 @@ std::vector<Scaled> residual_of(Dag &dag, const std::vector<Scaled> &M, const st
 }
 
 std::vector<Assignment> state_bracket(Dag &dag, const std::vector<Scaled> &residual, const std::vector<int> &q,
-                                      const std::vector<int> &qdot, const std::string &array, int column)
+                                      const std::vector<int> &speeds, const std::string &array, int column)
 {
-    const size_t n = residual.size();
+    const size_t nq = q.size(), nx = nq + speeds.size();
     std::vector<Assignment> out;
-    for (size_t i = 0; i < n; ++i)
-        for (size_t j = 0; j < 2 * n; ++j) {
+    for (size_t i = 0; i < residual.size(); ++i)
+        for (size_t j = 0; j < nx; ++j) {
             if (column >= 0 && j != static_cast<size_t>(column)) continue;
-            Scaled d = dag.derivative(residual[i], j < n ? q[j] : qdot[j - n]);
-            out.push_back({array + "[" + std::to_string(i * 2 * n + j) + "]", d});
+            Scaled d = dag.derivative(residual[i], j < nq ? q[j] : speeds[j - nq]);
+            out.push_back({array + "[" + std::to_string(i * nx + j) + "]", d});
         }
     return out;
 }

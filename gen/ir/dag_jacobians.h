@@ -17,11 +17,11 @@ namespace eomgen {
 std::vector<Assignment> dag_jacobian(Dag &dag, const std::vector<Scaled> &exprs, const std::vector<int> &vars,
                                      const std::string &array);
 
-// For M(q) qdd = f(q, qdot, u): the n x (2n) bracket of d qdd/dx = M^-1 (df/dx - d(M a)/dx | a fixed),
-// G[i*2n + j] = d residual_i / dx_j, where residual = f - M a with the accelerations a as
-// variables; only column `column` of G when it is >= 0.
+// For M udot = f with x = [q; u]: the n x nx bracket of d udot/dx = M^-1 (df/dx - d(M a)/dx | a
+// fixed), G[i*nx + j] = d residual_i / dx_j, where residual = f - M a with the accelerations a as
+// variables and nx = q.size() + speeds.size(); only column `column` of G when it is >= 0.
 std::vector<Assignment> state_bracket(Dag &dag, const std::vector<Scaled> &residual, const std::vector<int> &q,
-                                      const std::vector<int> &qdot, const std::string &array, int column = -1);
+                                      const std::vector<int> &speeds, const std::string &array, int column = -1);
 
 // f_i - sum_k M_ik a_k on the DAG.
 std::vector<Scaled> residual_of(Dag &dag, const std::vector<Scaled> &M, const std::vector<Scaled> &f, const std::vector<int> &a);

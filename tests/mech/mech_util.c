@@ -35,7 +35,7 @@ static const char *const energy_names[1] = {"T+U"};
 
 static int view_mf(double t, const double *x, const double *u, const void *p, double *y)
 {
-    return viewed->mass_forcing(t, x, u, p, y, y + viewed->nq * viewed->nq);
+    return viewed->mass_forcing(t, x, u, p, y, y + viewed->nspeeds * viewed->nspeeds);
 }
 
 static int view_energy(double t, const double *x, const double *u, const void *p, double *y)
@@ -54,7 +54,7 @@ static int view_positions(double t, const double *x, const double *u, const void
 mech_views mech_model_views(const eom_model *m)
 {
     mech_views v;
-    const int nq = m->nq;
+    const int nq = m->nspeeds;
     int i, j, k = 0;
     viewed = m;
     if (nq > VIEW_MAX_NQ || m->npoints > VIEW_MAX_POINTS) {
