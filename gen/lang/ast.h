@@ -42,12 +42,15 @@ struct Expr {
 };
 
 // One line of a model: `keyword name = v1, v2, ...`, `keyword = value`, `der(name) = value`,
-// `expect lhs == rhs`, `option name`.
+// `expect lhs == rhs`, `option name`, `method name`, `speed [u1, u2] = value`.
 struct Decl {
     std::string keyword;
     SourcePos pos;        // of the keyword
     std::string name;     // declared name, empty where the form has none
     SourcePos name_pos;
+    // `speed [u1, u2, u3] = ...` declares several names (name is the first); `speed u = ...` one
+    std::vector<std::string> names;
+    std::vector<SourcePos> name_positions;
     ExprPtr value;        // the (first) right-hand side, or the left side of an expect
     std::vector<ExprPtr> values;  // all comma-separated right-hand sides (values[0] == value)
     ExprPtr rhs;          // the right side of an expect

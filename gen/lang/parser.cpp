@@ -14,7 +14,7 @@ namespace {
 const std::set<std::string> kNamedKeywords = {"state",    "parameter", "constant", "input",  "let",
                                               "output",   "coordinate", "frame",   "point",  "particle",
                                               "body",     "force",     "torque",   "potential", "dissipation",
-                                              "genforce"};
+                                              "genforce", "constraint", "kinematic"};
 // Keywords of the form `keyword = EXPR`.
 const std::set<std::string> kUnnamedKeywords = {"gravity"};
 
@@ -162,7 +162,9 @@ private:
                                               std::to_string(kMaxComposedDepth) + " are allowed (split a chain of lets into independent parts)");
             depth = std::max(depth, k);
         }
-        if (!d.name.empty() && d.keyword != "der") composed_[d.name] = depth;  // der(x) defines no name
+        // der(x) and kinematic x define no name; a speed is a symbol, not its definition
+        if (!d.name.empty() && d.keyword != "der" && d.keyword != "kinematic" && d.keyword != "speed")
+            composed_[d.name] = depth;
     }
 
     // Where the text of e begins: its leftmost operand's position.
@@ -257,8 +259,34 @@ private:
             expect_op("==", "between the two sides of an expect");
             d.rhs = parse_expr();
             d.values = {d.value};
-        } else if (kw.text == "option") {
-            const Token &name = expect_ident("an option name after 'option'");
+        } else if (kw.text == "speed") {
+            // `speed u = EXPR[, u0]` or `speed [u1, u2, u3] = VEC[, [a0, b0, c0]]`
+            if (is_op("[")) {
+                next();
+                for (;;) {
+                    const Token &name = expect_ident("a speed name inside [ ]");
+                    d.names.push_back(name.text);
+                    d.name_positions.push_back(name.pos);
+                    if (!is_op(",")) break;
+                    next();
+                }
+                expect_op("]", "to close the list of speed names");
+            } else {
+                const Token &name = expect_ident("a speed name (or a list [u1, u2, ...]) after 'speed'");
+                d.names.push_back(name.text);
+                d.name_positions.push_back(name.pos);
+            }
+            d.name = d.names[0];
+            d.name_pos = d.name_positions[0];
+            expect_op("=", "after the speed names");
+            d.values.push_back(parse_expr());
+            while (is_op(",")) {
+                next();
+                d.values.push_back(parse_expr());
+            }
+            d.value = d.values[0];
+        } else if (kw.text == "option" || kw.text == "method") {
+            const Token &name = expect_ident("a name after '" + kw.text + "'");
             d.name = name.text;
             d.name_pos = name.pos;
         } else {

@@ -20,10 +20,15 @@ matrix map_entries(const matrix &A, F f)
 
 }  // namespace
 
-Derivatives::Derivatives(const MechModel &m) : m_(m), time_(m.time)
+SpeedMap rates_as_speeds(const MechModel &m)
+{
+    return {m.coordinate_rates, std::vector<ex>(m.coordinate_rates.begin(), m.coordinate_rates.end())};
+}
+
+Derivatives::Derivatives(const MechModel &m, const SpeedMap &map) : rates_(map.rates), time_(m.time)
 {
     for (const auto &q : m.coords) by_q_.emplace_back(q.sym);
-    for (const auto &v : m.speeds) by_qd_.emplace_back(v.sym);
+    for (const auto &u : map.speeds) by_qd_.emplace_back(u);
 }
 
 matrix Derivatives::dq(size_t j, const matrix &A) { return map_entries(A, [&](const ex &e) { return dq(j, e); }); }
@@ -33,9 +38,9 @@ matrix Derivatives::dt(const matrix &A) { return map_entries(A, [&](const ex &e)
 ex Derivatives::rate(const ex &e)
 {
     ex out = dt(e);
-    for (size_t j = 0; j < m_.coords.size(); ++j) {
+    for (size_t j = 0; j < rates_.size(); ++j) {
         ex d = dq(j, e);
-        if (!d.is_zero()) out += d * m_.speeds[j].sym;
+        if (!d.is_zero()) out += d * rates_[j];
     }
     return out;
 }
@@ -107,6 +112,72 @@ std::vector<ex> changing_mass_forcing(Derivatives &d, size_t n, const MassElemen
     for (size_t i = 0; i < n; ++i)
         f[i] += dot3(e.w, product(d.dq(i, *e.inertia), e.w)) / 2 - dot3(W[i], Idot_w);
     return f;
+}
+
+MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n)
+{
+    Derivatives &d = k.d;
+    ChainKinematics &kin = k.kin;
+    MassSums s;
+    s.M.assign(n * n, ex(0));
+    s.f.assign(n, ex(0));
+    // Each mass: partial velocities V_i (and angular Omega_i) in its own frame's axes;
+    // M_ij += m V_i.V_j + Omega_i.I Omega_j,  f_i += V_i.(m g - m a) + Omega_i.(-I alpha - w x I w)
+    auto add_mass = [&](const ex &mass, const PointRef &at, const matrix *inertia) {
+        const LinkState &link = kin.at(at.chain);
+        matrix v = kin.velocity(at);
+        matrix a = sum(d.rate(v), cross3(link.w, v));  // inertial acceleration at udot = 0, body axes
+        matrix load = scaled(difference(link.g, a), mass);
+        std::vector<matrix> V = partials(d, n, v), W;
+        matrix moment(3, 1), Iw(3, 1);
+        if (inertia) {
+            W = partials(d, n, link.w);
+            Iw = product(*inertia, link.w);
+            moment = scaled(sum(product(*inertia, d.rate(link.w)), cross3(link.w, Iw)), -1);
+        }
+        for (size_t i = 0; i < n; ++i) {
+            matrix IWi = inertia ? product(*inertia, W[i]) : matrix(3, 1);
+            for (size_t j = i; j < n; ++j) {
+                ex mij = mass * dot3(V[i], V[j]);
+                if (inertia) mij += dot3(W[j], IWi);
+                s.M[i * n + j] += mij;
+            }
+            s.f[i] += dot3(V[i], load);
+            if (inertia) s.f[i] += dot3(W[i], moment);
+        }
+        std::vector<ex> changing = changing_mass_forcing(d, n, {mass, inertia, v, link.w});
+        for (size_t i = 0; i < n; ++i) s.f[i] += changing[i];
+        s.kinetic += mass * dot3(v, v) / 2;
+        if (inertia) s.kinetic += dot3(link.w, Iw) / 2;
+    };
+    for (const auto &p : m.particles) add_mass(p.mass, p.at, nullptr);
+    for (const auto &b : m.bodies) add_mass(b.mass, b.com, &b.inertia);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j < i; ++j) s.M[i * n + j] = s.M[j * n + i];
+    for (const auto &p : m.particles) s.potential -= p.mass * dot3(m.gravity, p.r);
+    for (const auto &b : m.bodies) s.potential -= b.mass * dot3(m.gravity, b.r_com);
+    return s;
+}
+
+std::vector<ex> applied_forces(const MechModel &m, ModelKinematics &k, size_t n, const std::function<ex(const ex &)> &to_speeds)
+{
+    std::vector<ex> out(n, ex(0));
+    auto in_speeds = [&](const matrix &v) {
+        matrix r(3, 1);
+        for (unsigned i = 0; i < 3; ++i) r(i, 0) = to_speeds(v(i, 0));
+        return r;
+    };
+    for (const auto &F : m.forces) {
+        std::vector<matrix> V = partials(k.d, n, k.kin.velocity(F.at));
+        matrix Fb = in_speeds(in_axes_of(F.at.chain, F.local));
+        for (size_t i = 0; i < n; ++i) out[i] += dot3(V[i], Fb);
+    }
+    for (const auto &T : m.torques) {
+        std::vector<matrix> W = partials(k.d, n, k.kin.at(T.body).w);
+        matrix tb = in_speeds(in_axes_of(T.body, T.local));
+        for (size_t i = 0; i < n; ++i) out[i] += dot3(W[i], tb);
+    }
+    return out;
 }
 
 }  // namespace eomgen

@@ -6,6 +6,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -16,23 +17,34 @@
 namespace eomgen {
 
 
+// The speeds a derivation works in: the variables `dqd` differentiates by, and the coordinate
+// rates as expressions in them, qdot_j = rates[j] (one per coordinate), which `rate` follows.
+// Lagrange's equations: the speeds are the rates q_dot themselves. Kane's method: the
+// independent generalized speeds u and qdot = W u + w (kane.h).
+struct SpeedMap {
+    std::vector<GiNaC::symbol> speeds;
+    std::vector<GiNaC::ex> rates;
+};
+SpeedMap rates_as_speeds(const MechModel &m);
+
 // One memoizing differentiator per coordinate, per speed and for time, shared by every quantity of
 // the model, so that kinematics shared between bodies are differentiated once.
 class Derivatives {
 public:
-    explicit Derivatives(const MechModel &m);
+    explicit Derivatives(const MechModel &m) : Derivatives(m, rates_as_speeds(m)) {}
+    Derivatives(const MechModel &m, const SpeedMap &map);
     GiNaC::ex dq(size_t j, const GiNaC::ex &e) { return by_q_[j](e); }
     GiNaC::ex dqd(size_t j, const GiNaC::ex &e) { return by_qd_[j](e); }
     GiNaC::ex dt(const GiNaC::ex &e) { return time_(e); }
     GiNaC::matrix dq(size_t j, const GiNaC::matrix &A);
     GiNaC::matrix dqd(size_t j, const GiNaC::matrix &A);
     GiNaC::matrix dt(const GiNaC::matrix &A);
-    // d/dt along the motion with qdd = 0: sum_j dA/dq_j qd_j + dA/dt
+    // d/dt along the motion with the speeds held constant: sum_j dA/dq_j qdot_j + dA/dt
     GiNaC::ex rate(const GiNaC::ex &e);
     GiNaC::matrix rate(const GiNaC::matrix &A);
 
 private:
-    const MechModel &m_;
+    std::vector<GiNaC::ex> rates_;
     std::vector<Differentiator> by_q_, by_qd_;
     Differentiator time_;
 };
@@ -66,6 +78,7 @@ private:
 // (lagrange.cpp, then newton_euler.cpp) so that neither recomputes what the other has.
 struct ModelKinematics {
     explicit ModelKinematics(const MechModel &m) : d(m), kin(m, d) {}
+    ModelKinematics(const MechModel &m, const SpeedMap &map) : d(m, map), kin(m, d) {}
     Derivatives d;
     ChainKinematics kin;  // refers to d: declared after it
 };
@@ -91,6 +104,25 @@ struct MassElement {
 // Gravity stays the applied force m g (its generalized force m g.V_i is among the usual terms):
 // the potential -m g.r would add (dm/dq_i) g.r, which depends on where the origin is.
 std::vector<GiNaC::ex> changing_mass_forcing(Derivatives &d, size_t n, const MassElement &e);
+
+// What the particles and bodies contribute to M udot = f in the speeds of k (n of them), both
+// derivations' sum over the masses: with V_r, W_r the partial velocities and angular velocities
+// in each mass's frame axes, a0 and alpha0 its accelerations with the speeds' rates zero,
+//   M_rs += m V_r.V_s + W_r.I W_s,   f_r += V_r.(m g - m a0) + W_r.(-I alpha0 - w x I w)
+// plus changing_mass_forcing; kinetic += m v.v/2 + w.I w/2. Gravity enters as the applied force
+// m g; potential is its potential -m g.r. Kane's method reads this as the generalized inertia
+// forces (and gravity's active force): F*_r = -(M udot)_r + (f_r less gravity).
+struct MassSums {
+    std::vector<GiNaC::ex> M, f;  // n*n (symmetric, both halves filled) and n
+    GiNaC::ex kinetic = 0, potential = 0;
+};
+MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n);
+
+// The generalized active forces of the applied forces and torques per speed of k: V_r.F, W_r.tau
+// (F and tau in the axes of the frame they act on; to_speeds rewrites what they are written in,
+// such as the coordinate rates, into k's speeds).
+std::vector<GiNaC::ex> applied_forces(const MechModel &m, ModelKinematics &k, size_t n,
+                                      const std::function<GiNaC::ex(const GiNaC::ex &)> &to_speeds);
 
 }  // namespace eomgen
 

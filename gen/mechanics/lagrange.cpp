@@ -43,7 +43,7 @@ matrix jacobian_of(Derivatives &d, const MechModel &m, const matrix &r)
 matrix velocity_from(const MechModel &m, Derivatives &d, const matrix &J, const matrix &r)
 {
     matrix v = d.dt(r);
-    for (size_t j = 0; j < m.coords.size(); ++j) v = v.add(column(J, static_cast<unsigned>(j)).mul_scalar(m.speeds[j].sym));
+    for (size_t j = 0; j < m.coords.size(); ++j) v = v.add(column(J, static_cast<unsigned>(j)).mul_scalar(m.coordinate_rates[j]));
     return v;
 }
 
@@ -71,65 +71,21 @@ EquationsOfMotion derive_lagrange(const MechModel &m, ModelKinematics &k)
 {
     const size_t n = m.coords.size();
     Derivatives &d = k.d;
-    ChainKinematics &kin = k.kin;
 
     EquationsOfMotion s;
     s.model = &m;
     s.n = n;
-    s.M.assign(n * n, ex(0));
-    s.f.assign(n, ex(0));
-    s.kinetic = 0;
-    s.potential = 0;
-    s.applied = m.genforces;
+    MassSums masses = mass_sums(m, k, n);
+    s.M = masses.M;
+    s.f = masses.f;
+    s.kinetic = masses.kinetic;
+    s.potential = masses.potential;
     for (const auto &v : m.speeds) s.kinematic.push_back(v.sym);
 
-    // Each mass: partial velocities V_i (and angular Omega_i) in its own frame's axes;
-    // M_ij += m V_i.V_j + Omega_i.I Omega_j,  f_i += V_i.(m g - m a) + Omega_i.(-I alpha - w x I w)
-    auto add_mass = [&](const ex &mass, const PointRef &at, const matrix *inertia) {
-        const LinkState &link = kin.at(at.chain);
-        matrix v = kin.velocity(at);
-        matrix a = sum(d.rate(v), cross3(link.w, v));  // inertial acceleration at qdd = 0, body axes
-        matrix load = scaled(difference(link.g, a), mass);
-        std::vector<matrix> V = partials(d, n, v), W;
-        matrix moment(3, 1), Iw(3, 1);
-        if (inertia) {
-            W = partials(d, n, link.w);
-            Iw = product(*inertia, link.w);
-            moment = scaled(sum(product(*inertia, d.rate(link.w)), cross3(link.w, Iw)), -1);
-        }
-        for (size_t i = 0; i < n; ++i) {
-            matrix IWi = inertia ? product(*inertia, W[i]) : matrix(3, 1);
-            for (size_t j = i; j < n; ++j) {
-                ex mij = mass * dot3(V[i], V[j]);
-                if (inertia) mij += dot3(W[j], IWi);
-                s.M[i * n + j] += mij;
-            }
-            s.f[i] += dot3(V[i], load);
-            if (inertia) s.f[i] += dot3(W[i], moment);
-        }
-        std::vector<ex> changing = changing_mass_forcing(d, n, {mass, inertia, v, link.w});
-        for (size_t i = 0; i < n; ++i) s.f[i] += changing[i];
-        s.kinetic += mass * dot3(v, v) / 2;
-        if (inertia) s.kinetic += dot3(link.w, Iw) / 2;
-    };
-    for (const auto &p : m.particles) add_mass(p.mass, p.at, nullptr);
-    for (const auto &b : m.bodies) add_mass(b.mass, b.com, &b.inertia);
-    for (size_t i = 0; i < n; ++i)
-        for (size_t j = 0; j < i; ++j) s.M[i * n + j] = s.M[j * n + i];
-
-    for (const auto &F : m.forces) {
-        std::vector<matrix> V = partials(d, n, kin.velocity(F.at));
-        matrix Fb = in_axes_of(F.at.chain, F.local);
-        for (size_t i = 0; i < n; ++i) s.applied[i] += dot3(V[i], Fb);
-    }
-    for (const auto &T : m.torques) {
-        std::vector<matrix> W = partials(d, n, kin.at(T.body).w);
-        matrix tb = in_axes_of(T.body, T.local);
-        for (size_t i = 0; i < n; ++i) s.applied[i] += dot3(W[i], tb);
-    }
-    for (const auto &p : m.particles) s.potential -= p.mass * dot3(m.gravity, p.r);
-    for (const auto &b : m.bodies) s.potential -= b.mass * dot3(m.gravity, b.r_com);
+    std::vector<ex> forces = applied_forces(m, k, n, [](const ex &e) { return e; });
+    s.applied = m.genforces;
     for (size_t i = 0; i < n; ++i) {
+        s.applied[i] += forces[i];
         ex potential_dissipative = 0;  // -dU/dq - dD/dqdot
         for (const auto &U : m.potentials) potential_dissipative -= d.dq(i, U);
         for (const auto &D : m.dissipations) potential_dissipative -= d.dqd(i, D);

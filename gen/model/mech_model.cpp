@@ -4,6 +4,7 @@
 
 #include "symbolic/functions.h"
 #include "symbolic/matrix_ops.h"
+#include "symbolic/mechanical_functions.h"
 
 namespace eomgen {
 
@@ -86,6 +87,32 @@ matrix need_inertia(const ex &I, const Expr &where, const std::string &body)
     return M;
 }
 
+// The first call of velocity() or angular_velocity() in e, directly or through a let that holds
+// one (motion_lets); null if there is none.
+const Expr *motion_use(const Expr &root, const std::map<std::string, bool> &motion_lets)
+{
+    std::vector<const Expr *> pending{&root};
+    while (!pending.empty()) {
+        const Expr *e = pending.back();
+        pending.pop_back();
+        if (e->kind == Expr::Kind::Call && is_mechanical_function(e->text)) return e;
+        if (e->kind == Expr::Kind::Name && motion_lets.count(e->text)) return e;
+        for (auto it = e->args.rbegin(); it != e->args.rend(); ++it) pending.push_back(it->get());
+    }
+    return nullptr;
+}
+
+// A particle's or body's line, for the Kane model's check of constant masses.
+struct MassDecl {
+    SourcePos pos;
+    std::string what;
+    ex mass;
+    matrix inertia;  // zero for a particle
+};
+
+void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
+                      const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope);
+
 }  // namespace
 
 MechModel build_mech_model(const ModelAst &ast)
@@ -98,24 +125,62 @@ MechModel build_mech_model(const ModelAst &ast)
     std::map<std::string, size_t> coord_index;
     std::map<std::string, bool> output_names;
     std::vector<std::pair<size_t, const Decl *>> genforce_decls;
-    SourcePos gravity_pos;
+    SourcePos gravity_pos, method_pos;
+    // for the checks of a Kane model once every line is read
+    std::vector<SourcePos> coordinate_speed_pos;                  // a coordinate's initial speed, per coordinate
+    std::vector<MassDecl> mass_decls;
+    std::vector<std::pair<SourcePos, const Expr *>> output_decls;
+    std::map<std::string, bool> motion_lets;                      // lets holding velocity() or angular_velocity()
+    std::map<std::string, size_t> speed_index;                    // into m.speed_definitions
+    std::vector<Variable> speed_vars;                             // the speed lines' speeds, for no_speeds
+
+    // velocity(X) and angular_velocity(F): placeholders numbered by their target
+    scope.set_mechanical_functions([&](const Expr &call) -> ex {
+        if (call.args.size() != 1)
+            throw SourceError(call.pos, call.text + "() takes one name (of a point, particle, body or frame)");
+        const Expr &arg = *call.args[0];
+        MotionTarget target{call.text == "angular_velocity", PointRef{}};
+        const RigidBody *body = nullptr;
+        for (const auto &b : m.bodies)
+            if (arg.kind == Expr::Kind::Name && b.name == arg.text) body = &b;
+        if (target.angular) {
+            if (!chains.is_frame_expr(arg)) throw SourceError(arg.pos, "angular_velocity() takes a frame or body");
+            target.point.chain = chains.frame(arg);
+        } else {
+            target.point = body ? body->com : chains.point(arg);
+        }
+        m.motion_targets.push_back(target);
+        return motion_placeholders(static_cast<int>(m.motion_targets.size() - 1), target.angular);
+    });
 
     for (const Decl &d : ast.decls) {
         const std::string &k = d.keyword;
+        if (k != "speed" && k != "constraint" && k != "let") {
+            std::vector<ExprPtr> checked = k == "expect" ? std::vector<ExprPtr>{d.rhs} : d.values;
+            for (const auto &v : checked)
+                if (const Expr *use = v ? motion_use(*v, motion_lets) : nullptr)
+                    throw SourceError(use->pos, use->kind == Expr::Kind::Name
+                                                    ? "'" + use->text + "' holds velocity() or angular_velocity(), which are only allowed in speed and constraint lines"
+                                                    : use->text + "() is only allowed in speed and constraint lines");
+        }
+        if ((k == "speed" || k == "constraint" || k == "kinematic") && m.method != Method::kane)
+            throw SourceError(d.pos, "'" + k + "' lines belong to Kane's method: write 'method kane' before them");
         auto build = [&](size_t i) { return scope.build(*d.values[i]); };
         // Positions, frames, masses, inertias, gravity and potentials are functions of q and t:
         // the derivation differentiates them along the motion and takes M free of the speeds.
         auto no_speeds = [&](const ex &v, const Expr &where, const std::string &what) {
             auto has_speed = [&](const ex &x) {
-                for (const auto &qd : m.speeds)
-                    if (x.has(qd.sym)) return true;
+                for (const auto *list : {&m.speeds, &speed_vars})
+                    for (const auto &qd : *list)
+                        if (x.has(qd.sym)) return true;
                 return false;
             };
             if (!has_speed(v)) return;
             const Expr &culprit = first_use(where, scope, has_speed);
             std::string speed;
-            for (const auto &qd : m.speeds)
-                if (speed.empty() && scope.build(culprit).has(qd.sym)) speed = qd.name;
+            for (const auto *list : {&m.speeds, &speed_vars})
+                for (const auto &qd : *list)
+                    if (speed.empty() && scope.build(culprit).has(qd.sym)) speed = qd.name;
             throw SourceError(start_of(culprit), what + " depends on the speed " + speed +
                                                      ": positions, frames, masses, inertias, gravity and potentials may depend on "
                                                      "the coordinates and t, not on the speeds (forces, torques, genforces, "
@@ -160,8 +225,10 @@ MechModel build_mech_model(const ModelAst &ast)
             GiNaC::symbol acc(d.name + "_ddot");
             scope.declare_derivatives(d.name, qd.sym, acc);
             coord_index[d.name] = m.coords.size();
+            coordinate_speed_pos.push_back(d.values.size() > 1 ? start_of(*d.values[1]) : SourcePos{});
             m.coords.push_back(q);
             m.speeds.push_back(qd);
+            m.coordinate_rates.push_back(qd.sym);
             m.accelerations.push_back(acc);
         } else if (k == "parameter" || k == "input") {
             expect_count(d, 1, 1, k + " name = value");
@@ -173,7 +240,9 @@ MechModel build_mech_model(const ModelAst &ast)
             scope.declare(d.name, d.name_pos, k, constant_value(*d.value, scope, d.name));
         } else if (k == "let") {
             expect_count(d, 1, 1, "let name = expression");
-            scope.declare(d.name, d.name_pos, k, build(0));
+            ex v = build(0);
+            if (motion_use(*d.value, motion_lets)) motion_lets[d.name] = true;
+            scope.declare(d.name, d.name_pos, k, v);
         } else if (k == "frame") {
             expect_count(d, 1, 1, "frame F = transform");
             matrix T = transform_value(0, "frame " + d.name);
@@ -195,6 +264,7 @@ MechModel build_mech_model(const ModelAst &ast)
             scope.declare(d.name, d.name_pos, k, r);
             chains.name_point(d.name, at);
             m.particles.push_back({d.name, mass, r, at});
+            mass_decls.push_back({d.pos, "particle " + d.name, mass, matrix(3, 3)});
             m.points.push_back({d.name, r});
         } else if (k == "body") {
             expect_count(d, 4, 6, "body name = frame, mass, centre of mass in the frame [x, y, z], inertia[, frame of its axes[, point it is about]]");
@@ -233,6 +303,7 @@ MechModel build_mech_model(const ModelAst &ast)
             scope.declare(d.name, d.name_pos, k, T);
             chains.name_frame(d.name, com.chain);
             m.bodies.push_back({d.name, mass, R, r_com, I, com});
+            mass_decls.push_back({d.pos, "body " + d.name, mass, I});
             m.points.push_back({d.name, r_com});
         } else if (k == "force") {
             expect_count(d, 2, 3, "force name = point, vector[, frame whose axes the vector is given in]");
@@ -282,10 +353,91 @@ MechModel build_mech_model(const ModelAst &ast)
             output_names[d.name] = true;
             expect_count(d, 1, 1, "output name = expression");
             m.outputs.push_back({d.name, scalar_value(build(0), d.value->pos, "output " + d.name)});
+            output_decls.push_back({d.pos, d.value.get()});
         } else if (k == "expect") {
             scope.allow_accelerations(true);  // eom(q) expects are written with der(der(q))
             m.expects.push_back({d.pos, d.value, scope.build(*d.rhs), ""});
             scope.allow_accelerations(false);
+        } else if (k == "method") {
+            if (method_pos.line)
+                throw SourceError(d.pos, "method is given twice (first on line " + std::to_string(method_pos.line) + ")");
+            if (d.name != "kane" && d.name != "lagrange")
+                throw SourceError(d.name_pos, "unknown method '" + d.name + "' (known: lagrange, kane)");
+            if (!m.speed_definitions.empty()) throw SourceError(d.pos, "the method must be given before the first speed line");
+            method_pos = d.pos;
+            m.method = d.name == "kane" ? Method::kane : Method::lagrange;
+        } else if (k == "speed") {
+            const size_t n = d.names.size();
+            const std::string form = n == 1 ? "speed u = expression[, initial value]"
+                                            : "speed [u1, ...] = vector of " + std::to_string(n) + "[, [initial values]]";
+            expect_count(d, 1, 2, form);
+            ex v = build(0);
+            if (n == 1) scalar_value(v, d.value->pos, "speed " + d.name);
+            else if (!is_matrix(v, static_cast<unsigned>(n), 1))
+                throw SourceError(start_of(*d.value), "speed [" + d.name + ", ...] names " + std::to_string(n) +
+                                                          " speeds: its value must be a vector of " + std::to_string(n) +
+                                                          ", not a " + shape_name(v));
+            auto has_speed = [&](const ex &x) {
+                for (const auto &u : speed_vars)
+                    if (x.has(u.sym)) return true;
+                return false;
+            };
+            if (has_speed(v))
+                throw SourceError(start_of(first_use(*d.value, scope, has_speed)),
+                                  "a speed is defined in the coordinate rates (der(q) or q_dot), not in other speeds");
+            const Expr *initial = d.values.size() > 1 ? d.values[1].get() : nullptr;
+            if (initial && n > 1 && (initial->kind != Expr::Kind::List || initial->args.size() != n))
+                throw SourceError(initial->pos, "the initial values of " + std::to_string(n) + " speeds are a list of " +
+                                                    std::to_string(n) + " numbers [a, b, ...]");
+            for (size_t i = 0; i < n; ++i) {
+                SpeedDefinition def;
+                const Expr *init = initial ? (n > 1 ? initial->args[i].get() : initial) : nullptr;
+                def.var = {d.names[i], GiNaC::symbol(d.names[i]),
+                           init ? literal_value(*init, "the initial value of speed '" + d.names[i] + "'") : GiNaC::numeric(0),
+                           d.name_positions[i]};
+                def.value = n == 1 ? v : ex_to<matrix>(v)(static_cast<unsigned>(i), 0);
+                def.line = d.pos;
+                bool listed = n > 1 && d.value->kind == Expr::Kind::List && d.value->args.size() == n;
+                def.value_pos = start_of(listed ? *d.value->args[i] : *d.value);
+                if (init) def.initial_pos = init->pos;
+                scope.declare(d.names[i], d.name_positions[i], "speed", def.var.sym);
+                scope.declare_speed_derivative(d.names[i], GiNaC::symbol(d.names[i] + "_dot"));
+                speed_index[d.names[i]] = m.speed_definitions.size();
+                speed_vars.push_back(def.var);
+                m.speed_definitions.push_back(def);
+            }
+        } else if (k == "constraint") {
+            expect_count(d, 2, 2, "constraint name = expression (= 0), dependent speed");
+            ex v = scalar_value(build(0), d.value->pos, "constraint " + d.name);
+            const Expr &dep = *d.values[1];
+            if (dep.kind != Expr::Kind::Name || !speed_index.count(dep.text))
+                throw SourceError(dep.pos, "constraint " + d.name + ": the second value must be a speed of a speed line (the dependent speed)");
+            size_t u = speed_index[dep.text];
+            for (const auto &c : m.constraints)
+                if (c.dependent == u)
+                    throw SourceError(dep.pos, "speed '" + dep.text + "' is already the dependent speed of constraint " + c.name +
+                                                   " (line " + std::to_string(c.line.line) + ")");
+            SpeedDefinition &def = m.speed_definitions[u];
+            if (def.initial_pos.line)
+                throw SourceError(def.initial_pos, "speed '" + dep.text + "' is the dependent speed of constraint " + d.name +
+                                                       ": it follows from the other speeds and takes no initial value");
+            def.dependent = true;
+            scope.declare(d.name, d.name_pos, k, v);
+            m.constraints.push_back({d.name, d.pos, start_of(*d.value), v, u});
+        } else if (k == "kinematic") {
+            expect_count(d, 1, 1, "kinematic q = der(q) in the coordinates, speeds and t");
+            if (!coord_index.count(d.name)) throw SourceError(d.name_pos, "kinematic: '" + d.name + "' is not a coordinate");
+            size_t q = coord_index[d.name];
+            for (const auto &line : m.kinematic_lines)
+                if (line.coord == q)
+                    throw SourceError(d.name_pos, "kinematic " + d.name + " is given twice (first on line " +
+                                                      std::to_string(line.line.line) + ")");
+            ex v = scalar_value(build(0), d.value->pos, "kinematic " + d.name);
+            for (size_t j = 0; j < m.coordinate_rates.size(); ++j)
+                if (v.has(m.coordinate_rates[j]) && !m.speed_definitions.empty())
+                    throw SourceError(start_of(first_use(*d.value, scope, [&](const ex &x) { return x.has(m.coordinate_rates[j]); })),
+                                      "a kinematic line gives der(" + d.name + ") in the coordinates, the speeds and t, not in the coordinate rates");
+            m.kinematic_lines.push_back({d.pos, start_of(*d.value), q, v});
         } else if (k == "option") {
             if (d.name != "explicit") throw SourceError(d.name_pos, "unknown option '" + d.name + "' (known: explicit)");
             m.explicit_form = true;
@@ -301,10 +453,61 @@ MechModel build_mech_model(const ModelAst &ast)
         throw SourceError(m.pos, "option explicit inverts the mass matrix symbolically: allowed up to 3 coordinates, this model has " + std::to_string(m.coords.size()));
     if (m.particles.empty() && m.bodies.empty())
         throw SourceError(m.pos, "mechanical model '" + m.name + "' has no particle or body: it has no mass");
+    scope.set_mechanical_functions(nullptr);  // the hook refers to this function's locals
+    if (m.method == Method::kane) check_kane_model(m, coordinate_speed_pos, mass_decls, output_decls, scope);
     m.states = m.coords;
     m.states.insert(m.states.end(), m.speeds.begin(), m.speeds.end());
     m.nq = static_cast<int>(m.coords.size());
     return m;
 }
+
+namespace {
+
+// What a Kane model needs beyond a Lagrange one, checked once every line is read (the method
+// may come after the coordinates and bodies); with speed lines, its speeds become the states.
+void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
+                      const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope)
+{
+    auto changes = [&](const ex &e) {
+        if (e.has(m.time)) return true;
+        for (const auto &q : m.coords)
+            if (e.has(q.sym)) return true;
+        return false;
+    };
+    for (const MassDecl &md : masses) {
+        bool changing = changes(md.mass);
+        for (unsigned k = 0; k < 9; ++k) changing = changing || changes(md.inertia(k / 3, k % 3));
+        if (changing)
+            throw SourceError(md.pos, "method kane needs constant masses and inertias; the mass or inertia of " +
+                                          md.what + " changes with the coordinates or t (Kane's "
+                                                   "inertia force -m a is not Lagrange's d(m v)/dt for it: use method lagrange)");
+    }
+    if (m.speed_definitions.empty()) return;
+    for (size_t i = 0; i < m.coords.size(); ++i)
+        if (coordinate_speed_pos[i].line)
+            throw SourceError(coordinate_speed_pos[i], "in a Kane model with speed lines, initial speeds go on the speed lines");
+    if (m.speed_definitions.size() != m.coords.size())
+        throw SourceError(m.speed_definitions[0].line, "a Kane model with speed lines declares one speed per coordinate (" +
+                                                           std::to_string(m.coords.size()) + "), this one " +
+                                                           std::to_string(m.speed_definitions.size()));
+    auto has_rate = [&](const ex &x) {
+        for (const auto &qd : m.coordinate_rates)
+            if (x.has(qd)) return true;
+        return false;
+    };
+    for (size_t i = 0; i < outputs.size(); ++i)
+        if (has_rate(m.outputs[i].value))
+            throw SourceError(start_of(first_use(*outputs[i].second, scope, has_rate)),
+                              "in a Kane model with speed lines, outputs are written in the speeds, not in the coordinate rates");
+    m.speeds.clear();
+    m.accelerations.clear();
+    for (const auto &def : m.speed_definitions) {
+        if (def.dependent) continue;
+        m.speeds.push_back(def.var);
+        m.accelerations.push_back(GiNaC::ex_to<GiNaC::symbol>(scope.speed_derivative(def.var.name)));
+    }
+}
+
+}  // namespace
 
 }  // namespace eomgen

@@ -68,9 +68,53 @@ struct ExpectLine {
     std::string source;     // the line's text, for messages
 };
 
+enum class Method { lagrange, kane };
+
+// One generalized speed of a Kane model's `speed` line: u = value, with value linear in the
+// coordinate rates (coordinate_rates), its coefficients functions of q and t.
+struct SpeedDefinition {
+    Variable var;          // name, symbol, initial value (0 unless given), position of the name
+    GiNaC::ex value;       // velocity() and angular_velocity() as placeholders (mechanical_functions.h)
+    SourcePos line;        // the speed line's keyword
+    SourcePos value_pos;   // where this speed's expression begins
+    SourcePos initial_pos; // where its initial value is written (line 0: not given)
+    bool dependent = false;  // named by a constraint
+};
+
+// `constraint name = value, u`: value = 0, linear in the speeds, solved for the dependent speed u.
+struct MotionConstraint {
+    std::string name;
+    SourcePos line, value_pos;
+    GiNaC::ex value;   // in q, the coordinate rates, the speeds and t (placeholders as above)
+    size_t dependent;  // index into MechModel::speed_definitions
+};
+
+// `kinematic q = value`: qdot of coordinate q in q, the speeds and t, proved against the derived one.
+struct KinematicLine {
+    SourcePos line, value_pos;
+    size_t coord;
+    GiNaC::ex value;
+};
+
+// What velocity(X) or angular_velocity(F) names: the placeholders' id is the index of this.
+struct MotionTarget {
+    bool angular;    // angular velocity of point.chain's frame (in its axes), else the point's velocity
+    PointRef point;  // inertial velocity of this point (inertial components)
+};
+
 struct MechModel : SystemInterface {
-    std::vector<Variable> coords, speeds;      // q and qdot (states are [coords; speeds])
-    std::vector<GiNaC::symbol> accelerations;  // qddot, for eom() expects and the Jacobian
+    // q and the independent speeds u (states are [coords; speeds]). Lagrange's method, and Kane's
+    // without speed lines: the speeds are the coordinate rates q_dot.
+    std::vector<Variable> coords, speeds;
+    std::vector<GiNaC::symbol> accelerations;  // udot, one per speed: for eom() expects and the Jacobian
+    Method method = Method::lagrange;
+    // q_dot (der(q)), one per coordinate: the symbols of speeds[i] when the speeds are the rates,
+    // otherwise not states (speed and constraint lines are written in them).
+    std::vector<GiNaC::symbol> coordinate_rates;
+    std::vector<SpeedDefinition> speed_definitions;  // every speed line's speeds, independent and dependent
+    std::vector<MotionConstraint> constraints;
+    std::vector<KinematicLine> kinematic_lines;
+    std::vector<MotionTarget> motion_targets;
     std::vector<NamedFrame> frames;
     std::vector<NamedPoint> points;            // every named point, particle and body centre
     std::vector<Particle> particles;

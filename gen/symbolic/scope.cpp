@@ -3,6 +3,7 @@
 #include "lang/budget.h"
 #include "symbolic/functions.h"
 #include "symbolic/matrix_ops.h"
+#include "symbolic/mechanical_functions.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -23,7 +24,7 @@ void Scope::declare(const std::string &name, SourcePos pos, const std::string &k
     if (is_reserved_c_name(name))
         throw SourceError(pos, "'" + name + "' is reserved in the emitted C (a C keyword or the eom_ prefix); choose another name");
     size_t lo = 0, hi = 0;
-    if (is_language_function(name, &lo, &hi) || name == "der")
+    if (is_language_function(name, &lo, &hi) || name == "der" || is_mechanical_function(name))
         throw SourceError(pos, "'" + name + "' is a built-in function and cannot be declared");
     auto it = entries_.find(name);
     if (it != entries_.end()) {
@@ -78,6 +79,16 @@ void Scope::declare_derivatives(const std::string &coordinate, const ex &speed, 
     derivatives_[coordinate] = {speed, acceleration};
 }
 
+void Scope::declare_speed_derivative(const std::string &speed, const ex &acceleration)
+{
+    speed_derivatives_[speed] = acceleration;
+}
+
+bool Scope::is_mechanical_call(const Expr &e) const
+{
+    return mechanical_ && e.kind == Expr::Kind::Call && is_mechanical_function(e.text);
+}
+
 namespace {
 
 using GiNaC::matrix;
@@ -115,6 +126,11 @@ ex Scope::build_der(const Expr &e) const
 {
     if (e.args.size() != 1) throw SourceError(e.pos, "der() takes one coordinate");
     const Expr &a = *e.args[0];
+    if (a.kind == Expr::Kind::Name && speed_derivatives_.count(a.text)) {
+        if (!accelerations_allowed_)
+            throw SourceError(e.pos, "der(" + a.text + ") (the rate of a speed) is only allowed in expect lines");
+        return speed_derivatives_.at(a.text);
+    }
     if (a.kind == Expr::Kind::Name) {
         auto it = derivatives_.find(a.text);
         if (it == derivatives_.end())
@@ -294,7 +310,7 @@ ex Scope::build(const Expr &root) const
         } else if (is_multiplicative(*e)) {
             f.kids = chain_of(*e, is_multiplicative);
         } else if (e->kind == Expr::Kind::Call) {
-            if (e->text != "der") {
+            if (e->text != "der" && !is_mechanical_call(*e)) {
                 check_call(*e);
                 for (const auto &a : e->args) f.kids.operands.push_back(a.get());
             }
@@ -328,6 +344,9 @@ ex Scope::build(const Expr &root) const
                 if (constant) approx = {v.exact.evalf()};
             } else if (e.kind == Expr::Kind::Call && e.text == "der") {
                 v.exact = build_der(e);
+                constant = false;
+            } else if (is_mechanical_call(e)) {
+                v.exact = mechanical_(e);
                 constant = false;
             } else {
                 v.exact = combine(e, f.kids, exact);

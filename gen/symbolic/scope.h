@@ -5,6 +5,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,6 +30,14 @@ public:
     const ScopeEntry *find(const std::string &name) const;
     // der(name) and der(der(name)) of a coordinate: its speed and acceleration symbols.
     void declare_derivatives(const std::string &coordinate, const GiNaC::ex &speed, const GiNaC::ex &acceleration);
+    // der(u) of a generalized speed u (a Kane model's speed line): its acceleration, allowed
+    // where der(der(q)) is.
+    void declare_speed_derivative(const std::string &speed, const GiNaC::ex &acceleration);
+    const GiNaC::ex &speed_derivative(const std::string &speed) const { return speed_derivatives_.at(speed); }
+    // velocity(X) and angular_velocity(F) (mechanical_functions.h) are built by this hook, which
+    // the mechanical model stage sets while it builds its declarations; without one they are
+    // unknown functions.
+    void set_mechanical_functions(std::function<GiNaC::ex(const Expr &call)> hook) { mechanical_ = std::move(hook); }
     // der(der(q)) is an error unless allowed (only the right side of an expect may use it).
     void allow_accelerations(bool allowed) { accelerations_allowed_ = allowed; }
     // Parsed expression to GiNaC; throws SourceError for unknown names, wrong arities and shapes,
@@ -39,7 +48,10 @@ public:
 private:
     std::map<std::string, ScopeEntry> entries_;
     std::map<std::string, std::pair<GiNaC::ex, GiNaC::ex>> derivatives_;
+    std::map<std::string, GiNaC::ex> speed_derivatives_;
+    std::function<GiNaC::ex(const Expr &)> mechanical_;
     bool accelerations_allowed_ = false;
+    bool is_mechanical_call(const Expr &e) const;
     void check_call(const Expr &e) const;  // a known function with a fitting number of arguments
     GiNaC::ex combine(const Expr &e, const Operands &kids, const std::vector<GiNaC::ex> &values) const;
     GiNaC::ex build_der(const Expr &e) const;
