@@ -1,5 +1,6 @@
 #include "app/pipeline.h"
 
+#include "mechanics/kane.h"
 #include "mechanics/lagrange.h"
 #include "model/mech_model.h"
 #include "mechanics/newton_euler.h"
@@ -21,9 +22,11 @@ EmittedModel generate_model(const ModelAst &ast, const Templates &tpl, const std
     MechModel m = build_mech_model(ast);
     lap("model");
     ModelKinematics kinematics(m);
-    EquationsOfMotion s = derive_lagrange(m, kinematics);
+    const bool kane = m.method == Method::kane;
+    EquationsOfMotion s = kane ? derive_kane(m, kinematics) : derive_lagrange(m, kinematics);
     lap("derive");
-    if (!m.explicit_form) add_newton_euler_residual(m, kinematics, s);
+    // Kane's residual is left to the emission, which forms f - M a from M and f
+    if (!m.explicit_form && !kane) add_newton_euler_residual(m, kinematics, s);
     lap("residual");
     *proved = check_expects(m, s);
     lap("expects");

@@ -3,6 +3,9 @@
 #include <cmath>
 
 #include "check/expect_check.h"
+#include "mechanics/kane.h"
+#include "mechanics/lagrange.h"
+#include "symbolic/derivative.h"
 #include "symbolic/functions.h"
 
 namespace eomgen {
@@ -10,12 +13,25 @@ namespace eomgen {
 using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::matrix;
+using GiNaC::symbol;
 
 namespace {
 
 const char *const kQueries =
     "position(P), rotation(F), jacobian(P), velocity(P), angular_velocity(F), kinetic(), kinetic(X), potential(), "
-    "genforce(q), mass(q1, q2), forcing(q), eom(q)";
+    "genforce(q), mass(q1, q2), forcing(q), eom(q), partial_velocity(P, u), partial_angular_velocity(F, u), "
+    "active_force(u), inertia_force(u), kinematic(q), constraint(name)";
+
+// The index of an independent speed; when the speeds are the coordinate rates, a coordinate
+// names its rate.
+size_t speed_index(const MechModel &m, const Expr &arg, const std::string &query)
+{
+    const bool rates = m.speed_definitions.empty();
+    if (arg.kind == Expr::Kind::Name)
+        for (size_t i = 0; i < m.speeds.size(); ++i)
+            if (m.speeds[i].name == arg.text || (rates && m.coords[i].name == arg.text)) return i;
+    throw SourceError(arg.pos, query + (rates ? "() takes a coordinate name" : "() takes the name of an independent speed"));
+}
 
 size_t coordinate_index(const MechModel &m, const Expr &arg, const std::string &query)
 {
@@ -73,28 +89,53 @@ ex resolve(const MechModel &m, const EquationsOfMotion &s, const Expr &q)
             throw SourceError(q.pos, f + "() takes " + std::to_string(k) + " argument" + (k == 1 ? "" : "s"));
     };
     const size_t n = s.n;
-    if (f == "position") return args(1), position_of(m, *q.args[0], f);
-    if (f == "rotation") return args(1), rotation_named(m, *q.args[0], f);
-    if (f == "jacobian") return args(1), point_jacobian(m, position_of(m, *q.args[0], f));
-    if (f == "velocity") return args(1), point_velocity(m, position_of(m, *q.args[0], f));
-    if (f == "angular_velocity") return args(1), body_angular_velocity(m, rotation_named(m, *q.args[0], f));
-    if (f == "kinetic") {
-        if (q.args.size() > 1) throw SourceError(q.pos, "kinetic() takes at most one name");
-        return kinetic_of(m, s, q.args.empty() ? nullptr : q.args[0].get());
-    }
-    if (f == "potential") return args(0), s.potential;
-    if (f == "genforce") return args(1), s.applied[coordinate_index(m, *q.args[0], f)];
-    if (f == "forcing") return args(1), s.f[coordinate_index(m, *q.args[0], f)];
-    if (f == "mass") {
-        args(2);
-        return s.M[coordinate_index(m, *q.args[0], f) * n + coordinate_index(m, *q.args[1], f)];
-    }
-    if (f == "eom") {
-        args(1);
-        size_t i = coordinate_index(m, *q.args[0], f);
+    auto in_speeds = [&](const ex &e) { return in_independent_speeds(m, s, e); };
+    auto velocity = [&]() { return in_speeds(point_velocity(m, position_of(m, *q.args[0], f))); };
+    auto angular_velocity = [&]() { return in_speeds(body_angular_velocity(m, rotation_named(m, *q.args[0], f))); };
+    // M a - f = -(F_r + F*_r) in row i
+    auto eom = [&](size_t i) {
         ex r = -s.f[i];
         for (size_t j = 0; j < n; ++j) r += s.M[i * n + j] * m.accelerations[j];
         return r;
+    };
+    if (f == "position") return args(1), position_of(m, *q.args[0], f);
+    if (f == "rotation") return args(1), rotation_named(m, *q.args[0], f);
+    if (f == "jacobian") return args(1), point_jacobian(m, position_of(m, *q.args[0], f));
+    if (f == "velocity") return args(1), velocity();
+    if (f == "angular_velocity") return args(1), angular_velocity();
+    if (f == "partial_velocity" || f == "partial_angular_velocity") {
+        args(2);
+        const symbol &u = m.speeds[speed_index(m, *q.args[1], f)].sym;
+        matrix v = ex_to<matrix>(f == "partial_velocity" ? velocity() : angular_velocity());
+        for (unsigned i = 0; i < 3; ++i) v(i, 0) = derivative(v(i, 0), u);
+        return v;
+    }
+    if (f == "kinetic") {
+        if (q.args.size() > 1) throw SourceError(q.pos, "kinetic() takes at most one name");
+        return q.args.empty() ? s.kinetic : in_speeds(kinetic_of(m, s, q.args[0].get()));
+    }
+    if (f == "potential") return args(0), s.potential;
+    if (f == "genforce") return args(1), s.applied[speed_index(m, *q.args[0], f)];
+    if (f == "forcing") return args(1), s.f[speed_index(m, *q.args[0], f)];
+    if (f == "mass") {
+        args(2);
+        return s.M[speed_index(m, *q.args[0], f) * n + speed_index(m, *q.args[1], f)];
+    }
+    if (f == "eom") return args(1), eom(speed_index(m, *q.args[0], f));
+    if (f == "active_force") return args(1), active_forces(m, s)[speed_index(m, *q.args[0], f)];
+    if (f == "inertia_force") {
+        args(1);
+        size_t i = speed_index(m, *q.args[0], f);
+        return -eom(i) - active_forces(m, s)[i];
+    }
+    if (f == "kinematic") return args(1), s.kinematic[coordinate_index(m, *q.args[0], f)];
+    if (f == "constraint") {
+        args(1);
+        for (const auto &c : m.constraints)
+            if (q.args[0]->kind == Expr::Kind::Name && c.name == q.args[0]->text)
+                for (const auto &d : s.dependent)
+                    if (d.name == m.speed_definitions[c.dependent].var.name) return d.value;
+        throw SourceError(q.args[0]->pos, "constraint() takes the name of a constraint");
     }
     throw SourceError(q.pos, "unknown expect query '" + f + "' (known: " + kQueries + ")");
 }
@@ -128,23 +169,61 @@ std::string query_text(const Expr &q)
     return s + ")";
 }
 
+[[noreturn]] void not_equal(SourcePos pos, const std::string &what, const ExpectResult &r)
+{
+    throw SourceError(pos, what + r.component + " does not hold (" + r.method + ")\n" +
+                               "  derived:  " + r.derived_text + "\n" +
+                               "  expected: " + r.expected_text + "\n" +
+                               "  residual: " + r.residual_text);
+}
+
+// A Kane model's kinematic lines, proved equal to the rates derived from the speed lines (on the
+// constraints: both in the independent speeds); where the speeds' block was too large to invert,
+// proved to invert the speed definitions instead.
+void check_kinematic_lines(const MechModel &m, const EquationsOfMotion &s, const std::vector<ExpectVariable> &vars)
+{
+    if (m.kinematic_lines.empty() || m.speed_definitions.empty()) {
+        // without speed lines, the rate of q is its speed
+        for (const auto &line : m.kinematic_lines) {
+            ExpectResult r = check_expect(without_groups(m.speeds[line.coord].sym), without_groups(line.value), vars);
+            if (!r.equal) not_equal(line.value_pos, "kinematic " + m.coords[line.coord].name, r);
+        }
+        return;
+    }
+    ModelKinematics k(m);
+    SpeedKinematics sk = speed_kinematics(m, k);
+    for (const auto &line : m.kinematic_lines) {
+        const std::string what = "kinematic " + m.coords[line.coord].name;
+        if (sk.known[line.coord]) {
+            ExpectResult r = check_expect(without_groups(in_independent_speeds(m, s, sk.derived[line.coord])),
+                                          without_groups(in_independent_speeds(m, s, line.value)), vars);
+            if (!r.shape_error.empty()) throw SourceError(line.value_pos, what + ": " + r.shape_error);
+            if (!r.equal) not_equal(line.value_pos, what, r);
+            continue;
+        }
+        for (size_t i = 0; i < m.speed_definitions.size(); ++i) {
+            const SpeedDefinition &def = m.speed_definitions[i];
+            ExpectResult r = check_expect(without_groups(in_independent_speeds(m, s, sk.definitions[i])),
+                                          without_groups(in_independent_speeds(m, s, def.var.sym)), vars);
+            if (!r.equal) not_equal(line.value_pos, what + " (with the other kinematic lines) does not invert speed " + def.var.name + ":", r);
+        }
+    }
+}
+
 }  // namespace
 
 ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s)
 {
     ExpectSummary sum;
     std::vector<ExpectVariable> vars = sample_ranges(m);
+    check_kinematic_lines(m, s, vars);
     for (const auto &line : m.expects) {
         ex derived = resolve(m, s, *line.query);
-        ExpectResult r = check_expect(without_groups(derived), without_groups(line.expected), vars);
+        ex expected = in_independent_speeds(m, s, line.expected);
+        ExpectResult r = check_expect(without_groups(derived), without_groups(expected), vars);
         std::string what = query_text(*line.query);
         if (!r.shape_error.empty()) throw SourceError(line.pos, "expect " + what + ": " + r.shape_error);
-        if (!r.equal) {
-            throw SourceError(line.pos, "expect " + what + r.component + " does not hold (" + r.method + ")\n" +
-                                            "  derived:  " + r.derived_text + "\n" +
-                                            "  expected: " + r.expected_text + "\n" +
-                                            "  residual: " + r.residual_text);
-        }
+        if (!r.equal) not_equal(line.pos, "expect " + what, r);
         ++sum.lines;
         (r.points == 0 ? sum.by_simplification : sum.by_sampling)++;
     }

@@ -1,0 +1,356 @@
+#include "mechanics/kane.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "symbolic/derivative.h"
+#include "symbolic/functions.h"
+#include "symbolic/matrix_ops.h"
+#include "symbolic/mechanical_functions.h"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::exmap;
+using GiNaC::matrix;
+using GiNaC::symbol;
+
+namespace {
+
+// Expanded, with every sin^n (n >= 2) reduced by sin^2 = 1 - cos^2 until none is left: a
+// canonical form of polynomials in the sine and cosine of each angle. Products of rotation
+// matrices leave coefficients that are zero or 1 only by sin^2 + cos^2 = 1; this finds them, so
+// that Y's pattern of nonzeros is the true one and its inverse stays small.
+ex trig_reduced(const ex &e)
+{
+    const ex x = GiNaC::wild(0);
+    ex cur = without_groups(e).expand();
+    for (int pass = 0; pass < 8; ++pass) {
+        ex next = cur.subs(GiNaC::pow(GiNaC::sin(x), 2) == 1 - GiNaC::pow(GiNaC::cos(x), 2), GiNaC::subs_options::algebraic).expand();
+        if (next.is_equal(cur)) break;
+        cur = next;
+    }
+    return cur;
+}
+
+// The model's initial state: coordinates at their initial values, parameters and inputs at their
+// defaults, t = 0.
+exmap initial_state(const MechModel &m)
+{
+    exmap at;
+    for (const auto &q : m.coords) at[q.sym] = q.value;
+    for (const auto *list : {&m.params, &m.inputs})
+        for (const auto &v : *list) at[v.sym] = v.value;
+    at[m.time] = 0;
+    return at;
+}
+
+bool zero_at(const ex &e, const exmap &at)
+{
+    ex v = e.subs(at).evalf();
+    return GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) < 1e-12;
+}
+
+// rows[r] = sum_j Y_rj x_j + z_r = 0, solved for x.
+struct LinearSystem {
+    std::vector<ex> x;
+    std::vector<bool> solved;  // false: its block is neither triangular nor at most 3x3
+    int nonlinear = -1;        // the first row that is not linear in `linear_in`
+    bool singular = false;     // Y is singular at the initial state
+};
+
+// Block by block (the connected components of Y's pattern of nonzeros): by substitution when the
+// block is triangular after permuting its rows and unknowns, else by cofactors up to 3x3.
+LinearSystem solve_linear(const std::vector<ex> &rows, const std::vector<symbol> &x, const std::vector<symbol> &linear_in,
+                          const exmap &initial)
+{
+    const size_t n = x.size();
+    LinearSystem out;
+    out.x.assign(n, ex(0));
+    out.solved.assign(n, false);
+    auto has_any = [&](const ex &e) {
+        for (const auto &s : linear_in)
+            if (e.has(s)) return true;
+        return false;
+    };
+    std::vector<std::vector<ex>> Y(rows.size(), std::vector<ex>(n));
+    std::vector<ex> z(rows.size());
+    exmap zero;
+    for (const auto &s : x) zero[s] = 0;
+    for (size_t r = 0; r < rows.size(); ++r) {
+        for (const auto &s : linear_in) {
+            ex c = derivative(rows[r], s);
+            if (has_any(c) && has_any(trig_reduced(c))) {
+                out.nonlinear = static_cast<int>(r);
+                return out;
+            }
+        }
+        for (size_t j = 0; j < n; ++j) Y[r][j] = trig_reduced(derivative(rows[r], x[j]));
+        z[r] = trig_reduced(rows[r].subs(zero));
+    }
+    if (rows.size() != n) {
+        out.singular = true;
+        return out;
+    }
+    // blocks: union-find over rows (0..n) and unknowns (n..2n)
+    std::vector<size_t> parent(2 * n);
+    for (size_t i = 0; i < 2 * n; ++i) parent[i] = i;
+    std::function<size_t(size_t)> root = [&](size_t i) { return parent[i] == i ? i : parent[i] = root(parent[i]); };
+    for (size_t r = 0; r < n; ++r)
+        for (size_t j = 0; j < n; ++j)
+            if (!Y[r][j].is_zero()) parent[root(r)] = root(n + j);
+    for (size_t b = 0; b < 2 * n; ++b) {
+        if (root(b) != b) continue;
+        std::vector<size_t> R, X;
+        for (size_t i = 0; i < n; ++i) {
+            if (root(i) == b) R.push_back(i);
+            if (root(n + i) == b) X.push_back(i);
+        }
+        if (R.size() != X.size()) {
+            out.singular = true;
+            return out;
+        }
+        // triangular: a row with one unknown left gives it
+        std::vector<bool> row_done(n, false);
+        size_t done = 0;
+        for (bool progress = true; progress && done < R.size();) {
+            progress = false;
+            for (size_t r : R) {
+                if (row_done[r]) continue;
+                size_t open = 0, pivot = 0;
+                for (size_t j : X)
+                    if (!Y[r][j].is_zero() && !out.solved[j]) ++open, pivot = j;
+                if (open != 1) continue;
+                if (zero_at(Y[r][pivot], initial)) {
+                    out.singular = true;
+                    return out;
+                }
+                ex rest = z[r];
+                for (size_t j : X)
+                    if (j != pivot && !Y[r][j].is_zero()) rest += Y[r][j] * out.x[j];
+                out.x[pivot] = -rest / Y[r][pivot];
+                out.solved[pivot] = row_done[r] = progress = true;
+                ++done;
+            }
+        }
+        if (done == R.size()) continue;
+        for (size_t j : X) out.solved[j] = false;
+        if (R.size() > 3) continue;
+        // x = -adj(B) z / det(B), the cofactors written out
+        const size_t k = R.size();
+        auto B = [&](size_t i, size_t j) { return Y[R[i]][X[j]]; };
+        std::vector<ex> adj(k * k);
+        ex det;
+        if (k == 2) {
+            adj = {B(1, 1), -B(0, 1), -B(1, 0), B(0, 0)};
+            det = B(0, 0) * B(1, 1) - B(0, 1) * B(1, 0);
+        } else {
+            for (size_t i = 0; i < 3; ++i)
+                for (size_t j = 0; j < 3; ++j) {
+                    size_t r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
+                    adj[i * 3 + j] = B(r0, c0) * B(r1, c1) - B(r0, c1) * B(r1, c0);
+                }
+            det = B(0, 0) * adj[0] + B(0, 1) * adj[3] + B(0, 2) * adj[6];
+        }
+        det = trig_reduced(det);
+        if (zero_at(det, initial)) {
+            out.singular = true;
+            return out;
+        }
+        for (size_t i = 0; i < k; ++i) {
+            ex num = 0;
+            for (size_t j = 0; j < k; ++j) num -= adj[i * k + j] * z[R[j]];
+            out.x[X[i]] = trig_reduced(num) / det;
+            out.solved[X[i]] = true;
+        }
+    }
+    return out;
+}
+
+// The placeholders of velocity() and angular_velocity() and their values in k's speeds.
+exmap motion_values(const MechModel &m, ModelKinematics &k)
+{
+    exmap out;
+    for (size_t id = 0; id < m.motion_targets.size(); ++id) {
+        const MotionTarget &t = m.motion_targets[id];
+        matrix v = t.angular ? k.kin.at(t.point.chain).w : in_axes_of(Chain{}, FrameVector{t.point.chain, k.kin.velocity(t.point)});
+        matrix p = motion_placeholders(static_cast<int>(id), t.angular);
+        for (unsigned c = 0; c < 3; ++c) out[p(c, 0)] = v(c, 0);
+    }
+    return out;
+}
+
+std::vector<symbol> symbols_of(const std::vector<Variable> &vars)
+{
+    std::vector<symbol> out;
+    for (const auto &v : vars) out.push_back(v.sym);
+    return out;
+}
+
+// q_dot and the dependent speeds in the independent speeds.
+exmap independent_speed_map(const MechModel &m, const EquationsOfMotion &s)
+{
+    exmap to;
+    if (s.speeds_are_rates) return to;
+    for (size_t j = 0; j < m.coords.size(); ++j) to[m.coordinate_rates[j]] = s.kinematic[j];
+    for (const auto &d : s.dependent)
+        for (const auto &def : m.speed_definitions)
+            if (def.var.name == d.name) to[def.var.sym] = d.value;
+    return to;
+}
+
+// The coordinate-space forces per independent speed, sum_j Q_j dqdot_j/du_r: of the genforces
+// (genforce) and of the potentials and dissipation (conservative_dissipative, Q_j = -dU/dq_j -
+// dD/dqdot_j). rates_k: the kinematics in the coordinate rates; k: in the independent speeds.
+struct CoordinateForces {
+    std::vector<ex> genforce, conservative_dissipative;
+};
+CoordinateForces coordinate_forces(const MechModel &m, const EquationsOfMotion &s, ModelKinematics &rates_k, ModelKinematics &k,
+                                   const std::function<ex(const ex &)> &in_speeds)
+{
+    const size_t n = s.n;
+    CoordinateForces out{std::vector<ex>(n, ex(0)), std::vector<ex>(n, ex(0))};
+    for (size_t j = 0; j < m.coords.size(); ++j) {
+        ex Q = in_speeds(m.genforces[j]), QUD = 0;
+        for (const auto &U : m.potentials) QUD -= rates_k.d.dq(j, U);
+        for (const auto &D : m.dissipations) QUD -= in_speeds(rates_k.d.dqd(j, D));
+        if (Q.is_zero() && QUD.is_zero()) continue;
+        for (size_t r = 0; r < n; ++r) {
+            ex W = s.speeds_are_rates ? ex(r == j ? 1 : 0) : k.d.dqd(r, s.kinematic[j]);
+            if (W.is_zero()) continue;
+            out.genforce[r] += Q * W;
+            out.conservative_dissipative[r] += QUD * W;
+        }
+    }
+    return out;
+}
+
+std::string coordinate_list(const MechModel &m, const std::vector<bool> &solved)
+{
+    std::string out;
+    for (size_t j = 0; j < solved.size(); ++j)
+        if (!solved[j]) out += (out.empty() ? "" : ", ") + m.coords[j].name;
+    return out;
+}
+
+}  // namespace
+
+SpeedKinematics speed_kinematics(const MechModel &m, ModelKinematics &k)
+{
+    SpeedKinematics sk;
+    exmap motion = motion_values(m, k);
+    std::vector<ex> rows;
+    for (const auto &def : m.speed_definitions) {
+        sk.definitions.push_back(def.value.subs(motion));
+        rows.push_back(sk.definitions.back() - def.var.sym);
+    }
+    LinearSystem sol = solve_linear(rows, m.coordinate_rates, m.coordinate_rates, initial_state(m));
+    if (sol.nonlinear >= 0) {
+        const SpeedDefinition &def = m.speed_definitions[static_cast<size_t>(sol.nonlinear)];
+        throw SourceError(def.value_pos, "speed '" + def.var.name + "' is not linear in the coordinate rates");
+    }
+    if (sol.singular)
+        throw SourceError(m.speed_definitions[0].line,
+                          "the speeds do not determine the coordinate rates at the initial state: the coefficients Y of "
+                          "u = Y qdot + z are singular there");
+    sk.derived = sol.x;
+    sk.known = sol.solved;
+    return sk;
+}
+
+SpeedMap speed_map_of(const MechModel &m, const EquationsOfMotion &s) { return {symbols_of(m.speeds), s.kinematic}; }
+
+ex in_independent_speeds(const MechModel &m, const EquationsOfMotion &s, const ex &e)
+{
+    exmap to = independent_speed_map(m, s);
+    return to.empty() ? e : e.subs(to);
+}
+
+EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k)
+{
+    EquationsOfMotion s;
+    s.model = &m;
+    s.n = m.speeds.size();
+    s.speeds_are_rates = m.speed_definitions.empty();
+    const size_t n = s.n, nq = m.coords.size();
+    if (s.speeds_are_rates) {
+        for (const auto &u : m.speeds) s.kinematic.push_back(u.sym);
+    } else {
+        SpeedKinematics sk = speed_kinematics(m, k);
+        std::vector<ex> rates = sk.derived;
+        for (const auto &line : m.kinematic_lines) rates[line.coord] = line.value, sk.known[line.coord] = true;
+        std::string missing = coordinate_list(m, sk.known);
+        if (!missing.empty())
+            throw SourceError(m.speed_definitions[0].line,
+                              "the speeds' coefficients of the rates of " + missing +
+                                  " form a block larger than 3x3 that is not triangular: give their rates with kinematic lines");
+        // the constraints, in all the speeds, solved for the dependent ones
+        exmap to_rates, motion = motion_values(m, k);
+        for (size_t j = 0; j < nq; ++j) to_rates[m.coordinate_rates[j]] = rates[j];
+        std::vector<ex> rows;
+        std::vector<symbol> dependent, all;
+        for (const auto &c : m.constraints) {
+            rows.push_back(c.value.subs(motion).subs(to_rates));
+            dependent.push_back(m.speed_definitions[c.dependent].var.sym);
+        }
+        for (const auto &def : m.speed_definitions) all.push_back(def.var.sym);
+        exmap to_independent;
+        if (!rows.empty()) {
+            LinearSystem sol = solve_linear(rows, dependent, all, initial_state(m));
+            if (sol.nonlinear >= 0) {
+                const MotionConstraint &c = m.constraints[static_cast<size_t>(sol.nonlinear)];
+                throw SourceError(c.value_pos, "constraint " + c.name + " is not linear in the speeds");
+            }
+            if (sol.singular)
+                throw SourceError(m.constraints[0].line,
+                                  "the constraints do not determine the dependent speeds at the initial state: their "
+                                  "coefficients are singular there (choose other dependent speeds)");
+            for (size_t r = 0; r < rows.size(); ++r) {
+                if (!sol.solved[r])
+                    throw SourceError(m.constraints[0].line, "the dependent speeds' coefficients form a block larger than 3x3 that is not triangular");
+                to_independent[dependent[r]] = sol.x[r];
+                s.dependent.push_back({m.speed_definitions[m.constraints[r].dependent].var.name, sol.x[r]});
+            }
+        }
+        for (size_t j = 0; j < nq; ++j) s.kinematic.push_back(to_independent.empty() ? rates[j] : rates[j].subs(to_independent));
+    }
+
+    // the dynamics in the independent speeds
+    std::unique_ptr<ModelKinematics> own;
+    if (!s.speeds_are_rates) own = std::make_unique<ModelKinematics>(m, speed_map_of(m, s));
+    ModelKinematics &ku = own ? *own : k;
+    exmap to_speeds = independent_speed_map(m, s);
+    auto in_speeds = [&](const ex &e) { return to_speeds.empty() ? e : e.subs(to_speeds); };
+    MassSums masses = mass_sums(m, ku, n);
+    s.M = masses.M;
+    s.f = masses.f;
+    s.kinetic = masses.kinetic;
+    s.potential = masses.potential;
+    for (const auto &U : m.potentials) s.potential += U;
+    s.applied = applied_forces(m, ku, n, in_speeds);
+    CoordinateForces Q = coordinate_forces(m, s, k, ku, in_speeds);
+    for (size_t r = 0; r < n; ++r) {
+        s.applied[r] += Q.genforce[r];
+        s.f[r] += s.applied[r] + Q.conservative_dissipative[r];
+    }
+    return s;
+}
+
+std::vector<ex> active_forces(const MechModel &m, const EquationsOfMotion &s)
+{
+    ModelKinematics rates_k(m), k(m, speed_map_of(m, s));
+    std::vector<ex> F = applied_forces(m, k, s.n, [&](const ex &e) { return in_independent_speeds(m, s, e); });
+    CoordinateForces Q = coordinate_forces(m, s, rates_k, k, [&](const ex &e) { return in_independent_speeds(m, s, e); });
+    auto gravity = [&](const ex &mass, const PointRef &at) {
+        std::vector<matrix> V = partials(k.d, s.n, k.kin.velocity(at));
+        matrix g = k.kin.at(at.chain).g;
+        for (size_t r = 0; r < s.n; ++r) F[r] += mass * dot3(V[r], g);
+    };
+    for (const auto &p : m.particles) gravity(p.mass, p.at);
+    for (const auto &b : m.bodies) gravity(b.mass, b.com);
+    for (size_t r = 0; r < s.n; ++r) F[r] += Q.genforce[r] + Q.conservative_dissipative[r];
+    return F;
+}
+
+}  // namespace eomgen
