@@ -163,8 +163,13 @@ MechModel build_mech_model(const ModelAst &ast)
                                                     ? "'" + use->text + "' holds velocity() or angular_velocity(), which are only allowed in speed and constraint lines"
                                                     : use->text + "() is only allowed in speed and constraint lines");
         }
-        if ((k == "speed" || k == "constraint" || k == "kinematic") && m.method != Method::kane)
+        if ((k == "speed" || k == "constraint" || k == "kinematic") && m.method != Method::kane) {
+            for (const Decl &later : ast.decls)
+                if (later.keyword == "method" && later.pos.line > d.pos.line)
+                    throw SourceError(later.pos, "the method must be given before the first " + k + " line (line " +
+                                                     std::to_string(d.pos.line) + ")");
             throw SourceError(d.pos, "'" + k + "' lines belong to Kane's method: write 'method kane' before them");
+        }
         auto build = [&](size_t i) { return scope.build(*d.values[i]); };
         // Positions, frames, masses, inertias, gravity and potentials are functions of q and t:
         // the derivation differentiates them along the motion and takes M free of the speeds.
@@ -363,7 +368,6 @@ MechModel build_mech_model(const ModelAst &ast)
                 throw SourceError(d.pos, "method is given twice (first on line " + std::to_string(method_pos.line) + ")");
             if (d.name != "kane" && d.name != "lagrange")
                 throw SourceError(d.name_pos, "unknown method '" + d.name + "' (known: lagrange, kane)");
-            if (!m.speed_definitions.empty()) throw SourceError(d.pos, "the method must be given before the first speed line");
             method_pos = d.pos;
             m.method = d.name == "kane" ? Method::kane : Method::lagrange;
         } else if (k == "speed") {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <random>
 #include <sstream>
@@ -32,6 +33,7 @@ using GiNaC::ex;
 namespace {
 
 int failures = 0;
+bool print = false;  // --print: the derived equations, for reading
 
 bool uses_motion(const Expr &e, const std::map<std::string, bool> &dropped)
 {
@@ -96,6 +98,14 @@ void check_model(const ModelAst &ast, std::mt19937 &rng)
     EquationsOfMotion sl = derive_lagrange(L, kl);
     const size_t n = sk.n, nq = K.coords.size();
     std::printf("%s: %zu expect lines hold; %zu speeds, %zu coordinates\n", ast.name.c_str(), proved.lines, n, nq);
+    if (print) {
+        for (size_t j = 0; j < nq; ++j) std::cout << "  kinematic " << K.coords[j].name << " = " << sk.kinematic[j] << "\n";
+        for (const auto &d : sk.dependent) std::cout << "  dependent " << d.name << " = " << d.value << "\n";
+        for (size_t r = 0; r < n; ++r) {
+            for (size_t q = 0; q < n; ++q) std::cout << "  M[" << r << "," << q << "] = " << sk.M[r * n + q] << "\n";
+            std::cout << "  f[" << r << "] = " << sk.f[r] << "\n";
+        }
+    }
 
     // W and c symbolically in the Kane model
     std::vector<std::vector<ex>> W(nq, std::vector<ex>(n));
@@ -149,8 +159,9 @@ void check_model(const ModelAst &ast, std::mt19937 &rng)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: kane_test MODELS.def\n");
+    print = argc == 3 && std::string(argv[2]) == "--print";
+    if (argc != 2 && !print) {
+        std::fprintf(stderr, "usage: kane_test MODELS.def [--print]\n");
         return 2;
     }
     std::ifstream in(argv[1]);
