@@ -97,3 +97,11 @@ target_compile_definitions(mech_explicit_pair PRIVATE MECH_HAVE_HELI_EX=1)
 add_test(NAME mech_explicit_pair COMMAND mech_explicit_pair)
 set_tests_properties(mech_explicit_pair PROPERTIES TIMEOUT 60)
 
+
+# Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).
+mech_generated_library(eom_mech_kane_pairs ${_mech_dir}/kane_pairs.def WITH_REGISTRY)
+add_executable(mech_kane_pairs ${_mech_dir}/test_kane_pairs.c)
+target_compile_options(mech_kane_pairs PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(mech_kane_pairs PRIVATE eom_mech_support eom_mech_kane_pairs)
+add_test(NAME mech_kane_pairs COMMAND mech_kane_pairs)
+set_tests_properties(mech_kane_pairs PROPERTIES TIMEOUT 60)

@@ -18,14 +18,14 @@ target_link_libraries(eom_textbook_objects PRIVATE eom_model)
 add_library(eom_textbook_main OBJECT ${_tb_dir}/test_textbook.cpp)
 target_include_directories(eom_textbook_main PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_compile_options(eom_textbook_main PRIVATE -Wall -Wextra)
-target_link_libraries(eom_textbook_main PRIVATE eom_model)
+target_link_libraries(eom_textbook_main PRIVATE eom_mechanics)
 
 # mech_textbook_<name>: DEF's models against the C in LIBS and SOURCES (which hold its registry).
 function(eom_textbook_test name def)
   cmake_parse_arguments(ARG "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(mech_textbook_${name} $<TARGET_OBJECTS:eom_textbook_main> $<TARGET_OBJECTS:eom_textbook_objects>
     ${ARG_SOURCES})
-  target_link_libraries(mech_textbook_${name} PRIVATE ${ARG_LIBS} eom_model m)
+  target_link_libraries(mech_textbook_${name} PRIVATE ${ARG_LIBS} eom_mechanics m)
   add_test(NAME mech_textbook_${name}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:mech_textbook_${name}> ${def})
   # GiNaC's diff under ASan/UBSan, beside the rest of the suite, takes a while
@@ -49,6 +49,13 @@ eom_textbook_test(changing_mass ${_tb_dir}/variable_mass.def LIBS eom_textbook_c
 # Test models that reach what the two above do not (see the file's header).
 mech_generated_library(eom_textbook_coverage_c ${_tb_dir}/coverage.def WITH_REGISTRY)
 eom_textbook_test(coverage ${_tb_dir}/coverage.def LIBS eom_textbook_coverage_c)
+
+# Kane's method: its models (with speed lines, motion constraints, speeds that are the rates) and
+# the Kane halves of the Kane-Lagrange pairs, through their kinematic differential equations.
+mech_generated_library(eom_textbook_kane_models_c ${_tb_dir}/kane_models.def WITH_REGISTRY)
+eom_textbook_test(kane_models ${_tb_dir}/kane_models.def LIBS eom_textbook_kane_models_c)
+mech_generated_library(eom_textbook_kane_pairs_c ${_tb_dir}/kane_pairs.def WITH_REGISTRY)
+eom_textbook_test(kane_pairs ${_tb_dir}/kane_pairs.def LIBS eom_textbook_kane_pairs_c)
 
 # The textbook derivation itself against hand-derived equations: models.def's expect lines on the
 # equations and the variable-mass models' equations (tests/mech/test_textbook_self.cpp).

@@ -6,9 +6,10 @@
  * qdot = kinematic(x_K) (the Kane model's kinematic differential equations):
  *   accelerations  the Lagrange model's qdd at x_L against the Kane model's udot mapped through
  *                  the kinematic equations, qdd = Kq qdot + Ku udot + Kt, with Kq, Ku the Kane
- *                  model's own jac_x rows of qdot (exact) and Kt = d qdot / dt (a fourth-order
- *                  central difference in t; zero for speeds that do not depend on t): relative
- *                  error at most 1e-12 of |qdd|;
+ *                  model's own jac_x rows of qdot (exact) and Kt = d qdot / dt (a sixth-order
+ *                  central difference in t, step 1e-3: truncation h^6 |d^7 qdot/dt^7| / 140,
+ *                  some 1e-14 here, rounding some 2e-13; zero for speeds that do not depend on
+ *                  t): relative error at most 1e-12 of |qdd|;
  *   rhs rows       the first NQ entries of the Kane rhs equal kinematic() exactly;
  *   Jacobians      when the speeds are the rates, x_K = x_L: jac_x and jac_u of the two models
  *                  agree entry by entry to 1e-12 of the matrix's largest entry. Otherwise the
@@ -59,20 +60,22 @@ static void load_params(const eom_model *m, double *block)
     m->default_params(block);
 }
 
-/* qdot at (t, x) of the Kane model and its fourth-order central difference in t. */
+/* qdot at (t, x) of the Kane model and its sixth-order central difference in t. */
 static int kinematic_and_rate(const pair *pr, double t, const double *x, const double *u, double *qdot,
                               double *qdot_t)
 {
+    static const double weight[6] = {-1, 9, -45, 45, -9, 1}, offset[6] = {-3, -2, -1, 1, 2, 3};
     const eom_model *K = pr->K;
     const double h = 1e-3;
-    double a[MAXX], b[MAXX], c[MAXX], d[MAXX];
-    int i, rc = K->kinematic(t, x, u, pr->params, qdot);
-    rc = rc ? rc : K->kinematic(t - 2 * h, x, u, pr->params, a);
-    rc = rc ? rc : K->kinematic(t - h, x, u, pr->params, b);
-    rc = rc ? rc : K->kinematic(t + h, x, u, pr->params, c);
-    rc = rc ? rc : K->kinematic(t + 2 * h, x, u, pr->params, d);
+    double v[MAXX];
+    int i, k, rc = K->kinematic(t, x, u, pr->params, qdot);
     for (i = 0; i < K->ncoords; ++i)
-        qdot_t[i] = (a[i] - 8 * b[i] + 8 * c[i] - d[i]) / (12 * h);
+        qdot_t[i] = 0.0;
+    for (k = 0; k < 6 && rc == EOM_OK; ++k) {
+        rc = K->kinematic(t + offset[k] * h, x, u, pr->params, v);
+        for (i = 0; i < K->ncoords; ++i)
+            qdot_t[i] += weight[k] * v[i] / (60 * h);
+    }
     return rc;
 }
 
@@ -249,8 +252,8 @@ int main(void)
     pr.K = find("body_k");
     if (pr.L && pr.K) {
         double worst;
-        spoil_row = pr.K->ncoords + 1;
-        spoil_col = 4;
+        spoil_row = pr.K->ncoords;      /* d w1dot / d w3: gyroscopic, nonzero for this inertia */
+        spoil_col = pr.K->ncoords + 2;
         worst = check_pair(&pr, 0);
         spoil_row = spoil_col = -1;
         MECH_CHECK(worst > 1.0, "a spoiled jac_x entry of body_k passed (%.3g x the bound)", worst);

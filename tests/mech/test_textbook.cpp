@@ -14,6 +14,18 @@
 //   T, U    the emitted energy against the textbook T and U;
 // and the emitted first half of xdot against the speeds (exactly).
 //
+// Kane models whose speeds are not the coordinate rates (speed lines) are checked through their
+// kinematic differential equations: the textbook derivation runs on the model with the rates as
+// its speeds (a speed written in a force, torque, genforce or dissipation is replaced by its
+// definition in the rates), the point is x = [q; u] with qdot from the emitted kinematic(), and the
+// accelerations are qdd = Kq qdot + Ku udot + Kt (Kq, Ku the emitted jac_x's rows of qdot, Kt a
+// sixth-order central difference in t, some 1e-13 of qdd). Without motion constraints every row
+// of the textbook residual M qdd - f must vanish; with them (the speeds then leave some
+// directions out), its projection on the admissible directions, Ku^T (M qdd - f), which is
+// d'Alembert's principle, weighed against Ku^T's magnitudes times the rows' scales. M and f are
+// not compared there (Kane's M is in the speeds); T, U and the first half of xdot (against
+// kinematic()) are.
+//
 // The norm. A correct rhs computes M and f in double and solves M qdd = f by Cholesky; its result
 // satisfies the textbook equations up to rounding: with M = R^T R, Cholesky's backward error is
 // |dM_ij| <= c n eps (|R|^T |R|)_ij <= c n eps sqrt(M_ii M_jj) (Cauchy-Schwarz), and f's own
@@ -39,6 +51,7 @@
 #include <vector>
 
 #include "expression_tape.h"
+#include "mechanics/kane.h"
 #include "model/mech_model.h"
 #include "lang/parser.h"
 #include "textbook_lagrange.h"
@@ -85,29 +98,92 @@ struct Names {
     const std::vector<Variable> &model;
 };
 
+bool speeds_are_rates(const MechModel &m) { return m.speed_definitions.empty(); }
+
 // The emitted interface lists the model's names in the model's order.
 std::string interface_mismatch(const MechModel &m, const eom_model &d)
 {
-    if (d.nq != m.nq || d.nx != 2 * m.nq) return "nq " + std::to_string(d.nq) + ", nx " + std::to_string(d.nx);
+    const int nq = static_cast<int>(m.coords.size()), ns = static_cast<int>(m.speeds.size());
+    if (d.ncoords != nq || d.nspeeds != ns || d.nx != nq + ns || d.nq != (speeds_are_rates(m) ? nq : 0))
+        return "nq " + std::to_string(d.nq) + ", ncoords " + std::to_string(d.ncoords) + ", nx " + std::to_string(d.nx);
     for (const Names &n : {Names{"state", d.state_names, d.nx, m.states}, Names{"input", d.input_names, d.nu, m.inputs},
                            Names{"parameter", d.param_names, d.np, m.params}}) {
         if (n.count != static_cast<int>(n.model.size())) return std::string(n.kind) + " count " + std::to_string(n.count);
         for (int i = 0; i < n.count; ++i)
             if (n.model[static_cast<size_t>(i)].name != n.emitted[i]) return std::string(n.kind) + " " + n.emitted[i];
     }
-    if (!d.rhs || !d.mass_forcing || !d.energy) return "rhs, mass_forcing or energy missing";
+    if (!d.rhs || !d.mass_forcing || !d.energy || !d.kinematic || !d.jac_x) return "rhs, jac_x, mass_forcing, energy or kinematic missing";
     return "";
 }
 
-// One model: returns whether every check held, and prints one line (more on failure).
-bool check_model(const MechModel &m, const eom_model &d, Random &rnd)
+// The model as Lagrange's method sees it: its speeds the coordinate rates, one acceleration per
+// coordinate, and every speed that a force, torque, genforce or dissipation names replaced by its
+// definition in the rates.
+MechModel with_rates_as_speeds(const MechModel &m)
 {
-    const size_t n = m.coords.size();
-    const std::string mismatch = interface_mismatch(m, d);
+    if (speeds_are_rates(m)) return m;
+    MechModel v = m;
+    ModelKinematics k(m);
+    const SpeedKinematics sk = speed_kinematics(m, k);
+    GiNaC::exmap to_rates;
+    for (size_t r = 0; r < m.speed_definitions.size(); ++r) to_rates[m.speed_definitions[r].var.sym] = sk.definitions[r];
+    v.speeds.clear();
+    v.accelerations.clear();
+    for (size_t i = 0; i < m.coords.size(); ++i) {
+        v.speeds.push_back({m.coords[i].name + "_dot", GiNaC::ex_to<GiNaC::symbol>(m.coordinate_rates[i]), 0, m.coords[i].pos});
+        v.accelerations.push_back(GiNaC::symbol(m.coords[i].name + "_ddot"));
+    }
+    v.speed_definitions.clear();
+    v.constraints.clear();
+    v.kinematic_lines.clear();
+    v.method = Method::lagrange;
+    auto in_rates = [&](GiNaC::matrix &A) { A = GiNaC::ex_to<GiNaC::matrix>(A.subs(to_rates)); };
+    for (auto &F : v.forces) in_rates(F.F), in_rates(F.local.v);
+    for (auto &T : v.torques) in_rates(T.tau), in_rates(T.local.v);
+    for (auto &Q : v.genforces) Q = Q.subs(to_rates);
+    for (auto &D : v.dissipations) D = D.subs(to_rates);
+    return v;
+}
+
+// qdot and qdd of a Kane model with speed lines at x = [q; u]: qdot = kinematic(x), qdd = Kq qdot +
+// Ku udot + Kt; Ku (ncoords x nspeeds, row-major) for the projection. False if refused.
+bool mapped_motion(const eom_model &d, double t, const double *x, const double *u, const double *p, const double *udot,
+                   std::vector<double> &qdot, std::vector<double> &qdd, std::vector<double> &Ku)
+{
+    const int nq = d.ncoords, nx = d.nx, ns = d.nspeeds;
+    static const double weight[6] = {-1, 9, -45, 45, -9, 1}, offset[6] = {-3, -2, -1, 1, 2, 3};
+    const double h = 1e-3;
+    std::vector<double> J(static_cast<size_t>(nx * nx)), v(static_cast<size_t>(nq));
+    qdot.assign(static_cast<size_t>(nq), 0);
+    qdd.assign(static_cast<size_t>(nq), 0);
+    Ku.assign(static_cast<size_t>(nq * ns), 0);
+    if (d.kinematic(t, x, u, p, qdot.data()) != EOM_OK || d.jac_x(t, x, u, p, J.data()) != EOM_OK) return false;
+    for (int k = 0; k < 6; ++k) {
+        if (d.kinematic(t + offset[k] * h, x, u, p, v.data()) != EOM_OK) return false;
+        for (int i = 0; i < nq; ++i) qdd[static_cast<size_t>(i)] += weight[k] * v[static_cast<size_t>(i)] / (60 * h);
+    }
+    for (int i = 0; i < nq; ++i) {
+        for (int j = 0; j < nq; ++j) qdd[static_cast<size_t>(i)] += J[static_cast<size_t>(i * nx + j)] * qdot[static_cast<size_t>(j)];
+        for (int j = 0; j < ns; ++j) {
+            const double kij = J[static_cast<size_t>(i * nx + nq + j)];
+            Ku[static_cast<size_t>(i * ns + j)] = kij;
+            qdd[static_cast<size_t>(i)] += kij * udot[j];
+        }
+    }
+    return true;
+}
+
+// One model: returns whether every check held, and prints one line (more on failure).
+bool check_model(const MechModel &model, const eom_model &d, Random &rnd)
+{
+    const size_t n = model.coords.size(), ns = model.speeds.size(), nx = n + ns;
+    const std::string mismatch = interface_mismatch(model, d);
     if (!mismatch.empty()) {
-        std::printf("FAIL %s: the emitted interface differs from the model (%s)\n", m.name.c_str(), mismatch.c_str());
+        std::printf("FAIL %s: the emitted interface differs from the model (%s)\n", model.name.c_str(), mismatch.c_str());
         return false;
     }
+    const bool rates = speeds_are_rates(model), constrained = !model.constraints.empty();
+    const MechModel m = with_rates_as_speeds(model);
     const TextbookEquations eq = textbook_lagrange(m);
     ExpressionTape tape(point_symbols(m));
     std::vector<size_t> M_slot, U_slots;
@@ -127,12 +203,16 @@ bool check_model(const MechModel &m, const eom_model &d, Random &rnd)
 
     Worst rhs("rhs"), mass("M"), forcing("f"), kinetic("T"), potential("U"), speeds("xdot = qdot");
     std::vector<double> params(d.params_size / sizeof(double) + 1);
-    std::vector<double> x(2 * n), u(m.inputs.size() + 1), xdot(2 * n), M(n * n), f(n);
+    std::vector<double> x(nx), u(m.inputs.size() + 1), xdot(nx), M(ns * ns), f(ns), qdot, qdd, Ku;
     int points = 0, refused = 0;
     for (int draw = 0; draw < kMaxDraws && points < kPoints; ++draw) {
-        const ModelPoint pt = draw_point(m, rnd);
+        ModelPoint pt = draw_point(m, rnd);
         std::copy(pt.q.begin(), pt.q.end(), x.begin());
-        std::copy(pt.qd.begin(), pt.qd.end(), x.begin() + static_cast<long>(n));
+        if (rates) {
+            std::copy(pt.qd.begin(), pt.qd.end(), x.begin() + static_cast<long>(n));
+        } else {  // the Kane model's own speeds; its qdot becomes the point's
+            for (size_t i = 0; i < ns; ++i) x[n + i] = rnd.uniform(-2, 2);
+        }
         std::copy(pt.u.begin(), pt.u.end(), u.begin());
         d.default_params(params.data());
         for (size_t i = 0; i < m.params.size(); ++i)
@@ -142,13 +222,23 @@ bool check_model(const MechModel &m, const eom_model &d, Random &rnd)
             ++refused;
             continue;
         }
+        if (rates) {
+            qdot.assign(x.begin() + static_cast<long>(n), x.end());
+            qdd.assign(xdot.begin() + static_cast<long>(n), xdot.end());
+        } else {
+            if (!mapped_motion(d, t, x.data(), u.data(), params.data(), xdot.data() + n, qdot, qdd, Ku)) {
+                ++refused;
+                continue;
+            }
+            pt.qd = qdot;
+        }
         ++points;
-        const std::vector<double> qdd(xdot.begin() + static_cast<long>(n), xdot.end());
-        const std::string where = describe(m, pt);
-        for (size_t i = 0; i < n; ++i) speeds.see(xdot[i] - x[n + i], std::fabs(x[n + i]), where);
+        const std::string where = describe(m, pt) + (rates ? "" : " (qdot from the speeds)");
+        for (size_t i = 0; i < n; ++i) speeds.see(xdot[i] - qdot[i], std::fabs(qdot[i]), where);
         tape.evaluate(point_values(m, pt, qdd));
-        if (d.mass_forcing(t, x.data(), u.data(), params.data(), M.data(), f.data()) != EOM_OK)
+        if (rates && d.mass_forcing(t, x.data(), u.data(), params.data(), M.data(), f.data()) != EOM_OK)
             mass.see(INFINITY, 1, where + " (mass_forcing refused)");
+        std::vector<long double> residual(n), scale(n);
         for (size_t i = 0; i < n; ++i) {
             const std::string row = where + " row " + m.coords[i].name;
             long double f_size = 0;
@@ -159,10 +249,19 @@ bool check_model(const MechModel &m, const eom_model &d, Random &rnd)
                 const long double root = std::sqrt(std::fabs(tape[M_slot[i * n + i]] * tape[M_slot[j * n + j]]));
                 r += Mij * qdd[j];
                 s += root * std::fabs(qdd[j]);
-                mass.see(M[i * n + j] - Mij, root, where);
+                if (rates) mass.see(M[i * n + j] - Mij, root, where);
             }
-            rhs.see(r, s, row);
-            forcing.see(f[i] - fi, f_size, row);
+            residual[i] = r, scale[i] = s;
+            if (!constrained) rhs.see(r, s, row);
+            if (rates) forcing.see(f[i] - fi, f_size, row);
+        }
+        for (size_t k = 0; constrained && k < ns; ++k) {  // d'Alembert: Ku^T (M qdd - f) = 0
+            long double r = 0, s = 0;
+            for (size_t i = 0; i < n; ++i) {
+                r += Ku[i * ns + k] * residual[i];
+                s += std::fabs(Ku[i * ns + k]) * scale[i];
+            }
+            rhs.see(r, s, where + " direction " + model.speeds[k].name);
         }
         double T = 0, U = 0;
         if (d.energy(t, x.data(), u.data(), params.data(), &T, &U) != EOM_OK) T = U = NAN;
@@ -172,7 +271,9 @@ bool check_model(const MechModel &m, const eom_model &d, Random &rnd)
         potential.see(U - Ut, U_size, where);
     }
     bool ok = points == kPoints;
-    std::printf("%s: %zu coordinates, %d points (%d refused by the rhs), worst error/scale:", m.name.c_str(), n, points, refused);
+    std::printf("%s: %zu coordinates, %zu speeds%s, %d points (%d refused by the rhs), worst error/scale:", m.name.c_str(), n, ns,
+                rates ? "" : (constrained ? " (Kane, constrained: projected residual)" : " (Kane: through the kinematic equations)"),
+                points, refused);
     for (const Worst *w : {&rhs, &mass, &forcing, &kinetic, &potential, &speeds}) {
         std::printf(" %s %.1e", w->what, w->ratio);
         ok = ok && w->ok();
