@@ -1,8 +1,11 @@
 #include "mechanics/kane.h"
 
 #include <functional>
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
+#include <map>
 
 #include "symbolic/derivative.h"
 #include "symbolic/functions.h"
@@ -32,6 +35,48 @@ ex trig_reduced(const ex &e)
         cur = next;
     }
     return cur;
+}
+
+// The number of terms of e expanded, estimated from above (sums add, products multiply, integer
+// powers of sums raise), memoized over the DAG and saturated just above `limit`.
+double expanded_terms(const ex &e, double limit, std::map<ex, double, GiNaC::ex_is_less> &memo)
+{
+    auto it = memo.find(e);
+    if (it != memo.end()) return it->second;
+    double n = 1;
+    if (GiNaC::is_exactly_a<GiNaC::add>(e)) {
+        n = 0;
+        for (size_t i = 0; i < e.nops(); ++i) n += expanded_terms(e.op(i), limit, memo);
+    } else if (GiNaC::is_exactly_a<GiNaC::mul>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i) n *= expanded_terms(e.op(i), limit, memo);
+    } else if (GiNaC::is_exactly_a<GiNaC::power>(e) && GiNaC::is_exactly_a<GiNaC::numeric>(e.op(1)) &&
+               GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
+        n = std::pow(expanded_terms(e.op(0), limit, memo), GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double());
+    } else if (GiNaC::is_exactly_a<GiNaC::function>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i) n = std::max(n, expanded_terms(e.op(i), limit, memo));
+    }
+    n = std::min(n, limit + 1);
+    memo.emplace(e, n);
+    return n;
+}
+
+size_t tree_size(const ex &e)
+{
+    size_t n = 0;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) ++n;
+    return n;
+}
+
+// e in its trig_reduced form where that is smaller and its expansion is small: the chain
+// kinematics in speeds that are not the rates multiply W into rotations, which leaves
+// sin^2 + cos^2 factors and cancelling terms that the reduction removes.
+ex compact(const ex &e)
+{
+    const double limit = 20000;
+    std::map<ex, double, GiNaC::ex_is_less> memo;
+    if (expanded_terms(e, limit, memo) > limit) return e;
+    ex r = trig_reduced(e);
+    return tree_size(r) < tree_size(e) ? r : e;
 }
 
 // The model's initial state: coordinates at their initial values, parameters and inputs at their
@@ -309,11 +354,11 @@ EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k)
             for (size_t r = 0; r < rows.size(); ++r) {
                 if (!sol.solved[r])
                     throw SourceError(m.constraints[0].line, "the dependent speeds' coefficients form a block larger than 3x3 that is not triangular");
-                to_independent[dependent[r]] = sol.x[r];
-                s.dependent.push_back({m.speed_definitions[m.constraints[r].dependent].var.name, sol.x[r]});
+                to_independent[dependent[r]] = compact(sol.x[r]);
+                s.dependent.push_back({m.speed_definitions[m.constraints[r].dependent].var.name, to_independent[dependent[r]]});
             }
         }
-        for (size_t j = 0; j < nq; ++j) s.kinematic.push_back(to_independent.empty() ? rates[j] : rates[j].subs(to_independent));
+        for (size_t j = 0; j < nq; ++j) s.kinematic.push_back(compact(to_independent.empty() ? rates[j] : rates[j].subs(to_independent)));
     }
 
     // the dynamics in the independent speeds
@@ -334,6 +379,9 @@ EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k)
         s.applied[r] += Q.genforce[r];
         s.f[r] += s.applied[r] + Q.conservative_dissipative[r];
     }
+    if (!s.speeds_are_rates)
+        for (auto *list : {&s.M, &s.f, &s.applied})
+            for (ex &e : *list) e = compact(e);
     return s;
 }
 
