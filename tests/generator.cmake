@@ -161,3 +161,6 @@ add_test(NAME gen_kane_vs_lagrange COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=
          $<TARGET_FILE:gen_kane_test> ${PROJECT_SOURCE_DIR}/tests/mech/kane_models.def)
 add_test(NAME gen_kane_cases_vs_lagrange COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
          $<TARGET_FILE:gen_kane_test> ${EOM_GEN_TESTS}/kane_cases.def)
+# eomgen --check on the Kane models: derived and their expect lines proved by the program itself.
+add_test(NAME gen_kane_models_check COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+         $<TARGET_FILE:eomgen> --check ${PROJECT_SOURCE_DIR}/tests/mech/kane_models.def)

@@ -30,6 +30,17 @@ EmittedModel generate_model(const ModelAst &ast, const Templates &tpl, const std
     lap("residual");
     *proved = check_expects(m, s);
     lap("expects");
+    // The emission of Kane's equations (kinematic rows, udot = M^-1 f, dependent speeds) belongs
+    // to gen/emit and is merged separately; until then a Kane model is derived and checked
+    // (--check, which loads no templates) but never emitted in a form that assumes u = qdot.
+    if (kane) {
+        if (!tpl.model_c.empty())
+            throw SourceError(m.pos, "model '" + m.name + "' uses method kane, which this eomgen derives and checks "
+                                                          "(--check) but does not emit");
+        EmittedModel none;
+        none.name = m.name;
+        return none;
+    }
     EmittedModel e = emit_mechanical(m, s, tpl);
     lap("jacobians+cse+emit");
     return e;
