@@ -1,6 +1,7 @@
 /* test_rolling_disk_ref.c - self-checks of the rolling disk reference (rolling_disk_ref.h):
  *  1. udot against the second derivation (Kane's equations in inertial axes,
- *     rolling_disk_alt.c) at random states, to 1e-12 of the terms' size;
+ *     rolling_disk_alt.c) and against the form printed in SymPy's documentation (same frames
+ *     and speeds) at random states, to 1e-12 of the terms' size;
  *  2. the kinematic differential equations against finite differences of the rotation matrices:
  *     the lean-axes angular velocity equals u, and the angular velocity and contact velocity
  *     functions agree with differences of R_D and of the centre for arbitrary rates;
@@ -115,6 +116,39 @@ static void check_against_alt(void)
         ++n;
     }
     printf("udot, Newton-Euler vs Kane's equations: %d random states, worst rel diff %.3g\n", n,
+           worst);
+}
+
+/* The published form: SymPy's documentation, "A rolling disc, with Kane's method", derives this
+ * disk in the same frames and speeds (Z, X, Y rotations; u = the lean-frame measure numbers of
+ * the angular velocity) and prints
+ *   u1' = (4 g sin q2 + 6 r u2 u3 - r u3^2 tan q2) / (5 r),  u2' = -2 u1 u3 / 3,
+ *   u3' = (u3 tan q2 - 2 u2) u1. */
+static void printed_udot(const double p[3], const double x[8], double udot[3])
+{
+    const double r = p[1], g = p[2], q2 = x[3], u1 = x[5], u2 = x[6], u3 = x[7];
+    udot[0] = (4.0 * g * sin(q2) + 6.0 * r * u2 * u3 - r * u3 * u3 * tan(q2)) / (5.0 * r);
+    udot[1] = -2.0 * u1 * u3 / 3.0;
+    udot[2] = (u3 * tan(q2) - 2.0 * u2) * u1;
+}
+
+static void check_against_printed(void)
+{
+    unsigned long long s = 0x3c6ef372fe94f82bULL;
+    double worst = 0.0;
+    int k;
+    for (k = 0; k < 3000; ++k) {
+        const double *p = params[k % 3];
+        double x[8], a[3], b[3], e;
+        random_state(&s, 10.0, x);
+        KC_CHECK(rolling_disk_ref_udot(p, x, a) == 0, "udot failed");
+        printed_udot(p, x, b);
+        e = kc_rel_diff(3, a, b, udot_scale(p, x));
+        KC_CHECK(e <= 1e-12, "ref vs the printed udot: rel diff %.3g at q2 = %g", e, x[3]);
+        if (!(e <= worst))
+            worst = e;
+    }
+    printf("udot vs the form printed in SymPy's rolling disc example: 3000 states, worst %.3g\n",
            worst);
 }
 
@@ -362,6 +396,7 @@ int main(void)
     double x[8];
     int i;
     check_against_alt();
+    check_against_printed();
     check_kinematics();
     check_trajectory("model initial state", params[0], x_model);
     for (i = 0; i < 2; ++i) {
