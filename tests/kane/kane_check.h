@@ -1,7 +1,7 @@
 /* kane_check.h - helpers of the reference self-checks in tests/kane/: counted checks that print
  * file:line, a classical RK4 step, a reproducible uniform random number generator and the
- * directional 4th-order central difference of a vector function along a state's rate. Each test program
- * returns kc_exit() from main. */
+ * directional 4th-order central difference of a vector function along a state's rate. Each test
+ * program returns kc_exit() from main. */
 #ifndef KANE_CHECK_H
 #define KANE_CHECK_H
 

@@ -113,7 +113,8 @@ double rolling_disk_ref_energy(const double p[3], const double x[8])
     const double m = p[0], r = p[1], g = p[2];
     const double q2 = x[3], u1 = x[5], u2 = x[6], u3 = x[7];
     const double mr2 = m * r * r, A = mr2 / 4.0, B = mr2 / 2.0;
-    const double T = 0.5 * mr2 * (u1 * u1 + u2 * u2) + 0.5 * (A * u1 * u1 + B * u2 * u2 + A * u3 * u3);
+    const double T =
+        0.5 * mr2 * (u1 * u1 + u2 * u2) + 0.5 * (A * u1 * u1 + B * u2 * u2 + A * u3 * u3);
     return T + m * g * r * cos(q2);
 }
 

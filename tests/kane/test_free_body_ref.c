@@ -222,7 +222,8 @@ static void check_singular(void)
     free_body_ref_params p = base_params();
     double x[12] = {0.0, 0.0, 0.0, 0.1, 0.0, 0.2, 1.0, 2.0, 3.0, 0.0, 0.0, 0.0}, xdot[12];
     x[4] = pi / 2.0;
-    KC_CHECK(free_body_ref_rhs(&p, x, xdot) == FREE_BODY_REF_ERR_SINGULAR, "gimbal lock not reported");
+    KC_CHECK(free_body_ref_rhs(&p, x, xdot) == FREE_BODY_REF_ERR_SINGULAR,
+             "gimbal lock not reported");
     x[4] = 0.3;
     p.I[8] = 0.0;
     p.I[2] = p.I[5] = p.I[6] = p.I[7] = 0.0;

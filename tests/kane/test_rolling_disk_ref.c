@@ -9,8 +9,8 @@
  *     contact at rest along the trajectory, from the rates given by the rhs and, independently,
  *     from 4th-order differences of the integrated x, y, q1, q2, q3;
  *  4. steady circles: the closed-form u2 makes q2' = 0, u' = 0 in both derivations, the contact
- *     point traces a circle of radius r |q3'| / |q1'|, and the large-circle limit
- *     tan(lean) = 3 v^2 / (2 g R) of a rolling disk (Routh) holds with its O(r/R) correction;
+ *     point traces a circle of radius r |q3'| / |q1'|, and the classical large-circle limit
+ *     tan(lean) = 3 v^2 / (2 g R) of a rolling coin holds with its O(r/R) correction;
  *  5. the classical stability bound v^2 > g r / 3 of the upright disk rolling straight, from the
  *     linearization by finite differences;
  *  6. the flat disk (cos q2 = 0) is reported as singular. */
@@ -222,7 +222,8 @@ static void check_trajectory(const char *label, const double p[3], const double 
             slip_rhs = e;
         if (k >= NBUF - 1) { /* 4th-order central difference of the integrated q at step k - 2 */
             const double *xm2 = buf[(k - 4) % NBUF], *xm1 = buf[(k - 3) % NBUF];
-            const double *xc = buf[(k - 2) % NBUF], *xp1 = buf[(k - 1) % NBUF], *xp2 = buf[k % NBUF];
+            const double *xc = buf[(k - 2) % NBUF], *xp1 = buf[(k - 1) % NBUF];
+            const double *xp2 = buf[k % NBUF];
             double qd[5];
             for (i = 0; i < 5; ++i)
                 qd[i] = (xm2[i] - 8.0 * xm1[i] + 8.0 * xp1[i] - xp2[i]) / (12.0 * h);
@@ -263,8 +264,8 @@ static void check_steady(void)
             KC_CHECK(rolling_disk_ref_steady_u2(p, x[3], x[7], &x[6]) == 0, "steady_u2 failed");
             KC_CHECK(rolling_disk_ref_steady_u2_heading_rate(p, x[3], x[7] / cos(x[3]), &u2h) == 0,
                      "steady_u2_heading_rate failed");
-            KC_CHECK(fabs(u2h - x[6]) <= 1e-14 * fabs(x[6]), "u2 from the heading rate %.17g vs %.17g",
-                     u2h, x[6]);
+            KC_CHECK(fabs(u2h - x[6]) <= 1e-14 * fabs(x[6]),
+                     "u2 from the heading rate %.17g vs %.17g", u2h, x[6]);
             KC_CHECK(rolling_disk_ref_rhs(p, x, xdot) == 0 && rolling_disk_alt_udot(p, x, ua) == 0,
                      "rhs failed at a steady state");
             sc = udot_scale(p, x);
@@ -306,9 +307,9 @@ static void check_steady(void)
            n, worst, worst_circle, worst_lean);
 }
 
-/* Routh's large-circle limit for a rolling disk: tan(lean) = (1 + B/(m r^2)) v^2/(g R) = 3 v^2 /
- * (2 g R) with v the rolling speed and R the radius, leaning into the turn; the finite size
- * changes it by O(r/R). */
+/* The classical large-circle limit of a rolling coin: tan(lean) = (1 + B/(m r^2)) v^2/(g R)
+ * = 3 v^2 / (2 g R) with v the rolling speed and R the radius, leaning into the turn; the finite
+ * size changes it by O(r/R). */
 static void check_large_circle(void)
 {
     const double *p = params[0];
