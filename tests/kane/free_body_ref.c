@@ -48,28 +48,43 @@ int free_body_ref_kinematics(const double x[12], double qdot[6])
     return FREE_BODY_REF_OK;
 }
 
-int free_body_ref_rhs(const free_body_ref_params *p, const double x[12], double xdot[12])
+void free_body_ref_mass_forcing(const free_body_ref_params *p, const double x[12], double M[36],
+                                double f[6])
 {
     const double *w = &x[6], *v = &x[9];
-    double qdot[6], R[9], Iw[3], wxIw[3], rxF[3], rhs[3], wdot[3], gb[3], wxv[3];
-    int i;
-    if (!(fabs(p->m) > 0.0) || free_body_ref_kinematics(x, qdot) != FREE_BODY_REF_OK)
-        return FREE_BODY_REF_ERR_SINGULAR;
+    double R[9], Iw[3], wxIw[3], rxF[3], gb[3], wxv[3];
+    int i, j;
     km_mul_vec(p->I, w, Iw);
     kv_cross(w, Iw, wxIw);
     kv_cross(p->r, p->F, rxF);
-    for (i = 0; i < 3; ++i)
-        rhs[i] = p->tau[i] + rxF[i] - wxIw[i];
-    if (km_solve(p->I, rhs, solve_tol, wdot) != 0)
-        return FREE_BODY_REF_ERR_SINGULAR;
     free_body_ref_rotation(x, R);
     km_mul_tvec(R, p->g, gb);
     kv_cross(w, v, wxv);
+    for (i = 0; i < 36; ++i)
+        M[i] = 0.0;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j)
+            M[6 * i + j] = p->I[3 * i + j];
+        M[6 * (3 + i) + 3 + i] = p->m;
+        f[i] = p->tau[i] + rxF[i] - wxIw[i];
+        f[3 + i] = p->F[i] + p->m * (gb[i] - wxv[i]);
+    }
+}
+
+int free_body_ref_rhs(const free_body_ref_params *p, const double x[12], double xdot[12])
+{
+    double qdot[6], M[36], f[6], wdot[3];
+    int i;
+    if (!(fabs(p->m) > 0.0) || free_body_ref_kinematics(x, qdot) != FREE_BODY_REF_OK)
+        return FREE_BODY_REF_ERR_SINGULAR;
+    free_body_ref_mass_forcing(p, x, M, f);
+    if (km_solve(p->I, f, solve_tol, wdot) != 0) /* the rotational block of M is I */
+        return FREE_BODY_REF_ERR_SINGULAR;
     for (i = 0; i < 6; ++i)
         xdot[i] = qdot[i];
     for (i = 0; i < 3; ++i) {
         xdot[6 + i] = wdot[i];
-        xdot[9 + i] = p->F[i] / p->m + gb[i] - wxv[i];
+        xdot[9 + i] = f[3 + i] / p->m;
     }
     return FREE_BODY_REF_OK;
 }

@@ -41,6 +41,12 @@ void free_body_ref_rotation(const double q[6], double R[9]);
  * FREE_BODY_REF_ERR_SINGULAR (qdot untouched) at cos theta = 0 (gimbal lock). */
 int free_body_ref_kinematics(const double x[12], double qdot[6]);
 
+/* Kane's equations M [w'; v'] = f for the speeds [w; v] (M row-major 6x6): M = blockdiag(I, m 1)
+ * (partial angular velocities of w_r and partial velocities of v_r are the body axes e_r), and
+ * f = [tau + r x F - w x I w; F + m R^T g - m w x v]. */
+void free_body_ref_mass_forcing(const free_body_ref_params *p, const double x[12], double M[36],
+                                double f[6]);
+
 /* xdot = [qdot; w'; v'] (above). Returns FREE_BODY_REF_ERR_SINGULAR (xdot untouched) at
  * cos theta = 0, or when I is numerically singular or m = 0. */
 int free_body_ref_rhs(const free_body_ref_params *p, const double x[12], double xdot[12]);

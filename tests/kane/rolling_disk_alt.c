@@ -31,14 +31,14 @@ static void column(const double R[9], int j, double c[3])
     c[2] = R[6 + j];
 }
 
-int rolling_disk_alt_udot(const double p[3], const double x[8], double udot[3])
+int rolling_disk_alt_mass_forcing(const double p[3], const double x[8], double M[9], double f[3])
 {
     const double m = p[0], r = p[1], g = p[2];
     const double n3[3] = {0.0, 0.0, 1.0}, gvec[3] = {0.0, 0.0, -g};
     const double *u = &x[5];
     double RH[9], Rx[9], Ry[9], RL[9], RD[9], Y[9], Yt[9], yc[3], h1[3], tmp[3];
     double qd[3], WL[3], w[3], rho[3], W[3][3], V[3][3], alpha0[3], a0[3], wxrho[3];
-    double Iin[9], Ib[9] = {0}, T9[9], RDt[9], Iw[3], wxIw[3], Ia[3], M[9], f[3], IWs[3];
+    double Iin[9], Ib[9] = {0}, T9[9], RDt[9], Iw[3], wxIw[3], Ia[3], IWs[3];
     const double rho_l[3] = {0.0, 0.0, r};
     int i, j;
 
@@ -98,7 +98,13 @@ int rolling_disk_alt_udot(const double p[3], const double x[8], double udot[3])
         f[i] = m * kv_dot(V[i], gvec) - m * kv_dot(V[i], a0) - kv_dot(W[i], Ia) -
                kv_dot(W[i], wxIw);
     }
-    if (km_solve(M, f, solve_tol, udot) != 0)
+    return 0;
+}
+
+int rolling_disk_alt_udot(const double p[3], const double x[8], double udot[3])
+{
+    double M[9], f[3];
+    if (rolling_disk_alt_mass_forcing(p, x, M, f) != 0 || km_solve(M, f, solve_tol, udot) != 0)
         return 2;
     return 0;
 }

@@ -7,9 +7,12 @@
 #ifndef ROLLING_DISK_ALT_H
 #define ROLLING_DISK_ALT_H
 
-/* udot = [u1', u2', u3'] from Kane's equations F_r + F*_r = 0, r = 1..3. Returns 2 (udot
- * untouched) when the speed definitions or the generalized mass matrix are numerically singular
- * (cos q2 = 0). */
+/* Kane's equations F_r + F*_r = 0, r = 1..3, as M udot = f (M row-major). Returns 2 (M, f
+ * untouched) when the speed definitions are numerically singular (cos q2 = 0). */
+int rolling_disk_alt_mass_forcing(const double p[3], const double x[8], double M[9], double f[3]);
+
+/* udot = [u1', u2', u3'] = M^-1 f. Returns 2 (udot untouched) when the speed definitions or M are
+ * numerically singular (cos q2 = 0, m r = 0). */
 int rolling_disk_alt_udot(const double p[3], const double x[8], double udot[3]);
 
 #endif

@@ -78,19 +78,36 @@ int rolling_disk_ref_kinematics(const double p[3], const double x[8], double qdo
     return ROLLING_DISK_REF_OK;
 }
 
-int rolling_disk_ref_udot(const double p[3], const double x[8], double udot[3])
+int rolling_disk_ref_mass_forcing(const double p[3], const double x[8], double M[9], double f[3])
 {
     const double m = p[0], r = p[1], g = p[2];
     const double q2 = x[3], u1 = x[5], u2 = x[6], u3 = x[7];
     const double s = sin(q2), c = cos(q2);
     const double mr2 = m * r * r, A = mr2 / 4.0, B = mr2 / 2.0;
     double t;
-    if (!(fabs(c) > flat_tol) || !(fabs(m * r) > 0.0))
+    int i;
+    if (!(fabs(c) > flat_tol))
         return ROLLING_DISK_REF_ERR_SINGULAR;
     t = s / c;
-    udot[0] = ((B + mr2) * u2 * u3 - A * t * u3 * u3 + m * g * r * s) / (A + mr2);
-    udot[1] = -mr2 * u1 * u3 / (B + mr2);
-    udot[2] = (A * t * u1 * u3 - B * u1 * u2) / A;
+    for (i = 0; i < 9; ++i)
+        M[i] = 0.0;
+    M[0] = A + mr2;
+    M[4] = B + mr2;
+    M[8] = A;
+    f[0] = (B + mr2) * u2 * u3 - A * t * u3 * u3 + m * g * r * s;
+    f[1] = -mr2 * u1 * u3;
+    f[2] = A * t * u1 * u3 - B * u1 * u2;
+    return ROLLING_DISK_REF_OK;
+}
+
+int rolling_disk_ref_udot(const double p[3], const double x[8], double udot[3])
+{
+    double M[9], f[3];
+    if (!(fabs(p[0] * p[1]) > 0.0) || rolling_disk_ref_mass_forcing(p, x, M, f) != 0)
+        return ROLLING_DISK_REF_ERR_SINGULAR;
+    udot[0] = f[0] / M[0];
+    udot[1] = f[1] / M[4];
+    udot[2] = f[2] / M[8];
     return ROLLING_DISK_REF_OK;
 }
 

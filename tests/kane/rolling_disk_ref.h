@@ -34,11 +34,19 @@ int rolling_disk_ref_dependent(const double p[3], const double x[8], double ud[2
  * Returns ROLLING_DISK_REF_ERR_SINGULAR (qdot untouched) when cos q2 = 0. */
 int rolling_disk_ref_kinematics(const double p[3], const double x[8], double qdot[5]);
 
-/* udot = [u1', u2', u3'] (A = m r^2/4, B = m r^2/2, s, c, t = sin, cos, tan q2):
+/* Kane's equations M udot = f for the independent speeds (A = m r^2/4, B = m r^2/2; s, c, t =
+ * sin, cos, tan q2), M row-major:
  *   (A + m r^2) u1' = (B + m r^2) u2 u3 - A t u3^2 + m g r s
  *   (B + m r^2) u2' = -m r^2 u1 u3
  *            A  u3' = A t u1 u3 - B u1 u2
- * Returns ROLLING_DISK_REF_ERR_SINGULAR (udot untouched) when cos q2 = 0 or m r = 0. */
+ * With these speeds M and f are unique: M_rs = m V_r.V_s + W_r.I W_s with the constrained
+ * partial velocities V_1 = -r l2, V_2 = r l1, V_3 = 0 and partial angular velocities W_r = l_r
+ * (the lean axes), f_r = the generalized active force plus the velocity part of the inertia
+ * force. Returns ROLLING_DISK_REF_ERR_SINGULAR (M, f untouched) when cos q2 = 0. */
+int rolling_disk_ref_mass_forcing(const double p[3], const double x[8], double M[9], double f[3]);
+
+/* udot = [u1', u2', u3'] = M^-1 f. Returns ROLLING_DISK_REF_ERR_SINGULAR (udot untouched) when
+ * cos q2 = 0 or m r = 0. */
 int rolling_disk_ref_udot(const double p[3], const double x[8], double udot[3]);
 
 /* xdot = [qdot; udot] as above. Returns ROLLING_DISK_REF_ERR_SINGULAR (xdot untouched) when

@@ -9,7 +9,8 @@
  *  4. with a constant body-fixed force at a body-fixed point and a body torque, at random states,
  *     by central differences along the rhs: d(m R v)/dt = R F + m g (the linear momentum rate
  *     equals the inertial force), d(H_O)/dt = (x + R r) x R F + R tau + x x m g about the
- *     inertial origin, dE/dt = F.(v + w x r) + tau.w (the power of the applied loads);
+ *     inertial origin, dE/dt = F.(v + w x r) + tau.w (the power of the applied loads), and
+ *     M [w'; v'] = f for the mass-matrix form;
  *  5. gimbal lock (cos theta = 0) and a singular inertia are reported. */
 #include <math.h>
 #include <stdio.h>
@@ -208,6 +209,19 @@ static void check_loads(void)
         kv_axpy(&rate[3], -1.0, arm, &rate[3]);
         e = kc_rel_diff(3, &dy[3], &rate[3], 1.0);
         KC_CHECK(e > 1e-3, "dH_O/dt does not see the moment R r x R F (rel diff %.3g)", e);
+        /* the layout of the mass-matrix form: M times the rhs's speed rates gives f */
+        {
+            double M[36], f[6], Ma[6];
+            int i, j;
+            free_body_ref_mass_forcing(&p, x, M, f);
+            for (i = 0; i < 6; ++i) {
+                Ma[i] = 0.0;
+                for (j = 0; j < 6; ++j)
+                    Ma[i] += M[6 * i + j] * xdot[6 + j];
+            }
+            e = kc_rel_diff(6, Ma, f, p.m * 9.81);
+            KC_CHECK(e <= 1e-13, "M [w'; v'] != f: rel diff %.3g", e);
+        }
         e = kc_rel_diff(1, &dy[6], &rate[6], 1.0);
         KC_CHECK(e <= 1e-8, "dE/dt vs the power of the loads: rel diff %.3g", e);
         worst[2] = fmax(worst[2], e);

@@ -1,5 +1,5 @@
 /* test_rolling_disk_ref.c - self-checks of the rolling disk reference (rolling_disk_ref.h):
- *  1. udot against the second derivation (Kane's equations in inertial axes,
+ *  1. M, f and udot against the second derivation (Kane's equations in inertial axes,
  *     rolling_disk_alt.c) and against the form printed in SymPy's documentation (same frames
  *     and speeds) at random states, to 1e-12 of the terms' size;
  *  2. the kinematic differential equations against finite differences of the rotation matrices:
@@ -103,20 +103,29 @@ static void check_against_alt(void)
     int k, n = 0;
     for (k = 0; k < 3000; ++k) {
         const double *p = params[k % 3];
-        double x[8], a[3], b[3], e;
+        const double mr2 = p[0] * p[1] * p[1];
+        double x[8], a[3], b[3], Ma[9], Mb[9], fa[3], fb[3], e, em, ef;
         random_state(&s, 10.0, x);
-        if (rolling_disk_ref_udot(p, x, a) != 0 || rolling_disk_alt_udot(p, x, b) != 0) {
+        if (rolling_disk_ref_udot(p, x, a) != 0 || rolling_disk_alt_udot(p, x, b) != 0 ||
+            rolling_disk_ref_mass_forcing(p, x, Ma, fa) != 0 ||
+            rolling_disk_alt_mass_forcing(p, x, Mb, fb) != 0) {
             KC_CHECK(0, "udot failed at a random state (q2 = %g)", x[3]);
             continue;
         }
         e = kc_rel_diff(3, a, b, udot_scale(p, x));
         KC_CHECK(e <= 1e-12, "ref vs Kane udot: rel diff %.3g at q2 = %g", e, x[3]);
+        em = kc_rel_diff(9, Ma, Mb, mr2);
+        KC_CHECK(em <= 1e-12, "ref vs Kane M: rel diff %.3g at q2 = %g", em, x[3]);
+        ef = kc_rel_diff(3, fa, fb, mr2 * udot_scale(p, x));
+        KC_CHECK(ef <= 1e-12, "ref vs Kane f: rel diff %.3g at q2 = %g", ef, x[3]);
+        e = fmax(e, fmax(em, ef));
         if (!(e <= worst))
             worst = e;
         ++n;
     }
-    printf("udot, Newton-Euler vs Kane's equations: %d random states, worst rel diff %.3g\n", n,
-           worst);
+    printf("M, f and udot, Newton-Euler vs Kane's equations: %d random states, worst rel diff "
+           "%.3g\n",
+           n, worst);
 }
 
 /* The published form: SymPy's documentation, "A rolling disc, with Kane's method", derives this
