@@ -67,15 +67,19 @@ size_t tree_size(const ex &e)
     return n;
 }
 
-// e in its trig_reduced form where that is smaller and its expansion is small: the chain
-// kinematics in speeds that are not the rates multiply W into rotations, which leaves
-// sin^2 + cos^2 factors and cancelling terms that the reduction removes.
-ex compact(const ex &e)
+// trig_reduced(e) where its expansion is bounded (at most 20000 terms, estimated), else e.
+ex reduced_if_small(const ex &e)
 {
     const double limit = 20000;
     std::map<ex, double, GiNaC::ex_is_less> memo;
-    if (expanded_terms(e, limit, memo) > limit) return e;
-    ex r = trig_reduced(e);
+    return expanded_terms(e, limit, memo) > limit ? e : trig_reduced(e);
+}
+
+// e reduced where that is smaller: the chain kinematics in speeds that are not the rates
+// multiply W into rotations, which leaves sin^2 + cos^2 factors and cancelling terms.
+ex compact(const ex &e)
+{
+    ex r = reduced_if_small(e);
     return tree_size(r) < tree_size(e) ? r : e;
 }
 
@@ -126,13 +130,13 @@ LinearSystem solve_linear(const std::vector<ex> &rows, const std::vector<symbol>
     for (size_t r = 0; r < rows.size(); ++r) {
         for (const auto &s : linear_in) {
             ex c = derivative(rows[r], s);
-            if (has_any(c) && has_any(trig_reduced(c))) {
+            if (has_any(c) && has_any(reduced_if_small(c))) {
                 out.nonlinear = static_cast<int>(r);
                 return out;
             }
         }
-        for (size_t j = 0; j < n; ++j) Y[r][j] = trig_reduced(derivative(rows[r], x[j]));
-        z[r] = trig_reduced(rows[r].subs(zero));
+        for (size_t j = 0; j < n; ++j) Y[r][j] = reduced_if_small(derivative(rows[r], x[j]));
+        z[r] = reduced_if_small(rows[r].subs(zero));
     }
     if (rows.size() != n) {
         out.singular = true;
@@ -198,7 +202,7 @@ LinearSystem solve_linear(const std::vector<ex> &rows, const std::vector<symbol>
                 }
             det = B(0, 0) * adj[0] + B(0, 1) * adj[3] + B(0, 2) * adj[6];
         }
-        det = trig_reduced(det);
+        det = reduced_if_small(det);
         if (zero_at(det, initial)) {
             out.singular = true;
             return out;
@@ -206,7 +210,7 @@ LinearSystem solve_linear(const std::vector<ex> &rows, const std::vector<symbol>
         for (size_t i = 0; i < k; ++i) {
             ex num = 0;
             for (size_t j = 0; j < k; ++j) num -= adj[i * k + j] * z[R[j]];
-            out.x[X[i]] = trig_reduced(num) / det;
+            out.x[X[i]] = reduced_if_small(num) / det;
             out.solved[X[i]] = true;
         }
     }

@@ -499,10 +499,19 @@ void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_spe
             if (x.has(qd)) return true;
         return false;
     };
-    for (size_t i = 0; i < outputs.size(); ++i)
+    auto has_dependent = [&](const ex &x) {
+        for (const auto &def : m.speed_definitions)
+            if (def.dependent && x.has(def.var.sym)) return true;
+        return false;
+    };
+    for (size_t i = 0; i < outputs.size(); ++i) {
         if (has_rate(m.outputs[i].value))
             throw SourceError(start_of(first_use(*outputs[i].second, scope, has_rate)),
                               "in a Kane model with speed lines, outputs are written in the speeds, not in the coordinate rates");
+        if (has_dependent(m.outputs[i].value))
+            throw SourceError(start_of(first_use(*outputs[i].second, scope, has_dependent)),
+                              "outputs are written in the independent speeds: this is a dependent speed (write its constraint's value)");
+    }
     m.speeds.clear();
     m.accelerations.clear();
     for (const auto &def : m.speed_definitions) {
