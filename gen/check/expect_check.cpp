@@ -1,5 +1,7 @@
 #include "check/expect_check.h"
 
+#include "symbolic/builtin_functions.h"
+
 #include <cln/complex.h>
 #include <cln/integer_ring.h>
 #include <cln/rational_ring.h>
@@ -440,16 +442,6 @@ struct NotNumeric {
     std::string what;
 };
 
-bool is_exact(const cln::cl_N &z) { return cln::instanceof(cln::realpart(z), cln::cl_RA_ring) &&
-                                           cln::instanceof(cln::imagpart(z), cln::cl_RA_ring); }
-
-// Exact numbers as floats at the current Digits (CLN would use its default format, far fewer digits).
-cln::cl_N to_float(const cln::cl_N &z)
-{
-    if (!is_exact(z)) return z;
-    return ex_to<numeric>(numeric(z).evalf()).to_cl_N();
-}
-
 // Exact value of a literal: floats at their exact binary value, so they do not lower the precision.
 cln::cl_N exact_of(const numeric &n)
 {
@@ -498,7 +490,7 @@ public:
             n.op = is_a<add>(e) ? Op::Add : is_a<mul>(e) ? Op::Mul : is_a<power>(e) ? Op::Pow : Op::Fn;
             if (n.op == Op::Fn) {
                 n.serial = ex_to<function>(e).get_serial();
-                n.fast = fast_kind(e);
+                n.builtin = builtin_of(e);
                 n.source = e;  // for the message if it does not evaluate
             }
             for (size_t i = 0; i < e.nops(); ++i) n.kids.push_back(node(e.op(i)));
@@ -542,28 +534,15 @@ public:
 
 private:
     enum class Op { Num, Var, Add, Mul, Pow, Fn };
-    enum class Fast { none, sin, cos, tan, exp, sinh, cosh, tanh };
     struct Node {
         Op op = Op::Num;
         cln::cl_N num;
         size_t var = 0;
         unsigned serial = 0;
-        Fast fast = Fast::none;
+        const BuiltinFunction *builtin = nullptr;  // Fn: its entry in the function table, if any
         std::vector<uint32_t> kids;
         ex source;
     };
-
-    static Fast fast_kind(const ex &e)
-    {
-        if (is_ex_the_function(e, sin)) return Fast::sin;
-        if (is_ex_the_function(e, cos)) return Fast::cos;
-        if (is_ex_the_function(e, tan)) return Fast::tan;
-        if (is_ex_the_function(e, exp)) return Fast::exp;
-        if (is_ex_the_function(e, sinh)) return Fast::sinh;
-        if (is_ex_the_function(e, cosh)) return Fast::cosh;
-        if (is_ex_the_function(e, tanh)) return Fast::tanh;
-        return Fast::none;
-    }
 
     static cln::cl_N compute(const Node &n, const std::vector<cln::cl_N> &vars, const std::vector<cln::cl_N> &v)
     {
@@ -602,30 +581,22 @@ private:
             const cln::cl_N &b = v[n.kids[0]], &x = v[n.kids[1]];
             if (cln::instanceof(x, cln::cl_I_ring)) return cln::expt(b, cln::the<cln::cl_I>(x));  // exact powers
             if (cln::zerop(b) && cln::instanceof(x, cln::cl_R_ring) && cln::plusp(cln::the<cln::cl_R>(x))) return 0;
-            if (x == cln::cl_RA(1) / 2) return cln::sqrt(to_float(b));
-            if (x == cln::cl_RA(-1) / 2) return 1 / cln::sqrt(to_float(b));
-            return cln::expt(to_float(b), x);
+            if (x == cln::cl_RA(1) / 2) return builtin(Builtin::sqrt).precise({b});
+            if (x == cln::cl_RA(-1) / 2) return 1 / builtin(Builtin::sqrt).precise({b});
+            return builtin(Builtin::pow).precise({b, x});
         }
         case Op::Fn: {
-            if (n.fast != Fast::none && n.kids.size() == 1) {
-                cln::cl_N a = to_float(v[n.kids[0]]);
-                switch (n.fast) {
-                case Fast::sin: return cln::sin(a);
-                case Fast::cos: return cln::cos(a);
-                case Fast::tan: return cln::tan(a);
-                case Fast::exp: return cln::exp(a);
-                case Fast::sinh: return cln::sinh(a);
-                case Fast::cosh: return cln::cosh(a);
-                case Fast::tanh: return cln::tanh(a);
-                case Fast::none: break;
-                }
-            }
-            exvector args;
+            std::vector<cln::cl_N> args;
             args.reserve(n.kids.size());
-            for (uint32_t k : n.kids) args.push_back(numeric(v[k]));
-            ex r = ex(function(n.serial, args)).evalf();
-            if (!is_a<numeric>(r)) throw NotNumeric{"'" + short_text(n.source) + "' does not evaluate to a number"};
-            return ex_to<numeric>(r).to_cl_N();
+            for (uint32_t k : n.kids) args.push_back(v[k]);
+            try {
+                if (n.builtin != nullptr) return precise_value(*n.builtin, args);
+                exvector numbers;  // a function outside the table (conjugate)
+                for (const cln::cl_N &z : args) numbers.push_back(numeric(z));
+                return numeric_value(function(n.serial, numbers));
+            } catch (const NoValue &) {
+                throw NotNumeric{"'" + short_text(n.source) + "' does not evaluate to a number"};
+            }
         }
         }
         return 0;
@@ -901,7 +872,7 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
             const Grid &g = grids[i];
             uint64_t span = static_cast<uint64_t>(g.m_hi - g.m_lo) + 1;
             long long m = g.m_lo + static_cast<long long>(rng.next() % span);
-            var_values[i] = to_float(grid_value(m, g.k).to_cl_N());
+            var_values[i] = as_float(grid_value(m, g.k).to_cl_N());
             s.var_text.push_back(vars[i].sym.get_name() + "=" + grid_text(m, g.k));
         }
         try {

@@ -162,8 +162,9 @@ private:
         case NodeOp::Num: return c_double_literal(n.num);
         case NodeOp::Var: return n.name;
         case NodeOp::Call: {
-            if (n.name == "eom_sign" || n.name == "eom_step") body_.helpers.insert(n.name);
-            std::string s = n.name + "(";
+            const BuiltinFunction &f = builtin(n.fn);
+            if (f.c_helper != nullptr) body_.helpers.insert(f.c_name);
+            std::string s = std::string(f.c_name) + "(";
             for (size_t i = 0; i < n.kids.size(); ++i) s += (i ? ", " : "") + ref(n.kids[i]);
             body_.operations++;
             return s + ")";

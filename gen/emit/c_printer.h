@@ -18,7 +18,7 @@ namespace eomgen {
 struct FunctionBody {
     std::string code;           // temporaries and assignments, indented by 4 spaces
     long operations = 0;        // + - * / and calls, counted as printed
-    std::set<std::string> helpers;  // eom_sign / eom_step helpers the code calls
+    std::set<std::string> helpers;  // the C names of the helper functions the code calls (eom_sign, ...)
 };
 
 FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix = "t");

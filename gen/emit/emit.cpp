@@ -94,12 +94,8 @@ Entries indexed(const std::string &array, const std::vector<GiNaC::ex> &values)
 std::string helper_code(const std::set<std::string> &helpers)
 {
     std::string s;
-    if (helpers.count("eom_sign"))
-        s += "/* sign(v): -1, 0 or 1 (the derivative of abs) */\n"
-             "static double eom_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }\n";
-    if (helpers.count("eom_step"))
-        s += "/* Heaviside step, 1/2 at 0 (the derivative of min and max) */\n"
-             "static double eom_step(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : 0.5); }\n";
+    for (const BuiltinFunction &f : builtin_functions())
+        if (f.c_helper != nullptr && helpers.count(f.c_name)) s += f.c_helper;
     return s;
 }
 

@@ -1,12 +1,12 @@
 #include "ir/dag.h"
 
-#include "symbolic/functions.h"
 #include "ir/stable_sort_small.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 namespace eomgen {
 
@@ -30,18 +30,22 @@ uint64_t mix_double(uint64_t h, double d)
     std::memcpy(&bits, &d, sizeof bits);
     return mix(h, bits);
 }
-uint64_t mix_string(uint64_t h, const std::string &s)
+uint64_t mix_string(uint64_t h, std::string_view s)
 {
     for (unsigned char c : s) h = mix(h, c);
     return mix(h, s.size());
 }
+
+// A node's name as hashed and compared: a call's is its function's C name, so that hashes
+// depend on names only, never on the order of the function table.
+std::string_view name_of(const Node &n) { return n.op == NodeOp::Call ? builtin(n.fn).c_name : n.name; }
 
 uint64_t node_hash(const Node &n, const std::vector<Node> &all)
 {
     uint64_t h = 0xcbf29ce484222325ULL;
     h = mix(h, static_cast<uint64_t>(n.op));
     h = mix_double(h, n.num);
-    h = mix_string(h, n.name);
+    h = mix_string(h, name_of(n));
     if (n.group) h = mix(h, 1);  // (other nodes hash as without the flag)
     for (size_t i = 0; i < n.kids.size(); ++i) {
         h = mix(h, all[static_cast<size_t>(n.kids[i])].hash);
@@ -53,7 +57,7 @@ uint64_t node_hash(const Node &n, const std::vector<Node> &all)
 
 bool same(const Node &a, const Node &b)
 {
-    return a.op == b.op && a.num == b.num && a.name == b.name && a.group == b.group && a.kids == b.kids &&
+    return a.op == b.op && a.num == b.num && a.name == b.name && a.fn == b.fn && a.group == b.group && a.kids == b.kids &&
            a.coefs == b.coefs && a.exps == b.exps;
 }
 
@@ -126,11 +130,11 @@ int Dag::num(double v)
     return intern(n);
 }
 
-int Dag::call(const std::string &fn, std::vector<int> args)
+int Dag::call(Builtin fn, std::vector<int> args)
 {
     Node n;
     n.op = NodeOp::Call;
-    n.name = fn;
+    n.fn = fn;
     n.kids = std::move(args);
     return intern(n);
 }
@@ -143,7 +147,7 @@ bool Dag::less(int a, int b) const
     if (x.hash != y.hash) return x.hash < y.hash;
     if (x.op != y.op) return x.op < y.op;
     if (x.num != y.num) return x.num < y.num;
-    if (x.name != y.name) return x.name < y.name;
+    if (name_of(x) != name_of(y)) return name_of(x) < name_of(y);
     if (x.group != y.group) return x.group < y.group;
     if (x.kids.size() != y.kids.size()) return x.kids.size() < y.kids.size();
     for (size_t i = 0; i < x.kids.size(); ++i) {
@@ -336,10 +340,10 @@ Scaled Dag::convert(const ex &e, const std::vector<Scaled> &operands)
             return make_mul(std::pow(base.c, k), {{base.node, k}});
         }
         if (x.is_equal(numeric(1, 2)) || x.is_equal(numeric(-1, 2))) {
-            int root = call("sqrt", {node_of(base)});
+            int root = call(Builtin::sqrt, {node_of(base)});
             return make_mul(1, {{root, x.is_equal(numeric(1, 2)) ? 1 : -1}});
         }
-        return {1, call("pow", {node_of(base), node_of(operands[1])})};
+        return {1, call(Builtin::pow, {node_of(base), node_of(operands[1])})};
     }
     if (is_a<symbol>(e)) {
         auto b = binding_.find(e);
@@ -349,19 +353,14 @@ Scaled Dag::convert(const ex &e, const std::vector<Scaled> &operands)
     }
     if (is_a<constant>(e)) return {ex_to<numeric>(e.evalf()).to_double(), kOne};
     if (is_a<function>(e)) {
-        static const std::map<std::string, std::string> c_name = {
-            {"sin", "sin"},   {"cos", "cos"},     {"tan", "tan"},   {"asin", "asin"}, {"acos", "acos"},
-            {"atan", "atan"}, {"atan2", "atan2"}, {"sinh", "sinh"}, {"cosh", "cosh"}, {"tanh", "tanh"},
-            {"exp", "exp"},   {"log", "log"},     {"abs", "fabs"},  {"min", "fmin"},  {"max", "fmax"},
-            {"csgn", "eom_sign"}, {"step", "eom_step"}};
-        std::string name = ex_to<function>(e).get_name();
         // GiNaC writes abs(x)^2 as x*conjugate(x); every value of a model is real
-        if (name == "conjugate") return operands[0];
-        auto cn = c_name.find(name);
-        if (cn == c_name.end()) throw std::runtime_error("function '" + name + "' cannot be emitted as C");
+        if (is_ex_the_function(e, conjugate_function)) return operands[0];
+        const BuiltinFunction *f = builtin_of(e);
+        if (f == nullptr || f->c_name == nullptr)
+            throw std::runtime_error("function '" + ex_to<function>(e).get_name() + "' cannot be emitted as C");
         std::vector<int> args;
         for (const Scaled &a : operands) args.push_back(node_of(a));
-        return {1, call(cn->second, args)};
+        return {1, call(f->id, args)};
     }
     throw std::runtime_error("expression of type " + std::string(GiNaC::ex_to<GiNaC::basic>(e).class_name()) + " cannot be emitted as C");
 }
@@ -389,9 +388,9 @@ Scaled Dag::derivative(const Scaled &s, int v)
     } else {
         auto key_of = [v](int id) { return (static_cast<uint64_t>(id) << 32) | static_cast<uint32_t>(v); };
         auto done = [&](int id) { return derivative_memo_.count(key_of(id)) > 0; };
-        auto descend = [&](int id, size_t) {  // derive() reads no derivative of a sign or step argument
+        auto descend = [&](int id, size_t) {  // derive() reads no derivative of a piecewise constant's argument
             const Node &n = at(id);
-            return !(n.op == NodeOp::Call && (n.name == "eom_sign" || n.name == "eom_step"));
+            return !(n.op == NodeOp::Call && has_zero_derivative(builtin(n.fn)));
         };
         post_order(*this, s.node, done, descend, [&](int id) { derivative_memo_.emplace(key_of(id), derive(id, v)); });
         d = derivative_memo_.at(key);
@@ -467,7 +466,7 @@ Scaled Dag::zeroed(int id, const std::vector<int> &vars, std::unordered_map<int,
     if (n.op == NodeOp::Call) {
         std::vector<int> args;
         for (size_t i = 0; i < n.kids.size(); ++i) args.push_back(node_of(kid(i)));
-        return {1, call(n.name, args)};
+        return {1, call(n.fn, args)};
     }
     return {1, id};
 }
@@ -500,49 +499,48 @@ Scaled Dag::derive(int id, int v)
         return make_add(terms);
     }
     case NodeOp::Call: {
-        const std::string &f = n.name;
-        int a = n.kids[0];
-        if (f == "eom_sign" || f == "eom_step") return zero;
-        Scaled da = derivative({1, a}, v);
-        auto times_da = [&](Scaled outer) { return product(outer, da); };
-        if (n.kids.size() == 1 && da.c == 0) return zero;
-        if (f == "sin") return times_da(call_scaled("cos", {a}));
-        if (f == "cos") return times_da({-1, call("sin", {a})});
-        if (f == "exp") return times_da({1, id});
-        if (f == "log") return times_da(make_mul(1, {{a, -1}}));
-        if (f == "sqrt") return times_da(make_mul(0.5, {{id, -1}}));
-        if (f == "tan") return times_da(make_add({{1, kOne}, make_mul(1, {{id, 2}})}));
-        if (f == "sinh") return times_da(call_scaled("cosh", {a}));
-        if (f == "cosh") return times_da(call_scaled("sinh", {a}));
-        if (f == "tanh") return times_da(make_add({{1, kOne}, make_mul(-1, {{id, 2}})}));
-        if (f == "fabs") return times_da(call_scaled("eom_sign", {a}));
-        if (f == "asin" || f == "acos") {
-            int root = call("sqrt", {node_of(make_add({{1, kOne}, make_mul(-1, {{a, 2}})}))});
-            return times_da(make_mul(f == "asin" ? 1 : -1, {{root, -1}}));
+        const BuiltinFunction &f = builtin(n.fn);
+        if (has_zero_derivative(f)) return zero;
+        std::vector<Scaled> derivatives;
+        bool constant = true;
+        for (int k : n.kids) {
+            derivatives.push_back(derivative({1, k}, v));
+            constant = constant && derivatives.back().c == 0;
         }
-        if (f == "atan") return times_da(make_mul(1, {{node_of(make_add({{1, kOne}, make_mul(1, {{a, 2}})})), -1}}));
-        if (f == "atan2" || f == "fmin" || f == "fmax" || f == "pow") {
-            int b = n.kids[1];
-            Scaled db = derivative({1, b}, v);
-            if (da.c == 0 && db.c == 0) return zero;
-            if (f == "atan2") {  // (b da - a db) / (a^2 + b^2)
-                int r2 = node_of(make_add({make_mul(1, {{a, 2}}), make_mul(1, {{b, 2}})}));
-                Scaled num = make_add({product({1, b}, da), product({-1, a}, db)});
-                return make_mul(num.c, {{num.node, 1}, {r2, -1}});
-            }
-            if (f == "pow") {  // a^b (db log a + b da / a)
-                Scaled inner = make_add({product(call_scaled("log", {a}), db), product(make_mul(1, {{b, 1}, {a, -1}}), da)});
-                return product({1, id}, inner);
-            }
-            int ab = node_of(make_add({{1, a}, {-1, b}}));  // fmin: step(b - a) da + step(a - b) db
-            int ba = node_of(make_add({{1, b}, {-1, a}}));
-            int first = call("eom_step", {f == "fmin" ? ba : ab}), second = call("eom_step", {f == "fmin" ? ab : ba});
-            return make_add({product({1, first}, da), product({1, second}, db)});
-        }
-        throw std::runtime_error("no derivative rule for emitted function '" + f + "'");
+        if (constant) return zero;
+        return instantiate(f.derivative, n.kids, derivatives);
     }
     }
     throw std::runtime_error("internal error: unknown node");
+}
+
+// The DAG's operations for the table's formulas: a product of two operands is product(), a
+// power or a call takes the standalone node of its operands.
+Scaled Dag::instantiate(const Formula &f, const std::vector<int> &args, const std::vector<Scaled> &derivatives)
+{
+    auto operand = [&](size_t i) { return instantiate(f.operands[i], args, derivatives); };
+    switch (f.kind) {
+    case Formula::Kind::Arg: return {1, args[static_cast<size_t>(f.index)]};
+    case Formula::Kind::Derivative: return derivatives[static_cast<size_t>(f.index)];
+    case Formula::Kind::Number: return {static_cast<double>(f.num) / static_cast<double>(f.den), kOne};
+    case Formula::Kind::Power: return make_mul(1, {{node_of(operand(0)), f.index}});
+    case Formula::Kind::Sum: {
+        std::vector<Scaled> terms;
+        for (size_t i = 0; i < f.operands.size(); ++i) terms.push_back(operand(i));
+        return make_add(terms);
+    }
+    case Formula::Kind::Product: {
+        Scaled p = operand(0);
+        for (size_t i = 1; i < f.operands.size(); ++i) p = product(p, operand(i));
+        return p;
+    }
+    case Formula::Kind::Call: {
+        std::vector<int> call_args;
+        for (size_t i = 0; i < f.operands.size(); ++i) call_args.push_back(node_of(operand(i)));
+        return {1, call(f.fn, call_args)};
+    }
+    }
+    throw std::runtime_error("internal error: unknown formula");
 }
 
 }  // namespace eomgen

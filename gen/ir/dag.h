@@ -11,6 +11,8 @@
 
 #include <ginac/ginac.h>
 
+#include "symbolic/builtin_functions.h"
+
 #include <cstdint>
 #include <map>
 #include <string>
@@ -24,7 +26,8 @@ enum class NodeOp { Num, Var, Add, Mul, Call };
 struct Node {
     NodeOp op;
     double num = 0;             // Num: the value; Add: constant term; Mul: numeric coefficient
-    std::string name;           // Var: its C spelling; Call: the C function
+    std::string name;           // Var: its C spelling
+    Builtin fn = Builtin::sin;  // Call: the function (hashed by its C name)
     std::vector<int> kids;      // operands, sorted for Add and Mul
     std::vector<double> coefs;  // Add: coefficient of each operand
     std::vector<int> exps;      // Mul: integer exponent of each operand (never 0)
@@ -64,7 +67,7 @@ public:
     Scaled raised(int node, int exponent) { return make_mul(1, {{node, exponent}}); }
     // c * prod node^exponent, as one product (the same node as multiplying the powers in turn)
     Scaled monomial(double c, std::vector<std::pair<int, int>> factors) { return make_mul(c, std::move(factors)); }
-    Scaled apply(const std::string &fn, const std::vector<int> &args) { return {1, call(fn, args)}; }
+    Scaled apply(Builtin fn, const std::vector<int> &args) { return {1, call(fn, args)}; }
     // d/d(variable node) of s, memoized per (node, variable).
     Scaled derivative(const Scaled &s, int var);
     // s with the given variable nodes set to zero (one memo per call: pass the same map for a
@@ -87,14 +90,15 @@ private:
     Node &cleared_scratch();
     int var(const std::string &c_text);
     int num(double v);
-    int call(const std::string &fn, std::vector<int> args);
+    int call(Builtin fn, std::vector<int> args);
     Scaled make_add(std::vector<Scaled> terms, bool group = false);
     Scaled make_mul(double c, std::vector<std::pair<int, int>> factors);
     // from_ginac of e, given the conversions of its operands (operands_to_convert in dag.cpp)
     Scaled convert(const GiNaC::ex &e, const std::vector<Scaled> &operands);
     Scaled derive(int node, int var);             // the derivatives of its operands are memoized
+    // a derivative formula of the function table, with the operands and their derivatives
+    Scaled instantiate(const Formula &f, const std::vector<int> &args, const std::vector<Scaled> &derivatives);
     Scaled zeroed(int node, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo);
-    Scaled call_scaled(const std::string &fn, const std::vector<int> &args) { return {1, call(fn, args)}; }
     bool less(int a, int b) const;  // canonical operand order
 
     std::vector<Node> nodes_;

@@ -36,7 +36,7 @@ void normalize(Poly &p)
 // exponent is multiplied out (anything else in a product is an atom: a variable, a call,
 // 1/(a sum), a sum the user grouped), and sin(x)^k with k >= 2 is reduced.
 bool multiplies_out(const Node &base, int exponent) { return exponent > 0 && base.op == NodeOp::Add && !base.group; }
-bool is_sin_call(const Node &n) { return n.op == NodeOp::Call && n.name == "sin"; }
+bool is_sin_call(const Node &n) { return n.op == NodeOp::Call && n.fn == Builtin::sin; }
 
 struct TooLarge {};
 
@@ -206,7 +206,7 @@ private:
     }
 
     bool is_sin(int id) const { return is_sin_call(dag_.at(id)); }
-    int cos_of(int sin_node) { return dag_.apply("cos", {dag_.at(sin_node).kids[0]}).node; }
+    int cos_of(int sin_node) { return dag_.apply(Builtin::cos, {dag_.at(sin_node).kids[0]}).node; }
 
     Dag &dag_;
     size_t max_terms_;

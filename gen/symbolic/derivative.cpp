@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "symbolic/functions.h"
+#include "symbolic/builtin_functions.h"
 
 namespace eomgen {
 
@@ -62,39 +62,22 @@ ex Differentiator::derive(const ex &e)
         ex b = e.op(0), x = e.op(1);
         ex db = (*this)(b);
         if (is_a<numeric>(x)) return x * pow(b, x - 1) * db;
-        ex dx = (*this)(x);
-        return e * (dx * log(b) + x * db / b);
+        return formula_in_ginac(builtin(Builtin::pow).derivative, {b, x}, {db, (*this)(x)});
     }
     if (is_a<symbol>(e)) return e.is_equal(var_) ? 1 : 0;
     if (is_a<constant>(e)) return 0;
     if (is_a<function>(e)) {
-        const std::string name = ex_to<function>(e).get_name();
-        if (e.nops() == 1) {
-            ex a = e.op(0);
-            ex da = (*this)(a);
-            if (da.is_zero()) return 0;
-            if (name == "sin") return cos(a) * da;
-            if (name == "cos") return -sin(a) * da;
-            if (name == "tan") return (1 + pow(e, 2)) * da;
-            if (name == "exp") return e * da;
-            if (name == "log") return da / a;
-            if (name == "asin") return da / sqrt(1 - pow(a, 2));
-            if (name == "acos") return -da / sqrt(1 - pow(a, 2));
-            if (name == "atan") return da / (1 + pow(a, 2));
-            if (name == "sinh") return cosh(a) * da;
-            if (name == "cosh") return sinh(a) * da;
-            if (name == "tanh") return (1 - pow(e, 2)) * da;
-            if (name == "abs") return csgn(a) * da;
-            if (name == "csgn" || name == "step") return 0;  // piecewise constant: zero almost everywhere
-            if (name == "group") return da;                   // stands for its argument
-        } else if (e.nops() == 2) {
-            ex a = e.op(0), b = e.op(1);
-            ex da = (*this)(a), db = (*this)(b);
-            if (name == "atan2") return (b * da - a * db) / (pow(a, 2) + pow(b, 2));
-            if (name == "min") return step(b - a) * da + step(a - b) * db;
-            if (name == "max") return step(a - b) * da + step(b - a) * db;
+        const BuiltinFunction *f = builtin_of(e);
+        if (f == nullptr) throw std::runtime_error("no derivative rule for function '" + ex_to<function>(e).get_name() + "'");
+        exvector args, derivatives;
+        bool constant = true;
+        for (size_t i = 0; i < e.nops(); ++i) {
+            args.push_back(e.op(i));
+            derivatives.push_back((*this)(e.op(i)));
+            constant = constant && derivatives.back().is_zero();
         }
-        throw std::runtime_error("no derivative rule for function '" + name + "'");
+        if (constant || has_zero_derivative(*f)) return 0;
+        return formula_in_ginac(f->derivative, args, derivatives);
     }
     throw std::runtime_error("no derivative rule for expression of type " + std::string(GiNaC::ex_to<GiNaC::basic>(e).class_name()));
 }

@@ -12,32 +12,6 @@ using GiNaC::matrix;
 
 namespace {
 
-ex min_eval(const ex &a, const ex &b)
-{
-    if (GiNaC::is_a<GiNaC::numeric>(a) && GiNaC::is_a<GiNaC::numeric>(b) && a.info(GiNaC::info_flags::real) &&
-        b.info(GiNaC::info_flags::real))
-        return GiNaC::ex_to<GiNaC::numeric>(a) < GiNaC::ex_to<GiNaC::numeric>(b) ? a : b;
-    if (a.is_equal(b)) return a;
-    return eom_min(a, b).hold();
-}
-ex max_eval(const ex &a, const ex &b)
-{
-    if (GiNaC::is_a<GiNaC::numeric>(a) && GiNaC::is_a<GiNaC::numeric>(b) && a.info(GiNaC::info_flags::real) &&
-        b.info(GiNaC::info_flags::real))
-        return GiNaC::ex_to<GiNaC::numeric>(a) < GiNaC::ex_to<GiNaC::numeric>(b) ? b : a;
-    if (a.is_equal(b)) return a;
-    return eom_max(a, b).hold();
-}
-ex min_evalf(const ex &a, const ex &b) { return min_eval(a.evalf(), b.evalf()); }
-ex max_evalf(const ex &a, const ex &b) { return max_eval(a.evalf(), b.evalf()); }
-// d min(a,b)/da = step(b - a); GiNaC's step(0) = 1/2 splits the tie evenly.
-ex min_deriv(const ex &a, const ex &b, unsigned i) { return i == 0 ? GiNaC::step(b - a) : GiNaC::step(a - b); }
-ex max_deriv(const ex &a, const ex &b, unsigned i) { return i == 0 ? GiNaC::step(a - b) : GiNaC::step(b - a); }
-
-ex group_eval(const ex &x) { return GiNaC::is_exactly_a<GiNaC::add>(x) ? eom_group(x).hold() : x; }
-ex group_evalf(const ex &x) { return eom_group(x.evalf()); }
-ex group_deriv(const ex &, unsigned) { return 1; }
-
 const ex &scalar(const std::string &fn, const ex &e)
 {
     if (!is_scalar(e)) throw ShapeError(fn + "() takes a scalar, not a " + shape_name(e));
@@ -114,21 +88,10 @@ struct NamedEntry {
     Entry entry;
 };
 
-#define SCALAR1(NAME, FN) \
-    {NAME, {1, 1, [](const Args &a) -> ex { return FN(scalar(NAME, a[0])); }}}
-
-// A constant array, not a map built on first use: a small model runs this code once, and building
-// 32 map nodes with their strings was 6 KB of code and as many allocations.
+// The kinematic functions (the scalar ones are builtin_functions.h's). A constant array, not a map
+// built on first use: a small model runs this code once, and building 32 map nodes with their
+// strings was 6 KB of code and as many allocations.
 const NamedEntry kFunctions[] = {
-    SCALAR1("sin", GiNaC::sin),   SCALAR1("cos", GiNaC::cos),   SCALAR1("tan", GiNaC::tan),
-    SCALAR1("asin", GiNaC::asin), SCALAR1("acos", GiNaC::acos), SCALAR1("atan", GiNaC::atan),
-    SCALAR1("sinh", GiNaC::sinh), SCALAR1("cosh", GiNaC::cosh), SCALAR1("tanh", GiNaC::tanh),
-    SCALAR1("exp", GiNaC::exp),   SCALAR1("log", GiNaC::log),   SCALAR1("sqrt", GiNaC::sqrt),
-    SCALAR1("abs", GiNaC::abs),   SCALAR1("sign", GiNaC::csgn), SCALAR1("step", GiNaC::step),
-    {"atan2", {2, 2, [](const Args &a) -> ex { return GiNaC::atan2(scalar("atan2", a[0]), scalar("atan2", a[1])); }}},
-    {"min", {2, 2, [](const Args &a) -> ex { return eom_min(scalar("min", a[0]), scalar("min", a[1])); }}},
-    {"max", {2, 2, [](const Args &a) -> ex { return eom_max(scalar("max", a[0]), scalar("max", a[1])); }}},
-    // kinematics
     {"rotx", {1, 1, [](const Args &a) -> ex { return axis_rotation(0, scalar("rotx", a[0])); }}},
     {"roty", {1, 1, [](const Args &a) -> ex { return axis_rotation(1, scalar("roty", a[0])); }}},
     {"rotz", {1, 1, [](const Args &a) -> ex { return axis_rotation(2, scalar("rotz", a[0])); }}},
@@ -180,10 +143,6 @@ const Entry *find_function(const std::string &name)
 }
 
 }  // namespace
-
-REGISTER_FUNCTION(eom_min, eval_func(min_eval).evalf_func(min_evalf).derivative_func(min_deriv).set_name("min"))
-REGISTER_FUNCTION(eom_max, eval_func(max_eval).evalf_func(max_evalf).derivative_func(max_deriv).set_name("max"))
-REGISTER_FUNCTION(eom_group, eval_func(group_eval).evalf_func(group_evalf).derivative_func(group_deriv).set_name("group"))
 
 ex grouped(const ex &e)
 {
@@ -251,6 +210,10 @@ matrix origin_of(const ex &t)
 
 bool is_language_function(const std::string &name, size_t *min_arity, size_t *max_arity)
 {
+    if (const BuiltinFunction *b = builtin_named(name)) {
+        *min_arity = *max_arity = b->arity;
+        return true;
+    }
     const Entry *f = find_function(name);
     if (f == nullptr) return false;
     *min_arity = f->min_arity;
@@ -260,6 +223,10 @@ bool is_language_function(const std::string &name, size_t *min_arity, size_t *ma
 
 ex apply_language_function(const std::string &name, const std::vector<ex> &args)
 {
+    if (const BuiltinFunction *b = builtin_named(name)) {
+        for (size_t i = args.size(); i-- > 0;) scalar(name, args[i]);  // the last non-scalar is reported
+        return b->build(args);
+    }
     const Entry *f = find_function(name);
     if (f == nullptr) throw std::out_of_range("no language function " + name);
     return f->build(args);
@@ -269,6 +236,8 @@ std::string language_function_list()
 {
     // alphabetical, whatever the order of the table
     std::vector<std::string> names;
+    for (const BuiltinFunction &b : builtin_functions())
+        if (b.name != nullptr) names.emplace_back(b.name);
     for (const auto &f : kFunctions) names.emplace_back(f.name);
     std::sort(names.begin(), names.end());
     std::string s;

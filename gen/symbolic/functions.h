@@ -1,26 +1,18 @@
-// functions.h - the functions the modelling language offers: scalar functions, the two GiNaC
-// lacks (min, max), and the kinematic ones that build 4x4 homogeneous transforms, vectors and
+// functions.h - the functions the modelling language offers: the scalar ones of the table in
+// builtin_functions.h, and the kinematic ones that build 4x4 homogeneous transforms, vectors and
 // matrices (GiNaC matrices held in an ex).
 #ifndef EOMGEN_FUNCTIONS_H
 #define EOMGEN_FUNCTIONS_H
 
 #include <ginac/ginac.h>
 
+#include "symbolic/builtin_functions.h"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace eomgen {
-
-DECLARE_FUNCTION_2P(eom_min)
-DECLARE_FUNCTION_2P(eom_max)
-
-// A sum the user grouped (in parentheses or as the value of a let). GiNaC flattens a sum inside a
-// sum and distributes a number over a sum on construction; inside this one-argument function the
-// sum stays one operand, so the emitted C evaluates it as written (docs/language.md). It stands
-// for its argument: derivative 1, numeric arguments fold through it, and eom_group(x) is x itself
-// unless x is a sum.
-DECLARE_FUNCTION_1P(eom_group)
 
 // eom_group(e) for a sum, e itself otherwise; entry by entry for a matrix.
 GiNaC::ex grouped(const GiNaC::ex &e);

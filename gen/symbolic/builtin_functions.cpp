@@ -1,0 +1,301 @@
+#include "symbolic/builtin_functions.h"
+
+#include <cln/complex.h>
+#include <cln/rational_ring.h>
+
+#include <cmath>
+#include <string_view>
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::exvector;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Formulas: a0, a1 are the arguments, d0, d1 their derivatives. x - y is x + (-1)*y and x / y is
+// x * y^-1, so that a formula is built from the operations both differentiators have.
+
+Formula arg(int i)
+{
+    Formula f;
+    f.kind = Formula::Kind::Arg;
+    f.index = i;
+    return f;
+}
+Formula der(int i)
+{
+    Formula f;
+    f.kind = Formula::Kind::Derivative;
+    f.index = i;
+    return f;
+}
+Formula num(long n, long d = 1)
+{
+    Formula f;
+    f.kind = Formula::Kind::Number;
+    f.num = n, f.den = d;
+    return f;
+}
+Formula power(Formula x, int k)
+{
+    Formula f;
+    f.kind = Formula::Kind::Power;
+    f.index = k;
+    f.operands = {std::move(x)};
+    return f;
+}
+Formula call(Builtin fn, std::vector<Formula> args)
+{
+    Formula f;
+    f.kind = Formula::Kind::Call;
+    f.fn = fn;
+    f.operands = std::move(args);
+    return f;
+}
+Formula operator+(Formula x, Formula y)
+{
+    Formula f;
+    f.kind = Formula::Kind::Sum;
+    f.operands = {std::move(x), std::move(y)};
+    return f;
+}
+Formula operator*(Formula x, Formula y)
+{
+    Formula f;
+    f.kind = Formula::Kind::Product;
+    f.operands = {std::move(x), std::move(y)};
+    return f;
+}
+Formula operator-(Formula x) { return num(-1) * std::move(x); }
+Formula operator-(Formula x, Formula y) { return std::move(x) + -std::move(y); }
+Formula operator/(Formula x, Formula y) { return std::move(x) * power(std::move(y), -1); }
+
+// ---------------------------------------------------------------------------------------------
+// min, max and group as GiNaC functions
+
+ex min_eval(const ex &a, const ex &b)
+{
+    if (GiNaC::is_a<GiNaC::numeric>(a) && GiNaC::is_a<GiNaC::numeric>(b) && a.info(GiNaC::info_flags::real) &&
+        b.info(GiNaC::info_flags::real))
+        return GiNaC::ex_to<GiNaC::numeric>(a) < GiNaC::ex_to<GiNaC::numeric>(b) ? a : b;
+    if (a.is_equal(b)) return a;
+    return eom_min(a, b).hold();
+}
+ex max_eval(const ex &a, const ex &b)
+{
+    if (GiNaC::is_a<GiNaC::numeric>(a) && GiNaC::is_a<GiNaC::numeric>(b) && a.info(GiNaC::info_flags::real) &&
+        b.info(GiNaC::info_flags::real))
+        return GiNaC::ex_to<GiNaC::numeric>(a) < GiNaC::ex_to<GiNaC::numeric>(b) ? b : a;
+    if (a.is_equal(b)) return a;
+    return eom_max(a, b).hold();
+}
+ex min_evalf(const ex &a, const ex &b) { return min_eval(a.evalf(), b.evalf()); }
+ex max_evalf(const ex &a, const ex &b) { return max_eval(a.evalf(), b.evalf()); }
+
+// GiNaC's own derivative hook wants the partial derivative by argument i: the table's formula
+// with d_i = 1 and the other derivative 0.
+ex partial(Builtin fn, const exvector &args, unsigned i)
+{
+    exvector d(args.size(), ex(0));
+    d[i] = 1;
+    return formula_in_ginac(builtin(fn).derivative, args, d);
+}
+ex min_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::min, {a, b}, i); }
+ex max_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::max, {a, b}, i); }
+
+ex group_eval(const ex &x) { return GiNaC::is_exactly_a<GiNaC::add>(x) ? eom_group(x).hold() : x; }
+ex group_evalf(const ex &x) { return eom_group(x.evalf()); }
+ex group_deriv(const ex &x, unsigned i) { return partial(Builtin::group, {x}, i); }
+
+double sign_of(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+double step_of(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : 0.5); }
+
+bool everywhere(const double *) { return true; }
+bool positive(const double *x) { return x[0] > 0; }
+bool nonzero(const double *x) { return x[0] != 0; }
+bool inside_unit_interval(const double *x) { return std::fabs(x[0]) < 1; }
+bool unequal(const double *x) { return x[0] != x[1]; }
+
+using B = Builtin;
+
+std::vector<BuiltinFunction> make_table()
+{
+    const Formula a0 = arg(0), a1 = arg(1), d0 = der(0), d1 = der(1);
+    // clang-format off
+    std::vector<BuiltinFunction> t = {
+        {B::sin, "sin", 1, &GiNaC::sin_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::sin(a[0]); },
+         call(B::cos, {a0}) * d0,
+         "sin", nullptr, [](const double *x) { return std::sin(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::sin(as_float(x[0])); }, everywhere},
+        {B::cos, "cos", 1, &GiNaC::cos_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::cos(a[0]); },
+         -call(B::sin, {a0}) * d0,
+         "cos", nullptr, [](const double *x) { return std::cos(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::cos(as_float(x[0])); }, everywhere},
+        {B::tan, "tan", 1, &GiNaC::tan_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::tan(a[0]); },
+         (num(1) + power(call(B::tan, {a0}), 2)) * d0,
+         "tan", nullptr, [](const double *x) { return std::tan(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::tan(as_float(x[0])); },
+         [](const double *x) { return std::cos(x[0]) != 0; }},
+        {B::asin, "asin", 1, &GiNaC::asin_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::asin(a[0]); },
+         d0 / call(B::sqrt, {num(1) - power(a0, 2)}),
+         "asin", nullptr, [](const double *x) { return std::asin(x[0]); }, nullptr, inside_unit_interval},
+        {B::acos, "acos", 1, &GiNaC::acos_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::acos(a[0]); },
+         -d0 / call(B::sqrt, {num(1) - power(a0, 2)}),
+         "acos", nullptr, [](const double *x) { return std::acos(x[0]); }, nullptr, inside_unit_interval},
+        {B::atan, "atan", 1, &GiNaC::atan_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan(a[0]); },
+         d0 / (num(1) + power(a0, 2)),
+         "atan", nullptr, [](const double *x) { return std::atan(x[0]); }, nullptr, everywhere},
+        {B::sinh, "sinh", 1, &GiNaC::sinh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::sinh(a[0]); },
+         call(B::cosh, {a0}) * d0,
+         "sinh", nullptr, [](const double *x) { return std::sinh(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::sinh(as_float(x[0])); }, everywhere},
+        {B::cosh, "cosh", 1, &GiNaC::cosh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::cosh(a[0]); },
+         call(B::sinh, {a0}) * d0,
+         "cosh", nullptr, [](const double *x) { return std::cosh(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::cosh(as_float(x[0])); }, everywhere},
+        {B::tanh, "tanh", 1, &GiNaC::tanh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::tanh(a[0]); },
+         (num(1) - power(call(B::tanh, {a0}), 2)) * d0,
+         "tanh", nullptr, [](const double *x) { return std::tanh(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::tanh(as_float(x[0])); }, everywhere},
+        {B::exp, "exp", 1, &GiNaC::exp_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::exp(a[0]); },
+         call(B::exp, {a0}) * d0,
+         "exp", nullptr, [](const double *x) { return std::exp(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::exp(as_float(x[0])); }, everywhere},
+        {B::log, "log", 1, &GiNaC::log_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::log(a[0]); },
+         power(a0, -1) * d0,
+         "log", nullptr, [](const double *x) { return std::log(x[0]); }, nullptr, positive},
+        // GiNaC builds sqrt(x) as the power x^(1/2), which its power rule differentiates; the
+        // formula is the DAG's, where sqrt is a call
+        {B::sqrt, "sqrt", 1, nullptr, [](const exvector &a) -> ex { return GiNaC::sqrt(a[0]); },
+         num(1, 2) / call(B::sqrt, {a0}) * d0,
+         "sqrt", nullptr, [](const double *x) { return std::sqrt(x[0]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::sqrt(as_float(x[0])); }, positive},
+        {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::abs(a[0]); },
+         call(B::sign, {a0}) * d0,
+         "fabs", nullptr, [](const double *x) { return std::fabs(x[0]); }, nullptr, nonzero},
+        // piecewise constant: derivative zero wherever it is defined
+        {B::sign, "sign", 1, &GiNaC::csgn_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::csgn(a[0]); },
+         num(0),
+         "eom_sign",
+         "/* sign(v): -1, 0 or 1 (the derivative of abs) */\n"
+         "static double eom_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }\n",
+         [](const double *x) { return sign_of(x[0]); }, nullptr, nonzero},
+        {B::step, "step", 1, &GiNaC::step_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::step(a[0]); },
+         num(0),
+         "eom_step",
+         "/* Heaviside step, 1/2 at 0 (the derivative of min and max) */\n"
+         "static double eom_step(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : 0.5); }\n",
+         [](const double *x) { return step_of(x[0]); }, nullptr, nonzero},
+        // atan2(y, x), the angle of the point (x, y); its branch cut is the axis x <= 0, y = 0
+        {B::atan2, "atan2", 2, &GiNaC::atan2_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan2(a[0], a[1]); },
+         (a1 * d0 - a0 * d1) / (power(a0, 2) + power(a1, 2)),
+         "atan2", nullptr, [](const double *x) { return std::atan2(x[0], x[1]); }, nullptr,
+         [](const double *x) { return !(x[0] == 0 && x[1] <= 0); }},
+        // GiNaC's step(0) = 1/2 splits the derivative at a tie evenly
+        {B::min, "min", 2, &eom_min_SERIAL::serial, [](const exvector &a) -> ex { return eom_min(a[0], a[1]); },
+         call(B::step, {a1 - a0}) * d0 + call(B::step, {a0 - a1}) * d1,
+         "fmin", nullptr, [](const double *x) { return std::fmin(x[0], x[1]); }, nullptr, unequal},
+        {B::max, "max", 2, &eom_max_SERIAL::serial, [](const exvector &a) -> ex { return eom_max(a[0], a[1]); },
+         call(B::step, {a0 - a1}) * d0 + call(B::step, {a1 - a0}) * d1,
+         "fmax", nullptr, [](const double *x) { return std::fmax(x[0], x[1]); }, nullptr, unequal},
+        // a0^a1 for a real a0 > 0 (derivative.cpp's power rule on GiNaC, a call in the DAG)
+        {B::pow, nullptr, 2, nullptr, [](const exvector &a) -> ex { return GiNaC::pow(a[0], a[1]); },
+         call(B::pow, {a0, a1}) * (call(B::log, {a0}) * d1 + a1 / a0 * d0),
+         "pow", nullptr, [](const double *x) { return std::pow(x[0], x[1]); },
+         [](const std::vector<cln::cl_N> &x) { return cln::expt(as_float(x[0]), x[1]); }, positive},
+        // stands for its argument (a sum in the DAG, with the group flag)
+        {B::group, nullptr, 1, &eom_group_SERIAL::serial, [](const exvector &a) -> ex { return eom_group(a[0]); },
+         d0,
+         nullptr, nullptr, [](const double *x) { return x[0]; }, nullptr, everywhere},
+    };
+    // clang-format on
+    for (size_t i = 0; i < t.size(); ++i)
+        if (static_cast<size_t>(t[i].id) != i) throw std::logic_error("builtin_functions: the table is not in the order of Builtin");
+    return t;
+}
+
+}  // namespace
+
+REGISTER_FUNCTION(eom_min, eval_func(min_eval).evalf_func(min_evalf).derivative_func(min_deriv).set_name("min"))
+REGISTER_FUNCTION(eom_max, eval_func(max_eval).evalf_func(max_evalf).derivative_func(max_deriv).set_name("max"))
+REGISTER_FUNCTION(eom_group, eval_func(group_eval).evalf_func(group_evalf).derivative_func(group_deriv).set_name("group"))
+
+const std::vector<BuiltinFunction> &builtin_functions()
+{
+    static const std::vector<BuiltinFunction> table = make_table();
+    return table;
+}
+
+const BuiltinFunction &builtin(Builtin id) { return builtin_functions()[static_cast<size_t>(id)]; }
+
+const BuiltinFunction *builtin_named(const std::string &name)
+{
+    const std::string_view wanted(name);  // compared by length first: most names are no function's
+    for (const BuiltinFunction &f : builtin_functions())
+        if (f.name != nullptr && wanted == f.name) return &f;
+    return nullptr;
+}
+
+const BuiltinFunction *builtin_of(const ex &e)
+{
+    if (!GiNaC::is_a<GiNaC::function>(e)) return nullptr;
+    const unsigned serial = GiNaC::ex_to<GiNaC::function>(e).get_serial();
+    for (const BuiltinFunction &f : builtin_functions())
+        if (f.ginac_serial != nullptr && *f.ginac_serial == serial) return &f;
+    return nullptr;
+}
+
+bool has_zero_derivative(const BuiltinFunction &f)
+{
+    return f.derivative.kind == Formula::Kind::Number && f.derivative.num == 0;
+}
+
+cln::cl_N as_float(const cln::cl_N &z)
+{
+    const bool exact = cln::instanceof(cln::realpart(z), cln::cl_RA_ring) && cln::instanceof(cln::imagpart(z), cln::cl_RA_ring);
+    if (!exact) return z;
+    return GiNaC::ex_to<GiNaC::numeric>(GiNaC::numeric(z).evalf()).to_cl_N();
+}
+
+cln::cl_N numeric_value(const ex &e)
+{
+    const ex r = e.evalf();
+    if (!GiNaC::is_a<GiNaC::numeric>(r)) throw NoValue("no numeric value");
+    return GiNaC::ex_to<GiNaC::numeric>(r).to_cl_N();
+}
+
+cln::cl_N precise_value(const BuiltinFunction &f, const std::vector<cln::cl_N> &args)
+{
+    if (f.precise != nullptr) return f.precise(args);
+    exvector numbers;
+    numbers.reserve(args.size());
+    for (const cln::cl_N &z : args) numbers.push_back(GiNaC::numeric(z));
+    return numeric_value(f.build(numbers));
+}
+
+ex formula_in_ginac(const Formula &f, const exvector &args, const exvector &derivatives)
+{
+    auto operand = [&](size_t i) { return formula_in_ginac(f.operands[i], args, derivatives); };
+    switch (f.kind) {
+    case Formula::Kind::Arg: return args[static_cast<size_t>(f.index)];
+    case Formula::Kind::Derivative: return derivatives[static_cast<size_t>(f.index)];
+    case Formula::Kind::Number: return GiNaC::numeric(f.num, f.den);
+    case Formula::Kind::Power: return GiNaC::pow(operand(0), f.index);
+    case Formula::Kind::Sum:
+    case Formula::Kind::Product: {
+        exvector v;
+        for (size_t i = 0; i < f.operands.size(); ++i) v.push_back(operand(i));
+        return f.kind == Formula::Kind::Sum ? ex(GiNaC::add(v)) : ex(GiNaC::mul(v));
+    }
+    case Formula::Kind::Call: {
+        exvector v;
+        for (size_t i = 0; i < f.operands.size(); ++i) v.push_back(operand(i));
+        return builtin(f.fn).build(v);
+    }
+    }
+    throw std::logic_error("formula_in_ginac: unknown kind");
+}
+
+}  // namespace eomgen

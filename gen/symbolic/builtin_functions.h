@@ -1,0 +1,98 @@
+// builtin_functions.h - the one table of the built-in scalar functions.
+//
+// One entry per function says everything the stages need to know about it: its name in the model
+// language and its arity, how GiNaC builds it, its derivative (a formula in the table's own
+// functions, read by both differentiators), its C name (and the C definition of a helper libm
+// lacks), its value in double (as the emitted C computes it) and at CLN precision (as the expect
+// checks compute it), and where it is smooth. Adding a function means adding one entry (and one
+// enumerator of Builtin, which names the entry in the DAG).
+#ifndef EOMGEN_BUILTIN_FUNCTIONS_H
+#define EOMGEN_BUILTIN_FUNCTIONS_H
+
+#include <ginac/ginac.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace eomgen {
+
+// The two functions GiNaC lacks.
+DECLARE_FUNCTION_2P(eom_min)
+DECLARE_FUNCTION_2P(eom_max)
+
+// A sum the user grouped (in parentheses or as the value of a let). GiNaC flattens a sum inside a
+// sum and distributes a number over a sum on construction; inside this one-argument function the
+// sum stays one operand, so the emitted C evaluates it as written (docs/language.md). It stands
+// for its argument: derivative 1, numeric arguments fold through it, and eom_group(x) is x itself
+// unless x is a sum.
+DECLARE_FUNCTION_1P(eom_group)
+
+// The entries, in the table's order. pow (a power with an exponent other than an integer or
+// +-1/2) and group (a grouped sum) have no name in the language: they come from '^' and from
+// parentheses.
+enum class Builtin {
+    sin, cos, tan, asin, acos, atan, sinh, cosh, tanh, exp, log, sqrt, abs, sign, step, atan2, min, max, pow, group
+};
+
+// A formula in a function's arguments a0, a1 and their derivatives d0, d1: how the table writes
+// the derivative of a function, in numbers, sums, products, integer powers and the table's own
+// functions. GiNaC (derivative.cpp) and the DAG (dag.cpp) each build it in their terms.
+struct Formula {
+    enum class Kind { Arg, Derivative, Number, Sum, Product, Power, Call };
+    Kind kind = Kind::Number;
+    int index = 0;         // Arg, Derivative: which argument; Power: the integer exponent
+    long num = 0, den = 1;  // Number: num / den
+    Builtin fn = Builtin::sin;  // Call
+    std::vector<Formula> operands;  // Sum, Product (in order), Power (one), Call (the arguments)
+};
+
+struct BuiltinFunction {
+    Builtin id;
+    const char *name;   // in the model language; nullptr for pow and group
+    unsigned arity;
+    // The GiNaC function it builds, by its serial; nullptr for sqrt and pow, which GiNaC builds as
+    // powers.
+    const unsigned *ginac_serial;
+    GiNaC::ex (*build)(const GiNaC::exvector &args);
+    // d f(a0, a1) in a0, a1, d0, d1; the number 0 for a piecewise constant function
+    Formula derivative;
+    // In the emitted C: the function's name (nullptr for group, a grouped sum there), and the
+    // definition of a helper when libm has none (nullptr otherwise).
+    const char *c_name;
+    const char *c_helper;
+    double (*value)(const double *args);  // what the emitted C computes
+    // The value at GiNaC's Digits in CLN; nullptr: GiNaC's own evaluation of build (see
+    // precise_value).
+    cln::cl_N (*precise)(const std::vector<cln::cl_N> &args);
+    // Whether the arguments lie in the open set where the function is real and differentiable.
+    bool (*smooth_at)(const double *args);
+};
+
+struct NoValue : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+const std::vector<BuiltinFunction> &builtin_functions();
+const BuiltinFunction &builtin(Builtin id);
+// The entry of the language function `name`, or nullptr.
+const BuiltinFunction *builtin_named(const std::string &name);
+// The entry of the GiNaC function e, or nullptr when e is no function of the table.
+const BuiltinFunction *builtin_of(const GiNaC::ex &e);
+bool has_zero_derivative(const BuiltinFunction &f);
+
+// f at args (exact or floating-point numbers), at GiNaC's Digits. Throws NoValue when GiNaC's
+// evaluation gives no number, and CLN's or GiNaC's errors at a pole or outside the domain.
+cln::cl_N precise_value(const BuiltinFunction &f, const std::vector<cln::cl_N> &args);
+
+// Exact numbers as floats at GiNaC's Digits (CLN would use its default format, far fewer digits).
+cln::cl_N as_float(const cln::cl_N &z);
+// The number e evaluates to at Digits; throws NoValue if it evaluates to no number.
+cln::cl_N numeric_value(const GiNaC::ex &e);
+
+// The formula in GiNaC: args[i] for a_i, derivatives[i] for d_i.
+GiNaC::ex formula_in_ginac(const Formula &f, const GiNaC::exvector &args, const GiNaC::exvector &derivatives);
+
+}  // namespace eomgen
+
+#endif
