@@ -84,6 +84,13 @@ add_executable(gen_parse_number_test ${EOM_GEN_TESTS}/parse_number_test.cpp)
 target_compile_options(gen_parse_number_test PRIVATE -Wall -Wextra)
 target_link_libraries(gen_parse_number_test PRIVATE eom_symbolic)
 add_test(NAME gen_parse_number COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_parse_number_test>)
+# Unit test of the function table (gen/symbolic/builtin_functions.*): for every entry, GiNaC's and
+# the DAG's derivative against a finite difference of the double value, the 50-digit value against
+# the double one and GiNaC's.
+add_executable(gen_builtin_functions_test ${EOM_GEN_TESTS}/builtin_functions_test.cpp)
+target_compile_options(gen_builtin_functions_test PRIVATE -Wall -Wextra)
+target_link_libraries(gen_builtin_functions_test PRIVATE eom_ir)
+add_test(NAME gen_builtin_functions COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_builtin_functions_test>)
 
 # Hostile input: lexical edge cases (CRLF, byte-order mark, descriptions that would break C
 # comments), inputs at the resource limits, generations killed during the write, a write failing

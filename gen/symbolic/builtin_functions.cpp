@@ -75,24 +75,21 @@ Formula operator/(Formula x, Formula y) { return std::move(x) * power(std::move(
 // ---------------------------------------------------------------------------------------------
 // min, max and group as GiNaC functions
 
-ex min_eval(const ex &a, const ex &b)
+// min (Min) or max of two real numbers or of equal expressions; otherwise the function, held.
+template <bool Min>
+ex extremum_eval(const ex &a, const ex &b)
 {
     if (GiNaC::is_a<GiNaC::numeric>(a) && GiNaC::is_a<GiNaC::numeric>(b) && a.info(GiNaC::info_flags::real) &&
         b.info(GiNaC::info_flags::real))
-        return GiNaC::ex_to<GiNaC::numeric>(a) < GiNaC::ex_to<GiNaC::numeric>(b) ? a : b;
+        return (GiNaC::ex_to<GiNaC::numeric>(a) < GiNaC::ex_to<GiNaC::numeric>(b)) == Min ? a : b;
     if (a.is_equal(b)) return a;
-    return eom_min(a, b).hold();
+    return (Min ? eom_min(a, b) : eom_max(a, b)).hold();
 }
-ex max_eval(const ex &a, const ex &b)
+template <bool Min>
+ex extremum_evalf(const ex &a, const ex &b)
 {
-    if (GiNaC::is_a<GiNaC::numeric>(a) && GiNaC::is_a<GiNaC::numeric>(b) && a.info(GiNaC::info_flags::real) &&
-        b.info(GiNaC::info_flags::real))
-        return GiNaC::ex_to<GiNaC::numeric>(a) < GiNaC::ex_to<GiNaC::numeric>(b) ? b : a;
-    if (a.is_equal(b)) return a;
-    return eom_max(a, b).hold();
+    return extremum_eval<Min>(a.evalf(), b.evalf());
 }
-ex min_evalf(const ex &a, const ex &b) { return min_eval(a.evalf(), b.evalf()); }
-ex max_evalf(const ex &a, const ex &b) { return max_eval(a.evalf(), b.evalf()); }
 
 // GiNaC's own derivative hook wants the partial derivative by argument i: the table's formula
 // with d_i = 1 and the other derivative 0.
@@ -204,7 +201,8 @@ std::vector<BuiltinFunction> make_table()
         {B::pow, nullptr, 2, nullptr, [](const exvector &a) -> ex { return GiNaC::pow(a[0], a[1]); },
          call(B::pow, {a0, a1}) * (call(B::log, {a0}) * d1 + a1 / a0 * d0),
          "pow", nullptr, [](const double *x) { return std::pow(x[0], x[1]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::expt(as_float(x[0]), x[1]); }, positive},
+         // a float exponent: CLN's power by an exact rational p/q loses about log10(p) digits
+         [](const std::vector<cln::cl_N> &x) { return cln::expt(as_float(x[0]), as_float(x[1])); }, positive},
         // stands for its argument (a sum in the DAG, with the group flag)
         {B::group, nullptr, 1, &eom_group_SERIAL::serial, [](const exvector &a) -> ex { return eom_group(a[0]); },
          d0,
@@ -218,8 +216,8 @@ std::vector<BuiltinFunction> make_table()
 
 }  // namespace
 
-REGISTER_FUNCTION(eom_min, eval_func(min_eval).evalf_func(min_evalf).derivative_func(min_deriv).set_name("min"))
-REGISTER_FUNCTION(eom_max, eval_func(max_eval).evalf_func(max_evalf).derivative_func(max_deriv).set_name("max"))
+REGISTER_FUNCTION(eom_min, eval_func(extremum_eval<true>).evalf_func(extremum_evalf<true>).derivative_func(min_deriv).set_name("min"))
+REGISTER_FUNCTION(eom_max, eval_func(extremum_eval<false>).evalf_func(extremum_evalf<false>).derivative_func(max_deriv).set_name("max"))
 REGISTER_FUNCTION(eom_group, eval_func(group_eval).evalf_func(group_evalf).derivative_func(group_deriv).set_name("group"))
 
 const std::vector<BuiltinFunction> &builtin_functions()
