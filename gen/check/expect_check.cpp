@@ -581,18 +581,20 @@ private:
             const cln::cl_N &b = v[n.kids[0]], &x = v[n.kids[1]];
             if (cln::instanceof(x, cln::cl_I_ring)) return cln::expt(b, cln::the<cln::cl_I>(x));  // exact powers
             if (cln::zerop(b) && cln::instanceof(x, cln::cl_R_ring) && cln::plusp(cln::the<cln::cl_R>(x))) return 0;
-            if (x == cln::cl_RA(1) / 2) return builtin(Builtin::sqrt).precise({b});
-            if (x == cln::cl_RA(-1) / 2) return 1 / builtin(Builtin::sqrt).precise({b});
-            return builtin(Builtin::pow).precise({b, x});
+            if (x == cln::cl_RA(1) / 2) return builtin(Builtin::sqrt).precise(&b);
+            if (x == cln::cl_RA(-1) / 2) return 1 / builtin(Builtin::sqrt).precise(&b);
+            const cln::cl_N base_exponent[2] = {b, x};
+            return builtin(Builtin::pow).precise(base_exponent);
         }
         case Op::Fn: {
-            std::vector<cln::cl_N> args;
-            args.reserve(n.kids.size());
-            for (uint32_t k : n.kids) args.push_back(v[k]);
             try {
-                if (n.builtin != nullptr) return precise_value(*n.builtin, args);
+                if (n.builtin != nullptr) {
+                    cln::cl_N args[2];  // the table's functions take one or two
+                    for (size_t i = 0; i < n.kids.size(); ++i) args[i] = v[n.kids[i]];
+                    return precise_value(*n.builtin, args);
+                }
                 exvector numbers;  // a function outside the table (conjugate)
-                for (const cln::cl_N &z : args) numbers.push_back(numeric(z));
+                for (uint32_t k : n.kids) numbers.push_back(numeric(v[k]));
                 return numeric_value(function(n.serial, numbers));
             } catch (const NoValue &) {
                 throw NotNumeric{"'" + short_text(n.source) + "' does not evaluate to a number"};

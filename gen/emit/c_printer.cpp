@@ -163,7 +163,7 @@ private:
         case NodeOp::Var: return n.name;
         case NodeOp::Call: {
             const BuiltinFunction &f = builtin(n.fn);
-            if (f.c_helper != nullptr) body_.helpers.insert(f.c_name);
+            if (f.c_helper != nullptr) body_.helpers.insert(std::string(f.c_name));
             std::string s = std::string(f.c_name) + "(";
             for (size_t i = 0; i < n.kids.size(); ++i) s += (i ? ", " : "") + ref(n.kids[i]);
             body_.operations++;

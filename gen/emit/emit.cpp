@@ -95,7 +95,7 @@ std::string helper_code(const std::set<std::string> &helpers)
 {
     std::string s;
     for (const BuiltinFunction &f : builtin_functions())
-        if (f.c_helper != nullptr && helpers.count(f.c_name)) s += f.c_helper;
+        if (f.c_helper != nullptr && helpers.count(std::string(f.c_name))) s += f.c_helper;
     return s;
 }
 

@@ -356,7 +356,7 @@ Scaled Dag::convert(const ex &e, const std::vector<Scaled> &operands)
         // GiNaC writes abs(x)^2 as x*conjugate(x); every value of a model is real
         if (is_ex_the_function(e, conjugate_function)) return operands[0];
         const BuiltinFunction *f = builtin_of(e);
-        if (f == nullptr || f->c_name == nullptr)
+        if (f == nullptr || f->c_name.empty())
             throw std::runtime_error("function '" + ex_to<function>(e).get_name() + "' cannot be emitted as C");
         std::vector<int> args;
         for (const Scaled &a : operands) args.push_back(node_of(a));
@@ -508,7 +508,7 @@ Scaled Dag::derive(int id, int v)
             constant = constant && derivatives.back().c == 0;
         }
         if (constant) return zero;
-        return instantiate(f.derivative, n.kids, derivatives);
+        return instantiate(derivative_formula(f), n.kids, derivatives);
     }
     }
     throw std::runtime_error("internal error: unknown node");

@@ -4,6 +4,7 @@
 #include <cln/rational_ring.h>
 
 #include <cmath>
+#include <memory>
 #include <string_view>
 
 namespace eomgen {
@@ -97,7 +98,7 @@ ex partial(Builtin fn, const exvector &args, unsigned i)
 {
     exvector d(args.size(), ex(0));
     d[i] = 1;
-    return formula_in_ginac(builtin(fn).derivative, args, d);
+    return formula_in_ginac(derivative_formula(builtin(fn)), args, d);
 }
 ex min_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::min, {a, b}, i); }
 ex max_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::max, {a, b}, i); }
@@ -117,102 +118,109 @@ bool unequal(const double *x) { return x[0] != x[1]; }
 
 using B = Builtin;
 
-std::vector<BuiltinFunction> make_table()
+const Formula a0 = arg(0), a1 = arg(1), d0 = der(0), d1 = der(1);
+
+// A constant array: built at run time, the formulas' vectors cost about 150,000 instructions, 7 %
+// of a one-state model's run (callgrind). Each formula is built when first needed
+// (derivative_formula).
+// clang-format off
+constexpr BuiltinFunction kTable[] = {
+    {B::sin, "sin", 1, &GiNaC::sin_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::sin(a[0]); },
+     [] { return call(B::cos, {a0}) * d0; },
+     "sin", nullptr, [](const double *x) { return std::sin(x[0]); },
+     [](const cln::cl_N *x) { return cln::sin(as_float(x[0])); }, everywhere},
+    {B::cos, "cos", 1, &GiNaC::cos_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::cos(a[0]); },
+     [] { return -call(B::sin, {a0}) * d0; },
+     "cos", nullptr, [](const double *x) { return std::cos(x[0]); },
+     [](const cln::cl_N *x) { return cln::cos(as_float(x[0])); }, everywhere},
+    {B::tan, "tan", 1, &GiNaC::tan_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::tan(a[0]); },
+     [] { return (num(1) + power(call(B::tan, {a0}), 2)) * d0; },
+     "tan", nullptr, [](const double *x) { return std::tan(x[0]); },
+     [](const cln::cl_N *x) { return cln::tan(as_float(x[0])); },
+     [](const double *x) { return std::cos(x[0]) != 0; }},
+    {B::asin, "asin", 1, &GiNaC::asin_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::asin(a[0]); },
+     [] { return d0 / call(B::sqrt, {num(1) - power(a0, 2)}); },
+     "asin", nullptr, [](const double *x) { return std::asin(x[0]); }, nullptr, inside_unit_interval},
+    {B::acos, "acos", 1, &GiNaC::acos_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::acos(a[0]); },
+     [] { return -d0 / call(B::sqrt, {num(1) - power(a0, 2)}); },
+     "acos", nullptr, [](const double *x) { return std::acos(x[0]); }, nullptr, inside_unit_interval},
+    {B::atan, "atan", 1, &GiNaC::atan_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan(a[0]); },
+     [] { return d0 / (num(1) + power(a0, 2)); },
+     "atan", nullptr, [](const double *x) { return std::atan(x[0]); }, nullptr, everywhere},
+    {B::sinh, "sinh", 1, &GiNaC::sinh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::sinh(a[0]); },
+     [] { return call(B::cosh, {a0}) * d0; },
+     "sinh", nullptr, [](const double *x) { return std::sinh(x[0]); },
+     [](const cln::cl_N *x) { return cln::sinh(as_float(x[0])); }, everywhere},
+    {B::cosh, "cosh", 1, &GiNaC::cosh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::cosh(a[0]); },
+     [] { return call(B::sinh, {a0}) * d0; },
+     "cosh", nullptr, [](const double *x) { return std::cosh(x[0]); },
+     [](const cln::cl_N *x) { return cln::cosh(as_float(x[0])); }, everywhere},
+    {B::tanh, "tanh", 1, &GiNaC::tanh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::tanh(a[0]); },
+     [] { return (num(1) - power(call(B::tanh, {a0}), 2)) * d0; },
+     "tanh", nullptr, [](const double *x) { return std::tanh(x[0]); },
+     [](const cln::cl_N *x) { return cln::tanh(as_float(x[0])); }, everywhere},
+    {B::exp, "exp", 1, &GiNaC::exp_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::exp(a[0]); },
+     [] { return call(B::exp, {a0}) * d0; },
+     "exp", nullptr, [](const double *x) { return std::exp(x[0]); },
+     [](const cln::cl_N *x) { return cln::exp(as_float(x[0])); }, everywhere},
+    {B::log, "log", 1, &GiNaC::log_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::log(a[0]); },
+     [] { return power(a0, -1) * d0; },
+     "log", nullptr, [](const double *x) { return std::log(x[0]); }, nullptr, positive},
+    // GiNaC builds sqrt(x) as the power x^(1/2), which its power rule differentiates; the
+    // formula is the DAG's, where sqrt is a call
+    {B::sqrt, "sqrt", 1, nullptr, [](const exvector &a) -> ex { return GiNaC::sqrt(a[0]); },
+     [] { return num(1, 2) / call(B::sqrt, {a0}) * d0; },
+     "sqrt", nullptr, [](const double *x) { return std::sqrt(x[0]); },
+     [](const cln::cl_N *x) { return cln::sqrt(as_float(x[0])); }, positive},
+    {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::abs(a[0]); },
+     [] { return call(B::sign, {a0}) * d0; },
+     "fabs", nullptr, [](const double *x) { return std::fabs(x[0]); }, nullptr, nonzero},
+    // piecewise constant: derivative zero wherever it is defined
+    {B::sign, "sign", 1, &GiNaC::csgn_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::csgn(a[0]); },
+     [] { return num(0); },
+     "eom_sign",
+     "/* sign(v): -1, 0 or 1 (the derivative of abs) */\n"
+     "static double eom_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }\n",
+     [](const double *x) { return sign_of(x[0]); }, nullptr, nonzero},
+    {B::step, "step", 1, &GiNaC::step_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::step(a[0]); },
+     [] { return num(0); },
+     "eom_step",
+     "/* Heaviside step, 1/2 at 0 (the derivative of min and max) */\n"
+     "static double eom_step(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : 0.5); }\n",
+     [](const double *x) { return step_of(x[0]); }, nullptr, nonzero},
+    // atan2(y, x), the angle of the point (x, y); its branch cut is the axis x <= 0, y = 0
+    {B::atan2, "atan2", 2, &GiNaC::atan2_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan2(a[0], a[1]); },
+     [] { return (a1 * d0 - a0 * d1) / (power(a0, 2) + power(a1, 2)); },
+     "atan2", nullptr, [](const double *x) { return std::atan2(x[0], x[1]); }, nullptr,
+     [](const double *x) { return !(x[0] == 0 && x[1] <= 0); }},
+    // GiNaC's step(0) = 1/2 splits the derivative at a tie evenly
+    {B::min, "min", 2, &eom_min_SERIAL::serial, [](const exvector &a) -> ex { return eom_min(a[0], a[1]); },
+     [] { return call(B::step, {a1 - a0}) * d0 + call(B::step, {a0 - a1}) * d1; },
+     "fmin", nullptr, [](const double *x) { return std::fmin(x[0], x[1]); }, nullptr, unequal},
+    {B::max, "max", 2, &eom_max_SERIAL::serial, [](const exvector &a) -> ex { return eom_max(a[0], a[1]); },
+     [] { return call(B::step, {a0 - a1}) * d0 + call(B::step, {a1 - a0}) * d1; },
+     "fmax", nullptr, [](const double *x) { return std::fmax(x[0], x[1]); }, nullptr, unequal},
+    // a0^a1 for a real a0 > 0 (derivative.cpp's power rule on GiNaC, a call in the DAG)
+    {B::pow, "", 2, nullptr, [](const exvector &a) -> ex { return GiNaC::pow(a[0], a[1]); },
+     [] { return call(B::pow, {a0, a1}) * (call(B::log, {a0}) * d1 + a1 / a0 * d0); },
+     "pow", nullptr, [](const double *x) { return std::pow(x[0], x[1]); },
+     // a float exponent: CLN's power by an exact rational p/q loses about log10(p) digits
+     [](const cln::cl_N *x) { return cln::expt(as_float(x[0]), as_float(x[1])); }, positive},
+    // stands for its argument (a sum in the DAG, with the group flag)
+    {B::group, "", 1, &eom_group_SERIAL::serial, [](const exvector &a) -> ex { return eom_group(a[0]); },
+     [] { return d0; },
+     "", nullptr, [](const double *x) { return x[0]; }, nullptr, everywhere},
+};
+// clang-format on
+constexpr size_t kCount = sizeof kTable / sizeof kTable[0];
+
+constexpr bool in_order_of_builtin()
 {
-    const Formula a0 = arg(0), a1 = arg(1), d0 = der(0), d1 = der(1);
-    // clang-format off
-    std::vector<BuiltinFunction> t = {
-        {B::sin, "sin", 1, &GiNaC::sin_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::sin(a[0]); },
-         call(B::cos, {a0}) * d0,
-         "sin", nullptr, [](const double *x) { return std::sin(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::sin(as_float(x[0])); }, everywhere},
-        {B::cos, "cos", 1, &GiNaC::cos_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::cos(a[0]); },
-         -call(B::sin, {a0}) * d0,
-         "cos", nullptr, [](const double *x) { return std::cos(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::cos(as_float(x[0])); }, everywhere},
-        {B::tan, "tan", 1, &GiNaC::tan_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::tan(a[0]); },
-         (num(1) + power(call(B::tan, {a0}), 2)) * d0,
-         "tan", nullptr, [](const double *x) { return std::tan(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::tan(as_float(x[0])); },
-         [](const double *x) { return std::cos(x[0]) != 0; }},
-        {B::asin, "asin", 1, &GiNaC::asin_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::asin(a[0]); },
-         d0 / call(B::sqrt, {num(1) - power(a0, 2)}),
-         "asin", nullptr, [](const double *x) { return std::asin(x[0]); }, nullptr, inside_unit_interval},
-        {B::acos, "acos", 1, &GiNaC::acos_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::acos(a[0]); },
-         -d0 / call(B::sqrt, {num(1) - power(a0, 2)}),
-         "acos", nullptr, [](const double *x) { return std::acos(x[0]); }, nullptr, inside_unit_interval},
-        {B::atan, "atan", 1, &GiNaC::atan_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan(a[0]); },
-         d0 / (num(1) + power(a0, 2)),
-         "atan", nullptr, [](const double *x) { return std::atan(x[0]); }, nullptr, everywhere},
-        {B::sinh, "sinh", 1, &GiNaC::sinh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::sinh(a[0]); },
-         call(B::cosh, {a0}) * d0,
-         "sinh", nullptr, [](const double *x) { return std::sinh(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::sinh(as_float(x[0])); }, everywhere},
-        {B::cosh, "cosh", 1, &GiNaC::cosh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::cosh(a[0]); },
-         call(B::sinh, {a0}) * d0,
-         "cosh", nullptr, [](const double *x) { return std::cosh(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::cosh(as_float(x[0])); }, everywhere},
-        {B::tanh, "tanh", 1, &GiNaC::tanh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::tanh(a[0]); },
-         (num(1) - power(call(B::tanh, {a0}), 2)) * d0,
-         "tanh", nullptr, [](const double *x) { return std::tanh(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::tanh(as_float(x[0])); }, everywhere},
-        {B::exp, "exp", 1, &GiNaC::exp_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::exp(a[0]); },
-         call(B::exp, {a0}) * d0,
-         "exp", nullptr, [](const double *x) { return std::exp(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::exp(as_float(x[0])); }, everywhere},
-        {B::log, "log", 1, &GiNaC::log_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::log(a[0]); },
-         power(a0, -1) * d0,
-         "log", nullptr, [](const double *x) { return std::log(x[0]); }, nullptr, positive},
-        // GiNaC builds sqrt(x) as the power x^(1/2), which its power rule differentiates; the
-        // formula is the DAG's, where sqrt is a call
-        {B::sqrt, "sqrt", 1, nullptr, [](const exvector &a) -> ex { return GiNaC::sqrt(a[0]); },
-         num(1, 2) / call(B::sqrt, {a0}) * d0,
-         "sqrt", nullptr, [](const double *x) { return std::sqrt(x[0]); },
-         [](const std::vector<cln::cl_N> &x) { return cln::sqrt(as_float(x[0])); }, positive},
-        {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::abs(a[0]); },
-         call(B::sign, {a0}) * d0,
-         "fabs", nullptr, [](const double *x) { return std::fabs(x[0]); }, nullptr, nonzero},
-        // piecewise constant: derivative zero wherever it is defined
-        {B::sign, "sign", 1, &GiNaC::csgn_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::csgn(a[0]); },
-         num(0),
-         "eom_sign",
-         "/* sign(v): -1, 0 or 1 (the derivative of abs) */\n"
-         "static double eom_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }\n",
-         [](const double *x) { return sign_of(x[0]); }, nullptr, nonzero},
-        {B::step, "step", 1, &GiNaC::step_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::step(a[0]); },
-         num(0),
-         "eom_step",
-         "/* Heaviside step, 1/2 at 0 (the derivative of min and max) */\n"
-         "static double eom_step(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : 0.5); }\n",
-         [](const double *x) { return step_of(x[0]); }, nullptr, nonzero},
-        // atan2(y, x), the angle of the point (x, y); its branch cut is the axis x <= 0, y = 0
-        {B::atan2, "atan2", 2, &GiNaC::atan2_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan2(a[0], a[1]); },
-         (a1 * d0 - a0 * d1) / (power(a0, 2) + power(a1, 2)),
-         "atan2", nullptr, [](const double *x) { return std::atan2(x[0], x[1]); }, nullptr,
-         [](const double *x) { return !(x[0] == 0 && x[1] <= 0); }},
-        // GiNaC's step(0) = 1/2 splits the derivative at a tie evenly
-        {B::min, "min", 2, &eom_min_SERIAL::serial, [](const exvector &a) -> ex { return eom_min(a[0], a[1]); },
-         call(B::step, {a1 - a0}) * d0 + call(B::step, {a0 - a1}) * d1,
-         "fmin", nullptr, [](const double *x) { return std::fmin(x[0], x[1]); }, nullptr, unequal},
-        {B::max, "max", 2, &eom_max_SERIAL::serial, [](const exvector &a) -> ex { return eom_max(a[0], a[1]); },
-         call(B::step, {a0 - a1}) * d0 + call(B::step, {a1 - a0}) * d1,
-         "fmax", nullptr, [](const double *x) { return std::fmax(x[0], x[1]); }, nullptr, unequal},
-        // a0^a1 for a real a0 > 0 (derivative.cpp's power rule on GiNaC, a call in the DAG)
-        {B::pow, nullptr, 2, nullptr, [](const exvector &a) -> ex { return GiNaC::pow(a[0], a[1]); },
-         call(B::pow, {a0, a1}) * (call(B::log, {a0}) * d1 + a1 / a0 * d0),
-         "pow", nullptr, [](const double *x) { return std::pow(x[0], x[1]); },
-         // a float exponent: CLN's power by an exact rational p/q loses about log10(p) digits
-         [](const std::vector<cln::cl_N> &x) { return cln::expt(as_float(x[0]), as_float(x[1])); }, positive},
-        // stands for its argument (a sum in the DAG, with the group flag)
-        {B::group, nullptr, 1, &eom_group_SERIAL::serial, [](const exvector &a) -> ex { return eom_group(a[0]); },
-         d0,
-         nullptr, nullptr, [](const double *x) { return x[0]; }, nullptr, everywhere},
-    };
-    // clang-format on
-    for (size_t i = 0; i < t.size(); ++i)
-        if (static_cast<size_t>(t[i].id) != i) throw std::logic_error("builtin_functions: the table is not in the order of Builtin");
-    return t;
+    for (size_t i = 0; i < kCount; ++i)
+        if (static_cast<size_t>(kTable[i].id) != i) return false;
+    return true;
 }
+static_assert(in_order_of_builtin(), "the table is in the order of Builtin");
 
 }  // namespace
 
@@ -220,19 +228,15 @@ REGISTER_FUNCTION(eom_min, eval_func(extremum_eval<true>).evalf_func(extremum_ev
 REGISTER_FUNCTION(eom_max, eval_func(extremum_eval<false>).evalf_func(extremum_evalf<false>).derivative_func(max_deriv).set_name("max"))
 REGISTER_FUNCTION(eom_group, eval_func(group_eval).evalf_func(group_evalf).derivative_func(group_deriv).set_name("group"))
 
-const std::vector<BuiltinFunction> &builtin_functions()
-{
-    static const std::vector<BuiltinFunction> table = make_table();
-    return table;
-}
+BuiltinTable builtin_functions() { return {kTable, kTable + kCount}; }
 
-const BuiltinFunction &builtin(Builtin id) { return builtin_functions()[static_cast<size_t>(id)]; }
+const BuiltinFunction &builtin(Builtin id) { return kTable[static_cast<size_t>(id)]; }
 
 const BuiltinFunction *builtin_named(const std::string &name)
 {
     const std::string_view wanted(name);  // compared by length first: most names are no function's
-    for (const BuiltinFunction &f : builtin_functions())
-        if (f.name != nullptr && wanted == f.name) return &f;
+    for (const BuiltinFunction &f : kTable)
+        if (!f.name.empty() && wanted == f.name) return &f;
     return nullptr;
 }
 
@@ -240,14 +244,23 @@ const BuiltinFunction *builtin_of(const ex &e)
 {
     if (!GiNaC::is_a<GiNaC::function>(e)) return nullptr;
     const unsigned serial = GiNaC::ex_to<GiNaC::function>(e).get_serial();
-    for (const BuiltinFunction &f : builtin_functions())
+    for (const BuiltinFunction &f : kTable)
         if (f.ginac_serial != nullptr && *f.ginac_serial == serial) return &f;
     return nullptr;
 }
 
+const Formula &derivative_formula(const BuiltinFunction &f)
+{
+    static std::unique_ptr<const Formula> built[kCount];
+    std::unique_ptr<const Formula> &slot = built[static_cast<size_t>(f.id)];
+    if (!slot) slot = std::make_unique<const Formula>(f.derivative());
+    return *slot;
+}
+
 bool has_zero_derivative(const BuiltinFunction &f)
 {
-    return f.derivative.kind == Formula::Kind::Number && f.derivative.num == 0;
+    const Formula &d = derivative_formula(f);
+    return d.kind == Formula::Kind::Number && d.num == 0;
 }
 
 cln::cl_N as_float(const cln::cl_N &z)
@@ -264,12 +277,11 @@ cln::cl_N numeric_value(const ex &e)
     return GiNaC::ex_to<GiNaC::numeric>(r).to_cl_N();
 }
 
-cln::cl_N precise_value(const BuiltinFunction &f, const std::vector<cln::cl_N> &args)
+cln::cl_N precise_value(const BuiltinFunction &f, const cln::cl_N *args)
 {
     if (f.precise != nullptr) return f.precise(args);
     exvector numbers;
-    numbers.reserve(args.size());
-    for (const cln::cl_N &z : args) numbers.push_back(GiNaC::numeric(z));
+    for (unsigned i = 0; i < f.arity; ++i) numbers.push_back(GiNaC::numeric(args[i]));
     return numeric_value(f.build(numbers));
 }
 

@@ -13,6 +13,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace eomgen {
@@ -49,22 +50,23 @@ struct Formula {
 
 struct BuiltinFunction {
     Builtin id;
-    const char *name;   // in the model language; nullptr for pow and group
+    std::string_view name;  // in the model language; empty for pow and group
     unsigned arity;
     // The GiNaC function it builds, by its serial; nullptr for sqrt and pow, which GiNaC builds as
     // powers.
     const unsigned *ginac_serial;
     GiNaC::ex (*build)(const GiNaC::exvector &args);
-    // d f(a0, a1) in a0, a1, d0, d1; the number 0 for a piecewise constant function
-    Formula derivative;
-    // In the emitted C: the function's name (nullptr for group, a grouped sum there), and the
+    // builds d f(a0, a1) in a0, a1, d0, d1 (the number 0 for a piecewise constant function);
+    // derivative_formula keeps what it builds
+    Formula (*derivative)();
+    // In the emitted C: the function's name (empty for group, a grouped sum there), and the
     // definition of a helper when libm has none (nullptr otherwise).
-    const char *c_name;
+    std::string_view c_name;
     const char *c_helper;
     double (*value)(const double *args);  // what the emitted C computes
     // The value at GiNaC's Digits in CLN; nullptr: GiNaC's own evaluation of build (see
     // precise_value).
-    cln::cl_N (*precise)(const std::vector<cln::cl_N> &args);
+    cln::cl_N (*precise)(const cln::cl_N *args);
     // Whether the arguments lie in the open set where the function is real and differentiable.
     bool (*smooth_at)(const double *args);
 };
@@ -73,17 +75,24 @@ struct NoValue : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-const std::vector<BuiltinFunction> &builtin_functions();
+// The entries, in the order of Builtin.
+struct BuiltinTable {
+    const BuiltinFunction *first, *last;
+    const BuiltinFunction *begin() const { return first; }
+    const BuiltinFunction *end() const { return last; }
+};
+BuiltinTable builtin_functions();
 const BuiltinFunction &builtin(Builtin id);
 // The entry of the language function `name`, or nullptr.
 const BuiltinFunction *builtin_named(const std::string &name);
 // The entry of the GiNaC function e, or nullptr when e is no function of the table.
 const BuiltinFunction *builtin_of(const GiNaC::ex &e);
+const Formula &derivative_formula(const BuiltinFunction &f);
 bool has_zero_derivative(const BuiltinFunction &f);
 
 // f at args (exact or floating-point numbers), at GiNaC's Digits. Throws NoValue when GiNaC's
 // evaluation gives no number, and CLN's or GiNaC's errors at a pole or outside the domain.
-cln::cl_N precise_value(const BuiltinFunction &f, const std::vector<cln::cl_N> &args);
+cln::cl_N precise_value(const BuiltinFunction &f, const cln::cl_N *args);
 
 // Exact numbers as floats at GiNaC's Digits (CLN would use its default format, far fewer digits).
 cln::cl_N as_float(const cln::cl_N &z);

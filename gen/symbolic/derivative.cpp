@@ -62,7 +62,7 @@ ex Differentiator::derive(const ex &e)
         ex b = e.op(0), x = e.op(1);
         ex db = (*this)(b);
         if (is_a<numeric>(x)) return x * pow(b, x - 1) * db;
-        return formula_in_ginac(builtin(Builtin::pow).derivative, {b, x}, {db, (*this)(x)});
+        return formula_in_ginac(derivative_formula(builtin(Builtin::pow)), {b, x}, {db, (*this)(x)});
     }
     if (is_a<symbol>(e)) return e.is_equal(var_) ? 1 : 0;
     if (is_a<constant>(e)) return 0;
@@ -70,6 +70,8 @@ ex Differentiator::derive(const ex &e)
         const BuiltinFunction *f = builtin_of(e);
         if (f == nullptr) throw std::runtime_error("no derivative rule for function '" + ex_to<function>(e).get_name() + "'");
         exvector args, derivatives;
+        args.reserve(e.nops());
+        derivatives.reserve(e.nops());
         bool constant = true;
         for (size_t i = 0; i < e.nops(); ++i) {
             args.push_back(e.op(i));
@@ -77,7 +79,7 @@ ex Differentiator::derive(const ex &e)
             constant = constant && derivatives.back().is_zero();
         }
         if (constant || has_zero_derivative(*f)) return 0;
-        return formula_in_ginac(f->derivative, args, derivatives);
+        return formula_in_ginac(derivative_formula(*f), args, derivatives);
     }
     throw std::runtime_error("no derivative rule for expression of type " + std::string(GiNaC::ex_to<GiNaC::basic>(e).class_name()));
 }

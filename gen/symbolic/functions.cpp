@@ -237,7 +237,7 @@ std::string language_function_list()
     // alphabetical, whatever the order of the table
     std::vector<std::string> names;
     for (const BuiltinFunction &b : builtin_functions())
-        if (b.name != nullptr) names.emplace_back(b.name);
+        if (!b.name.empty()) names.emplace_back(b.name);
     for (const auto &f : kFunctions) names.emplace_back(f.name);
     std::sort(names.begin(), names.end());
     std::string s;

@@ -93,7 +93,7 @@ bool well_inside(const BuiltinFunction &f, const double *v)
 
 void check_entry(const BuiltinFunction &f, std::mt19937 &rng)
 {
-    const std::string name = f.name ? f.name : f.c_name ? f.c_name : "group";
+    const std::string name(!f.name.empty() ? f.name : !f.c_name.empty() ? f.c_name : "group");
     // The arguments are x_i + 1/4: sums, so that the group is one (of a symbol it is the symbol).
     const GiNaC::symbol x0("x0"), x1("x1");
     const GiNaC::symbol xs[2] = {x0, x1};
@@ -128,8 +128,8 @@ void check_entry(const BuiltinFunction &f, std::mt19937 &rng)
         for (unsigned i = 0; i < f.arity; ++i) dag.bind(xs[i], xs[i].get_name());
         const Scaled converted = dag.from_ginac(e);
         check(close(dag_value(dag, converted, vars), value, 1e-15), at + ": the DAG conversion's value");
-        std::vector<cln::cl_N> exact_args;
-        for (unsigned i = 0; i < f.arity; ++i) exact_args.push_back(exact(xv[i]) + cln::cl_I(1) / cln::cl_I(4));
+        cln::cl_N exact_args[2];
+        for (unsigned i = 0; i < f.arity; ++i) exact_args[i] = exact(xv[i]) + cln::cl_I(1) / cln::cl_I(4);
         const GiNaC::numeric precise(precise_value(f, exact_args));
         check(close(precise.to_double(), value, 1e-15), at + ": the 50-digit value against the double one");
         const GiNaC::ex by_ginac = e.subs(point).evalf();
@@ -152,14 +152,15 @@ void check_entry(const BuiltinFunction &f, std::mt19937 &rng)
     }
     check(points == 5, name + ": no points where it is smooth");
 
-    if (f.name != nullptr) {
+    if (!f.name.empty()) {
         size_t lo = 0, hi = 0;
-        check(is_language_function(f.name, &lo, &hi) && lo == f.arity && hi == f.arity, name + ": arity in the language");
-        check(language_function_list().find(f.name) != std::string::npos, name + ": in the list of known functions");
+        check(is_language_function(name, &lo, &hi) && lo == f.arity && hi == f.arity, name + ": arity in the language");
+        check((" " + language_function_list() + " ").find(" " + name + " ") != std::string::npos,
+              name + ": in the list of known functions");
     }
     if (f.c_helper != nullptr)
-        check(std::strstr(f.c_helper, (std::string("static double ") + f.c_name + "(").c_str()) != nullptr,
-              name + ": the helper defines " + f.c_name);
+        check(std::strstr(f.c_helper, ("static double " + std::string(f.c_name) + "(").c_str()) != nullptr,
+              name + ": the helper defines " + std::string(f.c_name));
 }
 
 }  // namespace
