@@ -11,6 +11,12 @@ extern const eom_model double_pendulum_model;
 extern const eom_model top_model;
 extern const eom_model damped_pendulum_model;
 extern const eom_model kapitza_model;
+extern const eom_model rolling_disk_model;
+extern const eom_model free_body_model;
+extern const eom_model free_body_force_model;
+extern const eom_model double_pendulum_kane_model;
+extern const eom_model top_kane_model;
+extern const eom_model helicopter_kane_model;
 
 const eom_model *const eom_all_models[] = {
     &oscillator_model,
@@ -20,6 +26,12 @@ const eom_model *const eom_all_models[] = {
     &top_model,
     &damped_pendulum_model,
     &kapitza_model,
+    &rolling_disk_model,
+    &free_body_model,
+    &free_body_force_model,
+    &double_pendulum_kane_model,
+    &top_kane_model,
+    &helicopter_kane_model,
     NULL
 };
-const int eom_all_models_count = 7;
+const int eom_all_models_count = 13;

@@ -158,16 +158,13 @@ target_link_libraries(gen_grouping_test PRIVATE gen_grouping_models eom_runtime 
 add_test(NAME gen_grouping COMMAND gen_grouping_test)
 set_tests_properties(gen_grouping PROPERTIES TIMEOUT 60)
 
-# Kane's method: the expect lines of tests/mech/kane_models.def and tests/gen/kane_cases.def
+# Kane's method: the Kane models of models.def and tests/gen/kane_cases.def
 # proved, and each model's M and f against Lagrange's equations of the same model projected on its
 # speeds (tests/gen/kane_test.cpp).
 add_executable(gen_kane_test ${EOM_GEN_TESTS}/kane_test.cpp)
 target_compile_options(gen_kane_test PRIVATE -Wall -Wextra)
 target_link_libraries(gen_kane_test PRIVATE eom_check)
 add_test(NAME gen_kane_vs_lagrange COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
-         $<TARGET_FILE:gen_kane_test> ${PROJECT_SOURCE_DIR}/tests/mech/kane_models.def)
+         $<TARGET_FILE:gen_kane_test> ${EOM_MODELS_DEF})
 add_test(NAME gen_kane_cases_vs_lagrange COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
          $<TARGET_FILE:gen_kane_test> ${EOM_GEN_TESTS}/kane_cases.def)
-# eomgen --check on the Kane models: derived and their expect lines proved by the program itself.
-add_test(NAME gen_kane_models_check COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
-         $<TARGET_FILE:eomgen> --check ${PROJECT_SOURCE_DIR}/tests/mech/kane_models.def)

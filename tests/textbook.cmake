@@ -50,10 +50,7 @@ eom_textbook_test(changing_mass ${_tb_dir}/variable_mass.def LIBS eom_textbook_c
 mech_generated_library(eom_textbook_coverage_c ${_tb_dir}/coverage.def WITH_REGISTRY)
 eom_textbook_test(coverage ${_tb_dir}/coverage.def LIBS eom_textbook_coverage_c)
 
-# Kane's method: its models (with speed lines, motion constraints, speeds that are the rates) and
-# the Kane halves of the Kane-Lagrange pairs, through their kinematic differential equations.
-mech_generated_library(eom_textbook_kane_models_c ${_tb_dir}/kane_models.def WITH_REGISTRY)
-eom_textbook_test(kane_models ${_tb_dir}/kane_models.def LIBS eom_textbook_kane_models_c)
+# The Kane-Lagrange pairs (models.def's Kane models are in mech_textbook_models).
 mech_generated_library(eom_textbook_kane_pairs_c ${_tb_dir}/kane_pairs.def WITH_REGISTRY)
 eom_textbook_test(kane_pairs ${_tb_dir}/kane_pairs.def LIBS eom_textbook_kane_pairs_c)
 

@@ -1,7 +1,7 @@
 // kane_test.cpp - Kane's method (gen/mechanics/kane.cpp) against Lagrange's equations
 // (lagrange.cpp) of the same models, and the expect lines of the Kane models proved.
 //
-// For every model of the file (argv[1]; all use `method kane`): its expect lines are proved as
+// For every Kane model of the file (argv[1]): its expect lines are proved as
 // eomgen proves them (the stages before emission), and the model without its Kane lines (method,
 // speed, constraint, kinematic, expect and output lines, lets holding velocity()) is derived by
 // Lagrange's method, free of the constraints. With qdot = kinematic(q, u, t) = W u + w, Lagrange's
@@ -171,7 +171,13 @@ int main(int argc, char **argv)
     try {
         FileAst file = parse_models(argv[1], text.str());
         if (file.models.empty()) throw std::runtime_error("no model");
-        for (const auto &ast : file.models) check_model(ast, rng);
+        int kane_models = 0;
+        for (const auto &ast : file.models) {  // the Kane models of the file
+            if (!is_mechanical(ast) || build_mech_model(ast).method != Method::kane) continue;
+            check_model(ast, rng);
+            ++kane_models;
+        }
+        if (kane_models == 0) throw std::runtime_error("no Kane model");
     } catch (const SourceError &e) {
         std::printf("%s\n", format_error(argv[1], e).c_str());
         return 1;

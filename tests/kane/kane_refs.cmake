@@ -25,12 +25,10 @@ foreach(_t rolling_disk free_body)
 endforeach()
 
 # The emitted Kane models against these references (test_kane_generated.c).
-if(COMMAND mech_generated_library)
-  mech_generated_library(eom_kane_models_c ${PROJECT_SOURCE_DIR}/tests/mech/kane_models.def
-    MODELS rolling_disk free_body free_body_force)
+if(TARGET eom_generated)
   add_executable(kane_generated ${_kane_dir}/test_kane_generated.c)
   target_compile_options(kane_generated PRIVATE ${EOM_STRICT_C_FLAGS})
-  target_link_libraries(kane_generated PRIVATE eom_kane_refs eom_kane_models_c)
+  target_link_libraries(kane_generated PRIVATE eom_kane_refs eom_generated)
   add_test(NAME kane_generated COMMAND kane_generated)
   set_tests_properties(kane_generated PROPERTIES TIMEOUT 120)
 endif()

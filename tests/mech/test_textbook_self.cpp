@@ -149,6 +149,9 @@ int main(int argc, char **argv)
             for (const ModelAst &ast : parse_models(argv[f], text.str()).models) {
                 if (!is_mechanical(ast)) continue;
                 const MechModel m = build_mech_model(ast);
+                // expect lines in generalized speeds are Kane's quantities, not the textbook's
+                // Lagrange equations in the rates (mech_textbook_models checks those models)
+                if (!m.speed_definitions.empty()) continue;
                 const TextbookEquations eq = textbook_lagrange(m);
                 int held = 0, checked = 0;
                 for (const ExpectLine &e : m.expects) {
