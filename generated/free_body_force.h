@@ -40,7 +40,7 @@ void free_body_force_default_params(free_body_force_params *p);
 
 /* xdot = f(t, x, u, p); 82 operations plus an LDL^T factorization of M (n = 6) and one solve. */
 int free_body_force_rhs(double t, const double *x, const double *u, const free_body_force_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 310 operations plus an LDL^T factorization of M (n = 6) and 13 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 304 operations plus an LDL^T factorization of M (n = 6) and 13 solves. */
 int free_body_force_jac_x(double t, const double *x, const double *u, const free_body_force_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 85 operations. */
 int free_body_force_jac_u(double t, const double *x, const double *u, const free_body_force_params *p, double *B);

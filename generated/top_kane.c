@@ -26,7 +26,7 @@ void top_kane_default_params(top_kane_params *p)
     p->g = 9.81;
 }
 
-/* qdot = the kinematic differential equations at x; 19 operations. */
+/* qdot = the kinematic differential equations at x; 20 operations. */
 static void top_kane_kinematic_rows(double t, const double *x, const double *u, const top_kane_params *p, double *qdot)
 {
     (void)t; (void)x; (void)u; (void)p;
@@ -36,7 +36,7 @@ static void top_kane_kinematic_rows(double t, const double *x, const double *u, 
     const double t3 = cos(x[1]);
     qdot[0] = (x[4]*t0 + t1*x[3])/t2;
     qdot[1] = t0*x[3] - x[4]*t1;
-    qdot[2] = (t2*x[5] - t3*t1*x[3] - x[4]*t3*t0)/t2;
+    qdot[2] = -(t3*t1*x[3]/t2 - x[5] + x[4]*t3*t0/t2);
 }
 
 /* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
@@ -125,8 +125,10 @@ int top_kane_jac_x(double t, const double *x, const double *u, const top_kane_pa
     const double t5 = p->I3 - t0 - p->I1;
     const double t6 = sin(x[2]);
     const double t7 = p->g*t2*p->m*p->l*t6;
-    const double t8 = x[4]*t3 + t6*x[3];
-    const double t9 = cos(x[1]);
+    const double t8 = x[4]*t3;
+    const double t9 = t6*x[3];
+    const double t10 = t8 + t9;
+    const double t11 = cos(x[1]);
     M[0] = t1;
     M[3] = 0.0;
     M[4] = t1;
@@ -137,38 +139,38 @@ int top_kane_jac_x(double t, const double *x, const double *u, const top_kane_pa
     f[1] = -(t7 - t5*x[5]*x[3]);
     f[2] = 0.0;
     J[0] = 0.0;
-    J[1] = -(t8*t9/(t2*t2));
+    J[1] = -(t10*t11/(t2*t2));
     J[2] = (t3*x[3] - x[4]*t6)/t2;
     J[3] = t6/t2;
     J[4] = t3/t2;
     J[5] = 0.0;
     J[6] = 0.0;
     J[7] = 0.0;
-    J[8] = -t8;
+    J[8] = -t10;
     J[9] = t3;
     J[10] = -t6;
     J[11] = 0.0;
     J[12] = 0.0;
-    J[13] = -(t9*(t2*x[5] - t9*t6*x[3] - x[4]*t9*t3)/(t2*t2) - (t2*t6*x[3] + t9*x[5] + x[4]*t2*t3)/t2);
-    J[14] = (x[4]*t9*t6 - t9*t3*x[3])/t2;
-    J[15] = -(t9*t6/t2);
-    J[16] = -(t9*t3/t2);
+    J[13] = (x[4]*t11*t11*t3/(t2*t2) + t8) + (t11*t11*t6*x[3]/(t2*t2) + t9);
+    J[14] = -(t11*t3*x[3]/t2 - x[4]*t11*t6/t2);
+    J[15] = -(t11*t6/t2);
+    J[16] = -(t11*t3/t2);
     J[17] = 1.0;
     status = top_kane_factor(M);
     if (status != EOM_OK) return status;
     for (i = 0; i < TOP_KANE_NSPEEDS; ++i) a[i] = f[i];
     top_kane_solve(M, a);
-    const double t10 = t5*x[5];
+    const double t12 = t5*x[5];
     G[0] = 0.0;
-    G[1] = p->g*p->m*t9*p->l*t3;
+    G[1] = p->g*p->m*t11*p->l*t3;
     G[2] = -t7;
     G[3] = 0.0;
-    G[4] = -t10;
+    G[4] = -t12;
     G[5] = -(t5*x[4]);
     G[6] = 0.0;
-    G[7] = -(p->g*p->m*t9*p->l*t6);
+    G[7] = -(p->g*p->m*t11*p->l*t6);
     G[8] = -t4;
-    G[9] = t10;
+    G[9] = t12;
     G[10] = 0.0;
     G[11] = t5*x[3];
     G[12] = 0.0;
@@ -220,17 +222,17 @@ int top_kane_kinematic(double t, const double *x, const double *u, const top_kan
 int top_kane_energy(double t, const double *x, const double *u, const top_kane_params *p, double *T, double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
-    const double t0 = cos(x[2]);
-    const double t1 = sin(x[2]);
-    const double t2 = x[4]*t0 + t1*x[3];
-    const double t3 = sin(x[1]);
-    const double t4 = cos(x[1]);
-    const double t5 = t2*t4/t3 + (t3*x[5] - t4*t1*x[3] - x[4]*t4*t0)/t3;
-    const double t6 = t0*x[3] - x[4]*t1;
-    const double t7 = t2*t1 + t0*t6;
-    const double t8 = t1*t6 - t2*t0;
+    const double t0 = sin(x[1]);
+    const double t1 = cos(x[1]);
+    const double t2 = sin(x[2]);
+    const double t3 = cos(x[2]);
+    const double t4 = x[4]*t3 + t2*x[3];
+    const double t5 = t1*t2*x[3]/t0 - x[5] + x[4]*t1*t3/t0 - t4*t1/t0;
+    const double t6 = t3*x[3] - x[4]*t2;
+    const double t7 = t4*t2 + t3*t6;
+    const double t8 = t2*t6 - t4*t3;
     *T = 0.5*(p->I3*t5*t5 + p->m*(p->l*p->l*t7*t7 + p->l*p->l*t8*t8) + t8*t8*p->I1 + t7*t7*p->I1);
-    *U = p->g*p->m*t4*p->l;
+    *U = p->g*p->m*t1*p->l;
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }
 

@@ -35,7 +35,7 @@ void top_kane_default_params(top_kane_params *p);
 
 /* xdot = f(t, x, u, p); 23 operations plus an LDL^T factorization of M (n = 3) and one solve. */
 int top_kane_rhs(double t, const double *x, const double *u, const top_kane_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 87 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 82 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
 int top_kane_jac_x(double t, const double *x, const double *u, const top_kane_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 23 operations. */
 int top_kane_jac_u(double t, const double *x, const double *u, const top_kane_params *p, double *B);
@@ -45,7 +45,7 @@ int top_kane_outputs(double t, const double *x, const double *u, const top_kane_
 /* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
  * 23 operations. */
 int top_kane_mass_forcing(double t, const double *x, const double *u, const top_kane_params *p, double *M, double *f);
-/* The kinematic differential equations: qdot (NQ entries) from the state; 19 operations. */
+/* The kinematic differential equations: qdot (NQ entries) from the state; 20 operations. */
 int top_kane_kinematic(double t, const double *x, const double *u, const top_kane_params *p, double *qdot);
 /* Kinetic energy T and potential energy U (gravity and potential terms); 48 operations. */
 int top_kane_energy(double t, const double *x, const double *u, const top_kane_params *p, double *T, double *U);

@@ -60,10 +60,15 @@ double expanded_terms(const ex &e, double limit, std::map<ex, double, GiNaC::ex_
     return n;
 }
 
+// The nodes of e that are not numbers. GiNaC's term order, which depends on the order its symbols
+// were made in (another model generated first changes it), moves a factor -1 in or out of a
+// sum ((b - a)/c or -(a - b)/c); without the numbers both have the same size, so the choice in
+// compact() and with it the emitted code do not depend on what else the run generated.
 size_t tree_size(const ex &e)
 {
     size_t n = 0;
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) ++n;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (!GiNaC::is_exactly_a<GiNaC::numeric>(*it)) ++n;
     return n;
 }
 

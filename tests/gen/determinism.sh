@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Byte-identical output: from separate processes (different address layouts, so GiNaC orders its
-# terms differently), with and without address randomisation, and with the models requested in a
-# different order. Also compares against the build's own generated directory.
+# terms differently), with and without address randomisation, with the models requested in a
+# different order, and from a copy of the file with its model blocks in reverse order (each model
+# then follows other models in the same process: GiNaC's term order depends on the symbols made
+# before). Also compares against the build's own generated directory.
 set -eu
 eomgen=$1 templates=$2 models=$3 reference_dir=$4
 work=$(mktemp -d)
@@ -23,7 +25,18 @@ fi
 mkdir "$work/d"
 for n in $names; do "$eomgen" --templates "$templates" -o "$work/d" --model "$n" "$models"; done
 
+# the model blocks reversed, under the same file name (the generated comments name it)
+mkdir "$work/e" "$work/e_src"
+awk '/^[ \t]*model[ \t]/ {n++} {block[n] = block[n] $0 "\n"} END {for (i = n; i >= 1; i--) printf "%s", block[i]}' "$models" \
+  > "$work/e_src/$(basename "$models")"
+"$eomgen" --templates "$templates" -o "$work/e" "$work/e_src/$(basename "$models")"
+
 status=0
+for f in "$work/a"/*; do
+  b=$(basename "$f")
+  [ "$b" = eom_models.c ] && continue  # the registry lists the models in file order
+  if ! cmp -s "$f" "$work/e/$b"; then echo "$b differs when the model blocks are reversed"; status=1; fi
+done
 for d in b c d; do
   if ! diff -r "$work/a" "$work/$d"; then echo "run $d differs from run a"; status=1; fi
 done
