@@ -3,6 +3,8 @@
 // Stages run in one direction: parse -> model -> derivation -> emission (in memory) -> files.
 // Nothing is written until every selected model has been generated, so a failure leaves every
 // existing output file untouched.
+#include <ginac/ginac.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -45,6 +47,7 @@ const char *const kUsage =
     "                    last run that used this cache\n"
     "  --stats           print the operation count of each emitted function\n"
     "  --timings         print the wall time of each generation stage (to stderr)\n"
+    "  --symbol-offset N make N symbols first (the output must not change: a determinism test)\n"
     "  -h, --help        this text\n"
     "\n"
     "Exit status: 0 on success; 1 on an error in the model file (reported as file:line:col: message);\n"
@@ -59,6 +62,7 @@ struct Options {
     bool check = false;
     bool stats = false;
     bool timings = false;
+    long symbol_offset = 0;
 };
 
 // Wall time of each generation stage, printed to stderr with --timings.
@@ -113,6 +117,12 @@ Options parse_args(int argc, char **argv)
             o.stats = true;
         } else if (a == "--timings") {
             o.timings = true;
+        } else if (a == "--symbol-offset") {
+            const std::string n = value("--symbol-offset");
+            char *end = nullptr;
+            o.symbol_offset = std::strtol(n.c_str(), &end, 10);
+            if (n.empty() || *end != '\0' || o.symbol_offset < 0 || o.symbol_offset > 100000)
+                usage_error("--symbol-offset takes a whole number from 0 to 100000, not '" + n + "'");
         } else if (!a.empty() && a[0] == '-') {
             usage_error("unknown option '" + a + "'");
         } else if (o.input.empty()) {
@@ -143,6 +153,10 @@ std::string base_name(const std::string &path)
 
 int generate(const Options &opt)
 {
+    // GiNaC numbers its symbols in the order they are made and orders terms by hashes of those
+    // numbers, so making some first changes every model's term order; the emitted code must not
+    // depend on it (tests/gen/determinism.sh)
+    std::vector<GiNaC::symbol> offset(static_cast<size_t>(opt.symbol_offset));
     std::string source;
     struct stat input_stat;
     if (stat(opt.input.c_str(), &input_stat) == 0 && S_ISDIR(input_stat.st_mode)) {

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Byte-identical output: from separate processes (different address layouts, so GiNaC orders its
 # terms differently), with and without address randomisation, with the models requested in a
-# different order, and from a copy of the file with its model blocks in reverse order (each model
-# then follows other models in the same process: GiNaC's term order depends on the symbols made
-# before). Also compares against the build's own generated directory.
+# different order, from a copy of the file with its model blocks in reverse order, and with
+# --symbol-offset (GiNaC orders terms by hashes of its symbols' serial numbers, which depend on
+# the symbols made before: the models generated earlier in the same run). Also compares against
+# the build's own generated directory.
 set -eu
 eomgen=$1 templates=$2 models=$3 reference_dir=$4
 work=$(mktemp -d)
@@ -30,6 +31,11 @@ mkdir "$work/e" "$work/e_src"
 awk '/^[ \t]*model[ \t]/ {n++} {block[n] = block[n] $0 "\n"} END {for (i = n; i >= 1; i--) printf "%s", block[i]}' "$models" \
   > "$work/e_src/$(basename "$models")"
 "$eomgen" --templates "$templates" -o "$work/e" "$work/e_src/$(basename "$models")"
+# serial numbers shifted by a few amounts
+for k in 1 7 50; do
+  mkdir "$work/s$k"
+  "$eomgen" --templates "$templates" --symbol-offset $k -o "$work/s$k" "$models"
+done
 
 status=0
 for f in "$work/a"/*; do
@@ -37,7 +43,7 @@ for f in "$work/a"/*; do
   [ "$b" = eom_models.c ] && continue  # the registry lists the models in file order
   if ! cmp -s "$f" "$work/e/$b"; then echo "$b differs when the model blocks are reversed"; status=1; fi
 done
-for d in b c d; do
+for d in b c d s1 s7 s50; do
   if ! diff -r "$work/a" "$work/$d"; then echo "run $d differs from run a"; status=1; fi
 done
 for f in "$work/a"/*; do
