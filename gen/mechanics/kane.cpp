@@ -193,20 +193,9 @@ LinearSystem solve_linear(const std::vector<ex> &rows, const std::vector<symbol>
         if (R.size() > 3) continue;
         // x = -adj(B) z / det(B), the cofactors written out
         const size_t k = R.size();
-        auto B = [&](size_t i, size_t j) { return Y[R[i]][X[j]]; };
-        std::vector<ex> adj(k * k);
-        ex det;
-        if (k == 2) {
-            adj = {B(1, 1), -B(0, 1), -B(1, 0), B(0, 0)};
-            det = B(0, 0) * B(1, 1) - B(0, 1) * B(1, 0);
-        } else {
-            for (size_t i = 0; i < 3; ++i)
-                for (size_t j = 0; j < 3; ++j) {
-                    size_t r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
-                    adj[i * 3 + j] = B(r0, c0) * B(r1, c1) - B(r0, c1) * B(r1, c0);
-                }
-            det = B(0, 0) * adj[0] + B(0, 1) * adj[3] + B(0, 2) * adj[6];
-        }
+        const Adjugate a = small_adjugate(k, [&](size_t i, size_t j) { return Y[R[i]][X[j]]; });
+        const std::vector<ex> &adj = a.adj;
+        ex det = a.det;
         det = reduced_if_small(det);
         if (zero_at(det, initial)) {
             out.singular = true;

@@ -97,27 +97,11 @@ EquationsOfMotion derive_lagrange(const MechModel &m, ModelKinematics &k)
 
 std::vector<ex> explicit_accelerations(const EquationsOfMotion &s)
 {
-    // qdd = adj(M) f / det(M), the cofactors written out: GiNaC's matrix::inverse normalizes
-    // every pivot (gcd of multivariate trig polynomials), which takes minutes even at n = 3.
+    // qdd = adj(M) f / det(M)
     const size_t n = s.n;
-    auto M = [&](size_t i, size_t j) { return s.M[i * n + j]; };
-    std::vector<ex> adj(n * n);
-    ex det;
-    if (n == 1) {
-        adj[0] = 1;
-        det = M(0, 0);
-    } else if (n == 2) {
-        adj = {M(1, 1), -M(0, 1), -M(1, 0), M(0, 0)};
-        det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
-    } else {
-        // adj[i][j] = cofactor C[j][i]
-        for (size_t i = 0; i < 3; ++i)
-            for (size_t j = 0; j < 3; ++j) {
-                size_t r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
-                adj[i * 3 + j] = M(r0, c0) * M(r1, c1) - M(r0, c1) * M(r1, c0);
-            }
-        det = M(0, 0) * adj[0] + M(0, 1) * adj[3] + M(0, 2) * adj[6];
-    }
+    const Adjugate a = small_adjugate(n, [&](size_t i, size_t j) { return s.M[i * n + j]; });
+    const std::vector<ex> &adj = a.adj;
+    const ex &det = a.det;
     std::vector<ex> out(n);
     for (size_t i = 0; i < n; ++i) {
         ex num = 0;

@@ -1,5 +1,7 @@
 #include "model/mech_model.h"
 
+#include "model/shared_declarations.h"
+
 #include <map>
 
 #include "symbolic/functions.h"
@@ -123,7 +125,7 @@ MechModel build_mech_model(const ModelAst &ast)
     scope.declare("t", {}, "time", m.time);
     ChainBuilder chains(scope);
     std::map<std::string, size_t> coord_index;
-    std::map<std::string, bool> output_names;
+    SharedDeclarations shared(m, scope);
     std::vector<std::pair<size_t, const Decl *>> genforce_decls;
     SourcePos gravity_pos, method_pos;
     // for the checks of a Kane model once every line is read
@@ -235,19 +237,16 @@ MechModel build_mech_model(const ModelAst &ast)
             m.speeds.push_back(qd);
             m.coordinate_rates.push_back(qd.sym);
             m.accelerations.push_back(acc);
-        } else if (k == "parameter" || k == "input") {
-            expect_count(d, 1, 1, k + " name = value");
-            Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the default value of '" + d.name + "'"), d.name_pos};
-            scope.declare(d.name, d.name_pos, k, v.sym);
-            (k == "input" ? m.inputs : m.params).push_back(v);
-        } else if (k == "constant") {
-            expect_count(d, 1, 1, "constant name = value");
-            scope.declare(d.name, d.name_pos, k, constant_value(*d.value, scope, d.name));
-        } else if (k == "let") {
-            expect_count(d, 1, 1, "let name = expression");
-            ex v = build(0);
-            if (motion_use(*d.value, motion_lets)) motion_lets[d.name] = true;
-            scope.declare(d.name, d.name_pos, k, v);
+        } else if (SharedDeclarations::is_shared(k)) {
+            static const std::map<std::string, std::string> form = {{"parameter", "parameter name = value"},
+                                                                    {"input", "input name = value"},
+                                                                    {"constant", "constant name = value"},
+                                                                    {"let", "let name = expression"},
+                                                                    {"output", "output name = expression"}};
+            expect_count(d, 1, 1, form.at(k));
+            shared.declare(d);
+            if (k == "let" && motion_use(*d.value, motion_lets)) motion_lets[d.name] = true;
+            if (k == "output") output_decls.push_back({d.pos, d.value.get()});
         } else if (k == "frame") {
             expect_count(d, 1, 1, "frame F = transform");
             matrix T = transform_value(0, "frame " + d.name);
@@ -351,14 +350,6 @@ MechModel build_mech_model(const ModelAst &ast)
                                       "gravity must not depend on the coordinates (it is uniform in space; write a field "
                                       "that varies with position as a potential or a force)");
             no_speeds(m.gravity, *d.value, "gravity");
-        } else if (k == "output") {
-            if (output_names.count(d.name)) throw SourceError(d.name_pos, "output '" + d.name + "' is defined twice");
-            if (scope.find(d.name) && scope.find(d.name)->kind != "let")
-                throw SourceError(d.name_pos, "output '" + d.name + "' has the name of a " + scope.find(d.name)->kind);
-            output_names[d.name] = true;
-            expect_count(d, 1, 1, "output name = expression");
-            m.outputs.push_back({d.name, scalar_value(build(0), d.value->pos, "output " + d.name)});
-            output_decls.push_back({d.pos, d.value.get()});
         } else if (k == "expect") {
             scope.allow_accelerations(true);  // eom(q) expects are written with der(der(q))
             m.expects.push_back({d.pos, d.value, scope.build(*d.rhs), ""});

@@ -1,5 +1,7 @@
 #include "model/ode_model.h"
 
+#include "model/shared_declarations.h"
+
 #include <map>
 
 #include "symbolic/functions.h"
@@ -75,33 +77,18 @@ OdeSystem build_ode_model(const ModelAst &ast)
     std::map<std::string, SourcePos> der_seen;
     std::vector<GiNaC::ex> rhs;
     std::vector<bool> has_rhs;
-    std::map<std::string, bool> output_names;
+    SharedDeclarations shared(m, scope);
 
     for (const Decl &d : ast.decls) {
         const std::string &k = d.keyword;
         if (d.values.size() > 1) throw SourceError(d.values[1]->pos, "'" + k + "' takes one value");
-        if (k == "state" || k == "parameter" || k == "input") {
-            Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the initial/default value of '" + d.name + "'"),
-                       d.name_pos};
+        if (SharedDeclarations::is_shared(k)) {
+            shared.declare(d);
+        } else if (k == "state") {
+            Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the initial value of '" + d.name + "'"), d.name_pos};
             scope.declare(d.name, d.name_pos, k, v.sym);
-            if (k == "state") {
-                state_index[d.name] = m.states.size();
-                m.states.push_back(v);
-            } else if (k == "input") {
-                m.inputs.push_back(v);
-            } else {
-                m.params.push_back(v);
-            }
-        } else if (k == "constant") {
-            scope.declare(d.name, d.name_pos, k, constant_value(*d.value, scope, d.name));
-        } else if (k == "let") {
-            scope.declare(d.name, d.name_pos, k, scope.build(*d.value));
-        } else if (k == "output") {
-            if (output_names.count(d.name)) throw SourceError(d.name_pos, "output '" + d.name + "' is defined twice");
-            if (scope.find(d.name) && scope.find(d.name)->kind != "let")
-                throw SourceError(d.name_pos, "output '" + d.name + "' has the name of a " + scope.find(d.name)->kind);
-            output_names[d.name] = true;
-            m.outputs.push_back({d.name, scalar_value(scope.build(*d.value), d.value->pos, "output " + d.name)});
+            state_index[d.name] = m.states.size();
+            m.states.push_back(v);
         } else if (k == "der") {
             auto it = state_index.find(d.name);
             if (it == state_index.end()) {

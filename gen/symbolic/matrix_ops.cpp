@@ -99,4 +99,25 @@ matrix cross3(const matrix &a, const matrix &b)
     return c;
 }
 
+Adjugate small_adjugate(size_t n, const std::function<GiNaC::ex(size_t, size_t)> &A)
+{
+    Adjugate out;
+    out.adj.assign(n * n, GiNaC::ex(0));
+    if (n == 1) {
+        out.adj[0] = 1;
+        out.det = A(0, 0);
+    } else if (n == 2) {
+        out.adj = {A(1, 1), -A(0, 1), -A(1, 0), A(0, 0)};
+        out.det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    } else {
+        for (size_t i = 0; i < 3; ++i)  // adj[i][j] = cofactor C[j][i]
+            for (size_t j = 0; j < 3; ++j) {
+                size_t r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
+                out.adj[i * 3 + j] = A(r0, c0) * A(r1, c1) - A(r0, c1) * A(r1, c0);
+            }
+        out.det = A(0, 0) * out.adj[0] + A(0, 1) * out.adj[3] + A(0, 2) * out.adj[6];
+    }
+    return out;
+}
+
 }  // namespace eomgen

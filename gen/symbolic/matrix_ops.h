@@ -10,6 +10,9 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
+#include <vector>
+
 namespace eomgen {
 
 GiNaC::matrix product(const GiNaC::matrix &A, const GiNaC::matrix &B);  // A B; shapes must agree
@@ -18,6 +21,15 @@ GiNaC::matrix difference(const GiNaC::matrix &A, const GiNaC::matrix &B);
 GiNaC::matrix scaled(const GiNaC::matrix &A, const GiNaC::ex &s);
 GiNaC::ex dot3(const GiNaC::matrix &a, const GiNaC::matrix &b);       // 3x1 columns
 GiNaC::matrix cross3(const GiNaC::matrix &a, const GiNaC::matrix &b);
+
+// The adjugate (n*n row-major, adj = det * A^-1) and the determinant of the n x n matrix whose
+// entries are A(i, j), for n <= 3, the cofactors written out: GiNaC's matrix::inverse normalizes
+// every pivot (gcd of multivariate trig polynomials), which takes minutes even at n = 3.
+struct Adjugate {
+    std::vector<GiNaC::ex> adj;
+    GiNaC::ex det;
+};
+Adjugate small_adjugate(size_t n, const std::function<GiNaC::ex(size_t, size_t)> &A);
 
 }  // namespace eomgen
 
