@@ -2,7 +2,8 @@
 # The n-link pendulum benchmark of eomgen (not a test): for each n, generation wall time by stage,
 # peak memory, operation counts of rhs and jac_x, gcc -O2 compile time, and ns per call of the
 # emitted rhs and jac_x; then, where Debian's python3-sympy is installed (bench/setup.sh), SymPy's
-# KanesMethod on the same models in the same run, and the ratios.
+# KanesMethod and LagrangesMethod on the same models in the same run, and the ratios.
+# bench/README.md describes the tables.
 #   bench/nlink_bench.sh [--n 1,2,5,10,20,30] [--kind planar|3d] [--compile-max-ops N] [--sympy-n 1,2,5,10]
 #                        [--sympy-lagrange-n 1,2,3,5] [--repeat K]
 # --repeat K (default 5): both sides run each case K times in fresh processes and keep their least
@@ -35,7 +36,7 @@ printf '%-4s %9s %9s %9s %9s %9s %8s %8s %9s %9s %9s\n' n derive_s emit_s total_
 lesser() { awk -v a="$1" -v b="$2" 'BEGIN {print (b != "" && (a == "" || b + 0 < a + 0)) ? b : a}'; }
 # From a --timings file: the whole generation, and M and f only (what SymPy's figure covers). The
 # Newton-Euler residual counts where it is a candidate spelling of M and f (more than 4
-# coordinates, gen/spelling.cpp); below, only jac_x uses it.
+# coordinates, gen/emit/spelling.cpp); below, only jac_x uses it.
 total_seconds() { awk '$2 == "model" || $2 == "derive" || $2 == "residual" || $2 == "expects" || $2 == "jacobians+cse+emit" {s += $3} END {print s}' "$1"; }
 mf_seconds() { awk -v nq="$2" '$2 == "model" || $2 == "derive" || $2 == "emit:rhs" || ($2 == "residual" && nq > 4) {s += $3} END {print s}' "$1"; }
 for n in ${ns//,/ }; do

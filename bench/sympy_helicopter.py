@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""SymPy physics.mechanics peer benchmark: the Quanser 3-DOF helicopter (exam 2015, problem 3).
+"""SymPy physics.mechanics peer benchmark: the Quanser 3-DOF helicopter (problem 3 of the
+"Exam in TTK4130 Modeling and Simulation, May 20 2015", "the exam" below).
 
 Model (bench/README.md has it in full): generalized coordinates q = (lambda, epsilon, p) =
 (travel, elevation, pitch), three point masses on massless rods, built from the exam's
