@@ -2,7 +2,7 @@
  *
  * Stage i evaluates k_i = f(t + c_i h, x + h sum_{j<i} a_ij k_j); the new state is
  * x + h sum_i b_i k_i. After a successful step the workspace starts with the s stage slopes
- * (k_i at work + i*nx), which is what dense output and FSAL reuse of a later adaptive driver read.
+ * (k_i at work + i*nx), which is what the adaptive driver's dense output and FSAL reuse read.
  */
 #ifndef EOM_ERK_H
 #define EOM_ERK_H

@@ -6,11 +6,11 @@
  *                its workspace and its step function. Fixed-step explicit Runge-Kutta methods are
  *                all one engine (eom_erk.h) fed different tableaus (eom_tableau.h);
  *   eom_stepper  a method bound to a system and a caller-provided workspace, plus call counts.
- * The driver (eom_sim.h) owns time, output sampling and, later, step-size control and events.
+ * The drivers (eom_sim.h, eom_ode.h) own time, output sampling, step-size control and events.
  *
- * Planned methods fit the same shapes: adaptive pairs (Dormand-Prince) set EOM_METHOD_EMBEDDED and
- * fill the step's error vector; their dense output reads the stage slopes the step leaves at the
- * start of the workspace; implicit methods (implicit Euler, SDIRK, Radau IIA) set
+ * Every method has these shapes: adaptive pairs (Dormand-Prince, Verner) set EOM_METHOD_EMBEDDED
+ * and fill the step's error vector; their dense output reads the stage slopes the step leaves at
+ * the start of the workspace; implicit methods (implicit Euler, SDIRK, Radau IIA) set
  * EOM_METHOD_NEEDS_JAC and keep their Newton matrices in the same workspace, whose size the method
  * reports. Nothing allocates after eom_stepper_init.
  */
@@ -97,7 +97,7 @@ struct eom_method {
     eom_dense_prepare_fn dense_prepare; /* NULL unless dense output needs extra stages */
 };
 
-/* The methods of version 1 and a registry of them (for look-up by name). */
+/* The methods and a registry of them (for look-up by name). */
 extern const eom_method eom_method_euler;
 extern const eom_method eom_method_midpoint;
 extern const eom_method eom_method_heun3;

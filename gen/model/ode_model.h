@@ -34,7 +34,7 @@ struct SystemInterface {
     GiNaC::symbol time{"t"};
     std::vector<Variable> states, inputs, params;
     std::vector<Output> outputs;
-    int nq = 0;  // > 0 when x = [q; qdot]
+    int nq = 0;  // mechanical models: the coordinates; ODE models: > 0 when x = [q; qdot] (nq of each)
 };
 
 struct OdeSystem : SystemInterface {

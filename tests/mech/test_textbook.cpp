@@ -5,7 +5,7 @@
 //
 // The program is linked with the C that eomgen emitted from FILE.def and with that run's registry
 // (eom_all_models). For each mechanical model of the file it takes the parsed model (the model
-// stage's output, gen/mech_model.h), derives M and f by differentiating T, and at random states,
+// stage's output, gen/model/mech_model.h), derives M and f by differentiating T, and at random states,
 // inputs, parameters and times compares with the compiled code:
 //   rhs     the emitted rhs's accelerations qdd put into the textbook equations: the residual
 //           M qdd - f in long double (expression_tape.h), row by row, against the size of the
