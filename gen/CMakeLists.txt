@@ -25,7 +25,7 @@ endfunction()
 set(EOM_GEN_OPT $<$<CONFIG:Release>:-O2 -falign-functions=1 -falign-jumps=1 -falign-loops=1 -falign-labels=1>)
 
 eom_gen_library(eom_lang lang SOURCES lexer.cpp parser.cpp c_names.cpp)
-eom_gen_library(eom_symbolic symbolic SOURCES builtin_functions.cpp functions.cpp mechanical_functions.cpp scope.cpp
+eom_gen_library(eom_symbolic symbolic SOURCES builtin_functions.cpp dependence.cpp functions.cpp mechanical_functions.cpp scope.cpp
                 derivative.cpp matrix_ops.cpp DEPENDS eom_lang)
 eom_gen_library(eom_model model SOURCES shared_declarations.cpp ode_model.cpp chain.cpp mech_model.cpp DEPENDS eom_symbolic)
 eom_gen_library(eom_mechanics mechanics SOURCES kinematics.cpp lagrange.cpp kane.cpp newton_euler.cpp DEPENDS eom_model)

@@ -1,6 +1,7 @@
 #include "model/mech_model.h"
 
 #include "model/shared_declarations.h"
+#include "symbolic/dependence.h"
 
 #include <map>
 
@@ -176,12 +177,10 @@ MechModel build_mech_model(const ModelAst &ast)
         // Positions, frames, masses, inertias, gravity and potentials are functions of q and t:
         // the derivation differentiates them along the motion and takes M free of the speeds.
         auto no_speeds = [&](const ex &v, const Expr &where, const std::string &what) {
-            auto has_speed = [&](const ex &x) {
-                for (const auto *list : {&m.speeds, &speed_vars})
-                    for (const auto &qd : *list)
-                        if (x.has(qd.sym)) return true;
-                return false;
-            };
+            std::vector<ex> speeds;
+            for (const auto *list : {&m.speeds, &speed_vars})
+                for (const auto &qd : *list) speeds.push_back(qd.sym);
+            auto has_speed = [&](const ex &x) { return depends_on_any(x, speeds); };
             if (!has_speed(v)) return;
             const Expr &culprit = first_use(where, scope, has_speed);
             std::string speed;
@@ -463,12 +462,10 @@ namespace {
 void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
                       const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope)
 {
-    auto changes = [&](const ex &e) {
-        if (e.has(m.time)) return true;
-        for (const auto &q : m.coords)
-            if (e.has(q.sym)) return true;
-        return false;
-    };
+    std::vector<ex> coordinates_and_time{m.time};
+    for (const auto &q : m.coords) coordinates_and_time.push_back(q.sym);
+    Dependence changing_with(coordinates_and_time);
+    auto changes = [&](const ex &e) { return changing_with.in(e); };
     for (const MassDecl &md : masses) {
         bool changing = changes(md.mass);
         for (unsigned k = 0; k < 9; ++k) changing = changing || changes(md.inertia(k / 3, k % 3));
