@@ -11,6 +11,11 @@
  * n = NLINKS links). The state is sympy_nlink.py's test_state: q_k = 0.5 sin(k + 1),
  * qdot_k = 0.3 cos(k + 1).
  *
+ * With -DPEER_ALL=<name> and SymPy's joint function of M, f, G = d(f - M a)/d[q; u] and
+ * B = d f/d inputs linked in (sympy_nlink.py --jacobian's <stem>_all.c), it also checks that
+ * SymPy's Jacobian is the one eomgen's jac_x emits: the rows of d qdd/dx, M^-1 G at SymPy's qdd,
+ * against eomgen's m_jac_x; prints "jacobian agree <max relative difference>" (exit 1 above 1e-9).
+ *
  * Prints "agree <max relative difference of qdd>" (exit 1 above 1e-9: the two derivations differ),
  * then "ns ours <x> peer <y> ratio <peer / ours>" (> 1: eomgen faster): for each, the best of 50
  * rounds of >= 2 ms, the rounds of the two alternating, q[0] jiggled by 1e-9 on every other call.
@@ -66,6 +71,12 @@ static int chol_solve(double *M, double *f, double *a)
     return 0;
 }
 
+#ifdef PEER_ALL
+void PEER_ALL(const double *restrict q, const double *restrict u, const double *restrict a,
+              const double *restrict in, const double *restrict p, double *restrict M, double *restrict f,
+              double *restrict G, double *restrict B);
+#endif
+
 static m_params params_ours;
 static double x[2 * NQ], xdot[2 * NQ];
 static double q[NQ], u[NQ], p_peer[2 * NLINKS + 1], M[NQ * NQ], f[NQ], a[NQ], q0_base;
@@ -97,6 +108,36 @@ static double run_peer(long iters, double *sink)
     }
     return eom_bench_now() - t0;
 }
+
+#ifdef PEER_ALL
+/* Largest relative difference between eomgen's d qdd/dx (rows NQ.. of m_jac_x) and SymPy's
+ * M^-1 G, each column solved with chol_solve on a copy of M; at the state in x, q, u and SymPy's
+ * accelerations in a. */
+static double jacobian_difference(void)
+{
+    static const double in[1] = {0.0};
+    static double J[4 * NQ * NQ], G[2 * NQ * NQ], Mg[NQ * NQ], fg[NQ], Mc[NQ * NQ], col[NQ], z[NQ], B[1];
+    double worst = 0.0;
+    int i, j, k;
+    if (m_jac_x(0.0, x, NULL, &params_ours, J) != EOM_OK)
+        exit(2);
+    PEER_ALL(q, u, a, in, p_peer, Mg, fg, G, B);
+    for (j = 0; j < 2 * NQ; ++j) {
+        for (k = 0; k < NQ * NQ; ++k)
+            Mc[k] = Mg[k];
+        for (i = 0; i < NQ; ++i)
+            col[i] = G[i * 2 * NQ + j];
+        if (chol_solve(Mc, col, z) != 0)
+            exit(2);
+        for (i = 0; i < NQ; ++i) {
+            double ours = J[(NQ + i) * 2 * NQ + j];
+            double d = fabs(ours - z[i]) / fmax(1.0, fabs(z[i]));
+            worst = d > worst ? d : worst;
+        }
+    }
+    return worst;
+}
+#endif
 
 static long calibrate(double (*run)(long, double *), double *sink)
 {
@@ -143,6 +184,12 @@ int main(void)
             printf("qdd %d eomgen %.17g sympy %.17g\n", i, xdot[NQ + i], a[i]);
         return 1;
     }
+#ifdef PEER_ALL
+    worst = jacobian_difference();
+    printf("jacobian agree %.2e\n", worst);
+    if (!(worst <= 1e-9))
+        return 1;
+#endif
 
     it_ours = calibrate(run_ours, &sink);
     it_peer = calibrate(run_peer, &sink);

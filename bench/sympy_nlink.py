@@ -17,6 +17,14 @@ nothing from a previous case):
   load1        the machine's 1-minute load average when the case finished (to judge noise)
   runs         how many times the case ran (--repeat K: the row is the run with the least
                derive_s + cse_c_s; cases over --repeat-max-s run once)
+  jac_s        (--jacobian) wall time of both Jacobians that eomgen's jac_x and jac_u are made
+               of: the bracket G = d(f - M a)/d[q; u] with a the acceleration symbols (formed as
+               f.jacobian([q; u]), the jac_f_s step, minus (M a).jacobian([q; u])), and
+               B = d f/d inputs, which has no columns: the pendulum has no inputs, as eomgen's
+  all_cse_c_s  (--jacobian) wall time of one joint sympy.cse over M, f and G (and the empty B)
+               plus printing that as one C99 function; derive_s + jac_s + all_cse_c_s is the
+               peer of eomgen's whole run (derivation, M, f, both Jacobians, C)
+  all_ops      (--jacobian) sympy.count_ops of that joint cse, as ops
 
 Models (exact definitions in bench/README.md): point masses m_i at the ends of massless rods of
 length l_i, relative joint angles, generalized speeds u = qdot, uniform gravity g.
@@ -48,7 +56,8 @@ import sympy.physics.mechanics as me
 from sympy.printing.c import C99CodePrinter
 
 CSV_COLUMNS = ["model", "n", "method", "derive_s", "cse_c_s", "ops", "ns_per_call",
-               "jac_f_s", "compile_s", "status", "load1", "runs"]
+               "jac_f_s", "compile_s", "status", "load1", "runs", "jac_s", "all_cse_c_s",
+               "all_ops"]
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-O2", "-std=c99"]
 
@@ -118,9 +127,10 @@ def cse_and_c(func_name, outputs, args, comment):
              "#include <math.h>", "",
              f"void {func_name}({arg_decl});", "",
              f"void {func_name}({arg_decl})", "{"]
-    for a, syms in args:
+    for a, syms in list(args) + list(outputs):
         if not syms:
             lines.append(f"    (void){a};")
+    for a, syms in args:
         for k, s in enumerate(syms):
             lines.append(f"    const double {pr.doprint(s)} = {a}[{k}];")
     for sym, rhs in repl:
@@ -366,6 +376,45 @@ def default_params(n):
     return [1.0] * n + [1.0] * n + [9.81]
 
 
+def jacobians(res, stem, n, model, method, Mp, fp, q_sym, u_sym, params, timeout, emit_dir):
+    """The --jacobian columns jac_f_s, jac_s, all_cse_c_s, all_ops of one case (into res).
+
+    eomgen's jac_x needs G = d(f - M a)/dx at x = [q; u] (its udot rows are M^-1 G at the solved
+    a), its jac_u B = d f/d inputs; this derives both, then one joint cse and C of M, f, G, B.
+    """
+    x_sym = q_sym + u_sym
+    a_sym = plain_symbols("a", len(q_sym))
+    inputs = []            # the n-link pendulum has no inputs, in eomgen's model as here
+    try:
+        with time_limit(timeout):
+            t0 = time.perf_counter()
+            Jf = fp.jacobian(x_sym)
+            res["jac_f_s"] = time.perf_counter() - t0
+            G = Jf - (Mp * sp.Matrix(a_sym)).jacobian(x_sym)
+            B = fp.jacobian(inputs) if inputs else sp.zeros(len(q_sym), 0)
+            res["jac_s"] = time.perf_counter() - t0
+    except Timeout:
+        res.setdefault("jac_f_s", f">{timeout:g}")
+        res["jac_s"] = f">{timeout:g}"
+        return
+    try:
+        with time_limit(timeout):
+            t0 = time.perf_counter()
+            src, ops = cse_and_c(
+                stem + "_all", [("M", list(Mp)), ("f", list(fp)), ("G", list(G)), ("B", list(B))],
+                [("q", q_sym), ("u", u_sym), ("a", a_sym), ("in", inputs), ("p", params)],
+                f"{n}-link {model} pendulum, SymPy {method}: M, f of M*qdd = f, G = d(f - M a)/d[q; u] "
+                f"(row-major {len(q_sym)}x{len(x_sym)}), B = d f/d inputs (no inputs: empty)")
+            res["all_cse_c_s"] = time.perf_counter() - t0
+            res["all_ops"] = ops
+    except Timeout:
+        res["all_cse_c_s"] = f">{timeout:g}"
+        return
+    if emit_dir:
+        with open(os.path.join(emit_dir, stem + "_all.c"), "w") as fh:
+            fh.write(src)
+
+
 def worker(model, n, method, timeout, jacobian, emit_dir):
     """Measure one case in this (fresh) process; returns a result dict (see CSV_COLUMNS)."""
     res = {"model": f"nlink_{model}", "n": n, "method": method, "status": "ok"}
@@ -399,13 +448,7 @@ def worker(model, n, method, timeout, jacobian, emit_dir):
         return res
 
     if jacobian:
-        try:
-            with time_limit(timeout):
-                t0 = time.perf_counter()
-                fp.jacobian(q_sym + u_sym)
-                res["jac_f_s"] = time.perf_counter() - t0
-        except Timeout:
-            res["jac_f_s"] = f">{timeout:g}"
+        jacobians(res, stem, n, model, method, Mp, fp, q_sym, u_sym, params, timeout, emit_dir)
 
     workdir = emit_dir or tempfile.mkdtemp(prefix="sympy_nlink_")
     try:
@@ -428,7 +471,8 @@ def worker(model, n, method, timeout, jacobian, emit_dir):
 
 def human_row(r):
     cells = [r["model"], str(r["n"]), r["method"]]
-    for k in ("derive_s", "cse_c_s", "ops", "ns_per_call", "jac_f_s", "compile_s"):
+    for k in ("derive_s", "cse_c_s", "ops", "ns_per_call", "jac_f_s", "jac_s", "all_cse_c_s",
+              "all_ops", "compile_s"):
         cells.append(fmt(r.get(k)))
     cells.append(fmt(r.get("load1"), 2))
     cells.append(r.get("status", ""))
@@ -436,14 +480,14 @@ def human_row(r):
 
 
 HUMAN_HEAD = ["model", "n", "method", "derive s", "cse+C s", "ops", "ns/call", "jac f s",
-              "gcc s", "load", "status"]
+              "jac s", "all cse+C s", "all ops", "gcc s", "load", "status"]
 
 
 def print_table(rows, out=sys.stdout):
     cells = [HUMAN_HEAD] + [human_row(r) for r in rows]
     widths = [max(len(c[i]) for c in cells) for i in range(len(HUMAN_HEAD))]
     for k, c in enumerate(cells):
-        out.write("  ".join(x.rjust(w) if i not in (0, 2, 10) else x.ljust(w)
+        out.write("  ".join(x.rjust(w) if i not in (0, 2, len(HUMAN_HEAD) - 1) else x.ljust(w)
                             for i, (x, w) in enumerate(zip(c, widths))).rstrip() + "\n")
         if k == 0:
             out.write("  ".join("-" * w for w in widths) + "\n")
@@ -506,7 +550,8 @@ def main(argv=None):
                     help="seconds per derivation (also per cse+C and per Jacobian); once a "
                          "derivation exceeds it, larger n of that model/method are not run")
     ap.add_argument("--jacobian", action="store_true",
-                    help="also time the Jacobian of the forcing vector w.r.t. [q; u]")
+                    help="also time the Jacobians eomgen's jac_x and jac_u need (G = d(f - M a)"
+                         "/d[q; u], d f/d inputs) and one joint cse + C of M, f and them")
     ap.add_argument("--csv", metavar="FILE", help="write the machine-readable table here")
     ap.add_argument("--emit-dir", metavar="DIR", help="keep the emitted C and harnesses here")
     ap.add_argument("--repeat", type=int, default=1, metavar="K",
