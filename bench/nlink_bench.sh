@@ -57,12 +57,18 @@ kane_against_lagrange() {
     "$eomgen" --templates templates --timings -o "$l" "$l/mlag.def" > /dev/null 2> "$l/timings"
     total_seconds "$l/timings" >> "$l/totals"
   done
-  if $cc -O2 -std=c99 -Iruntime -I"$d" -I"$l" bench/kane_timing.c "$d/m.o" "$l/mlag.c" -lm -o "$d/kane_timing" 2> "$d/kane_timing.log" &&
-     "$d/kane_timing" $((10 * repeat + 1)) > "$d/kane_timing.out"; then
-    echo "$n $(spread "$d/totals") $(spread "$l/totals") $(awk '/^agree/ {print $2} /^(kane|lagrange|ratio)/ {print $(NF - 4), $(NF - 2), $NF}' "$d/kane_timing.out" | tr '\n' ' ')" >> "$work/kane_lagrange"
+  # 2K + 1 processes of 11 rounds each; the spread is over the processes' medians: within one
+  # process the ratio can sit 30 % off for identical code (the stack's place, which ASLR draws
+  # anew in each process, against the static arrays), across processes it does not
+  : > "$d/kane_timing.out"
+  if $cc -O2 -std=c99 -Iruntime -I"$d" -I"$l" bench/kane_timing.c "$d/m.o" "$l/mlag.c" -lm -o "$d/kane_timing" 2> "$d/kane_timing.log"; then
+    for r in $(seq $((2 * repeat + 1))); do
+      "$d/kane_timing" 11 >> "$d/kane_timing.out" || { echo "n = $n: eomgen's Kane and Lagrange rhs disagree:" >&2; cat "$d/kane_timing.out" >&2; return; }
+    done
+    for r in kane lagrange ratio; do awk -v w="$r" '$1 == w {print $(NF - 2)}' "$d/kane_timing.out" > "$d/kt.$r"; done
+    echo "$n $(spread "$d/totals") $(spread "$l/totals") $(awk '/^agree/ && $2 + 0 >= a + 0 {a = $2} END {printf "%.2e", a}' "$d/kane_timing.out") $(spread "$d/kt.kane") $(spread "$d/kt.lagrange") $(spread "$d/kt.ratio")" >> "$work/kane_lagrange"
   else
-    echo "n = $n: eomgen's Kane and Lagrange rhs disagree or did not build:" >&2
-    cat "$d/kane_timing.log" "$d/kane_timing.out" >&2 2> /dev/null || true
+    echo "n = $n: eomgen's Kane and Lagrange rhs did not build:" >&2; cat "$d/kane_timing.log" >&2
   fi
 }
 
@@ -109,21 +115,22 @@ for n in ${ns//,/ }; do
   fi
   printf '%-4s %9.5f %9.5f %9.5f %9.5f %9.1f %8s %8s %9s %9s %9s\n' "$n" "$derive" "$emit" "$total" "$mf" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$rhs_ns" "$jac_ns"
 done
-echo "(derive_s: parse, model, Lagrange and the Newton-Euler residual; emit_s: Jacobians, CSE and printing of every function; mf_only_s: what"
+echo "(derive_s: parse, model, $method and the Newton-Euler residual; emit_s: Jacobians, CSE and printing of every function; mf_only_s: what"
 echo " SymPy's figure covers, derivation plus M, f and rhs; rhs_ns: M, f and the LDL^T solve; jac_x is not"
 echo " compiled above --compile-max-ops $compile_max operations: gcc -O2 time grows faster than linearly with function size)"
 
 if [ "$method" = kane ]; then
   echo
   echo "eomgen Kane against eomgen Lagrange on the same $kind models, same run: generation (whole run, $repeat runs each)"
-  echo "and rhs ns per call in one binary (bench/kane_timing.c, $((10 * repeat + 1)) rounds), min / median / max:"
+  echo "and rhs ns per call in one binary (bench/kane_timing.c, $((2 * repeat + 1)) processes of 11 rounds), min / median / max:"
   printf '%-4s %-26s %-26s %-26s %-26s %-20s %9s\n' n kane_all_s lagrange_all_s kane_rhs_ns lagrange_rhs_ns rhs_ratio agree
   while read -r n k1 k2 k3 l1 l2 l3 agree a1 a2 a3 b1 b2 b3 r1 r2 r3; do
     printf '%-4s %-26s %-26s %-26s %-26s %-20s %9s\n' "$n" "$k1 $k2 $k3" "$l1 $l2 $l3" "$a1 $a2 $a3" "$b1 $b2 $b3" \
       "$(printf '%.3f %.3f %.3f' "$r1" "$r2" "$r3")" "$agree"
   done < "$work/kane_lagrange"
-  echo "(rhs_ratio = Lagrange ns over Kane ns, per round, > 1: Kane faster; each round pairs the least of 7 alternating"
-  echo " blocks of each code; agree: largest relative difference of the two xdot at the test state, at most 1e-9)"
+  echo "(the rhs columns: over the processes, of each process's median over its rounds; rhs_ratio = Lagrange ns over Kane ns,"
+  echo " > 1: Kane faster; each round pairs the least of 7 alternating blocks of each code; agree: largest relative"
+  echo " difference of the two xdot at the test state, at most 1e-9)"
 fi
 
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; then
@@ -195,8 +202,10 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
         END {if (row != "") print row "," best "," worst ",exact," tail
              else if (brow != "") print brow "," bound "," bound ",lower," tail}' "$work/runs.csv" > "$work/case.csv"
       cat "$work/case.csv" >> "$work/sympy.csv"
-      if ! awk -F, 'END {exit !(NR == 1 && $18 == "exact")}' "$work/case.csv"; then
-        echo "SymPy $method n = $n did not finish within --sympy-timeout $sympy_timeout s per step (see the log); larger n not run" >&2
+      # a case whose derivation went over the timeout stops the larger n (their derivations are
+      # larger); one whose Jacobian or C went over it does not
+      if ! awk -F, 'END {exit !(NR == 1 && $10 == "ok")}' "$work/case.csv"; then
+        echo "SymPy $method n = $n: the derivation did not finish within --sympy-timeout $sympy_timeout s (see the log); larger n not run" >&2
         stopped=1
       fi
     done
@@ -249,7 +258,7 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import sympy' 2>/dev/null; th
     echo " the sum is a lower bound; eomgen_all_s, eomgen_max_s: the least and largest of eomgen's whole runs ($eomgen_per_sympy after"
     echo " each SymPy run); sympy_ns, eomgen_ns: SymPy's M, f + Cholesky and eomgen's Kane rhs in one binary"
     echo " (bench/peer_timing.c, accelerations checked to agree to 1e-9), ns_ratio = SymPy over eomgen, > 1: eomgen faster;"
-    echo " not run: a smaller n went over the timeout, eomgen's figures are those of the first table;"
+    echo " not run: the derivation of a smaller n went over the timeout, eomgen's figures are those of the first table;"
     echo " jac_agree: largest relative difference of eomgen's jac_x rows d qdd/dx and SymPy's M^-1 G there, at most 1e-9)"
   else
     printf '%-4s %-9s %12s %12s %10s %12s %10s %12s %12s %10s\n' n method sympy_gen_s eomgen_mf_s mf_ratio eomgen_all_s all_ratio sympy_ns eomgen_ns ns_ratio
