@@ -57,9 +57,9 @@ kane_against_lagrange() {
     "$eomgen" --templates templates --timings -o "$l" "$l/mlag.def" > /dev/null 2> "$l/timings"
     total_seconds "$l/timings" >> "$l/totals"
   done
-  # 2K + 1 processes of 11 rounds each; the spread is over the processes' medians: within one
-  # process the ratio can sit 30 % off for identical code (the stack's place, which ASLR draws
-  # anew in each process, against the static arrays), across processes it does not
+  # 2K + 1 processes of 11 rounds each; the spread is over the processes' medians: one process
+  # once gave 0.72 for byte-identical code in all its rounds, a dozen others 0.93 to 0.99
+  # (bench/kane.md)
   : > "$d/kane_timing.out"
   if $cc -O2 -std=c99 -Iruntime -I"$d" -I"$l" bench/kane_timing.c "$d/m.o" "$l/mlag.c" -lm -o "$d/kane_timing" 2> "$d/kane_timing.log"; then
     for r in $(seq $((2 * repeat + 1))); do
