@@ -34,3 +34,8 @@ if(TARGET eom_ode_problems)
   target_compile_options(bench_integrators_stiff PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(bench_integrators_stiff PRIVATE eom_runtime eom_ode_problems m)
 endif()
+
+# The two forms of the emitted LDL^T factorization, for bench/ldlt_bench.sh (bench/ldlt.md).
+add_executable(bench_ldlt_forms ldlt_forms.cpp ${PROJECT_SOURCE_DIR}/gen/emit/ldlt.cpp)
+target_include_directories(bench_ldlt_forms PRIVATE ${PROJECT_SOURCE_DIR}/gen)
+target_compile_options(bench_ldlt_forms PRIVATE -Wall -Wextra)

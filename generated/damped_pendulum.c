@@ -34,10 +34,10 @@ static void damped_pendulum_kinematic_rows(double t, const double *x, const doub
     qdot[0] = x[1];
 }
 
-/* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
- * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
- * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
+/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
+ * that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. */
 static int damped_pendulum_factor(double *M)
 {
     double d;

@@ -150,3 +150,21 @@ target_compile_definitions(gen_grouping_test PRIVATE EOM_CHAIN_LENGTH=${_groupin
 target_link_libraries(gen_grouping_test PRIVATE gen_grouping_models eom_runtime PkgConfig::GINAC)
 add_test(NAME gen_grouping COMMAND gen_grouping_test)
 set_tests_properties(gen_grouping PROPERTIES TIMEOUT 60)
+
+# The emitted LDL^T factorization and solve (gen/emit/ldlt.*), both forms, n = 1..12, against
+# Gaussian elimination with partial pivoting, and its EOM_ERR_SINGULAR_MASS on indefinite and
+# singular M (tests/gen/ldlt_test.c), compiled with the emitted code's strict flags.
+add_executable(gen_ldlt_print ${EOM_GEN_TESTS}/ldlt_print.cpp)
+target_link_libraries(gen_ldlt_print PRIVATE eom_emit)
+target_compile_options(gen_ldlt_print PRIVATE -Wall -Wextra)
+set(_ldlt_cases ${CMAKE_CURRENT_BINARY_DIR}/ldlt_cases.c)
+add_custom_command(OUTPUT ${_ldlt_cases}
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_ldlt_print> > ${_ldlt_cases}
+  DEPENDS gen_ldlt_print
+  COMMENT "writing the LDL^T test cases"
+  VERBATIM)
+add_executable(gen_ldlt_test ${EOM_GEN_TESTS}/ldlt_test.c ${_ldlt_cases})
+target_include_directories(gen_ldlt_test PRIVATE ${EOM_GEN_TESTS})
+target_compile_options(gen_ldlt_test PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(gen_ldlt_test PRIVATE eom_runtime m)
+add_test(NAME gen_ldlt COMMAND gen_ldlt_test)

@@ -257,53 +257,6 @@ SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<As
     return p.run(sections);
 }
 
-// M = L D L^T in place: L (unit lower triangular) below the diagonal, 1 / d_j on it, and the
-// unscaled column entries e_ij = L_ij d_j, which the later columns read, above it. No square roots
-// and one division per pivot: both sit on the dependency chain from M to the accelerations.
-// d_j = M_jj - sum_k L_jk^2 d_k never exceeds M_jj while the earlier pivots are positive, so the one
-// test d_j > 1e-13 M_jj also rejects M_jj <= 0 (and NaN).
-std::string unrolled_ldlt_factor(int n)
-{
-    auto at = [n](int i, int j) { return "M[" + std::to_string(i * n + j) + "]"; };
-    std::string s = "    double d;\n";
-    for (int j = 0; j < n; ++j) {
-        // e_ij = M_ij - sum_k L_ik e_jk for i >= j; e_jk sits above the diagonal at (k, j)
-        auto column_entry = [&](int i) {
-            std::string e = at(i, j);
-            for (int k = 0; k < j; ++k) e += " - " + at(i, k) + "*" + at(k, j);
-            return e;
-        };
-        s += "    d = " + column_entry(j) + ";\n";
-        s += "    if (!(d > 1e-13 * " + at(j, j) + ")) return EOM_ERR_SINGULAR_MASS;\n";
-        s += "    " + at(j, j) + " = 1.0 / d;\n";
-        for (int i = j + 1; i < n; ++i) {
-            s += "    " + at(j, i) + " = " + column_entry(i) + ";\n";
-            s += "    " + at(i, j) + " = " + at(j, i) + " * " + at(j, j) + ";\n";
-        }
-    }
-    return s + "    return EOM_OK;";
-}
-
-std::string unrolled_ldlt_solve(int n)
-{
-    auto L = [n](int i, int j) { return "L[" + std::to_string(i * n + j) + "]"; };
-    auto b = [](int i) { return "b[" + std::to_string(i) + "]"; };
-    std::string s;
-    for (int i = 1; i < n; ++i) {  // L y = b
-        s += "    " + b(i) + " = " + b(i);
-        for (int k = 0; k < i; ++k) s += " - " + L(i, k) + "*" + b(k);
-        s += ";\n";
-    }
-    for (int i = 0; i < n; ++i) s += "    " + b(i) + " *= " + L(i, i) + ";\n";  // D z = y
-    for (int i = n - 2; i >= 0; --i) {  // L^T x = z
-        s += "    " + b(i) + " = " + b(i);
-        for (int k = i + 1; k < n; ++k) s += " - " + L(k, i) + "*" + b(k);
-        s += ";\n";
-    }
-    s.pop_back();
-    return s;
-}
-
 FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix)
 {
     SectionedBody s = print_function_sections(dag, {outputs}, temp_prefix);

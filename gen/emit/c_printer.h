@@ -34,14 +34,6 @@ struct SectionedBody {
 SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
                                       const std::string &temp_prefix = "t");
 
-// Straight-line LDL^T factorization (in place in the n x n row-major M, of which it reads the lower
-// triangle; see c_printer.cpp for the layout) and the solve, for small fixed n: the bodies of the
-// emitted <model>_factor / _solve. Same operations in the same order as the loop versions in
-// templates/model.c.in (in the source: a compiler that contracts a*b - c into fused
-// multiply-adds may round the two differently).
-std::string unrolled_ldlt_factor(int n);
-std::string unrolled_ldlt_solve(int n);
-
 // Shortest decimal that reads back as exactly d, always with a '.' or exponent (C double literal).
 std::string c_double_literal(double d);
 

@@ -9,6 +9,7 @@
 #include "ir/dag.h"
 #include "ir/dag_jacobians.h"
 #include "emit/emission_dag.h"
+#include "emit/ldlt.h"
 #include "emit/spelling.h"
 #include "emit/templates.h"
 
@@ -118,9 +119,6 @@ Templates load_templates(const std::string &dir)
 
 namespace {
 
-// Beyond this many coordinates the factorization is emitted as loops (its size grows as n^3).
-const int kFactorUnrollMax = 8;
-
 // Names, defaults and layout shared by every kind of model.
 TemplateValues interface_values(const SystemInterface &m)
 {
@@ -192,9 +190,6 @@ TemplateValues interface_values(const SystemInterface &m)
     v["MECHANICAL"] = "";
     v["NOT_MECHANICAL"] = "1";
     v["JAC_X_PIECES"] = "";
-    v["FACTOR_UNROLLED"] = "";
-    v["FACTOR_LOOPS"] = "";
-    v["FACTOR_UNROLL_MAX"] = std::to_string(kFactorUnrollMax);
     v["SECOND_ORDER_NQ"] = std::to_string(m.nq);
     for (const char *key : {"NSPEEDS", "SPEEDS_NOTE", "KINEMATIC_BODY", "KINEMATIC_OPS", "SPEEDS_ARE_RATES", "KINEMATIC_ROWS",
                             "JAC_X_KINEMATIC_NOTE", "DEPENDENT", "DEPENDENT_LIST", "DEPENDENT_BODY", "DEPENDENT_OPS",
@@ -335,11 +330,10 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     } else {
         v["EXPLICIT_FORM"] = "";
         v["MASS_MATRIX_FORM"] = "1";
-        const bool unrolled = static_cast<int>(n) <= kFactorUnrollMax;
-        v["FACTOR_UNROLLED"] = unrolled ? "1" : "";
-        v["FACTOR_LOOPS"] = unrolled ? "" : "1";
-        v["FACTOR_BODY"] = unrolled ? unrolled_ldlt_factor(static_cast<int>(n)) : "";
-        v["SOLVE_BODY"] = unrolled ? unrolled_ldlt_solve(static_cast<int>(n)) : "";
+        const LdltForm form = ldlt_form(static_cast<int>(n));
+        v["FACTOR_FORM"] = form == LdltForm::Loops ? "loops over the constant NSPEEDS" : "straight-line code";
+        v["FACTOR_BODY"] = ldlt_factor_body(static_cast<int>(n), form, v["UPPER"] + "_NSPEEDS");
+        v["SOLVE_BODY"] = ldlt_solve_body(static_cast<int>(n), form, v["UPPER"] + "_NSPEEDS");
         // <model>_mass_forcing_lower, shared by rhs, jac_u and mass_forcing, in the spelling of
         // fewest operations; jac_x computes M and f in the same spelling
         const Spellings spellings(m, s);
