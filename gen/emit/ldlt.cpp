@@ -136,7 +136,11 @@ private:
 
 }  // namespace
 
-LdltForm ldlt_form(int n) { return n <= 8 ? LdltForm::StraightLine : LdltForm::Loops; }
+// Straight-line up to 10 speeds, where the loops were slower in every measured model and function,
+// by 20-50 % in jac_x (n + 1 solves); at 12 and 15 speeds the two forms run alike, within the
+// machine's noise, while the straight-line factorization's compile time grows faster than n^3
+// (bench/ldlt.md).
+LdltForm ldlt_form(int n) { return n <= 10 ? LdltForm::StraightLine : LdltForm::Loops; }
 
 // Column j: d_j = M_jj - sum_k L_jk e_jk, then for i > j e_ij = M_ij - sum_k L_ik e_jk (e_jk is
 // stored above the diagonal at (k, j)) and L_ij = e_ij / d_j.
