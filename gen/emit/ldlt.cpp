@@ -9,8 +9,8 @@ namespace eomgen {
 
 namespace {
 
-// An index of the algorithm: a constant in the straight-line form, a loop variable or a bound
-// (its C text) in the loop form.
+// An index of the algorithm: its value in the straight-line form, where every index is a constant,
+// and its C text in the loop form (a loop variable, or a bound such as "j + 1").
 struct Index {
     int value = 0;
     std::string text;
