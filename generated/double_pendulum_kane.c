@@ -34,18 +34,19 @@ static void double_pendulum_kane_kinematic_rows(double t, const double *x, const
     qdot[1] = x[3];
 }
 
-/* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
- * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
- * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
+/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
+ * that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. */
 static int double_pendulum_kane_factor(double *M)
 {
-    double d;
+    double d, e;
     d = M[0];
     if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
     M[0] = 1.0 / d;
-    M[1] = M[2];
-    M[2] = M[1] * M[0];
+    e = M[2];
+    M[1] = e;
+    M[2] = e * M[0];
     d = M[3] - M[2]*M[1];
     if (!(d > 1e-13 * M[3])) return EOM_ERR_SINGULAR_MASS;
     M[3] = 1.0 / d;

@@ -46,58 +46,73 @@ static void free_body_kinematic_rows(double t, const double *x, const double *u,
     qdot[5] = x[6] + t0*x[8]*t2/t5 + t4*t0*x[7]/t5;
 }
 
-/* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
- * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
- * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
+/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
+ * that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. */
 static int free_body_factor(double *M)
 {
-    double d;
+    double d, e;
     d = M[0];
     if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
     M[0] = 1.0 / d;
-    M[1] = M[6];
-    M[6] = M[1] * M[0];
-    M[2] = M[12];
-    M[12] = M[2] * M[0];
-    M[3] = M[18];
-    M[18] = M[3] * M[0];
-    M[4] = M[24];
-    M[24] = M[4] * M[0];
-    M[5] = M[30];
-    M[30] = M[5] * M[0];
+    e = M[6];
+    M[1] = e;
+    M[6] = e * M[0];
+    e = M[12];
+    M[2] = e;
+    M[12] = e * M[0];
+    e = M[18];
+    M[3] = e;
+    M[18] = e * M[0];
+    e = M[24];
+    M[4] = e;
+    M[24] = e * M[0];
+    e = M[30];
+    M[5] = e;
+    M[30] = e * M[0];
     d = M[7] - M[6]*M[1];
     if (!(d > 1e-13 * M[7])) return EOM_ERR_SINGULAR_MASS;
     M[7] = 1.0 / d;
-    M[8] = M[13] - M[12]*M[1];
-    M[13] = M[8] * M[7];
-    M[9] = M[19] - M[18]*M[1];
-    M[19] = M[9] * M[7];
-    M[10] = M[25] - M[24]*M[1];
-    M[25] = M[10] * M[7];
-    M[11] = M[31] - M[30]*M[1];
-    M[31] = M[11] * M[7];
+    e = M[13] - M[12]*M[1];
+    M[8] = e;
+    M[13] = e * M[7];
+    e = M[19] - M[18]*M[1];
+    M[9] = e;
+    M[19] = e * M[7];
+    e = M[25] - M[24]*M[1];
+    M[10] = e;
+    M[25] = e * M[7];
+    e = M[31] - M[30]*M[1];
+    M[11] = e;
+    M[31] = e * M[7];
     d = M[14] - M[12]*M[2] - M[13]*M[8];
     if (!(d > 1e-13 * M[14])) return EOM_ERR_SINGULAR_MASS;
     M[14] = 1.0 / d;
-    M[15] = M[20] - M[18]*M[2] - M[19]*M[8];
-    M[20] = M[15] * M[14];
-    M[16] = M[26] - M[24]*M[2] - M[25]*M[8];
-    M[26] = M[16] * M[14];
-    M[17] = M[32] - M[30]*M[2] - M[31]*M[8];
-    M[32] = M[17] * M[14];
+    e = M[20] - M[18]*M[2] - M[19]*M[8];
+    M[15] = e;
+    M[20] = e * M[14];
+    e = M[26] - M[24]*M[2] - M[25]*M[8];
+    M[16] = e;
+    M[26] = e * M[14];
+    e = M[32] - M[30]*M[2] - M[31]*M[8];
+    M[17] = e;
+    M[32] = e * M[14];
     d = M[21] - M[18]*M[3] - M[19]*M[9] - M[20]*M[15];
     if (!(d > 1e-13 * M[21])) return EOM_ERR_SINGULAR_MASS;
     M[21] = 1.0 / d;
-    M[22] = M[27] - M[24]*M[3] - M[25]*M[9] - M[26]*M[15];
-    M[27] = M[22] * M[21];
-    M[23] = M[33] - M[30]*M[3] - M[31]*M[9] - M[32]*M[15];
-    M[33] = M[23] * M[21];
+    e = M[27] - M[24]*M[3] - M[25]*M[9] - M[26]*M[15];
+    M[22] = e;
+    M[27] = e * M[21];
+    e = M[33] - M[30]*M[3] - M[31]*M[9] - M[32]*M[15];
+    M[23] = e;
+    M[33] = e * M[21];
     d = M[28] - M[24]*M[4] - M[25]*M[10] - M[26]*M[16] - M[27]*M[22];
     if (!(d > 1e-13 * M[28])) return EOM_ERR_SINGULAR_MASS;
     M[28] = 1.0 / d;
-    M[29] = M[34] - M[30]*M[4] - M[31]*M[10] - M[32]*M[16] - M[33]*M[22];
-    M[34] = M[29] * M[28];
+    e = M[34] - M[30]*M[4] - M[31]*M[10] - M[32]*M[16] - M[33]*M[22];
+    M[29] = e;
+    M[34] = e * M[28];
     d = M[35] - M[30]*M[5] - M[31]*M[11] - M[32]*M[17] - M[33]*M[23] - M[34]*M[29];
     if (!(d > 1e-13 * M[35])) return EOM_ERR_SINGULAR_MASS;
     M[35] = 1.0 / d;

@@ -39,25 +39,28 @@ static void rolling_disk_kinematic_rows(double t, const double *x, const double 
     qdot[4] = x[6] - t0*x[7]/t1;
 }
 
-/* M = L D L^T in place (row-major; straight-line code up to 8 coordinates, loops over the
- * constant NSPEEDS above): the unit lower triangular L below the diagonal, 1 / d_j on it, L_ij d_j above
- * it. Reads only the lower triangle of M. A pivot d_j that is not positive relative to M_jj means M
- * is singular or indefinite at this state: EOM_ERR_SINGULAR_MASS. */
+/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
+ * that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. */
 static int rolling_disk_factor(double *M)
 {
-    double d;
+    double d, e;
     d = M[0];
     if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
     M[0] = 1.0 / d;
-    M[1] = M[3];
-    M[3] = M[1] * M[0];
-    M[2] = M[6];
-    M[6] = M[2] * M[0];
+    e = M[3];
+    M[1] = e;
+    M[3] = e * M[0];
+    e = M[6];
+    M[2] = e;
+    M[6] = e * M[0];
     d = M[4] - M[3]*M[1];
     if (!(d > 1e-13 * M[4])) return EOM_ERR_SINGULAR_MASS;
     M[4] = 1.0 / d;
-    M[5] = M[7] - M[6]*M[1];
-    M[7] = M[5] * M[4];
+    e = M[7] - M[6]*M[1];
+    M[5] = e;
+    M[7] = e * M[4];
     d = M[8] - M[6]*M[2] - M[7]*M[5];
     if (!(d > 1e-13 * M[8])) return EOM_ERR_SINGULAR_MASS;
     M[8] = 1.0 / d;
