@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <map>
+#include <unordered_map>
 
 #include "symbolic/derivative.h"
 #include "symbolic/functions.h"
@@ -63,13 +64,22 @@ double expanded_terms(const ex &e, double limit, std::map<ex, double, GiNaC::ex_
 // The nodes of e that are not numbers. GiNaC's term order, which depends on the order its symbols
 // were made in (another model generated first changes it), moves a factor -1 in or out of a
 // sum ((b - a)/c or -(a - b)/c); without the numbers both have the same size, so the choice in
-// compact() and with it the emitted code do not depend on what else the run generated.
+// compact() and with it the emitted code do not depend on what else the run generated. Each
+// shared subexpression is counted once (a walk of the tree is exponential in the depth of the
+// chain kinematics' sharing), and the visited nodes are kept alive: op(i) of a sum or product
+// may build a new node, whose address would otherwise be reused.
 size_t tree_size(const ex &e)
 {
-    size_t n = 0;
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-        if (!GiNaC::is_exactly_a<GiNaC::numeric>(*it)) ++n;
-    return n;
+    std::unordered_map<const GiNaC::basic *, ex> seen;
+    std::function<size_t(const ex &)> count = [&](const ex &x) -> size_t {
+        if (GiNaC::is_exactly_a<GiNaC::numeric>(x)) return 0;
+        if (x.nops() == 0) return 1;
+        if (!seen.emplace(&GiNaC::ex_to<GiNaC::basic>(x), x).second) return 0;
+        size_t n = 1;
+        for (size_t i = 0; i < x.nops(); ++i) n += count(x.op(i));
+        return n;
+    };
+    return count(e);
 }
 
 // trig_reduced(e) where its expansion is bounded (at most 20000 terms, estimated), else e.
@@ -107,76 +117,15 @@ bool zero_at(const ex &e, const exmap &at)
 }
 
 // rows[r] = sum_j Y_rj x_j + z_r = 0, solved for x.
-struct LinearSystem;
-bool eliminate(const std::vector<std::vector<ex>> &Y, const std::vector<ex> &z, const std::vector<size_t> &R,
-               const std::vector<size_t> &X, const exmap &initial, LinearSystem &out);
-
 struct LinearSystem {
     std::vector<ex> x;
-    std::vector<bool> solved;  // false: not solved (an error follows)
+    std::vector<bool> solved;  // false: its block is neither triangular nor at most 3x3
     int nonlinear = -1;        // the first row that is not linear in `linear_in`
     bool singular = false;     // Y is singular at the initial state
 };
 
-// The block (rows R, unknowns X) of Y x + z = 0 by Gaussian elimination, written out symbolically:
-// the emitted code is the elimination as straight-line code. The pivots are chosen by partial
-// pivoting on Y's values at the initial state (the numbers are eliminated alongside), so the
-// order is fixed when the code is generated; at a state where a chosen pivot vanishes while Y
-// does not, the emitted functions divide by zero and return EOM_ERR_NONFINITE. False, with
-// out.singular set, if Y is singular at the initial state.
-bool eliminate(const std::vector<std::vector<ex>> &Y, const std::vector<ex> &z, const std::vector<size_t> &R,
-               const std::vector<size_t> &X, const exmap &initial, LinearSystem &out)
-{
-    const size_t k = R.size();
-    std::vector<std::vector<ex>> A(k, std::vector<ex>(k));
-    std::vector<std::vector<double>> a(k, std::vector<double>(k));
-    std::vector<ex> b(k);
-    auto value = [&](const ex &e) {
-        ex v = e.subs(initial).evalf();
-        return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : 0.0;
-    };
-    for (size_t i = 0; i < k; ++i) {
-        b[i] = -z[R[i]];
-        for (size_t j = 0; j < k; ++j) A[i][j] = Y[R[i]][X[j]], a[i][j] = value(A[i][j]);
-    }
-    std::vector<size_t> pivot_row(k);
-    std::vector<bool> used(k, false);
-    for (size_t c = 0; c < k; ++c) {
-        size_t p = k;
-        for (size_t i = 0; i < k; ++i)
-            if (!used[i] && (p == k || std::fabs(a[i][c]) > std::fabs(a[p][c]))) p = i;
-        if (std::fabs(a[p][c]) < 1e-12) {
-            out.singular = true;
-            return false;
-        }
-        used[p] = true;
-        pivot_row[c] = p;
-        for (size_t i = 0; i < k; ++i) {
-            if (used[i] || A[i][c].is_zero()) continue;
-            const ex f = A[i][c] / A[p][c];
-            const double fn = a[i][c] / a[p][c];
-            for (size_t j = c; j < k; ++j) {
-                if (!A[p][j].is_zero()) A[i][j] = A[i][j] - f * A[p][j];
-                a[i][j] -= fn * a[p][j];
-            }
-            A[i][c] = 0;
-            b[i] = b[i] - f * b[p];
-        }
-    }
-    for (size_t c = k; c-- > 0;) {
-        const size_t p = pivot_row[c];
-        ex rest = b[p];
-        for (size_t j = c + 1; j < k; ++j)
-            if (!A[p][j].is_zero()) rest -= A[p][j] * out.x[X[j]];
-        out.x[X[c]] = rest / A[p][c];
-        out.solved[X[c]] = true;
-    }
-    return true;
-}
-
 // Block by block (the connected components of Y's pattern of nonzeros): by substitution when the
-// block is triangular after permuting its rows and unknowns, else by cofactors up to 3x3, else by
-// Gaussian elimination (eliminate()).
+// block is triangular after permuting its rows and unknowns, else by cofactors up to 3x3.
 LinearSystem solve_linear(const std::vector<ex> &rows, const std::vector<symbol> &x, const std::vector<symbol> &linear_in,
                           const exmap &initial)
 {
@@ -251,10 +200,7 @@ LinearSystem solve_linear(const std::vector<ex> &rows, const std::vector<symbol>
         }
         if (done == R.size()) continue;
         for (size_t j : X) out.solved[j] = false;
-        if (R.size() > 3) {
-            if (!eliminate(Y, z, R, X, initial, out)) return out;
-            continue;
-        }
+        if (R.size() > 3) continue;
         // x = -adj(B) z / det(B), the cofactors written out
         const size_t k = R.size();
         const Adjugate a = small_adjugate(k, [&](size_t i, size_t j) { return Y[R[i]][X[j]]; });
@@ -333,6 +279,13 @@ CoordinateForces coordinate_forces(const MechModel &m, const EquationsOfMotion &
     return out;
 }
 
+std::string coordinate_list(const MechModel &m, const std::vector<bool> &solved)
+{
+    std::string out;
+    for (size_t j = 0; j < solved.size(); ++j)
+        if (!solved[j]) out += (out.empty() ? "" : ", ") + m.coords[j].name;
+    return out;
+}
 
 }  // namespace
 
@@ -355,6 +308,7 @@ SpeedKinematics speed_kinematics(const MechModel &m, ModelKinematics &k)
                           "the speeds do not determine the coordinate rates at the initial state: the coefficients Y of "
                           "u = Y qdot + z are singular there");
     sk.derived = sol.x;
+    sk.known = sol.solved;
     return sk;
 }
 
@@ -378,7 +332,12 @@ EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k)
     } else {
         SpeedKinematics sk = speed_kinematics(m, k);
         std::vector<ex> rates = sk.derived;
-        for (const auto &line : m.kinematic_lines) rates[line.coord] = line.value;
+        for (const auto &line : m.kinematic_lines) rates[line.coord] = line.value, sk.known[line.coord] = true;
+        std::string missing = coordinate_list(m, sk.known);
+        if (!missing.empty())
+            throw SourceError(m.speed_definitions[0].line,
+                              "the speeds' coefficients of the rates of " + missing +
+                                  " form a block larger than 3x3 that is not triangular: give their rates with kinematic lines");
         // the constraints, in all the speeds, solved for the dependent ones
         exmap to_rates, motion = motion_values(m, k);
         for (size_t j = 0; j < nq; ++j) to_rates[m.coordinate_rates[j]] = rates[j];
@@ -401,6 +360,8 @@ EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k)
                                   "the constraints do not determine the dependent speeds at the initial state: their "
                                   "coefficients are singular there (choose other dependent speeds)");
             for (size_t r = 0; r < rows.size(); ++r) {
+                if (!sol.solved[r])
+                    throw SourceError(m.constraints[0].line, "the dependent speeds' coefficients form a block larger than 3x3 that is not triangular");
                 to_independent[dependent[r]] = compact(sol.x[r]);
                 s.dependent.push_back({m.speed_definitions[m.constraints[r].dependent].var.name, to_independent[dependent[r]]});
             }

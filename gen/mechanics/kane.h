@@ -28,8 +28,11 @@ namespace eomgen {
 struct SpeedKinematics {
     // u_r(q, qdot, t) of every speed line's speed, velocity() and angular_velocity() replaced
     std::vector<GiNaC::ex> definitions;
-    // qdot_j(q, u, t) in every declared speed, by inverting the definitions
+    // qdot_j(q, u, t) in every declared speed, by inverting the definitions, where known[j]; not
+    // known where the coordinate's block of Y is neither triangular nor at most 3x3 (kinematic
+    // lines give it)
     std::vector<GiNaC::ex> derived;
+    std::vector<bool> known;
 };
 
 // k: the kinematics in the coordinate rates (ModelKinematics(m)). Throws SourceError for a speed

@@ -10,10 +10,10 @@ bool Dependence::in(const GiNaC::ex &e)
     if (e.nops() == 0) return false;
     const GiNaC::basic *node = &GiNaC::ex_to<GiNaC::basic>(e);
     auto it = seen_.find(node);
-    if (it != seen_.end()) return it->second;
+    if (it != seen_.end()) return it->second.second;
     bool found = false;
     for (size_t i = 0; i < e.nops() && !found; ++i) found = in(e.op(i));
-    seen_.emplace(node, found);
+    seen_.emplace(node, std::make_pair(e, found));
     return found;
 }
 

@@ -19,8 +19,9 @@ public:
 
 private:
     GiNaC::exset symbols_;
-    // by node address; each node is kept alive by the expression being walked
-    std::unordered_map<const GiNaC::basic *, bool> seen_;
+    // by node address, with the node kept alive: op(i) of a sum or product may build a new node
+    // (2*x of 2*x + y), whose address would otherwise be reused by the next one
+    std::unordered_map<const GiNaC::basic *, std::pair<GiNaC::ex, bool>> seen_;
 };
 
 // The same for one use.
