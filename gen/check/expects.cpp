@@ -20,7 +20,8 @@ namespace {
 const char *const kQueries =
     "position(P), rotation(F), jacobian(P), velocity(P), angular_velocity(F), kinetic(), kinetic(X), potential(), "
     "genforce(q), mass(q1, q2), forcing(q), eom(q), partial_velocity(P, u), partial_angular_velocity(F, u), "
-    "active_force(u), inertia_force(u), kinematic(q), constraint(name), speed(u), relative_angular_velocity(O)";
+    "active_force(u), inertia_force(u), kinematic(q), constraint(name), speed(u), relative_angular_velocity(O), "
+    "inertial_angular_velocity(F)";
 
 // The index of an independent speed; when the speeds are the coordinate rates, a coordinate
 // names its rate.
@@ -64,17 +65,27 @@ matrix rotation_named(const MechModel &m, const Expr &arg, const std::string &qu
     return rotation_of(named(m, arg, query, "frame or body").value);
 }
 
+// Relative to a non-rotating frame at the base origin, in base axes: the velocity relative to the
+// base plus base_w x r.
+matrix nonrotating_velocity(const MechModel &m, const matrix &r) { return sum(point_velocity(m, r), cross3(m.base_w, r)); }
+
+// In the axes of the frame of rotation R: its angular velocity relative to the base plus base_w.
+matrix inertial_angular_velocity(const MechModel &m, const matrix &R)
+{
+    return sum(body_angular_velocity(m, R), product(R.transpose(), m.base_w));
+}
+
 ex kinetic_of(const MechModel &m, const EquationsOfMotion &s, const Expr *arg)
 {
     if (!arg) return s.kinetic;
     for (const auto &p : m.particles)
         if (p.name == arg->text) {
-            matrix v = point_velocity(m, p.r);
+            matrix v = nonrotating_velocity(m, p.r);
             return p.mass * (v.transpose().mul(v))(0, 0) / 2;
         }
     for (const auto &b : m.bodies)
         if (b.name == arg->text) {
-            matrix v = point_velocity(m, b.r_com), w = body_angular_velocity(m, b.R);
+            matrix v = nonrotating_velocity(m, b.r_com), w = inertial_angular_velocity(m, b.R);
             return b.mass * (v.transpose().mul(v))(0, 0) / 2 + (w.transpose().mul(b.inertia).mul(w))(0, 0) / 2;
         }
     throw SourceError(arg->pos, "kinetic() takes the name of a particle or body, or nothing for the total");
@@ -103,6 +114,8 @@ ex resolve(const MechModel &m, const EquationsOfMotion &s, const Expr &q)
     if (f == "jacobian") return args(1), point_jacobian(m, position_of(m, *q.args[0], f));
     if (f == "velocity") return args(1), velocity();
     if (f == "angular_velocity") return args(1), angular_velocity();
+    if (f == "inertial_angular_velocity")
+        return args(1), in_speeds(inertial_angular_velocity(m, rotation_named(m, *q.args[0], f)));
     if (f == "partial_velocity" || f == "partial_angular_velocity") {
         args(2);
         const symbol &u = m.speeds[speed_index(m, *q.args[1], f)].sym;

@@ -16,7 +16,7 @@ const std::set<std::string> kNamedKeywords = {"state",    "parameter", "constant
                                               "body",     "force",     "torque",   "potential", "dissipation",
                                               "genforce", "constraint", "kinematic", "orientation"};
 // Keywords of the form `keyword = EXPR`.
-const std::set<std::string> kUnnamedKeywords = {"gravity"};
+const std::set<std::string> kUnnamedKeywords = {"gravity", "base_angular_velocity", "base_acceleration"};
 
 class Parser {
 public:

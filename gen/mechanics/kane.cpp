@@ -73,15 +73,18 @@ exmap initial_state(const MechModel &m)
     return at;
 }
 
-// The placeholders of velocity(), body_velocity() and angular_velocity() and their values in k's speeds.
+// The placeholders of velocity(), body_velocity() and angular_velocity() and their values in k's
+// speeds: the motion relative to the base (relative kinematics, kinematics.h).
 exmap motion_values(const MechModel &m, ModelKinematics &k)
 {
     exmap out;
+    ChainKinematics relative(m, k.d, true);
+    ChainKinematics &kin = m.base_w.is_zero_matrix() ? k.kin : relative;  // the same when the base does not turn
     for (size_t id = 0; id < m.motion_targets.size(); ++id) {
         const MotionTarget &t = m.motion_targets[id];
-        matrix v = t.angular   ? k.kin.at(t.point.chain).w
-                   : t.in_axes ? k.kin.velocity(t.point)  // in the axes of the point's frame
-                               : in_axes_of(Chain{}, FrameVector{t.point.chain, k.kin.velocity(t.point)});
+        matrix v = t.angular   ? kin.at(t.point.chain).w
+                   : t.in_axes ? kin.velocity(t.point)  // in the axes of the point's frame
+                               : in_axes_of(Chain{}, FrameVector{t.point.chain, kin.velocity(t.point)});
         matrix p = motion_placeholders(static_cast<int>(id), t.angular);
         for (unsigned c = 0; c < 3; ++c) out[p(c, 0)] = v(c, 0);
     }
@@ -282,7 +285,7 @@ std::vector<ex> active_forces(const MechModel &m, const EquationsOfMotion &s)
     CoordinateForces Q = coordinate_forces(m, s, rates_k, k, [&](const ex &e) { return in_independent_speeds(m, s, e); });
     auto gravity = [&](const ex &mass, const PointRef &at) {
         std::vector<matrix> V = partials(k.d, s.n, k.kin.velocity(at));
-        matrix g = k.kin.at(at.chain).g;
+        matrix g = in_axes_of(at.chain, FrameVector{Chain{}, m.gravity});  // base_a's inertial force is in F*
         for (size_t r = 0; r < s.n; ++r) F[r] += mass * dot3(V[r], g);
     };
     for (const auto &p : m.particles) gravity(p.mass, p.at);

@@ -82,8 +82,12 @@ matrix Derivatives::relative_angular_velocity(size_t i) const
 
 const LinkState &ChainKinematics::at(const Chain &c)
 {
-    if (!have_root_) {
+    if (!have_root_) {  // the base frame: turning with base_w, its origin accelerating with base_a
         root_.g = m_.gravity;
+        if (!relative_) {
+            root_.w = m_.base_w;
+            root_.g = difference(m_.gravity, m_.base_a);
+        }
         have_root_ = true;
     }
     std::vector<int> key;
@@ -94,7 +98,7 @@ const LinkState &ChainKinematics::at(const Chain &c)
         if (it == cache_.end()) {
             LinkState next = step(*state, f);
             for (const LinkMotion &l : d_.links())
-                if (l.key == key) (l.angular ? next.w : next.v) = l.value;
+                if (l.key == key) (l.angular ? next.w : next.v) = sum(l.value, base_transport(c, key.size(), l.angular));
             it = cache_.emplace(key, next).first;
         }
         state = &it->second;
@@ -106,6 +110,15 @@ matrix ChainKinematics::velocity(const PointRef &p)
 {
     const LinkState &s = at(p.chain);
     return sum(sum(s.v, cross3(s.w, p.offset)), d_.rate(p.offset));
+}
+
+matrix ChainKinematics::base_transport(const Chain &c, size_t length, bool angular) const
+{
+    if (relative_ || (m_.base_w.is_zero_matrix())) return matrix(3, 1);
+    const Chain link(c.begin(), c.begin() + static_cast<long>(length));
+    if (angular) return in_axes_of(link, FrameVector{Chain{}, m_.base_w});
+    matrix r = position_in(Chain{}, PointRef{link, matrix(3, 1)});
+    return in_axes_of(link, FrameVector{Chain{}, cross3(m_.base_w, r)});
 }
 
 LinkState ChainKinematics::step(const LinkState &s, const Factor &f)
@@ -194,8 +207,10 @@ MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n)
     for (const auto &b : m.bodies) add_mass(b.mass, b.com, &b.inertia);
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < i; ++j) s.M[i * n + j] = s.M[j * n + i];
-    for (const auto &p : m.particles) s.potential -= p.mass * dot3(m.gravity, p.r);
-    for (const auto &b : m.bodies) s.potential -= b.mass * dot3(m.gravity, b.r_com);
+    // gravity and the base's translational inertial force -m base_a, uniform in base axes
+    const matrix field = difference(m.gravity, m.base_a);
+    for (const auto &p : m.particles) s.potential -= p.mass * dot3(field, p.r);
+    for (const auto &b : m.bodies) s.potential -= b.mass * dot3(field, b.r_com);
     return s;
 }
 

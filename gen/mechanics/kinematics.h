@@ -79,17 +79,31 @@ struct LinkState {
 //   translation by p:             w' = w,  v' = v + w x p + pdot,  g' = g
 //   orientation with rotation R:  w' = R^T w + w_rel,  v' = R^T v,  g' = R^T g
 // and where the speeds are a link's motion (Derivatives::links), that link's w or v is theirs.
+//
+// The root is the base frame. By default the kinematics are inertial: the root's w is the
+// model's base_w, its g is gravity - base_a, its v is 0, so that w is the angular velocity relative
+// to inertial space and v the velocity relative to a non-rotating frame at the base origin
+// (with a = vdot + w x v, the accelerations hold the Coriolis, centrifugal, Euler and the base's
+// translational terms). A link's motion given by speeds is relative to the base; its inertial w
+// adds base_w in the link's axes, its v adds base_w x r (r: the link origin from the base origin).
+// Relative kinematics (`relative`) take the root at rest with g = gravity: the motion relative
+// to the base, which velocity(), angular_velocity() and body_velocity() of speed and constraint
+// lines mean.
 class ChainKinematics {
 public:
-    ChainKinematics(const MechModel &m, Derivatives &d) : m_(m), d_(d) {}
+    ChainKinematics(const MechModel &m, Derivatives &d, bool relative = false) : m_(m), d_(d), relative_(relative) {}
     const LinkState &at(const Chain &c);
     // Body-axes velocity of a point given in a frame's axes.
     GiNaC::matrix velocity(const PointRef &p);
 
 private:
     LinkState step(const LinkState &s, const Factor &f);
+    // What the base's rotation adds to the w (angular) or v of the link of c's first `length`
+    // factors, in that link's axes.
+    GiNaC::matrix base_transport(const Chain &c, size_t length, bool angular) const;
     const MechModel &m_;
     Derivatives &d_;
+    bool relative_;
     LinkState root_;
     bool have_root_ = false;
     std::map<std::vector<int>, LinkState> cache_;

@@ -27,6 +27,8 @@ public:
     NewtonEuler(const MechModel &m, Derivatives &d, ChainKinematics &kin, const std::vector<ex> &qdd)
         : m_(m), d_(d), kin_(kin), qdd_(qdd), residual_(m.coords.size(), ex(0))
     {
+        // the base frame's angular acceleration; its origin's acceleration is in the root's g
+        root_.alpha = d_.rate(m_.base_w);
     }
 
     std::vector<ex> run()

@@ -125,6 +125,7 @@ struct MassDecl {
 
 void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
                       const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope);
+void no_changing_mass_on_accelerating_base(const MechModel &m, const std::vector<MassDecl> &masses);
 
 // The rotation of a unit quaternion q = (q0, q1, q2, q3), scalar first, child axes to parent
 // axes (x_parent = q (x) (0, x_child) (x) q*, Hamilton product), written homogeneous: for any q
@@ -485,6 +486,20 @@ MechModel build_mech_model(const ModelAst &ast)
                                       "gravity must not depend on the coordinates (it is uniform in space; write a field "
                                       "that varies with position as a potential or a force)");
             no_speeds(m.gravity, *d.value, "gravity");
+        } else if (k == "base_angular_velocity" || k == "base_acceleration") {
+            const bool angular = k == "base_angular_velocity";
+            SourcePos &pos = angular ? m.base_w_pos : m.base_a_pos;
+            if (pos.line) throw SourceError(d.pos, k + " is given twice (first on line " + std::to_string(pos.line) + ")");
+            pos = d.pos;
+            matrix v = need_vector(build(0), *d.value, k);
+            // the base's motion is given, not solved for: a function of t, parameters and inputs
+            for (const auto &q : m.coords)
+                if (v.has(q.sym))
+                    throw SourceError(start_of(first_use(*d.value, scope, [&](const ex &x) { return x.has(q.sym); })),
+                                      k + " depends on the coordinate " + q.name +
+                                          ": the base's motion is given (t, parameters, inputs, constants), not a degree of freedom");
+            no_speeds(v, *d.value, k);
+            (angular ? m.base_w : m.base_a) = v;
         } else if (k == "expect") {
             scope.allow_accelerations(true);  // eom(q) expects are written with der(der(q))
             m.expects.push_back({d.pos, d.value, scope.build(*d.rhs), ""});
@@ -589,6 +604,7 @@ MechModel build_mech_model(const ModelAst &ast)
             throw SourceError(d.pos, "'" + k + "' is not allowed in a mechanical model");
         }
     }
+    if (m.base_a_pos.line) no_changing_mass_on_accelerating_base(m, mass_decls);
     m.genforces.assign(m.coords.size(), ex(0));
     for (const auto &g : genforce_decls) m.genforces[g.first] += scope.build(*g.second->values[1]);
     if (m.explicit_form && m.coords.size() > 3)
@@ -611,10 +627,8 @@ MechModel build_mech_model(const ModelAst &ast)
 
 namespace {
 
-// What a Kane model needs beyond a Lagrange one, checked once every line is read (the method
-// may come after the coordinates and bodies); with speed lines, its speeds become the states.
-void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
-                      const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope)
+// The first particle or body whose mass or inertia changes with the coordinates or t, or null.
+const MassDecl *first_changing_mass(const MechModel &m, const std::vector<MassDecl> &masses)
 {
     std::vector<ex> coordinates_and_time{m.time};
     for (const auto &q : m.coords) coordinates_and_time.push_back(q.sym);
@@ -623,11 +637,34 @@ void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_spe
     for (const MassDecl &md : masses) {
         bool changing = changes(md.mass);
         for (unsigned k = 0; k < 9; ++k) changing = changing || changes(md.inertia(k / 3, k % 3));
-        if (changing)
-            throw SourceError(md.pos, "method kane needs constant masses and inertias; the mass or inertia of " +
-                                          md.what + " changes with the coordinates or t (Kane's "
-                                                   "inertia force -m a is not Lagrange's d(m v)/dt for it: use method lagrange)");
+        if (changing) return &md;
     }
+    return nullptr;
+}
+
+// Lagrange's terms of a changing mass (changing_mass_forcing, kinematics.h) are those of
+// d/dt(m v) with v the velocity relative to the base origin; relative to inertial space they
+// would hold the origin's velocity, which base_acceleration does not give.
+void no_changing_mass_on_accelerating_base(const MechModel &m, const std::vector<MassDecl> &masses)
+{
+    bool accelerating = false;
+    for (unsigned k = 0; k < 3; ++k) accelerating = accelerating || !m.base_a(k, 0).is_zero();
+    if (!accelerating) return;
+    if (const MassDecl *md = first_changing_mass(m, masses))
+        throw SourceError(m.base_a_pos, "base_acceleration with a changing mass: the mass or inertia of " + md->what + " (line " +
+                                            std::to_string(md->pos.line) + ") changes with the coordinates or t, and "
+                                            "d(m v)/dt then depends on the base origin's velocity, which base_acceleration does not give");
+}
+
+// What a Kane model needs beyond a Lagrange one, checked once every line is read (the method
+// may come after the coordinates and bodies); with speed lines, its speeds become the states.
+void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
+                      const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope)
+{
+    if (const MassDecl *md = first_changing_mass(m, masses))
+        throw SourceError(md->pos, "method kane needs constant masses and inertias; the mass or inertia of " +
+                                       md->what + " changes with the coordinates or t (Kane's "
+                                                 "inertia force -m a is not Lagrange's d(m v)/dt for it: use method lagrange)");
     if (m.speed_definitions.empty()) return;
     for (size_t i = 0; i < coordinate_speed_pos.size(); ++i)
         if (coordinate_speed_pos[i].line)

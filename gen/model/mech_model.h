@@ -158,6 +158,11 @@ struct MechModel : SystemInterface {
     std::vector<GiNaC::ex> potentials, dissipations;
     std::vector<GiNaC::ex> genforces;  // per coordinate, the sum of its genforce lines
     GiNaC::matrix gravity = GiNaC::matrix(3, 1);
+    // The base frame (the axes and origin everything is written in) turns with base_w and its
+    // origin accelerates with base_a, both in base axes, functions of t, parameters and inputs
+    // (zero: the base is inertial). See kinematics.h for how the derivations take them.
+    GiNaC::matrix base_w = GiNaC::matrix(3, 1), base_a = GiNaC::matrix(3, 1);
+    SourcePos base_w_pos, base_a_pos;  // their lines (line 0: not given)
     bool explicit_form = false;        // `option explicit`: solve M qdd = f symbolically (n <= 3)
     std::vector<ExpectLine> expects;
     Scope scope;                       // for resolving expect queries by name
