@@ -1,0 +1,24 @@
+# Moving base frame tests (all named moving_*): turning and accelerating bases against inertial
+# models with the base's motion as a frame factor of t, a constant base acceleration against
+# shifted gravity (test_moving_pairs.c), and the bead on a turning hoop against its analytic
+# equation and Jacobi integral (test_hoop.c). Uses mech.cmake's mech_generated_library.
+if(NOT COMMAND mech_generated_library)
+  message(STATUS "moving tests need tests/mech.cmake's generated libraries; skipped")
+  return()
+endif()
+
+set(_moving_dir ${CMAKE_CURRENT_LIST_DIR})
+
+mech_generated_library(eom_moving_pairs ${_moving_dir}/moving.def WITH_REGISTRY)
+add_executable(moving_pairs ${_moving_dir}/test_moving_pairs.c)
+target_compile_options(moving_pairs PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(moving_pairs PRIVATE eom_mech_support eom_moving_pairs)
+add_test(NAME moving_pairs COMMAND moving_pairs)
+set_tests_properties(moving_pairs PROPERTIES TIMEOUT 60)
+
+mech_generated_library(eom_moving_hoop ${_moving_dir}/hoop.def)
+add_executable(moving_hoop ${_moving_dir}/test_hoop.c)
+target_compile_options(moving_hoop PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(moving_hoop PRIVATE eom_mech_support eom_moving_hoop)
+add_test(NAME moving_hoop COMMAND moving_hoop)
+set_tests_properties(moving_hoop PROPERTIES TIMEOUT 60)
