@@ -493,12 +493,12 @@ MechModel build_mech_model(const ModelAst &ast)
             pos = d.pos;
             matrix v = need_vector(build(0), *d.value, k);
             // the base's motion is given, not solved for: a function of t, parameters and inputs
-            for (const auto &q : m.coords)
-                if (v.has(q.sym))
-                    throw SourceError(start_of(first_use(*d.value, scope, [&](const ex &x) { return x.has(q.sym); })),
-                                      k + " depends on the coordinate " + q.name +
-                                          ": the base's motion is given (t, parameters, inputs, constants), not a degree of freedom");
-            no_speeds(v, *d.value, k);
+            for (const auto *list : {&m.coords, &m.speeds, &speed_vars})
+                for (const auto &q : *list)
+                    if (v.has(q.sym))
+                        throw SourceError(start_of(first_use(*d.value, scope, [&](const ex &x) { return x.has(q.sym); })),
+                                          k + " depends on the " + (list == &m.coords ? "coordinate " : "speed ") + q.name +
+                                              ": the base's motion is given (in t, parameters, inputs and constants), not a degree of freedom");
             (angular ? m.base_w : m.base_a) = v;
         } else if (k == "expect") {
             scope.allow_accelerations(true);  // eom(q) expects are written with der(der(q))

@@ -1,7 +1,8 @@
 /* test_moving_pairs.c - the moving base frame against inertial models (tests/moving/moving.def).
  * Each pair is one mechanism written twice: in a base that turns with a 3-D, time-varying w_b(t)
  * (and whose origin accelerates with a_b(t)), and in inertial space with the base's motion as a
- * time-dependent frame factor; or with a constant base_acceleration against gravity shifted by it.
+ * time-dependent frame factor (also with masses and an inertia that change with q and t, on a
+ * base whose origin is fixed); or with a constant base_acceleration against gravity shifted by it.
  * The two derivations share no transport term (the inertial model differentiates the frame factor
  * of t), so equal results at random states, inputs and times test the Coriolis, centrifugal,
  * Euler and translational terms derived from w_b and a_b:
@@ -139,5 +140,6 @@ int main(void)
     check_pair("full_mv_k", "full_in_k", 0, 0.05);
     check_pair("free_mv_k", "free_in_k", 0, 0.05);
     check_pair("acc_mv_l", "acc_sh_l", 1, 0.0);
+    check_pair("vm_mv_l", "vm_in_l", 1, 0.05);
     return mech_exit("moving_pairs");
 }
