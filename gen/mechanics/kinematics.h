@@ -145,7 +145,7 @@ std::vector<GiNaC::ex> changing_mass_forcing(Derivatives &d, size_t n, const Mas
 // in each mass's frame axes, a0 and alpha0 its accelerations with the speeds' rates zero,
 //   M_rs += m V_r.V_s + W_r.I W_s,   f_r += V_r.(m g - m a0) + W_r.(-I alpha0 - w x I w)
 // plus changing_mass_forcing; kinetic += m v.v/2 + w.I w/2. Gravity enters as the applied force
-// m g; potential is its potential -m g.r. Kane's method reads this as the generalized inertia
+// m g (g: the links' field, gravity - base_a); potential is its potential -m g.r. Kane's method reads this as the generalized inertia
 // forces (and gravity's active force): F*_r = -(M udot)_r + (f_r less gravity).
 struct MassSums {
     std::vector<GiNaC::ex> M, f;  // n*n (symmetric, both halves filled) and n
