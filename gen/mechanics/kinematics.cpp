@@ -114,7 +114,7 @@ matrix ChainKinematics::velocity(const PointRef &p)
 
 matrix ChainKinematics::base_transport(const Chain &c, size_t length, bool angular) const
 {
-    if (relative_ || (m_.base_w.is_zero_matrix())) return matrix(3, 1);
+    if (relative_ || m_.base_w.is_zero_matrix()) return matrix(3, 1);
     const Chain link(c.begin(), c.begin() + static_cast<long>(length));
     if (angular) return in_axes_of(link, FrameVector{Chain{}, m_.base_w});
     matrix r = position_in(Chain{}, PointRef{link, matrix(3, 1)});
