@@ -1,12 +1,13 @@
 /* test_moving_pairs.c - the moving base frame against inertial models (tests/moving/moving.def).
  * Each pair is one mechanism written twice: in a base that turns with a 3-D, time-varying w_b(t)
  * (and whose origin accelerates with a_b(t)), and in inertial space with the base's motion as a
- * time-dependent frame factor (also with masses and an inertia that change with q and t, on a
+ * time-dependent frame factor (DCM orientation states put on rotations first; also with masses and an inertia that change with q and t, on a
  * base whose origin is fixed); or with a constant base_acceleration against gravity shifted by it.
  * The two derivations share no transport term (the inertial model differentiates the frame factor
  * of t), so equal results at random states, inputs and times test the Coriolis, centrifugal,
  * Euler and translational terms derived from w_b and a_b:
- *   rhs, jac_x and jac_u entry by entry within 1e-10 of the largest entry (and of 1);
+ *   rhs, jac_x and jac_u entry by entry within 1e-10 of the largest entry (and of 1), jac_x of
+ *   DCM states in the three directions that stay on the rotations (tangent_jacobian);
  *   T and U of the energy function where the two mean the same (the base's origin fixed, or
  *   the shifted gravity), within 1e-10.
  * Each comparison must also fail where it should, against the inertial model at t + 0.05 (the
@@ -18,7 +19,7 @@
 #include "eom_model.h"
 #include "mech_util.h"
 
-#define MAXX 8
+#define MAXX 20
 #define MAXU 2
 #define POINTS 20
 
@@ -61,6 +62,30 @@ typedef struct fns {
     double xdot[MAXX], jx[MAXX * MAXX], ju[MAXX * MAXU], T, U;
 } fns;
 
+/* jac_x in the directions of the state space that stay on the rotations: with a DCM C in the
+ * states from index dcm on, its nine columns become three, J dC/ds_k for dC = -C [e_k]x (off the
+ * rotations the two models are different functions of the nine entries, which their Jacobian
+ * columns see); the other columns stay. Returns the number of columns. */
+static int tangent_jacobian(int nx, int dcm, const double *x, const double *J, double *out)
+{
+    int r, c, k, cols = dcm < 0 ? nx : nx - 6;
+    for (r = 0; r < nx; ++r) {
+        int o = 0;
+        for (c = 0; c < nx; ++c)
+            if (dcm < 0 || c < dcm || c >= dcm + 9)
+                out[r * cols + o++] = J[r * nx + c];
+        for (k = 0; dcm >= 0 && k < 3; ++k) {
+            /* the direction -C [e_k]x: (-C [e_k]x)_ij = C_i,k+1 [j = k+2] - C_i,k+2 [j = k+1] (mod 3) */
+            double s = 0.0;
+            int i, a = (k + 1) % 3, b = (k + 2) % 3;
+            for (i = 0; i < 3; ++i)
+                s += x[dcm + 3 * i + a] * J[r * nx + dcm + 3 * i + b] - x[dcm + 3 * i + b] * J[r * nx + dcm + 3 * i + a];
+            out[r * cols + o++] = s;
+        }
+    }
+    return cols;
+}
+
 static int eval(const eom_model *m, const double *p, double t, const double *x, const double *u, fns *out)
 {
     int rc = m->rhs(t, x, u, p, out->xdot);
@@ -85,7 +110,8 @@ static double *param(const eom_model *m, double *block, const char *name)
 }
 
 /* dt: the time shift of the spoiled comparison (0: gravity 1e-3 larger instead). */
-static void check_pair(const char *moving, const char *inertial, int energy, double dt)
+/* dcm: the index of the first DCM state, or -1. */
+static void check_pair(const char *moving, const char *inertial, int energy, double dt, int dcm)
 {
     const eom_model *A = find(moving), *B = find(inertial);
     double pa[32], pb[32], ps[32], x[MAXX], u[MAXU], worst[4] = {0, 0, 0, 0}, shifted = 0.0;
@@ -103,8 +129,10 @@ static void check_pair(const char *moving, const char *inertial, int energy, dou
         fns fa, fb, fs;
         double t = uniform(0.0, 10.0);
         int rc;
-        for (i = 0; i < A->nx; ++i)
-            x[i] = uniform(-1.0, 1.0);
+        do { /* orientation states drawn again until normalize puts them on a rotation (det > 0) */
+            for (i = 0; i < A->nx; ++i)
+                x[i] = uniform(-1.0, 1.0);
+        } while (A->normalize && A->normalize(x) != EOM_OK);
         for (i = 0; i < A->nu; ++i)
             u[i] = uniform(-1.0, 1.0);
         rc = eval(A, pa, t, x, u, &fa);
@@ -114,7 +142,12 @@ static void check_pair(const char *moving, const char *inertial, int energy, dou
         rc = eval(B, ps, t + dt, x, u, &fs);
         MECH_CHECK(rc == EOM_OK, "%s rc %d", inertial, rc);
         worst[0] = fmax(worst[0], rel_diff(A->nx, fa.xdot, fb.xdot));
-        worst[1] = fmax(worst[1], rel_diff(A->nx * A->nx, fa.jx, fb.jx));
+        {
+            double ja[MAXX * MAXX], jb[MAXX * MAXX];
+            int cols = tangent_jacobian(A->nx, dcm, x, fa.jx, ja);
+            tangent_jacobian(A->nx, dcm, x, fb.jx, jb);
+            worst[1] = fmax(worst[1], rel_diff(A->nx * cols, ja, jb));
+        }
         worst[2] = fmax(worst[2], rel_diff(A->nx * A->nu, fa.ju, fb.ju));
         if (energy) {
             double ta[2] = {fa.T, fa.U}, tb[2] = {fb.T, fb.U};
@@ -134,12 +167,13 @@ static void check_pair(const char *moving, const char *inertial, int energy, dou
 
 int main(void)
 {
-    check_pair("rot_mv_l", "rot_in_l", 1, 0.05);
-    check_pair("full_mv_l", "full_in_l", 0, 0.05);
-    check_pair("full_mv_kr", "full_in_l", 0, 0.05);
-    check_pair("full_mv_k", "full_in_k", 0, 0.05);
-    check_pair("free_mv_k", "free_in_k", 0, 0.05);
-    check_pair("acc_mv_l", "acc_sh_l", 1, 0.0);
-    check_pair("vm_mv_l", "vm_in_l", 1, 0.05);
+    check_pair("rot_mv_l", "rot_in_l", 1, 0.05, -1);
+    check_pair("full_mv_l", "full_in_l", 0, 0.05, -1);
+    check_pair("full_mv_kr", "full_in_l", 0, 0.05, -1);
+    check_pair("full_mv_k", "full_in_k", 0, 0.05, -1);
+    check_pair("free_mv_k", "free_in_k", 0, 0.05, -1);
+    check_pair("orient_mv_k", "orient_in_k", 0, 0.05, 3);
+    check_pair("acc_mv_l", "acc_sh_l", 1, 0.0, -1);
+    check_pair("vm_mv_l", "vm_in_l", 1, 0.05, -1);
     return mech_exit("moving_pairs");
 }
