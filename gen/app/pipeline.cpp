@@ -1,5 +1,6 @@
 #include "app/pipeline.h"
 
+#include "check/routh.h"
 #include "mechanics/kane.h"
 #include "mechanics/lagrange.h"
 #include "model/mech_model.h"
@@ -26,12 +27,14 @@ EmittedModel generate_model(const ModelAst &ast, const Templates &tpl, const std
     EquationsOfMotion s = kane ? derive_kane(m, kinematics) : derive_lagrange(m, kinematics);
     lap("derive");
     // f - M a by Newton-Euler when the speeds are the rates (Lagrange's, or Kane's without speed
-    // lines: the same equations); otherwise the emission forms it from M and f
-    if (!m.explicit_form && (!kane || s.speeds_are_rates)) add_newton_euler_residual(m, kinematics, s);
+    // lines: the same equations); otherwise the emission forms it from M and f. A Routh model
+    // emits its reduced equations, which the residual of the full model does not give.
+    const auto routh = reduce_cyclic(m, s);
+    if (!m.explicit_form && (!kane || s.speeds_are_rates) && !routh) add_newton_euler_residual(m, kinematics, s);
     lap("residual");
-    *proved = check_expects(m, s);
+    *proved = check_expects(m, s, routh.get());
     lap("expects");
-    EmittedModel e = emit_mechanical(m, s, tpl);
+    EmittedModel e = routh ? emit_mechanical(*routh->model, routh->eom, tpl) : emit_mechanical(m, s, tpl);
     lap("jacobians+cse+emit");
     return e;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "check/expect_check.h"
+#include "check/routh.h"
 #include "mechanics/kane.h"
 #include "mechanics/lagrange.h"
 #include "symbolic/derivative.h"
@@ -20,7 +21,7 @@ namespace {
 const char *const kQueries =
     "position(P), rotation(F), jacobian(P), velocity(P), angular_velocity(F), kinetic(), kinetic(X), potential(), "
     "genforce(q), mass(q1, q2), forcing(q), eom(q), partial_velocity(P, u), partial_angular_velocity(F, u), "
-    "active_force(u), inertia_force(u), kinematic(q), constraint(name), speed(u), relative_angular_velocity(O)";
+    "active_force(u), inertia_force(u), kinematic(q), constraint(name), speed(u), relative_angular_velocity(O), routhian()";
 
 // The index of an independent speed; when the speeds are the coordinate rates, a coordinate
 // names its rate.
@@ -253,9 +254,22 @@ void check_kinematic_lines(const MechModel &m, const EquationsOfMotion &s, const
     }
 }
 
+// routhian(), and with a Routh reduction the queries of the reduced equations, else resolve().
+ex resolve_routh(const MechModel &m, const EquationsOfMotion &s, const RouthReduction *routh, const Expr &q)
+{
+    const bool call = q.kind == Expr::Kind::Call;
+    if (call && q.text == "routhian") {
+        if (!routh) throw SourceError(q.pos, "routhian() is the Routhian of a model with cyclic lines; this one has none");
+        if (!q.args.empty()) throw SourceError(q.pos, "routhian() takes no argument");
+        return routh->routhian;
+    }
+    if (routh && call && (q.text == "mass" || q.text == "forcing" || q.text == "eom")) return resolve(*routh->model, routh->eom, q);
+    return resolve(m, s, q);
+}
+
 }  // namespace
 
-ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s)
+ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s, const RouthReduction *routh)
 {
     ExpectSummary sum;
     std::vector<ExpectVariable> vars = sample_ranges(m);
@@ -263,8 +277,9 @@ ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s)
     check_kinematic_lines(m, s, vars, rotations);
     for (const auto &line : m.expects) {
         const bool speed = line.query->kind == Expr::Kind::Call && line.query->text == "speed";
-        ex derived = resolve(m, s, *line.query).subs(rotations);
+        ex derived = resolve_routh(m, s, routh, *line.query).subs(rotations);
         ex expected = (speed ? line.expected : in_independent_speeds(m, s, line.expected)).subs(rotations);
+        if (routh) derived = derived.subs(routh->rates), expected = expected.subs(routh->rates);
         ExpectResult r = check_expect(without_groups(derived), without_groups(expected), vars);
         std::string what = query_text(*line.query);
         if (!r.shape_error.empty()) throw SourceError(line.pos, "expect " + what + ": " + r.shape_error);

@@ -12,6 +12,8 @@
 
 namespace eomgen {
 
+struct RouthReduction;
+
 struct ExpectSummary {
     size_t lines = 0, by_simplification = 0, by_sampling = 0;
 };
@@ -20,7 +22,9 @@ struct ExpectSummary {
 std::vector<ExpectVariable> sample_ranges(const MechModel &m);
 
 // Throws SourceError (with the component, both sides and the residual) at the first failing line.
-ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s);
+// With a Routh reduction (routh.h) of m: mass, forcing and eom are the reduced equations,
+// routhian() its Routhian, and both sides of every line have the cyclic rates substituted.
+ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s, const RouthReduction *routh = nullptr);
 
 }  // namespace eomgen
 

@@ -14,7 +14,8 @@ namespace {
 const std::set<std::string> kNamedKeywords = {"state",    "parameter", "constant", "input",  "let",
                                               "output",   "coordinate", "frame",   "point",  "particle",
                                               "body",     "force",     "torque",   "potential", "dissipation",
-                                              "genforce", "constraint", "kinematic", "orientation"};
+                                              "genforce", "constraint", "kinematic", "orientation",
+                                              "cyclic"};
 // Keywords of the form `keyword = EXPR`.
 const std::set<std::string> kUnnamedKeywords = {"gravity"};
 
@@ -162,8 +163,9 @@ private:
                                               std::to_string(kMaxComposedDepth) + " are allowed (split a chain of lets into independent parts)");
             depth = std::max(depth, k);
         }
-        // der(x) and kinematic x define no name; a speed is a symbol, not its definition
-        if (!d.name.empty() && d.keyword != "der" && d.keyword != "kinematic" && d.keyword != "speed")
+        // der(x), kinematic x and cyclic x define no name; a speed is a symbol, not its definition
+        if (!d.name.empty() && d.keyword != "der" && d.keyword != "kinematic" && d.keyword != "speed" &&
+            d.keyword != "cyclic")
             composed_[d.name] = depth;
     }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "check/expects.h"
+#include "check/routh.h"
 #include "emit/emission_dag.h"
 #include "ir/dag_jacobians.h"
 #include "linearize/dag_values.h"
@@ -36,8 +37,10 @@ DerivedModel derive_for_analysis(const ModelAst &ast)
     ModelKinematics kinematics(m);
     const bool kane = m.method == Method::kane;
     d.eom = kane ? derive_kane(m, kinematics) : derive_lagrange(m, kinematics);
-    if (!m.explicit_form && (!kane || d.eom.speeds_are_rates)) add_newton_euler_residual(m, kinematics, d.eom);
-    check_expects(m, d.eom);
+    const auto routh = reduce_cyclic(m, d.eom);
+    if (!m.explicit_form && (!kane || d.eom.speeds_are_rates) && !routh) add_newton_euler_residual(m, kinematics, d.eom);
+    check_expects(m, d.eom, routh.get());
+    if (routh) d.mech = routh->model, d.eom = routh->eom;  // the reduced model is the one emitted
     return d;
 }
 

@@ -61,18 +61,6 @@ ex compact(const ex &e, const std::vector<symbol> &kept)
     return tree_size(r) < tree_size(e) ? r : e;
 }
 
-// The model's initial state: coordinates at their initial values, parameters and inputs at their
-// defaults, t = 0.
-exmap initial_state(const MechModel &m)
-{
-    exmap at;
-    for (const auto &q : m.coords) at[q.sym] = q.value;
-    for (const auto *list : {&m.params, &m.inputs})
-        for (const auto &v : *list) at[v.sym] = v.value;
-    at[m.time] = 0;
-    return at;
-}
-
 // The placeholders of velocity(), body_velocity() and angular_velocity() and their values in k's speeds.
 exmap motion_values(const MechModel &m, ModelKinematics &k)
 {

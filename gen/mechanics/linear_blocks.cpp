@@ -170,6 +170,16 @@ ex reduced_if_small(const ex &e)
     return expanded_terms(e, limit, memo) > limit ? e : trig_reduced(e);
 }
 
+exmap initial_state(const MechModel &m)
+{
+    exmap at;
+    for (const auto &q : m.coords) at[q.sym] = q.value;
+    for (const auto *list : {&m.params, &m.inputs})
+        for (const auto &v : *list) at[v.sym] = v.value;
+    at[m.time] = 0;
+    return at;
+}
+
 LinearSolution solve_linear(const std::vector<ex> &rows, const std::vector<symbol> &x, const std::vector<symbol> &linear_in,
                             const exmap &initial, KinematicSolve mode)
 {

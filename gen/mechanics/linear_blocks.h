@@ -29,6 +29,10 @@ struct LinearSolution {
     bool singular = false;
 };
 
+// The model's initial state for the `initial` of solve_linear: coordinates at their initial
+// values, parameters and inputs at their defaults, t = 0.
+GiNaC::exmap initial_state(const MechModel &m);
+
 // rows[r] = sum_j Y_rj x_j + z_r = 0, solved for x. Y_rj = d rows[r]/d x_j must be free of
 // `linear_in` (else `nonlinear`); `initial` gives the values at which a pivot (1x1), a determinant
 // (cofactors) or the block (numeric, pivot at most 1e-10 of its largest row sum) must not vanish.

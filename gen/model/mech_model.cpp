@@ -123,6 +123,27 @@ struct MassDecl {
     matrix inertia;  // zero for a particle
 };
 
+// `cyclic q = C`: q a coordinate named once, C free of the states, the inputs and t.
+void declare_cyclic(MechModel &m, const Decl &d, const std::map<std::string, size_t> &coord_index, const Scope &scope)
+{
+    expect_count(d, 1, 1, "cyclic q = its constant momentum dT/d(q_dot)");
+    auto q = coord_index.find(d.name);
+    if (q == coord_index.end()) throw SourceError(d.name_pos, "cyclic: '" + d.name + "' is not a coordinate");
+    for (const auto &c : m.cyclic)
+        if (c.coord == q->second)
+            throw SourceError(d.name_pos, "cyclic " + d.name + " is given twice (first on line " + std::to_string(c.line.line) + ")");
+    ex C = scalar_value(scope.build(*d.value), d.value->pos, "the momentum of cyclic " + d.name);
+    std::vector<ex> varying{m.time};
+    for (const auto *list : {&m.coords, &m.speeds, &m.inputs})
+        for (const auto &v : *list) varying.push_back(v.sym);
+    auto varies = [&](const ex &x) { return depends_on_any(x, varying); };
+    if (varies(C))
+        throw SourceError(start_of(first_use(*d.value, scope, varies)),
+                          "the momentum of cyclic " + d.name + " is a constant: an expression in parameters, constants and "
+                          "literals, not in the coordinates, speeds, inputs or t");
+    m.cyclic.push_back({d.pos, start_of(*d.value), q->second, C});
+}
+
 void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
                       const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope);
 
@@ -571,6 +592,8 @@ MechModel build_mech_model(const ModelAst &ast)
                     throw SourceError(start_of(first_use(*d.value, scope, [&](const ex &x) { return x.has(m.coordinate_rates[j]); })),
                                       "a kinematic line gives der(" + d.name + ") in the coordinates, the speeds and t, not in the coordinate rates");
             m.kinematic_lines.push_back({d.pos, start_of(*d.value), q, v});
+        } else if (k == "cyclic") {
+            declare_cyclic(m, d, coord_index, scope);
         } else if (k == "kinematic_solve") {
             if (kinematic_solve_pos.line)
                 throw SourceError(d.pos, "kinematic_solve is given twice (first on line " + std::to_string(kinematic_solve_pos.line) + ")");
@@ -602,6 +625,9 @@ MechModel build_mech_model(const ModelAst &ast)
     if (!m.orientations.empty() && m.speed_definitions.empty())
         throw SourceError(m.orientations[0].pos, "orientation " + m.orientations[0].name +
                                                      ": a model with orientation states declares its generalized speeds with speed lines");
+    if (m.method == Method::kane && !m.cyclic.empty())
+        throw SourceError(m.cyclic[0].line, "cyclic coordinates are eliminated from Lagrange's equations (Routh's method): "
+                                            "not available with method kane");
     if (m.method == Method::kane) check_kane_model(m, coordinate_speed_pos, mass_decls, output_decls, scope);
     m.states = m.coords;
     m.states.insert(m.states.end(), m.speeds.begin(), m.speeds.end());

@@ -100,6 +100,14 @@ struct KinematicLine {
     GiNaC::ex value;
 };
 
+// `cyclic q = C`: coordinate q is eliminated by Routh's method, its conjugate momentum
+// dT/d(q_dot) held at C (an expression in parameters, constants and literals; check/routh.h).
+struct CyclicLine {
+    SourcePos line, value_pos;
+    size_t coord;
+    GiNaC::ex momentum;
+};
+
 // What velocity(X), body_velocity(X) or angular_velocity(F) names: the placeholders' id is the
 // index of this.
 struct MotionTarget {
@@ -145,6 +153,7 @@ struct MechModel : SystemInterface {
     std::vector<SpeedDefinition> speed_definitions;  // every speed line's speeds, independent and dependent
     std::vector<MotionConstraint> constraints;
     std::vector<KinematicLine> kinematic_lines;
+    std::vector<CyclicLine> cyclic;
     std::vector<MotionTarget> motion_targets;
     std::vector<MotionSpeeds> motion_speeds;
     std::vector<Orientation> orientations;

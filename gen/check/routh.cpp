@@ -1,0 +1,192 @@
+#include "check/routh.h"
+
+#include "check/expect_check.h"
+#include "check/expects.h"
+#include "mechanics/linear_blocks.h"
+#include "symbolic/derivative.h"
+#include "symbolic/functions.h"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::exmap;
+using GiNaC::symbol;
+
+namespace {
+
+// Whether e is identically zero, proved as an expect line is (expect_check.h).
+ExpectResult zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
+{
+    return check_expect(without_groups(e), ex(0), vars);
+}
+
+void require_zero(const ex &e, const CyclicLine &c, const std::string &why, const MechModel &m,
+                  const std::vector<ExpectVariable> &vars)
+{
+    const ExpectResult r = zero_check(e, vars);
+    if (r.equal) return;
+    const std::string &q = m.coords[c.coord].name;
+    throw SourceError(c.line, q + " is not cyclic: " + why +
+                                  (r.shape_error.empty() ? "\n  derivative: " + r.derived_text + "\n  residual: " + r.residual_text
+                                                         : " (" + r.shape_error + ")"));
+}
+
+// T, U and the generalized active force on each cyclic coordinate.
+void prove_cyclic(const MechModel &m, const EquationsOfMotion &s, const std::vector<ExpectVariable> &vars)
+{
+    for (const CyclicLine &c : m.cyclic) {
+        const symbol &q = m.coords[c.coord].sym;
+        const std::string &name = m.coords[c.coord].name;
+        require_zero(derivative(s.kinetic, q), c, "the kinetic energy T depends on it (dT/d" + name + " is not zero)", m, vars);
+        require_zero(derivative(s.potential, q), c, "the potential energy U depends on it (dU/d" + name + " is not zero)", m, vars);
+        ex Q = s.applied[c.coord];
+        for (const auto &D : m.dissipations) Q -= derivative(D, m.coordinate_rates[c.coord]);
+        if (!Q.is_zero())
+            require_zero(Q, c, "a force acts on it (its generalized active force from the forces, torques, genforces and "
+                               "dissipation is not zero)", m, vars);
+    }
+}
+
+bool independent_of_cyclic(const ex &e, const MechModel &m, const std::vector<ExpectVariable> &vars)
+{
+    for (const CyclicLine &c : m.cyclic) {
+        const symbol &q = m.coords[c.coord].sym;
+        if (e.has(q) && !zero_check(derivative(e, q), vars).equal) return false;
+    }
+    return true;
+}
+
+// e with the cyclic coordinates set to 0, where it is proved independent of them; else the
+// error names what depends on which.
+ex without_cyclic(const ex &e, const MechModel &m, const exmap &at_zero, const std::vector<ExpectVariable> &vars,
+                  const std::string &what)
+{
+    for (const CyclicLine &c : m.cyclic) {
+        const symbol &q = m.coords[c.coord].sym;
+        if (e.has(q) && !zero_check(derivative(e, q), vars).equal)
+            throw SourceError(c.line, "cyclic " + m.coords[c.coord].name + ": " + what + " depends on " + m.coords[c.coord].name +
+                                          ", which the reduced model does not have (with a cyclic line, positions, "
+                                          "outputs and the forces on the other coordinates must not depend on it)");
+    }
+    return e.subs(at_zero);
+}
+
+}  // namespace
+
+std::shared_ptr<const RouthReduction> reduce_cyclic(const MechModel &m, const EquationsOfMotion &s)
+{
+    if (m.cyclic.empty()) return nullptr;
+    const std::vector<ExpectVariable> vars = sample_ranges(m);
+    prove_cyclic(m, s, vars);
+    const size_t n = s.n, k = m.cyclic.size();
+    std::vector<size_t> cyc, kept;
+    exmap at_zero, no_rates;
+    for (const CyclicLine &c : m.cyclic) {
+        cyc.push_back(c.coord);
+        at_zero[m.coords[c.coord].sym] = 0;
+    }
+    for (size_t j = 0; j < n; ++j) {
+        no_rates[m.coordinate_rates[j]] = 0;
+        bool is_cyclic = false;
+        for (size_t c : cyc) is_cyclic = is_cyclic || c == j;
+        if (!is_cyclic) kept.push_back(j);
+    }
+    // M and T are free of the cyclic coordinates once T is: set them to 0
+    auto M = [&](size_t i, size_t j) { return s.M[i * n + j].subs(at_zero); };
+
+    // M_cc y = b, solved once: M_cc^-1 = dy/db, one linear block over every cyclic line
+    std::vector<symbol> y, b;
+    std::vector<ex> rows;
+    for (size_t a = 0; a < k; ++a) {
+        y.push_back(symbol("routh_y" + std::to_string(a)));
+        b.push_back(symbol("routh_b" + std::to_string(a)));
+    }
+    for (size_t a = 0; a < k; ++a) {
+        ex row = -b[a];
+        for (size_t l = 0; l < k; ++l) row += M(cyc[a], cyc[l]) * y[l];
+        rows.push_back(row);
+    }
+    const LinearSolution sol = solve_linear(rows, y, y, initial_state(m), m.kinematic_solve);
+    if (sol.singular)
+        throw SourceError(m.cyclic[0].line, std::string("the momentum") + (k > 1 ? "s of the cyclic coordinates do" : " of cyclic " +
+                                            m.coords[cyc[0]].name + " does") + " not determine the cyclic rate" + (k > 1 ? "s" : "") +
+                                            " at the initial state: the block of the mass matrix M_cc = d p/d qdot_c is singular there");
+    std::vector<std::vector<ex>> Minv(k, std::vector<ex>(k));
+    for (size_t l = 0; l < k; ++l)
+        for (size_t a = 0; a < k; ++a) Minv[l][a] = derivative(sol.x[l], b[a]);
+
+    // p_c = M_cc qdot_c + M_cr qdot_r + g_c = C: qdot_c = M_cc^-1 (C - M_cr qdot_r - g_c)
+    auto red = std::make_shared<RouthReduction>();
+    std::vector<ex> rhs(k);
+    for (size_t a = 0; a < k; ++a) {
+        rhs[a] = m.cyclic[a].momentum - derivative(s.kinetic, m.coordinate_rates[cyc[a]]).subs(no_rates).subs(at_zero);
+        for (size_t r : kept) rhs[a] -= M(cyc[a], r) * m.coordinate_rates[r];
+    }
+    for (size_t l = 0; l < k; ++l) {
+        ex rate = 0;
+        for (size_t a = 0; a < k; ++a) rate += Minv[l][a] * rhs[a];
+        red->rates[m.coordinate_rates[cyc[l]]] = rate;
+    }
+    auto reduced = [&](const ex &e, const std::string &what) { return without_cyclic(e.subs(red->rates), m, at_zero, vars, what); };
+
+    // (M_rr - K M_cr) qdd_r = f_r - K f_c with K = M_rc M_cc^-1
+    const size_t nr = kept.size();
+    std::vector<std::vector<ex>> K(nr, std::vector<ex>(k, 0));
+    for (size_t i = 0; i < nr; ++i)
+        for (size_t l = 0; l < k; ++l)
+            for (size_t a = 0; a < k; ++a) K[i][l] += M(kept[i], cyc[a]) * Minv[a][l];
+    EquationsOfMotion &e = red->eom;
+    e.n = nr;
+    e.M.assign(nr * nr, 0);
+    for (size_t i = 0; i < nr; ++i)
+        for (size_t j = 0; j <= i; ++j) {
+            ex Mij = M(kept[i], kept[j]);
+            for (size_t l = 0; l < k; ++l) Mij -= K[i][l] * M(cyc[l], kept[j]);
+            e.M[i * nr + j] = e.M[j * nr + i] = Mij.subs(red->rates);
+        }
+    for (size_t i = 0; i < nr; ++i) {
+        ex fi = s.f[kept[i]];
+        for (size_t l = 0; l < k; ++l) fi -= K[i][l] * s.f[cyc[l]];
+        e.f.push_back(reduced(fi, "the forcing of " + m.coords[kept[i]].name));
+        e.applied.push_back(reduced(s.applied[kept[i]], "the generalized force on " + m.coords[kept[i]].name));
+    }
+    e.kinetic = s.kinetic.subs(at_zero).subs(red->rates);
+    e.potential = s.potential.subs(at_zero).subs(red->rates);
+    red->routhian = e.kinetic - e.potential;
+    for (size_t a = 0; a < k; ++a) red->routhian -= m.cyclic[a].momentum * red->rates[m.coordinate_rates[cyc[a]]];
+
+    // the reduced model: the remaining coordinates and their rates are the states
+    red->model = std::make_shared<MechModel>(m);
+    MechModel &r = *red->model;
+    r.coords.clear(), r.speeds.clear(), r.coordinate_rates.clear(), r.accelerations.clear(), r.genforces.clear();
+    for (size_t j : kept) {
+        r.coords.push_back(m.coords[j]);
+        r.speeds.push_back(m.speeds[j]);
+        r.coordinate_rates.push_back(m.coordinate_rates[j]);
+        r.accelerations.push_back(m.accelerations[j]);
+        r.genforces.push_back(m.genforces[j]);
+    }
+    r.states = r.coords;
+    r.states.insert(r.states.end(), r.speeds.begin(), r.speeds.end());
+    r.nq = static_cast<int>(r.coords.size());
+    for (auto &o : r.outputs) o.value = reduced(o.value, "output " + o.name);
+    // a body's or particle's centre that turns with a cyclic coordinate (the top's centre of mass
+    // with its precession) is left out of the positions; a point line's must not
+    r.points.clear();
+    for (NamedPoint p : m.points) {
+        bool centre = false;
+        for (const auto &b : m.bodies) centre = centre || b.name == p.name;
+        for (const auto &q : m.particles) centre = centre || q.name == p.name;
+        bool kept_point = true;
+        for (unsigned c = 0; c < 3 && kept_point; ++c) {
+            if (centre && !independent_of_cyclic(p.r(c, 0), m, vars)) kept_point = false;
+            else p.r(c, 0) = reduced(p.r(c, 0), "the position of point " + p.name);
+        }
+        if (kept_point) r.points.push_back(p);
+    }
+    e.model = &r;
+    for (const auto &v : r.speeds) e.kinematic.push_back(v.sym);
+    return red;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,20 @@
+# Cyclic coordinates eliminated by Routh's method (tests/routh/): the reduced models against the
+# textbook top, their full models, finite differences and a second derivation in GiNaC; the
+# positioned errors of the cyclic line are cases of tests/gen/errors/.
+if(NOT TARGET eom_generated)
+  return()
+endif()
+set(_routh_dir ${CMAKE_CURRENT_LIST_DIR})
+mech_generated_library(eom_routh_models ${_routh_dir}/routh.def)
+
+add_executable(routh_test ${_routh_dir}/test_routh.c)
+target_compile_options(routh_test PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(routh_test PRIVATE eom_mech_support eom_routh_models)
+add_test(NAME routh_reduced COMMAND routh_test)
+set_tests_properties(routh_reduced PROPERTIES TIMEOUT 60)
+
+add_executable(routh_second_route ${_routh_dir}/routh_second_route.cpp)
+target_compile_options(routh_second_route PRIVATE -Wall -Wextra)
+target_link_libraries(routh_second_route PRIVATE eom_routh_models eom_ginac)
+add_test(NAME routh_second_route COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:routh_second_route>)
+set_tests_properties(routh_second_route PROPERTIES TIMEOUT 60)
