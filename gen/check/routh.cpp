@@ -27,7 +27,7 @@ void require_zero(const ex &e, const CyclicLine &c, const std::string &why, cons
     if (r.equal) return;
     const std::string &q = m.coords[c.coord].name;
     throw SourceError(c.line, q + " is not cyclic: " + why +
-                                  (r.shape_error.empty() ? "\n  derivative: " + r.derived_text + "\n  residual: " + r.residual_text
+                                  (r.shape_error.empty() ? "\n  derived: " + r.derived_text + "\n  residual: " + r.residual_text
                                                          : " (" + r.shape_error + ")"));
 }
 
