@@ -123,8 +123,10 @@ struct MassDecl {
     matrix inertia;  // zero for a particle
 };
 
-// `cyclic q = C`: q a coordinate named once, C free of the states, the inputs and t.
-void declare_cyclic(MechModel &m, const Decl &d, const std::map<std::string, size_t> &coord_index, const Scope &scope)
+// `cyclic q = C`: q a coordinate named once, without an initial speed, C free of the states, the
+// inputs and t.
+void declare_cyclic(MechModel &m, const Decl &d, const std::map<std::string, size_t> &coord_index, const Scope &scope,
+                    const std::vector<SourcePos> &coordinate_speed_pos)
 {
     expect_count(d, 1, 1, "cyclic q = its constant momentum dT/d(q_dot)");
     auto q = coord_index.find(d.name);
@@ -132,6 +134,9 @@ void declare_cyclic(MechModel &m, const Decl &d, const std::map<std::string, siz
     for (const auto &c : m.cyclic)
         if (c.coord == q->second)
             throw SourceError(d.name_pos, "cyclic " + d.name + " is given twice (first on line " + std::to_string(c.line.line) + ")");
+    if (coordinate_speed_pos[q->second].line)
+        throw SourceError(coordinate_speed_pos[q->second], "the rate of cyclic " + d.name + " follows from its momentum (line " +
+                                                               std::to_string(d.pos.line) + "): it takes no initial speed");
     ex C = scalar_value(scope.build(*d.value), d.value->pos, "the momentum of cyclic " + d.name);
     std::vector<ex> varying{m.time};
     for (const auto *list : {&m.coords, &m.speeds, &m.inputs})
@@ -593,7 +598,7 @@ MechModel build_mech_model(const ModelAst &ast)
                                       "a kinematic line gives der(" + d.name + ") in the coordinates, the speeds and t, not in the coordinate rates");
             m.kinematic_lines.push_back({d.pos, start_of(*d.value), q, v});
         } else if (k == "cyclic") {
-            declare_cyclic(m, d, coord_index, scope);
+            declare_cyclic(m, d, coord_index, scope, coordinate_speed_pos);
         } else if (k == "kinematic_solve") {
             if (kinematic_solve_pos.line)
                 throw SourceError(d.pos, "kinematic_solve is given twice (first on line " + std::to_string(kinematic_solve_pos.line) + ")");
