@@ -33,7 +33,8 @@ DerivedModel derive_for_analysis(const ModelAst &ast)
         return d;
     }
     d.mech = std::make_shared<MechModel>(build_mech_model(ast));
-    const MechModel &m = *d.mech;
+    const std::shared_ptr<const MechModel> full = d.mech;  // outlives kinematics when d.mech becomes the reduced model
+    const MechModel &m = *full;
     ModelKinematics kinematics(m);
     const bool kane = m.method == Method::kane;
     d.eom = kane ? derive_kane(m, kinematics) : derive_lagrange(m, kinematics);

@@ -27,3 +27,9 @@ add_test(NAME gen_emitted_c_is_strict_routh
 add_test(NAME gen_deterministic_routh
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gen/determinism.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
           ${_routh_dir}/routh.def ${CMAKE_CURRENT_BINARY_DIR}/eom_routh_models)
+
+add_executable(routh_linearize ${_routh_dir}/routh_linearize.cpp)
+target_compile_options(routh_linearize PRIVATE -Wall -Wextra)
+target_link_libraries(routh_linearize PRIVATE eom_linearize eom_routh_models)
+add_test(NAME routh_linearize COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:routh_linearize>
+         ${_routh_dir}/routh.def)
