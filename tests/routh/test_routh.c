@@ -2,7 +2,8 @@
  *  - top_routh's equation for theta against the classical one of the heavy symmetric top,
  *    written from the textbook Routhian with the momenta p_psi, p_phi, at random states;
  *  - each reduced model against its full model: the full model integrated from a state whose
- *    momenta (from the full model's own mass matrix, p = M qdot) are the reduced model's C gives
+ *    momenta (dT/dqdot of the full model's own energy, by central differences, exact for T
+ *    quadratic in the rates) are the reduced model's C gives
  *    the same trajectories of the remaining coordinates (same RK4, same step), the solved rates
  *    (outputs) equal the full model's rates, and the difference shrinks as h^4;
  *  - the reduced energy (the full T + U) against the full model's at the same motion, and its
@@ -17,6 +18,8 @@
 #include "rpend_routh.h"
 #include "top_full.h"
 #include "top_routh.h"
+#include "turn_full.h"
+#include "turn_routh.h"
 
 static unsigned long rng_state = 12345;
 static double uniform(double lo, double hi)
@@ -89,14 +92,18 @@ static double compare_full(const eom_model *full, const void *pf, const eom_mode
                            double h, double t_end, double *rate_diff)
 {
     int nq = full->nx / 2, i, j, r = 0;
-    double xf[8], xr[8], M[16], f[4], pm[4], y[4];
+    double xf[8], xr[8], pm[4], y[4];
     long n = lround(t_end / h);
     double worst = 0.0;
     memcpy(xf, full_x0, (size_t)full->nx * sizeof *xf);
-    MECH_CHECK(full->mass_forcing(0.0, xf, u, pf, M, f) == EOM_OK, "%s mass_forcing", full->name);
-    for (i = 0; i < nc; ++i) { /* p_c = sum_j M_cj qdot_j: T has no term linear in the rates */
-        pm[i] = 0.0;
-        for (j = 0; j < nq; ++j) pm[i] += M[cyc[i] * nq + j] * xf[nq + j];
+    for (i = 0; i < nc; ++i) { /* p_c = dT/dqdot_c: a central difference, exact for T quadratic in the rates */
+        double Tp, Tm, U, v = xf[nq + cyc[i]];
+        xf[nq + cyc[i]] = v + 1.0;
+        MECH_CHECK(full->energy(0.0, xf, u, pf, &Tp, &U) == EOM_OK, "%s energy", full->name);
+        xf[nq + cyc[i]] = v - 1.0;
+        MECH_CHECK(full->energy(0.0, xf, u, pf, &Tm, &U) == EOM_OK, "%s energy", full->name);
+        xf[nq + cyc[i]] = v;
+        pm[i] = (Tp - Tm) / 2.0;
     }
     set_C(pr, pm);
     for (i = 0; i < nq; ++i) {
@@ -130,6 +137,8 @@ static void set_top_C(void *p, const double *C)
 }
 
 static void set_rpend_C(void *p, const double *C) { ((rpend_routh_params *)p)->C = C[0]; }
+
+static void set_turn_C(void *p, const double *C) { ((turn_routh_params *)p)->C = C[0]; }
 
 static void check_against_full(const char *what, const eom_model *full, const void *pf, const eom_model *red, void *pr,
                                const double *u, const double *x0, int nc, const int *cyc,
@@ -208,15 +217,23 @@ int main(void)
     rpend_full_default_params(&rf);
     rpend_routh_params rr;
     rpend_routh_default_params(&rr);
-    const int top_cyc[2] = {0, 2}, rpend_cyc[1] = {2};
+    turn_full_params uf;
+    turn_routh_params ur;
+    const int top_cyc[2] = {0, 2}, rpend_cyc[1] = {2}, turn_cyc[1] = {1};
+    const double turn_x0[4] = {0.8, 0.0, 0.3, 20.0};
     const double top_x0[6] = {0.0, 0.6, 0.0, 0.5, 0.0, 30.0}, rpend_x0[6] = {0.3, 0.7, 0.0, 0.4, 0.1, 25.0}, tau = 0.1;
     check_textbook_top();
     check_against_full("top (psi, phi cyclic)", &top_full_model, &tf, &top_routh_model, &tr, NULL, top_x0, 2, top_cyc, set_top_C,
                        1e-4);
     check_against_full("rpend (phi cyclic, torque and damper on theta)", &rpend_full_model, &rf, &rpend_routh_model, &rr, &tau,
                        rpend_x0, 1, rpend_cyc, set_rpend_C, 1e-3);
+    turn_full_default_params(&uf);
+    turn_routh_default_params(&ur);
+    check_against_full("turn (phi cyclic, T linear in its rate, frame turning with t)", &turn_full_model, &uf, &turn_routh_model,
+                       &ur, NULL, turn_x0, 1, turn_cyc, set_turn_C, 1e-3);
     check_energy();
     check_jacobians(&top_routh_model);
     check_jacobians(&rpend_routh_model);
+    check_jacobians(&turn_routh_model);
     return mech_exit("routh");
 }
