@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "check/expects.h"
+#include "check/routh.h"
 #include "emit/emission_dag.h"
 #include "ir/dag_jacobians.h"
 #include "linearize/dag_values.h"
@@ -32,12 +33,15 @@ DerivedModel derive_for_analysis(const ModelAst &ast)
         return d;
     }
     d.mech = std::make_shared<MechModel>(build_mech_model(ast));
-    const MechModel &m = *d.mech;
+    const std::shared_ptr<const MechModel> full = d.mech;  // outlives kinematics when d.mech becomes the reduced model
+    const MechModel &m = *full;
     ModelKinematics kinematics(m);
     const bool kane = m.method == Method::kane;
     d.eom = kane ? derive_kane(m, kinematics) : derive_lagrange(m, kinematics);
-    if (!m.explicit_form && (!kane || d.eom.speeds_are_rates)) add_newton_euler_residual(m, kinematics, d.eom);
-    check_expects(m, d.eom);
+    const auto routh = reduce_cyclic(m, d.eom);
+    if (!m.explicit_form && (!kane || d.eom.speeds_are_rates) && !routh) add_newton_euler_residual(m, kinematics, d.eom);
+    check_expects(m, d.eom, routh.get());
+    if (routh) d.mech = routh->model, d.eom = routh->eom;  // the reduced model is the one emitted
     return d;
 }
 
