@@ -30,11 +30,11 @@ eom_gen_library(eom_symbolic symbolic SOURCES builtin_functions.cpp dependence.c
                 derivative.cpp inverse_blocks.cpp matrix_ops.cpp DEPENDS eom_lang)
 # the runtime's header holds the one definition of the numeric kinematic solve's pivot threshold
 target_include_directories(eom_symbolic PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
-eom_gen_library(eom_model model SOURCES shared_declarations.cpp ode_model.cpp chain.cpp mech_model.cpp DEPENDS eom_symbolic)
+eom_gen_library(eom_model model SOURCES shared_declarations.cpp ode_model.cpp chain.cpp mech_model.cpp operating_point.cpp DEPENDS eom_symbolic)
 eom_gen_library(eom_mechanics mechanics SOURCES kinematics.cpp lagrange.cpp kane.cpp linear_blocks.cpp newton_euler.cpp DEPENDS eom_model)
 eom_gen_library(eom_check check SOURCES expects.cpp expect_check.cpp DEPENDS eom_mechanics)
 eom_gen_library(eom_ir ir SOURCES dag.cpp dag_jacobians.cpp expanded_form.cpp DEPENDS eom_symbolic)
-eom_gen_library(eom_emit emit SOURCES c_printer.cpp emission_dag.cpp ldlt.cpp spelling.cpp templates.cpp emit.cpp
+eom_gen_library(eom_emit emit SOURCES c_printer.cpp emission_dag.cpp ldlt.cpp spelling.cpp templates.cpp emit.cpp operating_point_shift.cpp
                 DEPENDS eom_ir eom_mechanics)
 eom_gen_library(eom_output output SOURCES output_files.cpp)
 eom_gen_library(eom_rk rk SOURCES tableau_file.cpp stability.cpp erk_kernels.cpp DEPENDS eom_output)

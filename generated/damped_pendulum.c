@@ -238,5 +238,6 @@ const eom_model damped_pendulum_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

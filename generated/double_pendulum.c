@@ -290,5 +290,6 @@ const eom_model double_pendulum_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

@@ -542,5 +542,6 @@ const eom_model free_body_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

@@ -772,5 +772,6 @@ const eom_model free_body_dcm_model = {
     0,
     NULL,
     NULL,
-    free_body_dcm_normalize
+    free_body_dcm_normalize,
+    NULL
 };

@@ -592,5 +592,6 @@ const eom_model free_body_force_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

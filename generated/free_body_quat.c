@@ -666,5 +666,6 @@ const eom_model free_body_quat_model = {
     0,
     NULL,
     NULL,
-    free_body_quat_normalize
+    free_body_quat_normalize,
+    NULL
 };

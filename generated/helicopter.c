@@ -401,5 +401,6 @@ const eom_model helicopter_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

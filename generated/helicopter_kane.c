@@ -379,5 +379,6 @@ const eom_model helicopter_kane_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

@@ -227,5 +227,6 @@ const eom_model kapitza_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

@@ -99,5 +99,6 @@ const eom_model oscillator_model = {
     oscillator_outputs_any,
     0, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
+    NULL,
     NULL
 };

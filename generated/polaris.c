@@ -1268,5 +1268,6 @@ const eom_model polaris_model = {
     0,
     NULL,
     NULL,
-    polaris_normalize
+    polaris_normalize,
+    NULL
 };

@@ -375,5 +375,6 @@ const eom_model rolling_disk_model = {
     2,
     rolling_disk_dependent_names,
     rolling_disk_dependent_any,
+    NULL,
     NULL
 };

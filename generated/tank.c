@@ -132,5 +132,6 @@ const eom_model tank_model = {
     tank_outputs_any,
     0, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
+    NULL,
     NULL
 };

@@ -302,5 +302,6 @@ const eom_model top_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

@@ -310,5 +310,6 @@ const eom_model top_kane_model = {
     0,
     NULL,
     NULL,
+    NULL,
     NULL
 };

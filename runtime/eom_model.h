@@ -40,6 +40,7 @@ typedef void (*eom_defaults_fn)(void *p);
 typedef int (*eom_energy_fn)(double t, const double *x, const double *u, const void *p, double *T, double *U);
 typedef int (*eom_mass_forcing_fn)(double t, const double *x, const double *u, const void *p, double *M, double *f);
 typedef int (*eom_normalize_fn)(double *x);
+typedef int (*eom_linearization_fn)(double t, const void *p, double *A, double *B);
 
 typedef struct eom_model {
     const char *name;
@@ -73,6 +74,7 @@ typedef struct eom_model {
     const char *const *dependent_names;
     eom_out_fn dependent_speeds; /* their values (ndependent entries) at x; NULL when ndependent == 0 */
     eom_normalize_fn normalize;  /* puts orientation states (`orientation` lines) back on their manifold in x, in place; NULL when the model has none */
+    eom_linearization_fn linearization; /* A (nx*nx) and B (nx*nu) at the model's operating point (`operating_point` line) as functions of t and p; NULL when the model has none */
 } eom_model;
 
 /* Registry of every model generated from models.def (emitted as generated/eom_models.c). */

@@ -10,6 +10,7 @@
 #include "ir/dag_jacobians.h"
 #include "emit/emission_dag.h"
 #include "emit/ldlt.h"
+#include "emit/operating_point_shift.h"
 #include "emit/spelling.h"
 #include "emit/templates.h"
 
@@ -204,6 +205,10 @@ TemplateValues interface_values(const SystemInterface &m)
     v["NDEPENDENT"] = "0";
     v["DEPENDENT_NAMES_REF"] = "NULL";
     v["DEPENDENT_FN_REF"] = "NULL";
+    for (const char *key : {"LINEARIZATION", "LINEARIZATION_BODY", "LINEARIZATION_BODY2", "LINEARIZATION_OPS", "LINEARIZATION_NOTE",
+                            "OPERATING_POINT"})
+        v[key] = "";
+    v["LINEARIZATION_REF"] = "NULL";
     return v;
 }
 
@@ -222,6 +227,28 @@ void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, cons
     start_function(out);
 }
 
+// <model>_linearization: the expressions about the operating point (operating_point.h), their
+// derivatives by x and u on the DAG, at x = u = 0.
+void linearization_values(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Body &b)
+{
+    v["LINEARIZATION"] = "1";
+    v["OPERATING_POINT"] = "`" + c_comment_text(m.operating_point->text) + "`";
+    v["LINEARIZATION_REF"] = m.name + "_linearization_any";
+    set_body(v, out, "LINEARIZATION_BODY", "linearization", b);
+}
+
+void explicit_linearization(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
+                            std::set<std::string> &helpers)
+{
+    if (!m.operating_point) return;
+    EmissionDag e(m);
+    const std::vector<Scaled> r = e.convert(about_operating_point(m, rhs));
+    std::vector<Assignment> AB = dag_jacobian(e.dag, r, e.x, "A");
+    const std::vector<Assignment> B = dag_jacobian(e.dag, r, e.u, "B");
+    AB.insert(AB.end(), B.begin(), B.end());
+    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, AB)}, helpers));
+}
+
 // The explicit-form functions xdot = f, J, B (ODE models and `option explicit`); the Jacobians
 // are differentiated on the DAG of the function that prints them.
 void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
@@ -233,6 +260,7 @@ void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface
     EmissionDag jx(m, nullptr, blocks), ju(m, nullptr, blocks);
     set_body(v, out, "JAC_X_BODY", "jac_x", print_sections(jx.dag, {dag_jacobian(jx.dag, jx.convert(rhs), jx.x, "J")}, helpers));
     set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(ju.dag, {dag_jacobian(ju.dag, ju.convert(rhs), ju.u, "B")}, helpers));
+    explicit_linearization(v, out, m, rhs, helpers);
 }
 
 EmittedModel finish(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Templates &tpl,
@@ -316,6 +344,29 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
     return main_body;
 }
 
+// <model>_linearization of M udot = f: section 1 M (lower) and f at the point, and the rows of
+// the kinematic equations; section 2 the brackets d(f - M a)/dx and d(f - M a)/du at a = M^-1 f,
+// solved with M's factorization as in jac_x and jac_u.
+void mass_matrix_linearization(TemplateValues &v, EmittedModel &out, const MechModel &m, const EquationsOfMotion &s,
+                               std::set<std::string> &helpers)
+{
+    const size_t n = s.n, nq = m.coords.size();
+    EmissionDag e(m, &m);
+    const std::vector<Scaled> M = e.convert(about_operating_point(m, s.M)), f = e.convert(about_operating_point(m, s.f));
+    const std::vector<Scaled> residual = s.residual.empty() ? residual_of(e.dag, M, f, e.a) : e.convert(about_operating_point(m, s.residual));
+    std::vector<Assignment> first;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j <= i; ++j) first.push_back({"M[" + std::to_string(i * n + j) + "]", M[i * n + j]});
+    for (size_t i = 0; i < n; ++i) first.push_back({"f[" + std::to_string(i) + "]", f[i]});
+    if (!s.speeds_are_rates) {
+        const std::vector<Scaled> kin = e.convert(about_operating_point(m, s.kinematic));
+        first = concatenated(first, concatenated(dag_jacobian(e.dag, kin, e.x, "A"), dag_jacobian(e.dag, kin, e.u, "B")));
+    }
+    std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
+    const std::vector<Assignment> second = concatenated(state_bracket(e.dag, residual, q, qd, "G"), dag_jacobian(e.dag, residual, e.u, "Gu"));
+    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, first), at_operating_point(e, m, second)}, helpers));
+}
+
 // <model>_kinematic_solve: per block, its entries B (CSE over all blocks: a later block's entries
 // may use an earlier block's W), then <model>_invert into the block's part of W.
 void kinematic_solve_values(TemplateValues &v, EmittedModel &out, const MechModel &m, const Blocks &blocks,
@@ -374,6 +425,9 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     start_function(out);
     const size_t n = s.n, nq = m.coords.size(), nx = nq + n;
     const Blocks blocks = emitted_inverse_blocks(m, s);
+    if (m.operating_point && !blocks.empty())
+        throw SourceError(m.operating_point->pos, "operating_point: model " + m.name + " has numerically solved kinematic blocks, "
+                                                  "whose inverse the emitted linearization would need at the point");
     kinematic_solve_values(v, out, m, blocks, helpers);
     Entries M_full, f = indexed("f", s.f);
     for (size_t i = 0; i < n; ++i)
@@ -437,6 +491,10 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
         v["RHS_NOTE"] = factorization + " and one solve";
         v["JAC_NOTE"] = factorization + " and " + std::to_string(nx + 1) + " solves";
+        if (m.operating_point) {
+            mass_matrix_linearization(v, out, m, s, helpers);
+            v["LINEARIZATION_NOTE"] = factorization + " and " + std::to_string(nx + m.inputs.size() + 1) + " solves";
+        }
     }
     if (!blocks.empty()) {
         const std::string solve = ", plus the kinematic solve (" + v["KINEMATIC_SOLVE_OPS"] + " operations and the pivoted inverse of " +

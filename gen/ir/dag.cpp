@@ -428,18 +428,18 @@ long Dag::operation_count(const std::vector<Scaled> &roots) const
     return ops;
 }
 
-Scaled Dag::with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo)
+Scaled Dag::with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo, bool fold_calls)
 {
     if (s.c == 0 || s.node == kOne) return s;
     auto done = [&](int id) { return memo.count(id) > 0; };
     auto all = [](int, size_t) { return true; };
-    post_order(*this, s.node, done, all, [&](int id) { memo.emplace(id, zeroed(id, vars, memo)); });
+    post_order(*this, s.node, done, all, [&](int id) { memo.emplace(id, zeroed(id, vars, memo, fold_calls)); });
     const Scaled r = memo.at(s.node);
     return {s.c * r.c, r.node};
 }
 
 // with_zero of one node whose operands are in memo
-Scaled Dag::zeroed(int id, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo)
+Scaled Dag::zeroed(int id, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo, bool fold_calls)
 {
     const Node n = at(id);  // a copy: nodes_ grows below
     auto kid = [&](size_t i) { return memo.at(n.kids[i]); };
@@ -465,7 +465,18 @@ Scaled Dag::zeroed(int id, const std::vector<int> &vars, std::unordered_map<int,
     }
     if (n.op == NodeOp::Call) {
         std::vector<int> args;
-        for (size_t i = 0; i < n.kids.size(); ++i) args.push_back(node_of(kid(i)));
+        GiNaC::exvector numbers;
+        for (size_t i = 0; i < n.kids.size(); ++i) {
+            const Scaled k = kid(i);
+            args.push_back(node_of(k));
+            const bool integer = k.node == kOne && std::fabs(k.c) < 1e15 && std::floor(k.c) == k.c;
+            if (integer) numbers.push_back(GiNaC::numeric(static_cast<long>(k.c)));
+        }
+        if (fold_calls && numbers.size() == n.kids.size()) {
+            const GiNaC::ex v = builtin(n.fn).build(numbers);
+            if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_rational())
+                return {GiNaC::ex_to<GiNaC::numeric>(v).to_double(), kOne};
+        }
         return {1, call(n.fn, args)};
     }
     return {1, id};

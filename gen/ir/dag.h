@@ -75,8 +75,10 @@ public:
     // block, W = B^-1): its derivative by a variable node is rule(var) (e.g. -W (dB/dvar) W).
     void set_leaf_derivative(int leaf, std::function<Scaled(int var)> rule) { leaf_rules_[leaf] = std::move(rule); }
     // s with the given variable nodes set to zero (one memo per call: pass the same map for a
-    // family of expressions that share nodes).
-    Scaled with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo);
+    // family of expressions that share nodes). With fold_calls, a call whose arguments become
+    // integers is replaced by its value where GiNaC evaluates it to a rational number (cos(0) = 1).
+    Scaled with_zero(const Scaled &s, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo,
+                     bool fold_calls = false);
 
     // Arithmetic operations to evaluate all of roots with every node computed once (what CSE
     // prints, up to how the printer spells signs and powers): a cheap estimate for choosing
@@ -102,7 +104,7 @@ private:
     Scaled derive(int node, int var);             // the derivatives of its operands are memoized
     // a derivative formula of the function table, with the operands and their derivatives
     Scaled instantiate(const Formula &f, const std::vector<int> &args, const std::vector<Scaled> &derivatives);
-    Scaled zeroed(int node, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo);
+    Scaled zeroed(int node, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo, bool fold_calls);
     bool less(int a, int b) const;  // canonical operand order
 
     std::vector<Node> nodes_;

@@ -285,6 +285,21 @@ private:
                 d.values.push_back(parse_expr());
             }
             d.value = d.values[0];
+        } else if (kw.text == "operating_point") {
+            // `operating_point NAME = EXPR, NAME = EXPR, ...` or `operating_point equilibrium`
+            for (;;) {
+                const Token &name = expect_ident("a state or input name (or 'equilibrium') after 'operating_point'");
+                d.names.push_back(name.text);
+                d.name_positions.push_back(name.pos);
+                if (d.names.size() == 1 && name.text == "equilibrium" && !is_op("=")) break;
+                expect_op("=", "after '" + name.text + "' in the operating point");
+                d.values.push_back(parse_expr());
+                if (!is_op(",")) break;
+                next();
+            }
+            d.name = d.names[0];
+            d.name_pos = d.name_positions[0];
+            d.value = d.values.empty() ? nullptr : d.values[0];
         } else if (kw.text == "option" || kw.text == "method" || kw.text == "kinematic_solve") {
             if (kw.text == "kinematic_solve") expect_op("=", "after 'kinematic_solve'");
             const Token &name = expect_ident("a name after '" + kw.text + (kw.text == "kinematic_solve" ? " ='" : "'"));

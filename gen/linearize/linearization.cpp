@@ -50,6 +50,21 @@ OperatingPoint initial_point(const SystemInterface &m)
     return pt;
 }
 
+void model_operating_point(const SystemInterface &m, OperatingPoint &pt)
+{
+    exmap params;
+    for (size_t i = 0; i < m.params.size(); ++i) params[m.params[i].sym] = pt.p[i];
+    auto value = [&](const ex &e) {
+        const ex v = e.subs(params).evalf();
+        const ex exact = e.subs(params).normal();
+        return is_a<numeric>(exact) && ex_to<numeric>(exact).is_rational() ? ex_to<numeric>(exact) : ex_to<numeric>(v);
+    };
+    for (size_t i = 0; i < m.states.size(); ++i) pt.x[i] = value(m.operating_point->x[i]);
+    for (size_t i = 0; i < m.inputs.size(); ++i) pt.u[i] = value(m.operating_point->u[i]);
+    pt.exact_x = m.operating_point->x;
+    pt.exact_u = m.operating_point->u;
+}
+
 std::vector<double> doubles(const std::vector<numeric> &v)
 {
     std::vector<double> out;
@@ -232,8 +247,8 @@ namespace {
 exmap point_map(const SystemInterface &m, const OperatingPoint &pt)
 {
     exmap at;
-    for (size_t i = 0; i < m.states.size(); ++i) at[m.states[i].sym] = pt.x[i];
-    for (size_t i = 0; i < m.inputs.size(); ++i) at[m.inputs[i].sym] = pt.u[i];
+    for (size_t i = 0; i < m.states.size(); ++i) at[m.states[i].sym] = pt.exact_x.empty() ? ex(pt.x[i]) : pt.exact_x[i];
+    for (size_t i = 0; i < m.inputs.size(); ++i) at[m.inputs[i].sym] = pt.exact_u.empty() ? ex(pt.u[i]) : pt.exact_u[i];
     at[m.time] = 0;
     return at;
 }

@@ -41,8 +41,14 @@ DerivedModel derive_for_analysis(const ModelAst &ast);
 // Exact values in the model's order of states, inputs and parameters; the time is 0.
 struct OperatingPoint {
     std::vector<GiNaC::numeric> x, u, p;
+    // The model's operating_point as written (in the parameters, pi exact), which the symbolic
+    // matrices use where it is given; empty otherwise.
+    std::vector<GiNaC::ex> exact_x, exact_u;
 };
 OperatingPoint initial_point(const SystemInterface &m);  // initial state, nominal inputs, defaults
+// The model's operating_point (m has one) at the parameters pt.p, into pt.x and pt.u: exact where
+// the value is a rational number there, else its double.
+void model_operating_point(const SystemInterface &m, OperatingPoint &pt);
 
 // The DAG of the emitted Jacobians, built once and evaluated at any point.
 class NumericJacobians {

@@ -384,12 +384,21 @@ int run(const Options &opt)
                                          ": it has numerically solved kinematic blocks (kinematic_solve = numeric, or a "
                                          "speed block larger than 3x3), which linearize does not evaluate");
         OperatingPoint pt = initial_point(m);
-        assign(opt.at, m.states, "state", m.name, pt.x);
-        assign(opt.inputs, m.inputs, "input", m.name, pt.u);
         assign(opt.params, m.params, "parameter", m.name, pt.p);
-        NumericJacobians jac(d);
         std::string how = opt.at.empty() ? "the initial state" : "the given state";
+        if (opt.at.empty() && m.operating_point) {
+            model_operating_point(m, pt);
+            how = "the operating point (line " + std::to_string(m.operating_point->pos.line) + ")";
+        }
+        assign(opt.inputs, m.inputs, "input", m.name, pt.u);
+        if (!pt.exact_u.empty())  // --u overrides the operating point's inputs
+            for (const auto &g : opt.inputs)
+                for (size_t k = 0; k < m.inputs.size(); ++k)
+                    if (m.inputs[k].name == g.name) pt.exact_u[k] = pt.u[k];
+        assign(opt.at, m.states, "state", m.name, pt.x);
+        NumericJacobians jac(d);
         if (opt.equilibrium) {
+            pt.exact_x.clear(), pt.exact_u.clear();
             NewtonResult r = find_equilibrium(d, jac, pt);
             if (!r.converged)
                 throw SourceError(m.pos, "no equilibrium of model " + m.name + " found by Newton from " + how + ": " + r.failure +

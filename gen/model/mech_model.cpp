@@ -1,5 +1,6 @@
 #include "model/mech_model.h"
 
+#include "model/operating_point.h"
 #include "model/shared_declarations.h"
 #include "symbolic/dependence.h"
 
@@ -583,6 +584,7 @@ MechModel build_mech_model(const ModelAst &ast)
         } else if (k == "option") {
             if (d.name != "explicit") throw SourceError(d.name_pos, "unknown option '" + d.name + "' (known: explicit)");
             m.explicit_form = true;
+        } else if (k == "operating_point") {  // resolve_operating_point, once the states are known
         } else if (k == "state" || k == "der") {
             throw SourceError(d.pos, "'" + k + "' is not allowed in a mechanical model: its states are the coordinates and their speeds");
         } else {
@@ -606,6 +608,7 @@ MechModel build_mech_model(const ModelAst &ast)
     m.states = m.coords;
     m.states.insert(m.states.end(), m.speeds.begin(), m.speeds.end());
     m.nq = static_cast<int>(m.coords.size());
+    m.operating_point = resolve_operating_point(ast, m, scope);
     return m;
 }
 

@@ -1,4 +1,5 @@
 #include "model/ode_model.h"
+#include "model/operating_point.h"
 
 #include "model/shared_declarations.h"
 
@@ -81,6 +82,7 @@ OdeSystem build_ode_model(const ModelAst &ast)
 
     for (const Decl &d : ast.decls) {
         const std::string &k = d.keyword;
+        if (k == "operating_point") continue;  // resolve_operating_point, once the states are known
         if (d.values.size() > 1) throw SourceError(d.values[1]->pos, "'" + k + "' takes one value");
         if (SharedDeclarations::is_shared(k)) {
             shared.declare(d);
@@ -116,6 +118,7 @@ OdeSystem build_ode_model(const ModelAst &ast)
                                                    m.states[i].name + ") = ...");
     m.rhs = rhs;
     m.nq = second_order_split(m);
+    m.operating_point = resolve_operating_point(ast, m, scope);
     return m;
 }
 

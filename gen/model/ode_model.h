@@ -6,6 +6,7 @@
 #include <ginac/ginac.h>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,14 @@ struct Output {
     GiNaC::ex value;
 };
 
+// The `operating_point` line: every state's and input's value there, in the parameters (states
+// and inputs the line leaves out at their initial and nominal values).
+struct ModelOperatingPoint {
+    SourcePos pos;     // of the line
+    std::string text;  // the line as written
+    std::vector<GiNaC::ex> x, u;
+};
+
 // What the emitted C exposes of any model: names, variables in order, defaults, outputs.
 struct SystemInterface {
     std::string name, description;
@@ -35,6 +44,7 @@ struct SystemInterface {
     std::vector<Variable> states, inputs, params;
     std::vector<Output> outputs;
     int nq = 0;  // mechanical models: the coordinates; ODE models: > 0 when x = [q; qdot] (nq of each)
+    std::optional<ModelOperatingPoint> operating_point;
 };
 
 struct OdeSystem : SystemInterface {

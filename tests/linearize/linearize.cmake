@@ -14,3 +14,10 @@ target_include_directories(linearize_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 add_test(NAME gen_linearize COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:linearize_test>
          ${EOM_MODELS_DEF} ${_lin_dir}/cases.def)
 add_test(NAME gen_linearize_cli COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 bash ${_lin_dir}/cli.sh $<TARGET_FILE:eomgen> ${EOM_MODELS_DEF} ${_lin_dir}/cases.def)
+# The emitted <model>_linearization (operating_points.def) against jac_x, jac_u and central
+# differences of the rhs at the point.
+mech_generated_library(eom_linearize_op ${_lin_dir}/operating_points.def)
+add_executable(linearize_operating_point ${_lin_dir}/test_operating_point.c)
+target_compile_options(linearize_operating_point PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(linearize_operating_point PRIVATE eom_linearize_op)
+add_test(NAME gen_linearize_operating_point COMMAND linearize_operating_point)
