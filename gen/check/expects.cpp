@@ -20,7 +20,9 @@ namespace {
 const char *const kQueries =
     "position(P), rotation(F), jacobian(P), velocity(P), angular_velocity(F), kinetic(), kinetic(X), potential(), "
     "genforce(q), mass(q1, q2), forcing(q), eom(q), partial_velocity(P, u), partial_angular_velocity(F, u), "
-    "active_force(u), inertia_force(u), kinematic(q), constraint(name), speed(u), relative_angular_velocity(O)";
+    "active_force(u), inertia_force(u), kinematic(q), constraint(name), speed(u), relative_angular_velocity(O), "
+    "linear_mass(q1, q2), linear_velocity(q1, q2), linear_stiffness(q1, q2), linear_forcing(q)";
+
 
 // The index of an independent speed; when the speeds are the coordinate rates, a coordinate
 // names its rate.
@@ -80,6 +82,27 @@ ex kinetic_of(const MechModel &m, const EquationsOfMotion &s, const Expr *arg)
     throw SourceError(arg->pos, "kinetic() takes the name of a particle or body, or nothing for the total");
 }
 
+// The linear_* queries: M dqdd + C dqd + K dq = Q about the operating point with the accelerations
+// zero there: M, C = -df/dqdot, K = -d(f - M qdd)/dq at qdd = 0 (= -df/dq), Q = f, at the point.
+ex linear_query(const MechModel &m, const EquationsOfMotion &s, const Expr &q)
+{
+    const std::string &f = q.text;
+    if (!m.operating_point) throw SourceError(q.pos, f + "() is taken at the operating point: the model has no operating_point line");
+    if (!s.speeds_are_rates)
+        throw SourceError(q.pos, f + "() needs a second-order model (the speeds the coordinate rates, no speed lines)");
+    const bool pair = f != "linear_forcing";
+    if (q.args.size() != (pair ? 2u : 1u)) throw SourceError(q.pos, f + "() takes " + (pair ? "2 arguments" : "1 argument"));
+    GiNaC::exmap at;
+    for (size_t k = 0; k < m.states.size(); ++k) at[m.states[k].sym] = m.operating_point->x[k];
+    for (size_t k = 0; k < m.inputs.size(); ++k) at[m.inputs[k].sym] = m.operating_point->u[k];
+    const size_t n = s.n, i = speed_index(m, *q.args[0], f);
+    if (!pair) return s.f[i].subs(at);
+    const size_t j = speed_index(m, *q.args[1], f);
+    if (f == "linear_mass") return s.M[i * n + j].subs(at);
+    if (f == "linear_velocity") return (-derivative(s.f[i], m.speeds[j].sym)).subs(at);
+    return (-derivative(s.f[i], m.coords[j].sym)).subs(at);
+}
+
 ex resolve(const MechModel &m, const EquationsOfMotion &s, const Expr &q)
 {
     if (q.kind != Expr::Kind::Call) throw SourceError(q.pos, std::string("the left side of an expect is a query: ") + kQueries);
@@ -122,6 +145,7 @@ ex resolve(const MechModel &m, const EquationsOfMotion &s, const Expr &q)
         return s.M[speed_index(m, *q.args[0], f) * n + speed_index(m, *q.args[1], f)];
     }
     if (f == "eom") return args(1), eom(speed_index(m, *q.args[0], f));
+    if (f == "linear_mass" || f == "linear_velocity" || f == "linear_stiffness" || f == "linear_forcing") return linear_query(m, s, q);
     if (f == "active_force") return args(1), active_forces(m, s)[speed_index(m, *q.args[0], f)];
     if (f == "inertia_force") {
         args(1);

@@ -8,7 +8,9 @@
 #include <string.h>
 
 #include "eom_model.h"
+#include "op_absolute.h"
 #include "op_double.h"
+#include "op_hanging.h"
 #include "op_top.h"
 #include "op_upright.h"
 #include "op_vdp.h"
@@ -70,6 +72,37 @@ static void check_model(const eom_model *m, const void *p, const double *x, cons
     compare(m->name, "B vs differences", B, Bd, nx * nu, 1e-6);
 }
 
+/* op_hanging at rest: A = [[0, I], [-M^-1 K, -M^-1 C]], B = [0; M^-1 [1; 0]] from the hand-derived
+ * M, C, K of operating_points.def (the expect lines there prove the linear_* queries equal them). */
+static void check_second_order_form(void)
+{
+    op_hanging_params p;
+    double A[16], B[4], want_A[16] = {0}, want_B[4] = {0}, Mi[4], K[2], C[2], det;
+    int i, j;
+    op_hanging_default_params(&p);
+    {
+        const double M11 = (p.m1 + p.m2) * p.l1 * p.l1, M12 = p.m2 * p.l1 * p.l2, M22 = p.m2 * p.l2 * p.l2;
+        det = M11 * M22 - M12 * M12;
+        Mi[0] = M22 / det, Mi[1] = -M12 / det, Mi[2] = -M12 / det, Mi[3] = M11 / det;
+    }
+    K[0] = (p.m1 + p.m2) * p.g * p.l1, K[1] = p.m2 * p.g * p.l2;
+    C[0] = p.c1, C[1] = p.c2;
+    want_A[0 * 4 + 2] = 1, want_A[1 * 4 + 3] = 1;
+    for (i = 0; i < 2; ++i)
+        for (j = 0; j < 2; ++j) {
+            want_A[(2 + i) * 4 + j] = -Mi[i * 2 + j] * K[j];      /* K and C are diagonal */
+            want_A[(2 + i) * 4 + 2 + j] = -Mi[i * 2 + j] * C[j];
+        }
+    want_B[2] = Mi[0], want_B[3] = Mi[2];
+    if (op_hanging_linearization(0.0, &p, A, B) != EOM_OK) {
+        printf("FAIL op_hanging: linearization failed\n");
+        ++failures;
+        return;
+    }
+    compare("op_hanging", "A vs [[0, I], [-M^-1 K, -M^-1 C]]", A, want_A, 16, 1e-12);
+    compare("op_hanging", "B vs [0; M^-1 Bu]", B, want_B, 4, 1e-12);
+}
+
 int main(void)
 {
     const double pi = 3.14159265358979323846;
@@ -102,6 +135,19 @@ int main(void)
         op_top_default_params(&p);
         check_model(&op_top_model, &p, x, NULL);
     }
+    {
+        op_absolute_params p;
+        double x[4] = {0.6, -pi / 6, 0.5, -1.25}, u[1] = {0.75};
+        op_absolute_default_params(&p);
+        check_model(&op_absolute_model, &p, x, u);
+    }
+    {
+        op_hanging_params p;
+        double x[4] = {0, 0, 0, 0}, u[1] = {0};
+        op_hanging_default_params(&p);
+        check_model(&op_hanging_model, &p, x, u);
+    }
+    check_second_order_form();
     if (failures) printf("%d failures\n", failures);
     else printf("operating point linearizations: all agree\n");
     return failures != 0;
