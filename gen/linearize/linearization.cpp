@@ -427,6 +427,14 @@ SymbolicLinearization symbolic_linearization(const DerivedModel &d, const Operat
     return L;
 }
 
+matrix symmetric_part(const matrix &a, int sign)
+{
+    matrix out(a.rows(), a.cols());
+    for (unsigned i = 0; i < a.rows(); ++i)
+        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = ((a(i, j) + sign * a(j, i)) / 2).normal();
+    return out;
+}
+
 ex at_parameters(const SymbolicLinearization &L, const ex &e)
 {
     ex v = e.subs(L.values).normal();

@@ -106,6 +106,9 @@ SymbolicLinearization symbolic_linearization(const DerivedModel &d, const Operat
 constexpr double kMaxDeterminantTerms = 1e6;
 constexpr unsigned kMaxNumericDeterminant = 12;
 
+// (a + a^T)/2 for sign 1, (a - a^T)/2 for sign -1, each entry normal()
+GiNaC::matrix symmetric_part(const GiNaC::matrix &a, int sign);
+
 // An entry of L with the parameters and accelerations at their values: an exact number where that
 // is one, else a float.
 GiNaC::ex at_parameters(const SymbolicLinearization &L, const GiNaC::ex &e);

@@ -12,6 +12,7 @@
 #include "emit/emit.h"
 #include "lang/diagnostics.h"
 #include "lang/parser.h"
+#include "linearize/latex_report.h"
 #include "linearize/linearization.h"
 #include "linearize/spectrum.h"
 #include "output/output_files.h"
@@ -25,7 +26,7 @@ using namespace GiNaC;
 
 const char *const kUsage =
     "usage: eomgen linearize [--model NAME] [--at STATE=VALUE ...] [--u INPUT=VALUE ...]\n"
-    "                        [--set PARAM=VALUE ...] [--equilibrium] [--format text|csv] MODELS.def\n"
+    "                        [--set PARAM=VALUE ...] [--equilibrium] [--format text|csv|latex] MODELS.def\n"
     "\n"
     "Linearizes a model about an operating point and prints A = df/dx and B = df/du (from the\n"
     "derivatives the emitted jac_x and jac_u are printed from), the symbolic matrices (for\n"
@@ -39,10 +40,13 @@ const char *const kUsage =
     "  --at STATE=VALUE    a state's value at the point (default: the initial state)\n"
     "  --u INPUT=VALUE     an input's value (default: its nominal value)\n"
     "  --set PARAM=VALUE   a parameter's value (default: its default)\n"
-    "  --format text|csv   the report (default) or one line per number, section,row,column,value\n"
+    "  --format text|csv|latex\n"
+    "                      the report (default), one line per number (section,row,column,value),\n"
+    "                      or a LaTeX document of the symbolic matrices and polynomial\n"
     "  --equilibrium       solve f(x) = 0 by Newton from that point, speeds zero (mechanical\n"
     "                      models: for the coordinates; explicit ODE models: for every state)\n"
     "  -h, --help          this text\n"
+    "Without --at, a model's operating_point line gives the point.\n"
     "VALUE is a number literal with an optional sign, read exactly (0.1 is 1/10).\n"
     "\n"
     "Exit status: 0; 1 on an error in the model file or when Newton does not converge\n"
@@ -62,7 +66,8 @@ struct Options {
     std::string input, model;
     std::vector<NamedValue> at, inputs, params;
     bool equilibrium = false;
-    bool csv = false;  // --format csv
+    bool csv = false;    // --format csv
+    bool latex = false;  // --format latex
 };
 
 // [+|-] digits[.digits][(e|E)[+|-]digits] or .digits[...], as the language writes a literal
@@ -127,8 +132,9 @@ Options parse_args(int argc, char **argv)
             o.equilibrium = true;
         } else if (a == "--format") {
             const std::string f = value();
-            if (f != "text" && f != "csv") usage_error("--format takes text or csv, not '" + f + "'");
+            if (f != "text" && f != "csv" && f != "latex") usage_error("--format takes text, csv or latex, not '" + f + "'");
             o.csv = f == "csv";
+            o.latex = f == "latex";
         } else if (!a.empty() && a[0] == '-') {
             usage_error("unknown option '" + a + "'");
         } else {
@@ -220,15 +226,6 @@ void print_entries(const std::string &name, const matrix &a, const std::vector<s
             std::cout << "  " << name << "[" << rows[i] << "," << cols[j] << "] = " << entry_text(L, a(i, j)) << "\n";
         }
     if (!any) std::cout << "  " << name << " = 0\n";
-}
-
-// (a + a^T)/2 and (a - a^T)/2
-matrix symmetric_part(const matrix &a, int sign)
-{
-    matrix out(a.rows(), a.cols());
-    for (unsigned i = 0; i < a.rows(); ++i)
-        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = ((a(i, j) + sign * a(j, i)) / 2).normal();
-    return out;
 }
 
 std::string eigen_text(std::complex<double> z)
@@ -416,7 +413,9 @@ int run(const Options &opt)
         SymbolicLinearization L = symbolic_linearization(d, pt);
         Spectrum sp = analyse_spectrum(without_cyclic(A, L.cyclic));
         const Report r{d, pt, how, xdot, A, B, L, sp};
-        if (opt.csv)
+        if (opt.latex)
+            print_latex_report(std::cout, d, pt, how, L);
+        else if (opt.csv)
             print_csv(r);
         else
             print_text(r);
