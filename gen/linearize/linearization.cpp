@@ -6,6 +6,7 @@
 
 #include "check/expects.h"
 #include "emit/emission_dag.h"
+#include "emit/emit.h"
 #include "ir/dag_jacobians.h"
 #include "linearize/dag_values.h"
 #include "mechanics/kane.h"
@@ -95,7 +96,10 @@ Eigen::MatrixXd as_matrix(const std::vector<double> &v, size_t rows, size_t cols
 // the kinematic rows and the bracket G = d(f - M a)/dx of the mass-matrix form (emit/emit.cpp).
 struct NumericJacobians::Impl {
     const DerivedModel &d;
+    std::vector<const InverseBlock *> blocks;  // numerically solved kinematic blocks, inverted per point
     EmissionDag e;
+    std::vector<std::vector<Scaled>> block_B;  // per block: B on the DAG
+    std::vector<std::vector<int>> block_W;     // per block: the Var nodes of W
     std::vector<int> params;
     int time = 0;
     bool explicit_form = false;
@@ -103,9 +107,16 @@ struct NumericJacobians::Impl {
     std::vector<Scaled> M, f, kin, G, fu, ku;  // mass-matrix form
     size_t nx, nu, nq, n;
 
-    explicit Impl(const DerivedModel &dm) : d(dm), e(dm.sys(), dm.mech.get())
+    explicit Impl(const DerivedModel &dm)
+        : d(dm), blocks(dm.mech ? emitted_inverse_blocks(*dm.mech, dm.eom) : std::vector<const InverseBlock *>{}),
+          e(dm.sys(), dm.mech.get(), blocks)
     {
         const SystemInterface &m = d.sys();
+        for (const InverseBlock *b : blocks) {
+            block_B.push_back(e.convert(b->B));
+            block_W.emplace_back();
+            for (const auto &w : b->W) block_W.back().push_back(e.dag.variable(w));
+        }
         nx = m.states.size(), nu = m.inputs.size();
         for (const auto &p : m.params) params.push_back(e.dag.variable(p.sym));
         time = e.dag.variable(m.time);
@@ -152,6 +163,15 @@ void NumericJacobians::evaluate(const std::vector<double> &x, const std::vector<
     for (size_t i = 0; i < u.size(); ++i) vars.push_back({im.e.u[i], u[i]});
     for (size_t i = 0; i < p.size(); ++i) vars.push_back({im.params[i], p[i]});
     vars.push_back({im.time, 0.0});
+    // each block's W = B^-1 at the point, by the emitted solve's elimination (a later block's B
+    // may read an earlier block's W)
+    for (size_t k = 0; k < im.blocks.size(); ++k) {
+        const std::vector<double> b = dag_values(im.e.dag, im.block_B[k], vars);
+        std::vector<numeric> bn, w;
+        for (double v : b) bn.push_back(numeric(v));
+        if (!invert_numeric(im.blocks[k]->k, bn, w)) throw std::runtime_error("a numerically solved kinematic block is singular at this point");
+        for (size_t i = 0; i < w.size(); ++i) vars.push_back({im.block_W[k][i], w[i].to_double()});
+    }
     xdot.resize(nx);
     A.setZero(nx, nx);
     B.setZero(nx, nu);

@@ -81,6 +81,9 @@ NewtonResult find_equilibrium(const DerivedModel &d, const NumericJacobians &jac
 // The symbolic matrices at the point (coordinates, speeds, inputs at their values; parameters as
 // symbols), and the characteristic polynomial in `s`.
 struct SymbolicLinearization {
+    // Why there are no symbolic matrices (a model with numerically solved kinematic blocks, whose
+    // W = B^-1 is a number at each point); empty when they are computed.
+    std::string unavailable;
     bool second_order = false;
     GiNaC::matrix M, C, K, Bu;  // second order: n x n, n x inputs
     GiNaC::matrix E, F, G;      // descriptor form otherwise: nx x nx, nx x inputs

@@ -257,6 +257,10 @@ Eigen::MatrixXd without_cyclic(const Eigen::MatrixXd &A, const std::vector<size_
     return out;
 }
 
+void print_symbolic(const DerivedModel &d, const SymbolicLinearization &L, const std::vector<std::string> &xs,
+                    const std::vector<std::string> &us, const std::vector<std::string> &dxs);
+void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const std::vector<std::string> &xs);
+
 void print_text(const Report &r)
 {
     const DerivedModel &d = r.d;
@@ -281,6 +285,18 @@ void print_text(const Report &r)
     print_table("A = df/dx (rows: the rates of the states, columns: the states):", A, dxs, xs);
     print_table("B = df/du (columns: the inputs):", B, dxs, us);
 
+    if (!L.unavailable.empty()) {
+        std::cout << "symbolic matrices and characteristic polynomial: not available (" << L.unavailable << ")\n";
+    } else {
+        print_symbolic(d, L, xs, us, dxs);
+    }
+    print_spectrum(L, sp, xs);
+}
+
+// The symbolic form and the characteristic polynomial.
+void print_symbolic(const DerivedModel &d, const SymbolicLinearization &L, const std::vector<std::string> &xs,
+                    const std::vector<std::string> &us, const std::vector<std::string> &dxs)
+{
     if (!L.accelerations.empty()) {
         std::cout << "accelerations at the point (symbols in the entries below):\n";
         for (const auto &a : L.accelerations) std::cout << "  " << a.first.get_name() << " = " << entry_text(L, a.second) << "\n";
@@ -317,6 +333,10 @@ void print_text(const Report &r)
         ex c = poly.coeff(L.s, k).normal();
         std::cout << "  s^" << k << ": " << entry_text(L, c) << "\n";
     }
+}
+
+void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const std::vector<std::string> &xs)
+{
     if (!L.cyclic.empty()) {
         std::cout << "cyclic coordinates (no equation depends on them; each adds an eigenvalue 0 of A, left out below):";
         for (size_t c : L.cyclic) std::cout << " " << xs[c];
@@ -374,12 +394,12 @@ int run(const Options &opt)
         if (!ast) usage_error("no model named '" + opt.model + "' in " + opt.input);
         DerivedModel d = derive_for_analysis(*ast);
         const SystemInterface &m = d.sys();
-        // The numeric Jacobians evaluate the emitted DAG without the run-time inverse of a
-        // numerically solved kinematic block; its W would have no value.
-        if (d.mech && !emitted_inverse_blocks(*d.mech, d.eom).empty())
-            throw SourceError(m.pos, "cannot linearize model " + m.name +
-                                         ": it has numerically solved kinematic blocks (kinematic_solve = numeric, or a "
-                                         "speed block larger than 3x3), which linearize does not evaluate");
+        // A numerically solved kinematic block's W = B^-1 is a number at each point (the numeric
+        // Jacobians invert B there); the symbolic matrices would hold W as opaque symbols.
+        const bool numeric_blocks = d.mech && !emitted_inverse_blocks(*d.mech, d.eom).empty();
+        const std::string no_symbolic = "model " + m.name + " has numerically solved kinematic blocks (kinematic_solve = numeric, or a "
+                                        "speed block larger than 3x3), whose inverse is only known as numbers at the point";
+        if (numeric_blocks && opt.latex) throw SourceError(m.pos, "no symbolic linearization to print: " + no_symbolic);
         OperatingPoint pt = initial_point(m);
         assign(opt.params, m.params, "parameter", m.name, pt.p);
         std::string how = opt.at.empty() ? "the initial state" : "the given state";
@@ -410,7 +430,11 @@ int run(const Options &opt)
         } catch (const std::runtime_error &e) {
             throw SourceError(m.pos, std::string("cannot linearize model ") + m.name + ": " + e.what());
         }
-        SymbolicLinearization L = symbolic_linearization(d, pt);
+        SymbolicLinearization L;
+        if (numeric_blocks)
+            L.unavailable = no_symbolic;
+        else
+            L = symbolic_linearization(d, pt);
         Spectrum sp = analyse_spectrum(without_cyclic(A, L.cyclic));
         const Report r{d, pt, how, xdot, A, B, L, sp};
         if (opt.latex)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # eomgen linearize on the command line: the verdict and the closed-form values it prints, the
 # Newton failure as a positioned error (exit 1), and usage errors (exit 2 with a message).
-# Usage: cli.sh EOMGEN MODELS.def CASES.def
+# Usage: cli.sh EOMGEN MODELS.def CASES.def OPERATING_POINTS.def
 set -u
-eomgen=$1 models=$2 cases=$3
+eomgen=$1 models=$2 cases=$3 ops=$4
 fail=0
 out=$(mktemp) err=$(mktemp)
 trap 'rm -f "$out" "$err"' EXIT
@@ -16,6 +16,9 @@ expect_status() {  # expect_status STATUS PATTERN-ON-STDERR ARGS...
   if [ "$got" -ne "$want" ] || ! grep -qE -- "$pattern" "$err"; then
     echo "FAIL: eomgen linearize $* exited $got (want $want), stderr:"; cat "$err"; fail=1
   fi
+}
+expect_success() {  # expect_success ARGS...: exit 0
+  "$eomgen" linearize "$@" >"$out" 2>"$err" || { echo "FAIL: eomgen linearize $* exited $?, stderr:"; cat "$err"; fail=1; }
 }
 expect_line() {  # expect_line PATTERN: a line of the last run's stdout
   grep -qE -- "$1" "$out" || { echo "FAIL: no line matching '$1' in:"; cat "$out"; fail=1; }
@@ -65,9 +68,19 @@ awk -F, '
 # no equilibrium: a torque larger than m g l (= 9.81 N m) holds no pendulum
 line=$(grep -n '^model pendulum ' "$cases" | cut -d: -f1)
 expect_status 1 "cases.def:${line}:1: no equilibrium of model pendulum found by Newton" --model pendulum --u tau=20 --equilibrium "$cases"
-# a model with a numerically solved kinematic block is refused at its model line, not evaluated
+# a model with a numerically solved kinematic block: the numeric part (its A against central
+# differences in linearize_test.cpp) and a note instead of the symbolic part; no LaTeX document
 pline=$(grep -n '^model polaris ' "$models" | cut -d: -f1)
-expect_status 1 "models.def:${pline}:1: cannot linearize model polaris: it has numerically solved kinematic blocks" --model polaris "$models"
+expect_success --model polaris "$models"
+expect_line "^symbolic matrices and characteristic polynomial: not available \(model polaris has numerically solved kinematic blocks"
+expect_line "^stability: "
+expect_line "^eigenvalues of A"
+expect_status 1 "models.def:${pline}:1: no symbolic linearization to print: model polaris has numerically solved kinematic blocks" --model polaris --format latex "$models"
+# a model's operating_point line is the point without --at
+expect_success --model op_upright "$ops"
+expect_line "^model op_upright: linearized about the operating point \(line [0-9]+\)"
+expect_line "^  q = 3.141592654 "
+expect_line "^  S\[q,q\] = -g\*l\*m = -981/100 \(-9.81\)"
 
 # usage errors
 expect_status 2 "model pendulum has no state 'z' \(its states: q, q_dot\)" --model pendulum --at z=1 "$cases"
@@ -78,7 +91,7 @@ expect_status 2 "has no parameter 'k'" --model pendulum --set k=1 "$cases"
 expect_status 2 "holds [0-9]+ models: choose one with --model" "$cases"
 expect_status 2 "no model named 'nosuch'" --model nosuch "$cases"
 expect_status 2 "unknown option '--bogus'" --bogus "$cases"
-expect_status 2 "--format takes text or csv, not 'json'" --model pendulum --format json "$cases"
+expect_status 2 "--format takes text, csv or latex, not 'json'" --model pendulum --format json "$cases"
 expect_status 2 "no model file given"
 [ "$fail" -eq 0 ] && echo "eomgen linearize command line: all checks pass"
 exit "$fail"

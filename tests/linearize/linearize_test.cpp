@@ -19,7 +19,7 @@
 #include "linearize/spectrum.h"
 
 extern "C" {
-extern const eom_model double_pendulum_model, damped_pendulum_model, top_kane_model, oscillator_model, tank_model;
+extern const eom_model double_pendulum_model, damped_pendulum_model, top_kane_model, oscillator_model, tank_model, polaris_model;
 extern const eom_model pendulum_model, sleeping_top_model;
 }
 
@@ -345,6 +345,23 @@ void first_order(const std::string &models)
 
 }  // namespace
 
+// Polaris (numerically solved kinematic blocks): the numeric A and B, whose W = B^-1 the numeric
+// Jacobians invert at the point, against central differences of the compiled rhs and its
+// jac_x, jac_u; no symbolic matrices; at the initial state and in flight away from it.
+void polaris(const std::string &models)
+{
+    Case c = load(models, "polaris", &polaris_model);
+    against_compiled(c, "polaris at the initial state");
+    set_state(c, "u1", numeric(3, 100));
+    set_state(c, "u2", numeric(-2, 100));
+    set_state(c, "u6", numeric(5));
+    set_input(c, "delta1", numeric(1, 50));
+    set_input(c, "delta3", numeric(-1, 50));
+    against_compiled(c, "polaris in flight");
+    Spectrum s = spectrum_of(c);
+    check(s.eigenvalues.size() == c.d.sys().states.size(), "polaris: one eigenvalue per state");
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) {
@@ -357,6 +374,7 @@ int main(int argc, char **argv)
         damped_pendulum(argv[1]);
         sleeping_top(argv[2]);
         first_order(argv[1]);
+        polaris(argv[1]);
     } catch (const std::exception &e) {
         std::printf("FAIL exception: %s\n", e.what());
         return 1;
