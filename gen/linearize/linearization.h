@@ -41,8 +41,14 @@ DerivedModel derive_for_analysis(const ModelAst &ast);
 // Exact values in the model's order of states, inputs and parameters; the time is 0.
 struct OperatingPoint {
     std::vector<GiNaC::numeric> x, u, p;
+    // The model's operating_point as written (in the parameters, pi exact), which the symbolic
+    // matrices use where it is given; empty otherwise.
+    std::vector<GiNaC::ex> exact_x, exact_u;
 };
 OperatingPoint initial_point(const SystemInterface &m);  // initial state, nominal inputs, defaults
+// The model's operating_point (m has one) at the parameters pt.p, into pt.x and pt.u: exact where
+// the value is a rational number there, else its double.
+void model_operating_point(const SystemInterface &m, OperatingPoint &pt);
 
 // The DAG of the emitted Jacobians, built once and evaluated at any point.
 class NumericJacobians {
@@ -75,6 +81,9 @@ NewtonResult find_equilibrium(const DerivedModel &d, const NumericJacobians &jac
 // The symbolic matrices at the point (coordinates, speeds, inputs at their values; parameters as
 // symbols), and the characteristic polynomial in `s`.
 struct SymbolicLinearization {
+    // Why there are no symbolic matrices (a model with numerically solved kinematic blocks, whose
+    // W = B^-1 is a number at each point); empty when they are computed.
+    std::string unavailable;
     bool second_order = false;
     GiNaC::matrix M, C, K, Bu;  // second order: n x n, n x inputs
     GiNaC::matrix E, F, G;      // descriptor form otherwise: nx x nx, nx x inputs
@@ -99,6 +108,9 @@ SymbolicLinearization symbolic_linearization(const DerivedModel &d, const Operat
 // up to this many rows.
 constexpr double kMaxDeterminantTerms = 1e6;
 constexpr unsigned kMaxNumericDeterminant = 12;
+
+// (a + a^T)/2 for sign 1, (a - a^T)/2 for sign -1, each entry normal()
+GiNaC::matrix symmetric_part(const GiNaC::matrix &a, int sign);
 
 // An entry of L with the parameters and accelerations at their values: an exact number where that
 // is one, else a float.

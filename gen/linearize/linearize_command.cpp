@@ -12,6 +12,7 @@
 #include "emit/emit.h"
 #include "lang/diagnostics.h"
 #include "lang/parser.h"
+#include "linearize/latex_report.h"
 #include "linearize/linearization.h"
 #include "linearize/spectrum.h"
 #include "output/output_files.h"
@@ -25,7 +26,7 @@ using namespace GiNaC;
 
 const char *const kUsage =
     "usage: eomgen linearize [--model NAME] [--at STATE=VALUE ...] [--u INPUT=VALUE ...]\n"
-    "                        [--set PARAM=VALUE ...] [--equilibrium] [--format text|csv] MODELS.def\n"
+    "                        [--set PARAM=VALUE ...] [--equilibrium] [--format text|csv|latex] MODELS.def\n"
     "\n"
     "Linearizes a model about an operating point and prints A = df/dx and B = df/du (from the\n"
     "derivatives the emitted jac_x and jac_u are printed from), the symbolic matrices (for\n"
@@ -39,10 +40,13 @@ const char *const kUsage =
     "  --at STATE=VALUE    a state's value at the point (default: the initial state)\n"
     "  --u INPUT=VALUE     an input's value (default: its nominal value)\n"
     "  --set PARAM=VALUE   a parameter's value (default: its default)\n"
-    "  --format text|csv   the report (default) or one line per number, section,row,column,value\n"
+    "  --format text|csv|latex\n"
+    "                      the report (default), one line per number (section,row,column,value),\n"
+    "                      or a LaTeX document of the symbolic matrices and polynomial\n"
     "  --equilibrium       solve f(x) = 0 by Newton from that point, speeds zero (mechanical\n"
     "                      models: for the coordinates; explicit ODE models: for every state)\n"
     "  -h, --help          this text\n"
+    "Without --at, a model's operating_point line gives the point.\n"
     "VALUE is a number literal with an optional sign, read exactly (0.1 is 1/10).\n"
     "\n"
     "Exit status: 0; 1 on an error in the model file or when Newton does not converge\n"
@@ -62,7 +66,8 @@ struct Options {
     std::string input, model;
     std::vector<NamedValue> at, inputs, params;
     bool equilibrium = false;
-    bool csv = false;  // --format csv
+    bool csv = false;    // --format csv
+    bool latex = false;  // --format latex
 };
 
 // [+|-] digits[.digits][(e|E)[+|-]digits] or .digits[...], as the language writes a literal
@@ -127,8 +132,9 @@ Options parse_args(int argc, char **argv)
             o.equilibrium = true;
         } else if (a == "--format") {
             const std::string f = value();
-            if (f != "text" && f != "csv") usage_error("--format takes text or csv, not '" + f + "'");
+            if (f != "text" && f != "csv" && f != "latex") usage_error("--format takes text, csv or latex, not '" + f + "'");
             o.csv = f == "csv";
+            o.latex = f == "latex";
         } else if (!a.empty() && a[0] == '-') {
             usage_error("unknown option '" + a + "'");
         } else {
@@ -222,15 +228,6 @@ void print_entries(const std::string &name, const matrix &a, const std::vector<s
     if (!any) std::cout << "  " << name << " = 0\n";
 }
 
-// (a + a^T)/2 and (a - a^T)/2
-matrix symmetric_part(const matrix &a, int sign)
-{
-    matrix out(a.rows(), a.cols());
-    for (unsigned i = 0; i < a.rows(); ++i)
-        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = ((a(i, j) + sign * a(j, i)) / 2).normal();
-    return out;
-}
-
 std::string eigen_text(std::complex<double> z)
 {
     char buf[80];
@@ -260,6 +257,10 @@ Eigen::MatrixXd without_cyclic(const Eigen::MatrixXd &A, const std::vector<size_
     return out;
 }
 
+void print_symbolic(const DerivedModel &d, const SymbolicLinearization &L, const std::vector<std::string> &xs,
+                    const std::vector<std::string> &us, const std::vector<std::string> &dxs);
+void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const std::vector<std::string> &xs);
+
 void print_text(const Report &r)
 {
     const DerivedModel &d = r.d;
@@ -284,6 +285,18 @@ void print_text(const Report &r)
     print_table("A = df/dx (rows: the rates of the states, columns: the states):", A, dxs, xs);
     print_table("B = df/du (columns: the inputs):", B, dxs, us);
 
+    if (!L.unavailable.empty()) {
+        std::cout << "symbolic matrices and characteristic polynomial: not available (" << L.unavailable << ")\n";
+    } else {
+        print_symbolic(d, L, xs, us, dxs);
+    }
+    print_spectrum(L, sp, xs);
+}
+
+// The symbolic form and the characteristic polynomial.
+void print_symbolic(const DerivedModel &d, const SymbolicLinearization &L, const std::vector<std::string> &xs,
+                    const std::vector<std::string> &us, const std::vector<std::string> &dxs)
+{
     if (!L.accelerations.empty()) {
         std::cout << "accelerations at the point (symbols in the entries below):\n";
         for (const auto &a : L.accelerations) std::cout << "  " << a.first.get_name() << " = " << entry_text(L, a.second) << "\n";
@@ -320,6 +333,10 @@ void print_text(const Report &r)
         ex c = poly.coeff(L.s, k).normal();
         std::cout << "  s^" << k << ": " << entry_text(L, c) << "\n";
     }
+}
+
+void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const std::vector<std::string> &xs)
+{
     if (!L.cyclic.empty()) {
         std::cout << "cyclic coordinates (no equation depends on them; each adds an eigenvalue 0 of A, left out below):";
         for (size_t c : L.cyclic) std::cout << " " << xs[c];
@@ -377,19 +394,28 @@ int run(const Options &opt)
         if (!ast) usage_error("no model named '" + opt.model + "' in " + opt.input);
         DerivedModel d = derive_for_analysis(*ast);
         const SystemInterface &m = d.sys();
-        // The numeric Jacobians evaluate the emitted DAG without the run-time inverse of a
-        // numerically solved kinematic block; its W would have no value.
-        if (d.mech && !emitted_inverse_blocks(*d.mech, d.eom).empty())
-            throw SourceError(m.pos, "cannot linearize model " + m.name +
-                                         ": it has numerically solved kinematic blocks (kinematic_solve = numeric, or a "
-                                         "speed block larger than 3x3), which linearize does not evaluate");
+        // A numerically solved kinematic block's W = B^-1 is a number at each point (the numeric
+        // Jacobians invert B there); the symbolic matrices would hold W as opaque symbols.
+        const bool numeric_blocks = d.mech && !emitted_inverse_blocks(*d.mech, d.eom).empty();
+        const std::string no_symbolic = "model " + m.name + " has numerically solved kinematic blocks (kinematic_solve = numeric, or a "
+                                        "speed block larger than 3x3), whose inverse is only known as numbers at the point";
+        if (numeric_blocks && opt.latex) throw SourceError(m.pos, "no symbolic linearization to print: " + no_symbolic);
         OperatingPoint pt = initial_point(m);
-        assign(opt.at, m.states, "state", m.name, pt.x);
-        assign(opt.inputs, m.inputs, "input", m.name, pt.u);
         assign(opt.params, m.params, "parameter", m.name, pt.p);
-        NumericJacobians jac(d);
         std::string how = opt.at.empty() ? "the initial state" : "the given state";
+        if (opt.at.empty() && m.operating_point) {
+            model_operating_point(m, pt);
+            how = "the operating point (line " + std::to_string(m.operating_point->pos.line) + ")";
+        }
+        assign(opt.inputs, m.inputs, "input", m.name, pt.u);
+        if (!pt.exact_u.empty())  // --u overrides the operating point's inputs
+            for (const auto &g : opt.inputs)
+                for (size_t k = 0; k < m.inputs.size(); ++k)
+                    if (m.inputs[k].name == g.name) pt.exact_u[k] = pt.u[k];
+        assign(opt.at, m.states, "state", m.name, pt.x);
+        NumericJacobians jac(d);
         if (opt.equilibrium) {
+            pt.exact_x.clear(), pt.exact_u.clear();
             NewtonResult r = find_equilibrium(d, jac, pt);
             if (!r.converged)
                 throw SourceError(m.pos, "no equilibrium of model " + m.name + " found by Newton from " + how + ": " + r.failure +
@@ -404,10 +430,16 @@ int run(const Options &opt)
         } catch (const std::runtime_error &e) {
             throw SourceError(m.pos, std::string("cannot linearize model ") + m.name + ": " + e.what());
         }
-        SymbolicLinearization L = symbolic_linearization(d, pt);
+        SymbolicLinearization L;
+        if (numeric_blocks)
+            L.unavailable = no_symbolic;
+        else
+            L = symbolic_linearization(d, pt);
         Spectrum sp = analyse_spectrum(without_cyclic(A, L.cyclic));
         const Report r{d, pt, how, xdot, A, B, L, sp};
-        if (opt.csv)
+        if (opt.latex)
+            print_latex_report(std::cout, d, pt, how, L);
+        else if (opt.csv)
             print_csv(r);
         else
             print_text(r);
