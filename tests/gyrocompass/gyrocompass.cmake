@@ -1,0 +1,26 @@
+# Hand-written reference for the two-gyro Anschuetz compass (tests/gyrocompass/, see
+# docs/gyrocompass.md): the paper's Lagrangian differentiated by hyper-dual numbers, the
+# Routh-reduced equations, the linearization, the printed eqs (2), (22) and the numbers of
+# sections 3.1.3 and 3.2.3. C99 under the strict warnings, libm only; nothing here uses the
+# generator; the tests take the RK4 step of tests/kane/kane_check.h. Included from
+# tests/CMakeLists.txt.
+set(_gyro_dir ${CMAKE_CURRENT_LIST_DIR})
+
+add_library(eom_gyro_ref STATIC
+  ${_gyro_dir}/gyro_ref.c
+  ${_gyro_dir}/gyro_printed.c
+  ${_gyro_dir}/gyro_linalg.c)
+target_include_directories(eom_gyro_ref PUBLIC ${_gyro_dir})
+target_compile_options(eom_gyro_ref PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(eom_gyro_ref PUBLIC m)
+
+# gyro_ref: symmetry, energy and Jacobi integral, Routh by two routes, linearization against
+# differences, eqs (2) and (22) entry by entry. gyro_paper: polynomials and roots of (14)-(20),
+# (31)-(35) against the printed values at the printed precision.
+foreach(_t ref paper)
+  add_executable(gyro_${_t} ${_gyro_dir}/test_gyro_${_t}.c)
+  target_compile_options(gyro_${_t} PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(gyro_${_t} PRIVATE eom_gyro_ref eom_kane_refs)
+  add_test(NAME gyro_${_t} COMMAND gyro_${_t})
+  set_tests_properties(gyro_${_t} PROPERTIES TIMEOUT 60)
+endforeach()
