@@ -350,3 +350,61 @@ void gyro_linearize(const gyro_params *p, const double qr0[GYRO_NR], double M[16
         for (j = 0; j < n; ++j)
             C[i * n + j] = G[i * n + j] - G[j * n + i] + (i == j ? p->damp[i] : 0.0);
 }
+
+int gyro_equilibrium(const gyro_params *p, double qr[GYRO_NR])
+{
+    double M[16], C[16], K[16], Q[4];
+    int it, i;
+    for (it = 1; it <= 50; ++it) {
+        double step = 0.0;
+        gyro_linearize(p, qr, M, C, K, Q);
+        if (gyro_solve(GYRO_NR, K, Q) != 0)
+            return -1;
+        for (i = 0; i < GYRO_NR; ++i) {
+            qr[i] += Q[i];
+            step = fmax(step, fabs(Q[i]));
+        }
+        if (step < 1e-14)
+            return it;
+    }
+    return -1;
+}
+
+void gyro_state_jacobian(const gyro_params *p, const double qr0[GYRO_NR], double A[64])
+{
+    static const double w[4] = { 1.0, -8.0, 8.0, -1.0 }, off[4] = { -2.0, -1.0, 1.0, 2.0 };
+    double M[16], C[16], K[16], Q[4], qdd[4], Mw[16], q[GYRO_NR], Ms[16], dMq[16], h = 1e-3;
+    int i, j, k, s;
+    gyro_linearize(p, qr0, M, C, K, Q);
+    memcpy(Mw, M, sizeof Mw);
+    memcpy(qdd, Q, sizeof qdd);
+    gyro_solve(GYRO_NR, Mw, qdd);
+    /* column j of the q block: K e_j + (dM/dq_j) qdd */
+    for (j = 0; j < GYRO_NR; ++j) {
+        double col[GYRO_NR] = { 0.0 };
+        for (s = 0; s < 4; ++s) {
+            memcpy(q, qr0, sizeof q);
+            q[j] += off[s] * h;
+            gyro_linearize(p, q, Ms, C, K, Q);
+            for (i = 0; i < GYRO_NR; ++i)
+                for (k = 0; k < GYRO_NR; ++k)
+                    col[i] += w[s] * Ms[i * GYRO_NR + k] * qdd[k] / (12.0 * h);
+        }
+        for (i = 0; i < GYRO_NR; ++i)
+            dMq[i * GYRO_NR + j] = col[i];
+    }
+    gyro_linearize(p, qr0, M, C, K, Q);
+    memset(A, 0, 64 * sizeof A[0]);
+    for (j = 0; j < GYRO_NR; ++j) {
+        A[j * 8 + 4 + j] = 1.0;
+        for (k = 0; k < 2; ++k) {
+            double col[GYRO_NR];
+            memcpy(Mw, M, sizeof Mw);
+            for (i = 0; i < GYRO_NR; ++i)
+                col[i] = k == 0 ? -(K[i * GYRO_NR + j] + dMq[i * GYRO_NR + j]) : -C[i * GYRO_NR + j];
+            gyro_solve(GYRO_NR, Mw, col);
+            for (i = 0; i < GYRO_NR; ++i)
+                A[(4 + i) * 8 + 4 * k + j] = col[i];
+        }
+    }
+}

@@ -68,4 +68,16 @@ int gyro_reduced_routh(const gyro_params *p, const double qr[GYRO_NR], const dou
 void gyro_linearize(const gyro_params *p, const double qr0[GYRO_NR], double M[16], double C[16],
                     double K[16], double Q[4]);
 
+/* A = d xdot / dx of the reduced first-order system x = [qr, qdr] at (qr0, zero rates), 8 x 8
+ * row-major: [[0, I], [-M^-1 (K + dM/dq qdd0), -M^-1 C]] with M, C, K of gyro_linearize and
+ * qdd0 = M^-1 Q. At a point that is not an equilibrium (Q != 0) this differs from the state
+ * matrix of the paper's form by the dM/dq qdd0 term; dM/dq by 4th-order central differences of
+ * the exact M (step 1e-3). */
+void gyro_state_jacobian(const gyro_params *p, const double qr0[GYRO_NR], double A[64]);
+
+/* The equilibrium of the reduced system (zero rates, zero accelerations) by Newton's method
+ * from qr (updated in place) with the exact K and Q of gyro_linearize. Returns the number of
+ * iterations, or -1 without convergence to 1e-14 in 50. */
+int gyro_equilibrium(const gyro_params *p, double qr[GYRO_NR]);
+
 #endif

@@ -24,3 +24,23 @@ foreach(_t ref paper)
   add_test(NAME gyro_${_t} COMMAND gyro_${_t})
   set_tests_properties(gyro_${_t} PROPERTIES TIMEOUT 60)
 endforeach()
+
+# The emitted model gyrocompass against the reference (test_gyro_generated.c), once models.def
+# has it (docs/gyrocompass.md has the draft), and scripts/gyrocompass-settling.sh against the
+# reference equilibrium (settling_test.sh).
+if(TARGET eom_generated AND "gyrocompass" IN_LIST EOM_MODEL_NAMES)
+  add_executable(gyro_generated ${_gyro_dir}/test_gyro_generated.c)
+  target_compile_options(gyro_generated PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(gyro_generated PRIVATE eom_gyro_ref eom_kane_refs eom_generated)
+  add_test(NAME gyro_generated COMMAND gyro_generated)
+  set_tests_properties(gyro_generated PROPERTIES TIMEOUT 60)
+  add_executable(gyro_equilibrium ${_gyro_dir}/gyro_equilibrium.c)
+  target_compile_options(gyro_equilibrium PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(gyro_equilibrium PRIVATE eom_gyro_ref)
+  if(TARGET eomsim)
+    add_test(NAME gyro_settling
+      COMMAND bash ${_gyro_dir}/settling_test.sh ${PROJECT_SOURCE_DIR}/scripts/gyrocompass-settling.sh
+              $<TARGET_FILE:eomsim> $<TARGET_FILE:gyro_equilibrium>)
+    set_tests_properties(gyro_settling PROPERTIES TIMEOUT 300)
+  endif()
+endif()

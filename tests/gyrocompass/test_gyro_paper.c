@@ -33,19 +33,22 @@ static void check(int ok, const char *what, double got, double want, double tol)
     printf("%s %s: %.10g vs %.10g (tol %.3g)\n", ok ? "ok  " : "FAIL", what, got, want, tol);
 }
 
-/* the exact polynomial in lambda (ascending powers), times det M when scaled */
-static void exact_poly(double xi, double v, double K, int damped, int scaled, double lam[9],
+/* the exact polynomial in lambda (ascending powers), times det M when scaled; lp > 0 in place
+ * of the paper's l P */
+static void exact_poly(double xi, double v, double K, int damped, int scaled, double lp, double lam[9],
                        double re[8], double im[8])
 {
     gyro_params p;
     double M[16], C[16], Kk[16], Q[4], q0[4] = { 0.0 }, c[9];
     int i;
     gyro_paper_params(&p, xi, v, K, damped);
+    if (lp > 0.0)
+        p.Pl = lp;
     gyro_linearize(&p, q0, M, C, Kk, Q);
     gyro_charpoly(4, M, C, Kk, c);
     for (i = 0; i <= 8; ++i)
         lam[i] = c[i] * (i % 2 ? -1.0 : 1.0) * (scaled ? c[8] : 1.0);
-    if (re) {
+    {
         gyro_state_eigenvalues(4, M, C, Kk, re, im);
         for (i = 0; i < 8; ++i) {
             re[i] = -re[i];
@@ -164,7 +167,7 @@ int main(void)
         { 0, 0, NULL }, { 1.2e28, 1e27, NULL }, { 0, 0, NULL }, { 4.18e21, 1e19, NULL }, { 0, 0, NULL },
         { 3.62e14, 1e12, NULL } };
     static const printed p34[9] = { { 1.27e18, 1e16, NULL }, { -1.36e22, 1e20, NULL },
-        { 9.43e24, 1e22, "exact 9.416e24 (1.4 units); not from v, K or rounding of w_e" },
+        { 9.43e24, 1e22, "exact 9.416e24 (1.4 units): the paper's l P was about 6680 (below)" },
         { -9.05e26, 1e24, NULL }, { 2.34e28, 1e26, NULL }, { -1.82e25, 1e23, NULL }, { 9.4e21, 1e20, NULL },
         { -2.27e18, 1e16, NULL }, { 3.62e14, 1e12, NULL } };
     /* the printed polynomials as the paper's root finder saw them */
@@ -193,22 +196,29 @@ int main(void)
         c32[i] = p32[i].value;
         c34[i] = p34[i].value;
     }
-    /* section 3.1.3: xi = 30 deg, v = 0.67 m/s, K = 90 deg and 45 deg */
-    exact_poly(xi, 0.67, PI / 2.0, 0, 0, lam, re, im);
-    coefficients("15", lam, p15);
-    vieta("15", lam, re, im);
-    exact_poly(xi, 0.67, PI / 2.0, 1, 0, lam, re, im);
-    coefficients("17", lam, p17);
-    vieta("17", lam, re, im);
-    exact_poly(xi, 0.67, PI / 4.0, 0, 0, lam, NULL, NULL);
-    coefficients("19", lam, p15);
-    exact_poly(xi, 0.67, PI / 4.0, 1, 0, lam, NULL, NULL);
-    coefficients("20", lam, p17);
-    /* section 3.2.3: v = 0, the polynomial times det M */
-    exact_poly(xi, 0.0, 0.0, 0, 1, lam, NULL, NULL);
-    coefficients("32", lam, p32);
-    exact_poly(xi, 0.0, 0.0, 1, 1, lam, NULL, NULL);
-    coefficients("34", lam, p34);
+    /* section 3.1.3: xi = 30 deg, v = 0.67 m/s, K = 90 deg and 45 deg; section 3.2.3: v = 0, the
+     * polynomial times det M; then with l P = 6680 instead of 6675 (or K22 larger by
+     * 2 C1 cos(e0) w1, as K11), where every printed coefficient of (15), (17), (32), (34),
+     * (34)'s lambda^2 included, is within one unit */
+    {
+        printed p34_all[9];
+        const struct { const char *eq; double v, K; int damped, scaled, vieta; double lp; const printed *pr; } cases[] = {
+            { "15", 0.67, PI / 2.0, 0, 0, 1, 0.0, p15 }, { "17", 0.67, PI / 2.0, 1, 0, 1, 0.0, p17 },
+            { "19", 0.67, PI / 4.0, 0, 0, 0, 0.0, p15 }, { "20", 0.67, PI / 4.0, 1, 0, 0, 0.0, p17 },
+            { "32", 0.0, 0.0, 0, 1, 0, 0.0, p32 }, { "34", 0.0, 0.0, 1, 1, 0, 0.0, p34 },
+            { "15, lP = 6680", 0.67, PI / 2.0, 0, 0, 0, 6680.0, p15 },
+            { "17, lP = 6680", 0.67, PI / 2.0, 1, 0, 0, 6680.0, p17 },
+            { "32, lP = 6680", 0.0, 0.0, 0, 1, 0, 6680.0, p32 },
+            { "34, lP = 6680", 0.0, 0.0, 1, 1, 0, 6680.0, p34_all } };
+        memcpy(p34_all, p34, sizeof p34_all);
+        p34_all[2].bad = NULL;
+        for (i = 0; i < (int)(sizeof cases / sizeof cases[0]); ++i) {
+            exact_poly(xi, cases[i].v, cases[i].K, cases[i].damped, cases[i].scaled, cases[i].lp, lam, re, im);
+            coefficients(cases[i].eq, lam, cases[i].pr);
+            if (cases[i].vieta)
+                vieta(cases[i].eq, lam, re, im);
+        }
+    }
     /* the printed roots from the printed polynomials */
     roots("16 of 15", c15, r16, 4);
     roots("18 of 17", c17, r18, 6);

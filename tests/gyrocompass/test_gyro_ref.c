@@ -7,6 +7,7 @@
  * differences of the reduced forces, and the paper's eqs (2) and (22) entry by entry
  * (docs/gyrocompass.md lists the verdicts tested here). */
 #include "gyro_ref.h"
+#include "gyro_linalg.h"
 #include "gyro_printed.h"
 #include "kane_check.h"
 
@@ -343,6 +344,70 @@ static void test_printed(void)
     }
 }
 
+/* the Jacobian of the reduced rhs at the (non-equilibrium) operating point against 4th-order
+ * central differences of the Schur-reduced accelerations; and that it is not the paper's state
+ * matrix there */
+static void test_state_jacobian(void)
+{
+    gyro_params p;
+    double A[64], x[8] = { 0.0 }, a[4][4], M[16], C[16], K[16], Q[4], zero[4] = { 0.0 }, h = 1e-4;
+    double worst = 0.0, apart = 0.0;
+    static const double w[4] = { 1.0, -8.0, 8.0, -1.0 }, off[4] = { -2.0, -1.0, 1.0, 2.0 };
+    int i, j, s;
+    test_params(&p);
+    turning_base(&p);
+    p.damp[0] = 0.3;
+    gyro_state_jacobian(&p, zero, A);
+    gyro_linearize(&p, zero, M, C, K, Q);
+    for (j = 0; j < 8; ++j) {
+        for (s = 0; s < 4; ++s) {
+            x[j] = off[s] * h;
+            gyro_reduced_schur(&p, x, x + 4, 0.0, a[s], NULL, NULL);
+        }
+        x[j] = 0.0;
+        for (i = 0; i < 4; ++i) {
+            double d = (w[0] * a[0][i] + w[1] * a[1][i] + w[2] * a[2][i] + w[3] * a[3][i]) / (12.0 * h);
+            worst = fmax(worst, fabs(d - A[(4 + i) * 8 + j]));
+        }
+    }
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j) {
+            double Mw[16], col[4];
+            int k;
+            memcpy(Mw, M, sizeof Mw);
+            for (k = 0; k < 4; ++k)
+                col[k] = -K[k * 4 + j];
+            gyro_solve(4, Mw, col);
+            apart = fmax(apart, fabs(col[i] - A[(4 + i) * 8 + j]));
+        }
+    check(worst < 1e-9, "state Jacobian at the operating point = differences of the reduced rhs", worst, 1e-9);
+    check(apart > 1e-3, "... and differs from -M^-1 K there (dM/dq qdd0, Q != 0)", apart, 1e-3);
+}
+
+/* the paper's compass at its equilibrium: zero accelerations, and the linear K X = Q to second
+ * order (the tilt and splay are small) */
+static void test_equilibrium(void)
+{
+    gyro_params p;
+    double q[4] = { 0.0 }, zero[4] = { 0.0 }, a[4], M[16], C[16], K[16], Q[4], worst = 0.0;
+    int i, it;
+    gyro_paper_params(&p, 30.0 * 3.14159265358979323846 / 180.0, 0.67, 3.14159265358979323846 / 2.0, 1);
+    it = gyro_equilibrium(&p, q);
+    check(it > 0 && it < 10, "Newton equilibrium converged (iterations)", (double)it, 10.0);
+    gyro_reduced_schur(&p, q, zero, 0.0, a, NULL, NULL);
+    for (i = 0; i < 4; ++i)
+        worst = fmax(worst, fabs(a[i]));
+    check(worst < 1e-12, "accelerations at the equilibrium", worst, 1e-12);
+    gyro_linearize(&p, zero, M, C, K, Q);
+    gyro_solve(4, K, Q);
+    worst = 0.0;
+    for (i = 0; i < 4; ++i)
+        worst = fmax(worst, fabs(Q[i] - q[i]));
+    check(worst < 0.01 * 0.0669 && worst > 0.0, "equilibrium - K^-1 Q (second order in phi = 0.067)", worst,
+          0.01 * 0.0669);
+    printf("equilibrium theta %.10g gamma %.10g alpha %.10g phi %.10g\n", q[0], q[1], q[2], q[3]);
+}
+
 int main(void)
 {
     test_symmetry();
@@ -351,6 +416,8 @@ int main(void)
     test_routh();
     test_linearization();
     test_printed();
+    test_state_jacobian();
+    test_equilibrium();
     if (failures)
         printf("%d failure(s)\n", failures);
     return failures ? 1 : 0;
