@@ -14,6 +14,7 @@ add_library(eom_runtime STATIC
   eom_methods.c
   eom_sim.c
   eom_csv.c
+  eom_columns.c
   eom_difftest.c
 )
 target_include_directories(eom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -32,7 +33,7 @@ endif()
 
 # The command-line simulator needs the generated models (through eom_all_models).
 if(TARGET eom_generated)
-  add_executable(eomsim eomsim.c)
+  add_executable(eomsim eomsim.c eomsim_progress.c)
   target_compile_options(eomsim PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(eomsim PRIVATE eom_runtime eom_generated)
 endif()

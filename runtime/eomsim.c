@@ -3,12 +3,16 @@
  *   eomsim NAME [--method rk4] [--h 0.01] [--t0 0] [--t-end 10] [--every 1]
  *               [--rtol 1e-6] [--atol 1e-9] [--atol state=value]... [--stats]
  *               [--set p=value]... [--x0 name=value]... [--u name=value]...
- *               [--stop-below name=value]... [--stop-above name=value]... > run.csv
+ *               [--stop-below name=value]... [--stop-above name=value]...
+ *               [--extra] [--columns FILE] [--quiet] > run.csv
  * Adaptive methods (EOM_METHOD_ADAPTIVE) choose their own steps within --rtol/--atol and write
  * the samples t0 + k h (every --every-th) from dense output. --stop-below/--stop-above end the
  * run where a state or output falls/rises through the value (adaptive methods only: the driver
  * locates the crossing on its dense output); the last CSV row is at that time, and --stats adds
  * the line "eomsim: stats: stop NAME below|above VALUE at t=T".
+ * --extra adds the columns of eom_columns.h (inputs, T, U, point positions), --columns FILE writes
+ * the sidecar that says what each column is. A run longer than about a second shows a progress
+ * line on stderr when stderr is a terminal (eomsim_progress.h), unless --quiet.
  *   eomsim --list | --help
  *
  * Exit status: 0 on success, 2 for bad usage (unknown option, model, name or method, a number
@@ -17,11 +21,13 @@
  * after the lines "eomsim: warning: ..." (eom_sim's growth check) and "eomsim: stats: ..."
  * (--stats), which a successful run prints too.
  */
+#include "eom_columns.h"
 #include "eom_csv.h"
 #include "eom_errors.h"
 #include "eom_model.h"
 #include "eom_sim.h"
 #include "eom_stepper.h"
+#include "eomsim_progress.h"
 
 #include <errno.h>
 #include <float.h>
@@ -71,7 +77,11 @@ static void print_help(FILE *f)
           "                    the dense output (adaptive methods only; repeatable, up to 8)\n"
           "  --stats           after the run, print its counts on stderr: steps, rejected\n"
           "                    steps, rhs calls, Jacobians, LU factorizations, Newton iterations,\n"
-          "                    and the stop event that ended the run, if one did\n"
+          "                    the wall time, and the stop event that ended the run, if one did\n"
+          "  --extra           also write the inputs and, for mechanical models, the energies\n"
+          "                    T and U and the x, y, z of every named point\n"
+          "  --columns FILE    write what each CSV column is to FILE (for scripts/eom-plot)\n"
+          "  --quiet           no progress line (shown on a terminal when a run takes > 1 s)\n"
           "  --list            list the models and exit\n"
           "  --help            show this help and exit\n"
           "Numbers are plain decimals (1, -0.5, 2e-3): no hexadecimal, inf or nan.\n",
@@ -139,7 +149,7 @@ static int close_stdout(void)
     return EXIT_RUN_FAILED;
 }
 
-static void print_stats(const eom_sim *sim)
+static void print_stats(const eom_sim *sim, double wall)
 {
     const eom_step_stats *s = &sim->stepper.stats;
     if (sim->stop_index >= 0)
@@ -149,9 +159,9 @@ static void print_stats(const eom_sim *sim)
                 sim->stops[sim->stop_index].value, sim->stop_t);
     fprintf(stderr,
             "eomsim: stats: steps=%lu rejected=%lu rhs_calls=%lu jac_calls=%lu lu_count=%lu "
-            "newton_iters=%lu newton_failures=%lu\n",
+            "newton_iters=%lu newton_failures=%lu wall_time=%.3gs\n",
             s->steps, s->rejected, s->rhs_calls, s->jac_calls, s->lu_count, s->newton_iters,
-            s->newton_failures);
+            s->newton_failures, wall);
 }
 
 /* Options that take a value; the value is argv[i + 1]. */
@@ -159,12 +169,20 @@ static int takes_value(const char *opt)
 {
     static const char *const with_value[] = {"--method", "--h",    "--t0",         "--t-end",
                                              "--every",  "--set",  "--x0",         "--u",
-                                             "--rtol",   "--atol", "--stop-below", "--stop-above"};
+                                             "--rtol",   "--atol", "--stop-below", "--stop-above",
+                                             "--columns"};
     size_t i;
     for (i = 0; i < sizeof with_value / sizeof with_value[0]; ++i)
         if (strcmp(opt, with_value[i]) == 0)
             return 1;
     return 0;
+}
+
+/* Options without a value. */
+static int is_flag(const char *opt)
+{
+    return strcmp(opt, "--stats") == 0 || strcmp(opt, "--extra") == 0 ||
+           strcmp(opt, "--quiet") == 0;
 }
 
 /* The per-state form of --atol: "name=value". */
@@ -173,15 +191,28 @@ static int is_assignment(const char *v)
     return strchr(v, '=') != NULL;
 }
 
-static int run_failed(eom_sim *sim, int rc, int stats)
+static int run_failed(eom_sim *sim, int rc, int stats, double wall)
 {
     if (sim->warning[0] != '\0')
         fprintf(stderr, "eomsim: warning: %s\n", sim->warning);
     if (stats)
-        print_stats(sim);
+        print_stats(sim, wall);
     fprintf(stderr, "eomsim: %s\n", sim->message[0] != '\0' ? sim->message : eom_strerror(rc));
     eom_sim_destroy(sim);
     return rc == EOM_ERR_BAD_ARGUMENT ? EXIT_USAGE : EXIT_RUN_FAILED;
+}
+
+/* The sidecar of --columns FILE (eom_columns_write). */
+static int write_columns(const char *path, const eom_model *model, int extra)
+{
+    FILE *f = fopen(path, "w");
+    int rc = f != NULL ? eom_columns_write(f, model, extra) : EOM_ERR_IO;
+    if (f != NULL && fclose(f) != 0)
+        rc = EOM_ERR_IO;
+    if (rc != EOM_OK)
+        fprintf(stderr, "eomsim: cannot write %s%s%s\n", path, errno != 0 ? ": " : "",
+                errno != 0 ? strerror(errno) : "");
+    return rc;
 }
 
 int main(int argc, char **argv)
@@ -191,9 +222,12 @@ int main(int argc, char **argv)
     const eom_model *model;
     eom_sim_span span = {0.0, 10.0, 0.01, 1};
     double rtol = 1e-6, atol = 1e-9;
-    int stats = 0;
+    int stats = 0, extra = 0, quiet = 0;
+    const char *columns_path = NULL;
+    double *points = NULL, wall;
     eom_sim sim;
     eom_csv csv;
+    eomsim_progress progress;
     int i, rc;
 
     /* First pass: everything except the overrides by name, which need the model set up. */
@@ -207,8 +241,10 @@ int main(int argc, char **argv)
             list_models();
             return close_stdout();
         }
-        if (strcmp(a, "--stats") == 0) {
-            stats = 1;
+        if (is_flag(a)) {
+            stats |= strcmp(a, "--stats") == 0;
+            extra |= strcmp(a, "--extra") == 0;
+            quiet |= strcmp(a, "--quiet") == 0;
             continue;
         }
         if (a[0] == '-' && a[1] == '-') {
@@ -244,6 +280,8 @@ int main(int argc, char **argv)
             } else if (strcmp(a, "--atol") == 0) {
                 if (!is_assignment(v) && (!parse_double(v, &atol) || atol <= 0.0))
                     return usage_error("--atol needs a positive number or state=number, got", v);
+            } else if (strcmp(a, "--columns") == 0) {
+                columns_path = v;
             } else if (strcmp(a, "--every") == 0) {
                 if (!parse_count(v, &span.every) || span.every < 1)
                     return usage_error("--every needs a positive integer, got", v);
@@ -282,7 +320,7 @@ int main(int argc, char **argv)
     /* Second pass: the overrides, in command-line order (a later one wins). */
     for (i = 1; i < argc && rc == EOM_OK; ++i) {
         const char *a = argv[i];
-        if (a[0] != '-' || a[1] != '-' || strcmp(a, "--stats") == 0)
+        if (a[0] != '-' || a[1] != '-' || is_flag(a))
             continue;
         if (strcmp(a, "--set") == 0)
             rc = eom_sim_assign(&sim, EOM_SIM_PARAM, argv[i + 1]);
@@ -304,14 +342,33 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
 
+    if (columns_path != NULL && write_columns(columns_path, model, extra) != 0) {
+        eom_sim_destroy(&sim);
+        return EXIT_RUN_FAILED;
+    }
     eom_csv_init(&csv, stdout);
-    rc = eom_sim_run(&sim, &span, eom_csv_observer, &csv);
+    if (extra) {
+        points = malloc(sizeof *points * (size_t)(3 * model->npoints + 1));
+        if (points == NULL) {
+            fputs("eomsim: out of memory\n", stderr);
+            eom_sim_destroy(&sim);
+            return EXIT_RUN_FAILED;
+        }
+        eom_csv_set_extra(&csv, points, (size_t)(3 * model->npoints + 1));
+    }
+    eomsim_progress_init(&progress, eom_csv_observer, &csv,
+                         quiet || !eomsim_stderr_is_terminal() ? NULL : stderr, &span);
+    wall = eomsim_wall_seconds();
+    rc = eom_sim_run(&sim, &span, eomsim_progress_observer, &progress);
+    wall = eomsim_wall_seconds() - wall;
+    eomsim_progress_finish(&progress);
+    free(points);
     if (rc != EOM_OK)
-        return run_failed(&sim, rc, stats);
+        return run_failed(&sim, rc, stats, wall);
     if (sim.warning[0] != '\0')
         fprintf(stderr, "eomsim: warning: %s\n", sim.warning);
     if (stats)
-        print_stats(&sim);
+        print_stats(&sim, wall);
     eom_sim_destroy(&sim);
     return close_stdout();
 }

@@ -143,13 +143,13 @@ if(TARGET eomsim)
     list(GET _m 1 _stages)
     math(EXPR _rhs "100 * ${_stages}")
     eom_cli_test(stats_${_name} 0 ARGS oscillator --method ${_name} --h 0.01 --t-end 1 --every 7 --stats
-                 STDERR "^eomsim: stats: steps=100 rejected=0 rhs_calls=${_rhs} jac_calls=0 lu_count=0 newton_iters=0 newton_failures=0\n$")
+                 STDERR "^eomsim: stats: steps=100 rejected=0 rhs_calls=${_rhs} jac_calls=0 lu_count=0 newton_iters=0 newton_failures=0 wall_time=[0-9.e+-]+s\n$")
   endforeach()
   eom_cli_test(stats_partial_step 0 ARGS oscillator --h 0.3 --t-end 1 --stats
                STDERR "^eomsim: stats: steps=4 rejected=0 rhs_calls=16 ")
   # An implicit method evaluates a Jacobian, factors a Newton matrix and iterates.
   eom_cli_test(stats_implicit 0 ARGS oscillator --method implicit-euler --h 0.1 --t-end 1 --stats
-               STDERR "^eomsim: stats: steps=10 rejected=0 rhs_calls=[1-9][0-9]* jac_calls=[1-9][0-9]* lu_count=[1-9][0-9]* newton_iters=[1-9][0-9]* newton_failures=0\n$")
+               STDERR "^eomsim: stats: steps=10 rejected=0 rhs_calls=[1-9][0-9]* jac_calls=[1-9][0-9]* lu_count=[1-9][0-9]* newton_iters=[1-9][0-9]* newton_failures=0 wall_time=[0-9.e+-]+s\n$")
   eom_cli_test(stats_on_failure 1 ARGS tank --x0 h=-1 --stats
                STDERR "^eomsim: stats: steps=0 [^\n]*\neomsim: outputs of tank failed at t = 0: ")
 

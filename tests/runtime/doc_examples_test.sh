@@ -37,6 +37,8 @@ fi
 failures=0
 for ((i = 1; i <= count; i++)); do
     (cd "$work" && PATH=$(dirname "$eomsim"):$PATH bash -c "$(cat "$i.cmd")" >"$i.got" 2>&1)
+    # Wall times differ from run to run: only their form is compared.
+    sed -i -E 's/wall_time=[0-9.e+-]+s/wall_time=Ts/' "$work/$i.out" "$work/$i.got"
     if ! cmp -s "$work/$i.out" "$work/$i.got"; then
         echo "FAIL: \$ $(cat "$work/$i.cmd")" >&2
         diff "$work/$i.out" "$work/$i.got" | sed 's/^/  /' >&2
