@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds eomgen, generates every model in models.def,
-# simulates the default model and writes out/<model>.csv and out/<model>.png.
+# simulates the default model and writes out/<model>.csv, its sidecar out/<model>.columns and
+# the panels of scripts/eom-plot, out/<model>.png.
 #   scripts/run-main.sh [MODEL]      (default: double_pendulum)
 set -eu
 cd "$(dirname "$0")/.."
@@ -9,21 +10,7 @@ bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
 mkdir -p out
-./build/runtime/eomsim "$model" --method rk4 --h 0.001 --t-end 10 --every 10 > "out/$model.csv"
-columns=$(head -n 1 "out/$model.csv" | awk -F, '{print NF}')
-plot=""
-for ((c = 2; c <= columns; c++)); do
-  title=$(head -n 1 "out/$model.csv" | cut -d, -f"$c")
-  plot="$plot${plot:+, }'out/$model.csv' using 1:$c with lines title '$title'"
-done
-gnuplot <<GNUPLOT
-set datafile separator ','
-set key autotitle columnhead outside right
-set terminal pngcairo size 1000,600
-set output 'out/$model.png'
-set title "eomsim $model (rk4, h = 0.001)" noenhanced
-set xlabel 't [s]'
-set key noenhanced
-plot $plot
-GNUPLOT
+./build/runtime/eomsim "$model" --method rk4 --h 0.001 --t-end 10 --every 10 --extra \
+  --columns "out/$model.columns" > "out/$model.csv"
+scripts/eom-plot "out/$model.csv" -o "out/$model.png"
 echo "wrote out/$model.csv ($(($(wc -l < "out/$model.csv") - 1)) samples) and out/$model.png"

@@ -8,6 +8,7 @@ target_link_libraries(eom_ode_problems PUBLIC eom_runtime m)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/generator.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mech.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/catalogue.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gen/expect_check.cmake)
