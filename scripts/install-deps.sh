@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs (Debian, as root) what building and testing eomgen needs, only where it is missing
-# (clang and libclang-rt-14-dev: the libFuzzer target in fuzz/).
+# (clang and libclang-rt-14-dev: the libFuzzer target in fuzz/; parallel: scripts/eomsim-sweep).
 set -eu
-packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev"
+packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev parallel"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

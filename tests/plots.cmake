@@ -7,4 +7,7 @@ if(TARGET eomsim)
                    ${CMAKE_SOURCE_DIR}/scripts/eom-plot)
   add_test(NAME runtime_eomsim_progress
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/eomsim_progress_test.sh $<TARGET_FILE:eomsim>)
+  add_test(NAME plots_eomsim_sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/eomsim_sweep_test.sh $<TARGET_FILE:eomsim>
+                   ${CMAKE_SOURCE_DIR}/scripts/eomsim-sweep ${CMAKE_SOURCE_DIR}/scripts/sweep-array.sbatch)
 endif()
