@@ -22,11 +22,6 @@ else()
                  "(bench/setup.sh installs them)")
 endif()
 
-# Stability-region grids for bench/stability_plots.sh (runtime only).
-add_executable(bench_integrators_regions integrators_regions.c)
-target_compile_options(bench_integrators_regions PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(bench_integrators_regions PRIVATE eom_runtime m)
-
 # Work-precision of the implicit methods on the Test Set's stiff problems (runtime only;
 # bench/integrators.md).
 if(TARGET eom_ode_problems)

@@ -37,7 +37,7 @@ eom_gen_library(eom_ir ir SOURCES dag.cpp dag_jacobians.cpp expanded_form.cpp DE
 eom_gen_library(eom_emit emit SOURCES c_printer.cpp emission_dag.cpp ldlt.cpp spelling.cpp templates.cpp emit.cpp
                 DEPENDS eom_ir eom_mechanics)
 eom_gen_library(eom_output output SOURCES output_files.cpp)
-eom_gen_library(eom_rk rk SOURCES tableau_file.cpp stability.cpp erk_kernels.cpp DEPENDS eom_output)
+eom_gen_library(eom_rk rk SOURCES tableau_file.cpp stability.cpp stability_plot.cpp erk_kernels.cpp DEPENDS eom_output)
 # the runtime's tableaus are the one definition of every method's coefficients
 target_compile_definitions(eom_rk PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE_DIR}/runtime/tableaus.txt")
 eom_gen_library(eom_app app SOURCES pipeline.cpp DEPENDS eom_check eom_emit eom_output eom_rk)

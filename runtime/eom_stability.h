@@ -3,7 +3,8 @@
  * R(z) = 1 + z b^T (I - z A)^-1 1 (one step of the method on x' = lambda x, z = h lambda), in
  * complex arithmetic on (re, im) pairs (libm only, no <complex.h>). The exact rational function
  * and exact verdicts come from `eomgen stability` (gen/stability.cpp) reading the same
- * coefficients (runtime/tableaus.txt); these numeric versions feed plots and tests.
+ * coefficients (runtime/tableaus.txt), which also draws the regions (`--plot`); these numeric
+ * versions serve the runtime's tests.
  */
 #ifndef EOM_STABILITY_H
 #define EOM_STABILITY_H

@@ -6,8 +6,9 @@ if(TARGET eomsim)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/eom_plot_test.sh $<TARGET_FILE:eomsim>
                    ${CMAKE_SOURCE_DIR}/scripts/eom-plot)
   add_test(NAME runtime_eomsim_progress
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/eomsim_progress_test.sh $<TARGET_FILE:eomsim>)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/eomsim_progress_test.sh $<TARGET_FILE:eomsim>)
   add_test(NAME plots_eomsim_sweep
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/eomsim_sweep_test.sh $<TARGET_FILE:eomsim>
                    ${CMAKE_SOURCE_DIR}/scripts/eomsim-sweep ${CMAKE_SOURCE_DIR}/scripts/sweep-array.sbatch)
 endif()
+add_test(NAME plots_stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/stability_plot_test.sh $<TARGET_FILE:eomgen>)

@@ -1,11 +1,13 @@
 // stability.cpp - see stability.h.
 #include "rk/stability.h"
+#include "rk/stability_plot.h"
 #include "rk/tableau_file.h"
 
 #include <ginac/ginac.h>
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -232,7 +234,8 @@ numeric snap_taylor_coefficients(Poly &P, int order)
     return worst;
 }
 
-int analyse(const Tableau &t)
+// Prints the analysis of t; P and Q receive R's numerator and denominator (Q(0) = 1).
+int analyse(const Tableau &t, Poly &P, Poly &Q)
 {
     GiNaC::symbol z("z"), y("y"), w("w");
     const int s = t.stages;
@@ -248,7 +251,8 @@ int analyse(const Tableau &t)
         for (int j = i; j < s; ++j)
             if (!t.a[i * s + j].is_zero())
                 explicit_method = false;
-    Poly P, Q;
+    P.clear();
+    Q.clear();
     numeric snapped = 0;
     if (explicit_method) {
         // A is nilpotent: R = 1 + sum_k z^(k+1) b^T A^k 1, exact in rationals.
@@ -409,17 +413,32 @@ int eomgen_stability_command(int argc, char **argv)
 {
     std::string path = EOM_TABLEAUS_DEFAULT, method;
     bool all = false;
+    StabilityPlot plot;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--all")
             all = true;
         else if ((a == "--method" || a == "--tableaus") && i + 1 < argc)
             (a == "--method" ? method : path) = argv[++i];
+        else if ((a == "--plot" || a == "--contour") && i + 1 < argc)
+            (a == "--plot" ? plot.png : plot.contour) = argv[++i];
+        else if (a == "--grid" && i + 1 < argc) {
+            char *end = nullptr;
+            long n = std::strtol(argv[++i], &end, 10);
+            if (*end != '\0' || n < 11 || n > 4001) {
+                std::cerr << "eomgen stability: --grid needs a whole number in [11, 4001], got " << argv[i] << "\n";
+                return 2;
+            }
+            plot.grid = (int)n;
+        }
         else if (a == "--help") {
             std::cout << "usage: eomgen stability [--method NAME | --all] [--tableaus FILE]\n"
+                         "                        [--plot FILE.png [--contour FILE] [--grid N]]\n"
                          "Prints the exact stability function R(z) of Runge-Kutta tableaus, its\n"
                          "numerator and denominator, A-/L-stability and the imaginary-axis\n"
-                         "stability interval.\n";
+                         "stability interval. --plot (with --method) draws the stability region\n"
+                         "{|R(z)| <= 1} shaded and its boundary |R(z)| = 1 with gnuplot on an N x N\n"
+                         "grid (default 301); --contour keeps the boundary's points (\"Re Im\" rows).\n";
             return 0;
         } else {
             std::cerr << "eomgen stability: unknown or incomplete option " << a << "\n";
@@ -430,6 +449,10 @@ int eomgen_stability_command(int argc, char **argv)
         std::cerr << "eomgen stability: give --method NAME or --all\n";
         return 2;
     }
+    if ((!plot.png.empty() && all) || (plot.png.empty() && !plot.contour.empty())) {
+        std::cerr << "eomgen stability: --plot FILE.png takes one --method; --contour needs --plot\n";
+        return 2;
+    }
     std::vector<Tableau> tabs;
     if (!read_tableaus(path, tabs))
         return 1;
@@ -437,8 +460,18 @@ int eomgen_stability_command(int argc, char **argv)
     try {
         for (const auto &t : tabs)
             if (all || t.name == method) {
-                analyse(t);
+                Poly P, Q;
+                analyse(t, P, Q);
                 any = true;
+                if (!plot.png.empty()) {
+                    std::vector<double> p, q;
+                    for (const auto &c : P)
+                        p.push_back(c.to_double());
+                    for (const auto &c : Q)
+                        q.push_back(c.to_double());
+                    if (stability_plot(t.name, p, q, plot) != 0)
+                        return 1;
+                }
             }
     } catch (const std::exception &e) {
         std::cerr << "eomgen stability: " << e.what() << "\n";

@@ -10,22 +10,7 @@
 set -u
 eomsim=$1
 plot=$2
-work=$(mktemp -d "${TMPDIR:-/tmp}/eom-plot-test.XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-failures=0
-check() { # check STATUS WHAT
-    if [ "$1" -ne 0 ]; then
-        echo "FAIL: $2" >&2
-        failures=$((failures + 1))
-    fi
-}
-# png_size FILE: "WIDTHxHEIGHT" from the IHDR chunk (big-endian at bytes 16..23).
-png_size() {
-    [ "$(od -An -c -j1 -N3 "$1" | tr -d ' ')" = PNG ] || { echo none; return; }
-    od -An -tu1 -j16 -N8 "$1" |
-        awk '{ printf "%dx%d\n", (($1 * 256 + $2) * 256 + $3) * 256 + $4, (($5 * 256 + $6) * 256 + $7) * 256 + $8 }'
-}
+. "$(dirname "$0")/test_lib.sh"
 # curve FILE K: the "x y" rows of curve K (from 0) of a gnuplot table.
 curve() {
     awk -v k="$2" '/^# Curve [0-9]/ { c = $3 } /^#/ || NF < 2 { next } c == k { print $1, $2 }' "$1"
@@ -122,5 +107,4 @@ rc=$?
 [ $rc -eq 2 ] && [[ $err == "eom-plot: no sidecar lone.columns"* ]]
 check $? "missing sidecar: exit $rc, '$err'"
 
-[ $failures -eq 0 ] && echo "eom-plot: all checks passed"
-exit $((failures > 0))
+finish "eom-plot"

@@ -10,17 +10,8 @@ set -u
 eomsim=$1
 sweep=$2
 array=$3
-work=$(mktemp -d "${TMPDIR:-/tmp}/eomsim-sweep-test.XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
 export EOMSIM=$eomsim
-failures=0
-check() {
-    if [ "$1" -ne 0 ]; then
-        echo "FAIL: $2" >&2
-        failures=$((failures + 1))
-    fi
-}
+. "$(dirname "$0")/test_lib.sh"
 # single NAME=VALUE...: the final q of one eomsim run (as the sweep's runs: --t-end 3).
 single() {
     local sets=() a
@@ -100,5 +91,4 @@ check $? "--summarize after the array"
 cmp -s s1/summary.csv s5/summary.csv
 check $? "the array's summary differs from the sweep's: $(cat s5/summary.csv)"
 
-[ $failures -eq 0 ] && echo "eomsim-sweep: all checks passed"
-exit $((failures > 0))
+finish "eomsim-sweep"

@@ -7,16 +7,7 @@
 #   eomsim_progress_test.sh EOMSIM
 set -u
 eomsim=$1
-work=$(mktemp -d "${TMPDIR:-/tmp}/eomsim-progress-test.XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-failures=0
-check() {
-    if [ "$1" -ne 0 ]; then
-        echo "FAIL: $2" >&2
-        failures=$((failures + 1))
-    fi
-}
+. "$(dirname "$0")/test_lib.sh"
 # 1e7 rk4 steps of the double pendulum: about 2 s on one core.
 long=(double_pendulum --h 1e-5 --t-end 100 --every 100000)
 on_tty() { # on_tty OUT.csv ARGS...: runs eomsim on a terminal, prints what the terminal shows
@@ -61,5 +52,4 @@ on_tty short.csv double_pendulum --t-end 10 > short.txt
 [ ! -s short.txt ]
 check $? "a short run shows something: $(head -c 200 short.txt)"
 
-[ $failures -eq 0 ] && echo "eomsim progress: all checks passed"
-exit $((failures > 0))
+finish "eomsim progress"
