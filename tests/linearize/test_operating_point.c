@@ -10,7 +10,9 @@
 #include "eom_model.h"
 #include "op_absolute.h"
 #include "op_double.h"
+#include "op_explicit.h"
 #include "op_hanging.h"
+#include "op_kane_rates.h"
 #include "op_top.h"
 #include "op_upright.h"
 #include "op_vdp.h"
@@ -146,6 +148,18 @@ int main(void)
         double x[4] = {0, 0, 0, 0}, u[1] = {0};
         op_hanging_default_params(&p);
         check_model(&op_hanging_model, &p, x, u);
+    }
+    {
+        op_explicit_params p;
+        double x[2] = {pi / 2, 1}, u[1] = {0.5};
+        op_explicit_default_params(&p);
+        check_model(&op_explicit_model, &p, x, u);
+    }
+    {
+        op_kane_rates_params p;
+        double x[2] = {pi / 3, 2};
+        op_kane_rates_default_params(&p);
+        check_model(&op_kane_rates_model, &p, x, NULL);
     }
     check_second_order_form();
     if (failures) printf("%d failures\n", failures);
