@@ -193,6 +193,7 @@ static int damped_pendulum_outputs_any(double t, const double *x, const double *
 }
 
 const char *const damped_pendulum_point_names[DAMPED_PENDULUM_NPOINTS] = { "rod" };
+const int damped_pendulum_point_parents[DAMPED_PENDULUM_NPOINTS] = { -1 };
 static int damped_pendulum_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return damped_pendulum_positions(t, x, u, (const damped_pendulum_params *)p, r);
@@ -230,6 +231,7 @@ const eom_model damped_pendulum_model = {
     damped_pendulum_outputs_any,
     DAMPED_PENDULUM_NPOINTS,
     damped_pendulum_point_names,
+    damped_pendulum_point_parents,
     damped_pendulum_positions_any,
     damped_pendulum_energy_any,
     damped_pendulum_mass_forcing_any,

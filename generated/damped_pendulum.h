@@ -53,6 +53,9 @@ int damped_pendulum_energy(double t, const double *x, const double *u, const dam
 /* r[3*k + c]: inertial coordinate c of named point k (rod); 5 operations. */
 int damped_pendulum_positions(double t, const double *x, const double *u, const damped_pendulum_params *p, double *r);
 extern const char *const damped_pendulum_point_names[DAMPED_PENDULUM_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (rod: origin). */
+extern const int damped_pendulum_point_parents[DAMPED_PENDULUM_NPOINTS];
 
 /* Default initial state. */
 extern const double damped_pendulum_x0[DAMPED_PENDULUM_NX];

@@ -245,6 +245,7 @@ static int double_pendulum_outputs_any(double t, const double *x, const double *
 }
 
 const char *const double_pendulum_point_names[DOUBLE_PENDULUM_NPOINTS] = { "bob1", "bob2" };
+const int double_pendulum_point_parents[DOUBLE_PENDULUM_NPOINTS] = { -1, 0 };
 static int double_pendulum_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return double_pendulum_positions(t, x, u, (const double_pendulum_params *)p, r);
@@ -282,6 +283,7 @@ const eom_model double_pendulum_model = {
     double_pendulum_outputs_any,
     DOUBLE_PENDULUM_NPOINTS,
     double_pendulum_point_names,
+    double_pendulum_point_parents,
     double_pendulum_positions_any,
     double_pendulum_energy_any,
     double_pendulum_mass_forcing_any,

@@ -245,6 +245,7 @@ static int double_pendulum_kane_outputs_any(double t, const double *x, const dou
 }
 
 const char *const double_pendulum_kane_point_names[DOUBLE_PENDULUM_KANE_NPOINTS] = { "bob1", "bob2" };
+const int double_pendulum_kane_point_parents[DOUBLE_PENDULUM_KANE_NPOINTS] = { -1, 0 };
 static int double_pendulum_kane_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return double_pendulum_kane_positions(t, x, u, (const double_pendulum_kane_params *)p, r);
@@ -282,6 +283,7 @@ const eom_model double_pendulum_kane_model = {
     double_pendulum_kane_outputs_any,
     DOUBLE_PENDULUM_KANE_NPOINTS,
     double_pendulum_kane_point_names,
+    double_pendulum_kane_point_parents,
     double_pendulum_kane_positions_any,
     double_pendulum_kane_energy_any,
     double_pendulum_kane_mass_forcing_any,

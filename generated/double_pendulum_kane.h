@@ -52,6 +52,9 @@ int double_pendulum_kane_energy(double t, const double *x, const double *u, cons
 /* r[3*k + c]: inertial coordinate c of named point k (bob1, bob2); 18 operations. */
 int double_pendulum_kane_positions(double t, const double *x, const double *u, const double_pendulum_kane_params *p, double *r);
 extern const char *const double_pendulum_kane_point_names[DOUBLE_PENDULUM_KANE_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (bob1: origin, bob2: bob1). */
+extern const int double_pendulum_kane_point_parents[DOUBLE_PENDULUM_KANE_NPOINTS];
 
 /* Default initial state. */
 extern const double double_pendulum_kane_x0[DOUBLE_PENDULUM_KANE_NX];

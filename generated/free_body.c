@@ -497,6 +497,7 @@ static int free_body_outputs_any(double t, const double *x, const double *u, con
 }
 
 const char *const free_body_point_names[FREE_BODY_NPOINTS] = { "rb" };
+const int free_body_point_parents[FREE_BODY_NPOINTS] = { -2 };
 static int free_body_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_positions(t, x, u, (const free_body_params *)p, r);
@@ -534,6 +535,7 @@ const eom_model free_body_model = {
     free_body_outputs_any,
     FREE_BODY_NPOINTS,
     free_body_point_names,
+    free_body_point_parents,
     free_body_positions_any,
     free_body_energy_any,
     free_body_mass_forcing_any,

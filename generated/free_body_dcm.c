@@ -727,6 +727,7 @@ static int free_body_dcm_outputs_any(double t, const double *x, const double *u,
 }
 
 const char *const free_body_dcm_point_names[FREE_BODY_DCM_NPOINTS] = { "rb" };
+const int free_body_dcm_point_parents[FREE_BODY_DCM_NPOINTS] = { -2 };
 static int free_body_dcm_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_dcm_positions(t, x, u, (const free_body_dcm_params *)p, r);
@@ -764,6 +765,7 @@ const eom_model free_body_dcm_model = {
     free_body_dcm_outputs_any,
     FREE_BODY_DCM_NPOINTS,
     free_body_dcm_point_names,
+    free_body_dcm_point_parents,
     free_body_dcm_positions_any,
     free_body_dcm_energy_any,
     free_body_dcm_mass_forcing_any,

@@ -547,6 +547,7 @@ static int free_body_force_outputs_any(double t, const double *x, const double *
 }
 
 const char *const free_body_force_point_names[FREE_BODY_FORCE_NPOINTS] = { "rb" };
+const int free_body_force_point_parents[FREE_BODY_FORCE_NPOINTS] = { -2 };
 static int free_body_force_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_force_positions(t, x, u, (const free_body_force_params *)p, r);
@@ -584,6 +585,7 @@ const eom_model free_body_force_model = {
     free_body_force_outputs_any,
     FREE_BODY_FORCE_NPOINTS,
     free_body_force_point_names,
+    free_body_force_point_parents,
     free_body_force_positions_any,
     free_body_force_energy_any,
     free_body_force_mass_forcing_any,

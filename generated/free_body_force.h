@@ -57,6 +57,9 @@ int free_body_force_energy(double t, const double *x, const double *u, const fre
 /* r[3*k + c]: inertial coordinate c of named point k (rb); 0 operations. */
 int free_body_force_positions(double t, const double *x, const double *u, const free_body_force_params *p, double *r);
 extern const char *const free_body_force_point_names[FREE_BODY_FORCE_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (rb: none). */
+extern const int free_body_force_point_parents[FREE_BODY_FORCE_NPOINTS];
 
 /* Default initial state. */
 extern const double free_body_force_x0[FREE_BODY_FORCE_NX];

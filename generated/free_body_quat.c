@@ -621,6 +621,7 @@ static int free_body_quat_outputs_any(double t, const double *x, const double *u
 }
 
 const char *const free_body_quat_point_names[FREE_BODY_QUAT_NPOINTS] = { "rb" };
+const int free_body_quat_point_parents[FREE_BODY_QUAT_NPOINTS] = { -2 };
 static int free_body_quat_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_quat_positions(t, x, u, (const free_body_quat_params *)p, r);
@@ -658,6 +659,7 @@ const eom_model free_body_quat_model = {
     free_body_quat_outputs_any,
     FREE_BODY_QUAT_NPOINTS,
     free_body_quat_point_names,
+    free_body_quat_point_parents,
     free_body_quat_positions_any,
     free_body_quat_energy_any,
     free_body_quat_mass_forcing_any,

@@ -54,6 +54,9 @@ int free_body_quat_energy(double t, const double *x, const double *u, const free
 /* r[3*k + c]: inertial coordinate c of named point k (rb); 0 operations. */
 int free_body_quat_positions(double t, const double *x, const double *u, const free_body_quat_params *p, double *r);
 extern const char *const free_body_quat_point_names[FREE_BODY_QUAT_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (rb: none). */
+extern const int free_body_quat_point_parents[FREE_BODY_QUAT_NPOINTS];
 /* Puts the orientation states of x back on their manifold, in place: att (quaternion, x[3]..x[6]).
  * A direction cosine matrix becomes the nearest rotation (its polar factor), a quaternion a unit
  * quaternion; nothing else in x changes. EOM_ERR_BAD_ARGUMENT (x unchanged) when x is NULL, an

@@ -356,6 +356,7 @@ static int helicopter_outputs_any(double t, const double *x, const double *u, co
 }
 
 const char *const helicopter_point_names[HELICOPTER_NPOINTS] = { "front_rotor", "back_rotor", "counterweight" };
+const int helicopter_point_parents[HELICOPTER_NPOINTS] = { -1, -1, -1 };
 static int helicopter_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return helicopter_positions(t, x, u, (const helicopter_params *)p, r);
@@ -393,6 +394,7 @@ const eom_model helicopter_model = {
     helicopter_outputs_any,
     HELICOPTER_NPOINTS,
     helicopter_point_names,
+    helicopter_point_parents,
     helicopter_positions_any,
     helicopter_energy_any,
     helicopter_mass_forcing_any,

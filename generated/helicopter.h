@@ -54,6 +54,9 @@ int helicopter_energy(double t, const double *x, const double *u, const helicopt
 /* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38 operations. */
 int helicopter_positions(double t, const double *x, const double *u, const helicopter_params *p, double *r);
 extern const char *const helicopter_point_names[HELICOPTER_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (front_rotor: origin, back_rotor: origin, counterweight: origin). */
+extern const int helicopter_point_parents[HELICOPTER_NPOINTS];
 
 /* Default initial state. */
 extern const double helicopter_x0[HELICOPTER_NX];

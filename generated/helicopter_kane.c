@@ -334,6 +334,7 @@ static int helicopter_kane_outputs_any(double t, const double *x, const double *
 }
 
 const char *const helicopter_kane_point_names[HELICOPTER_KANE_NPOINTS] = { "front_rotor", "back_rotor", "counterweight" };
+const int helicopter_kane_point_parents[HELICOPTER_KANE_NPOINTS] = { -1, -1, -1 };
 static int helicopter_kane_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return helicopter_kane_positions(t, x, u, (const helicopter_kane_params *)p, r);
@@ -371,6 +372,7 @@ const eom_model helicopter_kane_model = {
     helicopter_kane_outputs_any,
     HELICOPTER_KANE_NPOINTS,
     helicopter_kane_point_names,
+    helicopter_kane_point_parents,
     helicopter_kane_positions_any,
     helicopter_kane_energy_any,
     helicopter_kane_mass_forcing_any,

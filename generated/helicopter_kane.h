@@ -54,6 +54,9 @@ int helicopter_kane_energy(double t, const double *x, const double *u, const hel
 /* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38 operations. */
 int helicopter_kane_positions(double t, const double *x, const double *u, const helicopter_kane_params *p, double *r);
 extern const char *const helicopter_kane_point_names[HELICOPTER_KANE_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (front_rotor: origin, back_rotor: origin, counterweight: origin). */
+extern const int helicopter_kane_point_parents[HELICOPTER_KANE_NPOINTS];
 
 /* Default initial state. */
 extern const double helicopter_kane_x0[HELICOPTER_KANE_NX];

@@ -182,6 +182,7 @@ static int kapitza_outputs_any(double t, const double *x, const double *u, const
 }
 
 const char *const kapitza_point_names[KAPITZA_NPOINTS] = { "bob" };
+const int kapitza_point_parents[KAPITZA_NPOINTS] = { -2 };
 static int kapitza_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return kapitza_positions(t, x, u, (const kapitza_params *)p, r);
@@ -219,6 +220,7 @@ const eom_model kapitza_model = {
     kapitza_outputs_any,
     KAPITZA_NPOINTS,
     kapitza_point_names,
+    kapitza_point_parents,
     kapitza_positions_any,
     kapitza_energy_any,
     kapitza_mass_forcing_any,

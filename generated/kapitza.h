@@ -52,6 +52,9 @@ int kapitza_energy(double t, const double *x, const double *u, const kapitza_par
 /* r[3*k + c]: inertial coordinate c of named point k (bob); 9 operations. */
 int kapitza_positions(double t, const double *x, const double *u, const kapitza_params *p, double *r);
 extern const char *const kapitza_point_names[KAPITZA_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (bob: none). */
+extern const int kapitza_point_parents[KAPITZA_NPOINTS];
 
 /* Default initial state. */
 extern const double kapitza_x0[KAPITZA_NX];

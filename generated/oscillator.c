@@ -97,7 +97,7 @@ const eom_model oscillator_model = {
     oscillator_jac_x_any,
     oscillator_jac_u_any,
     oscillator_outputs_any,
-    0, NULL, NULL, NULL, NULL,
+    0, NULL, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
     NULL
 };

@@ -1223,6 +1223,7 @@ static int polaris_outputs_any(double t, const double *x, const double *u, const
 }
 
 const char *const polaris_point_names[POLARIS_NPOINTS] = { "hull" };
+const int polaris_point_parents[POLARIS_NPOINTS] = { -1 };
 static int polaris_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return polaris_positions(t, x, u, (const polaris_params *)p, r);
@@ -1260,6 +1261,7 @@ const eom_model polaris_model = {
     polaris_outputs_any,
     POLARIS_NPOINTS,
     polaris_point_names,
+    polaris_point_parents,
     polaris_positions_any,
     polaris_energy_any,
     polaris_mass_forcing_any,

@@ -63,6 +63,9 @@ int polaris_energy(double t, const double *x, const double *u, const polaris_par
 /* r[3*k + c]: inertial coordinate c of named point k (hull); 50 operations. */
 int polaris_positions(double t, const double *x, const double *u, const polaris_params *p, double *r);
 extern const char *const polaris_point_names[POLARIS_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (hull: origin). */
+extern const int polaris_point_parents[POLARIS_NPOINTS];
 /* Puts the orientation states of x back on their manifold, in place: att (direction cosines, x[3]..x[11]).
  * A direction cosine matrix becomes the nearest rotation (its polar factor), a quaternion a unit
  * quaternion; nothing else in x changes. EOM_ERR_BAD_ARGUMENT (x unchanged) when x is NULL, an

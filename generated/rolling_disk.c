@@ -325,6 +325,7 @@ static int rolling_disk_outputs_any(double t, const double *x, const double *u, 
 }
 
 const char *const rolling_disk_point_names[ROLLING_DISK_NPOINTS] = { "wheel", "contact", "centre" };
+const int rolling_disk_point_parents[ROLLING_DISK_NPOINTS] = { 1, -2, 1 };
 static int rolling_disk_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return rolling_disk_positions(t, x, u, (const rolling_disk_params *)p, r);
@@ -367,6 +368,7 @@ const eom_model rolling_disk_model = {
     rolling_disk_outputs_any,
     ROLLING_DISK_NPOINTS,
     rolling_disk_point_names,
+    rolling_disk_point_parents,
     rolling_disk_positions_any,
     rolling_disk_energy_any,
     rolling_disk_mass_forcing_any,

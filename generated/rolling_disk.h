@@ -50,6 +50,9 @@ int rolling_disk_energy(double t, const double *x, const double *u, const rollin
 /* r[3*k + c]: inertial coordinate c of named point k (wheel, contact, centre); 11 operations. */
 int rolling_disk_positions(double t, const double *x, const double *u, const rolling_disk_params *p, double *r);
 extern const char *const rolling_disk_point_names[ROLLING_DISK_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (wheel: contact, contact: none, centre: contact). */
+extern const int rolling_disk_point_parents[ROLLING_DISK_NPOINTS];
 /* The speeds eliminated by the motion constraints, [u4, u5], from the state;
  * 19 operations. */
 enum { ROLLING_DISK_NDEPENDENT = 2 };

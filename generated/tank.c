@@ -130,7 +130,7 @@ const eom_model tank_model = {
     tank_jac_x_any,
     tank_jac_u_any,
     tank_outputs_any,
-    0, NULL, NULL, NULL, NULL,
+    0, NULL, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
     NULL
 };

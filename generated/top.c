@@ -257,6 +257,7 @@ static int top_outputs_any(double t, const double *x, const double *u, const voi
 }
 
 const char *const top_point_names[TOP_NPOINTS] = { "rotor" };
+const int top_point_parents[TOP_NPOINTS] = { -1 };
 static int top_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return top_positions(t, x, u, (const top_params *)p, r);
@@ -294,6 +295,7 @@ const eom_model top_model = {
     top_outputs_any,
     TOP_NPOINTS,
     top_point_names,
+    top_point_parents,
     top_positions_any,
     top_energy_any,
     top_mass_forcing_any,

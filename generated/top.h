@@ -52,6 +52,9 @@ int top_energy(double t, const double *x, const double *u, const top_params *p, 
 /* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations. */
 int top_positions(double t, const double *x, const double *u, const top_params *p, double *r);
 extern const char *const top_point_names[TOP_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (rotor: origin). */
+extern const int top_point_parents[TOP_NPOINTS];
 
 /* Default initial state. */
 extern const double top_x0[TOP_NX];

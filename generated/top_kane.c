@@ -265,6 +265,7 @@ static int top_kane_outputs_any(double t, const double *x, const double *u, cons
 }
 
 const char *const top_kane_point_names[TOP_KANE_NPOINTS] = { "rotor" };
+const int top_kane_point_parents[TOP_KANE_NPOINTS] = { -1 };
 static int top_kane_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return top_kane_positions(t, x, u, (const top_kane_params *)p, r);
@@ -302,6 +303,7 @@ const eom_model top_kane_model = {
     top_kane_outputs_any,
     TOP_KANE_NPOINTS,
     top_kane_point_names,
+    top_kane_point_parents,
     top_kane_positions_any,
     top_kane_energy_any,
     top_kane_mass_forcing_any,

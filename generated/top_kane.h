@@ -52,6 +52,9 @@ int top_kane_energy(double t, const double *x, const double *u, const top_kane_p
 /* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations. */
 int top_kane_positions(double t, const double *x, const double *u, const top_kane_params *p, double *r);
 extern const char *const top_kane_point_names[TOP_KANE_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (rotor: origin). */
+extern const int top_kane_point_parents[TOP_KANE_NPOINTS];
 
 /* Default initial state. */
 extern const double top_kane_x0[TOP_KANE_NX];

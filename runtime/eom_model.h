@@ -62,6 +62,7 @@ typedef struct eom_model {
     /* Mechanical models only (0 / NULL for explicit ODE models): */
     int npoints;                 /* named points: particles, body centres of mass, `point`s */
     const char *const *point_names;
+    const int *point_parents;    /* the point each hangs from along its frame chain: an index, -1 the inertial origin, -2 none */
     eom_out_fn positions;        /* 3*npoints: inertial x, y, z of each named point */
     eom_energy_fn energy;        /* kinetic energy T and potential energy U (gravity included) */
     eom_mass_forcing_fn mass_forcing; /* M (nspeeds*nspeeds row-major, symmetric) and f with M udot = f */

@@ -12,6 +12,7 @@
 #include "emit/ldlt.h"
 #include "emit/spelling.h"
 #include "emit/templates.h"
+#include "model/skeleton.h"
 
 namespace eomgen {
 
@@ -506,6 +507,16 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     v["NPOINTS"] = std::to_string(m.points.size());
     v["POINT_NAMES"] = join(point_names, ", ");
     v["POINT_LIST"] = join(point_list, ", ");
+    std::vector<std::string> parents, parent_list;
+    const std::vector<int> hangs = point_parents(m);
+    for (size_t k = 0; k < hangs.size(); ++k) {
+        const int h = hangs[k];
+        parents.push_back(std::to_string(h));
+        parent_list.push_back(m.points[k].name + ": " +
+                              (h == SKELETON_ORIGIN ? "origin" : h == SKELETON_NONE ? "none" : m.points[static_cast<size_t>(h)].name));
+    }
+    v["POINT_PARENTS"] = join(parents, ", ");
+    v["POINT_PARENTS_LIST"] = join(parent_list, ", ");
     return finish(v, out, m, tpl, helpers, blocks);
 }
 

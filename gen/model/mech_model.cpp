@@ -392,9 +392,10 @@ MechModel build_mech_model(const ModelAst &ast)
         } else if (k == "point") {
             expect_count(d, 1, 1, "point P = position (a 3-vector, F * [x, y, z], or a frame for its origin)");
             matrix r = point_value(0, "point " + d.name);
-            chains.name_point(d.name, chains.point(*d.value));
+            PointRef at = chains.point(*d.value);
+            chains.name_point(d.name, at);
             scope.declare(d.name, d.name_pos, k, r);
-            m.points.push_back({d.name, r});
+            m.points.push_back({d.name, r, at});
         } else if (k == "particle") {
             expect_count(d, 2, 2, "particle name = point, mass");
             matrix r = point_value(0, "the position of particle " + d.name);
@@ -404,7 +405,7 @@ MechModel build_mech_model(const ModelAst &ast)
             chains.name_point(d.name, at);
             m.particles.push_back({d.name, mass, r, at});
             mass_decls.push_back({d.pos, "particle " + d.name, mass, matrix(3, 3)});
-            m.points.push_back({d.name, r});
+            m.points.push_back({d.name, r, at});
         } else if (k == "body") {
             expect_count(d, 4, 6, "body name = frame, mass, centre of mass in the frame [x, y, z], inertia[, frame of its axes[, point it is about]]");
             matrix T = transform_value(0, "the frame of body " + d.name);
@@ -443,7 +444,7 @@ MechModel build_mech_model(const ModelAst &ast)
             chains.name_frame(d.name, com.chain);
             m.bodies.push_back({d.name, mass, R, r_com, I, com});
             mass_decls.push_back({d.pos, "body " + d.name, mass, I});
-            m.points.push_back({d.name, r_com});
+            m.points.push_back({d.name, r_com, com});
         } else if (k == "force") {
             expect_count(d, 2, 3, "force name = point, vector[, frame whose axes the vector is given in]");
             matrix at = point_value(0, "the point of force " + d.name);

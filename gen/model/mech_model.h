@@ -20,6 +20,7 @@ namespace eomgen {
 struct NamedPoint {
     std::string name;
     GiNaC::matrix r;  // inertial position, 3x1
+    PointRef at;      // the frame chain it is given on (model/skeleton.h draws along it)
 };
 
 struct NamedFrame {
