@@ -30,6 +30,7 @@ set(EOM_STRICT_C_FLAGS -Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-pr
 
 add_subdirectory(gen)
 include(cmake/generate.cmake)
+add_subdirectory(web)
 add_subdirectory(runtime)
 
 enable_testing()

@@ -14,6 +14,7 @@ add_library(eom_runtime STATIC
   eom_methods.c
   eom_sim.c
   eom_csv.c
+  eom_html.c
   eom_difftest.c
 )
 target_include_directories(eom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,4 +36,8 @@ if(TARGET eom_generated)
   add_executable(eomsim eomsim.c)
   target_compile_options(eomsim PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(eomsim PRIVATE eom_runtime eom_generated)
+  if(EOM_WEB_PAGE) # the --html page template (web/CMakeLists.txt)
+    target_compile_definitions(eomsim PRIVATE EOMSIM_HTML_TEMPLATE="${EOM_WEB_PAGE}")
+    add_dependencies(eomsim eom_web_page)
+  endif()
 endif()

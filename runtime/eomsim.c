@@ -3,7 +3,8 @@
  *   eomsim NAME [--method rk4] [--h 0.01] [--t0 0] [--t-end 10] [--every 1]
  *               [--rtol 1e-6] [--atol 1e-9] [--atol state=value]... [--stats]
  *               [--set p=value]... [--x0 name=value]... [--u name=value]...
- *               [--stop-below name=value]... [--stop-above name=value]... > run.csv
+ *               [--stop-below name=value]... [--stop-above name=value]...
+ *               [--html page.html] > run.csv
  * Adaptive methods (EOM_METHOD_ADAPTIVE) choose their own steps within --rtol/--atol and write
  * the samples t0 + k h (every --every-th) from dense output. --stop-below/--stop-above end the
  * run where a state or output falls/rises through the value (adaptive methods only: the driver
@@ -19,6 +20,7 @@
  */
 #include "eom_csv.h"
 #include "eom_errors.h"
+#include "eom_html.h"
 #include "eom_model.h"
 #include "eom_sim.h"
 #include "eom_stepper.h"
@@ -72,6 +74,8 @@ static void print_help(FILE *f)
           "  --stats           after the run, print its counts on stderr: steps, rejected\n"
           "                    steps, rhs calls, Jacobians, LU factorizations, Newton iterations,\n"
           "                    and the stop event that ended the run, if one did\n"
+          "  --html FILE       also write FILE, a self-contained web page that plays the\n"
+          "                    motion of the model's named points (mechanical models)\n"
           "  --list            list the models and exit\n"
           "  --help            show this help and exit\n"
           "Numbers are plain decimals (1, -0.5, 2e-3): no hexadecimal, inf or nan.\n",
@@ -159,7 +163,8 @@ static int takes_value(const char *opt)
 {
     static const char *const with_value[] = {"--method", "--h",    "--t0",         "--t-end",
                                              "--every",  "--set",  "--x0",         "--u",
-                                             "--rtol",   "--atol", "--stop-below", "--stop-above"};
+                                             "--rtol",   "--atol", "--stop-below", "--stop-above",
+                                             "--html"};
     size_t i;
     for (i = 0; i < sizeof with_value / sizeof with_value[0]; ++i)
         if (strcmp(opt, with_value[i]) == 0)
@@ -184,6 +189,35 @@ static int run_failed(eom_sim *sim, int rc, int stats)
     return rc == EOM_ERR_BAD_ARGUMENT ? EXIT_USAGE : EXIT_RUN_FAILED;
 }
 
+/* The page template built with three.js inlined (web/CMakeLists.txt), unless the environment
+ * names another. */
+static const char *html_template(void)
+{
+    const char *env = getenv("EOMSIM_HTML_TEMPLATE");
+#ifdef EOMSIM_HTML_TEMPLATE
+    return env != NULL ? env : EOMSIM_HTML_TEMPLATE;
+#else
+    return env;
+#endif
+}
+
+/* The run with the CSV observer behind the page's (eom_html.h). A failure to set up the page
+ * leaves its reason in sim->message; a page is finished even after a failed run. */
+static int run_with_page(eom_sim *sim, const eom_sim_span *span, eom_csv *csv, const char *path)
+{
+    eom_html page;
+    int rc = eom_html_begin(&page, sim, html_template(), path, eom_csv_observer, csv);
+    if (rc == EOM_OK) {
+        int end;
+        rc = eom_sim_run(sim, span, eom_html_observer, &page);
+        end = eom_html_end(&page);
+        rc = rc != EOM_OK ? rc : end;
+    }
+    if (page.message[0] != '\0')
+        snprintf(sim->message, sizeof sim->message, "%s", page.message);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     const char *model_name = NULL;
@@ -192,6 +226,7 @@ int main(int argc, char **argv)
     eom_sim_span span = {0.0, 10.0, 0.01, 1};
     double rtol = 1e-6, atol = 1e-9;
     int stats = 0;
+    const char *html_path = NULL;
     eom_sim sim;
     eom_csv csv;
     int i, rc;
@@ -244,6 +279,8 @@ int main(int argc, char **argv)
             } else if (strcmp(a, "--atol") == 0) {
                 if (!is_assignment(v) && (!parse_double(v, &atol) || atol <= 0.0))
                     return usage_error("--atol needs a positive number or state=number, got", v);
+            } else if (strcmp(a, "--html") == 0) {
+                html_path = v;
             } else if (strcmp(a, "--every") == 0) {
                 if (!parse_count(v, &span.every) || span.every < 1)
                     return usage_error("--every needs a positive integer, got", v);
@@ -305,7 +342,11 @@ int main(int argc, char **argv)
     }
 
     eom_csv_init(&csv, stdout);
-    rc = eom_sim_run(&sim, &span, eom_csv_observer, &csv);
+    if (html_path != NULL) {
+        rc = run_with_page(&sim, &span, &csv, html_path);
+    } else {
+        rc = eom_sim_run(&sim, &span, eom_csv_observer, &csv);
+    }
     if (rc != EOM_OK)
         return run_failed(&sim, rc, stats);
     if (sim.warning[0] != '\0')

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs (Debian, as root) what building and testing eomgen needs, only where it is missing
-# (clang and libclang-rt-14-dev: the libFuzzer target in fuzz/).
+# (clang and libclang-rt-14-dev: the libFuzzer target in fuzz/), and what eomsim --html and its
+# browser test need (chromium here, the npm packages of web/ by scripts/install-web.sh).
 set -eu
 packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev"
+packages="$packages chromium"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -16,3 +18,4 @@ if [ -n "$missing" ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null
 fi
+bash "$(dirname "$0")/install-web.sh"

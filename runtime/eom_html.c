@@ -1,0 +1,134 @@
+/* eom_html.c - the motion page observer (eom_html.h). */
+#include "eom_html.h"
+
+#include <math.h>
+#include <string.h>
+
+#define EOM_HTML_DATA_LINE "@EOM_DATA@"
+
+/* A JSON string; '<' is escaped too, so that no name can close the page's <script> element. */
+static void put_json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; s != NULL && *s != '\0'; ++s) {
+        const unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20 || c == '<')
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+/* Copies the template up to (not including) the data line; 1 when the line was found. A line
+ * longer than the buffer is copied in pieces, of which only the first can be the data line. */
+static int copy_to_data_line(FILE *from, FILE *to)
+{
+    char line[4096];
+    int at_line_start = 1;
+    while (fgets(line, sizeof line, from) != NULL) {
+        if (at_line_start && strncmp(line, EOM_HTML_DATA_LINE, strlen(EOM_HTML_DATA_LINE)) == 0)
+            return 1;
+        fputs(line, to);
+        at_line_start = strchr(line, '\n') != NULL;
+    }
+    return 0;
+}
+
+static int fail(eom_html *h, int rc, const char *what, const char *path)
+{
+    snprintf(h->message, sizeof h->message, "%s%s%s", what, path != NULL ? " " : "",
+             path != NULL ? path : "");
+    if (h->tmpl != NULL)
+        fclose(h->tmpl);
+    if (h->page != NULL)
+        fclose(h->page);
+    h->tmpl = h->page = NULL;
+    return rc;
+}
+
+int eom_html_begin(eom_html *h, const eom_sim *sim, const char *template_path,
+                   const char *page_path, eom_observer_fn next, void *next_ctx)
+{
+    const eom_model *m = sim->model;
+    int k;
+    memset(h, 0, sizeof *h);
+    h->next = next;
+    h->next_ctx = next_ctx;
+    if (m->positions == NULL || m->npoints < 1)
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "--html needs a mechanical model (named points)", NULL);
+    if (m->npoints > EOM_HTML_MAX_POINTS)
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "--html draws at most 256 points", NULL);
+    if (template_path == NULL || template_path[0] == '\0')
+        return fail(h, EOM_ERR_IO,
+                    "--html: no page template (build the target eom_web_page after "
+                    "scripts/install-deps.sh, or set EOMSIM_HTML_TEMPLATE)",
+                    NULL);
+    h->tmpl = fopen(template_path, "r");
+    if (h->tmpl == NULL)
+        return fail(h, EOM_ERR_IO, "--html: cannot read the page template", template_path);
+    h->page = fopen(page_path, "w");
+    if (h->page == NULL)
+        return fail(h, EOM_ERR_IO, "--html: cannot write", page_path);
+    if (!copy_to_data_line(h->tmpl, h->page))
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "--html: no " EOM_HTML_DATA_LINE " line in",
+                    template_path);
+    fputs("{\"model\": ", h->page);
+    put_json_string(h->page, m->name);
+    fputs(", \"description\": ", h->page);
+    put_json_string(h->page, m->description);
+    fputs(", \"method\": ", h->page);
+    put_json_string(h->page, sim->method->name);
+    fputs(",\n\"points\": [", h->page);
+    for (k = 0; k < m->npoints; ++k) {
+        fputs(k > 0 ? ", " : "", h->page);
+        put_json_string(h->page, m->point_names[k]);
+    }
+    fputs("],\n\"parents\": [", h->page);
+    for (k = 0; k < m->npoints; ++k)
+        fprintf(h->page, "%s%d", k > 0 ? ", " : "", m->point_parents != NULL ? m->point_parents[k] : -2);
+    fputs("],\n\"samples\": [", h->page);
+    return ferror(h->page) ? fail(h, EOM_ERR_IO, "--html: writing failed:", page_path) : EOM_OK;
+}
+
+int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y)
+{
+    eom_html *h = (eom_html *)ctx;
+    double r[3 * EOM_HTML_MAX_POINTS];
+    int k, rc;
+    if (h->next != NULL && (rc = h->next(h->next_ctx, sim, t, x, y)) != EOM_OK)
+        return rc;
+    rc = sim->model->positions(t, x, sim->u, sim->params, r);
+    if (rc != EOM_OK) {
+        snprintf(h->message, sizeof h->message, "--html: positions failed at t=%.17g", t);
+        return rc;
+    }
+    /* %.9g: nine digits are far below a pixel at any zoom, and keep long runs' pages small. */
+    fprintf(h->page, "%s\n[%.9g", h->samples > 0 ? "," : "", t);
+    for (k = 0; k < 3 * sim->model->npoints; ++k) /* JSON has no NaN: the page skips nulls */
+        fprintf(h->page, isfinite(r[k]) ? ",%.9g" : ",null", r[k]);
+    fputc(']', h->page);
+    ++h->samples;
+    return ferror(h->page) ? EOM_ERR_IO : EOM_OK;
+}
+
+int eom_html_end(eom_html *h)
+{
+    char buf[8192];
+    size_t n;
+    int failed;
+    if (h->page == NULL)
+        return EOM_ERR_IO;
+    fputs("]}\n", h->page);
+    while ((n = fread(buf, 1, sizeof buf, h->tmpl)) > 0)
+        fwrite(buf, 1, n, h->page);
+    failed = ferror(h->tmpl) || ferror(h->page);
+    fclose(h->tmpl);
+    failed = fclose(h->page) != 0 || failed;
+    h->tmpl = h->page = NULL;
+    if (failed)
+        snprintf(h->message, sizeof h->message, "--html: writing the page failed");
+    return failed ? EOM_ERR_IO : EOM_OK;
+}

@@ -1,0 +1,20 @@
+# The stick figure of eomsim --html: eom_model.point_parents against hand-read models
+# (tests/web/test_point_parents.c), and the page in headless chromium (tests/web/anim_test.mjs),
+# which needs what scripts/install-deps.sh installs (chromium, web/node_modules); without it that
+# test fails and says so, rather than passing untried.
+if(TARGET eomsim)
+  add_executable(anim_point_parents ${CMAKE_CURRENT_SOURCE_DIR}/web/test_point_parents.c)
+  target_compile_options(anim_point_parents PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(anim_point_parents PRIVATE eom_runtime_test_support)
+  add_test(NAME anim_point_parents COMMAND anim_point_parents)
+  if(EOM_WEB_PAGE)
+    add_test(NAME anim_browser
+             COMMAND ${EOM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/anim_test.mjs
+                     --eomsim $<TARGET_FILE:eomsim> --web ${PROJECT_SOURCE_DIR}/web
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/web)
+  else()
+    add_test(NAME anim_browser
+             COMMAND sh -c "echo 'no eomsim --html page was built: run scripts/install-deps.sh and reconfigure'; exit 1")
+  endif()
+  set_tests_properties(anim_browser PROPERTIES TIMEOUT 180)
+endif()

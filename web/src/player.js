@@ -1,0 +1,254 @@
+// The player of eomsim --html pages: draws the named points of a mechanical model as balls, a
+// stick from each point to its parent (eom_model.point_parents: another point, -1 the inertial
+// origin, -2 none), and each point's path, and plays the samples written by eomsim.
+//
+// The data (page <script id="eom-data">): {model, description, method, points: [names],
+// parents: [ints], samples: [[t, x0, y0, z0, x1, ...], ...]}.
+// A model whose points all keep one coordinate constant is planar and gets a fixed camera
+// looking along that axis (pan and zoom only); others get a perspective camera, z up, with orbit
+// and zoom. The URL's hash may hold `t=T` (start paused at time T).
+// window.eomAnim = {seek(t), play(), pause(), time(), camera, data} for scripts and tests.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { CSS2DRenderer, CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+
+const BALL_COLOR = 0xe8701a;
+const STICK_COLOR = 0x555555;
+const PATH_COLOR = 0x7fa7d9;
+const ORIGIN = -1;
+
+const data = JSON.parse(document.getElementById('eom-data').textContent);
+const samples = data.samples;
+const n = data.points.length;
+const t0 = samples[0][0];
+const tEnd = samples[samples.length - 1][0];
+
+document.title = `${data.model} - eomsim`;
+const title = document.getElementById('title');
+title.textContent = `${data.model} `;
+const small = document.createElement('small');
+small.textContent = `${data.description} (${data.method})`;
+title.appendChild(small);
+
+// Extents of every point over the run, and of the origin when a stick goes there.
+const lo = [Infinity, Infinity, Infinity];
+const hi = [-Infinity, -Infinity, -Infinity];
+function extend(v, c) {
+  if (v === null) return;
+  lo[c] = Math.min(lo[c], v);
+  hi[c] = Math.max(hi[c], v);
+}
+for (const s of samples) for (let k = 0; k < 3 * n; ++k) extend(s[1 + k], k % 3);
+if (data.parents.includes(ORIGIN)) for (let c = 0; c < 3; ++c) extend(0, c);
+for (let c = 0; c < 3; ++c) if (!(lo[c] <= hi[c])) lo[c] = hi[c] = 0;
+const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) || 1;
+const center = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
+// The axis along which nothing moves (z first: planar models are mostly written in x-y).
+const flat = [2, 1, 0].find((c) => hi[c] - lo[c] <= 1e-9 * size);
+const planar = flat !== undefined;
+
+const view = document.getElementById('view');
+const renderer = new THREE.WebGLRenderer({ antialias: true });
+renderer.setPixelRatio(window.devicePixelRatio);
+view.appendChild(renderer.domElement);
+const labels = new CSS2DRenderer();
+labels.domElement.style.position = 'absolute';
+labels.domElement.style.top = '0';
+labels.domElement.style.pointerEvents = 'none';
+view.appendChild(labels.domElement);
+
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0xffffff);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x888888, 1.6));
+
+let camera;
+if (planar) {
+  camera = new THREE.OrthographicCamera(-1, 1, 1, -1, -100 * size, 100 * size);
+  const eye = new THREE.Vector3();
+  eye.setComponent(flat, 10 * size);
+  if (flat === 1) eye.negate(); // look at the x-z plane from -y, so that x runs to the right
+  camera.up.set(0, flat === 2 ? 1 : 0, flat === 2 ? 0 : 1);
+  camera.position.copy(center).add(eye);
+} else {
+  camera = new THREE.PerspectiveCamera(40, 1, size / 100, size * 100);
+  camera.up.set(0, 0, 1);
+  const dir = new THREE.Vector3(1.0, -1.6, 0.9).normalize();
+  camera.position.copy(center).addScaledVector(dir, 1.9 * size);
+}
+camera.lookAt(center);
+const headlight = new THREE.DirectionalLight(0xffffff, 1.4);
+headlight.position.set(0.3, 0.5, 1);
+camera.add(headlight);
+scene.add(camera);
+
+const controls = new OrbitControls(camera, renderer.domElement);
+controls.target.copy(center);
+controls.enableRotate = !planar;
+controls.update();
+controls.addEventListener('change', render);
+
+// Fits the view to the window; the planar view shows the whole motion with a margin.
+function resize() {
+  const w = view.clientWidth;
+  const h = view.clientHeight;
+  renderer.setSize(w, h);
+  labels.setSize(w, h);
+  if (planar) {
+    const axes = [0, 1, 2].filter((c) => c !== flat);
+    const half = 0.7 * Math.max(hi[axes[0]] - lo[axes[0]], (hi[axes[1]] - lo[axes[1]]) * (w / h), 0.1 * size);
+    camera.left = -half;
+    camera.right = half;
+    camera.top = half * (h / w);
+    camera.bottom = -half * (h / w);
+  } else {
+    camera.aspect = w / h;
+  }
+  camera.updateProjectionMatrix();
+  render();
+}
+
+const ballRadius = 0.035 * size;
+const stickRadius = 0.012 * size;
+const ballGeometry = new THREE.SphereGeometry(ballRadius, 32, 16);
+const ballMaterial = new THREE.MeshPhongMaterial({ color: BALL_COLOR, shininess: 30 });
+const stickGeometry = new THREE.CylinderGeometry(stickRadius, stickRadius, 1, 16);
+const stickMaterial = new THREE.MeshPhongMaterial({ color: STICK_COLOR });
+const balls = [];
+const sticks = [];
+for (let k = 0; k < n; ++k) {
+  const ball = new THREE.Mesh(ballGeometry, ballMaterial);
+  const label = document.createElement('div');
+  const text = document.createElement('div');
+  text.className = 'label';
+  text.textContent = data.points[k];
+  label.appendChild(text);
+  ball.add(new CSS2DObject(label));
+  scene.add(ball);
+  balls.push(ball);
+  const stick = new THREE.Mesh(stickGeometry, stickMaterial);
+  stick.visible = data.parents[k] !== -2;
+  scene.add(stick);
+  sticks.push(stick);
+}
+if (data.parents.includes(ORIGIN)) {
+  const pivot = new THREE.Mesh(new THREE.BoxGeometry(1, 1, 1).scale(2.5 * stickRadius, 2.5 * stickRadius, 2.5 * stickRadius),
+    new THREE.MeshPhongMaterial({ color: 0x222222 }));
+  scene.add(pivot);
+}
+scene.add(new THREE.AxesHelper(0.15 * size));
+
+// Each point's whole path, drawn behind the figure.
+for (let k = 0; k < n; ++k) {
+  const path = [];
+  for (const s of samples) {
+    const p = s.slice(1 + 3 * k, 4 + 3 * k);
+    if (!p.includes(null)) path.push(new THREE.Vector3(p[0], p[1], p[2]));
+  }
+  const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(path),
+    new THREE.LineBasicMaterial({ color: PATH_COLOR, transparent: true, opacity: 0.6 }));
+  line.renderOrder = -1;
+  scene.add(line);
+}
+
+// The index i of the last sample with samples[i][0] <= t.
+function sampleBefore(t) {
+  let a = 0;
+  let b = samples.length - 1;
+  while (a < b) {
+    const m = (a + b + 1) >> 1;
+    if (samples[m][0] <= t) a = m;
+    else b = m - 1;
+  }
+  return a;
+}
+
+// Point k at time t, linear between the samples.
+function positionAt(t, k, out) {
+  const i = sampleBefore(t);
+  const j = Math.min(i + 1, samples.length - 1);
+  const a = samples[i];
+  const b = samples[j];
+  const w = b[0] > a[0] ? Math.min(Math.max((t - a[0]) / (b[0] - a[0]), 0), 1) : 0;
+  const c = 1 + 3 * k;
+  if (a[c] === null || b[c] === null || a[c + 1] === null || b[c + 1] === null || a[c + 2] === null || b[c + 2] === null)
+    return false;
+  out.set(a[c] + w * (b[c] - a[c]), a[c + 1] + w * (b[c + 1] - a[c + 1]), a[c + 2] + w * (b[c + 2] - a[c + 2]));
+  return true;
+}
+
+const up = new THREE.Vector3(0, 1, 0);
+const from = new THREE.Vector3();
+const delta = new THREE.Vector3();
+function place(t) {
+  for (let k = 0; k < n; ++k) balls[k].visible = positionAt(t, k, balls[k].position);
+  for (let k = 0; k < n; ++k) {
+    const parent = data.parents[k];
+    if (parent === -2) continue;
+    if (parent === ORIGIN) from.set(0, 0, 0);
+    else from.copy(balls[parent].position);
+    delta.subVectors(balls[k].position, from);
+    const length = delta.length();
+    sticks[k].visible = balls[k].visible && (parent === ORIGIN || balls[parent].visible) && length > 0;
+    if (!sticks[k].visible) continue;
+    sticks[k].position.copy(from).addScaledVector(delta, 0.5);
+    sticks[k].quaternion.setFromUnitVectors(up, delta.divideScalar(length));
+    sticks[k].scale.set(1, length, 1);
+  }
+}
+
+function render() {
+  renderer.render(scene, camera);
+  labels.render(scene, camera);
+}
+
+const slider = document.getElementById('slider');
+const timeText = document.getElementById('time');
+const playButton = document.getElementById('play');
+const speed = document.getElementById('speed');
+slider.min = String(t0);
+slider.max = String(tEnd);
+let now = t0;
+let playing = true;
+let last = null;
+
+function seek(t) {
+  now = Math.min(Math.max(t, t0), tEnd);
+  slider.value = String(now);
+  timeText.textContent = `t = ${now.toFixed(3)} s / ${tEnd.toFixed(3)} s`;
+  place(now);
+  render();
+}
+function play() {
+  if (now >= tEnd) seek(t0);
+  playing = true;
+  last = null;
+  playButton.textContent = 'Pause';
+}
+function pause() {
+  playing = false;
+  playButton.textContent = 'Play';
+}
+playButton.addEventListener('click', () => (playing ? pause() : play()));
+slider.addEventListener('input', () => {
+  pause();
+  seek(Number(slider.value));
+});
+
+function tick(ms) {
+  if (playing) {
+    if (last !== null) {
+      const t = now + ((ms - last) / 1000) * Number(speed.value);
+      seek(t > tEnd ? t0 : t); // loop
+    }
+    last = ms;
+  }
+  requestAnimationFrame(tick);
+}
+
+window.addEventListener('resize', resize);
+resize();
+const start = /(?:^#|&)t=([-+0-9.eE]+)/.exec(window.location.hash);
+if (start) pause();
+seek(start ? Number(start[1]) : t0);
+requestAnimationFrame(tick);
+window.eomAnim = { seek, play, pause, time: () => now, camera, data, planar };
