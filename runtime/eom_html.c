@@ -37,60 +37,46 @@ static int copy_to_data_line(FILE *from, FILE *to)
     return 0;
 }
 
-static int fail(eom_html *h, int rc, const char *what, const char *path)
+static int fail(eom_html *h, int rc, const char *what)
 {
-    snprintf(h->message, sizeof h->message, "%s%s%s", what, path != NULL ? " " : "",
-             path != NULL ? path : "");
-    if (h->tmpl != NULL)
-        fclose(h->tmpl);
-    if (h->page != NULL)
-        fclose(h->page);
-    h->tmpl = h->page = NULL;
+    snprintf(h->message, sizeof h->message, "--html: %s", what);
     return rc;
 }
 
-int eom_html_begin(eom_html *h, const eom_sim *sim, const char *template_path,
-                   const char *page_path, eom_observer_fn next, void *next_ctx)
+int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_observer_fn next,
+                   void *next_ctx)
 {
     const eom_model *m = sim->model;
     int k;
     memset(h, 0, sizeof *h);
+    h->tmpl = tmpl;
+    h->page = page;
     h->next = next;
     h->next_ctx = next_ctx;
     if (m->positions == NULL || m->npoints < 1)
-        return fail(h, EOM_ERR_BAD_ARGUMENT, "--html needs a mechanical model (named points)", NULL);
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "needs a mechanical model (named points)");
     if (m->npoints > EOM_HTML_MAX_POINTS)
-        return fail(h, EOM_ERR_BAD_ARGUMENT, "--html draws at most 256 points", NULL);
-    if (template_path == NULL || template_path[0] == '\0')
-        return fail(h, EOM_ERR_IO,
-                    "--html: no page template (build the target eom_web_page after "
-                    "scripts/install-deps.sh, or set EOMSIM_HTML_TEMPLATE)",
-                    NULL);
-    h->tmpl = fopen(template_path, "r");
-    if (h->tmpl == NULL)
-        return fail(h, EOM_ERR_IO, "--html: cannot read the page template", template_path);
-    h->page = fopen(page_path, "w");
-    if (h->page == NULL)
-        return fail(h, EOM_ERR_IO, "--html: cannot write", page_path);
-    if (!copy_to_data_line(h->tmpl, h->page))
-        return fail(h, EOM_ERR_BAD_ARGUMENT, "--html: no " EOM_HTML_DATA_LINE " line in",
-                    template_path);
-    fputs("{\"model\": ", h->page);
-    put_json_string(h->page, m->name);
-    fputs(", \"description\": ", h->page);
-    put_json_string(h->page, m->description);
-    fputs(", \"method\": ", h->page);
-    put_json_string(h->page, sim->method->name);
-    fputs(",\n\"points\": [", h->page);
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "draws at most 256 points");
+    if (tmpl == NULL || page == NULL)
+        return fail(h, EOM_ERR_IO, "the page or its template could not be opened");
+    if (!copy_to_data_line(tmpl, page))
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "the page template has no " EOM_HTML_DATA_LINE " line");
+    fputs("{\"model\": ", page);
+    put_json_string(page, m->name);
+    fputs(", \"description\": ", page);
+    put_json_string(page, m->description);
+    fputs(", \"method\": ", page);
+    put_json_string(page, sim->method->name);
+    fputs(",\n\"points\": [", page);
     for (k = 0; k < m->npoints; ++k) {
-        fputs(k > 0 ? ", " : "", h->page);
-        put_json_string(h->page, m->point_names[k]);
+        fputs(k > 0 ? ", " : "", page);
+        put_json_string(page, m->point_names[k]);
     }
-    fputs("],\n\"parents\": [", h->page);
+    fputs("],\n\"parents\": [", page);
     for (k = 0; k < m->npoints; ++k)
-        fprintf(h->page, "%s%d", k > 0 ? ", " : "", m->point_parents != NULL ? m->point_parents[k] : -2);
-    fputs("],\n\"samples\": [", h->page);
-    return ferror(h->page) ? fail(h, EOM_ERR_IO, "--html: writing failed:", page_path) : EOM_OK;
+        fprintf(page, "%s%d", k > 0 ? ", " : "", m->point_parents != NULL ? m->point_parents[k] : -2);
+    fputs("],\n\"samples\": [", page);
+    return ferror(page) ? fail(h, EOM_ERR_IO, "writing the page failed") : EOM_OK;
 }
 
 int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y)
@@ -102,7 +88,7 @@ int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, 
         return rc;
     rc = sim->model->positions(t, x, sim->u, sim->params, r);
     if (rc != EOM_OK) {
-        snprintf(h->message, sizeof h->message, "--html: positions failed at t=%.17g", t);
+        snprintf(h->message, sizeof h->message, "--html: the positions failed at t = %.17g", t);
         return rc;
     }
     /* %.9g: nine digits are far below a pixel at any zoom, and keep long runs' pages small. */
@@ -118,17 +104,10 @@ int eom_html_end(eom_html *h)
 {
     char buf[8192];
     size_t n;
-    int failed;
-    if (h->page == NULL)
-        return EOM_ERR_IO;
     fputs("]}\n", h->page);
     while ((n = fread(buf, 1, sizeof buf, h->tmpl)) > 0)
         fwrite(buf, 1, n, h->page);
-    failed = ferror(h->tmpl) || ferror(h->page);
-    fclose(h->tmpl);
-    failed = fclose(h->page) != 0 || failed;
-    h->tmpl = h->page = NULL;
-    if (failed)
-        snprintf(h->message, sizeof h->message, "--html: writing the page failed");
-    return failed ? EOM_ERR_IO : EOM_OK;
+    if (ferror(h->tmpl) || ferror(h->page))
+        return fail(h, EOM_ERR_IO, "writing the page failed");
+    return EOM_OK;
 }

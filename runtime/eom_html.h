@@ -4,7 +4,7 @@
  * one line "@EOM_DATA@", which is replaced by the run as JSON: the model's name and description,
  * its named points and their parents (eom_model.point_parents), and one array per sample
  * [t, x_0, y_0, z_0, x_1, ...] of the points' inertial positions from model->positions. The
- * template is read before the run; nothing is allocated.
+ * caller opens and closes both files (eomsim.c); nothing here allocates.
  */
 #ifndef EOM_HTML_H
 #define EOM_HTML_H
@@ -16,26 +16,26 @@
 enum { EOM_HTML_MAX_POINTS = 256 };
 
 typedef struct eom_html {
-    FILE *page;       /* the page being written */
-    FILE *tmpl;       /* the template, positioned after the data line */
+    FILE *page;           /* the page being written */
+    FILE *tmpl;           /* the template, read up to the data line by eom_html_begin */
     eom_observer_fn next; /* called first for every sample (e.g. eom_csv_observer); may be NULL */
     void *next_ctx;
     long samples;
-    char message[256]; /* why eom_html_begin or a sample failed */
+    char message[256]; /* why eom_html_begin, a sample or eom_html_end failed */
 } eom_html;
 
-/* Opens the template and the page, writes the page up to the data and the run's header.
- * EOM_ERR_BAD_ARGUMENT when the model has no positions function or more than
- * EOM_HTML_MAX_POINTS points or the template has no data line, EOM_ERR_IO when a file cannot
- * be opened or written; message says which. */
-int eom_html_begin(eom_html *h, const eom_sim *sim, const char *template_path,
-                   const char *page_path, eom_observer_fn next, void *next_ctx);
+/* Checks that the model can be drawn, copies the template to the page up to its data line and
+ * writes the run's header. EOM_ERR_BAD_ARGUMENT when the model has no positions function or more
+ * than EOM_HTML_MAX_POINTS points (checked first), or the template has no data line;
+ * EOM_ERR_IO when tmpl or page is NULL (not opened) or writing fails; message says which. */
+int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_observer_fn next,
+                   void *next_ctx);
 
 /* eom_observer_fn with ctx = eom_html *: calls next, then appends the sample's positions. */
 int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y);
 
-/* Closes the data, copies the rest of the template and closes both files (also after a failed
- * run, so the page shows the motion up to the failure). EOM_ERR_IO when writing failed. */
+/* Closes the data and copies the rest of the template (also after a failed run, so that the page
+ * shows the motion up to the failure). EOM_ERR_IO when reading or writing failed. */
 int eom_html_end(eom_html *h);
 
 #endif

@@ -201,18 +201,35 @@ static const char *html_template(void)
 #endif
 }
 
-/* The run with the CSV observer behind the page's (eom_html.h). A failure to set up the page
- * leaves its reason in sim->message; a page is finished even after a failed run. */
+/* The run with the CSV observer behind the page's (eom_html.h). A failure of the page leaves its
+ * reason in sim->message; a failed page without samples is removed, one whose run failed later
+ * is finished up to the failure. */
 static int run_with_page(eom_sim *sim, const eom_sim_span *span, eom_csv *csv, const char *path)
 {
+    const char *tmpl_path = html_template();
+    FILE *tmpl = tmpl_path != NULL ? fopen(tmpl_path, "r") : NULL;
+    FILE *out = tmpl != NULL ? fopen(path, "w") : NULL;
     eom_html page;
-    int rc = eom_html_begin(&page, sim, html_template(), path, eom_csv_observer, csv);
+    int rc = eom_html_begin(&page, sim, tmpl, out, eom_csv_observer, csv);
     if (rc == EOM_OK) {
         int end;
         rc = eom_sim_run(sim, span, eom_html_observer, &page);
         end = eom_html_end(&page);
         rc = rc != EOM_OK ? rc : end;
+    } else if (rc == EOM_ERR_IO && out == NULL) {
+        snprintf(page.message, sizeof page.message, "--html: cannot %s %s",
+                 tmpl == NULL ? "read the page template" : "write",
+                 tmpl == NULL ? (tmpl_path != NULL ? tmpl_path : "(none built: see docs/runtime.md)")
+                              : path);
     }
+    if (out != NULL && fclose(out) != 0 && rc == EOM_OK) {
+        snprintf(page.message, sizeof page.message, "--html: writing %s failed", path);
+        rc = EOM_ERR_IO;
+    }
+    if (out != NULL && page.samples == 0 && rc != EOM_OK)
+        remove(path);
+    if (tmpl != NULL)
+        fclose(tmpl);
     if (page.message[0] != '\0')
         snprintf(sim->message, sizeof sim->message, "%s", page.message);
     return rc;
