@@ -81,12 +81,6 @@ headlight.position.set(0.3, 0.5, 1);
 camera.add(headlight);
 scene.add(camera);
 
-const controls = new OrbitControls(camera, renderer.domElement);
-controls.target.copy(center);
-controls.enableRotate = !planar;
-controls.update();
-controls.addEventListener('change', render);
-
 // Fits the view to the window; the planar view shows the whole motion with a margin.
 function resize() {
   const w = view.clientWidth;
@@ -115,6 +109,8 @@ const stickGeometry = new THREE.CylinderGeometry(stickRadius, stickRadius, 1, 16
 const stickMaterial = new THREE.MeshPhongMaterial({ color: STICK_COLOR });
 const balls = [];
 const sticks = [];
+const tags = []; // the names, placed up and right of the balls on the screen by render()
+const screenUp = new THREE.Vector3();
 for (let k = 0; k < n; ++k) {
   const ball = new THREE.Mesh(ballGeometry, ballMaterial);
   const label = document.createElement('div');
@@ -122,7 +118,9 @@ for (let k = 0; k < n; ++k) {
   text.className = 'label';
   text.textContent = data.points[k];
   label.appendChild(text);
-  ball.add(new CSS2DObject(label));
+  const tag = new CSS2DObject(label);
+  ball.add(tag);
+  tags.push(tag);
   scene.add(ball);
   balls.push(ball);
   const stick = new THREE.Mesh(stickGeometry, stickMaterial);
@@ -149,6 +147,12 @@ for (let k = 0; k < n; ++k) {
   line.renderOrder = -1;
   scene.add(line);
 }
+
+const controls = new OrbitControls(camera, renderer.domElement);
+controls.target.copy(center);
+controls.enableRotate = !planar;
+controls.update();
+controls.addEventListener('change', render);
 
 // The index i of the last sample with samples[i][0] <= t.
 function sampleBefore(t) {
@@ -197,6 +201,8 @@ function place(t) {
 }
 
 function render() {
+  screenUp.set(0.8 * ballRadius, 0.8 * ballRadius, 0).applyQuaternion(camera.quaternion);
+  for (const tag of tags) tag.position.copy(screenUp);
   renderer.render(scene, camera);
   labels.render(scene, camera);
 }
