@@ -55,8 +55,11 @@ int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_
     h->next_ctx = next_ctx;
     if (m->positions == NULL || m->npoints < 1)
         return fail(h, EOM_ERR_BAD_ARGUMENT, "needs a mechanical model (named points)");
-    if (m->npoints > EOM_HTML_MAX_POINTS)
-        return fail(h, EOM_ERR_BAD_ARGUMENT, "draws at most 256 points");
+    if (m->npoints > EOM_HTML_MAX_POINTS) {
+        snprintf(h->message, sizeof h->message, "--html: draws at most %d points",
+                 EOM_HTML_MAX_POINTS);
+        return EOM_ERR_BAD_ARGUMENT;
+    }
     if (tmpl == NULL || page == NULL)
         return fail(h, EOM_ERR_IO, "the page or its template could not be opened");
     if (!copy_to_data_line(tmpl, page))
@@ -91,10 +94,16 @@ int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, 
         snprintf(h->message, sizeof h->message, "--html: the positions failed at t = %.17g", t);
         return rc;
     }
-    /* %.9g: nine digits are far below a pixel at any zoom, and keep long runs' pages small. */
-    fprintf(h->page, "%s\n[%.9g", h->samples > 0 ? "," : "", t);
-    for (k = 0; k < 3 * sim->model->npoints; ++k) /* JSON has no NaN: the page skips nulls */
-        fprintf(h->page, isfinite(r[k]) ? ",%.9g" : ",null", r[k]);
+    /* Nine digits of a position are far below a pixel at any zoom and keep long runs' pages
+     * small; the time keeps twelve, for long runs sampled finely. JSON has no NaN: the page
+     * skips the nulls. */
+    fprintf(h->page, "%s\n[%.12g", h->samples > 0 ? "," : "", t);
+    for (k = 0; k < 3 * sim->model->npoints; ++k) {
+        if (isfinite(r[k]))
+            fprintf(h->page, ",%.9g", r[k]);
+        else
+            fputs(",null", h->page);
+    }
     fputc(']', h->page);
     ++h->samples;
     return ferror(h->page) ? EOM_ERR_IO : EOM_OK;
