@@ -4,7 +4,7 @@
  *               [--rtol 1e-6] [--atol 1e-9] [--atol state=value]... [--stats]
  *               [--set p=value]... [--x0 name=value]... [--u name=value]...
  *               [--stop-below name=value]... [--stop-above name=value]...
- *               [--extra] [--columns FILE] [--quiet] > run.csv
+ *               [--extra] [--columns FILE] [--quiet] [--html page.html] > run.csv
  * Adaptive methods (EOM_METHOD_ADAPTIVE) choose their own steps within --rtol/--atol and write
  * the samples t0 + k h (every --every-th) from dense output. --stop-below/--stop-above end the
  * run where a state or output falls/rises through the value (adaptive methods only: the driver
@@ -24,6 +24,7 @@
 #include "eom_columns.h"
 #include "eom_csv.h"
 #include "eom_errors.h"
+#include "eom_html.h"
 #include "eom_model.h"
 #include "eom_sim.h"
 #include "eom_stepper.h"
@@ -82,6 +83,8 @@ static void print_help(FILE *f)
           "                    T and U and the x, y, z of every named point\n"
           "  --columns FILE    write what each CSV column is to FILE (for scripts/eom-plot)\n"
           "  --quiet           no progress line (shown on a terminal when a run takes > 1 s)\n"
+          "  --html FILE       also write FILE, a self-contained web page that plays the\n"
+          "                    motion of the model's named points (mechanical models)\n"
           "  --list            list the models and exit\n"
           "  --help            show this help and exit\n"
           "Numbers are plain decimals (1, -0.5, 2e-3): no hexadecimal, inf or nan.\n",
@@ -170,7 +173,7 @@ static int takes_value(const char *opt)
     static const char *const with_value[] = {"--method", "--h",    "--t0",         "--t-end",
                                              "--every",  "--set",  "--x0",         "--u",
                                              "--rtol",   "--atol", "--stop-below", "--stop-above",
-                                             "--columns"};
+                                             "--columns", "--html"};
     size_t i;
     for (i = 0; i < sizeof with_value / sizeof with_value[0]; ++i)
         if (strcmp(opt, with_value[i]) == 0)
@@ -215,6 +218,55 @@ static int write_columns(const char *path, const eom_model *model, int extra)
     return rc;
 }
 
+/* The page template built with three.js inlined (web/CMakeLists.txt), unless the environment
+ * names another. */
+static const char *html_template(void)
+{
+    const char *env = getenv("EOMSIM_HTML_TEMPLATE");
+#ifdef EOMSIM_HTML_TEMPLATE
+    return env != NULL ? env : EOMSIM_HTML_TEMPLATE;
+#else
+    return env;
+#endif
+}
+
+/* The run with the CSV observer behind the page's (eom_html.h), and the progress line in front. A failure of the page leaves its
+ * reason in sim->message; a failed page without samples is removed, one whose run failed later
+ * is finished up to the failure. */
+static int run_with_page(eom_sim *sim, const eom_sim_span *span, eom_csv *csv, const char *path,
+                         eomsim_progress *progress, FILE *progress_out)
+{
+    const char *tmpl_path = html_template();
+    FILE *tmpl = tmpl_path != NULL ? fopen(tmpl_path, "r") : NULL;
+    FILE *out = tmpl != NULL ? fopen(path, "w") : NULL;
+    eom_html page;
+    int rc = eom_html_begin(&page, sim, tmpl, out, eom_csv_observer, csv);
+    if (rc == EOM_OK) {
+        int end;
+        eomsim_progress_init(progress, eom_html_observer, &page, progress_out, span);
+        rc = eom_sim_run(sim, span, eomsim_progress_observer, progress);
+        eomsim_progress_finish(progress);
+        end = eom_html_end(&page);
+        rc = rc != EOM_OK ? rc : end;
+    } else if (rc == EOM_ERR_IO && out == NULL) {
+        snprintf(page.message, sizeof page.message, "--html: cannot %s %s",
+                 tmpl == NULL ? "read the page template" : "write",
+                 tmpl == NULL ? (tmpl_path != NULL ? tmpl_path : "(none built: see docs/runtime.md)")
+                              : path);
+    }
+    if (out != NULL && fclose(out) != 0 && rc == EOM_OK) {
+        snprintf(page.message, sizeof page.message, "--html: writing %s failed", path);
+        rc = EOM_ERR_IO;
+    }
+    if (out != NULL && page.samples == 0 && rc != EOM_OK)
+        remove(path);
+    if (tmpl != NULL)
+        fclose(tmpl);
+    if (page.message[0] != '\0')
+        snprintf(sim->message, sizeof sim->message, "%s", page.message);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     const char *model_name = NULL;
@@ -223,11 +275,12 @@ int main(int argc, char **argv)
     eom_sim_span span = {0.0, 10.0, 0.01, 1};
     double rtol = 1e-6, atol = 1e-9;
     int stats = 0, extra = 0, quiet = 0;
-    const char *columns_path = NULL;
+    const char *columns_path = NULL, *html_path = NULL;
     double *points = NULL, wall;
     eom_sim sim;
     eom_csv csv;
     eomsim_progress progress;
+    FILE *progress_out;
     int i, rc;
 
     /* First pass: everything except the overrides by name, which need the model set up. */
@@ -282,6 +335,8 @@ int main(int argc, char **argv)
                     return usage_error("--atol needs a positive number or state=number, got", v);
             } else if (strcmp(a, "--columns") == 0) {
                 columns_path = v;
+            } else if (strcmp(a, "--html") == 0) {
+                html_path = v;
             } else if (strcmp(a, "--every") == 0) {
                 if (!parse_count(v, &span.every) || span.every < 1)
                     return usage_error("--every needs a positive integer, got", v);
@@ -356,12 +411,16 @@ int main(int argc, char **argv)
         }
         eom_csv_set_extra(&csv, points, (size_t)(3 * model->npoints + 1));
     }
-    eomsim_progress_init(&progress, eom_csv_observer, &csv,
-                         quiet || !eomsim_stderr_is_terminal() ? NULL : stderr, &span);
+    progress_out = quiet || !eomsim_stderr_is_terminal() ? NULL : stderr;
     wall = eomsim_wall_seconds();
-    rc = eom_sim_run(&sim, &span, eomsim_progress_observer, &progress);
+    if (html_path != NULL) {
+        rc = run_with_page(&sim, &span, &csv, html_path, &progress, progress_out);
+    } else {
+        eomsim_progress_init(&progress, eom_csv_observer, &csv, progress_out, &span);
+        rc = eom_sim_run(&sim, &span, eomsim_progress_observer, &progress);
+        eomsim_progress_finish(&progress);
+    }
     wall = eomsim_wall_seconds() - wall;
-    eomsim_progress_finish(&progress);
     free(points);
     if (rc != EOM_OK)
         return run_failed(&sim, rc, stats, wall);

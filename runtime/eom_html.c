@@ -1,0 +1,122 @@
+/* eom_html.c - the motion page observer (eom_html.h). */
+#include "eom_html.h"
+
+#include <math.h>
+#include <string.h>
+
+#define EOM_HTML_DATA_LINE "@EOM_DATA@"
+
+/* A JSON string; '<' is escaped too, so that no name can close the page's <script> element. */
+static void put_json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; s != NULL && *s != '\0'; ++s) {
+        const unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20 || c == '<')
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+/* Copies the template up to (not including) the data line; 1 when the line was found. A line
+ * longer than the buffer is copied in pieces, of which only the first can be the data line. */
+static int copy_to_data_line(FILE *from, FILE *to)
+{
+    char line[4096];
+    int at_line_start = 1;
+    while (fgets(line, sizeof line, from) != NULL) {
+        if (at_line_start && strncmp(line, EOM_HTML_DATA_LINE, strlen(EOM_HTML_DATA_LINE)) == 0)
+            return 1;
+        fputs(line, to);
+        at_line_start = strchr(line, '\n') != NULL;
+    }
+    return 0;
+}
+
+static int fail(eom_html *h, int rc, const char *what)
+{
+    snprintf(h->message, sizeof h->message, "--html: %s", what);
+    return rc;
+}
+
+int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_observer_fn next,
+                   void *next_ctx)
+{
+    const eom_model *m = sim->model;
+    int k;
+    memset(h, 0, sizeof *h);
+    h->tmpl = tmpl;
+    h->page = page;
+    h->next = next;
+    h->next_ctx = next_ctx;
+    if (m->positions == NULL || m->npoints < 1)
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "needs a mechanical model (named points)");
+    if (m->npoints > EOM_HTML_MAX_POINTS) {
+        snprintf(h->message, sizeof h->message, "--html: draws at most %d points",
+                 EOM_HTML_MAX_POINTS);
+        return EOM_ERR_BAD_ARGUMENT;
+    }
+    if (tmpl == NULL || page == NULL)
+        return fail(h, EOM_ERR_IO, "the page or its template could not be opened");
+    if (!copy_to_data_line(tmpl, page))
+        return fail(h, EOM_ERR_BAD_ARGUMENT, "the page template has no " EOM_HTML_DATA_LINE " line");
+    fputs("{\"model\": ", page);
+    put_json_string(page, m->name);
+    fputs(", \"description\": ", page);
+    put_json_string(page, m->description);
+    fputs(", \"method\": ", page);
+    put_json_string(page, sim->method->name);
+    fputs(",\n\"points\": [", page);
+    for (k = 0; k < m->npoints; ++k) {
+        fputs(k > 0 ? ", " : "", page);
+        put_json_string(page, m->point_names[k]);
+    }
+    fputs("],\n\"parents\": [", page);
+    for (k = 0; k < m->npoints; ++k)
+        fprintf(page, "%s%d", k > 0 ? ", " : "", m->point_parents != NULL ? m->point_parents[k] : -2);
+    fputs("],\n\"samples\": [", page);
+    return ferror(page) ? fail(h, EOM_ERR_IO, "writing the page failed") : EOM_OK;
+}
+
+int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y)
+{
+    eom_html *h = (eom_html *)ctx;
+    double r[3 * EOM_HTML_MAX_POINTS];
+    int k, rc;
+    if (h->next != NULL && (rc = h->next(h->next_ctx, sim, t, x, y)) != EOM_OK)
+        return rc;
+    rc = sim->model->positions(t, x, sim->u, sim->params, r);
+    if (rc != EOM_OK) {
+        snprintf(h->message, sizeof h->message, "--html: the positions failed at t = %.17g", t);
+        return rc;
+    }
+    /* Nine digits of a position are far below a pixel at any zoom and keep long runs' pages
+     * small; the time keeps twelve, for long runs sampled finely. JSON has no NaN: the page
+     * skips the nulls. */
+    fprintf(h->page, "%s\n[%.12g", h->samples > 0 ? "," : "", t);
+    for (k = 0; k < 3 * sim->model->npoints; ++k) {
+        if (isfinite(r[k]))
+            fprintf(h->page, ",%.9g", r[k]);
+        else
+            fputs(",null", h->page);
+    }
+    fputc(']', h->page);
+    ++h->samples;
+    return ferror(h->page) ? EOM_ERR_IO : EOM_OK;
+}
+
+int eom_html_end(eom_html *h)
+{
+    char buf[8192];
+    size_t n;
+    fputs("]}\n", h->page);
+    while ((n = fread(buf, 1, sizeof buf, h->tmpl)) > 0)
+        fwrite(buf, 1, n, h->page);
+    if (ferror(h->tmpl) || ferror(h->page))
+        return fail(h, EOM_ERR_IO, "writing the page failed");
+    return EOM_OK;
+}
