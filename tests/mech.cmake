@@ -14,7 +14,8 @@ set(_mech_ref_dir ${CMAKE_CURRENT_LIST_DIR}/reference)
 add_library(eom_mech_support STATIC
   ${_mech_ref_dir}/helicopter_ref.c
   ${_mech_ref_dir}/double_pendulum_ref.c
-  ${_mech_dir}/mech_util.c)
+  ${_mech_dir}/mech_util.c
+  ${_mech_dir}/mech_find.c)
 target_include_directories(eom_mech_support PUBLIC ${_mech_ref_dir} ${_mech_dir})
 target_compile_options(eom_mech_support PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_mech_support PUBLIC eom_runtime m)

@@ -199,3 +199,9 @@ int mech_close(double a, double b, double tol)
         s = 1.0;
     return fabs(a - b) <= tol * s;
 }
+
+double mech_uniform(unsigned long *state, double lo, double hi)
+{
+    *state = *state * 6364136223846793005ul + 1442695040888963407ul;
+    return lo + (hi - lo) * (double)((*state >> 11) & ((1ul << 53) - 1)) / 9007199254740992.0;
+}

@@ -62,4 +62,11 @@ int mech_solve(int n, double *A, double *b);
 /* |a - b| <= tol * max(1, |a|, |b|) */
 int mech_close(double a, double b, double tol);
 
+/* A uniform number in [lo, hi) from the 64-bit LCG whose state the caller keeps, so that each
+ * test draws its own reproducible sequence. */
+double mech_uniform(unsigned long *state, double lo, double hi);
+
+/* The model of that name in the registry; a failed check (exit) if there is none. */
+const eom_model *mech_find(const char *name);
+
 #endif

@@ -34,21 +34,8 @@
 
 static unsigned long rng = 0x9e3779b97f4a7c15ul;
 
-static double uniform(double lo, double hi)
-{
-    rng = rng * 6364136223846793005ul + 1442695040888963407ul;
-    return lo + (hi - lo) * (double)((rng >> 11) & ((1ul << 53) - 1)) / 9007199254740992.0;
-}
+static double uniform(double lo, double hi) { return mech_uniform(&rng, lo, hi); }
 
-static const eom_model *find(const char *name)
-{
-    int i;
-    for (i = 0; i < eom_all_models_count; ++i)
-        if (strcmp(eom_all_models[i]->name, name) == 0)
-            return eom_all_models[i];
-    MECH_CHECK(0, "model %s not in the registry", name);
-    return NULL;
-}
 
 typedef struct pair {
     const eom_model *L, *K;
@@ -239,8 +226,8 @@ int main(void)
     pair pr;
     for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
         double worst;
-        pr.L = find(names[i][0]);
-        pr.K = find(names[i][1]);
+        pr.L = mech_find(names[i][0]);
+        pr.K = mech_find(names[i][1]);
         if (!pr.L || !pr.K)
             continue;
         worst = check_pair(&pr, 1);
@@ -249,8 +236,8 @@ int main(void)
                pr.L->name, worst, pr.K->nq ? "speeds = rates, direct" : "through the kinematic equations");
     }
     /* a 1e-4 relative error in one entry of a Kane jac_x must fail */
-    pr.L = find("body_l");
-    pr.K = find("body_k");
+    pr.L = mech_find("body_l");
+    pr.K = mech_find("body_k");
     if (pr.L && pr.K) {
         double worst;
         spoil_row = pr.K->ncoords;      /* d w1dot / d w3: gyroscopic, nonzero for this inertia */

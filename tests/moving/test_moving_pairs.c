@@ -25,21 +25,8 @@
 
 static unsigned long rng = 0x2545f4914f6cdd1dul;
 
-static double uniform(double lo, double hi)
-{
-    rng = rng * 6364136223846793005ul + 1442695040888963407ul;
-    return lo + (hi - lo) * (double)((rng >> 11) & ((1ul << 53) - 1)) / 9007199254740992.0;
-}
+static double uniform(double lo, double hi) { return mech_uniform(&rng, lo, hi); }
 
-static const eom_model *find(const char *name)
-{
-    int i;
-    for (i = 0; i < eom_all_models_count; ++i)
-        if (strcmp(eom_all_models[i]->name, name) == 0)
-            return eom_all_models[i];
-    MECH_CHECK(0, "model %s not in the registry", name);
-    return NULL;
-}
 
 /* The largest |a_i - b_i| over n entries, relative to max(1, the largest |a_i|, |b_i|). */
 static double rel_diff(int n, const double *a, const double *b)
@@ -113,7 +100,7 @@ static double *param(const eom_model *m, double *block, const char *name)
 /* dcm: the index of the first DCM state, or -1. */
 static void check_pair(const char *moving, const char *inertial, int energy, double dt, int dcm)
 {
-    const eom_model *A = find(moving), *B = find(inertial);
+    const eom_model *A = mech_find(moving), *B = mech_find(inertial);
     double pa[32], pb[32], ps[32], x[MAXX], u[MAXU], worst[4] = {0, 0, 0, 0}, shifted = 0.0;
     int k, i;
     if (!A || !B)

@@ -22,11 +22,7 @@
 #include "turn_routh.h"
 
 static unsigned long rng_state = 12345;
-static double uniform(double lo, double hi)
-{
-    rng_state = rng_state * 6364136223846793005UL + 1442695040888963407UL;
-    return lo + (hi - lo) * (double)((rng_state >> 11) & ((1UL << 53) - 1)) / 9007199254740992.0;
-}
+static double uniform(double lo, double hi) { return mech_uniform(&rng_state, lo, hi); }
 
 /* The classical nutation equation of the heavy symmetric top (Goldstein, Classical Mechanics,
  * sec. 5.7): with I = I1 + m l^2 about the pivot, the Routhian
