@@ -300,7 +300,9 @@ ex resolve_routh(const MechModel &m, const EquationsOfMotion &s, const RouthRedu
         if (!q.args.empty()) throw SourceError(q.pos, "routhian() takes no argument");
         return routh->routhian;
     }
-    if (routh && call && (q.text == "mass" || q.text == "forcing" || q.text == "eom")) return resolve(*routh->model, routh->eom, q);
+    const bool reduced_query = q.text == "mass" || q.text == "forcing" || q.text == "eom" || q.text == "linear_mass" ||
+                               q.text == "linear_velocity" || q.text == "linear_stiffness" || q.text == "linear_forcing";
+    if (routh && call && reduced_query) return resolve(*routh->model, routh->eom, q);
     return resolve(m, s, q);
 }
 

@@ -168,6 +168,13 @@ std::shared_ptr<const RouthReduction> reduce_cyclic(const MechModel &m, const Eq
     }
     r.states = r.coords;
     r.states.insert(r.states.end(), r.speeds.begin(), r.speeds.end());
+    // the operating point's values follow the states they belong to (the cyclic ones dropped)
+    if (m.operating_point) {
+        r.operating_point->x.clear();
+        for (const auto &v : r.states)
+            for (size_t i = 0; i < m.states.size(); ++i)
+                if (m.states[i].name == v.name) r.operating_point->x.push_back(m.operating_point->x[i]);
+    }
     r.nq = static_cast<int>(r.coords.size());
     for (auto &o : r.outputs) o.value = reduced(o.value, "output " + o.name);
     // a body's or particle's centre that turns with a cyclic coordinate (the top's centre of mass
