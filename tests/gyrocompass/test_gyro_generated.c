@@ -130,13 +130,13 @@ static void check_linearization(void)
     for (which = 0; which < 3; ++which) {
         gyrocompass_params g;
         gyro_params r;
-        double A[NX * NX], B[1], ref[64], M[16], C[16], K[16], Q[4], q0[4] = { 0.0 }, x[NX], xdot[NX];
+        double A[NX * NX], B[1], ref[64], M[16], C[16], K[16], Q[4], q0[4] = { 0.0 }, x[NX], xdot[NX], scale;
         params(which, &g);
         to_ref(&g, &r);
         KC_CHECK(gyrocompass_linearization(0.0, &g, A, B) == EOM_OK, "linearization failed");
         gyro_state_jacobian(&r, q0, ref);
         for (i = 0; i < 8; ++i) {
-            double scale = 0.0;
+            scale = 0.0;
             for (j = 0; j < 8; ++j)
                 scale = fmax(scale, fabs(ref[i * 8 + j]));
             for (j = 0; j < 8; ++j)
@@ -149,9 +149,14 @@ static void check_linearization(void)
         KC_CHECK(gyrocompass_rhs(0.0, x, NULL, &g, xdot) == EOM_OK, "rhs failed");
         gyro_linearize(&r, q0, M, C, K, Q);
         gyro_solve(4, M, Q);
+        /* to 1e-12 of the largest: at K = 90 deg the gamma row is zero but for cos(K) = 6e-17, the
+         * rounding of pi/2, and both sides' value there (4e-20 against 1e-1) is rounding */
+        scale = 0.0;
         for (i = 0; i < 4; ++i)
-            KC_CHECK(fabs(xdot[idx[4 + i]] - Q[i]) <= 1e-12 * fabs(Q[i]) + 1e-300, "set %d, forcing %s", which,
-                     names[i]);
+            scale = fmax(scale, fabs(Q[i]));
+        for (i = 0; i < 4; ++i)
+            KC_CHECK(fabs(xdot[idx[4 + i]] - Q[i]) <= 1e-12 * scale, "set %d, forcing %s: %.17g vs %.17g", which,
+                     names[i], xdot[idx[4 + i]], Q[i]);
     }
 }
 
