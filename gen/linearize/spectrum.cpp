@@ -81,8 +81,16 @@ Spectrum analyse_spectrum(const Eigen::MatrixXd &A)
         const std::complex<double> li = out.eigenvalues[i].value;
         if (std::fabs(li.real()) > tol) continue;
         on_axis = true;
+        // a cluster: the eigenvalues a perturbation of A of the size tol could merge with li (each
+        // moves by about its condition number times tol), at most 100 tol away: well-conditioned
+        // distinct eigenvalues (the gyrocompass's slow pairs, 3e-3 apart beside nutations of
+        // ||A|| = 5e3) stay apart, the split pieces of a defective one (condition ~1/tol) do not
+        const double kappa_i = out.eigenvalues[i].condition;
         long cluster = 0;
-        for (const auto &e : out.eigenvalues) cluster += std::abs(e.value - li) <= 100 * tol ? 1 : 0;
+        for (const auto &e : out.eigenvalues) {
+            const double d = std::abs(e.value - li);
+            cluster += d <= 100 * tol && d <= (kappa_i + e.condition) * tol ? 1 : 0;
+        }
         if (cluster > 1 && geometric_multiplicity(A, li, tol) < cluster) {
             out.verdict = Stability::unstable;
             out.reason = "the eigenvalue " + text(li) + " on the imaginary axis is not semisimple (" + std::to_string(cluster) +

@@ -343,6 +343,25 @@ void first_order(const std::string &models)
     check(std::abs(got - want) <= 1e-9 * std::abs(want), "top_kane: det(s E - F) = det(M) det(sI - A) at s = 1 + i");
 }
 
+// Eigenvalues on the imaginary axis close to each other only in absolute terms beside a fast
+// mode (the gyrocompass: slow pairs at 0.0016i and 0.0063i, nutations at 2400 rad/s, so that
+// 100 tol = 5e-3): distinct and well-conditioned, they are semisimple (marginally stable); a
+// Jordan block at 0 beside the same fast mode stays not semisimple (unstable).
+void spectrum_clusters()
+{
+    auto rotation = [](Eigen::MatrixXd &A, int k, double w) { A(k, k + 1) = w, A(k + 1, k) = -w; };
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
+    rotation(A, 0, 0.0016), rotation(A, 2, 0.0063), rotation(A, 4, 2400.0);
+    Spectrum s = analyse_spectrum(A);
+    check(s.verdict == Stability::marginally_stable,
+          std::string("slow distinct pairs beside a fast one: marginally stable, not ") + stability_name(s.verdict) + " (" + s.reason + ")");
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(4, 4);
+    J(0, 1) = 1.0;
+    rotation(J, 2, 2400.0);
+    s = analyse_spectrum(J);
+    check(s.verdict == Stability::unstable, std::string("a Jordan block at 0 beside a fast pair: unstable, not ") + stability_name(s.verdict));
+}
+
 }  // namespace
 
 // Polaris (numerically solved kinematic blocks): the numeric A and B, whose W = B^-1 the numeric
@@ -375,6 +394,7 @@ int main(int argc, char **argv)
         sleeping_top(argv[2]);
         first_order(argv[1]);
         polaris(argv[1]);
+        spectrum_clusters();
     } catch (const std::exception &e) {
         std::printf("FAIL exception: %s\n", e.what());
         return 1;
