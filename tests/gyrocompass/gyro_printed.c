@@ -1,7 +1,9 @@
 /* Eqs (2) and (22) of the paper, as printed (gyro_printed.h). */
 #include "gyro_printed.h"
+#include "gyro_paper_values.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 /* C and K from the printed upper triangles: C skew (its printed lower triangle is minus the
@@ -111,4 +113,20 @@ void gyro_corrected_eq2(const gyro_printed_in *p, const double ab[3], double ml,
     Q[1] = -2.0 * Jy * s * s * b * c - ml * ab[1];
     Q[2] = 2.0 * H * co * c + 2.0 * Jy * (s * s - co * co) * c * a;
     Q[3] = -2.0 * H * s * a + 2.0 * Jy * co * s * (a * a - c * c);
+}
+
+int gyro_printed_coefficients(const char *eq, const double exact[9], const printed pr[9])
+{
+    int i, failures = 0;
+    double big = 0.0;
+    for (i = 0; i <= 8; ++i)
+        big = fmax(big, fabs(exact[i]));
+    for (i = 8; i >= 0; --i) {
+        double d = fabs(exact[i] - pr[i].value), unit = pr[i].value == 0.0 ? 1e-12 * big : pr[i].unit;
+        int ok = pr[i].bad ? d > unit : d <= unit;
+        failures += !ok;
+        printf("%s (%s) coefficient of lambda^%d%s%s: %.10g vs %.10g (tol %.3g)\n", ok ? "ok  " : "FAIL", eq, i,
+               pr[i].bad ? " KNOWN BAD: " : "", pr[i].bad ? pr[i].bad : "", exact[i], pr[i].value, unit);
+    }
+    return failures;
 }

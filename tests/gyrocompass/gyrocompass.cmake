@@ -37,6 +37,14 @@ if(TARGET eom_generated AND "gyrocompass" IN_LIST EOM_MODEL_NAMES)
   add_executable(gyro_equilibrium ${_gyro_dir}/gyro_equilibrium.c)
   target_compile_options(gyro_equilibrium PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(gyro_equilibrium PRIVATE eom_gyro_ref)
+  # eomgen linearize's polynomial, eigenvalues and verdicts against the reference and the paper
+  add_executable(gyro_linearize ${_gyro_dir}/test_gyro_linearize.c)
+  target_compile_options(gyro_linearize PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(gyro_linearize PRIVATE eom_gyro_ref)
+  add_test(NAME gyro_linearize
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+            bash ${_gyro_dir}/linearize_test.sh $<TARGET_FILE:eomgen> ${EOM_MODELS_DEF} $<TARGET_FILE:gyro_linearize>)
+  set_tests_properties(gyro_linearize PROPERTIES TIMEOUT 120)
   if(TARGET eomsim)
     add_test(NAME gyro_settling
       COMMAND bash ${_gyro_dir}/settling_test.sh ${PROJECT_SOURCE_DIR}/scripts/gyrocompass-settling.sh

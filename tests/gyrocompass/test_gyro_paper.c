@@ -17,6 +17,7 @@
  * coefficients rounded). The printed values that fail are listed below with the reason. */
 #include "gyro_ref.h"
 #include "gyro_linalg.h"
+#include "gyro_paper_values.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -54,28 +55,6 @@ static void exact_poly(double xi, double v, double K, int damped, int scaled, do
             re[i] = -re[i];
             im[i] = -im[i];
         }
-    }
-}
-
-/* a printed number and the unit of its last printed digit */
-typedef struct { double value, unit; const char *bad; } printed;
-
-static void coefficients(const char *eq, const double exact[9], const printed pr[9])
-{
-    int i;
-    char what[96];
-    double big = 0.0;
-    for (i = 0; i <= 8; ++i)
-        big = fmax(big, fabs(exact[i]));
-    for (i = 8; i >= 0; --i) {
-        double d = fabs(exact[i] - pr[i].value), unit = pr[i].unit;
-        /* an absent term (odd powers of the undamped, gyroscopic system: exactly zero) against
-         * the rounding of the Leibniz sums */
-        if (pr[i].value == 0.0)
-            unit = 1e-12 * big;
-        snprintf(what, sizeof what, "(%s) coefficient of lambda^%d%s%s", eq, i, pr[i].bad ? " KNOWN BAD: " : "",
-                 pr[i].bad ? pr[i].bad : "");
-        check(pr[i].bad ? d > unit : d <= unit, what, exact[i], pr[i].value, unit);
     }
 }
 
@@ -158,18 +137,6 @@ int main(void)
 {
     double xi = 30.0 * PI / 180.0, lam[9], re[8], im[8];
     /* (15) = (19) and (17) = (20), ascending powers of lambda */
-    static const printed p15[9] = { { 6.7e10, 1e9, NULL }, { 0, 0, NULL }, { 2.68e16, 1e14, NULL }, { 0, 0, NULL },
-        { 6.31e20, 1e18, NULL }, { 0, 0, NULL }, { 2.19e14, 1e12, NULL }, { 0, 0, NULL }, { 1.9e7, 1e6, NULL } };
-    static const printed p17[9] = { { 6.7e10, 1e9, NULL }, { -7.17e14, 1e12, NULL }, { 4.95e17, 1e15, NULL },
-        { -4.75e19, 1e17, NULL }, { 1.23e21, 1e19, NULL }, { -9.6e17, 1e16, NULL }, { 4.93e14, 1e12, NULL },
-        { -1.19e11, 1e9, NULL }, { 1.9e7, 1e6, NULL } };
-    static const printed p32[9] = { { 1.27e18, 1e16, NULL }, { 0, 0, NULL }, { 5.11e23, 1e21, NULL },
-        { 0, 0, NULL }, { 1.2e28, 1e27, NULL }, { 0, 0, NULL }, { 4.18e21, 1e19, NULL }, { 0, 0, NULL },
-        { 3.62e14, 1e12, NULL } };
-    static const printed p34[9] = { { 1.27e18, 1e16, NULL }, { -1.36e22, 1e20, NULL },
-        { 9.43e24, 1e22, "exact 9.416e24 (1.4 units): the paper's l P was about 6680 (below)" },
-        { -9.05e26, 1e24, NULL }, { 2.34e28, 1e26, NULL }, { -1.82e25, 1e23, NULL }, { 9.4e21, 1e20, NULL },
-        { -2.27e18, 1e16, NULL }, { 3.62e14, 1e12, NULL } };
     /* the printed polynomials as the paper's root finder saw them */
     double c15[9], c17[9], c32[9], c34[9];
     static const printed_root r16[4] = { { 0, 0.0016, 1e-4, NULL },
@@ -191,10 +158,10 @@ int main(void)
 
     test_solver();
     for (i = 0; i <= 8; ++i) {
-        c15[i] = p15[i].value;
-        c17[i] = p17[i].value;
-        c32[i] = p32[i].value;
-        c34[i] = p34[i].value;
+        c15[i] = gyro_p15[i].value;
+        c17[i] = gyro_p17[i].value;
+        c32[i] = gyro_p32[i].value;
+        c34[i] = gyro_p34[i].value;
     }
     /* section 3.1.3: xi = 30 deg, v = 0.67 m/s, K = 90 deg and 45 deg; section 3.2.3: v = 0, the
      * polynomial times det M; then with l P = 6680 instead of 6675 (or K22 larger by
@@ -203,18 +170,18 @@ int main(void)
     {
         printed p34_all[9];
         const struct { const char *eq; double v, K; int damped, scaled, vieta; double lp; const printed *pr; } cases[] = {
-            { "15", 0.67, PI / 2.0, 0, 0, 1, 0.0, p15 }, { "17", 0.67, PI / 2.0, 1, 0, 1, 0.0, p17 },
-            { "19", 0.67, PI / 4.0, 0, 0, 0, 0.0, p15 }, { "20", 0.67, PI / 4.0, 1, 0, 0, 0.0, p17 },
-            { "32", 0.0, 0.0, 0, 1, 0, 0.0, p32 }, { "34", 0.0, 0.0, 1, 1, 0, 0.0, p34 },
-            { "15, lP = 6680", 0.67, PI / 2.0, 0, 0, 0, 6680.0, p15 },
-            { "17, lP = 6680", 0.67, PI / 2.0, 1, 0, 0, 6680.0, p17 },
-            { "32, lP = 6680", 0.0, 0.0, 0, 1, 0, 6680.0, p32 },
+            { "15", 0.67, PI / 2.0, 0, 0, 1, 0.0, gyro_p15 }, { "17", 0.67, PI / 2.0, 1, 0, 1, 0.0, gyro_p17 },
+            { "19", 0.67, PI / 4.0, 0, 0, 0, 0.0, gyro_p15 }, { "20", 0.67, PI / 4.0, 1, 0, 0, 0.0, gyro_p17 },
+            { "32", 0.0, 0.0, 0, 1, 0, 0.0, gyro_p32 }, { "34", 0.0, 0.0, 1, 1, 0, 0.0, gyro_p34 },
+            { "15, lP = 6680", 0.67, PI / 2.0, 0, 0, 0, 6680.0, gyro_p15 },
+            { "17, lP = 6680", 0.67, PI / 2.0, 1, 0, 0, 6680.0, gyro_p17 },
+            { "32, lP = 6680", 0.0, 0.0, 0, 1, 0, 6680.0, gyro_p32 },
             { "34, lP = 6680", 0.0, 0.0, 1, 1, 0, 6680.0, p34_all } };
-        memcpy(p34_all, p34, sizeof p34_all);
+        memcpy(p34_all, gyro_p34, sizeof p34_all);
         p34_all[2].bad = NULL;
         for (i = 0; i < (int)(sizeof cases / sizeof cases[0]); ++i) {
             exact_poly(xi, cases[i].v, cases[i].K, cases[i].damped, cases[i].scaled, cases[i].lp, lam, re, im);
-            coefficients(cases[i].eq, lam, cases[i].pr);
+            failures += gyro_printed_coefficients(cases[i].eq, lam, cases[i].pr);
             if (cases[i].vieta)
                 vieta(cases[i].eq, lam, re, im);
         }
