@@ -20,6 +20,7 @@ extern const eom_model double_pendulum_kane_model;
 extern const eom_model top_kane_model;
 extern const eom_model helicopter_kane_model;
 extern const eom_model polaris_model;
+extern const eom_model gyrocompass_model;
 
 const eom_model *const eom_all_models[] = {
     &oscillator_model,
@@ -38,6 +39,7 @@ const eom_model *const eom_all_models[] = {
     &top_kane_model,
     &helicopter_kane_model,
     &polaris_model,
+    &gyrocompass_model,
     NULL
 };
-const int eom_all_models_count = 16;
+const int eom_all_models_count = 17;
