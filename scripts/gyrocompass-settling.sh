@@ -10,7 +10,7 @@
 # 1/1.0e-4 s), DT (20 s, the output spacing), METHOD (radau5; any adaptive method), RTOL (1e-8),
 # ATOL (1e-10), PLOT (1; 0: no PNG).
 # Writes OUT/gyrocompass_settling.csv (t, the states, the outputs heading and tilt in degrees)
-# and OUT/gyrocompass_settling.png (heading, tilt, and the rotors' splay phi against t in
+# and OUT/gyrocompass_settling.png (heading, the tilts theta and gamma, and the rotors' splay phi against t in
 # hours), and prints the initial and final heading and tilt, the largest heading error in the
 # last quarter of the run, and the final phi.
 # Exit status: eomsim's when it fails, else 0.
@@ -53,8 +53,9 @@ set multiplot layout 3,1 title "Two-gyro Anschuetz compass from a heading error 
 set xlabel 't [h]'
 set ylabel 'heading alpha [deg]'
 plot '$csv' using (\$1/3600):(column("heading")) with lines title 'heading'
-set ylabel 'tilt theta [deg]'
-plot '$csv' using (\$1/3600):(column("tilt")) with lines title 'tilt'
+set ylabel 'tilts [deg]'
+plot '$csv' using (\$1/3600):(column("tilt")) with lines title 'theta (north-south)', \
+     '$csv' using (\$1/3600):(column("gamma")*180/pi) with lines title 'gamma (east-west)'
 set ylabel 'splay phi [deg]'
 plot '$csv' using (\$1/3600):(column("phi")*180/pi) with lines title 'phi'
 unset multiplot
