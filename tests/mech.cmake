@@ -2,6 +2,13 @@
 # the hand-written references in tests/reference/, energy conservation under RK4, mass-matrix
 # form against `option explicit`, error codes at a singular mass matrix and non-finite states,
 # and helicopter physics that does not depend on the generator. C99 under the strict warnings.
+# The linear solve of the hand-written references (also the gyrocompass reference's, which needs
+# no generated code).
+add_library(eom_mech_solve STATIC ${CMAKE_CURRENT_LIST_DIR}/mech/mech_solve.c)
+target_include_directories(eom_mech_solve PUBLIC ${CMAKE_CURRENT_LIST_DIR}/mech)
+target_compile_options(eom_mech_solve PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(eom_mech_solve PUBLIC m)
+
 if(NOT TARGET eom_generated)
   message(STATUS "mech tests need the eom_generated library; skipped")
   return()
@@ -17,7 +24,7 @@ add_library(eom_mech_support STATIC
   ${_mech_dir}/mech_util.c)
 target_include_directories(eom_mech_support PUBLIC ${_mech_ref_dir} ${_mech_dir})
 target_compile_options(eom_mech_support PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(eom_mech_support PUBLIC eom_runtime m)
+target_link_libraries(eom_mech_support PUBLIC eom_mech_solve eom_runtime m)
 
 foreach(_t helicopter_difftest double_pendulum_difftest energy errors helicopter_physics kapitza)
   add_executable(mech_${_t} ${_mech_dir}/test_${_t}.c)

@@ -5,42 +5,6 @@
 #include <math.h>
 #include <string.h>
 
-int gyro_solve(int n, double *A, double *b)
-{
-    int i, j, k;
-    for (k = 0; k < n; ++k) {
-        int piv = k;
-        for (i = k + 1; i < n; ++i)
-            if (fabs(A[i * n + k]) > fabs(A[piv * n + k]))
-                piv = i;
-        if (A[piv * n + k] == 0.0)
-            return -1;
-        if (piv != k) {
-            double t;
-            for (j = 0; j < n; ++j) {
-                t = A[k * n + j];
-                A[k * n + j] = A[piv * n + j];
-                A[piv * n + j] = t;
-            }
-            t = b[k];
-            b[k] = b[piv];
-            b[piv] = t;
-        }
-        for (i = k + 1; i < n; ++i) {
-            double y = A[i * n + k] / A[k * n + k];
-            for (j = k; j < n; ++j)
-                A[i * n + j] -= y * A[k * n + j];
-            b[i] -= y * b[k];
-        }
-    }
-    for (k = n - 1; k >= 0; --k) {
-        for (j = k + 1; j < n; ++j)
-            b[k] -= A[k * n + j] * b[j];
-        b[k] /= A[k * n + k];
-    }
-    return 0;
-}
-
 /* the permutations of 0..n-1 with their signs, by recursion on the first free position */
 static void leibniz(int n, int depth, int *perm, int *used, int sign, const double (*ent)[3], double *coef)
 {
@@ -259,7 +223,7 @@ int gyro_state_eigenvalues(int n, const double *M, const double *C, const double
                 Mw[i] = M[i];
             for (i = 0; i < n; ++i)
                 col[i] = -(k == 0 ? K : C)[i * n + j];
-            if (gyro_solve(n, Mw, col) != 0)
+            if (mech_solve(n, Mw, col) != 0)
                 return -1;
             for (i = 0; i < n; ++i)
                 A[(n + i) * N + k * n + j] = col[i];

@@ -4,9 +4,8 @@
 
 #define GYRO_LA_MAX 8
 
-/* Solves A x = b in place (A row-major n x n, destroyed; b becomes x) by Gaussian elimination
- * with partial pivoting. Returns 0, or -1 for a zero pivot. */
-int gyro_solve(int n, double *A, double *b);
+/* Linear solves: mech_solve (tests/mech/mech_solve.h). */
+#include "mech_solve.h"
 
 /* coef[0..2n] (ascending powers of s) of det(M s^2 + C s + K), n <= 4, by the Leibniz expansion
  * over the permutations with polynomial entries (no eigenvalues involved). */

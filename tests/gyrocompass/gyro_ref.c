@@ -260,7 +260,7 @@ static int finish(int n, double *Mw, const double *fw, double *M, double *f, dou
             f[i] = fw[i];
         qdd[i] = fw[i];
     }
-    return gyro_solve(n, Mw, qdd);
+    return mech_solve(n, Mw, qdd) ? -1 : 0;
 }
 
 int gyro_full(const gyro_params *p, const double q[GYRO_NQ], const double qd[GYRO_NQ], double t,
@@ -296,7 +296,7 @@ int gyro_reduced_schur(const gyro_params *p, const double qr[GYRO_NR], const dou
         Mcc[1] = M[1];
         Mcc[2] = M[GYRO_NQ];
         Mcc[3] = M[GYRO_NQ + 1];
-        if (gyro_solve(2, Mcc, col) != 0)
+        if (mech_solve(2, Mcc, col) != 0)
             return -1;
         X[j] = col[0];
         X[GYRO_NR + 1 + j] = col[1];
@@ -322,7 +322,7 @@ int gyro_reduced_routh(const gyro_params *p, const double qr[GYRO_NR], const dou
     el_terms(gyro_routhian, p, GYRO_NR, qr, qdr, t, M, qdd, NULL);
     for (i = 0; i < GYRO_NR; ++i)
         qdd[i] -= p->damp[i] * qdr[i];
-    return gyro_solve(GYRO_NR, M, qdd);
+    return mech_solve(GYRO_NR, M, qdd) ? -1 : 0;
 }
 
 void gyro_linearize(const gyro_params *p, const double qr0[GYRO_NR], double M[16], double C[16],
@@ -358,7 +358,7 @@ int gyro_equilibrium(const gyro_params *p, double qr[GYRO_NR])
     for (it = 1; it <= 50; ++it) {
         double step = 0.0;
         gyro_linearize(p, qr, M, C, K, Q);
-        if (gyro_solve(GYRO_NR, K, Q) != 0)
+        if (mech_solve(GYRO_NR, K, Q) != 0)
             return -1;
         for (i = 0; i < GYRO_NR; ++i) {
             qr[i] += Q[i];
@@ -378,7 +378,7 @@ void gyro_state_jacobian(const gyro_params *p, const double qr0[GYRO_NR], double
     gyro_linearize(p, qr0, M, C, K, Q);
     memcpy(Mw, M, sizeof Mw);
     memcpy(qdd, Q, sizeof qdd);
-    gyro_solve(GYRO_NR, Mw, qdd);
+    mech_solve(GYRO_NR, Mw, qdd);
     /* column j of the q block: K e_j + (dM/dq_j) qdd */
     for (j = 0; j < GYRO_NR; ++j) {
         double col[GYRO_NR] = { 0.0 };
@@ -402,7 +402,7 @@ void gyro_state_jacobian(const gyro_params *p, const double qr0[GYRO_NR], double
             memcpy(Mw, M, sizeof Mw);
             for (i = 0; i < GYRO_NR; ++i)
                 col[i] = k == 0 ? -(K[i * GYRO_NR + j] + dMq[i * GYRO_NR + j]) : -C[i * GYRO_NR + j];
-            gyro_solve(GYRO_NR, Mw, col);
+            mech_solve(GYRO_NR, Mw, col);
             for (i = 0; i < GYRO_NR; ++i)
                 A[(4 + i) * 8 + 4 * k + j] = col[i];
         }

@@ -12,7 +12,7 @@ add_library(eom_gyro_ref STATIC
   ${_gyro_dir}/gyro_linalg.c)
 target_include_directories(eom_gyro_ref PUBLIC ${_gyro_dir})
 target_compile_options(eom_gyro_ref PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(eom_gyro_ref PUBLIC m)
+target_link_libraries(eom_gyro_ref PUBLIC eom_mech_solve m)
 
 # gyro_ref: symmetry, energy and Jacobi integral, Routh by two routes, linearization against
 # differences, eqs (2) and (22) entry by entry. gyro_paper: polynomials and roots of (14)-(20),

@@ -148,7 +148,7 @@ static void check_linearization(void)
         memset(x, 0, sizeof x);
         KC_CHECK(gyrocompass_rhs(0.0, x, NULL, &g, xdot) == EOM_OK, "rhs failed");
         gyro_linearize(&r, q0, M, C, K, Q);
-        gyro_solve(4, M, Q);
+        mech_solve(4, M, Q);
         /* to 1e-12 of the largest: at K = 90 deg the gamma row is zero but for cos(K) = 6e-17, the
          * rounding of pi/2, and both sides' value there (4e-20 against 1e-1) is rounding */
         scale = 0.0;

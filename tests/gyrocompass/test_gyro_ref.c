@@ -377,7 +377,7 @@ static void test_state_jacobian(void)
             memcpy(Mw, M, sizeof Mw);
             for (k = 0; k < 4; ++k)
                 col[k] = -K[k * 4 + j];
-            gyro_solve(4, Mw, col);
+            mech_solve(4, Mw, col);
             apart = fmax(apart, fabs(col[i] - A[(4 + i) * 8 + j]));
         }
     check(worst < 1e-9, "state Jacobian at the operating point = differences of the reduced rhs", worst, 1e-9);
@@ -399,7 +399,7 @@ static void test_equilibrium(void)
         worst = fmax(worst, fabs(a[i]));
     check(worst < 1e-12, "accelerations at the equilibrium", worst, 1e-12);
     gyro_linearize(&p, zero, M, C, K, Q);
-    gyro_solve(4, K, Q);
+    mech_solve(4, K, Q);
     worst = 0.0;
     for (i = 0; i < 4; ++i)
         worst = fmax(worst, fabs(Q[i] - q[i]));

@@ -10,6 +10,7 @@
 
 #include "eom_difftest.h"
 #include "eom_model.h"
+#include "mech_solve.h"
 
 /* Failed checks in this program (the tests are single-threaded). */
 extern int mech_failures;
@@ -55,9 +56,6 @@ void mech_difftest_must_fail(const char *label, const eom_model *m, eom_fn_kind 
                              eom_rhs_fn tested, eom_rhs_fn reference,
                              const eom_difftest_options *o, const char *worst);
 
-/* Solves the n x n system A z = b (row-major A, n <= 8) by Gaussian elimination with partial
- * pivoting, in place (A and b are overwritten, z in b). Returns 0, or 1 for a zero pivot. */
-int mech_solve(int n, double *A, double *b);
 
 /* |a - b| <= tol * max(1, |a|, |b|) */
 int mech_close(double a, double b, double tol);

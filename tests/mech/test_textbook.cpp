@@ -322,6 +322,13 @@ int main(int argc, char **argv)
                 --checked;
                 continue;
             }
+            if (m.base_w_pos.line || m.base_a_pos.line || !m.cyclic.empty()) {
+                // the textbook derivation has an inertial base and all coordinates as states;
+                // tests/moving and tests/routh check moving bases and Routh reductions
+                std::printf("skip %s: moving base or cyclic coordinates\n", ast.name.c_str());
+                --checked;
+                continue;
+            }
             if (!check_model(m, *d, rnd)) ++failed;
         }
     } catch (const SourceError &e) {

@@ -152,6 +152,9 @@ int main(int argc, char **argv)
                 // expect lines in generalized speeds are Kane's quantities, not the textbook's
                 // Lagrange equations in the rates (mech_textbook_models checks those models)
                 if (!m.speed_definitions.empty()) continue;
+                // the textbook derivation has an inertial base and all coordinates (tests/moving
+                // and tests/routh check moving bases and Routh reductions)
+                if (m.base_w_pos.line || m.base_a_pos.line || !m.cyclic.empty()) continue;
                 const TextbookEquations eq = textbook_lagrange(m);
                 int held = 0, checked = 0;
                 for (const ExpectLine &e : m.expects) {
