@@ -35,8 +35,9 @@ struct Spectrum {
 constexpr double kRelativeTolerance = 1.4901161193847656e-08;
 
 // Asymptotically stable: every Re < -tol. Marginally stable: every Re <= tol, and each eigenvalue
-// with |Re| <= tol semisimple (its cluster of eigenvalues within 100 tol of it has as many
-// independent eigenvectors as members: singular values of A - lambda I below tol). Unstable
+// with |Re| <= tol semisimple (its cluster, the eigenvalues within 100 tol of it and within the
+// sum of the two condition numbers times tol, has as many independent eigenvectors as members:
+// singular values of A - lambda I below tol). Unstable
 // otherwise. An empty A (no states) is asymptotically stable.
 Spectrum analyse_spectrum(const Eigen::MatrixXd &A);
 
