@@ -901,6 +901,7 @@ static int gyrocompass_outputs_any(double t, const double *x, const double *u, c
 }
 
 const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS] = { "ball", "gyro1", "gyro2" };
+const int gyrocompass_point_parents[GYROCOMPASS_NPOINTS] = { 1, -2, -2 };
 static int gyrocompass_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return gyrocompass_positions(t, x, u, (const gyrocompass_params *)p, r);
@@ -938,6 +939,7 @@ const eom_model gyrocompass_model = {
     gyrocompass_outputs_any,
     GYROCOMPASS_NPOINTS,
     gyrocompass_point_names,
+    gyrocompass_point_parents,
     gyrocompass_positions_any,
     gyrocompass_energy_any,
     gyrocompass_mass_forcing_any,

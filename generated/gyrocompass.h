@@ -74,6 +74,9 @@ int gyrocompass_energy(double t, const double *x, const double *u, const gyrocom
 /* r[3*k + c]: inertial coordinate c of named point k (ball, gyro1, gyro2); 20 operations. */
 int gyrocompass_positions(double t, const double *x, const double *u, const gyrocompass_params *p, double *r);
 extern const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS];
+/* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
+ * index, -1 for the inertial origin, -2 for none (ball: gyro1, gyro1: none, gyro2: none). */
+extern const int gyrocompass_point_parents[GYROCOMPASS_NPOINTS];
 
 /* Default initial state. */
 extern const double gyrocompass_x0[GYROCOMPASS_NX];
