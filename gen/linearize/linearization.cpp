@@ -420,7 +420,7 @@ SymbolicLinearization symbolic_linearization(const DerivedModel &d, const Operat
         }
     }
     const std::vector<symbol> q(x.begin(), x.begin() + static_cast<long>(nq)), sp(x.begin() + static_cast<long>(nq), x.end());
-    matrix Gq = jacobian_at(r, q, at), Gs = jacobian_at(r, sp, at), Gu = jacobian_at(s.f, u, at);
+    matrix Gq = jacobian_at(r, q, at), Gs = jacobian_at(r, sp, at), Gu = jacobian_at(r, u, at);
     L.cyclic = cyclic_coordinates(mm, r, s.kinematic);
     if (s.speeds_are_rates) {
         L.second_order = true;

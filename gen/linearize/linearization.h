@@ -4,11 +4,11 @@
 //
 // Mechanical models, x = [q; u], M(q) udot = f(q, u, t, inputs), r = f - M a (the residual jac_x
 // differentiates, with the accelerations a as variables set to a0 = M^-1 f at the point):
-//   A = [dqdot/dq, dqdot/du; M^-1 dr/dq, M^-1 dr/du],  B = [dqdot/dinput; M^-1 df/dinput].
+//   A = [dqdot/dq, dqdot/du; M^-1 dr/dq, M^-1 dr/du],  B = [dqdot/dinput; M^-1 dr/dinput].
 // When the speeds are the rates (x = [q; qdot]) this is M dqdd + C dqd + K dq = Bu du with
-//   K = -dr/dq, C = -dr/dqdot, Bu = df/dinput.
+//   K = -dr/dq, C = -dr/dqdot, Bu = dr/dinput.
 // Otherwise (and for explicit ODE models, E = I) the descriptor form E dx' = F dx + G du with
-// E = diag(I, M), F = [dqdot/dq, dqdot/du; dr/dq, dr/du], G = [dqdot/dinput; df/dinput].
+// E = diag(I, M), F = [dqdot/dq, dqdot/du; dr/dq, dr/du], G = [dqdot/dinput; dr/dinput].
 #ifndef EOMGEN_LINEARIZATION_H
 #define EOMGEN_LINEARIZATION_H
 

@@ -20,7 +20,7 @@
 
 extern "C" {
 extern const eom_model double_pendulum_model, damped_pendulum_model, top_kane_model, oscillator_model, tank_model, polaris_model;
-extern const eom_model pendulum_model, sleeping_top_model;
+extern const eom_model pendulum_model, sleeping_top_model, double_pendulum_input_mass_model;
 }
 
 using namespace eomgen;
@@ -362,6 +362,17 @@ void polaris(const std::string &models)
     check(s.eigenvalues.size() == c.d.sys().states.size(), "polaris: one eigenvalue per state");
 }
 
+// An input in the mass matrix, away from rest (its operating_point line): B against central
+// differences of the compiled rhs, and B = [0; M^-1 Bu] needs Bu = df/du - dM/du a0.
+void input_in_mass(const std::string &cases)
+{
+    Case c = load(cases, "double_pendulum_input_mass", &double_pendulum_input_mass_model);
+    model_operating_point(c.d.sys(), c.pt);
+    check(symbolic_linearization(c.d, c.pt).accelerations.size() == 2, "input in M: the point is not at rest (a0 != 0)");
+    against_compiled(c, "input in M");
+    split_against_A(c, "input in M");
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) {
@@ -373,6 +384,7 @@ int main(int argc, char **argv)
         double_pendulum(argv[1]);
         damped_pendulum(argv[1]);
         sleeping_top(argv[2]);
+        input_in_mass(argv[2]);
         first_order(argv[1]);
         polaris(argv[1]);
     } catch (const std::exception &e) {
