@@ -150,6 +150,26 @@ void declare_cyclic(MechModel &m, const Decl &d, const std::map<std::string, siz
     m.cyclic.push_back({d.pos, start_of(*d.value), q->second, C});
 }
 
+// The reduced model of a cyclic line has neither the coordinate nor its rate as a state (the rate
+// follows from the momentum): an operating_point line that names either is refused at the name.
+void no_cyclic_in_operating_point(const MechModel &m, const ModelAst &ast)
+{
+    for (const Decl &d : ast.decls) {
+        if (d.keyword != "operating_point") continue;
+        for (size_t i = 0; i < d.names.size(); ++i)
+            for (const CyclicLine &c : m.cyclic) {
+                const size_t j = c.coord;
+                const bool coordinate = d.names[i] == m.coords[j].name;
+                if (!coordinate && d.names[i] != m.speeds[j].name) continue;
+                throw SourceError(d.name_positions[i], "operating_point: '" + d.names[i] + "' is " +
+                                                           (coordinate ? "cyclic" : "the rate of cyclic " + m.coords[j].name) +
+                                                           " (line " + std::to_string(c.line.line) + "), not a state of the reduced "
+                                                           "model: the equations do not depend on " + m.coords[j].name +
+                                                           ", and its rate follows from the momentum");
+            }
+    }
+}
+
 void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
                       const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope);
 void no_changing_mass_on_accelerating_base(const MechModel &m, const std::vector<MassDecl> &masses);
@@ -656,6 +676,7 @@ MechModel build_mech_model(const ModelAst &ast)
     m.states = m.coords;
     m.states.insert(m.states.end(), m.speeds.begin(), m.speeds.end());
     m.nq = static_cast<int>(m.coords.size());
+    no_cyclic_in_operating_point(m, ast);
     m.operating_point = resolve_operating_point(ast, m, scope);
     return m;
 }
