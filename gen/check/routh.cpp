@@ -3,6 +3,7 @@
 #include "check/expect_check.h"
 #include "check/expects.h"
 #include "mechanics/linear_blocks.h"
+#include "symbolic/builtin_functions.h"
 #include "symbolic/derivative.h"
 #include "symbolic/functions.h"
 
@@ -14,18 +15,52 @@ using GiNaC::symbol;
 
 namespace {
 
-// Whether e is identically zero, proved as an expect line is (expect_check.h).
-ExpectResult zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
+// Whether e is identically zero, proved as an expect line is (expect_check.h). Random points
+// prove an analytic expression zero (one that vanishes on an open set vanishes everywhere), not
+// a piecewise one (step(t - 20) vanishes for every sampled t in [0, 10]): an expression holding a
+// piecewise function (BuiltinFunction::piecewise) must be zero by simplification, else `unproved`
+// says why it is not proved.
+struct ZeroProof {
+    ExpectResult r;
+    std::string unproved;
+    bool zero() const { return r.equal && unproved.empty(); }
+};
+
+ZeroProof zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
 {
-    return check_expect(without_groups(e), ex(0), vars);
+    ZeroProof p{check_expect(without_groups(e), ex(0), vars), ""};
+    const BuiltinFunction *f = p.r.equal && p.r.points > 0 ? piecewise_function_in(e) : nullptr;
+    if (f)
+        p.unproved = "it vanishes at the random points of the check, but it holds " + std::string(f->name) +
+                     "(), which is defined by cases: the points do not prove it zero elsewhere, and simplification does not";
+    return p;
 }
 
-void require_zero(const ex &e, const CyclicLine &c, const std::string &why, const MechModel &m,
-                  const std::vector<ExpectVariable> &vars)
+// Whether d e/d q is identically zero. A piecewise function of q (step(q - 10)) has the
+// derivative 0 where it is constant while e still depends on q: refused.
+ZeroProof derivative_zero(const ex &e, const symbol &q, const std::string &name, const std::vector<ExpectVariable> &vars)
 {
-    const ExpectResult r = zero_check(e, vars);
-    if (r.equal) return;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        const BuiltinFunction *f = builtin_of(*it);
+        if (f && f->piecewise && it->has(q)) {
+            ZeroProof p;
+            p.unproved = "it holds " + name + " in " + std::string(f->name) +
+                         "(), which is defined by cases: its derivative by " + name + " does not prove it free of " + name;
+            return p;
+        }
+    }
+    ZeroProof p = zero_check(derivative(e, q), vars);
+    if (!p.unproved.empty()) p.unproved = "its derivative by " + name + p.unproved.substr(2);  // "it vanishes ..."
+    return p;
+}
+
+// `what` names the expression of p in the message of an unproved one, `why` of a nonzero one
+void require_zero(const ZeroProof &p, const CyclicLine &c, const std::string &what, const std::string &why, const MechModel &m)
+{
+    if (p.zero()) return;
     const std::string &q = m.coords[c.coord].name;
+    if (!p.unproved.empty()) throw SourceError(c.line, q + " is not proved cyclic: " + what + ": " + p.unproved);
+    const ExpectResult &r = p.r;
     throw SourceError(c.line, q + " is not cyclic: " + why +
                                   (r.shape_error.empty() ? "\n  derived: " + r.derived_text + "\n  residual: " + r.residual_text
                                                          : " (" + r.shape_error + ")"));
@@ -37,13 +72,16 @@ void prove_cyclic(const MechModel &m, const EquationsOfMotion &s, const std::vec
     for (const CyclicLine &c : m.cyclic) {
         const symbol &q = m.coords[c.coord].sym;
         const std::string &name = m.coords[c.coord].name;
-        require_zero(derivative(s.kinetic, q), c, "the kinetic energy T depends on it (dT/d" + name + " is not zero)", m, vars);
-        require_zero(derivative(s.potential, q), c, "the potential energy U depends on it (dU/d" + name + " is not zero)", m, vars);
+        require_zero(derivative_zero(s.kinetic, q, name, vars), c, "the kinetic energy T",
+                     "the kinetic energy T depends on it (dT/d" + name + " is not zero)", m);
+        require_zero(derivative_zero(s.potential, q, name, vars), c, "the potential energy U",
+                     "the potential energy U depends on it (dU/d" + name + " is not zero)", m);
         ex Q = s.applied[c.coord];
         for (const auto &D : m.dissipations) Q -= derivative(D, m.coordinate_rates[c.coord]);
         if (!Q.is_zero())
-            require_zero(Q, c, "a force acts on it (its generalized active force from the forces, torques, genforces and "
-                               "dissipation is not zero)", m, vars);
+            require_zero(zero_check(Q, vars), c, "its generalized active force",
+                         "a force acts on it (its generalized active force from the forces, torques, genforces and "
+                         "dissipation is not zero)", m);
     }
 }
 
@@ -51,7 +89,7 @@ bool independent_of_cyclic(const ex &e, const MechModel &m, const std::vector<Ex
 {
     for (const CyclicLine &c : m.cyclic) {
         const symbol &q = m.coords[c.coord].sym;
-        if (e.has(q) && !zero_check(derivative(e, q), vars).equal) return false;
+        if (e.has(q) && !derivative_zero(e, q, m.coords[c.coord].name, vars).zero()) return false;
     }
     return true;
 }
@@ -63,8 +101,13 @@ ex without_cyclic(const ex &e, const MechModel &m, const exmap &at_zero, const s
 {
     for (const CyclicLine &c : m.cyclic) {
         const symbol &q = m.coords[c.coord].sym;
-        if (e.has(q) && !zero_check(derivative(e, q), vars).equal)
-            throw SourceError(c.line, "cyclic " + m.coords[c.coord].name + ": " + what + " depends on " + m.coords[c.coord].name +
+        if (!e.has(q)) continue;
+        const std::string &name = m.coords[c.coord].name;
+        const ZeroProof p = derivative_zero(e, q, name, vars);
+        if (!p.unproved.empty())
+            throw SourceError(c.line, "cyclic " + name + ": " + what + " is not proved independent of " + name + ": " + p.unproved);
+        if (!p.zero())
+            throw SourceError(c.line, "cyclic " + name + ": " + what + " depends on " + name +
                                           ", which the reduced model does not have (with a cyclic line, positions, "
                                           "outputs and the forces on the other coordinates must not depend on it)");
     }

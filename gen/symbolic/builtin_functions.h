@@ -69,6 +69,10 @@ struct BuiltinFunction {
     cln::cl_N (*precise)(const cln::cl_N *args);
     // Whether the arguments lie in the open set where the function is real and differentiable.
     bool (*smooth_at)(const double *args);
+    // Defined by cases (abs, sign, step, min, max): not analytic, so an expression holding it may
+    // vanish on an open set of its arguments and not elsewhere, and vanishing at random points
+    // proves it zero nowhere else.
+    bool piecewise = false;
 };
 
 struct NoValue : std::runtime_error {
@@ -88,6 +92,8 @@ const BuiltinFunction *builtin_named(const std::string &name);
 // The entry of the GiNaC function e, or nullptr when e is no function of the table.
 const BuiltinFunction *builtin_of(const GiNaC::ex &e);
 const Formula &derivative_formula(const BuiltinFunction &f);
+// The first piecewise function (BuiltinFunction::piecewise) in e, or nullptr.
+const BuiltinFunction *piecewise_function_in(const GiNaC::ex &e);
 bool has_zero_derivative(const BuiltinFunction &f);
 
 // f at args (exact or floating-point numbers), at GiNaC's Digits. Throws NoValue when GiNaC's
