@@ -56,6 +56,11 @@ std::vector<Assignment> at_operating_point(EmissionDag &e, const SystemInterface
         for (const auto &x : a) out.push_back({x.lhs, e.dag.with_zero(x.value, vars, memo, true)});
     } catch (const std::runtime_error &) {
         throw SourceError(m.operating_point->pos, "the equations of model " + m.name + " divide by zero at the operating point");
+    } catch (const GiNaC::pole_error &p) {  // a call folded at the point: "log_eval(): log(0)"
+        const std::string what = p.what(), at = "(): ";
+        const size_t cut = what.find(at);
+        throw SourceError(m.operating_point->pos, "the equations of model " + m.name + " have a pole at the operating point (" +
+                                                      (cut == std::string::npos ? what : what.substr(cut + at.size())) + ")");
     }
     return out;
 }

@@ -18,7 +18,8 @@ namespace eomgen {
 std::vector<GiNaC::ex> about_operating_point(const SystemInterface &m, const std::vector<GiNaC::ex> &v);
 
 // The assignments at x = u = 0, calls of integers folded where exact (cos(0) = 1). Throws
-// SourceError at the operating_point line where an expression divides by zero there.
+// SourceError at the operating_point line where an expression divides by zero there or a
+// function is at a pole (log(0)).
 std::vector<Assignment> at_operating_point(EmissionDag &e, const SystemInterface &m, const std::vector<Assignment> &a);
 
 }  // namespace eomgen

@@ -403,7 +403,8 @@ int run(const Options &opt)
         OperatingPoint pt = initial_point(m);
         assign(opt.params, m.params, "parameter", m.name, pt.p);
         std::string how = opt.at.empty() ? "the initial state" : "the given state";
-        if (opt.at.empty() && m.operating_point) {
+        const bool from_point = opt.at.empty() && m.operating_point;
+        if (from_point) {
             model_operating_point(m, pt);
             how = "the operating point (line " + std::to_string(m.operating_point->pos.line) + ")";
         }
@@ -434,7 +435,13 @@ int run(const Options &opt)
         if (numeric_blocks)
             L.unavailable = no_symbolic;
         else
-            L = symbolic_linearization(d, pt);
+            try {
+                L = symbolic_linearization(d, pt);
+            } catch (const GiNaC::pole_error &e) {  // a function at its pole there: "log_eval(): log(0)"
+                throw SourceError(from_point ? m.operating_point->pos : m.pos,
+                                  "cannot linearize model " + m.name + " at " + how + ": a function of its equations has a pole there (" +
+                                      e.what() + ")");
+            }
         Spectrum sp = analyse_spectrum(without_cyclic(A, L.cyclic));
         const Report r{d, pt, how, xdot, A, B, L, sp};
         if (opt.latex)

@@ -81,6 +81,9 @@ expect_success --model op_upright "$ops"
 expect_line "^model op_upright: linearized about the operating point \(line [0-9]+\)"
 expect_line "^  q = 3.141592654 "
 expect_line "^  S\[q,q\] = -g\*l\*m = -981/100 \(-9.81\)"
+# a function at its pole at the operating point (log(x) at x = 0): a positioned error
+pole="$(dirname "$0")/../gen/errors/operating_point_pole.def"
+expect_status 1 "operating_point_pole.def:6:3: cannot linearize model m at the operating point \(line 6\): a function of its equations has a pole there \(log_eval\(\): log\(0\)\)" "$pole"
 
 # usage errors
 expect_status 2 "model pendulum has no state 'z' \(its states: q, q_dot\)" --model pendulum --at z=1 "$cases"
