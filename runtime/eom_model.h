@@ -63,8 +63,8 @@ typedef struct eom_model {
     /* Mechanical models only (0 / NULL for explicit ODE models): */
     int npoints;                 /* named points: particles, body centres of mass, `point`s */
     const char *const *point_names;
-    const int *point_parents;    /* the point each hangs from along its frame chain: an index, -1 the inertial origin, -2 none */
-    eom_out_fn positions;        /* 3*npoints: inertial x, y, z of each named point */
+    const int *point_parents;    /* the point each hangs from along its frame chain: an index, -1 the base frame's origin, -2 none */
+    eom_out_fn positions;        /* 3*npoints: x, y, z of each named point in the base frame (inertial unless the model moves its base) */
     eom_energy_fn energy;        /* kinetic energy T and potential energy U (gravity included) */
     eom_mass_forcing_fn mass_forcing; /* M (nspeeds*nspeeds row-major, symmetric) and f with M udot = f */
     /* x = [q; u]: ncoords coordinates, then nspeeds independent generalized speeds (Kane's method
