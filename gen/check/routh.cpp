@@ -40,14 +40,12 @@ ZeroProof zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
 // derivative 0 where it is constant while e still depends on q: refused.
 ZeroProof derivative_zero(const ex &e, const symbol &q, const std::string &name, const std::vector<ExpectVariable> &vars)
 {
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        const BuiltinFunction *f = builtin_of(*it);
-        if (f && f->piecewise && it->has(q)) {
-            ZeroProof p;
-            p.unproved = "it holds " + name + " in " + std::string(f->name) +
-                         "(), which is defined by cases: its derivative by " + name + " does not prove it free of " + name;
-            return p;
-        }
+    const ex of = q;
+    if (const BuiltinFunction *f = e.has(q) ? piecewise_function_in(e, &of) : nullptr) {
+        ZeroProof p;
+        p.unproved = "it holds " + name + " in " + std::string(f->name) + "(), which is defined by cases: its derivative by " +
+                     name + " does not prove it free of " + name;
+        return p;
     }
     ZeroProof p = zero_check(derivative(e, q), vars);
     if (!p.unproved.empty()) p.unproved = "its derivative by " + name + p.unproved.substr(2);  // "it vanishes ..."

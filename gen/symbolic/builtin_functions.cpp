@@ -257,11 +257,11 @@ const Formula &derivative_formula(const BuiltinFunction &f)
     return *slot;
 }
 
-const BuiltinFunction *piecewise_function_in(const ex &e)
+const BuiltinFunction *piecewise_function_in(const ex &e, const ex *of)
 {
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
         const BuiltinFunction *f = builtin_of(*it);
-        if (f != nullptr && f->piecewise) return f;
+        if (f != nullptr && f->piecewise && (of == nullptr || it->has(*of))) return f;
     }
     return nullptr;
 }

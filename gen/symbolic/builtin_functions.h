@@ -92,8 +92,9 @@ const BuiltinFunction *builtin_named(const std::string &name);
 // The entry of the GiNaC function e, or nullptr when e is no function of the table.
 const BuiltinFunction *builtin_of(const GiNaC::ex &e);
 const Formula &derivative_formula(const BuiltinFunction &f);
-// The first piecewise function (BuiltinFunction::piecewise) in e, or nullptr.
-const BuiltinFunction *piecewise_function_in(const GiNaC::ex &e);
+// The first piecewise function (BuiltinFunction::piecewise) in e whose arguments hold `of` (any
+// with of = nullptr), or nullptr.
+const BuiltinFunction *piecewise_function_in(const GiNaC::ex &e, const GiNaC::ex *of = nullptr);
 bool has_zero_derivative(const BuiltinFunction &f);
 
 // f at args (exact or floating-point numbers), at GiNaC's Digits. Throws NoValue when GiNaC's
