@@ -28,7 +28,8 @@ std::string text(std::complex<double> z)
     return o.str();
 }
 
-// Independent eigenvectors of lambda: singular values of A - lambda I at or below tol.
+// Independent eigenvectors of lambda: singular values of A - lambda I at or below tol (the merge
+// perturbation of analyse_spectrum: a double eigenvalue that rounding splits leaves two such).
 long geometric_multiplicity(const Eigen::MatrixXd &A, std::complex<double> lambda, double tol)
 {
     const long n = A.rows();
@@ -64,6 +65,7 @@ Spectrum analyse_spectrum(const Eigen::MatrixXd &A)
         out.eigenvalues.push_back({lambda(i), kappa});
     }
     const double tol = out.tolerance;
+    const double merge = kMergeTolerance * std::max(1.0, A.norm());
     // real parts within the tolerance of zero order as zero: rounding does not reorder the output
     auto re = [tol](const Eigenvalue &e) { return std::fabs(e.value.real()) <= tol ? 0.0 : e.value.real(); };
     std::sort(out.eigenvalues.begin(), out.eigenvalues.end(), [&](const Eigenvalue &a, const Eigenvalue &b) {
@@ -81,17 +83,20 @@ Spectrum analyse_spectrum(const Eigen::MatrixXd &A)
         const std::complex<double> li = out.eigenvalues[i].value;
         if (std::fabs(li.real()) > tol) continue;
         on_axis = true;
-        // a cluster: the eigenvalues a perturbation of A of the size tol could merge with li (each
-        // moves by about its condition number times tol), at most 100 tol away: well-conditioned
-        // distinct eigenvalues (the gyrocompass's slow pairs, 3e-3 apart beside nutations of
-        // ||A|| = 5e3) stay apart, the split pieces of a defective one (condition ~1/tol) do not
+        // a cluster: the eigenvalues that a perturbation of A of the size rounding makes could merge
+        // with li (each moves by about its condition number times the perturbation), at most
+        // 100 tol away. The perturbation is merge = kMergeTolerance ||A||: the split pieces of a
+        // defective eigenvalue (condition ~ 1/distance) stay together up to a split by a
+        // perturbation of merge/2, while distinct slow modes beside fast ones stay apart: the
+        // conjugates +-iw of an oscillator (condition ~ 1/(2w)) merge only for 2 w^2 <= merge, not
+        // at the tolerance tol ~ sqrt(eps) ||A|| (the gyrocompass's 0.0016i beside 2400i)
         const double kappa_i = out.eigenvalues[i].condition;
         long cluster = 0;
         for (const auto &e : out.eigenvalues) {
             const double d = std::abs(e.value - li);
-            cluster += d <= 100 * tol && d <= (kappa_i + e.condition) * tol ? 1 : 0;
+            cluster += d <= 100 * tol && d <= (kappa_i + e.condition) * merge ? 1 : 0;
         }
-        if (cluster > 1 && geometric_multiplicity(A, li, tol) < cluster) {
+        if (cluster > 1 && geometric_multiplicity(A, li, merge) < cluster) {
             out.verdict = Stability::unstable;
             out.reason = "the eigenvalue " + text(li) + " on the imaginary axis is not semisimple (" + std::to_string(cluster) +
                          " eigenvalues, fewer independent eigenvectors): the solution grows like a power of t";

@@ -33,6 +33,10 @@ struct Spectrum {
 // sqrt(machine epsilon): eigenvalues of a Jordan block of size 2 computed in double scatter by
 // about that much relative to ||A||, semisimple ones by far less.
 constexpr double kRelativeTolerance = 1.4901161193847656e-08;
+// The perturbation of A, relative to ||A||_F, that decides which eigenvalues on the imaginary axis
+// could be one defective eigenvalue: 1e4 times the machine epsilon, above what rounding the
+// entries and the QR iteration's backward error make (spectrum.cpp)
+constexpr double kMergeTolerance = 1e4 * 2.220446049250313e-16;
 
 // Asymptotically stable: every Re < -tol. Marginally stable: every Re <= tol, and each eigenvalue
 // with |Re| <= tol semisimple (its cluster, the eigenvalues within 100 tol of it and within the

@@ -360,6 +360,25 @@ void spectrum_clusters()
     rotation(J, 2, 2400.0);
     s = analyse_spectrum(J);
     check(s.verdict == Stability::unstable, std::string("a Jordan block at 0 beside a fast pair: unstable, not ") + stability_name(s.verdict));
+    // The same spectra in the coordinates of a mechanical model's state [q; qdot], where a slow
+    // oscillator's +-iw have the condition number (1 + w^2)/(2w): 25 at w = 0.02. The fast mode
+    // makes the tolerance 0.09, so its conjugates (0.04 apart) may not count as one eigenvalue.
+    auto oscillator = [](Eigen::MatrixXd &A, int k, double w) { A(k, k + 1) = 1.0, A(k + 1, k) = -w * w; };
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(4, 4);
+    oscillator(S, 0, 0.02), oscillator(S, 2, 2400.0);
+    s = analyse_spectrum(S);
+    check(s.verdict == Stability::marginally_stable,
+          std::string("a slow oscillator in [q; qdot] beside a fast one: marginally stable, not ") + stability_name(s.verdict) + " (" + s.reason + ")");
+    // two equal oscillators coupled one way (circulatory) at resonance: a Jordan block at +-2i,
+    // which rounding splits; beside the fast oscillator and alone
+    for (double fast : {2400.0, 1.0}) {
+        Eigen::MatrixXd R = Eigen::MatrixXd::Zero(6, 6);
+        oscillator(R, 0, 2.0), oscillator(R, 2, 2.0), oscillator(R, 4, fast);
+        R(1, 2) = 1e-3 * 0.7;  // q1'' gets a pull by q2, q2 none by q1
+        s = analyse_spectrum(R);
+        check(s.verdict == Stability::unstable,
+              std::string("a one-way coupled resonant pair (defective at +-2i): unstable, not ") + stability_name(s.verdict));
+    }
 }
 
 }  // namespace
