@@ -6,6 +6,20 @@ target_include_directories(eom_ode_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/p
 target_compile_options(eom_ode_problems PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_ode_problems PUBLIC eom_runtime m)
 
+# A strict C99 test program NAME from SOURCE, linked with LIBS, run as the ctest TEST (default
+# NAME) with a 60 s timeout.
+function(eom_c_test NAME SOURCE)
+  cmake_parse_arguments(ARG "" "TEST" "LIBS" ${ARGN})
+  if(NOT ARG_TEST)
+    set(ARG_TEST ${NAME})
+  endif()
+  add_executable(${NAME} ${SOURCE})
+  target_compile_options(${NAME} PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(${NAME} PRIVATE ${ARG_LIBS})
+  add_test(NAME ${ARG_TEST} COMMAND ${NAME})
+  set_tests_properties(${ARG_TEST} PROPERTIES TIMEOUT 60)
+endfunction()
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/generator.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake)

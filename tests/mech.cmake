@@ -28,11 +28,7 @@ target_compile_options(eom_mech_support PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_mech_support PUBLIC eom_mech_solve eom_runtime m)
 
 foreach(_t helicopter_difftest double_pendulum_difftest energy errors helicopter_physics kapitza)
-  add_executable(mech_${_t} ${_mech_dir}/test_${_t}.c)
-  target_compile_options(mech_${_t} PRIVATE ${EOM_STRICT_C_FLAGS})
-  target_link_libraries(mech_${_t} PRIVATE eom_mech_support eom_generated)
-  add_test(NAME mech_${_t} COMMAND mech_${_t})
-  set_tests_properties(mech_${_t} PROPERTIES TIMEOUT 60)
+  eom_c_test(mech_${_t} ${_mech_dir}/test_${_t}.c LIBS eom_mech_support eom_generated)
 endforeach()
 
 # Generates the models of a test .def file at build time into their own directory and static
@@ -92,11 +88,7 @@ mech_generated_library(eom_mech_vm ${_mech_dir}/variable_mass.def MODELS
   vm_inertia vm_mass_q vm_mass_t vm_gravity vm_five vm_energy axes_given axes_hand axes_quarter fold_constants)
 target_link_libraries(mech_energy PRIVATE eom_mech_vm)
 
-add_executable(mech_variable_mass ${_mech_dir}/test_variable_mass.c)
-target_compile_options(mech_variable_mass PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(mech_variable_mass PRIVATE eom_mech_support eom_mech_vm)
-add_test(NAME mech_variable_mass COMMAND mech_variable_mass)
-set_tests_properties(mech_variable_mass PROPERTIES TIMEOUT 60)
+eom_c_test(mech_variable_mass ${_mech_dir}/test_variable_mass.c LIBS eom_mech_support eom_mech_vm)
 
 add_executable(mech_explicit_pair ${_mech_dir}/test_explicit_pair.c)
 target_compile_options(mech_explicit_pair PRIVATE ${EOM_STRICT_C_FLAGS})
@@ -108,19 +100,11 @@ set_tests_properties(mech_explicit_pair PROPERTIES TIMEOUT 60)
 
 # Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).
 mech_generated_library(eom_mech_kane_pairs ${_mech_dir}/kane_pairs.def WITH_REGISTRY)
-add_executable(mech_kane_pairs ${_mech_dir}/test_kane_pairs.c)
-target_compile_options(mech_kane_pairs PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(mech_kane_pairs PRIVATE eom_mech_support eom_mech_kane_pairs)
-add_test(NAME mech_kane_pairs COMMAND mech_kane_pairs)
-set_tests_properties(mech_kane_pairs PROPERTIES TIMEOUT 60)
+eom_c_test(mech_kane_pairs ${_mech_dir}/test_kane_pairs.c LIBS eom_mech_support eom_mech_kane_pairs)
 
 # Speed blocks solved numerically at run time (tests/mech/kinematic_solve.def).
 mech_generated_library(eom_mech_kinematic_solve ${_mech_dir}/kinematic_solve.def)
-add_executable(mech_kinematic_solve ${_mech_dir}/test_kinematic_solve.c)
-target_compile_options(mech_kinematic_solve PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(mech_kinematic_solve PRIVATE eom_mech_support eom_mech_kinematic_solve)
-add_test(NAME mech_kinematic_solve COMMAND mech_kinematic_solve)
-set_tests_properties(mech_kinematic_solve PROPERTIES TIMEOUT 60)
+eom_c_test(mech_kinematic_solve ${_mech_dir}/test_kinematic_solve.c LIBS eom_mech_support eom_mech_kinematic_solve)
 # the numeric blocks' emitted C strict, without allocation or mutable globals
 add_test(NAME gen_emitted_c_is_strict_kinematic_solve
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gen/strict_c.sh ${CMAKE_C_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_kinematic_solve
@@ -132,11 +116,7 @@ add_test(NAME gen_deterministic_kinematic_solve
 
 # jac_u where M depends on an input (tests/mech/input_dependent_mass.def).
 mech_generated_library(eom_mech_input_mass ${_mech_dir}/input_dependent_mass.def)
-add_executable(mech_input_dependent_mass ${_mech_dir}/test_input_dependent_mass.c)
-target_compile_options(mech_input_dependent_mass PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(mech_input_dependent_mass PRIVATE eom_mech_support eom_mech_input_mass)
-add_test(NAME mech_input_dependent_mass COMMAND mech_input_dependent_mass)
-set_tests_properties(mech_input_dependent_mass PROPERTIES TIMEOUT 60)
+eom_c_test(mech_input_dependent_mass ${_mech_dir}/test_input_dependent_mass.c LIBS eom_mech_support eom_mech_input_mass)
 
 # Orientation models' output byte-identical across processes, model orders and symbol offsets
 # (tests/gen/orientation_cases.def).

@@ -18,22 +18,14 @@ target_link_libraries(eom_gyro_ref PUBLIC eom_mech_solve m)
 # differences, eqs (2) and (22) entry by entry. gyro_paper: polynomials and roots of (14)-(20),
 # (31)-(35) against the printed values at the printed precision.
 foreach(_t ref paper)
-  add_executable(gyro_${_t} ${_gyro_dir}/test_gyro_${_t}.c)
-  target_compile_options(gyro_${_t} PRIVATE ${EOM_STRICT_C_FLAGS})
-  target_link_libraries(gyro_${_t} PRIVATE eom_gyro_ref eom_kane_refs)
-  add_test(NAME gyro_${_t} COMMAND gyro_${_t})
-  set_tests_properties(gyro_${_t} PROPERTIES TIMEOUT 60)
+  eom_c_test(gyro_${_t} ${_gyro_dir}/test_gyro_${_t}.c LIBS eom_gyro_ref eom_kane_refs)
 endforeach()
 
 # The emitted model gyrocompass against the reference (test_gyro_generated.c), once models.def
 # has it (docs/gyrocompass.md has the draft), and scripts/gyrocompass-settling.sh against the
 # reference equilibrium (settling_test.sh).
 if(TARGET eom_generated AND "gyrocompass" IN_LIST EOM_MODEL_NAMES)
-  add_executable(gyro_generated ${_gyro_dir}/test_gyro_generated.c)
-  target_compile_options(gyro_generated PRIVATE ${EOM_STRICT_C_FLAGS})
-  target_link_libraries(gyro_generated PRIVATE eom_gyro_ref eom_kane_refs eom_generated)
-  add_test(NAME gyro_generated COMMAND gyro_generated)
-  set_tests_properties(gyro_generated PROPERTIES TIMEOUT 60)
+  eom_c_test(gyro_generated ${_gyro_dir}/test_gyro_generated.c LIBS eom_gyro_ref eom_kane_refs eom_generated)
   add_executable(gyro_equilibrium ${_gyro_dir}/gyro_equilibrium.c)
   target_compile_options(gyro_equilibrium PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(gyro_equilibrium PRIVATE eom_gyro_ref)

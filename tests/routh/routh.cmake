@@ -7,11 +7,7 @@ endif()
 set(_routh_dir ${CMAKE_CURRENT_LIST_DIR})
 mech_generated_library(eom_routh_models ${_routh_dir}/routh.def)
 
-add_executable(routh_test ${_routh_dir}/test_routh.c)
-target_compile_options(routh_test PRIVATE ${EOM_STRICT_C_FLAGS})
-target_link_libraries(routh_test PRIVATE eom_mech_support eom_routh_models)
-add_test(NAME routh_reduced COMMAND routh_test)
-set_tests_properties(routh_reduced PROPERTIES TIMEOUT 60)
+eom_c_test(routh_test ${_routh_dir}/test_routh.c TEST routh_reduced LIBS eom_mech_support eom_routh_models)
 
 add_executable(routh_second_route ${_routh_dir}/routh_second_route.cpp)
 target_compile_options(routh_second_route PRIVATE -Wall -Wextra)
