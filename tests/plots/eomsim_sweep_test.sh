@@ -74,6 +74,12 @@ check $? "Monte Carlo run 7 (l = $l) differs from a single run"
 cmp -s s4/runs.csv s4b/runs.csv && ! cmp -s s4/runs.csv s4c/runs.csv
 check $? "the seed does not fix the samples"
 
+# --uniform: 200 samples of l ~ U(0.5, 1.5), all inside, mean within 3 standard errors of 1
+"$sweep" damped_pendulum --monte-carlo 200 --uniform l=0.5,1.5 --seed 2 --final q --out s4u --plan-only > /dev/null
+check $? "--uniform: exit status"
+awk -F, 'NR > 1 { n++; s += $2; if ($2 < 0.5 || $2 > 1.5) bad++ } END { d = s / n - 1; d = d < 0 ? -d : d; exit !(n == 200 && !bad && d < 3 * 0.2887 / sqrt(200)) }' s4u/runs.csv
+check $? "--uniform samples out of [0.5, 1.5] or off the mean: $(head -3 s4u/runs.csv)"
+
 # 5. The Slurm array: plan, one task per line, summarize.
 "$sweep" damped_pendulum --sweep l=0.25:1.75:4 --final q --out s5 --plan-only -- --t-end 3 > /dev/null
 check $? "--plan-only"

@@ -50,6 +50,13 @@ check $? "eomgen stability --method rk4 --plot"
 left=$(crossings rk4.contour re | sort -g | head -n 1)
 awk -v x="$left" 'BEGIN { d = x + 2.785293563; d = d < 0 ? -d : d; exit !(x != "" && d < 2e-3) }'
 check $? "rk4: the boundary crosses the negative real axis at $left, not -2.78529"
+# --grid: on a 21 x 21 grid the interpolated crossing moves off by about a cell's curvature
+# error (1e-2 here), where the default grid has it to 2e-3: the option reaches the drawing
+"$eomgen" stability --method rk4 --plot rk4c.png --contour rk4c.contour --grid 21 > /dev/null
+check $? "eomgen stability --grid 21"
+left=$(crossings rk4c.contour re | sort -g | head -n 1)
+awk -v x="$left" 'BEGIN { d = x + 2.785293563; d = d < 0 ? -d : d; exit !(x != "" && d > 2e-3 && d < 3e-2) }'
+check $? "rk4 on the 21 grid: the crossing $left is not the coarse one (2e-3 to 3e-2 off -2.78529)"
 "$eomgen" stability --method heun3 --plot heun3.png --contour heun3.contour > heun3.txt
 check $? "eomgen stability --method heun3 --plot"
 read -r lo hi < <(crossings heun3.contour im | sort -g | sed -n '1p;$p' | paste -sd' ')
