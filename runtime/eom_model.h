@@ -2,13 +2,15 @@
  *
  * Every generated model m emits `const eom_model m_model`. The runtime never sees the typed
  * m_params struct: it passes an opaque parameter block whose size is params_size and whose
- * fields (all double) sit at param_offsets[i]. Functions return EOM_OK or one of the codes below;
- * nothing in generated or runtime code aborts.
+ * fields (all eom_real, the real type of eom_config.h) sit at param_offsets[i]. Functions return
+ * EOM_OK or one of the codes below; nothing in generated or runtime code aborts.
  */
 #ifndef EOM_MODEL_H
 #define EOM_MODEL_H
 
 #include <stddef.h>
+
+#include "eom_config.h"
 
 /* Return codes shared by generated functions and the runtime. Zero is success. */
 enum {
@@ -33,14 +35,14 @@ enum {
 #define EOM_KINEMATIC_PIVOT 1e-10
 
 /* All generated functions share these shapes; p points at the model's m_params struct. */
-typedef int (*eom_rhs_fn)(double t, const double *x, const double *u, const void *p, double *xdot);
-typedef int (*eom_jac_fn)(double t, const double *x, const double *u, const void *p, double *J);
-typedef int (*eom_out_fn)(double t, const double *x, const double *u, const void *p, double *y);
+typedef int (*eom_rhs_fn)(eom_real t, const eom_real *x, const eom_real *u, const void *p, eom_real *xdot);
+typedef int (*eom_jac_fn)(eom_real t, const eom_real *x, const eom_real *u, const void *p, eom_real *J);
+typedef int (*eom_out_fn)(eom_real t, const eom_real *x, const eom_real *u, const void *p, eom_real *y);
 typedef void (*eom_defaults_fn)(void *p);
-typedef int (*eom_energy_fn)(double t, const double *x, const double *u, const void *p, double *T, double *U);
-typedef int (*eom_mass_forcing_fn)(double t, const double *x, const double *u, const void *p, double *M, double *f);
-typedef int (*eom_normalize_fn)(double *x);
-typedef int (*eom_linearization_fn)(double t, const void *p, double *A, double *B);
+typedef int (*eom_energy_fn)(eom_real t, const eom_real *x, const eom_real *u, const void *p, eom_real *T, eom_real *U);
+typedef int (*eom_mass_forcing_fn)(eom_real t, const eom_real *x, const eom_real *u, const void *p, eom_real *M, eom_real *f);
+typedef int (*eom_normalize_fn)(eom_real *x);
+typedef int (*eom_linearization_fn)(eom_real t, const void *p, eom_real *A, eom_real *B);
 
 typedef struct eom_model {
     const char *name;
@@ -49,8 +51,8 @@ typedef struct eom_model {
     int nq;                      /* > 0 for second-order models: x = [q; qdot], nx == 2*nq (0 when the speeds are not the rates) */
     size_t params_size;          /* sizeof(m_params) */
     const size_t *param_offsets; /* byte offset of parameter i inside m_params (np entries) */
-    const double *x0;            /* default initial state (nx entries) */
-    const double *u0;            /* nominal inputs (nu entries; NULL when nu == 0) */
+    const eom_real *x0;          /* default initial state (nx entries) */
+    const eom_real *u0;          /* nominal inputs (nu entries; NULL when nu == 0) */
     const char *const *state_names;
     const char *const *input_names;
     const char *const *param_names;

@@ -15,6 +15,7 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -47,6 +48,8 @@ const char *const kUsage =
     "  --model NAME      generate only this model (repeatable); the registry still lists all\n"
     "  --check           parse and derive every model, write nothing\n"
     "  --templates DIR   directory of the templates (default: templates)\n"
+    "  --real TYPE       the real type of the emitted C, double or float, for every model (default:\n"
+    "                    each model's `real` line, double without one)\n"
     "  --cache-dir DIR   skip models whose text, templates and generator are unchanged since the\n"
     "                    last run that used this cache\n"
     "  --stats           print the operation count of each emitted function\n"
@@ -62,6 +65,7 @@ struct Options {
     std::string templates = "templates";
     std::string cache_dir;
     std::string input;
+    std::optional<RealType> real;
     std::vector<std::string> only;
     bool check = false;
     bool stats = false;
@@ -113,6 +117,11 @@ Options parse_args(int argc, char **argv)
             o.only.push_back(value("--model"));
         } else if (a == "--templates") {
             o.templates = value("--templates");
+        } else if (a == "--real") {
+            const std::string r = value("--real");
+            const auto type = real_type_named(r);
+            if (!type) usage_error("--real takes double or float, not '" + r + "'");
+            o.real = *type;
         } else if (a == "--cache-dir") {
             o.cache_dir = value("--cache-dir");
         } else if (a == "--check") {
@@ -183,7 +192,8 @@ int generate(const Options &opt)
         Templates tpl;
         if (!opt.check) tpl = load_templates(opt.templates);  // --check writes nothing and needs none
         tpl.source_name = base_name(opt.input);
-        tpl.digest_input += '\0' + tpl.source_name;
+        tpl.real = opt.real;
+        tpl.digest_input += '\0' + tpl.source_name + '\0' + (tpl.real ? real_type_name(*tpl.real) : "");
         GenerationCache cache(opt.check ? "" : opt.cache_dir);
         const std::string gen_digest = opt.cache_dir.empty() ? "" : generator_digest();
 

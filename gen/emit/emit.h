@@ -4,9 +4,11 @@
 
 #include <chrono>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "emit/print_context.h"
 #include "mechanics/lagrange.h"
 #include "model/ode_model.h"
 #include "symbolic/inverse_blocks.h"
@@ -17,6 +19,9 @@ struct Templates {
     std::string model_h, model_c, registry_c, piece_c;
     std::string digest_input;  // all template text, for the regeneration cache
     std::string source_name = "models.def";  // the model file's name, for the generated comments
+    // eomgen --real: the real type of every model's C; nullopt: each model's `real` line, double
+    // without one
+    std::optional<RealType> real;
 };
 Templates load_templates(const std::string &dir);  // throws std::runtime_error
 
