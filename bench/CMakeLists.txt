@@ -31,6 +31,6 @@ if(TARGET eom_ode_problems)
 endif()
 
 # The two forms of the emitted LDL^T factorization, for bench/ldlt_bench.sh (bench/ldlt.md).
-add_executable(bench_ldlt_forms ldlt_forms.cpp ${PROJECT_SOURCE_DIR}/gen/emit/ldlt.cpp)
+add_executable(bench_ldlt_forms ldlt_forms.cpp ${PROJECT_SOURCE_DIR}/gen/emit/ldlt.cpp ${PROJECT_SOURCE_DIR}/gen/emit/print_context.cpp)
 target_include_directories(bench_ldlt_forms PRIVATE ${PROJECT_SOURCE_DIR}/gen)
 target_compile_options(bench_ldlt_forms PRIVATE -Wall -Wextra)

@@ -16,7 +16,8 @@ int main(int argc, char **argv)
         return 2;
     }
     const eomgen::LdltForm form = std::strcmp(argv[2], "loops") == 0 ? eomgen::LdltForm::Loops : eomgen::LdltForm::StraightLine;
-    std::printf("%s\n@@\n%s\n", eomgen::ldlt_factor_body(n, form, argv[3]).c_str(),
-                eomgen::ldlt_solve_body(n, form, argv[3]).c_str());
+    const eomgen::PrintContext ctx(eomgen::RealType::Double);
+    std::printf("%s\n@@\n%s\n", eomgen::ldlt_factor_body(n, form, argv[3], ctx).c_str(),
+                eomgen::ldlt_solve_body(n, form, argv[3], ctx).c_str());
     return 0;
 }

@@ -13,10 +13,12 @@ EmittedModel generate_model(const ModelAst &ast, const Templates &tpl, const std
                             ExpectSummary *proved)
 {
     *proved = ExpectSummary();
+    // --real for every model, else the model's `real` line, else double
+    const RealType real = tpl.real ? *tpl.real : ast.real.empty() ? RealType::Double : *real_type_named(ast.real);
     if (!is_mechanical(ast)) {
         OdeSystem m = build_ode_model(ast);
         lap("model");
-        EmittedModel e = emit_model(m, tpl);
+        EmittedModel e = emit_model(m, tpl, real);
         lap("jacobians+cse+emit");
         return e;
     }
@@ -34,7 +36,7 @@ EmittedModel generate_model(const ModelAst &ast, const Templates &tpl, const std
     lap("residual");
     *proved = check_expects(m, s, routh.get());
     lap("expects");
-    EmittedModel e = routh ? emit_mechanical(*routh->model, routh->eom, tpl) : emit_mechanical(m, s, tpl);
+    EmittedModel e = routh ? emit_mechanical(*routh->model, routh->eom, tpl, real) : emit_mechanical(m, s, tpl, real);
     lap("jacobians+cse+emit");
     return e;
 }

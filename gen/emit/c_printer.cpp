@@ -8,34 +8,11 @@
 
 namespace eomgen {
 
-std::string c_double_literal(double d)
-{
-    if (!std::isfinite(d)) throw std::runtime_error("non-finite constant in an expression");
-    char buf[40];
-    for (int prec = 1; prec <= 17; ++prec) {
-        std::snprintf(buf, sizeof buf, "%.*g", prec, d);
-        if (std::strtod(buf, nullptr) == d) break;
-    }
-    std::string s = buf;
-    // moderate magnitudes read better without an exponent (1000.0, not 1e+03)
-    if (s.find('e') != std::string::npos && std::fabs(d) >= 1e-4 && std::fabs(d) < 1e15) {
-        for (int decimals = 0; decimals <= 20; ++decimals) {
-            std::snprintf(buf, sizeof buf, "%.*f", decimals, d);
-            if (std::strtod(buf, nullptr) == d) {
-                if (std::strlen(buf) <= s.size() + 4) s = buf;
-                break;
-            }
-        }
-    }
-    if (s.find_first_of(".e") == std::string::npos) s += ".0";
-    return s;
-}
-
 namespace {
 
 class Printer {
 public:
-    Printer(Dag &dag, const std::string &prefix) : dag_(dag), prefix_(prefix) {}
+    Printer(Dag &dag, const PrintContext &ctx, const std::string &prefix) : dag_(dag), ctx_(ctx), prefix_(prefix) {}
 
     SectionedBody run(const std::vector<std::vector<Assignment>> &sections)
     {
@@ -66,6 +43,7 @@ public:
 
 private:
     Dag &dag_;
+    const PrintContext &ctx_;
     std::string prefix_;
     std::vector<int> uses_;
     std::vector<int> temp_;  // temporary index of a node, or -1 while it is inline / not yet emitted
@@ -126,7 +104,7 @@ private:
             if (!wants_temp(id)) return;
             std::string text = expr(id);
             temp_[static_cast<size_t>(id)] = ntemps_;
-            temps_ += "    const double " + prefix_ + std::to_string(ntemps_++) + " = " + text + ";\n";
+            temps_ += "    const " + ctx_.type() + " " + prefix_ + std::to_string(ntemps_++) + " = " + text + ";\n";
         });
     }
 
@@ -159,12 +137,12 @@ private:
     {
         const Node &n = dag_.at(id);
         switch (n.op) {
-        case NodeOp::Num: return c_double_literal(n.num);
+        case NodeOp::Num: return ctx_.literal(n.num);
         case NodeOp::Var: return n.name;
         case NodeOp::Call: {
             const BuiltinFunction &f = builtin(n.fn);
             if (f.c_helper != nullptr) body_.helpers.insert(std::string(f.c_name));
-            std::string s = std::string(f.c_name) + "(";
+            std::string s = ctx_.math(f.c_name) + "(";
             for (size_t i = 0; i < n.kids.size(); ++i) s += (i ? ", " : "") + ref(n.kids[i]);
             body_.operations++;
             return s + ")";
@@ -187,7 +165,7 @@ private:
                 }
             }
             if (n.num != 0) {
-                s += (n.num < 0 ? " - " : " + ") + c_double_literal(std::fabs(n.num));
+                s += (n.num < 0 ? " - " : " + ") + ctx_.literal(std::fabs(n.num));
                 body_.operations++;
             }
             return s;
@@ -201,7 +179,7 @@ private:
     std::string partial_sum(const std::string &text)
     {
         const std::string name = prefix_ + std::to_string(ntemps_++);
-        temps_ += "    const double " + name + " = " + text + ";\n";
+        temps_ += "    const " + ctx_.type() + " " + name + " = " + text + ";\n";
         return name;
     }
 
@@ -216,7 +194,7 @@ private:
             return ref(id);
         }
         body_.operations++;
-        return c_double_literal(c) + "*" + factor(id);
+        return ctx_.literal(c) + "*" + factor(id);
     }
 
     std::string product(double c, const Node &n)
@@ -230,7 +208,7 @@ private:
         std::string s;
         bool negative = c < 0;
         double mag = std::fabs(c);
-        if (mag != 1 || num.empty()) s = c_double_literal(mag);
+        if (mag != 1 || num.empty()) s = ctx_.literal(mag);
         for (const auto &f : num) {
             if (!s.empty()) body_.operations++;
             s += (s.empty() ? "" : "*") + f;
@@ -252,15 +230,16 @@ private:
 }  // namespace
 
 SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
-                                      const std::string &temp_prefix)
+                                      const PrintContext &ctx, const std::string &temp_prefix)
 {
-    Printer p(dag, temp_prefix);
+    Printer p(dag, ctx, temp_prefix);
     return p.run(sections);
 }
 
-FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix)
+FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const PrintContext &ctx,
+                                 const std::string &temp_prefix)
 {
-    SectionedBody s = print_function_sections(dag, {outputs}, temp_prefix);
+    SectionedBody s = print_function_sections(dag, {outputs}, ctx, temp_prefix);
     FunctionBody b;
     b.code = s.code[0];
     b.operations = s.operations;

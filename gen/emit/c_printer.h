@@ -1,9 +1,10 @@
 // c_printer.h - common-subexpression elimination over all outputs of one function together, and
 // the C text of its body.
 //
-// Every DAG node used more than once becomes a `const double` temporary, computed once, in the
+// Every DAG node used more than once becomes a `const <real>` temporary, computed once, in the
 // order a depth-first walk from the outputs first needs it. Integer powers are printed as
 // multiplications (a base used in a power counts as used twice, so it is a temporary or a leaf).
+// The real type, the literals and the function names come from the print context.
 #ifndef EOMGEN_C_PRINTER_H
 #define EOMGEN_C_PRINTER_H
 
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "emit/print_context.h"
 #include "ir/dag.h"
 
 namespace eomgen {
@@ -21,7 +23,8 @@ struct FunctionBody {
     std::set<std::string> helpers;  // the C names of the helper functions the code calls (eom_sign, ...)
 };
 
-FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const std::string &temp_prefix = "t");
+FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const PrintContext &ctx,
+                                 const std::string &temp_prefix = "t");
 
 // A function computed in stages with C code between them (e.g. factorize M, then use the solution):
 // CSE spans all sections, and a temporary is emitted in the first section that needs it, so later
@@ -32,10 +35,7 @@ struct SectionedBody {
     std::set<std::string> helpers;
 };
 SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
-                                      const std::string &temp_prefix = "t");
-
-// Shortest decimal that reads back as exactly d, always with a '.' or exponent (C double literal).
-std::string c_double_literal(double d);
+                                      const PrintContext &ctx, const std::string &temp_prefix = "t");
 
 }  // namespace eomgen
 

@@ -5,9 +5,9 @@ namespace eomgen {
 void bind_symbols(Dag &dag, const SystemInterface &m)
 {
     dag.bind(m.time, "t");
-    for (size_t i = 0; i < m.states.size(); ++i) dag.bind(m.states[i].sym, "x[" + std::to_string(i) + "]");
-    for (size_t i = 0; i < m.inputs.size(); ++i) dag.bind(m.inputs[i].sym, "u[" + std::to_string(i) + "]");
-    for (const auto &p : m.params) dag.bind(p.sym, "p->" + p.name);
+    for (size_t i = 0; i < m.states.size(); ++i) dag.bind(m.states[i].sym, PrintContext::state(i));
+    for (size_t i = 0; i < m.inputs.size(); ++i) dag.bind(m.inputs[i].sym, PrintContext::input(i));
+    for (const auto &p : m.params) dag.bind(p.sym, PrintContext::parameter(p.name));
 }
 
 void bind_inverse_blocks(Dag &dag, const std::vector<const InverseBlock *> &blocks)
@@ -17,7 +17,7 @@ void bind_inverse_blocks(Dag &dag, const std::vector<const InverseBlock *> &bloc
         const size_t k = b->k;
         std::vector<int> W;
         for (size_t i = 0; i < k * k; ++i) {
-            dag.bind(b->W[i], "W[" + std::to_string(offset + i) + "]");
+            dag.bind(b->W[i], PrintContext::element("W", offset + i));
             W.push_back(dag.variable(b->W[i]));
         }
         offset += k * k;
@@ -43,7 +43,7 @@ EmissionDag::EmissionDag(const SystemInterface &m, const MechModel *mech, const 
     bind_symbols(dag, m);
     bind_inverse_blocks(dag, blocks);
     if (mech)
-        for (size_t i = 0; i < mech->accelerations.size(); ++i) dag.bind(mech->accelerations[i], "a[" + std::to_string(i) + "]");
+        for (size_t i = 0; i < mech->accelerations.size(); ++i) dag.bind(mech->accelerations[i], PrintContext::element("a", i));
     for (const auto &s : m.states) x.push_back(dag.variable(s.sym));
     for (const auto &in : m.inputs) u.push_back(dag.variable(in.sym));
     if (mech)
@@ -60,13 +60,14 @@ std::vector<Scaled> EmissionDag::convert(const std::vector<GiNaC::ex> &v)
 std::vector<Assignment> assign(const std::string &array, const std::vector<Scaled> &values)
 {
     std::vector<Assignment> out;
-    for (size_t i = 0; i < values.size(); ++i) out.push_back({array + "[" + std::to_string(i) + "]", values[i]});
+    for (size_t i = 0; i < values.size(); ++i) out.push_back({PrintContext::element(array, i), values[i]});
     return out;
 }
 
-Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers)
+Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers,
+                    const PrintContext &ctx)
 {
-    SectionedBody b = print_function_sections(dag, sections);
+    SectionedBody b = print_function_sections(dag, sections, ctx);
     helpers.insert(b.helpers.begin(), b.helpers.end());
     return {b.code, b.operations};
 }

@@ -15,7 +15,8 @@
 
 namespace eomgen {
 
-// Binds every model symbol to its C spelling inside the generated functions.
+// Binds every model symbol to its C spelling inside the generated functions (PrintContext's
+// accessors: the same in every context).
 void bind_symbols(Dag &dag, const SystemInterface &m);
 
 // Binds the W of the inverse blocks (symbolic/inverse_blocks.h), in their order, to W[0], W[1],
@@ -38,7 +39,8 @@ struct Body {
     long ops;
 };
 
-Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers);
+Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers,
+                    const PrintContext &ctx);
 
 }  // namespace eomgen
 

@@ -77,7 +77,7 @@ using Blocks = std::vector<const InverseBlock *>;
 // One function: CSE over all its sections together; zero entries are written explicitly. The W of
 // `blocks` read the function's array W (the kinematic solve's result).
 Body function_body(const SystemInterface &m, const std::vector<Entries> &sections, std::set<std::string> &helpers,
-                   const Blocks &blocks = {})
+                   const PrintContext &ctx, const Blocks &blocks = {})
 {
     Dag dag;
     bind_symbols(dag, m);
@@ -87,7 +87,7 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
         assigns.emplace_back();
         for (const auto &e : sec) assigns.back().push_back({e.first, dag.from_ginac(e.second)});
     }
-    SectionedBody b = print_function_sections(dag, assigns);
+    SectionedBody b = print_function_sections(dag, assigns, ctx);
     helpers.insert(b.helpers.begin(), b.helpers.end());
     return {b.code, b.operations};
 }
@@ -99,11 +99,11 @@ Entries indexed(const std::string &array, const std::vector<GiNaC::ex> &values)
     return e;
 }
 
-std::string helper_code(const std::set<std::string> &helpers)
+std::string helper_code(const std::set<std::string> &helpers, const PrintContext &ctx)
 {
     std::string s;
     for (const BuiltinFunction &f : builtin_functions())
-        if (f.c_helper != nullptr && helpers.count(std::string(f.c_name))) s += f.c_helper;
+        if (f.c_helper != nullptr && helpers.count(std::string(f.c_name))) s += ctx.instantiate(f.c_helper);
     return s;
 }
 
@@ -123,27 +123,27 @@ Templates load_templates(const std::string &dir)
 namespace {
 
 // Names, defaults and layout shared by every kind of model.
-TemplateValues interface_values(const SystemInterface &m)
+TemplateValues interface_values(const SystemInterface &m, const PrintContext &ctx)
 {
     const size_t nx = m.states.size(), nu = m.inputs.size();
     std::vector<std::string> state_names, input_names, param_names, output_names, x0, u0, fields, defaults,
         offsets, state_map, input_map, state_list, input_list, output_list;
     for (size_t i = 0; i < nx; ++i) {
         state_names.push_back("\"" + m.states[i].name + "\"");
-        x0.push_back(c_double_literal(m.states[i].value.to_double()));
+        x0.push_back(ctx.literal(m.states[i].value.to_double()));
         state_map.push_back("x[" + std::to_string(i) + "] " + m.states[i].name);
         state_list.push_back(m.states[i].name);
     }
     for (size_t i = 0; i < nu; ++i) {
         input_names.push_back("\"" + m.inputs[i].name + "\"");
-        u0.push_back(c_double_literal(m.inputs[i].value.to_double()));
+        u0.push_back(ctx.literal(m.inputs[i].value.to_double()));
         input_map.push_back("u[" + std::to_string(i) + "] " + m.inputs[i].name);
         input_list.push_back(m.inputs[i].name);
     }
     for (const auto &p : m.params) {
         param_names.push_back("\"" + p.name + "\"");
-        fields.push_back("    double " + p.name + ";");
-        defaults.push_back("    p->" + p.name + " = " + c_double_literal(p.value.to_double()) + ";");
+        fields.push_back("    " + ctx.type() + " " + p.name + ";");
+        defaults.push_back("    p->" + p.name + " = " + ctx.literal(p.value.to_double()) + ";");
         offsets.push_back("offsetof(" + m.name + "_params, " + p.name + ")");
     }
     if (m.params.empty()) {
@@ -239,7 +239,7 @@ void linearization_values(TemplateValues &v, EmittedModel &out, const SystemInte
 }
 
 void explicit_linearization(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
-                            std::set<std::string> &helpers)
+                            std::set<std::string> &helpers, const PrintContext &ctx)
 {
     if (!m.operating_point) return;
     EmissionDag e(m);
@@ -247,47 +247,48 @@ void explicit_linearization(TemplateValues &v, EmittedModel &out, const SystemIn
     std::vector<Assignment> AB = dag_jacobian(e.dag, r, e.x, "A");
     const std::vector<Assignment> B = dag_jacobian(e.dag, r, e.u, "B");
     AB.insert(AB.end(), B.begin(), B.end());
-    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, AB)}, helpers));
+    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, AB)}, helpers, ctx));
 }
 
 // The explicit-form functions xdot = f, J, B (ODE models and `option explicit`); the Jacobians
 // are differentiated on the DAG of the function that prints them.
 void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
-                     std::set<std::string> &helpers, const Blocks &blocks = {})
+                     std::set<std::string> &helpers, const PrintContext &ctx, const Blocks &blocks = {})
 {
     v["EXPLICIT_FORM"] = "1";
     v["MASS_MATRIX_FORM"] = "";
-    set_body(v, out, "RHS_BODY", "rhs", function_body(m, {indexed("xdot", rhs)}, helpers, blocks));
+    set_body(v, out, "RHS_BODY", "rhs", function_body(m, {indexed("xdot", rhs)}, helpers, ctx, blocks));
     EmissionDag jx(m, nullptr, blocks), ju(m, nullptr, blocks);
-    set_body(v, out, "JAC_X_BODY", "jac_x", print_sections(jx.dag, {dag_jacobian(jx.dag, jx.convert(rhs), jx.x, "J")}, helpers));
-    set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(ju.dag, {dag_jacobian(ju.dag, ju.convert(rhs), ju.u, "B")}, helpers));
-    explicit_linearization(v, out, m, rhs, helpers);
+    set_body(v, out, "JAC_X_BODY", "jac_x", print_sections(jx.dag, {dag_jacobian(jx.dag, jx.convert(rhs), jx.x, "J")}, helpers, ctx));
+    set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(ju.dag, {dag_jacobian(ju.dag, ju.convert(rhs), ju.u, "B")}, helpers, ctx));
+    explicit_linearization(v, out, m, rhs, helpers, ctx);
 }
 
 EmittedModel finish(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Templates &tpl,
-                    std::set<std::string> &helpers, const Blocks &blocks = {})
+                    std::set<std::string> &helpers, const PrintContext &ctx, const Blocks &blocks = {})
 {
     Entries outs;
     for (size_t k = 0; k < m.outputs.size(); ++k) outs.push_back({"y[" + std::to_string(k) + "]", m.outputs[k].value});
-    set_body(v, out, "OUTPUTS_BODY", "outputs", function_body(m, {outs}, helpers, blocks));
-    v["HELPERS"] = helper_code(helpers);
+    set_body(v, out, "OUTPUTS_BODY", "outputs", function_body(m, {outs}, helpers, ctx, blocks));
+    v["HELPERS"] = helper_code(helpers, ctx);
     out.name = m.name;
     v["SOURCE"] = c_comment_text(tpl.source_name);
-    out.files[m.name + ".h"] = fill_template("model.h.in", tpl.model_h, v);
-    out.files[m.name + ".c"] = fill_template("model.c.in", tpl.model_c, v);
+    out.files[m.name + ".h"] = fill_template("model.h.in", ctx.instantiate(tpl.model_h), v);
+    out.files[m.name + ".c"] = fill_template("model.c.in", ctx.instantiate(tpl.model_c), v);
     return out;
 }
 
 }  // namespace
 
-EmittedModel emit_model(const OdeSystem &m, const Templates &tpl)
+EmittedModel emit_model(const OdeSystem &m, const Templates &tpl, RealType real)
 {
-    TemplateValues v = interface_values(m);
+    const PrintContext ctx(real);
+    TemplateValues v = interface_values(m, ctx);
     EmittedModel out;
     std::set<std::string> helpers;
     start_function(out);
-    explicit_bodies(v, out, m, m.rhs, helpers);
-    return finish(v, out, m, tpl, helpers);
+    explicit_bodies(v, out, m, m.rhs, helpers, ctx);
+    return finish(v, out, m, tpl, helpers, ctx);
 }
 
 // Compilers take time superlinear in the length of one function (gcc -O2: 30 s for 17k operations),
@@ -319,24 +320,25 @@ std::vector<Assignment> concatenated(std::vector<Assignment> a, const std::vecto
 }
 
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
-                        Spelling spelling, const Templates &tpl, std::set<std::string> &helpers, const Blocks &blocks)
+                        Spelling spelling, const Templates &tpl, std::set<std::string> &helpers, const PrintContext &ctx,
+                        const Blocks &blocks)
 {
     const size_t n = s.n, nq = m.coords.size();
     // one DAG (conversion and derivatives shared), printed piece by piece: CSE runs per piece
     EmissionDag e(m, &m, blocks);
     const SpelledSystem sp = spellings.on(e, spelling);
-    Body main_body = print_sections(e.dag, {concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"))}, helpers);
+    Body main_body = print_sections(e.dag, {concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"))}, helpers, ctx);
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
     std::string pieces, calls;
     std::vector<Scaled> residual = residual_on(e, s, sp);
     for (size_t j = 0; j < e.x.size(); ++j) {
-        Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers);
+        Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers, ctx);
         TemplateValues pv = v;
         pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
         pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of the jac_x bracket G; " +
                               std::to_string(b.ops) + " operations";
         pv["PIECE_BODY"] = b.code[0];
-        pieces += fill_template("piece.c.in", tpl.piece_c, pv);
+        pieces += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
         calls += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + ", a, G);\n";
         main_body.ops += b.ops;
     }
@@ -349,7 +351,7 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
 // the kinematic equations; section 2 the brackets d(f - M a)/dx and d(f - M a)/du at a = M^-1 f,
 // solved with M's factorization as in jac_x and jac_u.
 void mass_matrix_linearization(TemplateValues &v, EmittedModel &out, const MechModel &m, const EquationsOfMotion &s,
-                               std::set<std::string> &helpers)
+                               std::set<std::string> &helpers, const PrintContext &ctx)
 {
     const size_t n = s.n, nq = m.coords.size();
     EmissionDag e(m, &m);
@@ -365,13 +367,13 @@ void mass_matrix_linearization(TemplateValues &v, EmittedModel &out, const MechM
     }
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
     const std::vector<Assignment> second = concatenated(state_bracket(e.dag, residual, q, qd, "G"), dag_jacobian(e.dag, residual, e.u, "Gu"));
-    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, first), at_operating_point(e, m, second)}, helpers));
+    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, first), at_operating_point(e, m, second)}, helpers, ctx));
 }
 
 // <model>_kinematic_solve: per block, its entries B (CSE over all blocks: a later block's entries
 // may use an earlier block's W), then <model>_invert into the block's part of W.
 void kinematic_solve_values(TemplateValues &v, EmittedModel &out, const MechModel &m, const Blocks &blocks,
-                            std::set<std::string> &helpers)
+                            std::set<std::string> &helpers, const PrintContext &ctx)
 {
     if (blocks.empty()) return;
     Dag dag;
@@ -386,7 +388,7 @@ void kinematic_solve_values(TemplateValues &v, EmittedModel &out, const MechMode
         sizes.push_back(std::to_string(b->k) + "x" + std::to_string(b->k));
         nb = std::max(nb, b->B.size());
     }
-    Body body = print_sections(dag, sections, helpers);
+    Body body = print_sections(dag, sections, helpers, ctx);
     std::string code;
     for (size_t k = 0; k < blocks.size(); ++k) {
         code += body.code[k] + "    status = " + m.name + "_invert(" + std::to_string(blocks[k]->k) + ", B, W + " + std::to_string(nw) +
@@ -398,8 +400,8 @@ void kinematic_solve_values(TemplateValues &v, EmittedModel &out, const MechMode
     v["KINEMATIC_SOLVE_BLOCKS"] = join(sizes, ", ");
     v["KINEMATIC_SOLVE_NW"] = std::to_string(nw);
     v["KINEMATIC_SOLVE_NB"] = std::to_string(nb);
-    v["W_PARAM"] = ", const double *W";
-    v["W_PARAM_FIRST"] = "const double *W, ";
+    v["W_PARAM"] = ", const " + ctx.type() + " *W";
+    v["W_PARAM_FIRST"] = "const " + ctx.type() + " *W, ";
     v["W_ARG"] = ", W";
     v["W_VOID"] = " (void)W;";
     set_body(v, out, "KINEMATIC_SOLVE_BODY", "kinematic_solve", body);
@@ -418,9 +420,10 @@ std::vector<const InverseBlock *> emitted_inverse_blocks(const MechModel &m, con
     return inverse_blocks_in(all);
 }
 
-EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, const Templates &tpl)
+EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, const Templates &tpl, RealType real)
 {
-    TemplateValues v = interface_values(m);
+    const PrintContext ctx(real);
+    TemplateValues v = interface_values(m, ctx);
     EmittedModel out;
     std::set<std::string> helpers;
     start_function(out);
@@ -429,7 +432,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     if (m.operating_point && !blocks.empty())
         throw SourceError(m.operating_point->pos, "operating_point: model " + m.name + " has numerically solved kinematic blocks, "
                                                   "whose inverse the emitted linearization would need at the point");
-    kinematic_solve_values(v, out, m, blocks, helpers);
+    kinematic_solve_values(v, out, m, blocks, helpers, ctx);
     Entries M_full, f = indexed("f", s.f);
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < n; ++j) M_full.push_back({"M[" + std::to_string(i * n + j) + "]", s.M[i * n + j]});
@@ -437,21 +440,21 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         std::vector<GiNaC::ex> rhs = s.kinematic;
         std::vector<GiNaC::ex> qdd = explicit_accelerations(s);
         rhs.insert(rhs.end(), qdd.begin(), qdd.end());
-        explicit_bodies(v, out, m, rhs, helpers, blocks);
+        explicit_bodies(v, out, m, rhs, helpers, ctx, blocks);
     } else {
         v["EXPLICIT_FORM"] = "";
         v["MASS_MATRIX_FORM"] = "1";
         const LdltForm form = ldlt_form(static_cast<int>(n));
         v["FACTOR_FORM"] = form == LdltForm::Loops ? "loops over the constant NSPEEDS" : "straight-line code";
-        v["FACTOR_BODY"] = ldlt_factor_body(static_cast<int>(n), form, v["UPPER"] + "_NSPEEDS");
-        v["SOLVE_BODY"] = ldlt_solve_body(static_cast<int>(n), form, v["UPPER"] + "_NSPEEDS");
+        v["FACTOR_BODY"] = ldlt_factor_body(static_cast<int>(n), form, v["UPPER"] + "_NSPEEDS", ctx);
+        v["SOLVE_BODY"] = ldlt_solve_body(static_cast<int>(n), form, v["UPPER"] + "_NSPEEDS", ctx);
         // <model>_mass_forcing_lower, shared by rhs, jac_u and mass_forcing, in the spelling of
         // fewest operations; jac_x computes M and f in the same spelling
         const Spellings spellings(m, s);
         EmissionDag e(m, &m, blocks);  // rhs, jac_x and jac_u print on one DAG: M and f are spelled once
         SpelledSystem sp;
         Body mass_forcing;
-        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers);
+        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx);
         set_body(v, out, "RHS_BODY", "rhs", mass_forcing);
         // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
         {
@@ -460,11 +463,11 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
-            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G")}, jac_helpers);
+            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G")}, jac_helpers, ctx);
             if (n <= kSmallModelCoordinates && !s.residual.empty()) {
                 std::set<std::string> product_helpers;
                 Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
-                                              product_helpers);
+                                              product_helpers, ctx);
                 if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
             }
             v["JAC_X_PIECES"] = "";
@@ -472,7 +475,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", whole);
             } else {
-                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, spellings, spelling, tpl, helpers, blocks));
+                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, spellings, spelling, tpl, helpers, ctx, blocks));
             }
         }
         {  // M and f come from <model>_mass_forcing_lower; only G is printed here: df/du, less
@@ -485,7 +488,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             if (!uses_a) by_u = f_only;
             v["JAC_U_USES_A"] = uses_a ? "1" : "";
             v["JAC_U_F_ONLY"] = uses_a ? "" : "1";
-            Body G = print_sections(e.dag, {concatenated(by_u, kinematic_rows(e, s, e.u, "B"))}, helpers);
+            Body G = print_sections(e.dag, {concatenated(by_u, kinematic_rows(e, s, e.u, "B"))}, helpers, ctx);
             G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
             set_body(v, out, "JAC_U_BODY", "jac_u", G);
         }
@@ -493,7 +496,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["RHS_NOTE"] = factorization + " and one solve";
         v["JAC_NOTE"] = factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
-            mass_matrix_linearization(v, out, m, s, helpers);
+            mass_matrix_linearization(v, out, m, s, helpers, ctx);
             v["LINEARIZATION_NOTE"] = factorization + " and " + std::to_string(nx + m.inputs.size() + 1) + " solves";
         }
     }
@@ -506,13 +509,13 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     if (m.explicit_form) {
         Entries mf_full = M_full;
         mf_full.insert(mf_full.end(), f.begin(), f.end());
-        set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers, blocks));
+        set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers, ctx, blocks));
     } else {  // calls <model>_mass_forcing_lower and mirrors the upper triangle
         v["MASS_FORCING_BODY"] = "";
         v["MASS_FORCING_OPS"] = v["RHS_OPS"];
     }
-    set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers, blocks));
-    set_body(v, out, "KINEMATIC_BODY", "kinematic", function_body(m, {indexed("qdot", s.kinematic)}, helpers, blocks));
+    set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers, ctx, blocks));
+    set_body(v, out, "KINEMATIC_BODY", "kinematic", function_body(m, {indexed("qdot", s.kinematic)}, helpers, ctx, blocks));
     v["NQ"] = std::to_string(nq);
     v["NSPEEDS"] = std::to_string(n);
     v["SECOND_ORDER_NQ"] = std::to_string(s.speeds_are_rates ? nq : 0);
@@ -528,7 +531,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             names.push_back("\"" + d.name + "\"");
             list.push_back(d.name);
         }
-        set_body(v, out, "DEPENDENT_BODY", "dependent_speeds", function_body(m, {indexed("ud", values)}, helpers, blocks));
+        set_body(v, out, "DEPENDENT_BODY", "dependent_speeds", function_body(m, {indexed("ud", values)}, helpers, ctx, blocks));
         v["DEPENDENT"] = "1";
         v["NDEPENDENT"] = std::to_string(s.dependent.size());
         v["DEPENDENT_LIST"] = join(list, ", ");
@@ -559,7 +562,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         point_names.push_back("\"" + m.points[k].name + "\"");
         point_list.push_back(m.points[k].name);
     }
-    set_body(v, out, "POSITIONS_BODY", "positions", function_body(m, {pos}, helpers));
+    set_body(v, out, "POSITIONS_BODY", "positions", function_body(m, {pos}, helpers, ctx));
     v["MECHANICAL"] = "1";
     v["NOT_MECHANICAL"] = "";
     v["NPOINTS"] = std::to_string(m.points.size());
@@ -575,7 +578,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     }
     v["POINT_PARENTS"] = join(parents, ", ");
     v["POINT_PARENTS_LIST"] = join(parent_list, ", ");
-    return finish(v, out, m, tpl, helpers, blocks);
+    return finish(v, out, m, tpl, helpers, ctx, blocks);
 }
 
 std::string emit_registry(const std::vector<std::string> &names, const Templates &tpl)

@@ -38,8 +38,9 @@ struct EmittedModel {
     std::chrono::steady_clock::time_point mark;  // start of the function being emitted
 };
 
-EmittedModel emit_model(const OdeSystem &m, const Templates &t);
-EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, const Templates &t);
+// The C of one model in the real type `real` (the print context of every function).
+EmittedModel emit_model(const OdeSystem &m, const Templates &t, RealType real);
+EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, const Templates &t, RealType real);
 
 // The numerically inverted blocks (symbolic/inverse_blocks.h) whose W the emitted functions of m
 // need: those of its kinematics, M, f, residual, energy, dependent speeds and outputs.

@@ -21,7 +21,10 @@ struct Index {
 // constant index instead of printing a loop.
 class Writer {
 public:
-    Writer(int n, LdltForm form, const std::string &size) : n_(n), loops_(form == LdltForm::Loops), size_(size) {}
+    Writer(int n, LdltForm form, const std::string &size, const PrintContext &ctx)
+        : n_(n), loops_(form == LdltForm::Loops), size_(size), ctx_(ctx)
+    {
+    }
 
     Index constant(int c) const { return {c, std::to_string(c)}; }
     Index size() const { return {n_, size_}; }
@@ -41,7 +44,7 @@ public:
         return std::string(array) + "[" + (loops_ ? i.text : std::to_string(i.value)) + "]";
     }
 
-    // a double the body uses, declared at its top
+    // a real the body uses, declared at its top
     std::string local(const std::string &name)
     {
         for (const auto &l : locals_)
@@ -102,7 +105,7 @@ public:
         if (!locals_.empty()) {
             std::string names;
             for (const auto &l : locals_) names += (names.empty() ? "" : ", ") + l;
-            s += "    double " + names + ";\n";
+            s += "    " + ctx_.type() + " " + names + ";\n";
         }
         for (const auto &l : lines_) s += l + "\n";
         if (!s.empty()) s.pop_back();
@@ -128,6 +131,7 @@ private:
     int n_;
     bool loops_;
     std::string size_;
+    const PrintContext &ctx_;
     int depth_ = 0;
     std::set<char> loop_vars_;
     std::vector<std::string> locals_;
@@ -144,15 +148,18 @@ LdltForm ldlt_form(int n) { return n <= 10 ? LdltForm::StraightLine : LdltForm::
 
 // Column j: d_j = M_jj - sum_k L_jk e_jk, then for i > j e_ij = M_ij - sum_k L_ik e_jk (e_jk is
 // stored above the diagonal at (k, j)) and L_ij = e_ij / d_j.
-std::string ldlt_factor_body(int n, LdltForm form, const std::string &size)
+double ldlt_pivot_threshold(const PrintContext &ctx) { return ctx.tolerance(1e-13); }
+
+std::string ldlt_factor_body(int n, LdltForm form, const std::string &size, const PrintContext &ctx)
 {
-    Writer w(n, form, size);
+    Writer w(n, form, size, ctx);
     w.loop_up('j', w.constant(0), w.size(), [&](const Index &j) {
         const std::string d = w.local("d");
         w.reduce(d, w.at("M", j, j), 'k', w.constant(0), j,
                  [&](const Index &k) { return w.at("M", j, k) + "*" + w.at("M", k, j); });
-        w.line("if (!(" + d + " > 1e-13 * " + w.at("M", j, j) + ")) return EOM_ERR_SINGULAR_MASS;");
-        w.line(w.at("M", j, j) + " = 1.0 / " + d + ";");
+        w.line("if (!(" + d + " > " + ctx.literal(ldlt_pivot_threshold(ctx)) + " * " + w.at("M", j, j) +
+               ")) return EOM_ERR_SINGULAR_MASS;");
+        w.line(w.at("M", j, j) + " = " + ctx.literal(1) + " / " + d + ";");
         w.loop_up('i', w.plus(j, 1), w.size(), [&](const Index &i) {
             const std::string e = w.local("e");
             w.reduce(e, w.at("M", i, j), 'k', w.constant(0), j,
@@ -166,9 +173,9 @@ std::string ldlt_factor_body(int n, LdltForm form, const std::string &size)
 }
 
 // L y = b (forward), z = D^-1 y (the diagonal holds 1 / d_i), L^T x = z (backward), all in b.
-std::string ldlt_solve_body(int n, LdltForm form, const std::string &size)
+std::string ldlt_solve_body(int n, LdltForm form, const std::string &size, const PrintContext &ctx)
 {
-    Writer w(n, form, size);
+    Writer w(n, form, size, ctx);
     w.loop_up('i', w.constant(1), w.size(), [&](const Index &i) {
         w.reduce(w.at("b", i), w.at("b", i), 'k', w.constant(0), i,
                  [&](const Index &k) { return w.at("L", i, k) + "*" + w.at("b", k); });

@@ -1,5 +1,6 @@
 #include "emit/print_context.h"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -57,6 +58,11 @@ std::string PrintContext::literal(double d) const
     return shortest_decimal(f, 9, read_float) + "f";
 }
 
+double PrintContext::tolerance(double in_double) const
+{
+    return real_ == RealType::Float ? in_double * (double(FLT_EPSILON) / DBL_EPSILON) : in_double;
+}
+
 std::string PrintContext::math(std::string_view c_name) const
 {
     if (real_ == RealType::Double || c_name.substr(0, 4) == "eom_") return std::string(c_name);
@@ -81,6 +87,8 @@ std::string PrintContext::instantiate(const std::string &text) const
             value = from_double();
         else if (key.compare(0, 4, "lit ") == 0)
             value = literal(std::strtod(key.c_str() + 4, nullptr));
+        else if (key.compare(0, 10, "tolerance ") == 0)
+            value = literal(tolerance(std::strtod(key.c_str() + 10, nullptr)));
         else if (key.compare(0, 5, "math ") == 0)
             value = math(key.substr(5));
         else

@@ -29,16 +29,20 @@ public:
     // The libm function of the type for the double one's name (sin, sinf); names of the
     // generator's own helpers (eom_sign) are the same in every context.
     std::string math(std::string_view c_name) const;
+    // A tolerance of the type, given in double: as many of the type's machine epsilons as
+    // in_double is of double's (1e-13 in double, 1e-13 * 2^29 = 5.4e-5 in float).
+    double tolerance(double in_double) const;
     // An explicit conversion of a double constant expression to the type ("" or "(float)").
     std::string from_double() const { return real_ == RealType::Float ? "(float)" : ""; }
-    // The C spellings of state i, input i, parameter name and entry i of array a.
-    std::string state(size_t i) const { return element("x", i); }
-    std::string input(size_t i) const { return element("u", i); }
-    std::string parameter(const std::string &name) const { return "p->" + name; }
-    std::string element(const std::string &array, size_t i) const { return array + "[" + std::to_string(i) + "]"; }
+    // The C spellings of state i, input i, parameter name and entry i of an array (the same in
+    // every context: the functions' arguments are arrays and a parameter struct of the type).
+    static std::string state(size_t i) { return element("x", i); }
+    static std::string input(size_t i) { return element("u", i); }
+    static std::string parameter(const std::string &name) { return "p->" + name; }
+    static std::string element(const std::string &array, size_t i) { return array + "[" + std::to_string(i) + "]"; }
     // text with the context's placeholders filled: {{real}} the type, {{lit X}} the literal of the
-    // decimal X, {{math f}} the function f, {{from_double}}; every other {{...}} is left for the
-    // template filler.
+    // decimal X, {{tolerance X}} the literal of tolerance(X), {{math f}} the function f,
+    // {{from_double}}; every other {{...}} is left for the template filler.
     std::string instantiate(const std::string &text) const;
 
 private:

@@ -53,7 +53,8 @@ std::vector<Assignment> mass_forcing_assignments(const SpelledSystem &sp, size_t
     return out;
 }
 
-Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers) const
+Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers,
+                             const PrintContext &ctx) const
 {
     // all candidates on one DAG, converted once; CSE sees only what the printed assignments reach
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
@@ -81,7 +82,7 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
         }
     std::set<std::string> best_helpers;
     winner = candidates[best].second;
-    body = print_sections(e.dag, {mass_forcing_assignments(winner, s_.n)}, best_helpers);
+    body = print_sections(e.dag, {mass_forcing_assignments(winner, s_.n)}, best_helpers, ctx);
     helpers.insert(best_helpers.begin(), best_helpers.end());
     return candidates[best].first;
 }

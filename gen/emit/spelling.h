@@ -37,7 +37,8 @@ public:
     SpelledSystem on(EmissionDag &e, Spelling which) const;
     // The spelling of fewest estimated operations on e (winner: its M and f there) and its printed
     // <model>_mass_forcing_lower body. The other functions can then print on the same DAG.
-    Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers) const;
+    Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers,
+                      const PrintContext &ctx) const;
 
 private:
     const MechModel &m_;

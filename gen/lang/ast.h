@@ -62,6 +62,7 @@ struct ModelAst {
     std::string description;
     std::vector<Decl> decls;
     std::string source_text;  // the model's lines verbatim, for the regeneration cache
+    std::string real;  // the `real` line: "double", "float", or empty (none)
 };
 
 struct FileAst {

@@ -52,6 +52,7 @@ private:
     size_t at_ = 0;
     int nesting_ = 0;                       // active parse_unary frames: the expression's nesting
     std::map<std::string, int> composed_;   // declared name -> composed depth of its definition
+    int real_line_ = 0;                     // the line of the model's `real` line
 
     // Counts one level of nesting for the life of a parse_unary frame; the limit keeps the
     // parser's own recursion (and every later stage's, per expression) bounded.
@@ -142,9 +143,28 @@ private:
             }
             if (t.text == "model")
                 throw SourceError(t.pos, "'model' inside model '" + m.name + "': close it with 'end' first");
+            if (t.text == "real") {
+                parse_real_line(m);
+                continue;
+            }
             m.decls.push_back(parse_decl());
             check_composed_depth(m.decls.back());
         }
+    }
+
+    // `real double` or `real float`: the real type of the model's emitted C (eomgen --real, when
+    // given, applies to every model instead).
+    void parse_real_line(ModelAst &m)
+    {
+        const Token &kw = next();
+        const Token &type = expect_ident("'double' or 'float' after 'real'");
+        if (type.text != "double" && type.text != "float")
+            throw SourceError(type.pos, "unknown real type '" + type.text + "' (known: double, float)");
+        if (!m.real.empty())
+            throw SourceError(kw.pos, "real is given twice (first on line " + std::to_string(real_line_) + ")");
+        m.real = type.text;
+        real_line_ = kw.pos.line;
+        expect_end_of_line();
     }
 
     // The depth of each value with the definitions of the names it uses substituted (a +/- chain

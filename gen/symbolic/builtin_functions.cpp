@@ -180,13 +180,13 @@ constexpr BuiltinFunction kTable[] = {
      [] { return num(0); },
      "eom_sign",
      "/* sign(v): -1, 0 or 1 (the derivative of abs) */\n"
-     "static double eom_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }\n",
+     "static {{real}} eom_sign({{real}} v) { return v > {{lit 0.0}} ? {{lit 1.0}} : (v < {{lit 0.0}} ? -{{lit 1.0}} : {{lit 0.0}}); }\n",
      [](const double *x) { return sign_of(x[0]); }, nullptr, nonzero, true},
     {B::step, "step", 1, &GiNaC::step_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::step(a[0]); },
      [] { return num(0); },
      "eom_step",
      "/* Heaviside step, 1/2 at 0 (the derivative of min and max) */\n"
-     "static double eom_step(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : 0.5); }\n",
+     "static {{real}} eom_step({{real}} v) { return v > {{lit 0.0}} ? {{lit 1.0}} : (v < {{lit 0.0}} ? {{lit 0.0}} : {{lit 0.5}}); }\n",
      [](const double *x) { return step_of(x[0]); }, nullptr, nonzero, true},
     // atan2(y, x), the angle of the point (x, y); its branch cut is the axis x <= 0, y = 0
     {B::atan2, "atan2", 2, &GiNaC::atan2_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan2(a[0], a[1]); },

@@ -59,8 +59,10 @@ struct BuiltinFunction {
     // builds d f(a0, a1) in a0, a1, d0, d1 (the number 0 for a piecewise constant function);
     // derivative_formula keeps what it builds
     Formula (*derivative)();
-    // In the emitted C: the function's name (empty for group, a grouped sum there), and the
-    // definition of a helper when libm has none (nullptr otherwise).
+    // In the emitted C: the function's name in double (empty for group, a grouped sum there; the
+    // print context names the float one), and the definition of a helper when libm has none
+    // (nullptr otherwise), in the print context's placeholders ({{real}}, {{lit 0.5}}:
+    // emit/print_context.h) so that one text gives every real type's helper.
     std::string_view c_name;
     const char *c_helper;
     double (*value)(const double *args);  // what the emitted C computes

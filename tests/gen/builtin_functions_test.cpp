@@ -159,7 +159,7 @@ void check_entry(const BuiltinFunction &f, std::mt19937 &rng)
               name + ": in the list of known functions");
     }
     if (f.c_helper != nullptr)
-        check(std::strstr(f.c_helper, ("static double " + std::string(f.c_name) + "(").c_str()) != nullptr,
+        check(std::strstr(f.c_helper, ("static {{real}} " + std::string(f.c_name) + "(").c_str()) != nullptr,
               name + ": the helper defines " + std::string(f.c_name));
 }
 

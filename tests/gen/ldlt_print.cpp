@@ -10,6 +10,7 @@ int main()
 {
     using eomgen::LdltForm;
     const int kMax = 12;
+    const eomgen::PrintContext ctx(eomgen::RealType::Double);
     std::string table;
     std::cout << "/* written by tests/gen/ldlt_print.cpp */\n#include \"eom_model.h\"\n#include \"ldlt_cases.h\"\n\n";
     for (int n = 1; n <= kMax; ++n) {
@@ -18,9 +19,9 @@ int main()
             const std::string name = std::string(form == LdltForm::Loops ? "loops" : "straight") + std::to_string(n);
             const std::string size = "N" + std::to_string(n) + "_NSPEEDS";
             std::cout << "static int " << name << "_factor(double *M)\n{\n"
-                      << eomgen::ldlt_factor_body(n, form, size) << "\n}\n\n"
+                      << eomgen::ldlt_factor_body(n, form, size, ctx) << "\n}\n\n"
                       << "static void " << name << "_solve(const double *L, double *b)\n{\n"
-                      << eomgen::ldlt_solve_body(n, form, size) << "\n}\n\n";
+                      << eomgen::ldlt_solve_body(n, form, size, ctx) << "\n}\n\n";
             table += "    {" + std::to_string(n) + ", \"" + (form == LdltForm::Loops ? "loops" : "straight-line") +
                      "\", " + name + "_factor, " + name + "_solve},\n";
         }
