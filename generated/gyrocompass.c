@@ -6,7 +6,8 @@
 #include <math.h>
 #include <stddef.h>
 
-/* x: x[0] theta, x[1] gamma, x[2] alpha, x[3] phi, x[4] theta_dot, x[5] gamma_dot, x[6] alpha_dot, x[7] phi_dot
+/* x: x[0] theta, x[1] gamma, x[2] alpha, x[3] phi, x[4] theta_dot, x[5] gamma_dot, x[6] alpha_dot,
+ * x[7] phi_dot
  * u: (none) */
 
 static int gyrocompass_all_finite(const double *v, int n)
@@ -43,7 +44,8 @@ void gyrocompass_default_params(gyrocompass_params *p)
 }
 
 /* qdot = the kinematic differential equations at x; 0 operations. */
-static void gyrocompass_kinematic_rows(double t, const double *x, const double *u, const gyrocompass_params *p, double *qdot)
+static void gyrocompass_kinematic_rows(double t, const double *x, const double *u,
+                                       const gyrocompass_params *p, double *qdot)
 {
     (void)t; (void)x; (void)u; (void)p;
     qdot[0] = x[4];
@@ -52,10 +54,11 @@ static void gyrocompass_kinematic_rows(double t, const double *x, const double *
     qdot[3] = x[7];
 }
 
-/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
- * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
- * that is not positive relative to M_jj means M is singular or indefinite at this state:
- * EOM_ERR_SINGULAR_MASS. */
+/* The factorization of M, for every function below that solves with M: gyrocompass_factor makes
+ * M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. It reads only the lower triangle of M. A pivot
+ * d_j that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. gyrocompass_solve makes b := (L D L^T)^-1 b with those factors. */
 static int gyrocompass_factor(double *M)
 {
     double d, e;
@@ -92,7 +95,6 @@ static int gyrocompass_factor(double *M)
     return EOM_OK;
 }
 
-/* b := (L D L^T)^-1 b with the factors from gyrocompass_factor. */
 static void gyrocompass_solve(const double *L, double *b)
 {
     b[1] = b[1] - L[4]*b[0];
@@ -108,7 +110,8 @@ static void gyrocompass_solve(const double *L, double *b)
 }
 
 /* M (lower triangle, all the factorization reads) and f of M udot = f; 547 operations. */
-static void gyrocompass_mass_forcing_lower(double t, const double *x, const double *u, const gyrocompass_params *p,
+static void gyrocompass_mass_forcing_lower(double t, const double *x, const double *u,
+                                           const gyrocompass_params *p,
                                          double *M, double *f)
 {
     (void)t; (void)x; (void)u; (void)p;
@@ -152,7 +155,8 @@ static void gyrocompass_mass_forcing_lower(double t, const double *x, const doub
     const double t37 = t21 - t24*t10;
     const double t38 = t31 - t32;
     const double t39 = t1*t38 - t0*(t29 + t24*t9);
-    const double t40 = 2.0*(x[4]*t1*p->Jx*t8) - t36 + 2.0*(t6*p->Jx*x[5]) + 2.0*(p->Jx*(t37*t6 - t39*t8)) + 2.0*(x[6]*(t0*t8*t9 - t6*t10)*p->Jx);
+    const double t40 = 2.0*(x[4]*t1*p->Jx*t8) - t36 + 2.0*(t6*p->Jx*x[5]) + 2.0*(p->Jx*(t37*t6
+                       - t39*t8)) + 2.0*(x[6]*(t0*t8*t9 - t6*t10)*p->Jx);
     const double t41 = 2.0*t28 + 2.0*t35 - t40/p->Jx;
     const double t42 = t1*t30;
     const double t43 = t0*t33;
@@ -160,17 +164,22 @@ static void gyrocompass_mass_forcing_lower(double t, const double *x, const doub
     const double t45 = t20*t1 + t0*t10*t38;
     const double t46 = t42 - t43;
     const double t47 = t21 - t26;
-    const double t48 = p->Jx*t41*t44 - p->Jy*t41*t44 - p->Jy*(t44*t40/p->Jx - 2.0*(x[6]*(t8*t9*t38 - t6*t45)) - 2.0*(t6*x[5]*t46) - 2.0*(x[4]*(t8*t30 + t0*t6*t47)) - 2.0*((t28 + t35)*x[7]));
+    const double t48 = p->Jx*t41*t44 - p->Jy*t41*t44 - p->Jy*(t44*t40/p->Jx - 2.0*(x[6]*(t8*t9*t38
+                       - t6*t45)) - 2.0*(t6*x[5]*t46) - 2.0*(x[4]*(t8*t30 + t0*t6*t47)) - 2.0*((t28
+                       + t35)*x[7]));
     const double t49 = x[4]*t1*t47;
     const double t50 = x[5]*t34;
     const double t51 = x[6]*(t0*t20 - t1*t10*t38);
     const double t52 = t49 - t50 + t51;
     const double t53 = t7*t34;
-    const double t54 = 2.0*(x[4]*t1*p->Jx*t7) - 2.0*(p->Jx*(t39*t7 - t37*t3)) + 2.0*(x[6]*p->Jx*(t0*t9*t7 - t3*t10)) - t36 + 2.0*(p->Jx*x[5]*t3);
+    const double t54 = 2.0*(x[4]*t1*p->Jx*t7) - 2.0*(p->Jx*(t39*t7 - t37*t3))
+                       + 2.0*(x[6]*p->Jx*(t0*t9*t7 - t3*t10)) - t36 + 2.0*(p->Jx*x[5]*t3);
     const double t55 = t3*t27;
     const double t56 = 2.0*t53 - t54/p->Jx + 2.0*t55;
     const double t57 = t42 + x[7] - t43;
-    const double t58 = p->Jy*t56*t57 - p->Jx*t56*t57 - (2.0*(x[5]*t46*t3) + 2.0*(x[4]*(t0*t47*t3 + t7*t30)) - 2.0*((t53 + t55)*x[7]) - t57*t54/p->Jx + 2.0*((t9*t7*t38 - t45*t3)*x[6]))*p->Jy;
+    const double t58 = p->Jy*t56*t57 - p->Jx*t56*t57 - (2.0*(x[5]*t46*t3) + 2.0*(x[4]*(t0*t47*t3
+                       + t7*t30)) - 2.0*((t53 + t55)*x[7]) - t57*t54/p->Jx + 2.0*((t9*t7*t38
+                       - t45*t3)*x[6]))*p->Jy;
     const double t59 = t7*t27 - t3*t34;
     const double t60 = p->Jy*(2.0*t49 - t59*t54/p->Jx - 2.0*t50 + 2.0*t51);
     const double t61 = p->Jx*t56*t59;
@@ -179,7 +188,8 @@ static void gyrocompass_mass_forcing_lower(double t, const double *x, const doub
     const double t64 = t22 + 2.0*t23;
     const double t65 = p->v*t64*t13*t15 + p->v*t64*t18*t19;
     const double t66 = p->g - p->v*p->v*t18*t18/p->R - (2.0*t14 + t16)*p->v*t15;
-    const double t67 = p->l*x[5]*t46 - t65*t9 + t66*t10 + p->l*t46*t27 - x[6]*t45*p->l + x[4]*t0*p->l*t47;
+    const double t67 = p->l*x[5]*t46 - t65*t9 + t66*t10 + p->l*t46*t27 - x[6]*t45*p->l
+                       + x[4]*t0*p->l*t47;
     const double t68 = t6*t34 - t8*t27;
     const double t69 = p->Jx*t41*t68;
     const double t70 = p->Jy*t41*t68;
@@ -188,27 +198,36 @@ static void gyrocompass_mass_forcing_lower(double t, const double *x, const doub
     const double t73 = t4*t46*t27 - p->J*t46*t27 + (x[5]*t46 - x[6]*t45 + x[4]*t0*t47)*t4;
     const double t74 = t4*t46*t34;
     const double t75 = t4*(x[6]*t9*t38 + x[4]*t30);
-    const double t76 = x[4]*p->l*t30 + p->l*t46*t34 + x[6]*p->l*t9*t38 - t0*(t65*t10 + t9*t66) + (p->v*t64*t19*t15 - p->v*t64*t13*t18)*t1;
+    const double t76 = x[4]*p->l*t30 + p->l*t46*t34 + x[6]*p->l*t9*t38 - t0*(t65*t10 + t9*t66)
+                       + (p->v*t64*t19*t15 - p->v*t64*t13*t18)*t1;
     const double t77 = p->J*t46*t34;
     const double t78 = sqrt(p->l1*p->l1*x[3]*x[3] + p->l2*p->l2);
-    M[0] = t0*t0*p->J + p->lp*t1*t1*p->l/p->g + p->Jy*t1*t1*t3*t3 + t4*t1*t1 + 2.0*(t0*t0*p->Jy) + t6*t6*p->Jy*t1*t1;
+    M[0] = t0*t0*p->J + p->lp*t1*t1*p->l/p->g + p->Jy*t1*t1*t3*t3 + t4*t1*t1 + 2.0*(t0*t0*p->Jy)
+           + t6*t6*p->Jy*t1*t1;
     M[4] = -(p->Jy*t1*t3*t7 + t6*p->Jy*t1*t8);
     M[5] = p->J + p->Jy*t7*t7 + p->Jy*t8*t8;
-    M[8] = t6*p->Jy*t1*t11 - 2.0*(t0*p->Jy*t1*t9) + p->Jy*t1*t12*t3 + t0*p->lp*t1*p->l*t9/p->g - t0*p->J*t1*t9 + t0*t4*t1*t9;
+    M[8] = t6*p->Jy*t1*t11 - 2.0*(t0*p->Jy*t1*t9) + p->Jy*t1*t12*t3 + t0*p->lp*t1*p->l*t9/p->g
+           - t0*p->J*t1*t9 + t0*t4*t1*t9;
     M[9] = -(p->lp*p->l*t10/p->g + p->Jy*t12*t7 + p->Jy*t11*t8 + t4*t10);
-    M[10] = 2.0*(p->Jy*t1*t1*t9*t9) + p->lp*(t0*t0*p->l*p->l*t9*t9 + p->l*p->l*t10*t10)/(p->g*p->l) + p->Jy*t11*t11 + p->Jy*t12*t12 + t0*t0*t4*t9*t9 + p->J*t1*t1*t9*t9 + t4*t10*t10;
+    M[10] = 2.0*(p->Jy*t1*t1*t9*t9) + p->lp*(t0*t0*p->l*p->l*t9*t9 + p->l*p->l*t10*t10)/(p->g*p->l)
+            + p->Jy*t11*t11 + p->Jy*t12*t12 + t0*t0*t4*t9*t9 + p->J*t1*t1*t9*t9 + t4*t10*t10;
     M[12] = 0.0;
     M[13] = 0.0;
     M[14] = 0.0;
     M[15] = 2.0*p->Jy;
-    f[0] = -0.5*(t48*t6*t1 - 2.0*(t0*p->J*t52) - t1*t58*t3 - t63*t0 + 2.0*(t67*p->lp*t1/p->g) + t0*t72 + 2.0*(x[4]*p->c11) + 2.0*(t1*t73));
+    f[0] = -0.5*(t48*t6*t1 - 2.0*(t0*p->J*t52) - t1*t58*t3 - t63*t0 + 2.0*(t67*p->lp*t1/p->g)
+           + t0*t72 + 2.0*(x[4]*p->c11) + 2.0*(t1*t73));
     f[1] = t74 + t75 + 0.5*(t48*t8) + p->lp*t76/p->g - 0.5*(t58*t7) - x[5]*p->c22 - t77;
-    f[2] = -(p->J*t1*t52*t9 + 0.5*(t48*t11) + p->lp*t10*t76/p->g + t0*t9*t73 + p->c33*x[6] - 0.5*(t1*t72*t9) + (t74 + t75 - t77)*t10 - 0.5*(t58*t12) + 0.5*(t63*t1*t9) + t67*t0*p->lp*t9/p->g);
-    f[3] = -(x[7]*p->c44 + 0.5*t60 + 2.0*((t78 - p->l0)*p->k*p->l1*p->l1*x[3]/t78) + 0.5*t61 - 0.5*t62 + 0.5*t69 - 0.5*t70 - 0.5*t71);
+    f[2] = -(p->J*t1*t52*t9 + 0.5*(t48*t11) + p->lp*t10*t76/p->g + t0*t9*t73 + p->c33*x[6]
+           - 0.5*(t1*t72*t9) + (t74 + t75 - t77)*t10 - 0.5*(t58*t12) + 0.5*(t63*t1*t9)
+           + t67*t0*p->lp*t9/p->g);
+    f[3] = -(x[7]*p->c44 + 0.5*t60 + 2.0*((t78 - p->l0)*p->k*p->l1*p->l1*x[3]/t78) + 0.5*t61
+           - 0.5*t62 + 0.5*t69 - 0.5*t70 - 0.5*t71);
 }
 
 /* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
-int gyrocompass_rhs(double t, const double *x, const double *u, const gyrocompass_params *p, double *xdot)
+int gyrocompass_rhs(double t, const double *x, const double *u, const gyrocompass_params *p,
+                    double *xdot)
 {
     double M[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NSPEEDS], f[GYROCOMPASS_NSPEEDS];
     int i, status;
@@ -224,9 +243,11 @@ int gyrocompass_rhs(double t, const double *x, const double *u, const gyrocompas
 }
 
 /* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
-int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocompass_params *p, double *J)
+int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocompass_params *p,
+                      double *J)
 {
-    double M[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NSPEEDS], f[GYROCOMPASS_NSPEEDS], a[GYROCOMPASS_NSPEEDS], G[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NX];
+    double M[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NSPEEDS], f[GYROCOMPASS_NSPEEDS],
+        a[GYROCOMPASS_NSPEEDS], G[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NX];
     double column[GYROCOMPASS_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
@@ -275,7 +296,8 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t42 = t0*t8*t9;
     const double t43 = t6*t10;
     const double t44 = t42 - t43;
-    const double t45 = 2.0*(x[4]*t1*p->Jx*t8) - t36 + 2.0*(t6*p->Jx*x[5]) + 2.0*(p->Jx*(t37*t6 - t41*t8)) + 2.0*(x[6]*t44*p->Jx);
+    const double t45 = 2.0*(x[4]*t1*p->Jx*t8) - t36 + 2.0*(t6*p->Jx*x[5]) + 2.0*(p->Jx*(t37*t6
+                       - t41*t8)) + 2.0*(x[6]*t44*p->Jx);
     const double t46 = t45/p->Jx;
     const double t47 = 2.0*t28 + 2.0*t35 - t46;
     const double t48 = t1*t30;
@@ -287,7 +309,8 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t54 = t21 - t26;
     const double t55 = t8*t30 + t0*t6*t54;
     const double t56 = t28 + t35;
-    const double t57 = p->Jx*t47*t50 - p->Jy*t47*t50 - p->Jy*(t50*t45/p->Jx - 2.0*(x[6]*t52) - 2.0*(t6*x[5]*t53) - 2.0*(x[4]*t55) - 2.0*(t56*x[7]));
+    const double t57 = p->Jx*t47*t50 - p->Jy*t47*t50 - p->Jy*(t50*t45/p->Jx - 2.0*(x[6]*t52)
+                       - 2.0*(t6*x[5]*t53) - 2.0*(x[4]*t55) - 2.0*(t56*x[7]));
     const double t58 = x[4]*t1*t54;
     const double t59 = x[5]*t34;
     const double t60 = t0*t20 - t1*t10*t38;
@@ -297,7 +320,8 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t64 = t0*t9*t7;
     const double t65 = t3*t10;
     const double t66 = t64 - t65;
-    const double t67 = 2.0*(x[4]*t1*p->Jx*t7) - 2.0*(p->Jx*(t41*t7 - t37*t3)) + 2.0*(x[6]*p->Jx*t66) - t36 + 2.0*(p->Jx*x[5]*t3);
+    const double t67 = 2.0*(x[4]*t1*p->Jx*t7) - 2.0*(p->Jx*(t41*t7 - t37*t3)) + 2.0*(x[6]*p->Jx*t66)
+                       - t36 + 2.0*(p->Jx*x[5]*t3);
     const double t68 = t67/p->Jx;
     const double t69 = t3*t27;
     const double t70 = 2.0*t63 - t68 + 2.0*t69;
@@ -305,7 +329,8 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t72 = t0*t54*t3 + t7*t30;
     const double t73 = t63 + t69;
     const double t74 = t9*t7*t38 - t51*t3;
-    const double t75 = p->Jy*t70*t71 - p->Jx*t70*t71 - (2.0*(x[5]*t53*t3) + 2.0*(x[4]*t72) - 2.0*(t73*x[7]) - t71*t67/p->Jx + 2.0*(t74*x[6]))*p->Jy;
+    const double t75 = p->Jy*t70*t71 - p->Jx*t70*t71 - (2.0*(x[5]*t53*t3) + 2.0*(x[4]*t72)
+                       - 2.0*(t73*x[7]) - t71*t67/p->Jx + 2.0*(t74*x[6]))*p->Jy;
     const double t76 = t7*t27;
     const double t77 = t3*t34;
     const double t78 = t76 - t77;
@@ -342,20 +367,26 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t109 = t101 + t102 - t108;
     const double t110 = sqrt(p->l1*p->l1*x[3]*x[3] + p->l2*p->l2);
     const double t111 = t110 - p->l0;
-    M[0] = t0*t0*p->J + p->lp*t1*t1*p->l/p->g + p->Jy*t1*t1*t3*t3 + t4*t1*t1 + 2.0*(t0*t0*p->Jy) + t6*t6*p->Jy*t1*t1;
+    M[0] = t0*t0*p->J + p->lp*t1*t1*p->l/p->g + p->Jy*t1*t1*t3*t3 + t4*t1*t1 + 2.0*(t0*t0*p->Jy)
+           + t6*t6*p->Jy*t1*t1;
     M[4] = -(p->Jy*t1*t3*t7 + t6*p->Jy*t1*t8);
     M[5] = p->J + p->Jy*t7*t7 + p->Jy*t8*t8;
-    M[8] = t6*p->Jy*t1*t11 - 2.0*(t0*p->Jy*t1*t9) + p->Jy*t1*t12*t3 + t0*p->lp*t1*p->l*t9/p->g - t0*p->J*t1*t9 + t0*t4*t1*t9;
+    M[8] = t6*p->Jy*t1*t11 - 2.0*(t0*p->Jy*t1*t9) + p->Jy*t1*t12*t3 + t0*p->lp*t1*p->l*t9/p->g
+           - t0*p->J*t1*t9 + t0*t4*t1*t9;
     M[9] = -(p->lp*p->l*t10/p->g + p->Jy*t12*t7 + p->Jy*t11*t8 + t4*t10);
-    M[10] = 2.0*(p->Jy*t1*t1*t9*t9) + p->lp*(t0*t0*p->l*p->l*t9*t9 + p->l*p->l*t10*t10)/(p->g*p->l) + p->Jy*t11*t11 + p->Jy*t12*t12 + t0*t0*t4*t9*t9 + p->J*t1*t1*t9*t9 + t4*t10*t10;
+    M[10] = 2.0*(p->Jy*t1*t1*t9*t9) + p->lp*(t0*t0*p->l*p->l*t9*t9 + p->l*p->l*t10*t10)/(p->g*p->l)
+            + p->Jy*t11*t11 + p->Jy*t12*t12 + t0*t0*t4*t9*t9 + p->J*t1*t1*t9*t9 + t4*t10*t10;
     M[12] = 0.0;
     M[13] = 0.0;
     M[14] = 0.0;
     M[15] = 2.0*p->Jy;
-    f[0] = -0.5*(t57*t6*t1 - 2.0*(t0*p->J*t62) - t1*t75*t3 - t82*t0 + 2.0*(t88*p->lp*t1/p->g) + t0*t95 + 2.0*(x[4]*p->c11) + 2.0*(t1*t100));
+    f[0] = -0.5*(t57*t6*t1 - 2.0*(t0*p->J*t62) - t1*t75*t3 - t82*t0 + 2.0*(t88*p->lp*t1/p->g)
+           + t0*t95 + 2.0*(x[4]*p->c11) + 2.0*(t1*t100));
     f[1] = t101 + t102 + 0.5*(t57*t8) + p->lp*t107/p->g - 0.5*(t75*t7) - x[5]*p->c22 - t108;
-    f[2] = -(p->J*t1*t62*t9 + 0.5*(t57*t11) + p->lp*t10*t107/p->g + t0*t9*t100 + p->c33*x[6] - 0.5*(t1*t95*t9) + t109*t10 - 0.5*(t75*t12) + 0.5*(t82*t1*t9) + t88*t0*p->lp*t9/p->g);
-    f[3] = -(x[7]*p->c44 + 0.5*t79 + 2.0*(t111*p->k*p->l1*p->l1*x[3]/t110) + 0.5*t80 - 0.5*t81 + 0.5*t92 - 0.5*t93 - 0.5*t94);
+    f[2] = -(p->J*t1*t62*t9 + 0.5*(t57*t11) + p->lp*t10*t107/p->g + t0*t9*t100 + p->c33*x[6]
+           - 0.5*(t1*t95*t9) + t109*t10 - 0.5*(t75*t12) + 0.5*(t82*t1*t9) + t88*t0*p->lp*t9/p->g);
+    f[3] = -(x[7]*p->c44 + 0.5*t79 + 2.0*(t111*p->k*p->l1*p->l1*x[3]/t110) + 0.5*t80 - 0.5*t81
+           + 0.5*t92 - 0.5*t93 - 0.5*t94);
     status = gyrocompass_factor(M);
     if (status != EOM_OK) return status;
     for (i = 0; i < GYROCOMPASS_NSPEEDS; ++i) a[i] = f[i];
@@ -366,32 +397,46 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t115 = t113 - t114;
     const double t116 = t7*t10*t38 + t0*t9*t3*t38;
     const double t117 = t113 + t112/p->Jx - t114;
-    const double t118 = p->Jy*((t1*t54*t67/p->Jx - 2.0*(t112*t71/p->Jx)) - 2.0*(t1*x[5]*t54*t3) + 2.0*(x[7]*t115) + 2.0*(t116*x[6]) - 2.0*(x[4]*(t54*t7 - t0*t3*t30))) + (2.0*(p->Jy*t117*t71) + p->Jy*t1*t70*t54) - (t1*p->Jx*t70*t54 + 2.0*(p->Jx*t117*t71));
+    const double t118 = p->Jy*((t1*t54*t67/p->Jx - 2.0*(t112*t71/p->Jx)) - 2.0*(t1*x[5]*t54*t3)
+                        + 2.0*(x[7]*t115) + 2.0*(t116*x[6]) - 2.0*(x[4]*(t54*t7 - t0*t3*t30)))
+                        + (2.0*(p->Jy*t117*t71) + p->Jy*t1*t70*t54) - (t1*p->Jx*t70*t54
+                        + 2.0*(p->Jx*t117*t71));
     const double t119 = x[6]*t1*t9*t38;
     const double t120 = t0*x[5]*t54;
     const double t121 = x[4]*t1*t30;
-    const double t122 = p->Jy*(2.0*t119 + 2.0*t120 + 2.0*t121 - (2.0*(t78*t112/p->Jx) + t72*t67/p->Jx));
+    const double t122 = p->Jy*(2.0*t119 + 2.0*t120 + 2.0*t121 - (2.0*(t78*t112/p->Jx)
+                        + t72*t67/p->Jx));
     const double t123 = p->Jx*t70*t72 - 2.0*(p->Jx*t78*t117);
     const double t124 = 2.0*(p->Jy*t78*t117) - p->Jy*t70*t72;
     const double t125 = t122 + t123 + t124;
     const double t126 = p->Jx*(t37*t0*t8 - t6*t40) - x[6]*p->Jx*(t0*t8*t10 + t6*t9);
-    const double t127 = p->Jy*(2.0*t119 + 2.0*t120 + 2.0*t121 - (t45*t55/p->Jx + 2.0*(t91*t126/p->Jx)));
+    const double t127 = p->Jy*(2.0*t119 + 2.0*t120 + 2.0*t121 - (t45*t55/p->Jx
+                        + 2.0*(t91*t126/p->Jx)));
     const double t128 = t0*t8*t54;
     const double t129 = t6*t30;
     const double t130 = t126/p->Jx - t128 + t129;
     const double t131 = 2.0*(p->Jx*t91*t130) - p->Jx*t47*t55;
     const double t132 = 2.0*(p->Jy*t91*t130) - p->Jy*t47*t55;
     const double t133 = t127 - t131 + t132;
-    const double t134 = x[4]*t0*p->l*t30 - t103 - (t1*p->l*t54*t27 - p->l*t53*t30) - t104 - t1*p->l*x[5]*t54 + t0*x[6]*p->l*t9*t38;
+    const double t134 = x[4]*t0*p->l*t30 - t103 - (t1*p->l*t54*t27 - p->l*t53*t30) - t104
+                        - t1*p->l*x[5]*t54 + t0*x[6]*p->l*t9*t38;
     const double t135 = t128 - t129;
     const double t136 = t8*t10*t38 + t0*t6*t9*t38;
-    const double t137 = p->Jy*(2.0*(t135*x[7]) - 2.0*(x[6]*t136) + 2.0*(t6*t1*x[5]*t54) - (2.0*(t50*t126/p->Jx) + t1*t54*t45/p->Jx) - 2.0*(x[4]*(t0*t6*t30 - t8*t54))) + (t1*p->Jx*t47*t54 - 2.0*(p->Jx*t50*t130)) - (p->Jy*t1*t47*t54 - 2.0*(p->Jy*t50*t130));
-    const double t138 = (p->J*t53*t30 - p->J*t1*t54*t27) - (t0*x[6]*t9*t38 - t1*x[5]*t54 + x[4]*t0*t30)*t4 + (t4*t1*t54*t27 - t4*t53*t30);
+    const double t137 = p->Jy*(2.0*(t135*x[7]) - 2.0*(x[6]*t136) + 2.0*(t6*t1*x[5]*t54)
+                        - (2.0*(t50*t126/p->Jx) + t1*t54*t45/p->Jx) - 2.0*(x[4]*(t0*t6*t30
+                        - t8*t54))) + (t1*p->Jx*t47*t54 - 2.0*(p->Jx*t50*t130)) - (p->Jy*t1*t47*t54
+                        - 2.0*(p->Jy*t50*t130));
+    const double t138 = (p->J*t53*t30 - p->J*t1*t54*t27) - (t0*x[6]*t9*t38 - t1*x[5]*t54
+                        + x[4]*t0*t30)*t4 + (t4*t1*t54*t27 - t4*t53*t30);
     const double t139 = t119 + t120 + t121;
     const double t140 = t8*t9 - t0*t6*t10;
     const double t141 = t9*t7 - t0*t3*t10;
-    const double t142 = t0*p->J*t1*t10 + t6*p->Jy*t1*t140 + p->Jy*t141*t1*t3 - t0*p->lp*t1*p->l*t10/p->g - t0*t4*t1*t10 + 2.0*(t0*p->Jy*t1*t10);
-    const double t143 = (t6*t6*p->Jy*t1*t1*t9 - t0*t6*p->Jy*t11) - 2.0*(p->Jy*t1*t1*t9 - t0*t0*p->Jy*t9) + (t0*t0*p->J*t9 - p->J*t1*t1*t9) - (t0*t0*t4*t9 - t4*t1*t1*t9) + (p->Jy*t1*t1*t9*t3*t3 - t0*p->Jy*t12*t3) - (t0*t0*p->lp*p->l*t9/p->g - p->lp*t1*t1*p->l*t9/p->g);
+    const double t142 = t0*p->J*t1*t10 + t6*p->Jy*t1*t140 + p->Jy*t141*t1*t3
+                        - t0*p->lp*t1*p->l*t10/p->g - t0*t4*t1*t10 + 2.0*(t0*p->Jy*t1*t10);
+    const double t143 = (t6*t6*p->Jy*t1*t1*t9 - t0*t6*p->Jy*t11) - 2.0*(p->Jy*t1*t1*t9
+                        - t0*t0*p->Jy*t9) + (t0*t0*p->J*t9 - p->J*t1*t1*t9) - (t0*t0*t4*t9
+                        - t4*t1*t1*t9) + (p->Jy*t1*t1*t9*t3*t3 - t0*p->Jy*t12*t3)
+                        - (t0*t0*p->lp*p->l*t9/p->g - p->lp*t1*t1*p->l*t9/p->g);
     const double t144 = t0*t6*p->Jy*t8 + t0*p->Jy*t3*t7;
     const double t145 = p->J*t34*t27 - t4*t34*t27 + t4*t62;
     const double t146 = t0*t38;
@@ -399,31 +444,46 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t148 = x[4]*t0*p->Jx*t8 - x[6]*t1*p->Jx*t8*t9 - t147*p->Jx*t8;
     const double t149 = t148/p->Jx + t8*t53;
     const double t150 = 2.0*(t149*p->Jy*t91) + t6*p->Jy*t47*t53;
-    const double t151 = p->Jy*(2.0*t96 - (t6*t53*t45/p->Jx - 2.0*(t148*t91/p->Jx)) - 2.0*t97 + 2.0*t98);
+    const double t151 = p->Jy*(2.0*t96 - (t6*t53*t45/p->Jx - 2.0*(t148*t91/p->Jx)) - 2.0*t97
+                        + 2.0*t98);
     const double t152 = 2.0*(t149*p->Jx*t91) + t6*p->Jx*t47*t53;
     const double t153 = t150 - t151 - t152;
     const double t154 = t147*p->Jx*t7 + x[6]*t1*p->Jx*t9*t7 - x[4]*t0*p->Jx*t7;
     const double t155 = t154/p->Jx - t53*t7;
     const double t156 = 2.0*(p->Jy*t78*t155) + p->Jy*t70*t53*t3;
     const double t157 = p->Jx*t70*t53*t3 + 2.0*(p->Jx*t78*t155);
-    const double t158 = (2.0*t96 - 2.0*t97 - (t53*t3*t67/p->Jx - 2.0*(t154*t78/p->Jx)) + 2.0*t98)*p->Jy;
+    const double t158 = (2.0*t96 - 2.0*t97 - (t53*t3*t67/p->Jx - 2.0*(t154*t78/p->Jx))
+                        + 2.0*t98)*p->Jy;
     const double t159 = t156 - t157 - t158;
     const double t160 = p->l*t34*t27 - x[6]*p->l*t60 - x[4]*t1*p->l*t54 + p->l*x[5]*t34;
-    const double t161 = (p->Jy*t70*t34 + 2.0*(p->Jy*t155*t71)) - p->Jy*(2.0*(x[5]*t3*t34) - 2.0*(x[4]*t1*t54*t3) + (2.0*(t154*t71/p->Jx) - t34*t67/p->Jx) - 2.0*(x[6]*t60*t3) + 2.0*(t53*t7*x[7])) - (p->Jx*t70*t34 + 2.0*(p->Jx*t155*t71));
-    const double t162 = (p->Jx*t47*t34 - 2.0*(t149*p->Jx*t50)) - p->Jy*((2.0*(t148*t50/p->Jx) + t34*t45/p->Jx) - 2.0*(t6*x[5]*t34) + 2.0*(t8*t53*x[7]) + 2.0*(x[4]*t6*t1*t54) + 2.0*(t6*x[6]*t60)) - (p->Jy*t47*t34 - 2.0*(t149*p->Jy*t50));
+    const double t161 = (p->Jy*t70*t34 + 2.0*(p->Jy*t155*t71)) - p->Jy*(2.0*(x[5]*t3*t34)
+                        - 2.0*(x[4]*t1*t54*t3) + (2.0*(t154*t71/p->Jx) - t34*t67/p->Jx)
+                        - 2.0*(x[6]*t60*t3) + 2.0*(t53*t7*x[7])) - (p->Jx*t70*t34
+                        + 2.0*(p->Jx*t155*t71));
+    const double t162 = (p->Jx*t47*t34 - 2.0*(t149*p->Jx*t50)) - p->Jy*((2.0*(t148*t50/p->Jx)
+                        + t34*t45/p->Jx) - 2.0*(t6*x[5]*t34) + 2.0*(t8*t53*x[7])
+                        + 2.0*(x[4]*t6*t1*t54) + 2.0*(t6*x[6]*t60)) - (p->Jy*t47*t34
+                        - 2.0*(t149*p->Jy*t50));
     const double t163 = t39 - t0*t20*t10;
-    const double t164 = x[6]*p->l*t163 + t106*t9 - (p->l*t53*t9*t38 - p->l*t60*t27) - x[4]*t0*p->l*t9*t38 + p->l*x[5]*t60;
-    const double t165 = (p->J*t53*t9*t38 - p->J*t60*t27) + t4*(x[6]*t163 + x[5]*t60 - x[4]*t0*t9*t38) + (t4*t60*t27 - t4*t53*t9*t38);
+    const double t164 = x[6]*p->l*t163 + t106*t9 - (p->l*t53*t9*t38 - p->l*t60*t27)
+                        - x[4]*t0*p->l*t9*t38 + p->l*x[5]*t60;
+    const double t165 = (p->J*t53*t9*t38 - p->J*t60*t27) + t4*(x[6]*t163 + x[5]*t60
+                        - x[4]*t0*t9*t38) + (t4*t60*t27 - t4*t53*t9*t38);
     const double t166 = t6*t9*t38;
     const double t167 = t51*t8;
     const double t168 = t166 + t167;
     const double t169 = t166 + t167 - t168;
-    const double t170 = (p->Jy*t47*t60 - 2.0*(p->Jy*t169*t50)) + p->Jy*(2.0*(x[4]*t136) - (2.0*(t168*t50) - t60*t45/p->Jx) + 2.0*(t168*x[7]) - 2.0*(x[6]*(t20*t8*t9 + t6*t163)) - 2.0*(t6*x[5]*t60)) + (2.0*(p->Jx*t169*t50) - p->Jx*t47*t60);
+    const double t170 = (p->Jy*t47*t60 - 2.0*(p->Jy*t169*t50)) + p->Jy*(2.0*(x[4]*t136)
+                        - (2.0*(t168*t50) - t60*t45/p->Jx) + 2.0*(t168*x[7]) - 2.0*(x[6]*(t20*t8*t9
+                        + t6*t163)) - 2.0*(t6*x[5]*t60)) + (2.0*(p->Jx*t169*t50) - p->Jx*t47*t60);
     const double t171 = t51*t7;
     const double t172 = t9*t3*t38;
     const double t173 = t171 + t172;
     const double t174 = t171 + t172 - t173;
-    const double t175 = (p->Jx*t70*t60 - 2.0*(p->Jx*t174*t71)) + p->Jy*(2.0*(t173*x[7]) + 2.0*(x[5]*t60*t3) - 2.0*(t116*x[4]) + (2.0*(t173*t71) - t60*t67/p->Jx) + 2.0*(x[6]*(t163*t3 + t20*t9*t7))) - (p->Jy*t70*t60 - 2.0*(p->Jy*t174*t71));
+    const double t175 = (p->Jx*t70*t60 - 2.0*(p->Jx*t174*t71)) + p->Jy*(2.0*(t173*x[7])
+                        + 2.0*(x[5]*t60*t3) - 2.0*(t116*x[4]) + (2.0*(t173*t71) - t60*t67/p->Jx)
+                        + 2.0*(x[6]*(t163*t3 + t20*t9*t7))) - (p->Jy*t70*t60
+                        - 2.0*(p->Jy*t174*t71));
     const double t176 = x[4]*t1*t9*t38;
     const double t177 = t51*x[5];
     const double t178 = (t146 + t20*t1*t10)*x[6];
@@ -448,11 +508,14 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t197 = p->Jx*t47*t56 - 2.0*(p->Jx*t91*t196);
     const double t198 = 2.0*(p->Jy*t91*t196) - p->Jy*t47*t56;
     const double t199 = t195 + t197 + t198;
-    const double t200 = p->Jx*t190*t71 - (t78*x[7] + t188*t71/p->Jx - x[5]*t53*t7 + x[6]*t173 - x[4]*t115)*p->Jy - p->Jy*t190*t71;
-    const double t201 = p->Jy*(t91*x[7] - x[5]*t8*t53 - t50*t194/p->Jx + x[6]*t168 - x[4]*t135) + p->Jx*t50*t196 - p->Jy*t50*t196;
+    const double t200 = p->Jx*t190*t71 - (t78*x[7] + t188*t71/p->Jx - x[5]*t53*t7 + x[6]*t173
+                        - x[4]*t115)*p->Jy - p->Jy*t190*t71;
+    const double t201 = p->Jy*(t91*x[7] - x[5]*t8*t53 - t50*t194/p->Jx + x[6]*t168 - x[4]*t135)
+                        + p->Jx*t50*t196 - p->Jy*t50*t196;
     const double t202 = (p->Jy*t1*t3*t66 + p->Jy*t1*t12*t7) - (t6*t44*p->Jy*t1 + p->Jy*t1*t11*t8);
     const double t203 = (p->Jy*t1*t7*t7 - p->Jy*t1*t3*t3) - (p->Jy*t1*t8*t8 - t6*t6*p->Jy*t1);
-    const double t204 = t0*p->Jy*t70 - p->Jy*(2.0*(t0*x[5]*t3) - (t0*t67/p->Jx - 2.0*(t1*t7*t71)) + 2.0*(t1*t7*x[7]) - 2.0*t72) - t0*p->Jx*t70;
+    const double t204 = t0*p->Jy*t70 - p->Jy*(2.0*(t0*x[5]*t3) - (t0*t67/p->Jx - 2.0*(t1*t7*t71))
+                        + 2.0*(t1*t7*x[7]) - 2.0*t72) - t0*p->Jx*t70;
     const double t205 = p->Jy*t1*t70*t3;
     const double t206 = t1*p->Jx*t70*t3;
     const double t207 = t1*t54;
@@ -466,7 +529,8 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t215 = t0*p->l*t27 - t0*p->l*t54 + t0*p->l*x[5];
     const double t216 = t4*(t0*t54 - t0*x[5]) - t0*t4*t27 + t0*p->J*t27;
     const double t217 = t207 - t208;
-    const double t218 = p->Jy*(2.0*(t0*t6*x[5]) - (t0*t45/p->Jx - 2.0*(t1*t8*t50)) - 2.0*(t1*t8*x[7]) - 2.0*t55) + t0*p->Jx*t47 - t0*p->Jy*t47;
+    const double t218 = p->Jy*(2.0*(t0*t6*x[5]) - (t0*t45/p->Jx - 2.0*(t1*t8*t50))
+                        - 2.0*(t1*t8*x[7]) - 2.0*t55) + t0*p->Jx*t47 - t0*p->Jy*t47;
     const double t219 = t6*t53 + t6*x[7] - t6*t50;
     const double t220 = t3*t71 + t3*x[7] - t53*t3;
     const double t221 = p->Jy*t47*t8;
@@ -491,17 +555,24 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t240 = 2.0*(p->Jx*t91*t238) - p->Jx*t47*t11;
     const double t241 = p->Jy*(2.0*t231 - (2.0*(t44*t91) + t11*t45/p->Jx) + 2.0*t232 - 2.0*t60);
     const double t242 = t239 + t240 - t241;
-    const double t243 = (t4*t1*t9*t27 - t4*t53*t10) + (p->J*t53*t10 - p->J*t1*t9*t27) + (t1*x[5]*t9 - t51 - x[4]*t0*t10)*t4;
-    const double t244 = (2.0*(p->Jx*t50*t238) - t1*p->Jx*t47*t9) - (2.0*(t6*t1*x[5]*t9) + 2.0*(x[4]*t140) + 2.0*(t44*x[7]) + 2.0*t52 - (t1*t9*t45/p->Jx + 2.0*(t44*t50)))*p->Jy + (p->Jy*t1*t47*t9 - 2.0*(p->Jy*t50*t238));
-    const double t245 = (p->Jy*t1*t70*t9 + 2.0*(p->Jy*t234*t71)) + p->Jy*((2.0*(t66*t71) + t1*t9*t67/p->Jx) - 2.0*t74 - 2.0*(x[4]*t141) - 2.0*(t1*x[5]*t9*t3) + 2.0*(x[7]*t66)) - (t1*p->Jx*t70*t9 + 2.0*(p->Jx*t234*t71));
-    const double t246 = t1*p->l*x[5]*t9 + (t1*p->l*t9*t27 - p->l*t53*t10) - x[4]*t0*p->l*t10 - t51*p->l;
+    const double t243 = (t4*t1*t9*t27 - t4*t53*t10) + (p->J*t53*t10 - p->J*t1*t9*t27) + (t1*x[5]*t9
+                        - t51 - x[4]*t0*t10)*t4;
+    const double t244 = (2.0*(p->Jx*t50*t238) - t1*p->Jx*t47*t9) - (2.0*(t6*t1*x[5]*t9)
+                        + 2.0*(x[4]*t140) + 2.0*(t44*x[7]) + 2.0*t52 - (t1*t9*t45/p->Jx
+                        + 2.0*(t44*t50)))*p->Jy + (p->Jy*t1*t47*t9 - 2.0*(p->Jy*t50*t238));
+    const double t245 = (p->Jy*t1*t70*t9 + 2.0*(p->Jy*t234*t71)) + p->Jy*((2.0*(t66*t71)
+                        + t1*t9*t67/p->Jx) - 2.0*t74 - 2.0*(x[4]*t141) - 2.0*(t1*x[5]*t9*t3)
+                        + 2.0*(x[7]*t66)) - (t1*p->Jx*t70*t9 + 2.0*(p->Jx*t234*t71));
+    const double t246 = t1*p->l*x[5]*t9 + (t1*p->l*t9*t27 - p->l*t53*t10) - x[4]*t0*p->l*t10
+                        - t51*p->l;
     const double t247 = t231 + t232 - t60;
     const double t248 = p->Jy*t47 + p->Jy*(2.0*t56 + t46) - p->Jx*t47;
     const double t249 = p->Jy*t70 - p->Jx*t70 + p->Jy*(2.0*t73 + t68);
     const double t250 = t0*t4*t53*t54 + t4*t1*t54*t34;
     const double t251 = t0*p->J*t53*t54 + p->J*t1*t54*t34;
     const double t252 = t4*(x[4]*t54 - x[6]*t10*t38);
-    const double t253 = (t1*p->l*t54*t34 + t0*p->l*t53*t54) - x[6]*p->l*t10*t38 + x[4]*p->l*t54 - t0*(t85 - t87);
+    const double t253 = (t1*p->l*t54*t34 + t0*p->l*t53*t54) - x[6]*p->l*t10*t38 + x[4]*p->l*t54
+                        - t0*(t85 - t87);
     const double t254 = p->Jy*t141*t7 + p->Jy*t8*t140 + p->lp*p->l*t9/p->g + t4*t9;
     const double t255 = p->J*t53*t53 - p->J*t34*t34;
     const double t256 = t105*t1 - (p->l*t53*t53 - p->l*t34*t34) + t0*t106;
@@ -510,7 +581,8 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t259 = t4*(t20*x[6]*t9 - x[4]*t10*t38);
     const double t260 = t4*t60*t34 - t4*t51*t53;
     const double t261 = p->J*t51*t53 - p->J*t60*t34;
-    const double t262 = t84*t1 + (p->l*t60*t34 - t51*p->l*t53) + t20*x[6]*p->l*t9 - x[4]*p->l*t10*t38 + t0*t106*t10;
+    const double t262 = t84*t1 + (p->l*t60*t34 - t51*p->l*t53) + t20*x[6]*p->l*t9
+                        - x[4]*p->l*t10*t38 + t0*t106*t10;
     const double t263 = (t6*p->Jy*t11 - t44*p->Jy*t8) - (p->Jy*t12*t3 - p->Jy*t7*t66);
     const double t264 = t4*t1*t53 - t0*t4*t34;
     const double t265 = t226 - p->J*t1*t53;
@@ -521,34 +593,70 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     const double t270 = t4*(t9*t38 + x[4]*t9);
     const double t271 = p->J*t1*t9*t34;
     const double t272 = t0*p->J*t53*t9 + t271;
-    G[0] = 0.5*((t1*t3*t118 - t0*t125 - t0*t133 + 2.0*(p->lp*t1*t134/p->g) - t6*t1*t137 - 2.0*(t138*t1) - 2.0*(t0*p->J*t139)) - 2.0*(a[2]*t142));
-    G[1] = -(t143*a[2] + a[1]*t144 + (4.0*(t0*p->Jy*t1) - 2.0*(t0*p->lp*t1*p->l/p->g) - 2.0*(t0*p->Jy*t1*t3*t3) + 2.0*(t0*p->J*t1) - 2.0*(t0*t6*t6*p->Jy*t1) - 2.0*(t0*t4*t1))*a[0] + 0.5*(2.0*(t1*t145 - t0*t100) - (t0*t153 - t1*t95) - (t0*t159 + t82*t1) - 2.0*(p->lp*t1*t160/p->g + t88*t0*p->lp/p->g) + (t161*t1*t3 + t0*t75*t3) - (t6*t1*t162 + t57*t0*t6) - 2.0*(p->J*t1*t62 - t99*t0*p->J)));
-    G[2] = -0.5*(2.0*(p->lp*t164*t1/p->g) + 2.0*(t1*t165) - t6*t1*t170 + t175*t1*t3 + 2.0*(t0*p->J*t179) + t0*t183 - t0*t187);
-    G[3] = 0.5*((t0*t193 - t0*t199 - (t1*t75*t7 - 2.0*(t1*t3*t200)) - (t57*t1*t8 - 2.0*(t201*t6*t1))) + 4.0*((p->Jy*t1*t1*t3*t7 - t6*p->Jy*t1*t1*t8)*a[0]) + 2.0*(t202*a[2]) - 2.0*(a[1]*t203));
-    G[4] = -0.5*(2.0*p->c11 + t1*t204*t3 - t0*t210 - t0*t214 - 2.0*(p->lp*t1*t215/p->g) + 2.0*(t1*t216) - 2.0*(t0*p->J*t217) - t6*t1*t218);
-    G[5] = -0.5*(2.0*(t219*t6*p->Jy*t1) - 2.0*(p->Jy*t1*t3*t220) + t0*t224 - 2.0*(t1*t225) + 2.0*t226 + t0*t230 + 4.0*(p->lp*t1*p->l*t53/p->g));
-    G[6] = -0.5*(t0*t237 - t0*t242 + 2.0*(t1*t243) - t6*t1*t244 - t1*t3*t245 + 2.0*(p->lp*t1*t246/p->g) + 2.0*(t0*p->J*t247));
+    G[0] = 0.5*((t1*t3*t118 - t0*t125 - t0*t133 + 2.0*(p->lp*t1*t134/p->g) - t6*t1*t137
+           - 2.0*(t138*t1) - 2.0*(t0*p->J*t139)) - 2.0*(a[2]*t142));
+    G[1] = -(t143*a[2] + a[1]*t144 + (4.0*(t0*p->Jy*t1) - 2.0*(t0*p->lp*t1*p->l/p->g)
+           - 2.0*(t0*p->Jy*t1*t3*t3) + 2.0*(t0*p->J*t1) - 2.0*(t0*t6*t6*p->Jy*t1)
+           - 2.0*(t0*t4*t1))*a[0] + 0.5*(2.0*(t1*t145 - t0*t100) - (t0*t153 - t1*t95) - (t0*t159
+           + t82*t1) - 2.0*(p->lp*t1*t160/p->g + t88*t0*p->lp/p->g) + (t161*t1*t3 + t0*t75*t3)
+           - (t6*t1*t162 + t57*t0*t6) - 2.0*(p->J*t1*t62 - t99*t0*p->J)));
+    G[2] = -0.5*(2.0*(p->lp*t164*t1/p->g) + 2.0*(t1*t165) - t6*t1*t170 + t175*t1*t3
+           + 2.0*(t0*p->J*t179) + t0*t183 - t0*t187);
+    G[3] = 0.5*((t0*t193 - t0*t199 - (t1*t75*t7 - 2.0*(t1*t3*t200)) - (t57*t1*t8
+           - 2.0*(t201*t6*t1))) + 4.0*((p->Jy*t1*t1*t3*t7 - t6*p->Jy*t1*t1*t8)*a[0])
+           + 2.0*(t202*a[2]) - 2.0*(a[1]*t203));
+    G[4] = -0.5*(2.0*p->c11 + t1*t204*t3 - t0*t210 - t0*t214 - 2.0*(p->lp*t1*t215/p->g)
+           + 2.0*(t1*t216) - 2.0*(t0*p->J*t217) - t6*t1*t218);
+    G[5] = -0.5*(2.0*(t219*t6*p->Jy*t1) - 2.0*(p->Jy*t1*t3*t220) + t0*t224 - 2.0*(t1*t225)
+           + 2.0*t226 + t0*t230 + 4.0*(p->lp*t1*p->l*t53/p->g));
+    G[6] = -0.5*(t0*t237 - t0*t242 + 2.0*(t1*t243) - t6*t1*t244 - t1*t3*t245
+           + 2.0*(p->lp*t1*t246/p->g) + 2.0*(t0*p->J*t247));
     G[7] = -0.5*(t6*t1*t248 - t1*t3*t249);
     G[8] = (t250 - t251 + 0.5*(t8*t137) + t252 - 0.5*(t118*t7) + p->lp*t253/p->g) + t254*a[2];
-    G[9] = 0.5*((t161*t7 - t162*t8 - 2.0*t255 - 2.0*(p->lp*t256/p->g) + 2.0*t257) - 2.0*(a[0]*t144) + 2.0*(t258*a[2]));
+    G[9] = 0.5*((t161*t7 - t162*t8 - 2.0*t255 - 2.0*(p->lp*t256/p->g) + 2.0*t257) - 2.0*(a[0]*t144)
+           + 2.0*(t258*a[2]));
     G[10] = t259 + t260 + 0.5*(t175*t7) - 0.5*(t170*t8) + t261 + p->lp*t262/p->g;
-    G[11] = -(a[0]*t203 + t263*a[2] + 0.5*((2.0*(t7*t200) + t75*t3) + (2.0*(t201*t8) + t57*t6)) + 2.0*(a[1]*(p->Jy*t3*t7 - t6*p->Jy*t8)));
+    G[11] = -(a[0]*t203 + t263*a[2] + 0.5*((2.0*(t7*t200) + t75*t3) + (2.0*(t201*t8) + t57*t6))
+            + 2.0*(a[1]*(p->Jy*t3*t7 - t6*p->Jy*t8)));
     G[12] = t264 + 0.5*(t204*t7) + t265 + p->lp*t266/p->g + t267 - 0.5*(t8*t218);
     G[13] = -(p->Jy*t220*t7 - t219*p->Jy*t8 + p->c22);
     G[14] = -0.5*(t7*t245 - 2.0*t268 - 2.0*(p->lp*t269/p->g) - 2.0*t270 + t244*t8 + 2.0*t272);
     G[15] = 0.5*(t8*t248 - t7*t249);
-    G[16] = 0.5*(((t125*t1*t9 + t82*t1*t10) + 2.0*(p->J*t1*t9*t139 + p->J*t1*t62*t10) + 2.0*(t88*t0*p->lp*t10/p->g + t0*p->lp*t134*t9/p->g) - 2.0*(t109*t9 + t10*(t250 - t251 + t252)) - 2.0*(t0*t138*t9 - t0*t100*t10) - 2.0*(p->lp*t253*t10/p->g + p->lp*t9*t107/p->g) + (t141*t75 + t12*t118) - (t1*t95*t10 - t1*t9*t133) - (t11*t137 + t57*t140)) - 2.0*(a[0]*t142) + 2.0*(a[1]*t254) + 2.0*((4.0*(p->Jy*t1*t1*t9*t10) + 2.0*(p->J*t1*t1*t9*t10) - 2.0*(p->lp*(p->l*p->l*t9*t10 - t0*t0*p->l*p->l*t9*t10)/(p->g*p->l)) - 2.0*(t4*t9*t10) + 2.0*(t0*t0*t4*t9*t10) - 2.0*(p->Jy*t141*t12) - 2.0*(p->Jy*t11*t140))*a[2]));
-    G[17] = -0.5*(((t57*t6*t1*t9 - t162*t11) + (t1*t9*t153 + t0*t95*t9) + 2.0*(t1*t9*t100 + t0*t9*t145) - (t82*t0*t9 - t1*t159*t9) - 2.0*((t255 - t257)*t10) - 2.0*(t0*p->J*t62*t9 + t99*p->J*t1*t9) - 2.0*(t0*p->lp*t9*t160/p->g - t88*p->lp*t1*t9/p->g) - 2.0*(p->lp*t256*t10/p->g) + (t161*t12 - t1*t75*t9*t3)) - 2.0*(a[1]*t258) + 2.0*(t143*a[0]) - 4.0*((t0*p->J*t1*t9*t9 - t0*p->lp*t1*p->l*t9*t9/p->g - t6*p->Jy*t1*t11*t9 + 2.0*(t0*p->Jy*t1*t9*t9) - t0*t4*t1*t9*t9 - p->Jy*t1*t12*t9*t3)*a[2]));
-    G[18] = -(t0*t165*t9 + t0*p->lp*t164*t9/p->g - 0.5*(t183*t1*t9) + 0.5*(t175*t12) - p->J*t1*t9*t179 + (t259 + t260 + t261)*t10 - 0.5*(t11*t170) + p->lp*t262*t10/p->g + 0.5*(t1*t187*t9));
-    G[19] = 2.0*((p->Jy*t12*t66 - t44*p->Jy*t11)*a[2]) + 0.5*(t199*t1*t9 - (t57*t44 - 2.0*(t201*t11)) - t1*t9*t193 - (t75*t66 - 2.0*(t12*t200))) - a[1]*t263 + a[0]*t202;
-    G[20] = -(p->J*t1*t217*t9 + t0*t9*t216 + (t264 + t265 + t267)*t10 - 0.5*(t11*t218) + p->lp*t10*t266/p->g - t0*p->lp*t215*t9/p->g + 0.5*(t1*t9*t210) + 0.5*(t1*t214*t9) + 0.5*(t12*t204));
-    G[21] = 0.5*(t1*t230*t9 + t224*t1*t9 + 2.0*(p->Jy*t12*t220) + 2.0*t271 - 2.0*(t219*p->Jy*t11) + 2.0*(t0*t225*t9) - 4.0*(t0*p->lp*p->l*t53*t9/p->g));
-    G[22] = 0.5*(t12*t245 - 2.0*p->c33 - 2.0*((t268 + t270 - t272)*t10) + t1*t9*t237 + t244*t11 - 2.0*(t0*p->lp*t246*t9/p->g) - t1*t242*t9 + 2.0*(p->J*t1*t9*t247) - 2.0*(p->lp*t269*t10/p->g) - 2.0*(t0*t9*t243));
+    G[16] = 0.5*(((t125*t1*t9 + t82*t1*t10) + 2.0*(p->J*t1*t9*t139 + p->J*t1*t62*t10)
+            + 2.0*(t88*t0*p->lp*t10/p->g + t0*p->lp*t134*t9/p->g) - 2.0*(t109*t9 + t10*(t250 - t251
+            + t252)) - 2.0*(t0*t138*t9 - t0*t100*t10) - 2.0*(p->lp*t253*t10/p->g
+            + p->lp*t9*t107/p->g) + (t141*t75 + t12*t118) - (t1*t95*t10 - t1*t9*t133) - (t11*t137
+            + t57*t140)) - 2.0*(a[0]*t142) + 2.0*(a[1]*t254) + 2.0*((4.0*(p->Jy*t1*t1*t9*t10)
+            + 2.0*(p->J*t1*t1*t9*t10) - 2.0*(p->lp*(p->l*p->l*t9*t10
+            - t0*t0*p->l*p->l*t9*t10)/(p->g*p->l)) - 2.0*(t4*t9*t10) + 2.0*(t0*t0*t4*t9*t10)
+            - 2.0*(p->Jy*t141*t12) - 2.0*(p->Jy*t11*t140))*a[2]));
+    G[17] = -0.5*(((t57*t6*t1*t9 - t162*t11) + (t1*t9*t153 + t0*t95*t9) + 2.0*(t1*t9*t100
+            + t0*t9*t145) - (t82*t0*t9 - t1*t159*t9) - 2.0*((t255 - t257)*t10) - 2.0*(t0*p->J*t62*t9
+            + t99*p->J*t1*t9) - 2.0*(t0*p->lp*t9*t160/p->g - t88*p->lp*t1*t9/p->g)
+            - 2.0*(p->lp*t256*t10/p->g) + (t161*t12 - t1*t75*t9*t3)) - 2.0*(a[1]*t258)
+            + 2.0*(t143*a[0]) - 4.0*((t0*p->J*t1*t9*t9 - t0*p->lp*t1*p->l*t9*t9/p->g
+            - t6*p->Jy*t1*t11*t9 + 2.0*(t0*p->Jy*t1*t9*t9) - t0*t4*t1*t9*t9
+            - p->Jy*t1*t12*t9*t3)*a[2]));
+    G[18] = -(t0*t165*t9 + t0*p->lp*t164*t9/p->g - 0.5*(t183*t1*t9) + 0.5*(t175*t12)
+            - p->J*t1*t9*t179 + (t259 + t260 + t261)*t10 - 0.5*(t11*t170) + p->lp*t262*t10/p->g
+            + 0.5*(t1*t187*t9));
+    G[19] = 2.0*((p->Jy*t12*t66 - t44*p->Jy*t11)*a[2]) + 0.5*(t199*t1*t9 - (t57*t44
+            - 2.0*(t201*t11)) - t1*t9*t193 - (t75*t66 - 2.0*(t12*t200))) - a[1]*t263 + a[0]*t202;
+    G[20] = -(p->J*t1*t217*t9 + t0*t9*t216 + (t264 + t265 + t267)*t10 - 0.5*(t11*t218)
+            + p->lp*t10*t266/p->g - t0*p->lp*t215*t9/p->g + 0.5*(t1*t9*t210) + 0.5*(t1*t214*t9)
+            + 0.5*(t12*t204));
+    G[21] = 0.5*(t1*t230*t9 + t224*t1*t9 + 2.0*(p->Jy*t12*t220) + 2.0*t271 - 2.0*(t219*p->Jy*t11)
+            + 2.0*(t0*t225*t9) - 4.0*(t0*p->lp*p->l*t53*t9/p->g));
+    G[22] = 0.5*(t12*t245 - 2.0*p->c33 - 2.0*((t268 + t270 - t272)*t10) + t1*t9*t237 + t244*t11
+            - 2.0*(t0*p->lp*t246*t9/p->g) - t1*t242*t9 + 2.0*(p->J*t1*t9*t247)
+            - 2.0*(p->lp*t269*t10/p->g) - 2.0*(t0*t9*t243));
     G[23] = -0.5*(t11*t248 - t12*t249);
     G[24] = -0.5*(t127 - t122 - t131 + t132 - t123 - t124);
     G[25] = 0.5*(t150 - t156 + t157 + t158 - t151 - t152);
     G[26] = 0.5*(t184 - t185 - t186 + t180 - t181 + t182);
-    G[27] = -0.5*(t195 + t197 - 4.0*(t111*p->k*p->l1*p->l1*p->l1*p->l1*x[3]*x[3]/(t110*t110*t110) - t111*p->k*p->l1*p->l1/t110 - p->k*p->l1*p->l1*p->l1*p->l1*x[3]*x[3]/(t110*t110)) + t189 + t198 - t191 + t192);
+    G[27] = -0.5*(t195 + t197 - 4.0*(t111*p->k*p->l1*p->l1*p->l1*p->l1*x[3]*x[3]/(t110*t110*t110)
+            - t111*p->k*p->l1*p->l1/t110 - p->k*p->l1*p->l1*p->l1*p->l1*x[3]*x[3]/(t110*t110))
+            + t189 + t198 - t191 + t192);
     G[28] = 0.5*(t211 - t212 + t213 - t205 + t206 + t209);
     G[29] = -0.5*(t221 - t227 - t228 - t222 - t223 + t229);
     G[30] = 0.5*(t239 + t233 + t235 + t240 - t241 + t236);
@@ -565,7 +673,8 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
 }
 
 /* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
-int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocompass_params *p, double *B)
+int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocompass_params *p,
+                      double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;
     return EOM_OK;
@@ -573,7 +682,8 @@ int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocomp
 /* jac_x and jac_u at the operating point: M, f and the brackets with the point substituted. */
 int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, double *B)
 {
-    double M[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NSPEEDS], f[GYROCOMPASS_NSPEEDS], a[GYROCOMPASS_NSPEEDS], G[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NX];
+    double M[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NSPEEDS], f[GYROCOMPASS_NSPEEDS],
+        a[GYROCOMPASS_NSPEEDS], G[GYROCOMPASS_NSPEEDS * GYROCOMPASS_NX];
     double column[GYROCOMPASS_NSPEEDS];
     int i, j, status;
     (void)t; (void)p; (void)B;
@@ -668,9 +778,11 @@ int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, 
     const double t70 = t2 - p->J + t3 + t4 - 2.0*p->Jy + t6;
     const double t71 = p->J*p->v*t20*t18/p->R;
     const double t72 = p->v*t4*t20*t18/p->R;
-    const double t73 = p->Jy*(2.0*(t9*t26*t26) - p->v*t34*t20/(p->Jx*p->R)) - t36*p->v*p->Jy*t20/p->R + t36*p->v*p->Jx*t20/p->R;
+    const double t73 = p->Jy*(2.0*(t9*t26*t26) - p->v*t34*t20/(p->Jx*p->R))
+                       - t36*p->v*p->Jy*t20/p->R + t36*p->v*p->Jx*t20/p->R;
     const double t74 = p->lp*p->v*p->l*t20*t18/(p->g*p->R);
-    const double t75 = p->Jy*(p->v*t23*t20/(p->Jx*p->R) + 2.0*(t7*t26*t26)) - p->v*t28*p->Jy*t20/p->R + p->v*t28*p->Jx*t20/p->R;
+    const double t75 = p->Jy*(p->v*t23*t20/(p->Jx*p->R) + 2.0*(t7*t26*t26))
+                       - p->v*t28*p->Jy*t20/p->R + p->v*t28*p->Jx*t20/p->R;
     const double t76 = t51 - t49 + t50;
     const double t77 = p->Jy*t26*t51 + p->Jx*t26*t76 - p->Jy*t26*t76;
     const double t78 = t77*t1;
@@ -728,7 +840,8 @@ int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, 
     const double t130 = t28*t7*p->Jx;
     const double t131 = p->Jy*((t23*t7/p->Jx - 2.0*(t1*t51)) - 2.0*t125);
     const double t132 = sqrt(p->l2*p->l2);
-    G[0] = -0.5*(2.0*t63 - (2.0*((t64 - t4*t18*t18) + (p->J*t18*t18 - t65)) - 2.0*((t66 - (t67 - p->l*t18*t18))*p->lp/p->g) + t5*t68 - t1*t69));
+    G[0] = -0.5*(2.0*t63 - (2.0*((t64 - t4*t18*t18) + (p->J*t18*t18 - t65)) - 2.0*((t66 - (t67
+           - p->l*t18*t18))*p->lp/p->g) + t5*t68 - t1*t69));
     G[1] = -(a[2]*t70 + 0.5*(t55 + 2.0*(t71 - t72) - t5*t73 + t62 - 2.0*t74 - t1*t75));
     G[2] = -(t78 + t81 + t82 + t47);
     G[3] = 0.5*(2.0*(a[1]*t83) - 4.0*(t84*a[0]) - ((2.0*t81 - t46) + (t44 - 2.0*t78)));
@@ -737,15 +850,19 @@ int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, 
     G[6] = 0.5*(t89 + 2.0*t90 - t92);
     G[7] = -0.5*(t89 + t92);
     G[8] = -((t71 - 0.5*(t7*t69) - t72 + 0.5*(t9*t68) - t74) - t93*a[2]);
-    G[9] = 0.5*((2.0*(p->lp*((t67 - p->v*p->v*p->l*t20*t20/(p->R*p->R)) - t66)/p->g) - t7*t75 - t9*t73 + 2.0*(p->J*p->v*p->v*t20*t20/(p->R*p->R) - t65) + 2.0*(t64 - p->v*p->v*t4*t20*t20/(p->R*p->R))) + 2.0*t63);
+    G[9] = 0.5*((2.0*(p->lp*((t67 - p->v*p->v*p->l*t20*t20/(p->R*p->R)) - t66)/p->g) - t7*t75
+           - t9*t73 + 2.0*(p->J*p->v*p->v*t20*t20/(p->R*p->R) - t65) + 2.0*(t64
+           - p->v*p->v*t4*t20*t20/(p->R*p->R))) + 2.0*t63);
     G[10] = t94 + t41 - t42 - t40 + t95;
     G[11] = a[0]*t83 + 2.0*(t84*a[1]) - 0.5*((t30 + 2.0*t95) - (2.0*t94 + t38));
     G[12] = 2.0*t85 + 2.0*t86 - t87;
     G[13] = -p->c22;
     G[14] = -0.5*(t96 + 2.0*t97 - t98);
     G[15] = 0.5*(t96 + t98);
-    G[16] = -0.5*(2.0*(t11*a[0]) - 2.0*(a[1]*t93) + (t44 + 2.0*t82 + t46 + 2.0*t47 - (t99 - t100 - t101) - (t102 - t103 - t104)));
-    G[17] = -0.5*(2.0*(a[0]*t70) - ((t105 - t106 + t107) - t30 - t38 + (t108 - t109 - t110) - 2.0*t40 + 2.0*t43) - 2.0*(t11*a[1]));
+    G[16] = -0.5*(2.0*(t11*a[0]) - 2.0*(a[1]*t93) + (t44 + 2.0*t82 + t46 + 2.0*t47 - (t99 - t100
+            - t101) - (t102 - t103 - t104)));
+    G[17] = -0.5*(2.0*(a[0]*t70) - ((t105 - t106 + t107) - t30 - t38 + (t108 - t109 - t110)
+            - 2.0*t40 + 2.0*t43) - 2.0*(t11*a[1]));
     G[18] = -0.5*(t114 - t118);
     G[19] = 0.5*(t114 + t118);
     G[20] = -0.5*((t119 - t120 + t121) + 2.0*t90 - (t122 + t123 - t124));
@@ -755,7 +872,8 @@ int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, 
     G[24] = 0.5*(t99 - t102 - t100 - t101 + t103 + t104);
     G[25] = -0.5*(t105 - t108 + t109 + t110 - t106 + t107);
     G[26] = 0.5*(t115 - t116 - t117 + t111 - t112 + t113);
-    G[27] = -0.5*(4.0*(p->k*p->l1*p->l1*(t132 - p->l0)/t132) - t115 + t116 + t117 + t111 - t112 + t113);
+    G[27] = -0.5*(4.0*(p->k*p->l1*p->l1*(t132 - p->l0)/t132) - t115 + t116 + t117 + t111 - t112
+            + t113);
     G[28] = -0.5*(t122 + t119 - t120 + t123 + t121 - t124);
     G[29] = -0.5*(t126 + t129 - t127 - t130 - t131 + t128);
     G[30] = 0.0;
@@ -771,16 +889,18 @@ int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, 
     status = gyrocompass_all_finite(A, GYROCOMPASS_NX * GYROCOMPASS_NX);
     return status != EOM_OK ? status : gyrocompass_all_finite(B, GYROCOMPASS_NX * GYROCOMPASS_NU);
 }
-int gyrocompass_outputs(double t, const double *x, const double *u, const gyrocompass_params *p, double *y)
+int gyrocompass_outputs(double t, const double *x, const double *u, const gyrocompass_params *p,
+                        double *y)
 {
-    (void)t; (void)x; (void)u; (void)p; (void)y;
+    (void)t; (void)x; (void)u; (void)p;
     y[0] = 57.29577951308232*x[2];
     y[1] = 57.29577951308232*x[0];
     return gyrocompass_all_finite(y, GYROCOMPASS_NY);
 }
 
 /* M (full, symmetric) and f of M udot = f. */
-int gyrocompass_mass_forcing(double t, const double *x, const double *u, const gyrocompass_params *p, double *M, double *f)
+int gyrocompass_mass_forcing(double t, const double *x, const double *u,
+                             const gyrocompass_params *p, double *M, double *f)
 {
     int i, j;
     gyrocompass_mass_forcing_lower(t, x, u, p, M, f);
@@ -792,13 +912,15 @@ int gyrocompass_mass_forcing(double t, const double *x, const double *u, const g
     }
 }
 
-int gyrocompass_kinematic(double t, const double *x, const double *u, const gyrocompass_params *p, double *qdot)
+int gyrocompass_kinematic(double t, const double *x, const double *u, const gyrocompass_params *p,
+                          double *qdot)
 {
     gyrocompass_kinematic_rows(t, x, u, p, qdot);
     return gyrocompass_all_finite(qdot, GYROCOMPASS_NQ);
 }
 
-int gyrocompass_energy(double t, const double *x, const double *u, const gyrocompass_params *p, double *T, double *U)
+int gyrocompass_energy(double t, const double *x, const double *u, const gyrocompass_params *p,
+                       double *T, double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[1]);
@@ -834,24 +956,34 @@ int gyrocompass_energy(double t, const double *x, const double *u, const gyrocom
     const double t30 = p->H2/cos(p->e0);
     const double t31 = t26 - t13*t9;
     const double t32 = t0*(t19 - t20) - t18*(t10 + t13*t15);
-    const double t33 = 2.0*(t25*t27) + 2.0*(t28*t29) - (2.0*(x[4]*t0*p->Jx*t28) - t30 + 2.0*(t25*p->Jx*x[5]) + 2.0*(p->Jx*(t31*t25 - t32*t28)) + 2.0*(x[6]*(t18*t28*t15 - t25*t9)*p->Jx))/p->Jx;
+    const double t33 = 2.0*(t25*t27) + 2.0*(t28*t29) - (2.0*(x[4]*t0*p->Jx*t28) - t30
+                       + 2.0*(t25*p->Jx*x[5]) + 2.0*(p->Jx*(t31*t25 - t32*t28))
+                       + 2.0*(x[6]*(t18*t28*t15 - t25*t9)*p->Jx))/p->Jx;
     const double t34 = x[3] + p->e0;
     const double t35 = sin(t34);
     const double t36 = cos(t34);
     const double t37 = t35*t27 - t36*t29;
     const double t38 = t25*t29 - t28*t27;
     const double t39 = p->J - p->lp*p->l/p->g;
-    const double t40 = 2.0*(t35*t29) - (2.0*(x[4]*t0*p->Jx*t35) - 2.0*(p->Jx*(t32*t35 - t31*t36)) + 2.0*(x[6]*p->Jx*(t18*t15*t35 - t36*t9)) - t30 + 2.0*(p->Jx*x[5]*t36))/p->Jx + 2.0*(t36*t27);
+    const double t40 = 2.0*(t35*t29) - (2.0*(x[4]*t0*p->Jx*t35) - 2.0*(p->Jx*(t32*t35 - t31*t36))
+                       + 2.0*(x[6]*p->Jx*(t18*t15*t35 - t36*t9)) - t30 + 2.0*(p->Jx*x[5]*t36))/p->Jx
+                       + 2.0*(t36*t27);
     const double t41 = t17 - t22;
     const double t42 = t17 + x[7] - t22;
     const double t43 = t11 + 2.0*t12;
     const double t44 = sqrt(p->l1*p->l1*x[3]*x[3] + p->l2*p->l2) - p->l0;
-    *T = 0.5*(p->Jy*t23*t23) + 0.125*(p->Jx*t33*t33) + 0.5*(p->Jy*t37*t37) + 0.5*(p->Jy*t38*t38) + 0.5*(t39*t27*t27) + 0.125*(p->Jx*t40*t40) + 0.5*(p->lp*(p->l*p->l*t27*t27 + p->l*p->l*t29*t29)/(p->g*p->l)) + 0.5*(p->J*t41*t41) + 0.5*(t39*t29*t29) + 0.5*(p->Jy*t42*t42);
-    *U = -(p->lp*(t0*p->l*t15*(p->g - p->v*p->v*t6*t6/p->R - (2.0*t2 + t4)*p->v*t3) + p->v*t43*p->l*(t18*t7 + t0*t1*t9)*t3 - (t18*t1 - t0*t7*t9)*p->v*t43*p->l*t6)/(p->g*p->l) - t44*t44*p->k);
+    *T = 0.5*(p->Jy*t23*t23) + 0.125*(p->Jx*t33*t33) + 0.5*(p->Jy*t37*t37) + 0.5*(p->Jy*t38*t38)
+         + 0.5*(t39*t27*t27) + 0.125*(p->Jx*t40*t40) + 0.5*(p->lp*(p->l*p->l*t27*t27
+         + p->l*p->l*t29*t29)/(p->g*p->l)) + 0.5*(p->J*t41*t41) + 0.5*(t39*t29*t29)
+         + 0.5*(p->Jy*t42*t42);
+    *U = -(p->lp*(t0*p->l*t15*(p->g - p->v*p->v*t6*t6/p->R - (2.0*t2 + t4)*p->v*t3)
+         + p->v*t43*p->l*(t18*t7 + t0*t1*t9)*t3 - (t18*t1 - t0*t7*t9)*p->v*t43*p->l*t6)/(p->g*p->l)
+         - t44*t44*p->k);
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }
 
-int gyrocompass_positions(double t, const double *x, const double *u, const gyrocompass_params *p, double *r)
+int gyrocompass_positions(double t, const double *x, const double *u, const gyrocompass_params *p,
+                          double *r)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = sin(x[1]);
@@ -874,20 +1006,36 @@ int gyrocompass_positions(double t, const double *x, const double *u, const gyro
 const double gyrocompass_x0[GYROCOMPASS_NX] = { 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const char *const gyrocompass_state_names[GYROCOMPASS_NX] = { "theta", "gamma", "alpha", "phi", "theta_dot", "gamma_dot", "alpha_dot", "phi_dot" };
 const char *const gyrocompass_param_names[GYROCOMPASS_NP] = { "J", "Jx", "Jy", "e0", "H2", "lp", "l", "g", "k", "l0", "l1", "l2", "we", "xi", "v", "K", "R", "c11", "c22", "c33", "c44" };
-static const size_t gyrocompass_param_offsets[GYROCOMPASS_NP] = { offsetof(gyrocompass_params, J), offsetof(gyrocompass_params, Jx), offsetof(gyrocompass_params, Jy), offsetof(gyrocompass_params, e0), offsetof(gyrocompass_params, H2), offsetof(gyrocompass_params, lp), offsetof(gyrocompass_params, l), offsetof(gyrocompass_params, g), offsetof(gyrocompass_params, k), offsetof(gyrocompass_params, l0), offsetof(gyrocompass_params, l1), offsetof(gyrocompass_params, l2), offsetof(gyrocompass_params, we), offsetof(gyrocompass_params, xi), offsetof(gyrocompass_params, v), offsetof(gyrocompass_params, K), offsetof(gyrocompass_params, R), offsetof(gyrocompass_params, c11), offsetof(gyrocompass_params, c22), offsetof(gyrocompass_params, c33), offsetof(gyrocompass_params, c44) };
+static const size_t gyrocompass_param_offsets[GYROCOMPASS_NP] = { offsetof(gyrocompass_params, J),
+                                                                  offsetof(gyrocompass_params, Jx),
+    offsetof(gyrocompass_params, Jy), offsetof(gyrocompass_params, e0), offsetof(gyrocompass_params,
+                                                                                 H2),
+    offsetof(gyrocompass_params, lp), offsetof(gyrocompass_params, l), offsetof(gyrocompass_params,
+                                                                                g),
+    offsetof(gyrocompass_params, k), offsetof(gyrocompass_params, l0), offsetof(gyrocompass_params,
+                                                                                l1),
+    offsetof(gyrocompass_params, l2), offsetof(gyrocompass_params, we), offsetof(gyrocompass_params,
+                                                                                 xi),
+    offsetof(gyrocompass_params, v), offsetof(gyrocompass_params, K), offsetof(gyrocompass_params,
+                                                                               R),
+    offsetof(gyrocompass_params, c11), offsetof(gyrocompass_params, c22),
+    offsetof(gyrocompass_params, c33), offsetof(gyrocompass_params, c44) };
 const char *const gyrocompass_output_names[GYROCOMPASS_NY] = { "heading", "tilt" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void gyrocompass_defaults_any(void *p) { gyrocompass_default_params((gyrocompass_params *)p); }
-static int gyrocompass_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
+static int gyrocompass_rhs_any(double t, const double *x, const double *u, const void *p,
+                               double *xdot)
 {
     return gyrocompass_rhs(t, x, u, (const gyrocompass_params *)p, xdot);
 }
-static int gyrocompass_jac_x_any(double t, const double *x, const double *u, const void *p, double *J)
+static int gyrocompass_jac_x_any(double t, const double *x, const double *u, const void *p,
+                                 double *J)
 {
     return gyrocompass_jac_x(t, x, u, (const gyrocompass_params *)p, J);
 }
-static int gyrocompass_jac_u_any(double t, const double *x, const double *u, const void *p, double *B)
+static int gyrocompass_jac_u_any(double t, const double *x, const double *u, const void *p,
+                                 double *B)
 {
     return gyrocompass_jac_u(t, x, u, (const gyrocompass_params *)p, B);
 }
@@ -895,26 +1043,31 @@ static int gyrocompass_linearization_any(double t, const void *p, double *A, dou
 {
     return gyrocompass_linearization(t, (const gyrocompass_params *)p, A, B);
 }
-static int gyrocompass_outputs_any(double t, const double *x, const double *u, const void *p, double *y)
+static int gyrocompass_outputs_any(double t, const double *x, const double *u, const void *p,
+                                   double *y)
 {
     return gyrocompass_outputs(t, x, u, (const gyrocompass_params *)p, y);
 }
 
 const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS] = { "ball", "gyro1", "gyro2" };
 const int gyrocompass_point_parents[GYROCOMPASS_NPOINTS] = { 1, -2, -2 };
-static int gyrocompass_positions_any(double t, const double *x, const double *u, const void *p, double *r)
+static int gyrocompass_positions_any(double t, const double *x, const double *u, const void *p,
+                                     double *r)
 {
     return gyrocompass_positions(t, x, u, (const gyrocompass_params *)p, r);
 }
-static int gyrocompass_energy_any(double t, const double *x, const double *u, const void *p, double *T, double *U)
+static int gyrocompass_energy_any(double t, const double *x, const double *u, const void *p,
+                                  double *T, double *U)
 {
     return gyrocompass_energy(t, x, u, (const gyrocompass_params *)p, T, U);
 }
-static int gyrocompass_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+static int gyrocompass_kinematic_any(double t, const double *x, const double *u, const void *p,
+                                     double *qdot)
 {
     return gyrocompass_kinematic(t, x, u, (const gyrocompass_params *)p, qdot);
 }
-static int gyrocompass_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
+static int gyrocompass_mass_forcing_any(double t, const double *x, const double *u, const void *p,
+                                        double *M, double *f)
 {
     return gyrocompass_mass_forcing(t, x, u, (const gyrocompass_params *)p, M, f);
 }

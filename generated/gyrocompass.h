@@ -12,12 +12,18 @@
 
 #include "eom_model.h"
 
+/* Emitted for double: eom_real (eom_config.h) must be the same type in this build. */
+#if defined(EOM_REAL_IS_FLOAT)
+#error "gyrocompass.h is emitted for double: build it with eom_real double (EOM_REAL_IS_FLOAT, eom_config.h)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 enum { GYROCOMPASS_NX = 8, GYROCOMPASS_NU = 0, GYROCOMPASS_NP = 21, GYROCOMPASS_NY = 2 };
-/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the
+ * coordinate rates);
  * NPOINTS named points. */
 enum { GYROCOMPASS_NQ = 4, GYROCOMPASS_NSPEEDS = 4, GYROCOMPASS_NPOINTS = 3 };
 
@@ -49,30 +55,48 @@ typedef struct gyrocompass_params {
 /* Fills p with the default values from models.def. */
 void gyrocompass_default_params(gyrocompass_params *p);
 
-/* xdot = f(t, x, u, p); 547 operations plus an LDL^T factorization of M (n = 4) and one solve. */
-int gyrocompass_rhs(double t, const double *x, const double *u, const gyrocompass_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2707 operations plus an LDL^T factorization of M (n = 4) and 9 solves. */
-int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocompass_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 547 operations. */
-int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocompass_params *p, double *B);
+/* xdot = f(t, x, u, p); 547 operations plus an LDL^T factorization of M (n = 4) and one solve;
+ * stack about 808 bytes. */
+int gyrocompass_rhs(double t, const double *x, const double *u, const gyrocompass_params *p,
+                    double *xdot);
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2707 operations plus an LDL^T factorization of M
+ * (n = 4) and 9 solves; stack about
+ * 2680 bytes. */
+int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocompass_params *p,
+                      double *J);
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 547 operations; stack about 632 bytes. */
+int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocompass_params *p,
+                      double *B);
 /* A = df/dx (NX*NX) and B = df/du (NX*NU), row-major as jac_x and jac_u, at the operating point
- * `operating_point theta = 0, gamma = 0, alpha = 0, phi = 0` (the model's operating_point line; states and inputs not named there at
+ * `operating_point theta = 0, gamma = 0, alpha = 0, phi = 0` (the model's operating_point line;
+ * states and inputs not named there at
  * their initial and nominal values), as functions of t and the parameters: the point is
- * substituted before the derivatives are taken; 736 operations plus an LDL^T factorization of M (n = 4) and 9 solves.
+ * substituted before the derivatives are taken; 736 operations plus an LDL^T factorization of M (n
+ * = 4) and 9 solves;
+ * stack about 1560 bytes.
  * Return codes as jac_x. */
 int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, double *B);
-/* y = [heading, tilt]; 2 operations. */
-int gyrocompass_outputs(double t, const double *x, const double *u, const gyrocompass_params *p, double *y);
+/* y = [heading, tilt]; 2 operations; stack about 0 bytes. */
+int gyrocompass_outputs(double t, const double *x, const double *u, const gyrocompass_params *p,
+                        double *y);
 
 /* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
- * 547 operations. */
-int gyrocompass_mass_forcing(double t, const double *x, const double *u, const gyrocompass_params *p, double *M, double *f);
-/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
-int gyrocompass_kinematic(double t, const double *x, const double *u, const gyrocompass_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 229 operations. */
-int gyrocompass_energy(double t, const double *x, const double *u, const gyrocompass_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (ball, gyro1, gyro2); 20 operations. */
-int gyrocompass_positions(double t, const double *x, const double *u, const gyrocompass_params *p, double *r);
+ * 547 operations; stack about 632 bytes. */
+int gyrocompass_mass_forcing(double t, const double *x, const double *u,
+                             const gyrocompass_params *p, double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations; stack about
+ * 0 bytes. */
+int gyrocompass_kinematic(double t, const double *x, const double *u, const gyrocompass_params *p,
+                          double *qdot);
+/* Kinetic energy T and potential energy U (gravity and potential terms); 229 operations; stack
+ * about 360 bytes. */
+int gyrocompass_energy(double t, const double *x, const double *u, const gyrocompass_params *p,
+                       double *T, double *U);
+/* r[3*k + c]: inertial coordinate c of named point k (ball, gyro1, gyro2); 20 operations; stack
+ * about
+ * 40 bytes. */
+int gyrocompass_positions(double t, const double *x, const double *u, const gyrocompass_params *p,
+                          double *r);
 extern const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (ball: gyro1, gyro1: none, gyro2: none). */

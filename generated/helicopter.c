@@ -29,7 +29,8 @@ void helicopter_default_params(helicopter_params *p)
 }
 
 /* qdot = the kinematic differential equations at x; 0 operations. */
-static void helicopter_kinematic_rows(double t, const double *x, const double *u, const helicopter_params *p, double *qdot)
+static void helicopter_kinematic_rows(double t, const double *x, const double *u,
+                                      const helicopter_params *p, double *qdot)
 {
     (void)t; (void)x; (void)u; (void)p;
     qdot[0] = x[3];
@@ -37,10 +38,11 @@ static void helicopter_kinematic_rows(double t, const double *x, const double *u
     qdot[2] = x[5];
 }
 
-/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
- * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
- * that is not positive relative to M_jj means M is singular or indefinite at this state:
- * EOM_ERR_SINGULAR_MASS. */
+/* The factorization of M, for every function below that solves with M: helicopter_factor makes
+ * M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. It reads only the lower triangle of M. A pivot
+ * d_j that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. helicopter_solve makes b := (L D L^T)^-1 b with those factors. */
 static int helicopter_factor(double *M)
 {
     double d, e;
@@ -65,7 +67,6 @@ static int helicopter_factor(double *M)
     return EOM_OK;
 }
 
-/* b := (L D L^T)^-1 b with the factors from helicopter_factor. */
 static void helicopter_solve(const double *L, double *b)
 {
     b[1] = b[1] - L[3]*b[0];
@@ -78,7 +79,8 @@ static void helicopter_solve(const double *L, double *b)
 }
 
 /* M (lower triangle, all the factorization reads) and f of M udot = f; 197 operations. */
-static void helicopter_mass_forcing_lower(double t, const double *x, const double *u, const helicopter_params *p,
+static void helicopter_mass_forcing_lower(double t, const double *x, const double *u,
+                                          const helicopter_params *p,
                                          double *M, double *f)
 {
     (void)t; (void)x; (void)u; (void)p;
@@ -106,13 +108,22 @@ static void helicopter_mass_forcing_lower(double t, const double *x, const doubl
     M[6] = p->Lh*(t10 + t11);
     M[7] = -(p->La*t1*t4*p->Lh);
     M[8] = t9;
-    f[0] = -(p->Lh*((2.0*(x[4]*x[3]*(t10 + 2.0*t11)) - t4*(x[4]*(2.0*(t0*t3*t4*p->Lh*x[3]) + p->La*x[4]*t1) - x[5]*(p->La*(2.0*(t0*t1*x[3]) + t1*x[5]) + 2.0*((t12 - t13)*p->Lh))))*t8 - (t0*t14 + x[4]*(2.0*(p->La*t1*x[3]) + x[4]*t0*t3*t4*p->Lh)*t2)) + t8*(p->La*(t15*t2 - 2.0*(p->La*x[4]*t0*t3*x[3])) - 2.0*(x[4]*t0*p->Lw*p->Lw*p->m_c*x[3])));
-    f[1] = -((p->La*(t8*(p->La*t0*t3*x[3]*x[3] + p->g*t3) - t4*t15) - t8*(p->g - t0*p->Lw*x[3]*x[3])*p->Lw*p->m_c) + p->Lh*((x[5]*(p->La*t1*x[5] + 2.0*t16) + p->g*t0*t1)*t2 - (t8*((2.0*(x[5]*t5) + t0*t5*x[3])*p->Lh + 2.0*(p->La*t1*t8*t2*x[3])) - p->La*(2.0*(t0*t1*x[5]) + t1*x[3])*t2)*x[3]));
-    f[2] = -((t8*(2.0*(x[4]*t3*p->Lh*x[3]) - t4*(p->g*t1 + (t17 + (2.0*t12 - t13)*p->Lh)*x[3])) - (x[4]*(2.0*t17 + t16)*t2 + t14))*p->Lh);
+    f[0] = -(p->Lh*((2.0*(x[4]*x[3]*(t10 + 2.0*t11)) - t4*(x[4]*(2.0*(t0*t3*t4*p->Lh*x[3])
+           + p->La*x[4]*t1) - x[5]*(p->La*(2.0*(t0*t1*x[3]) + t1*x[5]) + 2.0*((t12
+           - t13)*p->Lh))))*t8 - (t0*t14 + x[4]*(2.0*(p->La*t1*x[3]) + x[4]*t0*t3*t4*p->Lh)*t2))
+           + t8*(p->La*(t15*t2 - 2.0*(p->La*x[4]*t0*t3*x[3]))
+           - 2.0*(x[4]*t0*p->Lw*p->Lw*p->m_c*x[3])));
+    f[1] = -((p->La*(t8*(p->La*t0*t3*x[3]*x[3] + p->g*t3) - t4*t15) - t8*(p->g
+           - t0*p->Lw*x[3]*x[3])*p->Lw*p->m_c) + p->Lh*((x[5]*(p->La*t1*x[5] + 2.0*t16)
+           + p->g*t0*t1)*t2 - (t8*((2.0*(x[5]*t5) + t0*t5*x[3])*p->Lh + 2.0*(p->La*t1*t8*t2*x[3]))
+           - p->La*(2.0*(t0*t1*x[5]) + t1*x[3])*t2)*x[3]));
+    f[2] = -((t8*(2.0*(x[4]*t3*p->Lh*x[3]) - t4*(p->g*t1 + (t17 + (2.0*t12 - t13)*p->Lh)*x[3]))
+           - (x[4]*(2.0*t17 + t16)*t2 + t14))*p->Lh);
 }
 
 /* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
-int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p, double *xdot)
+int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p,
+                   double *xdot)
 {
     double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS];
     int i, status;
@@ -128,9 +139,11 @@ int helicopter_rhs(double t, const double *x, const double *u, const helicopter_
 }
 
 /* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
-int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p, double *J)
+int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p,
+                     double *J)
 {
-    double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS], a[HELICOPTER_NSPEEDS], G[HELICOPTER_NSPEEDS * HELICOPTER_NX];
+    double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS], a[HELICOPTER_NSPEEDS],
+        G[HELICOPTER_NSPEEDS * HELICOPTER_NX];
     double column[HELICOPTER_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
@@ -161,7 +174,8 @@ int helicopter_jac_x(double t, const double *x, const double *u, const helicopte
     const double t24 = x[4]*t0*t3*t4*p->Lh;
     const double t25 = 2.0*(p->La*t1*x[3]) + t24;
     const double t26 = u[1] + u[0];
-    const double t27 = p->La*(t26*t2 - 2.0*(p->La*x[4]*t0*t3*x[3])) - 2.0*(x[4]*t0*p->Lw*p->Lw*p->m_c*x[3]);
+    const double t27 = p->La*(t26*t2 - 2.0*(p->La*x[4]*t0*t3*x[3]))
+                       - 2.0*(x[4]*t0*p->Lw*p->Lw*p->m_c*x[3]);
     const double t28 = p->La*t0*t3*x[3]*x[3] + p->g*t3;
     const double t29 = p->g - t0*p->Lw*x[3]*x[3];
     const double t30 = p->La*t1*x[5];
@@ -196,24 +210,43 @@ int helicopter_jac_x(double t, const double *x, const double *u, const helicopte
     const double t46 = p->La*t1*t9*x[3] + t0*t3*p->Lh*t2*x[3];
     const double t47 = t3*t9*t4*x[3];
     const double t48 = x[4]*t3*t2;
-    G[0] = -0.0;
-    G[1] = a[1]*t42*t4*p->Lh - t45*p->Lh*a[2] + (((t0*t22 - 2.0*(t9*((t43 - 2.0*t44)*x[4]*x[3] + (x[5]*t46 - x[4]*t3*t9*t4*p->Lh*x[3])*t4))) + (t9*t23 + x[4]*x[4]*t3*t9*t4*p->Lh*t2))*p->Lh + (t0*t27 + 2.0*((p->La*p->La*x[4]*t3*t9*x[3] + x[4]*t9*p->Lw*p->Lw*p->m_c*x[3])*t9))) - (t9*(t0*t8 + 2.0*(p->La*t1*t9*p->Lh*t2)) - t0*t10)*a[0];
-    G[2] = (a[1]*p->Lh*t12*t2 - t3*a[1]*t9*t4*t4*p->Lh*p->Lh) - (p->La*t9*t4*t26 - ((x[4]*t4*t25 - x[4]*x[4]*t0*t3*p->Lh*t2*t2) - t9*(4.0*(p->La*x[4]*t1*t9*t4*x[3]) - (2.0*(t4*((t47 + t48)*x[5]*p->Lh - x[4]*t0*t3*p->Lh*t2*x[3])) - t21*t2)))*p->Lh) - p->La*t1*t9*t4*p->Lh*a[2] - 2.0*(t9*a[0]*(p->La*t0*t1*t4*p->Lh - t3*t9*t4*p->Lh*p->Lh*t2));
-    G[3] = 2.0*((p->La*x[4]*t1*t2 - t9*(x[4]*t15 - t4*(x[5]*t12 + t24)))*p->Lh + t9*(x[4]*t0*p->Lw*p->Lw*p->m_c + p->La*p->La*x[4]*t0*t3));
-    G[4] = 2.0*(t9*(t0*p->Lw*p->Lw*p->m_c*x[3] + p->La*p->La*t0*t3*x[3])) - p->Lh*(t9*(2.0*(x[3]*t15) - ((t17 + t16) - 2.0*(t3*t4*x[5]*p->Lh))*t4) - (t25*t2 + x[4]*t0*t3*t4*p->Lh*t2));
+    G[0] = 0.0;
+    G[1] = a[1]*t42*t4*p->Lh - t45*p->Lh*a[2] + (((t0*t22 - 2.0*(t9*((t43 - 2.0*t44)*x[4]*x[3]
+           + (x[5]*t46 - x[4]*t3*t9*t4*p->Lh*x[3])*t4))) + (t9*t23
+           + x[4]*x[4]*t3*t9*t4*p->Lh*t2))*p->Lh + (t0*t27 + 2.0*((p->La*p->La*x[4]*t3*t9*x[3]
+           + x[4]*t9*p->Lw*p->Lw*p->m_c*x[3])*t9))) - (t9*(t0*t8 + 2.0*(p->La*t1*t9*p->Lh*t2))
+           - t0*t10)*a[0];
+    G[2] = (a[1]*p->Lh*t12*t2 - t3*a[1]*t9*t4*t4*p->Lh*p->Lh) - (p->La*t9*t4*t26 - ((x[4]*t4*t25
+           - x[4]*x[4]*t0*t3*p->Lh*t2*t2) - t9*(4.0*(p->La*x[4]*t1*t9*t4*x[3]) - (2.0*(t4*((t47
+           + t48)*x[5]*p->Lh - x[4]*t0*t3*p->Lh*t2*x[3])) - t21*t2)))*p->Lh)
+           - p->La*t1*t9*t4*p->Lh*a[2] - 2.0*(t9*a[0]*(p->La*t0*t1*t4*p->Lh
+           - t3*t9*t4*p->Lh*p->Lh*t2));
+    G[3] = 2.0*((p->La*x[4]*t1*t2 - t9*(x[4]*t15 - t4*(x[5]*t12 + t24)))*p->Lh
+           + t9*(x[4]*t0*p->Lw*p->Lw*p->m_c + p->La*p->La*x[4]*t0*t3));
+    G[4] = 2.0*(t9*(t0*p->Lw*p->Lw*p->m_c*x[3] + p->La*p->La*t0*t3*x[3]))
+           - p->Lh*(t9*(2.0*(x[3]*t15) - ((t17 + t16) - 2.0*(t3*t4*x[5]*p->Lh))*t4) - (t25*t2
+           + x[4]*t0*t3*t4*p->Lh*t2));
     G[5] = -(t9*(t30 + t20)*t4*p->Lh);
-    G[6] = -0.0;
-    G[7] = t42*t4*a[0]*p->Lh + ((p->La*(t0*t28 - p->La*t3*t9*t9*x[3]*x[3]) - (t0*t29*p->Lw*p->m_c + t9*t9*p->Lw*p->Lw*p->m_c*x[3]*x[3])) - (p->g*t1*t9*t2 + ((t0*t34 - t9*(t9*t5*p->Lh*x[3] - 2.0*(p->La*t0*t1*t2*x[3]))) + 2.0*(p->La*t1*t9*x[5]*t2))*x[3])*p->Lh);
-    G[8] = -(2.0*(t3*a[1]*t4*p->Lh*p->Lh*t2) + p->La*t1*p->Lh*a[2]*t2 + (t3*t9*t4*t4*a[0]*p->Lh*p->Lh - a[0]*p->Lh*t12*t2) + (((t4*t33 - 2.0*(x[4]*t3*x[5]*p->Lh*t2*t2)) - (t9*(p->Lh*(4.0*(t3*t4*x[5]*t2) + 2.0*(t0*t3*t4*t2*x[3])) + 2.0*(p->La*t1*t9*t4*x[3])) - p->La*t4*t35)*x[3])*p->Lh + p->La*t26*t2));
-    G[9] = -(2.0*(p->La*p->La*t0*t3*t9*x[3] + t0*t9*p->Lw*p->Lw*p->m_c*x[3]) - p->Lh*((t9*(t0*t5*p->Lh + 2.0*t14) - p->La*t1*t2)*x[3] + t36));
+    G[6] = 0.0;
+    G[7] = t42*t4*a[0]*p->Lh + ((p->La*(t0*t28 - p->La*t3*t9*t9*x[3]*x[3]) - (t0*t29*p->Lw*p->m_c
+           + t9*t9*p->Lw*p->Lw*p->m_c*x[3]*x[3])) - (p->g*t1*t9*t2 + ((t0*t34 - t9*(t9*t5*p->Lh*x[3]
+           - 2.0*(p->La*t0*t1*t2*x[3]))) + 2.0*(p->La*t1*t9*x[5]*t2))*x[3])*p->Lh);
+    G[8] = -(2.0*(t3*a[1]*t4*p->Lh*p->Lh*t2) + p->La*t1*p->Lh*a[2]*t2
+           + (t3*t9*t4*t4*a[0]*p->Lh*p->Lh - a[0]*p->Lh*t12*t2) + (((t4*t33
+           - 2.0*(x[4]*t3*x[5]*p->Lh*t2*t2)) - (t9*(p->Lh*(4.0*(t3*t4*x[5]*t2)
+           + 2.0*(t0*t3*t4*t2*x[3])) + 2.0*(p->La*t1*t9*t4*x[3])) - p->La*t4*t35)*x[3])*p->Lh
+           + p->La*t26*t2));
+    G[9] = -(2.0*(p->La*p->La*t0*t3*t9*x[3] + t0*t9*p->Lw*p->Lw*p->m_c*x[3])
+           - p->Lh*((t9*(t0*t5*p->Lh + 2.0*t14) - p->La*t1*t2)*x[3] + t36));
     G[10] = -2.0*(t3*t4*x[5]*p->Lh*p->Lh*t2);
     G[11] = -(((t30 + t32)*t2 - 2.0*(x[3]*(t9*t5*p->Lh - t44)))*p->Lh);
-    G[12] = -0.0;
+    G[12] = 0.0;
     G[13] = -(t45*a[0]*p->Lh - p->Lh*(2.0*(p->La*x[4]*t1*t9*t2*x[3]) + (t9*t4*t46*x[3] + t0*t40)));
-    G[14] = -(p->La*t1*a[1]*p->Lh*t2 + p->La*t1*t9*t4*a[0]*p->Lh - ((x[4]*t4*t41 - x[4]*x[4]*t3*p->Lh*t2*t2) - t9*((t47 + 2.0*t48)*t4*p->Lh*x[3] + t39*t2))*p->Lh);
+    G[14] = -(p->La*t1*a[1]*p->Lh*t2 + p->La*t1*t9*t4*a[0]*p->Lh - ((x[4]*t4*t41
+            - x[4]*x[4]*t3*p->Lh*t2*t2) - t9*((t47 + 2.0*t48)*t4*p->Lh*x[3] + t39*t2))*p->Lh);
     G[15] = (2.0*(p->La*x[4]*t0*t1*t2) - t9*((t12*x[3] - t38)*t4 + 2.0*(x[4]*t3*p->Lh)))*p->Lh;
     G[16] = p->Lh*(2.0*(t9*(t3*t4*t4*p->Lh*x[3] - t3*p->Lh*x[3])) + (x[4]*t3*t4*p->Lh*t2 + t41*t2));
-    G[17] = -0.0;
+    G[17] = 0.0;
     for (j = 0; j < HELICOPTER_NX; ++j) {
         for (i = 0; i < HELICOPTER_NSPEEDS; ++i) column[i] = G[i * HELICOPTER_NX + j];
         helicopter_solve(M, column);
@@ -226,9 +259,11 @@ int helicopter_jac_x(double t, const double *x, const double *u, const helicopte
 }
 
 /* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
-int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p, double *B)
+int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p,
+                     double *B)
 {
-    double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS], G[HELICOPTER_NSPEEDS * HELICOPTER_NU], column[HELICOPTER_NSPEEDS];
+    double M[HELICOPTER_NSPEEDS * HELICOPTER_NSPEEDS], f[HELICOPTER_NSPEEDS],
+        G[HELICOPTER_NSPEEDS * HELICOPTER_NU], column[HELICOPTER_NSPEEDS];
     int i, j, status;
     helicopter_mass_forcing_lower(t, x, u, p, M, f);
     const double t0 = p->La*cos(x[1])*sin(x[2]);
@@ -252,15 +287,17 @@ int helicopter_jac_u(double t, const double *x, const double *u, const helicopte
     }
     return helicopter_all_finite(B, HELICOPTER_NX * HELICOPTER_NU);
 }
-int helicopter_outputs(double t, const double *x, const double *u, const helicopter_params *p, double *y)
+int helicopter_outputs(double t, const double *x, const double *u, const helicopter_params *p,
+                       double *y)
 {
-    (void)t; (void)x; (void)u; (void)p; (void)y;
+    (void)t; (void)x; (void)u; (void)p;
     y[0] = x[3];
     return helicopter_all_finite(y, HELICOPTER_NY);
 }
 
 /* M (full, symmetric) and f of M udot = f. */
-int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p, double *M, double *f)
+int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p,
+                            double *M, double *f)
 {
     int i, j;
     helicopter_mass_forcing_lower(t, x, u, p, M, f);
@@ -272,13 +309,15 @@ int helicopter_mass_forcing(double t, const double *x, const double *u, const he
     }
 }
 
-int helicopter_kinematic(double t, const double *x, const double *u, const helicopter_params *p, double *qdot)
+int helicopter_kinematic(double t, const double *x, const double *u, const helicopter_params *p,
+                         double *qdot)
 {
     helicopter_kinematic_rows(t, x, u, p, qdot);
     return helicopter_all_finite(qdot, HELICOPTER_NQ);
 }
 
-int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p, double *T, double *U)
+int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p,
+                      double *T, double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[1]);
@@ -296,12 +335,14 @@ int helicopter_energy(double t, const double *x, const double *u, const helicopt
     const double t12 = t5 - t7 - t8;
     const double t13 = t0*p->Lh*t2;
     const double t14 = p->La*t6;
-    *T = 0.5*((t4 + t9*t9 + t11)*p->m_b + (t0*t0*p->Lw*p->Lw*x[3]*x[3] + x[4]*x[4]*p->Lw*p->Lw)*p->m_c + p->m_f*(t4 + t12*t12 + t11));
+    *T = 0.5*((t4 + t9*t9 + t11)*p->m_b + (t0*t0*p->Lw*p->Lw*x[3]*x[3]
+         + x[4]*x[4]*p->Lw*p->Lw)*p->m_c + p->m_f*(t4 + t12*t12 + t11));
     *U = -(p->g*(t13 - t14)*p->m_f - p->g*(t13 + t14)*p->m_b + p->g*t6*p->Lw*p->m_c);
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }
 
-int helicopter_positions(double t, const double *x, const double *u, const helicopter_params *p, double *r)
+int helicopter_positions(double t, const double *x, const double *u, const helicopter_params *p,
+                         double *r)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = sin(x[1]);
@@ -333,43 +374,55 @@ const char *const helicopter_state_names[HELICOPTER_NX] = { "lambda", "epsilon",
 const double helicopter_u0[HELICOPTER_NU] = { 0.2305, 0.2305 };
 const char *const helicopter_input_names[HELICOPTER_NU] = { "F_f", "F_b" };
 const char *const helicopter_param_names[HELICOPTER_NP] = { "La", "Lh", "Lw", "m_f", "m_b", "m_c", "g" };
-static const size_t helicopter_param_offsets[HELICOPTER_NP] = { offsetof(helicopter_params, La), offsetof(helicopter_params, Lh), offsetof(helicopter_params, Lw), offsetof(helicopter_params, m_f), offsetof(helicopter_params, m_b), offsetof(helicopter_params, m_c), offsetof(helicopter_params, g) };
+static const size_t helicopter_param_offsets[HELICOPTER_NP] = { offsetof(helicopter_params, La),
+                                                                offsetof(helicopter_params, Lh),
+    offsetof(helicopter_params, Lw), offsetof(helicopter_params, m_f), offsetof(helicopter_params,
+                                                                                m_b),
+    offsetof(helicopter_params, m_c), offsetof(helicopter_params, g) };
 const char *const helicopter_output_names[HELICOPTER_NY] = { "travel_rate" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void helicopter_defaults_any(void *p) { helicopter_default_params((helicopter_params *)p); }
-static int helicopter_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
+static int helicopter_rhs_any(double t, const double *x, const double *u, const void *p,
+                              double *xdot)
 {
     return helicopter_rhs(t, x, u, (const helicopter_params *)p, xdot);
 }
-static int helicopter_jac_x_any(double t, const double *x, const double *u, const void *p, double *J)
+static int helicopter_jac_x_any(double t, const double *x, const double *u, const void *p,
+                                double *J)
 {
     return helicopter_jac_x(t, x, u, (const helicopter_params *)p, J);
 }
-static int helicopter_jac_u_any(double t, const double *x, const double *u, const void *p, double *B)
+static int helicopter_jac_u_any(double t, const double *x, const double *u, const void *p,
+                                double *B)
 {
     return helicopter_jac_u(t, x, u, (const helicopter_params *)p, B);
 }
-static int helicopter_outputs_any(double t, const double *x, const double *u, const void *p, double *y)
+static int helicopter_outputs_any(double t, const double *x, const double *u, const void *p,
+                                  double *y)
 {
     return helicopter_outputs(t, x, u, (const helicopter_params *)p, y);
 }
 
 const char *const helicopter_point_names[HELICOPTER_NPOINTS] = { "front_rotor", "back_rotor", "counterweight" };
 const int helicopter_point_parents[HELICOPTER_NPOINTS] = { -1, -1, -1 };
-static int helicopter_positions_any(double t, const double *x, const double *u, const void *p, double *r)
+static int helicopter_positions_any(double t, const double *x, const double *u, const void *p,
+                                    double *r)
 {
     return helicopter_positions(t, x, u, (const helicopter_params *)p, r);
 }
-static int helicopter_energy_any(double t, const double *x, const double *u, const void *p, double *T, double *U)
+static int helicopter_energy_any(double t, const double *x, const double *u, const void *p,
+                                 double *T, double *U)
 {
     return helicopter_energy(t, x, u, (const helicopter_params *)p, T, U);
 }
-static int helicopter_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+static int helicopter_kinematic_any(double t, const double *x, const double *u, const void *p,
+                                    double *qdot)
 {
     return helicopter_kinematic(t, x, u, (const helicopter_params *)p, qdot);
 }
-static int helicopter_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
+static int helicopter_mass_forcing_any(double t, const double *x, const double *u, const void *p,
+                                       double *M, double *f)
 {
     return helicopter_mass_forcing(t, x, u, (const helicopter_params *)p, M, f);
 }

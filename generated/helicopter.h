@@ -12,12 +12,18 @@
 
 #include "eom_model.h"
 
+/* Emitted for double: eom_real (eom_config.h) must be the same type in this build. */
+#if defined(EOM_REAL_IS_FLOAT)
+#error "helicopter.h is emitted for double: build it with eom_real double (EOM_REAL_IS_FLOAT, eom_config.h)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 enum { HELICOPTER_NX = 6, HELICOPTER_NU = 2, HELICOPTER_NP = 7, HELICOPTER_NY = 1 };
-/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the
+ * coordinate rates);
  * NPOINTS named points. */
 enum { HELICOPTER_NQ = 3, HELICOPTER_NSPEEDS = 3, HELICOPTER_NPOINTS = 3 };
 
@@ -35,27 +41,43 @@ typedef struct helicopter_params {
 /* Fills p with the default values from models.def. */
 void helicopter_default_params(helicopter_params *p);
 
-/* xdot = f(t, x, u, p); 197 operations plus an LDL^T factorization of M (n = 3) and one solve. */
-int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 639 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
-int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 210 operations. */
-int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p, double *B);
-/* y = [travel_rate]; 0 operations. */
-int helicopter_outputs(double t, const double *x, const double *u, const helicopter_params *p, double *y);
+/* xdot = f(t, x, u, p); 197 operations plus an LDL^T factorization of M (n = 3) and one solve;
+ * stack about 256 bytes. */
+int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p,
+                   double *xdot);
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 639 operations plus an LDL^T factorization of M
+ * (n = 3) and 7 solves; stack about
+ * 696 bytes. */
+int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p,
+                     double *J);
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 210 operations; stack about 352 bytes. */
+int helicopter_jac_u(double t, const double *x, const double *u, const helicopter_params *p,
+                     double *B);
+/* y = [travel_rate]; 0 operations; stack about 0 bytes. */
+int helicopter_outputs(double t, const double *x, const double *u, const helicopter_params *p,
+                       double *y);
 
 /* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
- * 197 operations. */
-int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p, double *M, double *f);
-/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
-int helicopter_kinematic(double t, const double *x, const double *u, const helicopter_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 66 operations. */
-int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38 operations. */
-int helicopter_positions(double t, const double *x, const double *u, const helicopter_params *p, double *r);
+ * 197 operations; stack about 144 bytes. */
+int helicopter_mass_forcing(double t, const double *x, const double *u, const helicopter_params *p,
+                            double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations; stack about
+ * 0 bytes. */
+int helicopter_kinematic(double t, const double *x, const double *u, const helicopter_params *p,
+                         double *qdot);
+/* Kinetic energy T and potential energy U (gravity and potential terms); 66 operations; stack
+ * about 120 bytes. */
+int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p,
+                      double *T, double *U);
+/* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38
+ * operations; stack about
+ * 96 bytes. */
+int helicopter_positions(double t, const double *x, const double *u, const helicopter_params *p,
+                         double *r);
 extern const char *const helicopter_point_names[HELICOPTER_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
- * index, -1 for the inertial origin, -2 for none (front_rotor: origin, back_rotor: origin, counterweight: origin). */
+ * index, -1 for the inertial origin, -2 for none (front_rotor: origin, back_rotor: origin,
+ * counterweight: origin). */
 extern const int helicopter_point_parents[HELICOPTER_NPOINTS];
 
 /* Default initial state. */

@@ -27,16 +27,18 @@ void kapitza_default_params(kapitza_params *p)
 }
 
 /* qdot = the kinematic differential equations at x; 0 operations. */
-static void kapitza_kinematic_rows(double t, const double *x, const double *u, const kapitza_params *p, double *qdot)
+static void kapitza_kinematic_rows(double t, const double *x, const double *u,
+                                   const kapitza_params *p, double *qdot)
 {
     (void)t; (void)x; (void)u; (void)p;
     qdot[0] = x[1];
 }
 
-/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
- * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
- * that is not positive relative to M_jj means M is singular or indefinite at this state:
- * EOM_ERR_SINGULAR_MASS. */
+/* The factorization of M, for every function below that solves with M: kapitza_factor makes
+ * M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. It reads only the lower triangle of M. A pivot
+ * d_j that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. kapitza_solve makes b := (L D L^T)^-1 b with those factors. */
 static int kapitza_factor(double *M)
 {
     double d;
@@ -46,14 +48,14 @@ static int kapitza_factor(double *M)
     return EOM_OK;
 }
 
-/* b := (L D L^T)^-1 b with the factors from kapitza_factor. */
 static void kapitza_solve(const double *L, double *b)
 {
     b[0] *= L[0];
 }
 
 /* M (lower triangle, all the factorization reads) and f of M udot = f; 13 operations. */
-static void kapitza_mass_forcing_lower(double t, const double *x, const double *u, const kapitza_params *p,
+static void kapitza_mass_forcing_lower(double t, const double *x, const double *u,
+                                       const kapitza_params *p,
                                          double *M, double *f)
 {
     (void)t; (void)x; (void)u; (void)p;
@@ -80,7 +82,8 @@ int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params
 /* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_params *p, double *J)
 {
-    double M[KAPITZA_NSPEEDS * KAPITZA_NSPEEDS], f[KAPITZA_NSPEEDS], a[KAPITZA_NSPEEDS], G[KAPITZA_NSPEEDS * KAPITZA_NX];
+    double M[KAPITZA_NSPEEDS * KAPITZA_NSPEEDS], f[KAPITZA_NSPEEDS], a[KAPITZA_NSPEEDS],
+        G[KAPITZA_NSPEEDS * KAPITZA_NX];
     double column[KAPITZA_NSPEEDS];
     int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
@@ -118,7 +121,8 @@ int kapitza_outputs(double t, const double *x, const double *u, const kapitza_pa
 }
 
 /* M (full, symmetric) and f of M udot = f. */
-int kapitza_mass_forcing(double t, const double *x, const double *u, const kapitza_params *p, double *M, double *f)
+int kapitza_mass_forcing(double t, const double *x, const double *u, const kapitza_params *p,
+                         double *M, double *f)
 {
     int i, j;
     kapitza_mass_forcing_lower(t, x, u, p, M, f);
@@ -130,13 +134,15 @@ int kapitza_mass_forcing(double t, const double *x, const double *u, const kapit
     }
 }
 
-int kapitza_kinematic(double t, const double *x, const double *u, const kapitza_params *p, double *qdot)
+int kapitza_kinematic(double t, const double *x, const double *u, const kapitza_params *p,
+                      double *qdot)
 {
     kapitza_kinematic_rows(t, x, u, p, qdot);
     return kapitza_all_finite(qdot, KAPITZA_NQ);
 }
 
-int kapitza_energy(double t, const double *x, const double *u, const kapitza_params *p, double *T, double *U)
+int kapitza_energy(double t, const double *x, const double *u, const kapitza_params *p, double *T,
+                   double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = t*p->w;
@@ -148,7 +154,8 @@ int kapitza_energy(double t, const double *x, const double *u, const kapitza_par
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }
 
-int kapitza_positions(double t, const double *x, const double *u, const kapitza_params *p, double *r)
+int kapitza_positions(double t, const double *x, const double *u, const kapitza_params *p,
+                      double *r)
 {
     (void)t; (void)x; (void)u; (void)p;
     r[0] = -(p->l*sin(x[0]));
@@ -160,7 +167,9 @@ int kapitza_positions(double t, const double *x, const double *u, const kapitza_
 const double kapitza_x0[KAPITZA_NX] = { 2.8, 0.0 };
 const char *const kapitza_state_names[KAPITZA_NX] = { "q", "q_dot" };
 const char *const kapitza_param_names[KAPITZA_NP] = { "m", "l", "A", "w", "g" };
-static const size_t kapitza_param_offsets[KAPITZA_NP] = { offsetof(kapitza_params, m), offsetof(kapitza_params, l), offsetof(kapitza_params, A), offsetof(kapitza_params, w), offsetof(kapitza_params, g) };
+static const size_t kapitza_param_offsets[KAPITZA_NP] = { offsetof(kapitza_params, m),
+                                                          offsetof(kapitza_params, l),
+    offsetof(kapitza_params, A), offsetof(kapitza_params, w), offsetof(kapitza_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void kapitza_defaults_any(void *p) { kapitza_default_params((kapitza_params *)p); }
@@ -183,19 +192,23 @@ static int kapitza_outputs_any(double t, const double *x, const double *u, const
 
 const char *const kapitza_point_names[KAPITZA_NPOINTS] = { "bob" };
 const int kapitza_point_parents[KAPITZA_NPOINTS] = { -2 };
-static int kapitza_positions_any(double t, const double *x, const double *u, const void *p, double *r)
+static int kapitza_positions_any(double t, const double *x, const double *u, const void *p,
+                                 double *r)
 {
     return kapitza_positions(t, x, u, (const kapitza_params *)p, r);
 }
-static int kapitza_energy_any(double t, const double *x, const double *u, const void *p, double *T, double *U)
+static int kapitza_energy_any(double t, const double *x, const double *u, const void *p, double *T,
+                              double *U)
 {
     return kapitza_energy(t, x, u, (const kapitza_params *)p, T, U);
 }
-static int kapitza_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+static int kapitza_kinematic_any(double t, const double *x, const double *u, const void *p,
+                                 double *qdot)
 {
     return kapitza_kinematic(t, x, u, (const kapitza_params *)p, qdot);
 }
-static int kapitza_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
+static int kapitza_mass_forcing_any(double t, const double *x, const double *u, const void *p,
+                                    double *M, double *f)
 {
     return kapitza_mass_forcing(t, x, u, (const kapitza_params *)p, M, f);
 }

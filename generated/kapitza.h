@@ -12,12 +12,18 @@
 
 #include "eom_model.h"
 
+/* Emitted for double: eom_real (eom_config.h) must be the same type in this build. */
+#if defined(EOM_REAL_IS_FLOAT)
+#error "kapitza.h is emitted for double: build it with eom_real double (EOM_REAL_IS_FLOAT, eom_config.h)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 enum { KAPITZA_NX = 2, KAPITZA_NU = 0, KAPITZA_NP = 5, KAPITZA_NY = 0 };
-/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the
+ * coordinate rates);
  * NPOINTS named points. */
 enum { KAPITZA_NQ = 1, KAPITZA_NSPEEDS = 1, KAPITZA_NPOINTS = 1 };
 
@@ -33,24 +39,34 @@ typedef struct kapitza_params {
 /* Fills p with the default values from models.def. */
 void kapitza_default_params(kapitza_params *p);
 
-/* xdot = f(t, x, u, p); 13 operations plus an LDL^T factorization of M (n = 1) and one solve. */
+/* xdot = f(t, x, u, p); 13 operations plus an LDL^T factorization of M (n = 1) and one solve; stack
+ * about 32 bytes. */
 int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 18 operations plus an LDL^T factorization of M (n = 1) and 3 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 18 operations plus an LDL^T factorization of M
+ * (n = 1) and 3 solves; stack about
+ * 72 bytes. */
 int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations; stack about 0 bytes. */
 int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_params *p, double *B);
-/* y = []; 0 operations. */
+/* y = []; 0 operations; stack about 0 bytes. */
 int kapitza_outputs(double t, const double *x, const double *u, const kapitza_params *p, double *y);
 
 /* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
- * 13 operations. */
-int kapitza_mass_forcing(double t, const double *x, const double *u, const kapitza_params *p, double *M, double *f);
-/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
-int kapitza_kinematic(double t, const double *x, const double *u, const kapitza_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 26 operations. */
-int kapitza_energy(double t, const double *x, const double *u, const kapitza_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (bob); 9 operations. */
-int kapitza_positions(double t, const double *x, const double *u, const kapitza_params *p, double *r);
+ * 13 operations; stack about 0 bytes. */
+int kapitza_mass_forcing(double t, const double *x, const double *u, const kapitza_params *p,
+                         double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations; stack about
+ * 0 bytes. */
+int kapitza_kinematic(double t, const double *x, const double *u, const kapitza_params *p,
+                      double *qdot);
+/* Kinetic energy T and potential energy U (gravity and potential terms); 26 operations; stack
+ * about 32 bytes. */
+int kapitza_energy(double t, const double *x, const double *u, const kapitza_params *p, double *T,
+                   double *U);
+/* r[3*k + c]: inertial coordinate c of named point k (bob); 9 operations; stack about
+ * 0 bytes. */
+int kapitza_positions(double t, const double *x, const double *u, const kapitza_params *p,
+                      double *r);
 extern const char *const kapitza_point_names[KAPITZA_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (bob: none). */

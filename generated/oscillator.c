@@ -22,7 +22,8 @@ void oscillator_default_params(oscillator_params *p)
     p->w0 = 1.0;
 }
 
-int oscillator_rhs(double t, const double *x, const double *u, const oscillator_params *p, double *xdot)
+int oscillator_rhs(double t, const double *x, const double *u, const oscillator_params *p,
+                   double *xdot)
 {
     (void)t; (void)x; (void)u; (void)p;
     xdot[0] = x[1];
@@ -30,7 +31,8 @@ int oscillator_rhs(double t, const double *x, const double *u, const oscillator_
     return oscillator_all_finite(xdot, OSCILLATOR_NX);
 }
 
-int oscillator_jac_x(double t, const double *x, const double *u, const oscillator_params *p, double *J)
+int oscillator_jac_x(double t, const double *x, const double *u, const oscillator_params *p,
+                     double *J)
 {
     (void)t; (void)x; (void)u; (void)p;
     J[0] = 0.0;
@@ -40,16 +42,18 @@ int oscillator_jac_x(double t, const double *x, const double *u, const oscillato
     return oscillator_all_finite(J, OSCILLATOR_NX * OSCILLATOR_NX);
 }
 
-int oscillator_jac_u(double t, const double *x, const double *u, const oscillator_params *p, double *B)
+int oscillator_jac_u(double t, const double *x, const double *u, const oscillator_params *p,
+                     double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;
 
     return oscillator_all_finite(B, OSCILLATOR_NX * OSCILLATOR_NU);
 }
 
-int oscillator_outputs(double t, const double *x, const double *u, const oscillator_params *p, double *y)
+int oscillator_outputs(double t, const double *x, const double *u, const oscillator_params *p,
+                       double *y)
 {
-    (void)t; (void)x; (void)u; (void)p; (void)y;
+    (void)t; (void)x; (void)u; (void)p;
     y[0] = 0.5*(x[0]*x[0]*p->w0*p->w0 + x[1]*x[1]);
     return oscillator_all_finite(y, OSCILLATOR_NY);
 }
@@ -62,19 +66,23 @@ const char *const oscillator_output_names[OSCILLATOR_NY] = { "energy" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void oscillator_defaults_any(void *p) { oscillator_default_params((oscillator_params *)p); }
-static int oscillator_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
+static int oscillator_rhs_any(double t, const double *x, const double *u, const void *p,
+                              double *xdot)
 {
     return oscillator_rhs(t, x, u, (const oscillator_params *)p, xdot);
 }
-static int oscillator_jac_x_any(double t, const double *x, const double *u, const void *p, double *J)
+static int oscillator_jac_x_any(double t, const double *x, const double *u, const void *p,
+                                double *J)
 {
     return oscillator_jac_x(t, x, u, (const oscillator_params *)p, J);
 }
-static int oscillator_jac_u_any(double t, const double *x, const double *u, const void *p, double *B)
+static int oscillator_jac_u_any(double t, const double *x, const double *u, const void *p,
+                                double *B)
 {
     return oscillator_jac_u(t, x, u, (const oscillator_params *)p, B);
 }
-static int oscillator_outputs_any(double t, const double *x, const double *u, const void *p, double *y)
+static int oscillator_outputs_any(double t, const double *x, const double *u, const void *p,
+                                  double *y)
 {
     return oscillator_outputs(t, x, u, (const oscillator_params *)p, y);
 }

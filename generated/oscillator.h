@@ -12,6 +12,11 @@
 
 #include "eom_model.h"
 
+/* Emitted for double: eom_real (eom_config.h) must be the same type in this build. */
+#if defined(EOM_REAL_IS_FLOAT)
+#error "oscillator.h is emitted for double: build it with eom_real double (EOM_REAL_IS_FLOAT, eom_config.h)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -26,14 +31,19 @@ typedef struct oscillator_params {
 /* Fills p with the default values from models.def. */
 void oscillator_default_params(oscillator_params *p);
 
-/* xdot = f(t, x, u, p); 3 operations. */
-int oscillator_rhs(double t, const double *x, const double *u, const oscillator_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2 operations. */
-int oscillator_jac_x(double t, const double *x, const double *u, const oscillator_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations. */
-int oscillator_jac_u(double t, const double *x, const double *u, const oscillator_params *p, double *B);
-/* y = [energy]; 6 operations. */
-int oscillator_outputs(double t, const double *x, const double *u, const oscillator_params *p, double *y);
+/* xdot = f(t, x, u, p); 3 operations; stack about 0 bytes. */
+int oscillator_rhs(double t, const double *x, const double *u, const oscillator_params *p,
+                   double *xdot);
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2 operations; stack about
+ * 0 bytes. */
+int oscillator_jac_x(double t, const double *x, const double *u, const oscillator_params *p,
+                     double *J);
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
+int oscillator_jac_u(double t, const double *x, const double *u, const oscillator_params *p,
+                     double *B);
+/* y = [energy]; 6 operations; stack about 0 bytes. */
+int oscillator_outputs(double t, const double *x, const double *u, const oscillator_params *p,
+                       double *y);
 
 /* Default initial state. */
 extern const double oscillator_x0[OSCILLATOR_NX];

@@ -45,8 +45,8 @@ int tank_jac_x(double t, const double *x, const double *u, const tank_params *p,
     const double t0 = p->G/(p->A*p->rho*p->cp);
     const double t1 = p->G*x[0]/(p->Vc*p->rho_c*p->cp_c);
     J[0] = -0.5*(p->C*u[0]/(p->A*sqrt(x[0])*p->rho));
-    J[1] = -0.0;
-    J[2] = -0.0;
+    J[1] = 0.0;
+    J[2] = 0.0;
     J[3] = -(u[1]*(u[2] - x[1])/(p->A*x[0]*x[0]*p->rho));
     J[4] = -(t0 + u[1]/(p->A*x[0]*p->rho));
     J[5] = t0;
@@ -61,17 +61,17 @@ int tank_jac_u(double t, const double *x, const double *u, const tank_params *p,
     (void)t; (void)x; (void)u; (void)p; (void)B;
     B[0] = -(sqrt(x[0])*p->C/(p->A*p->rho));
     B[1] = 1.0/(p->A*p->rho);
-    B[2] = -0.0;
-    B[3] = -0.0;
-    B[4] = -0.0;
-    B[5] = -0.0;
+    B[2] = 0.0;
+    B[3] = 0.0;
+    B[4] = 0.0;
+    B[5] = 0.0;
     B[6] = (u[2] - x[1])/(p->A*x[0]*p->rho);
     B[7] = u[1]/(p->A*x[0]*p->rho);
-    B[8] = -0.0;
-    B[9] = -0.0;
-    B[10] = -0.0;
-    B[11] = -0.0;
-    B[12] = -0.0;
+    B[8] = 0.0;
+    B[9] = 0.0;
+    B[10] = 0.0;
+    B[11] = 0.0;
+    B[12] = 0.0;
     B[13] = -((x[2] - u[4])/(p->Vc*p->rho_c));
     B[14] = u[3]/(p->Vc*p->rho_c);
     return tank_all_finite(B, TANK_NX * TANK_NU);
@@ -79,7 +79,7 @@ int tank_jac_u(double t, const double *x, const double *u, const tank_params *p,
 
 int tank_outputs(double t, const double *x, const double *u, const tank_params *p, double *y)
 {
-    (void)t; (void)x; (void)u; (void)p; (void)y;
+    (void)t; (void)x; (void)u; (void)p;
     y[0] = sqrt(x[0])*p->C*u[0];
     y[1] = -(p->G*x[0]*(x[2] - x[1]));
     return tank_all_finite(y, TANK_NY);
@@ -90,7 +90,11 @@ const char *const tank_state_names[TANK_NX] = { "h", "T", "Tc" };
 const double tank_u0[TANK_NU] = { 0.5, 2.0, 350.0, 1.0, 290.0 };
 const char *const tank_input_names[TANK_NU] = { "u", "w1", "T1", "w3", "T3" };
 const char *const tank_param_names[TANK_NP] = { "rho", "A", "C", "G", "cp", "rho_c", "cp_c", "Vc" };
-static const size_t tank_param_offsets[TANK_NP] = { offsetof(tank_params, rho), offsetof(tank_params, A), offsetof(tank_params, C), offsetof(tank_params, G), offsetof(tank_params, cp), offsetof(tank_params, rho_c), offsetof(tank_params, cp_c), offsetof(tank_params, Vc) };
+static const size_t tank_param_offsets[TANK_NP] = { offsetof(tank_params, rho),
+                                                    offsetof(tank_params, A), offsetof(tank_params,
+                                                                                       C),
+    offsetof(tank_params, G), offsetof(tank_params, cp), offsetof(tank_params, rho_c),
+    offsetof(tank_params, cp_c), offsetof(tank_params, Vc) };
 const char *const tank_output_names[TANK_NY] = { "outflow", "heat" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */

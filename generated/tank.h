@@ -12,6 +12,11 @@
 
 #include "eom_model.h"
 
+/* Emitted for double: eom_real (eom_config.h) must be the same type in this build. */
+#if defined(EOM_REAL_IS_FLOAT)
+#error "tank.h is emitted for double: build it with eom_real double (EOM_REAL_IS_FLOAT, eom_config.h)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -33,13 +38,14 @@ typedef struct tank_params {
 /* Fills p with the default values from models.def. */
 void tank_default_params(tank_params *p);
 
-/* xdot = f(t, x, u, p); 29 operations. */
+/* xdot = f(t, x, u, p); 29 operations; stack about 8 bytes. */
 int tank_rhs(double t, const double *x, const double *u, const tank_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 36 operations. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 36 operations; stack about
+ * 16 bytes. */
 int tank_jac_x(double t, const double *x, const double *u, const tank_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 20 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 20 operations; stack about 0 bytes. */
 int tank_jac_u(double t, const double *x, const double *u, const tank_params *p, double *B);
-/* y = [outflow, heat]; 7 operations. */
+/* y = [outflow, heat]; 7 operations; stack about 0 bytes. */
 int tank_outputs(double t, const double *x, const double *u, const tank_params *p, double *y);
 
 /* Default initial state. */

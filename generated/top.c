@@ -27,7 +27,8 @@ void top_default_params(top_params *p)
 }
 
 /* qdot = the kinematic differential equations at x; 0 operations. */
-static void top_kinematic_rows(double t, const double *x, const double *u, const top_params *p, double *qdot)
+static void top_kinematic_rows(double t, const double *x, const double *u, const top_params *p,
+                               double *qdot)
 {
     (void)t; (void)x; (void)u; (void)p;
     qdot[0] = x[3];
@@ -35,10 +36,11 @@ static void top_kinematic_rows(double t, const double *x, const double *u, const
     qdot[2] = x[5];
 }
 
-/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
- * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
- * that is not positive relative to M_jj means M is singular or indefinite at this state:
- * EOM_ERR_SINGULAR_MASS. */
+/* The factorization of M, for every function below that solves with M: top_factor makes
+ * M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. It reads only the lower triangle of M. A pivot
+ * d_j that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. top_solve makes b := (L D L^T)^-1 b with those factors. */
 static int top_factor(double *M)
 {
     double d, e;
@@ -63,7 +65,6 @@ static int top_factor(double *M)
     return EOM_OK;
 }
 
-/* b := (L D L^T)^-1 b with the factors from top_factor. */
 static void top_solve(const double *L, double *b)
 {
     b[1] = b[1] - L[3]*b[0];
@@ -189,7 +190,8 @@ int top_outputs(double t, const double *x, const double *u, const top_params *p,
 }
 
 /* M (full, symmetric) and f of M udot = f. */
-int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M, double *f)
+int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M,
+                     double *f)
 {
     int i, j;
     top_mass_forcing_lower(t, x, u, p, M, f);
@@ -207,7 +209,8 @@ int top_kinematic(double t, const double *x, const double *u, const top_params *
     return top_all_finite(qdot, TOP_NQ);
 }
 
-int top_energy(double t, const double *x, const double *u, const top_params *p, double *T, double *U)
+int top_energy(double t, const double *x, const double *u, const top_params *p, double *T,
+               double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = sin(x[1]);
@@ -235,7 +238,10 @@ int top_positions(double t, const double *x, const double *u, const top_params *
 const double top_x0[TOP_NX] = { 0.0, 0.6, 0.0, 0.5, 0.0, 30.0 };
 const char *const top_state_names[TOP_NX] = { "psi", "theta", "phi", "psi_dot", "theta_dot", "phi_dot" };
 const char *const top_param_names[TOP_NP] = { "m", "l", "I1", "I3", "g" };
-static const size_t top_param_offsets[TOP_NP] = { offsetof(top_params, m), offsetof(top_params, l), offsetof(top_params, I1), offsetof(top_params, I3), offsetof(top_params, g) };
+static const size_t top_param_offsets[TOP_NP] = { offsetof(top_params, m), offsetof(top_params, l),
+                                                  offsetof(top_params, I1), offsetof(top_params,
+                                                                                     I3),
+    offsetof(top_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void top_defaults_any(void *p) { top_default_params((top_params *)p); }
@@ -262,15 +268,18 @@ static int top_positions_any(double t, const double *x, const double *u, const v
 {
     return top_positions(t, x, u, (const top_params *)p, r);
 }
-static int top_energy_any(double t, const double *x, const double *u, const void *p, double *T, double *U)
+static int top_energy_any(double t, const double *x, const double *u, const void *p, double *T,
+                          double *U)
 {
     return top_energy(t, x, u, (const top_params *)p, T, U);
 }
-static int top_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+static int top_kinematic_any(double t, const double *x, const double *u, const void *p,
+                             double *qdot)
 {
     return top_kinematic(t, x, u, (const top_params *)p, qdot);
 }
-static int top_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
+static int top_mass_forcing_any(double t, const double *x, const double *u, const void *p,
+                                double *M, double *f)
 {
     return top_mass_forcing(t, x, u, (const top_params *)p, M, f);
 }

@@ -12,12 +12,18 @@
 
 #include "eom_model.h"
 
+/* Emitted for double: eom_real (eom_config.h) must be the same type in this build. */
+#if defined(EOM_REAL_IS_FLOAT)
+#error "top.h is emitted for double: build it with eom_real double (EOM_REAL_IS_FLOAT, eom_config.h)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 enum { TOP_NX = 6, TOP_NU = 0, TOP_NP = 5, TOP_NY = 0 };
-/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the
+ * coordinate rates);
  * NPOINTS named points. */
 enum { TOP_NQ = 3, TOP_NSPEEDS = 3, TOP_NPOINTS = 1 };
 
@@ -33,23 +39,31 @@ typedef struct top_params {
 /* Fills p with the default values from models.def. */
 void top_default_params(top_params *p);
 
-/* xdot = f(t, x, u, p); 28 operations plus an LDL^T factorization of M (n = 3) and one solve. */
+/* xdot = f(t, x, u, p); 28 operations plus an LDL^T factorization of M (n = 3) and one solve; stack
+ * about 168 bytes. */
 int top_rhs(double t, const double *x, const double *u, const top_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 69 operations plus an LDL^T factorization of M (n = 3) and 7 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 69 operations plus an LDL^T factorization of M
+ * (n = 3) and 7 solves; stack about
+ * 400 bytes. */
 int top_jac_x(double t, const double *x, const double *u, const top_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 28 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 28 operations; stack about 56 bytes. */
 int top_jac_u(double t, const double *x, const double *u, const top_params *p, double *B);
-/* y = []; 0 operations. */
+/* y = []; 0 operations; stack about 0 bytes. */
 int top_outputs(double t, const double *x, const double *u, const top_params *p, double *y);
 
 /* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
- * 28 operations. */
-int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M, double *f);
-/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
+ * 28 operations; stack about 56 bytes. */
+int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M,
+                     double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations; stack about
+ * 0 bytes. */
 int top_kinematic(double t, const double *x, const double *u, const top_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 35 operations. */
-int top_energy(double t, const double *x, const double *u, const top_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 35 operations; stack
+ * about 56 bytes. */
+int top_energy(double t, const double *x, const double *u, const top_params *p, double *T,
+               double *U);
+/* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations; stack about
+ * 8 bytes. */
 int top_positions(double t, const double *x, const double *u, const top_params *p, double *r);
 extern const char *const top_point_names[TOP_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point

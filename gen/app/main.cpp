@@ -52,7 +52,7 @@ const char *const kUsage =
     "                    each model's `real` line, double without one)\n"
     "  --cache-dir DIR   skip models whose text, templates and generator are unchanged since the\n"
     "                    last run that used this cache\n"
-    "  --stats           print the operation count of each emitted function\n"
+    "  --stats           print the operation count and stack estimate of each emitted function\n"
     "  --timings         print the wall time of each generation stage (to stderr)\n"
     "  --symbol-offset N make N symbols first (the output must not change: a determinism test)\n"
     "  -h, --help        this text\n"
@@ -214,7 +214,8 @@ int generate(const Options &opt)
             digests.push_back(digest);
             if (opt.stats)
                 for (const auto &s : emitted.back().stats)
-                    std::cout << ast.name << " " << s.name << " " << s.operations << " operations\n";
+                    std::cout << ast.name << " " << s.name << " " << s.operations << " operations " << s.stack_bytes
+                              << " stack-bytes\n";
             if (opt.timings)
                 for (const auto &s : emitted.back().stats)
                     std::cerr << ast.name << " emit:" << s.name << " " << s.seconds << " s\n";

@@ -1,5 +1,7 @@
 #include "emit/c_printer.h"
 
+#include "emit/line_wrap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,11 +34,12 @@ public:
             std::string assigns;
             for (size_t i = 0; i < sections[k].size(); ++i) {
                 emit_temporaries(roots[k][i]);
-                assigns += "    " + sections[k][i].lhs + " = " + ref(roots[k][i]) + ";\n";
+                assigns += statement("    " + sections[k][i].lhs + " = ", ref(roots[k][i]));
             }
             out.code.push_back(temps_ + assigns);
         }
         out.operations = body_.operations;
+        out.temporaries = ntemps_;
         out.helpers = body_.helpers;
         return out;
     }
@@ -51,6 +54,33 @@ private:
     std::string temps_;
     int ntemps_ = 0;
     FunctionBody body_;
+
+    // `head value;` and a newline, wrapped before a " + " or " - " or after a ", " so
+    // that lines stay within kEmittedLineWidth where they can, continuations aligned under the value.
+    static std::string statement(const std::string &head, const std::string &value)
+    {
+        const std::string text = value + ";";
+        if (head.size() + text.size() <= kEmittedLineWidth) return head + text + "\n";
+        const std::string indent(head.size(), ' ');
+        std::string out = head;
+        size_t start = 0, column = head.size();
+        while (column + (text.size() - start) > kEmittedLineWidth) {
+            // the last break point that keeps this line within the width, else the first one
+            size_t cut = std::string::npos;
+            for (size_t i = start + 1; i + 2 < text.size(); ++i) {
+                const bool before_op = text[i] == ' ' && (text[i + 1] == '+' || text[i + 1] == '-') && text[i + 2] == ' ';
+                const bool after_comma = text[i - 1] == ',' && text[i] == ' ';
+                if (!before_op && !after_comma) continue;
+                if (column + (i - start) > kEmittedLineWidth && cut != std::string::npos) break;
+                cut = i;
+            }
+            if (cut == std::string::npos) break;
+            out += text.substr(start, cut - start) + "\n" + indent;
+            start = cut + 1;  // the space at the cut is dropped
+            column = indent.size();
+        }
+        return out + text.substr(start) + "\n";
+    }
 
     static bool is_leaf(const Node &n) { return n.op == NodeOp::Num || n.op == NodeOp::Var; }
 
@@ -104,7 +134,7 @@ private:
             if (!wants_temp(id)) return;
             std::string text = expr(id);
             temp_[static_cast<size_t>(id)] = ntemps_;
-            temps_ += "    const " + ctx_.type() + " " + prefix_ + std::to_string(ntemps_++) + " = " + text + ";\n";
+            temps_ += statement("    const " + ctx_.type() + " " + prefix_ + std::to_string(ntemps_++) + " = ", text);
         });
     }
 
@@ -179,7 +209,7 @@ private:
     std::string partial_sum(const std::string &text)
     {
         const std::string name = prefix_ + std::to_string(ntemps_++);
-        temps_ += "    const " + ctx_.type() + " " + name + " = " + text + ";\n";
+        temps_ += statement("    const " + ctx_.type() + " " + name + " = ", text);
         return name;
     }
 
@@ -243,6 +273,7 @@ FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &output
     FunctionBody b;
     b.code = s.code[0];
     b.operations = s.operations;
+    b.temporaries = s.temporaries;
     b.helpers = s.helpers;
     return b;
 }

@@ -20,6 +20,7 @@ namespace eomgen {
 struct FunctionBody {
     std::string code;           // temporaries and assignments, indented by 4 spaces
     long operations = 0;        // + - * / and calls, counted as printed
+    long temporaries = 0;       // the `const real tK` it declares
     std::set<std::string> helpers;  // the C names of the helper functions the code calls (eom_sign, ...)
 };
 
@@ -32,6 +33,7 @@ FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &output
 struct SectionedBody {
     std::vector<std::string> code;
     long operations = 0;
+    long temporaries = 0;
     std::set<std::string> helpers;
 };
 SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,

@@ -69,7 +69,7 @@ Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sectio
 {
     SectionedBody b = print_function_sections(dag, sections, ctx);
     helpers.insert(b.helpers.begin(), b.helpers.end());
-    return {b.code, b.operations};
+    return {b.code, b.operations, b.temporaries};
 }
 
 }  // namespace eomgen

@@ -37,6 +37,7 @@ std::vector<Assignment> assign(const std::string &array, const std::vector<Scale
 struct Body {
     std::vector<std::string> code;  // one per section
     long ops;
+    long temps = 0;  // temporaries declared (all sections)
 };
 
 Body print_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections, std::set<std::string> &helpers,

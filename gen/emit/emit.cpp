@@ -10,6 +10,7 @@
 #include "ir/dag_jacobians.h"
 #include "emit/emission_dag.h"
 #include "emit/ldlt.h"
+#include "emit/line_wrap.h"
 #include "emit/operating_point_shift.h"
 #include "emit/spelling.h"
 #include "emit/templates.h"
@@ -89,7 +90,7 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
     }
     SectionedBody b = print_function_sections(dag, assigns, ctx);
     helpers.insert(b.helpers.begin(), b.helpers.end());
-    return {b.code, b.operations};
+    return {b.code, b.operations, b.temporaries};
 }
 
 Entries indexed(const std::string &array, const std::vector<GiNaC::ex> &values)
@@ -156,6 +157,10 @@ TemplateValues interface_values(const SystemInterface &m, const PrintContext &ct
     }
     TemplateValues v;
     v["MODEL"] = m.name;
+    // (void) for an output array no statement writes: y without outputs, B without inputs
+    v["Y_VOID"] = m.outputs.empty() ? " (void)y;" : "";
+    v["B_VOID"] = nu ? "" : " (void)B;";
+    v["REAL_MISMATCH"] = ctx.real() == RealType::Float ? "!defined(EOM_REAL_IS_FLOAT)" : "defined(EOM_REAL_IS_FLOAT)";
     v["UPPER"] = upper(m.name);
     v["GUARD"] = "EOMGEN_" + upper(m.name) + "_H";
     v["DESCRIPTION"] = c_comment_text(m.description);
@@ -218,24 +223,29 @@ using Clock = std::chrono::steady_clock;
 // Functions are emitted one after another; each one's time runs from the previous set_body.
 void start_function(EmittedModel &out) { out.mark = Clock::now(); }
 
-void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, const std::string &stat, const Body &b)
+// local_reals: the reals of the local arrays the template's function declares (model.c.in).
+void set_body(TemplateValues &v, EmittedModel &out, const std::string &key, const std::string &stat, const Body &b,
+              long local_reals = 0)
 {
     double seconds = std::chrono::duration<double>(Clock::now() - out.mark).count();
     v[key] = b.code[0];
     for (size_t k = 1; k < b.code.size(); ++k) v[key + std::to_string(k + 1)] = b.code[k];
-    v[key.substr(0, key.size() - 5) + "_OPS"] = std::to_string(b.ops);  // FOO_BODY -> FOO_OPS
-    out.stats.push_back({stat, b.ops, seconds});
+    const std::string stem = key.substr(0, key.size() - 5);  // FOO_BODY -> FOO_OPS, FOO_STACK
+    const long stack = (b.temps + local_reals) * out.real_bytes;
+    v[stem + "_OPS"] = std::to_string(b.ops);
+    v[stem + "_STACK"] = std::to_string(stack);
+    out.stats.push_back({stat, b.ops, stack, seconds});
     start_function(out);
 }
 
 // <model>_linearization: the expressions about the operating point (operating_point.h), their
 // derivatives by x and u on the DAG, at x = u = 0.
-void linearization_values(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Body &b)
+void linearization_values(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Body &b, long local_reals = 0)
 {
     v["LINEARIZATION"] = "1";
     v["OPERATING_POINT"] = "`" + c_comment_text(m.operating_point->text) + "`";
     v["LINEARIZATION_REF"] = m.name + "_linearization_any";
-    set_body(v, out, "LINEARIZATION_BODY", "linearization", b);
+    set_body(v, out, "LINEARIZATION_BODY", "linearization", b, local_reals);
 }
 
 void explicit_linearization(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const std::vector<GiNaC::ex> &rhs,
@@ -257,10 +267,12 @@ void explicit_bodies(TemplateValues &v, EmittedModel &out, const SystemInterface
 {
     v["EXPLICIT_FORM"] = "1";
     v["MASS_MATRIX_FORM"] = "";
-    set_body(v, out, "RHS_BODY", "rhs", function_body(m, {indexed("xdot", rhs)}, helpers, ctx, blocks));
+    set_body(v, out, "RHS_BODY", "rhs", function_body(m, {indexed("xdot", rhs)}, helpers, ctx, blocks), out.solve_reals);
     EmissionDag jx(m, nullptr, blocks), ju(m, nullptr, blocks);
-    set_body(v, out, "JAC_X_BODY", "jac_x", print_sections(jx.dag, {dag_jacobian(jx.dag, jx.convert(rhs), jx.x, "J")}, helpers, ctx));
-    set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(ju.dag, {dag_jacobian(ju.dag, ju.convert(rhs), ju.u, "B")}, helpers, ctx));
+    set_body(v, out, "JAC_X_BODY", "jac_x", print_sections(jx.dag, {dag_jacobian(jx.dag, jx.convert(rhs), jx.x, "J")}, helpers, ctx),
+             out.solve_reals);
+    set_body(v, out, "JAC_U_BODY", "jac_u", print_sections(ju.dag, {dag_jacobian(ju.dag, ju.convert(rhs), ju.u, "B")}, helpers, ctx),
+             out.solve_reals);
     explicit_linearization(v, out, m, rhs, helpers, ctx);
 }
 
@@ -269,12 +281,12 @@ EmittedModel finish(TemplateValues &v, EmittedModel &out, const SystemInterface 
 {
     Entries outs;
     for (size_t k = 0; k < m.outputs.size(); ++k) outs.push_back({"y[" + std::to_string(k) + "]", m.outputs[k].value});
-    set_body(v, out, "OUTPUTS_BODY", "outputs", function_body(m, {outs}, helpers, ctx, blocks));
+    set_body(v, out, "OUTPUTS_BODY", "outputs", function_body(m, {outs}, helpers, ctx, blocks), out.solve_reals);
     v["HELPERS"] = helper_code(helpers, ctx);
     out.name = m.name;
     v["SOURCE"] = c_comment_text(tpl.source_name);
-    out.files[m.name + ".h"] = fill_template("model.h.in", ctx.instantiate(tpl.model_h), v);
-    out.files[m.name + ".c"] = fill_template("model.c.in", ctx.instantiate(tpl.model_c), v);
+    out.files[m.name + ".h"] = wrap_long_lines(fill_template("model.h.in", ctx.instantiate(tpl.model_h), v));
+    out.files[m.name + ".c"] = wrap_long_lines(fill_template("model.c.in", ctx.instantiate(tpl.model_c), v));
     return out;
 }
 
@@ -285,6 +297,7 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl, RealType real)
     const PrintContext ctx(real);
     TemplateValues v = interface_values(m, ctx);
     EmittedModel out;
+    out.real_bytes = real == RealType::Float ? 4 : 8;
     std::set<std::string> helpers;
     start_function(out);
     explicit_bodies(v, out, m, m.rhs, helpers, ctx);
@@ -351,7 +364,7 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
 // the kinematic equations; section 2 the brackets d(f - M a)/dx and d(f - M a)/du at a = M^-1 f,
 // solved with M's factorization as in jac_x and jac_u.
 void mass_matrix_linearization(TemplateValues &v, EmittedModel &out, const MechModel &m, const EquationsOfMotion &s,
-                               std::set<std::string> &helpers, const PrintContext &ctx)
+                               std::set<std::string> &helpers, const PrintContext &ctx, long local_reals)
 {
     const size_t n = s.n, nq = m.coords.size();
     EmissionDag e(m, &m);
@@ -367,7 +380,8 @@ void mass_matrix_linearization(TemplateValues &v, EmittedModel &out, const MechM
     }
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
     const std::vector<Assignment> second = concatenated(state_bracket(e.dag, residual, q, qd, "G"), dag_jacobian(e.dag, residual, e.u, "Gu"));
-    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, first), at_operating_point(e, m, second)}, helpers, ctx));
+    linearization_values(v, out, m, print_sections(e.dag, {at_operating_point(e, m, first), at_operating_point(e, m, second)}, helpers, ctx),
+                         local_reals);
 }
 
 // <model>_kinematic_solve: per block, its entries B (CSE over all blocks: a later block's entries
@@ -404,7 +418,8 @@ void kinematic_solve_values(TemplateValues &v, EmittedModel &out, const MechMode
     v["W_PARAM_FIRST"] = "const " + ctx.type() + " *W, ";
     v["W_ARG"] = ", W";
     v["W_VOID"] = " (void)W;";
-    set_body(v, out, "KINEMATIC_SOLVE_BODY", "kinematic_solve", body);
+    set_body(v, out, "KINEMATIC_SOLVE_BODY", "kinematic_solve", body, static_cast<long>(nb));
+    out.solve_reals = static_cast<long>(nw) + out.stats.back().stack_bytes / out.real_bytes;
 }
 
 }  // namespace
@@ -425,6 +440,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     const PrintContext ctx(real);
     TemplateValues v = interface_values(m, ctx);
     EmittedModel out;
+    out.real_bytes = real == RealType::Float ? 4 : 8;
     std::set<std::string> helpers;
     start_function(out);
     const size_t n = s.n, nq = m.coords.size(), nx = nq + n;
@@ -455,7 +471,13 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         SpelledSystem sp;
         Body mass_forcing;
         const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx);
-        set_body(v, out, "RHS_BODY", "rhs", mass_forcing);
+        // the local arrays of model.c.in's functions, in reals: M, f (rhs); M, f, a, G, column
+        // (jac_x); M, f, G, column and a where it is solved for (jac_u)
+        const long nn = static_cast<long>(n * n), nl = static_cast<long>(n), nxl = static_cast<long>(nx),
+                   nul = static_cast<long>(m.inputs.size());
+        const long factor = kLdltFactorLocals;  // the frame of <model>_factor, called after M and f
+        set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);
+        v["MASS_FORCING_STACK"] = std::to_string((mass_forcing.temps + out.solve_reals) * out.real_bytes);
         // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
         {
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
@@ -473,9 +495,10 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             v["JAC_X_PIECES"] = "";
             if (whole.ops <= kMaxOperationsPerFunction) {
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
-                set_body(v, out, "JAC_X_BODY", "jac_x", whole);
+                set_body(v, out, "JAC_X_BODY", "jac_x", whole, nn + 3 * nl + nl * nxl + factor + out.solve_reals);
             } else {
-                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, spellings, spelling, tpl, helpers, ctx, blocks));
+                set_body(v, out, "JAC_X_BODY", "jac_x", jacobian_in_pieces(v, m, s, spellings, spelling, tpl, helpers, ctx, blocks),
+                         nn + 3 * nl + nl * nxl + factor + out.solve_reals);
             }
         }
         {  // M and f come from <model>_mass_forcing_lower; only G is printed here: df/du, less
@@ -490,13 +513,14 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             v["JAC_U_F_ONLY"] = uses_a ? "" : "1";
             Body G = print_sections(e.dag, {concatenated(by_u, kinematic_rows(e, s, e.u, "B"))}, helpers, ctx);
             G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
-            set_body(v, out, "JAC_U_BODY", "jac_u", G);
+            G.temps += mass_forcing.temps;
+            set_body(v, out, "JAC_U_BODY", "jac_u", G, nul == 0 ? 0 : nn + 2 * nl + nl * nul + (uses_a ? nl : 0) + factor + out.solve_reals);
         }
         const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
         v["RHS_NOTE"] = factorization + " and one solve";
         v["JAC_NOTE"] = factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
-            mass_matrix_linearization(v, out, m, s, helpers, ctx);
+            mass_matrix_linearization(v, out, m, s, helpers, ctx, nn + 3 * nl + nl * nxl + nl * nul + factor);
             v["LINEARIZATION_NOTE"] = factorization + " and " + std::to_string(nx + m.inputs.size() + 1) + " solves";
         }
     }
@@ -509,13 +533,15 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     if (m.explicit_form) {
         Entries mf_full = M_full;
         mf_full.insert(mf_full.end(), f.begin(), f.end());
-        set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers, ctx, blocks));
+        set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers, ctx, blocks), out.solve_reals);
     } else {  // calls <model>_mass_forcing_lower and mirrors the upper triangle
         v["MASS_FORCING_BODY"] = "";
         v["MASS_FORCING_OPS"] = v["RHS_OPS"];
     }
-    set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers, ctx, blocks));
-    set_body(v, out, "KINEMATIC_BODY", "kinematic", function_body(m, {indexed("qdot", s.kinematic)}, helpers, ctx, blocks));
+    set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers, ctx, blocks),
+             out.solve_reals);
+    set_body(v, out, "KINEMATIC_BODY", "kinematic", function_body(m, {indexed("qdot", s.kinematic)}, helpers, ctx, blocks),
+             out.solve_reals);
     v["NQ"] = std::to_string(nq);
     v["NSPEEDS"] = std::to_string(n);
     v["SECOND_ORDER_NQ"] = std::to_string(s.speeds_are_rates ? nq : 0);
@@ -531,7 +557,8 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             names.push_back("\"" + d.name + "\"");
             list.push_back(d.name);
         }
-        set_body(v, out, "DEPENDENT_BODY", "dependent_speeds", function_body(m, {indexed("ud", values)}, helpers, ctx, blocks));
+        set_body(v, out, "DEPENDENT_BODY", "dependent_speeds", function_body(m, {indexed("ud", values)}, helpers, ctx, blocks),
+                 out.solve_reals);
         v["DEPENDENT"] = "1";
         v["NDEPENDENT"] = std::to_string(s.dependent.size());
         v["DEPENDENT_LIST"] = join(list, ", ");

@@ -28,6 +28,10 @@ Templates load_templates(const std::string &dir);  // throws std::runtime_error
 struct FunctionStats {
     std::string name;
     long operations;
+    // an estimate of the stack the function needs: its temporaries and local arrays (and those of
+    // the static functions it calls) times sizeof(real), as the printer declares them; a compiler
+    // keeps many temporaries in registers and reuses slots, so it usually needs less
+    long stack_bytes;
     double seconds = 0;  // wall time spent deriving (Jacobians) and printing this function
 };
 
@@ -36,6 +40,8 @@ struct EmittedModel {
     std::map<std::string, std::string> files;  // file name -> content
     std::vector<FunctionStats> stats;
     std::chrono::steady_clock::time_point mark;  // start of the function being emitted
+    long real_bytes = 8;   // sizeof the emitted real type
+    long solve_reals = 0;  // the reals of W and of the kinematic solve's frame, in every function that calls it
 };
 
 // The C of one model in the real type `real` (the print context of every function).

@@ -28,6 +28,9 @@ LdltForm ldlt_form(int n);
 
 double ldlt_pivot_threshold(const PrintContext &ctx);
 
+// The reals <model>_factor declares (d and e), for the stack estimate; the solve declares none.
+constexpr long kLdltFactorLocals = 2;
+
 // Body of `static int <model>_factor(real *M)`: returns EOM_OK or EOM_ERR_SINGULAR_MASS. `size`
 // is the C spelling of n in the loop form (e.g. "PEND_NSPEEDS"). Indented by 4 spaces, no final
 // newline.

@@ -52,6 +52,7 @@ float read_float(const char *s) { return std::strtof(s, nullptr); }
 std::string PrintContext::literal(double d) const
 {
     if (!std::isfinite(d)) throw std::runtime_error("non-finite constant in an expression");
+    if (d == 0) d = 0;  // -0.0 prints as 0.0: the sign of a zero constant is not the model's
     if (real_ == RealType::Double) return shortest_decimal(d, 17, read_double);
     const float f = static_cast<float>(d);
     if (!std::isfinite(f)) throw std::runtime_error("constant " + shortest_decimal(d, 17, read_double) + " overflows float");
