@@ -47,8 +47,7 @@ void damped_pendulum_default_params(damped_pendulum_params *p);
 int damped_pendulum_rhs(double t, const double *x, const double *u, const damped_pendulum_params *p,
                         double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 20 operations plus an LDL^T factorization of M
- * (n = 1) and 3 solves; stack about
- * 64 bytes. */
+ * (n = 1) and 3 solves; stack about 64 bytes. */
 int damped_pendulum_jac_x(double t, const double *x, const double *u,
                           const damped_pendulum_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations; stack about 48 bytes. */
@@ -66,12 +65,11 @@ int damped_pendulum_mass_forcing(double t, const double *x, const double *u,
  * 0 bytes. */
 int damped_pendulum_kinematic(double t, const double *x, const double *u,
                               const damped_pendulum_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 17 operations; stack
- * about 0 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 17 operations; stack about
+ * 0 bytes. */
 int damped_pendulum_energy(double t, const double *x, const double *u,
                            const damped_pendulum_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (rod); 5 operations; stack about
- * 0 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (rod); 5 operations; stack about 0 bytes. */
 int damped_pendulum_positions(double t, const double *x, const double *u,
                               const damped_pendulum_params *p, double *r);
 extern const char *const damped_pendulum_point_names[DAMPED_PENDULUM_NPOINTS];

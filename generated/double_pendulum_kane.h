@@ -47,8 +47,7 @@ void double_pendulum_kane_default_params(double_pendulum_kane_params *p);
 int double_pendulum_kane_rhs(double t, const double *x, const double *u,
                              const double_pendulum_kane_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 113 operations plus an LDL^T factorization of M
- * (n = 2) and 5 solves; stack about
- * 240 bytes. */
+ * (n = 2) and 5 solves; stack about 240 bytes. */
 int double_pendulum_kane_jac_x(double t, const double *x, const double *u,
                                const double_pendulum_kane_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 51 operations; stack about 152 bytes. */
@@ -66,12 +65,12 @@ int double_pendulum_kane_mass_forcing(double t, const double *x, const double *u
  * 0 bytes. */
 int double_pendulum_kane_kinematic(double t, const double *x, const double *u,
                                    const double_pendulum_kane_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 36 operations; stack
- * about 32 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 36 operations; stack about
+ * 32 bytes. */
 int double_pendulum_kane_energy(double t, const double *x, const double *u,
                                 const double_pendulum_kane_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (bob1, bob2); 18 operations; stack about
- * 48 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (bob1, bob2); 18 operations; stack about 48
+ * bytes. */
 int double_pendulum_kane_positions(double t, const double *x, const double *u,
                                    const double_pendulum_kane_params *p, double *r);
 extern const char *const double_pendulum_kane_point_names[DOUBLE_PENDULUM_KANE_NPOINTS];

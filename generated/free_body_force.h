@@ -50,8 +50,7 @@ void free_body_force_default_params(free_body_force_params *p);
 int free_body_force_rhs(double t, const double *x, const double *u, const free_body_force_params *p,
                         double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 256 operations plus an LDL^T factorization of M
- * (n = 6) and 13 solves; stack about
- * 1240 bytes. */
+ * (n = 6) and 13 solves; stack about 1240 bytes. */
 int free_body_force_jac_x(double t, const double *x, const double *u,
                           const free_body_force_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 58 operations; stack about 568 bytes. */
@@ -66,16 +65,14 @@ int free_body_force_outputs(double t, const double *x, const double *u,
 int free_body_force_mass_forcing(double t, const double *x, const double *u,
                                  const free_body_force_params *p, double *M, double *f);
 /* The kinematic differential equations: qdot (NQ entries) from the state; 61 operations; stack
- * about
- * 48 bytes. */
+ * about 48 bytes. */
 int free_body_force_kinematic(double t, const double *x, const double *u,
                               const free_body_force_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 91 operations; stack
- * about 120 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 91 operations; stack about
+ * 120 bytes. */
 int free_body_force_energy(double t, const double *x, const double *u,
                            const free_body_force_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (rb); 0 operations; stack about
- * 0 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (rb); 0 operations; stack about 0 bytes. */
 int free_body_force_positions(double t, const double *x, const double *u,
                               const free_body_force_params *p, double *r);
 extern const char *const free_body_force_point_names[FREE_BODY_FORCE_NPOINTS];

@@ -48,8 +48,7 @@ void free_body_quat_default_params(free_body_quat_params *p);
 int free_body_quat_rhs(double t, const double *x, const double *u, const free_body_quat_params *p,
                        double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 1514 operations plus an LDL^T factorization of M
- * (n = 6) and 14 solves; stack about
- * 2064 bytes. */
+ * (n = 6) and 14 solves; stack about 2064 bytes. */
 int free_body_quat_jac_x(double t, const double *x, const double *u, const free_body_quat_params *p,
                          double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 38 operations; stack about 24 bytes. */
@@ -64,16 +63,14 @@ int free_body_quat_outputs(double t, const double *x, const double *u,
 int free_body_quat_mass_forcing(double t, const double *x, const double *u,
                                 const free_body_quat_params *p, double *M, double *f);
 /* The kinematic differential equations: qdot (NQ entries) from the state; 544 operations; stack
- * about
- * 8 bytes. */
+ * about 8 bytes. */
 int free_body_quat_kinematic(double t, const double *x, const double *u,
                              const free_body_quat_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 28 operations; stack
- * about 0 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 28 operations; stack about
+ * 0 bytes. */
 int free_body_quat_energy(double t, const double *x, const double *u,
                           const free_body_quat_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (rb); 0 operations; stack about
- * 0 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (rb); 0 operations; stack about 0 bytes. */
 int free_body_quat_positions(double t, const double *x, const double *u,
                              const free_body_quat_params *p, double *r);
 extern const char *const free_body_quat_point_names[FREE_BODY_QUAT_NPOINTS];

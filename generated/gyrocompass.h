@@ -60,8 +60,7 @@ void gyrocompass_default_params(gyrocompass_params *p);
 int gyrocompass_rhs(double t, const double *x, const double *u, const gyrocompass_params *p,
                     double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2707 operations plus an LDL^T factorization of M
- * (n = 4) and 9 solves; stack about
- * 2680 bytes. */
+ * (n = 4) and 9 solves; stack about 2680 bytes. */
 int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocompass_params *p,
                       double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 547 operations; stack about 632 bytes. */
@@ -72,8 +71,7 @@ int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocomp
  * states and inputs not named there at
  * their initial and nominal values), as functions of t and the parameters: the point is
  * substituted before the derivatives are taken; 736 operations plus an LDL^T factorization of M (n
- * = 4) and 9 solves;
- * stack about 1560 bytes.
+ * = 4) and 9 solves; stack about 1560 bytes.
  * Return codes as jac_x. */
 int gyrocompass_linearization(double t, const gyrocompass_params *p, double *A, double *B);
 /* y = [heading, tilt]; 2 operations; stack about 0 bytes. */
@@ -93,8 +91,7 @@ int gyrocompass_kinematic(double t, const double *x, const double *u, const gyro
 int gyrocompass_energy(double t, const double *x, const double *u, const gyrocompass_params *p,
                        double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (ball, gyro1, gyro2); 20 operations; stack
- * about
- * 40 bytes. */
+ * about 40 bytes. */
 int gyrocompass_positions(double t, const double *x, const double *u, const gyrocompass_params *p,
                           double *r);
 extern const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS];

@@ -46,8 +46,7 @@ void helicopter_default_params(helicopter_params *p);
 int helicopter_rhs(double t, const double *x, const double *u, const helicopter_params *p,
                    double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 639 operations plus an LDL^T factorization of M
- * (n = 3) and 7 solves; stack about
- * 696 bytes. */
+ * (n = 3) and 7 solves; stack about 696 bytes. */
 int helicopter_jac_x(double t, const double *x, const double *u, const helicopter_params *p,
                      double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 210 operations; stack about 352 bytes. */
@@ -65,13 +64,12 @@ int helicopter_mass_forcing(double t, const double *x, const double *u, const he
  * 0 bytes. */
 int helicopter_kinematic(double t, const double *x, const double *u, const helicopter_params *p,
                          double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 66 operations; stack
- * about 120 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 66 operations; stack about
+ * 120 bytes. */
 int helicopter_energy(double t, const double *x, const double *u, const helicopter_params *p,
                       double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38
- * operations; stack about
- * 96 bytes. */
+ * operations; stack about 96 bytes. */
 int helicopter_positions(double t, const double *x, const double *u, const helicopter_params *p,
                          double *r);
 extern const char *const helicopter_point_names[HELICOPTER_NPOINTS];

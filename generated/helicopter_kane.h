@@ -47,8 +47,7 @@ void helicopter_kane_default_params(helicopter_kane_params *p);
 int helicopter_kane_rhs(double t, const double *x, const double *u, const helicopter_kane_params *p,
                         double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 220 operations plus an LDL^T factorization of M
- * (n = 3) and 7 solves; stack about
- * 464 bytes. */
+ * (n = 3) and 7 solves; stack about 464 bytes. */
 int helicopter_kane_jac_x(double t, const double *x, const double *u,
                           const helicopter_kane_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 86 operations; stack about 248 bytes. */
@@ -63,17 +62,15 @@ int helicopter_kane_outputs(double t, const double *x, const double *u,
 int helicopter_kane_mass_forcing(double t, const double *x, const double *u,
                                  const helicopter_kane_params *p, double *M, double *f);
 /* The kinematic differential equations: qdot (NQ entries) from the state; 19 operations; stack
- * about
- * 32 bytes. */
+ * about 32 bytes. */
 int helicopter_kane_kinematic(double t, const double *x, const double *u,
                               const helicopter_kane_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 62 operations; stack
- * about 120 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 62 operations; stack about
+ * 120 bytes. */
 int helicopter_kane_energy(double t, const double *x, const double *u,
                            const helicopter_kane_params *p, double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (front_rotor, back_rotor, counterweight); 38
- * operations; stack about
- * 96 bytes. */
+ * operations; stack about 96 bytes. */
 int helicopter_kane_positions(double t, const double *x, const double *u,
                               const helicopter_kane_params *p, double *r);
 extern const char *const helicopter_kane_point_names[HELICOPTER_KANE_NPOINTS];

@@ -43,8 +43,7 @@ void kapitza_default_params(kapitza_params *p);
  * about 32 bytes. */
 int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 18 operations plus an LDL^T factorization of M
- * (n = 1) and 3 solves; stack about
- * 72 bytes. */
+ * (n = 1) and 3 solves; stack about 72 bytes. */
 int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations; stack about 0 bytes. */
 int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_params *p, double *B);
@@ -59,12 +58,11 @@ int kapitza_mass_forcing(double t, const double *x, const double *u, const kapit
  * 0 bytes. */
 int kapitza_kinematic(double t, const double *x, const double *u, const kapitza_params *p,
                       double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 26 operations; stack
- * about 32 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 26 operations; stack about
+ * 32 bytes. */
 int kapitza_energy(double t, const double *x, const double *u, const kapitza_params *p, double *T,
                    double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (bob); 9 operations; stack about
- * 0 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (bob); 9 operations; stack about 0 bytes. */
 int kapitza_positions(double t, const double *x, const double *u, const kapitza_params *p,
                       double *r);
 extern const char *const kapitza_point_names[KAPITZA_NPOINTS];

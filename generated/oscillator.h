@@ -34,8 +34,7 @@ void oscillator_default_params(oscillator_params *p);
 /* xdot = f(t, x, u, p); 3 operations; stack about 0 bytes. */
 int oscillator_rhs(double t, const double *x, const double *u, const oscillator_params *p,
                    double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2 operations; stack about
- * 0 bytes. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2 operations; stack about 0 bytes. */
 int oscillator_jac_x(double t, const double *x, const double *u, const oscillator_params *p,
                      double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */

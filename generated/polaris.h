@@ -55,8 +55,7 @@ void polaris_default_params(polaris_params *p);
 int polaris_rhs(double t, const double *x, const double *u, const polaris_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 2635 operations plus an LDL^T factorization of M
  * (n = 6) and 19 solves, plus the kinematic solve (301 operations and the pivoted inverse of 3x3);
- * stack about
- * 2664 bytes. */
+ * stack about 2664 bytes. */
 int polaris_jac_x(double t, const double *x, const double *u, const polaris_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 466 operations; stack about 1584 bytes. */
 int polaris_jac_u(double t, const double *x, const double *u, const polaris_params *p, double *B);
@@ -69,16 +68,15 @@ int polaris_outputs(double t, const double *x, const double *u, const polaris_pa
 int polaris_mass_forcing(double t, const double *x, const double *u, const polaris_params *p,
                          double *M, double *f);
 /* The kinematic differential equations: qdot (NQ entries) from the state; 72 operations; stack
- * about
- * 272 bytes. */
+ * about 272 bytes. */
 int polaris_kinematic(double t, const double *x, const double *u, const polaris_params *p,
                       double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 16 operations; stack
- * about 208 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 16 operations; stack about
+ * 208 bytes. */
 int polaris_energy(double t, const double *x, const double *u, const polaris_params *p, double *T,
                    double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (hull); 50 operations; stack about
- * 72 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (hull); 50 operations; stack about 72 bytes.
+ * */
 int polaris_positions(double t, const double *x, const double *u, const polaris_params *p,
                       double *r);
 extern const char *const polaris_point_names[POLARIS_NPOINTS];

@@ -42,8 +42,7 @@ void rolling_disk_default_params(rolling_disk_params *p);
 int rolling_disk_rhs(double t, const double *x, const double *u, const rolling_disk_params *p,
                      double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 141 operations plus an LDL^T factorization of M
- * (n = 3) and 9 solves; stack about
- * 432 bytes. */
+ * (n = 3) and 9 solves; stack about 432 bytes. */
 int rolling_disk_jac_x(double t, const double *x, const double *u, const rolling_disk_params *p,
                        double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 34 operations; stack about 24 bytes. */
@@ -58,17 +57,15 @@ int rolling_disk_outputs(double t, const double *x, const double *u, const rolli
 int rolling_disk_mass_forcing(double t, const double *x, const double *u,
                               const rolling_disk_params *p, double *M, double *f);
 /* The kinematic differential equations: qdot (NQ entries) from the state; 23 operations; stack
- * about
- * 32 bytes. */
+ * about 32 bytes. */
 int rolling_disk_kinematic(double t, const double *x, const double *u, const rolling_disk_params *p,
                            double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 75 operations; stack
- * about 120 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 75 operations; stack about
+ * 120 bytes. */
 int rolling_disk_energy(double t, const double *x, const double *u, const rolling_disk_params *p,
                         double *T, double *U);
 /* r[3*k + c]: inertial coordinate c of named point k (wheel, contact, centre); 11 operations; stack
- * about
- * 32 bytes. */
+ * about 32 bytes. */
 int rolling_disk_positions(double t, const double *x, const double *u, const rolling_disk_params *p,
                            double *r);
 extern const char *const rolling_disk_point_names[ROLLING_DISK_NPOINTS];

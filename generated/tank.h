@@ -40,8 +40,7 @@ void tank_default_params(tank_params *p);
 
 /* xdot = f(t, x, u, p); 29 operations; stack about 8 bytes. */
 int tank_rhs(double t, const double *x, const double *u, const tank_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 36 operations; stack about
- * 16 bytes. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 36 operations; stack about 16 bytes. */
 int tank_jac_x(double t, const double *x, const double *u, const tank_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 20 operations; stack about 0 bytes. */
 int tank_jac_u(double t, const double *x, const double *u, const tank_params *p, double *B);

@@ -43,8 +43,7 @@ void top_default_params(top_params *p);
  * about 168 bytes. */
 int top_rhs(double t, const double *x, const double *u, const top_params *p, double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 69 operations plus an LDL^T factorization of M
- * (n = 3) and 7 solves; stack about
- * 400 bytes. */
+ * (n = 3) and 7 solves; stack about 400 bytes. */
 int top_jac_x(double t, const double *x, const double *u, const top_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 28 operations; stack about 56 bytes. */
 int top_jac_u(double t, const double *x, const double *u, const top_params *p, double *B);
@@ -58,12 +57,12 @@ int top_mass_forcing(double t, const double *x, const double *u, const top_param
 /* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations; stack about
  * 0 bytes. */
 int top_kinematic(double t, const double *x, const double *u, const top_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 35 operations; stack
- * about 56 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 35 operations; stack about
+ * 56 bytes. */
 int top_energy(double t, const double *x, const double *u, const top_params *p, double *T,
                double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations; stack about
- * 8 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations; stack about 8 bytes.
+ * */
 int top_positions(double t, const double *x, const double *u, const top_params *p, double *r);
 extern const char *const top_point_names[TOP_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point

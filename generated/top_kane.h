@@ -44,8 +44,7 @@ void top_kane_default_params(top_kane_params *p);
 int top_kane_rhs(double t, const double *x, const double *u, const top_kane_params *p,
                  double *xdot);
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 82 operations plus an LDL^T factorization of M
- * (n = 3) and 7 solves; stack about
- * 408 bytes. */
+ * (n = 3) and 7 solves; stack about 408 bytes. */
 int top_kane_jac_x(double t, const double *x, const double *u, const top_kane_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 23 operations; stack about 32 bytes. */
 int top_kane_jac_u(double t, const double *x, const double *u, const top_kane_params *p, double *B);
@@ -58,16 +57,15 @@ int top_kane_outputs(double t, const double *x, const double *u, const top_kane_
 int top_kane_mass_forcing(double t, const double *x, const double *u, const top_kane_params *p,
                           double *M, double *f);
 /* The kinematic differential equations: qdot (NQ entries) from the state; 20 operations; stack
- * about
- * 32 bytes. */
+ * about 32 bytes. */
 int top_kane_kinematic(double t, const double *x, const double *u, const top_kane_params *p,
                        double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 22 operations; stack
- * about 0 bytes. */
+/* Kinetic energy T and potential energy U (gravity and potential terms); 22 operations; stack about
+ * 0 bytes. */
 int top_kane_energy(double t, const double *x, const double *u, const top_kane_params *p, double *T,
                     double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations; stack about
- * 8 bytes. */
+/* r[3*k + c]: inertial coordinate c of named point k (rotor); 10 operations; stack about 8 bytes.
+ * */
 int top_kane_positions(double t, const double *x, const double *u, const top_kane_params *p,
                        double *r);
 extern const char *const top_kane_point_names[TOP_KANE_NPOINTS];
