@@ -1,5 +1,5 @@
-# The C99 runtime (libm only). Sources are listed explicitly.
-add_library(eom_runtime STATIC
+# The C99 runtime (libm only). Its sources, listed explicitly, in this one list.
+set(EOM_RUNTIME_SOURCES
   eom_errors.c
   eom_names.c
   eom_vec.c
@@ -18,6 +18,7 @@ add_library(eom_runtime STATIC
   eom_html.c
   eom_difftest.c
 )
+add_library(eom_runtime STATIC ${EOM_RUNTIME_SOURCES})
 target_include_directories(eom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(eom_runtime PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_runtime PUBLIC m)
@@ -30,6 +31,24 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(eom_erk.c eom_erk_kernels.c PROPERTIES COMPILE_OPTIONS -fno-tree-loop-vectorize)
 elseif(CMAKE_C_COMPILER_ID MATCHES "Clang")
   set_source_files_properties(eom_erk.c eom_erk_kernels.c PROPERTIES COMPILE_OPTIONS -fno-vectorize)
+endif()
+
+# The runtime in float (eom_config.h: -DEOM_REAL_IS_FLOAT), for the float tests, under the strict
+# flags plus -Wfloat-conversion: no double literal or double function in it. The diff-test harness
+# stays out: it compares emitted functions with double references at double tolerances. The float
+# build needs the model descriptor in eom_real (eom_model.h including eom_config.h).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/eom_model.h _eom_model_h)
+if(_eom_model_h MATCHES "#include \"eom_config.h\"")
+  set(EOM_RUNTIME_FLOAT_SOURCES ${EOM_RUNTIME_SOURCES})
+  list(REMOVE_ITEM EOM_RUNTIME_FLOAT_SOURCES eom_difftest.c)
+  add_library(eom_runtime_float STATIC ${EOM_RUNTIME_FLOAT_SOURCES})
+  target_include_directories(eom_runtime_float PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(eom_runtime_float PUBLIC EOM_REAL_IS_FLOAT)
+  target_compile_options(eom_runtime_float PRIVATE ${EOM_STRICT_C_FLAGS} -Wfloat-conversion)
+  set_target_properties(eom_runtime_float PROPERTIES C_EXTENSIONS OFF)
+  target_link_libraries(eom_runtime_float PUBLIC m)
+else()
+  message(STATUS "eom_model.h is double-only: the float runtime and its tests are skipped")
 endif()
 
 # The command-line simulator needs the generated models (through eom_all_models).

@@ -11,7 +11,7 @@ void eom_csv_init(eom_csv *w, FILE *file)
     w->points_len = 0;
 }
 
-void eom_csv_set_extra(eom_csv *w, double *points, size_t len)
+void eom_csv_set_extra(eom_csv *w, eom_real *points, size_t len)
 {
     w->extra = 1;
     w->points = points;
@@ -31,12 +31,12 @@ static int write_header(FILE *f, const eom_model *m, int extra)
 }
 
 /* T, U and the positions at (t, x), when the extra columns hold them. */
-static int mechanics(eom_csv *w, const eom_sim *sim, double t, const double *x, double *T,
-                     double *U)
+static int mechanics(eom_csv *w, const eom_sim *sim, eom_real t, const eom_real *x, eom_real *T,
+                     eom_real *U)
 {
     const eom_model *m = sim->model;
     int rc;
-    *T = *U = 0.0;
+    *T = *U = EOM_LIT(0.0);
     if (!w->extra || !eom_columns_mechanical(m))
         return EOM_OK;
     if (w->points == NULL || w->points_len < (size_t)(3 * m->npoints))
@@ -45,8 +45,8 @@ static int mechanics(eom_csv *w, const eom_sim *sim, double t, const double *x, 
     return rc != EOM_OK ? rc : m->positions(t, x, sim->u, sim->params, w->points);
 }
 
-static double value(const eom_csv *w, const eom_sim *sim, const eom_column *c, double t,
-                    const double *x, const double *y, double T, double U)
+static eom_real value(const eom_csv *w, const eom_sim *sim, const eom_column *c, eom_real t,
+                    const eom_real *x, const eom_real *y, eom_real T, eom_real U)
 {
     switch (c->kind) {
     case EOM_COLUMN_TIME: return t;
@@ -59,11 +59,11 @@ static double value(const eom_csv *w, const eom_sim *sim, const eom_column *c, d
     }
 }
 
-int eom_csv_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y)
+int eom_csv_observer(void *ctx, const eom_sim *sim, eom_real t, const eom_real *x, const eom_real *y)
 {
     eom_csv *w = ctx;
     const eom_model *m;
-    double T, U;
+    eom_real T, U;
     int i, n, rc;
     if (w == NULL || w->file == NULL || sim == NULL || sim->model == NULL)
         return EOM_ERR_BAD_ARGUMENT;
@@ -80,7 +80,7 @@ int eom_csv_observer(void *ctx, const eom_sim *sim, double t, const double *x, c
     for (i = 0; i < n; ++i) {
         eom_column c;
         eom_column_at(m, w->extra, i, &c);
-        if (fprintf(w->file, i > 0 ? ",%.17g" : "%.17g", value(w, sim, &c, t, x, y, T, U)) < 0)
+        if (fprintf(w->file, i > 0 ? ",%.17g" : "%.17g", (double)value(w, sim, &c, t, x, y, T, U)) < 0)
             return EOM_ERR_IO;
     }
     return fputc('\n', w->file) == EOF ? EOM_ERR_IO : EOM_OK;

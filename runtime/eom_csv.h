@@ -17,7 +17,7 @@ typedef struct eom_csv {
     FILE *file;
     int header_written;
     int extra;      /* the extra columns of eom_columns.h */
-    double *points; /* 3 npoints doubles for the positions (extra columns of mechanical models) */
+    eom_real *points; /* 3 npoints doubles for the positions (extra columns of mechanical models) */
     size_t points_len;
 } eom_csv;
 
@@ -25,10 +25,10 @@ void eom_csv_init(eom_csv *w, FILE *file);
 
 /* Adds the extra columns; points (len doubles, at least 3 npoints for a mechanical model, may be
  * NULL for the others) is scratch for m->positions and must outlive the run. */
-void eom_csv_set_extra(eom_csv *w, double *points, size_t len);
+void eom_csv_set_extra(eom_csv *w, eom_real *points, size_t len);
 
 /* eom_observer_fn with ctx = eom_csv *. Returns EOM_ERR_IO when writing fails, EOM_ERR_NO_MEMORY
  * when the points buffer is too small, or the code of the model's energy or positions function. */
-int eom_csv_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y);
+int eom_csv_observer(void *ctx, const eom_sim *sim, eom_real t, const eom_real *x, const eom_real *y);
 
 #endif

@@ -3,7 +3,7 @@
 #include "eom_erk_kernels.h"
 #include "eom_vec.h"
 
-#include <math.h>
+#include "eom_math.h"
 
 size_t eom_erk_work_size(const eom_rk_tableau *tab, int nx)
 {
@@ -12,28 +12,28 @@ size_t eom_erk_work_size(const eom_rk_tableau *tab, int nx)
     return (size_t)(tab->stages + 1) * (size_t)nx;
 }
 
-int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, double h, double *x,
-                 double *err, double *work, eom_step_stats *stats)
+int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, eom_real t, eom_real h, eom_real *x,
+                 eom_real *err, eom_real *work, eom_step_stats *stats)
 {
     const eom_model *m = sys->model;
     const int nx = m->nx, s = tab->stages;
-    double *k = work;                           /* s stage slopes, k_i at k + i*nx */
-    double *xs = work + (size_t)s * (size_t)nx; /* stage argument, then the new state */
+    eom_real *k = work;                           /* s stage slopes, k_i at k + i*nx */
+    eom_real *xs = work + (size_t)s * (size_t)nx; /* stage argument, then the new state */
     int i, j, n;
 
     /* The engine reads only the strict lower triangle: a nonzero diagonal would be silently
      * ignored, so an implicit tableau here is a caller error, not a different method. */
     for (i = 0; i < s; ++i)
-        if (tab->a[i * s + i] != 0.0)
+        if (tab->a[i * s + i] != EOM_LIT(0.0))
             return EOM_ERR_BAD_ARGUMENT;
 
     for (i = 0; i < s; ++i) {
-        double *ki = k + (size_t)i * (size_t)nx;
-        const double *arg = x; /* the first stage of an explicit method is evaluated at x itself */
+        eom_real *ki = k + (size_t)i * (size_t)nx;
+        const eom_real *arg = x; /* the first stage of an explicit method is evaluated at x itself */
         int rc;
         if (i > 0) {
             for (n = 0; n < nx; ++n) {
-                double acc = 0.0;
+                eom_real acc = EOM_LIT(0.0);
                 for (j = 0; j < i; ++j)
                     acc += tab->a[i * s + j] * k[(size_t)j * (size_t)nx + (size_t)n];
                 xs[n] = x[n] + h * acc;
@@ -48,7 +48,7 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
     }
 
     for (n = 0; n < nx; ++n) {
-        double acc = 0.0;
+        eom_real acc = EOM_LIT(0.0);
         for (i = 0; i < s; ++i)
             acc += tab->b[i] * k[(size_t)i * (size_t)nx + (size_t)n];
         xs[n] = x[n] + h * acc;
@@ -58,7 +58,7 @@ int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, dou
 
     if (err != NULL && tab->bhat != NULL) {
         for (n = 0; n < nx; ++n) {
-            double acc = 0.0;
+            eom_real acc = EOM_LIT(0.0);
             for (i = 0; i < s; ++i)
                 acc += (tab->b[i] - tab->bhat[i]) * k[(size_t)i * (size_t)nx + (size_t)n];
             err[n] = h * acc;
@@ -82,7 +82,7 @@ size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx)
 static int erk_fsal(const eom_rk_tableau *tab)
 {
     int j, s = tab->stages;
-    if (tab->c[s - 1] != 1.0)
+    if (tab->c[s - 1] != EOM_LIT(1.0))
         return 0;
     for (j = 0; j < s; ++j)
         if (tab->a[(s - 1) * s + j] != tab->b[j])
@@ -93,11 +93,11 @@ static int erk_fsal(const eom_rk_tableau *tab)
 /* The step loops below run once per rhs call, so on small models they cost as much as the model:
  * libm's fmax is an out-of-line call (it must order NaNs), and NaNs are caught by the finiteness
  * test of the new state anyway. */
-static double max2(double a, double b)
+static eom_real max2(eom_real a, eom_real b)
 {
     return a > b ? a : b;
 }
-static double min2(double a, double b)
+static eom_real min2(eom_real a, eom_real b)
 {
     return a < b ? a : b;
 }
@@ -107,15 +107,15 @@ static double min2(double a, double b)
  * of a step, and what costs is latency: stage i cannot start before k_{i-1} is known. So the older
  * slopes are summed first, in two independent chains, and the newest slope is added last, alone
  * on the critical path. */
-static void stage_argument(int nx, int i, const double *a, double h, const double *x,
-                           const double *k, double *out)
+static void stage_argument(int nx, int i, const eom_real *a, eom_real h, const eom_real *x,
+                           const eom_real *k, eom_real *out)
 {
     const size_t stride = (size_t)nx;
-    const double h_last = h * a[i - 1];
+    const eom_real h_last = h * a[i - 1];
     int j, n;
     for (n = 0; n < nx; ++n) {
-        const double *p = k + n;
-        double s0 = 0.0, s1 = 0.0;
+        const eom_real *p = k + n;
+        eom_real s0 = EOM_LIT(0.0), s1 = EOM_LIT(0.0);
         for (j = 0; j + 1 < i - 1; j += 2) {
             s0 += a[j] * p[(size_t)j * stride];
             s1 += a[j + 1] * p[(size_t)(j + 1) * stride];
@@ -136,46 +136,46 @@ static void stage_argument(int nx, int i, const double *a, double h, const doubl
  * root) through one expf, without divisions. Single precision is plenty for a step ratio
  * (relative error about 1e-7) and costs half the latency of log and exp. err_acc^beta is kept as
  * beta log(err_acc) (pi_accept). */
-static double pi_step_factor(eom_stepper *s, double err, float log_err, double expo,
-                             double fac_min, double fac_max)
+static eom_real pi_step_factor(eom_stepper *s, eom_real err, float log_err, eom_real expo,
+                             eom_real fac_min, eom_real fac_max)
 {
-    const double safe = 0.9;
+    const eom_real safe = EOM_LIT(0.9);
     s->nw.err_last = err;
-    s->nw.log_err_last = (double)log_err;
-    if (err <= 1.0) {
-        const double ratio =
-            safe * (double)expf((float)(s->nw.beta_log_err_acc - expo * (double)log_err));
-        const double r = max2(1.0 / fac_max, min2(1.0 / fac_min, ratio));
-        return s->nw.rejected ? min2(1.0, r) : r;
+    s->nw.log_err_last = (eom_real)log_err;
+    if (err <= EOM_LIT(1.0)) {
+        const eom_real ratio =
+            safe * (eom_real)expf((float)(s->nw.beta_log_err_acc - expo * (eom_real)log_err));
+        const eom_real r = max2(EOM_LIT(1.0) / fac_max, min2(EOM_LIT(1.0) / fac_min, ratio));
+        return s->nw.rejected ? min2(EOM_LIT(1.0), r) : r;
     }
     s->nw.rejected = 1;
-    return max2(1.0 / fac_max, safe * (double)expf((float)(-expo * (double)log_err)));
+    return max2(EOM_LIT(1.0) / fac_max, safe * (eom_real)expf((float)(-expo * (eom_real)log_err)));
 }
 
 /* logf(v) with v first held in [1e-30, 1e30] (a double outside float's range must not be
  * converted): every step ratio from an error outside that range is already at a limit. */
-static float log_clamped(double v)
+static float log_clamped(eom_real v)
 {
-    return logf((float)min2(1e30, max2(1e-30, v)));
+    return logf((float)min2(EOM_LIT(1e30), max2(EOM_LIT(1e-30), v)));
 }
 
 /* The error exponent of the PI control for an embedded order p: 1 / (p + 1) - 0.75 beta. */
-static double pi_exponent(int order_hat)
+static eom_real pi_exponent(int order_hat)
 {
-    return 1.0 / (double)(order_hat + 1) - 0.75 * EOM_ERK_PI_BETA;
+    return EOM_LIT(1.0) / (eom_real)(order_hat + 1) - EOM_LIT(0.75) * EOM_ERK_PI_BETA;
 }
 
 /* After an accepted step: err_acc = max(err, 1e-4) (Hairer's floor), kept as beta log(err_acc). */
 static void pi_accept(eom_stepper *s)
 {
-    s->nw.beta_log_err_acc = EOM_ERK_PI_BETA * max2(s->nw.log_err_last, log(1e-4));
+    s->nw.beta_log_err_acc = EOM_ERK_PI_BETA * max2(s->nw.log_err_last, eom_mathop(log)(EOM_LIT(1e-4)));
     s->nw.rejected = 0;
 }
 
 /* k_1 = f(t, x) into k: copied from the slope the last accepted step left in slot `saved`
  * (f0_state 2: f at its end point), kept (1), or evaluated (0, and 3: a step was just accepted
  * whose dense-output stages, when computed, provide f at its end point; the Verner pairs). */
-static int first_slope(eom_stepper *s, double t, const double *x, double *k, int saved)
+static int first_slope(eom_stepper *s, eom_real t, const eom_real *x, eom_real *k, int saved)
 {
     const int nx = s->sys.model->nx;
     if (s->f0_state == 2)
@@ -190,15 +190,15 @@ static int first_slope(eom_stepper *s, double t, const double *x, double *k, int
     return EOM_OK;
 }
 
-int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                    double *err_norm, double *h_factor)
+int eom_erk_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                    eom_real *err_norm, eom_real *h_factor)
 {
     const eom_rk_tableau *tab = s->method->tableau;
     const eom_model *m = s->sys.model;
     const int nx = m->nx, st = tab->stages, fsal = erk_fsal(tab);
-    const double expo = pi_exponent(tab->order_hat);
-    double *k = s->work, *xs = s->work + (size_t)st * (size_t)nx;
-    double e[EOM_ERK_MAX_STAGES], acc, err = 0.0;
+    const eom_real expo = pi_exponent(tab->order_hat);
+    eom_real *k = s->work, *xs = s->work + (size_t)st * (size_t)nx;
+    eom_real e[EOM_ERK_MAX_STAGES], acc, err = EOM_LIT(0.0);
     int i, n, rc;
 
     if (st > EOM_ERK_MAX_STAGES)
@@ -209,7 +209,7 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     if (rc != EOM_OK)
         return rc;
     for (i = 1; i < st; ++i) {
-        double *arg = (i == st - 1 && fsal) ? xnew : xs;
+        eom_real *arg = (i == st - 1 && fsal) ? xnew : xs;
         stage_argument(nx, i, tab->a + i * st, h, x, k, arg);
         rc = m->rhs(t + tab->c[i] * h, arg, s->sys.u, s->sys.params, k + (size_t)i * (size_t)nx);
         s->stats.rhs_calls++;
@@ -218,7 +218,7 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     }
     if (!fsal)
         for (n = 0; n < nx; ++n) {
-            acc = 0.0;
+            acc = EOM_LIT(0.0);
             for (i = 0; i < st; ++i)
                 acc += tab->b[i] * k[(size_t)i * (size_t)nx + (size_t)n];
             xnew[n] = x[n] + h * acc;
@@ -226,27 +226,27 @@ int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double 
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
     for (n = 0; n < nx; ++n) {
-        const double sk = eom_stepper_atol(s, n) + s->rtol * max2(fabs(x[n]), fabs(xnew[n]));
-        acc = 0.0;
+        const eom_real sk = eom_stepper_atol(s, n) + s->rtol * max2(eom_mathop(fabs)(x[n]), eom_mathop(fabs)(xnew[n]));
+        acc = EOM_LIT(0.0);
         for (i = 0; i < st; ++i)
             acc += e[i] * k[(size_t)i * (size_t)nx + (size_t)n];
         acc /= sk;
         err += acc * acc;
     }
-    err = sqrt(err / (double)nx);
+    err = eom_mathop(sqrt)(err / (eom_real)nx);
     if (!isfinite(err))
         return EOM_ERR_NONFINITE;
     *err_norm = err;
-    *h_factor = pi_step_factor(s, err, log_clamped(err), expo, 0.1, 5.0);
+    *h_factor = pi_step_factor(s, err, log_clamped(err), expo, EOM_LIT(0.1), EOM_LIT(5.0));
     return EOM_OK;
 }
 
 /* The error norm of the pairs whose kernels return the sum of squares sq of the scaled
  * estimate (dopri5, vern8, vern9): err = |h| sqrt(sq / nx), and the PI step ratio from it. */
-static int rms_step_control(eom_stepper *s, double h, int nx, double sq, int order_hat,
-                            double fac_min, double fac_max, double *err_norm, double *h_factor)
+static int rms_step_control(eom_stepper *s, eom_real h, int nx, eom_real sq, int order_hat,
+                            eom_real fac_min, eom_real fac_max, eom_real *err_norm, eom_real *h_factor)
 {
-    const double mean_sq = sq / (double)nx, err = fabs(h) * sqrt(mean_sq);
+    const eom_real mean_sq = sq / (eom_real)nx, err = eom_mathop(fabs)(h) * eom_mathop(sqrt)(mean_sq);
     if (!isfinite(err))
         return EOM_ERR_NONFINITE;
     *err_norm = err;
@@ -255,12 +255,12 @@ static int rms_step_control(eom_stepper *s, double h, int nx, double sq, int ord
     return EOM_OK;
 }
 
-int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                           double *err_norm, double *h_factor)
+int eom_erk_dopri5_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                           eom_real *err_norm, eom_real *h_factor)
 {
     const int nx = s->sys.model->nx;
-    double *k = s->work, *xs = s->work + (size_t)7 * (size_t)nx;
-    double sq;
+    eom_real *k = s->work, *xs = s->work + (size_t)7 * (size_t)nx;
+    eom_real sq;
     int rc = first_slope(s, t, x, k, 6);
     if (rc != EOM_OK)
         return rc;
@@ -270,13 +270,13 @@ int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, 
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
     eom_erk_kernel_dopri5_combine(nx, h, s->atol, s->atol_vec, s->rtol, x, k, xnew, &sq);
-    return rms_step_control(s, h, nx, sq, eom_rk_dopri5.order_hat, 0.1, 5.0, err_norm, h_factor);
+    return rms_step_control(s, h, nx, sq, eom_rk_dopri5.order_hat, EOM_LIT(0.1), EOM_LIT(5.0), err_norm, h_factor);
 }
 
 /* The bookkeeping of an accepted step of an explicit pair; f0_state says where the next step's
  * first slope comes from (first_slope). The dense-output stages of the new step are not
  * computed yet. */
-static void accepted(eom_stepper *s, double h, int f0_state)
+static void accepted(eom_stepper *s, eom_real h, int f0_state)
 {
     pi_accept(s);
     s->h_prev = h;
@@ -285,7 +285,7 @@ static void accepted(eom_stepper *s, double h, int f0_state)
     s->stats.steps++;
 }
 
-void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
+void eom_erk_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, const eom_real *xnew)
 {
     (void)t;
     (void)x;
@@ -293,18 +293,18 @@ void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const d
     accepted(s, h, erk_fsal(s->method->tableau) ? 2 : 0);
 }
 
-void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                          const double *x_new, double *out)
+void eom_erk_dopri5_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                          const eom_real *x_new, eom_real *out)
 {
     const int nx = s->sys.model->nx;
-    const double *k = s->work, *d = eom_rk_dopri5_dense;
-    const double th1 = 1.0 - theta;
+    const eom_real *k = s->work, *d = eom_rk_dopri5_dense;
+    const eom_real th1 = EOM_LIT(1.0) - theta;
     int n, i;
     for (n = 0; n < nx; ++n) {
-        const double ydiff = x_new[n] - x_old[n];
-        const double bspl = h * k[n] - ydiff;
-        const double r4 = ydiff - h * k[(size_t)6 * (size_t)nx + (size_t)n] - bspl;
-        double r5 = 0.0;
+        const eom_real ydiff = x_new[n] - x_old[n];
+        const eom_real bspl = h * k[n] - ydiff;
+        const eom_real r4 = ydiff - h * k[(size_t)6 * (size_t)nx + (size_t)n] - bspl;
+        eom_real r5 = EOM_LIT(0.0);
         for (i = 0; i < 7; ++i)
             r5 += d[i] * k[(size_t)i * (size_t)nx + (size_t)n];
         r5 *= h;
@@ -329,13 +329,13 @@ size_t eom_erk_dop853_work_size(const eom_method *method, const eom_model *model
     return slots_work_size(model, DOP853_SLOTS);
 }
 
-int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                           double *err_norm, double *h_factor)
+int eom_erk_dop853_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                           eom_real *err_norm, eom_real *h_factor)
 {
     const eom_model *m = s->sys.model;
     const int nx = m->nx;
-    double *k = s->work, *xs = s->work + (size_t)DOP853_SLOTS * (size_t)nx;
-    double sq[2], deno, err;
+    eom_real *k = s->work, *xs = s->work + (size_t)DOP853_SLOTS * (size_t)nx;
+    eom_real sq[2], deno, err;
     int rc;
 
     rc = first_slope(s, t, x, k, 12);
@@ -348,20 +348,20 @@ int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, 
     eom_erk_kernel_dop853_combine(nx, h, s->atol, s->atol_vec, s->rtol, x, k, xnew, sq);
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
-    deno = sq[0] + 0.01 * sq[1];
-    if (!(deno > 0.0))
-        deno = 1.0;
-    deno *= (double)nx;
-    err = fabs(h) * sq[0] * sqrt(1.0 / deno);
+    deno = sq[0] + EOM_LIT(0.01) * sq[1];
+    if (!(deno > EOM_LIT(0.0)))
+        deno = EOM_LIT(1.0);
+    deno *= (eom_real)nx;
+    err = eom_mathop(fabs)(h) * sq[0] * eom_mathop(sqrt)(EOM_LIT(1.0) / deno);
     if (!isfinite(err))
         return EOM_ERR_NONFINITE;
     *err_norm = err;
     /* Hairer's stabilized (PI) control with his DOP853 exponents; beta = 0.04 is the top of the
      * range he recommends. It cut rejected steps on the double pendulum without costing accuracy
      * (bench/integrators.md). */
-    *h_factor = pi_step_factor(s, err, log_clamped(fabs(h) * sq[0]) - 0.5f * log_clamped(deno),
-                               0.125 - 0.2 * EOM_ERK_PI_BETA, 1.0 / 6.0, 3.0);
-    if (err <= 1.0) {
+    *h_factor = pi_step_factor(s, err, log_clamped(eom_mathop(fabs)(h) * sq[0]) - 0.5f * log_clamped(deno),
+                               EOM_LIT(0.125) - EOM_LIT(0.2) * EOM_ERK_PI_BETA, EOM_LIT(1.0) / EOM_LIT(6.0), EOM_LIT(3.0));
+    if (err <= EOM_LIT(1.0)) {
         /* Stage 13: f at the new point (next first stage, dense output). */
         rc = m->rhs(t + h, xnew, s->sys.u, s->sys.params, k + (size_t)12 * (size_t)nx);
         s->stats.rhs_calls++;
@@ -371,8 +371,8 @@ int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, 
     return EOM_OK;
 }
 
-void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
-                           const double *xnew)
+void eom_erk_dop853_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x,
+                           const eom_real *xnew)
 {
     (void)t;
     (void)x;
@@ -382,18 +382,18 @@ void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
 
 /* Dense-output stages first .. first + count - 1 into their slots: stage first + e is f at
  * t + c[e] h and x_old + h sum_{j < first + e} a[stride e + j] k_j. */
-static int extra_stages(eom_stepper *s, double t, double h, const double *x_old, double *xs,
-                        int first, int count, const double *a, int stride, const double *c)
+static int extra_stages(eom_stepper *s, eom_real t, eom_real h, const eom_real *x_old, eom_real *xs,
+                        int first, int count, const eom_real *a, int stride, const eom_real *c)
 {
     const eom_model *m = s->sys.model;
     const int nx = m->nx;
-    double *k = s->work;
+    eom_real *k = s->work;
     int e, j, n, rc;
     for (e = 0; e < count; ++e) {
         const int i = first + e;
-        const double *row = a + stride * e;
+        const eom_real *row = a + stride * e;
         for (n = 0; n < nx; ++n) {
-            double acc = 0.0;
+            eom_real acc = EOM_LIT(0.0);
             for (j = 0; j < i; ++j)
                 acc += row[j] * k[(size_t)j * (size_t)nx + (size_t)n];
             xs[n] = x_old[n] + h * acc;
@@ -406,10 +406,10 @@ static int extra_stages(eom_stepper *s, double t, double h, const double *x_old,
     return EOM_OK;
 }
 
-int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
-                                 const double *x_new)
+int eom_erk_dop853_dense_prepare(eom_stepper *s, eom_real t, eom_real h, const eom_real *x_old,
+                                 const eom_real *x_new)
 {
-    double *xs = s->work + (size_t)DOP853_SLOTS * (size_t)s->sys.model->nx;
+    eom_real *xs = s->work + (size_t)DOP853_SLOTS * (size_t)s->sys.model->nx;
     int rc;
     (void)x_new;
     if (s->have_prev)
@@ -422,20 +422,20 @@ int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const doubl
     return EOM_OK;
 }
 
-void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                          const double *x_new, double *out)
+void eom_erk_dop853_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                          const eom_real *x_new, eom_real *out)
 {
     const int nx = s->sys.model->nx;
-    const double *k = s->work, *d = eom_rk_dop853_dense;
-    const double th1 = 1.0 - theta;
+    const eom_real *k = s->work, *d = eom_rk_dop853_dense;
+    const eom_real th1 = EOM_LIT(1.0) - theta;
     int n, i, r;
     for (n = 0; n < nx; ++n) {
-        const double ydiff = x_new[n] - x_old[n];
-        const double bspl = h * k[n] - ydiff;
-        const double r4 = ydiff - h * k[(size_t)12 * (size_t)nx + (size_t)n] - bspl;
-        double rc[4], conpar;
+        const eom_real ydiff = x_new[n] - x_old[n];
+        const eom_real bspl = h * k[n] - ydiff;
+        const eom_real r4 = ydiff - h * k[(size_t)12 * (size_t)nx + (size_t)n] - bspl;
+        eom_real rc[4], conpar;
         for (r = 0; r < 4; ++r) {
-            double acc = 0.0;
+            eom_real acc = EOM_LIT(0.0);
             for (i = 0; i < DOP853_SLOTS; ++i)
                 acc += d[16 * r + i] * k[(size_t)i * (size_t)nx + (size_t)n];
             rc[r] = h * acc;
@@ -451,12 +451,12 @@ void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const do
  * when dense output was used, and evaluated by the next attempt otherwise. */
 typedef struct verner_pair {
     const eom_rk_tableau *tab;
-    int (*stages)(const eom_system *sys, double t, double h, const double *x, double *k,
-                  double *xs, double *xnew, unsigned long *rhs_calls);
-    void (*combine)(int nx, double h, double atol, const double *atol_vec, double rtol,
-                    const double *x, const double *k, double *xnew, double *sq);
-    const double *extra_a, *extra_c; /* extra stages: rows of `slots` entries, and their nodes */
-    const double *dense;             /* order - 1 coefficients per slot (eom_tableau.h) */
+    int (*stages)(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+                  eom_real *xs, eom_real *xnew, unsigned long *rhs_calls);
+    void (*combine)(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+                    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq);
+    const eom_real *extra_a, *extra_c; /* extra stages: rows of `slots` entries, and their nodes */
+    const eom_real *dense;             /* order - 1 coefficients per slot (eom_tableau.h) */
     int extras;                      /* extra stages; the first is f at the new point */
 } verner_pair;
 
@@ -488,13 +488,13 @@ size_t eom_erk_verner_work_size(const eom_method *method, const eom_model *model
     return slots_work_size(model, verner_slots(verner_of(method)));
 }
 
-int eom_erk_verner_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                           double *err_norm, double *h_factor)
+int eom_erk_verner_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                           eom_real *err_norm, eom_real *h_factor)
 {
     const verner_pair *vp = verner_of(s->method);
     const int nx = s->sys.model->nx, st = vp->tab->stages;
-    double *k = s->work, *xs = s->work + (size_t)verner_slots(vp) * (size_t)nx;
-    double sq;
+    eom_real *k = s->work, *xs = s->work + (size_t)verner_slots(vp) * (size_t)nx;
+    eom_real sq;
     /* slot `st` holds the first dense-output stage, f at the last step's end point */
     int rc = first_slope(s, t, x, k, st);
     if (rc != EOM_OK)
@@ -506,10 +506,10 @@ int eom_erk_verner_attempt(eom_stepper *s, double t, double h, const double *x, 
     vp->combine(nx, h, s->atol, s->atol_vec, s->rtol, x, k, xnew, &sq);
     if (!eom_vec_all_finite(nx, xnew))
         return EOM_ERR_NONFINITE;
-    return rms_step_control(s, h, nx, sq, vp->tab->order_hat, 1.0 / 6.0, 3.0, err_norm, h_factor);
+    return rms_step_control(s, h, nx, sq, vp->tab->order_hat, EOM_LIT(1.0) / EOM_LIT(6.0), EOM_LIT(3.0), err_norm, h_factor);
 }
 
-void eom_erk_verner_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew)
+void eom_erk_verner_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, const eom_real *xnew)
 {
     (void)t;
     (void)x;
@@ -517,13 +517,13 @@ void eom_erk_verner_accept(eom_stepper *s, double t, double h, const double *x, 
     accepted(s, h, 3); /* f at the new point: from the dense-output stages, or the next attempt */
 }
 
-int eom_erk_verner_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
-                                 const double *x_new)
+int eom_erk_verner_dense_prepare(eom_stepper *s, eom_real t, eom_real h, const eom_real *x_old,
+                                 const eom_real *x_new)
 {
     const verner_pair *vp = verner_of(s->method);
     const eom_model *m = s->sys.model;
     const int nx = m->nx, st = vp->tab->stages, slots = verner_slots(vp);
-    double *xs = s->work + (size_t)slots * (size_t)nx;
+    eom_real *xs = s->work + (size_t)slots * (size_t)nx;
     int rc;
     if (s->have_prev)
         return EOM_OK;
@@ -544,25 +544,25 @@ int eom_erk_verner_dense_prepare(eom_stepper *s, double t, double h, const doubl
     return EOM_OK;
 }
 
-void eom_erk_verner_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                          const double *x_new, double *out)
+void eom_erk_verner_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                          const eom_real *x_new, eom_real *out)
 {
     const verner_pair *vp = verner_of(s->method);
     const int nx = s->sys.model->nx, st = vp->tab->stages, slots = verner_slots(vp);
     const int terms = vp->tab->order - 1;
-    const double *k = s->work, *d = vp->dense;
-    const double u = 2.0 * theta - 1.0;
-    double w[VERNER_MAX_SLOTS];
+    const eom_real *k = s->work, *d = vp->dense;
+    const eom_real u = EOM_LIT(2.0) * theta - EOM_LIT(1.0);
+    eom_real w[VERNER_MAX_SLOTS];
     int n, i, j;
     (void)x_new;
     for (i = 0; i < slots; ++i) {
-        double acc = d[terms * i + terms - 1];
+        eom_real acc = d[terms * i + terms - 1];
         for (j = terms - 2; j >= 0; --j)
             acc = acc * u + d[terms * i + j];
-        w[i] = h * theta * ((i < st ? vp->tab->b[i] : 0.0) + (theta - 1.0) * acc);
+        w[i] = h * theta * ((i < st ? vp->tab->b[i] : EOM_LIT(0.0)) + (theta - EOM_LIT(1.0)) * acc);
     }
     for (n = 0; n < nx; ++n) {
-        double acc = 0.0;
+        eom_real acc = EOM_LIT(0.0);
         for (i = 0; i < slots; ++i)
             acc += w[i] * k[(size_t)i * (size_t)nx + (size_t)n];
         out[n] = x_old[n] + acc;

@@ -20,8 +20,8 @@ size_t eom_erk_work_size(const eom_rk_tableau *tab, int nx);
  * when err is not NULL and there is no bhat, err is left alone. stats may be NULL. Returns EOM_OK,
  * the rhs's nonzero code, EOM_ERR_NONFINITE for a non-finite new state, or EOM_ERR_BAD_ARGUMENT for
  * a tableau that is not explicit. */
-int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, double t, double h, double *x,
-                 double *err, double *work, eom_step_stats *stats);
+int eom_erk_step(const eom_rk_tableau *tab, const eom_system *sys, eom_real t, eom_real h, eom_real *x,
+                 eom_real *err, eom_real *work, eom_step_stats *stats);
 
 #endif
 
@@ -33,15 +33,15 @@ size_t eom_erk_adaptive_work_size(const eom_rk_tableau *tab, int nx);
 /* Adaptive pairs with more stages than this are rejected by eom_erk_adaptive_work_size. */
 #define EOM_ERK_MAX_STAGES 16
 /* The memory exponent beta of the PI controller (err_acc^beta in the step-size ratio). */
-#define EOM_ERK_PI_BETA 0.04
-int eom_erk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                    double *err_norm, double *h_factor);
-void eom_erk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
+#define EOM_ERK_PI_BETA EOM_LIT(0.04)
+int eom_erk_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                    eom_real *err_norm, eom_real *h_factor);
+void eom_erk_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, const eom_real *xnew);
 /* eom_erk_attempt for DOPRI5, on its constant-coefficient kernel (eom_erk_kernels.c). */
-int eom_erk_dopri5_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                           double *err_norm, double *h_factor);
-void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                          const double *x_new, double *out);
+int eom_erk_dopri5_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                           eom_real *err_norm, eom_real *h_factor);
+void eom_erk_dopri5_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                          const eom_real *x_new, eom_real *out);
 
 /* Dormand-Prince 8(5,3) (Hairer's DOP853) through the adaptive driver: workspace 17 nx (16 stage
  * slopes, stage 13 = f at the new point, reused as the next first stage; one stage argument).
@@ -51,14 +51,14 @@ void eom_erk_dopri5_dense(const eom_stepper *s, double theta, double h, const do
  * point is evaluated only for attempts that pass the error test (12 rhs calls per accepted
  * step, 11 per rejected one); the three dense-output stages only when dense output is used. */
 size_t eom_erk_dop853_work_size(const eom_method *method, const eom_model *model);
-int eom_erk_dop853_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                           double *err_norm, double *h_factor);
-void eom_erk_dop853_accept(eom_stepper *s, double t, double h, const double *x,
-                           const double *xnew);
-int eom_erk_dop853_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
-                                 const double *x_new);
-void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                          const double *x_new, double *out);
+int eom_erk_dop853_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                           eom_real *err_norm, eom_real *h_factor);
+void eom_erk_dop853_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x,
+                           const eom_real *xnew);
+int eom_erk_dop853_dense_prepare(eom_stepper *s, eom_real t, eom_real h, const eom_real *x_old,
+                                 const eom_real *x_new);
+void eom_erk_dop853_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                          const eom_real *x_new, eom_real *out);
 
 /* Verner's most efficient pairs through the adaptive driver, one implementation for both (the
  * method's tableau, eom_rk_vern8 or eom_rk_vern9, selects the pair). Error norm: the RMS of the
@@ -72,10 +72,10 @@ void eom_erk_dop853_dense(const eom_stepper *s, double theta, double h, const do
  * The extra stages are evaluated only when dense output is used. The first of them is f at the
  * new point, which the next step then reuses (7 and 9 extra calls in effect). */
 size_t eom_erk_verner_work_size(const eom_method *method, const eom_model *model);
-int eom_erk_verner_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                           double *err_norm, double *h_factor);
-void eom_erk_verner_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
-int eom_erk_verner_dense_prepare(eom_stepper *s, double t, double h, const double *x_old,
-                                 const double *x_new);
-void eom_erk_verner_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                          const double *x_new, double *out);
+int eom_erk_verner_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                           eom_real *err_norm, eom_real *h_factor);
+void eom_erk_verner_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, const eom_real *xnew);
+int eom_erk_verner_dense_prepare(eom_stepper *s, eom_real t, eom_real h, const eom_real *x_old,
+                                 const eom_real *x_new);
+void eom_erk_verner_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                          const eom_real *x_new, eom_real *out);

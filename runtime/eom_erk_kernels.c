@@ -3,99 +3,99 @@
  * while this file differs from what the tableau file gives). */
 #include "eom_erk_kernels.h"
 
-#include <math.h>
+#include "eom_math.h"
 
 /* ---- dopri5 ---- */
-int eom_erk_kernel_dopri5_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls)
+int eom_erk_kernel_dopri5_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls)
 {
     const eom_model *m = sys->model;
     const int nx = m->nx;
     const size_t st = (size_t)nx;
-    double *const k0 = k;
-    double *const k1 = k + 1 * st;
-    double *const k2 = k + 2 * st;
-    double *const k3 = k + 3 * st;
-    double *const k4 = k + 4 * st;
-    double *const k5 = k + 5 * st;
-    double *const k6 = k + 6 * st;
-    double h_last;
+    eom_real *const k0 = k;
+    eom_real *const k1 = k + 1 * st;
+    eom_real *const k2 = k + 2 * st;
+    eom_real *const k3 = k + 3 * st;
+    eom_real *const k4 = k + 4 * st;
+    eom_real *const k5 = k + 5 * st;
+    eom_real *const k6 = k + 6 * st;
+    eom_real h_last;
     int n, rc;
 
     /* stage 2 */
-    h_last = h * 0.20000000000000001;
+    h_last = h * EOM_LIT(0.20000000000000001);
     for (n = 0; n < nx; ++n)
         xs[n] = x[n] + h_last * k0[n];
-    rc = m->rhs(t + 0.20000000000000001 * h, xs, sys->u, sys->params, k1);
+    rc = m->rhs(t + EOM_LIT(0.20000000000000001) * h, xs, sys->u, sys->params, k1);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 3 */
-    h_last = h * 0.22500000000000001;
+    h_last = h * EOM_LIT(0.22500000000000001);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * 0.074999999999999997 * k0[n]) + h_last * k1[n];
-    rc = m->rhs(t + 0.29999999999999999 * h, xs, sys->u, sys->params, k2);
+        xs[n] = (x[n] + h * EOM_LIT(0.074999999999999997) * k0[n]) + h_last * k1[n];
+    rc = m->rhs(t + EOM_LIT(0.29999999999999999) * h, xs, sys->u, sys->params, k2);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 4 */
-    h_last = h * 3.5555555555555554;
+    h_last = h * EOM_LIT(3.5555555555555554);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (0.97777777777777775 * k0[n] - 3.7333333333333334 * k1[n])) + h_last * k2[n];
-    rc = m->rhs(t + 0.80000000000000004 * h, xs, sys->u, sys->params, k3);
+        xs[n] = (x[n] + h * (EOM_LIT(0.97777777777777775) * k0[n] - EOM_LIT(3.7333333333333334) * k1[n])) + h_last * k2[n];
+    rc = m->rhs(t + EOM_LIT(0.80000000000000004) * h, xs, sys->u, sys->params, k3);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 5 */
-    h_last = h * -0.29080932784636487;
+    h_last = h * -EOM_LIT(0.29080932784636487);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((2.9525986892242035 * k0[n] - 11.595793324188385 * k1[n]) + 9.8228928516994358 * k2[n])) + h_last * k3[n];
-    rc = m->rhs(t + 0.88888888888888884 * h, xs, sys->u, sys->params, k4);
+        xs[n] = (x[n] + h * ((EOM_LIT(2.9525986892242035) * k0[n] - EOM_LIT(11.595793324188385) * k1[n]) + EOM_LIT(9.8228928516994358) * k2[n])) + h_last * k3[n];
+    rc = m->rhs(t + EOM_LIT(0.88888888888888884) * h, xs, sys->u, sys->params, k4);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 6 */
-    h_last = h * -0.2735313036020583;
+    h_last = h * -EOM_LIT(0.2735313036020583);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((2.8462752525252526 * k0[n] - 10.757575757575758 * k1[n]) + (8.9064227177434727 * k2[n] + 0.27840909090909088 * k3[n]))) + h_last * k4[n];
-    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k5);
+        xs[n] = (x[n] + h * ((EOM_LIT(2.8462752525252526) * k0[n] - EOM_LIT(10.757575757575758) * k1[n]) + (EOM_LIT(8.9064227177434727) * k2[n] + EOM_LIT(0.27840909090909088) * k3[n]))) + h_last * k4[n];
+    rc = m->rhs(t + EOM_LIT(1.0) * h, xs, sys->u, sys->params, k5);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 7 */
-    h_last = h * 0.13095238095238096;
+    h_last = h * EOM_LIT(0.13095238095238096);
     for (n = 0; n < nx; ++n)
-        xnew[n] = (x[n] + h * ((0.091145833333333329 * k0[n] + 0.44923629829290207 * k2[n]) + (0.65104166666666663 * k3[n] - 0.322376179245283 * k4[n]))) + h_last * k5[n];
-    rc = m->rhs(t + 1.0 * h, xnew, sys->u, sys->params, k6);
+        xnew[n] = (x[n] + h * ((EOM_LIT(0.091145833333333329) * k0[n] + EOM_LIT(0.44923629829290207) * k2[n]) + (EOM_LIT(0.65104166666666663) * k3[n] - EOM_LIT(0.322376179245283) * k4[n]))) + h_last * k5[n];
+    rc = m->rhs(t + EOM_LIT(1.0) * h, xnew, sys->u, sys->params, k6);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
     return EOM_OK;
 }
 
-void eom_erk_kernel_dopri5_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq)
+void eom_erk_kernel_dopri5_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq)
 {
     const size_t st = (size_t)nx;
-    const double *const k0 = k;
-    const double *const k2 = k + 2 * st;
-    const double *const k3 = k + 3 * st;
-    const double *const k4 = k + 4 * st;
-    const double *const k5 = k + 5 * st;
-    const double *const k6 = k + 6 * st;
-    double sq0 = 0.0;
+    const eom_real *const k0 = k;
+    const eom_real *const k2 = k + 2 * st;
+    const eom_real *const k3 = k + 3 * st;
+    const eom_real *const k4 = k + 4 * st;
+    const eom_real *const k5 = k + 5 * st;
+    const eom_real *const k6 = k + 6 * st;
+    eom_real sq0 = EOM_LIT(0.0);
     int n;
     for (n = 0; n < nx; ++n) {
-        const double xn = xnew[n]; /* the last stage's argument */
-        const double ax = fabs(x[n]), an = fabs(xn);
-        const double an_tol = atol_vec != NULL ? atol_vec[n] : atol;
-        const double isk = 1.0 / (an_tol + rtol * (ax > an ? ax : an));
-        const double d0 = (((0.0012326388888888888 * k0[n] - 0.0042527702905061394 * k2[n]) + 0.036979166666666667 * k3[n]) + ((-0.05086379716981132 * k4[n] + 0.041904761904761903 * k5[n]) - 0.025000000000000001 * k6[n])) * isk;
+        const eom_real xn = xnew[n]; /* the last stage's argument */
+        const eom_real ax = eom_mathop(fabs)(x[n]), an = eom_mathop(fabs)(xn);
+        const eom_real an_tol = atol_vec != NULL ? atol_vec[n] : atol;
+        const eom_real isk = EOM_LIT(1.0) / (an_tol + rtol * (ax > an ? ax : an));
+        const eom_real d0 = (((EOM_LIT(0.0012326388888888888) * k0[n] - EOM_LIT(0.0042527702905061394) * k2[n]) + EOM_LIT(0.036979166666666667) * k3[n]) + ((-EOM_LIT(0.05086379716981132) * k4[n] + EOM_LIT(0.041904761904761903) * k5[n]) - EOM_LIT(0.025000000000000001) * k6[n])) * isk;
         sq0 += d0 * d0;
     }
     sq[0] = sq0;
@@ -103,151 +103,151 @@ void eom_erk_kernel_dopri5_combine(int nx, double h, double atol, const double *
 }
 
 /* ---- dop853 ---- */
-int eom_erk_kernel_dop853_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls)
+int eom_erk_kernel_dop853_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls)
 {
     const eom_model *m = sys->model;
     const int nx = m->nx;
     const size_t st = (size_t)nx;
-    double *const k0 = k;
-    double *const k1 = k + 1 * st;
-    double *const k2 = k + 2 * st;
-    double *const k3 = k + 3 * st;
-    double *const k4 = k + 4 * st;
-    double *const k5 = k + 5 * st;
-    double *const k6 = k + 6 * st;
-    double *const k7 = k + 7 * st;
-    double *const k8 = k + 8 * st;
-    double *const k9 = k + 9 * st;
-    double *const k10 = k + 10 * st;
-    double *const k11 = k + 11 * st;
-    double h_last;
+    eom_real *const k0 = k;
+    eom_real *const k1 = k + 1 * st;
+    eom_real *const k2 = k + 2 * st;
+    eom_real *const k3 = k + 3 * st;
+    eom_real *const k4 = k + 4 * st;
+    eom_real *const k5 = k + 5 * st;
+    eom_real *const k6 = k + 6 * st;
+    eom_real *const k7 = k + 7 * st;
+    eom_real *const k8 = k + 8 * st;
+    eom_real *const k9 = k + 9 * st;
+    eom_real *const k10 = k + 10 * st;
+    eom_real *const k11 = k + 11 * st;
+    eom_real h_last;
     int n, rc;
     (void)xnew;
 
     /* stage 2 */
-    h_last = h * 0.05260015195876773;
+    h_last = h * EOM_LIT(0.05260015195876773);
     for (n = 0; n < nx; ++n)
         xs[n] = x[n] + h_last * k0[n];
-    rc = m->rhs(t + 0.05260015195876773 * h, xs, sys->u, sys->params, k1);
+    rc = m->rhs(t + EOM_LIT(0.05260015195876773) * h, xs, sys->u, sys->params, k1);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 3 */
-    h_last = h * 0.059175170953613701;
+    h_last = h * EOM_LIT(0.059175170953613701);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * 0.0197250569845379 * k0[n]) + h_last * k1[n];
-    rc = m->rhs(t + 0.078900227938151601 * h, xs, sys->u, sys->params, k2);
+        xs[n] = (x[n] + h * EOM_LIT(0.0197250569845379) * k0[n]) + h_last * k1[n];
+    rc = m->rhs(t + EOM_LIT(0.078900227938151601) * h, xs, sys->u, sys->params, k2);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 4 */
-    h_last = h * 0.088762756430420545;
+    h_last = h * EOM_LIT(0.088762756430420545);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * 0.029587585476806851 * k0[n]) + h_last * k2[n];
-    rc = m->rhs(t + 0.1183503419072274 * h, xs, sys->u, sys->params, k3);
+        xs[n] = (x[n] + h * EOM_LIT(0.029587585476806851) * k0[n]) + h_last * k2[n];
+    rc = m->rhs(t + EOM_LIT(0.1183503419072274) * h, xs, sys->u, sys->params, k3);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 5 */
-    h_last = h * 0.92483400326179199;
+    h_last = h * EOM_LIT(0.92483400326179199);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (0.24136513415926669 * k0[n] - 0.88454947932828609 * k2[n])) + h_last * k3[n];
-    rc = m->rhs(t + 0.28164965809277259 * h, xs, sys->u, sys->params, k4);
+        xs[n] = (x[n] + h * (EOM_LIT(0.24136513415926669) * k0[n] - EOM_LIT(0.88454947932828609) * k2[n])) + h_last * k3[n];
+    rc = m->rhs(t + EOM_LIT(0.28164965809277259) * h, xs, sys->u, sys->params, k4);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 6 */
-    h_last = h * 0.12546768756682242;
+    h_last = h * EOM_LIT(0.12546768756682242);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (0.037037037037037035 * k0[n] + 0.17082860872947386 * k3[n])) + h_last * k4[n];
-    rc = m->rhs(t + 0.33333333333333331 * h, xs, sys->u, sys->params, k5);
+        xs[n] = (x[n] + h * (EOM_LIT(0.037037037037037035) * k0[n] + EOM_LIT(0.17082860872947386) * k3[n])) + h_last * k4[n];
+    rc = m->rhs(t + EOM_LIT(0.33333333333333331) * h, xs, sys->u, sys->params, k5);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 7 */
-    h_last = h * -0.017578125;
+    h_last = h * -EOM_LIT(0.017578125);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((0.037109375 * k0[n] + 0.17025221101954405 * k3[n]) + 0.060216538980455959 * k4[n])) + h_last * k5[n];
-    rc = m->rhs(t + 0.25 * h, xs, sys->u, sys->params, k6);
+        xs[n] = (x[n] + h * ((EOM_LIT(0.037109375) * k0[n] + EOM_LIT(0.17025221101954405) * k3[n]) + EOM_LIT(0.060216538980455959) * k4[n])) + h_last * k5[n];
+    rc = m->rhs(t + EOM_LIT(0.25) * h, xs, sys->u, sys->params, k6);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 8 */
-    h_last = h * 0.0082737891638140233;
+    h_last = h * EOM_LIT(0.0082737891638140233);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((0.037092000118504789 * k0[n] + 0.17038392571223998 * k3[n]) + (0.10726203044637328 * k4[n] - 0.015319437748624402 * k5[n]))) + h_last * k6[n];
-    rc = m->rhs(t + 0.30769230769230771 * h, xs, sys->u, sys->params, k7);
+        xs[n] = (x[n] + h * ((EOM_LIT(0.037092000118504789) * k0[n] + EOM_LIT(0.17038392571223998) * k3[n]) + (EOM_LIT(0.10726203044637328) * k4[n] - EOM_LIT(0.015319437748624402) * k5[n]))) + h_last * k6[n];
+    rc = m->rhs(t + EOM_LIT(0.30769230769230771) * h, xs, sys->u, sys->params, k7);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 9 */
-    h_last = h * -43.489884181069961;
+    h_last = h * -EOM_LIT(43.489884181069961);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((0.62411095871607569 * k0[n] - 3.3608926294469414 * k3[n]) - 0.86821934684172597 * k4[n]) + (27.59209969944671 * k5[n] + 20.154067550477894 * k6[n]))) + h_last * k7[n];
-    rc = m->rhs(t + 0.6512820512820513 * h, xs, sys->u, sys->params, k8);
+        xs[n] = (x[n] + h * (((EOM_LIT(0.62411095871607569) * k0[n] - EOM_LIT(3.3608926294469414) * k3[n]) - EOM_LIT(0.86821934684172597) * k4[n]) + (EOM_LIT(27.59209969944671) * k5[n] + EOM_LIT(20.154067550477894) * k6[n]))) + h_last * k7[n];
+    rc = m->rhs(t + EOM_LIT(0.6512820512820513) * h, xs, sys->u, sys->params, k8);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 10 */
-    h_last = h * -0.020331201708508627;
+    h_last = h * -EOM_LIT(0.020331201708508627);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((0.47766253643826434 * k0[n] - 2.4881146199716677 * k3[n]) - 0.59029082683684297 * k4[n]) + ((21.230051448181193 * k5[n] + 15.279233632882423 * k6[n]) - 33.288210968984863 * k7[n]))) + h_last * k8[n];
-    rc = m->rhs(t + 0.59999999999999998 * h, xs, sys->u, sys->params, k9);
+        xs[n] = (x[n] + h * (((EOM_LIT(0.47766253643826434) * k0[n] - EOM_LIT(2.4881146199716677) * k3[n]) - EOM_LIT(0.59029082683684297) * k4[n]) + ((EOM_LIT(21.230051448181193) * k5[n] + EOM_LIT(15.279233632882423) * k6[n]) - EOM_LIT(33.288210968984863) * k7[n]))) + h_last * k8[n];
+    rc = m->rhs(t + EOM_LIT(0.59999999999999998) * h, xs, sys->u, sys->params, k9);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 11 */
-    h_last = h * -3.0467644718982196;
+    h_last = h * -EOM_LIT(3.0467644718982196);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((-0.9371424300859873 * k0[n] + 5.1863724288440638 * k3[n]) + (1.0914373489967295 * k4[n] - 8.1497870107469268 * k5[n])) + ((-18.520065659996959 * k6[n] + 22.739487099350505 * k7[n]) + 2.4936055526796523 * k8[n]))) + h_last * k9[n];
-    rc = m->rhs(t + 0.8571428571428571 * h, xs, sys->u, sys->params, k10);
+        xs[n] = (x[n] + h * (((-EOM_LIT(0.9371424300859873) * k0[n] + EOM_LIT(5.1863724288440638) * k3[n]) + (EOM_LIT(1.0914373489967295) * k4[n] - EOM_LIT(8.1497870107469268) * k5[n])) + ((-EOM_LIT(18.520065659996959) * k6[n] + EOM_LIT(22.739487099350505) * k7[n]) + EOM_LIT(2.4936055526796523) * k8[n]))) + h_last * k9[n];
+    rc = m->rhs(t + EOM_LIT(0.8571428571428571) * h, xs, sys->u, sys->params, k10);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 12 */
-    h_last = h * 0.64339274601576357;
+    h_last = h * EOM_LIT(0.64339274601576357);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((2.273310147516538 * k0[n] - 10.534495466737249 * k3[n]) + (-2.0008720582248625 * k4[n] - 17.958931863118799 * k5[n])) + ((27.94888452941996 * k6[n] - 2.8589982771350235 * k7[n]) + (-8.8728569335306293 * k8[n] + 12.360567175794303 * k9[n])))) + h_last * k10[n];
-    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k11);
+        xs[n] = (x[n] + h * (((EOM_LIT(2.273310147516538) * k0[n] - EOM_LIT(10.534495466737249) * k3[n]) + (-EOM_LIT(2.0008720582248625) * k4[n] - EOM_LIT(17.958931863118799) * k5[n])) + ((EOM_LIT(27.94888452941996) * k6[n] - EOM_LIT(2.8589982771350235) * k7[n]) + (-EOM_LIT(8.8728569335306293) * k8[n] + EOM_LIT(12.360567175794303) * k9[n])))) + h_last * k10[n];
+    rc = m->rhs(t + EOM_LIT(1.0) * h, xs, sys->u, sys->params, k11);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
     return EOM_OK;
 }
 
-void eom_erk_kernel_dop853_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq)
+void eom_erk_kernel_dop853_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq)
 {
     const size_t st = (size_t)nx;
-    const double *const k0 = k;
-    const double *const k5 = k + 5 * st;
-    const double *const k6 = k + 6 * st;
-    const double *const k7 = k + 7 * st;
-    const double *const k8 = k + 8 * st;
-    const double *const k9 = k + 9 * st;
-    const double *const k10 = k + 10 * st;
-    const double *const k11 = k + 11 * st;
-    double sq0 = 0.0;
-    double sq1 = 0.0;
+    const eom_real *const k0 = k;
+    const eom_real *const k5 = k + 5 * st;
+    const eom_real *const k6 = k + 6 * st;
+    const eom_real *const k7 = k + 7 * st;
+    const eom_real *const k8 = k + 8 * st;
+    const eom_real *const k9 = k + 9 * st;
+    const eom_real *const k10 = k + 10 * st;
+    const eom_real *const k11 = k + 11 * st;
+    eom_real sq0 = EOM_LIT(0.0);
+    eom_real sq1 = EOM_LIT(0.0);
     int n;
     for (n = 0; n < nx; ++n) {
-        const double xn = x[n] + h * (((0.054293734116568765 * k0[n] + 4.4503128927524092 * k5[n]) + (1.8915178993145003 * k6[n] - 5.8012039600105849 * k7[n])) + ((0.3111643669578199 * k8[n] - 0.15216094966251609 * k9[n]) + (0.20136540080403034 * k10[n] + 0.044710615727772587 * k11[n])));
-        const double ax = fabs(x[n]), an = fabs(xn);
-        const double an_tol = atol_vec != NULL ? atol_vec[n] : atol;
-        const double isk = 1.0 / (an_tol + rtol * (ax > an ? ax : an));
-        const double d0 = (((0.01312004499419488 * k0[n] - 1.2251564463762044 * k5[n]) + (-0.4957589496572502 * k6[n] + 1.6643771824549864 * k7[n])) + ((-0.35032884874997366 * k8[n] + 0.33417911871301748 * k9[n]) + (0.08192320648511571 * k10[n] - 0.022355307863886294 * k11[n]))) * isk;
-        const double d1 = (((-0.18980075407240762 * k0[n] + 4.4503128927524092 * k5[n]) + (1.8915178993145003 * k6[n] - 5.8012039600105849 * k7[n])) + ((-0.42268232132379197 * k8[n] - 0.15216094966251609 * k9[n]) + (0.20136540080403034 * k10[n] + 0.022651792198360825 * k11[n]))) * isk;
+        const eom_real xn = x[n] + h * (((EOM_LIT(0.054293734116568765) * k0[n] + EOM_LIT(4.4503128927524092) * k5[n]) + (EOM_LIT(1.8915178993145003) * k6[n] - EOM_LIT(5.8012039600105849) * k7[n])) + ((EOM_LIT(0.3111643669578199) * k8[n] - EOM_LIT(0.15216094966251609) * k9[n]) + (EOM_LIT(0.20136540080403034) * k10[n] + EOM_LIT(0.044710615727772587) * k11[n])));
+        const eom_real ax = eom_mathop(fabs)(x[n]), an = eom_mathop(fabs)(xn);
+        const eom_real an_tol = atol_vec != NULL ? atol_vec[n] : atol;
+        const eom_real isk = EOM_LIT(1.0) / (an_tol + rtol * (ax > an ? ax : an));
+        const eom_real d0 = (((EOM_LIT(0.01312004499419488) * k0[n] - EOM_LIT(1.2251564463762044) * k5[n]) + (-EOM_LIT(0.4957589496572502) * k6[n] + EOM_LIT(1.6643771824549864) * k7[n])) + ((-EOM_LIT(0.35032884874997366) * k8[n] + EOM_LIT(0.33417911871301748) * k9[n]) + (EOM_LIT(0.08192320648511571) * k10[n] - EOM_LIT(0.022355307863886294) * k11[n]))) * isk;
+        const eom_real d1 = (((-EOM_LIT(0.18980075407240762) * k0[n] + EOM_LIT(4.4503128927524092) * k5[n]) + (EOM_LIT(1.8915178993145003) * k6[n] - EOM_LIT(5.8012039600105849) * k7[n])) + ((-EOM_LIT(0.42268232132379197) * k8[n] - EOM_LIT(0.15216094966251609) * k9[n]) + (EOM_LIT(0.20136540080403034) * k10[n] + EOM_LIT(0.022651792198360825) * k11[n]))) * isk;
         xnew[n] = xn;
         sq0 += d0 * d0;
         sq1 += d1 * d1;
@@ -257,159 +257,159 @@ void eom_erk_kernel_dop853_combine(int nx, double h, double atol, const double *
 }
 
 /* ---- vern8 ---- */
-int eom_erk_kernel_vern8_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls)
+int eom_erk_kernel_vern8_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls)
 {
     const eom_model *m = sys->model;
     const int nx = m->nx;
     const size_t st = (size_t)nx;
-    double *const k0 = k;
-    double *const k1 = k + 1 * st;
-    double *const k2 = k + 2 * st;
-    double *const k3 = k + 3 * st;
-    double *const k4 = k + 4 * st;
-    double *const k5 = k + 5 * st;
-    double *const k6 = k + 6 * st;
-    double *const k7 = k + 7 * st;
-    double *const k8 = k + 8 * st;
-    double *const k9 = k + 9 * st;
-    double *const k10 = k + 10 * st;
-    double *const k11 = k + 11 * st;
-    double *const k12 = k + 12 * st;
-    double h_last;
+    eom_real *const k0 = k;
+    eom_real *const k1 = k + 1 * st;
+    eom_real *const k2 = k + 2 * st;
+    eom_real *const k3 = k + 3 * st;
+    eom_real *const k4 = k + 4 * st;
+    eom_real *const k5 = k + 5 * st;
+    eom_real *const k6 = k + 6 * st;
+    eom_real *const k7 = k + 7 * st;
+    eom_real *const k8 = k + 8 * st;
+    eom_real *const k9 = k + 9 * st;
+    eom_real *const k10 = k + 10 * st;
+    eom_real *const k11 = k + 11 * st;
+    eom_real *const k12 = k + 12 * st;
+    eom_real h_last;
     int n, rc;
     (void)xnew;
 
     /* stage 2 */
-    h_last = h * 0.050000000000000003;
+    h_last = h * EOM_LIT(0.050000000000000003);
     for (n = 0; n < nx; ++n)
         xs[n] = x[n] + h_last * k0[n];
-    rc = m->rhs(t + 0.050000000000000003 * h, xs, sys->u, sys->params, k1);
+    rc = m->rhs(t + EOM_LIT(0.050000000000000003) * h, xs, sys->u, sys->params, k1);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 3 */
-    h_last = h * 0.11355566406250001;
+    h_last = h * EOM_LIT(0.11355566406250001);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * -0.0069931640624999996 * k0[n]) + h_last * k1[n];
-    rc = m->rhs(t + 0.1065625 * h, xs, sys->u, sys->params, k2);
+        xs[n] = (x[n] + h * -EOM_LIT(0.0069931640624999996) * k0[n]) + h_last * k1[n];
+    rc = m->rhs(t + EOM_LIT(0.1065625) * h, xs, sys->u, sys->params, k2);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 4 */
-    h_last = h * 0.1198828125;
+    h_last = h * EOM_LIT(0.1198828125);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * 0.039960937500000002 * k0[n]) + h_last * k2[n];
-    rc = m->rhs(t + 0.15984375000000001 * h, xs, sys->u, sys->params, k3);
+        xs[n] = (x[n] + h * EOM_LIT(0.039960937500000002) * k0[n]) + h_last * k2[n];
+    rc = m->rhs(t + EOM_LIT(0.15984375000000001) * h, xs, sys->u, sys->params, k3);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 5 */
-    h_last = h * 1.3701265039000352;
+    h_last = h * EOM_LIT(1.3701265039000352);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (0.36139756280045754 * k0[n] - 1.3415240667004928 * k2[n])) + h_last * k3[n];
-    rc = m->rhs(t + 0.39000000000000001 * h, xs, sys->u, sys->params, k4);
+        xs[n] = (x[n] + h * (EOM_LIT(0.36139756280045754) * k0[n] - EOM_LIT(1.3415240667004928) * k2[n])) + h_last * k3[n];
+    rc = m->rhs(t + EOM_LIT(0.39000000000000001) * h, xs, sys->u, sys->params, k4);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 6 */
-    h_last = h * 0.18085559298135673;
+    h_last = h * EOM_LIT(0.18085559298135673);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (0.049047202797202795 * k0[n] + 0.23509720422144048 * k3[n])) + h_last * k4[n];
-    rc = m->rhs(t + 0.46500000000000002 * h, xs, sys->u, sys->params, k5);
+        xs[n] = (x[n] + h * (EOM_LIT(0.049047202797202795) * k0[n] + EOM_LIT(0.23509720422144048) * k3[n])) + h_last * k4[n];
+    rc = m->rhs(t + EOM_LIT(0.46500000000000002) * h, xs, sys->u, sys->params, k5);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 7 */
-    h_last = h * 0.01979188712522046;
+    h_last = h * EOM_LIT(0.01979188712522046);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((0.06169289044289044 * k0[n] + 0.11236568314640277 * k3[n]) - 0.038850460714513667 * k4[n])) + h_last * k5[n];
-    rc = m->rhs(t + 0.155 * h, xs, sys->u, sys->params, k6);
+        xs[n] = (x[n] + h * ((EOM_LIT(0.06169289044289044) * k0[n] + EOM_LIT(0.11236568314640277) * k3[n]) - EOM_LIT(0.038850460714513667) * k4[n])) + h_last * k5[n];
+    rc = m->rhs(t + EOM_LIT(0.155) * h, xs, sys->u, sys->params, k6);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 8 */
-    h_last = h * 65.621696419376235;
+    h_last = h * EOM_LIT(65.621696419376235);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((-1.767630240222327 * k0[n] - 62.5 * k3[n]) + (-6.0618893773766693 * k4[n] + 5.6508231982227635 * k5[n]))) + h_last * k6[n];
-    rc = m->rhs(t + 0.94299999999999995 * h, xs, sys->u, sys->params, k7);
+        xs[n] = (x[n] + h * ((-EOM_LIT(1.767630240222327) * k0[n] - EOM_LIT(62.5) * k3[n]) + (-EOM_LIT(6.0618893773766693) * k4[n] + EOM_LIT(5.6508231982227635) * k5[n]))) + h_last * k6[n];
+    rc = m->rhs(t + EOM_LIT(0.94299999999999995) * h, xs, sys->u, sys->params, k7);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 9 */
-    h_last = h * 0.00787142548991231;
+    h_last = h * EOM_LIT(0.00787142548991231);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((-1.1809450665549708 * k0[n] - 41.504734411143211 * k3[n]) - 4.4344383191037249 * k4[n]) + (4.2604081885861333 * k5[n] + 43.753640224461719 * k6[n]))) + h_last * k7[n];
-    rc = m->rhs(t + 0.90180204173585699 * h, xs, sys->u, sys->params, k8);
+        xs[n] = (x[n] + h * (((-EOM_LIT(1.1809450665549708) * k0[n] - EOM_LIT(41.504734411143211) * k3[n]) - EOM_LIT(4.4344383191037249) * k4[n]) + (EOM_LIT(4.2604081885861333) * k5[n] + EOM_LIT(43.753640224461719) * k6[n]))) + h_last * k7[n];
+    rc = m->rhs(t + EOM_LIT(0.90180204173585699) * h, xs, sys->u, sys->params, k8);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 10 */
-    h_last = h * -0.0057468422638446166;
+    h_last = h * -EOM_LIT(0.0057468422638446166);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((-1.2814059994414884 * k0[n] - 45.047139960139866 * k3[n]) - 4.7313620694495766 * k4[n]) + ((4.5149670165938076 * k5[n] + 47.449095571729849 * k6[n]) + 0.010592282971116612 * k7[n]))) + h_last * k8[n];
-    rc = m->rhs(t + 0.90900000000000003 * h, xs, sys->u, sys->params, k9);
+        xs[n] = (x[n] + h * (((-EOM_LIT(1.2814059994414884) * k0[n] - EOM_LIT(45.047139960139866) * k3[n]) - EOM_LIT(4.7313620694495766) * k4[n]) + ((EOM_LIT(4.5149670165938076) * k5[n] + EOM_LIT(47.449095571729849) * k6[n]) + EOM_LIT(0.010592282971116612) * k7[n]))) + h_last * k8[n];
+    rc = m->rhs(t + EOM_LIT(0.90900000000000003) * h, xs, sys->u, sys->params, k9);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 11 */
-    h_last = h * -0.079303231690088793;
+    h_last = h * -EOM_LIT(0.079303231690088793);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((-1.7244701342624853 * k0[n] - 60.92349008483054 * k3[n]) + (-5.9515183762223929 * k4[n] + 5.5565237306984558 * k5[n])) + ((63.983011980333053 * k6[n] + 0.014642028250414961 * k7[n]) + 0.064604087723582032 * k8[n]))) + h_last * k9[n];
-    rc = m->rhs(t + 0.93999999999999995 * h, xs, sys->u, sys->params, k10);
+        xs[n] = (x[n] + h * (((-EOM_LIT(1.7244701342624853) * k0[n] - EOM_LIT(60.92349008483054) * k3[n]) + (-EOM_LIT(5.9515183762223929) * k4[n] + EOM_LIT(5.5565237306984558) * k5[n])) + ((EOM_LIT(63.983011980333053) * k6[n] + EOM_LIT(0.014642028250414961) * k7[n]) + EOM_LIT(0.064604087723582032) * k8[n]))) + h_last * k9[n];
+    rc = m->rhs(t + EOM_LIT(0.93999999999999995) * h, xs, sys->u, sys->params, k10);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 12 */
-    h_last = h * -5.8284954858116231;
+    h_last = h * -EOM_LIT(5.8284954858116231);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((-3.301622667747079 * k0[n] - 118.01127235975251 * k3[n]) + (-10.141422388456112 * k4[n] + 9.139311332232058 * k5[n])) + ((123.37594282840426 * k6[n] + 4.6232443788745803 * k7[n]) + (-3.3832777380682018 * k8[n] + 4.5275921003246182 * k9[n])))) + h_last * k10[n];
-    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k11);
+        xs[n] = (x[n] + h * (((-EOM_LIT(3.301622667747079) * k0[n] - EOM_LIT(118.01127235975251) * k3[n]) + (-EOM_LIT(10.141422388456112) * k4[n] + EOM_LIT(9.139311332232058) * k5[n])) + ((EOM_LIT(123.37594282840426) * k6[n] + EOM_LIT(4.6232443788745803) * k7[n]) + (-EOM_LIT(3.3832777380682018) * k8[n] + EOM_LIT(4.5275921003246182) * k9[n])))) + h_last * k10[n];
+    rc = m->rhs(t + EOM_LIT(1.0) * h, xs, sys->u, sys->params, k11);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 13 */
     for (n = 0; n < nx; ++n)
-        xs[n] = x[n] + h * (((-3.039515033766309 * k0[n] - 109.26086808941763 * k3[n]) + (-9.2906424974002935 * k4[n] + 8.4305049817649103 * k5[n])) + ((114.20100103783314 * k6[n] - 0.96372713421454792 * k7[n]) + (-5.0348840888021895 * k8[n] + 5.9581308240029234 * k9[n])));
-    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k12);
+        xs[n] = x[n] + h * (((-EOM_LIT(3.039515033766309) * k0[n] - EOM_LIT(109.26086808941763) * k3[n]) + (-EOM_LIT(9.2906424974002935) * k4[n] + EOM_LIT(8.4305049817649103) * k5[n])) + ((EOM_LIT(114.20100103783314) * k6[n] - EOM_LIT(0.96372713421454792) * k7[n]) + (-EOM_LIT(5.0348840888021895) * k8[n] + EOM_LIT(5.9581308240029234) * k9[n])));
+    rc = m->rhs(t + EOM_LIT(1.0) * h, xs, sys->u, sys->params, k12);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
     return EOM_OK;
 }
 
-void eom_erk_kernel_vern8_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq)
+void eom_erk_kernel_vern8_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq)
 {
     const size_t st = (size_t)nx;
-    const double *const k0 = k;
-    const double *const k5 = k + 5 * st;
-    const double *const k6 = k + 6 * st;
-    const double *const k7 = k + 7 * st;
-    const double *const k8 = k + 8 * st;
-    const double *const k9 = k + 9 * st;
-    const double *const k10 = k + 10 * st;
-    const double *const k11 = k + 11 * st;
-    const double *const k12 = k + 12 * st;
-    double sq0 = 0.0;
+    const eom_real *const k0 = k;
+    const eom_real *const k5 = k + 5 * st;
+    const eom_real *const k6 = k + 6 * st;
+    const eom_real *const k7 = k + 7 * st;
+    const eom_real *const k8 = k + 8 * st;
+    const eom_real *const k9 = k + 9 * st;
+    const eom_real *const k10 = k + 10 * st;
+    const eom_real *const k11 = k + 11 * st;
+    const eom_real *const k12 = k + 12 * st;
+    eom_real sq0 = EOM_LIT(0.0);
     int n;
     for (n = 0; n < nx; ++n) {
-        const double xn = x[n] + h * (((0.044279894190079508 * k0[n] + 0.3541049391724449 * k5[n]) + (0.2479692154956438 * k6[n] - 15.694202038838084 * k7[n])) + ((25.084064965558564 * k8[n] - 31.738367786260277 * k9[n]) + (22.938283273988784 * k10[n] - 0.23613246330715421 * k11[n])));
-        const double ax = fabs(x[n]), an = fabs(xn);
-        const double an_tol = atol_vec != NULL ? atol_vec[n] : atol;
-        const double isk = 1.0 / (an_tol + rtol * (ax > an ? ax : an));
-        const double d0 = ((((-3.2721039010281375e-05 * k0[n] - 0.00050462506187777035 * k5[n]) + 0.0001211723589784759 * k6[n]) + (-20.142336771313868 * k7[n] + 5.2371785994398286 * k8[n])) + ((-8.1567444087946583 * k9[n] + 22.938283273988784 * k10[n]) + (-0.23613246330715421 * k11[n] + 0.36016794372897754 * k12[n]))) * isk;
+        const eom_real xn = x[n] + h * (((EOM_LIT(0.044279894190079508) * k0[n] + EOM_LIT(0.3541049391724449) * k5[n]) + (EOM_LIT(0.2479692154956438) * k6[n] - EOM_LIT(15.694202038838084) * k7[n])) + ((EOM_LIT(25.084064965558564) * k8[n] - EOM_LIT(31.738367786260277) * k9[n]) + (EOM_LIT(22.938283273988784) * k10[n] - EOM_LIT(0.23613246330715421) * k11[n])));
+        const eom_real ax = eom_mathop(fabs)(x[n]), an = eom_mathop(fabs)(xn);
+        const eom_real an_tol = atol_vec != NULL ? atol_vec[n] : atol;
+        const eom_real isk = EOM_LIT(1.0) / (an_tol + rtol * (ax > an ? ax : an));
+        const eom_real d0 = ((((-EOM_LIT(3.2721039010281375e-05) * k0[n] - EOM_LIT(0.00050462506187777035) * k5[n]) + EOM_LIT(0.0001211723589784759) * k6[n]) + (-EOM_LIT(20.142336771313868) * k7[n] + EOM_LIT(5.2371785994398286) * k8[n])) + ((-EOM_LIT(8.1567444087946583) * k9[n] + EOM_LIT(22.938283273988784) * k10[n]) + (-EOM_LIT(0.23613246330715421) * k11[n] + EOM_LIT(0.36016794372897754) * k12[n]))) * isk;
         xnew[n] = xn;
         sq0 += d0 * d0;
     }
@@ -417,190 +417,190 @@ void eom_erk_kernel_vern8_combine(int nx, double h, double atol, const double *a
 }
 
 /* ---- vern9 ---- */
-int eom_erk_kernel_vern9_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls)
+int eom_erk_kernel_vern9_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls)
 {
     const eom_model *m = sys->model;
     const int nx = m->nx;
     const size_t st = (size_t)nx;
-    double *const k0 = k;
-    double *const k1 = k + 1 * st;
-    double *const k2 = k + 2 * st;
-    double *const k3 = k + 3 * st;
-    double *const k4 = k + 4 * st;
-    double *const k5 = k + 5 * st;
-    double *const k6 = k + 6 * st;
-    double *const k7 = k + 7 * st;
-    double *const k8 = k + 8 * st;
-    double *const k9 = k + 9 * st;
-    double *const k10 = k + 10 * st;
-    double *const k11 = k + 11 * st;
-    double *const k12 = k + 12 * st;
-    double *const k13 = k + 13 * st;
-    double *const k14 = k + 14 * st;
-    double *const k15 = k + 15 * st;
-    double h_last;
+    eom_real *const k0 = k;
+    eom_real *const k1 = k + 1 * st;
+    eom_real *const k2 = k + 2 * st;
+    eom_real *const k3 = k + 3 * st;
+    eom_real *const k4 = k + 4 * st;
+    eom_real *const k5 = k + 5 * st;
+    eom_real *const k6 = k + 6 * st;
+    eom_real *const k7 = k + 7 * st;
+    eom_real *const k8 = k + 8 * st;
+    eom_real *const k9 = k + 9 * st;
+    eom_real *const k10 = k + 10 * st;
+    eom_real *const k11 = k + 11 * st;
+    eom_real *const k12 = k + 12 * st;
+    eom_real *const k13 = k + 13 * st;
+    eom_real *const k14 = k + 14 * st;
+    eom_real *const k15 = k + 15 * st;
+    eom_real h_last;
     int n, rc;
     (void)xnew;
 
     /* stage 2 */
-    h_last = h * 0.034619999999999998;
+    h_last = h * EOM_LIT(0.034619999999999998);
     for (n = 0; n < nx; ++n)
         xs[n] = x[n] + h_last * k0[n];
-    rc = m->rhs(t + 0.034619999999999998 * h, xs, sys->u, sys->params, k1);
+    rc = m->rhs(t + EOM_LIT(0.034619999999999998) * h, xs, sys->u, sys->params, k1);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 3 */
-    h_last = h * 0.13595789452450918;
+    h_last = h * EOM_LIT(0.13595789452450918);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * -0.038933543885728734 * k0[n]) + h_last * k1[n];
-    rc = m->rhs(t + 0.097024350638780441 * h, xs, sys->u, sys->params, k2);
+        xs[n] = (x[n] + h * -EOM_LIT(0.038933543885728734) * k0[n]) + h_last * k1[n];
+    rc = m->rhs(t + EOM_LIT(0.097024350638780441) * h, xs, sys->u, sys->params, k2);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 4 */
-    h_last = h * 0.109152394468628;
+    h_last = h * EOM_LIT(0.109152394468628);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * 0.03638413148954267 * k0[n]) + h_last * k2[n];
-    rc = m->rhs(t + 0.14553652595817068 * h, xs, sys->u, sys->params, k3);
+        xs[n] = (x[n] + h * EOM_LIT(0.03638413148954267) * k0[n]) + h_last * k2[n];
+    rc = m->rhs(t + EOM_LIT(0.14553652595817068) * h, xs, sys->u, sys->params, k3);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 5 */
-    h_last = h * 6.1732599221023223;
+    h_last = h * EOM_LIT(6.1732599221023223);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (2.0257639143939699 * k0[n] - 7.6380238364962922 * k2[n])) + h_last * k3[n];
-    rc = m->rhs(t + 0.56100000000000005 * h, xs, sys->u, sys->params, k4);
+        xs[n] = (x[n] + h * (EOM_LIT(2.0257639143939699) * k0[n] - EOM_LIT(7.6380238364962922) * k2[n])) + h_last * k3[n];
+    rc = m->rhs(t + EOM_LIT(0.56100000000000005) * h, xs, sys->u, sys->params, k4);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 6 */
-    h_last = h * 0.00080277624092225019;
+    h_last = h * EOM_LIT(0.00080277624092225019);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (0.051122755894060609 * k0[n] + 0.17708237945550215 * k3[n])) + h_last * k4[n];
-    rc = m->rhs(t + 0.229007911590485 * h, xs, sys->u, sys->params, k5);
+        xs[n] = (x[n] + h * (EOM_LIT(0.051122755894060609) * k0[n] + EOM_LIT(0.17708237945550215) * k3[n])) + h_last * k4[n];
+    rc = m->rhs(t + EOM_LIT(0.229007911590485) * h, xs, sys->u, sys->params, k5);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 7 */
-    h_last = h * 0.6213052975225275;
+    h_last = h * EOM_LIT(0.6213052975225275);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((0.13160063579752163 * k0[n] - 0.29572762526696367 * k3[n]) + 0.087813780356429519 * k4[n])) + h_last * k5[n];
-    rc = m->rhs(t + 0.54499208840951496 * h, xs, sys->u, sys->params, k6);
+        xs[n] = (x[n] + h * ((EOM_LIT(0.13160063579752163) * k0[n] - EOM_LIT(0.29572762526696367) * k3[n]) + EOM_LIT(0.087813780356429519) * k4[n])) + h_last * k5[n];
+    rc = m->rhs(t + EOM_LIT(0.54499208840951496) * h, xs, sys->u, sys->params, k6);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 8 */
-    h_last = h * 0.24277997544180138;
+    h_last = h * EOM_LIT(0.24277997544180138);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (0.07166666666666667 * k0[n] + 0.33055335789153195 * k5[n])) + h_last * k6[n];
-    rc = m->rhs(t + 0.64500000000000002 * h, xs, sys->u, sys->params, k7);
+        xs[n] = (x[n] + h * (EOM_LIT(0.07166666666666667) * k0[n] + EOM_LIT(0.33055335789153195) * k5[n])) + h_last * k6[n];
+    rc = m->rhs(t + EOM_LIT(0.64500000000000002) * h, xs, sys->u, sys->params, k7);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 9 */
-    h_last = h * -0.034013671874999998;
+    h_last = h * -EOM_LIT(0.034013671874999998);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((0.071806640625000001 * k0[n] + 0.32943802832281771 * k5[n]) + 0.11651900292718229 * k6[n])) + h_last * k7[n];
-    rc = m->rhs(t + 0.48375000000000001 * h, xs, sys->u, sys->params, k8);
+        xs[n] = (x[n] + h * ((EOM_LIT(0.071806640625000001) * k0[n] + EOM_LIT(0.32943802832281771) * k5[n]) + EOM_LIT(0.11651900292718229) * k6[n])) + h_last * k7[n];
+    rc = m->rhs(t + EOM_LIT(0.48375000000000001) * h, xs, sys->u, sys->params, k8);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 10 */
-    h_last = h * -0.10412291746271944;
+    h_last = h * -EOM_LIT(0.10412291746271944);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((0.048367576463406468 * k0[n] + 0.039289899256761643 * k5[n]) + (0.10547409458903446 * k6[n] - 0.021438652846483126 * k7[n]))) + h_last * k8[n];
-    rc = m->rhs(t + 0.067570000000000005 * h, xs, sys->u, sys->params, k9);
+        xs[n] = (x[n] + h * ((EOM_LIT(0.048367576463406468) * k0[n] + EOM_LIT(0.039289899256761643) * k5[n]) + (EOM_LIT(0.10547409458903446) * k6[n] - EOM_LIT(0.021438652846483126) * k7[n]))) + h_last * k8[n];
+    rc = m->rhs(t + EOM_LIT(0.067570000000000005) * h, xs, sys->u, sys->params, k9);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 11 */
-    h_last = h * 0.21522674780318796;
+    h_last = h * EOM_LIT(0.21522674780318796);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((-0.026645614872014785 * k0[n] + 0.033333333333333333 * k5[n]) - 0.16310722448724671 * k6[n]) + (0.033960816841277615 * k7[n] + 0.1572319413814626 * k8[n]))) + h_last * k9[n];
-    rc = m->rhs(t + 0.25 * h, xs, sys->u, sys->params, k10);
+        xs[n] = (x[n] + h * (((-EOM_LIT(0.026645614872014785) * k0[n] + EOM_LIT(0.033333333333333333) * k5[n]) - EOM_LIT(0.16310722448724671) * k6[n]) + (EOM_LIT(0.033960816841277615) * k7[n] + EOM_LIT(0.1572319413814626) * k8[n]))) + h_last * k9[n];
+    rc = m->rhs(t + EOM_LIT(0.25) * h, xs, sys->u, sys->params, k10);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 12 */
-    h_last = h * 0.43838406519683376;
+    h_last = h * EOM_LIT(0.43838406519683376);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((0.036890092487086225 * k0[n] - 0.1465181576725543 * k5[n]) + 0.22425777681720244 * k6[n]) + ((0.022944057170660725 * k7[n] - 0.0035850052905728761 * k8[n]) + 0.086692233164443855 * k9[n]))) + h_last * k10[n];
-    rc = m->rhs(t + 0.65906506187309988 * h, xs, sys->u, sys->params, k11);
+        xs[n] = (x[n] + h * (((EOM_LIT(0.036890092487086225) * k0[n] - EOM_LIT(0.1465181576725543) * k5[n]) + EOM_LIT(0.22425777681720244) * k6[n]) + ((EOM_LIT(0.022944057170660725) * k7[n] - EOM_LIT(0.0035850052905728761) * k8[n]) + EOM_LIT(0.086692233164443855) * k9[n]))) + h_last * k10[n];
+    rc = m->rhs(t + EOM_LIT(0.65906506187309988) * h, xs, sys->u, sys->params, k11);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 13 */
-    h_last = h * 2.8028087862720628;
+    h_last = h * EOM_LIT(2.8028087862720628);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((-0.48660122151133406 * k0[n] - 6.3046026502828534 * k5[n]) + (-0.28124561828947259 * k6[n] - 2.6790192362198493 * k7[n])) + ((0.51881566392415757 * k8[n] + 1.3653531876033418 * k9[n]) + 5.8850910885039465 * k10[n]))) + h_last * k11[n];
-    rc = m->rhs(t + 0.8206 * h, xs, sys->u, sys->params, k12);
+        xs[n] = (x[n] + h * (((-EOM_LIT(0.48660122151133406) * k0[n] - EOM_LIT(6.3046026502828534) * k5[n]) + (-EOM_LIT(0.28124561828947259) * k6[n] - EOM_LIT(2.6790192362198493) * k7[n])) + ((EOM_LIT(0.51881566392415757) * k8[n] + EOM_LIT(1.3653531876033418) * k9[n]) + EOM_LIT(5.8850910885039465) * k10[n]))) + h_last * k11[n];
+    rc = m->rhs(t + EOM_LIT(0.8206) * h, xs, sys->u, sys->params, k12);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 14 */
-    h_last = h * 0.25532025294434457;
+    h_last = h * EOM_LIT(0.25532025294434457);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * (((0.41853674577534716 * k0[n] + 6.7245475819064593 * k5[n]) + (-0.42544428016461178 * k6[n] + 3.3432791530012658 * k7[n])) + ((0.61708166311753776 * k8[n] - 0.92996612393993283 * k9[n]) + (-6.0999488047510111 * k10[n] - 3.0022061878893989 * k11[n])))) + h_last * k12[n];
-    rc = m->rhs(t + 0.9012 * h, xs, sys->u, sys->params, k13);
+        xs[n] = (x[n] + h * (((EOM_LIT(0.41853674577534716) * k0[n] + EOM_LIT(6.7245475819064593) * k5[n]) + (-EOM_LIT(0.42544428016461178) * k6[n] + EOM_LIT(3.3432791530012658) * k7[n])) + ((EOM_LIT(0.61708166311753776) * k8[n] - EOM_LIT(0.92996612393993283) * k9[n]) + (-EOM_LIT(6.0999488047510111) * k10[n] - EOM_LIT(3.0022061878893989) * k11[n])))) + h_last * k12[n];
+    rc = m->rhs(t + EOM_LIT(0.9012) * h, xs, sys->u, sys->params, k13);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 15 */
-    h_last = h * 0.44093537095342777;
+    h_last = h * EOM_LIT(0.44093537095342777);
     for (n = 0; n < nx; ++n)
-        xs[n] = (x[n] + h * ((((-0.77937408612288461 * k0[n] - 13.937342538107776 * k5[n]) + 1.2520488533793572 * k6[n]) + (-14.69150040801687 * k7[n] - 0.49470505853314167 * k8[n])) + ((2.2429749091462368 * k9[n] + 13.367893803828643 * k10[n]) + (14.396650486650687 * k11[n] - 0.79758133317767999 * k12[n])))) + h_last * k13[n];
-    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k14);
+        xs[n] = (x[n] + h * ((((-EOM_LIT(0.77937408612288461) * k0[n] - EOM_LIT(13.937342538107776) * k5[n]) + EOM_LIT(1.2520488533793572) * k6[n]) + (-EOM_LIT(14.69150040801687) * k7[n] - EOM_LIT(0.49470505853314167) * k8[n])) + ((EOM_LIT(2.2429749091462368) * k9[n] + EOM_LIT(13.367893803828643) * k10[n]) + (EOM_LIT(14.396650486650687) * k11[n] - EOM_LIT(0.79758133317767999) * k12[n])))) + h_last * k13[n];
+    rc = m->rhs(t + EOM_LIT(1.0) * h, xs, sys->u, sys->params, k14);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
 
     /* stage 16 */
     for (n = 0; n < nx; ++n)
-        xs[n] = x[n] + h * ((((2.0580513374668863 * k0[n] + 22.357937727968032 * k5[n]) + 0.90949810997556335 * k6[n]) + (35.891100982402641 * k7[n] - 3.4425150276244536 * k8[n])) + ((-4.8654813580363685 * k9[n] - 18.909803813543427 * k10[n]) + (-34.263544480304517 * k11[n] + 1.2647565216956427 * k12[n])));
-    rc = m->rhs(t + 1.0 * h, xs, sys->u, sys->params, k15);
+        xs[n] = x[n] + h * ((((EOM_LIT(2.0580513374668863) * k0[n] + EOM_LIT(22.357937727968032) * k5[n]) + EOM_LIT(0.90949810997556335) * k6[n]) + (EOM_LIT(35.891100982402641) * k7[n] - EOM_LIT(3.4425150276244536) * k8[n])) + ((-EOM_LIT(4.8654813580363685) * k9[n] - EOM_LIT(18.909803813543427) * k10[n]) + (-EOM_LIT(34.263544480304517) * k11[n] + EOM_LIT(1.2647565216956427) * k12[n])));
+    rc = m->rhs(t + EOM_LIT(1.0) * h, xs, sys->u, sys->params, k15);
     ++*rhs_calls;
     if (rc != EOM_OK)
         return rc;
     return EOM_OK;
 }
 
-void eom_erk_kernel_vern9_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq)
+void eom_erk_kernel_vern9_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq)
 {
     const size_t st = (size_t)nx;
-    const double *const k0 = k;
-    const double *const k7 = k + 7 * st;
-    const double *const k8 = k + 8 * st;
-    const double *const k9 = k + 9 * st;
-    const double *const k10 = k + 10 * st;
-    const double *const k11 = k + 11 * st;
-    const double *const k12 = k + 12 * st;
-    const double *const k13 = k + 13 * st;
-    const double *const k14 = k + 14 * st;
-    const double *const k15 = k + 15 * st;
-    double sq0 = 0.0;
+    const eom_real *const k0 = k;
+    const eom_real *const k7 = k + 7 * st;
+    const eom_real *const k8 = k + 8 * st;
+    const eom_real *const k9 = k + 9 * st;
+    const eom_real *const k10 = k + 10 * st;
+    const eom_real *const k11 = k + 11 * st;
+    const eom_real *const k12 = k + 12 * st;
+    const eom_real *const k13 = k + 13 * st;
+    const eom_real *const k14 = k + 14 * st;
+    const eom_real *const k15 = k + 15 * st;
+    eom_real sq0 = EOM_LIT(0.0);
     int n;
     for (n = 0; n < nx; ++n) {
-        const double xn = x[n] + h * ((((0.014611976858423152 * k0[n] - 0.39152118623313392 * k7[n]) + 0.23109325002895065 * k8[n]) + (0.12747667699928525 * k9[n] + 0.22464341762041579 * k10[n])) + ((0.5684352689748513 * k11[n] + 0.058258715572158275 * k12[n]) + (0.13643174034822156 * k13[n] + 0.030570139830827976 * k14[n])));
-        const double ax = fabs(x[n]), an = fabs(xn);
-        const double an_tol = atol_vec != NULL ? atol_vec[n] : atol;
-        const double isk = 1.0 / (an_tol + rtol * (ax > an ? ax : an));
-        const double d0 = ((((-0.0053579882904445783 * k0[n] - 2.5830204911824639 * k7[n]) + 0.14252253154686625 * k8[n]) + (0.013420653512688676 * k9[n] - 0.028672962914094935 * k10[n])) + (((2.6249996552157921 * k11[n] - 0.28255096432915372 * k12[n]) + 0.13643174034822156 * k13[n]) + (0.030570139830827976 * k14[n] - 0.048342313738239585 * k15[n]))) * isk;
+        const eom_real xn = x[n] + h * ((((EOM_LIT(0.014611976858423152) * k0[n] - EOM_LIT(0.39152118623313392) * k7[n]) + EOM_LIT(0.23109325002895065) * k8[n]) + (EOM_LIT(0.12747667699928525) * k9[n] + EOM_LIT(0.22464341762041579) * k10[n])) + ((EOM_LIT(0.5684352689748513) * k11[n] + EOM_LIT(0.058258715572158275) * k12[n]) + (EOM_LIT(0.13643174034822156) * k13[n] + EOM_LIT(0.030570139830827976) * k14[n])));
+        const eom_real ax = eom_mathop(fabs)(x[n]), an = eom_mathop(fabs)(xn);
+        const eom_real an_tol = atol_vec != NULL ? atol_vec[n] : atol;
+        const eom_real isk = EOM_LIT(1.0) / (an_tol + rtol * (ax > an ? ax : an));
+        const eom_real d0 = ((((-EOM_LIT(0.0053579882904445783) * k0[n] - EOM_LIT(2.5830204911824639) * k7[n]) + EOM_LIT(0.14252253154686625) * k8[n]) + (EOM_LIT(0.013420653512688676) * k9[n] - EOM_LIT(0.028672962914094935) * k10[n])) + (((EOM_LIT(2.6249996552157921) * k11[n] - EOM_LIT(0.28255096432915372) * k12[n]) + EOM_LIT(0.13643174034822156) * k13[n]) + (EOM_LIT(0.030570139830827976) * k14[n] - EOM_LIT(0.048342313738239585) * k15[n]))) * isk;
         xnew[n] = xn;
         sq0 += d0 * d0;
     }

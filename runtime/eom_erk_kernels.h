@@ -16,27 +16,27 @@
 #include "eom_stepper.h"
 
 /* dopri5: 7 stages, order 5(4), 1 error estimate, first same as last */
-int eom_erk_kernel_dopri5_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls);
-void eom_erk_kernel_dopri5_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq);
+int eom_erk_kernel_dopri5_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls);
+void eom_erk_kernel_dopri5_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq);
 
 /* dop853: 12 stages, order 8(5), 2 error estimates */
-int eom_erk_kernel_dop853_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls);
-void eom_erk_kernel_dop853_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq);
+int eom_erk_kernel_dop853_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls);
+void eom_erk_kernel_dop853_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq);
 
 /* vern8: 13 stages, order 8(7), 1 error estimate */
-int eom_erk_kernel_vern8_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls);
-void eom_erk_kernel_vern8_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq);
+int eom_erk_kernel_vern8_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls);
+void eom_erk_kernel_vern8_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq);
 
 /* vern9: 16 stages, order 9(8), 1 error estimate */
-int eom_erk_kernel_vern9_stages(const eom_system *sys, double t, double h, const double *x, double *k,
-    double *xs, double *xnew, unsigned long *rhs_calls);
-void eom_erk_kernel_vern9_combine(int nx, double h, double atol, const double *atol_vec, double rtol,
-    const double *x, const double *k, double *xnew, double *sq);
+int eom_erk_kernel_vern9_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,
+    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls);
+void eom_erk_kernel_vern9_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,
+    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq);
 
 #endif

@@ -82,25 +82,25 @@ int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_
     return ferror(page) ? fail(h, EOM_ERR_IO, "writing the page failed") : EOM_OK;
 }
 
-int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y)
+int eom_html_observer(void *ctx, const eom_sim *sim, eom_real t, const eom_real *x, const eom_real *y)
 {
     eom_html *h = (eom_html *)ctx;
-    double r[3 * EOM_HTML_MAX_POINTS];
+    eom_real r[3 * EOM_HTML_MAX_POINTS];
     int k, rc;
     if (h->next != NULL && (rc = h->next(h->next_ctx, sim, t, x, y)) != EOM_OK)
         return rc;
     rc = sim->model->positions(t, x, sim->u, sim->params, r);
     if (rc != EOM_OK) {
-        snprintf(h->message, sizeof h->message, "--html: the positions failed at t = %.17g", t);
+        snprintf(h->message, sizeof h->message, "--html: the positions failed at t = %.17g", (double)t);
         return rc;
     }
     /* Nine digits of a position are far below a pixel at any zoom and keep long runs' pages
      * small; the time keeps twelve, for long runs sampled finely. JSON has no NaN: the page
      * skips the nulls. */
-    fprintf(h->page, "%s\n[%.12g", h->samples > 0 ? "," : "", t);
+    fprintf(h->page, "%s\n[%.12g", h->samples > 0 ? "," : "", (double)t);
     for (k = 0; k < 3 * sim->model->npoints; ++k) {
         if (isfinite(r[k]))
-            fprintf(h->page, ",%.9g", r[k]);
+            fprintf(h->page, ",%.9g", (double)r[k]);
         else
             fputs(",null", h->page);
     }

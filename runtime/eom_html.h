@@ -32,7 +32,7 @@ int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_
                    void *next_ctx);
 
 /* eom_observer_fn with ctx = eom_html *: calls next, then appends the sample's positions. */
-int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y);
+int eom_html_observer(void *ctx, const eom_sim *sim, eom_real t, const eom_real *x, const eom_real *y);
 
 /* Closes the data and copies the rest of the template (also after a failed run, so that the page
  * shows the motion up to the failure). EOM_ERR_IO when reading or writing failed. */

@@ -24,24 +24,24 @@
 #include "eom_stepper.h"
 
 size_t eom_dirk_work_size(const eom_method *method, const eom_model *model);
-int eom_dirk_step(eom_stepper *s, double t, double h, double *x, double *err);
-int eom_dirk_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                     double *err_norm, double *h_factor);
-void eom_dirk_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
-void eom_dirk_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                    const double *x_new, double *out);
+int eom_dirk_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err);
+int eom_dirk_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                     eom_real *err_norm, eom_real *h_factor);
+void eom_dirk_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, const eom_real *xnew);
+void eom_dirk_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                    const eom_real *x_new, eom_real *out);
 
 size_t eom_radau5_work_size(const eom_method *method, const eom_model *model);
-int eom_radau5_step(eom_stepper *s, double t, double h, double *x, double *err);
-int eom_radau5_attempt(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                       double *err_norm, double *h_factor);
-void eom_radau5_accept(eom_stepper *s, double t, double h, const double *x, const double *xnew);
-void eom_radau5_dense(const eom_stepper *s, double theta, double h, const double *x_old,
-                      const double *x_new, double *out);
+int eom_radau5_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err);
+int eom_radau5_attempt(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                       eom_real *err_norm, eom_real *h_factor);
+void eom_radau5_accept(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, const eom_real *xnew);
+void eom_radau5_dense(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                      const eom_real *x_new, eom_real *out);
 
 /* The transformation of Radau IIA 5 (RADAU5's constants): T (3x3, row-major), its inverse TI,
  * and the eigenvalues gamma, alpha +- i beta of A^-1. Exposed for the test that checks
  * TI A^-1 T = diag(gamma, [alpha -beta; beta alpha]). */
-void eom_radau5_transform(double T[9], double TI[9], double *gamma, double *alpha, double *beta);
+void eom_radau5_transform(eom_real T[9], eom_real TI[9], eom_real *gamma, eom_real *alpha, eom_real *beta);
 
 #endif

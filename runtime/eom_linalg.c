@@ -2,34 +2,34 @@
 #include "eom_linalg.h"
 #include "eom_model.h"
 
-#include <math.h>
+#include "eom_math.h"
 #include <stddef.h>
 
 #define AT(a, n, i, j) (a)[(size_t)(i) * (size_t)(n) + (size_t)(j)]
 
-int eom_lu_factor(int n, double *a, double *piv)
+int eom_lu_factor(int n, eom_real *a, eom_real *piv)
 {
     int i, j, k;
     for (k = 0; k < n; ++k) {
         int p = k;
-        double best = fabs(AT(a, n, k, k)), d;
+        eom_real best = eom_mathop(fabs)(AT(a, n, k, k)), d;
         for (i = k + 1; i < n; ++i)
-            if (fabs(AT(a, n, i, k)) > best)
-                best = fabs(AT(a, n, i, k)), p = i;
-        piv[k] = (double)p;
-        if (!(best > 0.0) || !isfinite(best))
+            if (eom_mathop(fabs)(AT(a, n, i, k)) > best)
+                best = eom_mathop(fabs)(AT(a, n, i, k)), p = i;
+        piv[k] = (eom_real)p;
+        if (!(best > EOM_LIT(0.0)) || !isfinite(best))
             return EOM_ERR_NEWTON;
         if (p != k)
             for (j = 0; j < n; ++j) {
-                double tmp = AT(a, n, k, j);
+                eom_real tmp = AT(a, n, k, j);
                 AT(a, n, k, j) = AT(a, n, p, j);
                 AT(a, n, p, j) = tmp;
             }
-        d = 1.0 / AT(a, n, k, k);
+        d = EOM_LIT(1.0) / AT(a, n, k, k);
         for (i = k + 1; i < n; ++i) {
-            double l = AT(a, n, i, k) * d;
+            eom_real l = AT(a, n, i, k) * d;
             AT(a, n, i, k) = l;
-            if (l != 0.0)
+            if (l != EOM_LIT(0.0))
                 for (j = k + 1; j < n; ++j)
                     AT(a, n, i, j) -= l * AT(a, n, k, j);
         }
@@ -37,48 +37,48 @@ int eom_lu_factor(int n, double *a, double *piv)
     return EOM_OK;
 }
 
-void eom_lu_solve(int n, const double *lu, const double *piv, double *b)
+void eom_lu_solve(int n, const eom_real *lu, const eom_real *piv, eom_real *b)
 {
     int i, j;
     for (i = 0; i < n; ++i) {
         int p = (int)piv[i];
         if (p != i) {
-            double tmp = b[i];
+            eom_real tmp = b[i];
             b[i] = b[p];
             b[p] = tmp;
         }
     }
     for (i = 1; i < n; ++i) {
-        double s = b[i];
+        eom_real s = b[i];
         for (j = 0; j < i; ++j)
             s -= AT(lu, n, i, j) * b[j];
         b[i] = s;
     }
     for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
+        eom_real s = b[i];
         for (j = i + 1; j < n; ++j)
             s -= AT(lu, n, i, j) * b[j];
         b[i] = s / AT(lu, n, i, i);
     }
 }
 
-int eom_lu_factor_complex(int n, double *ar, double *ai, double *piv)
+int eom_lu_factor_complex(int n, eom_real *ar, eom_real *ai, eom_real *piv)
 {
     int i, j, k;
     for (k = 0; k < n; ++k) {
         int p = k;
-        double best = fabs(AT(ar, n, k, k)) + fabs(AT(ai, n, k, k)), dr, di, den;
+        eom_real best = eom_mathop(fabs)(AT(ar, n, k, k)) + eom_mathop(fabs)(AT(ai, n, k, k)), dr, di, den;
         for (i = k + 1; i < n; ++i) {
-            double m = fabs(AT(ar, n, i, k)) + fabs(AT(ai, n, i, k));
+            eom_real m = eom_mathop(fabs)(AT(ar, n, i, k)) + eom_mathop(fabs)(AT(ai, n, i, k));
             if (m > best)
                 best = m, p = i;
         }
-        piv[k] = (double)p;
-        if (!(best > 0.0) || !isfinite(best))
+        piv[k] = (eom_real)p;
+        if (!(best > EOM_LIT(0.0)) || !isfinite(best))
             return EOM_ERR_NEWTON;
         if (p != k)
             for (j = 0; j < n; ++j) {
-                double tr = AT(ar, n, k, j), ti = AT(ai, n, k, j);
+                eom_real tr = AT(ar, n, k, j), ti = AT(ai, n, k, j);
                 AT(ar, n, k, j) = AT(ar, n, p, j);
                 AT(ai, n, k, j) = AT(ai, n, p, j);
                 AT(ar, n, p, j) = tr;
@@ -89,12 +89,12 @@ int eom_lu_factor_complex(int n, double *ar, double *ai, double *piv)
         dr = AT(ar, n, k, k) / den;
         di = -AT(ai, n, k, k) / den;
         for (i = k + 1; i < n; ++i) {
-            double xr = AT(ar, n, i, k), xi = AT(ai, n, i, k);
-            double lr = xr * dr - xi * di, li = xr * di + xi * dr;
+            eom_real xr = AT(ar, n, i, k), xi = AT(ai, n, i, k);
+            eom_real lr = xr * dr - xi * di, li = xr * di + xi * dr;
             AT(ar, n, i, k) = lr;
             AT(ai, n, i, k) = li;
             for (j = k + 1; j < n; ++j) {
-                double ur = AT(ar, n, k, j), ui = AT(ai, n, k, j);
+                eom_real ur = AT(ar, n, k, j), ui = AT(ai, n, k, j);
                 AT(ar, n, i, j) -= lr * ur - li * ui;
                 AT(ai, n, i, j) -= lr * ui + li * ur;
             }
@@ -103,31 +103,31 @@ int eom_lu_factor_complex(int n, double *ar, double *ai, double *piv)
     return EOM_OK;
 }
 
-void eom_lu_solve_complex(int n, const double *ar, const double *ai, const double *piv,
-                          double *br, double *bi)
+void eom_lu_solve_complex(int n, const eom_real *ar, const eom_real *ai, const eom_real *piv,
+                          eom_real *br, eom_real *bi)
 {
     int i, j;
     for (i = 0; i < n; ++i) {
         int p = (int)piv[i];
         if (p != i) {
-            double tr = br[i], ti = bi[i];
+            eom_real tr = br[i], ti = bi[i];
             br[i] = br[p], bi[i] = bi[p];
             br[p] = tr, bi[p] = ti;
         }
     }
     for (i = 1; i < n; ++i) {
-        double sr = br[i], si = bi[i];
+        eom_real sr = br[i], si = bi[i];
         for (j = 0; j < i; ++j) {
-            double lr = AT(ar, n, i, j), li = AT(ai, n, i, j);
+            eom_real lr = AT(ar, n, i, j), li = AT(ai, n, i, j);
             sr -= lr * br[j] - li * bi[j];
             si -= lr * bi[j] + li * br[j];
         }
         br[i] = sr, bi[i] = si;
     }
     for (i = n - 1; i >= 0; --i) {
-        double sr = br[i], si = bi[i], ur, ui, den;
+        eom_real sr = br[i], si = bi[i], ur, ui, den;
         for (j = i + 1; j < n; ++j) {
-            double xr = AT(ar, n, i, j), xi = AT(ai, n, i, j);
+            eom_real xr = AT(ar, n, i, j), xi = AT(ai, n, i, j);
             sr -= xr * br[j] - xi * bi[j];
             si -= xr * bi[j] + xi * br[j];
         }

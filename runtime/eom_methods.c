@@ -6,7 +6,7 @@
 #include "eom_symplectic.h"
 
 #include <float.h>
-#include <math.h>
+#include "eom_math.h"
 #include <string.h>
 
 static size_t erk_work_size(const eom_method *method, const eom_model *model)
@@ -18,7 +18,7 @@ static size_t erk_work_size(const eom_method *method, const eom_model *model)
     return fixed > adapt ? fixed : adapt;
 }
 
-static int erk_step(eom_stepper *s, double t, double h, double *x, double *err)
+static int erk_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err)
 {
     int rc = eom_erk_step(s->method->tableau, &s->sys, t, h, x, err, s->work, &s->stats);
     s->f0_state = 0; /* the fixed-step engine leaves no reusable slope behind */
@@ -31,7 +31,7 @@ static size_t symplectic_work_size(const eom_method *method, const eom_model *mo
     return eom_symplectic_euler_work_size(model);
 }
 
-static int symplectic_step(eom_stepper *s, double t, double h, double *x, double *err)
+static int symplectic_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err)
 {
     (void)err;
     return eom_symplectic_euler_step(&s->sys, t, h, x, s->work, &s->stats);
@@ -201,14 +201,14 @@ void eom_stepper_reset(eom_stepper *s)
         return;
     s->f0_state = 0;
     s->have_prev = 0;
-    s->h_prev = 0.0;
+    s->h_prev = EOM_LIT(0.0);
     memset(&s->nw, 0, sizeof s->nw);
-    s->nw.err_acc = 1e-4;
-    s->nw.beta_log_err_acc = EOM_ERK_PI_BETA * log(1e-4);
-    s->nw.faccon = 1.0;
+    s->nw.err_acc = EOM_LIT(1e-4);
+    s->nw.beta_log_err_acc = EOM_ERK_PI_BETA * eom_mathop(log)(EOM_LIT(1e-4));
+    s->nw.faccon = EOM_LIT(1.0);
 }
 
-int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system *sys, double *work,
+int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system *sys, eom_real *work,
                      size_t work_len)
 {
     const eom_model *m;
@@ -231,26 +231,26 @@ int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system 
     s->work = work;
     s->work_len = work_len;
     memset(&s->stats, 0, sizeof s->stats);
-    s->rtol = 1e-10;
-    s->atol = 1e-10;
+    s->rtol = EOM_TOL_DEFAULT;
+    s->atol = EOM_TOL_DEFAULT;
     s->atol_vec = NULL;
     eom_stepper_reset(s);
     return EOM_OK;
 }
 
-int eom_stepper_step(eom_stepper *s, double t, double h, double *x)
+int eom_stepper_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x)
 {
-    if (s == NULL || x == NULL || s->method == NULL || !isfinite(t) || !isfinite(h) || h == 0.0)
+    if (s == NULL || x == NULL || s->method == NULL || !isfinite(t) || !isfinite(h) || h == EOM_LIT(0.0))
         return EOM_ERR_BAD_ARGUMENT;
     return s->method->step(s, t, h, x, NULL);
 }
 
-int eom_stepper_jacobian(eom_stepper *s, double t, const double *x, const double *f0, double *J,
-                         double *tmp)
+int eom_stepper_jacobian(eom_stepper *s, eom_real t, const eom_real *x, const eom_real *f0, eom_real *J,
+                         eom_real *tmp)
 {
     const eom_model *m = s->sys.model;
     const int n = m->nx;
-    double *xp = tmp, *fp = tmp + n;
+    eom_real *xp = tmp, *fp = tmp + n;
     int i, j, rc;
     s->stats.jac_calls++;
     if (m->jac_x != NULL) {
@@ -269,7 +269,7 @@ int eom_stepper_jacobian(eom_stepper *s, double t, const double *x, const double
     for (j = 0; j < n; ++j)
         xp[j] = x[j];
     for (j = 0; j < n; ++j) {
-        const double delta = sqrt(DBL_EPSILON * fmax(1e-5, fabs(x[j])));
+        const eom_real delta = eom_mathop(sqrt)(EOM_REAL_EPSILON * eom_mathop(fmax)(EOM_LIT(1e-5), eom_mathop(fabs)(x[j])));
         xp[j] = x[j] + delta;
         rc = m->rhs(t, xp, s->sys.u, s->sys.params, fp);
         s->stats.rhs_calls++;

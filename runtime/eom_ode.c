@@ -4,8 +4,16 @@
 #include "eom_vec.h"
 
 #include <float.h>
-#include <math.h>
+#include "eom_math.h"
 #include <string.h>
+
+/* The smallest step the adaptive driver takes where 16 eps |t| is smaller (t near 0): far below
+ * any useful step, inside the normal range of eom_real. */
+#ifdef EOM_REAL_IS_FLOAT
+#define H_FLOOR EOM_LIT(1e-30)
+#else
+#define H_FLOOR EOM_LIT(1e-300)
+#endif
 
 static int is_adaptive(const eom_method *m)
 {
@@ -21,7 +29,7 @@ size_t eom_ode_work_size(const eom_method *method, const eom_model *model)
 }
 
 int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
-                 const eom_ode_options *opt, double *work, size_t work_len)
+                 const eom_ode_options *opt, eom_real *work, size_t work_len)
 {
     size_t need, sw;
     int rc, nx;
@@ -39,8 +47,8 @@ int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
     rc = eom_stepper_init(&o->st, method, sys, work, sw);
     if (rc != EOM_OK)
         return rc;
-    o->opt.rtol = 1e-6;
-    o->opt.atol = 1e-9;
+    o->opt.rtol = EOM_LIT(1e-6);
+    o->opt.atol = EOM_LIT(1e-9);
     o->opt.max_steps = 100000ul;
     if (opt != NULL) {
         o->opt = *opt;
@@ -48,22 +56,22 @@ int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
             o->opt.max_steps = 100000ul;
     }
     if (is_adaptive(method)) {
-        if (!(o->opt.rtol > 0.0) || !(o->opt.atol > 0.0) || !isfinite(o->opt.rtol) ||
+        if (!(o->opt.rtol > EOM_LIT(0.0)) || !(o->opt.atol > EOM_LIT(0.0)) || !isfinite(o->opt.rtol) ||
             !isfinite(o->opt.atol))
             return EOM_ERR_BAD_ARGUMENT;
         if (o->opt.atol_vec != NULL) {
             int i;
             for (i = 0; i < sys->model->nx; ++i)
-                if (!(o->opt.atol_vec[i] > 0.0) || !isfinite(o->opt.atol_vec[i]))
+                if (!(o->opt.atol_vec[i] > EOM_LIT(0.0)) || !isfinite(o->opt.atol_vec[i]))
                     return EOM_ERR_BAD_ARGUMENT;
         }
         o->st.rtol = o->opt.rtol;
         o->st.atol = o->opt.atol;
         o->st.atol_vec = o->opt.atol_vec;
-    } else if (!(o->opt.h0 > 0.0) || !isfinite(o->opt.h0)) {
+    } else if (!(o->opt.h0 > EOM_LIT(0.0)) || !isfinite(o->opt.h0)) {
         return EOM_ERR_BAD_ARGUMENT;
     }
-    if (!(o->opt.h_min >= 0.0) || !(o->opt.h_max >= 0.0) || !(o->opt.h0 >= 0.0))
+    if (!(o->opt.h_min >= EOM_LIT(0.0)) || !(o->opt.h_max >= EOM_LIT(0.0)) || !(o->opt.h0 >= EOM_LIT(0.0)))
         return EOM_ERR_BAD_ARGUMENT;
     nx = sys->model->nx;
     o->x = work + sw;
@@ -76,7 +84,7 @@ int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
     return EOM_OK;
 }
 
-int eom_ode_reset(eom_ode *o, double t0, const double *x0, double t_stop)
+int eom_ode_reset(eom_ode *o, eom_real t0, const eom_real *x0, eom_real t_stop)
 {
     if (o == NULL || o->st.method == NULL || x0 == NULL || !isfinite(t0) || !isfinite(t_stop) ||
         t_stop < t0)
@@ -85,8 +93,8 @@ int eom_ode_reset(eom_ode *o, double t0, const double *x0, double t_stop)
     o->t = t0;
     o->t_old = t0;
     o->t_stop = t_stop;
-    o->h = 0.0;
-    o->h_last = 0.0;
+    o->h = EOM_LIT(0.0);
+    o->h_last = EOM_LIT(0.0);
     o->dense_valid = 0;
     o->started = 0;
     o->need_f = 1;
@@ -104,7 +112,7 @@ int eom_ode_reset(eom_ode *o, double t0, const double *x0, double t_stop)
     return EOM_OK;
 }
 
-static int eval_events(eom_ode *o, double t, const double *x, double *g)
+static int eval_events(eom_ode *o, eom_real t, const eom_real *x, eom_real *g)
 {
     int i, rc;
     for (i = 0; i < o->nevents; ++i) {
@@ -130,42 +138,42 @@ int eom_ode_set_events(eom_ode *o, const eom_event *events, int n)
     rc = eval_events(o, o->t, o->x, o->g_old);
     if (rc != EOM_OK)
         eom_format_message(o->message, sizeof o->message,
-                           "event function failed at t = %.17g: %s", o->t, eom_strerror(rc));
+                           "event function failed at t = %.17g: %s", (double)o->t, eom_strerror(rc));
     return rc;
 }
 
 /* Scaled RMS norm with weights atol_i + rtol |x_i|. */
-static double wrms(const eom_ode *o, const double *v, const double *x)
+static eom_real wrms(const eom_ode *o, const eom_real *v, const eom_real *x)
 {
     const int n = o->st.sys.model->nx;
-    double acc = 0.0;
+    eom_real acc = EOM_LIT(0.0);
     int i;
     for (i = 0; i < n; ++i) {
-        double r = v[i] / (eom_stepper_atol(&o->st, i) + o->st.rtol * fabs(x[i]));
+        eom_real r = v[i] / (eom_stepper_atol(&o->st, i) + o->st.rtol * eom_mathop(fabs)(x[i]));
         acc += r * r;
     }
-    return sqrt(acc / (double)n);
+    return eom_mathop(sqrt)(acc / (eom_real)n);
 }
 
-static int rhs(eom_ode *o, double t, const double *x, double *f)
+static int rhs(eom_ode *o, eom_real t, const eom_real *x, eom_real *f)
 {
     o->st.stats.rhs_calls++;
     return o->st.sys.model->rhs(t, x, o->st.sys.u, o->st.sys.params, f);
 }
 
 /* Hairer's starting step (HINIT): two rhs calls. */
-static int initial_step(eom_ode *o, double hmax, double *h_out)
+static int initial_step(eom_ode *o, eom_real hmax, eom_real *h_out)
 {
     const int n = o->st.sys.model->nx, iord = o->st.method->order;
-    double dnf, dny, h, der2, der12, h1;
+    eom_real dnf, dny, h, der2, der12, h1;
     int i, rc;
     rc = rhs(o, o->t, o->x, o->f_old);
     if (rc != EOM_OK)
         return rc;
     dnf = wrms(o, o->f_old, o->x);
     dny = wrms(o, o->x, o->x);
-    h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : 0.01 * dny / dnf;
-    h = fmin(h, hmax);
+    h = (dnf <= EOM_LIT(1e-10) || dny <= EOM_LIT(1e-10)) ? EOM_LIT(1e-6) : EOM_LIT(0.01) * dny / dnf;
+    h = eom_mathop(fmin)(h, hmax);
     for (i = 0; i < n; ++i)
         o->xnew[i] = o->x[i] + h * o->f_old[i];
     rc = rhs(o, o->t + h, o->xnew, o->f_new);
@@ -174,37 +182,37 @@ static int initial_step(eom_ode *o, double hmax, double *h_out)
     for (i = 0; i < n; ++i)
         o->tmp[i] = o->f_new[i] - o->f_old[i];
     der2 = wrms(o, o->tmp, o->x) / h;
-    der12 = fmax(der2, sqrt(dnf));
-    h1 = der12 <= 1e-15 ? fmax(1e-6, h * 1e-3) : pow(0.01 / der12, 1.0 / (double)iord);
-    *h_out = fmin(fmin(100.0 * h, h1), hmax);
+    der12 = eom_mathop(fmax)(der2, eom_mathop(sqrt)(dnf));
+    h1 = der12 <= EOM_LIT(1e-15) ? eom_mathop(fmax)(EOM_LIT(1e-6), h * EOM_LIT(1e-3)) : eom_mathop(pow)(EOM_LIT(0.01) / der12, EOM_LIT(1.0) / (eom_real)iord);
+    *h_out = eom_mathop(fmin)(eom_mathop(fmin)(EOM_LIT(100.0) * h, h1), hmax);
     return EOM_OK;
 }
 
 static void fail(eom_ode *o, int rc, const char *what)
 {
     eom_format_message(o->message, sizeof o->message, "%s on %s at t = %.17g (h = %.3g): %s",
-                       o->st.method->name, o->st.sys.model->name, o->t, o->h,
+                       o->st.method->name, o->st.sys.model->name, (double)o->t, (double)o->h,
                        what != NULL ? what : eom_strerror(rc));
 }
 
 /* Locate the earliest event in the last step; returns its index or -1, the time in *te. */
-static int locate_events(eom_ode *o, const double *g_new, double *te, int *rc_out)
+static int locate_events(eom_ode *o, const eom_real *g_new, eom_real *te, int *rc_out)
 {
     int i, best = -1, it, rc;
-    double tbest = o->t;
+    eom_real tbest = o->t;
     *rc_out = EOM_OK;
     for (i = 0; i < o->nevents; ++i) {
         const eom_event *ev = &o->events[i];
-        double ga = o->g_old[i], gb = g_new[i], ta = o->t_old, tb = o->t, g;
+        eom_real ga = o->g_old[i], gb = g_new[i], ta = o->t_old, tb = o->t, g;
         int side = 0;
-        int rising = ga < 0.0 && gb >= 0.0, falling = ga > 0.0 && gb <= 0.0;
+        int rising = ga < EOM_LIT(0.0) && gb >= EOM_LIT(0.0), falling = ga > EOM_LIT(0.0) && gb <= EOM_LIT(0.0);
         if (!((rising && ev->direction >= 0) || (falling && ev->direction <= 0)))
             continue;
         /* Illinois variant of regula falsi on g(dense(t)). */
-        for (it = 0; it < 200 && tb - ta > 4.0 * DBL_EPSILON * fmax(fabs(ta), fabs(tb)); ++it) {
-            double tm = tb - gb * (tb - ta) / (gb - ga);
+        for (it = 0; it < 200 && tb - ta > EOM_LIT(4.0) * EOM_REAL_EPSILON * eom_mathop(fmax)(eom_mathop(fabs)(ta), eom_mathop(fabs)(tb)); ++it) {
+            eom_real tm = tb - gb * (tb - ta) / (gb - ga);
             if (!(tm > ta && tm < tb))
-                tm = 0.5 * (ta + tb);
+                tm = EOM_LIT(0.5) * (ta + tb);
             rc = eom_ode_dense(o, tm, o->tmp);
             if (rc == EOM_OK)
                 rc = ev->g(ev->ctx, tm, o->tmp, &g);
@@ -214,18 +222,18 @@ static int locate_events(eom_ode *o, const double *g_new, double *te, int *rc_ou
                 *rc_out = rc;
                 return -1;
             }
-            if ((g < 0.0) == (gb < 0.0) && g != 0.0) {
+            if ((g < EOM_LIT(0.0)) == (gb < EOM_LIT(0.0)) && g != EOM_LIT(0.0)) {
                 tb = tm, gb = g;
                 if (side == 1)
-                    ga *= 0.5;
+                    ga *= EOM_LIT(0.5);
                 side = 1;
-            } else if (g == 0.0) {
+            } else if (g == EOM_LIT(0.0)) {
                 ta = tb = tm;
                 break;
             } else {
                 ta = tm, ga = g;
                 if (side == -1)
-                    gb *= 0.5;
+                    gb *= EOM_LIT(0.5);
                 side = -1;
             }
         }
@@ -241,7 +249,7 @@ int eom_ode_step(eom_ode *o)
 {
     const eom_method *m;
     const int nx = o != NULL && o->st.sys.model != NULL ? o->st.sys.model->nx : 0;
-    double h, err = 0.0, fac = 1.0;
+    eom_real h, err = EOM_LIT(0.0), fac = EOM_LIT(1.0);
     int rc, adaptive;
     if (o == NULL || o->st.method == NULL)
         return EOM_ERR_BAD_ARGUMENT;
@@ -251,9 +259,9 @@ int eom_ode_step(eom_ode *o)
         return EOM_ERR_BAD_ARGUMENT;
     o->message[0] = '\0';
     if (!o->started) {
-        double hmax = o->opt.h_max > 0.0 ? o->opt.h_max : o->t_stop - o->t;
+        eom_real hmax = o->opt.h_max > EOM_LIT(0.0) ? o->opt.h_max : o->t_stop - o->t;
         if (adaptive) {
-            if (o->opt.h0 > 0.0)
+            if (o->opt.h0 > EOM_LIT(0.0))
                 o->h = o->opt.h0;
             else if ((rc = initial_step(o, hmax, &o->h)) != EOM_OK) {
                 fail(o, rc, NULL);
@@ -273,19 +281,19 @@ int eom_ode_step(eom_ode *o)
         o->need_f = 0;
     }
     for (;;) {
-        const double left = o->t_stop - o->t;
-        const double h_round = 16.0 * DBL_EPSILON * fabs(o->t); /* h below this moves t by ~0 */
-        const double hmin = o->opt.h_min > h_round ? o->opt.h_min : (h_round > 1e-300 ? h_round : 1e-300);
+        const eom_real left = o->t_stop - o->t;
+        const eom_real h_round = EOM_LIT(16.0) * EOM_REAL_EPSILON * eom_mathop(fabs)(o->t); /* h below this moves t by ~0 */
+        const eom_real hmin = o->opt.h_min > h_round ? o->opt.h_min : (h_round > H_FLOOR ? h_round : H_FLOOR);
         int last = 0;
         if (o->attempts >= o->opt.max_steps) {
             fail(o, EOM_ERR_MAX_STEPS, "step budget exhausted");
             return EOM_ERR_MAX_STEPS;
         }
         h = o->h;
-        if (o->opt.h_max > 0.0 && h > o->opt.h_max)
+        if (o->opt.h_max > EOM_LIT(0.0) && h > o->opt.h_max)
             h = o->opt.h_max;
-        if (h >= left || (adaptive && h * 1.01 >= left) ||
-            (!adaptive && left - h <= 1e-9 * h)) {
+        if (h >= left || (adaptive && h * EOM_LIT(1.01) >= left) ||
+            (!adaptive && left - h <= EOM_LIT(1e-9) * h)) {
             h = left;
             last = 1;
         }
@@ -303,8 +311,8 @@ int eom_ode_step(eom_ode *o)
         } else {
             eom_vec_copy(nx, o->x, o->xnew);
             rc = m->step(&o->st, o->t, h, o->xnew, NULL);
-            err = 0.0;
-            fac = 1.0;
+            err = EOM_LIT(0.0);
+            fac = EOM_LIT(1.0);
         }
         if (rc == EOM_ERR_NEWTON || rc == EOM_ERR_NONFINITE) {
             o->st.stats.rejected++;
@@ -315,7 +323,7 @@ int eom_ode_step(eom_ode *o)
                                           : "non-finite state");
                 return rc;
             }
-            o->h = h * (rc == EOM_ERR_NEWTON ? fac : 0.25);
+            o->h = h * (rc == EOM_ERR_NEWTON ? fac : EOM_LIT(0.25));
             o->st.f0_state = o->st.f0_state == 2 ? 0 : o->st.f0_state;
             continue;
         }
@@ -324,7 +332,7 @@ int eom_ode_step(eom_ode *o)
             fail(o, rc, NULL);
             return rc;
         }
-        if (adaptive && !(err <= 1.0)) {
+        if (adaptive && !(err <= EOM_LIT(1.0))) {
             o->st.stats.rejected++;
             o->h = h * fac;
             continue;
@@ -359,11 +367,11 @@ int eom_ode_step(eom_ode *o)
         if (adaptive && !last)
             o->h = h * fac;
         else if (adaptive)
-            o->h = fmax(o->h, h); /* the next run (if any) starts from a sensible size */
+            o->h = eom_mathop(fmax)(o->h, h); /* the next run (if any) starts from a sensible size */
         break;
     }
     if (o->nevents > 0) {
-        double g_new[EOM_ODE_MAX_EVENTS], te;
+        eom_real g_new[EOM_ODE_MAX_EVENTS], te;
         int k;
         rc = eval_events(o, o->t, o->x, g_new);
         if (rc == EOM_OK) {
@@ -379,7 +387,7 @@ int eom_ode_step(eom_ode *o)
                     o->event_t = te;
                     o->event_count++;
                     rc = eval_events(o, o->t, o->x, g_new);
-                    g_new[k] = 0.0; /* on the surface: no event until it is left */
+                    g_new[k] = EOM_LIT(0.0); /* on the surface: no event until it is left */
                     /* The step's end slopes and history belong to the uncut step. */
                     o->st.f0_state = 0;
                     o->st.have_prev = 0;
@@ -391,7 +399,7 @@ int eom_ode_step(eom_ode *o)
             fail(o, rc, "event function failed");
             return rc;
         }
-        memcpy(o->g_old, g_new, sizeof(double) * (size_t)o->nevents);
+        memcpy(o->g_old, g_new, sizeof(eom_real) * (size_t)o->nevents);
     }
     return EOM_OK;
 }
@@ -411,11 +419,11 @@ int eom_ode_prepare_dense(eom_ode *o)
     return rc;
 }
 
-int eom_ode_dense(const eom_ode *o, double t, double *out)
+int eom_ode_dense(const eom_ode *o, eom_real t, eom_real *out)
 {
     const eom_method *m;
     int nx;
-    double theta, tend;
+    eom_real theta, tend;
     if (o == NULL || out == NULL || o->st.method == NULL)
         return EOM_ERR_BAD_ARGUMENT;
     m = o->st.method;
@@ -436,9 +444,9 @@ int eom_ode_dense(const eom_ode *o, double t, double *out)
         m->dense(&o->st, theta, o->h_last, o->x_old, o->xnew, out);
     } else {
         /* Cubic Hermite on the end points and slopes. */
-        const double t2 = theta * theta, t3 = t2 * theta, h = o->h_last;
-        const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0, h10 = t3 - 2.0 * t2 + theta;
-        const double h01 = -2.0 * t3 + 3.0 * t2, h11 = t3 - t2;
+        const eom_real t2 = theta * theta, t3 = t2 * theta, h = o->h_last;
+        const eom_real h00 = EOM_LIT(2.0) * t3 - EOM_LIT(3.0) * t2 + EOM_LIT(1.0), h10 = t3 - EOM_LIT(2.0) * t2 + theta;
+        const eom_real h01 = -EOM_LIT(2.0) * t3 + EOM_LIT(3.0) * t2, h11 = t3 - t2;
         int i;
         for (i = 0; i < nx; ++i)
             out[i] = h00 * o->x_old[i] + h01 * o->xnew[i] +
@@ -484,12 +492,12 @@ static int handle_event(eom_ode *o)
             fail(o, rc, "event function failed");
             return rc;
         }
-        o->g_old[o->event_index] = 0.0; /* on the surface: no event until it is left */
+        o->g_old[o->event_index] = EOM_LIT(0.0); /* on the surface: no event until it is left */
     }
     return EOM_OK;
 }
 
-int eom_ode_advance(eom_ode *o, double t_out, double *x_out)
+int eom_ode_advance(eom_ode *o, eom_real t_out, eom_real *x_out)
 {
     int rc;
     if (o == NULL || x_out == NULL || !isfinite(t_out) || t_out > o->t_stop)

@@ -28,20 +28,20 @@
 enum { EOM_ODE_MAX_EVENTS = 8 };
 
 typedef struct eom_ode_options {
-    double rtol, atol;       /* adaptive methods; defaults 1e-6, 1e-9 */
-    double h0;               /* adaptive: first step (0: automatic); fixed-step methods: the step */
-    double h_min;            /* smallest step allowed (0: 16 eps |t|) */
-    double h_max;            /* largest step (0: unlimited) */
+    eom_real rtol, atol;       /* adaptive methods; defaults 1e-6, 1e-9 */
+    eom_real h0;               /* adaptive: first step (0: automatic); fixed-step methods: the step */
+    eom_real h_min;            /* smallest step allowed (0: 16 eps |t|) */
+    eom_real h_max;            /* largest step (0: unlimited) */
     unsigned long max_steps; /* accepted + rejected attempts since the last reset (0: 100000) */
-    const double *atol_vec; /* nx per-state absolute tolerances, or NULL: atol for every state */
+    const eom_real *atol_vec; /* nx per-state absolute tolerances, or NULL: atol for every state */
 } eom_ode_options;
 
 /* Event function: *g = g(t, x); a sign change of g inside a step is an event. Return 0 or a code. */
-typedef int (*eom_event_fn)(void *ctx, double t, const double *x, double *g);
+typedef int (*eom_event_fn)(void *ctx, eom_real t, const eom_real *x, eom_real *g);
 /* Called at the located event time with the state there; may change x (the integrator then
  * restarts from it). Return 1 to stop the integration, 0 to continue; any other value is an
  * error code, passed through. */
-typedef int (*eom_event_action_fn)(void *ctx, double t, double *x);
+typedef int (*eom_event_action_fn)(void *ctx, eom_real t, eom_real *x);
 
 typedef struct eom_event {
     eom_event_fn g;
@@ -54,12 +54,12 @@ typedef struct eom_event {
 typedef struct eom_ode {
     eom_stepper st; /* method, system, method workspace and the counts (st.stats) */
     eom_ode_options opt;
-    double t;       /* time of x */
-    double h;       /* next step size to try */
-    double t_old;   /* the last accepted step is [t_old, t_old + h_last] */
-    double h_last;
-    double t_stop;  /* no step goes past it */
-    double *x, *x_old, *xnew, *f_old, *f_new, *tmp; /* nx each */
+    eom_real t;       /* time of x */
+    eom_real h;       /* next step size to try */
+    eom_real t_old;   /* the last accepted step is [t_old, t_old + h_last] */
+    eom_real h_last;
+    eom_real t_stop;  /* no step goes past it */
+    eom_real *x, *x_old, *xnew, *f_old, *f_new, *tmp; /* nx each */
     int dense_valid;
     int started;
     int need_f;     /* fixed-step Hermite: f at (t, x) not yet evaluated */
@@ -67,10 +67,10 @@ typedef struct eom_ode {
     unsigned long attempts;
     const eom_event *events;
     int nevents;
-    double g_old[EOM_ODE_MAX_EVENTS];
+    eom_real g_old[EOM_ODE_MAX_EVENTS];
     int event_pending;   /* an event was located and the state set to it; action not yet run */
     int event_index;     /* the last located event (-1: none yet) */
-    double event_t;      /* its time */
+    eom_real event_t;      /* its time */
     unsigned long event_count;
     int stopped;         /* a terminal event stopped the integration */
     char message[256];
@@ -84,10 +84,10 @@ size_t eom_ode_work_size(const eom_method *method, const eom_model *model);
  * methods; atol_vec must outlive o) or a fixed-step method without options.h0 > 0. The
  * tolerances enter every adaptive method's error norm and the implicit methods' Newton test. */
 int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
-                 const eom_ode_options *opt, double *work, size_t work_len);
+                 const eom_ode_options *opt, eom_real *work, size_t work_len);
 
 /* Start (again) at (t0, x0); no step goes past t_stop (>= t0). */
-int eom_ode_reset(eom_ode *o, double t0, const double *x0, double t_stop);
+int eom_ode_reset(eom_ode *o, eom_real t0, const eom_real *x0, eom_real t_stop);
 
 /* Watch n (<= EOM_ODE_MAX_EVENTS) events; the array must outlive the integration. Call after
  * eom_ode_reset (which clears them) and before the first step. */
@@ -105,11 +105,11 @@ int eom_ode_prepare_dense(eom_ode *o);
 /* x(t) for t within the last accepted step [t_old, t]. EOM_ERR_BAD_ARGUMENT outside it, for
  * dop853, vern8 and vern9 before eom_ode_prepare_dense, and after a failed eom_ode_step (its attempts
  * overwrote what the interpolant reads; x at t itself stays available). */
-int eom_ode_dense(const eom_ode *o, double t, double *out);
+int eom_ode_dense(const eom_ode *o, eom_real t, eom_real *out);
 
 /* Integrate until t_out (<= t_stop, not before the current step's start) and write x(t_out) to
  * x_out. Pending events are handled first. If a terminal event stops the integration before
  * t_out, returns EOM_OK with o->stopped = 1, o->t the event time and x_out the state there. */
-int eom_ode_advance(eom_ode *o, double t_out, double *x_out);
+int eom_ode_advance(eom_ode *o, eom_real t_out, eom_real *x_out);
 
 #endif

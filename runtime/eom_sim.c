@@ -5,7 +5,7 @@
 #include "eom_vec.h"
 
 #include <float.h>
-#include <math.h>
+#include "eom_math.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,7 +13,7 @@
  * params struct; at least one double so that a model without parameters still gets a pointer. */
 static size_t param_doubles(const eom_model *m)
 {
-    size_t n = (m->params_size + sizeof(double) - 1) / sizeof(double);
+    size_t n = (m->params_size + sizeof(eom_real) - 1) / sizeof(eom_real);
     return n > 0 ? n : 1;
 }
 
@@ -51,7 +51,7 @@ size_t eom_sim_work_size(const eom_model *model, const eom_method *method)
     return fixed_part(model, method) + step;
 }
 
-static int bind_stepper(eom_sim *sim, eom_stepper *st, const eom_system *sys, double *work,
+static int bind_stepper(eom_sim *sim, eom_stepper *st, const eom_system *sys, eom_real *work,
                         size_t len)
 {
     int rc = eom_stepper_init(st, sim->method, sys, work, len);
@@ -62,7 +62,7 @@ static int bind_stepper(eom_sim *sim, eom_stepper *st, const eom_system *sys, do
     return rc;
 }
 
-int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method, double *work,
+int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method, eom_real *work,
                  size_t work_len)
 {
     size_t need, off = 0;
@@ -112,25 +112,25 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
         off += 2u * (size_t)model->nx;
     }
 
-    memset(sim->params, 0, param_doubles(model) * sizeof(double));
+    memset(sim->params, 0, param_doubles(model) * sizeof(eom_real));
     if (model->default_params != NULL)
         model->default_params(sim->params);
     for (i = 0; i < model->nx; ++i)
         sim->x0[i] = sim->x[i] = model->x0[i];
     for (i = 0; i < model->nu; ++i)
         sim->u[i] = model->u0[i];
-    sim->t = 0.0;
+    sim->t = EOM_LIT(0.0);
     sim->warning[0] = '\0';
     sim->nstops = 0;
     sim->stop_index = -1;
-    sim->stop_t = 0.0;
+    sim->stop_t = EOM_LIT(0.0);
 
     sys.model = model;
     sys.params = sim->params;
     sys.u = sim->u;
     memset(&sim->ode_opt, 0, sizeof sim->ode_opt);
-    sim->ode_opt.rtol = 1e-6;
-    sim->ode_opt.atol = 1e-9;
+    sim->ode_opt.rtol = EOM_LIT(1e-6);
+    sim->ode_opt.atol = EOM_LIT(1e-9);
     for (i = 0; i < model->nx; ++i)
         sim->atol[i] = sim->ode_opt.atol;
     if (!is_adaptive(method)) {
@@ -148,7 +148,7 @@ int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method,
 int eom_sim_create(eom_sim *sim, const eom_model *model, const eom_method *method)
 {
     size_t need;
-    double *block;
+    eom_real *block;
     int rc;
     if (sim == NULL)
         return EOM_ERR_BAD_ARGUMENT;
@@ -179,7 +179,7 @@ void eom_sim_destroy(eom_sim *sim)
 }
 
 /* The named slot of one of the model's tables, or NULL with a message naming the known ones. */
-static double *find_slot(eom_sim *sim, eom_sim_target target, const char *name)
+static eom_real *find_slot(eom_sim *sim, eom_sim_target target, const char *name)
 {
     const eom_model *m = sim->model;
     const char *const *names;
@@ -208,7 +208,7 @@ static double *find_slot(eom_sim *sim, eom_sim_target target, const char *name)
     switch (target) {
     case EOM_SIM_PARAM:
         /* param_offsets are byte offsets into the all-double params struct. */
-        return sim->params + m->param_offsets[i] / sizeof(double);
+        return sim->params + m->param_offsets[i] / sizeof(eom_real);
     case EOM_SIM_X0:
         return sim->x0 + i;
     case EOM_SIM_ATOL:
@@ -218,9 +218,9 @@ static double *find_slot(eom_sim *sim, eom_sim_target target, const char *name)
     }
 }
 
-static int set_value(eom_sim *sim, eom_sim_target target, const char *name, double value)
+static int set_value(eom_sim *sim, eom_sim_target target, const char *name, eom_real value)
 {
-    double *slot;
+    eom_real *slot;
     if (sim == NULL || sim->model == NULL)
         return EOM_ERR_BAD_ARGUMENT;
     if (target == EOM_SIM_STOP_BELOW || target == EOM_SIM_STOP_ABOVE)
@@ -239,7 +239,7 @@ static int set_value(eom_sim *sim, eom_sim_target target, const char *name, doub
     }
     if (target == EOM_SIM_ATOL) {
         int i;
-        if (!(value > 0.0)) {
+        if (!(value > EOM_LIT(0.0))) {
             eom_format_message(sim->message, sizeof sim->message,
                                "the absolute tolerance of '%s' must be positive", name);
             return EOM_ERR_BAD_ARGUMENT;
@@ -254,28 +254,28 @@ static int set_value(eom_sim *sim, eom_sim_target target, const char *name, doub
     return EOM_OK;
 }
 
-int eom_sim_set_param(eom_sim *sim, const char *name, double value)
+int eom_sim_set_param(eom_sim *sim, const char *name, eom_real value)
 {
     return set_value(sim, EOM_SIM_PARAM, name, value);
 }
 
-int eom_sim_set_x0(eom_sim *sim, const char *name, double value)
+int eom_sim_set_x0(eom_sim *sim, const char *name, eom_real value)
 {
     return set_value(sim, EOM_SIM_X0, name, value);
 }
 
-int eom_sim_set_input(eom_sim *sim, const char *name, double value)
+int eom_sim_set_input(eom_sim *sim, const char *name, eom_real value)
 {
     return set_value(sim, EOM_SIM_INPUT, name, value);
 }
 
-int eom_sim_set_atol(eom_sim *sim, const char *name, double value)
+int eom_sim_set_atol(eom_sim *sim, const char *name, eom_real value)
 {
     return set_value(sim, EOM_SIM_ATOL, name, value);
 }
 
 /* The stop event's function: the distance of its state or output from its value. */
-static int stop_g(void *ctx, double t, const double *x, double *g)
+static int stop_g(void *ctx, eom_real t, const eom_real *x, eom_real *g)
 {
     const eom_sim_stop *s = ctx;
     const eom_sim *sim = s->sim;
@@ -290,7 +290,7 @@ static int stop_g(void *ctx, double t, const double *x, double *g)
     return rc;
 }
 
-int eom_sim_add_stop(eom_sim *sim, const char *name, int direction, double value)
+int eom_sim_add_stop(eom_sim *sim, const char *name, int direction, eom_real value)
 {
     const eom_model *m;
     eom_sim_stop *s;
@@ -368,13 +368,13 @@ static size_t digits(const char *s)
     return n;
 }
 
-int eom_sim_parse_number(const char *text, double *value)
+int eom_sim_parse_number(const char *text, eom_real *value)
 {
     const char *p = text;
     size_t int_digits, frac_digits = 0, i;
     int nonzero = 0;
     char *end;
-    double v;
+    double v; /* strtod reads a double; the range test is eom_real's */
     if (p == NULL || value == NULL)
         return EOM_ERR_BAD_ARGUMENT;
     if (*p == '+' || *p == '-')
@@ -403,13 +403,14 @@ int eom_sim_parse_number(const char *text, double *value)
         return EOM_ERR_BAD_ARGUMENT;
     /* strtod must read all of it: in a locale whose decimal point is not '.' it stops early. */
     v = strtod(text, &end);
-    if (end != p || !isfinite(v) || (nonzero && fabs(v) < DBL_MIN))
+    if (end != p || !(fabs(v) <= (double)EOM_REAL_MAX) ||
+        (nonzero && fabs(v) < (double)EOM_REAL_MIN))
         return EOM_ERR_BAD_ARGUMENT;
-    *value = v;
+    *value = (eom_real)v;
     return EOM_OK;
 }
 
-int eom_sim_get_param(const eom_sim *sim, const char *name, double *value)
+int eom_sim_get_param(const eom_sim *sim, const char *name, eom_real *value)
 {
     int i;
     if (sim == NULL || sim->model == NULL || value == NULL)
@@ -417,7 +418,7 @@ int eom_sim_get_param(const eom_sim *sim, const char *name, double *value)
     i = eom_name_index(sim->model->param_names, sim->model->np, name);
     if (i < 0)
         return EOM_ERR_BAD_ARGUMENT;
-    *value = sim->params[sim->model->param_offsets[i] / sizeof(double)];
+    *value = sim->params[sim->model->param_offsets[i] / sizeof(eom_real)];
     return EOM_OK;
 }
 
@@ -426,7 +427,7 @@ int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment)
     char name[128];
     const char *eq;
     size_t len;
-    double value;
+    eom_real value;
     if (sim == NULL || sim->model == NULL)
         return EOM_ERR_BAD_ARGUMENT;
     if (assignment == NULL || (eq = strchr(assignment, '=')) == NULL || eq == assignment) {
@@ -449,7 +450,7 @@ int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment)
     return set_value(sim, target, name, value);
 }
 
-static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
+static int observe(eom_sim *sim, eom_real t, eom_observer_fn observer, void *ctx)
 {
     const eom_model *m = sim->model;
     int rc;
@@ -457,7 +458,7 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
         rc = m->outputs(t, sim->x, sim->u, sim->params, sim->y);
         if (rc != EOM_OK) {
             eom_format_message(sim->message, sizeof sim->message,
-                               "outputs of %s failed at t = %.17g: %s", m->name, t,
+                               "outputs of %s failed at t = %.17g: %s", m->name, (double)t,
                                eom_strerror(rc));
             return rc;
         }
@@ -467,7 +468,7 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
      * or an infinity reaches the observer. */
     if (!eom_vec_all_finite(m->nx, sim->x) || !eom_vec_all_finite(m->ny, sim->y)) {
         eom_format_message(sim->message, sizeof sim->message, "%s of %s not finite at t = %.17g",
-                           eom_vec_all_finite(m->nx, sim->x) ? "outputs" : "state", m->name, t);
+                           eom_vec_all_finite(m->nx, sim->x) ? "outputs" : "state", m->name, (double)t);
         return EOM_ERR_NONFINITE;
     }
     if (observer == NULL)
@@ -476,7 +477,7 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
     if (rc != EOM_OK)
         eom_format_message(
             sim->message, sizeof sim->message, "%s at t = %.17g",
-            rc == EOM_ERR_IO ? "writing output failed" : "the observer stopped the run", t);
+            rc == EOM_ERR_IO ? "writing output failed" : "the observer stopped the run", (double)t);
     return rc;
 }
 
@@ -485,11 +486,11 @@ static int observe(eom_sim *sim, double t, eom_observer_fn observer, void *ctx)
  * shorter step lands on t_end. */
 static long step_count(const eom_sim_span *span)
 {
-    double r = (span->t_end - span->t0) / span->h;
-    double nearest = floor(r + 0.5);
-    if (fabs(r - nearest) <= 1e-9 * (nearest > 1.0 ? nearest : 1.0))
+    eom_real r = (span->t_end - span->t0) / span->h;
+    eom_real nearest = eom_mathop(floor)(r + EOM_LIT(0.5));
+    if (eom_mathop(fabs)(r - nearest) <= EOM_LIT(1e-9) * (nearest > EOM_LIT(1.0) ? nearest : EOM_LIT(1.0)))
         return (long)nearest;
-    return (long)ceil(r);
+    return (long)eom_mathop(ceil)(r);
 }
 
 /* Adaptive methods: the driver chooses the steps; the grid points are dense-output samples. */
@@ -515,7 +516,7 @@ static int run_adaptive(eom_sim *sim, const eom_sim_span *span, long n, eom_obse
         return rc;
     }
     for (k = 1; k <= n && rc == EOM_OK; ++k) {
-        double t_next = k == n ? span->t_end : span->t0 + (double)k * span->h;
+        eom_real t_next = k == n ? span->t_end : span->t0 + (eom_real)k * span->h;
         if (k % span->every != 0 && k != n)
             continue;
         rc = eom_ode_advance(&sim->ode, t_next, sim->x);
@@ -528,7 +529,7 @@ static int run_adaptive(eom_sim *sim, const eom_sim_span *span, long n, eom_obse
                 eom_format_message(sim->message, sizeof sim->message,
                                    "%s; the solution may blow up here, or the tolerances (rtol "
                                    "%.3g, atol %.3g) be too tight",
-                                   sim->ode.message, sim->ode_opt.rtol, sim->ode_opt.atol);
+                                   sim->ode.message, (double)sim->ode_opt.rtol, (double)sim->ode_opt.atol);
             else
                 eom_format_message(sim->message, sizeof sim->message, "%s", sim->ode.message);
             break;
@@ -546,20 +547,20 @@ static int run_adaptive(eom_sim *sim, const eom_sim_span *span, long n, eom_obse
     return rc;
 }
 
-static double norm_inf(int n, const double *v)
+static eom_real norm_inf(int n, const eom_real *v)
 {
-    double m = 0.0;
+    eom_real m = EOM_LIT(0.0);
     int i;
     for (i = 0; i < n; ++i)
-        m = fmax(m, fabs(v[i]));
+        m = eom_mathop(fmax)(m, eom_mathop(fabs)(v[i]));
     return m;
 }
 
 /* The growth check of fixed-step runs (eom_sim.h). */
 typedef struct growth_watch {
-    double reference; /* max-norm of x0, or of the first nonzero state; 0 until there is one */
+    eom_real reference; /* max-norm of x0, or of the first nonzero state; 0 until there is one */
     long steps;       /* steps taken since the reference state */
-    double next;      /* the max-norm at which the next probe runs */
+    eom_real next;      /* the max-norm at which the next probe runs */
     int done;         /* a warning was issued */
 } growth_watch;
 
@@ -574,10 +575,10 @@ static void growth_init(growth_watch *g, const eom_sim *sim)
 /* What one step of h and two of h/2 from (sim->t, sim->x) on the probe stepper say: *d, the
  * max-norm of their difference over the larger of their max-norms, and *dlog, the log of the
  * ratio of their max-norms (their growth rates' difference). Returns 0, or 1 when a step fails. */
-static int probe(eom_sim *sim, double h, double *d, double *dlog)
+static int probe(eom_sim *sim, eom_real h, eom_real *d, eom_real *dlog)
 {
     const int nx = sim->model->nx;
-    double *full = sim->probe_full, *half = sim->probe_half, diff = 0.0, nf, nh;
+    eom_real *full = sim->probe_full, *half = sim->probe_half, diff = EOM_LIT(0.0), nf, nh;
     int i, rc;
     eom_vec_copy(nx, sim->x, full);
     eom_vec_copy(nx, sim->x, half);
@@ -585,17 +586,17 @@ static int probe(eom_sim *sim, double h, double *d, double *dlog)
     rc = eom_stepper_step(&sim->probe, sim->t, h, full);
     eom_stepper_reset(&sim->probe);
     if (rc == EOM_OK)
-        rc = eom_stepper_step(&sim->probe, sim->t, 0.5 * h, half);
+        rc = eom_stepper_step(&sim->probe, sim->t, EOM_LIT(0.5) * h, half);
     if (rc == EOM_OK)
-        rc = eom_stepper_step(&sim->probe, sim->t + 0.5 * h, 0.5 * h, half);
+        rc = eom_stepper_step(&sim->probe, sim->t + EOM_LIT(0.5) * h, EOM_LIT(0.5) * h, half);
     if (rc != EOM_OK)
         return 1;
     for (i = 0; i < nx; ++i)
-        diff = fmax(diff, fabs(full[i] - half[i]));
+        diff = eom_mathop(fmax)(diff, eom_mathop(fabs)(full[i] - half[i]));
     nf = norm_inf(nx, full);
     nh = norm_inf(nx, half);
-    *d = nf > 0.0 || nh > 0.0 ? diff / fmax(nf, nh) : 0.0;
-    *dlog = nf > 0.0 && nh > 0.0 ? fabs(log(nf / nh)) : HUGE_VAL;
+    *d = nf > EOM_LIT(0.0) || nh > EOM_LIT(0.0) ? diff / eom_mathop(fmax)(nf, nh) : EOM_LIT(0.0);
+    *dlog = nf > EOM_LIT(0.0) && nh > EOM_LIT(0.0) ? eom_mathop(fabs)(eom_mathop(log)(nf / nh)) : EOM_REAL_INF;
     return 0;
 }
 
@@ -603,14 +604,14 @@ static int probe(eom_sim *sim, double h, double *d, double *dlog)
  * probe's steps disagree (the local error is a sizeable part of the state) or their growth
  * rates differ by more than EOM_SIM_UNRESOLVED of the run's mean log-growth per step (halving
  * the step would change the growth seen so far, G, by a factor above G^EOM_SIM_UNRESOLVED). */
-static void growth_check(growth_watch *g, eom_sim *sim, double h)
+static void growth_check(growth_watch *g, eom_sim *sim, eom_real h)
 {
-    const double size = norm_inf(sim->model->nx, sim->x);
-    double d = HUGE_VAL, dlog = HUGE_VAL, growth, mean_rate;
+    const eom_real size = norm_inf(sim->model->nx, sim->x);
+    eom_real d = EOM_REAL_INF, dlog = EOM_REAL_INF, growth, mean_rate;
     int failed;
     if (g->done)
         return;
-    if (g->reference == 0.0) {
+    if (g->reference == EOM_LIT(0.0)) {
         g->reference = size;
         g->next = size * EOM_SIM_GROWTH_FACTOR;
         return;
@@ -619,7 +620,7 @@ static void growth_check(growth_watch *g, eom_sim *sim, double h)
     if (!(size > g->next))
         return;
     growth = size / g->reference;
-    mean_rate = log(growth) / (double)g->steps;
+    mean_rate = eom_mathop(log)(growth) / (eom_real)g->steps;
     failed = probe(sim, h, &d, &dlog);
     if (!failed && d <= EOM_SIM_UNRESOLVED && dlog <= EOM_SIM_UNRESOLVED * mean_rate) {
         g->next = size * EOM_SIM_GROWTH_FACTOR;
@@ -631,15 +632,15 @@ static void growth_check(growth_watch *g, eom_sim *sim, double h)
                            "%s with h = %.3g does not resolve %s: by t = %.6g the state grew "
                            "%.2g times, and a step of h from there fails (past the stability "
                            "limit? use a smaller step or an adaptive method)",
-                           sim->method->name, h, sim->model->name, sim->t, growth);
+                           sim->method->name, (double)h, sim->model->name, (double)sim->t, (double)growth);
     else
         eom_format_message(sim->warning, sizeof sim->warning,
                            "%s with h = %.3g does not resolve %s: by t = %.6g the state grew "
                            "%.2g times; a step of h and two of h/2 differ by %.2g of the state, "
                            "their growth by %.2g of the mean per step (past the stability limit? "
                            "use a smaller step or an adaptive method)",
-                           sim->method->name, h, sim->model->name, sim->t, growth, d,
-                           dlog / mean_rate);
+                           sim->method->name, (double)h, sim->model->name, (double)sim->t, (double)growth, (double)d,
+                           (double)(dlog / mean_rate));
 }
 
 int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer, void *ctx)
@@ -653,14 +654,14 @@ int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer
     m = sim->model;
     sim->message[0] = '\0';
     if (span == NULL || !isfinite(span->t0) || !isfinite(span->t_end) || !isfinite(span->h) ||
-        span->h <= 0.0 || span->t_end < span->t0 || span->every < 1) {
+        span->h <= EOM_LIT(0.0) || span->t_end < span->t0 || span->every < 1) {
         eom_format_message(sim->message, sizeof sim->message,
                            "bad time span: need finite t0 <= t_end, h > 0 and every >= 1");
         return EOM_ERR_BAD_ARGUMENT;
     }
     /* Time is t0 + k*h, never a running sum, so that rounding does not accumulate; the step count
      * must stay well inside the range where k*h is exact in a long and a double. */
-    if ((span->t_end - span->t0) / span->h > 1e15) {
+    if ((span->t_end - span->t0) / span->h > EOM_LIT(1e15)) {
         eom_format_message(sim->message, sizeof sim->message,
                            "too many steps: (t_end - t0)/h > 1e15");
         return EOM_ERR_BAD_ARGUMENT;
@@ -683,12 +684,12 @@ int eom_sim_run(eom_sim *sim, const eom_sim_span *span, eom_observer_fn observer
         return run_adaptive(sim, span, n, observer, ctx);
     growth_init(&growth, sim);
     for (k = 1; k <= n; ++k) {
-        double t_next = k == n ? span->t_end : span->t0 + (double)k * span->h;
+        eom_real t_next = k == n ? span->t_end : span->t0 + (eom_real)k * span->h;
         rc = eom_stepper_step(&sim->stepper, sim->t, t_next - sim->t, sim->x);
         if (rc != EOM_OK) {
             eom_format_message(sim->message, sizeof sim->message,
                                "%s step %ld of %s from t = %.17g failed: %s", sim->method->name, k,
-                               m->name, sim->t, eom_strerror(rc));
+                               m->name, (double)sim->t, eom_strerror(rc));
             return rc;
         }
         sim->t = t_next;

@@ -39,58 +39,58 @@ typedef struct eom_sim_stop {
     eom_sim *sim;
     int index;     /* into the states, or into the outputs when is_output */
     int is_output;
-    double value;
+    eom_real value;
 } eom_sim_stop;
 
 enum { EOM_SIM_MAX_STOPS = EOM_ODE_MAX_EVENTS };
 
 /* Called at t0, after every `every`-th step and after the last step. y holds the model's ny
  * outputs at (t, x) (NULL when ny == 0). A nonzero return stops the run with that code. */
-typedef int (*eom_observer_fn)(void *ctx, const eom_sim *sim, double t, const double *x,
-                               const double *y);
+typedef int (*eom_observer_fn)(void *ctx, const eom_sim *sim, eom_real t, const eom_real *x,
+                               const eom_real *y);
 
 struct eom_sim {
     const eom_model *model;
     const eom_method *method;
-    double *params;      /* the parameter block (model->params_size bytes, double aligned) */
-    double *x0;          /* initial state, nx */
-    double *u;           /* inputs, nu (NULL when nu == 0) */
-    double *x;           /* current state, nx: after a run, the state at time t */
-    double *y;           /* outputs, ny (NULL when ny == 0) */
-    double t;            /* time of x */
+    eom_real *params;      /* the parameter block (model->params_size bytes, eom_real aligned) */
+    eom_real *x0;          /* initial state, nx */
+    eom_real *u;           /* inputs, nu (NULL when nu == 0) */
+    eom_real *x;           /* current state, nx: after a run, the state at time t */
+    eom_real *y;           /* outputs, ny (NULL when ny == 0) */
+    eom_real t;            /* time of x */
     eom_stepper stepper; /* its stats count the last run's steps, calls and factorizations */
     /* Adaptive methods (EOM_METHOD_ADAPTIVE) run through the adaptive driver: tolerances and
      * limits in ode_opt (eom_sim_init sets rtol 1e-6, atol 1e-9), and the samples at the span's
      * grid come from dense output, so span.h is then the output spacing, not the step. */
     eom_ode_options ode_opt;
-    double *atol;        /* nx per-state absolute tolerances; ode_opt.atol_vec points here once
+    eom_real *atol;        /* nx per-state absolute tolerances; ode_opt.atol_vec points here once
                             eom_sim_set_atol has been called */
     eom_ode ode;
-    double *step_work;
+    eom_real *step_work;
     size_t step_work_len;
     /* The growth check of fixed-step runs (NULL for adaptive methods): its stepper, workspace and
      * the two probe states, nx each. */
     eom_stepper probe;
-    double *probe_full, *probe_half;
-    double *owned;       /* the block eom_sim_create allocated, else NULL */
+    eom_real *probe_full, *probe_half;
+    eom_real *owned;       /* the block eom_sim_create allocated, else NULL */
     /* Stop events (adaptive methods): nstops of them, watched by the adaptive driver on every
      * run; stop_index is the one that ended the last run (-1: it reached t_end), at stop_t. */
     eom_sim_stop stops[EOM_SIM_MAX_STOPS];
     eom_event stop_events[EOM_SIM_MAX_STOPS];
     int nstops;
     int stop_index;
-    double stop_t;
+    eom_real stop_t;
     char message[256];   /* why the last call failed, one line; "" after success */
     char warning[320];   /* the growth check's finding on the last run, one line; "" if none */
 };
 
 /* The growth check's thresholds (see the top of this file). */
-#define EOM_SIM_GROWTH_FACTOR 1e3
-#define EOM_SIM_UNRESOLVED 0.1
+#define EOM_SIM_GROWTH_FACTOR EOM_LIT(1e3)
+#define EOM_SIM_UNRESOLVED EOM_LIT(0.1)
 
 typedef struct eom_sim_span {
-    double t0, t_end; /* t_end >= t0 */
-    double h;         /* step, > 0; a last partial step lands exactly on t_end */
+    eom_real t0, t_end; /* t_end >= t0 */
+    eom_real h;         /* step, > 0; a last partial step lands exactly on t_end */
     long every;       /* observe after every `every` steps (>= 1); t_end is always observed */
 } eom_sim_span;
 
@@ -111,7 +111,7 @@ size_t eom_sim_work_size(const eom_model *model, const eom_method *method);
 /* Set up sim in the caller's block and load the model's defaults. Codes: EOM_ERR_BAD_ARGUMENT
  * (NULL, or a method that cannot integrate this model: see sim->message), EOM_ERR_NO_MEMORY
  * (work_len < eom_sim_work_size). */
-int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method, double *work,
+int eom_sim_init(eom_sim *sim, const eom_model *model, const eom_method *method, eom_real *work,
                  size_t work_len);
 
 /* eom_sim_init with a block from one malloc; release with eom_sim_destroy. Returns
@@ -121,12 +121,12 @@ void eom_sim_destroy(eom_sim *sim);
 
 /* Overrides by name. Unknown name or non-finite value: EOM_ERR_BAD_ARGUMENT with a message that
  * lists the known names. */
-int eom_sim_set_param(eom_sim *sim, const char *name, double value);
-int eom_sim_set_x0(eom_sim *sim, const char *name, double value);
-int eom_sim_set_input(eom_sim *sim, const char *name, double value);
+int eom_sim_set_param(eom_sim *sim, const char *name, eom_real value);
+int eom_sim_set_x0(eom_sim *sim, const char *name, eom_real value);
+int eom_sim_set_input(eom_sim *sim, const char *name, eom_real value);
 /* The absolute tolerance of one state (adaptive methods; value > 0). The first call fills every
  * state's entry with ode_opt.atol as it is then, and points ode_opt.atol_vec at sim->atol. */
-int eom_sim_set_atol(eom_sim *sim, const char *name, double value);
+int eom_sim_set_atol(eom_sim *sim, const char *name, eom_real value);
 
 /* Ends every later run where the state or output `name` (states are looked up first) crosses
  * value: falling through it (direction -1: the value is reached from above) or rising (+1). The
@@ -135,13 +135,13 @@ int eom_sim_set_atol(eom_sim *sim, const char *name, double value);
  * and when. A run that starts on the far side stops only after crossing back and then through the
  * value in the given direction. EOM_ERR_BAD_ARGUMENT for a fixed-step method (its runs do not go
  * through the driver), an unknown name, a non-finite value, or more than EOM_SIM_MAX_STOPS. */
-int eom_sim_add_stop(eom_sim *sim, const char *name, int direction, double value);
+int eom_sim_add_stop(eom_sim *sim, const char *name, int direction, eom_real value);
 
 /* The name of stop i, for messages. */
 const char *eom_sim_stop_name(const eom_sim *sim, int i);
 
 /* Reads a parameter by name into *value (EOM_ERR_BAD_ARGUMENT for an unknown name). */
-int eom_sim_get_param(const eom_sim *sim, const char *name, double *value);
+int eom_sim_get_param(const eom_sim *sim, const char *name, eom_real *value);
 
 /* Parses "name=value" (value as eom_sim_parse_number reads it) and sets it (for the stop targets:
  * adds the stop). */
@@ -151,7 +151,7 @@ int eom_sim_assign(eom_sim *sim, eom_sim_target target, const char *assignment);
  * digit before or after the point, nothing before or after it (no spaces). Hexadecimal, inf,
  * nan, and values outside the normal double range (overflow, or underflow to a subnormal or 0
  * from nonzero digits) are refused. EOM_OK, or EOM_ERR_BAD_ARGUMENT with *value untouched. */
-int eom_sim_parse_number(const char *text, double *value);
+int eom_sim_parse_number(const char *text, eom_real *value);
 
 /* Integrate from (span->t0, x0). Returns EOM_OK, EOM_ERR_BAD_ARGUMENT for a bad span, the
  * stepper's or the outputs function's code (sim->x, sim->t then hold the last good state),

@@ -19,13 +19,14 @@
 
 #include <stddef.h>
 
+#include "eom_config.h"
 #include "eom_model.h"
 #include "eom_tableau.h"
 
 typedef struct eom_system {
     const eom_model *model;
     const void *params; /* the model's parameter block (params_size bytes) */
-    const double *u;    /* nu inputs, held constant; may be NULL when nu == 0 */
+    const eom_real *u;    /* nu inputs, held constant; may be NULL when nu == 0 */
 } eom_system;
 
 typedef struct eom_step_stats {
@@ -59,29 +60,29 @@ typedef size_t (*eom_work_size_fn)(const eom_method *method, const eom_model *mo
  * left unchanged and the code says why: the model's own code, or EOM_ERR_NONFINITE when the new
  * state is not finite. work has at least work_size(method, model) doubles. */
 typedef struct eom_stepper eom_stepper;
-typedef int (*eom_step_fn)(eom_stepper *s, double t, double h, double *x, double *err);
+typedef int (*eom_step_fn)(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err);
 
 /* One attempt of an adaptive step of size h from (t, x) (eom_ode.h drives it): the candidate
  * state goes to xnew and *err_norm receives the scaled RMS norm of the local error estimate
  * (accept when <= 1; tolerances s->rtol, s->atol). EOM_ERR_NEWTON means the stage equations did
  * not converge; *h_factor then suggests the factor for the retry. Other codes are the model's. */
-typedef int (*eom_attempt_fn)(eom_stepper *s, double t, double h, const double *x, double *xnew,
-                              double *err_norm, double *h_factor);
+typedef int (*eom_attempt_fn)(eom_stepper *s, eom_real t, eom_real h, const eom_real *x, eom_real *xnew,
+                              eom_real *err_norm, eom_real *h_factor);
 /* Called when the driver accepts the attempt (t, h, x -> xnew): prepares dense output and the
  * state the next attempt starts from. */
-typedef void (*eom_accept_fn)(eom_stepper *s, double t, double h, const double *x,
-                              const double *xnew);
+typedef void (*eom_accept_fn)(eom_stepper *s, eom_real t, eom_real h, const eom_real *x,
+                              const eom_real *xnew);
 /* Dense output over the last accepted step [t_old, t_old + h]: out = x(t_old + theta h),
  * theta in [0, 1]. x_old and x_new are that step's end points. */
-typedef void (*eom_dense_fn)(const eom_stepper *s, double theta, double h, const double *x_old,
-                             const double *x_new, double *out);
+typedef void (*eom_dense_fn)(const eom_stepper *s, eom_real theta, eom_real h, const eom_real *x_old,
+                             const eom_real *x_new, eom_real *out);
 /* Methods whose dense output needs extra rhs evaluations (dop853: three stages, vern8: eight,
  * vern9: ten) compute them here, once per accepted step and only when dense output is used
  * (eom_ode calls it before the first eom_dense_fn call of a step). The Verner pairs' first extra
  * stage is f at the step's end point, which their next step then reuses (f0_state). Returns
  * EOM_OK or the rhs's code. */
-typedef int (*eom_dense_prepare_fn)(eom_stepper *s, double t, double h, const double *x_old,
-                                    const double *x_new);
+typedef int (*eom_dense_prepare_fn)(eom_stepper *s, eom_real t, eom_real h, const eom_real *x_old,
+                                    const eom_real *x_new);
 
 struct eom_method {
     const char *name;        /* command-line name: "rk4" */
@@ -128,39 +129,40 @@ typedef struct eom_newton_state {
     int jac_current; /* ... evaluated at the start of the current step */
     int jac_stale;   /* re-evaluate it before the next attempt (slow convergence seen) */
     int jac_age;     /* accepted steps since the Jacobian was evaluated */
-    double h_jac;    /* the step size of the attempt it was evaluated for */
+    eom_real h_jac;    /* the step size of the attempt it was evaluated for */
     int lu_valid;    /* the workspace holds the factors of the Newton matrix for h_lu */
-    double h_lu;
-    double theta;    /* last observed contraction rate */
-    double faccon;   /* Radau's convergence factor, carried across steps */
+    eom_real h_lu;
+    eom_real theta;    /* last observed contraction rate */
+    eom_real faccon;   /* Radau's convergence factor, carried across steps */
     int newt;        /* iterations of the last attempt */
     int rejected;    /* the last attempt was rejected (no step-size increase right after) */
-    double err_last; /* error norm of the last attempt */
-    double h_acc, err_acc; /* implicit methods: last accepted step and its error (predictive control) */
+    eom_real err_last; /* error norm of the last attempt */
+    eom_real h_acc, err_acc; /* implicit methods: last accepted step and its error (predictive control) */
     /* explicit pairs' PI control: log(err_last), and beta log(err_acc), its memory term */
-    double log_err_last, beta_log_err_acc;
+    eom_real log_err_last, beta_log_err_acc;
 } eom_newton_state;
 
 struct eom_stepper {
     const eom_method *method;
     eom_system sys;
-    double *work;
+    eom_real *work;
     size_t work_len; /* doubles */
     eom_step_stats stats;
     /* Tolerances: the adaptive error norm, and the Newton stopping test of implicit methods
-     * (fixed-step use too). eom_stepper_init sets rtol = atol = 1e-10 and atol_vec = NULL. */
-    double rtol, atol;
-    const double *atol_vec; /* nx per-state absolute tolerances, or NULL: atol for every state */
+     * (fixed-step use too). eom_stepper_init sets rtol = atol = EOM_TOL_DEFAULT
+     * (eom_math.h: 1e-10 in double, 1e-5 in float) and atol_vec = NULL. */
+    eom_real rtol, atol;
+    const eom_real *atol_vec; /* nx per-state absolute tolerances, or NULL: atol for every state */
     int f0_state; /* method-private: what the workspace knows about f(t, x) at the step start */
     int have_prev; /* method-private: the last accepted step's data is valid (Radau extrapolation;
                       dop853, vern8, vern9: the dense-output stages of the last accepted step are
                       computed) */
-    double h_prev; /* size of the last accepted step */
+    eom_real h_prev; /* size of the last accepted step */
     eom_newton_state nw;
 };
 
 /* The absolute tolerance of state i: atol_vec[i], or atol when there is no vector. */
-static inline double eom_stepper_atol(const eom_stepper *s, int i)
+static inline eom_real eom_stepper_atol(const eom_stepper *s, int i)
 {
     return s->atol_vec != NULL ? s->atol_vec[i] : s->atol;
 }
@@ -173,13 +175,13 @@ size_t eom_stepper_work_size(const eom_method *method, const eom_model *model);
  * workspace must outlive the stepper. Returns EOM_ERR_BAD_ARGUMENT for NULL or inconsistent
  * arguments (including a method the model cannot use), EOM_ERR_NO_MEMORY when work_len is smaller
  * than eom_stepper_work_size. */
-int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system *sys, double *work,
+int eom_stepper_init(eom_stepper *s, const eom_method *method, const eom_system *sys, eom_real *work,
                      size_t work_len);
 
 /* One step of size h (finite, nonzero) from time t; see eom_step_fn for x and the codes.
  * Implicit methods return EOM_ERR_NEWTON when the stage equations do not converge even with a
  * fresh Jacobian (x unchanged). */
-int eom_stepper_step(eom_stepper *s, double t, double h, double *x);
+int eom_stepper_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x);
 
 /* Forget everything carried between steps (f at the step start, the Jacobian and LU factors,
  * Radau's extrapolation data): needed after the caller changes x or the parameters between
@@ -188,7 +190,7 @@ void eom_stepper_reset(eom_stepper *s);
 
 /* The model's Jacobian at (t, x) into J (nx*nx), or, when the model has no jac_x, forward
  * differences of the rhs (f0 = f(t, x) given; nx rhs calls; tmp has 2 nx doubles). */
-int eom_stepper_jacobian(eom_stepper *s, double t, const double *x, const double *f0, double *J,
-                         double *tmp);
+int eom_stepper_jacobian(eom_stepper *s, eom_real t, const eom_real *x, const eom_real *f0, eom_real *J,
+                         eom_real *tmp);
 
 #endif

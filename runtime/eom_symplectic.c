@@ -1,6 +1,7 @@
 /* eom_symplectic.c - see eom_symplectic.h. */
 #include "eom_symplectic.h"
 #include "eom_vec.h"
+#include "eom_math.h"
 
 static int is_second_order(const eom_model *m)
 {
@@ -14,13 +15,13 @@ size_t eom_symplectic_euler_work_size(const eom_model *model)
     return 2u * (size_t)model->nx;
 }
 
-int eom_symplectic_euler_step(const eom_system *sys, double t, double h, double *x, double *work,
+int eom_symplectic_euler_step(const eom_system *sys, eom_real t, eom_real h, eom_real *x, eom_real *work,
                               eom_step_stats *stats)
 {
     const eom_model *m = sys->model;
     const int nq = m->nq, nx = m->nx;
-    double *xdot = work;
-    double *xnew = work + nx;
+    eom_real *xdot = work;
+    eom_real *xnew = work + nx;
     int i, rc;
 
     if (!is_second_order(m))

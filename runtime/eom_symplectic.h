@@ -19,7 +19,7 @@ size_t eom_symplectic_euler_work_size(const eom_model *model);
 /* One step of size h from t; x is replaced on success and unchanged on failure. Returns EOM_OK, the
  * rhs's code, EOM_ERR_NONFINITE, or EOM_ERR_BAD_ARGUMENT for a model that is not second-order.
  * stats may be NULL. */
-int eom_symplectic_euler_step(const eom_system *sys, double t, double h, double *x, double *work,
+int eom_symplectic_euler_step(const eom_system *sys, eom_real t, eom_real h, eom_real *x, eom_real *work,
                               eom_step_stats *stats);
 
 #endif

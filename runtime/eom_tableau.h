@@ -8,15 +8,17 @@
 #ifndef EOM_TABLEAU_H
 #define EOM_TABLEAU_H
 
+#include "eom_config.h"
+
 typedef struct eom_rk_tableau {
     const char *name;
     int stages; /* s */
     int order;  /* classical order of the weights b */
-    const double
+    const eom_real
         *a; /* s*s row-major, a[i*s + j]; explicit methods: zero on and above the diagonal */
-    const double *b; /* s weights */
-    const double *c; /* s nodes; c[i] = sum_j a[i*s + j] */
-    const double
+    const eom_real *b; /* s weights */
+    const eom_real *c; /* s nodes; c[i] = sum_j a[i*s + j] */
+    const eom_real
         *bhat;     /* s embedded weights for an error estimate, NULL when the method has none */
     int order_hat; /* order of bhat (0 when bhat is NULL) */
 } eom_rk_tableau;
@@ -31,17 +33,17 @@ extern const eom_rk_tableau eom_rk_rk4;      /* classical fourth-order Runge-Kut
 extern const eom_rk_tableau eom_rk_dopri5; /* Dormand-Prince 5(4), FSAL, 7 stages */
 /* Dense output of Dormand-Prince (Hairer's DOPRI5): the weights d_i of the fifth interpolation
  * coefficient h sum_i d_i k_i (7 entries). */
-extern const double eom_rk_dopri5_dense[7];
+extern const eom_real eom_rk_dopri5_dense[7];
 /* Dormand-Prince 8(5,3), Hairer's DOP853: 12 stages, order 8, bhat the 5th-order estimator. */
 extern const eom_rk_tableau eom_rk_dop853;
 /* Its 3rd-order estimator weights (12): the error norm combines both estimates as DOP853 does. */
-extern const double eom_rk_dop853_bhat3[12];
+extern const eom_real eom_rk_dop853_bhat3[12];
 /* Dense output (7th order): three extra stages 14..16 (rows of 16 entries over stages 1..16,
  * stage 13 being f at the new point), their nodes, and the 4 x 16 weights of the interpolation
  * coefficients 5..8. */
-extern const double eom_rk_dop853_extra_a[48];
-extern const double eom_rk_dop853_extra_c[3];
-extern const double eom_rk_dop853_dense[64];
+extern const eom_real eom_rk_dop853_extra_a[48];
+extern const eom_real eom_rk_dop853_extra_c[3];
+extern const eom_real eom_rk_dop853_dense[64];
 /* Verner's most efficient 8(7) pair: 13 stages, order 8, bhat of order 7, not first same as
  * last. */
 extern const eom_rk_tableau eom_rk_vern8;
@@ -49,9 +51,9 @@ extern const eom_rk_tableau eom_rk_vern8;
  * 14 is f at the new point), their nodes, and the weights of slots i = 0..20,
  * b_i(theta) = theta (b_i + (theta - 1) sum_{j=0..6} dense[7 i + j] (2 theta - 1)^j), with
  * b_i = 0 beyond stage 13 (zero rows for stages 2..5 and 13). */
-extern const double eom_rk_vern8_extra_a[168];
-extern const double eom_rk_vern8_extra_c[8];
-extern const double eom_rk_vern8_dense[147];
+extern const eom_real eom_rk_vern8_extra_a[168];
+extern const eom_real eom_rk_vern8_extra_c[8];
+extern const eom_real eom_rk_vern8_dense[147];
 /* Verner's most efficient 9(8) pair: 16 stages, order 9, bhat of order 8, not first same as
  * last. */
 extern const eom_rk_tableau eom_rk_vern9;
@@ -60,9 +62,9 @@ extern const eom_rk_tableau eom_rk_vern9;
  * b_i(theta) = theta (b_i + (theta - 1) sum_{j=0..7} dense[8 i + j] (2 theta - 1)^j), with
  * b_i = 0 beyond stage 16 (zero rows for stages 2..7 and 16). This form ends at b exactly and
  * keeps the coefficients under 23; in powers of theta they reach 1e4. */
-extern const double eom_rk_vern9_extra_a[260];
-extern const double eom_rk_vern9_extra_c[10];
-extern const double eom_rk_vern9_dense[208];
+extern const eom_real eom_rk_vern9_extra_a[260];
+extern const eom_real eom_rk_vern9_extra_c[10];
+extern const eom_real eom_rk_vern9_dense[208];
 
 /* Implicit methods. */
 extern const eom_rk_tableau eom_rk_implicit_euler; /* backward Euler, order 1, L-stable */
@@ -86,6 +88,6 @@ int eom_rk_tableau_is_explicit(const eom_rk_tableau *tab);
 
 /* Consistency of the data itself: sizes positive, c_i = sum_j a_ij and sum_i b_i = 1 (and the same
  * for bhat) to within tol. Returns EOM_OK or EOM_ERR_BAD_ARGUMENT. Catches typos in new tables. */
-int eom_rk_tableau_check(const eom_rk_tableau *tab, double tol);
+int eom_rk_tableau_check(const eom_rk_tableau *tab, eom_real tol);
 
 #endif

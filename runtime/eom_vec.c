@@ -1,9 +1,9 @@
 /* eom_vec.c - see eom_vec.h. */
 #include "eom_vec.h"
 
-#include <math.h>
+#include "eom_math.h"
 
-int eom_vec_all_finite(int n, const double *v)
+int eom_vec_all_finite(int n, const eom_real *v)
 {
     int i;
     for (i = 0; i < n; ++i)
@@ -12,7 +12,7 @@ int eom_vec_all_finite(int n, const double *v)
     return 1;
 }
 
-void eom_vec_copy(int n, const double *src, double *dst)
+void eom_vec_copy(int n, const eom_real *src, eom_real *dst)
 {
     int i;
     for (i = 0; i < n; ++i)

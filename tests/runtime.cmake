@@ -1,6 +1,14 @@
 # runtime tests: integrators (orders, stability), the simulation driver and eomsim, the diff-test
 # harness against hand-written references, and every model's Jacobians against finite
 # differences. Test programs are C99 under the same strict warnings as the runtime.
+# The float runtime's fixed-step integrators on a hand-written oscillator (runtime/CMakeLists.txt
+# builds eom_runtime_float under the strict flags with -Wfloat-conversion).
+if(TARGET eom_runtime_float)
+  eom_c_test(runtime_float_rk4 ${CMAKE_CURRENT_LIST_DIR}/runtime/test_float_rk4.c
+             LIBS eom_runtime_float)
+  target_compile_options(runtime_float_rk4 PRIVATE -Wfloat-conversion)
+endif()
+
 if(NOT TARGET eom_generated)
   message(STATUS "runtime tests need the eom_generated library; skipped")
   return()

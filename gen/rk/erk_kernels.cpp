@@ -36,7 +36,10 @@ std::string c_literal(double v)
     std::string s = buf;
     if (s.find_first_of(".en") == std::string::npos)
         s += ".0";
-    return s;
+    // EOM_LIT gives the literal the runtime's real type (eom_config.h); the sign stays outside.
+    if (s[0] == '-')
+        return "-EOM_LIT(" + s.substr(1) + ")";
+    return "EOM_LIT(" + s + ")";
 }
 
 // One term c * k_j[n] of a stage sum, with c exact.
@@ -73,7 +76,7 @@ std::string weighted_sum(const std::vector<Term> &terms)
     for (const Term &t : terms)
         parts.push_back(c_literal(nearest_double(t.coeff)) + " * k" + std::to_string(t.slope) + "[n]");
     if (parts.empty())
-        return "0.0";
+        return "EOM_LIT(0.0)";
     return tree_sum(parts, 0, parts.size());
 }
 
@@ -101,15 +104,15 @@ bool is_fsal(const Tableau &t)
 std::string stages_signature(const Tableau &t)
 {
     return "int eom_erk_kernel_" + t.name +
-           "_stages(const eom_system *sys, double t, double h, const double *x, double *k,\n"
-           "    double *xs, double *xnew, unsigned long *rhs_calls)";
+           "_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,\n"
+           "    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls)";
 }
 
 std::string combine_signature(const Tableau &t)
 {
     return "void eom_erk_kernel_" + t.name +
-           "_combine(int nx, double h, double atol, const double *atol_vec, double rtol,\n"
-           "    const double *x, const double *k, double *xnew, double *sq)";
+           "_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,\n"
+           "    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq)";
 }
 
 std::string slope_pointers(const std::vector<bool> &used, bool writable)
@@ -117,7 +120,7 @@ std::string slope_pointers(const std::vector<bool> &used, bool writable)
     std::ostringstream os;
     for (size_t j = 0; j < used.size(); ++j)
         if (used[j])
-            os << "    " << (writable ? "double" : "const double") << " *const k" << j << " = k"
+            os << "    " << (writable ? "eom_real" : "const eom_real") << " *const k" << j << " = k"
            << (j > 0 ? " + " + std::to_string(j) + " * st" : "") << ";\n";
     return os.str();
 }
@@ -139,7 +142,7 @@ void print_stages(std::ostream &os, const Tableau &t)
        << "    const eom_model *m = sys->model;\n"
        << "    const int nx = m->nx;\n"
        << "    const size_t st = (size_t)nx;\n"
-       << slope_pointers(std::vector<bool>(s, true), true) << (uses_h_last(t) ? "    double h_last;\n" : "")
+       << slope_pointers(std::vector<bool>(s, true), true) << (uses_h_last(t) ? "    eom_real h_last;\n" : "")
        << "    int n, rc;\n"
        << (fsal ? "" : "    (void)xnew;\n");
     for (int i = 1; i < s; ++i) {
@@ -198,18 +201,18 @@ void print_combine(std::ostream &os, const Tableau &t)
        << "    const size_t st = (size_t)nx;\n"
        << slope_pointers(used, false);
     for (size_t e = 0; e < errors.size(); ++e)
-        os << "    double sq" << e << " = 0.0;\n";
+        os << "    eom_real sq" << e << " = EOM_LIT(0.0);\n";
     os << "    int n;\n"
        << "    for (n = 0; n < nx; ++n) {\n";
     if (fsal)
-        os << "        const double xn = xnew[n]; /* the last stage's argument */\n";
+        os << "        const eom_real xn = xnew[n]; /* the last stage's argument */\n";
     else
-        os << "        const double xn = x[n] + h * " << weighted_sum(solution) << ";\n";
-    os << "        const double ax = fabs(x[n]), an = fabs(xn);\n"
-       << "        const double an_tol = atol_vec != NULL ? atol_vec[n] : atol;\n"
-       << "        const double isk = 1.0 / (an_tol + rtol * (ax > an ? ax : an));\n";
+        os << "        const eom_real xn = x[n] + h * " << weighted_sum(solution) << ";\n";
+    os << "        const eom_real ax = eom_mathop(fabs)(x[n]), an = eom_mathop(fabs)(xn);\n"
+       << "        const eom_real an_tol = atol_vec != NULL ? atol_vec[n] : atol;\n"
+       << "        const eom_real isk = EOM_LIT(1.0) / (an_tol + rtol * (ax > an ? ax : an));\n";
     for (size_t e = 0; e < errors.size(); ++e)
-        os << "        const double d" << e << " = " << weighted_sum(errors[e]) << " * isk;\n";
+        os << "        const eom_real d" << e << " = " << weighted_sum(errors[e]) << " * isk;\n";
     if (!fsal)
         os << "        xnew[n] = xn;\n";
     for (size_t e = 0; e < errors.size(); ++e)
@@ -255,7 +258,7 @@ std::string header_text(const std::vector<const Tableau *> &tabs)
 std::string source_text(const std::vector<const Tableau *> &tabs)
 {
     std::ostringstream os;
-    os << kBanner << "#include \"eom_erk_kernels.h\"\n\n#include <math.h>\n";
+    os << kBanner << "#include \"eom_erk_kernels.h\"\n\n#include \"eom_math.h\"\n";
     for (const Tableau *t : tabs) {
         os << "\n/* ---- " << t->name << " ---- */\n";
         print_stages(os, *t);

@@ -8,18 +8,7 @@
 
 #include "eom_model.h"
 
-/* Counts failed checks in this test program (tests are single-threaded programs). */
-extern int test_failures;
-
-#define CHECK(cond, ...)                                                                           \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            fprintf(stderr, "%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);               \
-            fprintf(stderr, __VA_ARGS__);                                                          \
-            fputc('\n', stderr);                                                                   \
-            ++test_failures;                                                                       \
-        }                                                                                          \
-    } while (0)
+#include "test_check.h"
 
 /* The registered model called name; a missing model is a failed check and returns NULL. */
 const eom_model *test_model(const char *name);
