@@ -4,7 +4,7 @@
 # for tests/linearize/latex.sh; parallel: scripts/eomsim-sweep), and what eomsim --html and its
 # browser test need (chromium here, the npm packages of web/ by scripts/install-web.sh).
 set -eu
-packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev texlive-latex-base parallel"
+packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev texlive-latex-base parallel bc"
 packages="$packages chromium"
 missing=""
 for p in $packages; do

@@ -48,6 +48,10 @@ set_tests_properties(gen_stability_vern9 PROPERTIES TIMEOUT 120 PASS_REGULAR_EXP
 add_test(NAME gen_stability_rounding
   COMMAND bash ${EOM_GEN_TESTS}/stability_rounding.sh $<TARGET_FILE:eomgen>)
 set_tests_properties(gen_stability_rounding PROPERTIES TIMEOUT 60)
+# Long rational coefficients as 20-digit decimals by default, exact with --exact (bc checks both).
+add_test(NAME gen_stability_decimal
+  COMMAND bash ${EOM_GEN_TESTS}/stability_decimal.sh $<TARGET_FILE:eomgen>)
+set_tests_properties(gen_stability_decimal PROPERTIES TIMEOUT 120)
 add_test(NAME gen_stability_unknown_method COMMAND eomgen stability --method nosuch)
 set_tests_properties(gen_stability_unknown_method PROPERTIES WILL_FAIL TRUE)
 

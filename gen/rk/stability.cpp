@@ -38,6 +38,57 @@ Poly to_poly(const ex &e, const GiNaC::symbol &z)
     return out;
 }
 
+// Coefficients are printed exactly when short. The long ones come from tableaus given as
+// decimals (DOP853, Verner's pairs) and run to thousands of digits; they are printed as
+// decimals of kDecimalDigits significant digits, correctly rounded, unless --exact.
+const size_t kShortRational = 20;
+const int kDecimalDigits = 20;
+bool g_exact = false;
+
+numeric power10(long k)
+{
+    return numeric(10).power(numeric(k));
+}
+
+// a > 0 as d.ddd...e+N with `digits` significant digits, rounded to nearest (ties up).
+std::string decimal_str(const numeric &a, int digits)
+{
+    std::ostringstream n, d;
+    n << a.numer();
+    d << a.denom();
+    long e = (long)n.str().size() - (long)d.str().size(); // a in [10^(e-1), 10^(e+1))
+    while (a >= power10(e))
+        ++e;
+    while (a < power10(e - 1))
+        --e;
+    long exp10 = e - 1; // a in [10^exp10, 10^(exp10 + 1))
+    numeric x = a * power10(digits - 1 - exp10);
+    numeric m = GiNaC::iquo(2 * x.numer() + x.denom(), 2 * x.denom());
+    if (m >= power10(digits)) {
+        m = GiNaC::iquo(m, numeric(10));
+        ++exp10;
+    }
+    std::ostringstream ms;
+    ms << m;
+    std::string mant = ms.str();
+    while (mant.size() > 1 && mant.back() == '0')
+        mant.pop_back();
+    std::string out = mant.substr(0, 1);
+    if (mant.size() > 1)
+        out += "." + mant.substr(1);
+    return out + "e" + (exp10 < 0 ? "-" : "+") + std::to_string(exp10 < 0 ? -exp10 : exp10);
+}
+
+// a >= 0 exactly, or as a decimal when its rational form is long (and not --exact).
+std::string coeff_str(const numeric &a)
+{
+    std::ostringstream os;
+    os << a;
+    if (g_exact || os.str().size() <= kShortRational)
+        return os.str();
+    return decimal_str(a, kDecimalDigits);
+}
+
 std::string poly_str(const Poly &p, const char *var)
 {
     std::ostringstream os;
@@ -50,7 +101,7 @@ std::string poly_str(const Poly &p, const char *var)
         numeric a = neg ? -c : c;
         os << (first ? (neg ? "-" : "") : (neg ? " - " : " + "));
         if (k == 0 || a != 1) {
-            os << a;
+            os << coeff_str(a);
             if (k > 0)
                 os << "*";
         }
@@ -418,6 +469,8 @@ int eomgen_stability_command(int argc, char **argv)
         std::string a = argv[i];
         if (a == "--all")
             all = true;
+        else if (a == "--exact")
+            g_exact = true;
         else if ((a == "--method" || a == "--tableaus") && i + 1 < argc)
             (a == "--method" ? method : path) = argv[++i];
         else if ((a == "--plot" || a == "--contour") && i + 1 < argc)
@@ -432,13 +485,16 @@ int eomgen_stability_command(int argc, char **argv)
             plot.grid = (int)n;
         }
         else if (a == "--help") {
-            std::cout << "usage: eomgen stability [--method NAME | --all] [--tableaus FILE]\n"
+            std::cout << "usage: eomgen stability [--method NAME | --all] [--tableaus FILE] [--exact]\n"
                          "                        [--plot FILE.png [--contour FILE] [--grid N]]\n"
                          "Prints the exact stability function R(z) of Runge-Kutta tableaus, its\n"
                          "numerator and denominator, A-/L-stability and the imaginary-axis\n"
                          "stability interval. --plot (with --method) draws the stability region\n"
                          "{|R(z)| <= 1} shaded and its boundary |R(z)| = 1 with gnuplot on an N x N\n"
-                         "grid (default 301); --contour keeps the boundary's points (\"Re Im\" rows).\n";
+                         "grid (default 301); --contour keeps the boundary's points (\"Re Im\" rows).\n"
+                         "Coefficients whose rational form is longer than 20 characters (tableaus\n"
+                         "given as decimals: dop853, vern8, vern9) are printed as 20-digit decimals;\n"
+                         "--exact prints every coefficient as its exact rational.\n";
             return 0;
         } else {
             std::cerr << "eomgen stability: unknown or incomplete option " << a << "\n";
