@@ -43,10 +43,10 @@ target_link_libraries(eom_generated PUBLIC m)
 
 # Copies the freshly generated files into the committed generated/ (run after changing models.def,
 # gen/, templates/ or runtime/tableaus.txt; the staleness tests fail until you do).
-# It also reprints the runtime's explicit step kernels from runtime/tableaus.txt.
+# It also reprints the runtime's explicit step kernels and C tableaus from runtime/tableaus.txt.
 add_custom_target(update-generated
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EOM_GENERATED_FILES} ${PROJECT_SOURCE_DIR}/generated/
   COMMAND $<TARGET_FILE:eomgen> erk-kernels --tableaus ${PROJECT_SOURCE_DIR}/runtime/tableaus.txt
           -o ${PROJECT_SOURCE_DIR}/runtime
   DEPENDS eom_generate
-  COMMENT "copying ${EOM_GENERATED_DIR} into generated/; printing runtime/eom_erk_kernels.c")
+  COMMENT "copying ${EOM_GENERATED_DIR} into generated/; printing runtime/eom_erk_kernels.c and eom_tableau.c")

@@ -4,14 +4,21 @@ set(EOM_RUNTIME_SOURCES
   eom_names.c
   eom_vec.c
   eom_tableau.c
+  eom_tableau_check.c
   eom_erk.c
   eom_erk_kernels.c
+  eom_erk_pair.c
+  eom_dopri5.c
+  eom_dop853.c
+  eom_verner.c
+  eom_symplectic.c
   eom_linalg.c
-  eom_implicit.c
+  eom_newton.c
+  eom_dirk.c
+  eom_radau5.c
+  eom_methods.c
   eom_ode.c
   eom_stability.c
-  eom_symplectic.c
-  eom_methods.c
   eom_sim.c
   eom_csv.c
   eom_columns.c
@@ -27,10 +34,11 @@ target_link_libraries(eom_runtime PUBLIC m)
 # the CPU cannot forward from its store buffer: dop853 on the double pendulum ran 20-25% slower
 # with gcc -O3 and clang -O3 (bench/integrators.md). Embedders compiling the runtime themselves
 # should do the same.
+set(EOM_ERK_LOOP_SOURCES eom_erk.c eom_erk_kernels.c eom_erk_pair.c eom_dopri5.c eom_dop853.c eom_verner.c)
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(eom_erk.c eom_erk_kernels.c PROPERTIES COMPILE_OPTIONS -fno-tree-loop-vectorize)
+  set_source_files_properties(${EOM_ERK_LOOP_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-tree-loop-vectorize)
 elseif(CMAKE_C_COMPILER_ID MATCHES "Clang")
-  set_source_files_properties(eom_erk.c eom_erk_kernels.c PROPERTIES COMPILE_OPTIONS -fno-vectorize)
+  set_source_files_properties(${EOM_ERK_LOOP_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-vectorize)
 endif()
 
 # The runtime in float (eom_config.h: -DEOM_REAL_IS_FLOAT), for the float tests, under the strict

@@ -96,6 +96,7 @@ int eom_ode_reset(eom_ode *o, eom_real t0, const eom_real *x0, eom_real t_stop)
     o->h = EOM_LIT(0.0);
     o->h_last = EOM_LIT(0.0);
     o->dense_valid = 0;
+    o->dense_prepared = 0;
     o->started = 0;
     o->need_f = 1;
     o->consecutive_failures = 0;
@@ -306,6 +307,7 @@ int eom_ode_step(eom_ode *o)
         /* an attempt overwrites the stage slopes that the last step's dense output reads: from
          * here until a step is accepted there is none (eom_ode_dense: EOM_ERR_BAD_ARGUMENT) */
         o->dense_valid = 0;
+        o->dense_prepared = 0;
         if (adaptive) {
             rc = m->attempt(&o->st, o->t, h, o->x, o->xnew, &err, &fac);
         } else {
@@ -324,7 +326,7 @@ int eom_ode_step(eom_ode *o)
                 return rc;
             }
             o->h = h * (rc == EOM_ERR_NEWTON ? fac : EOM_LIT(0.25));
-            o->st.f0_state = o->st.f0_state == 2 ? 0 : o->st.f0_state;
+            eom_stepper_forget(&o->st, EOM_FORGET_ATTEMPT);
             continue;
         }
         if (rc != EOM_OK) {
@@ -341,6 +343,7 @@ int eom_ode_step(eom_ode *o)
         o->consecutive_failures = 0;
         if (adaptive)
             m->accept(&o->st, o->t, h, o->x, o->xnew);
+        o->dense_prepared = 0;
         if (m->dense_prepare != NULL && o->nevents > 0) {
             /* events read the dense output of every step */
             rc = m->dense_prepare(&o->st, o->t, h, o->x, o->xnew);
@@ -349,6 +352,7 @@ int eom_ode_step(eom_ode *o)
                 fail(o, rc, NULL);
                 return rc;
             }
+            o->dense_prepared = 1;
         }
         eom_vec_copy(nx, o->x, o->x_old);
         eom_vec_copy(nx, o->xnew, o->x);
@@ -389,8 +393,8 @@ int eom_ode_step(eom_ode *o)
                     rc = eval_events(o, o->t, o->x, g_new);
                     g_new[k] = EOM_LIT(0.0); /* on the surface: no event until it is left */
                     /* The step's end slopes and history belong to the uncut step. */
-                    o->st.f0_state = 0;
-                    o->st.have_prev = 0;
+                    eom_stepper_forget(&o->st, EOM_FORGET_STEP);
+                    o->dense_prepared = 0;
                     o->need_f = 1;
                 }
             }
@@ -411,11 +415,13 @@ int eom_ode_prepare_dense(eom_ode *o)
     if (o == NULL || o->st.method == NULL)
         return EOM_ERR_BAD_ARGUMENT;
     m = o->st.method;
-    if (m->dense_prepare == NULL || !o->dense_valid || o->st.have_prev)
+    if (m->dense_prepare == NULL || !o->dense_valid || o->dense_prepared)
         return EOM_OK;
     rc = m->dense_prepare(&o->st, o->t_old, o->h_last, o->x_old, o->xnew);
     if (rc != EOM_OK)
         fail(o, rc, "dense output stages failed");
+    else
+        o->dense_prepared = 1;
     return rc;
 }
 
@@ -438,7 +444,7 @@ int eom_ode_dense(const eom_ode *o, eom_real t, eom_real *out)
     /* After an event the step was cut at o->t: the polynomial (x_old .. xnew) still spans the
      * whole step. */
     theta = (t - o->t_old) / o->h_last;
-    if (m->dense_prepare != NULL && !o->st.have_prev)
+    if (m->dense_prepare != NULL && !o->dense_prepared)
         return EOM_ERR_BAD_ARGUMENT; /* eom_ode_prepare_dense first */
     if (m->dense != NULL) {
         m->dense(&o->st, theta, o->h_last, o->x_old, o->xnew, out);

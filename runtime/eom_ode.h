@@ -61,6 +61,7 @@ typedef struct eom_ode {
     eom_real t_stop;  /* no step goes past it */
     eom_real *x, *x_old, *xnew, *f_old, *f_new, *tmp; /* nx each */
     int dense_valid;
+    int dense_prepared; /* the method's extra dense-output stages of that step are computed */
     int started;
     int need_f;     /* fixed-step Hermite: f at (t, x) not yet evaluated */
     int consecutive_failures;

@@ -8,11 +8,13 @@
  *   eom_stepper  a method bound to a system and a caller-provided workspace, plus call counts.
  * The drivers (eom_sim.h, eom_ode.h) own time, output sampling, step-size control and events.
  *
- * Every method has these shapes: adaptive pairs (Dormand-Prince, Verner) set EOM_METHOD_EMBEDDED
- * and fill the step's error vector; their dense output reads the stage slopes the step leaves at
- * the start of the workspace; implicit methods (implicit Euler, SDIRK, Radau IIA) set
- * EOM_METHOD_NEEDS_JAC and keep their Newton matrices in the same workspace, whose size the method
- * reports. Nothing allocates after eom_stepper_init.
+ * Each method is one file holding its descriptor and, as static functions, its code (as GSL's
+ * odeiv2 keeps one file per stepping method): eom_erk.c (euler, midpoint, heun3, rk4),
+ * eom_symplectic.c, eom_dopri5.c, eom_dop853.c, eom_verner.c (vern8, vern9), eom_dirk.c
+ * (implicit-euler, trapezoid, sdirk4, esdirk4), eom_radau5.c; what families share is in internal
+ * headers (eom_erk_pair.h, eom_newton.h). A method's arrays live in the caller's workspace, whose
+ * size the method reports; what it carries between steps lives in the stepper's opaque `state`,
+ * whose layout only its own file knows. Nothing allocates after eom_stepper_init.
  */
 #ifndef EOM_STEPPER_H
 #define EOM_STEPPER_H
@@ -39,26 +41,44 @@ typedef struct eom_step_stats {
     unsigned long newton_failures; /* Newton iterations that diverged or were too slow */
 } eom_step_stats;
 
-/* Method flags: what a method needs or offers. */
+/* Method flags: what a method needs or offers. Dense output is offered by a method whose dense
+ * function is not NULL. */
 enum {
     EOM_METHOD_SECOND_ORDER = 1u << 0, /* needs a second-order model: nq > 0, x = [q; qdot] */
-    EOM_METHOD_EMBEDDED = 1u << 1,     /* fills an error estimate (adaptive pairs) */
-    EOM_METHOD_NEEDS_JAC = 1u << 2,    /* calls jac_x (implicit methods) */
-    EOM_METHOD_DENSE = 1u << 3,        /* offers dense output over the last step */
     EOM_METHOD_IMPLICIT = 1u << 4,     /* solves stage equations by simplified Newton on jac_x
                                           (a finite-difference Jacobian when jac_x is NULL) */
     EOM_METHOD_ADAPTIVE = 1u << 5      /* has an error estimate and an adaptive step (eom_ode.h) */
 };
 
+/* What a method keeps between steps, in a block whose layout only the method's own file knows
+ * (as GSL's step->state): its Jacobian and LU bookkeeping, its step-size controller's memory,
+ * which slopes of the workspace are still valid. Aligned for any member a method's state struct
+ * has; each method's file checks at compile time that its struct fits. */
+enum { EOM_METHOD_STATE_REALS = 32 };
+typedef union eom_method_state {
+    eom_real r[EOM_METHOD_STATE_REALS];
+    long align_long;
+    void *align_ptr;
+} eom_method_state;
+
+/* What the driver tells a method to forget (eom_method.forget). */
+typedef enum eom_forget {
+    EOM_FORGET_ALL,     /* everything carried between steps: a fresh start (eom_stepper_reset) */
+    EOM_FORGET_ATTEMPT, /* an attempt failed (Newton, non-finite state): the workspace holds its
+                           data, not the last accepted step's */
+    EOM_FORGET_STEP     /* the last accepted step was cut short (an event): the next step does
+                           not start where it ended */
+} eom_forget;
+
 typedef struct eom_method eom_method;
 
-/* Workspace a method needs for a model, in doubles. */
+/* Workspace a method needs for a model, in eom_reals. */
 typedef size_t (*eom_work_size_fn)(const eom_method *method, const eom_model *model);
 
 /* Advance x (nx entries) from t to t + h. On success x holds the new state and, when err is not
  * NULL and the method is EMBEDDED, err holds the local error estimate (nx entries). On failure x is
  * left unchanged and the code says why: the model's own code, or EOM_ERR_NONFINITE when the new
- * state is not finite. work has at least work_size(method, model) doubles. */
+ * state is not finite. work has at least work_size(method, model) eom_reals. */
 typedef struct eom_stepper eom_stepper;
 typedef int (*eom_step_fn)(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err);
 
@@ -96,6 +116,7 @@ struct eom_method {
     eom_accept_fn accept;   /* adaptive methods */
     eom_dense_fn dense;     /* methods with EOM_METHOD_DENSE */
     eom_dense_prepare_fn dense_prepare; /* NULL unless dense output needs extra stages */
+    void (*forget)(eom_stepper *s, eom_forget what); /* NULL for methods that keep no state */
 };
 
 /* The methods and a registry of them (for look-up by name). */
@@ -119,46 +140,18 @@ extern const int eom_methods_count;
 /* The method called name, or NULL. */
 const eom_method *eom_method_find(const char *name);
 
-/* State of the simplified Newton iteration of implicit methods, kept between steps so that the
- * Jacobian and the LU factors are reused: the matrix is refactored only when the step size
- * changed; the Jacobian is re-evaluated when Newton converged slowly or failed, when an error
- * test failed, and (DIRK methods) when it is older than a number of steps or was evaluated for
- * a step size far from the current one (eom_implicit.c). */
-typedef struct eom_newton_state {
-    int jac_valid;   /* the workspace holds a Jacobian */
-    int jac_current; /* ... evaluated at the start of the current step */
-    int jac_stale;   /* re-evaluate it before the next attempt (slow convergence seen) */
-    int jac_age;     /* accepted steps since the Jacobian was evaluated */
-    eom_real h_jac;    /* the step size of the attempt it was evaluated for */
-    int lu_valid;    /* the workspace holds the factors of the Newton matrix for h_lu */
-    eom_real h_lu;
-    eom_real theta;    /* last observed contraction rate */
-    eom_real faccon;   /* Radau's convergence factor, carried across steps */
-    int newt;        /* iterations of the last attempt */
-    int rejected;    /* the last attempt was rejected (no step-size increase right after) */
-    eom_real err_last; /* error norm of the last attempt */
-    eom_real h_acc, err_acc; /* implicit methods: last accepted step and its error (predictive control) */
-    /* explicit pairs' PI control: log(err_last), and beta log(err_acc), its memory term */
-    eom_real log_err_last, beta_log_err_acc;
-} eom_newton_state;
-
 struct eom_stepper {
     const eom_method *method;
     eom_system sys;
     eom_real *work;
-    size_t work_len; /* doubles */
+    size_t work_len; /* eom_reals */
     eom_step_stats stats;
     /* Tolerances: the adaptive error norm, and the Newton stopping test of implicit methods
      * (fixed-step use too). eom_stepper_init sets rtol = atol = EOM_TOL_DEFAULT
      * (eom_math.h: 1e-10 in double, 1e-5 in float) and atol_vec = NULL. */
     eom_real rtol, atol;
     const eom_real *atol_vec; /* nx per-state absolute tolerances, or NULL: atol for every state */
-    int f0_state; /* method-private: what the workspace knows about f(t, x) at the step start */
-    int have_prev; /* method-private: the last accepted step's data is valid (Radau extrapolation;
-                      dop853, vern8, vern9: the dense-output stages of the last accepted step are
-                      computed) */
-    eom_real h_prev; /* size of the last accepted step */
-    eom_newton_state nw;
+    eom_method_state state;   /* the method's own (eom_method_state) */
 };
 
 /* The absolute tolerance of state i: atol_vec[i], or atol when there is no vector. */
@@ -188,8 +181,11 @@ int eom_stepper_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x);
  * steps. eom_stepper_init calls it. */
 void eom_stepper_reset(eom_stepper *s);
 
+/* Tell the method what to forget (the adaptive driver after a failed attempt or an event). */
+void eom_stepper_forget(eom_stepper *s, eom_forget what);
+
 /* The model's Jacobian at (t, x) into J (nx*nx), or, when the model has no jac_x, forward
- * differences of the rhs (f0 = f(t, x) given; nx rhs calls; tmp has 2 nx doubles). */
+ * differences of the rhs (f0 = f(t, x) given; nx rhs calls; tmp has 2 nx eom_reals). */
 int eom_stepper_jacobian(eom_stepper *s, eom_real t, const eom_real *x, const eom_real *f0, eom_real *J,
                          eom_real *tmp);
 

@@ -44,3 +44,23 @@ int eom_symplectic_euler_step(const eom_system *sys, eom_real t, eom_real h, eom
         stats->steps++;
     return EOM_OK;
 }
+
+static size_t symplectic_work_size(const eom_method *method, const eom_model *model)
+{
+    (void)method;
+    return eom_symplectic_euler_work_size(model);
+}
+
+static int symplectic_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err)
+{
+    (void)err;
+    return eom_symplectic_euler_step(&s->sys, t, h, x, s->work, &s->stats);
+}
+
+const eom_method eom_method_symplectic_euler = {
+    .name = "symplectic-euler",
+    .description = "semi-implicit (symplectic) Euler, second-order models only (order 1)",
+    .order = 1,
+    .flags = EOM_METHOD_SECOND_ORDER,
+    .work_size = symplectic_work_size,
+    .step = symplectic_step};

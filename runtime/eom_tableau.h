@@ -36,8 +36,9 @@ extern const eom_rk_tableau eom_rk_dopri5; /* Dormand-Prince 5(4), FSAL, 7 stage
 extern const eom_real eom_rk_dopri5_dense[7];
 /* Dormand-Prince 8(5,3), Hairer's DOP853: 12 stages, order 8, bhat the 5th-order estimator. */
 extern const eom_rk_tableau eom_rk_dop853;
-/* Its 3rd-order estimator weights (12): the error norm combines both estimates as DOP853 does. */
-extern const eom_real eom_rk_dop853_bhat3[12];
+/* Its 3rd-order estimator weights (12, tableaus.txt's bhat2): the error norm combines both
+ * estimates as DOP853 does. */
+extern const eom_real eom_rk_dop853_bhat2[12];
 /* Dense output (7th order): three extra stages 14..16 (rows of 16 entries over stages 1..16,
  * stage 13 being f at the new point), their nodes, and the 4 x 16 weights of the interpolation
  * coefficients 5..8. */

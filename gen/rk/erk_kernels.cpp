@@ -15,33 +15,6 @@ namespace {
 
 using GiNaC::ex;
 
-// The double nearest to an exact coefficient: 40 digits from GiNaC, rounded once by strtod.
-double nearest_double(const ex &v)
-{
-    const long saved = GiNaC::Digits;
-    GiNaC::Digits = 40;
-    ex f = GiNaC::evalf(v);
-    GiNaC::Digits = saved;
-    if (!GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
-        throw std::runtime_error("coefficient is not a real number");
-    std::ostringstream os;
-    os << f;
-    return std::strtod(os.str().c_str(), nullptr);
-}
-
-std::string c_literal(double v)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    std::string s = buf;
-    if (s.find_first_of(".en") == std::string::npos)
-        s += ".0";
-    // EOM_LIT gives the literal the runtime's real type (eom_config.h); the sign stays outside.
-    if (s[0] == '-')
-        return "-EOM_LIT(" + s.substr(1) + ")";
-    return "EOM_LIT(" + s + ")";
-}
-
 // One term c * k_j[n] of a stage sum, with c exact.
 struct Term {
     int slope;
@@ -268,6 +241,64 @@ std::string source_text(const std::vector<const Tableau *> &tabs)
     return os.str();
 }
 
+// C identifier of a method name: implicit-euler -> implicit_euler.
+std::string c_name(const std::string &name)
+{
+    std::string out = name;
+    for (char &ch : out)
+        if (ch == '-')
+            ch = '_';
+    return out;
+}
+
+// `const eom_real NAME[n] = {...};`, four entries a line.
+void print_array(std::ostream &os, const std::string &decl, const std::vector<ex> &v)
+{
+    os << decl << "[" << v.size() << "] = {";
+    for (size_t i = 0; i < v.size(); ++i) {
+        os << (i % 4 == 0 ? "\n    " : " ") << c_literal(nearest_double(v[i]))
+           << (i + 1 < v.size() ? "," : "");
+    }
+    os << "};\n";
+}
+
+// runtime/eom_tableau.c: every tableau of the file as const data, with its further arrays
+// (bhat2 and the data lines) exported as eom_rk_METHOD_NAME, and the registry in file order.
+std::string tableau_text(const std::vector<Tableau> &all)
+{
+    std::ostringstream os;
+    os << kBanner
+       << "/* eom_tableau.c - the Butcher tableaus of runtime/tableaus.txt as const data (eom_tableau.h):\n"
+          " * each entry the double nearest to its exact value, as an eom_real literal. */\n"
+          "#include \"eom_tableau.h\"\n\n#include <stddef.h>\n";
+    for (const Tableau &t : all) {
+        const std::string n = c_name(t.name);
+        os << "\n/* " << t.name << ": " << t.stages << (t.stages == 1 ? " stage" : " stages") << ", order " << t.order;
+        if (!t.bhat.empty())
+            os << ", embedded order " << t.order_hat;
+        os << " */\n";
+        print_array(os, "static const eom_real " + n + "_a", t.a);
+        print_array(os, "static const eom_real " + n + "_b", t.b);
+        print_array(os, "static const eom_real " + n + "_c", t.c);
+        if (!t.bhat.empty())
+            print_array(os, "static const eom_real " + n + "_bhat", t.bhat);
+        if (!t.bhat2.empty())
+            print_array(os, "const eom_real eom_rk_" + n + "_bhat2", t.bhat2);
+        for (const auto &d : t.data)
+            print_array(os, "const eom_real eom_rk_" + n + "_" + d.first, d.second);
+        os << "const eom_rk_tableau eom_rk_" << n << " = {\"" << t.name << "\", " << t.stages
+           << ", " << t.order << ", " << n << "_a, " << n << "_b, " << n << "_c, "
+           << (t.bhat.empty() ? "NULL" : n + "_bhat") << ", " << (t.bhat.empty() ? 0 : t.order_hat)
+           << "};\n";
+    }
+    os << "\nconst eom_rk_tableau *const eom_rk_tableaus[] = {";
+    for (size_t i = 0; i < all.size(); ++i)
+        os << (i % 4 == 0 ? "\n    " : " ") << "&eom_rk_" << c_name(all[i].name)
+           << (i + 1 < all.size() ? "," : "");
+    os << "};\nconst int eom_rk_tableaus_count = (int)(sizeof eom_rk_tableaus / sizeof eom_rk_tableaus[0]);\n";
+    return os.str();
+}
+
 } // namespace
 
 int eomgen_erk_kernels_command(int argc, char **argv)
@@ -281,7 +312,8 @@ int eomgen_erk_kernels_command(int argc, char **argv)
             std::cout << "usage: eomgen erk-kernels [--tableaus FILE] [-o DIR]\n"
                          "Writes DIR/eom_erk_kernels.c and .h (default DIR: runtime): the\n"
                          "constant-coefficient stage loops of every explicit tableau of FILE that\n"
-                         "has an embedded solution.\n";
+                         "has an embedded solution; and DIR/eom_tableau.c: every tableau of FILE\n"
+                         "as C data.\n";
             return 0;
         } else {
             std::cerr << "eomgen erk-kernels: unknown or incomplete option " << a << "\n";
@@ -295,16 +327,19 @@ int eomgen_erk_kernels_command(int argc, char **argv)
     for (const Tableau &t : all)
         if (!t.bhat.empty() && is_explicit(t))
             tabs.push_back(&t);
-    std::string header, source;
+    std::string header, source, tableaus;
     try {
         header = header_text(tabs);
         source = source_text(tabs);
+        tableaus = tableau_text(all);
     } catch (const std::exception &e) {
         std::cerr << "eomgen erk-kernels: " << path << ": " << e.what() << "\n";
         return 1;
     }
     try {
-        eomgen::commit_files(out_dir, {{"eom_erk_kernels.h", header}, {"eom_erk_kernels.c", source}});
+        eomgen::commit_files(out_dir, {{"eom_erk_kernels.h", header},
+                                       {"eom_erk_kernels.c", source},
+                                       {"eom_tableau.c", tableaus}});
     } catch (const std::exception &e) {
         std::cerr << "eomgen erk-kernels: " << e.what() << "\n";
         return 2;

@@ -2,6 +2,9 @@
 #include "rk/tableau_file.h"
 
 #include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -32,14 +35,26 @@ struct EntryParser {
             ok = false;
             return 0;
         }
+        long exp10 = 0; // an exponent e-11, E+3
+        if (j + 1 < s.size() && (s[j] == 'e' || s[j] == 'E')) {
+            size_t k = j + 1;
+            bool neg = s[k] == '-';
+            if (s[k] == '-' || s[k] == '+')
+                ++k;
+            std::string ed;
+            while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k])))
+                ed += s[k++];
+            if (!ed.empty() && ed.size() < 5) {
+                exp10 = std::stol(ed) * (neg ? -1 : 1);
+                j = k;
+            }
+        }
         i = j;
         std::string num = (digits.empty() ? "0" : digits) + frac;
         while (num.size() > 1 && num[0] == '0')
             num.erase(0, 1);
         numeric v(num.c_str());
-        for (size_t k = 0; k < frac.size(); ++k)
-            v = v / 10;
-        return v;
+        return v * numeric(10).power(numeric(exp10 - (long)frac.size()));
     }
     ex factor()
     {
@@ -135,6 +150,18 @@ bool read_tableaus(const std::string &path, std::vector<Tableau> &out)
         std::vector<ex> *dst = key == "a" ? &cur.a : key == "b" ? &cur.b : key == "c" ? &cur.c
                                : key == "bhat" ? &cur.bhat
                                : key == "bhat2" ? &cur.bhat2 : nullptr;
+        const bool data = key == "data";
+        if (data) {
+            std::string name;
+            if (!(ls >> name))
+                return fail("expected: data NAME ENTRIES...");
+            auto it = cur.data.begin();
+            while (it != cur.data.end() && it->first != name)
+                ++it;
+            if (it == cur.data.end())
+                it = cur.data.insert(cur.data.end(), {name, {}});
+            dst = &it->second;
+        }
         if (dst == nullptr)
             return fail("unknown key '" + key + "'");
         std::string tok;
@@ -147,11 +174,37 @@ bool read_tableaus(const std::string &path, std::vector<Tableau> &out)
             dst->push_back(v);
             ++n;
         }
-        if (n != cur.stages)
-            return fail("expected " + std::to_string(cur.stages) + " entries");
+        if (data ? n == 0 : n != cur.stages)
+            return fail(data ? std::string("expected entries")
+                             : "expected " + std::to_string(cur.stages) + " entries");
     }
     if (open)
         return fail("missing 'end'");
     return true;
 }
 
+
+double nearest_double(const ex &v)
+{
+    const long saved = GiNaC::Digits;
+    GiNaC::Digits = 40;
+    ex f = GiNaC::evalf(v);
+    GiNaC::Digits = saved;
+    if (!GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
+        throw std::runtime_error("coefficient is not a real number");
+    std::ostringstream os;
+    os << f;
+    return std::strtod(os.str().c_str(), nullptr);
+}
+
+std::string c_literal(double v)
+{
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    std::string s = buf;
+    if (s.find_first_of(".en") == std::string::npos)
+        s += ".0";
+    if (s[0] == '-')
+        return "-EOM_LIT(" + s.substr(1) + ")";
+    return "EOM_LIT(" + s + ")";
+}

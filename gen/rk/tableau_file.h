@@ -15,6 +15,8 @@ struct Tableau {
     std::vector<GiNaC::ex> a, b, c; // a row-major, stages x stages
     std::vector<GiNaC::ex> bhat;    // embedded solution (empty: none)
     std::vector<GiNaC::ex> bhat2;   // a second embedded solution (DOP853's 3rd-order estimator)
+    // further coefficient arrays (`data NAME ...`), in the order of their first line
+    std::vector<std::pair<std::string, std::vector<GiNaC::ex>>> data;
 };
 
 // The runtime's tableau file, where the build puts it (else relative to the project root).
@@ -25,5 +27,10 @@ struct Tableau {
 // Appends the file's methods to out. On failure prints `file:line: message` on stderr and
 // returns false.
 bool read_tableaus(const std::string &path, std::vector<Tableau> &out);
+
+// The double nearest to an exact coefficient (40 digits from GiNaC, rounded once by strtod), and
+// it as a C literal of the runtime's real type: EOM_LIT(0.5), -EOM_LIT(0.25) (eom_config.h).
+double nearest_double(const GiNaC::ex &v);
+std::string c_literal(double v);
 
 #endif

@@ -158,10 +158,10 @@ static void test_dop853_order(void)
         /* The 3rd-order estimator weights: 31/127, 12675/17272, 3/136, summing to one. */
         double sum = 0.0;
         for (k = 0; k < 12; ++k)
-            sum += eom_rk_dop853_bhat3[k];
-        CHECK(fabs(sum - 1.0) < 1e-15 && eom_rk_dop853_bhat3[0] == 31.0 / 127.0 &&
-                  fabs(eom_rk_dop853_bhat3[8] - 12675.0 / 17272.0) < 1e-16 &&
-                  eom_rk_dop853_bhat3[11] == 3.0 / 136.0,
+            sum += eom_rk_dop853_bhat2[k];
+        CHECK(fabs(sum - 1.0) < 1e-15 && eom_rk_dop853_bhat2[0] == 31.0 / 127.0 &&
+                  fabs(eom_rk_dop853_bhat2[8] - 12675.0 / 17272.0) < 1e-16 &&
+                  eom_rk_dop853_bhat2[11] == 3.0 / 136.0,
               "dop853 bhat3");
     }
     {
@@ -917,7 +917,7 @@ static void test_kernels_match_tables(void)
             double d5 = 0.0, d3 = 0.0;
             for (k = 0; k < 12; ++k) {
                 d5 += (eom_rk_dop853.b[k] - eom_rk_dop853.bhat[k]) * w2[k * 8 + n];
-                d3 += (eom_rk_dop853.b[k] - eom_rk_dop853_bhat3[k]) * w2[k * 8 + n];
+                d3 += (eom_rk_dop853.b[k] - eom_rk_dop853_bhat2[k]) * w2[k * 8 + n];
             }
             e5 += (d5 / sk) * (d5 / sk);
             e3 += (d3 / sk) * (d3 / sk);

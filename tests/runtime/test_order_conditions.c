@@ -202,7 +202,7 @@ int main(void)
             check_order(what, t->stages, t->bhat, t->order_hat, 1e-13);
         }
         if (t == &eom_rk_dop853)
-            check_order("dop853 3rd-order bhat", t->stages, eom_rk_dop853_bhat3, 3, 1e-13);
+            check_order("dop853 3rd-order bhat", t->stages, eom_rk_dop853_bhat2, 3, 1e-13);
     }
     {
         /* Stage orders of the implicit methods: 1 for implicit Euler and Hairer-Wanner's SDIRK4,

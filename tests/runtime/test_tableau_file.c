@@ -148,7 +148,7 @@ int main(void)
             /* DOP853's second (3rd-order) estimator is the only one shipped */
             CHECK(strcmp(cur->name, "dop853") == 0, "%s: bhat2 has no C table", cur->name);
             if (strcmp(cur->name, "dop853") == 0)
-                compare_row("bhat2", cur->name, 0, strtok(NULL, ""), eom_rk_dop853_bhat3, 12);
+                compare_row("bhat2", cur->name, 0, strtok(NULL, ""), eom_rk_dop853_bhat2, 12);
         } else if (strcmp(key, "end") == 0) {
             CHECK(arow == cur->stages, "%s: %d rows of a", cur->name, arow);
             cur = NULL;
