@@ -1,6 +1,7 @@
 /* eom_symplectic.c - see eom_symplectic.h. */
 #include "eom_symplectic.h"
 #include "eom_vec.h"
+#include "eom_math.h"
 
 static int is_second_order(const eom_model *m)
 {
@@ -14,13 +15,13 @@ size_t eom_symplectic_euler_work_size(const eom_model *model)
     return 2u * (size_t)model->nx;
 }
 
-int eom_symplectic_euler_step(const eom_system *sys, double t, double h, double *x, double *work,
+int eom_symplectic_euler_step(const eom_system *sys, eom_real t, eom_real h, eom_real *x, eom_real *work,
                               eom_step_stats *stats)
 {
     const eom_model *m = sys->model;
     const int nq = m->nq, nx = m->nx;
-    double *xdot = work;
-    double *xnew = work + nx;
+    eom_real *xdot = work;
+    eom_real *xnew = work + nx;
     int i, rc;
 
     if (!is_second_order(m))
@@ -43,3 +44,23 @@ int eom_symplectic_euler_step(const eom_system *sys, double t, double h, double 
         stats->steps++;
     return EOM_OK;
 }
+
+static size_t symplectic_work_size(const eom_method *method, const eom_model *model)
+{
+    (void)method;
+    return eom_symplectic_euler_work_size(model);
+}
+
+static int symplectic_step(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err)
+{
+    (void)err;
+    return eom_symplectic_euler_step(&s->sys, t, h, x, s->work, &s->stats);
+}
+
+const eom_method eom_method_symplectic_euler = {
+    .name = "symplectic-euler",
+    .description = "semi-implicit (symplectic) Euler, second-order models only (order 1)",
+    .order = 1,
+    .flags = EOM_METHOD_SECOND_ORDER,
+    .work_size = symplectic_work_size,
+    .step = symplectic_step};

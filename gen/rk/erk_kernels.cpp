@@ -15,30 +15,6 @@ namespace {
 
 using GiNaC::ex;
 
-// The double nearest to an exact coefficient: 40 digits from GiNaC, rounded once by strtod.
-double nearest_double(const ex &v)
-{
-    const long saved = GiNaC::Digits;
-    GiNaC::Digits = 40;
-    ex f = GiNaC::evalf(v);
-    GiNaC::Digits = saved;
-    if (!GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
-        throw std::runtime_error("coefficient is not a real number");
-    std::ostringstream os;
-    os << f;
-    return std::strtod(os.str().c_str(), nullptr);
-}
-
-std::string c_literal(double v)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    std::string s = buf;
-    if (s.find_first_of(".en") == std::string::npos)
-        s += ".0";
-    return s;
-}
-
 // One term c * k_j[n] of a stage sum, with c exact.
 struct Term {
     int slope;
@@ -73,7 +49,7 @@ std::string weighted_sum(const std::vector<Term> &terms)
     for (const Term &t : terms)
         parts.push_back(c_literal(nearest_double(t.coeff)) + " * k" + std::to_string(t.slope) + "[n]");
     if (parts.empty())
-        return "0.0";
+        return "EOM_LIT(0.0)";
     return tree_sum(parts, 0, parts.size());
 }
 
@@ -101,15 +77,15 @@ bool is_fsal(const Tableau &t)
 std::string stages_signature(const Tableau &t)
 {
     return "int eom_erk_kernel_" + t.name +
-           "_stages(const eom_system *sys, double t, double h, const double *x, double *k,\n"
-           "    double *xs, double *xnew, unsigned long *rhs_calls)";
+           "_stages(const eom_system *sys, eom_real t, eom_real h, const eom_real *x, eom_real *k,\n"
+           "    eom_real *xs, eom_real *xnew, unsigned long *rhs_calls)";
 }
 
 std::string combine_signature(const Tableau &t)
 {
     return "void eom_erk_kernel_" + t.name +
-           "_combine(int nx, double h, double atol, const double *atol_vec, double rtol,\n"
-           "    const double *x, const double *k, double *xnew, double *sq)";
+           "_combine(int nx, eom_real h, eom_real atol, const eom_real *atol_vec, eom_real rtol,\n"
+           "    const eom_real *x, const eom_real *k, eom_real *xnew, eom_real *sq)";
 }
 
 std::string slope_pointers(const std::vector<bool> &used, bool writable)
@@ -117,7 +93,7 @@ std::string slope_pointers(const std::vector<bool> &used, bool writable)
     std::ostringstream os;
     for (size_t j = 0; j < used.size(); ++j)
         if (used[j])
-            os << "    " << (writable ? "double" : "const double") << " *const k" << j << " = k"
+            os << "    " << (writable ? "eom_real" : "const eom_real") << " *const k" << j << " = k"
            << (j > 0 ? " + " + std::to_string(j) + " * st" : "") << ";\n";
     return os.str();
 }
@@ -139,7 +115,7 @@ void print_stages(std::ostream &os, const Tableau &t)
        << "    const eom_model *m = sys->model;\n"
        << "    const int nx = m->nx;\n"
        << "    const size_t st = (size_t)nx;\n"
-       << slope_pointers(std::vector<bool>(s, true), true) << (uses_h_last(t) ? "    double h_last;\n" : "")
+       << slope_pointers(std::vector<bool>(s, true), true) << (uses_h_last(t) ? "    eom_real h_last;\n" : "")
        << "    int n, rc;\n"
        << (fsal ? "" : "    (void)xnew;\n");
     for (int i = 1; i < s; ++i) {
@@ -198,18 +174,18 @@ void print_combine(std::ostream &os, const Tableau &t)
        << "    const size_t st = (size_t)nx;\n"
        << slope_pointers(used, false);
     for (size_t e = 0; e < errors.size(); ++e)
-        os << "    double sq" << e << " = 0.0;\n";
+        os << "    eom_real sq" << e << " = EOM_LIT(0.0);\n";
     os << "    int n;\n"
        << "    for (n = 0; n < nx; ++n) {\n";
     if (fsal)
-        os << "        const double xn = xnew[n]; /* the last stage's argument */\n";
+        os << "        const eom_real xn = xnew[n]; /* the last stage's argument */\n";
     else
-        os << "        const double xn = x[n] + h * " << weighted_sum(solution) << ";\n";
-    os << "        const double ax = fabs(x[n]), an = fabs(xn);\n"
-       << "        const double an_tol = atol_vec != NULL ? atol_vec[n] : atol;\n"
-       << "        const double isk = 1.0 / (an_tol + rtol * (ax > an ? ax : an));\n";
+        os << "        const eom_real xn = x[n] + h * " << weighted_sum(solution) << ";\n";
+    os << "        const eom_real ax = eom_mathop(fabs)(x[n]), an = eom_mathop(fabs)(xn);\n"
+       << "        const eom_real an_tol = atol_vec != NULL ? atol_vec[n] : atol;\n"
+       << "        const eom_real isk = EOM_LIT(1.0) / (an_tol + rtol * (ax > an ? ax : an));\n";
     for (size_t e = 0; e < errors.size(); ++e)
-        os << "        const double d" << e << " = " << weighted_sum(errors[e]) << " * isk;\n";
+        os << "        const eom_real d" << e << " = " << weighted_sum(errors[e]) << " * isk;\n";
     if (!fsal)
         os << "        xnew[n] = xn;\n";
     for (size_t e = 0; e < errors.size(); ++e)
@@ -255,13 +231,71 @@ std::string header_text(const std::vector<const Tableau *> &tabs)
 std::string source_text(const std::vector<const Tableau *> &tabs)
 {
     std::ostringstream os;
-    os << kBanner << "#include \"eom_erk_kernels.h\"\n\n#include <math.h>\n";
+    os << kBanner << "#include \"eom_erk_kernels.h\"\n\n#include \"eom_math.h\"\n";
     for (const Tableau *t : tabs) {
         os << "\n/* ---- " << t->name << " ---- */\n";
         print_stages(os, *t);
         os << "\n";
         print_combine(os, *t);
     }
+    return os.str();
+}
+
+// C identifier of a method name: implicit-euler -> implicit_euler.
+std::string c_name(const std::string &name)
+{
+    std::string out = name;
+    for (char &ch : out)
+        if (ch == '-')
+            ch = '_';
+    return out;
+}
+
+// `const eom_real NAME[n] = {...};`, four entries a line.
+void print_array(std::ostream &os, const std::string &decl, const std::vector<ex> &v)
+{
+    os << decl << "[" << v.size() << "] = {";
+    for (size_t i = 0; i < v.size(); ++i) {
+        os << (i % 4 == 0 ? "\n    " : " ") << c_literal(nearest_double(v[i]))
+           << (i + 1 < v.size() ? "," : "");
+    }
+    os << "};\n";
+}
+
+// runtime/eom_tableau.c: every tableau of the file as const data, with its further arrays
+// (bhat2 and the data lines) exported as eom_rk_METHOD_NAME, and the registry in file order.
+std::string tableau_text(const std::vector<Tableau> &all)
+{
+    std::ostringstream os;
+    os << kBanner
+       << "/* eom_tableau.c - the Butcher tableaus of runtime/tableaus.txt as const data (eom_tableau.h):\n"
+          " * each entry the double nearest to its exact value, as an eom_real literal. */\n"
+          "#include \"eom_tableau.h\"\n\n#include <stddef.h>\n";
+    for (const Tableau &t : all) {
+        const std::string n = c_name(t.name);
+        os << "\n/* " << t.name << ": " << t.stages << (t.stages == 1 ? " stage" : " stages") << ", order " << t.order;
+        if (!t.bhat.empty())
+            os << ", embedded order " << t.order_hat;
+        os << " */\n";
+        print_array(os, "static const eom_real " + n + "_a", t.a);
+        print_array(os, "static const eom_real " + n + "_b", t.b);
+        print_array(os, "static const eom_real " + n + "_c", t.c);
+        if (!t.bhat.empty())
+            print_array(os, "static const eom_real " + n + "_bhat", t.bhat);
+        if (!t.bhat2.empty())
+            print_array(os, "const eom_real eom_rk_" + n + "_bhat2", t.bhat2);
+        for (const auto &d : t.data)
+            print_array(os, "const eom_real eom_rk_" + n + "_" + d.first, d.second);
+        os << "const eom_rk_tableau eom_rk_" << n << " = {\"" << t.name << "\", " << t.stages
+           << ", " << t.order << ", " << n << "_a, " << n << "_b, " << n << "_c, "
+           << (t.bhat.empty() ? "NULL" : n + "_bhat") << ", " << (t.bhat.empty() ? 0 : t.order_hat)
+           << "};\n";
+    }
+    os << "\nconst eom_rk_tableau *const eom_rk_tableaus[] = {";
+    for (size_t i = 0; i < all.size(); ++i)
+        os << (i % 4 == 0 ? "\n    " : " ") << "&eom_rk_" << c_name(all[i].name)
+           << (i + 1 < all.size() ? "," : "");
+    os << "};\nconst int eom_rk_tableaus_count = (int)(sizeof eom_rk_tableaus / sizeof eom_rk_tableaus[0]);\n";
     return os.str();
 }
 
@@ -278,7 +312,8 @@ int eomgen_erk_kernels_command(int argc, char **argv)
             std::cout << "usage: eomgen erk-kernels [--tableaus FILE] [-o DIR]\n"
                          "Writes DIR/eom_erk_kernels.c and .h (default DIR: runtime): the\n"
                          "constant-coefficient stage loops of every explicit tableau of FILE that\n"
-                         "has an embedded solution.\n";
+                         "has an embedded solution; and DIR/eom_tableau.c: every tableau of FILE\n"
+                         "as C data.\n";
             return 0;
         } else {
             std::cerr << "eomgen erk-kernels: unknown or incomplete option " << a << "\n";
@@ -292,16 +327,19 @@ int eomgen_erk_kernels_command(int argc, char **argv)
     for (const Tableau &t : all)
         if (!t.bhat.empty() && is_explicit(t))
             tabs.push_back(&t);
-    std::string header, source;
+    std::string header, source, tableaus;
     try {
         header = header_text(tabs);
         source = source_text(tabs);
+        tableaus = tableau_text(all);
     } catch (const std::exception &e) {
         std::cerr << "eomgen erk-kernels: " << path << ": " << e.what() << "\n";
         return 1;
     }
     try {
-        eomgen::commit_files(out_dir, {{"eom_erk_kernels.h", header}, {"eom_erk_kernels.c", source}});
+        eomgen::commit_files(out_dir, {{"eom_erk_kernels.h", header},
+                                       {"eom_erk_kernels.c", source},
+                                       {"eom_tableau.c", tableaus}});
     } catch (const std::exception &e) {
         std::cerr << "eomgen erk-kernels: " << e.what() << "\n";
         return 2;
