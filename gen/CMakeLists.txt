@@ -46,7 +46,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 eom_gen_library(eom_linearize linearize SOURCES dag_values.cpp linearization.cpp spectrum.cpp latex_report.cpp linearize_command.cpp
                 DEPENDS eom_check eom_emit eom_output Eigen3::Eigen)
 
-add_executable(eomgen app/main.cpp)
+add_executable(eomgen app/main.cpp app/data_dir.cpp)
+# where eomgen looks for its templates without --templates (app/data_dir.h)
+file(RELATIVE_PATH _eom_templates_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/eomgen/templates)
+set_source_files_properties(app/data_dir.cpp PROPERTIES COMPILE_DEFINITIONS
+  "EOM_TEMPLATES_FROM_BINDIR=\"${_eom_templates_from_bindir}\";EOM_SOURCE_TEMPLATES=\"${PROJECT_SOURCE_DIR}/templates\"")
 target_link_libraries(eomgen PRIVATE eom_app eom_linearize)
 target_compile_options(eomgen PRIVATE -Wall -Wextra ${EOM_GEN_OPT})
 # GiNaC and CLN are linked statically when their archives are installed (Debian's libginac-dev

@@ -18,7 +18,7 @@ add_library(eom_runtime STATIC
   eom_html.c
   eom_difftest.c
 )
-target_include_directories(eom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(eom_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_compile_options(eom_runtime PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_runtime PUBLIC m)
 # The explicit Runge-Kutta loops run over a handful of components, on slopes the model has just

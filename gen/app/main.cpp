@@ -24,6 +24,7 @@
 #include "rk/erk_kernels.h"
 #include "output/output_files.h"
 #include "lang/parser.h"
+#include "app/data_dir.h"
 #include "app/pipeline.h"
 #include "rk/stability.h"
 #include "linearize/linearize_command.h"
@@ -46,7 +47,8 @@ const char *const kUsage =
     "  -o DIR            output directory (default: generated)\n"
     "  --model NAME      generate only this model (repeatable); the registry still lists all\n"
     "  --check           parse and derive every model, write nothing\n"
-    "  --templates DIR   directory of the templates (default: templates)\n"
+    "  --templates DIR   directory of the templates (default: the installed ones, found from\n"
+    "                    eomgen's own location; for eomgen in a build tree, the source tree's)\n"
     "  --cache-dir DIR   skip models whose text, templates and generator are unchanged since the\n"
     "                    last run that used this cache\n"
     "  --stats           print the operation count of each emitted function\n"
@@ -59,7 +61,7 @@ const char *const kUsage =
 
 struct Options {
     std::string out_dir = "generated";
-    std::string templates = "templates";
+    std::string templates;  // empty: default_templates_dir()
     std::string cache_dir;
     std::string input;
     std::vector<std::string> only;
@@ -181,7 +183,14 @@ int generate(const Options &opt)
             if (!known.count(n)) usage_error("no model named '" + n + "' in " + opt.input);
 
         Templates tpl;
-        if (!opt.check) tpl = load_templates(opt.templates);  // --check writes nothing and needs none
+        if (!opt.check) {  // --check writes nothing and needs no templates
+            std::string dir = opt.templates, tried;
+            if (dir.empty() && (dir = default_templates_dir(&tried)).empty()) {
+                std::cerr << "eomgen: no templates directory (looked at " << tried << "); give --templates DIR\n";
+                return 2;
+            }
+            tpl = load_templates(dir);
+        }
         tpl.source_name = base_name(opt.input);
         tpl.digest_input += '\0' + tpl.source_name;
         GenerationCache cache(opt.check ? "" : opt.cache_dir);
