@@ -15,6 +15,8 @@ set -u
 build=$1 src=$2 work=$3 generator=$4 cc=$5 cflags=$6
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+t0=$SECONDS
+took() { echo "$1: $((SECONDS - t0)) s"; t0=$SECONDS; }
 rm -rf "$work" && mkdir -p "$work" || exit 1
 export ASAN_OPTIONS=detect_leaks=0
 
@@ -25,22 +27,22 @@ for f in bin/eomgen bin/eomsim bin/eomsim-def bin/eom-plot include/eomgen/eom_mo
          lib/cmake/eomgen/eomgenConfig.cmake lib/cmake/eomgen/eomgenConfigVersion.cmake; do
     [ -e "$work/prefix/$f" ] || fail "not installed: $f"
 done
+took install
 
-configure() { # build_dir cmake-args...
-    local dir=$1
-    shift
-    cmake -S "$work/example" -B "$dir" -G "$generator" -DCMAKE_C_COMPILER="$cc" -DCMAKE_BUILD_TYPE=Release \
+configure() { # build_dir build_type cmake-args...
+    local dir=$1 type=$2
+    shift 2
+    cmake -S "$work/example" -B "$dir" -G "$generator" -DCMAKE_C_COMPILER="$cc" -DCMAKE_BUILD_TYPE="$type" \
           -DCMAKE_C_FLAGS="$cflags" -DCMAKE_EXE_LINKER_FLAGS="$cflags" "$@" >"$dir.configure.log" 2>&1 ||
         { cat "$dir.configure.log"; return 1; }
 }
 build_it() { # build_dir log
-    cmake --build "$1" --target controller -- VERBOSE=1 >"$2" 2>&1 ||
-        cmake --build "$1" --target controller >"$2" 2>&1 || { cat "$2"; return 1; }
+    cmake --build "$1" --parallel 2 --target controller --verbose >"$2" 2>&1 || { cat "$2"; return 1; }
 }
 
 # 2. against the installed package
 cp -r "$src/examples/controller" "$work/example"
-if configure "$work/installed" -DCMAKE_PREFIX_PATH="$work/prefix" && build_it "$work/installed" "$work/build1.log"; then
+if configure "$work/installed" Release -DCMAKE_PREFIX_PATH="$work/prefix" && build_it "$work/installed" "$work/build1.log"; then
     out=$("$work/installed/controller") || fail "installed: the controller did not settle: $out"
     grep -q "$work/prefix/bin/eomgen .*--templates $work/prefix/share/eomgen/templates" "$work/build1.log" ||
         fail "installed: the first build did not run the installed eomgen on the installed templates"
@@ -61,9 +63,10 @@ if configure "$work/installed" -DCMAKE_PREFIX_PATH="$work/prefix" && build_it "$
 else
     fail "installed: the example did not configure or build"
 fi
+took "find_package"
 
-# 3. through add_subdirectory of the source tree
-if configure "$work/subdir" -DEOMGEN_SOURCE_DIR="$src" -DEOMGEN_EXECUTABLE="$work/prefix/bin/eomgen" &&
+# 3. through add_subdirectory of the source tree (unoptimized: the runtime is compiled here)
+if configure "$work/subdir" Debug -DEOMGEN_SOURCE_DIR="$src" -DEOMGEN_EXECUTABLE="$work/prefix/bin/eomgen" &&
    build_it "$work/subdir" "$work/build-subdir.log"; then
     out=$("$work/subdir/controller") || fail "add_subdirectory: the controller did not settle: $out"
     grep -q -- "--templates $src/templates" "$work/build-subdir.log" ||
@@ -73,6 +76,7 @@ if configure "$work/subdir" -DEOMGEN_SOURCE_DIR="$src" -DEOMGEN_EXECUTABLE="$wor
 else
     fail "add_subdirectory: the example did not configure or build"
 fi
+took add_subdirectory
 
 # 4. the installed eomgen finds the templates installed beside it, wherever the prefix is
 mv "$work/prefix" "$work/moved"
@@ -97,5 +101,6 @@ else
     fail "the installed eomsim-def failed"
 fi
 
+took "templates, eomsim-def"
 [ $failures -eq 0 ] && echo "package: all checks passed"
 [ $failures -eq 0 ]
