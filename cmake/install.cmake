@@ -34,6 +34,16 @@ endif()
 set_property(GLOBAL PROPERTY EOMGEN_TEMPLATES_DIR ${PROJECT_SOURCE_DIR}/templates)
 include(${CMAKE_CURRENT_LIST_DIR}/eomgen_add_models.cmake)
 
+# Inside a superproject the install step is the superproject's choice.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_eom_top_level ON)
+else()
+  set(_eom_top_level OFF)
+endif()
+option(EOMGEN_INSTALL "set up eomgen's install step (default: when eomgen is the top-level project)" ${_eom_top_level})
+if(NOT EOMGEN_INSTALL)
+  return()
+endif()
 if(EOMGEN_EXECUTABLE)
   # A package needs an eomgen of its own: one built here.
   message(STATUS "eomgen: EOMGEN_EXECUTABLE is set, so nothing is installed")
