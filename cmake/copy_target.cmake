@@ -1,7 +1,7 @@
 # eom_copy_target(FROM TO TYPE): a library TO of TYPE (STATIC, SHARED) built from the sources of
 # the target FROM with its compile options, definitions, include directories and link libraries,
-# and the options FROM's directory sets on single sources (runtime/CMakeLists.txt's unvectorized
-# loops): a variant of a target that stays what the target is when its sources change.
+# and the options FROM's directory sets on single sources: a variant of a target (eomsim's
+# main program as a library, cmake/install.cmake) that follows the target when its sources change.
 function(eom_copy_target from to type)
   get_target_property(dir ${from} SOURCE_DIR)
   get_target_property(sources ${from} SOURCES)

@@ -9,7 +9,7 @@
 #   share/eomgen/        templates/, eom_page.html (eomsim --html)
 # Also the targets a project including this one by add_subdirectory uses under the same names.
 include(CMakePackageConfigHelpers)
-include(${CMAKE_CURRENT_LIST_DIR}/runtime_float.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/copy_target.cmake)
 
 set(EOMGEN_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/eomgen)
 set(EOMGEN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/eomgen)
@@ -19,7 +19,7 @@ set(EOMGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/eomgen)
 add_library(eomgen::runtime ALIAS eom_runtime)
 set_target_properties(eom_runtime PROPERTIES EXPORT_NAME runtime)
 set(_eom_exported eom_runtime)
-if(TARGET eom_runtime_float)
+if(TARGET eom_runtime_float) # runtime/CMakeLists.txt
   add_library(eomgen::runtime_float ALIAS eom_runtime_float)
   set_target_properties(eom_runtime_float PROPERTIES EXPORT_NAME runtime_float)
   list(APPEND _eom_exported eom_runtime_float)
