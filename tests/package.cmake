@@ -16,6 +16,16 @@ add_test(NAME package_controller_falls
 set_tests_properties(package_controller_falls PROPERTIES PASS_REGULAR_EXPRESSION "\ndid not settle\n"
                      FAIL_REGULAR_EXPRESSION "exit status")
 
+# The same in float: the model emitted with --real float, the float runtime.
+if(TARGET eomgen::runtime_float)
+  add_executable(package_controller_float ${_pkg_example}/controller.c)
+  target_compile_options(package_controller_float PRIVATE ${EOM_STRICT_C_FLAGS} -Wfloat-conversion)
+  eomgen_add_models(TARGET package_controller_float MODELS ${_pkg_example}/cartpole.def REAL float)
+  add_test(NAME package_controller_float_settles COMMAND package_controller_float)
+  set_tests_properties(package_controller_float_settles PROPERTIES PASS_REGULAR_EXPRESSION
+                       "cartpole \\(float\\).*\nsettled\n")
+endif()
+
 # The sanitizer build's libraries need the sanitizer runtime in whatever links them.
 set(_pkg_flags "")
 if(EOM_SANITIZE)

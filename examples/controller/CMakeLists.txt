@@ -11,9 +11,10 @@ else()
   find_package(eomgen 0.1 REQUIRED)
 endif()
 
+set(CONTROLLER_REAL double CACHE STRING "the real type of the model and the runtime: double or float")
 add_executable(controller controller.c)
 # cartpole.c and cartpole.h are generated at build time, again whenever cartpole.def changes.
-eomgen_add_models(TARGET controller MODELS cartpole.def)
+eomgen_add_models(TARGET controller MODELS cartpole.def REAL ${CONTROLLER_REAL})
 target_link_libraries(controller PRIVATE m)
 
 enable_testing()

@@ -10,6 +10,8 @@
  *    actuator's limit) from the cart 0.3 m off and the pole TH0 off the upright, for 10 s.
  * Prints K and the final state. Exit status 0 when the cart-pole settled (every state within
  * 1e-3 of 0 at the end), 1 when it did not, 2 when the model or the runtime returned an error.
+ * The model and the runtime compute in eom_real (double, or float with eomgen --real float and
+ * the float runtime: eomgen_add_models(... REAL float)); the gain is computed in double.
  * Plain C99 and libm; nothing is allocated.
  */
 #include <math.h>
@@ -168,14 +170,15 @@ static int lqr_gain(const double *Ad, const double *Bd, const double *Q, const d
  * the largest entry. */
 static double linearization_error(const cartpole_params *p, const double *A, const double *B)
 {
+    const double mc = p->mc, mp = p->mp, l = p->l, g = p->g;
     double Aref[NX * NX] = {0}, Bref[NX * NU] = {0}, err = 0, scale = 0;
     int i;
     Aref[0 * NX + 2] = 1;
     Aref[1 * NX + 3] = 1;
-    Aref[2 * NX + 1] = p->mp * p->g / p->mc;
-    Aref[3 * NX + 1] = (p->mc + p->mp) * p->g / (p->mc * p->l);
-    Bref[2] = 1 / p->mc;
-    Bref[3] = 1 / (p->mc * p->l);
+    Aref[2 * NX + 1] = mp * g / mc;
+    Aref[3 * NX + 1] = (mc + mp) * g / (mc * l);
+    Bref[2] = 1 / mc;
+    Bref[3] = 1 / (mc * l);
     for (i = 0; i < NX * NX; ++i) {
         err = fmax(err, fabs(A[i] - Aref[i]));
         scale = fmax(scale, fabs(Aref[i]));
@@ -190,27 +193,35 @@ static double linearization_error(const cartpole_params *p, const double *A, con
 int main(int argc, char **argv)
 {
     cartpole_params p;
-    double x[NX] = {0}, u[NU] = {0}, xdot[NX], A[NX * NX], B[NX * NU], Ad[NX * NX], Bd[NX * NU];
-    double Q[NX * NX] = {0}, R[NU * NU] = {0}, K[NU * NX], work[64 * NX], t = 0, worst = 0;
+    eom_real x[NX] = {0}, u[NU] = {0}, xdot[NX], Am[NX * NX], Bm[NX * NU], work[64 * NX], t = 0;
+    double A[NX * NX], B[NX * NU], Ad[NX * NX], Bd[NX * NU], Q[NX * NX] = {0}, R[NU * NU] = {0};
+    double K[NU * NX], worst = 0;
+    const double h = kPeriod / kSubsteps;
     eom_system sys;
     eom_stepper st;
     int i, j, n, rc;
     const double th0 = argc > 1 ? atof(argv[1]) : 0.3;
 
     cartpole_default_params(&p);
-    printf("cartpole: mc = %g, mp = %g, l = %g, g = %g\n", p.mc, p.mp, p.l, p.g);
+    printf("cartpole (%s): mc = %g, mp = %g, l = %g, g = %g\n", EOM_REAL_NAME, (double)p.mc, (double)p.mp,
+           (double)p.l, (double)p.g);
     /* the upright is an equilibrium, and the model's linearization there is the hand-derived one */
-    if (cartpole_rhs(0, x, u, &p, xdot) != EOM_OK || cartpole_jac_x(0, x, u, &p, A) != EOM_OK ||
-        cartpole_jac_u(0, x, u, &p, B) != EOM_OK) {
+    if (cartpole_rhs(0, x, u, &p, xdot) != EOM_OK || cartpole_jac_x(0, x, u, &p, Am) != EOM_OK ||
+        cartpole_jac_u(0, x, u, &p, Bm) != EOM_OK) {
         fprintf(stderr, "controller: the model failed at the upright\n");
         return 2;
     }
     for (i = 0; i < NX; ++i)
-        if (fabs(xdot[i]) > 1e-15) {
-            fprintf(stderr, "controller: the upright is not an equilibrium (xdot[%d] = %g)\n", i, xdot[i]);
+        if (xdot[i] != 0) {
+            fprintf(stderr, "controller: the upright is not an equilibrium (xdot[%d] = %g)\n", i, (double)xdot[i]);
             return 1;
         }
-    if (linearization_error(&p, A, B) > 1e-12) {
+    for (i = 0; i < NX * NX; ++i)
+        A[i] = (double)Am[i];
+    for (i = 0; i < NX * NU; ++i)
+        B[i] = (double)Bm[i];
+    /* a few roundings of eom_real apart */
+    if (linearization_error(&p, A, B) > 100 * (double)EOM_REAL_EPSILON) {
         fprintf(stderr, "controller: jac_x, jac_u differ from the hand-derived linearization by %g\n",
                 linearization_error(&p, A, B));
         return 1;
@@ -240,28 +251,28 @@ int main(int argc, char **argv)
         fprintf(stderr, "controller: cannot set up the integrator\n");
         return 2;
     }
-    x[0] = 0.3;
-    x[1] = th0;
-    for (n = 0; t < kDuration - 0.5 * kPeriod; ++n) {
+    x[0] = (eom_real)0.3;
+    x[1] = (eom_real)th0;
+    for (n = 0; (double)t < kDuration - 0.5 * kPeriod; ++n) {
         double f = 0;
         for (j = 0; j < NX; ++j)
-            f -= K[j] * x[j];
-        u[0] = fmax(-kForceLimit, fmin(kForceLimit, f));
+            f -= K[j] * (double)x[j];
+        u[0] = (eom_real)fmax(-kForceLimit, fmin(kForceLimit, f));
         eom_stepper_reset(&st); /* the input changed: nothing carried over from the last step holds */
         for (i = 0; i < kSubsteps; ++i) {
-            rc = eom_stepper_step(&st, t, kPeriod / kSubsteps, x);
+            rc = eom_stepper_step(&st, t, (eom_real)h, x);
             if (rc != EOM_OK) {
-                fprintf(stderr, "controller: the integrator failed at t = %g (code %d)\n", t, rc);
+                fprintf(stderr, "controller: the integrator failed at t = %g (code %d)\n", (double)t, rc);
                 return 2;
             }
-            t = (n * kSubsteps + i + 1) * (kPeriod / kSubsteps);
+            t = (eom_real)((n * kSubsteps + i + 1) * h);
         }
-        worst = fmax(worst, fabs(x[1]));
+        worst = fmax(worst, fabs((double)x[1]));
     }
-    printf("t = %g: s = %.3e, th = %.3e, s_dot = %.3e, th_dot = %.3e (largest |th| %.3f)\n", t, x[0],
-           x[1], x[2], x[3], worst);
+    printf("t = %g: s = %.3e, th = %.3e, s_dot = %.3e, th_dot = %.3e (largest |th| %.3f)\n", (double)t,
+           (double)x[0], (double)x[1], (double)x[2], (double)x[3], worst);
     for (j = 0; j < NX; ++j)
-        if (!(fabs(x[j]) <= kSettled)) {
+        if (!(fabs((double)x[j]) <= kSettled)) {
             printf("did not settle\n");
             return 1;
         }

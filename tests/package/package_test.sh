@@ -5,6 +5,7 @@
 # 2. examples/controller (a copy) against it with CMAKE_PREFIX_PATH: builds, runs, settles;
 #    a rebuild with nothing changed runs no eomgen; a parameter changed in the copy's
 #    cartpole.def regenerates the C (its default_params) and the program prints the new value;
+#    the example in float (REAL float) builds against the installed float runtime and settles;
 # 3. the same example through add_subdirectory of SOURCE_DIR (the in-tree runtime and templates;
 #    the generator imported through EOMGEN_EXECUTABLE, so that the test does not rebuild it);
 # 4. the installed eomgen, with the prefix moved, reads the templates installed beside it (a
@@ -62,6 +63,16 @@ if configure "$work/installed" Release -DCMAKE_PREFIX_PATH="$work/prefix" && bui
     sed -i 's/^  parameter mp = 0.25/  parameter mp = 0.1 /' "$work/example/cartpole.def"
 else
     fail "installed: the example did not configure or build"
+fi
+# REAL float: eomgen --real float and the installed eomgen::runtime_float
+if configure "$work/installed-float" Release -DCMAKE_PREFIX_PATH="$work/prefix" -DCONTROLLER_REAL=float &&
+   build_it "$work/installed-float" "$work/build-float.log"; then
+    out=$("$work/installed-float/controller") || fail "installed, float: the controller did not settle: $out"
+    echo "$out" | grep -q "^cartpole (float)" || fail "installed, float: the program is not in float: $out"
+    grep -q -- "--real float" "$work/build-float.log" && grep -q "libeom_runtime_float.a" "$work/build-float.log" ||
+        fail "installed, float: not generated with --real float, or not linked with the float runtime"
+else
+    fail "installed, float: the example did not configure or build"
 fi
 took "find_package"
 
