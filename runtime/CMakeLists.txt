@@ -26,7 +26,7 @@ set(EOM_RUNTIME_SOURCES
   eom_difftest.c
 )
 add_library(eom_runtime STATIC ${EOM_RUNTIME_SOURCES})
-target_include_directories(eom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(eom_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_compile_options(eom_runtime PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(eom_runtime PUBLIC m)
 # The explicit Runge-Kutta loops run over a handful of components, on slopes the model has just
@@ -50,7 +50,7 @@ if(_eom_model_h MATCHES "#include \"eom_config.h\"")
   set(EOM_RUNTIME_FLOAT_SOURCES ${EOM_RUNTIME_SOURCES})
   list(REMOVE_ITEM EOM_RUNTIME_FLOAT_SOURCES eom_difftest.c)
   add_library(eom_runtime_float STATIC ${EOM_RUNTIME_FLOAT_SOURCES})
-  target_include_directories(eom_runtime_float PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(eom_runtime_float PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
   target_compile_definitions(eom_runtime_float PUBLIC EOM_REAL_IS_FLOAT)
   target_compile_options(eom_runtime_float PRIVATE ${EOM_STRICT_C_FLAGS} -Wfloat-conversion)
   set_target_properties(eom_runtime_float PROPERTIES C_EXTENSIONS OFF)
