@@ -2,7 +2,7 @@
 # One static library per stage folder (each folder's README.md says what it owns and what it may
 # include); eomgen and the tests link them. Data flows one way:
 #   lang -> symbolic -> model -> mechanics -> check -> ir -> emit -> output;  rk -> output;
-#   emit -> linearize;  app -> all.
+#   emit -> linearize -> tex;  app -> all.
 
 # GiNaC and CLN as an interface the stage libraries and every program linking them share.
 add_library(eom_ginac INTERFACE)
@@ -25,7 +25,7 @@ endfunction()
 # and the 3-D pendulum level or faster (bench/README.md).
 set(EOM_GEN_OPT $<$<CONFIG:Release>:-O2 -falign-functions=1 -falign-jumps=1 -falign-loops=1 -falign-labels=1>)
 
-eom_gen_library(eom_lang lang SOURCES lexer.cpp parser.cpp c_names.cpp)
+eom_gen_library(eom_lang lang SOURCES lexer.cpp parser.cpp c_names.cpp tex_names.cpp)
 eom_gen_library(eom_symbolic symbolic SOURCES builtin_functions.cpp dependence.cpp functions.cpp mechanical_functions.cpp scope.cpp
                 derivative.cpp inverse_blocks.cpp matrix_ops.cpp DEPENDS eom_lang)
 # the runtime's header holds the one definition of the numeric kinematic solve's pivot threshold
@@ -45,9 +45,10 @@ eom_gen_library(eom_app app SOURCES pipeline.cpp DEPENDS eom_check eom_emit eom_
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 eom_gen_library(eom_linearize linearize SOURCES dag_values.cpp linearization.cpp spectrum.cpp latex_report.cpp linearize_command.cpp
                 DEPENDS eom_check eom_emit eom_output Eigen3::Eigen)
+eom_gen_library(eom_tex tex SOURCES tex_printer.cpp latex_document.cpp latex_command.cpp DEPENDS eom_linearize)
 
 add_executable(eomgen app/main.cpp)
-target_link_libraries(eomgen PRIVATE eom_app eom_linearize)
+target_link_libraries(eomgen PRIVATE eom_app eom_linearize eom_tex)
 target_compile_options(eomgen PRIVATE -Wall -Wextra ${EOM_GEN_OPT})
 # GiNaC and CLN are linked statically when their archives are installed (Debian's libginac-dev
 # and libcln-dev ship them): a dynamic GiNaC costs the loader thousands of relocations and the

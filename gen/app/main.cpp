@@ -27,6 +27,7 @@
 #include "app/pipeline.h"
 #include "rk/stability.h"
 #include "linearize/linearize_command.h"
+#include "tex/latex_command.h"
 
 using namespace eomgen;
 
@@ -38,6 +39,7 @@ const char *const kUsage =
     "       eomgen erk-kernels [--tableaus FILE] [-o DIR]   (see eomgen erk-kernels --help)\n"
     "       eomgen linearize [--model NAME] [--at STATE=VALUE ...] [--equilibrium] ... MODELS.def\n"
     "                        (see eomgen linearize --help)\n"
+    "       eomgen latex [--model NAME] [-o FILE] MODELS.def   (the equations as LaTeX; see eomgen latex --help)\n"
     "\n"
     "Derives the equations of motion of every model in MODELS.def and emits C into the output\n"
     "directory: <model>.h and <model>.c per model, and eom_models.c (the registry).\n"
@@ -277,6 +279,7 @@ int main(int argc, char **argv)
     // linearize derives the model as generation does, on the same stack
     if (argc > 1 && std::string(argv[1]) == "linearize")
         return on_generator_stack([&] { return eomgen_linearize_command(argc - 1, argv + 1); });
+    if (argc > 1 && std::string(argv[1]) == "latex") return on_generator_stack([&] { return eomgen_latex_command(argc - 1, argv + 1); });
     const Options opt = parse_args(argc, argv);
     return on_generator_stack([&] { return generate(opt); });
 }

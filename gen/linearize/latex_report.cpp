@@ -1,9 +1,8 @@
 #include "linearize/latex_report.h"
 
-#include <cctype>
-#include <set>
 #include <sstream>
 
+#include "lang/tex_names.h"
 #include "symbolic/functions.h"
 
 namespace eomgen {
@@ -11,37 +10,6 @@ namespace eomgen {
 using namespace GiNaC;
 
 namespace {
-
-const std::set<std::string> kGreek = {"alpha", "beta",  "gamma",   "delta", "epsilon", "zeta",  "eta",  "theta",
-                                      "iota",  "kappa", "lambda",  "mu",    "nu",      "xi",    "pi",   "rho",
-                                      "sigma", "tau",   "upsilon", "phi",   "chi",     "psi",   "omega", "Gamma",
-                                      "Delta", "Theta", "Lambda",  "Xi",    "Pi",      "Sigma", "Upsilon", "Phi",
-                                      "Psi",   "Omega"};
-
-bool ends_with(const std::string &s, const std::string &tail)
-{
-    return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-// a name without accents and subscripts: letters then digits
-std::string stem(const std::string &name)
-{
-    size_t letters = name.size();
-    while (letters > 0 && std::isdigit(static_cast<unsigned char>(name[letters - 1]))) --letters;
-    const std::string word = name.substr(0, letters), digits = name.substr(letters);
-    std::string tex = kGreek.count(word) ? "\\" + word : word.size() > 1 ? "\\mathrm{" + word + "}" : word;
-    return digits.empty() || word.empty() ? (word.empty() ? digits : tex) : tex + "_{" + digits + "}";
-}
-
-std::string escaped(const std::string &s)
-{
-    std::string out;
-    for (char c : s) {
-        if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$' || c == '{' || c == '}') out += '\\';
-        out += c;
-    }
-    return out;
-}
 
 // e in TeX, with the model's symbols renamed through latex_name and groups dropped
 std::string tex(const ex &e, const exmap &names)
@@ -68,15 +36,6 @@ void matrix_equation(std::ostream &out, const std::string &name, const matrix &a
 
 }  // namespace
 
-std::string latex_name(const std::string &name)
-{
-    if (ends_with(name, "_ddot")) return "\\ddot{" + latex_name(name.substr(0, name.size() - 5)) + "}";
-    if (ends_with(name, "_dot")) return "\\dot{" + latex_name(name.substr(0, name.size() - 4)) + "}";
-    const size_t us = name.find('_');
-    if (us == std::string::npos || us == 0 || us + 1 == name.size()) return stem(name);
-    return stem(name.substr(0, us)) + "_{" + latex_name(name.substr(us + 1)) + "}";
-}
-
 void print_latex_report(std::ostream &out, const DerivedModel &d, const OperatingPoint &pt, const std::string &how,
                  const SymbolicLinearization &L)
 {
@@ -87,8 +46,8 @@ void print_latex_report(std::ostream &out, const DerivedModel &d, const Operatin
         for (const auto &v : *list) rename(v.sym, v.name);
     for (const auto &a : L.accelerations) rename(a.first, a.first.get_name());
     out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\setcounter{MaxMatrixCols}{64}\n\\begin{document}\n";
-    out << "\\section*{Linearization of model \\texttt{" << escaped(m.name) << "}}\n";
-    out << "About " << escaped(how) << ", $t = 0$. The point:\n\\begin{align*}\n";
+    out << "\\section*{Linearization of model \\texttt{" << latex_text(m.name) << "}}\n";
+    out << "About " << latex_text(how) << ", $t = 0$. The point:\n\\begin{align*}\n";
     for (size_t i = 0; i < m.states.size(); ++i)
         out << "  " << latex_name(m.states[i].name) << " &= "
             << tex(pt.exact_x.empty() ? ex(pt.x[i]) : pt.exact_x[i], names) << " \\\\\n";
