@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs (Debian, as root) what building and testing eomgen needs, only where it is missing
 # (clang and libclang-rt-14-dev: the libFuzzer target in fuzz/; texlive-latex-base: pdflatex and amsmath
-# for tests/linearize/latex.sh; parallel: scripts/eomsim-sweep), and what eomsim --html and its
+# for tests/linearize/latex.sh and tests/latex; poppler-utils: pdftotext, pdftoppm for tests/latex and
+# scripts/latex-page.sh; parallel: scripts/eomsim-sweep), and what eomsim --html and its
 # browser test need (chromium here, the npm packages of web/ by scripts/install-web.sh).
 set -eu
-packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev texlive-latex-base parallel"
+packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev texlive-latex-base poppler-utils parallel"
 packages="$packages chromium"
 missing=""
 for p in $packages; do

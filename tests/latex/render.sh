@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# `eomgen latex` rendered for real and read back: pdflatex -halt-on-error must typeset the document
+# of each model with no overfull line wider than 5 pt (the printer cuts lines by an estimate of
+# their width); pdftotext's text of the equations must equal the transcriptions by hand
+# (check_equations.cpp: the pendulum by Lagrange and by Kane, an explicit ODE model, the
+# helicopter's M, U and generalized forces as docs/helicopter.md derives them); the names must be
+# mapped (lambda, epsilon, m_f, lambda_dot, q_dot as \lambda, \epsilon, m_{f}, \dot{\lambda},
+# \dot{q}) and never left raw in the text; the whole models.def must typeset too; errors (an
+# unknown model, a model error, an unreadable file) exit as the other subcommands do and write
+# nothing.
+# Usage: render.sh EOMGEN CHECK_EQUATIONS MODELS.def CASES.def
+set -u
+eomgen=$1 check=$2 models=$3 cases=$4
+fail=0
+for tool in pdflatex pdftotext; do
+  command -v $tool >/dev/null || { echo "$tool missing (scripts/install-deps.sh installs texlive-latex-base and poppler-utils)"; exit 1; }
+done
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+render() {  # def model stem: the document, the PDF, its text; 0 when all is well
+  if ! "$eomgen" latex --model "$2" -o "$dir/$3.tex" "$1"; then echo "FAIL $2: eomgen latex"; fail=1; return 1; fi
+  if ! (cd "$dir" && pdflatex -halt-on-error -interaction=nonstopmode "$3.tex" > "$3.out" 2>&1); then
+    echo "FAIL $2: pdflatex"; grep -A5 '^!' "$dir/$3.log" | head -20; fail=1; return 1
+  fi
+  local wide
+  wide=$(grep -oE 'Overfull \\hbox \(([0-9.]+)pt too wide' "$dir/$3.log" | grep -oE '[0-9.]+' | awk '$1 > 5' | head -3)
+  [ -z "$wide" ] || { echo "FAIL $2: overfull lines of $(echo $wide) pt (limit 5 pt)"; fail=1; }
+  pdftotext "$dir/$3.pdf" "$dir/$3.txt" || { echo "FAIL $2: pdftotext"; fail=1; return 1; }
+}
+for m in pendulum pendulum_kane prey; do
+  render "$cases" $m $m && { "$check" "$dir/$m.txt" $m || fail=1; }
+done
+if render "$models" helicopter heli; then
+  "$check" "$dir/heli.txt" helicopter || fail=1
+  for t in '\lambda' '\epsilon' 'm_{f}' '\dot{\lambda}' '\dot{\epsilon}' 'F_{f}'; do
+    grep -qF -- "$t" "$dir/heli.tex" || { echo "FAIL helicopter: no '$t' in the TeX"; fail=1; }
+  done
+  if grep -nE 'lambda|epsilon|m_f|_dot' "$dir/heli.txt"; then echo "FAIL helicopter: a name left raw in the text"; fail=1; fi
+fi
+grep -qF '\dot{q}' "$dir/pendulum.tex" || { echo "FAIL pendulum: q_dot is not \\dot{q}"; fail=1; }
+# every model of models.def in one document
+if "$eomgen" latex -o "$dir/all.tex" "$models"; then
+  if (cd "$dir" && pdflatex -halt-on-error -interaction=nonstopmode all.tex > all.out 2>&1); then
+    wide=$(grep -oE 'Overfull \\hbox \(([0-9.]+)pt too wide' "$dir/all.log" | grep -oE '[0-9.]+' | awk '$1 > 5' | head -3)
+    [ -z "$wide" ] || { echo "FAIL models.def: overfull lines of $(echo $wide) pt (limit 5 pt)"; fail=1; }
+    for m in $(awk '/^model / {print $2}' "$models"); do
+      grep -qF "\\section{Model \\texttt{${m//_/\\_}}}" "$dir/all.tex" || { echo "FAIL models.def: no section of $m"; fail=1; }
+    done
+  else
+    echo "FAIL models.def: pdflatex"; grep -A5 '^!' "$dir/all.log" | head -20; fail=1
+  fi
+else
+  echo "FAIL models.def: eomgen latex"; fail=1
+fi
+# errors: exit status, message, and nothing written over an existing output
+echo keep > "$dir/out.tex"
+expect_error() {  # status pattern args...
+  local want=$1 pattern=$2; shift 2
+  "$eomgen" latex -o "$dir/out.tex" "$@" > "$dir/err.txt" 2>&1
+  local got=$?
+  [ "$got" -eq "$want" ] || { echo "FAIL eomgen latex $*: exit $got, not $want"; fail=1; }
+  grep -qE -- "$pattern" "$dir/err.txt" || { echo "FAIL eomgen latex $*: no '$pattern' in: $(cat "$dir/err.txt")"; fail=1; }
+  [ "$(cat "$dir/out.tex")" = keep ] || { echo "FAIL eomgen latex $*: the output was written"; fail=1; }
+}
+expect_error 2 "no model named 'nosuch'" --model nosuch "$models"
+expect_error 2 "cannot read the model file" "$dir/missing.def"
+printf 'model bad "a model error"\n  coordinate q = 0\n  parameter m = 1\n  particle p = [0, 0, 0] * rotz(q), m + zz\nend\n' > "$dir/bad.def"
+expect_error 1 "bad.def:[0-9]+:[0-9]+: " "$dir/bad.def"
+expect_error 2 "unknown option" --frobnicate "$models"
+[ "$fail" -eq 0 ] && echo "latex: rendered, read back and matched"
+exit "$fail"
