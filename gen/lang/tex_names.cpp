@@ -29,27 +29,38 @@ std::string stem(const std::string &name, std::string *digits)
     return kGreek.count(word) ? "\\" + word : word.size() > 1 ? "\\mathrm{" + word + "}" : word;
 }
 
+// A name as its TeX head (accents included) and subscript (empty: none).
+struct TexParts {
+    std::string head, sub;
+};
+
+TexParts parts(const std::string &name)
+{
+    for (const char *accent : {"ddot", "dot"}) {
+        const std::string tail = std::string("_") + accent;
+        if (!ends_with(name, tail)) continue;
+        TexParts p = parts(name.substr(0, name.size() - tail.size()));
+        p.head = "\\" + std::string(accent) + "{" + p.head + "}";  // on the letter: \dot{q}_{1}
+        return p;
+    }
+    const size_t us = name.find('_');
+    const bool subscripted = us != std::string::npos && us != 0 && us + 1 != name.size();
+    TexParts p;
+    p.head = stem(subscripted ? name.substr(0, us) : name, &p.sub);
+    // one subscript of the digits and the rest: W0_1 -> W_{0,1}
+    if (subscripted) p.sub += (p.sub.empty() ? "" : ",") + latex_name(name.substr(us + 1));
+    return p;
+}
+
 }  // namespace
 
 std::string latex_name(const std::string &name)
 {
-    if (ends_with(name, "_ddot")) return "\\ddot{" + latex_name(name.substr(0, name.size() - 5)) + "}";
-    if (ends_with(name, "_dot")) return "\\dot{" + latex_name(name.substr(0, name.size() - 4)) + "}";
-    const size_t us = name.find('_');
-    const bool subscripted = us != std::string::npos && us != 0 && us + 1 != name.size();
-    std::string digits;
-    const std::string head = stem(subscripted ? name.substr(0, us) : name, &digits);
-    // one subscript of the digits and the rest: W0_1 -> W_{0,1}
-    std::string sub = digits;
-    if (subscripted) sub += (digits.empty() ? "" : ",") + latex_name(name.substr(us + 1));
-    return sub.empty() ? head : head + "_{" + sub + "}";
+    const TexParts p = parts(name);
+    return p.sub.empty() ? p.head : p.head + "_{" + p.sub + "}";
 }
 
-std::string latex_derivative(const std::string &name)
-{
-    if (ends_with(name, "_dot")) return "\\ddot{" + latex_name(name.substr(0, name.size() - 4)) + "}";
-    return "\\dot{" + latex_name(name) + "}";
-}
+std::string latex_derivative(const std::string &name) { return latex_name(name + "_dot"); }
 
 std::string latex_text(const std::string &text)
 {

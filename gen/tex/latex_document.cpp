@@ -166,12 +166,12 @@ void mech_section(std::ostream &out, const MechModel &m, const EquationsOfMotion
     outputs(out, tex, m);
 }
 
-void matrix_rows(Equations &eq, const std::string &name, const matrix &a)
+// the nonzero entries of a as name_{sub ij}
+void matrix_rows(Equations &eq, const std::string &name, const matrix &a, const std::string &sub = "")
 {
     for (unsigned i = 0; i < a.rows(); ++i)
         for (unsigned j = 0; j < a.cols(); ++j)
-            if (!a(i, j).is_zero())
-                eq.row(name + "_{" + index(i, j, std::max(a.rows(), a.cols())) + "}", a(i, j));
+            if (!a(i, j).is_zero()) eq.row(name + "_{" + sub + index(i, j, std::max(a.rows(), a.cols())) + "}", a(i, j));
 }
 
 // The symbolic linearization at the model's operating_point, entry by entry (the matrices of
@@ -215,7 +215,7 @@ void linearization_section(std::ostream &out, const DerivedModel &d)
         matrix_rows(eq, "G", symmetric_part(L.C, -1));
         matrix_rows(eq, "S", symmetric_part(L.K, 1));
         matrix_rows(eq, "N", symmetric_part(L.K, -1));
-        matrix_rows(eq, "B_{u}", L.Bu);
+        matrix_rows(eq, "B", L.Bu, "u,");
     } else {
         out << "Descriptor form $E\\,\\delta\\dot x = F\\,\\delta x + G\\,\\delta u$ (rows and columns in the order of the "
                "states; the entries not listed are zero):\n";
