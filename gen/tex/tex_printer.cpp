@@ -80,7 +80,8 @@ struct Tok {
 
 struct Piece {
     std::vector<Tok> toks;
-    bool tall = false;  // holds a fraction: parentheses around it are \bigl( \bigr)
+    bool tall = false;  // holds a fraction
+    int nest = 0;       // how deep parentheses nest in it
     double width() const
     {
         double w = 0;
@@ -98,6 +99,7 @@ struct Piece {
     {
         toks.insert(toks.end(), p.toks.begin(), p.toks.end());
         tall = tall || p.tall;
+        nest = std::max(nest, p.nest);
     }
 };
 
@@ -201,6 +203,13 @@ std::string sort_key(const std::string &tex)
     return key + '\0' + tex;
 }
 
+// 0 for a name, 1 for a rate (\dot), 2 for an acceleration (\ddot)
+int rate_order(const std::string &tex)
+{
+    if (tex.compare(0, 6, "\\ddot{") == 0) return 2;
+    return tex.compare(0, 5, "\\dot{") == 0 ? 1 : 0;
+}
+
 // a function whose power is written on its name: \sin^{2} q
 bool power_on_name(Builtin f)
 {
@@ -282,10 +291,15 @@ private:
     Piece parenthesized(Piece inner)
     {
         for (auto &t : inner.toks) t.depth++;
+        // the larger the deeper they nest, at least \bigl around a fraction: a reader matches them
+        // across the lines
+        static const char *const kOpen[] = {"(", "\\bigl(", "\\Bigl("}, *const kClose[] = {")", "\\bigr)", "\\Bigr)"};
+        const int size = std::min(2, std::max(inner.nest, inner.tall ? 1 : 0));
         Piece p;
-        p.append(inner.tall ? "\\bigl(" : "(", 0.6);
+        p.append(kOpen[size], 0.6);
         p.append(inner);
-        p.append(inner.tall ? "\\bigr)" : ")", 0.6);
+        p.append(kClose[size], 0.6);
+        p.nest = inner.nest + 1;
         return p;
     }
 
@@ -401,7 +415,11 @@ private:
         std::stable_sort(fs.begin(), fs.end(), [&](const std::pair<int, int> &a, const std::pair<int, int> &b) {
             const int ra = rank(a.first), rb = rank(b.first);
             if (ra != rb) return ra < rb;
-            return ra == 1 && sort_key(dag_.at(a.first).name) < sort_key(dag_.at(b.first).name);
+            if (ra != 1) return false;
+            // names before their rates: m g l before \dot{q}
+            const std::string &na = dag_.at(a.first).name, &nb = dag_.at(b.first).name;
+            const int da = rate_order(na), db = rate_order(nb);
+            return da != db ? da < db : sort_key(na) < sort_key(nb);
         });
         Piece p;
         for (const auto &f : fs) {
