@@ -5,7 +5,8 @@
 # (check_equations.cpp: the pendulum by Lagrange and by Kane, an explicit ODE model, the
 # helicopter's M, U and generalized forces as docs/helicopter.md derives them); the names must be
 # mapped (lambda, epsilon, m_f, lambda_dot, q_dot as \lambda, \epsilon, m_{f}, \dot{\lambda},
-# \dot{q}) and never left raw in the text; the whole models.def must typeset too; errors (an
+# \dot{q}) and never left raw in the text; the whole models.def must typeset too, its helicopter
+# section the same as the helicopter's document alone (determinism); errors (an
 # unknown model, a model error, an unreadable file) exit as the other subcommands do and write
 # nothing.
 # Usage: render.sh EOMGEN CHECK_EQUATIONS MODELS.def CASES.def
@@ -43,6 +44,11 @@ if "$eomgen" latex -o "$dir/all.tex" "$models"; then
   if (cd "$dir" && pdflatex -halt-on-error -interaction=nonstopmode all.tex > all.out 2>&1); then
     wide=$(grep -oE 'Overfull \\hbox \(([0-9.]+)pt too wide' "$dir/all.log" | grep -oE '[0-9.]+' | awk '$1 > 5' | head -3)
     [ -z "$wide" ] || { echo "FAIL models.def: overfull lines of $(echo $wide) pt (limit 5 pt)"; fail=1; }
+    # the helicopter derived after every model before it (other GiNaC symbols, another order of
+    # GiNaC's terms) prints as when derived alone: the DAG's order is the document's
+    section() { awk '/^\\section\{Model \\texttt\{helicopter\}\}/ {on = 1; print; next} /^\\(section|end\{document\})/ {on = 0} on' "$1"; }
+    [ -n "$(section "$dir/heli.tex")" ] && cmp -s <(section "$dir/heli.tex") <(section "$dir/all.tex") \
+      || { echo "FAIL models.def: the helicopter's section differs from its document alone"; fail=1; }
     for m in $(awk '/^model / {print $2}' "$models"); do
       grep -qF "\\section{Model \\texttt{${m//_/\\_}}}" "$dir/all.tex" || { echo "FAIL models.def: no section of $m"; fail=1; }
     done
