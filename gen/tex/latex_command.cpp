@@ -16,7 +16,7 @@ namespace eomgen {
 namespace {
 
 const char *const kUsage =
-    "usage: eomgen latex [--model NAME ...] [-o FILE] MODELS.def\n"
+    "usage: eomgen latex [--model NAME ...] [-o FILE] [--name-above N] MODELS.def\n"
     "\n"
     "Derives the models of MODELS.def and writes their equations as a LaTeX document (amsmath and\n"
     "geometry, both in texlive-latex-base): per mechanical model the states and parameters, the\n"
@@ -28,6 +28,8 @@ const char *const kUsage =
     "options:\n"
     "  --model NAME   only this model (repeatable; default: every model, in the file's order)\n"
     "  -o FILE        write the document to FILE (default: standard output)\n"
+    "  --name-above N name the shared subexpressions (chi_k) of an entry whose text would hold\n"
+    "                 more than N nodes (default 1500)\n"
     "  -h, --help     this text\n"
     "\n"
     "Exit status: 0; 1 on an error in the model file (file:line:col: message); 2 on bad usage or\n"
@@ -42,6 +44,7 @@ const char *const kUsage =
 struct Options {
     std::string input, output;
     std::vector<std::string> only;
+    LatexOptions latex;
 };
 
 Options parse_args(int argc, char **argv)
@@ -60,6 +63,11 @@ Options parse_args(int argc, char **argv)
             o.only.push_back(value());
         } else if (a == "-o") {
             o.output = value();
+        } else if (a == "--name-above") {
+            const std::string n = value();
+            const bool digits = !n.empty() && n.size() <= 7 && n.find_first_not_of("0123456789") == std::string::npos;
+            if (!digits) usage_error("--name-above takes a whole number, not '" + n + "'");
+            o.latex.named_above = std::stol(n);
         } else if (!a.empty() && a[0] == '-') {
             usage_error("unknown option '" + a + "'");
         } else if (o.input.empty()) {
@@ -97,7 +105,7 @@ int run(const Options &opt)
             derived.push_back(std::make_unique<DerivedModel>(derive_for_analysis(ast)));
             models.push_back(derived.back().get());
         }
-        const std::string doc = latex_document(models, base_name(opt.input));
+        const std::string doc = latex_document(models, base_name(opt.input), opt.latex);
         if (opt.output.empty())
             std::cout << doc;
         else

@@ -16,14 +16,20 @@
 
 namespace eomgen {
 
-// An entry whose inline text would hold more nodes than this is not printed: its place says how
-// large it is (a tree of the DAG repeats what it shares; Polaris's and the gyrocompass's largest
-// entries run to hundreds of pages).
+// An entry (or a definition of a name) whose text, with the names, would still hold more nodes
+// than this is not printed: its place says so.
 constexpr long kMaxPrintedNodes = 2500;
+
+struct LatexOptions {
+    // An entry whose text would hold more nodes than this names its shared subexpressions
+    // (\chi_{k}, defined after it): written as a tree it would repeat them.
+    long named_above = 1500;
+};
 
 // The document of the models (derived in the file's order), for the model file named source.
 // Throws SourceError where the linearization at an operating point meets a pole.
-std::string latex_document(const std::vector<const DerivedModel *> &models, const std::string &source);
+std::string latex_document(const std::vector<const DerivedModel *> &models, const std::string &source,
+                           const LatexOptions &opt = {});
 
 }  // namespace eomgen
 

@@ -28,11 +28,19 @@ Scaled TexExpressions::add(const ex &e)
         if (is_a<symbol>(x)) {
             const std::string name = ex_to<symbol>(x).get_name();
             dag_.bind(ex_to<symbol>(x), latex_name(name));
+            names_.insert(latex_name(name));
             continue;
         }
         for (size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
     }
     return dag_.from_ginac(e);
+}
+
+bool TexExpressions::uses_head(const std::string &head) const
+{
+    for (const auto &n : names_)
+        if (n == head || n.compare(0, head.size() + 1, head + "_") == 0) return true;
+    return false;
 }
 
 std::string tex_number(double v)
@@ -219,7 +227,7 @@ bool power_on_name(Builtin f)
 
 class Builder {
 public:
-    explicit Builder(const Dag &dag) : dag_(dag) {}
+    Builder(const Dag &dag, const TexNames *names, int root) : dag_(dag), names_(names), root_(root) {}
 
     // c * node, with its sign in front
     Piece signed_value(double c, int node)
@@ -232,12 +240,28 @@ public:
 
 private:
     const Dag &dag_;
+    const TexNames *names_;
+    int root_;  // printed as itself though it has a name
+
+    const std::string *name_of(int node) const
+    {
+        if (!names_ || node == root_) return nullptr;
+        auto it = names_->find(node);
+        return it == names_->end() ? nullptr : &it->second;
+    }
 
     // |c * node| as text when node is no sum; a sum (the sign distributed over its terms) otherwise.
     Piece magnitude(double c, int node, bool *negative)
     {
         const Node &n = dag_.at(node);
         *negative = false;
+        if (const std::string *name = name_of(node)) {
+            *negative = c < 0;
+            Piece p;
+            if (std::fabs(c) != 1) p.append(tex_number(std::fabs(c)) + "\\,", text_width(tex_number(std::fabs(c))) + kThin);
+            p.append(*name, text_width(*name));
+            return p;
+        }
         if (node == Dag::kOne || n.op == NodeOp::Num) {
             const double v = node == Dag::kOne ? c : c * n.num;
             *negative = v < 0;
@@ -310,6 +334,7 @@ private:
         const std::string power = exponent == 1 ? "" : "^{" + std::to_string(exponent) + "}";
         const double power_width = exponent == 1 ? 0 : 0.7 * static_cast<double>(std::to_string(exponent).size());
         Piece p;
+        if (const std::string *name = name_of(node)) return atom(*name + power, text_width(*name) + power_width);
         switch (n.op) {
         case NodeOp::Var: {
             // a name with a subscript or accent takes its power in braces: {m_{f}}^{2}
@@ -396,9 +421,16 @@ private:
         return p;
     }
 
+    const std::string &text_of(int node) const
+    {
+        const std::string *name = name_of(node);
+        return name ? *name : dag_.at(node).name;
+    }
+
     // reading order of the factors: numbers, names (alphabetically), functions, products, sums
     int rank(int node) const
     {
+        if (name_of(node)) return 1;  // as a name
         switch (dag_.at(node).op) {
         case NodeOp::Num: return 0;
         case NodeOp::Var: return 1;
@@ -417,7 +449,7 @@ private:
             if (ra != rb) return ra < rb;
             if (ra != 1) return false;
             // names before their rates: m g l before \dot{q}
-            const std::string &na = dag_.at(a.first).name, &nb = dag_.at(b.first).name;
+            const std::string &na = text_of(a.first), &nb = text_of(b.first);
             const int da = rate_order(na), db = rate_order(nb);
             return da != db ? da < db : sort_key(na) < sort_key(nb);
         });
@@ -450,7 +482,7 @@ private:
         // a fraction while both parts are short; else 1/den (short) times the numerator, which may
         // be cut; else the numerator times den^-1
         // a numerator that is one sum needs no parentheses
-        if (coef.empty() && up.size() == 1 && up[0].second == 1 && dag_.at(up[0].first).op == NodeOp::Add)
+        if (coef.empty() && up.size() == 1 && up[0].second == 1 && dag_.at(up[0].first).op == NodeOp::Add && !name_of(up[0].first))
             num = sum(1, dag_.at(up[0].first));
         const std::string top = num.toks.empty() ? (coef.empty() ? "1" : coef) : (coef.empty() ? "" : coef + "\\,") + num.text();
         const double top_width = num.width() + text_width(coef);
@@ -482,9 +514,9 @@ private:
 
 }  // namespace
 
-std::vector<std::string> tex_lines(const Dag &dag, const Scaled &value, const TexWidths &widths)
+std::vector<std::string> tex_lines(const Dag &dag, const Scaled &value, const TexWidths &widths, const TexNames *names)
 {
-    const Piece p = Builder(dag).signed_value(value.c, value.node);
+    const Piece p = Builder(dag, names, value.node).signed_value(value.c, value.node);
     const std::vector<Tok> &toks = p.toks;
     std::vector<std::string> lines;
     // Each line ends before the operator of the outermost sum among the places that fill at least
@@ -513,17 +545,53 @@ std::vector<std::string> tex_lines(const Dag &dag, const Scaled &value, const Te
     return lines;
 }
 
-long inline_size(const Dag &dag, const Scaled &value, long cap)
+long inline_size(const Dag &dag, const Scaled &value, long cap, const TexNames *names)
 {
     std::vector<long> size(dag.size(), -1);
     auto done = [&](int id) { return size[static_cast<size_t>(id)] >= 0; };
     auto all = [](int, size_t) { return true; };
     post_order(dag, value.node, done, all, [&](int id) {
         long s = 1;
-        for (int k : dag.at(id).kids) s = std::min(cap, s + size[static_cast<size_t>(k)]);
+        if (!names || id == value.node || !names->count(id))
+            for (int k : dag.at(id).kids) s = std::min(cap, s + size[static_cast<size_t>(k)]);
         size[static_cast<size_t>(id)] = s;
     });
     return size[static_cast<size_t>(value.node)];
+}
+
+std::vector<int> shared_subexpressions(const Dag &dag, const Scaled &value, const TexNames &named, long min_nodes)
+{
+    // parents of each node within value's DAG, each counted once
+    std::vector<int> parents(dag.size(), 0);
+    std::vector<char> seen(dag.size(), 0);
+    auto done = [&](int id) { return seen[static_cast<size_t>(id)] != 0; };
+    auto all = [](int, size_t) { return true; };
+    post_order(dag, value.node, done, all, [&](int id) {
+        seen[static_cast<size_t>(id)] = 1;
+        std::vector<int> kids = dag.at(id).kids;
+        std::sort(kids.begin(), kids.end());
+        kids.erase(std::unique(kids.begin(), kids.end()), kids.end());
+        for (int k : kids) parents[static_cast<size_t>(k)]++;
+    });
+    std::vector<long> size(dag.size(), -1);  // of the text with the names
+    std::vector<int> chosen;
+    auto sized = [&](int id) { return size[static_cast<size_t>(id)] >= 0; };
+    post_order(dag, value.node, sized, all, [&](int id) {
+        const Node &n = dag.at(id);
+        if (named.count(id)) {
+            size[static_cast<size_t>(id)] = 1;
+            return;
+        }
+        long s = 1;
+        for (int k : n.kids) s = std::min(s + size[static_cast<size_t>(k)], 1L << 40);
+        const bool leaf = n.op == NodeOp::Num || n.op == NodeOp::Var;
+        if (!leaf && id != value.node && parents[static_cast<size_t>(id)] > 1 && s >= min_nodes) {
+            chosen.push_back(id);
+            s = 1;
+        }
+        size[static_cast<size_t>(id)] = s;
+    });
+    return chosen;
 }
 
 }  // namespace eomgen

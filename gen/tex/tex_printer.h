@@ -12,23 +12,41 @@
 
 #include <ginac/ginac.h>
 
+#include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "ir/dag.h"
 
 namespace eomgen {
 
-// A DAG whose symbols are bound to their TeX names as expressions are added.
+// Names of subexpressions (node -> TeX, e.g. \chi_{3}): the printer writes the name in place of
+// the node.
+using TexNames = std::unordered_map<int, std::string>;
+
+// A DAG whose symbols are bound to their TeX names as expressions are added, and the names given
+// to its subexpressions.
 class TexExpressions {
 public:
     // e on the DAG, its symbols bound to latex_name(name) (a symbol is named by its GiNaC name).
     Scaled add(const GiNaC::ex &e);
     const Dag &dag() const { return dag_; }
+    // whether a symbol's TeX name is `head` or `head` with a subscript
+    bool uses_head(const std::string &head) const;
+    TexNames &names() { return subexpressions_; }
 
 private:
     Dag dag_;
+    std::set<std::string> names_;
+    TexNames subexpressions_;
 };
+
+// The subexpressions of value to name so that its text repeats less: bottom-up, every node that
+// value's tree reaches from more than one parent and whose text, with the names below it, holds
+// at least min_nodes nodes (nodes in `named` count as one and are not chosen again). In the
+// order a definition may use the ones before it.
+std::vector<int> shared_subexpressions(const Dag &dag, const Scaled &value, const TexNames &named, long min_nodes);
 
 // The width of a line, in the printer's estimate of glyphs (a letter, a digit, a Greek letter
 // count 1; sub- and superscripts 0.7; function names their letters).
@@ -41,11 +59,14 @@ struct TexWidths {
 // \bigl( \bigr) when they span a fraction, never \left \right: each line is balanced TeX) so that
 // each line fits its width; a factor that alone is wider than a line (a fraction, a root) stays
 // whole on its line.
-std::vector<std::string> tex_lines(const Dag &dag, const Scaled &value, const TexWidths &widths);
+// With names, the named nodes are written as their names, but for value's own node (the
+// definition of a name).
+std::vector<std::string> tex_lines(const Dag &dag, const Scaled &value, const TexWidths &widths, const TexNames *names = nullptr);
 
 // How many nodes the inline text of value holds (a node shared by several parents counts each
-// time), saturating at cap: printing as a tree repeats what the DAG shares.
-long inline_size(const Dag &dag, const Scaled &value, long cap);
+// time; a named node, but for value's own, once), saturating at cap: printing as a tree repeats
+// what the DAG shares.
+long inline_size(const Dag &dag, const Scaled &value, long cap, const TexNames *names = nullptr);
 
 // A positive number in TeX: an integer, a fraction of a small denominator (\tfrac{1}{2}), or the
 // shortest decimal that reads back as the same double (9.81, 6.02\cdot 10^{23}).

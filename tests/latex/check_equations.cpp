@@ -11,7 +11,8 @@
 // one expression (expanded or not, sin^2 + cos^2 unsimplified), so they agree to rounding: 1e-9
 // relative, with every value in [0.3, 1.7], is far above rounding (1e-15) and far below any lost
 // sign, factor or term. An entry missing from the text, a name the transcription does not know
-// (a name left unmapped, as "m_f") or text that does not parse fails.
+// (a name left unmapped, as "m_f") or text that does not parse fails. A named subexpression
+// ("χ3", \chi_{3}) has the value of its definition ("χ3 = ..."), each defined in the ones before it.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -29,6 +30,7 @@ using Reference = std::function<double(const Values &)>;
 
 const std::string kDot = "\xcc\x87";      // U+0307 combining dot above
 const std::string kMinus = "\xe2\x88\x92";  // U+2212
+const std::string kChi = "\xcf\x87";        // the named subexpressions of eomgen latex: chi_k
 
 class Parser {
 public:
@@ -118,7 +120,12 @@ private:
             return x;
         }
         if (!letter_at(s_, i_)) fail("a name expected");
-        const std::string n = name();
+        std::string n = name();
+        if (n == kChi) {  // a named subexpression: its digits are its index
+            const size_t start = i_;
+            while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) ++i_;
+            n += s_.substr(start, i_ - start);
+        }
         const int e = exponent();
         if (n == "sin" || n == "cos") {
             skip();
@@ -296,6 +303,9 @@ int main(int argc, char **argv)
             for (int k = 0; k < 5; ++k) {
                 Values v;
                 for (const auto &n : c.names) v[n] = uniform(rng);
+                // the named subexpressions, each defined in the names before it
+                for (int k = 1; eqs.count(kChi + std::to_string(k)); ++k)
+                    v[kChi + std::to_string(k)] = Parser(eqs.at(kChi + std::to_string(k)), v).parse();
                 try {
                     const double printed = Parser(it->second, v).parse(), expected = entry.second(v);
                     if (!(std::fabs(printed - expected) <= 1e-9 * (1 + std::fabs(expected)))) {

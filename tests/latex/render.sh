@@ -6,7 +6,8 @@
 # helicopter's M, U and generalized forces as docs/helicopter.md derives them); the names must be
 # mapped (lambda, epsilon, m_f, lambda_dot, q_dot as \lambda, \epsilon, m_{f}, \dot{\lambda},
 # \dot{q}) and never left raw in the text; the whole models.def must typeset too, its helicopter
-# section the same as the helicopter's document alone (determinism); errors (an
+# section the same as the helicopter's document alone (determinism); with --name-above, the named
+# subexpressions defined once each and read back as their definitions; errors (an
 # unknown model, a model error, an unreadable file) exit as the other subcommands do and write
 # nothing.
 # Usage: render.sh EOMGEN CHECK_EQUATIONS MODELS.def CASES.def
@@ -18,15 +19,16 @@ for tool in pdflatex pdftotext; do
 done
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-render() {  # def model stem: the document, the PDF, its text; 0 when all is well
-  if ! "$eomgen" latex --model "$2" -o "$dir/$3.tex" "$1"; then echo "FAIL $2: eomgen latex"; fail=1; return 1; fi
-  if ! (cd "$dir" && pdflatex -halt-on-error -interaction=nonstopmode "$3.tex" > "$3.out" 2>&1); then
-    echo "FAIL $2: pdflatex"; grep -A5 '^!' "$dir/$3.log" | head -20; fail=1; return 1
+render() {  # def model stem [option...]: the document, the PDF, its text; 0 when all is well
+  local def=$1 model=$2 stem=$3 wide
+  shift 3
+  if ! "$eomgen" latex --model "$model" -o "$dir/$stem.tex" "$@" "$def"; then echo "FAIL $model: eomgen latex"; fail=1; return 1; fi
+  if ! (cd "$dir" && pdflatex -halt-on-error -interaction=nonstopmode "$stem.tex" > "$stem.out" 2>&1); then
+    echo "FAIL $model: pdflatex"; grep -A5 '^!' "$dir/$stem.log" | head -20; fail=1; return 1
   fi
-  local wide
-  wide=$(grep -oE 'Overfull \\hbox \(([0-9.]+)pt too wide' "$dir/$3.log" | grep -oE '[0-9.]+' | awk '$1 > 5' | head -3)
-  [ -z "$wide" ] || { echo "FAIL $2: overfull lines of $(echo $wide) pt (limit 5 pt)"; fail=1; }
-  pdftotext "$dir/$3.pdf" "$dir/$3.txt" || { echo "FAIL $2: pdftotext"; fail=1; return 1; }
+  wide=$(grep -oE 'Overfull \\hbox \(([0-9.]+)pt too wide' "$dir/$stem.log" | grep -oE '[0-9.]+' | awk '$1 > 5' | head -3)
+  [ -z "$wide" ] || { echo "FAIL $model: overfull lines of $(echo $wide) pt (limit 5 pt)"; fail=1; }
+  pdftotext "$dir/$stem.pdf" "$dir/$stem.txt" || { echo "FAIL $model: pdftotext"; fail=1; return 1; }
 }
 for m in pendulum pendulum_kane prey; do
   render "$cases" $m $m && { "$check" "$dir/$m.txt" $m || fail=1; }
@@ -37,6 +39,17 @@ if render "$models" helicopter heli; then
     grep -qF -- "$t" "$dir/heli.tex" || { echo "FAIL helicopter: no '$t' in the TeX"; fail=1; }
   done
   if grep -nE 'lambda|epsilon|m_f|_dot' "$dir/heli.txt"; then echo "FAIL helicopter: a name left raw in the text"; fail=1; fi
+fi
+# named subexpressions (forced on the small helicopter): each used one defined once, after
+# "where"; the definitions parse and the checked entries still match
+if render "$models" helicopter named --name-above 30; then
+  "$check" "$dir/named.txt" helicopter || fail=1
+  used=$(grep -oE '\\chi_\{[0-9]+\}' "$dir/named.tex" | sort -u)
+  [ -n "$used" ] || { echo "FAIL helicopter --name-above 30: no subexpression named"; fail=1; }
+  for n in $used; do
+    [ "$(grep -cF -- "  $n &= " "$dir/named.tex")" -eq 1 ] || { echo "FAIL helicopter --name-above 30: $n not defined once"; fail=1; }
+  done
+  grep -qF '\intertext{where}' "$dir/named.tex" || { echo "FAIL helicopter --name-above 30: no 'where'"; fail=1; }
 fi
 grep -qF '\dot{q}' "$dir/pendulum.tex" || { echo "FAIL pendulum: q_dot is not \\dot{q}"; fail=1; }
 # every model of models.def in one document
@@ -73,5 +86,6 @@ expect_error 2 "cannot read the model file" "$dir/missing.def"
 printf 'model bad "a model error"\n  coordinate q = 0\n  parameter m = 1\n  particle p = [0, 0, 0] * rotz(q), m + zz\nend\n' > "$dir/bad.def"
 expect_error 1 "bad.def:[0-9]+:[0-9]+: " "$dir/bad.def"
 expect_error 2 "unknown option" --frobnicate "$models"
+expect_error 2 "takes a whole number" --name-above x "$models"
 [ "$fail" -eq 0 ] && echo "latex: rendered, read back and matched"
 exit "$fail"
