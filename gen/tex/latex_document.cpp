@@ -138,9 +138,8 @@ void outputs(std::ostream &out, TexExpressions &tex, const SystemInterface &m, c
     for (const auto &o : m.outputs) eq.row(latex_name(o.name), o.value);
 }
 
-void ode_section(std::ostream &out, const OdeSystem &m, const LatexOptions &opt)
+void ode_section(std::ostream &out, TexExpressions &tex, const OdeSystem &m, const LatexOptions &opt)
 {
-    TexExpressions tex;
     interface_text(out, m);
     out << "\\subsection*{Equations}\n";
     {
@@ -150,9 +149,8 @@ void ode_section(std::ostream &out, const OdeSystem &m, const LatexOptions &opt)
     outputs(out, tex, m, opt);
 }
 
-void mech_section(std::ostream &out, const MechModel &m, const EquationsOfMotion &eom, const LatexOptions &opt)
+void mech_section(std::ostream &out, TexExpressions &tex, const MechModel &m, const EquationsOfMotion &eom, const LatexOptions &opt)
 {
-    TexExpressions tex;
     interface_text(out, m);
     const size_t n = eom.n;
     std::vector<std::string> speeds;
@@ -208,7 +206,7 @@ void matrix_rows(Equations &eq, const std::string &name, const matrix &a, const 
 
 // The symbolic linearization at the model's operating_point, entry by entry (the matrices of
 // `eomgen linearize --format latex`, docs/linearize.md).
-void linearization_section(std::ostream &out, const DerivedModel &d, const LatexOptions &opt)
+void linearization_section(std::ostream &out, TexExpressions &tex, const DerivedModel &d, const LatexOptions &opt)
 {
     const SystemInterface &m = d.sys();
     if (!m.operating_point) return;
@@ -226,7 +224,6 @@ void linearization_section(std::ostream &out, const DerivedModel &d, const Latex
         throw SourceError(m.operating_point->pos, "cannot linearize model " + m.name + " at its operating point: a function of its "
                                                   "equations has a pole there (" + std::string(e.what()) + ")");
     }
-    TexExpressions tex;
     out << "The point (line " << m.operating_point->pos.line << " of the model file), with $t = 0$:\n";
     {
         Equations eq(out, tex, opt);
@@ -269,11 +266,12 @@ std::string latex_document(const std::vector<const DerivedModel *> &models, cons
         const SystemInterface &m = d->sys();
         out << "\\section{Model \\texttt{" << latex_text(m.name) << "}}\n";
         if (!m.description.empty()) out << "\\emph{" << latex_text(m.description) << "}\n\n";
+        TexExpressions tex;  // one per model: its names of subexpressions are numbered through it
         if (d->mech)
-            mech_section(out, *d->mech, d->eom, opt);
+            mech_section(out, tex, *d->mech, d->eom, opt);
         else
-            ode_section(out, *d->ode, opt);
-        linearization_section(out, *d, opt);
+            ode_section(out, tex, *d->ode, opt);
+        linearization_section(out, tex, *d, opt);
     }
     out << "\\end{document}\n";
     return out.str();
