@@ -171,6 +171,12 @@ const char *const damped_pendulum_state_names[DAMPED_PENDULUM_NX] = { "q", "q_do
 const double damped_pendulum_u0[DAMPED_PENDULUM_NU] = { 0.0 };
 const char *const damped_pendulum_input_names[DAMPED_PENDULUM_NU] = { "tau" };
 const char *const damped_pendulum_param_names[DAMPED_PENDULUM_NP] = { "m", "l", "J", "k", "c", "g" };
+const char *const damped_pendulum_point_names[DAMPED_PENDULUM_NPOINTS] = { "rod" };
+const int damped_pendulum_point_parents[DAMPED_PENDULUM_NPOINTS] = { -1 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t damped_pendulum_param_offsets[DAMPED_PENDULUM_NP] = { offsetof(damped_pendulum_params, m), offsetof(damped_pendulum_params, l), offsetof(damped_pendulum_params, J), offsetof(damped_pendulum_params, k), offsetof(damped_pendulum_params, c), offsetof(damped_pendulum_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -192,8 +198,6 @@ static int damped_pendulum_outputs_any(double t, const double *x, const double *
     return damped_pendulum_outputs(t, x, u, (const damped_pendulum_params *)p, y);
 }
 
-const char *const damped_pendulum_point_names[DAMPED_PENDULUM_NPOINTS] = { "rod" };
-const int damped_pendulum_point_parents[DAMPED_PENDULUM_NPOINTS] = { -1 };
 static int damped_pendulum_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return damped_pendulum_positions(t, x, u, (const damped_pendulum_params *)p, r);
@@ -243,3 +247,4 @@ const eom_model damped_pendulum_model = {
     NULL,
     NULL
 };
+#endif

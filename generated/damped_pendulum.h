@@ -6,6 +6,9 @@
  * Input u = [tau]
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_DAMPED_PENDULUM_H
 #define EOMGEN_DAMPED_PENDULUM_H
@@ -65,8 +68,10 @@ extern const double damped_pendulum_u0[DAMPED_PENDULUM_NU];
 extern const char *const damped_pendulum_input_names[DAMPED_PENDULUM_NU];
 extern const char *const damped_pendulum_param_names[DAMPED_PENDULUM_NP];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model damped_pendulum_model;
+#endif
 
 #ifdef __cplusplus
 }

@@ -223,6 +223,12 @@ const char *const double_pendulum_state_names[DOUBLE_PENDULUM_NX] = { "q1", "q2"
 const double double_pendulum_u0[DOUBLE_PENDULUM_NU] = { 0.0, 0.0 };
 const char *const double_pendulum_input_names[DOUBLE_PENDULUM_NU] = { "tau1", "tau2" };
 const char *const double_pendulum_param_names[DOUBLE_PENDULUM_NP] = { "l1", "l2", "m1", "m2", "g" };
+const char *const double_pendulum_point_names[DOUBLE_PENDULUM_NPOINTS] = { "bob1", "bob2" };
+const int double_pendulum_point_parents[DOUBLE_PENDULUM_NPOINTS] = { -1, 0 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t double_pendulum_param_offsets[DOUBLE_PENDULUM_NP] = { offsetof(double_pendulum_params, l1), offsetof(double_pendulum_params, l2), offsetof(double_pendulum_params, m1), offsetof(double_pendulum_params, m2), offsetof(double_pendulum_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -244,8 +250,6 @@ static int double_pendulum_outputs_any(double t, const double *x, const double *
     return double_pendulum_outputs(t, x, u, (const double_pendulum_params *)p, y);
 }
 
-const char *const double_pendulum_point_names[DOUBLE_PENDULUM_NPOINTS] = { "bob1", "bob2" };
-const int double_pendulum_point_parents[DOUBLE_PENDULUM_NPOINTS] = { -1, 0 };
 static int double_pendulum_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return double_pendulum_positions(t, x, u, (const double_pendulum_params *)p, r);
@@ -295,3 +299,4 @@ const eom_model double_pendulum_model = {
     NULL,
     NULL
 };
+#endif

@@ -6,6 +6,9 @@
  * Input u = [tau1, tau2]
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_DOUBLE_PENDULUM_H
 #define EOMGEN_DOUBLE_PENDULUM_H
@@ -64,8 +67,10 @@ extern const double double_pendulum_u0[DOUBLE_PENDULUM_NU];
 extern const char *const double_pendulum_input_names[DOUBLE_PENDULUM_NU];
 extern const char *const double_pendulum_param_names[DOUBLE_PENDULUM_NP];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model double_pendulum_model;
+#endif
 
 #ifdef __cplusplus
 }

@@ -2,6 +2,10 @@
  * The registry of every model in models.def, in file order. */
 #include "eom_model.h"
 
+#ifdef EOM_NO_DESCRIPTOR
+#error "eom_models.c lists the models' descriptors, which EOM_NO_DESCRIPTOR leaves out: build it without EOM_NO_DESCRIPTOR, or leave it out of the build"
+#endif
+
 #include <stddef.h>
 
 extern const eom_model oscillator_model;

@@ -475,6 +475,12 @@ int free_body_positions(double t, const double *x, const double *u, const free_b
 const double free_body_x0[FREE_BODY_NX] = { 0.0, 0.0, 0.0, 0.0, 0.2, 0.1, 0.3, 1.0, -0.2, 1.0, 0.0, 0.5 };
 const char *const free_body_state_names[FREE_BODY_NX] = { "x", "y", "z", "psi", "theta", "phi", "w1", "w2", "w3", "v1", "v2", "v3" };
 const char *const free_body_param_names[FREE_BODY_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23" };
+const char *const free_body_point_names[FREE_BODY_NPOINTS] = { "rb" };
+const int free_body_point_parents[FREE_BODY_NPOINTS] = { -2 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t free_body_param_offsets[FREE_BODY_NP] = { offsetof(free_body_params, m), offsetof(free_body_params, I11), offsetof(free_body_params, I22), offsetof(free_body_params, I33), offsetof(free_body_params, I12), offsetof(free_body_params, I13), offsetof(free_body_params, I23) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -496,8 +502,6 @@ static int free_body_outputs_any(double t, const double *x, const double *u, con
     return free_body_outputs(t, x, u, (const free_body_params *)p, y);
 }
 
-const char *const free_body_point_names[FREE_BODY_NPOINTS] = { "rb" };
-const int free_body_point_parents[FREE_BODY_NPOINTS] = { -2 };
 static int free_body_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_positions(t, x, u, (const free_body_params *)p, r);
@@ -547,3 +551,4 @@ const eom_model free_body_model = {
     NULL,
     NULL
 };
+#endif

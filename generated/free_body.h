@@ -6,6 +6,9 @@
  * Input u = []
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_FREE_BODY_H
 #define EOMGEN_FREE_BODY_H
@@ -63,8 +66,10 @@ extern const double free_body_x0[FREE_BODY_NX];
 extern const char *const free_body_state_names[FREE_BODY_NX];
 extern const char *const free_body_param_names[FREE_BODY_NP];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model free_body_model;
+#endif
 
 #ifdef __cplusplus
 }

@@ -705,6 +705,12 @@ int free_body_dcm_positions(double t, const double *x, const double *u, const fr
 const double free_body_dcm_x0[FREE_BODY_DCM_NX] = { 0.0, 0.0, 0.0, 0.9800665778412416, 0.019833838076209875, 0.19767681165408388, 0.0, 0.9950041652780258, -0.09983341664682815, -0.19866933079506122, 0.09784339500725571, 0.975170327201816, 0.3, 1.0, -0.2, 1.0, 0.0, 0.5 };
 const char *const free_body_dcm_state_names[FREE_BODY_DCM_NX] = { "x", "y", "z", "c11", "c12", "c13", "c21", "c22", "c23", "c31", "c32", "c33", "w1", "w2", "w3", "v1", "v2", "v3" };
 const char *const free_body_dcm_param_names[FREE_BODY_DCM_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23" };
+const char *const free_body_dcm_point_names[FREE_BODY_DCM_NPOINTS] = { "rb" };
+const int free_body_dcm_point_parents[FREE_BODY_DCM_NPOINTS] = { -2 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t free_body_dcm_param_offsets[FREE_BODY_DCM_NP] = { offsetof(free_body_dcm_params, m), offsetof(free_body_dcm_params, I11), offsetof(free_body_dcm_params, I22), offsetof(free_body_dcm_params, I33), offsetof(free_body_dcm_params, I12), offsetof(free_body_dcm_params, I13), offsetof(free_body_dcm_params, I23) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -726,8 +732,6 @@ static int free_body_dcm_outputs_any(double t, const double *x, const double *u,
     return free_body_dcm_outputs(t, x, u, (const free_body_dcm_params *)p, y);
 }
 
-const char *const free_body_dcm_point_names[FREE_BODY_DCM_NPOINTS] = { "rb" };
-const int free_body_dcm_point_parents[FREE_BODY_DCM_NPOINTS] = { -2 };
 static int free_body_dcm_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_dcm_positions(t, x, u, (const free_body_dcm_params *)p, r);
@@ -777,3 +781,4 @@ const eom_model free_body_dcm_model = {
     free_body_dcm_normalize,
     NULL
 };
+#endif

@@ -525,6 +525,12 @@ const char *const free_body_force_state_names[FREE_BODY_FORCE_NX] = { "x", "y", 
 const double free_body_force_u0[FREE_BODY_FORCE_NU] = { 1.0, 0.0, 2.0 };
 const char *const free_body_force_input_names[FREE_BODY_FORCE_NU] = { "F1", "F2", "F3" };
 const char *const free_body_force_param_names[FREE_BODY_FORCE_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23", "px", "py", "pz" };
+const char *const free_body_force_point_names[FREE_BODY_FORCE_NPOINTS] = { "rb" };
+const int free_body_force_point_parents[FREE_BODY_FORCE_NPOINTS] = { -2 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t free_body_force_param_offsets[FREE_BODY_FORCE_NP] = { offsetof(free_body_force_params, m), offsetof(free_body_force_params, I11), offsetof(free_body_force_params, I22), offsetof(free_body_force_params, I33), offsetof(free_body_force_params, I12), offsetof(free_body_force_params, I13), offsetof(free_body_force_params, I23), offsetof(free_body_force_params, px), offsetof(free_body_force_params, py), offsetof(free_body_force_params, pz) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -546,8 +552,6 @@ static int free_body_force_outputs_any(double t, const double *x, const double *
     return free_body_force_outputs(t, x, u, (const free_body_force_params *)p, y);
 }
 
-const char *const free_body_force_point_names[FREE_BODY_FORCE_NPOINTS] = { "rb" };
-const int free_body_force_point_parents[FREE_BODY_FORCE_NPOINTS] = { -2 };
 static int free_body_force_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_force_positions(t, x, u, (const free_body_force_params *)p, r);
@@ -597,3 +601,4 @@ const eom_model free_body_force_model = {
     NULL,
     NULL
 };
+#endif

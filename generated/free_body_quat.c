@@ -599,6 +599,12 @@ int free_body_quat_positions(double t, const double *x, const double *u, const f
 const double free_body_quat_x0[FREE_BODY_QUAT_NX] = { 0.0, 0.0, 0.0, 0.9937606691655043, 0.04972948160146045, 0.09970865087213879, -0.0049895912294619805, 0.3, 1.0, -0.2, 1.0, 0.0, 0.5 };
 const char *const free_body_quat_state_names[FREE_BODY_QUAT_NX] = { "x", "y", "z", "q0", "q1", "q2", "q3", "w1", "w2", "w3", "v1", "v2", "v3" };
 const char *const free_body_quat_param_names[FREE_BODY_QUAT_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23" };
+const char *const free_body_quat_point_names[FREE_BODY_QUAT_NPOINTS] = { "rb" };
+const int free_body_quat_point_parents[FREE_BODY_QUAT_NPOINTS] = { -2 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t free_body_quat_param_offsets[FREE_BODY_QUAT_NP] = { offsetof(free_body_quat_params, m), offsetof(free_body_quat_params, I11), offsetof(free_body_quat_params, I22), offsetof(free_body_quat_params, I33), offsetof(free_body_quat_params, I12), offsetof(free_body_quat_params, I13), offsetof(free_body_quat_params, I23) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -620,8 +626,6 @@ static int free_body_quat_outputs_any(double t, const double *x, const double *u
     return free_body_quat_outputs(t, x, u, (const free_body_quat_params *)p, y);
 }
 
-const char *const free_body_quat_point_names[FREE_BODY_QUAT_NPOINTS] = { "rb" };
-const int free_body_quat_point_parents[FREE_BODY_QUAT_NPOINTS] = { -2 };
 static int free_body_quat_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return free_body_quat_positions(t, x, u, (const free_body_quat_params *)p, r);
@@ -671,3 +675,4 @@ const eom_model free_body_quat_model = {
     free_body_quat_normalize,
     NULL
 };
+#endif

@@ -874,8 +874,14 @@ int gyrocompass_positions(double t, const double *x, const double *u, const gyro
 const double gyrocompass_x0[GYROCOMPASS_NX] = { 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const char *const gyrocompass_state_names[GYROCOMPASS_NX] = { "theta", "gamma", "alpha", "phi", "theta_dot", "gamma_dot", "alpha_dot", "phi_dot" };
 const char *const gyrocompass_param_names[GYROCOMPASS_NP] = { "J", "Jx", "Jy", "e0", "H2", "lp", "l", "g", "k", "l0", "l1", "l2", "we", "xi", "v", "K", "R", "c11", "c22", "c33", "c44" };
-static const size_t gyrocompass_param_offsets[GYROCOMPASS_NP] = { offsetof(gyrocompass_params, J), offsetof(gyrocompass_params, Jx), offsetof(gyrocompass_params, Jy), offsetof(gyrocompass_params, e0), offsetof(gyrocompass_params, H2), offsetof(gyrocompass_params, lp), offsetof(gyrocompass_params, l), offsetof(gyrocompass_params, g), offsetof(gyrocompass_params, k), offsetof(gyrocompass_params, l0), offsetof(gyrocompass_params, l1), offsetof(gyrocompass_params, l2), offsetof(gyrocompass_params, we), offsetof(gyrocompass_params, xi), offsetof(gyrocompass_params, v), offsetof(gyrocompass_params, K), offsetof(gyrocompass_params, R), offsetof(gyrocompass_params, c11), offsetof(gyrocompass_params, c22), offsetof(gyrocompass_params, c33), offsetof(gyrocompass_params, c44) };
 const char *const gyrocompass_output_names[GYROCOMPASS_NY] = { "heading", "tilt" };
+const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS] = { "ball", "gyro1", "gyro2" };
+const int gyrocompass_point_parents[GYROCOMPASS_NPOINTS] = { 1, -2, -2 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
+static const size_t gyrocompass_param_offsets[GYROCOMPASS_NP] = { offsetof(gyrocompass_params, J), offsetof(gyrocompass_params, Jx), offsetof(gyrocompass_params, Jy), offsetof(gyrocompass_params, e0), offsetof(gyrocompass_params, H2), offsetof(gyrocompass_params, lp), offsetof(gyrocompass_params, l), offsetof(gyrocompass_params, g), offsetof(gyrocompass_params, k), offsetof(gyrocompass_params, l0), offsetof(gyrocompass_params, l1), offsetof(gyrocompass_params, l2), offsetof(gyrocompass_params, we), offsetof(gyrocompass_params, xi), offsetof(gyrocompass_params, v), offsetof(gyrocompass_params, K), offsetof(gyrocompass_params, R), offsetof(gyrocompass_params, c11), offsetof(gyrocompass_params, c22), offsetof(gyrocompass_params, c33), offsetof(gyrocompass_params, c44) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void gyrocompass_defaults_any(void *p) { gyrocompass_default_params((gyrocompass_params *)p); }
@@ -900,8 +906,6 @@ static int gyrocompass_outputs_any(double t, const double *x, const double *u, c
     return gyrocompass_outputs(t, x, u, (const gyrocompass_params *)p, y);
 }
 
-const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS] = { "ball", "gyro1", "gyro2" };
-const int gyrocompass_point_parents[GYROCOMPASS_NPOINTS] = { 1, -2, -2 };
 static int gyrocompass_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return gyrocompass_positions(t, x, u, (const gyrocompass_params *)p, r);
@@ -951,3 +955,4 @@ const eom_model gyrocompass_model = {
     NULL,
     gyrocompass_linearization_any
 };
+#endif

@@ -6,6 +6,9 @@
  * Input u = []
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_GYROCOMPASS_H
 #define EOMGEN_GYROCOMPASS_H
@@ -84,8 +87,10 @@ extern const char *const gyrocompass_state_names[GYROCOMPASS_NX];
 extern const char *const gyrocompass_param_names[GYROCOMPASS_NP];
 extern const char *const gyrocompass_output_names[GYROCOMPASS_NY];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model gyrocompass_model;
+#endif
 
 #ifdef __cplusplus
 }

@@ -333,8 +333,14 @@ const char *const helicopter_state_names[HELICOPTER_NX] = { "lambda", "epsilon",
 const double helicopter_u0[HELICOPTER_NU] = { 0.2305, 0.2305 };
 const char *const helicopter_input_names[HELICOPTER_NU] = { "F_f", "F_b" };
 const char *const helicopter_param_names[HELICOPTER_NP] = { "La", "Lh", "Lw", "m_f", "m_b", "m_c", "g" };
-static const size_t helicopter_param_offsets[HELICOPTER_NP] = { offsetof(helicopter_params, La), offsetof(helicopter_params, Lh), offsetof(helicopter_params, Lw), offsetof(helicopter_params, m_f), offsetof(helicopter_params, m_b), offsetof(helicopter_params, m_c), offsetof(helicopter_params, g) };
 const char *const helicopter_output_names[HELICOPTER_NY] = { "travel_rate" };
+const char *const helicopter_point_names[HELICOPTER_NPOINTS] = { "front_rotor", "back_rotor", "counterweight" };
+const int helicopter_point_parents[HELICOPTER_NPOINTS] = { -1, -1, -1 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
+static const size_t helicopter_param_offsets[HELICOPTER_NP] = { offsetof(helicopter_params, La), offsetof(helicopter_params, Lh), offsetof(helicopter_params, Lw), offsetof(helicopter_params, m_f), offsetof(helicopter_params, m_b), offsetof(helicopter_params, m_c), offsetof(helicopter_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void helicopter_defaults_any(void *p) { helicopter_default_params((helicopter_params *)p); }
@@ -355,8 +361,6 @@ static int helicopter_outputs_any(double t, const double *x, const double *u, co
     return helicopter_outputs(t, x, u, (const helicopter_params *)p, y);
 }
 
-const char *const helicopter_point_names[HELICOPTER_NPOINTS] = { "front_rotor", "back_rotor", "counterweight" };
-const int helicopter_point_parents[HELICOPTER_NPOINTS] = { -1, -1, -1 };
 static int helicopter_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return helicopter_positions(t, x, u, (const helicopter_params *)p, r);
@@ -406,3 +410,4 @@ const eom_model helicopter_model = {
     NULL,
     NULL
 };
+#endif

@@ -311,8 +311,14 @@ const char *const helicopter_kane_state_names[HELICOPTER_KANE_NX] = { "lambda", 
 const double helicopter_kane_u0[HELICOPTER_KANE_NU] = { 0.2305, 0.2305 };
 const char *const helicopter_kane_input_names[HELICOPTER_KANE_NU] = { "F_f", "F_b" };
 const char *const helicopter_kane_param_names[HELICOPTER_KANE_NP] = { "La", "Lh", "Lw", "m_f", "m_b", "m_c", "g" };
-static const size_t helicopter_kane_param_offsets[HELICOPTER_KANE_NP] = { offsetof(helicopter_kane_params, La), offsetof(helicopter_kane_params, Lh), offsetof(helicopter_kane_params, Lw), offsetof(helicopter_kane_params, m_f), offsetof(helicopter_kane_params, m_b), offsetof(helicopter_kane_params, m_c), offsetof(helicopter_kane_params, g) };
 const char *const helicopter_kane_output_names[HELICOPTER_KANE_NY] = { "travel_rate" };
+const char *const helicopter_kane_point_names[HELICOPTER_KANE_NPOINTS] = { "front_rotor", "back_rotor", "counterweight" };
+const int helicopter_kane_point_parents[HELICOPTER_KANE_NPOINTS] = { -1, -1, -1 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
+static const size_t helicopter_kane_param_offsets[HELICOPTER_KANE_NP] = { offsetof(helicopter_kane_params, La), offsetof(helicopter_kane_params, Lh), offsetof(helicopter_kane_params, Lw), offsetof(helicopter_kane_params, m_f), offsetof(helicopter_kane_params, m_b), offsetof(helicopter_kane_params, m_c), offsetof(helicopter_kane_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void helicopter_kane_defaults_any(void *p) { helicopter_kane_default_params((helicopter_kane_params *)p); }
@@ -333,8 +339,6 @@ static int helicopter_kane_outputs_any(double t, const double *x, const double *
     return helicopter_kane_outputs(t, x, u, (const helicopter_kane_params *)p, y);
 }
 
-const char *const helicopter_kane_point_names[HELICOPTER_KANE_NPOINTS] = { "front_rotor", "back_rotor", "counterweight" };
-const int helicopter_kane_point_parents[HELICOPTER_KANE_NPOINTS] = { -1, -1, -1 };
 static int helicopter_kane_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return helicopter_kane_positions(t, x, u, (const helicopter_kane_params *)p, r);
@@ -384,3 +388,4 @@ const eom_model helicopter_kane_model = {
     NULL,
     NULL
 };
+#endif

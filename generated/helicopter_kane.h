@@ -6,6 +6,9 @@
  * Input u = [F_f, F_b]
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_HELICOPTER_KANE_H
 #define EOMGEN_HELICOPTER_KANE_H
@@ -67,8 +70,10 @@ extern const char *const helicopter_kane_input_names[HELICOPTER_KANE_NU];
 extern const char *const helicopter_kane_param_names[HELICOPTER_KANE_NP];
 extern const char *const helicopter_kane_output_names[HELICOPTER_KANE_NY];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model helicopter_kane_model;
+#endif
 
 #ifdef __cplusplus
 }

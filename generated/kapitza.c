@@ -160,6 +160,12 @@ int kapitza_positions(double t, const double *x, const double *u, const kapitza_
 const double kapitza_x0[KAPITZA_NX] = { 2.8, 0.0 };
 const char *const kapitza_state_names[KAPITZA_NX] = { "q", "q_dot" };
 const char *const kapitza_param_names[KAPITZA_NP] = { "m", "l", "A", "w", "g" };
+const char *const kapitza_point_names[KAPITZA_NPOINTS] = { "bob" };
+const int kapitza_point_parents[KAPITZA_NPOINTS] = { -2 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t kapitza_param_offsets[KAPITZA_NP] = { offsetof(kapitza_params, m), offsetof(kapitza_params, l), offsetof(kapitza_params, A), offsetof(kapitza_params, w), offsetof(kapitza_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -181,8 +187,6 @@ static int kapitza_outputs_any(double t, const double *x, const double *u, const
     return kapitza_outputs(t, x, u, (const kapitza_params *)p, y);
 }
 
-const char *const kapitza_point_names[KAPITZA_NPOINTS] = { "bob" };
-const int kapitza_point_parents[KAPITZA_NPOINTS] = { -2 };
 static int kapitza_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return kapitza_positions(t, x, u, (const kapitza_params *)p, r);
@@ -232,3 +236,4 @@ const eom_model kapitza_model = {
     NULL,
     NULL
 };
+#endif

@@ -6,6 +6,9 @@
  * Input u = []
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_KAPITZA_H
 #define EOMGEN_KAPITZA_H
@@ -61,8 +64,10 @@ extern const double kapitza_x0[KAPITZA_NX];
 extern const char *const kapitza_state_names[KAPITZA_NX];
 extern const char *const kapitza_param_names[KAPITZA_NP];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model kapitza_model;
+#endif
 
 #ifdef __cplusplus
 }

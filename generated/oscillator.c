@@ -57,8 +57,12 @@ int oscillator_outputs(double t, const double *x, const double *u, const oscilla
 const double oscillator_x0[OSCILLATOR_NX] = { 1.0, 0.0 };
 const char *const oscillator_state_names[OSCILLATOR_NX] = { "y", "v" };
 const char *const oscillator_param_names[OSCILLATOR_NP] = { "w0" };
-static const size_t oscillator_param_offsets[OSCILLATOR_NP] = { offsetof(oscillator_params, w0) };
 const char *const oscillator_output_names[OSCILLATOR_NY] = { "energy" };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
+static const size_t oscillator_param_offsets[OSCILLATOR_NP] = { offsetof(oscillator_params, w0) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void oscillator_defaults_any(void *p) { oscillator_default_params((oscillator_params *)p); }
@@ -102,3 +106,4 @@ const eom_model oscillator_model = {
     NULL,
     NULL
 };
+#endif

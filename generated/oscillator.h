@@ -6,6 +6,9 @@
  * Input u = []
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_OSCILLATOR_H
 #define EOMGEN_OSCILLATOR_H
@@ -41,8 +44,10 @@ extern const char *const oscillator_state_names[OSCILLATOR_NX];
 extern const char *const oscillator_param_names[OSCILLATOR_NP];
 extern const char *const oscillator_output_names[OSCILLATOR_NY];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model oscillator_model;
+#endif
 
 #ifdef __cplusplus
 }

@@ -1200,8 +1200,14 @@ const char *const polaris_state_names[POLARIS_NX] = { "L_g", "lambda", "h_g", "c
 const double polaris_u0[POLARIS_NU] = { 356000.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.81 };
 const char *const polaris_input_names[POLARIS_NU] = { "T", "delta1", "delta2", "delta3", "delta4", "D_x", "L_y", "L_z", "g_n", "g_e", "g_d" };
 const char *const polaris_param_names[POLARIS_NP] = { "m", "I1", "I2", "I3", "h", "k", "l", "beta", "gamma", "R_e", "eps", "omega_e" };
-static const size_t polaris_param_offsets[POLARIS_NP] = { offsetof(polaris_params, m), offsetof(polaris_params, I1), offsetof(polaris_params, I2), offsetof(polaris_params, I3), offsetof(polaris_params, h), offsetof(polaris_params, k), offsetof(polaris_params, l), offsetof(polaris_params, beta), offsetof(polaris_params, gamma), offsetof(polaris_params, R_e), offsetof(polaris_params, eps), offsetof(polaris_params, omega_e) };
 const char *const polaris_output_names[POLARIS_NY] = { "altitude", "psi", "theta", "phi", "longitude", "v_up", "speed_earth" };
+const char *const polaris_point_names[POLARIS_NPOINTS] = { "hull" };
+const int polaris_point_parents[POLARIS_NPOINTS] = { -1 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
+static const size_t polaris_param_offsets[POLARIS_NP] = { offsetof(polaris_params, m), offsetof(polaris_params, I1), offsetof(polaris_params, I2), offsetof(polaris_params, I3), offsetof(polaris_params, h), offsetof(polaris_params, k), offsetof(polaris_params, l), offsetof(polaris_params, beta), offsetof(polaris_params, gamma), offsetof(polaris_params, R_e), offsetof(polaris_params, eps), offsetof(polaris_params, omega_e) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void polaris_defaults_any(void *p) { polaris_default_params((polaris_params *)p); }
@@ -1222,8 +1228,6 @@ static int polaris_outputs_any(double t, const double *x, const double *u, const
     return polaris_outputs(t, x, u, (const polaris_params *)p, y);
 }
 
-const char *const polaris_point_names[POLARIS_NPOINTS] = { "hull" };
-const int polaris_point_parents[POLARIS_NPOINTS] = { -1 };
 static int polaris_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return polaris_positions(t, x, u, (const polaris_params *)p, r);
@@ -1273,3 +1277,4 @@ const eom_model polaris_model = {
     polaris_normalize,
     NULL
 };
+#endif

@@ -6,6 +6,9 @@
  * Input u = [T, delta1, delta2, delta3, delta4, D_x, L_y, L_z, g_n, g_e, g_d]
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_POLARIS_H
 #define EOMGEN_POLARIS_H
@@ -81,8 +84,10 @@ extern const char *const polaris_input_names[POLARIS_NU];
 extern const char *const polaris_param_names[POLARIS_NP];
 extern const char *const polaris_output_names[POLARIS_NY];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model polaris_model;
+#endif
 
 #ifdef __cplusplus
 }

@@ -303,6 +303,13 @@ int rolling_disk_positions(double t, const double *x, const double *u, const rol
 const double rolling_disk_x0[ROLLING_DISK_NX] = { 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, -10.0, 0.5 };
 const char *const rolling_disk_state_names[ROLLING_DISK_NX] = { "x", "y", "q1", "q2", "q3", "u1", "u2", "u3" };
 const char *const rolling_disk_param_names[ROLLING_DISK_NP] = { "m", "r", "g" };
+const char *const rolling_disk_point_names[ROLLING_DISK_NPOINTS] = { "wheel", "contact", "centre" };
+const int rolling_disk_point_parents[ROLLING_DISK_NPOINTS] = { 1, -2, 1 };
+const char *const rolling_disk_dependent_names[ROLLING_DISK_NDEPENDENT] = { "u4", "u5" };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t rolling_disk_param_offsets[ROLLING_DISK_NP] = { offsetof(rolling_disk_params, m), offsetof(rolling_disk_params, r), offsetof(rolling_disk_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -324,8 +331,6 @@ static int rolling_disk_outputs_any(double t, const double *x, const double *u, 
     return rolling_disk_outputs(t, x, u, (const rolling_disk_params *)p, y);
 }
 
-const char *const rolling_disk_point_names[ROLLING_DISK_NPOINTS] = { "wheel", "contact", "centre" };
-const int rolling_disk_point_parents[ROLLING_DISK_NPOINTS] = { 1, -2, 1 };
 static int rolling_disk_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return rolling_disk_positions(t, x, u, (const rolling_disk_params *)p, r);
@@ -338,7 +343,6 @@ static int rolling_disk_kinematic_any(double t, const double *x, const double *u
 {
     return rolling_disk_kinematic(t, x, u, (const rolling_disk_params *)p, qdot);
 }
-const char *const rolling_disk_dependent_names[ROLLING_DISK_NDEPENDENT] = { "u4", "u5" };
 static int rolling_disk_dependent_any(double t, const double *x, const double *u, const void *p, double *ud)
 {
     return rolling_disk_dependent_speeds(t, x, u, (const rolling_disk_params *)p, ud);
@@ -380,3 +384,4 @@ const eom_model rolling_disk_model = {
     NULL,
     NULL
 };
+#endif

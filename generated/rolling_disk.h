@@ -6,6 +6,9 @@
  * Input u = []
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_ROLLING_DISK_H
 #define EOMGEN_ROLLING_DISK_H
@@ -64,8 +67,10 @@ extern const double rolling_disk_x0[ROLLING_DISK_NX];
 extern const char *const rolling_disk_state_names[ROLLING_DISK_NX];
 extern const char *const rolling_disk_param_names[ROLLING_DISK_NP];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model rolling_disk_model;
+#endif
 
 #ifdef __cplusplus
 }

@@ -90,8 +90,12 @@ const char *const tank_state_names[TANK_NX] = { "h", "T", "Tc" };
 const double tank_u0[TANK_NU] = { 0.5, 2.0, 350.0, 1.0, 290.0 };
 const char *const tank_input_names[TANK_NU] = { "u", "w1", "T1", "w3", "T3" };
 const char *const tank_param_names[TANK_NP] = { "rho", "A", "C", "G", "cp", "rho_c", "cp_c", "Vc" };
-static const size_t tank_param_offsets[TANK_NP] = { offsetof(tank_params, rho), offsetof(tank_params, A), offsetof(tank_params, C), offsetof(tank_params, G), offsetof(tank_params, cp), offsetof(tank_params, rho_c), offsetof(tank_params, cp_c), offsetof(tank_params, Vc) };
 const char *const tank_output_names[TANK_NY] = { "outflow", "heat" };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
+static const size_t tank_param_offsets[TANK_NP] = { offsetof(tank_params, rho), offsetof(tank_params, A), offsetof(tank_params, C), offsetof(tank_params, G), offsetof(tank_params, cp), offsetof(tank_params, rho_c), offsetof(tank_params, cp_c), offsetof(tank_params, Vc) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void tank_defaults_any(void *p) { tank_default_params((tank_params *)p); }
@@ -135,3 +139,4 @@ const eom_model tank_model = {
     NULL,
     NULL
 };
+#endif

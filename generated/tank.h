@@ -6,6 +6,9 @@
  * Input u = [u, w1, T1, w3, T3]
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_TANK_H
 #define EOMGEN_TANK_H
@@ -51,8 +54,10 @@ extern const char *const tank_input_names[TANK_NU];
 extern const char *const tank_param_names[TANK_NP];
 extern const char *const tank_output_names[TANK_NY];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model tank_model;
+#endif
 
 #ifdef __cplusplus
 }

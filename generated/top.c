@@ -235,6 +235,12 @@ int top_positions(double t, const double *x, const double *u, const top_params *
 const double top_x0[TOP_NX] = { 0.0, 0.6, 0.0, 0.5, 0.0, 30.0 };
 const char *const top_state_names[TOP_NX] = { "psi", "theta", "phi", "psi_dot", "theta_dot", "phi_dot" };
 const char *const top_param_names[TOP_NP] = { "m", "l", "I1", "I3", "g" };
+const char *const top_point_names[TOP_NPOINTS] = { "rotor" };
+const int top_point_parents[TOP_NPOINTS] = { -1 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t top_param_offsets[TOP_NP] = { offsetof(top_params, m), offsetof(top_params, l), offsetof(top_params, I1), offsetof(top_params, I3), offsetof(top_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -256,8 +262,6 @@ static int top_outputs_any(double t, const double *x, const double *u, const voi
     return top_outputs(t, x, u, (const top_params *)p, y);
 }
 
-const char *const top_point_names[TOP_NPOINTS] = { "rotor" };
-const int top_point_parents[TOP_NPOINTS] = { -1 };
 static int top_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return top_positions(t, x, u, (const top_params *)p, r);
@@ -307,3 +311,4 @@ const eom_model top_model = {
     NULL,
     NULL
 };
+#endif

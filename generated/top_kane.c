@@ -243,6 +243,12 @@ int top_kane_positions(double t, const double *x, const double *u, const top_kan
 const double top_kane_x0[TOP_KANE_NX] = { 0.0, 0.6, 0.0, 0.0, 0.28, 30.4 };
 const char *const top_kane_state_names[TOP_KANE_NX] = { "psi", "theta", "phi", "w1", "w2", "w3" };
 const char *const top_kane_param_names[TOP_KANE_NP] = { "m", "l", "I1", "I3", "g" };
+const char *const top_kane_point_names[TOP_KANE_NPOINTS] = { "rotor" };
+const int top_kane_point_parents[TOP_KANE_NPOINTS] = { -1 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t top_kane_param_offsets[TOP_KANE_NP] = { offsetof(top_kane_params, m), offsetof(top_kane_params, l), offsetof(top_kane_params, I1), offsetof(top_kane_params, I3), offsetof(top_kane_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
@@ -264,8 +270,6 @@ static int top_kane_outputs_any(double t, const double *x, const double *u, cons
     return top_kane_outputs(t, x, u, (const top_kane_params *)p, y);
 }
 
-const char *const top_kane_point_names[TOP_KANE_NPOINTS] = { "rotor" };
-const int top_kane_point_parents[TOP_KANE_NPOINTS] = { -1 };
 static int top_kane_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return top_kane_positions(t, x, u, (const top_kane_params *)p, r);
@@ -315,3 +319,4 @@ const eom_model top_kane_model = {
     NULL,
     NULL
 };
+#endif

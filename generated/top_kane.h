@@ -6,6 +6,9 @@
  * Input u = []
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_TOP_KANE_H
 #define EOMGEN_TOP_KANE_H
@@ -61,8 +64,10 @@ extern const double top_kane_x0[TOP_KANE_NX];
 extern const char *const top_kane_state_names[TOP_KANE_NX];
 extern const char *const top_kane_param_names[TOP_KANE_NP];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model top_kane_model;
+#endif
 
 #ifdef __cplusplus
 }
