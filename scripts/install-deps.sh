@@ -2,10 +2,13 @@
 # Installs (Debian, as root) what building and testing eomgen needs, only where it is missing
 # (clang and libclang-rt-14-dev: the libFuzzer target in fuzz/; texlive-latex-base: pdflatex and amsmath
 # for tests/linearize/latex.sh; parallel: scripts/eomsim-sweep), and what eomsim --html and its
-# browser test need (chromium here, the npm packages of web/ by scripts/install-web.sh).
+# browser test need (chromium here, the npm packages of web/ by scripts/install-web.sh), and the
+# Cortex-M4F tests of tests/cross (gcc-arm-none-eabi, libnewlib-arm-none-eabi for its C library
+# and semihosting, qemu-system-arm for the mps2-an386 board: 26 packages, 880 MiB; docs/embedded.md).
 set -eu
 packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev texlive-latex-base parallel"
 packages="$packages chromium"
+packages="$packages gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -4,6 +4,9 @@
 set -eu
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+# install-deps.sh has installed the cross tools: a cross test that cannot find them fails
+# instead of skipping (tests/cross/cortex_m4f.sh).
+export EOM_CROSS_REQUIRED=1
 jobs=$(nproc)
 status=0
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
