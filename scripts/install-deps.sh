@@ -6,7 +6,7 @@
 # Cortex-M4F tests of tests/cross (gcc-arm-none-eabi, libnewlib-arm-none-eabi for its C library
 # and semihosting, qemu-system-arm for the mps2-an386 board: 26 packages, 880 MiB; docs/embedded.md).
 set -eu
-packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev texlive-latex-base parallel"
+packages="cmake make g++ gcc pkg-config libginac-dev libcln-dev libeigen3-dev gnuplot-nox binutils lld util-linux clang libclang-rt-14-dev texlive-latex-base parallel bc"
 packages="$packages chromium"
 packages="$packages gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
 missing=""
