@@ -51,7 +51,7 @@ chain()
 # largest FILE.su: "BYTES FUNCTION" of the largest frame.
 largest()
 {
-    awk -F'\t' '{ f = $1; sub(/.*:/, "", f); sub(/\.constprop.*|\.isra.*|\.part.*/, "", f); if ($2 + 0 > best) { best = $2 + 0; name = f } }
+    awk -F'\t' 'BEGIN { best = -1 } { f = $1; sub(/.*:/, "", f); sub(/\.constprop.*|\.isra.*|\.part.*/, "", f); if ($2 + 0 > best) { best = $2 + 0; name = f } }
                 END { print best, name }' "$1"
 }
 

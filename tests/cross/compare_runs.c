@@ -10,10 +10,12 @@
  * after k steps is
  *     |x_target - x_host| <= (k + 1) * EPS * S
  * for every component, EPS the real type's epsilon and S the largest |x| of the host's run of that
- * method. In double, 2000 steps give 4.4e-13 S; the runs differ by about 1e-15.
+ * method. In double, 2000 steps give 4.4e-13 S; the runs differ by about 5e-15, in float by
+ * about 1e-5 against a bound of 5e-4 S (docs/embedded.md).
  * With HOST_DOUBLE (the host's run in double, next to a float TARGET and HOST), the program also
- * prints the host's float-versus-double spread, which rounding in float alone causes: the
- * target-versus-host difference should be well inside it.
+ * prints, for comparison, the host's float-versus-double spread: the effect of rounding to float
+ * everywhere, where the target-versus-host difference is that of an ulp in sinf and cosf; the
+ * dynamics amplify both alike, and the two come out of the same size.
  */
 #include <float.h>
 #include <math.h>

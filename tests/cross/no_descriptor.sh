@@ -1,7 +1,7 @@
 #!/bin/sh
-# no_descriptor.sh TARGET GENERATED_DIR RUNTIME_DIR WORK_DIR [HOST_CC] - the guard macro
-# EOM_NO_DESCRIPTOR on double_pendulum.c, for TARGET host (HOST_CC) or m4f (Cortex-M4F, run under
-# QEMU's mps2-an386):
+# no_descriptor.sh TARGET REAL GENERATED_DIR RUNTIME_DIR WORK_DIR [HOST_CC] - the guard macro
+# EOM_NO_DESCRIPTOR on double_pendulum.c emitted for REAL (double or float) in GENERATED_DIR, for
+# TARGET host (HOST_CC) or m4f (Cortex-M4F, run under QEMU's mps2-an386):
 #   1. the object compiled without the macro defines double_pendulum_model (so that step 2 could
 #      fail), the object compiled with it defines no descriptor and no adapter (*_any);
 #   2. controller_min.c, which calls double_pendulum_default_params and double_pendulum_rhs only,
@@ -13,7 +13,12 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/cortex_m4f.sh"
-target=$1 gen=$2 runtime=$3 work=$4 host_cc=${5:-cc}
+target=$1 real=$2 gen=$3 runtime=$4 work=$5 host_cc=${6:-cc}
+case $real in
+double) defs="" ;;
+float) defs="-DEOM_REAL_IS_FLOAT $EOM_M4F_FLOAT_WARNINGS" ;;
+*) echo "no_descriptor.sh: unknown real type $real" >&2; exit 2 ;;
+esac
 mkdir -p "$work"
 cd "$work"
 sections="-ffunction-sections -fdata-sections"
@@ -33,6 +38,7 @@ m4f)
     ;;
 *) echo "no_descriptor.sh: unknown target $target" >&2; exit 2 ;;
 esac
+flags="$flags $defs"
 inc="-I$gen -I$runtime"
 
 # shellcheck disable=SC2086
