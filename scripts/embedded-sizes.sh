@@ -102,7 +102,8 @@ table=$work/table
 {
     echo "<!-- embedded-sizes:begin (scripts/embedded-sizes.sh writes this part) -->"
     echo "Measured on $(date -u +%Y-%m-%d) by \`scripts/embedded-sizes.sh\` with arm-none-eabi-gcc $version,"
-    echo "\`$EOM_M4F_FLAGS\`, real types:$reals. Bytes."
+    echo "\`$EOM_M4F_FLAGS\`,"
+    echo "real types:$reals. Bytes."
     echo
     echo "| model | real | flash | flash with descriptor | RAM | stack rhs | stack jac_x | stack jac_u | largest frame (function) |"
     echo "|---|---|---:|---:|---:|---:|---:|---:|---|"
