@@ -13,7 +13,7 @@ EOM_M4F_FLOAT_WARNINGS="-Wdouble-promotion -Wconversion -Wfloat-conversion"
 
 # The runtime files of the fixed-step integrators RK4 (eom_erk_step on eom_rk_rk4) and symplectic
 # Euler (eom_symplectic_euler_step), relative to runtime/.
-EOM_FIXED_STEP_SOURCES="eom_erk.c eom_erk_kernels.c eom_tableau.c eom_symplectic.c eom_vec.c"
+EOM_FIXED_STEP_SOURCES="eom_erk.c eom_tableau.c eom_symplectic.c eom_vec.c"
 
 # eom_m4f_require TOOL...: returns when every TOOL is on PATH (TOOL newlib: when the cross
 # compiler finds newlib's rdimon.specs). Otherwise exits 77, which the cross tests declare as
