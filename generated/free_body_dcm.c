@@ -733,6 +733,12 @@ const double free_body_dcm_x0[FREE_BODY_DCM_NX] = { 0.0, 0.0, 0.0, 0.98006657784
     0.975170327201816, 0.3, 1.0, -0.2, 1.0, 0.0, 0.5 };
 const char *const free_body_dcm_state_names[FREE_BODY_DCM_NX] = { "x", "y", "z", "c11", "c12", "c13", "c21", "c22", "c23", "c31", "c32", "c33", "w1", "w2", "w3", "v1", "v2", "v3" };
 const char *const free_body_dcm_param_names[FREE_BODY_DCM_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23" };
+const char *const free_body_dcm_point_names[FREE_BODY_DCM_NPOINTS] = { "rb" };
+const int free_body_dcm_point_parents[FREE_BODY_DCM_NPOINTS] = { -2 };
+
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
 static const size_t free_body_dcm_param_offsets[FREE_BODY_DCM_NP] = { offsetof(free_body_dcm_params,
                                                                                m),
     offsetof(free_body_dcm_params, I11), offsetof(free_body_dcm_params, I22),
@@ -762,8 +768,6 @@ static int free_body_dcm_outputs_any(double t, const double *x, const double *u,
     return free_body_dcm_outputs(t, x, u, (const free_body_dcm_params *)p, y);
 }
 
-const char *const free_body_dcm_point_names[FREE_BODY_DCM_NPOINTS] = { "rb" };
-const int free_body_dcm_point_parents[FREE_BODY_DCM_NPOINTS] = { -2 };
 static int free_body_dcm_positions_any(double t, const double *x, const double *u, const void *p,
                                        double *r)
 {
@@ -817,3 +821,4 @@ const eom_model free_body_dcm_model = {
     free_body_dcm_normalize,
     NULL
 };
+#endif
