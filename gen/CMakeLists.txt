@@ -30,7 +30,7 @@ eom_gen_library(eom_symbolic symbolic SOURCES builtin_functions.cpp dependence.c
                 derivative.cpp inverse_blocks.cpp matrix_ops.cpp DEPENDS eom_lang)
 # the runtime's header holds the one definition of the numeric kinematic solve's pivot threshold
 target_include_directories(eom_symbolic PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
-eom_gen_library(eom_model model SOURCES shared_declarations.cpp ode_model.cpp chain.cpp mech_model.cpp operating_point.cpp skeleton.cpp DEPENDS eom_symbolic)
+eom_gen_library(eom_model model SOURCES shared_declarations.cpp ode_model.cpp chain.cpp mech_model.cpp operating_point.cpp skeleton.cpp units.cpp DEPENDS eom_symbolic)
 eom_gen_library(eom_mechanics mechanics SOURCES kinematics.cpp lagrange.cpp kane.cpp linear_blocks.cpp newton_euler.cpp DEPENDS eom_model)
 eom_gen_library(eom_check check SOURCES expects.cpp expect_check.cpp routh.cpp DEPENDS eom_mechanics)
 eom_gen_library(eom_ir ir SOURCES dag.cpp dag_jacobians.cpp expanded_form.cpp DEPENDS eom_symbolic)

@@ -166,12 +166,48 @@ int damped_pendulum_positions(double t, const double *x, const double *u, const 
     return damped_pendulum_all_finite(r, 3 * DAMPED_PENDULUM_NPOINTS);
 }
 
+int damped_pendulum_body_poses(double t, const double *x, const double *u, const damped_pendulum_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = sin(x[0]);
+    const double t1 = cos(x[0]);
+    r[0] = p->l*t0;
+    r[1] = -(p->l*t1);
+    r[2] = 0.0;
+    r[3] = t1;
+    r[4] = -t0;
+    r[5] = 0.0;
+    r[6] = t0;
+    r[7] = t1;
+    r[8] = 0.0;
+    r[9] = 0.0;
+    r[10] = 0.0;
+    r[11] = 1.0;
+    r[12] = p->m;
+    r[13] = p->J;
+    r[14] = p->J;
+    r[15] = p->J;
+    r[16] = 0.0;
+    r[17] = 0.0;
+    r[18] = 0.0;
+    return damped_pendulum_all_finite(r, 19 * DAMPED_PENDULUM_NBODIES);
+}
+
+const char *const damped_pendulum_body_names[DAMPED_PENDULUM_NBODIES] = { "rod" };
+static int damped_pendulum_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return damped_pendulum_body_poses(t, x, u, (const damped_pendulum_params *)p, r);
+}
+
 const double damped_pendulum_x0[DAMPED_PENDULUM_NX] = { 0.3, 0.0 };
 const char *const damped_pendulum_state_names[DAMPED_PENDULUM_NX] = { "q", "q_dot" };
 const double damped_pendulum_u0[DAMPED_PENDULUM_NU] = { 0.0 };
 const char *const damped_pendulum_input_names[DAMPED_PENDULUM_NU] = { "tau" };
 const char *const damped_pendulum_param_names[DAMPED_PENDULUM_NP] = { "m", "l", "J", "k", "c", "g" };
 static const size_t damped_pendulum_param_offsets[DAMPED_PENDULUM_NP] = { offsetof(damped_pendulum_params, m), offsetof(damped_pendulum_params, l), offsetof(damped_pendulum_params, J), offsetof(damped_pendulum_params, k), offsetof(damped_pendulum_params, c), offsetof(damped_pendulum_params, g) };
+const char *const damped_pendulum_state_units[DAMPED_PENDULUM_NX] = { "rad", "rad/s" };
+const char *const damped_pendulum_input_units[DAMPED_PENDULUM_NU] = { "N m" };
+const char *const damped_pendulum_param_units[DAMPED_PENDULUM_NP] = { "kg", "m", "kg m^2", "N m/rad", "N m s/rad", "m/s^2" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void damped_pendulum_defaults_any(void *p) { damped_pendulum_default_params((damped_pendulum_params *)p); }
@@ -241,5 +277,14 @@ const eom_model damped_pendulum_model = {
     NULL,
     NULL,
     NULL,
-    NULL
+    NULL,
+    damped_pendulum_state_units,
+    damped_pendulum_input_units,
+    damped_pendulum_param_units,
+    NULL,
+    "J",
+    "m",
+    1,
+    damped_pendulum_body_names,
+    damped_pendulum_body_poses_any
 };

@@ -56,6 +56,12 @@ extern const char *const damped_pendulum_point_names[DAMPED_PENDULUM_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (rod: origin). */
 extern const int damped_pendulum_point_parents[DAMPED_PENDULUM_NPOINTS];
+/* Per rigid body k (rod), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 6 operations. */
+enum { DAMPED_PENDULUM_NBODIES = 1 };
+int damped_pendulum_body_poses(double t, const double *x, const double *u, const damped_pendulum_params *p, double *r);
+extern const char *const damped_pendulum_body_names[DAMPED_PENDULUM_NBODIES];
 
 /* Default initial state. */
 extern const double damped_pendulum_x0[DAMPED_PENDULUM_NX];
@@ -64,6 +70,10 @@ extern const char *const damped_pendulum_state_names[DAMPED_PENDULUM_NX];
 extern const double damped_pendulum_u0[DAMPED_PENDULUM_NU];
 extern const char *const damped_pendulum_input_names[DAMPED_PENDULUM_NU];
 extern const char *const damped_pendulum_param_names[DAMPED_PENDULUM_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const damped_pendulum_state_units[DAMPED_PENDULUM_NX];
+extern const char *const damped_pendulum_input_units[DAMPED_PENDULUM_NU];
+extern const char *const damped_pendulum_param_units[DAMPED_PENDULUM_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model damped_pendulum_model;

@@ -224,6 +224,9 @@ const double double_pendulum_u0[DOUBLE_PENDULUM_NU] = { 0.0, 0.0 };
 const char *const double_pendulum_input_names[DOUBLE_PENDULUM_NU] = { "tau1", "tau2" };
 const char *const double_pendulum_param_names[DOUBLE_PENDULUM_NP] = { "l1", "l2", "m1", "m2", "g" };
 static const size_t double_pendulum_param_offsets[DOUBLE_PENDULUM_NP] = { offsetof(double_pendulum_params, l1), offsetof(double_pendulum_params, l2), offsetof(double_pendulum_params, m1), offsetof(double_pendulum_params, m2), offsetof(double_pendulum_params, g) };
+const char *const double_pendulum_state_units[DOUBLE_PENDULUM_NX] = { "rad", "rad", "rad/s", "rad/s" };
+const char *const double_pendulum_input_units[DOUBLE_PENDULUM_NU] = { "N m", "N m" };
+const char *const double_pendulum_param_units[DOUBLE_PENDULUM_NP] = { "m", "m", "kg", "kg", "m/s^2" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void double_pendulum_defaults_any(void *p) { double_pendulum_default_params((double_pendulum_params *)p); }
@@ -292,6 +295,15 @@ const eom_model double_pendulum_model = {
     0,
     NULL,
     NULL,
+    NULL,
+    NULL,
+    double_pendulum_state_units,
+    double_pendulum_input_units,
+    double_pendulum_param_units,
+    NULL,
+    "J",
+    "m",
+    0,
     NULL,
     NULL
 };

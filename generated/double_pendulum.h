@@ -63,6 +63,10 @@ extern const char *const double_pendulum_state_names[DOUBLE_PENDULUM_NX];
 extern const double double_pendulum_u0[DOUBLE_PENDULUM_NU];
 extern const char *const double_pendulum_input_names[DOUBLE_PENDULUM_NU];
 extern const char *const double_pendulum_param_names[DOUBLE_PENDULUM_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const double_pendulum_state_units[DOUBLE_PENDULUM_NX];
+extern const char *const double_pendulum_input_units[DOUBLE_PENDULUM_NU];
+extern const char *const double_pendulum_param_units[DOUBLE_PENDULUM_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model double_pendulum_model;

@@ -224,6 +224,9 @@ const double double_pendulum_kane_u0[DOUBLE_PENDULUM_KANE_NU] = { 0.0, 0.0 };
 const char *const double_pendulum_kane_input_names[DOUBLE_PENDULUM_KANE_NU] = { "tau1", "tau2" };
 const char *const double_pendulum_kane_param_names[DOUBLE_PENDULUM_KANE_NP] = { "l1", "l2", "m1", "m2", "g" };
 static const size_t double_pendulum_kane_param_offsets[DOUBLE_PENDULUM_KANE_NP] = { offsetof(double_pendulum_kane_params, l1), offsetof(double_pendulum_kane_params, l2), offsetof(double_pendulum_kane_params, m1), offsetof(double_pendulum_kane_params, m2), offsetof(double_pendulum_kane_params, g) };
+const char *const double_pendulum_kane_state_units[DOUBLE_PENDULUM_KANE_NX] = { "", "", "", "" };
+const char *const double_pendulum_kane_input_units[DOUBLE_PENDULUM_KANE_NU] = { "", "" };
+const char *const double_pendulum_kane_param_units[DOUBLE_PENDULUM_KANE_NP] = { "", "", "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void double_pendulum_kane_defaults_any(void *p) { double_pendulum_kane_default_params((double_pendulum_kane_params *)p); }
@@ -292,6 +295,15 @@ const eom_model double_pendulum_kane_model = {
     0,
     NULL,
     NULL,
+    NULL,
+    NULL,
+    double_pendulum_kane_state_units,
+    double_pendulum_kane_input_units,
+    double_pendulum_kane_param_units,
+    NULL,
+    "",
+    "",
+    0,
     NULL,
     NULL
 };

@@ -10,6 +10,7 @@ extern const eom_model helicopter_model;
 extern const eom_model double_pendulum_model;
 extern const eom_model top_model;
 extern const eom_model damped_pendulum_model;
+extern const eom_model spindle_model;
 extern const eom_model kapitza_model;
 extern const eom_model rolling_disk_model;
 extern const eom_model free_body_model;
@@ -29,6 +30,7 @@ const eom_model *const eom_all_models[] = {
     &double_pendulum_model,
     &top_model,
     &damped_pendulum_model,
+    &spindle_model,
     &kapitza_model,
     &rolling_disk_model,
     &free_body_model,
@@ -42,4 +44,4 @@ const eom_model *const eom_all_models[] = {
     &gyrocompass_model,
     NULL
 };
-const int eom_all_models_count = 17;
+const int eom_all_models_count = 18;

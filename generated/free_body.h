@@ -57,11 +57,20 @@ extern const char *const free_body_point_names[FREE_BODY_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (rb: none). */
 extern const int free_body_point_parents[FREE_BODY_NPOINTS];
+/* Per rigid body k (rb), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 28 operations. */
+enum { FREE_BODY_NBODIES = 1 };
+int free_body_body_poses(double t, const double *x, const double *u, const free_body_params *p, double *r);
+extern const char *const free_body_body_names[FREE_BODY_NBODIES];
 
 /* Default initial state. */
 extern const double free_body_x0[FREE_BODY_NX];
 extern const char *const free_body_state_names[FREE_BODY_NX];
 extern const char *const free_body_param_names[FREE_BODY_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const free_body_state_units[FREE_BODY_NX];
+extern const char *const free_body_param_units[FREE_BODY_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model free_body_model;

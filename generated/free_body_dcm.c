@@ -702,10 +702,43 @@ int free_body_dcm_positions(double t, const double *x, const double *u, const fr
     return free_body_dcm_all_finite(r, 3 * FREE_BODY_DCM_NPOINTS);
 }
 
+int free_body_dcm_body_poses(double t, const double *x, const double *u, const free_body_dcm_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = x[2];
+    r[3] = x[3];
+    r[4] = x[4];
+    r[5] = x[5];
+    r[6] = x[6];
+    r[7] = x[7];
+    r[8] = x[8];
+    r[9] = x[9];
+    r[10] = x[10];
+    r[11] = x[11];
+    r[12] = p->m;
+    r[13] = p->I11;
+    r[14] = p->I22;
+    r[15] = p->I33;
+    r[16] = p->I12;
+    r[17] = p->I13;
+    r[18] = p->I23;
+    return free_body_dcm_all_finite(r, 19 * FREE_BODY_DCM_NBODIES);
+}
+
+const char *const free_body_dcm_body_names[FREE_BODY_DCM_NBODIES] = { "rb" };
+static int free_body_dcm_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return free_body_dcm_body_poses(t, x, u, (const free_body_dcm_params *)p, r);
+}
+
 const double free_body_dcm_x0[FREE_BODY_DCM_NX] = { 0.0, 0.0, 0.0, 0.9800665778412416, 0.019833838076209875, 0.19767681165408388, 0.0, 0.9950041652780258, -0.09983341664682815, -0.19866933079506122, 0.09784339500725571, 0.975170327201816, 0.3, 1.0, -0.2, 1.0, 0.0, 0.5 };
 const char *const free_body_dcm_state_names[FREE_BODY_DCM_NX] = { "x", "y", "z", "c11", "c12", "c13", "c21", "c22", "c23", "c31", "c32", "c33", "w1", "w2", "w3", "v1", "v2", "v3" };
 const char *const free_body_dcm_param_names[FREE_BODY_DCM_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23" };
 static const size_t free_body_dcm_param_offsets[FREE_BODY_DCM_NP] = { offsetof(free_body_dcm_params, m), offsetof(free_body_dcm_params, I11), offsetof(free_body_dcm_params, I22), offsetof(free_body_dcm_params, I33), offsetof(free_body_dcm_params, I12), offsetof(free_body_dcm_params, I13), offsetof(free_body_dcm_params, I23) };
+const char *const free_body_dcm_state_units[FREE_BODY_DCM_NX] = { "", "", "", "1", "1", "1", "1", "1", "1", "1", "1", "1", "", "", "", "", "", "" };
+const char *const free_body_dcm_param_units[FREE_BODY_DCM_NP] = { "", "", "", "", "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void free_body_dcm_defaults_any(void *p) { free_body_dcm_default_params((free_body_dcm_params *)p); }
@@ -775,5 +808,14 @@ const eom_model free_body_dcm_model = {
     NULL,
     NULL,
     free_body_dcm_normalize,
-    NULL
+    NULL,
+    free_body_dcm_state_units,
+    NULL,
+    free_body_dcm_param_units,
+    NULL,
+    "",
+    "",
+    1,
+    free_body_dcm_body_names,
+    free_body_dcm_body_poses_any
 };

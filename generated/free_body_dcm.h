@@ -57,6 +57,12 @@ extern const char *const free_body_dcm_point_names[FREE_BODY_DCM_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (rb: none). */
 extern const int free_body_dcm_point_parents[FREE_BODY_DCM_NPOINTS];
+/* Per rigid body k (rb), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 0 operations. */
+enum { FREE_BODY_DCM_NBODIES = 1 };
+int free_body_dcm_body_poses(double t, const double *x, const double *u, const free_body_dcm_params *p, double *r);
+extern const char *const free_body_dcm_body_names[FREE_BODY_DCM_NBODIES];
 /* Puts the orientation states of x back on their manifold, in place: att (direction cosines, x[3]..x[11]).
  * A direction cosine matrix becomes the nearest rotation (its polar factor), a quaternion a unit
  * quaternion; nothing else in x changes. EOM_ERR_BAD_ARGUMENT (x unchanged) when x is NULL, an
@@ -67,6 +73,9 @@ int free_body_dcm_normalize(double *x);
 extern const double free_body_dcm_x0[FREE_BODY_DCM_NX];
 extern const char *const free_body_dcm_state_names[FREE_BODY_DCM_NX];
 extern const char *const free_body_dcm_param_names[FREE_BODY_DCM_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const free_body_dcm_state_units[FREE_BODY_DCM_NX];
+extern const char *const free_body_dcm_param_units[FREE_BODY_DCM_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model free_body_dcm_model;

@@ -520,12 +520,52 @@ int free_body_force_positions(double t, const double *x, const double *u, const 
     return free_body_force_all_finite(r, 3 * FREE_BODY_FORCE_NPOINTS);
 }
 
+int free_body_force_body_poses(double t, const double *x, const double *u, const free_body_force_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = cos(x[3]);
+    const double t1 = cos(x[4]);
+    const double t2 = sin(x[5]);
+    const double t3 = sin(x[4]);
+    const double t4 = sin(x[3]);
+    const double t5 = cos(x[5]);
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = x[2];
+    r[3] = t0*t1;
+    r[4] = t2*t3*t0 - t4*t5;
+    r[5] = t3*t0*t5 + t2*t4;
+    r[6] = t4*t1;
+    r[7] = t0*t5 + t2*t3*t4;
+    r[8] = -(t2*t0 - t3*t4*t5);
+    r[9] = -t3;
+    r[10] = t2*t1;
+    r[11] = t1*t5;
+    r[12] = p->m;
+    r[13] = p->I11;
+    r[14] = p->I22;
+    r[15] = p->I33;
+    r[16] = p->I12;
+    r[17] = p->I13;
+    r[18] = p->I23;
+    return free_body_force_all_finite(r, 19 * FREE_BODY_FORCE_NBODIES);
+}
+
+const char *const free_body_force_body_names[FREE_BODY_FORCE_NBODIES] = { "rb" };
+static int free_body_force_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return free_body_force_body_poses(t, x, u, (const free_body_force_params *)p, r);
+}
+
 const double free_body_force_x0[FREE_BODY_FORCE_NX] = { 0.0, 0.0, 0.0, 0.0, 0.2, 0.1, 0.3, 1.0, -0.2, 0.0, 0.0, 0.0 };
 const char *const free_body_force_state_names[FREE_BODY_FORCE_NX] = { "x", "y", "z", "psi", "theta", "phi", "w1", "w2", "w3", "v1", "v2", "v3" };
 const double free_body_force_u0[FREE_BODY_FORCE_NU] = { 1.0, 0.0, 2.0 };
 const char *const free_body_force_input_names[FREE_BODY_FORCE_NU] = { "F1", "F2", "F3" };
 const char *const free_body_force_param_names[FREE_BODY_FORCE_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23", "px", "py", "pz" };
 static const size_t free_body_force_param_offsets[FREE_BODY_FORCE_NP] = { offsetof(free_body_force_params, m), offsetof(free_body_force_params, I11), offsetof(free_body_force_params, I22), offsetof(free_body_force_params, I33), offsetof(free_body_force_params, I12), offsetof(free_body_force_params, I13), offsetof(free_body_force_params, I23), offsetof(free_body_force_params, px), offsetof(free_body_force_params, py), offsetof(free_body_force_params, pz) };
+const char *const free_body_force_state_units[FREE_BODY_FORCE_NX] = { "", "", "", "", "", "", "", "", "", "", "", "" };
+const char *const free_body_force_input_units[FREE_BODY_FORCE_NU] = { "", "", "" };
+const char *const free_body_force_param_units[FREE_BODY_FORCE_NP] = { "", "", "", "", "", "", "", "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void free_body_force_defaults_any(void *p) { free_body_force_default_params((free_body_force_params *)p); }
@@ -595,5 +635,14 @@ const eom_model free_body_force_model = {
     NULL,
     NULL,
     NULL,
-    NULL
+    NULL,
+    free_body_force_state_units,
+    free_body_force_input_units,
+    free_body_force_param_units,
+    NULL,
+    "",
+    "",
+    1,
+    free_body_force_body_names,
+    free_body_force_body_poses_any
 };

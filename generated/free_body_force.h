@@ -60,6 +60,12 @@ extern const char *const free_body_force_point_names[FREE_BODY_FORCE_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (rb: none). */
 extern const int free_body_force_point_parents[FREE_BODY_FORCE_NPOINTS];
+/* Per rigid body k (rb), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 28 operations. */
+enum { FREE_BODY_FORCE_NBODIES = 1 };
+int free_body_force_body_poses(double t, const double *x, const double *u, const free_body_force_params *p, double *r);
+extern const char *const free_body_force_body_names[FREE_BODY_FORCE_NBODIES];
 
 /* Default initial state. */
 extern const double free_body_force_x0[FREE_BODY_FORCE_NX];
@@ -68,6 +74,10 @@ extern const char *const free_body_force_state_names[FREE_BODY_FORCE_NX];
 extern const double free_body_force_u0[FREE_BODY_FORCE_NU];
 extern const char *const free_body_force_input_names[FREE_BODY_FORCE_NU];
 extern const char *const free_body_force_param_names[FREE_BODY_FORCE_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const free_body_force_state_units[FREE_BODY_FORCE_NX];
+extern const char *const free_body_force_input_units[FREE_BODY_FORCE_NU];
+extern const char *const free_body_force_param_units[FREE_BODY_FORCE_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model free_body_force_model;

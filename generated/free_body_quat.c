@@ -596,10 +596,53 @@ int free_body_quat_positions(double t, const double *x, const double *u, const f
     return free_body_quat_all_finite(r, 3 * FREE_BODY_QUAT_NPOINTS);
 }
 
+int free_body_quat_body_poses(double t, const double *x, const double *u, const free_body_quat_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = x[6]*x[6];
+    const double t1 = x[4]*x[4];
+    const double t2 = x[5]*x[5];
+    const double t3 = x[3]*x[3];
+    const double t4 = x[4]*x[5];
+    const double t5 = x[6]*x[3];
+    const double t6 = x[5]*x[3];
+    const double t7 = x[4]*x[6];
+    const double t8 = x[4]*x[3];
+    const double t9 = x[6]*x[5];
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = x[2];
+    r[3] = -(t0 - t1 + t2 - t3);
+    r[4] = 2.0*(t4 - t5);
+    r[5] = 2.0*(t6 + t7);
+    r[6] = 2.0*(t4 + t5);
+    r[7] = -(t0 + t1 - t2 - t3);
+    r[8] = -2.0*(t8 - t9);
+    r[9] = -2.0*(t6 - t7);
+    r[10] = 2.0*(t8 + t9);
+    r[11] = t0 - t1 - t2 + t3;
+    r[12] = p->m;
+    r[13] = p->I11;
+    r[14] = p->I22;
+    r[15] = p->I33;
+    r[16] = p->I12;
+    r[17] = p->I13;
+    r[18] = p->I23;
+    return free_body_quat_all_finite(r, 19 * FREE_BODY_QUAT_NBODIES);
+}
+
+const char *const free_body_quat_body_names[FREE_BODY_QUAT_NBODIES] = { "rb" };
+static int free_body_quat_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return free_body_quat_body_poses(t, x, u, (const free_body_quat_params *)p, r);
+}
+
 const double free_body_quat_x0[FREE_BODY_QUAT_NX] = { 0.0, 0.0, 0.0, 0.9937606691655043, 0.04972948160146045, 0.09970865087213879, -0.0049895912294619805, 0.3, 1.0, -0.2, 1.0, 0.0, 0.5 };
 const char *const free_body_quat_state_names[FREE_BODY_QUAT_NX] = { "x", "y", "z", "q0", "q1", "q2", "q3", "w1", "w2", "w3", "v1", "v2", "v3" };
 const char *const free_body_quat_param_names[FREE_BODY_QUAT_NP] = { "m", "I11", "I22", "I33", "I12", "I13", "I23" };
 static const size_t free_body_quat_param_offsets[FREE_BODY_QUAT_NP] = { offsetof(free_body_quat_params, m), offsetof(free_body_quat_params, I11), offsetof(free_body_quat_params, I22), offsetof(free_body_quat_params, I33), offsetof(free_body_quat_params, I12), offsetof(free_body_quat_params, I13), offsetof(free_body_quat_params, I23) };
+const char *const free_body_quat_state_units[FREE_BODY_QUAT_NX] = { "", "", "", "1", "1", "1", "1", "", "", "", "", "", "" };
+const char *const free_body_quat_param_units[FREE_BODY_QUAT_NP] = { "", "", "", "", "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void free_body_quat_defaults_any(void *p) { free_body_quat_default_params((free_body_quat_params *)p); }
@@ -669,5 +712,14 @@ const eom_model free_body_quat_model = {
     NULL,
     NULL,
     free_body_quat_normalize,
-    NULL
+    NULL,
+    free_body_quat_state_units,
+    NULL,
+    free_body_quat_param_units,
+    NULL,
+    "",
+    "",
+    1,
+    free_body_quat_body_names,
+    free_body_quat_body_poses_any
 };

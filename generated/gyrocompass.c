@@ -876,6 +876,9 @@ const char *const gyrocompass_state_names[GYROCOMPASS_NX] = { "theta", "gamma", 
 const char *const gyrocompass_param_names[GYROCOMPASS_NP] = { "J", "Jx", "Jy", "e0", "H2", "lp", "l", "g", "k", "l0", "l1", "l2", "we", "xi", "v", "K", "R", "c11", "c22", "c33", "c44" };
 static const size_t gyrocompass_param_offsets[GYROCOMPASS_NP] = { offsetof(gyrocompass_params, J), offsetof(gyrocompass_params, Jx), offsetof(gyrocompass_params, Jy), offsetof(gyrocompass_params, e0), offsetof(gyrocompass_params, H2), offsetof(gyrocompass_params, lp), offsetof(gyrocompass_params, l), offsetof(gyrocompass_params, g), offsetof(gyrocompass_params, k), offsetof(gyrocompass_params, l0), offsetof(gyrocompass_params, l1), offsetof(gyrocompass_params, l2), offsetof(gyrocompass_params, we), offsetof(gyrocompass_params, xi), offsetof(gyrocompass_params, v), offsetof(gyrocompass_params, K), offsetof(gyrocompass_params, R), offsetof(gyrocompass_params, c11), offsetof(gyrocompass_params, c22), offsetof(gyrocompass_params, c33), offsetof(gyrocompass_params, c44) };
 const char *const gyrocompass_output_names[GYROCOMPASS_NY] = { "heading", "tilt" };
+const char *const gyrocompass_state_units[GYROCOMPASS_NX] = { "rad", "rad", "rad", "rad", "rad/s", "rad/s", "rad/s", "rad/s" };
+const char *const gyrocompass_param_units[GYROCOMPASS_NP] = { "gw cm s^2", "gw cm s^2", "gw cm s^2", "rad", "gw cm s", "gw cm", "cm", "cm/s^2", "gw/cm", "cm", "cm", "cm", "rad/s", "rad", "cm/s", "rad", "cm", "gw cm s", "gw cm s", "gw cm s", "gw cm s" };
+const char *const gyrocompass_output_units[GYROCOMPASS_NY] = { "deg", "deg" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void gyrocompass_defaults_any(void *p) { gyrocompass_default_params((gyrocompass_params *)p); }
@@ -949,5 +952,14 @@ const eom_model gyrocompass_model = {
     NULL,
     NULL,
     NULL,
-    gyrocompass_linearization_any
+    gyrocompass_linearization_any,
+    gyrocompass_state_units,
+    NULL,
+    gyrocompass_param_units,
+    gyrocompass_output_units,
+    "",
+    "",
+    0,
+    NULL,
+    NULL
 };

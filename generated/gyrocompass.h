@@ -83,6 +83,10 @@ extern const double gyrocompass_x0[GYROCOMPASS_NX];
 extern const char *const gyrocompass_state_names[GYROCOMPASS_NX];
 extern const char *const gyrocompass_param_names[GYROCOMPASS_NP];
 extern const char *const gyrocompass_output_names[GYROCOMPASS_NY];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const gyrocompass_state_units[GYROCOMPASS_NX];
+extern const char *const gyrocompass_param_units[GYROCOMPASS_NP];
+extern const char *const gyrocompass_output_units[GYROCOMPASS_NY];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model gyrocompass_model;

@@ -335,6 +335,10 @@ const char *const helicopter_input_names[HELICOPTER_NU] = { "F_f", "F_b" };
 const char *const helicopter_param_names[HELICOPTER_NP] = { "La", "Lh", "Lw", "m_f", "m_b", "m_c", "g" };
 static const size_t helicopter_param_offsets[HELICOPTER_NP] = { offsetof(helicopter_params, La), offsetof(helicopter_params, Lh), offsetof(helicopter_params, Lw), offsetof(helicopter_params, m_f), offsetof(helicopter_params, m_b), offsetof(helicopter_params, m_c), offsetof(helicopter_params, g) };
 const char *const helicopter_output_names[HELICOPTER_NY] = { "travel_rate" };
+const char *const helicopter_state_units[HELICOPTER_NX] = { "rad", "rad", "rad", "rad/s", "rad/s", "rad/s" };
+const char *const helicopter_input_units[HELICOPTER_NU] = { "N", "N" };
+const char *const helicopter_param_units[HELICOPTER_NP] = { "m", "m", "m", "kg", "kg", "kg", "m/s^2" };
+const char *const helicopter_output_units[HELICOPTER_NY] = { "rad/s" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void helicopter_defaults_any(void *p) { helicopter_default_params((helicopter_params *)p); }
@@ -403,6 +407,15 @@ const eom_model helicopter_model = {
     0,
     NULL,
     NULL,
+    NULL,
+    NULL,
+    helicopter_state_units,
+    helicopter_input_units,
+    helicopter_param_units,
+    helicopter_output_units,
+    "J",
+    "m",
+    0,
     NULL,
     NULL
 };

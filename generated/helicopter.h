@@ -66,6 +66,11 @@ extern const double helicopter_u0[HELICOPTER_NU];
 extern const char *const helicopter_input_names[HELICOPTER_NU];
 extern const char *const helicopter_param_names[HELICOPTER_NP];
 extern const char *const helicopter_output_names[HELICOPTER_NY];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const helicopter_state_units[HELICOPTER_NX];
+extern const char *const helicopter_input_units[HELICOPTER_NU];
+extern const char *const helicopter_param_units[HELICOPTER_NP];
+extern const char *const helicopter_output_units[HELICOPTER_NY];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model helicopter_model;

@@ -313,6 +313,10 @@ const char *const helicopter_kane_input_names[HELICOPTER_KANE_NU] = { "F_f", "F_
 const char *const helicopter_kane_param_names[HELICOPTER_KANE_NP] = { "La", "Lh", "Lw", "m_f", "m_b", "m_c", "g" };
 static const size_t helicopter_kane_param_offsets[HELICOPTER_KANE_NP] = { offsetof(helicopter_kane_params, La), offsetof(helicopter_kane_params, Lh), offsetof(helicopter_kane_params, Lw), offsetof(helicopter_kane_params, m_f), offsetof(helicopter_kane_params, m_b), offsetof(helicopter_kane_params, m_c), offsetof(helicopter_kane_params, g) };
 const char *const helicopter_kane_output_names[HELICOPTER_KANE_NY] = { "travel_rate" };
+const char *const helicopter_kane_state_units[HELICOPTER_KANE_NX] = { "rad", "rad", "rad", "rad/s", "rad/s", "rad/s" };
+const char *const helicopter_kane_input_units[HELICOPTER_KANE_NU] = { "N", "N" };
+const char *const helicopter_kane_param_units[HELICOPTER_KANE_NP] = { "m", "m", "m", "kg", "kg", "kg", "m/s^2" };
+const char *const helicopter_kane_output_units[HELICOPTER_KANE_NY] = { "rad/s" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void helicopter_kane_defaults_any(void *p) { helicopter_kane_default_params((helicopter_kane_params *)p); }
@@ -381,6 +385,15 @@ const eom_model helicopter_kane_model = {
     0,
     NULL,
     NULL,
+    NULL,
+    NULL,
+    helicopter_kane_state_units,
+    helicopter_kane_input_units,
+    helicopter_kane_param_units,
+    helicopter_kane_output_units,
+    "J",
+    "m",
+    0,
     NULL,
     NULL
 };

@@ -66,6 +66,11 @@ extern const double helicopter_kane_u0[HELICOPTER_KANE_NU];
 extern const char *const helicopter_kane_input_names[HELICOPTER_KANE_NU];
 extern const char *const helicopter_kane_param_names[HELICOPTER_KANE_NP];
 extern const char *const helicopter_kane_output_names[HELICOPTER_KANE_NY];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const helicopter_kane_state_units[HELICOPTER_KANE_NX];
+extern const char *const helicopter_kane_input_units[HELICOPTER_KANE_NU];
+extern const char *const helicopter_kane_param_units[HELICOPTER_KANE_NP];
+extern const char *const helicopter_kane_output_units[HELICOPTER_KANE_NY];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model helicopter_kane_model;

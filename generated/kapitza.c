@@ -161,6 +161,8 @@ const double kapitza_x0[KAPITZA_NX] = { 2.8, 0.0 };
 const char *const kapitza_state_names[KAPITZA_NX] = { "q", "q_dot" };
 const char *const kapitza_param_names[KAPITZA_NP] = { "m", "l", "A", "w", "g" };
 static const size_t kapitza_param_offsets[KAPITZA_NP] = { offsetof(kapitza_params, m), offsetof(kapitza_params, l), offsetof(kapitza_params, A), offsetof(kapitza_params, w), offsetof(kapitza_params, g) };
+const char *const kapitza_state_units[KAPITZA_NX] = { "", "" };
+const char *const kapitza_param_units[KAPITZA_NP] = { "", "", "m", "rad/s", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void kapitza_defaults_any(void *p) { kapitza_default_params((kapitza_params *)p); }
@@ -229,6 +231,15 @@ const eom_model kapitza_model = {
     0,
     NULL,
     NULL,
+    NULL,
+    NULL,
+    kapitza_state_units,
+    NULL,
+    kapitza_param_units,
+    NULL,
+    "",
+    "",
+    0,
     NULL,
     NULL
 };

@@ -60,6 +60,9 @@ extern const int kapitza_point_parents[KAPITZA_NPOINTS];
 extern const double kapitza_x0[KAPITZA_NX];
 extern const char *const kapitza_state_names[KAPITZA_NX];
 extern const char *const kapitza_param_names[KAPITZA_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const kapitza_state_units[KAPITZA_NX];
+extern const char *const kapitza_param_units[KAPITZA_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model kapitza_model;

@@ -59,6 +59,9 @@ const char *const oscillator_state_names[OSCILLATOR_NX] = { "y", "v" };
 const char *const oscillator_param_names[OSCILLATOR_NP] = { "w0" };
 static const size_t oscillator_param_offsets[OSCILLATOR_NP] = { offsetof(oscillator_params, w0) };
 const char *const oscillator_output_names[OSCILLATOR_NY] = { "energy" };
+const char *const oscillator_state_units[OSCILLATOR_NX] = { "", "" };
+const char *const oscillator_param_units[OSCILLATOR_NP] = { "rad/s" };
+const char *const oscillator_output_units[OSCILLATOR_NY] = { "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void oscillator_defaults_any(void *p) { oscillator_default_params((oscillator_params *)p); }
@@ -99,6 +102,15 @@ const eom_model oscillator_model = {
     oscillator_outputs_any,
     0, NULL, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
+    NULL,
+    NULL,
+    oscillator_state_units,
+    NULL,
+    oscillator_param_units,
+    oscillator_output_units,
+    "",
+    "",
+    0,
     NULL,
     NULL
 };

@@ -40,6 +40,10 @@ extern const double oscillator_x0[OSCILLATOR_NX];
 extern const char *const oscillator_state_names[OSCILLATOR_NX];
 extern const char *const oscillator_param_names[OSCILLATOR_NP];
 extern const char *const oscillator_output_names[OSCILLATOR_NY];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const oscillator_state_units[OSCILLATOR_NX];
+extern const char *const oscillator_param_units[OSCILLATOR_NP];
+extern const char *const oscillator_output_units[OSCILLATOR_NY];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model oscillator_model;

@@ -1195,6 +1195,46 @@ int polaris_positions(double t, const double *x, const double *u, const polaris_
     return polaris_all_finite(r, 3 * POLARIS_NPOINTS);
 }
 
+int polaris_body_poses(double t, const double *x, const double *u, const polaris_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = -(x[0] + 1.5707963267948966);
+    const double t1 = sin(t0);
+    const double t2 = cos(x[1]);
+    const double t3 = sin(x[0]);
+    const double t4 = sqrt(-(p->eps*p->eps*t3*t3 - 1.0));
+    const double t5 = p->eps*p->eps*p->R_e*t3*t3/t4 - p->R_e/t4 - x[2];
+    const double t6 = cos(x[0]);
+    const double t7 = cos(t0);
+    const double t8 = sin(x[1]);
+    r[0] = t1*t2*t5 - p->eps*p->eps*t2*p->R_e*t6*t7*t3/t4;
+    r[1] = t1*t8*t5 - t8*p->eps*p->eps*p->R_e*t6*t7*t3/t4;
+    r[2] = t1*p->eps*p->eps*p->R_e*t6*t3/t4 + t5*t7;
+    r[3] = t1*t2*x[9] - t8*x[6] + t2*t7*x[3];
+    r[4] = t1*x[10]*t2 + x[4]*t2*t7 - t8*x[7];
+    r[5] = -(t8*x[8] - t1*t2*x[11] - t2*x[5]*t7);
+    r[6] = t1*t8*x[9] + x[6]*t2 + t8*t7*x[3];
+    r[7] = x[4]*t8*t7 + t1*t8*x[10] + t2*x[7];
+    r[8] = t8*x[5]*t7 + t1*t8*x[11] + t2*x[8];
+    r[9] = t7*x[9] - t1*x[3];
+    r[10] = x[10]*t7 - t1*x[4];
+    r[11] = x[11]*t7 - t1*x[5];
+    r[12] = p->m;
+    r[13] = p->I1;
+    r[14] = p->I2;
+    r[15] = p->I3;
+    r[16] = 0.0;
+    r[17] = 0.0;
+    r[18] = 0.0;
+    return polaris_all_finite(r, 19 * POLARIS_NBODIES);
+}
+
+const char *const polaris_body_names[POLARIS_NBODIES] = { "hull" };
+static int polaris_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return polaris_body_poses(t, x, u, (const polaris_params *)p, r);
+}
+
 const double polaris_x0[POLARIS_NX] = { 0.4956735076, -1.406735377, 10.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 3.468306429e-05, 0.0, 6.414498553e-05, 15.0, 409.4362875, 0.0 };
 const char *const polaris_state_names[POLARIS_NX] = { "L_g", "lambda", "h_g", "c11", "c12", "c13", "c21", "c22", "c23", "c31", "c32", "c33", "u1", "u2", "u3", "u4", "u5", "u6" };
 const double polaris_u0[POLARIS_NU] = { 356000.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.81 };
@@ -1202,6 +1242,10 @@ const char *const polaris_input_names[POLARIS_NU] = { "T", "delta1", "delta2", "
 const char *const polaris_param_names[POLARIS_NP] = { "m", "I1", "I2", "I3", "h", "k", "l", "beta", "gamma", "R_e", "eps", "omega_e" };
 static const size_t polaris_param_offsets[POLARIS_NP] = { offsetof(polaris_params, m), offsetof(polaris_params, I1), offsetof(polaris_params, I2), offsetof(polaris_params, I3), offsetof(polaris_params, h), offsetof(polaris_params, k), offsetof(polaris_params, l), offsetof(polaris_params, beta), offsetof(polaris_params, gamma), offsetof(polaris_params, R_e), offsetof(polaris_params, eps), offsetof(polaris_params, omega_e) };
 const char *const polaris_output_names[POLARIS_NY] = { "altitude", "psi", "theta", "phi", "longitude", "v_up", "speed_earth" };
+const char *const polaris_state_units[POLARIS_NX] = { "rad", "rad", "m", "1", "1", "1", "1", "1", "1", "1", "1", "1", "rad/s", "rad/s", "rad/s", "m/s", "m/s", "m/s" };
+const char *const polaris_input_units[POLARIS_NU] = { "N", "rad", "rad", "rad", "rad", "N", "N", "N", "m/s^2", "m/s^2", "m/s^2" };
+const char *const polaris_param_units[POLARIS_NP] = { "kg", "kg m^2", "kg m^2", "kg m^2", "m", "m", "m", "rad", "rad", "m", "-", "rad/s" };
+const char *const polaris_output_units[POLARIS_NY] = { "", "", "", "", "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void polaris_defaults_any(void *p) { polaris_default_params((polaris_params *)p); }
@@ -1271,5 +1315,14 @@ const eom_model polaris_model = {
     NULL,
     NULL,
     polaris_normalize,
-    NULL
+    NULL,
+    polaris_state_units,
+    polaris_input_units,
+    polaris_param_units,
+    polaris_output_units,
+    "J",
+    "m",
+    1,
+    polaris_body_names,
+    polaris_body_poses_any
 };

@@ -66,6 +66,12 @@ extern const char *const polaris_point_names[POLARIS_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (hull: origin). */
 extern const int polaris_point_parents[POLARIS_NPOINTS];
+/* Per rigid body k (hull), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 102 operations. */
+enum { POLARIS_NBODIES = 1 };
+int polaris_body_poses(double t, const double *x, const double *u, const polaris_params *p, double *r);
+extern const char *const polaris_body_names[POLARIS_NBODIES];
 /* Puts the orientation states of x back on their manifold, in place: att (direction cosines, x[3]..x[11]).
  * A direction cosine matrix becomes the nearest rotation (its polar factor), a quaternion a unit
  * quaternion; nothing else in x changes. EOM_ERR_BAD_ARGUMENT (x unchanged) when x is NULL, an
@@ -80,6 +86,11 @@ extern const double polaris_u0[POLARIS_NU];
 extern const char *const polaris_input_names[POLARIS_NU];
 extern const char *const polaris_param_names[POLARIS_NP];
 extern const char *const polaris_output_names[POLARIS_NY];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const polaris_state_units[POLARIS_NX];
+extern const char *const polaris_input_units[POLARIS_NU];
+extern const char *const polaris_param_units[POLARIS_NP];
+extern const char *const polaris_output_units[POLARIS_NY];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model polaris_model;

@@ -300,10 +300,51 @@ int rolling_disk_positions(double t, const double *x, const double *u, const rol
     return rolling_disk_all_finite(r, 3 * ROLLING_DISK_NPOINTS);
 }
 
+int rolling_disk_body_poses(double t, const double *x, const double *u, const rolling_disk_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = sin(x[3]);
+    const double t1 = sin(x[2]);
+    const double t2 = cos(x[2]);
+    const double t3 = cos(x[3]);
+    const double t4 = cos(x[4]);
+    const double t5 = sin(x[4]);
+    const double t6 = p->m*p->r*p->r;
+    const double t7 = 0.25*t6;
+    r[0] = t0*p->r*t1 + x[0];
+    r[1] = x[1] - t0*t2*p->r;
+    r[2] = t3*p->r;
+    r[3] = t2*t4 - t5*t0*t1;
+    r[4] = -(t3*t1);
+    r[5] = t0*t4*t1 + t5*t2;
+    r[6] = t5*t0*t2 + t4*t1;
+    r[7] = t3*t2;
+    r[8] = -(t0*t2*t4 - t5*t1);
+    r[9] = -(t5*t3);
+    r[10] = t0;
+    r[11] = t3*t4;
+    r[12] = p->m;
+    r[13] = t7;
+    r[14] = 0.5*t6;
+    r[15] = t7;
+    r[16] = 0.0;
+    r[17] = 0.0;
+    r[18] = 0.0;
+    return rolling_disk_all_finite(r, 19 * ROLLING_DISK_NBODIES);
+}
+
+const char *const rolling_disk_body_names[ROLLING_DISK_NBODIES] = { "wheel" };
+static int rolling_disk_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return rolling_disk_body_poses(t, x, u, (const rolling_disk_params *)p, r);
+}
+
 const double rolling_disk_x0[ROLLING_DISK_NX] = { 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, -10.0, 0.5 };
 const char *const rolling_disk_state_names[ROLLING_DISK_NX] = { "x", "y", "q1", "q2", "q3", "u1", "u2", "u3" };
 const char *const rolling_disk_param_names[ROLLING_DISK_NP] = { "m", "r", "g" };
 static const size_t rolling_disk_param_offsets[ROLLING_DISK_NP] = { offsetof(rolling_disk_params, m), offsetof(rolling_disk_params, r), offsetof(rolling_disk_params, g) };
+const char *const rolling_disk_state_units[ROLLING_DISK_NX] = { "m", "", "", "", "", "", "", "" };
+const char *const rolling_disk_param_units[ROLLING_DISK_NP] = { "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void rolling_disk_defaults_any(void *p) { rolling_disk_default_params((rolling_disk_params *)p); }
@@ -378,5 +419,14 @@ const eom_model rolling_disk_model = {
     rolling_disk_dependent_names,
     rolling_disk_dependent_any,
     NULL,
-    NULL
+    NULL,
+    rolling_disk_state_units,
+    NULL,
+    rolling_disk_param_units,
+    NULL,
+    "",
+    "",
+    1,
+    rolling_disk_body_names,
+    rolling_disk_body_poses_any
 };

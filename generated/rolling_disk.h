@@ -53,6 +53,12 @@ extern const char *const rolling_disk_point_names[ROLLING_DISK_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (wheel: contact, contact: none, centre: contact). */
 extern const int rolling_disk_point_parents[ROLLING_DISK_NPOINTS];
+/* Per rigid body k (wheel), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 40 operations. */
+enum { ROLLING_DISK_NBODIES = 1 };
+int rolling_disk_body_poses(double t, const double *x, const double *u, const rolling_disk_params *p, double *r);
+extern const char *const rolling_disk_body_names[ROLLING_DISK_NBODIES];
 /* The speeds eliminated by the motion constraints, [u4, u5], from the state;
  * 19 operations. */
 enum { ROLLING_DISK_NDEPENDENT = 2 };
@@ -63,6 +69,9 @@ extern const char *const rolling_disk_dependent_names[ROLLING_DISK_NDEPENDENT];
 extern const double rolling_disk_x0[ROLLING_DISK_NX];
 extern const char *const rolling_disk_state_names[ROLLING_DISK_NX];
 extern const char *const rolling_disk_param_names[ROLLING_DISK_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const rolling_disk_state_units[ROLLING_DISK_NX];
+extern const char *const rolling_disk_param_units[ROLLING_DISK_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model rolling_disk_model;

@@ -92,6 +92,10 @@ const char *const tank_input_names[TANK_NU] = { "u", "w1", "T1", "w3", "T3" };
 const char *const tank_param_names[TANK_NP] = { "rho", "A", "C", "G", "cp", "rho_c", "cp_c", "Vc" };
 static const size_t tank_param_offsets[TANK_NP] = { offsetof(tank_params, rho), offsetof(tank_params, A), offsetof(tank_params, C), offsetof(tank_params, G), offsetof(tank_params, cp), offsetof(tank_params, rho_c), offsetof(tank_params, cp_c), offsetof(tank_params, Vc) };
 const char *const tank_output_names[TANK_NY] = { "outflow", "heat" };
+const char *const tank_state_units[TANK_NX] = { "m", "K", "K" };
+const char *const tank_input_units[TANK_NU] = { "-", "kg/s", "K", "kg/s", "K" };
+const char *const tank_param_units[TANK_NP] = { "kg/m^3", "m^2", "kg/(s*m^0.5)", "W/(m*K)", "J/(kg*K)", "kg/m^3", "J/(kg*K)", "m^3" };
+const char *const tank_output_units[TANK_NY] = { "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void tank_defaults_any(void *p) { tank_default_params((tank_params *)p); }
@@ -132,6 +136,15 @@ const eom_model tank_model = {
     tank_outputs_any,
     0, NULL, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
+    NULL,
+    NULL,
+    tank_state_units,
+    tank_input_units,
+    tank_param_units,
+    tank_output_units,
+    "J",
+    "m",
+    0,
     NULL,
     NULL
 };

@@ -50,6 +50,11 @@ extern const double tank_u0[TANK_NU];
 extern const char *const tank_input_names[TANK_NU];
 extern const char *const tank_param_names[TANK_NP];
 extern const char *const tank_output_names[TANK_NY];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const tank_state_units[TANK_NX];
+extern const char *const tank_input_units[TANK_NU];
+extern const char *const tank_param_units[TANK_NP];
+extern const char *const tank_output_units[TANK_NY];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model tank_model;

@@ -55,11 +55,20 @@ extern const char *const top_point_names[TOP_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (rotor: origin). */
 extern const int top_point_parents[TOP_NPOINTS];
+/* Per rigid body k (rotor), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 35 operations. */
+enum { TOP_NBODIES = 1 };
+int top_body_poses(double t, const double *x, const double *u, const top_params *p, double *r);
+extern const char *const top_body_names[TOP_NBODIES];
 
 /* Default initial state. */
 extern const double top_x0[TOP_NX];
 extern const char *const top_state_names[TOP_NX];
 extern const char *const top_param_names[TOP_NP];
+/* Units as written in models.def (docs/language.md), "" where a line has none. */
+extern const char *const top_state_units[TOP_NX];
+extern const char *const top_param_units[TOP_NP];
 
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model top_model;

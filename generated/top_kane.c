@@ -240,10 +240,49 @@ int top_kane_positions(double t, const double *x, const double *u, const top_kan
     return top_kane_all_finite(r, 3 * TOP_KANE_NPOINTS);
 }
 
+int top_kane_body_poses(double t, const double *x, const double *u, const top_kane_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = sin(x[1]);
+    const double t1 = sin(x[0]);
+    const double t2 = cos(x[0]);
+    const double t3 = cos(x[1]);
+    const double t4 = cos(x[2]);
+    const double t5 = sin(x[2]);
+    r[0] = t0*p->l*t1;
+    r[1] = -(t0*p->l*t2);
+    r[2] = t3*p->l;
+    r[3] = t4*t2 - t3*t5*t1;
+    r[4] = -(t2*t5 + t3*t4*t1);
+    r[5] = t0*t1;
+    r[6] = t4*t1 + t3*t2*t5;
+    r[7] = -(t5*t1 - t3*t4*t2);
+    r[8] = -(t0*t2);
+    r[9] = t0*t5;
+    r[10] = t0*t4;
+    r[11] = t3;
+    r[12] = p->m;
+    r[13] = p->I1;
+    r[14] = p->I1;
+    r[15] = p->I3;
+    r[16] = 0.0;
+    r[17] = 0.0;
+    r[18] = 0.0;
+    return top_kane_all_finite(r, 19 * TOP_KANE_NBODIES);
+}
+
+const char *const top_kane_body_names[TOP_KANE_NBODIES] = { "rotor" };
+static int top_kane_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return top_kane_body_poses(t, x, u, (const top_kane_params *)p, r);
+}
+
 const double top_kane_x0[TOP_KANE_NX] = { 0.0, 0.6, 0.0, 0.0, 0.28, 30.4 };
 const char *const top_kane_state_names[TOP_KANE_NX] = { "psi", "theta", "phi", "w1", "w2", "w3" };
 const char *const top_kane_param_names[TOP_KANE_NP] = { "m", "l", "I1", "I3", "g" };
 static const size_t top_kane_param_offsets[TOP_KANE_NP] = { offsetof(top_kane_params, m), offsetof(top_kane_params, l), offsetof(top_kane_params, I1), offsetof(top_kane_params, I3), offsetof(top_kane_params, g) };
+const char *const top_kane_state_units[TOP_KANE_NX] = { "", "", "", "", "", "" };
+const char *const top_kane_param_units[TOP_KANE_NP] = { "", "", "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void top_kane_defaults_any(void *p) { top_kane_default_params((top_kane_params *)p); }
@@ -313,5 +352,14 @@ const eom_model top_kane_model = {
     NULL,
     NULL,
     NULL,
-    NULL
+    NULL,
+    top_kane_state_units,
+    NULL,
+    top_kane_param_units,
+    NULL,
+    "",
+    "",
+    1,
+    top_kane_body_names,
+    top_kane_body_poses_any
 };

@@ -16,6 +16,7 @@ add_library(eom_runtime STATIC
   eom_csv.c
   eom_columns.c
   eom_html.c
+  eom_ellipsoid.c
   eom_difftest.c
 )
 target_include_directories(eom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -24,6 +24,35 @@ static eom_column_kind state_kind(const eom_model *m, int i)
     return i < nq ? EOM_COLUMN_COORDINATE : EOM_COLUMN_SPEED;
 }
 
+/* Entry i of a units table, "" when the table is NULL (hand-written descriptors) or the entry is. */
+static const char *unit_at(const char *const *units, int n, int i)
+{
+    return units != NULL && i >= 0 && i < n && units[i] != NULL ? units[i] : "";
+}
+
+static int declares_units(const eom_model *m)
+{
+    int i;
+    for (i = 0; i < m->nx; ++i)
+        if (*unit_at(m->state_units, m->nx, i) != '\0')
+            return 1;
+    for (i = 0; i < m->nu; ++i)
+        if (*unit_at(m->input_units, m->nu, i) != '\0')
+            return 1;
+    for (i = 0; i < m->np; ++i)
+        if (*unit_at(m->param_units, m->np, i) != '\0')
+            return 1;
+    for (i = 0; i < m->ny; ++i)
+        if (*unit_at(m->output_units, m->ny, i) != '\0')
+            return 1;
+    return 0;
+}
+
+static const char *or_empty(const char *s)
+{
+    return s != NULL ? s : "";
+}
+
 int eom_column_at(const eom_model *m, int extra, int i, eom_column *c)
 {
     if (c == NULL)
@@ -32,17 +61,20 @@ int eom_column_at(const eom_model *m, int extra, int i, eom_column *c)
     c->name = "?";
     c->index = 0;
     c->axis = 0;
+    c->unit = "";
     if (m == NULL || i < 0 || i >= eom_columns_count(m, extra))
         return EOM_ERR_BAD_ARGUMENT;
     if (i == 0) {
         c->kind = EOM_COLUMN_TIME;
         c->name = "t";
+        c->unit = declares_units(m) ? "s" : "";
         return EOM_OK;
     }
     i -= 1;
     if (i < m->nx) {
         c->kind = state_kind(m, i);
         c->name = eom_name_at(m->state_names, m->nx, i);
+        c->unit = unit_at(m->state_units, m->nx, i);
         c->index = i;
         return EOM_OK;
     }
@@ -50,6 +82,7 @@ int eom_column_at(const eom_model *m, int extra, int i, eom_column *c)
     if (i < m->ny) {
         c->kind = EOM_COLUMN_OUTPUT;
         c->name = eom_name_at(m->output_names, m->ny, i);
+        c->unit = unit_at(m->output_units, m->ny, i);
         c->index = i;
         return EOM_OK;
     }
@@ -57,6 +90,7 @@ int eom_column_at(const eom_model *m, int extra, int i, eom_column *c)
     if (i < m->nu) {
         c->kind = EOM_COLUMN_INPUT;
         c->name = eom_name_at(m->input_names, m->nu, i);
+        c->unit = unit_at(m->input_units, m->nu, i);
         c->index = i;
         return EOM_OK;
     }
@@ -64,6 +98,7 @@ int eom_column_at(const eom_model *m, int extra, int i, eom_column *c)
     if (i < 2) {
         c->kind = i == 0 ? EOM_COLUMN_KINETIC : EOM_COLUMN_POTENTIAL;
         c->name = i == 0 ? "T" : "U";
+        c->unit = or_empty(m->energy_unit);
         return EOM_OK;
     }
     i -= 2;
@@ -71,6 +106,7 @@ int eom_column_at(const eom_model *m, int extra, int i, eom_column *c)
     c->index = i / 3;
     c->axis = i % 3;
     c->name = eom_name_at(m->point_names, m->npoints, c->index);
+    c->unit = or_empty(m->length_unit);
     return EOM_OK;
 }
 
@@ -112,6 +148,8 @@ int eom_columns_write(FILE *f, const eom_model *m, int extra)
         if (c.kind == EOM_COLUMN_POSITION && fprintf(f, " %s %c", c.name, axis_letter(c.axis)) < 0)
             return EOM_ERR_IO;
         if (fputc('\n', f) == EOF)
+            return EOM_ERR_IO;
+        if (c.unit[0] != '\0' && fprintf(f, "unit %d %s\n", i + 1, c.unit) < 0)
             return EOM_ERR_IO;
     }
     return ferror(f) ? EOM_ERR_IO : EOM_OK;

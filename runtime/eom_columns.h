@@ -5,8 +5,10 @@
  * kinetic and potential energies T and U and the inertial x, y, z of every named point
  * (mechanical models: m->energy, m->positions). States are split into coordinates and speeds for
  * mechanical models (x = [q; u]) and for second-order ODE models (nq > 0: x = [q; qdot]); the
- * states of other ODE models are plain states. The model language has no units, so no column
- * has one.
+ * states of other ODE models are plain states. Each column carries the unit the model declares
+ * for it ([m/s] on its line, docs/language.md): t is in s when the model declares any unit (the
+ * rates of coordinates are per s), T and U in the model's energy_unit and the positions in its
+ * length_unit (J and m for a model in coherent SI units); "" where the model says nothing.
  */
 #ifndef EOM_COLUMNS_H
 #define EOM_COLUMNS_H
@@ -32,6 +34,7 @@ typedef struct eom_column {
     const char *name; /* the model's name of the state, output, input or point; "t", "T", "U" */
     int index;        /* into x, y, u or the points; 0 for t, T, U */
     int axis;         /* positions only */
+    const char *unit; /* never NULL; "" when the model declares none */
 } eom_column;
 
 /* The number of columns: 1 + nx + ny, plus nu + 2 + 3 npoints with extra on a model that has
@@ -52,7 +55,8 @@ const char *eom_column_kind_name(eom_column_kind kind);
 int eom_column_print_name(FILE *f, const eom_column *c);
 
 /* The sidecar: "model NAME", "description TEXT", then one line per column,
- * "column N NAME KIND" (N from 1, as gnuplot and awk count) with " POINT AXIS" after a position.
+ * "column N NAME KIND" (N from 1, as gnuplot and awk count) with " POINT AXIS" after a position,
+ * each followed by "unit N UNIT" (the rest of the line, which may hold spaces) when it has one.
  * EOM_OK or EOM_ERR_IO. */
 int eom_columns_write(FILE *f, const eom_model *m, int extra);
 

@@ -1,6 +1,8 @@
 /* eom_html.c - the motion page observer (eom_html.h). */
 #include "eom_html.h"
 
+#include "eom_ellipsoid.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -37,6 +39,16 @@ static int copy_to_data_line(FILE *from, FILE *to)
     return 0;
 }
 
+/* ",value" to nine digits (far below a pixel at any zoom; keeps long runs' pages small), or
+ * ",null": JSON has no NaN, and the page skips the nulls. */
+static void put_number(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, ",%.9g", v);
+    else
+        fputs(",null", f);
+}
+
 static int fail(eom_html *h, int rc, const char *what)
 {
     snprintf(h->message, sizeof h->message, "--html: %s", what);
@@ -53,11 +65,17 @@ int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_
     h->page = page;
     h->next = next;
     h->next_ctx = next_ctx;
+    h->model = m;
     if (m->positions == NULL || m->npoints < 1)
         return fail(h, EOM_ERR_BAD_ARGUMENT, "needs a mechanical model (named points)");
     if (m->npoints > EOM_HTML_MAX_POINTS) {
         snprintf(h->message, sizeof h->message, "--html: draws at most %d points",
                  EOM_HTML_MAX_POINTS);
+        return EOM_ERR_BAD_ARGUMENT;
+    }
+    if (m->nbodies > EOM_HTML_MAX_BODIES || (m->nbodies > 0 && m->body_poses == NULL)) {
+        snprintf(h->message, sizeof h->message, "--html: draws at most %d bodies, each with its pose",
+                 EOM_HTML_MAX_BODIES);
         return EOM_ERR_BAD_ARGUMENT;
     }
     if (tmpl == NULL || page == NULL)
@@ -85,7 +103,8 @@ int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_
 int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, const double *y)
 {
     eom_html *h = (eom_html *)ctx;
-    double r[3 * EOM_HTML_MAX_POINTS];
+    double r[3 * EOM_HTML_MAX_POINTS], b[EOM_BODY_POSE_ENTRIES * EOM_HTML_MAX_BODIES];
+    const int nb = sim->model->nbodies > 0 ? sim->model->nbodies : 0;
     int k, rc;
     if (h->next != NULL && (rc = h->next(h->next_ctx, sim, t, x, y)) != EOM_OK)
         return rc;
@@ -94,25 +113,54 @@ int eom_html_observer(void *ctx, const eom_sim *sim, double t, const double *x, 
         snprintf(h->message, sizeof h->message, "--html: the positions failed at t = %.17g", t);
         return rc;
     }
-    /* Nine digits of a position are far below a pixel at any zoom and keep long runs' pages
-     * small; the time keeps twelve, for long runs sampled finely. JSON has no NaN: the page
-     * skips the nulls. */
-    fprintf(h->page, "%s\n[%.12g", h->samples > 0 ? "," : "", t);
-    for (k = 0; k < 3 * sim->model->npoints; ++k) {
-        if (isfinite(r[k]))
-            fprintf(h->page, ",%.9g", r[k]);
-        else
-            fputs(",null", h->page);
+    /* the time keeps twelve digits, for long runs sampled finely */
+    if (nb > 0 && (rc = sim->model->body_poses(t, x, sim->u, sim->params, b)) != EOM_OK) {
+        snprintf(h->message, sizeof h->message, "--html: the body poses failed at t = %.17g", t);
+        return rc;
     }
+    if (h->samples == 0)
+        for (k = 0; k < nb; ++k) {
+            const double *pose = b + EOM_BODY_POSE_ENTRIES * k;
+            h->has_shape[k] = eom_ellipsoid_axes(pose[12], pose + 13, h->shape[k], h->shape[k] + 3) == EOM_OK;
+        }
+    fprintf(h->page, "%s\n[%.12g", h->samples > 0 ? "," : "", t);
+    for (k = 0; k < 3 * sim->model->npoints; ++k)
+        put_number(h->page, r[k]);
+    for (k = 0; k < EOM_BODY_POSE_ENTRIES * nb; ++k)
+        if (k % EOM_BODY_POSE_ENTRIES < 12)
+            put_number(h->page, b[k]);
     fputc(']', h->page);
     ++h->samples;
     return ferror(h->page) ? EOM_ERR_IO : EOM_OK;
+}
+
+/* "bodies": name, semi-axes and principal axes of each body's ellipsoid (null: none). */
+static void put_bodies(eom_html *h, const eom_model *m)
+{
+    int k, j;
+    fputs("],\n\"bodies\": [", h->page);
+    for (k = 0; k < m->nbodies && k < EOM_HTML_MAX_BODIES; ++k) {
+        fputs(k > 0 ? ", {\"name\": " : "{\"name\": ", h->page);
+        put_json_string(h->page, m->body_names != NULL ? m->body_names[k] : "?");
+        if (!h->has_shape[k]) {
+            fputs(", \"axes\": null}", h->page);
+            continue;
+        }
+        fputs(", \"axes\": [", h->page);
+        for (j = 0; j < 12; ++j) {
+            fprintf(h->page, j == 0 || j == 3 ? "%.9g" : ",%.9g", h->shape[k][j]);
+            if (j == 2)
+                fputs("], \"principal\": [", h->page);
+        }
+        fputs("]}", h->page);
+    }
 }
 
 int eom_html_end(eom_html *h)
 {
     char buf[8192];
     size_t n;
+    put_bodies(h, h->model);
     fputs("]}\n", h->page);
     while ((n = fread(buf, 1, sizeof buf, h->tmpl)) > 0)
         fwrite(buf, 1, n, h->page);

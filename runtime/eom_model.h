@@ -76,7 +76,22 @@ typedef struct eom_model {
     eom_out_fn dependent_speeds; /* their values (ndependent entries) at x; NULL when ndependent == 0 */
     eom_normalize_fn normalize;  /* puts orientation states (`orientation` lines) back on their manifold in x, in place; NULL when the model has none */
     eom_linearization_fn linearization; /* A (nx*nx) and B (nx*nu) at the model's operating point (`operating_point` line) as functions of t and p; NULL when the model has none */
+    /* Units as written in the model ([m/s], docs/language.md), "" where a line has none; a
+     * coordinate's rate has the coordinate's unit per s. NULL where the list is empty. */
+    const char *const *state_units;
+    const char *const *input_units;
+    const char *const *param_units;
+    const char *const *output_units;
+    const char *energy_unit;     /* "J" when every parameter and state is in coherent SI units, else "" */
+    const char *length_unit;     /* "m" under the same condition (positions), else "" */
+    /* Rigid bodies (mechanical models; 0 / NULL otherwise), for drawing them: */
+    int nbodies;
+    const char *const *body_names;
+    eom_out_fn body_poses;       /* EOM_BODY_POSE_ENTRIES per body: centre of mass (3), rotation of its axes to the base frame (9, row-major), mass, inertia about the centre of mass in its axes (I11, I22, I33, I12, I13, I23) */
 } eom_model;
+
+/* Values per body of eom_model.body_poses. */
+#define EOM_BODY_POSE_ENTRIES 19
 
 /* Registry of every model generated from models.def (emitted as generated/eom_models.c). */
 extern const eom_model *const eom_all_models[];

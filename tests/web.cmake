@@ -1,4 +1,6 @@
 # eomsim --html: eom_model.point_parents against hand-read models (tests/web/test_point_parents.c),
+# eom_model.body_poses and the bodies' ellipsoids against hand-written kinematics and the spindle's
+# ellipsoid (tests/web/test_body_poses.c),
 # the command line and the page's data (tests/web/html_cli_test.sh), and the page in headless
 # chromium (tests/web/anim_test.mjs), which needs what scripts/install-deps.sh installs
 # (chromium, web/node_modules); without it that test fails and says so, rather than passing
@@ -8,6 +10,10 @@ if(TARGET eomsim)
   target_compile_options(anim_point_parents PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(anim_point_parents PRIVATE eom_runtime_test_support)
   add_test(NAME anim_point_parents COMMAND anim_point_parents)
+  add_executable(anim_body_poses ${CMAKE_CURRENT_SOURCE_DIR}/web/test_body_poses.c)
+  target_compile_options(anim_body_poses PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(anim_body_poses PRIVATE eom_runtime_test_support)
+  add_test(NAME anim_body_poses COMMAND anim_body_poses)
   add_test(NAME anim_eomsim_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/html_cli_test.sh $<TARGET_FILE:eomsim>)
   if(EOM_WEB_PAGE)
     add_test(NAME anim_browser

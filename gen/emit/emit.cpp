@@ -11,6 +11,7 @@
 #include "emit/emission_dag.h"
 #include "emit/ldlt.h"
 #include "emit/operating_point_shift.h"
+#include "model/units.h"
 #include "emit/spelling.h"
 #include "emit/templates.h"
 #include "model/skeleton.h"
@@ -122,6 +123,27 @@ Templates load_templates(const std::string &dir)
 
 namespace {
 
+// The units tables (as written, "" where none) and the energy and length units, which are J and
+// m when every parameter and state is in coherent SI units (model/units.h), else "".
+void unit_values(TemplateValues &v, const SystemInterface &m)
+{
+    auto table = [](const auto &list) {
+        std::vector<std::string> out;
+        for (const auto &e : list) out.push_back("\"" + e.unit + "\"");
+        return join(out, ", ");
+    };
+    v["STATE_UNITS"] = table(m.states);
+    v["INPUT_UNITS"] = table(m.inputs);
+    v["PARAM_UNITS"] = table(m.params);
+    v["OUTPUT_UNITS"] = table(m.outputs);
+    v["INPUT_UNITS_REF"] = m.inputs.empty() ? "NULL" : m.name + "_input_units";
+    v["PARAM_UNITS_REF"] = m.params.empty() ? "NULL" : m.name + "_param_units";
+    v["OUTPUT_UNITS_REF"] = m.outputs.empty() ? "NULL" : m.name + "_output_units";
+    const bool si = all_coherent_si(m);
+    v["ENERGY_UNIT"] = si ? "J" : "";
+    v["LENGTH_UNIT"] = si ? "m" : "";
+}
+
 // Names, defaults and layout shared by every kind of model.
 TemplateValues interface_values(const SystemInterface &m)
 {
@@ -188,6 +210,7 @@ TemplateValues interface_values(const SystemInterface &m)
     v["INPUT_NAMES_REF"] = nu ? m.name + "_input_names" : "NULL";
     v["PARAM_NAMES_REF"] = m.params.empty() ? "NULL" : m.name + "_param_names";
     v["OUTPUT_NAMES_REF"] = m.outputs.empty() ? "NULL" : m.name + "_output_names";
+    unit_values(v, m);
     v["RHS_NOTE"] = "";
     v["JAC_NOTE"] = "";
     v["MECHANICAL"] = "";
@@ -210,6 +233,9 @@ TemplateValues interface_values(const SystemInterface &m)
                             "OPERATING_POINT"})
         v[key] = "";
     v["LINEARIZATION_REF"] = "NULL";
+    for (const char *key : {"BODIES", "BODY_LIST", "BODY_NAMES"}) v[key] = "";
+    v["NBODIES"] = "0";
+    v["BODY_NAMES_REF"] = v["BODY_POSES_REF"] = "NULL";
     return v;
 }
 
@@ -405,6 +431,41 @@ void kinematic_solve_values(TemplateValues &v, EmittedModel &out, const MechMode
     set_body(v, out, "KINEMATIC_SOLVE_BODY", "kinematic_solve", body);
 }
 
+// <model>_body_poses: per rigid body, the centre of mass (3 values), the rotation of its axes to
+// the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+// (I11, I22, I33, I12, I13, I23): 19 values, for drawing it (runtime/eom_html.c).
+void body_pose_values(TemplateValues &v, EmittedModel &out, const MechModel &m, std::set<std::string> &helpers)
+{
+    const unsigned n = 19;
+    Entries poses;
+    std::vector<std::string> names, list;
+    // a body turned by a cyclic coordinate (Routh's method removes it from the states) has no
+    // pose at a state: it is left out, drawn as its centre's point alone
+    auto turned_by_cyclic = [&](const RigidBody &B) {
+        for (const CyclicLine &c : m.cyclic)
+            if (B.R.has(m.coords[c.coord].sym) || B.r_com.has(m.coords[c.coord].sym)) return true;
+        return false;
+    };
+    for (const RigidBody &B : m.bodies) {
+        if (turned_by_cyclic(B)) continue;
+        std::vector<GiNaC::ex> e;
+        for (unsigned c = 0; c < 3; ++c) e.push_back(B.r_com(c, 0));
+        for (unsigned i = 0; i < 9; ++i) e.push_back(B.R(i / 3, i % 3));
+        e.push_back(B.mass);
+        for (auto ij : {std::pair<unsigned, unsigned>{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) e.push_back(B.inertia(ij.first, ij.second));
+        for (unsigned k = 0; k < n; ++k) poses.push_back({"r[" + std::to_string(n * names.size() + k) + "]", e[k]});
+        names.push_back("\"" + B.name + "\"");
+        list.push_back(B.name);
+    }
+    v["BODIES"] = names.empty() ? "" : "1";
+    v["NBODIES"] = std::to_string(names.size());
+    v["BODY_LIST"] = join(list, ", ");
+    v["BODY_NAMES"] = join(names, ", ");
+    v["BODY_NAMES_REF"] = names.empty() ? "NULL" : m.name + "_body_names";
+    v["BODY_POSES_REF"] = names.empty() ? "NULL" : m.name + "_body_poses_any";
+    if (!names.empty()) set_body(v, out, "BODY_POSES_BODY", "body_poses", function_body(m, {poses}, helpers));
+}
+
 }  // namespace
 
 std::vector<const InverseBlock *> emitted_inverse_blocks(const MechModel &m, const EquationsOfMotion &s)
@@ -560,6 +621,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         point_list.push_back(m.points[k].name);
     }
     set_body(v, out, "POSITIONS_BODY", "positions", function_body(m, {pos}, helpers));
+    body_pose_values(v, out, m, helpers);
     v["MECHANICAL"] = "1";
     v["NOT_MECHANICAL"] = "";
     v["NPOINTS"] = std::to_string(m.points.size());

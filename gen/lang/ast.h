@@ -54,6 +54,10 @@ struct Decl {
     ExprPtr value;        // the (first) right-hand side, or the left side of an expect
     std::vector<ExprPtr> values;  // all comma-separated right-hand sides (values[0] == value)
     ExprPtr rhs;          // the right side of an expect
+    // `... = value [unit]`: the unit as written, spaced canonically (docs/language.md, Units);
+    // empty when the line has none. unit_pos is its '['.
+    std::string unit;
+    SourcePos unit_pos;
 };
 
 struct ModelAst {

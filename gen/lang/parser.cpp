@@ -16,6 +16,8 @@ const std::set<std::string> kNamedKeywords = {"state",    "parameter", "constant
                                               "body",     "force",     "torque",   "potential", "dissipation",
                                               "genforce", "constraint", "kinematic", "orientation",
                                               "cyclic"};
+// Keywords whose line may end in a unit `[m/s]`: the names the emitted descriptor carries.
+const std::set<std::string> kUnitKeywords = {"parameter", "input", "state", "coordinate", "speed", "output"};
 // Keywords of the form `keyword = EXPR`.
 const std::set<std::string> kUnnamedKeywords = {"gravity", "base_angular_velocity", "base_acceleration"};
 
@@ -310,8 +312,84 @@ private:
         } else {
             throw SourceError(kw.pos, "unknown keyword '" + kw.text + "' (see docs/language.md for the declarations)");
         }
+        if (is_op("[")) parse_unit(d);
         expect_end_of_line();
         return d;
+    }
+
+    // unit := '-' | '1' | product ;  product := power { ['*' | '/'] power }  (one precedence, left
+    // to right; a space is a product) ;  power := atom ['^' exponent] ;  atom := NAME | '(' product ')'
+    // exponent := ['-'] NUMBER | '(' ['-'] NUMBER ['/' NUMBER] ')'.  The text is the tokens with a
+    // space where two factors meet without an operator.
+    void parse_unit(Decl &d)
+    {
+        d.unit_pos = next().pos;
+        if (!kUnitKeywords.count(d.keyword))
+            throw SourceError(d.unit_pos, "a unit [..] belongs on parameter, input, state, coordinate, speed and output lines, not on '" +
+                                              d.keyword + "'");
+        if (is_op("]")) throw SourceError(peek().pos, "empty unit '[]': write [-] or [1] for a dimensionless quantity");
+        if ((is_op("-") || (peek().kind == Tok::Number && peek().text == "1")) && is_op("]", 1)) {
+            d.unit = next().text;
+        } else {
+            d.unit = unit_product();
+        }
+        if (!is_op("]")) {
+            if (peek().kind == Tok::Newline || peek().kind == Tok::End)
+                throw SourceError(d.unit_pos, "unbalanced '[' of the unit: no matching ']' before the end of the line");
+            throw SourceError(peek().pos, "expected a unit name, '*', '/', '^' or ']' in the unit but found " + describe(peek()));
+        }
+        next();
+        if (is_op("[")) throw SourceError(peek().pos, "second unit for '" + d.name + "' (the first at column " +
+                                                          std::to_string(d.unit_pos.col) + ")");
+    }
+    std::string unit_product()
+    {
+        std::string text = unit_power();
+        for (;;) {
+            if (is_op("*") || is_op("/")) {
+                text += next().text;
+                text += unit_power();
+            } else if (peek().kind == Tok::Ident || is_op("(")) {
+                text += " " + unit_power();
+            } else {
+                return text;
+            }
+        }
+    }
+    std::string unit_power()
+    {
+        std::string text;
+        if (peek().kind == Tok::Ident) {
+            text = next().text;
+        } else if (is_op("(")) {
+            SourcePos open = next().pos;
+            text = "(" + unit_product();
+            if (!is_op(")")) {
+                if (peek().kind == Tok::Newline || peek().kind == Tok::End)
+                    throw SourceError(open, "unbalanced '(' in the unit: no matching ')' before the end of the line");
+                throw SourceError(peek().pos, "expected ')' in the unit but found " + describe(peek()));
+            }
+            text += next().text;
+        } else {
+            throw SourceError(peek().pos, "expected a unit name (such as m, kg, s, rad) or '(' in the unit but found " + describe(peek()));
+        }
+        if (!is_op("^")) return text;
+        text += next().text;
+        if (is_op("(")) {
+            text += next().text + unit_exponent_number(true);
+            if (is_op("/")) text += next().text + unit_exponent_number(false);
+            if (!is_op(")")) throw SourceError(peek().pos, "expected ')' to close the exponent but found " + describe(peek()));
+            return text + next().text;
+        }
+        return text + unit_exponent_number(true);
+    }
+    std::string unit_exponent_number(bool sign)
+    {
+        std::string text;
+        if (sign && is_op("-")) text = next().text;
+        if (peek().kind != Tok::Number)
+            throw SourceError(peek().pos, "expected a number as the exponent in the unit but found " + describe(peek()));
+        return text + next().text;
     }
 
     // expr := term (('+'|'-') term)* ; term := unary (('*'|'/') unary)* ;

@@ -2,6 +2,7 @@
 
 #include "model/operating_point.h"
 #include "model/shared_declarations.h"
+#include "model/units.h"
 #include "symbolic/dependence.h"
 
 #include <algorithm>
@@ -264,8 +265,9 @@ void declare_orientation(MechModel &m, const Decl &d, Scope &scope, ChainBuilder
     std::vector<ex> states;
     for (size_t i = 0; i < count; ++i) {
         const Expr &a = *form.args[i];
-        Variable q{a.text, GiNaC::symbol(a.text), init[i], a.pos};
-        Variable qd{a.text + "_dot", GiNaC::symbol(a.text + "_dot"), 0, a.pos};
+        // direction cosines and quaternion components are pure numbers
+        Variable q{a.text, GiNaC::symbol(a.text), init[i], a.pos, "1"};
+        Variable qd{a.text + "_dot", GiNaC::symbol(a.text + "_dot"), 0, a.pos, rate_unit("1")};
         scope.declare(a.text, a.pos, "coordinate", q.sym);
         m.coords.push_back(q);
         m.speeds.push_back(qd);
@@ -403,9 +405,9 @@ MechModel build_mech_model(const ModelAst &ast)
         };
         if (k == "coordinate") {
             expect_count(d, 1, 2, "coordinate q = initial value[, initial speed]");
-            Variable q{d.name, GiNaC::symbol(d.name), literal_value(*d.values[0], "the initial value of '" + d.name + "'"), d.name_pos};
+            Variable q{d.name, GiNaC::symbol(d.name), literal_value(*d.values[0], "the initial value of '" + d.name + "'"), d.name_pos, d.unit};
             GiNaC::numeric v0 = d.values.size() > 1 ? literal_value(*d.values[1], "the initial speed of '" + d.name + "'") : 0;
-            Variable qd{d.name + "_dot", GiNaC::symbol(d.name + "_dot"), v0, d.name_pos};
+            Variable qd{d.name + "_dot", GiNaC::symbol(d.name + "_dot"), v0, d.name_pos, rate_unit(d.unit)};
             scope.declare(d.name, d.name_pos, "coordinate", q.sym);
             scope.declare(qd.name, d.name_pos, "speed", qd.sym);
             GiNaC::symbol acc(d.name + "_ddot");
@@ -590,7 +592,7 @@ MechModel build_mech_model(const ModelAst &ast)
                 const Expr *init = initial ? (n > 1 ? initial->args[i].get() : initial) : nullptr;
                 def.var = {d.names[i], GiNaC::symbol(d.names[i]),
                            init ? literal_value(*init, "the initial value of speed '" + d.names[i] + "'") : GiNaC::numeric(0),
-                           d.name_positions[i]};
+                           d.name_positions[i], d.unit};
                 def.value = n == 1 ? v : ex_to<matrix>(v)(static_cast<unsigned>(i), 0);
                 def.line = d.pos;
                 bool listed = n > 1 && d.value->kind == Expr::Kind::List && d.value->args.size() == n;

@@ -87,7 +87,7 @@ OdeSystem build_ode_model(const ModelAst &ast)
         if (SharedDeclarations::is_shared(k)) {
             shared.declare(d);
         } else if (k == "state") {
-            Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the initial value of '" + d.name + "'"), d.name_pos};
+            Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the initial value of '" + d.name + "'"), d.name_pos, d.unit};
             scope.declare(d.name, d.name_pos, k, v.sym);
             state_index[d.name] = m.states.size();
             m.states.push_back(v);

@@ -20,11 +20,13 @@ struct Variable {
     GiNaC::symbol sym;
     GiNaC::numeric value;  // initial state, nominal input or default parameter value
     SourcePos pos;
+    std::string unit;  // as written on its line ([..], docs/language.md), "" when none
 };
 
 struct Output {
     std::string name;
     GiNaC::ex value;
+    std::string unit;
 };
 
 // The `operating_point` line: every state's and input's value there, in the parameters (states

@@ -11,7 +11,7 @@ void SharedDeclarations::declare(const Decl &d)
 {
     const std::string &k = d.keyword;
     if (k == "parameter" || k == "input") {
-        Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the default value of '" + d.name + "'"), d.name_pos};
+        Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the default value of '" + d.name + "'"), d.name_pos, d.unit};
         scope_.declare(d.name, d.name_pos, k, v.sym);
         (k == "input" ? m_.inputs : m_.params).push_back(v);
     } else if (k == "constant") {
@@ -24,7 +24,7 @@ void SharedDeclarations::declare(const Decl &d)
         const ScopeEntry *e = scope_.find(d.name);
         if (e && e->kind != "let") throw SourceError(d.name_pos, "output '" + d.name + "' has the name of a " + e->kind);
         output_names_.insert(d.name);
-        m_.outputs.push_back({d.name, scalar_value(scope_.build(*d.value), d.value->pos, "output " + d.name)});
+        m_.outputs.push_back({d.name, scalar_value(scope_.build(*d.value), d.value->pos, "output " + d.name), d.unit});
     }
 }
 

@@ -130,7 +130,7 @@ MechModel with_rates_as_speeds(const MechModel &m)
     v.speeds.clear();
     v.accelerations.clear();
     for (size_t i = 0; i < m.coords.size(); ++i) {
-        v.speeds.push_back({m.coords[i].name + "_dot", GiNaC::ex_to<GiNaC::symbol>(m.coordinate_rates[i]), 0, m.coords[i].pos});
+        v.speeds.push_back({m.coords[i].name + "_dot", GiNaC::ex_to<GiNaC::symbol>(m.coordinate_rates[i]), 0, m.coords[i].pos, ""});
         v.accelerations.push_back(GiNaC::symbol(m.coords[i].name + "_ddot"));
     }
     v.speed_definitions.clear();

@@ -6,6 +6,12 @@
 // kinematics (the double pendulum's two links; the helicopter's positions as printed in the exam
 // solution, models.def's expect lines), and no ball where the point is at another time of the
 // run. The page must report the time it shows and log no console error.
+// The spindle (models.def: one body, the uniform ellipsoid of semi-axes 1, 0.1, 0.05, its
+// principal axes turned by beta = 0.4 from the body frame, turning freely at q = 0.3 + 0.5 t on
+// an arm r = 0.5) must show its ellipsoid's colour along the long axis at angle q + beta from its
+// centre r (cos q, sin q) out to 0.85 of the semi-axis, and none beyond its tip (1.25) and across
+// it (3 times the short semi-axis), at times where the analytic angle has turned it far from
+// where it started.
 //   node anim_test.mjs --eomsim PATH --web WEB_DIR --out DIR [--chromium /usr/bin/chromium]
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -147,6 +153,54 @@ try {
       check(probes >= 3, `${c.model} t=${row.t}: ${probes} places the points pass through elsewhere show no ball`);
     }
     check(errors.length === 0, `${c.model}: no console errors${errors.length ? ': ' + errors.join('; ') : ''}`);
+    await page.close();
+  }
+  // The spindle's ellipsoid at the analytic pose.
+  {
+    const pagePath = join(args.out, 'spindle.html');
+    execFileSync(args.eomsim, ['spindle', '--h', '0.01', '--t-end', '4', '--html', pagePath], { encoding: 'utf8' });
+    const errors = [];
+    const page = await openPlayer(browser, pagePath, errors);
+    // The body's green (player.js BODY_COLOR 0x2e9e5b, translucent, lit): green well above red and blue.
+    const isBody = (png, x, y) => {
+      const i = 4 * (png.width * Math.round(y) + Math.round(x));
+      const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+      return g > r + 25 && g > b + 10;
+    };
+    const bodyFraction = (png, x, y) => {
+      let hits = 0;
+      for (let dy = -1; dy <= 1; ++dy) for (let dx = -1; dx <= 1; ++dx) hits += isBody(png, x + dx, y + dy) ? 1 : 0;
+      return hits / 9;
+    };
+    for (const t of [0, 2.5]) {
+      const cam = await page.evaluate((time) => {
+        window.eomAnim.seek(time);
+        const cv = document.querySelector('canvas').getBoundingClientRect();
+        const camera = window.eomAnim.camera;
+        return { P: camera.projectionMatrix.elements, V: camera.matrixWorldInverse.elements,
+          left: cv.left, top: cv.top, width: cv.width, height: cv.height, planar: window.eomAnim.planar };
+      }, t);
+      const shot = await page.screenshot();
+      const file = join(args.out, `spindle_t${t.toFixed(2)}.png`);
+      writeFileSync(file, shot);
+      const png = PNG.sync.read(shot);
+      check(cam.planar, `spindle t=${t}: a planar view (the body turns about z only)`);
+      const q = 0.3 + 0.5 * t;
+      const phi = q + 0.4;
+      const c = [0.5 * Math.cos(q), 0.5 * Math.sin(q), 0];
+      const along = (s) => [c[0] + s * Math.cos(phi), c[1] + s * Math.sin(phi), 0];
+      const across = (s) => [c[0] - s * Math.sin(phi), c[1] + s * Math.cos(phi), 0];
+      for (const [where, r, inside] of [['0.5 a along', along(0.5), true], ['-0.5 a along', along(-0.5), true],
+        ['0.85 a along', along(0.85), true], ['-0.85 a along', along(-0.85), true],
+        ['1.25 a along', along(1.25), false], ['-1.25 a along', along(-1.25), false],
+        ['3 b across', across(0.3), false], ['-3 b across', across(-0.3), false]]) {
+        const px = project(cam, r);
+        const f = bodyFraction(png, px[0], px[1]);
+        check(inside ? f >= 0.8 : f <= 0.2,
+          `spindle t=${t}: ${where} of the centre, pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}), is ${inside ? '' : 'not '}the body (${(100 * f).toFixed(0)} %) [${file}]`);
+      }
+    }
+    check(errors.length === 0, `spindle: no console errors${errors.length ? ': ' + errors.join('; ') : ''}`);
     await page.close();
   }
 } finally {

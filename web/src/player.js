@@ -2,8 +2,12 @@
 // stick from each point to its parent (eom_model.point_parents: another point, -1 the inertial
 // origin, -2 none), and each point's path, and plays the samples written by eomsim.
 //
+// Each rigid body is drawn as the translucent ellipsoid of uniform density with its mass and
+// inertia (runtime/eom_ellipsoid.h), placed at its centre of mass and turned with its axes.
+//
 // The data (page <script id="eom-data">): {model, description, method, points: [names],
-// parents: [ints], samples: [[t, x0, y0, z0, x1, ...], ...]}.
+// parents: [ints], samples: [[t, x0, y0, z0, x1, ..., then per body c (3), R (9)], ...],
+// bodies: [{name, axes: [a, b, c] or null, principal: [9]}]} (runtime/eom_html.h).
 // A model whose points all keep one coordinate constant is planar and gets a fixed camera
 // looking along that axis (pan and zoom only); others get a perspective camera, z up, with orbit
 // and zoom. The URL's hash may hold `t=T` (start paused at time T).
@@ -15,11 +19,13 @@ import { CSS2DRenderer, CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRe
 const BALL_COLOR = 0xe8701a;
 const STICK_COLOR = 0x555555;
 const PATH_COLOR = 0x7fa7d9;
+const BODY_COLOR = 0x2e9e5b;
 const ORIGIN = -1;
 
 const data = JSON.parse(document.getElementById('eom-data').textContent);
 const samples = data.samples;
 const n = data.points.length;
+const bodies = data.bodies || [];
 const t0 = samples[0][0];
 const tEnd = samples[samples.length - 1][0];
 
@@ -39,12 +45,38 @@ function extend(v, c) {
   hi[c] = Math.max(hi[c], v);
 }
 for (const s of samples) for (let k = 0; k < 3 * n; ++k) extend(s[1 + k], k % 3);
+// A body's ellipsoid reaches at most its largest semi-axis from its centre.
+bodies.forEach((b, k) => {
+  if (!b.axes) return;
+  const reach = Math.max(...b.axes);
+  for (const s of samples)
+    for (let c = 0; c < 3; ++c) {
+      const v = s[1 + 3 * n + 12 * k + c];
+      if (v !== null) {
+        extend(v - reach, c);
+        extend(v + reach, c);
+      }
+    }
+});
 if (data.parents.includes(ORIGIN)) for (let c = 0; c < 3; ++c) extend(0, c);
 for (let c = 0; c < 3; ++c) if (!(lo[c] <= hi[c])) lo[c] = hi[c] = 0;
 const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) || 1;
 const center = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
-// The axis along which nothing moves (z first: planar models are mostly written in x-y).
-const flat = [2, 1, 0].find((c) => hi[c] - lo[c] <= 1e-9 * size);
+// The axis along which no point moves (z first: planar models are mostly written in x-y), and
+// about which alone every body turns.
+const plo = [Infinity, Infinity, Infinity];
+const phi = [-Infinity, -Infinity, -Infinity];
+for (const s of samples)
+  for (let k = 0; k < 3 * n; ++k)
+    if (s[1 + k] !== null) {
+      plo[k % 3] = Math.min(plo[k % 3], s[1 + k]);
+      phi[k % 3] = Math.max(phi[k % 3], s[1 + k]);
+    }
+const turnsOnlyAbout = (c) => samples.every((s) => bodies.every((b, k) => {
+  const R = s.slice(4 + 3 * n + 12 * k, 13 + 3 * n + 12 * k);
+  return R.includes(null) || Math.abs(Math.abs(R[4 * c]) - 1) <= 1e-9;
+}));
+const flat = [2, 1, 0].find((c) => !(phi[c] - plo[c] > 1e-9 * size) && turnsOnlyAbout(c));
 const planar = flat !== undefined;
 
 const view = document.getElementById('view');
@@ -135,6 +167,21 @@ if (data.parents.includes(ORIGIN)) {
 }
 scene.add(new THREE.AxesHelper(0.15 * size));
 
+// The bodies' ellipsoids; principal[k] turns the unit sphere's axes onto the body's principal axes.
+const ellipsoids = [];
+const principal = [];
+const sphere = new THREE.SphereGeometry(1, 48, 24);
+const bodyMaterial = new THREE.MeshPhongMaterial({ color: BODY_COLOR, transparent: true, opacity: 0.55, depthWrite: false });
+for (const b of bodies) {
+  const mesh = new THREE.Mesh(sphere, bodyMaterial);
+  mesh.visible = false;
+  if (b.axes) mesh.scale.set(b.axes[0], b.axes[1], b.axes[2]);
+  ellipsoids.push(mesh);
+  scene.add(mesh);
+  const E = b.principal || [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  principal.push(new THREE.Matrix4().set(E[0], E[1], E[2], 0, E[3], E[4], E[5], 0, E[6], E[7], E[8], 0, 0, 0, 0, 1));
+}
+
 // Each point's whole path, drawn behind the figure.
 for (let k = 0; k < n; ++k) {
   const path = [];
@@ -180,10 +227,38 @@ function positionAt(t, k, out) {
   return true;
 }
 
+// Body k at time t: its centre linear between the samples, its rotation R E spherically.
+const qa = new THREE.Quaternion();
+const qb = new THREE.Quaternion();
+const turn = new THREE.Matrix4();
+function orientation(s, k, q) {
+  const c = 4 + 3 * n + 12 * k;
+  const R = s.slice(c, c + 9);
+  if (R.includes(null)) return false;
+  turn.set(R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, 0, 0, 0, 1).multiply(principal[k]);
+  q.setFromRotationMatrix(turn);
+  return true;
+}
+function placeBody(t, k) {
+  const mesh = ellipsoids[k];
+  const i = sampleBefore(t);
+  const j = Math.min(i + 1, samples.length - 1);
+  const a = samples[i];
+  const b = samples[j];
+  const w = b[0] > a[0] ? Math.min(Math.max((t - a[0]) / (b[0] - a[0]), 0), 1) : 0;
+  const c = 1 + 3 * n + 12 * k;
+  const centre = [0, 1, 2].map((d) => (a[c + d] === null || b[c + d] === null ? null : a[c + d] + w * (b[c + d] - a[c + d])));
+  mesh.visible = Boolean(bodies[k].axes) && !centre.includes(null) && orientation(a, k, qa) && orientation(b, k, qb);
+  if (!mesh.visible) return;
+  mesh.position.set(centre[0], centre[1], centre[2]);
+  mesh.quaternion.slerpQuaternions(qa, qb, w);
+}
+
 const up = new THREE.Vector3(0, 1, 0);
 const from = new THREE.Vector3();
 const delta = new THREE.Vector3();
 function place(t) {
+  for (let k = 0; k < bodies.length; ++k) placeBody(t, k);
   for (let k = 0; k < n; ++k) balls[k].visible = positionAt(t, k, balls[k].position);
   for (let k = 0; k < n; ++k) {
     const parent = data.parents[k];
