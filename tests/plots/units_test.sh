@@ -23,7 +23,8 @@ sidecar_unit() {
 }
 
 for model in helicopter tank damped_pendulum gyrocompass; do
-    "$eomsim" "$model" --t-end 0.1 --extra --columns "$model.columns" > "$model.csv"
+    # the gyrocompass is stiff for rk4 at the default step: a short run with a small one
+    "$eomsim" "$model" --t-end 0.01 --h 1e-5 --every 100 --extra --columns "$model.columns" > "$model.csv"
     check $? "eomsim $model --columns"
     for kind in coordinate state input output; do
         for name in $(awk -v k="$kind" '$1 == "column" && $4 == k { print $3 }' "$model.columns"); do
