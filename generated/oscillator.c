@@ -62,6 +62,9 @@ const double oscillator_x0[OSCILLATOR_NX] = { 1.0, 0.0 };
 const char *const oscillator_state_names[OSCILLATOR_NX] = { "y", "v" };
 const char *const oscillator_param_names[OSCILLATOR_NP] = { "w0" };
 const char *const oscillator_output_names[OSCILLATOR_NY] = { "energy" };
+const char *const oscillator_state_units[OSCILLATOR_NX] = { "", "" };
+const char *const oscillator_param_units[OSCILLATOR_NP] = { "rad/s" };
+const char *const oscillator_output_units[OSCILLATOR_NY] = { "" };
 
 /* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
  * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
@@ -111,6 +114,15 @@ const eom_model oscillator_model = {
     oscillator_outputs_any,
     0, NULL, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
+    NULL,
+    NULL,
+    oscillator_state_units,
+    NULL,
+    oscillator_param_units,
+    oscillator_output_units,
+    "",
+    "",
+    0,
     NULL,
     NULL
 };

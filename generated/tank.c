@@ -91,6 +91,10 @@ const double tank_u0[TANK_NU] = { 0.5, 2.0, 350.0, 1.0, 290.0 };
 const char *const tank_input_names[TANK_NU] = { "u", "w1", "T1", "w3", "T3" };
 const char *const tank_param_names[TANK_NP] = { "rho", "A", "C", "G", "cp", "rho_c", "cp_c", "Vc" };
 const char *const tank_output_names[TANK_NY] = { "outflow", "heat" };
+const char *const tank_state_units[TANK_NX] = { "m", "K", "K" };
+const char *const tank_input_units[TANK_NU] = { "-", "kg/s", "K", "kg/s", "K" };
+const char *const tank_param_units[TANK_NP] = { "kg/m^3", "m^2", "kg/(s*m^0.5)", "W/(m*K)", "J/(kg*K)", "kg/m^3", "J/(kg*K)", "m^3" };
+const char *const tank_output_units[TANK_NY] = { "", "" };
 
 /* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
  * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
@@ -140,6 +144,15 @@ const eom_model tank_model = {
     tank_outputs_any,
     0, NULL, NULL, NULL, NULL, NULL,
     0, 0, NULL, 0, NULL, NULL,
+    NULL,
+    NULL,
+    tank_state_units,
+    tank_input_units,
+    tank_param_units,
+    tank_output_units,
+    "J",
+    "m",
+    0,
     NULL,
     NULL
 };

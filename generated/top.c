@@ -27,8 +27,7 @@ void top_default_params(top_params *p)
 }
 
 /* qdot = the kinematic differential equations at x; 0 operations. */
-static void top_kinematic_rows(double t, const double *x, const double *u, const top_params *p,
-                               double *qdot)
+static void top_kinematic_rows(double t, const double *x, const double *u, const top_params *p, double *qdot)
 {
     (void)t; (void)x; (void)u; (void)p;
     qdot[0] = x[3];
@@ -36,11 +35,10 @@ static void top_kinematic_rows(double t, const double *x, const double *u, const
     qdot[2] = x[5];
 }
 
-/* The factorization of M, for every function below that solves with M: top_factor makes
- * M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
- * the diagonal, 1 / d_j on it, L_ij d_j above it. It reads only the lower triangle of M. A pivot
- * d_j that is not positive relative to M_jj means M is singular or indefinite at this state:
- * EOM_ERR_SINGULAR_MASS. top_solve makes b := (L D L^T)^-1 b with those factors. */
+/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
+ * that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. */
 static int top_factor(double *M)
 {
     double d, e;
@@ -65,6 +63,7 @@ static int top_factor(double *M)
     return EOM_OK;
 }
 
+/* b := (L D L^T)^-1 b with the factors from top_factor. */
 static void top_solve(const double *L, double *b)
 {
     b[1] = b[1] - L[3]*b[0];
@@ -190,8 +189,7 @@ int top_outputs(double t, const double *x, const double *u, const top_params *p,
 }
 
 /* M (full, symmetric) and f of M udot = f. */
-int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M,
-                     double *f)
+int top_mass_forcing(double t, const double *x, const double *u, const top_params *p, double *M, double *f)
 {
     int i, j;
     top_mass_forcing_lower(t, x, u, p, M, f);
@@ -209,8 +207,7 @@ int top_kinematic(double t, const double *x, const double *u, const top_params *
     return top_all_finite(qdot, TOP_NQ);
 }
 
-int top_energy(double t, const double *x, const double *u, const top_params *p, double *T,
-               double *U)
+int top_energy(double t, const double *x, const double *u, const top_params *p, double *T, double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = sin(x[1]);
@@ -235,19 +232,49 @@ int top_positions(double t, const double *x, const double *u, const top_params *
     return top_all_finite(r, 3 * TOP_NPOINTS);
 }
 
+int top_body_poses(double t, const double *x, const double *u, const top_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = sin(x[1]);
+    const double t1 = sin(x[0]);
+    const double t2 = cos(x[0]);
+    const double t3 = cos(x[1]);
+    const double t4 = cos(x[2]);
+    const double t5 = sin(x[2]);
+    r[0] = t0*p->l*t1;
+    r[1] = -(t0*p->l*t2);
+    r[2] = t3*p->l;
+    r[3] = t4*t2 - t3*t5*t1;
+    r[4] = -(t2*t5 + t3*t4*t1);
+    r[5] = t0*t1;
+    r[6] = t4*t1 + t3*t2*t5;
+    r[7] = -(t5*t1 - t3*t4*t2);
+    r[8] = -(t0*t2);
+    r[9] = t0*t5;
+    r[10] = t0*t4;
+    r[11] = t3;
+    r[12] = p->m;
+    r[13] = p->I1;
+    r[14] = p->I1;
+    r[15] = p->I3;
+    r[16] = 0.0;
+    r[17] = 0.0;
+    r[18] = 0.0;
+    return top_all_finite(r, 19 * TOP_NBODIES);
+}
+
+const char *const top_body_names[TOP_NBODIES] = { "rotor" };
+static int top_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
+{
+    return top_body_poses(t, x, u, (const top_params *)p, r);
+}
+
 const double top_x0[TOP_NX] = { 0.0, 0.6, 0.0, 0.5, 0.0, 30.0 };
 const char *const top_state_names[TOP_NX] = { "psi", "theta", "phi", "psi_dot", "theta_dot", "phi_dot" };
 const char *const top_param_names[TOP_NP] = { "m", "l", "I1", "I3", "g" };
-const char *const top_point_names[TOP_NPOINTS] = { "rotor" };
-const int top_point_parents[TOP_NPOINTS] = { -1 };
-
-/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
- * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
-#ifndef EOM_NO_DESCRIPTOR
-static const size_t top_param_offsets[TOP_NP] = { offsetof(top_params, m), offsetof(top_params, l),
-                                                  offsetof(top_params, I1), offsetof(top_params,
-                                                                                     I3),
-    offsetof(top_params, g) };
+static const size_t top_param_offsets[TOP_NP] = { offsetof(top_params, m), offsetof(top_params, l), offsetof(top_params, I1), offsetof(top_params, I3), offsetof(top_params, g) };
+const char *const top_state_units[TOP_NX] = { "", "", "", "", "", "" };
+const char *const top_param_units[TOP_NP] = { "", "", "", "", "" };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
 static void top_defaults_any(void *p) { top_default_params((top_params *)p); }
@@ -268,22 +295,21 @@ static int top_outputs_any(double t, const double *x, const double *u, const voi
     return top_outputs(t, x, u, (const top_params *)p, y);
 }
 
+const char *const top_point_names[TOP_NPOINTS] = { "rotor" };
+const int top_point_parents[TOP_NPOINTS] = { -1 };
 static int top_positions_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return top_positions(t, x, u, (const top_params *)p, r);
 }
-static int top_energy_any(double t, const double *x, const double *u, const void *p, double *T,
-                          double *U)
+static int top_energy_any(double t, const double *x, const double *u, const void *p, double *T, double *U)
 {
     return top_energy(t, x, u, (const top_params *)p, T, U);
 }
-static int top_kinematic_any(double t, const double *x, const double *u, const void *p,
-                             double *qdot)
+static int top_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
 {
     return top_kinematic(t, x, u, (const top_params *)p, qdot);
 }
-static int top_mass_forcing_any(double t, const double *x, const double *u, const void *p,
-                                double *M, double *f)
+static int top_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
 {
     return top_mass_forcing(t, x, u, (const top_params *)p, M, f);
 }
@@ -318,6 +344,14 @@ const eom_model top_model = {
     NULL,
     NULL,
     NULL,
-    NULL
+    NULL,
+    top_state_units,
+    NULL,
+    top_param_units,
+    NULL,
+    "",
+    "",
+    1,
+    top_body_names,
+    top_body_poses_any
 };
-#endif

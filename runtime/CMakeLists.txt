@@ -23,6 +23,7 @@ set(EOM_RUNTIME_SOURCES
   eom_csv.c
   eom_columns.c
   eom_html.c
+  eom_ellipsoid.c
   eom_difftest.c
 )
 add_library(eom_runtime STATIC ${EOM_RUNTIME_SOURCES})

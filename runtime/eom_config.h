@@ -16,7 +16,7 @@ typedef float eom_real;
 #define EOM_REAL_EPSILON FLT_EPSILON
 #define EOM_REAL_MAX FLT_MAX
 #define EOM_REAL_NAME "float"
-#define eom_mathop(f) f##f
+#define eom_mathop(op) op##f
 #define EOM_LIT(x) x##f
 #else
 typedef double eom_real;

@@ -11,13 +11,6 @@
 
 #include "eom_config.h"
 
-/* eom_config.h's float eom_mathop(f) is f##f, which pastes the argument with itself (fabsfabs);
- * the runtime's numerics name libm's float functions op##f. */
-#ifdef EOM_REAL_IS_FLOAT
-#undef eom_mathop
-#define eom_mathop(op) op##f
-#endif
-
 /* The smallest normal number and infinity of eom_real. */
 #ifdef EOM_REAL_IS_FLOAT
 #define EOM_REAL_MIN FLT_MIN
