@@ -1,6 +1,13 @@
 // skeleton.cpp - the parent of every named point along its frame chain (skeleton.h).
 #include "model/skeleton.h"
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <unordered_map>
+#include <utility>
+#include <string>
+
 namespace eomgen {
 
 using GiNaC::ex;
@@ -8,17 +15,80 @@ using GiNaC::matrix;
 
 namespace {
 
-bool same_position(const matrix &a, const matrix &b)
+// The value of an expression at one sample point: every symbol takes a value made from its name
+// (the same in every run), and the evaluation is memoized on GiNaC's shared subexpressions. A
+// chain's positions are products of n rotations whose entries share their operands: walked as
+// trees (evalf, expand) they cost 2^n (a 15-link pendulum took 70 s), memoized n.
+class Sample {
+public:
+    explicit Sample(unsigned k) : k_(k) {}
+
+    // NaN where e holds something this evaluator does not know (then the caller compares exactly)
+    double value(const ex &e)
+    {
+        const GiNaC::basic *key = &GiNaC::ex_to<GiNaC::basic>(e);
+        auto it = memo_.find(key);
+        if (it != memo_.end()) return it->second.second;
+        const double v = compute(e);
+        memo_.emplace(key, std::make_pair(e, v));  // e kept alive: its address stays its key
+        return v;
+    }
+
+private:
+    double compute(const ex &e)
+    {
+        const double nan = std::nan("");
+        if (GiNaC::is_a<GiNaC::numeric>(e)) {
+            const GiNaC::numeric &n = GiNaC::ex_to<GiNaC::numeric>(e);
+            return n.is_real() ? n.to_double() : nan;
+        }
+        if (GiNaC::is_a<GiNaC::symbol>(e)) {
+            const size_t h = std::hash<std::string>{}(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+            return 0.137 + static_cast<double>((h >> (8 * k_)) % 1000) / 731.0;
+        }
+        if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+            const bool sum = GiNaC::is_a<GiNaC::add>(e);
+            double v = sum ? 0.0 : 1.0;
+            for (size_t i = 0; i < e.nops(); ++i) v = sum ? v + value(e.op(i)) : v * value(e.op(i));
+            return v;
+        }
+        if (GiNaC::is_a<GiNaC::power>(e)) return std::pow(value(e.op(0)), value(e.op(1)));
+        if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+            const std::string f = GiNaC::ex_to<GiNaC::function>(e).get_name();
+            const double x = value(e.op(0));
+            if (f == "sin") return std::sin(x);
+            if (f == "cos") return std::cos(x);
+            if (f == "tan") return std::tan(x);
+            if (f == "exp") return std::exp(x);
+            if (f == "log") return std::log(x);
+            if (f == "abs") return std::fabs(x);
+        }
+        return nan;
+    }
+
+    unsigned k_;
+    std::unordered_map<const GiNaC::basic *, std::pair<ex, double>> memo_;
+};
+
+// a == b, decided at two sample points to 1e-9 relative: a coincidence of distinct expressions
+// there is a measure-zero event, and a parent taken from one is a wrong line in a drawing, never
+// a wrong equation. Where a side does not evaluate (an object Sample does not know), the exact
+// comparison by expansion decides.
+bool same_value(const ex &a, const ex &b, Sample *samples)
 {
-    for (unsigned c = 0; c < 3; ++c)
-        if (!(a(c, 0) - b(c, 0)).expand().is_zero()) return false;
+    if ((a - b).is_zero()) return true;
+    for (unsigned k = 0; k < 2; ++k) {
+        const double va = samples[k].value(a), vb = samples[k].value(b);
+        if (!std::isfinite(va) || !std::isfinite(vb)) return (a - b).expand().is_zero();
+        if (!(std::fabs(va - vb) <= 1e-9 * std::max({1.0, std::fabs(va), std::fabs(vb)}))) return false;
+    }
     return true;
 }
 
-bool is_origin(const matrix &r)
+bool same_position(const matrix &a, const matrix &b, Sample *samples)
 {
     for (unsigned c = 0; c < 3; ++c)
-        if (!r(c, 0).expand().is_zero()) return false;
+        if (!same_value(a(c, 0), b(c, 0), samples)) return false;
     return true;
 }
 
@@ -40,17 +110,17 @@ std::vector<matrix> joints(const Chain &chain)
     return out;
 }
 
-int parent_of(const MechModel &m, size_t k)
+int parent_of(const MechModel &m, size_t k, Sample *samples)
 {
     const NamedPoint &p = m.points[k];
     const std::vector<matrix> js = joints(p.at.chain);
     for (size_t j = js.size(); j-- > 0;) {
-        if (same_position(js[j], p.r)) continue;
+        if (same_position(js[j], p.r, samples)) continue;
         int found = -1;
         for (size_t q = 0; q < m.points.size() && found < 0; ++q)
-            if (q != k && same_position(m.points[q].r, js[j])) found = static_cast<int>(q);
+            if (q != k && same_position(m.points[q].r, js[j], samples)) found = static_cast<int>(q);
         if (found >= 0) return found;
-        if (is_origin(js[j])) return SKELETON_ORIGIN;
+        if (same_position(js[j], matrix(3, 1), samples)) return SKELETON_ORIGIN;
     }
     return SKELETON_NONE;
 }
@@ -60,7 +130,8 @@ int parent_of(const MechModel &m, size_t k)
 std::vector<int> point_parents(const MechModel &m)
 {
     std::vector<int> parents;
-    for (size_t k = 0; k < m.points.size(); ++k) parents.push_back(parent_of(m, k));
+    Sample samples[2] = {Sample(0), Sample(1)};
+    for (size_t k = 0; k < m.points.size(); ++k) parents.push_back(parent_of(m, k, samples));
     for (size_t k = 0; k < parents.size(); ++k) {  // cut cycles (coincident points on each other's chains)
         size_t steps = 0;
         for (int at = parents[k]; at >= 0; at = parents[static_cast<size_t>(at)])
