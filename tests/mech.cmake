@@ -34,11 +34,12 @@ endforeach()
 # Generates the models of a test .def file at build time into their own directory and static
 # library <lib>. MODELS names the models to compile (default: every model of the file, read when
 # CMake configures, which the file's edits then repeat). The file's registry, eom_models.c (a
-# second eom_all_models), is compiled only WITH_REGISTRY, for a program that links no other.
+# second eom_all_models), is compiled only WITH_REGISTRY, for a program that links no other. ARGS
+# are more eomgen options (e.g. --spelling articulated).
 function(mech_generated_library lib def)
-  cmake_parse_arguments(ARG "WITH_REGISTRY" "" "MODELS" ${ARGN})
+  cmake_parse_arguments(ARG "WITH_REGISTRY" "" "MODELS;ARGS" ${ARGN})
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/${lib})
-  set(_args "")
+  set(_args ${ARG_ARGS})
   set(_models ${ARG_MODELS})
   if(_models)
     foreach(_m IN LISTS _models)
@@ -97,6 +98,19 @@ target_compile_definitions(mech_explicit_pair PRIVATE MECH_HAVE_HELI_EX=1)
 add_test(NAME mech_explicit_pair COMMAND mech_explicit_pair)
 set_tests_properties(mech_explicit_pair PROPERTIES TIMEOUT 60)
 
+
+# The articulated-body spelling against the mass-matrix spelling and the explicit form
+# (tests/mech/articulated.def, one file generated into two libraries with different spellings).
+mech_generated_library(eom_mech_articulated ${_mech_dir}/articulated.def MODELS tree_ab tree_kab arm_ab
+  ARGS --spelling articulated)
+mech_generated_library(eom_mech_articulated_mm ${_mech_dir}/articulated.def MODELS tree_mm arm_mm arm_ex
+  ARGS --spelling mass_matrix)
+eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_support eom_mech_articulated eom_mech_articulated_mm)
+# the _ab models really are spelled by the recursion (--spelling articulated falls back silently
+# where a model is not a candidate), and the _mm ones not
+add_test(NAME mech_articulated_spelled
+  COMMAND bash -c "grep -q 'by the articulated-body recursion' tree_ab.h && grep -q 'by the articulated-body recursion' tree_kab.h && grep -q 'by the articulated-body recursion' arm_ab.h && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated)
 
 # Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).
 mech_generated_library(eom_mech_kane_pairs ${_mech_dir}/kane_pairs.def WITH_REGISTRY)

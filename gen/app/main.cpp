@@ -50,6 +50,10 @@ const char *const kUsage =
     "  --cache-dir DIR   skip models whose text, templates and generator are unchanged since the\n"
     "                    last run that used this cache\n"
     "  --stats           print the operation count of each emitted function\n"
+    "  --spelling S      how rhs, jac_x and jac_u of a mechanical model solve for udot: auto (the\n"
+    "                    default) takes the articulated-body recursion where the model admits it and\n"
+    "                    it counts fewer operations than M, f and the LDL^T solve; articulated takes\n"
+    "                    it wherever the model admits it; mass_matrix never (docs/generator.md)\n"
     "  --timings         print the wall time of each generation stage (to stderr)\n"
     "  --symbol-offset N make N symbols first (the output must not change: a determinism test)\n"
     "  -h, --help        this text\n"
@@ -67,6 +71,7 @@ struct Options {
     bool stats = false;
     bool timings = false;
     long symbol_offset = 0;
+    SpellingChoice spelling = SpellingChoice::automatic;
 };
 
 // Wall time of each generation stage, printed to stderr with --timings.
@@ -117,6 +122,16 @@ Options parse_args(int argc, char **argv)
             o.cache_dir = value("--cache-dir");
         } else if (a == "--check") {
             o.check = true;
+        } else if (a == "--spelling") {
+            const std::string v = value("--spelling");
+            if (v == "auto")
+                o.spelling = SpellingChoice::automatic;
+            else if (v == "articulated")
+                o.spelling = SpellingChoice::articulated;
+            else if (v == "mass_matrix")
+                o.spelling = SpellingChoice::mass_matrix;
+            else
+                usage_error("--spelling takes auto, articulated or mass_matrix, not '" + v + "'");
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a == "--timings") {
@@ -183,7 +198,8 @@ int generate(const Options &opt)
         Templates tpl;
         if (!opt.check) tpl = load_templates(opt.templates);  // --check writes nothing and needs none
         tpl.source_name = base_name(opt.input);
-        tpl.digest_input += '\0' + tpl.source_name;
+        tpl.spelling = opt.spelling;
+        tpl.digest_input += '\0' + tpl.source_name + '\0' + std::to_string(static_cast<int>(opt.spelling));
         GenerationCache cache(opt.check ? "" : opt.cache_dir);
         const std::string gen_digest = opt.cache_dir.empty() ? "" : generator_digest();
 

@@ -1,10 +1,12 @@
 #include "emit/emit.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "emit/articulated.h"
 #include "emit/c_printer.h"
 #include "ir/dag.h"
 #include "ir/dag_jacobians.h"
@@ -199,6 +201,9 @@ TemplateValues interface_values(const SystemInterface &m)
                             "DEPENDENT_NAMES"})
         v[key] = "";
     for (const char *key : {"KINEMATIC_SOLVE", "W_PARAM", "W_PARAM_FIRST", "W_ARG", "W_VOID"}) v[key] = "";
+    for (const char *key : {"ARTICULATED_RHS", "LDLT_RHS", "ARTICULATED_JAC_X", "LDLT_JAC_X", "ARTICULATED_JAC_U", "LDLT_JAC_U", "LDLT_USED",
+                            "MASS_FORCING_LOWER_BODY", "MASS_FORCING_LOWER_OPS", "JAC_U_NOTE"})
+        v[key] = "";
     v["JAC_U_USES_A"] = "";
     v["JAC_U_F_ONLY"] = "1";
     for (const char *key : {"NORMALIZE", "NORMALIZE_DCM", "NORMALIZE_QUATERNION", "NORMALIZE_BODY", "NORMALIZE_LIST"}) v[key] = "";
@@ -452,7 +457,32 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         SpelledSystem sp;
         Body mass_forcing;
         const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers);
-        set_body(v, out, "RHS_BODY", "rhs", mass_forcing);
+        v["MASS_FORCING_LOWER_BODY"] = mass_forcing.code[0];
+        v["MASS_FORCING_LOWER_OPS"] = std::to_string(mass_forcing.ops);
+        const long factor_ops = ldlt_factor_operations(static_cast<int>(n)), solve_ops = ldlt_solve_operations(static_cast<int>(n));
+        // rhs, jac_x and jac_u by the articulated-body recursion where it counts fewer operations
+        // (spelling.h); every function so spelled first computes the pivots d, which must be positive
+        const std::optional<ArticulatedDynamics> aba =
+            tpl.spelling == SpellingChoice::mass_matrix ? std::nullopt : articulated_dynamics(e, m, s);
+        bool aba_rhs = false;
+        if (aba) {
+            std::vector<Scaled> roots = aba->udot;
+            roots.insert(roots.end(), aba->pivots.begin(), aba->pivots.end());
+            aba_rhs = articulated_chosen(tpl.spelling, e.dag.operation_count(roots), mass_forcing.ops + factor_ops + solve_ops);
+        }
+        const std::vector<Assignment> pivots = aba_rhs ? assign("d", aba->pivots) : std::vector<Assignment>{};
+        // the rows of udot in the states' array (xdot, J or B) of nx or nu columns, by `by` (none: udot)
+        auto udot_rows = [&](const std::string &array, const std::vector<int> &by) {
+            std::vector<Assignment> rows;
+            const size_t columns = std::max<size_t>(by.size(), 1);
+            for (size_t i = 0; i < n; ++i)
+                for (size_t j = 0; j < columns; ++j)
+                    rows.push_back({array + "[" + std::to_string((nq + i) * columns + j) + "]",
+                                    by.empty() ? aba->udot[i] : e.dag.derivative(aba->udot[i], by[j])});
+            return rows;
+        };
+        set_body(v, out, "RHS_BODY", "rhs", aba_rhs ? print_sections(e.dag, {pivots, udot_rows("xdot", {})}, helpers) : mass_forcing);
+        bool aba_jac_x = false, aba_jac_u = false;
         // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
         {
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
@@ -468,7 +498,17 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                 if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
             }
             v["JAC_X_PIECES"] = "";
-            if (whole.ops <= kMaxOperationsPerFunction) {
+            std::set<std::string> aba_helpers;
+            Body recursive{{}, 0};
+            if (aba_rhs) {
+                recursive = print_sections(e.dag, {pivots, udot_rows("J", e.x)}, aba_helpers);
+                aba_jac_x = articulated_chosen(tpl.spelling, recursive.ops,
+                                               whole.ops + factor_ops + static_cast<long>(nx + 1) * solve_ops);
+            }
+            if (aba_jac_x) {
+                helpers.insert(aba_helpers.begin(), aba_helpers.end());
+                set_body(v, out, "JAC_X_BODY", "jac_x", recursive);
+            } else if (whole.ops <= kMaxOperationsPerFunction) {
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", whole);
             } else {
@@ -485,13 +525,31 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             if (!uses_a) by_u = f_only;
             v["JAC_U_USES_A"] = uses_a ? "1" : "";
             v["JAC_U_F_ONLY"] = uses_a ? "" : "1";
-            Body G = print_sections(e.dag, {concatenated(by_u, kinematic_rows(e, s, e.u, "B"))}, helpers);
-            G.ops += std::stol(v["RHS_OPS"]);  // counted with the M and f it calls for
+            std::set<std::string> G_helpers, aba_helpers;
+            Body G = print_sections(e.dag, {concatenated(by_u, kinematic_rows(e, s, e.u, "B"))}, G_helpers);
+            G.ops += mass_forcing.ops;  // counted with the M and f it calls for
+            if (aba_rhs && !e.u.empty()) {
+                Body recursive = print_sections(e.dag, {pivots, udot_rows("B", e.u)}, aba_helpers);
+                aba_jac_u = articulated_chosen(tpl.spelling, recursive.ops,
+                                               G.ops + factor_ops + static_cast<long>(m.inputs.size() + (uses_a ? 1 : 0)) * solve_ops);
+                if (aba_jac_u) G = recursive, G_helpers = aba_helpers;
+            }
+            helpers.insert(G_helpers.begin(), G_helpers.end());
             set_body(v, out, "JAC_U_BODY", "jac_u", G);
         }
+        v["ARTICULATED_RHS"] = aba_rhs ? "1" : "";
+        v["LDLT_RHS"] = aba_rhs ? "" : "1";
+        v["ARTICULATED_JAC_X"] = aba_jac_x ? "1" : "";
+        v["LDLT_JAC_X"] = aba_jac_x ? "" : "1";
+        v["ARTICULATED_JAC_U"] = aba_jac_u ? "1" : "";
+        v["LDLT_JAC_U"] = aba_jac_u || m.inputs.empty() ? "" : "1";
+        v["LDLT_USED"] = !aba_rhs || !aba_jac_x || v["LDLT_JAC_U"] == "1" || m.operating_point ? "1" : "";
         const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
-        v["RHS_NOTE"] = factorization + " and one solve";
-        v["JAC_NOTE"] = factorization + " and " + std::to_string(nx + 1) + " solves";
+        const std::string recursion = " by the articulated-body recursion (no mass matrix)";
+        v["JAC_U_NOTE"] = aba_jac_u ? " by differentiating the articulated-body recursion (the pivots d first, as in rhs)"
+                                    : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
+        v["RHS_NOTE"] = aba_rhs ? recursion : factorization + " and one solve";
+        v["JAC_NOTE"] = aba_jac_x ? ", the derivatives of the articulated-body recursion" : factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
             mass_matrix_linearization(v, out, m, s, helpers);
             v["LINEARIZATION_NOTE"] = factorization + " and " + std::to_string(nx + m.inputs.size() + 1) + " solves";
@@ -509,7 +567,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers, blocks));
     } else {  // calls <model>_mass_forcing_lower and mirrors the upper triangle
         v["MASS_FORCING_BODY"] = "";
-        v["MASS_FORCING_OPS"] = v["RHS_OPS"];
+        v["MASS_FORCING_OPS"] = v["MASS_FORCING_LOWER_OPS"];
     }
     set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers, blocks));
     set_body(v, out, "KINEMATIC_BODY", "kinematic", function_body(m, {indexed("qdot", s.kinematic)}, helpers, blocks));

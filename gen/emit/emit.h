@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "emit/spelling.h"
 #include "mechanics/lagrange.h"
 #include "model/ode_model.h"
 #include "symbolic/inverse_blocks.h"
@@ -17,6 +18,7 @@ struct Templates {
     std::string model_h, model_c, registry_c, piece_c;
     std::string digest_input;  // all template text, for the regeneration cache
     std::string source_name = "models.def";  // the model file's name, for the generated comments
+    SpellingChoice spelling = SpellingChoice::automatic;  // eomgen --spelling (spelling.h)
 };
 Templates load_templates(const std::string &dir);  // throws std::runtime_error
 

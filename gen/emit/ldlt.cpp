@@ -165,6 +165,19 @@ std::string ldlt_factor_body(int n, LdltForm form, const std::string &size)
     return w.text();
 }
 
+// Column j: a reduction of j products for d_j, one division, then per row below it a reduction of
+// j products and one product.
+long ldlt_factor_operations(int n)
+{
+    long ops = 0;
+    for (long j = 0; j < n; ++j) ops += 2 * j + 1 + (n - 1 - j) * (2 * j + 1);
+    return ops;
+}
+
+// Forward and backward: a product and a subtraction per entry below the diagonal each; one
+// product per diagonal entry.
+long ldlt_solve_operations(int n) { return 2L * n * (n - 1) + n; }
+
 // L y = b (forward), z = D^-1 y (the diagonal holds 1 / d_i), L^T x = z (backward), all in b.
 std::string ldlt_solve_body(int n, LdltForm form, const std::string &size)
 {

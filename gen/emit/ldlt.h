@@ -28,6 +28,11 @@ LdltForm ldlt_form(int n);
 // newline.
 std::string ldlt_factor_body(int n, LdltForm form, const std::string &size);
 
+// The arithmetic operations of the factorization and of one solve, as the loops of ldlt.cpp do them
+// (for the choice between the mass-matrix and the articulated spelling, spelling.h).
+long ldlt_factor_operations(int n);
+long ldlt_solve_operations(int n);
+
 // Body of `static void <model>_solve(const double *L, double *b)`: b := (L D L^T)^-1 b.
 std::string ldlt_solve_body(int n, LdltForm form, const std::string &size);
 

@@ -9,6 +9,18 @@
 // Every emitted function that computes M and f (rhs, mass_forcing, jac_x, jac_u) uses the spelling
 // whose M (lower triangle) and f need the fewest operations, as estimated on the DAG
 // (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties).
+//
+//   articulated   udot by the articulated-body recursion (articulated.h), no M, f or
+//                 factorization: O(n) operations on a chain or tree of n links
+//
+// The articulated spelling replaces M, f and the LDL^T solve in rhs, jac_x and jac_u, never in
+// mass_forcing, energy, positions or the linearization. It is a candidate only for the models
+// articulated.h admits. By default (SpellingChoice::automatic) rhs uses it when the operation count
+// of its udot and pivots (Dag::operation_count) is lower than the printed M and f of the cheapest
+// spelling above plus the factorization and one solve (ldlt.h); jac_x and jac_u then use the
+// derivatives of the recursion on the DAG where those, printed, count fewer operations than the
+// mass-matrix Jacobians with their factorization and solves. `eomgen --spelling articulated` takes
+// it wherever it is a candidate, `--spelling mass_matrix` never.
 #ifndef EOMGEN_SPELLING_H
 #define EOMGEN_SPELLING_H
 
@@ -21,6 +33,15 @@
 namespace eomgen {
 
 enum class Spelling { nested, expanded, newton_euler };
+
+// How rhs, jac_x and jac_u are spelled (eomgen --spelling).
+enum class SpellingChoice { automatic, articulated, mass_matrix };
+
+// Whether a function takes the articulated spelling at these operation counts (see above).
+inline bool articulated_chosen(SpellingChoice choice, long articulated_ops, long mass_matrix_ops)
+{
+    return choice == SpellingChoice::articulated || (choice == SpellingChoice::automatic && articulated_ops < mass_matrix_ops);
+}
 
 // Models of up to this many coordinates count as small: they try the expanded spelling (and jac_x
 // also tries f - M a spelled with M and f); longer ones the Newton-Euler spelling.

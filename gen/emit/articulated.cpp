@@ -1,0 +1,412 @@
+#include "emit/articulated.h"
+
+#include <array>
+#include <map>
+
+#include "mechanics/kinematics.h"
+#include "symbolic/dependence.h"
+#include "symbolic/matrix_ops.h"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+using V6 = std::array<Scaled, 6>;   // (angular; linear)
+using M6 = std::array<Scaled, 36>;  // row-major
+
+const Scaled kZero{0, Dag::kOne};
+
+// Spatial algebra on the DAG; a term with a zero factor is never built.
+class Algebra {
+public:
+    explicit Algebra(Dag &d) : d_(d) {}
+    static bool zero(const Scaled &s) { return s.c == 0; }
+    Scaled mul(const Scaled &a, const Scaled &b) { return zero(a) || zero(b) ? kZero : d_.product(a, b); }
+    Scaled sum(std::vector<Scaled> terms)
+    {
+        std::vector<Scaled> kept;
+        for (const Scaled &t : terms)
+            if (!zero(t)) kept.push_back(t);
+        if (kept.empty()) return kZero;
+        if (kept.size() == 1) return kept[0];
+        return d_.sum(kept);
+    }
+    Scaled add(const Scaled &a, const Scaled &b) { return sum({a, b}); }
+    Scaled sub(const Scaled &a, const Scaled &b) { return sum({a, {-b.c, b.node}}); }
+    Scaled inverse(const Scaled &a)
+    {
+        if (a.node == Dag::kOne) return {1 / a.c, Dag::kOne};
+        Scaled r = d_.raised(a.node, -1);
+        return {r.c / a.c, r.node};
+    }
+    V6 add(const V6 &a, const V6 &b)
+    {
+        V6 r;
+        for (size_t i = 0; i < 6; ++i) r[i] = add(a[i], b[i]);
+        return r;
+    }
+    V6 scale(const V6 &a, const Scaled &s)
+    {
+        V6 r;
+        for (size_t i = 0; i < 6; ++i) r[i] = mul(a[i], s);
+        return r;
+    }
+    Scaled dot(const V6 &a, const V6 &b)
+    {
+        std::vector<Scaled> t;
+        for (size_t i = 0; i < 6; ++i) t.push_back(mul(a[i], b[i]));
+        return sum(t);
+    }
+    // A v, or A^T v
+    V6 times(const M6 &A, const V6 &v, bool transposed = false)
+    {
+        V6 r;
+        for (size_t i = 0; i < 6; ++i) {
+            std::vector<Scaled> t;
+            for (size_t j = 0; j < 6; ++j) t.push_back(mul(transposed ? A[j * 6 + i] : A[i * 6 + j], v[j]));
+            r[i] = sum(t);
+        }
+        return r;
+    }
+    // X^T I X of a symmetric I, its upper triangle computed and mirrored
+    M6 congruence(const M6 &X, const M6 &I)
+    {
+        M6 P, R;
+        for (size_t i = 0; i < 6; ++i)
+            for (size_t j = 0; j < 6; ++j) {
+                std::vector<Scaled> t;
+                for (size_t k = 0; k < 6; ++k) t.push_back(mul(I[i * 6 + k], X[k * 6 + j]));
+                P[i * 6 + j] = sum(t);
+            }
+        for (size_t i = 0; i < 6; ++i)
+            for (size_t j = i; j < 6; ++j) {
+                std::vector<Scaled> t;
+                for (size_t k = 0; k < 6; ++k) t.push_back(mul(X[k * 6 + i], P[k * 6 + j]));
+                R[i * 6 + j] = R[j * 6 + i] = sum(t);
+            }
+        return R;
+    }
+    std::array<Scaled, 3> cross(const Scaled *a, const Scaled *b)
+    {
+        return {sub(mul(a[1], b[2]), mul(a[2], b[1])), sub(mul(a[2], b[0]), mul(a[0], b[2])), sub(mul(a[0], b[1]), mul(a[1], b[0]))};
+    }
+    // v x m of motion vectors: (w x mw, w x mv + vo x mw)
+    V6 cross_motion(const V6 &v, const V6 &m)
+    {
+        auto a = cross(&v[0], &m[0]), b = cross(&v[0], &m[3]), c = cross(&v[3], &m[0]);
+        return {a[0], a[1], a[2], add(b[0], c[0]), add(b[1], c[1]), add(b[2], c[2])};
+    }
+    // v x* f of a force: (w x n + vo x f, w x f)
+    V6 cross_force(const V6 &v, const V6 &f)
+    {
+        auto a = cross(&v[0], &f[0]), b = cross(&v[3], &f[3]), c = cross(&v[0], &f[3]);
+        return {add(a[0], b[0]), add(a[1], b[1]), add(a[2], b[2]), c[0], c[1], c[2]};
+    }
+
+private:
+    Dag &d_;
+};
+
+V6 zero6()
+{
+    V6 r;
+    r.fill(kZero);
+    return r;
+}
+
+M6 zero36()
+{
+    M6 r;
+    r.fill(kZero);
+    return r;
+}
+
+struct Link {
+    int parent = -1;  // index into the links, -1: the base
+    M6 X = zero36();  // motion vectors from the parent's frame to this one's
+    int coord = -1;   // the coordinate whose joint this is
+    V6 S = zero6();   // the joint's motion per unit rate
+    V6 prescribed_v = zero6(), c_joint = zero6();  // a prescribed transform's motion and its rate
+    M6 inertia = zero36();
+    V6 applied = zero6();  // forces and torques on the link, about its origin
+    // the recursion's quantities
+    V6 v = zero6(), c = zero6(), pA = zero6(), U = zero6(), a = zero6();
+    M6 IA = zero36();
+    Scaled D = kZero, Dinv = kZero, w = kZero;
+};
+
+class Builder {
+public:
+    Builder(EmissionDag &e, const MechModel &m, const EquationsOfMotion &s)
+        : e_(e), m_(m), s_(s), al_(e.dag), joint_of_(m.coords.size(), -1)
+    {
+        for (const auto &q : m.coords) coords_.push_back(q.sym);
+        for (const auto &r : m.coordinate_rates) others_.push_back(r);
+        for (const auto &u : m.speeds) others_.push_back(u.sym);
+        for (const auto &u : m.inputs) others_.push_back(u.sym);
+        others_.push_back(m.time);
+    }
+
+    std::optional<ArticulatedDynamics> run()
+    {
+        if (!admissible_model()) return std::nullopt;
+        for (const auto &p : m_.particles)
+            if (!add_mass(p.mass, p.at, nullptr)) return std::nullopt;
+        for (const auto &b : m_.bodies)
+            if (!add_mass(b.mass, b.com, &b.inertia)) return std::nullopt;
+        for (const auto &F : m_.forces) {
+            if (!constant(F.at.offset)) return std::nullopt;
+            const int l = link_of(F.at.chain);
+            if (l == kRejected) return std::nullopt;
+            if (l < 0) continue;  // on the base: no work
+            const matrix Fc = in_axes_of(F.at.chain, F.local);
+            Scaled f[3], r[3];
+            for (unsigned k = 0; k < 3; ++k) f[k] = e_.dag.from_ginac(Fc(k, 0)), r[k] = e_.dag.from_ginac(F.at.offset(k, 0));
+            const auto n = al_.cross(r, f);
+            V6 load{n[0], n[1], n[2], f[0], f[1], f[2]};
+            links_[static_cast<size_t>(l)].applied = al_.add(links_[static_cast<size_t>(l)].applied, load);
+        }
+        for (const auto &T : m_.torques) {
+            const int l = link_of(T.body);
+            if (l == kRejected) return std::nullopt;
+            if (l < 0) continue;
+            const matrix tau = in_axes_of(T.body, T.local);
+            V6 load = zero6();
+            for (unsigned k = 0; k < 3; ++k) load[k] = e_.dag.from_ginac(tau(k, 0));
+            links_[static_cast<size_t>(l)].applied = al_.add(links_[static_cast<size_t>(l)].applied, load);
+        }
+        for (int j : joint_of_)
+            if (j < 0) return std::nullopt;  // a coordinate no link turns or moves
+        return recursion();
+    }
+
+private:
+    static constexpr int kRejected = -2;
+
+    bool admissible_model() const
+    {
+        if (s_.residual.empty() || !s_.speeds_are_rates || !s_.dependent.empty() || m_.explicit_form) return false;
+        if (!m_.orientations.empty() || s_.n != m_.coords.size()) return false;
+        if (!m_.base_w.is_zero_matrix() || !m_.base_a.is_zero_matrix()) return false;
+        for (unsigned k = 0; k < 3; ++k)
+            if (depends(m_.gravity(k, 0), coords_) || depends(m_.gravity(k, 0), rates_and_inputs())) return false;
+        for (size_t j = 0; j < m_.coords.size(); ++j)
+            if (!s_.kinematic[j].is_equal(m_.coordinate_rates[j])) return false;
+        return true;
+    }
+
+    std::vector<ex> rates_and_inputs() const { return std::vector<ex>(others_.begin(), others_.end() - 1); }
+
+    static bool depends(const ex &e, const std::vector<ex> &syms) { return depends_on_any(e, syms); }
+    // free of the coordinates, rates, speeds, inputs and time
+    bool constant(const ex &e) const { return !depends(e, coords_) && !depends(e, others_); }
+    bool constant(const matrix &A) const
+    {
+        for (unsigned i = 0; i < A.rows(); ++i)
+            for (unsigned k = 0; k < A.cols(); ++k)
+                if (!constant(A(i, k))) return false;
+        return true;
+    }
+
+    V6 converted(const matrix &angular, const matrix &linear)
+    {
+        V6 r;
+        for (unsigned k = 0; k < 3; ++k) r[k] = e_.dag.from_ginac(angular(k, 0)), r[3 + k] = e_.dag.from_ginac(linear(k, 0));
+        return r;
+    }
+
+    // the link of the chain's frame (-1: the base), creating the links of its prefixes
+    int link_of(const Chain &c)
+    {
+        std::vector<int> key;
+        int parent = -1;
+        for (const Factor &f : c) {
+            key.push_back(f.id);
+            auto it = index_.find(key);
+            if (it == index_.end()) {
+                auto seen = factor_key_.find(f.id);
+                if (seen != factor_key_.end() && seen->second != key) return kRejected;
+                factor_key_[f.id] = key;
+                Link l;
+                l.parent = parent;
+                if (!joint(f, static_cast<int>(links_.size()), l)) return kRejected;
+                links_.push_back(l);
+                it = index_.emplace(key, static_cast<int>(links_.size()) - 1).first;
+            }
+            parent = it->second;
+        }
+        return parent;
+    }
+
+    // The factor's transform and joint: the coordinate it depends on (at most one), linearly with
+    // a constant coefficient; what remains of it is prescribed, a function of t.
+    bool joint(const Factor &f, int link, Link &l)
+    {
+        if (f.rotation && f.orientation >= 0) return false;
+        matrix value = f.offset;
+        if (f.rotation) {
+            value = matrix(1, 1);
+            value(0, 0) = f.angle;
+        }
+        for (unsigned k = 0; k < value.rows(); ++k)
+            if (depends(value(k, 0), rates_and_inputs())) return false;
+        int coord = -1;
+        for (size_t j = 0; j < coords_.size(); ++j)
+            for (unsigned k = 0; k < value.rows(); ++k)
+                if (value(k, 0).has(coords_[j])) {
+                    if (coord >= 0 && coord != static_cast<int>(j)) return false;
+                    coord = static_cast<int>(j);
+                }
+        matrix rate(value.rows(), 1), rest = value;
+        if (coord >= 0) {
+            const GiNaC::symbol &q = GiNaC::ex_to<GiNaC::symbol>(coords_[static_cast<size_t>(coord)]);
+            for (unsigned k = 0; k < value.rows(); ++k) {
+                rate(k, 0) = value(k, 0).diff(q);
+                rest(k, 0) = (value(k, 0) - rate(k, 0) * q).expand();
+                if (!constant(rate(k, 0)) || rest(k, 0).has(q)) return false;
+            }
+            if (joint_of_[static_cast<size_t>(coord)] >= 0) return false;
+            joint_of_[static_cast<size_t>(coord)] = link;
+        }
+        l.coord = coord;
+        matrix b_dot(value.rows(), 1), b_ddot(value.rows(), 1);
+        for (unsigned k = 0; k < value.rows(); ++k) {
+            b_dot(k, 0) = rest(k, 0).diff(m_.time);
+            b_ddot(k, 0) = b_dot(k, 0).diff(m_.time);
+        }
+        const matrix zero(3, 1);
+        if (f.rotation) {
+            l.S = coord >= 0 ? converted(scaled(f.axis, rate(0, 0)), zero) : zero6();
+            l.prescribed_v = converted(scaled(f.axis, b_dot(0, 0)), zero);
+            l.c_joint = converted(scaled(f.axis, b_ddot(0, 0)), zero);
+            for (unsigned i = 0; i < 3; ++i)
+                for (unsigned k = 0; k < 3; ++k) {
+                    const Scaled r = e_.dag.from_ginac(f.R(k, i));  // R^T: parent axes to the link's
+                    l.X[i * 6 + k] = l.X[(3 + i) * 6 + 3 + k] = r;
+                }
+        } else {
+            l.S = coord >= 0 ? converted(zero, rate) : zero6();
+            l.prescribed_v = converted(zero, b_dot);
+            l.c_joint = converted(zero, b_ddot);
+            // (w, v) -> (w, v - p x w)
+            Scaled p[3];
+            for (unsigned k = 0; k < 3; ++k) p[k] = e_.dag.from_ginac(f.offset(k, 0));
+            for (size_t i = 0; i < 6; ++i) l.X[i * 6 + i] = {1, Dag::kOne};
+            // -[p]x = [[0, p3, -p2], [-p3, 0, p1], [p2, -p1, 0]] in the lower left block
+            l.X[3 * 6 + 1] = p[2], l.X[3 * 6 + 2] = {-p[1].c, p[1].node};
+            l.X[4 * 6 + 0] = {-p[2].c, p[2].node}, l.X[4 * 6 + 2] = p[0];
+            l.X[5 * 6 + 0] = p[1], l.X[5 * 6 + 1] = {-p[0].c, p[0].node};
+        }
+        return true;
+    }
+
+    // the spatial inertia about the link's origin of a mass at offset c with inertia Ic about it:
+    // [[Ic + m ((c.c) 1 - c c^T), m [c]x], [m [c]x^T, m 1]]
+    bool add_mass(const ex &mass, const PointRef &at, const matrix *inertia)
+    {
+        if (!constant(mass) || !constant(at.offset) || (inertia && !constant(*inertia))) return false;
+        const int l = link_of(at.chain);
+        if (l == kRejected) return false;
+        if (l < 0) return true;  // fixed in the base: no dynamics
+        const matrix &c = at.offset;
+        const ex cc = c(0, 0) * c(0, 0) + c(1, 0) * c(1, 0) + c(2, 0) * c(2, 0);
+        matrix cx(3, 3);
+        cx(0, 1) = -c(2, 0), cx(0, 2) = c(1, 0), cx(1, 0) = c(2, 0), cx(1, 2) = -c(0, 0), cx(2, 0) = -c(1, 0), cx(2, 1) = c(0, 0);
+        M6 &I = links_[static_cast<size_t>(l)].inertia;
+        for (unsigned i = 0; i < 3; ++i)
+            for (unsigned k = 0; k < 3; ++k) {
+                ex rot = mass * ((i == k ? cc : ex(0)) - c(i, 0) * c(k, 0));
+                if (inertia) rot += (*inertia)(i, k);
+                I[i * 6 + k] = al_.add(I[i * 6 + k], e_.dag.from_ginac(rot.expand()));
+                const Scaled mc = e_.dag.from_ginac((mass * cx(i, k)).expand());
+                I[i * 6 + 3 + k] = al_.add(I[i * 6 + 3 + k], mc);
+                I[(3 + k) * 6 + i] = I[i * 6 + 3 + k];
+            }
+        const Scaled ms = e_.dag.from_ginac(mass);
+        for (unsigned i = 0; i < 3; ++i) I[(3 + i) * 6 + 3 + i] = al_.add(I[(3 + i) * 6 + 3 + i], ms);
+        return true;
+    }
+
+    std::optional<ArticulatedDynamics> recursion()
+    {
+        Derivatives d(m_);
+        const size_t n = m_.coords.size();
+        std::vector<Scaled> tau(n), rate(n);
+        for (size_t i = 0; i < n; ++i) {
+            ex t = m_.genforces[i];
+            for (const auto &U : m_.potentials) t -= d.dq(i, U);
+            for (const auto &D : m_.dissipations) t -= d.dqd(i, D);
+            tau[i] = e_.dag.from_ginac(t);
+            rate[i] = e_.dag.from_ginac(s_.kinematic[i]);
+        }
+        for (Link &l : links_) {  // outward: velocities, bias accelerations, the links' own loads
+            const V6 vp = l.parent < 0 ? zero6() : links_[static_cast<size_t>(l.parent)].v;
+            V6 vJ = l.prescribed_v;
+            if (l.coord >= 0) vJ = al_.add(vJ, al_.scale(l.S, rate[static_cast<size_t>(l.coord)]));
+            l.v = al_.add(al_.times(l.X, vp), vJ);
+            l.c = al_.add(l.c_joint, al_.cross_motion(l.v, vJ));
+            l.IA = l.inertia;
+            l.pA = al_.add(al_.cross_force(l.v, al_.times(l.inertia, l.v)), al_.scale(l.applied, {-1, Dag::kOne}));
+        }
+        for (size_t r = links_.size(); r-- > 0;) {  // inward: articulated inertias and bias forces
+            Link &l = links_[r];
+            M6 Ia = l.IA;
+            V6 pa = l.pA;
+            if (l.coord >= 0) {
+                l.U = al_.times(l.IA, l.S);
+                l.D = al_.dot(l.S, l.U);
+                l.Dinv = al_.inverse(l.D);
+                l.w = al_.sub(tau[static_cast<size_t>(l.coord)], al_.dot(l.S, l.pA));
+                const V6 Ud = al_.scale(l.U, l.Dinv);
+                for (size_t i = 0; i < 6; ++i)
+                    for (size_t j = i; j < 6; ++j) Ia[i * 6 + j] = Ia[j * 6 + i] = al_.sub(l.IA[i * 6 + j], al_.mul(Ud[i], l.U[j]));
+                pa = al_.add(al_.add(pa, al_.times(Ia, l.c)), al_.scale(Ud, l.w));
+            } else {
+                pa = al_.add(pa, al_.times(Ia, l.c));
+            }
+            if (l.parent < 0) continue;
+            Link &up = links_[static_cast<size_t>(l.parent)];
+            const M6 moved = al_.congruence(l.X, Ia);
+            for (size_t i = 0; i < 36; ++i) up.IA[i] = al_.add(up.IA[i], moved[i]);
+            up.pA = al_.add(up.pA, al_.times(l.X, pa, true));
+        }
+        ArticulatedDynamics out{std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero)};
+        V6 base = zero6();  // the base accelerates against gravity
+        for (unsigned k = 0; k < 3; ++k) {
+            const Scaled g = e_.dag.from_ginac(m_.gravity(k, 0));
+            base[3 + k] = {-g.c, g.node};
+        }
+        for (Link &l : links_) {  // outward: accelerations
+            const V6 ap = al_.add(al_.times(l.X, l.parent < 0 ? base : links_[static_cast<size_t>(l.parent)].a), l.c);
+            l.a = ap;
+            if (l.coord < 0) continue;
+            const Scaled udot = al_.mul(al_.sub(l.w, al_.dot(l.U, ap)), l.Dinv);
+            l.a = al_.add(ap, al_.scale(l.S, udot));
+            out.udot[static_cast<size_t>(l.coord)] = udot;
+            out.pivots[static_cast<size_t>(l.coord)] = l.D;
+        }
+        return out;
+    }
+
+    EmissionDag &e_;
+    const MechModel &m_;
+    const EquationsOfMotion &s_;
+    Algebra al_;
+    std::vector<ex> coords_, others_;  // others_: rates, speeds, inputs, then time
+    std::vector<int> joint_of_;        // per coordinate, its link
+    std::vector<Link> links_;          // parents before children
+    std::map<std::vector<int>, int> index_;
+    std::map<int, std::vector<int>> factor_key_;
+};
+
+}  // namespace
+
+std::optional<ArticulatedDynamics> articulated_dynamics(EmissionDag &e, const MechModel &m, const EquationsOfMotion &s)
+{
+    return Builder(e, m, s).run();
+}
+
+}  // namespace eomgen

@@ -1,0 +1,44 @@
+// articulated.h - the articulated-body algorithm (Featherstone's ABA) for a tree of frames, built
+// node by node on the emission DAG: udot without M, f or a factorization, O(n) nodes on an n-link
+// chain.
+//
+// Every factor of the chains that carry a mass, force or torque is a link of the tree: the frame
+// after that factor, with spatial vectors (angular; linear) in its own axes about its origin. A
+// factor that depends on one coordinate q_i is the joint of q_i (rotation by a*q_i + b(t) about
+// its axis, or translation by d*q_i + b(t), with a and d constant), one that depends on none is a
+// fixed or prescribed (time-dependent) transform. Three passes:
+//   out:  v_i = X_i v_parent + v_J,  c_i = c_J + v_i x v_J,  I^A_i = sum of the link's masses,
+//         p^A_i = v_i x* I_i v_i - (applied forces and torques on the link)
+//   in:   U = I^A S, D = S.U, w = tau - S.p^A;  I^a = I^A - U U^T / D,  p^a = p^A + I^a c + U w / D
+//         (no joint: I^a = I^A, p^a = p^A + I^A c), added to the parent as X^T I^a X, X^T p^a
+//   out:  a_0 = (0, -gravity),  a'_i = X_i a_parent + c_i,  udot_i = (w - U.a'_i) / D,
+//         a_i = a'_i + S udot_i
+// with tau_i the coordinate's genforce, -dU/dq_i of the potentials and -dD/dqdot_i of the
+// dissipation. Zero entries are never built (the DAG drops exact zeros), so a joint about a frame
+// axis makes S a unit vector, D one entry of I^A and U one of its columns.
+//
+// A candidate only where this is right by construction: speeds that are the coordinate rates,
+// an inertial base, no orientation states, masses, inertias and points of application constant in
+// q and t, every coordinate the joint of exactly one link and in no other kinematic quantity.
+#ifndef EOMGEN_ARTICULATED_H
+#define EOMGEN_ARTICULATED_H
+
+#include <optional>
+#include <vector>
+
+#include "emit/emission_dag.h"
+#include "mechanics/equations_of_motion.h"
+
+namespace eomgen {
+
+struct ArticulatedDynamics {
+    std::vector<Scaled> udot;    // one per speed
+    std::vector<Scaled> pivots;  // D of each joint, per speed: udot needs them positive
+};
+
+// The recursion on e's DAG, or nothing when the model is not a candidate (see above).
+std::optional<ArticulatedDynamics> articulated_dynamics(EmissionDag &e, const MechModel &m, const EquationsOfMotion &s);
+
+}  // namespace eomgen
+
+#endif

@@ -1,0 +1,95 @@
+/* test_articulated.c - the articulated-body spelling of rhs, jac_x and jac_u (gen/emit/
+ * articulated.h) against the mass-matrix spelling of the same model (M, f and the LDL^T solve;
+ * jac_x by the Newton-Euler residual), against the explicit form (qdd = M^-1 f solved by GiNaC)
+ * where the model has three speeds, and its Jacobians against central differences of its own
+ * rhs. tests/mech/articulated.def holds each mechanism under several names: _ab emitted with
+ * --spelling articulated, _mm with --spelling mass_matrix, _ex with option explicit, _kab by
+ * Kane's method with the rates as speeds (articulated). The mechanisms are a branched tree with
+ * full inertias, a prismatic joint, a prescribed time-dependent rotation, a force, a torque, a
+ * genforce, a potential and a dissipation function, and a three-link spatial arm. The copies
+ * share the parameter list, so one parameter block serves all of them. At a singular M the
+ * articulated spelling returns EOM_ERR_SINGULAR_MASS like the mass-matrix one. */
+#include <stdio.h>
+#include <string.h>
+
+#include "arm_ab.h"
+#include "arm_ex.h"
+#include "arm_mm.h"
+#include "eom_difftest.h"
+#include "mech_util.h"
+#include "tree_ab.h"
+#include "tree_kab.h"
+#include "tree_mm.h"
+
+static void compare(const eom_model *tested, const eom_model *reference, unsigned long seed, double scale_x)
+{
+    eom_difftest_options o;
+    char label[128];
+    double e[3] = {0, 0, 0};
+    MECH_CHECK(tested->nx == reference->nx && tested->nu == reference->nu && tested->np == reference->np &&
+                   tested->params_size == reference->params_size,
+               "%s and %s differ in size", tested->name, reference->name);
+    eom_difftest_defaults(&o);
+    o.seed = seed;
+    o.points = 200;
+    o.scale_x = scale_x;
+    o.scale_u = 2.0;
+    o.scale_p = 0.3;
+    o.t_max = 3.0;
+    o.rel_tol = 1e-11;
+    snprintf(label, sizeof label, "%s rhs vs %s", tested->name, reference->name);
+    e[0] = mech_difftest(label, tested, EOM_FN_RHS, 0, NULL, reference->rhs, &o);
+    snprintf(label, sizeof label, "%s jac_x vs %s", tested->name, reference->name);
+    e[1] = mech_difftest(label, tested, EOM_FN_JAC_X, 0, NULL, reference->jac_x, &o);
+    snprintf(label, sizeof label, "%s jac_u vs %s", tested->name, reference->name);
+    e[2] = mech_difftest(label, tested, EOM_FN_JAC_U, 0, NULL, reference->jac_u, &o);
+    printf("%s vs %s: worst rel err rhs %.3g, jac_x %.3g, jac_u %.3g\n", tested->name, reference->name, e[0], e[1],
+           e[2]);
+}
+
+static void finite_differences(const eom_model *m, unsigned long seed)
+{
+    eom_difftest_options o;
+    char label[128];
+    eom_difftest_fd_defaults(&o);
+    o.seed = seed;
+    o.scale_x = 1.0;
+    o.scale_u = 2.0;
+    o.t_max = 3.0;
+    snprintf(label, sizeof label, "%s jac_x vs central differences", m->name);
+    mech_difftest(label, m, EOM_FN_JAC_X, 1, NULL, NULL, &o);
+    snprintf(label, sizeof label, "%s jac_u vs central differences", m->name);
+    mech_difftest(label, m, EOM_FN_JAC_U, 1, NULL, NULL, &o);
+}
+
+/* All masses zero (the inertias stay): the prismatic joint's pivot is zero, M is singular. */
+static void check_singular(const eom_model *m)
+{
+    double p[64], out[256];
+    int k, rc;
+    MECH_CHECK(m->params_size <= sizeof p, "%s: parameter block too large", m->name);
+    m->default_params(p);
+    for (k = 0; k < m->np; ++k)
+        if (m->param_names[k][0] == 'm')
+            p[m->param_offsets[k] / sizeof(double)] = 0.0;
+    rc = m->rhs(0.0, m->x0, m->u0, p, out);
+    MECH_CHECK(rc == EOM_ERR_SINGULAR_MASS, "%s rhs with zero masses: rc %d", m->name, rc);
+    rc = m->jac_x(0.0, m->x0, m->u0, p, out);
+    MECH_CHECK(rc == EOM_ERR_SINGULAR_MASS, "%s jac_x with zero masses: rc %d", m->name, rc);
+    rc = m->jac_u(0.0, m->x0, m->u0, p, out);
+    MECH_CHECK(rc == EOM_ERR_SINGULAR_MASS, "%s jac_u with zero masses: rc %d", m->name, rc);
+}
+
+int main(void)
+{
+    compare(&tree_ab_model, &tree_mm_model, 11ul, 1.0);
+    compare(&tree_ab_model, &tree_mm_model, 12ul, 3.0);
+    compare(&tree_kab_model, &tree_mm_model, 13ul, 1.0);
+    compare(&arm_ab_model, &arm_mm_model, 14ul, 1.0);
+    compare(&arm_ab_model, &arm_ex_model, 15ul, 2.0);
+    finite_differences(&tree_ab_model, 16ul);
+    finite_differences(&tree_kab_model, 17ul);
+    finite_differences(&arm_ab_model, 18ul);
+    check_singular(&tree_ab_model);
+    return mech_exit("mech_articulated");
+}
