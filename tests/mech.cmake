@@ -112,6 +112,19 @@ add_test(NAME mech_articulated_spelled
   COMMAND bash -c "grep -q 'by the articulated-body recursion' tree_ab.h && grep -q 'by the articulated-body recursion' tree_kab.h && grep -q 'by the articulated-body recursion' arm_ab.h && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated)
 
+# Models where the default choice takes the articulated spelling: strict C99, and byte-identical
+# across processes, model orders and symbol offsets (tests/gen/articulated_cases.def).
+mech_generated_library(eom_mech_articulated_cases ${PROJECT_SOURCE_DIR}/tests/gen/articulated_cases.def)
+add_test(NAME gen_emitted_c_is_strict_articulated
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gen/strict_c.sh ${CMAKE_C_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases
+          ${PROJECT_SOURCE_DIR}/runtime)
+add_test(NAME gen_deterministic_articulated
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gen/determinism.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
+          ${PROJECT_SOURCE_DIR}/tests/gen/articulated_cases.def ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
+add_test(NAME gen_articulated_chosen
+  COMMAND bash -c "grep -q 'by the articulated-body recursion' chain7_planar.h && grep -q 'by the articulated-body recursion' chain5_3d.h"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
+
 # Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).
 mech_generated_library(eom_mech_kane_pairs ${_mech_dir}/kane_pairs.def WITH_REGISTRY)
 eom_c_test(mech_kane_pairs ${_mech_dir}/test_kane_pairs.c LIBS eom_mech_support eom_mech_kane_pairs)
