@@ -502,7 +502,9 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             Body recursive{{}, 0};
             if (aba_rhs) {
                 recursive = print_sections(e.dag, {pivots, udot_rows("J", e.x)}, aba_helpers);
-                aba_jac_x = articulated_chosen(tpl.spelling, recursive.ops,
+                // one function, so no larger than a piece of the mass-matrix jac_x may be (compile time)
+                aba_jac_x = recursive.ops <= kMaxOperationsPerFunction &&
+                            articulated_chosen(tpl.spelling, recursive.ops,
                                                whole.ops + factor_ops + static_cast<long>(nx + 1) * solve_ops);
             }
             if (aba_jac_x) {

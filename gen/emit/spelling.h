@@ -19,8 +19,10 @@
 // of its udot and pivots (Dag::operation_count) is lower than the printed M and f of the cheapest
 // spelling above plus the factorization and one solve (ldlt.h); jac_x and jac_u then use the
 // derivatives of the recursion on the DAG where those, printed, count fewer operations than the
-// mass-matrix Jacobians with their factorization and solves. `eomgen --spelling articulated` takes
-// it wherever it is a candidate, `--spelling mass_matrix` never.
+// mass-matrix Jacobians with their factorization and solves, and the derivatives fit in one
+// function of at most kMaxOperationsPerFunction (emit.cpp: gcc's compile time). `eomgen --spelling
+// articulated` takes it wherever it is a candidate (jac_x within that limit), `--spelling
+// mass_matrix` never.
 #ifndef EOMGEN_SPELLING_H
 #define EOMGEN_SPELLING_H
 
