@@ -34,6 +34,25 @@ static void damped_pendulum_kinematic_rows(double t, const double *x, const doub
     qdot[0] = x[1];
 }
 
+/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
+ * that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. */
+static int damped_pendulum_factor(double *M)
+{
+    double d;
+    d = M[0];
+    if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
+    M[0] = 1.0 / d;
+    return EOM_OK;
+}
+
+/* b := (L D L^T)^-1 b with the factors from damped_pendulum_factor. */
+static void damped_pendulum_solve(const double *L, double *b)
+{
+    b[0] *= L[0];
+}
+
 /* M (lower triangle, all the factorization reads) and f of M udot = f; 13 operations. */
 static void damped_pendulum_mass_forcing_lower(double t, const double *x, const double *u, const damped_pendulum_params *p,
                                          double *M, double *f)
@@ -43,52 +62,65 @@ static void damped_pendulum_mass_forcing_lower(double t, const double *x, const 
     f[0] = -(p->c*x[1] + p->g*p->m*p->l*sin(x[0]) + x[0]*p->k - u[0]);
 }
 
-/* udot by the articulated-body recursion: the pivots d (one per joint, positive unless the mass
- * matrix is singular or indefinite: EOM_ERR_SINGULAR_MASS), then udot. */
+/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
 int damped_pendulum_rhs(double t, const double *x, const double *u, const damped_pendulum_params *p, double *xdot)
 {
-    double d[DAMPED_PENDULUM_NSPEEDS];
-    int i;
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = p->J + p->m*p->l*p->l;
-    d[0] = t0;
-    for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i)
-        if (!(d[i] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    xdot[1] = -((p->g*p->m*p->l*sin(x[0]) + ((p->c*x[1] + x[0]*p->k) - u[0]))/t0);
-    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) xdot[i] = x[DAMPED_PENDULUM_NQ + i];
+    double M[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NSPEEDS], f[DAMPED_PENDULUM_NSPEEDS];
+    int i, status;
+    damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
+    status = damped_pendulum_factor(M);
+    if (status != EOM_OK) return status;
+    damped_pendulum_solve(M, f);
+    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) {
+        xdot[i] = x[DAMPED_PENDULUM_NQ + i];
+        xdot[DAMPED_PENDULUM_NQ + i] = f[i];
+    }
     return damped_pendulum_all_finite(xdot, DAMPED_PENDULUM_NX);
 }
 
-/* d udot/dx by differentiating the articulated-body recursion (the pivots d first, as in rhs). */
+/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int damped_pendulum_jac_x(double t, const double *x, const double *u, const damped_pendulum_params *p, double *J)
 {
-    double d[DAMPED_PENDULUM_NSPEEDS];
-    int i, j;
+    double M[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NSPEEDS], f[DAMPED_PENDULUM_NSPEEDS], a[DAMPED_PENDULUM_NSPEEDS], G[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NX];
+    double column[DAMPED_PENDULUM_NSPEEDS];
+    int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
-    const double t0 = p->J + p->m*p->l*p->l;
-    d[0] = t0;
-    for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i)
-        if (!(d[i] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    J[2] = -((p->k + p->g*p->m*p->l*cos(x[0]))/t0);
-    J[3] = -(p->c/t0);
-    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i)
-        for (j = 0; j < DAMPED_PENDULUM_NX; ++j) J[i * DAMPED_PENDULUM_NX + j] = (j == DAMPED_PENDULUM_NQ + i) ? 1.0 : 0.0;
+    M[0] = p->J + p->m*p->l*p->l;
+    f[0] = -(p->c*x[1] + p->g*p->m*p->l*sin(x[0]) + x[0]*p->k - u[0]);
+    status = damped_pendulum_factor(M);
+    if (status != EOM_OK) return status;
+    for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i) a[i] = f[i];
+    damped_pendulum_solve(M, a);
+    G[0] = -(p->k + p->g*p->m*p->l*cos(x[0]));
+    G[1] = -p->c;
+    for (j = 0; j < DAMPED_PENDULUM_NX; ++j) {
+        for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i) column[i] = G[i * DAMPED_PENDULUM_NX + j];
+        damped_pendulum_solve(M, column);
+        for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) {
+            J[i * DAMPED_PENDULUM_NX + j] = (j == DAMPED_PENDULUM_NQ + i) ? 1.0 : 0.0;
+            J[(DAMPED_PENDULUM_NQ + i) * DAMPED_PENDULUM_NX + j] = column[i];
+        }
+    }
     return damped_pendulum_all_finite(J, DAMPED_PENDULUM_NX * DAMPED_PENDULUM_NX);
 }
 
-/* d udot/du by differentiating the articulated-body recursion (the pivots d first, as in rhs). */
+/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
 int damped_pendulum_jac_u(double t, const double *x, const double *u, const damped_pendulum_params *p, double *B)
 {
-    double d[DAMPED_PENDULUM_NSPEEDS];
-    int i, j;
-    (void)t; (void)x; (void)u; (void)p;
-    const double t0 = p->J + p->m*p->l*p->l;
-    d[0] = t0;
-    for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i)
-        if (!(d[i] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    B[1] = 1.0/t0;
-    for (i = 0; i < DAMPED_PENDULUM_NQ; ++i)
-        for (j = 0; j < DAMPED_PENDULUM_NU; ++j) B[i * DAMPED_PENDULUM_NU + j] = 0.0;
+    double M[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NSPEEDS], f[DAMPED_PENDULUM_NSPEEDS], G[DAMPED_PENDULUM_NSPEEDS * DAMPED_PENDULUM_NU], column[DAMPED_PENDULUM_NSPEEDS];
+    int i, j, status;
+    damped_pendulum_mass_forcing_lower(t, x, u, p, M, f);
+    G[0] = 1.0;
+    status = damped_pendulum_factor(M);
+    if (status != EOM_OK) return status;
+    for (j = 0; j < DAMPED_PENDULUM_NU; ++j) {
+        for (i = 0; i < DAMPED_PENDULUM_NSPEEDS; ++i) column[i] = G[i * DAMPED_PENDULUM_NU + j];
+        damped_pendulum_solve(M, column);
+        for (i = 0; i < DAMPED_PENDULUM_NQ; ++i) {
+            B[i * DAMPED_PENDULUM_NU + j] = 0.0;
+            B[(DAMPED_PENDULUM_NQ + i) * DAMPED_PENDULUM_NU + j] = column[i];
+        }
+    }
     return damped_pendulum_all_finite(B, DAMPED_PENDULUM_NX * DAMPED_PENDULUM_NU);
 }
 int damped_pendulum_outputs(double t, const double *x, const double *u, const damped_pendulum_params *p, double *y)

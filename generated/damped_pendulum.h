@@ -34,11 +34,11 @@ typedef struct damped_pendulum_params {
 /* Fills p with the default values from models.def. */
 void damped_pendulum_default_params(damped_pendulum_params *p);
 
-/* xdot = f(t, x, u, p); 14 operations by the articulated-body recursion (no mass matrix). */
+/* xdot = f(t, x, u, p); 13 operations plus an LDL^T factorization of M (n = 1) and one solve. */
 int damped_pendulum_rhs(double t, const double *x, const double *u, const damped_pendulum_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 12 operations, the derivatives of the articulated-body recursion. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 20 operations plus an LDL^T factorization of M (n = 1) and 3 solves. */
 int damped_pendulum_jac_x(double t, const double *x, const double *u, const damped_pendulum_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 4 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations. */
 int damped_pendulum_jac_u(double t, const double *x, const double *u, const damped_pendulum_params *p, double *B);
 /* y = []; 0 operations. */
 int damped_pendulum_outputs(double t, const double *x, const double *u, const damped_pendulum_params *p, double *y);

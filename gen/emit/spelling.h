@@ -16,7 +16,7 @@
 // The articulated spelling replaces M, f and the LDL^T solve in rhs, jac_x and jac_u, never in
 // mass_forcing, energy, positions or the linearization. It is a candidate only for the models
 // articulated.h admits. By default (SpellingChoice::automatic) rhs uses it when the operation count
-// of its udot and pivots (Dag::operation_count) is lower than the printed M and f of the cheapest
+// of its udot and pivots (Dag::operation_count) is below 4/5 of the printed M and f of the cheapest
 // spelling above plus the factorization and one solve (ldlt.h); jac_x and jac_u then use the
 // derivatives of the recursion on the DAG where those, printed, count fewer operations than the
 // mass-matrix Jacobians with their factorization and solves, and the derivatives fit in one
@@ -40,9 +40,12 @@ enum class Spelling { nested, expanded, newton_euler };
 enum class SpellingChoice { automatic, articulated, mass_matrix };
 
 // Whether a function takes the articulated spelling at these operation counts (see above).
+// The recursion must count a fifth fewer operations: its divisions (one per joint) and the chain of
+// dependencies from link to link cost more than their count (planar 5 links: 452 against 531
+// operations ran 1.3x slower).
 inline bool articulated_chosen(SpellingChoice choice, long articulated_ops, long mass_matrix_ops)
 {
-    return choice == SpellingChoice::articulated || (choice == SpellingChoice::automatic && articulated_ops < mass_matrix_ops);
+    return choice == SpellingChoice::articulated || (choice == SpellingChoice::automatic && 5 * articulated_ops < 4 * mass_matrix_ops);
 }
 
 // Models of up to this many coordinates count as small: they try the expanded spelling (and jac_x
