@@ -84,7 +84,8 @@ extern const int free_body_quat_point_parents[FREE_BODY_QUAT_NPOINTS];
  * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
  * (I11, I22, I33, I12, I13, I23); 35 operations. */
 enum { FREE_BODY_QUAT_NBODIES = 1 };
-int free_body_quat_body_poses(double t, const double *x, const double *u, const free_body_quat_params *p, double *r);
+int free_body_quat_body_poses(double t, const double *x, const double *u,
+                              const free_body_quat_params *p, double *r);
 extern const char *const free_body_quat_body_names[FREE_BODY_QUAT_NBODIES];
 /* Puts the orientation states of x back on their manifold, in place: att (quaternion, x[3]..x[6]).
  * A direction cosine matrix becomes the nearest rotation (its polar factor), a quaternion a unit

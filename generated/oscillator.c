@@ -62,6 +62,7 @@ const double oscillator_x0[OSCILLATOR_NX] = { 1.0, 0.0 };
 const char *const oscillator_state_names[OSCILLATOR_NX] = { "y", "v" };
 const char *const oscillator_param_names[OSCILLATOR_NP] = { "w0" };
 const char *const oscillator_output_names[OSCILLATOR_NY] = { "energy" };
+
 const char *const oscillator_state_units[OSCILLATOR_NX] = { "", "" };
 const char *const oscillator_param_units[OSCILLATOR_NP] = { "rad/s" };
 const char *const oscillator_output_units[OSCILLATOR_NY] = { "" };

@@ -28,33 +28,16 @@ void spindle_default_params(spindle_params *p)
 }
 
 /* qdot = the kinematic differential equations at x; 0 operations. */
-static void spindle_kinematic_rows(double t, const double *x, const double *u, const spindle_params *p, double *qdot)
+static void spindle_kinematic_rows(double t, const double *x, const double *u,
+                                   const spindle_params *p, double *qdot)
 {
     (void)t; (void)x; (void)u; (void)p;
     qdot[0] = x[1];
 }
 
-/* M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
- * the diagonal, 1 / d_j on it, L_ij d_j above it. Reads only the lower triangle of M. A pivot d_j
- * that is not positive relative to M_jj means M is singular or indefinite at this state:
- * EOM_ERR_SINGULAR_MASS. */
-static int spindle_factor(double *M)
-{
-    double d;
-    d = M[0];
-    if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
-    M[0] = 1.0 / d;
-    return EOM_OK;
-}
-
-/* b := (L D L^T)^-1 b with the factors from spindle_factor. */
-static void spindle_solve(const double *L, double *b)
-{
-    b[0] *= L[0];
-}
-
 /* M (lower triangle, all the factorization reads) and f of M udot = f; 3 operations. */
-static void spindle_mass_forcing_lower(double t, const double *x, const double *u, const spindle_params *p,
+static void spindle_mass_forcing_lower(double t, const double *x, const double *u,
+                                       const spindle_params *p,
                                          double *M, double *f)
 {
     (void)t; (void)x; (void)u; (void)p;
@@ -62,45 +45,34 @@ static void spindle_mass_forcing_lower(double t, const double *x, const double *
     f[0] = 0.0;
 }
 
-/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
+/* udot by the articulated-body recursion: the pivots d (one per joint, positive unless the mass
+ * matrix is singular or indefinite: EOM_ERR_SINGULAR_MASS), then udot. */
 int spindle_rhs(double t, const double *x, const double *u, const spindle_params *p, double *xdot)
 {
-    double M[SPINDLE_NSPEEDS * SPINDLE_NSPEEDS], f[SPINDLE_NSPEEDS];
-    int i, status;
-    spindle_mass_forcing_lower(t, x, u, p, M, f);
-    status = spindle_factor(M);
-    if (status != EOM_OK) return status;
-    spindle_solve(M, f);
-    for (i = 0; i < SPINDLE_NQ; ++i) {
-        xdot[i] = x[SPINDLE_NQ + i];
-        xdot[SPINDLE_NQ + i] = f[i];
-    }
+    double d[SPINDLE_NSPEEDS];
+    int i;
+    (void)t; (void)x; (void)u; (void)p;
+    d[0] = p->I3 + p->m*p->r*p->r;
+    for (i = 0; i < SPINDLE_NSPEEDS; ++i)
+        if (!(d[i] > 0.0)) return EOM_ERR_SINGULAR_MASS;
+    xdot[1] = 0.0;
+    for (i = 0; i < SPINDLE_NQ; ++i) xdot[i] = x[SPINDLE_NQ + i];
     return spindle_all_finite(xdot, SPINDLE_NX);
 }
 
-/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
+/* d udot/dx by differentiating the articulated-body recursion (the pivots d first, as in rhs). */
 int spindle_jac_x(double t, const double *x, const double *u, const spindle_params *p, double *J)
 {
-    double M[SPINDLE_NSPEEDS * SPINDLE_NSPEEDS], f[SPINDLE_NSPEEDS], a[SPINDLE_NSPEEDS], G[SPINDLE_NSPEEDS * SPINDLE_NX];
-    double column[SPINDLE_NSPEEDS];
-    int i, j, status;
+    double d[SPINDLE_NSPEEDS];
+    int i, j;
     (void)t; (void)x; (void)u; (void)p;
-    M[0] = p->I3 + p->m*p->r*p->r;
-    f[0] = 0.0;
-    status = spindle_factor(M);
-    if (status != EOM_OK) return status;
-    for (i = 0; i < SPINDLE_NSPEEDS; ++i) a[i] = f[i];
-    spindle_solve(M, a);
-    G[0] = 0.0;
-    G[1] = 0.0;
-    for (j = 0; j < SPINDLE_NX; ++j) {
-        for (i = 0; i < SPINDLE_NSPEEDS; ++i) column[i] = G[i * SPINDLE_NX + j];
-        spindle_solve(M, column);
-        for (i = 0; i < SPINDLE_NQ; ++i) {
-            J[i * SPINDLE_NX + j] = (j == SPINDLE_NQ + i) ? 1.0 : 0.0;
-            J[(SPINDLE_NQ + i) * SPINDLE_NX + j] = column[i];
-        }
-    }
+    d[0] = p->I3 + p->m*p->r*p->r;
+    for (i = 0; i < SPINDLE_NSPEEDS; ++i)
+        if (!(d[i] > 0.0)) return EOM_ERR_SINGULAR_MASS;
+    J[2] = 0.0;
+    J[3] = 0.0;
+    for (i = 0; i < SPINDLE_NQ; ++i)
+        for (j = 0; j < SPINDLE_NX; ++j) J[i * SPINDLE_NX + j] = (j == SPINDLE_NQ + i) ? 1.0 : 0.0;
     return spindle_all_finite(J, SPINDLE_NX * SPINDLE_NX);
 }
 
@@ -118,7 +90,8 @@ int spindle_outputs(double t, const double *x, const double *u, const spindle_pa
 }
 
 /* M (full, symmetric) and f of M udot = f. */
-int spindle_mass_forcing(double t, const double *x, const double *u, const spindle_params *p, double *M, double *f)
+int spindle_mass_forcing(double t, const double *x, const double *u, const spindle_params *p,
+                         double *M, double *f)
 {
     int i, j;
     spindle_mass_forcing_lower(t, x, u, p, M, f);
@@ -130,13 +103,15 @@ int spindle_mass_forcing(double t, const double *x, const double *u, const spind
     }
 }
 
-int spindle_kinematic(double t, const double *x, const double *u, const spindle_params *p, double *qdot)
+int spindle_kinematic(double t, const double *x, const double *u, const spindle_params *p,
+                      double *qdot)
 {
     spindle_kinematic_rows(t, x, u, p, qdot);
     return spindle_all_finite(qdot, SPINDLE_NQ);
 }
 
-int spindle_energy(double t, const double *x, const double *u, const spindle_params *p, double *T, double *U)
+int spindle_energy(double t, const double *x, const double *u, const spindle_params *p, double *T,
+                   double *U)
 {
     (void)t; (void)x; (void)u; (void)p;
     *T = 0.5*(p->m*p->r*p->r*x[1]*x[1] + p->I3*x[1]*x[1]);
@@ -144,7 +119,8 @@ int spindle_energy(double t, const double *x, const double *u, const spindle_par
     return isfinite(*T) && isfinite(*U) ? EOM_OK : EOM_ERR_NONFINITE;
 }
 
-int spindle_positions(double t, const double *x, const double *u, const spindle_params *p, double *r)
+int spindle_positions(double t, const double *x, const double *u, const spindle_params *p,
+                      double *r)
 {
     (void)t; (void)x; (void)u; (void)p;
     r[0] = p->r*cos(x[0]);
@@ -153,7 +129,8 @@ int spindle_positions(double t, const double *x, const double *u, const spindle_
     return spindle_all_finite(r, 3 * SPINDLE_NPOINTS);
 }
 
-int spindle_body_poses(double t, const double *x, const double *u, const spindle_params *p, double *r)
+int spindle_body_poses(double t, const double *x, const double *u, const spindle_params *p,
+                       double *r)
 {
     (void)t; (void)x; (void)u; (void)p;
     const double t0 = cos(x[0]);
@@ -183,19 +160,30 @@ int spindle_body_poses(double t, const double *x, const double *u, const spindle
 }
 
 const char *const spindle_body_names[SPINDLE_NBODIES] = { "rod" };
-static int spindle_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
-{
-    return spindle_body_poses(t, x, u, (const spindle_params *)p, r);
-}
 
 const double spindle_x0[SPINDLE_NX] = { 0.3, 0.5 };
 const char *const spindle_state_names[SPINDLE_NX] = { "q", "q_dot" };
 const char *const spindle_param_names[SPINDLE_NP] = { "m", "r", "beta", "I1", "I2", "I3" };
-static const size_t spindle_param_offsets[SPINDLE_NP] = { offsetof(spindle_params, m), offsetof(spindle_params, r), offsetof(spindle_params, beta), offsetof(spindle_params, I1), offsetof(spindle_params, I2), offsetof(spindle_params, I3) };
+const char *const spindle_point_names[SPINDLE_NPOINTS] = { "rod" };
+const int spindle_point_parents[SPINDLE_NPOINTS] = { -1 };
+
 const char *const spindle_state_units[SPINDLE_NX] = { "rad", "rad/s" };
 const char *const spindle_param_units[SPINDLE_NP] = { "kg", "m", "rad", "kg m^2", "kg m^2", "kg m^2" };
 
+/* The runtime's descriptor and its adapters, left out where EOM_NO_DESCRIPTOR is defined: the
+ * functions above then need nothing of the runtime but eom_model.h's codes (docs/embedded.md). */
+#ifndef EOM_NO_DESCRIPTOR
+static const size_t spindle_param_offsets[SPINDLE_NP] = { offsetof(spindle_params, m),
+                                                          offsetof(spindle_params, r),
+    offsetof(spindle_params, beta), offsetof(spindle_params, I1), offsetof(spindle_params, I2),
+    offsetof(spindle_params, I3) };
+
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
+static int spindle_body_poses_any(double t, const double *x, const double *u, const void *p,
+                                  double *r)
+{
+    return spindle_body_poses(t, x, u, (const spindle_params *)p, r);
+}
 static void spindle_defaults_any(void *p) { spindle_default_params((spindle_params *)p); }
 static int spindle_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
 {
@@ -214,21 +202,23 @@ static int spindle_outputs_any(double t, const double *x, const double *u, const
     return spindle_outputs(t, x, u, (const spindle_params *)p, y);
 }
 
-const char *const spindle_point_names[SPINDLE_NPOINTS] = { "rod" };
-const int spindle_point_parents[SPINDLE_NPOINTS] = { -1 };
-static int spindle_positions_any(double t, const double *x, const double *u, const void *p, double *r)
+static int spindle_positions_any(double t, const double *x, const double *u, const void *p,
+                                 double *r)
 {
     return spindle_positions(t, x, u, (const spindle_params *)p, r);
 }
-static int spindle_energy_any(double t, const double *x, const double *u, const void *p, double *T, double *U)
+static int spindle_energy_any(double t, const double *x, const double *u, const void *p, double *T,
+                              double *U)
 {
     return spindle_energy(t, x, u, (const spindle_params *)p, T, U);
 }
-static int spindle_kinematic_any(double t, const double *x, const double *u, const void *p, double *qdot)
+static int spindle_kinematic_any(double t, const double *x, const double *u, const void *p,
+                                 double *qdot)
 {
     return spindle_kinematic(t, x, u, (const spindle_params *)p, qdot);
 }
-static int spindle_mass_forcing_any(double t, const double *x, const double *u, const void *p, double *M, double *f)
+static int spindle_mass_forcing_any(double t, const double *x, const double *u, const void *p,
+                                    double *M, double *f)
 {
     return spindle_mass_forcing(t, x, u, (const spindle_params *)p, M, f);
 }
@@ -274,3 +264,4 @@ const eom_model spindle_model = {
     spindle_body_names,
     spindle_body_poses_any
 };
+#endif

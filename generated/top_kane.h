@@ -79,7 +79,8 @@ extern const int top_kane_point_parents[TOP_KANE_NPOINTS];
  * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
  * (I11, I22, I33, I12, I13, I23); 35 operations. */
 enum { TOP_KANE_NBODIES = 1 };
-int top_kane_body_poses(double t, const double *x, const double *u, const top_kane_params *p, double *r);
+int top_kane_body_poses(double t, const double *x, const double *u, const top_kane_params *p,
+                        double *r);
 extern const char *const top_kane_body_names[TOP_KANE_NBODIES];
 
 /* Default initial state. */
