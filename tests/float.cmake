@@ -45,3 +45,12 @@ set_tests_properties(float_strict_compile PROPERTIES TIMEOUT 600)
 add_test(NAME float_real_line
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/float/real_line.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${EOM_MODELS_DEF})
 set_tests_properties(float_real_line PROPERTIES TIMEOUT 300)
+
+# The articulated spelling's float C (rhs, jac_x and jac_u by the recursion, tests/mech/articulated.def
+# under --spelling articulated): the same checks, against that file's double C of tests/mech.cmake.
+add_test(NAME float_strict_articulated
+         COMMAND sh -c "rm -rf \"$3\" && \"$1\" --real float --spelling articulated --templates \"$2\" -o \"$3\" \"$4\" && sh \"$5\" \"$3\" \"$6\" \"$7\""
+                 sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${CMAKE_CURRENT_BINARY_DIR}/float_articulated
+                 ${CMAKE_CURRENT_SOURCE_DIR}/mech/articulated.def ${CMAKE_CURRENT_SOURCE_DIR}/float/strict_compile.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated ${PROJECT_SOURCE_DIR}/runtime)
+set_tests_properties(float_strict_articulated PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
