@@ -1,9 +1,9 @@
 #!/bin/sh
 # strict_compile.sh FLOAT_DIR DOUBLE_DIR RUNTIME_DIR - the float C of every model:
 #  1. compiles under gcc and clang with -Wdouble-promotion -Wconversion -Wfloat-conversion -Werror;
-#  2. holds, outside comments, no double literal (a decimal without the f suffix) and no call of a
-#     double libm function (sin, not sinf): the same search finds both in the double C, so it
-#     can fail;
+#  2. holds, outside comments and string literals (the parameters' unit strings, "kg/(s*m^0.5)"),
+#     no double literal (a decimal without the f suffix) and no call of a double libm function
+#     (sin, not sinf): the same search finds both in the double C, so it can fail;
 #  3. each float header refuses a double build and each double header a float build (#error).
 set -u
 float_dir=$1 double_dir=$2 runtime=$3
@@ -12,7 +12,7 @@ status=0
 fail() { echo "FAIL: $*"; status=1; }
 literal='(^|[^A-Za-z0-9_.])([0-9]+\.[0-9]*|\.[0-9]+|[0-9]+[eE][-+]?[0-9]+)([eE][-+]?[0-9]+)?($|[^A-Za-z0-9_.])'
 function='(^|[^A-Za-z0-9_])(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|log|sqrt|fabs|fmin|fmax|pow)[ ]*\('
-code() { gcc -fpreprocessed -dD -E -P "$1" 2>/dev/null; }  # the text without comments
+code() { gcc -fpreprocessed -dD -E -P "$1" 2>/dev/null | sed 's/"[^"]*"/""/g'; }  # the text without comments or strings
 n=0
 for c in "$float_dir"/*.c; do
     n=$((n + 1))
