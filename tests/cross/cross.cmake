@@ -5,6 +5,7 @@
 # EOM_CROSS_REQUIRED=1, which makes a missing tool a failure.
 set(_cross_dir ${CMAKE_CURRENT_SOURCE_DIR}/cross)
 set(_cross_work ${CMAKE_CURRENT_BINARY_DIR}/cross)
+file(MAKE_DIRECTORY ${_cross_work})  # eomgen -o creates only the last directory of its path
 set(_cross_runtime ${PROJECT_SOURCE_DIR}/runtime)
 
 # eom_cross_test(NAME SCRIPT ARGS...): a cross test run by sh, skipped on exit code 77.
