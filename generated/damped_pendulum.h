@@ -83,7 +83,8 @@ extern const int damped_pendulum_point_parents[DAMPED_PENDULUM_NPOINTS];
  * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
  * (I11, I22, I33, I12, I13, I23); 6 operations. */
 enum { DAMPED_PENDULUM_NBODIES = 1 };
-int damped_pendulum_body_poses(double t, const double *x, const double *u, const damped_pendulum_params *p, double *r);
+int damped_pendulum_body_poses(double t, const double *x, const double *u,
+                               const damped_pendulum_params *p, double *r);
 extern const char *const damped_pendulum_body_names[DAMPED_PENDULUM_NBODIES];
 
 /* Default initial state. */

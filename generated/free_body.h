@@ -82,7 +82,8 @@ extern const int free_body_point_parents[FREE_BODY_NPOINTS];
  * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
  * (I11, I22, I33, I12, I13, I23); 28 operations. */
 enum { FREE_BODY_NBODIES = 1 };
-int free_body_body_poses(double t, const double *x, const double *u, const free_body_params *p, double *r);
+int free_body_body_poses(double t, const double *x, const double *u, const free_body_params *p,
+                         double *r);
 extern const char *const free_body_body_names[FREE_BODY_NBODIES];
 
 /* Default initial state. */

@@ -80,7 +80,8 @@ extern const int rolling_disk_point_parents[ROLLING_DISK_NPOINTS];
  * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
  * (I11, I22, I33, I12, I13, I23); 40 operations. */
 enum { ROLLING_DISK_NBODIES = 1 };
-int rolling_disk_body_poses(double t, const double *x, const double *u, const rolling_disk_params *p, double *r);
+int rolling_disk_body_poses(double t, const double *x, const double *u,
+                            const rolling_disk_params *p, double *r);
 extern const char *const rolling_disk_body_names[ROLLING_DISK_NBODIES];
 /* The speeds eliminated by the motion constraints, [u4, u5], from the state;
  * 19 operations; stack about 32 bytes. */

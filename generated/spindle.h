@@ -6,18 +6,27 @@
  * Input u = []
  * Every function returns EOM_OK (0) or a code from eom_model.h: EOM_ERR_NONFINITE when a result
  * is NaN or infinite (e.g. a state outside the model's domain).
+ * Where EOM_NO_DESCRIPTOR is defined, the model's .c file leaves out the runtime's descriptor
+ * and its adapters: a controller calling these functions directly links only what it calls
+ * (docs/embedded.md).
  */
 #ifndef EOMGEN_SPINDLE_H
 #define EOMGEN_SPINDLE_H
 
 #include "eom_model.h"
 
+/* Emitted for double: eom_real (eom_config.h) must be the same type in this build. */
+#if defined(EOM_REAL_IS_FLOAT)
+#error "spindle.h is emitted for double: build it with eom_real double (EOM_REAL_IS_FLOAT, eom_config.h)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 enum { SPINDLE_NX = 2, SPINDLE_NU = 0, SPINDLE_NP = 6, SPINDLE_NY = 0 };
-/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the coordinate rates);
+/* Mechanical model: x = [q; u] with NQ coordinates q and NSPEEDS independent speeds u (the
+ * coordinate rates);
  * NPOINTS named points. */
 enum { SPINDLE_NQ = 1, SPINDLE_NSPEEDS = 1, SPINDLE_NPOINTS = 1 };
 
@@ -34,24 +43,32 @@ typedef struct spindle_params {
 /* Fills p with the default values from models.def. */
 void spindle_default_params(spindle_params *p);
 
-/* xdot = f(t, x, u, p); 3 operations plus an LDL^T factorization of M (n = 1) and one solve. */
+/* xdot = f(t, x, u, p); 3 operations by the articulated-body recursion (no mass matrix); stack
+ * about 8 bytes. */
 int spindle_rhs(double t, const double *x, const double *u, const spindle_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 3 operations plus an LDL^T factorization of M (n = 1) and 3 solves. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 3 operations, the derivatives of the
+ * articulated-body recursion; stack about 8 bytes. */
 int spindle_jac_x(double t, const double *x, const double *u, const spindle_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 3 operations. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 3 operations; stack about 0 bytes. */
 int spindle_jac_u(double t, const double *x, const double *u, const spindle_params *p, double *B);
-/* y = []; 0 operations. */
+/* y = []; 0 operations; stack about 0 bytes. */
 int spindle_outputs(double t, const double *x, const double *u, const spindle_params *p, double *y);
 
 /* M (NSPEEDS*NSPEEDS row-major, symmetric) and f of the equations of motion M udot = f;
- * 3 operations. */
-int spindle_mass_forcing(double t, const double *x, const double *u, const spindle_params *p, double *M, double *f);
-/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations. */
-int spindle_kinematic(double t, const double *x, const double *u, const spindle_params *p, double *qdot);
-/* Kinetic energy T and potential energy U (gravity and potential terms); 8 operations. */
-int spindle_energy(double t, const double *x, const double *u, const spindle_params *p, double *T, double *U);
-/* r[3*k + c]: inertial coordinate c of named point k (rod); 4 operations. */
-int spindle_positions(double t, const double *x, const double *u, const spindle_params *p, double *r);
+ * 3 operations; stack about 0 bytes. */
+int spindle_mass_forcing(double t, const double *x, const double *u, const spindle_params *p,
+                         double *M, double *f);
+/* The kinematic differential equations: qdot (NQ entries) from the state; 0 operations; stack about
+ * 0 bytes. */
+int spindle_kinematic(double t, const double *x, const double *u, const spindle_params *p,
+                      double *qdot);
+/* Kinetic energy T and potential energy U (gravity and potential terms); 8 operations; stack about
+ * 0 bytes. */
+int spindle_energy(double t, const double *x, const double *u, const spindle_params *p, double *T,
+                   double *U);
+/* r[3*k + c]: inertial coordinate c of named point k (rod); 4 operations; stack about 0 bytes. */
+int spindle_positions(double t, const double *x, const double *u, const spindle_params *p,
+                      double *r);
 extern const char *const spindle_point_names[SPINDLE_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (rod: origin). */
@@ -60,7 +77,8 @@ extern const int spindle_point_parents[SPINDLE_NPOINTS];
  * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
  * (I11, I22, I33, I12, I13, I23); 23 operations. */
 enum { SPINDLE_NBODIES = 1 };
-int spindle_body_poses(double t, const double *x, const double *u, const spindle_params *p, double *r);
+int spindle_body_poses(double t, const double *x, const double *u, const spindle_params *p,
+                       double *r);
 extern const char *const spindle_body_names[SPINDLE_NBODIES];
 
 /* Default initial state. */
@@ -71,8 +89,10 @@ extern const char *const spindle_param_names[SPINDLE_NP];
 extern const char *const spindle_state_units[SPINDLE_NX];
 extern const char *const spindle_param_units[SPINDLE_NP];
 
+#ifndef EOM_NO_DESCRIPTOR
 /* Descriptor for the eomgen runtime (eom_model.h). */
 extern const eom_model spindle_model;
+#endif
 
 #ifdef __cplusplus
 }

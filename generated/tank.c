@@ -91,6 +91,7 @@ const double tank_u0[TANK_NU] = { 0.5, 2.0, 350.0, 1.0, 290.0 };
 const char *const tank_input_names[TANK_NU] = { "u", "w1", "T1", "w3", "T3" };
 const char *const tank_param_names[TANK_NP] = { "rho", "A", "C", "G", "cp", "rho_c", "cp_c", "Vc" };
 const char *const tank_output_names[TANK_NY] = { "outflow", "heat" };
+
 const char *const tank_state_units[TANK_NX] = { "m", "K", "K" };
 const char *const tank_input_units[TANK_NU] = { "-", "kg/s", "K", "kg/s", "K" };
 const char *const tank_param_units[TANK_NP] = { "kg/m^3", "m^2", "kg/(s*m^0.5)", "W/(m*K)", "J/(kg*K)", "kg/m^3", "J/(kg*K)", "m^3" };

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "emit/print_context.h"
+#include "emit/spelling.h"
 #include "mechanics/lagrange.h"
 #include "model/ode_model.h"
 #include "symbolic/inverse_blocks.h"
@@ -22,6 +23,7 @@ struct Templates {
     // eomgen --real: the real type of every model's C; nullopt: each model's `real` line, double
     // without one
     std::optional<RealType> real;
+    SpellingChoice spelling = SpellingChoice::automatic;  // eomgen --spelling (spelling.h)
 };
 Templates load_templates(const std::string &dir);  // throws std::runtime_error
 
