@@ -74,6 +74,14 @@ target_link_libraries(gen_pieces_test PRIVATE eom_runtime)
 add_test(NAME gen_jac_x_in_pieces COMMAND gen_pieces_test)
 add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_15_jac_x_column29(" ${_pieces_dir}/nlink_planar_15.c)
 
+# The skeleton of a 30-link chain (model/skeleton.h): every point hangs from the one before it, the
+# first from the origin. Expanding the chain's positions to compare them costs 2^n; the test's
+# timeout catches a comparison that goes back to that.
+add_test(NAME gen_skeleton_long_chain
+  COMMAND bash -c "set -eu; d=$(mktemp -d); trap 'rm -rf $d' EXIT; bash \"$1\" 30 planar > $d/m.def; \"$2\" --templates \"$3\" -o $d $d/m.def; want=$(seq -s ' ' -1 28); got=$(sed -n '/_point_parents\\[/,/;/p' $d/nlink_planar_30.c | tr -d '\\n' | sed 's/.*= {//; s/}.*//; s/,/ /g' | tr -s ' ' | sed 's/^ //; s/ $//'); [ \"$got\" = \"$want\" ] || { echo \"parents: $got\"; echo \"want:    $want\"; exit 1; }"
+          _ ${PROJECT_SOURCE_DIR}/scripts/nlink.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates)
+set_tests_properties(gen_skeleton_long_chain PROPERTIES TIMEOUT 120 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
 # Unit test of the template filler (gen/emit/templates.*): edge cases of lines, blocks and errors.
 add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp)
 target_link_libraries(gen_templates_test PRIVATE eom_emit)
