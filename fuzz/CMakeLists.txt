@@ -14,8 +14,9 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 # every generator source but eomgen's main()
 file(GLOB_RECURSE EOM_GEN_SOURCES CONFIGURE_DEPENDS ${EOM_ROOT}/gen/*.cpp)
 list(REMOVE_ITEM EOM_GEN_SOURCES ${EOM_ROOT}/gen/app/main.cpp)
-# nor those of eomgen linearize (gen/linearize, which needs Eigen): the fuzzed pipeline generates
-list(FILTER EOM_GEN_SOURCES EXCLUDE REGEX "/gen/linearize/")
+# nor those of eomgen linearize and eomgen latex (gen/linearize, which needs Eigen, and gen/tex,
+# which uses it): the fuzzed pipeline generates
+list(FILTER EOM_GEN_SOURCES EXCLUDE REGEX "/gen/(linearize|tex)/")
 add_executable(fuzz_generator fuzz_generator.cpp ${EOM_GEN_SOURCES})
 target_include_directories(fuzz_generator PRIVATE ${EOM_ROOT}/gen ${EOM_ROOT}/runtime)
 target_compile_definitions(fuzz_generator PRIVATE EOM_FUZZ_TEMPLATES="${EOM_ROOT}/templates"
