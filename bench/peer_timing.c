@@ -26,6 +26,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "eom_bench_cholesky.h"
 #include "eom_bench_clock.h"
 
 #include "m.h"
@@ -36,40 +37,6 @@
 
 void PEER_MF(const double *restrict q, const double *restrict u, const double *restrict in,
              const double *restrict p, double *restrict M, double *restrict f);
-
-/* The same in-place Cholesky solve as sympy_nlink.py's harness. */
-static int chol_solve(double *M, double *f, double *a)
-{
-    int i, j, k;
-    for (j = 0; j < NQ; ++j) {
-        double d = M[j * NQ + j];
-        for (k = 0; k < j; ++k)
-            d -= M[j * NQ + k] * M[j * NQ + k];
-        if (!(d > 0.0))
-            return 1;
-        d = sqrt(d);
-        M[j * NQ + j] = d;
-        for (i = j + 1; i < NQ; ++i) {
-            double s = M[i * NQ + j];
-            for (k = 0; k < j; ++k)
-                s -= M[i * NQ + k] * M[j * NQ + k];
-            M[i * NQ + j] = s / d;
-        }
-    }
-    for (i = 0; i < NQ; ++i) {
-        double s = f[i];
-        for (k = 0; k < i; ++k)
-            s -= M[i * NQ + k] * a[k];
-        a[i] = s / M[i * NQ + i];
-    }
-    for (i = NQ - 1; i >= 0; --i) {
-        double s = a[i];
-        for (k = i + 1; k < NQ; ++k)
-            s -= M[k * NQ + i] * a[k];
-        a[i] = s / M[i * NQ + i];
-    }
-    return 0;
-}
 
 #ifdef PEER_ALL
 void PEER_ALL(const double *restrict q, const double *restrict u, const double *restrict a,
@@ -102,7 +69,7 @@ static double run_peer(long iters, double *sink)
     for (i = 0; i < iters; ++i) {
         q[0] = q0_base + ((i & 1) ? 1e-9 : 0.0);
         PEER_MF(q, u, in, p_peer, M, f);
-        if (chol_solve(M, f, a) != 0)
+        if (eom_bench_cholesky_solve(M, f, a, NQ) != 0)
             exit(2);
         *sink += a[NQ - 1];
     }
@@ -127,7 +94,7 @@ static double jacobian_difference(void)
             Mc[k] = Mg[k];
         for (i = 0; i < NQ; ++i)
             col[i] = G[i * 2 * NQ + j];
-        if (chol_solve(Mc, col, z) != 0)
+        if (eom_bench_cholesky_solve(Mc, col, z, NQ) != 0)
             exit(2);
         for (i = 0; i < NQ; ++i) {
             double ours = J[(NQ + i) * 2 * NQ + j];
@@ -171,7 +138,7 @@ int main(void)
     {
         static const double in[1] = {0.0};
         PEER_MF(q, u, in, p_peer, M, f);
-        if (chol_solve(M, f, a) != 0)
+        if (eom_bench_cholesky_solve(M, f, a, NQ) != 0)
             return 2;
     }
     for (i = 0; i < NQ; ++i) {

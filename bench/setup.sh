@@ -5,6 +5,7 @@
 #   libsundials-dev  CVODE / ARKODE for the integrator benchmarks
 #   libgsl-dev       GSL odeiv2 for the integrator benchmarks
 #   gcc              compiles the emitted C of the SymPy peer into its timing harness
+#   time             GNU time (/usr/bin/time), the peak memory of bench/aba_bench.sh
 #   hyperfine        optional: command-line timing
 #
 # Idempotent: a package already installed is left alone, and `apt-get update` runs only when
@@ -12,7 +13,7 @@
 # package could not be installed (hyperfine is optional).
 set -u
 
-REQUIRED="python3-sympy libsundials-dev libgsl-dev gcc"
+REQUIRED="python3-sympy libsundials-dev libgsl-dev gcc time"
 OPTIONAL="hyperfine"
 
 # installed PKG: true when dpkg reports PKG as fully installed

@@ -88,6 +88,25 @@ mech_generated_library(eom_mech_vm ${_mech_dir}/variable_mass.def MODELS
   vm_inertia vm_mass_q vm_mass_t vm_gravity vm_five vm_energy axes_given axes_hand axes_quarter fold_constants)
 target_link_libraries(mech_energy PRIVATE eom_mech_vm)
 
+# The humanoid-like tree of scripts/tree.sh with one segment a limb (8 rigid bodies with full
+# inertia, 10 coordinates), written and generated at build time, so that the script's model keeps
+# generating and conserving T + U (test_energy.c). bench/aba_bench.sh times its 40-body version.
+set(_tree_dir ${CMAKE_CURRENT_BINARY_DIR}/tree)
+add_custom_command(
+  OUTPUT ${_tree_dir}/tree_8.c ${_tree_dir}/tree_8.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_tree_dir}
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/tree.sh 1 > ${_tree_dir}/tree.def
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:eomgen>
+          --templates ${PROJECT_SOURCE_DIR}/templates -o ${_tree_dir} ${_tree_dir}/tree.def
+  DEPENDS eomgen ${PROJECT_SOURCE_DIR}/scripts/tree.sh ${EOM_TEMPLATE_FILES}
+  COMMENT "eomgen: generating the 8-body tree of scripts/tree.sh"
+  VERBATIM)
+add_library(eom_mech_tree STATIC ${_tree_dir}/tree_8.c)
+target_include_directories(eom_mech_tree PUBLIC ${_tree_dir} ${PROJECT_SOURCE_DIR}/runtime)
+target_compile_options(eom_mech_tree PRIVATE ${EOM_STRICT_C_FLAGS})
+target_link_libraries(eom_mech_tree PUBLIC m)
+target_link_libraries(mech_energy PRIVATE eom_mech_tree)
+
 eom_c_test(mech_variable_mass ${_mech_dir}/test_variable_mass.c LIBS eom_mech_support eom_mech_vm)
 
 add_executable(mech_explicit_pair ${_mech_dir}/test_explicit_pair.c)

@@ -7,7 +7,10 @@
  * Energy is the generated m_energy; the trajectory the generated m_rhs. The same for a double
  * pendulum whose masses and inertia change with the angles (vm_energy of
  * tests/mech/variable_mass.def, without gravity, whose weight m(q) g has no potential): T is
- * conserved only if f has the terms of the changing masses and inertia. */
+ * conserved only if f has the terms of the changing masses and inertia. And the 8-body tree of
+ * scripts/tree.sh (rigid bodies with full inertia hung by a ball joint, branches), so that the
+ * script that writes bench/'s 40-body tree keeps writing a model that generates and conserves
+ * energy. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +20,7 @@
 #include "helicopter.h"
 #include "mech_util.h"
 #include "top.h"
+#include "tree_8.h"
 #include "vm_energy.h"
 
 /* max over the steps of |E - E0| / |E0| for n = t_end / h steps from x0; -1 on failure. */
@@ -141,6 +145,12 @@ int main(void)
         vm_energy_default_params(&p);
         check_model("double pendulum with m(q), I(q) (vm_energy)", &vm_energy_model, &p, NULL,
                     vm_energy_x0, 0.002, ORDER4_LO, ORDER4_HI);
+    }
+    {
+        tree_8_params p;
+        tree_8_default_params(&p);
+        check_model("8-body tree (scripts/tree.sh 1, default x0)", &tree_8_model, &p, NULL, tree_8_x0, 0.002,
+                    ORDER4_LO, ORDER4_HI);
     }
     return mech_exit("mech_energy");
 }

@@ -1,0 +1,173 @@
+/* aba_timing.c - the emitted rhs and jac_x of an n-link pendulum (scripts/nlink.sh) against the
+ * hand-written ABA and CRBA + Cholesky of the same model (aba_handwritten.h), in one binary, at one
+ * state, in interleaved rounds with paired ratios. Not a test: figures only (bench/aba.md).
+ *
+ * Build (bench/aba_bench.sh does): cc -O2 -std=c99 -DABH_N=<n> [-DABH_3D] -Ibench -Iruntime -I<dir>
+ *   aba_timing.c aba_planar.c|aba_3d.c <dir>/m.c -lm
+ * The emitted model is named m (m.h, m_rhs, m_jac_x), with the parameters g, m1, l1, ... of
+ * scripts/nlink.sh, whose default values the hand-written code is given.
+ *
+ *   aba_timing [ROUNDS]     (default 31)
+ * First the check: at 20 pseudo-random states (q and qdot uniform in [-1, 1]), the largest
+ * difference of each hand-written qdd from the emitted rhs's, relative to the largest emitted
+ * |qdd|, printed as "agree aba <a> crba <b>"; exit 1 above 1e-12, so that a wrong reference never
+ * gives a ratio. Then, at sympy_nlink.py's test state (q_k = 0.5 sin(k + 1), qdot_k =
+ * 0.3 cos(k + 1)), ROUNDS rounds, each of SUB passes over the four codes (rhs, jac_x, aba, crba)
+ * in a rotating order, one block of >= 0.3 ms of calls each, q[0] jiggled by 1e-9 on every other
+ * call; a code's figure of the round is its least block (a block cut by a preemption drops out),
+ * and each ratio of a round pairs figures taken within milliseconds of each other. Prints
+ * "<code> ns min <a> median <b> max <c>" and "ratio <name> min .. median .. max .." over rounds.
+ */
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aba_handwritten.h"
+#include "eom_bench_clock.h"
+#include "eom_bench_rounds.h"
+
+#include "m.h"
+
+#ifdef ABH_3D
+#define NQ ABH_NQ_3D
+#define HAND_ABA abh_3d_aba
+#define HAND_CRBA abh_3d_crba
+#else
+#define NQ ABH_NQ_PLANAR
+#define HAND_ABA abh_planar_aba
+#define HAND_CRBA abh_planar_crba
+#endif
+#define NX (2 * NQ)
+#define MAX_ROUNDS 1001
+#define SUB 5
+#define NCODE 4
+
+static m_params p_emit;
+static abh_params p_hand;
+static double x[NX], xdot[NX], qdd[NQ], jac[NX * NX], q0_base;
+
+#define TIMED_LOOP(call, sinkexpr)                                                                                     \
+    long i;                                                                                                            \
+    double t0 = eom_bench_now();                                                                                       \
+    for (i = 0; i < iters; ++i) {                                                                                      \
+        x[0] = q0_base + ((i & 1) ? 1e-9 : 0.0);                                                                       \
+        call;                                                                                                          \
+        *sink += sinkexpr;                                                                                             \
+    }                                                                                                                  \
+    return eom_bench_now() - t0
+
+static double run_rhs(long iters, double *sink)
+{
+    TIMED_LOOP(if (m_rhs(0.0, x, NULL, &p_emit, xdot) != EOM_OK) exit(2), xdot[NX - 1]);
+}
+
+static double run_jac(long iters, double *sink)
+{
+    TIMED_LOOP(if (m_jac_x(0.0, x, NULL, &p_emit, jac) != EOM_OK) exit(2), jac[NX * NX - 1]);
+}
+
+static double run_aba(long iters, double *sink)
+{
+    TIMED_LOOP(HAND_ABA(x, x + NQ, &p_hand, qdd), qdd[NQ - 1]);
+}
+
+static double run_crba(long iters, double *sink)
+{
+    TIMED_LOOP(HAND_CRBA(x, x + NQ, &p_hand, qdd), qdd[NQ - 1]);
+}
+
+/* The hand-written code's parameters from the emitted model's defaults, by name. */
+static int copy_params(void)
+{
+    const double *v = (const double *)&p_emit;
+    int k, found = 0;
+    for (k = 0; k < M_NP; ++k) {
+        const char *name = m_param_names[k];
+        int i = name[0] == 'g' ? 0 : atoi(name + 1);
+        if (strcmp(name, "g") == 0) {
+            p_hand.g = v[k], ++found;
+        } else if ((name[0] == 'm' || name[0] == 'l') && i >= 1 && i <= ABH_N) {
+            (name[0] == 'm' ? p_hand.m : p_hand.l)[i - 1] = v[k];
+            ++found;
+        }
+    }
+    return found == 1 + 2 * ABH_N && M_NP == 1 + 2 * ABH_N && (int)M_NQ == NQ && M_NU == 0;
+}
+
+/* The largest |hand-written qdd - emitted qdd| over max |emitted qdd| at the state in x. */
+static double disagreement(void (*hand)(const double *, const double *, const abh_params *, double *))
+{
+    double num = 0.0, den = 0.0;
+    int k;
+    if (m_rhs(0.0, x, NULL, &p_emit, xdot) != EOM_OK)
+        exit(2);
+    hand(x, x + NQ, &p_hand, qdd);
+    for (k = 0; k < NQ; ++k) {
+        num = fmax(num, fabs(qdd[k] - xdot[NQ + k]));
+        den = fmax(den, fabs(xdot[NQ + k]));
+    }
+    return num / den;
+}
+
+int main(int argc, char **argv)
+{
+    static double ns[NCODE][MAX_ROUNDS], ratio[3][MAX_ROUNDS];
+    static double (*const run[NCODE])(long, double *) = {run_rhs, run_jac, run_aba, run_crba};
+    static const char *const label[NCODE] = {"rhs ns", "jac_x ns", "aba ns", "crba ns"};
+    int rounds = argc > 1 ? atoi(argv[1]) : 31, i, r, c;
+    double sink = 0.0, worst_aba = 0.0, worst_crba = 0.0;
+    long iters[NCODE];
+    unsigned seed = 2026u;
+    if (rounds < 1 || rounds > MAX_ROUNDS) {
+        fprintf(stderr, "aba_timing: ROUNDS must be 1..%d\n", rounds);
+        return 2;
+    }
+    m_default_params(&p_emit);
+    if (!copy_params()) {
+        fprintf(stderr, "aba_timing: the emitted model is not the n-link pendulum of ABH_N = %d\n", ABH_N);
+        return 2;
+    }
+    for (r = 0; r < 20; ++r) {
+        for (i = 0; i < NX; ++i) {
+            seed = seed * 1103515245u + 12345u;
+            x[i] = 2.0 * ((double)(seed >> 8 & 0xffffu) / 65535.0) - 1.0;
+        }
+        worst_aba = fmax(worst_aba, disagreement(HAND_ABA));
+        worst_crba = fmax(worst_crba, disagreement(HAND_CRBA));
+    }
+    printf("agree aba %.2e crba %.2e\n", worst_aba, worst_crba);
+    if (!(worst_aba <= 1e-12 && worst_crba <= 1e-12)) {
+        fprintf(stderr, "aba_timing: a hand-written qdd differs from the emitted rhs by more than 1e-12\n");
+        return 1;
+    }
+
+    for (i = 0; i < NQ; ++i) {
+        x[i] = 0.5 * sin((double)(i + 1));
+        x[NQ + i] = 0.3 * cos((double)(i + 1));
+    }
+    q0_base = x[0];
+    for (c = 0; c < NCODE; ++c)
+        iters[c] = eom_bench_calibrate(run[c], &sink, 0.0003);
+    for (r = 0; r < rounds; ++r) {
+        int k;
+        for (c = 0; c < NCODE; ++c)
+            ns[c][r] = 1e300;
+        for (k = 0; k < SUB; ++k)
+            for (c = 0; c < NCODE; ++c) {
+                int code = (c + k + r) % NCODE;
+                ns[code][r] = fmin(ns[code][r], run[code](iters[code], &sink) / (double)iters[code]);
+            }
+        ratio[0][r] = ns[0][r] / ns[2][r];
+        ratio[1][r] = ns[0][r] / ns[3][r];
+        ratio[2][r] = ns[1][r] / ns[0][r];
+    }
+    for (c = 0; c < NCODE; ++c)
+        eom_bench_spread(label[c], ns[c], rounds, 1e9);
+    eom_bench_spread("ratio rhs/aba", ratio[0], rounds, 1.0);
+    eom_bench_spread("ratio rhs/crba", ratio[1], rounds, 1.0);
+    eom_bench_spread("ratio jac_x/rhs", ratio[2], rounds, 1.0);
+    printf("sink %g\n", sink);
+    return 0;
+}
