@@ -14,7 +14,8 @@
 # machine); --scale-timeout S (default 900): limit of each scale generation and compile;
 # --compile-timeout S (default 300): limit of each pendulum's compile (the row then shows >S and
 # no timing). Peak memory is GNU time's maximum resident set size (Debian package `time`,
-# bench/setup.sh). eomgen from build/ (cmake --build build --target eomgen first).
+# bench/setup.sh). eomgen from build/ (cmake --build build --target eomgen first), or EOMGEN=path with
+# EOM_TEMPLATES=dir (another build's eomgen and templates, for a before/after pair of runs).
 set -eu
 cd "$(dirname "$0")/.."
 planar_ns=2,5,10,20,30 d3_ns=1,2,5,10 rounds=31 repeat=3 scale=yes pendulums=yes scale_timeout=900 compile_timeout=300
@@ -31,7 +32,7 @@ while [ $# -gt 0 ]; do
     *) echo "usage: $0 [--planar-n LIST] [--3d-n LIST] [--rounds R] [--repeat K] [--no-scale | --scale-only] [--scale-timeout S] [--compile-timeout S]" >&2; exit 2 ;;
   esac
 done
-eomgen=build/gen/eomgen
+eomgen=${EOMGEN:-build/gen/eomgen} templates=${EOM_TEMPLATES:-templates}
 [ -x "$eomgen" ] || { echo "build eomgen first: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build --target eomgen" >&2; exit 1; }
 [ -x /usr/bin/time ] || { echo "GNU time (/usr/bin/time) is missing: sh bench/setup.sh" >&2; exit 1; }
 cc=${CC:-gcc}
@@ -39,32 +40,38 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 load1() { cut -d' ' -f1 /proc/loadavg; }
+lesser() { awk -v a="$1" -v b="$2" 'BEGIN {print (a == "" || b + 0 < a + 0) ? b : a}'; }
 # the whole in-process generation of a --timings file (every stage; emit:* lines are parts of one)
 total_seconds() { awk '$NF == "s" && $2 !~ /:/ {s += $3} END {printf "%.4f", s}' "$1"; }
 # stack bytes of FUNCTION in a .su file; for a name ending in *, the largest of the functions so named
 stack_of() { awk -v f="$2" '{split($1, a, ":"); n = a[length(a)]; if (n == f || (f ~ /\*$/ && index(n, substr(f, 1, length(f) - 1)) == 1)) if ($2 + 0 > s) s = $2 + 0} END {print s + 0}' "$1"; }
 # the "min median max" of a line "<label> min a median b max c" of aba_timing's output
 spread_of() { awk -v l="$2" 'index($0, l " min ") == 1 {print $(NF - 4), $(NF - 2), $NF}' "$1"; }
-# wall seconds of a command (its output to $work/cmd.log), or >LIMIT when it is stopped at LIMIT
+# "<wall>/<cpu>" seconds of a command (CPU: user + sys of it and its children), ">LIMIT/<cpu>"
+# when it is stopped at LIMIT seconds wall, "failed" when it fails. Its output goes to
+# $work/cmd.log, its peak resident set (KiB) to $work/cmd.peak.
 timed() {
-  local limit=$1 t0 rc=0
+  local limit=$1 t0 rc=0 cpu
   shift
   t0=$(date +%s.%N)
-  timeout "$limit" "$@" > "$work/cmd.log" 2>&1 || rc=$?
-  if [ "$rc" = 124 ]; then echo ">$limit"; return 0; fi
+  /usr/bin/time -f '%U %S %M' -o "$work/cmd.cpu" timeout "$limit" "$@" > "$work/cmd.log" 2>&1 || rc=$?
+  cpu=$(awk 'END {printf "%.2f", $1 + $2}' "$work/cmd.cpu")
+  awk 'END {print $3}' "$work/cmd.cpu" > "$work/cmd.peak"
+  if [ "$rc" = 124 ]; then echo ">$limit/$cpu"; return 0; fi
   [ "$rc" = 0 ] || { echo "failed: $*" >&2; cat "$work/cmd.log" >&2; echo failed; return 0; }
-  printf '%.2f\n' "$(echo "$(date +%s.%N) - $t0" | bc -l)"
+  printf '%.2f/%s\n' "$(echo "$(date +%s.%N) - $t0" | bc -l)" "$cpu"
 }
 
 pendulum_row() {
-  local kind=$1 n=$2 d=$work/$1_$2 nq=$2 src=bench/aba_planar.c flag= r best= t peak rhs_ops jac_ops compile
+  local kind=$1 n=$2 d=$work/$1_$2 nq=$2 src=bench/aba_planar.c flag= r best= cpu= t peak rhs_ops jac_ops compile
   [ "$kind" = 3d ] && nq=$((2 * n)) src=bench/aba_3d.c flag=-DABH_3D
   mkdir -p "$d"
   bash scripts/nlink.sh "$n" "$kind" m > "$d/m.def"
   for r in $(seq "$repeat"); do
-    /usr/bin/time -f %M -o "$d/peak" "$eomgen" --templates templates --timings --stats -o "$d" "$d/m.def" > "$d/stats" 2> "$d/timings"
+    /usr/bin/time -f '%M %U %S' -o "$d/peak" "$eomgen" --templates "$templates" --timings --stats -o "$d" "$d/m.def" > "$d/stats" 2> "$d/timings"
     t=$(total_seconds "$d/timings")
-    best=$(awk -v a="$best" -v b="$t" 'BEGIN {print (a == "" || b + 0 < a + 0) ? b : a}')
+    best=$(lesser "$best" "$t")
+    cpu=$(lesser "$cpu" "$(awk '{printf "%.2f", $2 + $3}' "$d/peak")")
   done
   peak=$(awk '{printf "%.1f", $1 / 1024}' "$d/peak")
   rhs_ops=$(awk '$2 == "rhs" {print $3}' "$d/stats")
@@ -89,8 +96,8 @@ pendulum_row() {
     ra=$(spread_of "$out" "ratio rhs/aba") rc=$(spread_of "$out" "ratio rhs/crba") rj=$(spread_of "$out" "ratio jac_x/rhs")
   fi
   # the medians, and the ratios as median (min-max)
-  printf '%-6s %3s %3s %8s %7s %7s %8s %8s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
-    "$kind" "$n" "$nq" "$best" "$peak" "$rhs_ops" "$jac_ops" "$compile" \
+  printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
+    "$kind" "$n" "$nq" "$best" "$cpu" "$peak" "$rhs_ops" "$jac_ops" "$compile" \
     "$(echo "$rhs" | cut -d' ' -f2)" "$(echo "$aba" | cut -d' ' -f2)" "$(echo "$ra" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
     "$(echo "$crba" | cut -d' ' -f2)" "$(echo "$rc" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
     "$(echo "$jac" | cut -d' ' -f2)" "$(echo "$rj" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
@@ -98,38 +105,39 @@ pendulum_row() {
 }
 
 scale_row() {
-  local label=$1 d=$work/scale_$1 gen peak rhs_ops=- jac_ops=- compile=- c
-  shift
+  local label=$1 d=$work/scale_$2 gen peak rhs_ops=- jac_ops=- compile=- c
+  shift 2
   mkdir -p "$d"
   bash "$@" > "$d/model.def"
-  gen=$(timed "$scale_timeout" /usr/bin/time -f %M -o "$d/peak" "$eomgen" --templates templates --stats -o "$d" "$d/model.def")
-  peak=$(awk '{printf "%.0f", $1 / 1024}' "$d/peak" 2> /dev/null || echo -)
+  gen=$(timed "$scale_timeout" "$eomgen" --templates "$templates" --stats -o "$d" "$d/model.def")
+  peak=$(awk '{printf "%.0f", $1 / 1024}' "$work/cmd.peak")
   if [ "${gen#>}" = "$gen" ] && [ "$gen" != failed ]; then
     cp "$work/cmd.log" "$d/stats"
     rhs_ops=$(awk '$2 == "rhs" {print $3}' "$d/stats")
     jac_ops=$(awk '$2 == "jac_x" {print $3}' "$d/stats")
     c=$(ls "$d"/*.c | grep -v eom_models.c)
-    compile=$(timed "$scale_timeout" /usr/bin/time -f %M -o "$d/cc_peak" $cc -O2 -std=c99 -Iruntime -I"$d" -c "$c" -o "$d/model.o")
-    compile="$compile ($(awk '{printf "%.0f", $1 / 1024}' "$d/cc_peak" 2> /dev/null || echo -) MiB)"
+    compile=$(timed "$scale_timeout" $cc -O2 -std=c99 -Iruntime -I"$d" -c "$c" -o "$d/model.o")
+    compile="$compile ($(awk '{printf "%.0f", $1 / 1024}' "$work/cmd.peak") MiB)"
   fi
-  printf '%-22s %10s %9s %9s %9s %-20s %5s\n' "$label" "$gen" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$(load1)"
+  printf '%-22s %14s %9s %9s %9s %-26s %5s\n' "$label" "$gen" "$peak" "$rhs_ops" "$jac_ops" "$compile" "$(load1)"
 }
 
 echo "aba_bench: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg), $(cc --version | head -1)"
 if [ "$pendulums" = yes ]; then
-  printf '%-6s %3s %3s %8s %7s %7s %8s %8s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
-    kind n nq gen_s peakMiB rhs_ops jac_ops cc_s rhs_ns aba_ns rhs/aba crba_ns rhs/crba jac_ns jac/rhs st_rhs st_jac st_ab st_cr agree load
+  printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
+    kind n nq gen_s gen_cpu peakMiB rhs_ops jac_ops cc_s rhs_ns aba_ns rhs/aba crba_ns rhs/crba jac_ns jac/rhs st_rhs st_jac st_ab st_cr agree load
   for n in ${planar_ns//,/ }; do pendulum_row planar "$n"; done
   for n in ${d3_ns//,/ }; do pendulum_row 3d "$n"; done
-  echo "(gen_s: eomgen's --timings total, least of $repeat; peakMiB: GNU time's maximum resident set; cc_s: gcc -O2 -c of the"
-  echo " emitted file; *_ns: medians over $rounds rounds; ratios: median (min-max) over the rounds of paired figures;"
+  echo "(gen_s: eomgen's --timings total (wall), gen_cpu: its process's user + sys seconds, each the least of $repeat;"
+  echo " peakMiB: GNU time's maximum resident set; cc_s: wall/CPU seconds of gcc -O2 -c of the emitted file; *_ns: medians over $rounds rounds; ratios: median (min-max) over the rounds of paired figures;"
   echo " st_*: gcc -fstack-usage bytes of m_rhs, the largest m_jac_x* function, the hand-written ABA and CRBA;"
   echo " agree: the larger relative difference of the hand-written qdd from the emitted rhs at 20 random states)"
 fi
 if [ "$scale" = yes ]; then
   echo
-  printf '%-22s %10s %9s %9s %9s %-20s %5s\n' model gen_s peakMiB rhs_ops jac_ops "cc_s (cc peak)" load
-  scale_row "planar chain, 100" scripts/nlink.sh 100 planar m
-  scale_row "tree, 40 bodies" scripts/tree.sh 9
-  echo "(gen_s: wall seconds of the whole eomgen process; cc_s: gcc -O2 -c of the emitted file; >S: stopped at S seconds)"
+  printf '%-22s %14s %9s %9s %9s %-26s %5s\n' model gen_s peakMiB rhs_ops jac_ops "cc_s (cc peak)" load
+  scale_row "planar chain, 100" chain100 scripts/nlink.sh 100 planar m
+  scale_row "tree, 40 bodies" tree40 scripts/tree.sh 9
+  echo "(gen_s, cc_s: wall/CPU (user + sys) seconds of the whole eomgen process and of gcc -O2 -c of the emitted file;"
+  echo " >S: stopped at S seconds wall; peakMiB, cc peak: GNU time's maximum resident set)"
 fi

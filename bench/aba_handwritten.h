@@ -7,9 +7,9 @@
  *
  * The models (scripts/nlink.sh): link i is a massless rod of length l_i from joint i to a point
  * mass m_i, where joint i + 1 sits; gravity g.
- *   planar (aba_planar.c): joint i a rotation q_i about z, the rod along the link's -y, gravity
- *     along -y; n coordinates.
- *   3-D (aba_3d.c): joint i a rotation a_i about the link's x, then b_i about the new y (a
+ *   planar (aba_planar.c, in ground coordinates: no transforms between bodies): joint i a
+ *     rotation q_i about z, the rod along the link's -y, gravity along -y; n coordinates.
+ *   3-D (aba_3d.c, in body coordinates): joint i a rotation a_i about the link's x, then b_i about the new y (a
  *     universal joint), the rod along the link's -z, gravity along -z; 2n coordinates, ordered
  *     a_1, b_1, a_2, b_2, ... as the emitted code orders them.
  * Every function takes the coordinates q and their rates qd (NQ entries each) and writes the

@@ -1,9 +1,12 @@
 /* aba_planar.c - hand-written ABA and CRBA + Cholesky of the planar n-link pendulum
- * (aba_handwritten.h). Planar spatial vectors: motion (w, vx, vy), force (n, fx, fy), in the axes
- * of body i, whose origin is joint i. Body i's parent is body i - 1; joint i sits at (0, -L) in the
- * parent's axes (L = l_{i-1}, 0 for the first joint) and turns by q_i about z, so a parent vector
- * reaches body i's axes rotated by -q_i. Body i's inertia is a point mass m_i at (0, -l_i):
- * [[m l^2, m l, 0], [m l, m, 0], [0, 0, m]]. Gravity is the base's acceleration (0, 0, g). */
+ * (aba_handwritten.h), in ground coordinates (Featherstone, "Rigid Body Dynamics Algorithms",
+ * the algorithms with every spatial quantity in the base's axes about its origin): no coordinate
+ * transforms between bodies at all, since every motion subspace is known in ground coordinates.
+ * Planar spatial vectors: motion (w, vx, vy) of the point at the origin, force (n, fx, fy) with n
+ * about the origin. Joint i at J_i turns about z: S_i = (1, J_iy, -J_ix). Body i is the point
+ * mass m_i at P_i = J_i + l_i (sin th_i, -cos th_i), th_i = q_1 + ... + q_i, J_{i+1} = P_i; its
+ * inertia about the origin [[m |P|^2, -m Py, m Px], [-m Py, m, 0], [m Px, 0, m]]. Gravity is the
+ * base's acceleration (0, 0, g). */
 #include "aba_handwritten.h"
 
 #define N ABH_N
@@ -14,73 +17,45 @@ typedef struct planar_inertia {
     double a00, a01, a02, a11, a12, a22;
 } planar_inertia;
 
-/* Adds X^T I X to *out, with X the transform from the parent into body i (cosine c and sine s of
- * q_i, joint offset L): I is rotated into the parent's axes, then shifted from the joint to the
- * parent's origin by d = (L, 0) (the motion at the joint is (w, v + w d)). */
-static void planar_inertia_to_parent(const planar_inertia *I, double c, double s, double L, planar_inertia *out)
+/* The pass both algorithms share: motion subspaces S, bob positions P, velocities, the
+ * velocity-product accelerations cb = v x (S qd) (cb[0] = 0) and the bias forces
+ * pb = v x* (I v). */
+static void planar_kinematics(const double *q, const double *qd, const abh_params *p, double (*S)[3],
+                              double (*P)[2], double (*cb)[3], double (*pb)[3])
 {
-    double h1 = c * I->a01 - s * I->a02, h2 = s * I->a01 + c * I->a02;
-    double cc = c * c, ss = s * s, cs = c * s;
-    double c11 = cc * I->a11 - 2.0 * cs * I->a12 + ss * I->a22;
-    double c12 = cs * (I->a11 - I->a22) + (cc - ss) * I->a12;
-    double c22 = ss * I->a11 + 2.0 * cs * I->a12 + cc * I->a22;
-    out->a00 += I->a00 + L * (2.0 * h1 + L * c11);
-    out->a01 += h1 + L * c11;
-    out->a02 += h2 + L * c12;
-    out->a11 += c11;
-    out->a12 += c12;
-    out->a22 += c22;
-}
-
-/* Force (n, fx, fy) of body i into its parent's axes and origin, added to f. */
-static void planar_force_to_parent(double n, double fx, double fy, double c, double s, double L, double *f)
-{
-    double px = c * fx - s * fy, py = s * fx + c * fy;
-    f[0] += n + L * px;
-    f[1] += px;
-    f[2] += py;
-}
-
-/* Motion (w, vx, vy) of the parent into body i's axes at joint i. */
-static void planar_motion_to_child(const double *v, double c, double s, double L, double *out)
-{
-    double x = v[1] + v[0] * L, y = v[2];
-    out[0] = v[0];
-    out[1] = c * x + s * y;
-    out[2] = -s * x + c * y;
-}
-
-/* The velocity pass both algorithms share: cosines, sines and joint offsets, body velocities v,
- * the velocity-product accelerations cb = v x (S qd) and the bias forces pb = v x* (I v). */
-static void planar_velocities(const double *q, const double *qd, const abh_params *p, double (*cs)[3],
-                              double (*cb)[3], double (*pb)[3])
-{
-    double v[3] = {0.0, 0.0, 0.0};
+    double th = 0.0, jx = 0.0, jy = 0.0, w = 0.0, vx = 0.0, vy = 0.0;
     int i;
     for (i = 0; i < N; ++i) {
         double m = p->m[i], l = p->l[i], h1, h2;
-        cs[i][0] = cos(q[i]);
-        cs[i][1] = sin(q[i]);
-        cs[i][2] = i > 0 ? p->l[i - 1] : 0.0;
-        planar_motion_to_child(v, cs[i][0], cs[i][1], cs[i][2], v);
-        v[0] += qd[i];
+        th += q[i];
+        S[i][0] = 1.0;
+        S[i][1] = jy;
+        S[i][2] = -jx;
+        jx += l * sin(th);
+        jy -= l * cos(th);
+        P[i][0] = jx;
+        P[i][1] = jy;
+        w += qd[i];
+        vx += S[i][1] * qd[i];
+        vy += S[i][2] * qd[i];
+        /* v x (S qd), S qd = qd (1, Sy, Sz) */
         cb[i][0] = 0.0;
-        cb[i][1] = v[2] * qd[i];
-        cb[i][2] = -v[1] * qd[i];
-        /* the point mass's momentum I v = (l h1, h1, h2), then v x* (I v) */
-        h1 = m * (v[1] + l * v[0]);
-        h2 = m * v[2];
-        pb[i][0] = v[1] * h2 - v[2] * h1;
-        pb[i][1] = -v[0] * h2;
-        pb[i][2] = v[0] * h1;
+        cb[i][1] = qd[i] * (vy - w * S[i][2]);
+        cb[i][2] = qd[i] * (w * S[i][1] - vx);
+        /* h = I v; v x* h = (vx h2 - vy h1, -w h2, w h1) */
+        h1 = m * (vx - jy * w);
+        h2 = m * (vy + jx * w);
+        pb[i][0] = vx * h2 - vy * h1;
+        pb[i][1] = -w * h2;
+        pb[i][2] = w * h1;
     }
 }
 
-static void planar_point_mass(double m, double l, planar_inertia *I)
+static void point_mass(double m, const double *P, planar_inertia *I)
 {
-    I->a00 = m * l * l;
-    I->a01 = m * l;
-    I->a02 = 0.0;
+    I->a00 = m * (P[0] * P[0] + P[1] * P[1]);
+    I->a01 = -m * P[1];
+    I->a02 = m * P[0];
     I->a11 = m;
     I->a12 = 0.0;
     I->a22 = m;
@@ -88,90 +63,85 @@ static void planar_point_mass(double m, double l, planar_inertia *I)
 
 void abh_planar_aba(const double *q, const double *qd, const abh_params *p, double *qdd)
 {
-    double cs[N][3], cb[N][3], pa[N][3], U[N][3], D[N], u[N], a[3];
+    double S[N][3], P[N][2], cb[N][3], pa[N][3], U[N][3], Dinv[N], u[N], a0 = 0.0, a1 = 0.0, a2 = p->g;
     planar_inertia IA[N];
     int i;
-    planar_velocities(q, qd, p, cs, cb, pa);
+    planar_kinematics(q, qd, p, S, P, cb, pa);
     for (i = 0; i < N; ++i)
-        planar_point_mass(p->m[i], p->l[i], &IA[i]);
+        point_mass(p->m[i], P[i], &IA[i]);
     for (i = N - 1; i >= 0; --i) {
         const planar_inertia *A = &IA[i];
-        double d = A->a00, inv = 1.0 / d, ui = -pa[i][0];
-        planar_inertia Ia;
-        U[i][0] = d;
-        U[i][1] = A->a01;
-        U[i][2] = A->a02;
-        D[i] = d;
+        const double sy = S[i][1], sz = S[i][2];
+        double u0 = A->a00 + A->a01 * sy + A->a02 * sz;
+        double u1 = A->a01 + A->a11 * sy + A->a12 * sz;
+        double u2 = A->a02 + A->a12 * sy + A->a22 * sz;
+        double inv = 1.0 / (u0 + u1 * sy + u2 * sz), ui = -(pa[i][0] + pa[i][1] * sy + pa[i][2] * sz), w;
+        U[i][0] = u0;
+        U[i][1] = u1;
+        U[i][2] = u2;
+        Dinv[i] = inv;
         u[i] = ui;
         if (i == 0)
             break;
-        /* Ia = IA - U U^T / D: its first row and column vanish, and so does pa[0] */
-        Ia.a00 = Ia.a01 = Ia.a02 = 0.0;
-        Ia.a11 = A->a11 - A->a01 * A->a01 * inv;
-        Ia.a12 = A->a12 - A->a01 * A->a02 * inv;
-        Ia.a22 = A->a22 - A->a02 * A->a02 * inv;
-        planar_inertia_to_parent(&Ia, cs[i][0], cs[i][1], cs[i][2], &IA[i - 1]);
-        planar_force_to_parent(0.0,
-                               pa[i][1] + Ia.a11 * cb[i][1] + Ia.a12 * cb[i][2] + A->a01 * ui * inv,
-                               pa[i][2] + Ia.a12 * cb[i][1] + Ia.a22 * cb[i][2] + A->a02 * ui * inv,
-                               cs[i][0], cs[i][1], cs[i][2], pa[i - 1]);
+        /* Ia = IA - U U^T / D into the parent; pa + Ia c + U u / D = pa + IA c + U (u - U.c) / D */
+        w = (ui - u1 * cb[i][1] - u2 * cb[i][2]) * inv;
+        IA[i - 1].a00 += A->a00 - u0 * u0 * inv;
+        IA[i - 1].a01 += A->a01 - u0 * u1 * inv;
+        IA[i - 1].a02 += A->a02 - u0 * u2 * inv;
+        IA[i - 1].a11 += A->a11 - u1 * u1 * inv;
+        IA[i - 1].a12 += A->a12 - u1 * u2 * inv;
+        IA[i - 1].a22 += A->a22 - u2 * u2 * inv;
+        pa[i - 1][0] += pa[i][0] + A->a01 * cb[i][1] + A->a02 * cb[i][2] + u0 * w;
+        pa[i - 1][1] += pa[i][1] + A->a11 * cb[i][1] + A->a12 * cb[i][2] + u1 * w;
+        pa[i - 1][2] += pa[i][2] + A->a12 * cb[i][1] + A->a22 * cb[i][2] + u2 * w;
     }
-    a[0] = 0.0;
-    a[1] = 0.0;
-    a[2] = p->g;
     for (i = 0; i < N; ++i) {
-        planar_motion_to_child(a, cs[i][0], cs[i][1], cs[i][2], a);
-        a[1] += cb[i][1];
-        a[2] += cb[i][2];
-        qdd[i] = (u[i] - U[i][0] * a[0] - U[i][1] * a[1] - U[i][2] * a[2]) / D[i];
-        a[0] += qdd[i];
+        double b1 = a1 + cb[i][1], b2 = a2 + cb[i][2];
+        qdd[i] = (u[i] - U[i][0] * a0 - U[i][1] * b1 - U[i][2] * b2) * Dinv[i];
+        a0 += qdd[i];
+        a1 = b1 + S[i][1] * qdd[i];
+        a2 = b2 + S[i][2] * qdd[i];
     }
 }
 
 void abh_planar_crba(const double *q, const double *qd, const abh_params *p, double *qdd)
 {
-    double cs[N][3], cb[N][3], pb[N][3], f[N][3], M[N * N], a[3];
-    planar_inertia Ic[N];
+    double S[N][3], P[N][2], cb[N][3], f[N][3], M[N * N], a0 = 0.0, a1 = 0.0, a2 = p->g, F0 = 0.0, F1 = 0.0, F2 = 0.0;
+    planar_inertia Ic = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     int i, j;
-    planar_velocities(q, qd, p, cs, cb, pb);
-    /* recursive Newton-Euler with qdd = 0: the bias forces C(q, qd) + gravity */
-    a[0] = 0.0;
-    a[1] = 0.0;
-    a[2] = p->g;
+    planar_kinematics(q, qd, p, S, P, cb, f);
+    /* recursive Newton-Euler with qdd = 0: body forces I a + v x* (I v), summed from the tip */
     for (i = 0; i < N; ++i) {
-        double m = p->m[i], l = p->l[i], f1;
-        planar_motion_to_child(a, cs[i][0], cs[i][1], cs[i][2], a);
-        a[1] += cb[i][1];
-        a[2] += cb[i][2];
-        f1 = m * (a[1] + l * a[0]);
-        f[i][0] = l * f1 + pb[i][0];
-        f[i][1] = f1 + pb[i][1];
-        f[i][2] = m * a[2] + pb[i][2];
+        double m = p->m[i], fx, fy;
+        a1 += cb[i][1];
+        a2 += cb[i][2];
+        fx = m * (a1 - P[i][1] * a0);
+        fy = m * (a2 + P[i][0] * a0);
+        f[i][0] += P[i][0] * fy - P[i][1] * fx;
+        f[i][1] += fx;
+        f[i][2] += fy;
     }
     for (i = N - 1; i >= 0; --i) {
-        qdd[i] = -f[i][0];
-        if (i > 0)
-            planar_force_to_parent(f[i][0], f[i][1], f[i][2], cs[i][0], cs[i][1], cs[i][2], f[i - 1]);
+        F0 += f[i][0];
+        F1 += f[i][1];
+        F2 += f[i][2];
+        qdd[i] = -(F0 + S[i][1] * F1 + S[i][2] * F2);
     }
-    /* composite inertias, and the columns of M from them */
-    for (i = 0; i < N; ++i)
-        planar_point_mass(p->m[i], p->l[i], &Ic[i]);
-    for (i = N - 1; i >= 0; --i) {
-        double F[3];
-        F[0] = Ic[i].a00;
-        F[1] = Ic[i].a01;
-        F[2] = Ic[i].a02;
-        M[i * N + i] = F[0];
-        for (j = i; j > 0; --j) {
-            double G[3] = {0.0, 0.0, 0.0};
-            planar_force_to_parent(F[0], F[1], F[2], cs[j][0], cs[j][1], cs[j][2], G);
-            F[0] = G[0];
-            F[1] = G[1];
-            F[2] = G[2];
-            M[(j - 1) * N + i] = M[i * N + (j - 1)] = F[0];
-        }
-        if (i > 0)
-            planar_inertia_to_parent(&Ic[i], cs[i][0], cs[i][1], cs[i][2], &Ic[i - 1]);
+    /* composite inertias (sums: no transforms in ground coordinates); M_ij = S_i . Ic_j S_j, i <= j */
+    for (j = N - 1; j >= 0; --j) {
+        planar_inertia I;
+        double g0, g1, g2;
+        point_mass(p->m[j], P[j], &I);
+        Ic.a00 += I.a00;
+        Ic.a01 += I.a01;
+        Ic.a02 += I.a02;
+        Ic.a11 += I.a11;
+        Ic.a22 += I.a22;
+        g0 = Ic.a00 + Ic.a01 * S[j][1] + Ic.a02 * S[j][2];
+        g1 = Ic.a01 + Ic.a11 * S[j][1] + Ic.a12 * S[j][2];
+        g2 = Ic.a02 + Ic.a12 * S[j][1] + Ic.a22 * S[j][2];
+        for (i = 0; i <= j; ++i)
+            M[i * N + j] = M[j * N + i] = g0 + S[i][1] * g1 + S[i][2] * g2;
     }
     eom_bench_cholesky_solve(M, qdd, qdd, N);
 }
