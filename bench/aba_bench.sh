@@ -36,8 +36,8 @@ eomgen=${EOMGEN:-build/gen/eomgen} templates=${EOM_TEMPLATES:-templates}
 [ -x "$eomgen" ] || { echo "build eomgen first: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build --target eomgen" >&2; exit 1; }
 [ -x /usr/bin/time ] || { echo "GNU time (/usr/bin/time) is missing: sh bench/setup.sh" >&2; exit 1; }
 cc=${CC:-gcc}
-# on a tmpfs where there is one: eomgen fsyncs what it writes, and on this shared machine the
-# disk's fsync took up to 40 s of a 14-link generation's 43 s of wall time (3.8 s of CPU)
+# on a tmpfs where there is one, so that the shared disk's latency (eomgen fsyncs what it writes)
+# stays out of the generation times
 work=$(mktemp -d -p /dev/shm 2> /dev/null || mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
