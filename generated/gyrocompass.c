@@ -1003,6 +1003,43 @@ int gyrocompass_positions(double t, const double *x, const double *u, const gyro
     return gyrocompass_all_finite(r, 3 * GYROCOMPASS_NPOINTS);
 }
 
+int gyrocompass_body_poses(double t, const double *x, const double *u, const gyrocompass_params *p,
+                           double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = sin(x[1]);
+    const double t1 = sin(x[2]);
+    const double t2 = cos(x[1]);
+    const double t3 = cos(x[2]);
+    const double t4 = sin(x[0]);
+    const double t5 = t0*t1 + t2*t3*t4;
+    const double t6 = t0*t3 - t2*t1*t4;
+    const double t7 = cos(x[0]);
+    const double t8 = p->J - p->lp*p->l/p->g;
+    r[0] = -(p->l*t5);
+    r[1] = t6*p->l;
+    r[2] = -(t2*p->l*t7);
+    r[3] = t3*t7;
+    r[4] = t0*t3*t4 - t2*t1;
+    r[5] = t5;
+    r[6] = t7*t1;
+    r[7] = t0*t1*t4 + t2*t3;
+    r[8] = -t6;
+    r[9] = -t4;
+    r[10] = t0*t7;
+    r[11] = t2*t7;
+    r[12] = p->lp/(p->g*p->l);
+    r[13] = t8;
+    r[14] = t8;
+    r[15] = p->J;
+    r[16] = 0.0;
+    r[17] = 0.0;
+    r[18] = 0.0;
+    return gyrocompass_all_finite(r, 19 * GYROCOMPASS_NBODIES);
+}
+
+const char *const gyrocompass_body_names[GYROCOMPASS_NBODIES] = { "ball" };
+
 const double gyrocompass_x0[GYROCOMPASS_NX] = { 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const char *const gyrocompass_state_names[GYROCOMPASS_NX] = { "theta", "gamma", "alpha", "phi", "theta_dot", "gamma_dot", "alpha_dot", "phi_dot" };
 const char *const gyrocompass_param_names[GYROCOMPASS_NP] = { "J", "Jx", "Jy", "e0", "H2", "lp", "l", "g", "k", "l0", "l1", "l2", "we", "xi", "v", "K", "R", "c11", "c22", "c33", "c44" };
@@ -1033,6 +1070,11 @@ static const size_t gyrocompass_param_offsets[GYROCOMPASS_NP] = { offsetof(gyroc
     offsetof(gyrocompass_params, c33), offsetof(gyrocompass_params, c44) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
+static int gyrocompass_body_poses_any(double t, const double *x, const double *u, const void *p,
+                                      double *r)
+{
+    return gyrocompass_body_poses(t, x, u, (const gyrocompass_params *)p, r);
+}
 static void gyrocompass_defaults_any(void *p) { gyrocompass_default_params((gyrocompass_params *)p); }
 static int gyrocompass_rhs_any(double t, const double *x, const double *u, const void *p,
                                double *xdot)
@@ -1117,8 +1159,8 @@ const eom_model gyrocompass_model = {
     gyrocompass_output_units,
     "",
     "",
-    0,
-    NULL,
-    NULL
+    1,
+    gyrocompass_body_names,
+    gyrocompass_body_poses_any
 };
 #endif

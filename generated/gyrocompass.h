@@ -101,6 +101,13 @@ extern const char *const gyrocompass_point_names[GYROCOMPASS_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (ball: gyro1, gyro1: none, gyro2: none). */
 extern const int gyrocompass_point_parents[GYROCOMPASS_NPOINTS];
+/* Per rigid body k (ball), r[19*k ..]: its centre of mass (3), the rotation of its axes
+ * to the base frame (9, row-major), its mass and its inertia about the centre of mass in its axes
+ * (I11, I22, I33, I12, I13, I23); 39 operations. */
+enum { GYROCOMPASS_NBODIES = 1 };
+int gyrocompass_body_poses(double t, const double *x, const double *u, const gyrocompass_params *p,
+                           double *r);
+extern const char *const gyrocompass_body_names[GYROCOMPASS_NBODIES];
 
 /* Default initial state. */
 extern const double gyrocompass_x0[GYROCOMPASS_NX];

@@ -466,7 +466,7 @@ void body_pose_values(TemplateValues &v, EmittedModel &out, const MechModel &m, 
     // pose at a state: it is left out, drawn as its centre's point alone
     auto turned_by_cyclic = [&](const RigidBody &B) {
         for (const CyclicLine &c : m.cyclic)
-            if (B.R.has(m.coords[c.coord].sym) || B.r_com.has(m.coords[c.coord].sym)) return true;
+            if (B.R.has(c.symbol) || B.r_com.has(c.symbol)) return true;
         return false;
     };
     for (const RigidBody &B : m.bodies) {

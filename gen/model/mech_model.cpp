@@ -148,7 +148,7 @@ void declare_cyclic(MechModel &m, const Decl &d, const std::map<std::string, siz
         throw SourceError(start_of(first_use(*d.value, scope, varies)),
                           "the momentum of cyclic " + d.name + " is a constant: an expression in parameters, constants and "
                           "literals, not in the coordinates, speeds, inputs or t");
-    m.cyclic.push_back({d.pos, start_of(*d.value), q->second, C});
+    m.cyclic.push_back({d.pos, start_of(*d.value), q->second, C, m.coords[q->second].sym});
 }
 
 // The reduced model of a cyclic line has neither the coordinate nor its rate as a state (the rate

@@ -105,8 +105,9 @@ struct KinematicLine {
 // dT/d(q_dot) held at C (an expression in parameters, constants and literals; check/routh.h).
 struct CyclicLine {
     SourcePos line, value_pos;
-    size_t coord;
+    size_t coord;  // in the model's coords (the Routh-reduced model's coords no longer hold it)
     GiNaC::ex momentum;
+    GiNaC::ex symbol;  // the coordinate's symbol, which stays valid in the reduced model
 };
 
 // What velocity(X), body_velocity(X) or angular_velocity(F) names: the placeholders' id is the
