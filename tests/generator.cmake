@@ -82,6 +82,12 @@ add_test(NAME gen_skeleton_long_chain
           _ ${PROJECT_SOURCE_DIR}/scripts/nlink.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates)
 set_tests_properties(gen_skeleton_long_chain PROPERTIES TIMEOUT 120 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
+# Units with fractional exponents parse and reach the descriptor's units table as written.
+add_test(NAME gen_unit_fractions
+  COMMAND bash -c "set -eu; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$1\" --templates \"$2\" -o $d \"$3\"; grep -q '\"m^(1/2)\", \"kg\\*m^(-1/2)\"' $d/unit_fractions.c"
+          _ $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${PROJECT_SOURCE_DIR}/tests/gen/unit_fractions.def)
+set_tests_properties(gen_unit_fractions PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
 # Unit test of the template filler (gen/emit/templates.*): edge cases of lines, blocks and errors.
 add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp)
 target_link_libraries(gen_templates_test PRIVATE eom_emit)

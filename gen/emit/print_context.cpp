@@ -56,6 +56,8 @@ std::string PrintContext::literal(double d) const
     if (real_ == RealType::Double) return shortest_decimal(d, 17, read_double);
     const float f = static_cast<float>(d);
     if (!std::isfinite(f)) throw std::runtime_error("constant " + shortest_decimal(d, 17, read_double) + " overflows float");
+    if (d != 0 && std::fabs(f) < FLT_MIN)  // a subnormal or a zero would change the equations silently
+        throw std::runtime_error("constant " + shortest_decimal(d, 17, read_double) + " underflows float");
     return shortest_decimal(f, 9, read_float) + "f";
 }
 

@@ -396,8 +396,12 @@ private:
         if (!is_op("^")) return text;
         text += next().text;
         if (is_op("(")) {
-            text += next().text + unit_exponent_number(true);
-            if (is_op("/")) text += next().text + unit_exponent_number(false);
+            text += next().text;  // '(' is consumed before the exponent is read
+            text += unit_exponent_number(true);
+            if (is_op("/")) {
+                text += next().text;
+                text += unit_exponent_number(false);
+            }
             if (!is_op(")")) throw SourceError(peek().pos, "expected ')' to close the exponent but found " + describe(peek()));
             return text + next().text;
         }

@@ -41,7 +41,7 @@ bool is_coherent_si(const std::string &unit)
 
 bool all_coherent_si(const SystemInterface &m)
 {
-    for (const auto *list : {&m.params, &m.states})
+    for (const auto *list : {&m.params, &m.inputs, &m.states})
         for (const Variable &v : *list)
             if (!is_coherent_si(v.unit)) return false;
     return true;

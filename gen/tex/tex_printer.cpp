@@ -481,11 +481,13 @@ private:
         }
         // a fraction while both parts are short; else 1/den (short) times the numerator, which may
         // be cut; else the numerator times den^-1
-        // a numerator that is one sum needs no parentheses
+        // a numerator that is one sum needs no parentheses inside \frac{..}{..}; everywhere else
+        // (the forms below, where the numerator is one factor of a product) it keeps them
+        Piece top_piece = num;
         if (coef.empty() && up.size() == 1 && up[0].second == 1 && dag_.at(up[0].first).op == NodeOp::Add && !name_of(up[0].first))
-            num = sum(1, dag_.at(up[0].first));
-        const std::string top = num.toks.empty() ? (coef.empty() ? "1" : coef) : (coef.empty() ? "" : coef + "\\,") + num.text();
-        const double top_width = num.width() + text_width(coef);
+            top_piece = sum(1, dag_.at(up[0].first));
+        const std::string top = top_piece.toks.empty() ? (coef.empty() ? "1" : coef) : (coef.empty() ? "" : coef + "\\,") + top_piece.text();
+        const double top_width = top_piece.width() + text_width(coef);
         if (top_width <= kFractionWidth && den.width() <= kFractionWidth)
             return atom("\\frac{" + top + "}{" + den.text() + "}", std::max(top_width, den.width()) + 0.4, true);
         Piece p;

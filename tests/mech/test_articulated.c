@@ -7,8 +7,9 @@
  * Kane's method with the rates as speeds (articulated). The mechanisms are a branched tree with
  * full inertias, a prismatic joint, a prescribed time-dependent rotation, a force, a torque, a
  * genforce, a potential and a dissipation function, and a three-link spatial arm. The copies
- * share the parameter list, so one parameter block serves all of them. At a singular M the
- * articulated spelling returns EOM_ERR_SINGULAR_MASS like the mass-matrix one. */
+ * share the parameter list, so one parameter block serves all of them. At an exactly singular M
+ * (zero masses) the articulated spelling returns EOM_ERR_SINGULAR_MASS like the mass-matrix one
+ * (docs/generator.md: its pivot test is d > 0, not relative). */
 #include <stdio.h>
 #include <string.h>
 
