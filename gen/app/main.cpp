@@ -207,6 +207,17 @@ int generate(const Options &opt)
         for (const auto &m : file.models) known.insert(m.name), all_names.push_back(m.name);
         for (const auto &n : opt.only)
             if (!known.count(n)) usage_error("no model named '" + n + "' in " + opt.input);
+        // the registry (eom_models.c) lists every model's descriptor, which compiles in one real type
+        if (!opt.real && !file.models.empty()) {
+            auto type_of = [](const ModelAst &m) { return m.real.empty() ? std::string("double") : m.real; };
+            const ModelAst &first = file.models.front();
+            for (const auto &m : file.models)
+                if (type_of(m) != type_of(first))
+                    throw SourceError(m.pos, "model '" + m.name + "' is emitted in " + type_of(m) + " but model '" + first.name +
+                                                 "' (line " + std::to_string(first.pos.line) + ") in " + type_of(first) +
+                                                 ": the registry of one file compiles in one real type; give the models the "
+                                                 "same real line, or eomgen --real");
+        }
 
         Templates tpl;
         if (!opt.check) {  // --check writes nothing and needs no templates

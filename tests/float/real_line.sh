@@ -1,6 +1,7 @@
 #!/bin/sh
 # real_line.sh EOMGEN TEMPLATES MODELS.def - the real type of a model: its `real float` line emits
-# float, `--real double` overrides it (and --real float a model without the line), and float
+# float, `--real double` overrides it (and --real float a model without the line), a file whose
+# models differ in real type without --real is refused (its registry compiles in one type), and float
 # emission is deterministic (the same text after making 1000 GiNaC symbols first, as
 # tests/gen/determinism.sh checks for double).
 set -u
@@ -20,12 +21,21 @@ model plain "a model without one"
   der(x) = -sin(x)
 end
 DEF
-run() { out=$1; shift; "$eomgen" --templates "$templates" -o "$dir/$out" "$@" "$dir/m.def" || fail "eomgen $*"; }
-run default
-run double --real double
-run float --real float
-grep -q 'sinf(x\[0\])' "$dir/default/lined.c" || fail "the real float line does not emit float"
-grep -q 'sin(x\[0\])' "$dir/default/plain.c" || fail "a model without a real line is not double"
+run() { out=$1; def=$2; shift 2; "$eomgen" --templates "$templates" -o "$dir/$out" "$@" "$dir/$def" || fail "eomgen $*"; }
+sed -n '1,5p' "$dir/m.def" > "$dir/lined.def"
+sed -n '6,9p' "$dir/m.def" > "$dir/plain.def"
+run lined lined.def
+run plain plain.def
+run double m.def --real double
+run float m.def --real float
+if "$eomgen" --templates "$templates" -o "$dir/mixed" "$dir/m.def" 2> "$dir/mixed.err"; then
+    fail "a file of float and double models without --real is accepted"
+fi
+grep -q "m.def:6:1: model 'plain' is emitted in double but model 'lined' (line 1) in float" "$dir/mixed.err" ||
+    fail "the mixed file's error: $(cat "$dir/mixed.err")"
+[ ! -e "$dir/mixed/eom_models.c" ] || fail "the mixed file wrote a registry"
+grep -q 'sinf(x\[0\])' "$dir/lined/lined.c" || fail "the real float line does not emit float"
+grep -q 'sin(x\[0\])' "$dir/plain/plain.c" || fail "a model without a real line is not double"
 grep -q 'sin(x\[0\])' "$dir/double/lined.c" || fail "--real double does not override the real line"
 grep -q 'sinf(x\[0\])' "$dir/float/plain.c" || fail "--real float does not apply to a model without a line"
 "$eomgen" --templates "$templates" --real float -o "$dir/a" "$models" || fail "float generation"
