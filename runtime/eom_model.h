@@ -32,13 +32,7 @@ enum {
  * times the largest absolute row sum of B: the generated functions then return
  * EOM_ERR_SINGULAR_KINEMATICS. The generator refuses a model whose block is singular by this
  * measure at the initial state. */
-#ifdef EOM_REAL_IS_FLOAT
-/* In float, a rank-deficient block leaves pivots of rounding noise, about FLT_EPSILON (1.2e-7)
- * times its row sums, which 1e-10 would pass: the threshold is 1e-5 there. */
-#define EOM_KINEMATIC_PIVOT 1e-5f
-#else
 #define EOM_KINEMATIC_PIVOT 1e-10
-#endif
 
 /* All generated functions share these shapes; p points at the model's m_params struct. */
 typedef int (*eom_rhs_fn)(eom_real t, const eom_real *x, const eom_real *u, const void *p, eom_real *xdot);
