@@ -43,12 +43,14 @@ void compile_emitted(const EmittedModel &e, const char *cc)
 {
     char dir[] = "/tmp/eomfuzz.XXXXXX";
     if (!mkdtemp(dir)) finding("mkdtemp failed", dir);
-    std::string c_file;
+    std::string c_file, real_flag;
     for (const auto &f : e.files) {
+        // a model emitted for float (its `real float` line) compiles only in a float build
+        if (f.second.find("#if !defined(EOM_REAL_IS_FLOAT)") != std::string::npos) real_flag = " -DEOM_REAL_IS_FLOAT";
         std::ofstream(std::string(dir) + "/" + f.first, std::ios::binary) << f.second;
         if (f.first.size() > 2 && f.first.compare(f.first.size() - 2, 2, ".c") == 0) c_file = f.first;
     }
-    const std::string cmd = std::string(cc) + " -std=c99 -Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion -I" +
+    const std::string cmd = std::string(cc) + " -std=c99 -Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion" + real_flag + " -I" +
                             EOM_FUZZ_RUNTIME + " -fsyntax-only " + dir + "/" + c_file + " 2>&1";
     const int status = std::system(cmd.c_str());
     std::system((std::string("rm -rf ") + dir).c_str());
