@@ -176,14 +176,6 @@ std::string generator_digest()
     return hex64(fnv1a64(self));
 }
 
-// The file name without its directories: what the generated comments call the model file, the
-// same wherever the checkout lies.
-std::string base_name(const std::string &path)
-{
-    size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 int generate(const Options &opt)
 {
     // GiNaC numbers its symbols in the order they are made and orders terms by hashes of those

@@ -2,6 +2,7 @@
 #ifndef EOMGEN_DIAGNOSTICS_H
 #define EOMGEN_DIAGNOSTICS_H
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,14 @@ private:
 };
 
 std::string format_error(const std::string &file, const SourceError &e);
+
+// The file name without its directories: what generated files and documents call the model file,
+// the same wherever the checkout lies.
+std::string base_name(const std::string &path);
+
+// A subcommand's body, its errors reported as the generator reports them: a SourceError as
+// file:line:col: message (status 1), any other exception as "eomgen <command>: what" (status 2).
+int run_reporting_errors(const std::string &command, const std::string &input, const std::function<int()> &body);
 
 }  // namespace eomgen
 

@@ -4,6 +4,7 @@
 #include <cfloat>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 
 #include "lang/budget.h"
 
@@ -13,6 +14,25 @@ std::string format_error(const std::string &file, const SourceError &e)
 {
     if (e.pos().line == 0) return file + ": " + e.what();
     return file + ":" + std::to_string(e.pos().line) + ":" + std::to_string(e.pos().col) + ": " + e.what();
+}
+
+std::string base_name(const std::string &path)
+{
+    const size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+int run_reporting_errors(const std::string &command, const std::string &input, const std::function<int()> &body)
+{
+    try {
+        return body();
+    } catch (const SourceError &e) {
+        std::cerr << format_error(input, e) << "\n";
+        return 1;
+    } catch (const std::exception &e) {
+        std::cerr << "eomgen " << command << ": " << e.what() << "\n";
+        return 2;
+    }
 }
 
 namespace {

@@ -385,7 +385,7 @@ int run(const Options &opt)
         std::cerr << opt.input << ": cannot read the model file\n";
         return 2;
     }
-    try {
+    return run_reporting_errors("linearize", opt.input, [&] {
         FileAst file = parse_models(opt.input, source);
         const ModelAst *ast = nullptr;
         for (const auto &m : file.models)
@@ -451,13 +451,7 @@ int run(const Options &opt)
         else
             print_text(r);
         return 0;
-    } catch (const SourceError &e) {
-        std::cerr << format_error(opt.input, e) << "\n";
-        return 1;
-    } catch (const std::exception &e) {
-        std::cerr << "eomgen linearize: " << e.what() << "\n";
-        return 2;
-    }
+    });
 }
 
 }  // namespace

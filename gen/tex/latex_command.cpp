@@ -80,12 +80,6 @@ Options parse_args(int argc, char **argv)
     return o;
 }
 
-std::string base_name(const std::string &path)
-{
-    const size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 int run(const Options &opt)
 {
     std::string source;
@@ -93,7 +87,7 @@ int run(const Options &opt)
         std::cerr << opt.input << ": cannot read the model file\n";
         return 2;
     }
-    try {
+    return run_reporting_errors("latex", opt.input, [&] {
         const FileAst file = parse_models(opt.input, source);
         for (const auto &n : opt.only)
             if (std::none_of(file.models.begin(), file.models.end(), [&](const ModelAst &m) { return m.name == n; }))
@@ -111,13 +105,7 @@ int run(const Options &opt)
         else
             write_if_changed(opt.output, doc);
         return 0;
-    } catch (const SourceError &e) {
-        std::cerr << format_error(opt.input, e) << "\n";
-        return 1;
-    } catch (const std::exception &e) {
-        std::cerr << "eomgen latex: " << e.what() << "\n";
-        return 2;
-    }
+    });
 }
 
 }  // namespace
