@@ -89,6 +89,50 @@ public:
             }
         return R;
     }
+    // X^T I X of a composite inertia [[J, [h]x], [[h]x^T, m 1]] (J about the origin, h the first
+    // moment) by its blocks, where the congruence would build m E^T E and such from E's entries: a
+    // rotation, X = diag(E, E), gives J' = E^T J E and h' = E^T h; a translation by p, X = [[1, 0],
+    // [-[p]x, 1]], gives J' = J + m (p.p 1 - p p^T) + 2 (p.h) 1 - h p^T - p h^T and h' = h + m p.
+    M6 moved_composite(const M6 &I, const M6 &X, bool rotation, const std::array<Scaled, 3> &p)
+    {
+        const Scaled m = I[3 * 6 + 3];
+        std::array<Scaled, 3> h{neg(I[1 * 6 + 5]), I[0 * 6 + 5], neg(I[0 * 6 + 4])}, h2;
+        std::array<Scaled, 9> J, J2;
+        for (size_t i = 0; i < 3; ++i)
+            for (size_t k = 0; k < 3; ++k) J[i * 3 + k] = I[i * 6 + k];
+        if (rotation) {
+            std::array<Scaled, 9> P;  // J E
+            for (size_t i = 0; i < 3; ++i)
+                for (size_t k = 0; k < 3; ++k) P[i * 3 + k] = sum({mul(J[i * 3 + 0], X[0 * 6 + k]), mul(J[i * 3 + 1], X[1 * 6 + k]), mul(J[i * 3 + 2], X[2 * 6 + k])});
+            for (size_t i = 0; i < 3; ++i) {
+                h2[i] = sum({mul(X[0 * 6 + i], h[0]), mul(X[1 * 6 + i], h[1]), mul(X[2 * 6 + i], h[2])});
+                for (size_t k = i; k < 3; ++k)
+                    J2[i * 3 + k] = J2[k * 3 + i] = sum({mul(X[0 * 6 + i], P[0 * 3 + k]), mul(X[1 * 6 + i], P[1 * 3 + k]), mul(X[2 * 6 + i], P[2 * 3 + k])});
+            }
+        } else {
+            const Scaled pp = sum({mul(p[0], p[0]), mul(p[1], p[1]), mul(p[2], p[2])});
+            const Scaled ph = sum({mul(p[0], h[0]), mul(p[1], h[1]), mul(p[2], h[2])});
+            const Scaled diagonal = add(mul(m, pp), {2 * ph.c, ph.node});
+            for (size_t i = 0; i < 3; ++i) {
+                h2[i] = add(h[i], mul(m, p[i]));
+                for (size_t k = i; k < 3; ++k)
+                    J2[i * 3 + k] = J2[k * 3 + i] = sum({J[i * 3 + k], i == k ? diagonal : kZero, neg(mul(m, mul(p[i], p[k]))),
+                                                         neg(mul(h[i], p[k])), neg(mul(p[i], h[k]))});
+            }
+        }
+        M6 R;
+        R.fill(kZero);
+        for (size_t i = 0; i < 3; ++i) {
+            for (size_t k = 0; k < 3; ++k) R[i * 6 + k] = J2[i * 3 + k];
+            R[(3 + i) * 6 + 3 + i] = m;
+        }
+        // [h]x in the upper right, its transpose in the lower left
+        const Scaled hx[9] = {kZero, neg(h2[2]), h2[1], h2[2], kZero, neg(h2[0]), neg(h2[1]), h2[0], kZero};
+        for (size_t i = 0; i < 3; ++i)
+            for (size_t k = 0; k < 3; ++k) R[i * 6 + 3 + k] = R[(3 + k) * 6 + i] = hx[i * 3 + k];
+        return R;
+    }
+    static Scaled neg(const Scaled &a) { return {-a.c, a.node}; }
     std::array<Scaled, 3> cross(const Scaled *a, const Scaled *b)
     {
         return {sub(mul(a[1], b[2]), mul(a[2], b[1])), sub(mul(a[2], b[0]), mul(a[0], b[2])), sub(mul(a[0], b[1]), mul(a[1], b[0]))};
@@ -129,12 +173,14 @@ struct Link {
     M6 X = zero36();  // motion vectors from the parent's frame to this one's
     int coord = -1;   // the coordinate whose joint this is
     V6 S = zero6();   // the joint's motion per unit rate
+    bool rotation = false;                          // X = diag(E, E), else a translation by offset
+    std::array<Scaled, 3> offset{kZero, kZero, kZero};
     V6 prescribed_v = zero6(), c_joint = zero6();  // a prescribed transform's motion and its rate
     M6 inertia = zero36();
     V6 applied = zero6();  // forces and torques on the link, about its origin
     // the recursion's quantities
     V6 v = zero6(), c = zero6(), pA = zero6(), U = zero6(), a = zero6();
-    M6 IA = zero36();
+    M6 IA = zero36(), IC = zero36();  // articulated and composite inertias
     Scaled D = kZero, Dinv = kZero, w = kZero;
 };
 
@@ -272,6 +318,7 @@ private:
             joint_of_[static_cast<size_t>(coord)] = link;
         }
         l.coord = coord;
+        l.rotation = f.rotation;
         matrix b_dot(value.rows(), 1), b_ddot(value.rows(), 1);
         for (unsigned k = 0; k < value.rows(); ++k) {
             b_dot(k, 0) = rest(k, 0).diff(m_.time);
@@ -292,7 +339,7 @@ private:
             l.prescribed_v = converted(zero, b_dot);
             l.c_joint = converted(zero, b_ddot);
             // (w, v) -> (w, v - p x w)
-            Scaled p[3];
+            std::array<Scaled, 3> &p = l.offset;
             for (unsigned k = 0; k < 3; ++k) p[k] = e_.dag.from_ginac(f.offset(k, 0));
             for (size_t i = 0; i < 6; ++i) l.X[i * 6 + i] = {1, Dag::kOne};
             // -[p]x = [[0, p3, -p2], [-p3, 0, p1], [p2, -p1, 0]] in the lower left block
@@ -348,11 +395,13 @@ private:
             if (l.coord >= 0) vJ = al_.add(vJ, al_.scale(l.S, rate[static_cast<size_t>(l.coord)]));
             l.v = al_.add(al_.times(l.X, vp), vJ);
             l.c = al_.add(l.c_joint, al_.cross_motion(l.v, vJ));
-            l.IA = l.inertia;
+            l.IA = l.IC = l.inertia;
             l.pA = al_.add(al_.cross_force(l.v, al_.times(l.inertia, l.v)), al_.scale(l.applied, {-1, Dag::kOne}));
         }
-        for (size_t r = links_.size(); r-- > 0;) {  // inward: articulated inertias and bias forces
+        ArticulatedDynamics out{std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero)};
+        for (size_t r = links_.size(); r-- > 0;) {  // inward: articulated and composite inertias, bias forces
             Link &l = links_[r];
+            if (l.coord >= 0) out.diagonal[static_cast<size_t>(l.coord)] = al_.dot(l.S, al_.times(l.IC, l.S));
             M6 Ia = l.IA;
             V6 pa = l.pA;
             if (l.coord >= 0) {
@@ -369,11 +418,10 @@ private:
             }
             if (l.parent < 0) continue;
             Link &up = links_[static_cast<size_t>(l.parent)];
-            const M6 moved = al_.congruence(l.X, Ia);
-            for (size_t i = 0; i < 36; ++i) up.IA[i] = al_.add(up.IA[i], moved[i]);
+            const M6 moved = al_.congruence(l.X, Ia), composite = al_.moved_composite(l.IC, l.X, l.rotation, l.offset);
+            for (size_t i = 0; i < 36; ++i) up.IA[i] = al_.add(up.IA[i], moved[i]), up.IC[i] = al_.add(up.IC[i], composite[i]);
             up.pA = al_.add(up.pA, al_.times(l.X, pa, true));
         }
-        ArticulatedDynamics out{std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero)};
         V6 base = zero6();  // the base accelerates against gravity
         for (unsigned k = 0; k < 3; ++k) {
             const Scaled g = e_.dag.from_ginac(m_.gravity(k, 0));

@@ -10,7 +10,9 @@
 //   out:  v_i = X_i v_parent + v_J,  c_i = c_J + v_i x v_J,  I^A_i = sum of the link's masses,
 //         p^A_i = v_i x* I_i v_i - (applied forces and torques on the link)
 //   in:   U = I^A S, D = S.U, w = tau - S.p^A;  I^a = I^A - U U^T / D,  p^a = p^A + I^a c + U w / D
-//         (no joint: I^a = I^A, p^a = p^A + I^A c), added to the parent as X^T I^a X, X^T p^a
+//         (no joint: I^a = I^A, p^a = p^A + I^A c), added to the parent as X^T I^a X, X^T p^a;
+//         the composite inertia I^C (the link's and its descendants' masses, added to the parent
+//         as X^T I^C X) gives M_ii = S.I^C S
 //   out:  a_0 = (0, -gravity),  a'_i = X_i a_parent + c_i,  udot_i = (w - U.a'_i) / D,
 //         a_i = a'_i + S udot_i
 // with tau_i the coordinate's genforce, -dU/dq_i of the potentials and -dD/dqdot_i of the
@@ -33,7 +35,12 @@ namespace eomgen {
 
 struct ArticulatedDynamics {
     std::vector<Scaled> udot;    // one per speed
-    std::vector<Scaled> pivots;  // D of each joint, per speed: udot needs them positive
+    std::vector<Scaled> pivots;    // D of each joint, per speed
+    std::vector<Scaled> diagonal;  // M_ii = S.I^C S of each joint, per speed
+    // udot needs D > ldlt_pivot_threshold M_ii, the LDL^T factorization's test: D is the joint's
+    // inertia with the joints of its subtree b free, M_ii - M_ib M_bb^-1 M_bi (the pivot of an
+    // LDL^T that eliminates b first), so 0 < D <= M_ii where M is positive definite, and D is
+    // rounding noise of about eps M_ii, of either sign, where M is singular in exact arithmetic.
 };
 
 // The recursion on e's DAG, or nothing when the model is not a candidate (see above).

@@ -539,7 +539,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         Body mass_forcing;
         const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx);
         // the local arrays of model.c.in's functions, in reals: M, f (rhs); M, f, a, G, column
-        // (jac_x); M, f, G, column and a where it is solved for (jac_u); d (the articulated ones)
+        // (jac_x); M, f, G, column and a where it is solved for (jac_u); d and mii (the articulated ones)
         const long nn = static_cast<long>(n * n), nl = static_cast<long>(n), nxl = static_cast<long>(nx),
                    nul = static_cast<long>(m.inputs.size());
         const long factor = kLdltFactorLocals;  // the frame of <model>_factor, called after M and f
@@ -548,16 +548,22 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["MASS_FORCING_STACK"] = std::to_string((mass_forcing.temps + out.solve_reals) * out.real_bytes);
         const long factor_ops = ldlt_factor_operations(static_cast<int>(n)), solve_ops = ldlt_solve_operations(static_cast<int>(n));
         // rhs, jac_x and jac_u by the articulated-body recursion where it counts fewer operations
-        // (spelling.h); every function so spelled first computes the pivots d, which must be positive
+        // (spelling.h); every function so spelled first computes the pivots d and the diagonal mii
+        // of M, and refuses d <= ldlt_pivot_threshold mii as the factorization does (articulated.h)
         const std::optional<ArticulatedDynamics> aba =
             tpl.spelling == SpellingChoice::mass_matrix ? std::nullopt : articulated_dynamics(e, m, s);
+        const long pivot_test_ops = nl;  // threshold * mii[i], in the template
         bool aba_rhs = false;
         if (aba) {
             std::vector<Scaled> roots = aba->udot;
             roots.insert(roots.end(), aba->pivots.begin(), aba->pivots.end());
-            aba_rhs = articulated_chosen(tpl.spelling, e.dag.operation_count(roots), mass_forcing.ops + factor_ops + solve_ops);
+            roots.insert(roots.end(), aba->diagonal.begin(), aba->diagonal.end());
+            aba_rhs = articulated_chosen(tpl.spelling, e.dag.operation_count(roots) + pivot_test_ops,
+                                         mass_forcing.ops + factor_ops + solve_ops);
         }
-        const std::vector<Assignment> pivots = aba_rhs ? assign("d", aba->pivots) : std::vector<Assignment>{};
+        v["PIVOT_THRESHOLD"] = ctx.literal(ldlt_pivot_threshold(ctx));
+        const std::vector<Assignment> pivots =
+            aba_rhs ? concatenated(assign("d", aba->pivots), assign("mii", aba->diagonal)) : std::vector<Assignment>{};
         // the rows of udot in the states' array (xdot, J or B) of nx or nu columns, by `by` (none: udot)
         auto udot_rows = [&](const std::string &array, const std::vector<int> &by) {
             std::vector<Assignment> rows;
@@ -569,7 +575,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             return rows;
         };
         if (aba_rhs)
-            set_body(v, out, "RHS_BODY", "rhs", print_sections(e.dag, {pivots, udot_rows("xdot", {})}, helpers, ctx), nl);
+            set_body(v, out, "RHS_BODY", "rhs", print_sections(e.dag, {pivots, udot_rows("xdot", {})}, helpers, ctx), 2 * nl);
         else
             set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);
         bool aba_jac_x = false, aba_jac_u = false;
@@ -594,12 +600,12 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                 recursive = print_sections(e.dag, {pivots, udot_rows("J", e.x)}, aba_helpers, ctx);
                 // one function, so no larger than a piece of the mass-matrix jac_x may be (compile time)
                 aba_jac_x = recursive.ops <= kMaxOperationsPerFunction &&
-                            articulated_chosen(tpl.spelling, recursive.ops,
+                            articulated_chosen(tpl.spelling, recursive.ops + pivot_test_ops,
                                                whole.ops + factor_ops + static_cast<long>(nx + 1) * solve_ops);
             }
             if (aba_jac_x) {
                 helpers.insert(aba_helpers.begin(), aba_helpers.end());
-                set_body(v, out, "JAC_X_BODY", "jac_x", recursive, nl);
+                set_body(v, out, "JAC_X_BODY", "jac_x", recursive, 2 * nl);
             } else if (whole.ops <= kMaxOperationsPerFunction) {
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", whole, nn + 3 * nl + nl * nxl + factor + out.solve_reals);
@@ -625,9 +631,9 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             long locals = nul == 0 ? 0 : nn + 2 * nl + nl * nul + (uses_a ? nl : 0) + factor + out.solve_reals;
             if (aba_rhs && !e.u.empty()) {
                 Body recursive = print_sections(e.dag, {pivots, udot_rows("B", e.u)}, aba_helpers, ctx);
-                aba_jac_u = articulated_chosen(tpl.spelling, recursive.ops,
+                aba_jac_u = articulated_chosen(tpl.spelling, recursive.ops + pivot_test_ops,
                                                G.ops + factor_ops + static_cast<long>(m.inputs.size() + (uses_a ? 1 : 0)) * solve_ops);
-                if (aba_jac_u) G = recursive, G_helpers = aba_helpers, locals = nl;
+                if (aba_jac_u) G = recursive, G_helpers = aba_helpers, locals = 2 * nl;
             }
             helpers.insert(G_helpers.begin(), G_helpers.end());
             set_body(v, out, "JAC_U_BODY", "jac_u", G, locals);
