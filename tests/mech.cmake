@@ -131,6 +131,20 @@ add_test(NAME mech_articulated_spelled
   COMMAND bash -c "grep -q 'by the articulated-body recursion' tree_ab.h && grep -q 'by the articulated-body recursion' tree_kab.h && grep -q 'by the articulated-body recursion' arm_ab.h && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated)
 
+# The articulated spelling's pivot test, relative to M_ii (tests/mech/articulated_pivot.def, one
+# file generated into three libraries: articulated, mass-matrix and default spelling).
+mech_generated_library(eom_mech_pivot_ab ${_mech_dir}/articulated_pivot.def MODELS coax_ab chain_ab near_ab
+  ARGS --spelling articulated)
+mech_generated_library(eom_mech_pivot_mm ${_mech_dir}/articulated_pivot.def MODELS coax_mm chain_mm near_mm
+  ARGS --spelling mass_matrix)
+mech_generated_library(eom_mech_pivot_auto ${_mech_dir}/articulated_pivot.def MODELS coax_auto)
+eom_c_test(mech_articulated_pivot ${_mech_dir}/test_articulated_pivot.c
+  LIBS eom_mech_support eom_mech_pivot_ab eom_mech_pivot_mm eom_mech_pivot_auto)
+# the _ab models and the default spelling of coax are spelled by the recursion (rhs, jac_x, jac_u)
+add_test(NAME mech_articulated_pivot_spelled
+  COMMAND bash -c "for m in ../eom_mech_pivot_ab/coax_ab ../eom_mech_pivot_ab/chain_ab ../eom_mech_pivot_ab/near_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -c 'differentiating the articulated-body recursion' $m.c | grep -qx 2 || exit 1; done; grep -q 'by the articulated-body recursion' coax_auto.h && ! grep -q 'articulated-body' ../eom_mech_pivot_mm/coax_mm.h"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_pivot_auto)
+
 # Models where the default choice takes the articulated spelling: strict C99, and byte-identical
 # across processes, model orders and symbol offsets (tests/gen/articulated_cases.def).
 mech_generated_library(eom_mech_articulated_cases ${PROJECT_SOURCE_DIR}/tests/gen/articulated_cases.def)
@@ -141,7 +155,7 @@ add_test(NAME gen_deterministic_articulated
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gen/determinism.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
           ${PROJECT_SOURCE_DIR}/tests/gen/articulated_cases.def ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
 add_test(NAME gen_articulated_chosen
-  COMMAND bash -c "grep -q 'by the articulated-body recursion' chain7_planar.h && grep -q 'by the articulated-body recursion' chain5_3d.h"
+  COMMAND bash -c "grep -q 'by the articulated-body recursion' chain7_planar.h && grep -q 'by the articulated-body recursion' chain6_3d.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
 
 # Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).
