@@ -133,16 +133,17 @@ add_test(NAME mech_articulated_spelled
 
 # The articulated spelling's pivot test, relative to M_ii (tests/mech/articulated_pivot.def, one
 # file generated into three libraries: articulated, mass-matrix and default spelling).
-mech_generated_library(eom_mech_pivot_ab ${_mech_dir}/articulated_pivot.def MODELS coax_ab chain_ab near_ab
+mech_generated_library(eom_mech_pivot_ab ${_mech_dir}/articulated_pivot.def MODELS coax_ab pair_ab chain_ab near_ab
   ARGS --spelling articulated)
-mech_generated_library(eom_mech_pivot_mm ${_mech_dir}/articulated_pivot.def MODELS coax_mm chain_mm near_mm
+mech_generated_library(eom_mech_pivot_mm ${_mech_dir}/articulated_pivot.def MODELS coax_mm pair_mm chain_mm near_mm
   ARGS --spelling mass_matrix)
 mech_generated_library(eom_mech_pivot_auto ${_mech_dir}/articulated_pivot.def MODELS coax_auto)
 eom_c_test(mech_articulated_pivot ${_mech_dir}/test_articulated_pivot.c
   LIBS eom_mech_support eom_mech_pivot_ab eom_mech_pivot_mm eom_mech_pivot_auto)
-# the _ab models and the default spelling of coax are spelled by the recursion (rhs, jac_x, jac_u)
+# coax_ab and coax_auto are spelled by the recursion (rhs), pair_ab, chain_ab and near_ab in rhs,
+# jac_x and jac_u, coax_mm not
 add_test(NAME mech_articulated_pivot_spelled
-  COMMAND bash -c "for m in ../eom_mech_pivot_ab/coax_ab ../eom_mech_pivot_ab/chain_ab ../eom_mech_pivot_ab/near_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -c 'differentiating the articulated-body recursion' $m.c | grep -qx 2 || exit 1; done; grep -q 'by the articulated-body recursion' coax_auto.h && ! grep -q 'articulated-body' ../eom_mech_pivot_mm/coax_mm.h"
+  COMMAND bash -c "grep -q 'by the articulated-body recursion' ../eom_mech_pivot_ab/coax_ab.h || exit 1; for m in ../eom_mech_pivot_ab/pair_ab ../eom_mech_pivot_ab/chain_ab ../eom_mech_pivot_ab/near_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -c 'differentiating the articulated-body recursion' $m.c | grep -qx 2 || exit 1; done; grep -q 'by the articulated-body recursion' coax_auto.h && ! grep -q 'articulated-body' ../eom_mech_pivot_mm/coax_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_pivot_auto)
 
 # Models where the default choice takes the articulated spelling: strict C99, and byte-identical

@@ -1,10 +1,10 @@
 /* test_articulated_pivot.c - the articulated spelling's pivot test d > tol M_ii (gen/emit/
  * articulated.h), the LDL^T factorization's relative test, against the mass-matrix spelling of
  * the same model and an analytic solution (tests/mech/articulated_pivot.def):
- *   coax (M singular in exact arithmetic: two coaxial joints in a row): at 200 random states rhs,
- *     jac_x and jac_u of the articulated spelling, and rhs of the default spelling (which takes
- *     the recursion, mech_articulated_pivot_spelled), return what the mass-matrix spelling returns,
- *     which is EOM_ERR_SINGULAR_MASS at every state;
+ *   coax and pair (M singular in exact arithmetic: two coaxial joints in a row): at 200 random
+ *     states rhs, jac_x and jac_u of the articulated spelling, and rhs of coax's default spelling
+ *     (which takes the recursion; mech_articulated_pivot_spelled checks which functions do),
+ *     return what the mass-matrix spelling returns, which is EOM_ERR_SINGULAR_MASS at every state;
  *   chain (regular): EOM_OK everywhere and the same udot as the mass-matrix spelling to 1e-11;
  *   near (regular, d / M_11 = 1e-8): EOM_OK everywhere in both spellings, and udot equal to the
  *     analytic one to a tolerance from M's condition number (check_near). */
@@ -20,6 +20,8 @@
 #include "mech_util.h"
 #include "near_ab.h"
 #include "near_mm.h"
+#include "pair_ab.h"
+#include "pair_mm.h"
 
 #define POINTS 200
 #define MAXX 32
@@ -40,15 +42,16 @@ static void random_state(const eom_model *m, double *x)
     for (i = 0; i < m->nx; ++i) x[i] = uniform(i < m->nx / 2 ? 3.14159 : 3.0);
 }
 
-static void check_coax(void)
+/* rc of the articulated spelling ab (rhs, jac_x, jac_u) and of the default one au (rhs, unless
+ * NULL) against the mass-matrix spelling mm at random states, which must all be singular */
+static void check_singular(const eom_model *ab, const eom_model *mm, const eom_model *au)
 {
-    double x[MAXX], out[MAXX * MAXX], p_ab[64], p_mm[64], p_auto[64];
+    double x[MAXX], out[MAXX * MAXX], p_ab[64], p_mm[64], p_au[64];
     int k, singular = 0, ok_ab = 0;
-    const eom_model *ab = &coax_ab_model, *mm = &coax_mm_model, *au = &coax_auto_model;
-    MECH_CHECK(ab->nx <= MAXX && ab->params_size <= sizeof p_ab, "coax too large");
+    MECH_CHECK(ab->nx <= MAXX && ab->params_size <= sizeof p_ab, "%s too large", ab->name);
     ab->default_params(p_ab);
     mm->default_params(p_mm);
-    au->default_params(p_auto);
+    if (au) au->default_params(p_au);
     for (k = 0; k < POINTS; ++k) {
         int rc_mm, rc;
         random_state(ab, x);
@@ -56,20 +59,22 @@ static void check_coax(void)
         singular += rc_mm == EOM_ERR_SINGULAR_MASS;
         rc = ab->rhs(0.0, x, ab->u0, p_ab, out);
         ok_ab += rc == EOM_OK;
-        MECH_CHECK(rc == rc_mm, "coax_ab rhs at point %d: rc %d, coax_mm %d", k, rc, rc_mm);
-        rc = au->rhs(0.0, x, au->u0, p_auto, out);
-        MECH_CHECK(rc == rc_mm, "coax_auto rhs at point %d: rc %d, coax_mm %d", k, rc, rc_mm);
+        MECH_CHECK(rc == rc_mm, "%s rhs at point %d: rc %d, %s %d", ab->name, k, rc, mm->name, rc_mm);
+        if (au) {
+            rc = au->rhs(0.0, x, au->u0, p_au, out);
+            MECH_CHECK(rc == rc_mm, "%s rhs at point %d: rc %d, %s %d", au->name, k, rc, mm->name, rc_mm);
+        }
         rc_mm = mm->jac_x(0.0, x, mm->u0, p_mm, out);
         rc = ab->jac_x(0.0, x, ab->u0, p_ab, out);
-        MECH_CHECK(rc == rc_mm, "coax_ab jac_x at point %d: rc %d, coax_mm %d", k, rc, rc_mm);
+        MECH_CHECK(rc == rc_mm, "%s jac_x at point %d: rc %d, %s %d", ab->name, k, rc, mm->name, rc_mm);
         rc_mm = mm->jac_u(0.0, x, mm->u0, p_mm, out);
         rc = ab->jac_u(0.0, x, ab->u0, p_ab, out);
-        MECH_CHECK(rc == rc_mm, "coax_ab jac_u at point %d: rc %d, coax_mm %d", k, rc, rc_mm);
+        MECH_CHECK(rc == rc_mm, "%s jac_u at point %d: rc %d, %s %d", ab->name, k, rc, mm->name, rc_mm);
     }
     /* M is singular in exact arithmetic at every state */
-    MECH_CHECK(singular == POINTS, "coax_mm rhs singular at %d of %d points", singular, POINTS);
-    printf("coax: mass-matrix rhs singular at %d of %d states, articulated rhs EOM_OK at %d\n", singular, POINTS,
-           ok_ab);
+    MECH_CHECK(singular == POINTS, "%s rhs singular at %d of %d points", mm->name, singular, POINTS);
+    printf("%s: mass-matrix rhs singular at %d of %d states, articulated rhs EOM_OK at %d\n", ab->name, singular,
+           POINTS, ok_ab);
 }
 
 static void check_chain(void)
@@ -130,7 +135,8 @@ static void check_near(const eom_model *m)
 
 int main(void)
 {
-    check_coax();
+    check_singular(&coax_ab_model, &coax_mm_model, &coax_auto_model);
+    check_singular(&pair_ab_model, &pair_mm_model, NULL);
     check_chain();
     check_near(&near_ab_model);
     check_near(&near_mm_model);
