@@ -9,7 +9,7 @@
  * genforce, a potential and a dissipation function, and a three-link spatial arm. The copies
  * share the parameter list, so one parameter block serves all of them. At an exactly singular M
  * (zero masses) the articulated spelling returns EOM_ERR_SINGULAR_MASS like the mass-matrix one
- * (docs/generator.md: its pivot test is d > 0, not relative). */
+ * (a mass matrix singular only in rounding: test_articulated_pivot.c). */
 #include <stdio.h>
 #include <string.h>
 
