@@ -35,6 +35,25 @@ static void spindle_kinematic_rows(double t, const double *x, const double *u,
     qdot[0] = x[1];
 }
 
+/* The factorization of M, for every function below that solves with M: spindle_factor makes
+ * M = L D L^T in place, straight-line code: in the row-major M, the unit lower triangular L below
+ * the diagonal, 1 / d_j on it, L_ij d_j above it. It reads only the lower triangle of M. A pivot
+ * d_j that is not positive relative to M_jj means M is singular or indefinite at this state:
+ * EOM_ERR_SINGULAR_MASS. spindle_solve makes b := (L D L^T)^-1 b with those factors. */
+static int spindle_factor(double *M)
+{
+    double d;
+    d = M[0];
+    if (!(d > 1e-13 * M[0])) return EOM_ERR_SINGULAR_MASS;
+    M[0] = 1.0 / d;
+    return EOM_OK;
+}
+
+static void spindle_solve(const double *L, double *b)
+{
+    b[0] *= L[0];
+}
+
 /* M (lower triangle, all the factorization reads) and f of M udot = f; 3 operations. */
 static void spindle_mass_forcing_lower(double t, const double *x, const double *u,
                                        const spindle_params *p,
@@ -45,34 +64,46 @@ static void spindle_mass_forcing_lower(double t, const double *x, const double *
     f[0] = 0.0;
 }
 
-/* udot by the articulated-body recursion: the pivots d (one per joint, positive unless the mass
- * matrix is singular or indefinite: EOM_ERR_SINGULAR_MASS), then udot. */
+/* Solves M udot = f: M and f are computed, M is factorized, udot is never formed symbolically. */
 int spindle_rhs(double t, const double *x, const double *u, const spindle_params *p, double *xdot)
 {
-    double d[SPINDLE_NSPEEDS];
-    int i;
-    (void)t; (void)x; (void)u; (void)p;
-    d[0] = p->I3 + p->m*p->r*p->r;
-    for (i = 0; i < SPINDLE_NSPEEDS; ++i)
-        if (!(d[i] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    xdot[1] = 0.0;
-    for (i = 0; i < SPINDLE_NQ; ++i) xdot[i] = x[SPINDLE_NQ + i];
+    double M[SPINDLE_NSPEEDS * SPINDLE_NSPEEDS], f[SPINDLE_NSPEEDS];
+    int i, status;
+    spindle_mass_forcing_lower(t, x, u, p, M, f);
+    status = spindle_factor(M);
+    if (status != EOM_OK) return status;
+    spindle_solve(M, f);
+    for (i = 0; i < SPINDLE_NQ; ++i) {
+        xdot[i] = x[SPINDLE_NQ + i];
+        xdot[SPINDLE_NQ + i] = f[i];
+    }
     return spindle_all_finite(xdot, SPINDLE_NX);
 }
 
-/* d udot/dx by differentiating the articulated-body recursion (the pivots d first, as in rhs). */
+/* d udot/dx = M^-1 (df/dx - d(M a)/dx |a = udot fixed), reusing the factorization of M. */
 int spindle_jac_x(double t, const double *x, const double *u, const spindle_params *p, double *J)
 {
-    double d[SPINDLE_NSPEEDS];
-    int i, j;
+    double M[SPINDLE_NSPEEDS * SPINDLE_NSPEEDS], f[SPINDLE_NSPEEDS], a[SPINDLE_NSPEEDS],
+        G[SPINDLE_NSPEEDS * SPINDLE_NX];
+    double column[SPINDLE_NSPEEDS];
+    int i, j, status;
     (void)t; (void)x; (void)u; (void)p;
-    d[0] = p->I3 + p->m*p->r*p->r;
-    for (i = 0; i < SPINDLE_NSPEEDS; ++i)
-        if (!(d[i] > 0.0)) return EOM_ERR_SINGULAR_MASS;
-    J[2] = 0.0;
-    J[3] = 0.0;
-    for (i = 0; i < SPINDLE_NQ; ++i)
-        for (j = 0; j < SPINDLE_NX; ++j) J[i * SPINDLE_NX + j] = (j == SPINDLE_NQ + i) ? 1.0 : 0.0;
+    M[0] = p->I3 + p->m*p->r*p->r;
+    f[0] = 0.0;
+    status = spindle_factor(M);
+    if (status != EOM_OK) return status;
+    for (i = 0; i < SPINDLE_NSPEEDS; ++i) a[i] = f[i];
+    spindle_solve(M, a);
+    G[0] = 0.0;
+    G[1] = 0.0;
+    for (j = 0; j < SPINDLE_NX; ++j) {
+        for (i = 0; i < SPINDLE_NSPEEDS; ++i) column[i] = G[i * SPINDLE_NX + j];
+        spindle_solve(M, column);
+        for (i = 0; i < SPINDLE_NQ; ++i) {
+            J[i * SPINDLE_NX + j] = (j == SPINDLE_NQ + i) ? 1.0 : 0.0;
+            J[(SPINDLE_NQ + i) * SPINDLE_NX + j] = column[i];
+        }
+    }
     return spindle_all_finite(J, SPINDLE_NX * SPINDLE_NX);
 }
 

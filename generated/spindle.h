@@ -43,11 +43,11 @@ typedef struct spindle_params {
 /* Fills p with the default values from models.def. */
 void spindle_default_params(spindle_params *p);
 
-/* xdot = f(t, x, u, p); 3 operations by the articulated-body recursion (no mass matrix); stack
- * about 8 bytes. */
+/* xdot = f(t, x, u, p); 3 operations plus an LDL^T factorization of M (n = 1) and one solve; stack
+ * about 32 bytes. */
 int spindle_rhs(double t, const double *x, const double *u, const spindle_params *p, double *xdot);
-/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 3 operations, the derivatives of the
- * articulated-body recursion; stack about 8 bytes. */
+/* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 3 operations plus an LDL^T factorization of M (n
+ * = 1) and 3 solves; stack about 64 bytes. */
 int spindle_jac_x(double t, const double *x, const double *u, const spindle_params *p, double *J);
 /* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 3 operations; stack about 0 bytes. */
 int spindle_jac_u(double t, const double *x, const double *u, const spindle_params *p, double *B);
