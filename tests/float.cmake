@@ -55,8 +55,4 @@ add_test(NAME float_strict_articulated
                  ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated ${PROJECT_SOURCE_DIR}/runtime)
 set_tests_properties(float_strict_articulated PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
-# A constant that underflows float is refused, not emitted as 0.0f (tests/gen/float_underflow.def).
-add_test(NAME float_underflow_refused
-  COMMAND bash -c "d=$(mktemp -d); trap 'rm -rf $d' EXIT; out=$(\"$1\" --real float --templates \"$2\" -o $d \"$3\" 2>&1); rc=$?; [ $rc -ne 0 ] && echo \"$out\" | grep -q 'underflows float' && [ ! -e $d/float_underflow.c ]"
-          _ $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${PROJECT_SOURCE_DIR}/tests/gen/float_underflow.def)
-set_tests_properties(float_underflow_refused PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+# A constant that float cannot hold is a positioned error of the model: tests/gen/errors/float_*.def.

@@ -49,16 +49,20 @@ float read_float(const char *s) { return std::strtof(s, nullptr); }
 
 }  // namespace
 
+bool fits_float(double d)
+{
+    const float f = static_cast<float>(d);
+    return d == 0 || (std::isfinite(f) && std::fabs(f) >= FLT_MIN);
+}
+
 std::string PrintContext::literal(double d) const
 {
     if (!std::isfinite(d)) throw std::runtime_error("non-finite constant in an expression");
     if (d == 0) d = 0;  // -0.0 prints as 0.0: the sign of a zero constant is not the model's
     if (real_ == RealType::Double) return shortest_decimal(d, 17, read_double);
-    const float f = static_cast<float>(d);
-    if (!std::isfinite(f)) throw std::runtime_error("constant " + shortest_decimal(d, 17, read_double) + " overflows float");
-    if (d != 0 && std::fabs(f) < FLT_MIN)  // a subnormal or a zero would change the equations silently
-        throw std::runtime_error("constant " + shortest_decimal(d, 17, read_double) + " underflows float");
-    return shortest_decimal(f, 9, read_float) + "f";
+    if (!fits_float(d))
+        throw FloatRangeError(d, "constant " + shortest_decimal(d, 17, read_double) + " does not fit float");
+    return shortest_decimal(static_cast<float>(d), 9, read_float) + "f";
 }
 
 double PrintContext::tolerance(double in_double) const

@@ -6,6 +6,7 @@
 #define EOMGEN_PRINT_CONTEXT_H
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,17 @@ enum class RealType { Double, Float };
 std::optional<RealType> real_type_named(std::string_view name);
 const char *real_type_name(RealType r);
 
+// Whether the double d is zero or rounds to a normal float: a subnormal or a zero in place of a
+// nonzero constant, or an infinity, would change the equations silently.
+bool fits_float(double d);
+
+// literal() of a float context for a constant that does not fit float: the caller (the pipeline)
+// positions it at the model's text.
+struct FloatRangeError : std::runtime_error {
+    FloatRangeError(double value, const std::string &what) : std::runtime_error(what), value(value) {}
+    double value;
+};
+
 class PrintContext {
 public:
     explicit PrintContext(RealType real = RealType::Double) : real_(real) {}
@@ -24,7 +36,8 @@ public:
     // The C type: double or float.
     std::string type() const { return real_type_name(real_); }
     // The shortest literal of the type that reads back as d rounded to the type (1.5, 1.5f),
-    // always with a '.' or an exponent; throws std::runtime_error when d is not finite.
+    // always with a '.' or an exponent; throws std::runtime_error when d is not finite, and
+    // FloatRangeError in float when d does not fit float.
     std::string literal(double d) const;
     // The libm function of the type for the double one's name (sin, sinf); names of the
     // generator's own helpers (eom_sign) are the same in every context.

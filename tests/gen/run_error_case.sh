@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One parser/model error case: eomgen must exit 1, its first line of output must be exactly the
 # case's "# expect: LINE:COL: message" header as "file:LINE:COL: message", every "# expect-also: TEXT"
-# line must appear in the rest of the message, and no output file may be touched.
+# line must appear in the rest of the message, and no output file may be touched. A line
+# "# eomgen-args: ARGS" gives eomgen the words ARGS before the file (such as --real float).
 set -u
 eomgen=$1 templates=$2 case_file=$3
 expected="$case_file:$(sed -n '1s/^# expect: //p' "$case_file")"
@@ -15,7 +16,8 @@ done
 touch -d '2020-01-01 00:00:00' "$out"/*
 before=$(cd "$out" && ls -lA --time-style=full-iso && md5sum ./*)
 
-stderr=$("$eomgen" --templates "$templates" -o "$out" "$case_file" 2>&1 >/dev/null)
+read -r -a args <<< "$(sed -n 's/^# eomgen-args: //p' "$case_file")"
+stderr=$("$eomgen" "${args[@]}" --templates "$templates" -o "$out" "$case_file" 2>&1 >/dev/null)
 status=$?
 after=$(cd "$out" && ls -lA --time-style=full-iso && md5sum ./*)
 
