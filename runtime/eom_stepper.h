@@ -76,9 +76,11 @@ typedef struct eom_method eom_method;
 typedef size_t (*eom_work_size_fn)(const eom_method *method, const eom_model *model);
 
 /* Advance x (nx entries) from t to t + h. On success x holds the new state and, when err is not
- * NULL and the method is EMBEDDED, err holds the local error estimate (nx entries). On failure x is
- * left unchanged and the code says why: the model's own code, or EOM_ERR_NONFINITE when the new
- * state is not finite. work has at least work_size(method, model) eom_reals. */
+ * NULL and the method is an explicit pair (its tableau has embedded weights bhat: dopri5, dop853,
+ * vern8, vern9), err holds h sum_i (b_i - bhat_i) k_i, the difference of the pair's two solutions
+ * (nx entries); every other method leaves err alone. On failure x is left unchanged and the code
+ * says why: the model's own code, or EOM_ERR_NONFINITE when the new state is not finite. work has
+ * at least work_size(method, model) eom_reals. */
 typedef struct eom_stepper eom_stepper;
 typedef int (*eom_step_fn)(eom_stepper *s, eom_real t, eom_real h, eom_real *x, eom_real *err);
 
@@ -114,7 +116,7 @@ struct eom_method {
     eom_step_fn step;      /* one step of given size (every method) */
     eom_attempt_fn attempt; /* adaptive methods (EOM_METHOD_ADAPTIVE), else NULL */
     eom_accept_fn accept;   /* adaptive methods */
-    eom_dense_fn dense;     /* methods with EOM_METHOD_DENSE */
+    eom_dense_fn dense;     /* dense output; NULL for the fixed-step explicit and symplectic methods */
     eom_dense_prepare_fn dense_prepare; /* NULL unless dense output needs extra stages */
     void (*forget)(eom_stepper *s, eom_forget what); /* NULL for methods that keep no state */
 };
