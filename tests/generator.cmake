@@ -88,6 +88,13 @@ add_test(NAME gen_unit_fractions
           _ $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${PROJECT_SOURCE_DIR}/tests/gen/unit_fractions.def)
 set_tests_properties(gen_unit_fractions PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
+# Every unit the generator writes (models.def's descriptors, the 1/s of a dimensionless
+# coordinate's rate) parses back as the same unit.
+add_test(NAME gen_units_read_back
+  COMMAND bash ${EOM_GEN_TESTS}/unit_roundtrip.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
+          ${EOM_GENERATED_DIR} ${EOM_GEN_TESTS}/unit_roundtrip.def)
+set_tests_properties(gen_units_read_back PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
 # Unit test of the template filler (gen/emit/templates.*): edge cases of lines, blocks and errors.
 add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp)
 target_link_libraries(gen_templates_test PRIVATE eom_emit)

@@ -337,10 +337,11 @@ private:
         return d;
     }
 
-    // unit := '-' | '1' | product ;  product := power { ['*' | '/'] power }  (one precedence, left
-    // to right; a space is a product) ;  power := atom ['^' exponent] ;  atom := NAME | '(' product ')'
-    // exponent := ['-'] NUMBER | '(' ['-'] NUMBER ['/' NUMBER] ')'.  The text is the tokens with a
-    // space where two factors meet without an operator.
+    // unit := '-' | '1' | ['1' '/'] product ;  product := power { ['*' | '/'] power }  (one
+    // precedence, left to right; a space is a product) ;  power := atom ['^' exponent] ;
+    // atom := NAME | '(' product ')' ;  exponent := ['-'] NUMBER | '(' ['-'] NUMBER ['/' NUMBER] ')'.
+    // The text is the tokens with a space where two factors meet without an operator. The
+    // leading 1/ reads back the rate unit of a dimensionless coordinate (1/s, units.h).
     void parse_unit(Decl &d)
     {
         d.unit_pos = next().pos;
@@ -348,8 +349,13 @@ private:
             throw SourceError(d.unit_pos, "a unit [..] belongs on parameter, input, state, coordinate, speed and output lines, not on '" +
                                               d.keyword + "'");
         if (is_op("]")) throw SourceError(peek().pos, "empty unit '[]': write [-] or [1] for a dimensionless quantity");
-        if ((is_op("-") || (peek().kind == Tok::Number && peek().text == "1")) && is_op("]", 1)) {
+        const bool one = peek().kind == Tok::Number && peek().text == "1";
+        if ((is_op("-") || one) && is_op("]", 1)) {
             d.unit = next().text;
+        } else if (one && is_op("/", 1)) {
+            d.unit = next().text;
+            d.unit += next().text;
+            d.unit += unit_product();
         } else {
             d.unit = unit_product();
         }
