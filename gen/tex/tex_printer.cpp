@@ -312,12 +312,29 @@ private:
         return p;
     }
 
+    // the larger the deeper they nest, at least \bigl around a fraction: a reader matches them
+    // across the lines
+    static constexpr const char *kOpen[] = {"(", "\\bigl(", "\\Bigl("}, *kClose[] = {")", "\\bigr)", "\\Bigr)"};
+
+    // Whether p is one pair of parentheses and what they hold, with nothing after the closing one
+    // (a power): then a power of p needs no other pair.
+    static bool enclosed(const Piece &p)
+    {
+        if (p.toks.size() < 2) return false;
+        const Tok &open = p.toks.front(), &close = p.toks.back();
+        auto is = [](const std::string &text, const char *const *marks) {
+            return std::find(marks, marks + 3, text) != marks + 3;
+        };
+        if (!is(open.text, kOpen) || !is(close.text, kClose)) return false;
+        // the pair of parenthesized() is shallower than all it holds; an open mark inside is deeper
+        for (size_t i = 1; i + 1 < p.toks.size(); ++i)
+            if (p.toks[i].depth <= open.depth) return false;
+        return true;
+    }
+
     Piece parenthesized(Piece inner)
     {
         for (auto &t : inner.toks) t.depth++;
-        // the larger the deeper they nest, at least \bigl around a fraction: a reader matches them
-        // across the lines
-        static const char *const kOpen[] = {"(", "\\bigl(", "\\Bigl("}, *const kClose[] = {")", "\\bigr)", "\\Bigr)"};
         const int size = std::min(2, std::max(inner.nest, inner.tall ? 1 : 0));
         Piece p;
         p.append(kOpen[size], 0.6);
@@ -385,7 +402,7 @@ private:
                 p = atom("\\sqrt{" + a.text() + "}", a.width() + 1, a.tall);
             } else {
                 const Node &base = dag_.at(n.kids[0]);
-                Piece b = base.op == NodeOp::Var ? args[0] : parenthesized(args[0]);
+                Piece b = base.op == NodeOp::Var || enclosed(args[0]) ? args[0] : parenthesized(args[0]);
                 p = atom("{" + b.text() + "}^{" + args[1].text() + "}", b.width() + 0.7 * args[1].width(), b.tall);
             }
         } else if (n.fn == Builtin::abs) {
@@ -495,7 +512,7 @@ private:
             p = atom("\\frac{" + (coef.empty() ? std::string("1") : coef) + "}{" + den.text() + "}", den.width() + 0.4, true);
         } else {
             if (!coef.empty()) p.append(coef + "\\,", text_width(coef) + kThin);
-            Piece d = parenthesized(den);
+            Piece d = enclosed(den) ? den : parenthesized(den);  // a sum has its pair already
             d.toks.back().text += "^{-1}";
             d.toks.back().width += 1.4;
             d.tall = true;

@@ -13,7 +13,14 @@
 // sign, factor or term. An entry missing from the text, a name the transcription does not know
 // (a name left unmapped, as "m_f") or text that does not parse fails. A named subexpression
 // ("χ3", \chi_{3}) has the value of its definition ("χ3 = ..."), each defined in the ones before it.
+//
+// check_equations --doubled-parentheses TEX... - the TeX itself: no pair of parentheses, of any
+// size ((, \bigl(, \Bigl(, \left(), holds nothing but another pair (\bigl((a + b)\bigr)^{-1}).
+// pdftotext drops the large delimiters, so this reads the source.
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <iterator>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -268,10 +275,72 @@ Case helicopter()
     return c;
 }
 
+// The pairs of parentheses in the TeX at path whose content is one other pair, as "line: text".
+std::vector<std::string> doubled_parentheses(const std::string &path)
+{
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    const std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    static const char *const kOpen[] = {"\\left(", "\\biggl(", "\\Bigl(", "\\bigl(", "("};
+    static const char *const kClose[] = {"\\right)", "\\biggr)", "\\Bigr)", "\\bigr)", ")"};
+    auto match = [&](size_t i, const char *const *marks, size_t *len) {
+        for (size_t k = 0; k < 5; ++k)
+            if (s.compare(i, std::strlen(marks[k]), marks[k]) == 0) return *len = std::strlen(marks[k]), true;
+        return false;
+    };
+    auto blank_between = [&](size_t a, size_t b) {
+        return a <= b && s.find_first_not_of(" \t\n", a) >= b;
+    };
+    struct Pair {
+        size_t open, inner_start, close = 0, close_end = 0;
+    };
+    std::vector<Pair> open, closed;
+    std::vector<std::string> found;
+    for (size_t i = 0, len = 0; i < s.size();) {
+        if (match(i, kOpen, &len)) {
+            open.push_back({i, i + len});
+            i += len;
+        } else if (match(i, kClose, &len)) {
+            if (!open.empty()) {
+                Pair p = open.back();
+                open.pop_back();
+                p.close = i, p.close_end = i + len;
+                // the pair closed last, if it lies inside this one, is its outermost inner pair
+                if (!closed.empty() && closed.back().open >= p.inner_start && blank_between(p.inner_start, closed.back().open) &&
+                    blank_between(closed.back().close_end, p.close)) {
+                    const size_t line = 1 + static_cast<size_t>(std::count(s.begin(), s.begin() + static_cast<long>(p.open), '\n'));
+                    found.push_back(std::to_string(line) + ": " + s.substr(p.open, 40) + " ... " +
+                                    s.substr(closed.back().close, p.close_end - closed.back().close));
+                }
+                closed.push_back(p);
+            }
+            i += len;
+        } else {
+            ++i;
+        }
+    }
+    return found;
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
+    if (argc >= 2 && std::string(argv[1]) == "--doubled-parentheses") {
+        int failures = 0;
+        for (int k = 2; k < argc; ++k) {
+            try {
+                for (const std::string &f : doubled_parentheses(argv[k])) {
+                    std::printf("FAIL %s:%s: doubled parentheses\n", argv[k], f.c_str());
+                    ++failures;
+                }
+            } catch (const std::exception &e) {
+                std::printf("FAIL %s\n", e.what());
+                ++failures;
+            }
+        }
+        return failures ? 1 : 0;
+    }
     if (argc != 3) {
         std::fprintf(stderr, "usage: check_equations TEXT MODEL\n");
         return 2;

@@ -6,7 +6,8 @@
 # helicopter's M, U and generalized forces as docs/helicopter.md derives them); the names must be
 # mapped (lambda, epsilon, m_f, lambda_dot, q_dot as \lambda, \epsilon, m_{f}, \dot{\lambda},
 # \dot{q}) and never left raw in the text; the whole models.def must typeset too, its helicopter
-# section the same as the helicopter's document alone (determinism); with --name-above, the named
+# section the same as the helicopter's document alone (determinism); no pair of parentheses in any
+# document holds only another pair (check_equations --doubled-parentheses); with --name-above, the named
 # subexpressions defined once each and read back as their definitions; errors (an
 # unknown model, a model error, an unreadable file) exit as the other subcommands do and write
 # nothing.
@@ -71,6 +72,12 @@ if "$eomgen" latex -o "$dir/all.tex" "$models"; then
 else
   echo "FAIL models.def: eomgen latex"; fail=1
 fi
+# the reciprocal of a sum too wide for \frac: one pair of parentheses around the sum, here and in
+# every document above (the TeX is read: pdftotext drops the large delimiters)
+if render "$cases" reciprocal reciprocal; then
+  grep -qF '+ s)^{-1}' "$dir/reciprocal.tex" || { echo "FAIL reciprocal: not printed as a power -1"; fail=1; }
+fi
+"$check" --doubled-parentheses "$dir"/*.tex || fail=1
 # errors: exit status, message, and nothing written over an existing output
 echo keep > "$dir/out.tex"
 expect_error() {  # status pattern args...
