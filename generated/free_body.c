@@ -416,7 +416,7 @@ int free_body_jac_x(double t, const double *x, const double *u, const free_body_
     return free_body_all_finite(J, FREE_BODY_NX * FREE_BODY_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int free_body_jac_u(double t, const double *x, const double *u, const free_body_params *p,
                     double *B)
 {

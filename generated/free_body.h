@@ -52,7 +52,7 @@ int free_body_rhs(double t, const double *x, const double *u, const free_body_pa
  * (n = 6) and 13 solves; stack about 1240 bytes. */
 int free_body_jac_x(double t, const double *x, const double *u, const free_body_params *p,
                     double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 41 operations; stack about 24 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int free_body_jac_u(double t, const double *x, const double *u, const free_body_params *p,
                     double *B);
 /* y = []; 0 operations; stack about 0 bytes. */

@@ -622,7 +622,7 @@ int free_body_dcm_jac_x(double t, const double *x, const double *u, const free_b
     return free_body_dcm_all_finite(J, FREE_BODY_DCM_NX * FREE_BODY_DCM_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int free_body_dcm_jac_u(double t, const double *x, const double *u, const free_body_dcm_params *p,
                         double *B)
 {

@@ -53,7 +53,7 @@ int free_body_dcm_rhs(double t, const double *x, const double *u, const free_bod
  * (n = 6) and 19 solves; stack about 1656 bytes. */
 int free_body_dcm_jac_x(double t, const double *x, const double *u, const free_body_dcm_params *p,
                         double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 39 operations; stack about 24 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int free_body_dcm_jac_u(double t, const double *x, const double *u, const free_body_dcm_params *p,
                         double *B);
 /* y = []; 0 operations; stack about 0 bytes. */

@@ -641,7 +641,7 @@ int free_body_quat_jac_x(double t, const double *x, const double *u, const free_
     return free_body_quat_all_finite(J, FREE_BODY_QUAT_NX * FREE_BODY_QUAT_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int free_body_quat_jac_u(double t, const double *x, const double *u, const free_body_quat_params *p,
                          double *B)
 {

@@ -54,7 +54,7 @@ int free_body_quat_rhs(double t, const double *x, const double *u, const free_bo
  * (n = 6) and 14 solves; stack about 2064 bytes. */
 int free_body_quat_jac_x(double t, const double *x, const double *u, const free_body_quat_params *p,
                          double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 38 operations; stack about 24 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int free_body_quat_jac_u(double t, const double *x, const double *u, const free_body_quat_params *p,
                          double *B);
 /* y = []; 0 operations; stack about 0 bytes. */

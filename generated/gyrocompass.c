@@ -672,7 +672,7 @@ int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocomp
     return gyrocompass_all_finite(J, GYROCOMPASS_NX * GYROCOMPASS_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocompass_params *p,
                       double *B)
 {

@@ -66,7 +66,7 @@ int gyrocompass_rhs(double t, const double *x, const double *u, const gyrocompas
  * (n = 4) and 9 solves; stack about 2680 bytes. */
 int gyrocompass_jac_x(double t, const double *x, const double *u, const gyrocompass_params *p,
                       double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 547 operations; stack about 632 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int gyrocompass_jac_u(double t, const double *x, const double *u, const gyrocompass_params *p,
                       double *B);
 /* A = df/dx (NX*NX) and B = df/du (NX*NU), row-major as jac_x and jac_u, at the operating point

@@ -107,7 +107,7 @@ int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_para
     return kapitza_all_finite(J, KAPITZA_NX * KAPITZA_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_params *p, double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;

@@ -48,7 +48,7 @@ int kapitza_rhs(double t, const double *x, const double *u, const kapitza_params
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 18 operations plus an LDL^T factorization of M
  * (n = 1) and 3 solves; stack about 72 bytes. */
 int kapitza_jac_x(double t, const double *x, const double *u, const kapitza_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 13 operations; stack about 0 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int kapitza_jac_u(double t, const double *x, const double *u, const kapitza_params *p, double *B);
 /* y = []; 0 operations; stack about 0 bytes. */
 int kapitza_outputs(double t, const double *x, const double *u, const kapitza_params *p, double *y);

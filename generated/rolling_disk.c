@@ -221,7 +221,7 @@ int rolling_disk_jac_x(double t, const double *x, const double *u, const rolling
     return rolling_disk_all_finite(J, ROLLING_DISK_NX * ROLLING_DISK_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int rolling_disk_jac_u(double t, const double *x, const double *u, const rolling_disk_params *p,
                        double *B)
 {

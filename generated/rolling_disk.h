@@ -48,7 +48,7 @@ int rolling_disk_rhs(double t, const double *x, const double *u, const rolling_d
  * (n = 3) and 9 solves; stack about 432 bytes. */
 int rolling_disk_jac_x(double t, const double *x, const double *u, const rolling_disk_params *p,
                        double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 34 operations; stack about 24 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int rolling_disk_jac_u(double t, const double *x, const double *u, const rolling_disk_params *p,
                        double *B);
 /* y = []; 0 operations; stack about 0 bytes. */

@@ -76,7 +76,7 @@ int spindle_jac_x(double t, const double *x, const double *u, const spindle_para
     return spindle_all_finite(J, SPINDLE_NX * SPINDLE_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int spindle_jac_u(double t, const double *x, const double *u, const spindle_params *p, double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;

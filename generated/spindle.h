@@ -49,7 +49,7 @@ int spindle_rhs(double t, const double *x, const double *u, const spindle_params
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 3 operations, the derivatives of the
  * articulated-body recursion; stack about 8 bytes. */
 int spindle_jac_x(double t, const double *x, const double *u, const spindle_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 3 operations; stack about 0 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int spindle_jac_u(double t, const double *x, const double *u, const spindle_params *p, double *B);
 /* y = []; 0 operations; stack about 0 bytes. */
 int spindle_outputs(double t, const double *x, const double *u, const spindle_params *p, double *y);

@@ -176,7 +176,7 @@ int top_jac_x(double t, const double *x, const double *u, const top_params *p, d
     return top_all_finite(J, TOP_NX * TOP_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int top_jac_u(double t, const double *x, const double *u, const top_params *p, double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;

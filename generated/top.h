@@ -48,7 +48,7 @@ int top_rhs(double t, const double *x, const double *u, const top_params *p, dou
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 69 operations plus an LDL^T factorization of M
  * (n = 3) and 7 solves; stack about 400 bytes. */
 int top_jac_x(double t, const double *x, const double *u, const top_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 28 operations; stack about 56 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int top_jac_u(double t, const double *x, const double *u, const top_params *p, double *B);
 /* y = []; 0 operations; stack about 0 bytes. */
 int top_outputs(double t, const double *x, const double *u, const top_params *p, double *y);

@@ -195,7 +195,7 @@ int top_kane_jac_x(double t, const double *x, const double *u, const top_kane_pa
     return top_kane_all_finite(J, TOP_KANE_NX * TOP_KANE_NX);
 }
 
-/* d udot/du = M^-1 (df/du - d(M a)/du |a = udot fixed). */
+/* d udot/du: none, the model has no inputs (B has no entries). */
 int top_kane_jac_u(double t, const double *x, const double *u, const top_kane_params *p, double *B)
 {
     (void)t; (void)x; (void)u; (void)p; (void)B;

@@ -49,7 +49,7 @@ int top_kane_rhs(double t, const double *x, const double *u, const top_kane_para
 /* J[i*NX + j] = d xdot_i / d x_j, NX*NX row-major; 82 operations plus an LDL^T factorization of M
  * (n = 3) and 7 solves; stack about 408 bytes. */
 int top_kane_jac_x(double t, const double *x, const double *u, const top_kane_params *p, double *J);
-/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 23 operations; stack about 32 bytes. */
+/* B[i*NU + j] = d xdot_i / d u_j, NX*NU row-major; 0 operations; stack about 0 bytes. */
 int top_kane_jac_u(double t, const double *x, const double *u, const top_kane_params *p, double *B);
 /* y = []; 0 operations; stack about 0 bytes. */
 int top_kane_outputs(double t, const double *x, const double *u, const top_kane_params *p,

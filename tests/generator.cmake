@@ -95,6 +95,13 @@ add_test(NAME gen_units_read_back
           ${EOM_GENERATED_DIR} ${EOM_GEN_TESTS}/unit_roundtrip.def)
 set_tests_properties(gen_units_read_back PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
+# jac_u of a mechanical model without inputs: 0 operations in --stats and the header, an empty
+# body, a comment that says so.
+add_test(NAME gen_jac_u_without_inputs
+  COMMAND bash ${EOM_GEN_TESTS}/jac_u_without_inputs.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
+          ${PROJECT_SOURCE_DIR}/scripts/nlink.sh ${EOM_MODELS_DEF})
+set_tests_properties(gen_jac_u_without_inputs PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
 # Unit test of the template filler (gen/emit/templates.*): edge cases of lines, blocks and errors.
 add_executable(gen_templates_test ${EOM_GEN_TESTS}/templates_test.cpp)
 target_link_libraries(gen_templates_test PRIVATE eom_emit)

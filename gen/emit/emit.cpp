@@ -620,8 +620,10 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             v["JAC_U_F_ONLY"] = uses_a ? "" : "1";
             std::set<std::string> G_helpers, aba_helpers;
             Body G = print_sections(e.dag, {concatenated(by_u, kinematic_rows(e, s, e.u, "B"))}, G_helpers, ctx);
-            G.ops += mass_forcing.ops;  // counted with the M and f it calls for
-            G.temps += mass_forcing.temps;
+            if (!e.u.empty()) {  // counted with the M and f it calls for; without inputs it calls nothing
+                G.ops += mass_forcing.ops;
+                G.temps += mass_forcing.temps;
+            }
             long locals = nul == 0 ? 0 : nn + 2 * nl + nl * nul + (uses_a ? nl : 0) + factor + out.solve_reals;
             if (aba_rhs && !e.u.empty()) {
                 Body recursive = print_sections(e.dag, {pivots, udot_rows("B", e.u)}, aba_helpers, ctx);
@@ -641,8 +643,9 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["LDLT_USED"] = !aba_rhs || !aba_jac_x || v["LDLT_JAC_U"] == "1" || m.operating_point ? "1" : "";
         const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
         const std::string recursion = " by the articulated-body recursion (no mass matrix)";
-        v["JAC_U_NOTE"] = aba_jac_u ? " by differentiating the articulated-body recursion (the pivots d first, as in rhs)"
-                                    : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
+        v["JAC_U_NOTE"] = m.inputs.empty() ? ": none, the model has no inputs (B has no entries)"
+                          : aba_jac_u ? " by differentiating the articulated-body recursion (the pivots d first, as in rhs)"
+                                      : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
         v["RHS_NOTE"] = aba_rhs ? recursion : factorization + " and one solve";
         v["JAC_NOTE"] = aba_jac_x ? ", the derivatives of the articulated-body recursion" : factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
