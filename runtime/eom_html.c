@@ -78,6 +78,11 @@ int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_
                  EOM_HTML_MAX_BODIES);
         return EOM_ERR_BAD_ARGUMENT;
     }
+    if (m->njoints > EOM_HTML_MAX_JOINTS || (m->njoints > 0 && (m->joint_origins == NULL || m->joint_parents == NULL))) {
+        snprintf(h->message, sizeof h->message, "--html: draws at most %d joints, each with its origin and parent",
+                 EOM_HTML_MAX_JOINTS);
+        return EOM_ERR_BAD_ARGUMENT;
+    }
     if (tmpl == NULL || page == NULL)
         return fail(h, EOM_ERR_IO, "the page or its template could not be opened");
     if (!copy_to_data_line(tmpl, page))
@@ -96,6 +101,15 @@ int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_
     fputs("],\n\"parents\": [", page);
     for (k = 0; k < m->npoints; ++k)
         fprintf(page, "%s%d", k > 0 ? ", " : "", m->point_parents != NULL ? m->point_parents[k] : -2);
+    fputs("],\n\"joints\": [", page);
+    for (k = 0; k < m->njoints; ++k) {
+        fputs(k > 0 ? ", {\"name\": " : "{\"name\": ", page);
+        put_json_string(page, m->joint_names != NULL ? m->joint_names[k] : "?");
+        fprintf(page, ", \"parent\": %d}", m->joint_parents[k]);
+    }
+    fputs("],\n\"point_joints\": [", page);
+    for (k = 0; k < m->npoints; ++k)
+        fprintf(page, "%s%d", k > 0 ? ", " : "", m->njoints > 0 && m->point_joints != NULL ? m->point_joints[k] : -1);
     fputs("],\n\"samples\": [", page);
     return ferror(page) ? fail(h, EOM_ERR_IO, "writing the page failed") : EOM_OK;
 }
@@ -104,7 +118,9 @@ int eom_html_observer(void *ctx, const eom_sim *sim, eom_real t, const eom_real 
 {
     eom_html *h = (eom_html *)ctx;
     eom_real r[3 * EOM_HTML_MAX_POINTS], b[EOM_BODY_POSE_ENTRIES * EOM_HTML_MAX_BODIES];
+    eom_real j[3 * EOM_HTML_MAX_JOINTS];
     const int nb = sim->model->nbodies > 0 ? sim->model->nbodies : 0;
+    const int nj = sim->model->njoints > 0 ? sim->model->njoints : 0;
     int k, rc;
     if (h->next != NULL && (rc = h->next(h->next_ctx, sim, t, x, y)) != EOM_OK)
         return rc;
@@ -116,6 +132,10 @@ int eom_html_observer(void *ctx, const eom_sim *sim, eom_real t, const eom_real 
     /* the time keeps twelve digits, for long runs sampled finely */
     if (nb > 0 && (rc = sim->model->body_poses(t, x, sim->u, sim->params, b)) != EOM_OK) {
         snprintf(h->message, sizeof h->message, "--html: the body poses failed at t = %.17g", (double)t);
+        return rc;
+    }
+    if (nj > 0 && (rc = sim->model->joint_origins(t, x, sim->u, sim->params, j)) != EOM_OK) {
+        snprintf(h->message, sizeof h->message, "--html: the joint origins failed at t = %.17g", (double)t);
         return rc;
     }
     if (h->samples == 0)
@@ -133,6 +153,8 @@ int eom_html_observer(void *ctx, const eom_sim *sim, eom_real t, const eom_real 
     for (k = 0; k < EOM_BODY_POSE_ENTRIES * nb; ++k)
         if (k % EOM_BODY_POSE_ENTRIES < 12)
             put_number(h->page, b[k]);
+    for (k = 0; k < 3 * nj; ++k)
+        put_number(h->page, j[k]);
     fputc(']', h->page);
     ++h->samples;
     return ferror(h->page) ? EOM_ERR_IO : EOM_OK;

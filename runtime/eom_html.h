@@ -2,10 +2,12 @@
  *
  * The page is a template (web/src/page.html, built with three.js inlined: docs/runtime.md) with
  * one line "@EOM_DATA@", which is replaced by the run as JSON: the model's name and description,
- * its named points and their parents (eom_model.point_parents), and one array per sample
- * [t, x_0, y_0, z_0, x_1, ..., c_0 (3), R_0 (9), c_1, R_1, ...] of the points' inertial positions
- * from model->positions, then each rigid body's centre of mass and rotation (row-major, body
- * axes to the base frame) from model->body_poses. After the samples, "bodies" gives per body its
+ * its named points and their parents (eom_model.point_parents), its joints ("joints": name and
+ * parent, eom_model.joint_parents) and the joint each point hangs from ("point_joints"), and one
+ * array per sample [t, x_0, y_0, z_0, x_1, ..., c_0 (3), R_0 (9), c_1, R_1, ..., j_0 (3), j_1,
+ * ...] of the points' positions in the base frame from model->positions, each rigid body's
+ * centre of mass and rotation (row-major, body axes to the base frame) from model->body_poses,
+ * then each joint's origin from model->joint_origins. After the samples, "bodies" gives per body its
  * name and the ellipsoid that draws it (eom_ellipsoid.h) from its mass and inertia at the first
  * sample: "axes" (semi-axes) and "principal" (row-major, its principal axes as columns in body
  * axes), or null axes when it has none. The caller opens and closes both files (eomsim.c);
@@ -18,7 +20,7 @@
 
 #include "eom_sim.h"
 
-enum { EOM_HTML_MAX_POINTS = 256, EOM_HTML_MAX_BODIES = 64 };
+enum { EOM_HTML_MAX_POINTS = 256, EOM_HTML_MAX_BODIES = 64, EOM_HTML_MAX_JOINTS = 256 };
 
 typedef struct eom_html {
     FILE *page;           /* the page being written */
@@ -34,8 +36,8 @@ typedef struct eom_html {
 
 /* Checks that the model can be drawn, copies the template to the page up to its data line and
  * writes the run's header. EOM_ERR_BAD_ARGUMENT when the model has no positions function, more
- * than EOM_HTML_MAX_POINTS points or EOM_HTML_MAX_BODIES bodies (checked first), or the template
- * has no data line;
+ * than EOM_HTML_MAX_POINTS points, EOM_HTML_MAX_BODIES bodies or EOM_HTML_MAX_JOINTS joints
+ * (checked first), or the template has no data line;
  * EOM_ERR_IO when tmpl or page is NULL (not opened) or writing fails; message says which. */
 int eom_html_begin(eom_html *h, const eom_sim *sim, FILE *tmpl, FILE *page, eom_observer_fn next,
                    void *next_ctx);

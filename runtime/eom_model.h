@@ -90,6 +90,13 @@ typedef struct eom_model {
     int nbodies;
     const char *const *body_names;
     eom_out_fn body_poses;       /* EOM_BODY_POSE_ENTRIES per body: centre of mass (3), rotation of its axes to the base frame (9, row-major), mass, inertia about the centre of mass in its axes (I11, I22, I33, I12, I13, I23) */
+    /* Joints, the origins of the frames where a moving rotation acts (mechanical models; 0 / NULL
+     * when a model has none), for drawing them: */
+    int njoints;
+    const char *const *joint_names;
+    const int *joint_parents;    /* the joint each hangs from: an index (smaller than its own), -1 fixed in the base frame, -2 free (a moving translation between) */
+    const int *point_joints;     /* npoints: the joint each named point hangs from, -1 when point_parents says */
+    eom_out_fn joint_origins;    /* 3*njoints: x, y, z of each joint in the base frame */
 } eom_model;
 
 /* Values per body of eom_model.body_poses. */

@@ -246,6 +246,9 @@ TemplateValues interface_values(const SystemInterface &m, const PrintContext &ct
     for (const char *key : {"BODIES", "BODY_LIST", "BODY_NAMES"}) v[key] = "";
     v["NBODIES"] = "0";
     v["BODY_NAMES_REF"] = v["BODY_POSES_REF"] = "NULL";
+    for (const char *key : {"JOINTS", "JOINT_NAMES", "JOINT_PARENTS", "JOINT_LIST", "POINT_JOINTS", "POINT_JOINTS_LIST"}) v[key] = "";
+    v["NJOINTS"] = "0";
+    for (const char *key : {"JOINT_NAMES_REF", "JOINT_PARENTS_REF", "POINT_JOINTS_REF", "JOINT_ORIGINS_REF"}) v[key] = "NULL";
     return v;
 }
 
@@ -489,6 +492,43 @@ void body_pose_values(TemplateValues &v, EmittedModel &out, const MechModel &m, 
     if (!names.empty()) set_body(v, out, "BODY_POSES_BODY", "body_poses", function_body(m, {poses}, helpers, ctx));
 }
 
+// <model>_joint_origins: the origin of each joint (model/skeleton.h), 3 values each; with
+// <model>_joint_names, <model>_joint_parents and <model>_point_joints, for drawing the joints.
+void joint_values(TemplateValues &v, EmittedModel &out, const MechModel &m, std::set<std::string> &helpers,
+                  const PrintContext &ctx)
+{
+    const Joints js = joints_of(m);
+    Entries origins;
+    std::vector<std::string> names, parents, list, hangs, hang_list;
+    for (size_t j = 0; j < js.joints.size(); ++j) {
+        const Joint &J = js.joints[j];
+        for (unsigned c = 0; c < 3; ++c) origins.push_back({"r[" + std::to_string(3 * j + c) + "]", J.r(c, 0)});
+        names.push_back("\"" + J.name + "\"");
+        parents.push_back(std::to_string(J.parent));
+        list.push_back(J.name + ": " + (J.parent == JOINT_FIXED  ? "fixed"
+                                        : J.parent == JOINT_FREE ? "free"
+                                                                 : js.joints[static_cast<size_t>(J.parent)].name));
+    }
+    for (size_t k = 0; k < js.point_joints.size(); ++k) {
+        const int j = js.point_joints[k];
+        hangs.push_back(std::to_string(j));
+        if (j >= 0) hang_list.push_back(m.points[k].name + ": " + js.joints[static_cast<size_t>(j)].name);
+    }
+    const bool any = !names.empty();
+    v["JOINTS"] = any ? "1" : "";
+    v["NJOINTS"] = std::to_string(names.size());
+    v["JOINT_NAMES"] = join(names, ", ");
+    v["JOINT_PARENTS"] = join(parents, ", ");
+    v["JOINT_LIST"] = join(list, ", ");
+    v["POINT_JOINTS"] = join(hangs, ", ");
+    v["POINT_JOINTS_LIST"] = hang_list.empty() ? "none" : join(hang_list, ", ");
+    v["JOINT_NAMES_REF"] = any ? m.name + "_joint_names" : "NULL";
+    v["JOINT_PARENTS_REF"] = any ? m.name + "_joint_parents" : "NULL";
+    v["POINT_JOINTS_REF"] = any ? m.name + "_point_joints" : "NULL";
+    v["JOINT_ORIGINS_REF"] = any ? m.name + "_joint_origins_any" : "NULL";
+    if (any) set_body(v, out, "JOINT_ORIGINS_BODY", "joint_origins", function_body(m, {origins}, helpers, ctx));
+}
+
 }  // namespace
 
 std::vector<const InverseBlock *> emitted_inverse_blocks(const MechModel &m, const EquationsOfMotion &s)
@@ -717,6 +757,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     }
     set_body(v, out, "POSITIONS_BODY", "positions", function_body(m, {pos}, helpers, ctx));
     body_pose_values(v, out, m, helpers, ctx);
+    joint_values(v, out, m, helpers, ctx);
     v["MECHANICAL"] = "1";
     v["NOT_MECHANICAL"] = "";
     v["NPOINTS"] = std::to_string(m.points.size());

@@ -144,3 +144,110 @@ std::vector<int> point_parents(const MechModel &m)
 }
 
 }  // namespace eomgen
+
+namespace eomgen {
+
+namespace {
+
+// e depends on something other than the parameters (a coordinate, an input, t): a joint moves.
+bool moves(const ex &e, const MechModel &m)
+{
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+        bool parameter = false;
+        for (const Variable &p : m.params) parameter = parameter || p.sym == *it;
+        if (!parameter) return true;
+    }
+    return false;
+}
+
+bool has_cyclic(const matrix &r, const MechModel &m)
+{
+    for (const CyclicLine &c : m.cyclic)
+        for (unsigned i = 0; i < 3; ++i)
+            if (r(i, 0).has(c.symbol)) return true;
+    return false;
+}
+
+class JointFinder {
+public:
+    JointFinder(const MechModel &m, Joints &out) : m_(m), out_(out), samples_{Sample(0), Sample(1)} {}
+
+    // The joint at position r, or -1.
+    int at(const matrix &r)
+    {
+        for (size_t j = 0; j < out_.joints.size(); ++j)
+            if (same_position(out_.joints[j].r, r, samples_)) return static_cast<int>(j);
+        return -1;
+    }
+
+    // Walks a chain, adding its joints; name names the joint its last moving rotation acts at,
+    // where that joint is unnamed. Returns the joint the chain's end hangs from (an index,
+    // JOINT_FIXED or JOINT_FREE).
+    int walk(const Chain &chain, const std::string &name)
+    {
+        matrix R = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)), o(3, 1);
+        int last = JOINT_FIXED, named = -1;
+        for (const Factor &f : chain) {
+            if (f.rotation) {
+                if (f.orientation >= 0 || moves(f.angle, m_)) {
+                    if (!has_cyclic(o, m_)) {
+                        int j = at(o);
+                        if (j < 0) {
+                            j = static_cast<int>(out_.joints.size());
+                            out_.joints.push_back({"", o, last});
+                        }
+                        last = named = j;
+                    } else {
+                        last = JOINT_FREE;
+                    }
+                }
+                R = R.mul(f.R);
+            } else {
+                o = o.add(R.mul(f.offset));
+                for (unsigned i = 0; i < 3; ++i)
+                    if (moves(f.offset(i, 0), m_)) last = JOINT_FREE;
+            }
+        }
+        if (named >= 0 && out_.joints[static_cast<size_t>(named)].name.empty()) out_.joints[static_cast<size_t>(named)].name = name;
+        return last;
+    }
+
+    // Point k hangs from joint `end` (walk's result for its chain) unless a named point sits on
+    // its chain below that joint.
+    int point_joint(size_t k, int end)
+    {
+        if (end < 0) return -1;
+        const NamedPoint &p = m_.points[k];
+        const std::vector<matrix> js = joints(p.at.chain);
+        for (size_t j = js.size(); j-- > 0;) {
+            if (same_position(js[j], p.r, samples_)) continue;
+            for (size_t q = 0; q < m_.points.size(); ++q)
+                if (q != k && same_position(m_.points[q].r, js[j], samples_)) return -1;
+            if (same_position(js[j], out_.joints[static_cast<size_t>(end)].r, samples_)) return end;
+        }
+        return -1;
+    }
+
+private:
+    const MechModel &m_;
+    Joints &out_;
+    Sample samples_[2];
+};
+
+}  // namespace
+
+Joints joints_of(const MechModel &m)
+{
+    Joints out;
+    JointFinder finder(m, out);
+    for (const NamedFrame &f : m.frames) finder.walk(f.chain, f.name);
+    std::vector<int> ends;
+    for (const NamedPoint &p : m.points) ends.push_back(finder.walk(p.at.chain, "frame of " + p.name));
+    for (size_t j = 0; j < out.joints.size(); ++j)
+        if (out.joints[j].name.empty()) out.joints[j].name = "joint " + std::to_string(j);
+    for (size_t k = 0; k < m.points.size(); ++k) out.point_joints.push_back(finder.point_joint(k, ends[k]));
+    return out;
+}
+
+}  // namespace eomgen

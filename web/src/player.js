@@ -1,12 +1,17 @@
-// The player of eomsim --html pages: draws the named points of a mechanical model as balls, a
-// stick from each point to its parent (eom_model.point_parents: another point, -1 the inertial
-// origin, -2 none), and each point's path, and plays the samples written by eomsim.
+// The player of eomsim --html pages: draws the named points of a mechanical model as balls, its
+// joints (eom_model.joint_origins: the origins of the frames where a moving rotation acts) as
+// purple markers (a box for a joint fixed in the base frame, a small sphere for a moving one),
+// a stick from each point to the joint it hangs from (eom_model.point_joints) or else to its
+// parent (eom_model.point_parents: another point, -1 the inertial origin, -2 none), a stick from
+// each joint to its parent joint (eom_model.joint_parents), and each point's path, and plays the
+// samples written by eomsim.
 //
 // Each rigid body is drawn as the translucent ellipsoid of uniform density with its mass and
 // inertia (runtime/eom_ellipsoid.h), placed at its centre of mass and turned with its axes.
 //
 // The data (page <script id="eom-data">): {model, description, method, points: [names],
-// parents: [ints], samples: [[t, x0, y0, z0, x1, ..., then per body c (3), R (9)], ...],
+// parents: [ints], joints: [{name, parent}], point_joints: [ints], samples: [[t, x0, y0, z0,
+// x1, ..., then per body c (3), R (9), then per joint its origin (3)], ...],
 // bodies: [{name, axes: [a, b, c] or null, principal: [9]}]} (runtime/eom_html.h).
 // A model whose points all keep one coordinate constant is planar and gets a fixed camera
 // looking along that axis (pan and zoom only); others get a perspective camera, z up, with orbit
@@ -20,12 +25,21 @@ const BALL_COLOR = 0xe8701a;
 const STICK_COLOR = 0x555555;
 const PATH_COLOR = 0x7fa7d9;
 const BODY_COLOR = 0x2e9e5b;
+const JOINT_COLOR = 0x7b2fbe;
 const ORIGIN = -1;
+const NONE = -2;
 
 const data = JSON.parse(document.getElementById('eom-data').textContent);
 const samples = data.samples;
 const n = data.points.length;
 const bodies = data.bodies || [];
+const joints = data.joints || [];
+const pointJoints = data.point_joints || [];
+const nj = joints.length;
+const jointBase = 1 + 3 * n + 12 * bodies.length; // joint j's origin: samples[i][jointBase + 3 j ..]
+// A point with a joint hangs from it; otherwise from its parent point or the origin.
+const hangsFromJoint = (k) => pointJoints[k] !== undefined && pointJoints[k] >= 0;
+const toOrigin = (k) => !hangsFromJoint(k) && data.parents[k] === ORIGIN;
 const t0 = samples[0][0];
 const tEnd = samples[samples.length - 1][0];
 
@@ -45,6 +59,7 @@ function extend(v, c) {
   hi[c] = Math.max(hi[c], v);
 }
 for (const s of samples) for (let k = 0; k < 3 * n; ++k) extend(s[1 + k], k % 3);
+for (const s of samples) for (let k = 0; k < 3 * nj; ++k) extend(s[jointBase + k], k % 3);
 // A body's ellipsoid reaches at most its largest semi-axis from its centre.
 bodies.forEach((b, k) => {
   if (!b.axes) return;
@@ -58,7 +73,7 @@ bodies.forEach((b, k) => {
       }
     }
 });
-if (data.parents.includes(ORIGIN)) for (let c = 0; c < 3; ++c) extend(0, c);
+if (data.parents.some((_, k) => toOrigin(k))) for (let c = 0; c < 3; ++c) extend(0, c);
 for (let c = 0; c < 3; ++c) if (!(lo[c] <= hi[c])) lo[c] = hi[c] = 0;
 const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) || 1;
 const center = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
@@ -66,11 +81,13 @@ const center = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2
 // about which alone every body turns.
 const plo = [Infinity, Infinity, Infinity];
 const phi = [-Infinity, -Infinity, -Infinity];
+const coordinates = [...Array(3 * n).keys()].map((k) => 1 + k).concat([...Array(3 * nj).keys()].map((k) => jointBase + k));
 for (const s of samples)
-  for (let k = 0; k < 3 * n; ++k)
-    if (s[1 + k] !== null) {
-      plo[k % 3] = Math.min(plo[k % 3], s[1 + k]);
-      phi[k % 3] = Math.max(phi[k % 3], s[1 + k]);
+  for (const i of coordinates)
+    if (s[i] !== null) {
+      const c = (i - (i < jointBase ? 1 : jointBase)) % 3;
+      plo[c] = Math.min(plo[c], s[i]);
+      phi[c] = Math.max(phi[c], s[i]);
     }
 const turnsOnlyAbout = (c) => samples.every((s) => bodies.every((b, k) => {
   const R = s.slice(4 + 3 * n + 12 * k, 13 + 3 * n + 12 * k);
@@ -156,11 +173,27 @@ for (let k = 0; k < n; ++k) {
   scene.add(ball);
   balls.push(ball);
   const stick = new THREE.Mesh(stickGeometry, stickMaterial);
-  stick.visible = data.parents[k] !== -2;
+  stick.visible = hangsFromJoint(k) || data.parents[k] !== NONE;
   scene.add(stick);
   sticks.push(stick);
 }
-if (data.parents.includes(ORIGIN)) {
+// The joints: markers larger than the sticks and smaller than the balls (a joint at a named
+// point is inside its ball), and a stick from each joint to its parent joint.
+const jointMaterial = new THREE.MeshPhongMaterial({ color: JOINT_COLOR, shininess: 20 });
+const fixedGeometry = new THREE.BoxGeometry(1, 1, 1).scale(3.4 * stickRadius, 3.4 * stickRadius, 3.4 * stickRadius);
+const movingGeometry = new THREE.SphereGeometry(2.4 * stickRadius, 24, 12);
+const jointMarkers = [];
+const jointSticks = [];
+for (let j = 0; j < nj; ++j) {
+  const marker = new THREE.Mesh(joints[j].parent === ORIGIN ? fixedGeometry : movingGeometry, jointMaterial);
+  scene.add(marker);
+  jointMarkers.push(marker);
+  const stick = new THREE.Mesh(stickGeometry, stickMaterial);
+  stick.visible = false;
+  scene.add(stick);
+  jointSticks.push(stick);
+}
+if (data.parents.some((_, k) => toOrigin(k))) {
   const pivot = new THREE.Mesh(new THREE.BoxGeometry(1, 1, 1).scale(2.5 * stickRadius, 2.5 * stickRadius, 2.5 * stickRadius),
     new THREE.MeshPhongMaterial({ color: 0x222222 }));
   scene.add(pivot);
@@ -213,14 +246,13 @@ function sampleBefore(t) {
   return a;
 }
 
-// Point k at time t, linear between the samples.
-function positionAt(t, k, out) {
+// The 3 values at samples' index c at time t (point k: c = 1 + 3 k), linear between the samples.
+function positionAt(t, c, out) {
   const i = sampleBefore(t);
   const j = Math.min(i + 1, samples.length - 1);
   const a = samples[i];
   const b = samples[j];
   const w = b[0] > a[0] ? Math.min(Math.max((t - a[0]) / (b[0] - a[0]), 0), 1) : 0;
-  const c = 1 + 3 * k;
   if (a[c] === null || b[c] === null || a[c + 1] === null || b[c + 1] === null || a[c + 2] === null || b[c + 2] === null)
     return false;
   out.set(a[c] + w * (b[c] - a[c]), a[c + 1] + w * (b[c + 1] - a[c + 1]), a[c + 2] + w * (b[c + 2] - a[c + 2]));
@@ -255,24 +287,32 @@ function placeBody(t, k) {
 }
 
 const up = new THREE.Vector3(0, 1, 0);
-const from = new THREE.Vector3();
+const origin = new THREE.Vector3(0, 0, 0);
 const delta = new THREE.Vector3();
+// Sets stick between the shown objects a and b (null: nothing to connect).
+function connect(stick, a, b) {
+  stick.visible = a !== null && b !== null && a.visible && b.visible;
+  if (!stick.visible) return;
+  delta.subVectors(a.position, b.position);
+  const length = delta.length();
+  stick.visible = length > 0;
+  if (!stick.visible) return;
+  stick.position.copy(b.position).addScaledVector(delta, 0.5);
+  stick.quaternion.setFromUnitVectors(up, delta.divideScalar(length));
+  stick.scale.set(1, length, 1);
+}
+const originMark = { visible: true, position: origin };
 function place(t) {
   for (let k = 0; k < bodies.length; ++k) placeBody(t, k);
-  for (let k = 0; k < n; ++k) balls[k].visible = positionAt(t, k, balls[k].position);
+  for (let k = 0; k < n; ++k) balls[k].visible = positionAt(t, 1 + 3 * k, balls[k].position);
+  for (let j = 0; j < nj; ++j) jointMarkers[j].visible = positionAt(t, jointBase + 3 * j, jointMarkers[j].position);
   for (let k = 0; k < n; ++k) {
     const parent = data.parents[k];
-    if (parent === -2) continue;
-    if (parent === ORIGIN) from.set(0, 0, 0);
-    else from.copy(balls[parent].position);
-    delta.subVectors(balls[k].position, from);
-    const length = delta.length();
-    sticks[k].visible = balls[k].visible && (parent === ORIGIN || balls[parent].visible) && length > 0;
-    if (!sticks[k].visible) continue;
-    sticks[k].position.copy(from).addScaledVector(delta, 0.5);
-    sticks[k].quaternion.setFromUnitVectors(up, delta.divideScalar(length));
-    sticks[k].scale.set(1, length, 1);
+    if (hangsFromJoint(k)) connect(sticks[k], balls[k], jointMarkers[pointJoints[k]]);
+    else connect(sticks[k], balls[k], parent === ORIGIN ? originMark : parent === NONE ? null : balls[parent]);
   }
+  for (let j = 0; j < nj; ++j)
+    connect(jointSticks[j], jointMarkers[j], joints[j].parent >= 0 ? jointMarkers[joints[j].parent] : null);
 }
 
 function render() {
