@@ -1,6 +1,7 @@
 # eomsim --html: eom_model.point_parents against hand-read models (tests/web/test_point_parents.c),
 # eom_model.body_poses and the bodies' ellipsoids against hand-written kinematics and the spindle's
-# ellipsoid (tests/web/test_body_poses.c),
+# ellipsoid (tests/web/test_body_poses.c), eom_model's joints against hand-written kinematics of
+# tests/web/joints.def and models.def and rigid links at random states (tests/web/test_joints.c),
 # the command line and the page's data (tests/web/html_cli_test.sh), and the page in headless
 # chromium (tests/web/anim_test.mjs), which needs what scripts/install-deps.sh installs
 # (chromium, web/node_modules); without it that test fails and says so, rather than passing
@@ -14,6 +15,11 @@ if(TARGET eomsim)
   target_compile_options(anim_body_poses PRIVATE ${EOM_STRICT_C_FLAGS})
   target_link_libraries(anim_body_poses PRIVATE eom_runtime_test_support)
   add_test(NAME anim_body_poses COMMAND anim_body_poses)
+  mech_generated_library(eom_web_joints ${CMAKE_CURRENT_SOURCE_DIR}/web/joints.def)
+  add_executable(anim_joints ${CMAKE_CURRENT_SOURCE_DIR}/web/test_joints.c)
+  target_compile_options(anim_joints PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(anim_joints PRIVATE eom_web_joints eom_runtime_test_support)
+  add_test(NAME anim_joints COMMAND anim_joints)
   add_test(NAME anim_eomsim_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/html_cli_test.sh $<TARGET_FILE:eomsim>)
   if(EOM_WEB_PAGE)
     add_test(NAME anim_browser
