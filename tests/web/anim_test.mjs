@@ -5,7 +5,11 @@
 // projection of each named point, the point computed from the CSV's state by hand-written
 // kinematics (the double pendulum's two links; the helicopter's positions as printed in the exam
 // solution, models.def's expect lines), and no ball where the point is at another time of the
-// run. The page must report the time it shows and log no console error.
+// run. The joints (the origins where a moving rotation acts, eom_model.joint_origins) must show
+// their marker at their hand-computed projection where no ball covers them: the double
+// pendulum's fixed pivot at the origin, the helicopter's pivot at the origin and its pitch axis,
+// Rz(lambda) Rx(epsilon) [0, La, 0], which is no named point; and no marker where the moving
+// joints are at other times. The page must report the time it shows and log no console error.
 // The spindle (models.def: one body, the uniform ellipsoid of semi-axes 1, 0.1, 0.05, its
 // principal axes turned by beta = 0.4 from the body frame, turning freely at q = 0.3 + 0.5 t on
 // an arm r = 0.5) must show its ellipsoid's colour along the long axis at angle q + beta from its
@@ -37,6 +41,8 @@ function doublePendulum(s) {
   const b1 = [l1 * Math.sin(s.q1), -l1 * Math.cos(s.q1), 0];
   return [b1, [b1[0] + l2 * Math.sin(s.q1 + s.q2), b1[1] - l2 * Math.cos(s.q1 + s.q2), 0]];
 }
+// Its joints not inside a ball: the pivot (the second joint is bob1's ball).
+const doublePendulumJoints = () => [[0, 0, 0]];
 function helicopter(s) {
   const La = 0.66;
   const Lh = 0.18;
@@ -50,6 +56,12 @@ function helicopter(s) {
   ];
   return [rotor(Lh), rotor(-Lh), [Lw * sin(l) * cos(e), -Lw * cos(l) * cos(e), -Lw * sin(e)]];
 }
+// The pivot of travel and elevation, and the pitch axis Rz(lambda) Rx(epsilon) [0, La, 0].
+function helicopterJoints(s) {
+  const La = 0.66;
+  const { sin, cos } = Math;
+  return [[0, 0, 0], [-La * sin(s.lambda) * cos(s.epsilon), La * cos(s.lambda) * cos(s.epsilon), La * sin(s.epsilon)]];
+}
 
 const cases = [
   {
@@ -58,13 +70,17 @@ const cases = [
     times: [0, 0.8, 2.3],
     points: ['bob1', 'bob2'],
     kinematics: doublePendulum,
+    joints: ['pivot'],
+    jointKinematics: doublePendulumJoints,
   },
   {
     model: 'helicopter',
     run: ['--h', '0.01', '--t-end', '3', '--x0', 'epsilon=0.3', '--x0', 'p=0.5', '--x0', 'lambda_dot=1.2', '--u', 'F_f=0.5'],
-    times: [0, 1.1, 2.6],
+    times: [0, 1.1, 1.8, 2.6],
     points: ['front_rotor', 'back_rotor', 'counterweight'],
     kinematics: helicopter,
+    joints: ['pivot', 'pitch axis'],
+    jointKinematics: helicopterJoints,
   },
 ];
 
@@ -75,7 +91,14 @@ function isBall(png, x, y) {
   const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
   return r - b > 80 && r > g + 20;
 }
-function ballFraction(png, x, y) {
+// The joints' purple (player.js JOINT_COLOR 0x7b2fbe), lit: red and blue above green; the ball's
+// orange, the grey sticks, the blue paths and axes and the white background are not.
+function isJoint(png, x, y) {
+  const i = 4 * (png.width * y + x);
+  const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+  return b > g + 40 && r > g + 20;
+}
+function ballFraction(png, x, y, colour = isBall) {
   let hits = 0;
   let all = 0;
   for (let dy = -2; dy <= 2; ++dy)
@@ -84,7 +107,7 @@ function ballFraction(png, x, y) {
       const py = Math.round(y) + dy;
       if (px < 0 || py < 0 || px >= png.width || py >= png.height) continue;
       ++all;
-      if (isBall(png, px, py)) ++hits;
+      if (colour(png, px, py)) ++hits;
     }
   return all > 0 ? hits / all : 0;
 }
@@ -108,6 +131,7 @@ const check = (ok, what) => {
 };
 
 const browser = await launchChromium(args.chromium);
+const jointsSeen = {}; // model: how many times each joint was looked at (not under a name)
 try {
   for (const c of cases) {
     const pagePath = join(args.out, `${c.model}.html`);
@@ -127,6 +151,10 @@ try {
           V: camera.matrixWorldInverse.elements,
           left: cv.left, top: cv.top, width: cv.width, height: cv.height,
           text: document.getElementById('time').textContent,
+          labels: [...document.querySelectorAll('.label')].map((e) => {
+            const b = e.getBoundingClientRect();
+            return [b.left, b.top, b.right, b.bottom];
+          }),
         };
       }, row.t);
       const shot = await page.screenshot();
@@ -151,7 +179,34 @@ try {
         }
       }
       check(probes >= 3, `${c.model} t=${row.t}: ${probes} places the points pass through elsewhere show no ball`);
+      const joints = c.jointKinematics(row).map((r) => project(cam, r));
+      // a point's name is written over the scene: a joint under it is not looked at
+      const labelled = (px) => cam.labels.some((b) => px[0] >= b[0] - 3 && px[0] <= b[2] + 3 && px[1] >= b[1] - 3 && px[1] <= b[3] + 3);
+      joints.forEach((px, k) => {
+        jointsSeen[c.model] = jointsSeen[c.model] || c.joints.map(() => 0);
+        if (labelled(px)) {
+          console.log(`skip ${c.model} t=${row.t}: joint ${c.joints[k]} is under a point's name`);
+          return;
+        }
+        ++jointsSeen[c.model][k];
+        const f = ballFraction(png, px[0], px[1], isJoint);
+        check(f >= 0.8, `${c.model} t=${row.t}: joint ${c.joints[k]} at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}) is drawn (${(100 * f).toFixed(0)} % joint) [${file}]`);
+      });
+      // Where the joints are at the run's other times, 40 px from every joint: no joint marker.
+      let jointProbes = 0;
+      for (const other of rows.filter((_, i) => i % 25 === 0)) {
+        for (const px of c.jointKinematics(other).map((r) => project(cam, r))) {
+          if (joints.some((h) => Math.hypot(h[0] - px[0], h[1] - px[1]) < 40)) continue;
+          if (px[0] < 0 || px[1] < 0 || px[0] >= png.width || px[1] >= png.height) continue;
+          ++jointProbes;
+          if (ballFraction(png, px[0], px[1], isJoint) > 0.2)
+            check(false, `${c.model} t=${row.t}: a joint marker at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}), where a joint is at t=${other.t}`);
+        }
+      }
+      if (c.joints.length > 1) check(jointProbes >= 3, `${c.model} t=${row.t}: ${jointProbes} places the joints pass through elsewhere show no joint`);
     }
+    c.joints.forEach((name, k) =>
+      check(jointsSeen[c.model][k] >= 2, `${c.model}: joint ${name} looked at ${jointsSeen[c.model][k]} times, not under a name`));
     check(errors.length === 0, `${c.model}: no console errors${errors.length ? ': ' + errors.join('; ') : ''}`);
     await page.close();
   }

@@ -155,7 +155,9 @@ const stickRadius = 0.012 * size;
 const ballGeometry = new THREE.SphereGeometry(ballRadius, 32, 16);
 const ballMaterial = new THREE.MeshPhongMaterial({ color: BALL_COLOR, shininess: 30 });
 const stickGeometry = new THREE.CylinderGeometry(stickRadius, stickRadius, 1, 16);
-const stickMaterial = new THREE.MeshPhongMaterial({ color: STICK_COLOR });
+// The sticks go beneath the balls and joint markers (drawn first, writing no depth): a stick that
+// points at the camera would otherwise hide the marker of the joint it starts from.
+const stickMaterial = new THREE.MeshPhongMaterial({ color: STICK_COLOR, depthWrite: false });
 const balls = [];
 const sticks = [];
 const tags = []; // the names, placed up and right of the balls on the screen by render()
@@ -173,6 +175,7 @@ for (let k = 0; k < n; ++k) {
   scene.add(ball);
   balls.push(ball);
   const stick = new THREE.Mesh(stickGeometry, stickMaterial);
+  stick.renderOrder = -1;
   stick.visible = hangsFromJoint(k) || data.parents[k] !== NONE;
   scene.add(stick);
   sticks.push(stick);
@@ -189,6 +192,7 @@ for (let j = 0; j < nj; ++j) {
   scene.add(marker);
   jointMarkers.push(marker);
   const stick = new THREE.Mesh(stickGeometry, stickMaterial);
+  stick.renderOrder = -1;
   stick.visible = false;
   scene.add(stick);
   jointSticks.push(stick);
