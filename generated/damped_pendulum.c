@@ -210,6 +210,20 @@ int damped_pendulum_body_poses(double t, const double *x, const double *u,
 
 const char *const damped_pendulum_body_names[DAMPED_PENDULUM_NBODIES] = { "rod" };
 
+int damped_pendulum_joint_origins(double t, const double *x, const double *u,
+                                  const damped_pendulum_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    return damped_pendulum_all_finite(r, 3 * DAMPED_PENDULUM_NJOINTS);
+}
+
+const char *const damped_pendulum_joint_names[DAMPED_PENDULUM_NJOINTS] = { "arm" };
+const int damped_pendulum_joint_parents[DAMPED_PENDULUM_NJOINTS] = { -1 };
+const int damped_pendulum_point_joints[DAMPED_PENDULUM_NPOINTS] = { 0 };
+
 const double damped_pendulum_x0[DAMPED_PENDULUM_NX] = { 0.3, 0.0 };
 const char *const damped_pendulum_state_names[DAMPED_PENDULUM_NX] = { "q", "q_dot" };
 const double damped_pendulum_u0[DAMPED_PENDULUM_NU] = { 0.0 };
@@ -236,6 +250,11 @@ static int damped_pendulum_body_poses_any(double t, const double *x, const doubl
                                           double *r)
 {
     return damped_pendulum_body_poses(t, x, u, (const damped_pendulum_params *)p, r);
+}
+static int damped_pendulum_joint_origins_any(double t, const double *x, const double *u,
+                                             const void *p, double *r)
+{
+    return damped_pendulum_joint_origins(t, x, u, (const damped_pendulum_params *)p, r);
 }
 static void damped_pendulum_defaults_any(void *p) { damped_pendulum_default_params((damped_pendulum_params *)p); }
 static int damped_pendulum_rhs_any(double t, const double *x, const double *u, const void *p,
@@ -319,6 +338,11 @@ const eom_model damped_pendulum_model = {
     "m",
     1,
     damped_pendulum_body_names,
-    damped_pendulum_body_poses_any
+    damped_pendulum_body_poses_any,
+    1,
+    damped_pendulum_joint_names,
+    damped_pendulum_joint_parents,
+    damped_pendulum_point_joints,
+    damped_pendulum_joint_origins_any
 };
 #endif

@@ -86,6 +86,18 @@ enum { DAMPED_PENDULUM_NBODIES = 1 };
 int damped_pendulum_body_poses(double t, const double *x, const double *u,
                                const damped_pendulum_params *p, double *r);
 extern const char *const damped_pendulum_body_names[DAMPED_PENDULUM_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (0 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: arm: fixed.
+ * Points on joints: rod: arm. */
+enum { DAMPED_PENDULUM_NJOINTS = 1 };
+int damped_pendulum_joint_origins(double t, const double *x, const double *u,
+                                  const damped_pendulum_params *p, double *r);
+extern const char *const damped_pendulum_joint_names[DAMPED_PENDULUM_NJOINTS];
+extern const int damped_pendulum_joint_parents[DAMPED_PENDULUM_NJOINTS];
+extern const int damped_pendulum_point_joints[DAMPED_PENDULUM_NPOINTS];
 
 /* Default initial state. */
 extern const double damped_pendulum_x0[DAMPED_PENDULUM_NX];

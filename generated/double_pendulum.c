@@ -233,6 +233,23 @@ int double_pendulum_positions(double t, const double *x, const double *u,
     return double_pendulum_all_finite(r, 3 * DOUBLE_PENDULUM_NPOINTS);
 }
 
+int double_pendulum_joint_origins(double t, const double *x, const double *u,
+                                  const double_pendulum_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    r[3] = p->l1*sin(x[0]);
+    r[4] = -(cos(x[0])*p->l1);
+    r[5] = 0.0;
+    return double_pendulum_all_finite(r, 3 * DOUBLE_PENDULUM_NJOINTS);
+}
+
+const char *const double_pendulum_joint_names[DOUBLE_PENDULUM_NJOINTS] = { "link1", "link2" };
+const int double_pendulum_joint_parents[DOUBLE_PENDULUM_NJOINTS] = { -1, 0 };
+const int double_pendulum_point_joints[DOUBLE_PENDULUM_NPOINTS] = { 0, -1 };
+
 const double double_pendulum_x0[DOUBLE_PENDULUM_NX] = { 0.5, -0.3, 0.0, 0.0 };
 const char *const double_pendulum_state_names[DOUBLE_PENDULUM_NX] = { "q1", "q2", "q1_dot", "q2_dot" };
 const double double_pendulum_u0[DOUBLE_PENDULUM_NU] = { 0.0, 0.0 };
@@ -254,6 +271,11 @@ static const size_t double_pendulum_param_offsets[DOUBLE_PENDULUM_NP] = { offset
     offsetof(double_pendulum_params, m2), offsetof(double_pendulum_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
+static int double_pendulum_joint_origins_any(double t, const double *x, const double *u,
+                                             const void *p, double *r)
+{
+    return double_pendulum_joint_origins(t, x, u, (const double_pendulum_params *)p, r);
+}
 static void double_pendulum_defaults_any(void *p) { double_pendulum_default_params((double_pendulum_params *)p); }
 static int double_pendulum_rhs_any(double t, const double *x, const double *u, const void *p,
                                    double *xdot)
@@ -336,6 +358,11 @@ const eom_model double_pendulum_model = {
     "m",
     0,
     NULL,
-    NULL
+    NULL,
+    2,
+    double_pendulum_joint_names,
+    double_pendulum_joint_parents,
+    double_pendulum_point_joints,
+    double_pendulum_joint_origins_any
 };
 #endif

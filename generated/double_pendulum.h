@@ -79,6 +79,18 @@ extern const char *const double_pendulum_point_names[DOUBLE_PENDULUM_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (bob1: origin, bob2: bob1). */
 extern const int double_pendulum_point_parents[DOUBLE_PENDULUM_NPOINTS];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (5 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: link1: fixed, link2: link1.
+ * Points on joints: bob1: link1. */
+enum { DOUBLE_PENDULUM_NJOINTS = 2 };
+int double_pendulum_joint_origins(double t, const double *x, const double *u,
+                                  const double_pendulum_params *p, double *r);
+extern const char *const double_pendulum_joint_names[DOUBLE_PENDULUM_NJOINTS];
+extern const int double_pendulum_joint_parents[DOUBLE_PENDULUM_NJOINTS];
+extern const int double_pendulum_point_joints[DOUBLE_PENDULUM_NPOINTS];
 
 /* Default initial state. */
 extern const double double_pendulum_x0[DOUBLE_PENDULUM_NX];

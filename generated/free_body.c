@@ -522,6 +522,20 @@ int free_body_body_poses(double t, const double *x, const double *u, const free_
 
 const char *const free_body_body_names[FREE_BODY_NBODIES] = { "rb" };
 
+int free_body_joint_origins(double t, const double *x, const double *u, const free_body_params *p,
+                            double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = x[2];
+    return free_body_all_finite(r, 3 * FREE_BODY_NJOINTS);
+}
+
+const char *const free_body_joint_names[FREE_BODY_NJOINTS] = { "b" };
+const int free_body_joint_parents[FREE_BODY_NJOINTS] = { -2 };
+const int free_body_point_joints[FREE_BODY_NPOINTS] = { -1 };
+
 const double free_body_x0[FREE_BODY_NX] = { 0.0, 0.0, 0.0, 0.0, 0.2, 0.1, 0.3, 1.0, -0.2, 1.0, 0.0,
                                             0.5 };
 const char *const free_body_state_names[FREE_BODY_NX] = { "x", "y", "z", "psi", "theta", "phi", "w1", "w2", "w3", "v1", "v2", "v3" };
@@ -546,6 +560,11 @@ static int free_body_body_poses_any(double t, const double *x, const double *u, 
                                     double *r)
 {
     return free_body_body_poses(t, x, u, (const free_body_params *)p, r);
+}
+static int free_body_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                       double *r)
+{
+    return free_body_joint_origins(t, x, u, (const free_body_params *)p, r);
 }
 static void free_body_defaults_any(void *p) { free_body_default_params((free_body_params *)p); }
 static int free_body_rhs_any(double t, const double *x, const double *u, const void *p,
@@ -627,6 +646,11 @@ const eom_model free_body_model = {
     "",
     1,
     free_body_body_names,
-    free_body_body_poses_any
+    free_body_body_poses_any,
+    1,
+    free_body_joint_names,
+    free_body_joint_parents,
+    free_body_point_joints,
+    free_body_joint_origins_any
 };
 #endif

@@ -755,6 +755,20 @@ int free_body_dcm_body_poses(double t, const double *x, const double *u,
 
 const char *const free_body_dcm_body_names[FREE_BODY_DCM_NBODIES] = { "rb" };
 
+int free_body_dcm_joint_origins(double t, const double *x, const double *u,
+                                const free_body_dcm_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = x[2];
+    return free_body_dcm_all_finite(r, 3 * FREE_BODY_DCM_NJOINTS);
+}
+
+const char *const free_body_dcm_joint_names[FREE_BODY_DCM_NJOINTS] = { "b" };
+const int free_body_dcm_joint_parents[FREE_BODY_DCM_NJOINTS] = { -2 };
+const int free_body_dcm_point_joints[FREE_BODY_DCM_NPOINTS] = { -1 };
+
 const double free_body_dcm_x0[FREE_BODY_DCM_NX] = { 0.0, 0.0, 0.0, 0.9800665778412416,
                                                     0.019833838076209875, 0.19767681165408388, 0.0,
     0.9950041652780258, -0.09983341664682815, -0.19866933079506122, 0.09784339500725571,
@@ -781,6 +795,11 @@ static int free_body_dcm_body_poses_any(double t, const double *x, const double 
                                         double *r)
 {
     return free_body_dcm_body_poses(t, x, u, (const free_body_dcm_params *)p, r);
+}
+static int free_body_dcm_joint_origins_any(double t, const double *x, const double *u,
+                                           const void *p, double *r)
+{
+    return free_body_dcm_joint_origins(t, x, u, (const free_body_dcm_params *)p, r);
 }
 static void free_body_dcm_defaults_any(void *p) { free_body_dcm_default_params((free_body_dcm_params *)p); }
 static int free_body_dcm_rhs_any(double t, const double *x, const double *u, const void *p,
@@ -864,6 +883,11 @@ const eom_model free_body_dcm_model = {
     "",
     1,
     free_body_dcm_body_names,
-    free_body_dcm_body_poses_any
+    free_body_dcm_body_poses_any,
+    1,
+    free_body_dcm_joint_names,
+    free_body_dcm_joint_parents,
+    free_body_dcm_point_joints,
+    free_body_dcm_joint_origins_any
 };
 #endif

@@ -572,6 +572,20 @@ int free_body_force_body_poses(double t, const double *x, const double *u,
 
 const char *const free_body_force_body_names[FREE_BODY_FORCE_NBODIES] = { "rb" };
 
+int free_body_force_joint_origins(double t, const double *x, const double *u,
+                                  const free_body_force_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = x[2];
+    return free_body_force_all_finite(r, 3 * FREE_BODY_FORCE_NJOINTS);
+}
+
+const char *const free_body_force_joint_names[FREE_BODY_FORCE_NJOINTS] = { "b" };
+const int free_body_force_joint_parents[FREE_BODY_FORCE_NJOINTS] = { -2 };
+const int free_body_force_point_joints[FREE_BODY_FORCE_NPOINTS] = { -1 };
+
 const double free_body_force_x0[FREE_BODY_FORCE_NX] = { 0.0, 0.0, 0.0, 0.0, 0.2, 0.1, 0.3, 1.0,
                                                         -0.2, 0.0, 0.0, 0.0 };
 const char *const free_body_force_state_names[FREE_BODY_FORCE_NX] = { "x", "y", "z", "psi", "theta", "phi", "w1", "w2", "w3", "v1", "v2", "v3" };
@@ -601,6 +615,11 @@ static int free_body_force_body_poses_any(double t, const double *x, const doubl
                                           double *r)
 {
     return free_body_force_body_poses(t, x, u, (const free_body_force_params *)p, r);
+}
+static int free_body_force_joint_origins_any(double t, const double *x, const double *u,
+                                             const void *p, double *r)
+{
+    return free_body_force_joint_origins(t, x, u, (const free_body_force_params *)p, r);
 }
 static void free_body_force_defaults_any(void *p) { free_body_force_default_params((free_body_force_params *)p); }
 static int free_body_force_rhs_any(double t, const double *x, const double *u, const void *p,
@@ -684,6 +703,11 @@ const eom_model free_body_force_model = {
     "",
     1,
     free_body_force_body_names,
-    free_body_force_body_poses_any
+    free_body_force_body_poses_any,
+    1,
+    free_body_force_joint_names,
+    free_body_force_joint_parents,
+    free_body_force_point_joints,
+    free_body_force_joint_origins_any
 };
 #endif

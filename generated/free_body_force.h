@@ -89,6 +89,18 @@ enum { FREE_BODY_FORCE_NBODIES = 1 };
 int free_body_force_body_poses(double t, const double *x, const double *u,
                                const free_body_force_params *p, double *r);
 extern const char *const free_body_force_body_names[FREE_BODY_FORCE_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (0 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: b: free.
+ * Points on joints: none. */
+enum { FREE_BODY_FORCE_NJOINTS = 1 };
+int free_body_force_joint_origins(double t, const double *x, const double *u,
+                                  const free_body_force_params *p, double *r);
+extern const char *const free_body_force_joint_names[FREE_BODY_FORCE_NJOINTS];
+extern const int free_body_force_joint_parents[FREE_BODY_FORCE_NJOINTS];
+extern const int free_body_force_point_joints[FREE_BODY_FORCE_NPOINTS];
 
 /* Default initial state. */
 extern const double free_body_force_x0[FREE_BODY_FORCE_NX];

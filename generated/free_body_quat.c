@@ -757,6 +757,20 @@ int free_body_quat_body_poses(double t, const double *x, const double *u,
 
 const char *const free_body_quat_body_names[FREE_BODY_QUAT_NBODIES] = { "rb" };
 
+int free_body_quat_joint_origins(double t, const double *x, const double *u,
+                                 const free_body_quat_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = x[2];
+    return free_body_quat_all_finite(r, 3 * FREE_BODY_QUAT_NJOINTS);
+}
+
+const char *const free_body_quat_joint_names[FREE_BODY_QUAT_NJOINTS] = { "b" };
+const int free_body_quat_joint_parents[FREE_BODY_QUAT_NJOINTS] = { -2 };
+const int free_body_quat_point_joints[FREE_BODY_QUAT_NPOINTS] = { -1 };
+
 const double free_body_quat_x0[FREE_BODY_QUAT_NX] = { 0.0, 0.0, 0.0, 0.9937606691655043,
                                                       0.04972948160146045, 0.09970865087213879,
     -0.0049895912294619805, 0.3, 1.0, -0.2, 1.0, 0.0, 0.5 };
@@ -782,6 +796,11 @@ static int free_body_quat_body_poses_any(double t, const double *x, const double
                                          double *r)
 {
     return free_body_quat_body_poses(t, x, u, (const free_body_quat_params *)p, r);
+}
+static int free_body_quat_joint_origins_any(double t, const double *x, const double *u,
+                                            const void *p, double *r)
+{
+    return free_body_quat_joint_origins(t, x, u, (const free_body_quat_params *)p, r);
 }
 static void free_body_quat_defaults_any(void *p) { free_body_quat_default_params((free_body_quat_params *)p); }
 static int free_body_quat_rhs_any(double t, const double *x, const double *u, const void *p,
@@ -865,6 +884,11 @@ const eom_model free_body_quat_model = {
     "",
     1,
     free_body_quat_body_names,
-    free_body_quat_body_poses_any
+    free_body_quat_body_poses_any,
+    1,
+    free_body_quat_joint_names,
+    free_body_quat_joint_parents,
+    free_body_quat_point_joints,
+    free_body_quat_joint_origins_any
 };
 #endif

@@ -87,6 +87,18 @@ enum { FREE_BODY_QUAT_NBODIES = 1 };
 int free_body_quat_body_poses(double t, const double *x, const double *u,
                               const free_body_quat_params *p, double *r);
 extern const char *const free_body_quat_body_names[FREE_BODY_QUAT_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (0 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: b: free.
+ * Points on joints: none. */
+enum { FREE_BODY_QUAT_NJOINTS = 1 };
+int free_body_quat_joint_origins(double t, const double *x, const double *u,
+                                 const free_body_quat_params *p, double *r);
+extern const char *const free_body_quat_joint_names[FREE_BODY_QUAT_NJOINTS];
+extern const int free_body_quat_joint_parents[FREE_BODY_QUAT_NJOINTS];
+extern const int free_body_quat_point_joints[FREE_BODY_QUAT_NPOINTS];
 /* Puts the orientation states of x back on their manifold, in place: att (quaternion, x[3]..x[6]).
  * A direction cosine matrix becomes the nearest rotation (its polar factor), a quaternion a unit
  * quaternion; nothing else in x changes. EOM_ERR_BAD_ARGUMENT (x unchanged) when x is NULL, an

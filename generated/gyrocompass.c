@@ -1040,6 +1040,20 @@ int gyrocompass_body_poses(double t, const double *x, const double *u, const gyr
 
 const char *const gyrocompass_body_names[GYROCOMPASS_NBODIES] = { "ball" };
 
+int gyrocompass_joint_origins(double t, const double *x, const double *u,
+                              const gyrocompass_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    return gyrocompass_all_finite(r, 3 * GYROCOMPASS_NJOINTS);
+}
+
+const char *const gyrocompass_joint_names[GYROCOMPASS_NJOINTS] = { "sphere" };
+const int gyrocompass_joint_parents[GYROCOMPASS_NJOINTS] = { -1 };
+const int gyrocompass_point_joints[GYROCOMPASS_NPOINTS] = { -1, -1, -1 };
+
 const double gyrocompass_x0[GYROCOMPASS_NX] = { 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const char *const gyrocompass_state_names[GYROCOMPASS_NX] = { "theta", "gamma", "alpha", "phi", "theta_dot", "gamma_dot", "alpha_dot", "phi_dot" };
 const char *const gyrocompass_param_names[GYROCOMPASS_NP] = { "J", "Jx", "Jy", "e0", "H2", "lp", "l", "g", "k", "l0", "l1", "l2", "we", "xi", "v", "K", "R", "c11", "c22", "c33", "c44" };
@@ -1074,6 +1088,11 @@ static int gyrocompass_body_poses_any(double t, const double *x, const double *u
                                       double *r)
 {
     return gyrocompass_body_poses(t, x, u, (const gyrocompass_params *)p, r);
+}
+static int gyrocompass_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                         double *r)
+{
+    return gyrocompass_joint_origins(t, x, u, (const gyrocompass_params *)p, r);
 }
 static void gyrocompass_defaults_any(void *p) { gyrocompass_default_params((gyrocompass_params *)p); }
 static int gyrocompass_rhs_any(double t, const double *x, const double *u, const void *p,
@@ -1161,6 +1180,11 @@ const eom_model gyrocompass_model = {
     "",
     1,
     gyrocompass_body_names,
-    gyrocompass_body_poses_any
+    gyrocompass_body_poses_any,
+    1,
+    gyrocompass_joint_names,
+    gyrocompass_joint_parents,
+    gyrocompass_point_joints,
+    gyrocompass_joint_origins_any
 };
 #endif

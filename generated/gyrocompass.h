@@ -108,6 +108,18 @@ enum { GYROCOMPASS_NBODIES = 1 };
 int gyrocompass_body_poses(double t, const double *x, const double *u, const gyrocompass_params *p,
                            double *r);
 extern const char *const gyrocompass_body_names[GYROCOMPASS_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (0 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: sphere: fixed.
+ * Points on joints: none. */
+enum { GYROCOMPASS_NJOINTS = 1 };
+int gyrocompass_joint_origins(double t, const double *x, const double *u,
+                              const gyrocompass_params *p, double *r);
+extern const char *const gyrocompass_joint_names[GYROCOMPASS_NJOINTS];
+extern const int gyrocompass_joint_parents[GYROCOMPASS_NJOINTS];
+extern const int gyrocompass_point_joints[GYROCOMPASS_NPOINTS];
 
 /* Default initial state. */
 extern const double gyrocompass_x0[GYROCOMPASS_NX];

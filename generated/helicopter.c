@@ -369,6 +369,24 @@ int helicopter_positions(double t, const double *x, const double *u, const helic
     return helicopter_all_finite(r, 3 * HELICOPTER_NPOINTS);
 }
 
+int helicopter_joint_origins(double t, const double *x, const double *u, const helicopter_params *p,
+                             double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = cos(x[1]);
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    r[3] = -(p->La*t0*sin(x[0]));
+    r[4] = p->La*t0*cos(x[0]);
+    r[5] = p->La*sin(x[1]);
+    return helicopter_all_finite(r, 3 * HELICOPTER_NJOINTS);
+}
+
+const char *const helicopter_joint_names[HELICOPTER_NJOINTS] = { "arm", "pitch" };
+const int helicopter_joint_parents[HELICOPTER_NJOINTS] = { -1, 0 };
+const int helicopter_point_joints[HELICOPTER_NPOINTS] = { 1, 1, 0 };
+
 const double helicopter_x0[HELICOPTER_NX] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const char *const helicopter_state_names[HELICOPTER_NX] = { "lambda", "epsilon", "p", "lambda_dot", "epsilon_dot", "p_dot" };
 const double helicopter_u0[HELICOPTER_NU] = { 0.2305, 0.2305 };
@@ -393,6 +411,11 @@ static const size_t helicopter_param_offsets[HELICOPTER_NP] = { offsetof(helicop
     offsetof(helicopter_params, m_c), offsetof(helicopter_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
+static int helicopter_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                        double *r)
+{
+    return helicopter_joint_origins(t, x, u, (const helicopter_params *)p, r);
+}
 static void helicopter_defaults_any(void *p) { helicopter_default_params((helicopter_params *)p); }
 static int helicopter_rhs_any(double t, const double *x, const double *u, const void *p,
                               double *xdot)
@@ -475,6 +498,11 @@ const eom_model helicopter_model = {
     "m",
     0,
     NULL,
-    NULL
+    NULL,
+    2,
+    helicopter_joint_names,
+    helicopter_joint_parents,
+    helicopter_point_joints,
+    helicopter_joint_origins_any
 };
 #endif

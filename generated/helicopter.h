@@ -80,6 +80,18 @@ extern const char *const helicopter_point_names[HELICOPTER_NPOINTS];
  * index, -1 for the inertial origin, -2 for none (front_rotor: origin, back_rotor: origin,
  * counterweight: origin). */
 extern const int helicopter_point_parents[HELICOPTER_NPOINTS];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (10 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: arm: fixed, pitch: arm.
+ * Points on joints: front_rotor: pitch, back_rotor: pitch, counterweight: arm. */
+enum { HELICOPTER_NJOINTS = 2 };
+int helicopter_joint_origins(double t, const double *x, const double *u, const helicopter_params *p,
+                             double *r);
+extern const char *const helicopter_joint_names[HELICOPTER_NJOINTS];
+extern const int helicopter_joint_parents[HELICOPTER_NJOINTS];
+extern const int helicopter_point_joints[HELICOPTER_NPOINTS];
 
 /* Default initial state. */
 extern const double helicopter_x0[HELICOPTER_NX];

@@ -327,6 +327,24 @@ int helicopter_kane_positions(double t, const double *x, const double *u,
     return helicopter_kane_all_finite(r, 3 * HELICOPTER_KANE_NPOINTS);
 }
 
+int helicopter_kane_joint_origins(double t, const double *x, const double *u,
+                                  const helicopter_kane_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = cos(x[1]);
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    r[3] = -(p->La*t0*sin(x[0]));
+    r[4] = p->La*t0*cos(x[0]);
+    r[5] = p->La*sin(x[1]);
+    return helicopter_kane_all_finite(r, 3 * HELICOPTER_KANE_NJOINTS);
+}
+
+const char *const helicopter_kane_joint_names[HELICOPTER_KANE_NJOINTS] = { "arm", "pitch" };
+const int helicopter_kane_joint_parents[HELICOPTER_KANE_NJOINTS] = { -1, 0 };
+const int helicopter_kane_point_joints[HELICOPTER_KANE_NPOINTS] = { 1, 1, 0 };
+
 const double helicopter_kane_x0[HELICOPTER_KANE_NX] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const char *const helicopter_kane_state_names[HELICOPTER_KANE_NX] = { "lambda", "epsilon", "p", "w1", "w2", "w3" };
 const double helicopter_kane_u0[HELICOPTER_KANE_NU] = { 0.2305, 0.2305 };
@@ -351,6 +369,11 @@ static const size_t helicopter_kane_param_offsets[HELICOPTER_KANE_NP] = { offset
     offsetof(helicopter_kane_params, m_c), offsetof(helicopter_kane_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
+static int helicopter_kane_joint_origins_any(double t, const double *x, const double *u,
+                                             const void *p, double *r)
+{
+    return helicopter_kane_joint_origins(t, x, u, (const helicopter_kane_params *)p, r);
+}
 static void helicopter_kane_defaults_any(void *p) { helicopter_kane_default_params((helicopter_kane_params *)p); }
 static int helicopter_kane_rhs_any(double t, const double *x, const double *u, const void *p,
                                    double *xdot)
@@ -433,6 +456,11 @@ const eom_model helicopter_kane_model = {
     "m",
     0,
     NULL,
-    NULL
+    NULL,
+    2,
+    helicopter_kane_joint_names,
+    helicopter_kane_joint_parents,
+    helicopter_kane_point_joints,
+    helicopter_kane_joint_origins_any
 };
 #endif

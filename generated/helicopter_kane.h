@@ -81,6 +81,18 @@ extern const char *const helicopter_kane_point_names[HELICOPTER_KANE_NPOINTS];
  * index, -1 for the inertial origin, -2 for none (front_rotor: origin, back_rotor: origin,
  * counterweight: origin). */
 extern const int helicopter_kane_point_parents[HELICOPTER_KANE_NPOINTS];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (10 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: arm: fixed, pitch: arm.
+ * Points on joints: front_rotor: pitch, back_rotor: pitch, counterweight: arm. */
+enum { HELICOPTER_KANE_NJOINTS = 2 };
+int helicopter_kane_joint_origins(double t, const double *x, const double *u,
+                                  const helicopter_kane_params *p, double *r);
+extern const char *const helicopter_kane_joint_names[HELICOPTER_KANE_NJOINTS];
+extern const int helicopter_kane_joint_parents[HELICOPTER_KANE_NJOINTS];
+extern const int helicopter_kane_point_joints[HELICOPTER_KANE_NPOINTS];
 
 /* Default initial state. */
 extern const double helicopter_kane_x0[HELICOPTER_KANE_NX];

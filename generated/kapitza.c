@@ -164,6 +164,20 @@ int kapitza_positions(double t, const double *x, const double *u, const kapitza_
     return kapitza_all_finite(r, 3 * KAPITZA_NPOINTS);
 }
 
+int kapitza_joint_origins(double t, const double *x, const double *u, const kapitza_params *p,
+                          double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = p->A*cos(t*p->w);
+    return kapitza_all_finite(r, 3 * KAPITZA_NJOINTS);
+}
+
+const char *const kapitza_joint_names[KAPITZA_NJOINTS] = { "arm" };
+const int kapitza_joint_parents[KAPITZA_NJOINTS] = { -2 };
+const int kapitza_point_joints[KAPITZA_NPOINTS] = { 0 };
+
 const double kapitza_x0[KAPITZA_NX] = { 2.8, 0.0 };
 const char *const kapitza_state_names[KAPITZA_NX] = { "q", "q_dot" };
 const char *const kapitza_param_names[KAPITZA_NP] = { "m", "l", "A", "w", "g" };
@@ -181,6 +195,11 @@ static const size_t kapitza_param_offsets[KAPITZA_NP] = { offsetof(kapitza_param
     offsetof(kapitza_params, A), offsetof(kapitza_params, w), offsetof(kapitza_params, g) };
 
 /* Adapters from the runtime's untyped parameter pointer to the typed functions. */
+static int kapitza_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                     double *r)
+{
+    return kapitza_joint_origins(t, x, u, (const kapitza_params *)p, r);
+}
 static void kapitza_defaults_any(void *p) { kapitza_default_params((kapitza_params *)p); }
 static int kapitza_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
 {
@@ -259,6 +278,11 @@ const eom_model kapitza_model = {
     "",
     0,
     NULL,
-    NULL
+    NULL,
+    1,
+    kapitza_joint_names,
+    kapitza_joint_parents,
+    kapitza_point_joints,
+    kapitza_joint_origins_any
 };
 #endif

@@ -72,6 +72,18 @@ extern const char *const kapitza_point_names[KAPITZA_NPOINTS];
 /* The point each named point hangs from along its frame chain, for drawing the mechanism: a point
  * index, -1 for the inertial origin, -2 for none (bob: none). */
 extern const int kapitza_point_parents[KAPITZA_NPOINTS];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (3 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: arm: free.
+ * Points on joints: bob: arm. */
+enum { KAPITZA_NJOINTS = 1 };
+int kapitza_joint_origins(double t, const double *x, const double *u, const kapitza_params *p,
+                          double *r);
+extern const char *const kapitza_joint_names[KAPITZA_NJOINTS];
+extern const int kapitza_joint_parents[KAPITZA_NJOINTS];
+extern const int kapitza_point_joints[KAPITZA_NPOINTS];
 
 /* Default initial state. */
 extern const double kapitza_x0[KAPITZA_NX];

@@ -125,6 +125,11 @@ const eom_model oscillator_model = {
     "",
     0,
     NULL,
+    NULL,
+    0,
+    NULL,
+    NULL,
+    NULL,
     NULL
 };
 #endif

@@ -1398,6 +1398,59 @@ int polaris_body_poses(double t, const double *x, const double *u, const polaris
 
 const char *const polaris_body_names[POLARIS_NBODIES] = { "hull" };
 
+int polaris_joint_origins(double t, const double *x, const double *u, const polaris_params *p,
+                          double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = -(x[0] + 1.5707963267948966);
+    const double t1 = sin(t0);
+    const double t2 = cos(x[1]);
+    const double t3 = sin(x[0]);
+    const double t4 = sqrt(-(p->eps*p->eps*t3*t3 - 1.0));
+    const double t5 = p->eps*p->eps*p->R_e*t3*t3/t4 - p->R_e/t4 - x[2];
+    const double t6 = t1*t2*t5;
+    const double t7 = cos(x[0]);
+    const double t8 = cos(t0);
+    const double t9 = p->eps*p->eps*t2*p->R_e*t7*t8*t3/t4;
+    const double t10 = sin(x[1]);
+    const double t11 = t1*t10*t5;
+    const double t12 = t10*p->eps*p->eps*p->R_e*t7*t8*t3/t4;
+    const double t13 = t1*p->eps*p->eps*p->R_e*t7*t3/t4;
+    const double t14 = t5*t8;
+    const double t15 = (t1*t2*x[9] - t10*x[6] + t2*t8*x[3])*p->k;
+    const double t16 = p->l*(t1*x[10]*t2 + x[4]*t2*t8 - t10*x[7]);
+    const double t17 = p->l*(x[4]*t10*t8 + t1*t10*x[10] + t2*x[7]);
+    const double t18 = p->k*(t1*t10*x[9] + x[6]*t2 + t10*t8*x[3]);
+    const double t19 = (t8*x[9] - t1*x[3])*p->k;
+    const double t20 = p->l*(x[10]*t8 - t1*x[4]);
+    const double t21 = p->l*(t10*x[8] - t1*t2*x[11] - t2*x[5]*t8);
+    const double t22 = (t10*x[5]*t8 + t1*t10*x[11] + t2*x[8])*p->l;
+    const double t23 = p->l*(x[11]*t8 - t1*x[5]);
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    r[3] = t6 - t9;
+    r[4] = t11 - t12;
+    r[5] = t13 + t14;
+    r[6] = -(t15 - t16 - t6 + t9);
+    r[7] = t17 + t11 - t18 - t12;
+    r[8] = -(t19 - t13 - t20 - t14);
+    r[9] = -(t15 - t6 + t9 + t21);
+    r[10] = t11 - t18 - t12 + t22;
+    r[11] = -(t19 - t23 - t13 - t14);
+    r[12] = -(t15 + t16 - t6 + t9);
+    r[13] = -(t17 - t11 + t18 + t12);
+    r[14] = -(t19 - t13 + t20 - t14);
+    r[15] = -(t15 - t6 + t9 - t21);
+    r[16] = t11 - t18 - t12 - t22;
+    r[17] = -(t19 + t23 - t13 - t14);
+    return polaris_all_finite(r, 3 * POLARIS_NJOINTS);
+}
+
+const char *const polaris_joint_names[POLARIS_NJOINTS] = { "nav", "missile", "nozzle1", "nozzle2", "nozzle3", "nozzle4" };
+const int polaris_joint_parents[POLARIS_NJOINTS] = { -1, -2, 1, 1, 1, 1 };
+const int polaris_point_joints[POLARIS_NPOINTS] = { -1 };
+
 const double polaris_x0[POLARIS_NX] = { 0.4956735076, -1.406735377, 10.0, 0.0, 0.0, 1.0, 0.0, 1.0,
                                         0.0, -1.0, 0.0, 0.0, 3.468306429e-05, 0.0, 6.414498553e-05,
     15.0, 409.4362875, 0.0 };
@@ -1430,6 +1483,11 @@ static int polaris_body_poses_any(double t, const double *x, const double *u, co
                                   double *r)
 {
     return polaris_body_poses(t, x, u, (const polaris_params *)p, r);
+}
+static int polaris_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                     double *r)
+{
+    return polaris_joint_origins(t, x, u, (const polaris_params *)p, r);
 }
 static void polaris_defaults_any(void *p) { polaris_default_params((polaris_params *)p); }
 static int polaris_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
@@ -1509,6 +1567,11 @@ const eom_model polaris_model = {
     "m",
     1,
     polaris_body_names,
-    polaris_body_poses_any
+    polaris_body_poses_any,
+    6,
+    polaris_joint_names,
+    polaris_joint_parents,
+    polaris_point_joints,
+    polaris_joint_origins_any
 };
 #endif

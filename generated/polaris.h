@@ -93,6 +93,19 @@ enum { POLARIS_NBODIES = 1 };
 int polaris_body_poses(double t, const double *x, const double *u, const polaris_params *p,
                        double *r);
 extern const char *const polaris_body_names[POLARIS_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (155 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: nav: fixed, missile: free, nozzle1: missile, nozzle2: missile, nozzle3: missile, nozzle4:
+ * missile.
+ * Points on joints: none. */
+enum { POLARIS_NJOINTS = 6 };
+int polaris_joint_origins(double t, const double *x, const double *u, const polaris_params *p,
+                          double *r);
+extern const char *const polaris_joint_names[POLARIS_NJOINTS];
+extern const int polaris_joint_parents[POLARIS_NJOINTS];
+extern const int polaris_point_joints[POLARIS_NPOINTS];
 /* Puts the orientation states of x back on their manifold, in place: att (direction cosines,
  * x[3]..x[11]).
  * A direction cosine matrix becomes the nearest rotation (its polar factor), a quaternion a unit

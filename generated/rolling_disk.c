@@ -351,6 +351,24 @@ int rolling_disk_body_poses(double t, const double *x, const double *u,
 
 const char *const rolling_disk_body_names[ROLLING_DISK_NBODIES] = { "wheel" };
 
+int rolling_disk_joint_origins(double t, const double *x, const double *u,
+                               const rolling_disk_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    const double t0 = sin(x[3]);
+    r[0] = x[0];
+    r[1] = x[1];
+    r[2] = 0.0;
+    r[3] = t0*p->r*sin(x[2]) + x[0];
+    r[4] = x[1] - t0*cos(x[2])*p->r;
+    r[5] = cos(x[3])*p->r;
+    return rolling_disk_all_finite(r, 3 * ROLLING_DISK_NJOINTS);
+}
+
+const char *const rolling_disk_joint_names[ROLLING_DISK_NJOINTS] = { "heading", "disk" };
+const int rolling_disk_joint_parents[ROLLING_DISK_NJOINTS] = { -2, 0 };
+const int rolling_disk_point_joints[ROLLING_DISK_NPOINTS] = { -1, -1, -1 };
+
 const double rolling_disk_x0[ROLLING_DISK_NX] = { 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, -10.0, 0.5 };
 const char *const rolling_disk_state_names[ROLLING_DISK_NX] = { "x", "y", "q1", "q2", "q3", "u1", "u2", "u3" };
 const char *const rolling_disk_param_names[ROLLING_DISK_NP] = { "m", "r", "g" };
@@ -373,6 +391,11 @@ static int rolling_disk_body_poses_any(double t, const double *x, const double *
                                        double *r)
 {
     return rolling_disk_body_poses(t, x, u, (const rolling_disk_params *)p, r);
+}
+static int rolling_disk_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                          double *r)
+{
+    return rolling_disk_joint_origins(t, x, u, (const rolling_disk_params *)p, r);
 }
 static void rolling_disk_defaults_any(void *p) { rolling_disk_default_params((rolling_disk_params *)p); }
 static int rolling_disk_rhs_any(double t, const double *x, const double *u, const void *p,
@@ -461,6 +484,11 @@ const eom_model rolling_disk_model = {
     "",
     1,
     rolling_disk_body_names,
-    rolling_disk_body_poses_any
+    rolling_disk_body_poses_any,
+    2,
+    rolling_disk_joint_names,
+    rolling_disk_joint_parents,
+    rolling_disk_point_joints,
+    rolling_disk_joint_origins_any
 };
 #endif

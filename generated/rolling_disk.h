@@ -83,6 +83,18 @@ enum { ROLLING_DISK_NBODIES = 1 };
 int rolling_disk_body_poses(double t, const double *x, const double *u,
                             const rolling_disk_params *p, double *r);
 extern const char *const rolling_disk_body_names[ROLLING_DISK_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (11 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: heading: free, disk: heading.
+ * Points on joints: none. */
+enum { ROLLING_DISK_NJOINTS = 2 };
+int rolling_disk_joint_origins(double t, const double *x, const double *u,
+                               const rolling_disk_params *p, double *r);
+extern const char *const rolling_disk_joint_names[ROLLING_DISK_NJOINTS];
+extern const int rolling_disk_joint_parents[ROLLING_DISK_NJOINTS];
+extern const int rolling_disk_point_joints[ROLLING_DISK_NPOINTS];
 /* The speeds eliminated by the motion constraints, [u4, u5], from the state;
  * 19 operations; stack about 32 bytes. */
 enum { ROLLING_DISK_NDEPENDENT = 2 };

@@ -161,6 +161,20 @@ int spindle_body_poses(double t, const double *x, const double *u, const spindle
 
 const char *const spindle_body_names[SPINDLE_NBODIES] = { "rod" };
 
+int spindle_joint_origins(double t, const double *x, const double *u, const spindle_params *p,
+                          double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    return spindle_all_finite(r, 3 * SPINDLE_NJOINTS);
+}
+
+const char *const spindle_joint_names[SPINDLE_NJOINTS] = { "arm" };
+const int spindle_joint_parents[SPINDLE_NJOINTS] = { -1 };
+const int spindle_point_joints[SPINDLE_NPOINTS] = { 0 };
+
 const double spindle_x0[SPINDLE_NX] = { 0.3, 0.5 };
 const char *const spindle_state_names[SPINDLE_NX] = { "q", "q_dot" };
 const char *const spindle_param_names[SPINDLE_NP] = { "m", "r", "beta", "I1", "I2", "I3" };
@@ -183,6 +197,11 @@ static int spindle_body_poses_any(double t, const double *x, const double *u, co
                                   double *r)
 {
     return spindle_body_poses(t, x, u, (const spindle_params *)p, r);
+}
+static int spindle_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                     double *r)
+{
+    return spindle_joint_origins(t, x, u, (const spindle_params *)p, r);
 }
 static void spindle_defaults_any(void *p) { spindle_default_params((spindle_params *)p); }
 static int spindle_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
@@ -262,6 +281,11 @@ const eom_model spindle_model = {
     "m",
     1,
     spindle_body_names,
-    spindle_body_poses_any
+    spindle_body_poses_any,
+    1,
+    spindle_joint_names,
+    spindle_joint_parents,
+    spindle_point_joints,
+    spindle_joint_origins_any
 };
 #endif

@@ -80,6 +80,18 @@ enum { SPINDLE_NBODIES = 1 };
 int spindle_body_poses(double t, const double *x, const double *u, const spindle_params *p,
                        double *r);
 extern const char *const spindle_body_names[SPINDLE_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (0 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: arm: fixed.
+ * Points on joints: rod: arm. */
+enum { SPINDLE_NJOINTS = 1 };
+int spindle_joint_origins(double t, const double *x, const double *u, const spindle_params *p,
+                          double *r);
+extern const char *const spindle_joint_names[SPINDLE_NJOINTS];
+extern const int spindle_joint_parents[SPINDLE_NJOINTS];
+extern const int spindle_point_joints[SPINDLE_NPOINTS];
 
 /* Default initial state. */
 extern const double spindle_x0[SPINDLE_NX];

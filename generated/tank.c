@@ -155,6 +155,11 @@ const eom_model tank_model = {
     "m",
     0,
     NULL,
+    NULL,
+    0,
+    NULL,
+    NULL,
+    NULL,
     NULL
 };
 #endif

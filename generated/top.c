@@ -268,6 +268,19 @@ int top_body_poses(double t, const double *x, const double *u, const top_params 
 
 const char *const top_body_names[TOP_NBODIES] = { "rotor" };
 
+int top_joint_origins(double t, const double *x, const double *u, const top_params *p, double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    return top_all_finite(r, 3 * TOP_NJOINTS);
+}
+
+const char *const top_joint_names[TOP_NJOINTS] = { "spin" };
+const int top_joint_parents[TOP_NJOINTS] = { -1 };
+const int top_point_joints[TOP_NPOINTS] = { 0 };
+
 const double top_x0[TOP_NX] = { 0.0, 0.6, 0.0, 0.5, 0.0, 30.0 };
 const char *const top_state_names[TOP_NX] = { "psi", "theta", "phi", "psi_dot", "theta_dot", "phi_dot" };
 const char *const top_param_names[TOP_NP] = { "m", "l", "I1", "I3", "g" };
@@ -289,6 +302,11 @@ static const size_t top_param_offsets[TOP_NP] = { offsetof(top_params, m), offse
 static int top_body_poses_any(double t, const double *x, const double *u, const void *p, double *r)
 {
     return top_body_poses(t, x, u, (const top_params *)p, r);
+}
+static int top_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                 double *r)
+{
+    return top_joint_origins(t, x, u, (const top_params *)p, r);
 }
 static void top_defaults_any(void *p) { top_default_params((top_params *)p); }
 static int top_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
@@ -367,6 +385,11 @@ const eom_model top_model = {
     "",
     1,
     top_body_names,
-    top_body_poses_any
+    top_body_poses_any,
+    1,
+    top_joint_names,
+    top_joint_parents,
+    top_point_joints,
+    top_joint_origins_any
 };
 #endif

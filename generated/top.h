@@ -77,6 +77,17 @@ extern const int top_point_parents[TOP_NPOINTS];
 enum { TOP_NBODIES = 1 };
 int top_body_poses(double t, const double *x, const double *u, const top_params *p, double *r);
 extern const char *const top_body_names[TOP_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (0 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: spin: fixed.
+ * Points on joints: rotor: spin. */
+enum { TOP_NJOINTS = 1 };
+int top_joint_origins(double t, const double *x, const double *u, const top_params *p, double *r);
+extern const char *const top_joint_names[TOP_NJOINTS];
+extern const int top_joint_parents[TOP_NJOINTS];
+extern const int top_point_joints[TOP_NPOINTS];
 
 /* Default initial state. */
 extern const double top_x0[TOP_NX];

@@ -285,6 +285,20 @@ int top_kane_body_poses(double t, const double *x, const double *u, const top_ka
 
 const char *const top_kane_body_names[TOP_KANE_NBODIES] = { "rotor" };
 
+int top_kane_joint_origins(double t, const double *x, const double *u, const top_kane_params *p,
+                           double *r)
+{
+    (void)t; (void)x; (void)u; (void)p;
+    r[0] = 0.0;
+    r[1] = 0.0;
+    r[2] = 0.0;
+    return top_kane_all_finite(r, 3 * TOP_KANE_NJOINTS);
+}
+
+const char *const top_kane_joint_names[TOP_KANE_NJOINTS] = { "spin" };
+const int top_kane_joint_parents[TOP_KANE_NJOINTS] = { -1 };
+const int top_kane_point_joints[TOP_KANE_NPOINTS] = { 0 };
+
 const double top_kane_x0[TOP_KANE_NX] = { 0.0, 0.6, 0.0, 0.0, 0.28, 30.4 };
 const char *const top_kane_state_names[TOP_KANE_NX] = { "psi", "theta", "phi", "w1", "w2", "w3" };
 const char *const top_kane_param_names[TOP_KANE_NP] = { "m", "l", "I1", "I3", "g" };
@@ -306,6 +320,11 @@ static int top_kane_body_poses_any(double t, const double *x, const double *u, c
                                    double *r)
 {
     return top_kane_body_poses(t, x, u, (const top_kane_params *)p, r);
+}
+static int top_kane_joint_origins_any(double t, const double *x, const double *u, const void *p,
+                                      double *r)
+{
+    return top_kane_joint_origins(t, x, u, (const top_kane_params *)p, r);
 }
 static void top_kane_defaults_any(void *p) { top_kane_default_params((top_kane_params *)p); }
 static int top_kane_rhs_any(double t, const double *x, const double *u, const void *p, double *xdot)
@@ -386,6 +405,11 @@ const eom_model top_kane_model = {
     "",
     1,
     top_kane_body_names,
-    top_kane_body_poses_any
+    top_kane_body_poses_any,
+    1,
+    top_kane_joint_names,
+    top_kane_joint_parents,
+    top_kane_point_joints,
+    top_kane_joint_origins_any
 };
 #endif

@@ -82,6 +82,18 @@ enum { TOP_KANE_NBODIES = 1 };
 int top_kane_body_poses(double t, const double *x, const double *u, const top_kane_params *p,
                         double *r);
 extern const char *const top_kane_body_names[TOP_KANE_NBODIES];
+/* The joints, the origins of the frames where a moving rotation acts, for drawing the mechanism:
+ * r[3*j + c] is coordinate c of joint j in the base frame (0 operations).
+ * joint_parents[j] is the joint that joint j hangs from, -1 fixed in the base frame, -2 free.
+ * point_joints[k] is the joint that named point k hangs from, -1 where point_parents connects it.
+ * Joints: spin: fixed.
+ * Points on joints: rotor: spin. */
+enum { TOP_KANE_NJOINTS = 1 };
+int top_kane_joint_origins(double t, const double *x, const double *u, const top_kane_params *p,
+                           double *r);
+extern const char *const top_kane_joint_names[TOP_KANE_NJOINTS];
+extern const int top_kane_joint_parents[TOP_KANE_NJOINTS];
+extern const int top_kane_point_joints[TOP_KANE_NPOINTS];
 
 /* Default initial state. */
 extern const double top_kane_x0[TOP_KANE_NX];
