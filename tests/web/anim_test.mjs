@@ -118,6 +118,21 @@ function project(cam, r) {
   return [cam.left + ((c[0] / c[3] + 1) / 2) * cam.width, cam.top + ((1 - c[1] / c[3]) / 2) * cam.height];
 }
 
+// Every 25th row's places (kinematics) at least `away` px from the pixels `here`, on the image:
+// each must not be `colour` (at most 20 % of its 5x5 pixels); returns how many were looked at.
+function noneElsewhere(png, cam, rows, kinematics, here, away, colour, what) {
+  let probes = 0;
+  for (const other of rows.filter((_, i) => i % 25 === 0)) {
+    for (const px of kinematics(other).map((r) => project(cam, r))) {
+      if (here.some((h) => Math.hypot(h[0] - px[0], h[1] - px[1]) < away)) continue;
+      if (px[0] < 0 || px[1] < 0 || px[0] >= png.width || px[1] >= png.height) continue;
+      ++probes;
+      if (ballFraction(png, px[0], px[1], colour) > 0.2) check(false, what(px, other));
+    }
+  }
+  return probes;
+}
+
 function readCsv(text) {
   const lines = text.trim().split('\n');
   const names = lines[0].split(',');
@@ -168,16 +183,8 @@ try {
         check(f >= 0.8, `${c.model} t=${row.t}: ${c.points[k]} at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}) is drawn (${(100 * f).toFixed(0)} % ball) [${file}]`);
       });
       // Where each point is at the run's other times, at least 60 px from every ball: no ball.
-      let probes = 0;
-      for (const other of rows.filter((_, i) => i % 25 === 0)) {
-        for (const px of c.kinematics(other).map((r) => project(cam, r))) {
-          if (here.some((h) => Math.hypot(h[0] - px[0], h[1] - px[1]) < 60)) continue;
-          if (px[0] < 0 || px[1] < 0 || px[0] >= png.width || px[1] >= png.height) continue;
-          ++probes;
-          const f = ballFraction(png, px[0], px[1]);
-          if (f > 0.2) check(false, `${c.model} t=${row.t}: a ball at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}), where a point is at t=${other.t}`);
-        }
-      }
+      const probes = noneElsewhere(png, cam, rows, c.kinematics, here, 60, isBall,
+        (px, other) => `${c.model} t=${row.t}: a ball at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}), where a point is at t=${other.t}`);
       check(probes >= 3, `${c.model} t=${row.t}: ${probes} places the points pass through elsewhere show no ball`);
       const joints = c.jointKinematics(row).map((r) => project(cam, r));
       // a point's name is written over the scene: a joint under it is not looked at
@@ -193,16 +200,8 @@ try {
         check(f >= 0.8, `${c.model} t=${row.t}: joint ${c.joints[k]} at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}) is drawn (${(100 * f).toFixed(0)} % joint) [${file}]`);
       });
       // Where the joints are at the run's other times, 40 px from every joint: no joint marker.
-      let jointProbes = 0;
-      for (const other of rows.filter((_, i) => i % 25 === 0)) {
-        for (const px of c.jointKinematics(other).map((r) => project(cam, r))) {
-          if (joints.some((h) => Math.hypot(h[0] - px[0], h[1] - px[1]) < 40)) continue;
-          if (px[0] < 0 || px[1] < 0 || px[0] >= png.width || px[1] >= png.height) continue;
-          ++jointProbes;
-          if (ballFraction(png, px[0], px[1], isJoint) > 0.2)
-            check(false, `${c.model} t=${row.t}: a joint marker at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}), where a joint is at t=${other.t}`);
-        }
-      }
+      const jointProbes = noneElsewhere(png, cam, rows, c.jointKinematics, joints, 40, isJoint,
+        (px, other) => `${c.model} t=${row.t}: a joint marker at pixel (${px[0].toFixed(0)}, ${px[1].toFixed(0)}), where a joint is at t=${other.t}`);
       if (c.joints.length > 1) check(jointProbes >= 3, `${c.model} t=${row.t}: ${jointProbes} places the joints pass through elsewhere show no joint`);
     }
     c.joints.forEach((name, k) =>

@@ -15,6 +15,7 @@
 
 #include "eom_ellipsoid.h"
 #include "test_util.h"
+#include "web_param.h"
 
 #define NEAR(a, b, tol) (fabs((a) - (b)) <= (tol))
 
@@ -31,16 +32,6 @@ static void check_rotation(const char *name, const double *R)
             CHECK(NEAR(d, i == j, 1e-12), "%s: R^T R (%d, %d) = %.17g", name, i, j, d);
         }
     CHECK(NEAR(det, 1, 1e-12), "%s: det R = %.17g", name, det);
-}
-
-static double param(const eom_model *m, const void *p, const char *name)
-{
-    int i;
-    for (i = 0; i < m->np; ++i)
-        if (strcmp(m->param_names[i], name) == 0)
-            return *(const double *)((const char *)p + m->param_offsets[i]);
-    CHECK(0, "%s: no parameter %s", m->name, name);
-    return NAN;
 }
 
 /* The pose of body 0 of model at q (the first state), against centre c, R = Rz(q), mass, I. */
@@ -75,7 +66,7 @@ int main(void)
     if ((m = test_model("damped_pendulum")) != NULL) {
         double l, J, mass, c[3], I[6];
         m->default_params(blk);
-        l = param(m, blk, "l"), J = param(m, blk, "J"), mass = param(m, blk, "m");
+        l = web_param(m, blk, "l"), J = web_param(m, blk, "J"), mass = web_param(m, blk, "m");
         c[0] = l * sin(q), c[1] = -l * cos(q), c[2] = 0;
         I[0] = I[1] = I[2] = J, I[3] = I[4] = I[5] = 0;
         check_planar("damped_pendulum", q, c, mass, I);
@@ -83,8 +74,8 @@ int main(void)
     if ((m = test_model("spindle")) != NULL) {
         double r, b, I1, I2, I3, mass, c[3], I[6], pose[EOM_BODY_POSE_ENTRIES], axes[3], E[9], x[2] = {0, 0};
         m->default_params(blk);
-        r = param(m, blk, "r"), b = param(m, blk, "beta"), mass = param(m, blk, "m");
-        I1 = param(m, blk, "I1"), I2 = param(m, blk, "I2"), I3 = param(m, blk, "I3");
+        r = web_param(m, blk, "r"), b = web_param(m, blk, "beta"), mass = web_param(m, blk, "m");
+        I1 = web_param(m, blk, "I1"), I2 = web_param(m, blk, "I2"), I3 = web_param(m, blk, "I3");
         c[0] = r * cos(q), c[1] = r * sin(q), c[2] = 0;
         I[0] = I1 * cos(b) * cos(b) + I2 * sin(b) * sin(b);
         I[1] = I1 * sin(b) * sin(b) + I2 * cos(b) * cos(b);

@@ -23,6 +23,7 @@
 #include "hinge.h"
 #include "offset_gimbal.h"
 #include "test_util.h"
+#include "web_param.h"
 
 #define NEAR(a, b) (fabs((a) - (b)) <= 1e-12 * (1 + fabs(b)))
 
@@ -130,16 +131,6 @@ static void test_cart(void)
     }
 }
 
-static double param(const eom_model *m, const void *p, const char *name)
-{
-    int i;
-    for (i = 0; i < m->np; ++i)
-        if (strcmp(m->param_names[i], name) == 0)
-            return *(const double *)((const char *)p + m->param_offsets[i]);
-    CHECK(0, "%s: no parameter %s", m->name, name);
-    return NAN;
-}
-
 static int state_index(const eom_model *m, const char *name)
 {
     int i;
@@ -162,7 +153,7 @@ static void test_registry_models(void)
         check_structure(m, 2, dp_parents, dp_points);
         m->default_params(blk);
         for (s = 0; s < 3 && m->njoints == 2; ++s) {
-            const double l1 = param(m, blk, "l1"), q1 = states[s][0];
+            const double l1 = web_param(m, blk, "l1"), q1 = states[s][0];
             const double origin[3] = {0, 0, 0}, bob1[3] = {l1 * sin(q1), -l1 * cos(q1), 0};
             memcpy(x, m->x0, sizeof(double) * (size_t)m->nx);
             x[0] = q1, x[1] = states[s][1];
@@ -175,7 +166,7 @@ static void test_registry_models(void)
         check_structure(m, 2, heli_parents, heli_points);
         m->default_params(blk);
         for (s = 0; s < 3 && m->njoints == 2; ++s) {
-            const double La = param(m, blk, "La"), l = states[s][0], e = states[s][1];
+            const double La = web_param(m, blk, "La"), l = states[s][0], e = states[s][1];
             const double origin[3] = {0, 0, 0}, pitch[3] = {-La * sin(l) * cos(e), La * cos(l) * cos(e), La * sin(e)};
             memcpy(x, m->x0, sizeof(double) * (size_t)m->nx);
             x[state_index(m, "lambda")] = l, x[state_index(m, "epsilon")] = e, x[state_index(m, "p")] = 0.7 * s;
