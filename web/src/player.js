@@ -13,7 +13,7 @@
 // parents: [ints], joints: [{name, parent}], point_joints: [ints], samples: [[t, x0, y0, z0,
 // x1, ..., then per body c (3), R (9), then per joint its origin (3)], ...],
 // bodies: [{name, axes: [a, b, c] or null, principal: [9]}]} (runtime/eom_html.h).
-// A model whose points all keep one coordinate constant is planar and gets a fixed camera
+// A model whose points and joints all keep one coordinate constant is planar and gets a fixed camera
 // looking along that axis (pan and zoom only); others get a perspective camera, z up, with orbit
 // and zoom. The URL's hash may hold `t=T` (start paused at time T).
 // window.eomAnim = {seek(t), play(), pause(), time(), camera, data} for scripts and tests.
@@ -77,7 +77,7 @@ if (data.parents.some((_, k) => toOrigin(k))) for (let c = 0; c < 3; ++c) extend
 for (let c = 0; c < 3; ++c) if (!(lo[c] <= hi[c])) lo[c] = hi[c] = 0;
 const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) || 1;
 const center = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
-// The axis along which no point moves (z first: planar models are mostly written in x-y), and
+// The axis along which no point or joint moves (z first: planar models are mostly written in x-y), and
 // about which alone every body turns.
 const plo = [Infinity, Infinity, Infinity];
 const phi = [-Infinity, -Infinity, -Infinity];
