@@ -444,6 +444,9 @@ struct NotNumeric {
     std::string what;
 };
 
+// |re| + |im|: the size of a number, as the sums below order their operands by
+cln::cl_R size_of(const cln::cl_N &z) { return cln::abs(cln::realpart(z)) + cln::abs(cln::imagpart(z)); }
+
 // Exact value of a literal: floats at their exact binary value, so they do not lower the precision.
 cln::cl_N exact_of(const numeric &n)
 {
@@ -508,11 +511,14 @@ public:
         return id;
     }
 
-    // Values of all nodes at one point. A node that cannot be computed there (division by zero,
-    // log(0), a pole, overflow) is marked bad, and so is everything above it. Throws NotNumeric.
-    void evaluate(const std::vector<cln::cl_N> &vars, std::vector<cln::cl_N> &v, std::vector<char> &bad) const
+    // Values of all nodes at one point, and their magnitudes (magnitude()). A node that cannot be
+    // computed there (division by zero, log(0), a pole, overflow) is marked bad, and so is
+    // everything above it. Throws NotNumeric.
+    void evaluate(const std::vector<cln::cl_N> &vars, std::vector<cln::cl_N> &v, std::vector<cln::cl_R> &mag,
+                  std::vector<char> &bad) const
     {
         v.assign(nodes_.size(), cln::cl_N(0));
+        mag.assign(nodes_.size(), cln::cl_R(0));
         bad.assign(nodes_.size(), 0);
         for (size_t i = 0; i < nodes_.size(); ++i) {
             const Node &n = nodes_[i];
@@ -524,6 +530,7 @@ public:
             }
             try {
                 v[i] = compute(n, vars, v);
+                mag[i] = magnitude(n, v, mag, i);
             } catch (const NotNumeric &) {
                 throw;
             } catch (const std::exception &) {
@@ -546,6 +553,36 @@ private:
         ex source;
     };
 
+    // The node evaluated with every term at its absolute value: a sum the sum of its operands'
+    // magnitudes, a product their product, a positive integer power the power of its base's; a
+    // number, a variable, a function's value and any other power count as one term, their own
+    // absolute value (a grouped sum is its sum). Never below |value|, so a zero magnitude means
+    // the value is 0. The scale of the comparison: what rounding and a wrong term are relative to,
+    // in whatever units the terms are.
+    static cln::cl_R magnitude(const Node &n, const std::vector<cln::cl_N> &v, const std::vector<cln::cl_R> &mag, size_t i)
+    {
+        switch (n.op) {
+        case Op::Add:
+        case Op::Mul: {
+            cln::cl_R r = mag[n.kids[0]];
+            for (size_t i = 1; i < n.kids.size(); ++i) r = n.op == Op::Add ? r + mag[n.kids[i]] : r * mag[n.kids[i]];
+            return r;
+        }
+        case Op::Pow: {
+            const cln::cl_N &x = v[n.kids[1]];
+            if (cln::instanceof(x, cln::cl_I_ring) && cln::plusp(cln::the<cln::cl_I>(x)))
+                return cln::expt(mag[n.kids[0]], cln::the<cln::cl_I>(x));
+            break;
+        }
+        case Op::Fn:
+            if (n.builtin != nullptr && n.builtin->id == Builtin::group) return mag[n.kids[0]];
+            break;
+        default:
+            break;
+        }
+        return size_of(v[i]);
+    }
+
     static cln::cl_N compute(const Node &n, const std::vector<cln::cl_N> &vars, const std::vector<cln::cl_N> &v)
     {
         switch (n.op) {
@@ -567,7 +604,7 @@ private:
             ops.reserve(n.kids.size());
             for (uint32_t k : n.kids) {
                 const cln::cl_N &z = v[k];
-                ops.emplace_back(cln::abs(cln::realpart(z)) + cln::abs(cln::imagpart(z)), &z);
+                ops.emplace_back(size_of(z), &z);
             }
             std::sort(ops.begin(), ops.end(), [](const auto &a, const auto &b) {
                 if (a.first != b.first) return a.first < b.first;
@@ -855,6 +892,7 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
     struct Sample {
         std::vector<std::string> var_text;
         std::vector<numeric> a, b;  // per open component
+        std::vector<numeric> scale;  // per open component: the magnitudes of both sides added
     };
     std::map<ex, size_t, ex_is_less> var_index;
     for (size_t i = 0; i < vars.size(); ++i) var_index.emplace(vars[i].sym, i);  // the first of duplicates
@@ -878,6 +916,7 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
     std::vector<Sample> samples;
     std::vector<size_t> bad(open.size(), 0);
     std::vector<cln::cl_N> var_values(nvalues), values;
+    std::vector<cln::cl_R> magnitudes;
     std::vector<char> bad_node;
     size_t attempts = 0;
     while (samples.size() < want && attempts < max_attempts) {
@@ -894,7 +933,7 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
             // each block's W from its B (which may hold the W of the blocks before it), then all
             bool regular = true;
             for (size_t k = 0; k < blocks.size() && regular; ++k) {
-                tape.evaluate(var_values, values, bad_node);
+                tape.evaluate(var_values, values, magnitudes, bad_node);
                 std::vector<numeric> B, W;
                 for (uint32_t id : block_roots[k]) {
                     regular = regular && !bad_node[id];
@@ -908,7 +947,7 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
                 for (size_t &b : bad) ++b;
                 continue;
             }
-            tape.evaluate(var_values, values, bad_node);
+            tape.evaluate(var_values, values, magnitudes, bad_node);
         } catch (const NotNumeric &n) {
             res.error = ExpectError::not_numeric;
             res.shape_error = "cannot evaluate numerically: " + n.what;
@@ -922,7 +961,7 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
                 continue;
             }
             numeric a(values[roots[c].first]), b(values[roots[c].second]);
-            numeric scale = std::max(numeric(1), std::max(abs(a), abs(b)));
+            numeric scale(magnitudes[roots[c].first] + magnitudes[roots[c].second]);
             if (abs(a.imag()) > tol * scale || abs(b.imag()) > tol * scale) {
                 ++bad[c];
                 ok = false;
@@ -930,6 +969,7 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
             }
             s.a.push_back(a);
             s.b.push_back(b);
+            s.scale.push_back(scale);
         }
         if (ok) samples.push_back(std::move(s));
     }
@@ -954,11 +994,10 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
         size_t worst = 0;
         double worst_rel = -1;  // as a double: rounding noise cannot pick another point
         for (size_t p = 0; p < samples.size(); ++p) {
-            const numeric &a = samples[p].a[c], &b = samples[p].b[c];
-            numeric scale = std::max(numeric(1), std::max(abs(a), abs(b)));
+            const numeric &a = samples[p].a[c], &b = samples[p].b[c], &scale = samples[p].scale[c];
             numeric d = abs(a - b);
             if (d > tol * scale) pass = false;
-            double rel = (d / scale).to_double();  // in [0, 2]
+            double rel = d.is_zero() ? 0 : (d / scale).to_double();  // in [0, 1]; scale is 0 only where a = b = 0
             if (rel > worst_rel) {
                 worst_rel = rel;
                 worst = p;

@@ -9,7 +9,11 @@
 //      never hangs.
 //   2. otherwise K random points (deterministic PRNG, values on a decimal grid inside each
 //      variable's range) evaluated at D digits with CLN floats, memoized over the expression DAG;
-//      a point passes when |a - b| <= tol * max(1, |a|, |b|). Points where any unproved component
+//      a point passes when |a - b| <= tol * (|a|_t + |b|_t), |x|_t the magnitude of x: x evaluated
+//      alongside with every term at its absolute value (sums of the terms' magnitudes, products of
+//      the factors'; a number, a variable, a function's value, a power other than a positive
+//      integer one, each one term), so the test is relative in any units and to the cancellation
+//      among the terms. Points where any unproved component
 //      is not real and finite (sqrt of a negative, division by zero, log(0), ...) are redrawn, a
 //      bounded number of times. All points are shared by the components of one check. The entries
 //      W of an inverse block (symbolic/inverse_blocks.h) in either side take their values at each

@@ -291,6 +291,35 @@ int main(int argc, char **argv)
         CHECK(two.failing_components == std::vector<std::string>({"[1]", "[3]"}), "failing components [1], [3]");
     }
 
+    // --- the test is relative in any units ---------------------------------------------------
+    {
+        // a CO molecule's rotor in SI units: T = mu d^2 w^2 / 2 with mu = mC mO/(mC + mO) about
+        // 1.1e-26 kg, d = 1.128e-10 m: T about 1e-46 J. sin(a + b) keeps the symbolic stage out.
+        symbol mC("mC"), mO("mO"), d("d"), w("w");
+        const std::vector<ExpectVariable> co = {{mC, 0.997e-26, 2.991e-26}, {mO, 1.3285e-26, 3.9855e-26}, {d, 0.564e-10, 1.692e-10},
+                                                {w, -2, 2}, {a, -3, 3}, {b, -3, 3}};
+        const ex mu = mC * mO / (mC + mO), sab = sin(a + b), expanded = sin(a) * cos(b) + cos(a) * sin(b);
+        const char *rp = "12 random points at 50 digits";
+        expect_equal("CO rotor: mu d^2 w^2 sin(a+b)/2, expanded",
+                     check_expect(mu * pow(d * w, 2) * sab / 2, mu * pow(d * w, 2) * expanded / 2, co), rp);
+        expect_unequal("CO rotor: 4 times T", check_expect(mu * pow(d * w, 2) * sab / 2, 2 * mu * pow(d * w, 2) * expanded, co), "");
+        expect_unequal("CO rotor: T against 0", check_expect(mu * pow(d * w, 2) * sab / 2, 0, co), "");
+        // a relative difference of 1e-20 at the size of 1e-46: beyond the rounding of 50 digits
+        expect_unequal("CO rotor: T (1 + 1e-20)",
+                       check_expect(mu * pow(d * w, 2) * sab / 2, mu * pow(d * w, 2) * expanded / 2 * (1 + numeric(1, 100000000) *
+                                    numeric(1, 1000000000000LL)), co), "");
+        // cancellation among large terms is relative to them: (1e20 + s)^2 - 1e40 - 2e20 s = s^2
+        // for s = sin(a + b), of about 1, out of terms of about 1e40 (their rounding at 50 digits
+        // about 1e-10, which an absolute floor of 1e-30 would call a difference)
+        const numeric big = numeric(10).power(20);
+        expect_equal("s^2 out of terms of 1e40",
+                     check_expect(pow(big + sab, 2) - big * big - 2 * big * expanded, pow(sab, 2), {{a, -3, 3}, {b, -3, 3}}), rp);
+        // ... and a difference of 1e-28 of the terms is one (the tolerance is 1e-30 of them)
+        expect_unequal("s^2 + 1e12 out of terms of 1e40",
+                       check_expect(pow(big + sab, 2) - big * big - 2 * big * expanded, pow(sab, 2) + numeric(10).power(12),
+                                    {{a, -3, 3}, {b, -3, 3}}), "");
+    }
+
     // --- shapes, unknown symbols, ranges, non-numbers ----------------------------------------
     {
         std::vector<ExpectVariable> vx = {{x, -1, 1}};
