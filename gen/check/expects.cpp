@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "check/expect_check.h"
+#include "check/identity_proof.h"
 #include "check/routh.h"
 #include "mechanics/kane.h"
 #include "mechanics/lagrange.h"
@@ -267,28 +268,36 @@ std::string query_text(const Expr &q)
                                "  residual: " + r.residual_text);
 }
 
+// `what` (a kinematic or expect line at pos) proved derived == expected everywhere
+// (identity_proof.h), else a SourceError that says why not.
+IdentityProof require_identity(SourcePos pos, const std::string &what, const ex &derived, const ex &expected,
+                               const std::vector<ExpectVariable> &vars)
+{
+    IdentityProof p = prove_identity(without_groups(derived), without_groups(expected), vars);
+    if (!p.r.shape_error.empty()) throw SourceError(pos, what + ": " + p.r.shape_error);
+    if (!p.r.equal) not_equal(pos, what, p.r);
+    if (p.piecewise) throw SourceError(pos, what + " is not proved: " + p.unproved("it is true", "it"));
+    return p;
+}
+
 // A Kane model's kinematic lines, proved equal to the rates derived from the speed lines (on the
 // constraints: both in the independent speeds; a numeric block's W evaluated at each point).
+// The emitted rhs takes a line in place of the derived rate, so it must hold everywhere.
 void check_kinematic_lines(const MechModel &m, const EquationsOfMotion &s, const std::vector<ExpectVariable> &vars,
                            const GiNaC::exmap &rotations)
 {
     if (m.kinematic_lines.empty() || m.speed_definitions.empty()) {
         // without speed lines, the rate of q is its speed
-        for (const auto &line : m.kinematic_lines) {
-            ExpectResult r = check_expect(without_groups(m.speeds[line.coord].sym), without_groups(line.value), vars);
-            if (!r.equal) not_equal(line.value_pos, "kinematic " + m.coords[line.coord].name, r);
-        }
+        for (const auto &line : m.kinematic_lines)
+            require_identity(line.value_pos, "kinematic " + m.coords[line.coord].name, m.speeds[line.coord].sym, line.value, vars);
         return;
     }
     ModelKinematics k(m);
     SpeedKinematics sk = speed_kinematics(m, k);
-    for (const auto &line : m.kinematic_lines) {
-        const std::string what = "kinematic " + m.coords[line.coord].name;
-        ExpectResult r = check_expect(without_groups(in_independent_speeds(m, s, sk.derived[line.coord]).subs(rotations)),
-                                      without_groups(in_independent_speeds(m, s, line.value).subs(rotations)), vars);
-        if (!r.shape_error.empty()) throw SourceError(line.value_pos, what + ": " + r.shape_error);
-        if (!r.equal) not_equal(line.value_pos, what, r);
-    }
+    for (const auto &line : m.kinematic_lines)
+        require_identity(line.value_pos, "kinematic " + m.coords[line.coord].name,
+                         in_independent_speeds(m, s, sk.derived[line.coord]).subs(rotations),
+                         in_independent_speeds(m, s, line.value).subs(rotations), vars);
 }
 
 // routhian(), and with a Routh reduction the queries of the reduced equations, else resolve().
@@ -319,12 +328,9 @@ ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s, cons
         ex derived = resolve_routh(m, s, routh, *line.query).subs(rotations);
         ex expected = (speed ? line.expected : in_independent_speeds(m, s, line.expected)).subs(rotations);
         if (routh) derived = derived.subs(routh->rates), expected = expected.subs(routh->rates);
-        ExpectResult r = check_expect(without_groups(derived), without_groups(expected), vars);
-        std::string what = query_text(*line.query);
-        if (!r.shape_error.empty()) throw SourceError(line.pos, "expect " + what + ": " + r.shape_error);
-        if (!r.equal) not_equal(line.pos, "expect " + what, r);
+        const IdentityProof p = require_identity(line.pos, "expect " + query_text(*line.query), derived, expected, vars);
         ++sum.lines;
-        (r.points == 0 ? sum.by_simplification : sum.by_sampling)++;
+        (p.r.points == 0 ? sum.by_simplification : sum.by_sampling)++;
     }
     return sum;
 }

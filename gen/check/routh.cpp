@@ -2,6 +2,7 @@
 
 #include "check/expect_check.h"
 #include "check/expects.h"
+#include "check/identity_proof.h"
 #include "mechanics/linear_blocks.h"
 #include "symbolic/builtin_functions.h"
 #include "symbolic/derivative.h"
@@ -15,11 +16,8 @@ using GiNaC::symbol;
 
 namespace {
 
-// Whether e is identically zero, proved as an expect line is (expect_check.h). Random points
-// prove an analytic expression zero (one that vanishes on an open set vanishes everywhere), not
-// a piecewise one (step(t - 20) vanishes for every sampled t in [0, 10]): an expression holding a
-// piecewise function (BuiltinFunction::piecewise) must be zero by simplification, else `unproved`
-// says why it is not proved.
+// Whether e is identically zero, proved as an expect line is (identity_proof.h: an expression
+// holding a piecewise function only by simplification); else `unproved` says why it is not proved.
 struct ZeroProof {
     ExpectResult r;
     std::string unproved;
@@ -28,12 +26,8 @@ struct ZeroProof {
 
 ZeroProof zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
 {
-    ZeroProof p{check_expect(without_groups(e), ex(0), vars), ""};
-    const BuiltinFunction *f = p.r.equal && p.r.points > 0 ? piecewise_function_in(e) : nullptr;
-    if (f)
-        p.unproved = "it vanishes at the random points of the check, but it holds " + std::string(f->name) +
-                     "(), which is defined by cases: the points do not prove it zero elsewhere, and simplification does not";
-    return p;
+    const IdentityProof p = prove_identity(without_groups(e), ex(0), vars);
+    return {p.r, p.piecewise ? p.unproved("it vanishes", "it zero") : ""};
 }
 
 // Whether d e/d q is identically zero. A piecewise function of q (step(q - 10)) has the
@@ -43,7 +37,7 @@ ZeroProof derivative_zero(const ex &e, const symbol &q, const std::string &name,
     const ex of = q;
     if (const BuiltinFunction *f = e.has(q) ? piecewise_function_in(e, &of) : nullptr) {
         ZeroProof p;
-        p.unproved = "it holds " + name + " in " + std::string(f->name) + "(), which is defined by cases: its derivative by " +
+        p.unproved = "it holds " + name + " in " + std::string(f->name) + "(), which " + f->piecewise + ": its derivative by " +
                      name + " does not prove it free of " + name;
         return p;
     }

@@ -2,8 +2,8 @@
 //
 // Each named coordinate is proved cyclic as expect lines are proved (expect_check.h): T and U
 // free of it and its generalized active force (applied forces, torques, genforces, dissipation)
-// zero; an expression holding a piecewise function (abs, sign, step, min, max) only by
-// simplification, since random points prove no such expression zero. Its conjugate momentum p_c = dT/dqdot_c = M_cc qdot_c + M_cr qdot_r + g_c (g_c: the part
+// zero; an expression holding a piecewise function (abs, sign, step, min, max, atan2) only by
+// simplification, since random points prove no such expression zero (identity_proof.h). Its conjugate momentum p_c = dT/dqdot_c = M_cc qdot_c + M_cr qdot_r + g_c (g_c: the part
 // of T linear in the rates, from frames that move with t) is then constant, and p_c = C is solved
 // for the cyclic rates (one linear block over every cyclic line, linear_blocks.h). With the
 // cyclic rows eliminated from M qdd = f,

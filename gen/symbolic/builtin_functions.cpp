@@ -118,6 +118,8 @@ bool unequal(const double *x) { return x[0] != x[1]; }
 
 using B = Builtin;
 
+constexpr const char *kByCases = "is defined by cases";
+
 const Formula a0 = arg(0), a1 = arg(1), d0 = der(0), d1 = der(1);
 
 // A constant array: built at run time, the formulas' vectors cost about 150,000 instructions, 7 %
@@ -174,32 +176,32 @@ constexpr BuiltinFunction kTable[] = {
      [](const cln::cl_N *x) { return cln::sqrt(as_float(x[0])); }, positive},
     {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::abs(a[0]); },
      [] { return call(B::sign, {a0}) * d0; },
-     "fabs", nullptr, [](const double *x) { return std::fabs(x[0]); }, nullptr, nonzero, true},
+     "fabs", nullptr, [](const double *x) { return std::fabs(x[0]); }, nullptr, nonzero, kByCases},
     // piecewise constant: derivative zero wherever it is defined
     {B::sign, "sign", 1, &GiNaC::csgn_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::csgn(a[0]); },
      [] { return num(0); },
      "eom_sign",
      "/* sign(v): -1, 0 or 1 (the derivative of abs) */\n"
      "static {{real}} eom_sign({{real}} v) { return v > {{lit 0.0}} ? {{lit 1.0}} : (v < {{lit 0.0}} ? -{{lit 1.0}} : {{lit 0.0}}); }\n",
-     [](const double *x) { return sign_of(x[0]); }, nullptr, nonzero, true},
+     [](const double *x) { return sign_of(x[0]); }, nullptr, nonzero, kByCases},
     {B::step, "step", 1, &GiNaC::step_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::step(a[0]); },
      [] { return num(0); },
      "eom_step",
      "/* Heaviside step, 1/2 at 0 (the derivative of min and max) */\n"
      "static {{real}} eom_step({{real}} v) { return v > {{lit 0.0}} ? {{lit 1.0}} : (v < {{lit 0.0}} ? {{lit 0.0}} : {{lit 0.5}}); }\n",
-     [](const double *x) { return step_of(x[0]); }, nullptr, nonzero, true},
+     [](const double *x) { return step_of(x[0]); }, nullptr, nonzero, kByCases},
     // atan2(y, x), the angle of the point (x, y); its branch cut is the axis x <= 0, y = 0
     {B::atan2, "atan2", 2, &GiNaC::atan2_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan2(a[0], a[1]); },
      [] { return (a1 * d0 - a0 * d1) / (power(a0, 2) + power(a1, 2)); },
      "atan2", nullptr, [](const double *x) { return std::atan2(x[0], x[1]); }, nullptr,
-     [](const double *x) { return !(x[0] == 0 && x[1] <= 0); }},
+     [](const double *x) { return !(x[0] == 0 && x[1] <= 0); }, "jumps by 2 pi across its branch cut (y = 0, x < 0)"},
     // GiNaC's step(0) = 1/2 splits the derivative at a tie evenly
     {B::min, "min", 2, &eom_min_SERIAL::serial, [](const exvector &a) -> ex { return eom_min(a[0], a[1]); },
      [] { return call(B::step, {a1 - a0}) * d0 + call(B::step, {a0 - a1}) * d1; },
-     "fmin", nullptr, [](const double *x) { return std::fmin(x[0], x[1]); }, nullptr, unequal, true},
+     "fmin", nullptr, [](const double *x) { return std::fmin(x[0], x[1]); }, nullptr, unequal, kByCases},
     {B::max, "max", 2, &eom_max_SERIAL::serial, [](const exvector &a) -> ex { return eom_max(a[0], a[1]); },
      [] { return call(B::step, {a0 - a1}) * d0 + call(B::step, {a1 - a0}) * d1; },
-     "fmax", nullptr, [](const double *x) { return std::fmax(x[0], x[1]); }, nullptr, unequal, true},
+     "fmax", nullptr, [](const double *x) { return std::fmax(x[0], x[1]); }, nullptr, unequal, kByCases},
     // a0^a1 for a real a0 > 0 (derivative.cpp's power rule on GiNaC, a call in the DAG)
     {B::pow, "", 2, nullptr, [](const exvector &a) -> ex { return GiNaC::pow(a[0], a[1]); },
      [] { return call(B::pow, {a0, a1}) * (call(B::log, {a0}) * d1 + a1 / a0 * d0); },

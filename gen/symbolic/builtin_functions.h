@@ -71,10 +71,14 @@ struct BuiltinFunction {
     cln::cl_N (*precise)(const cln::cl_N *args);
     // Whether the arguments lie in the open set where the function is real and differentiable.
     bool (*smooth_at)(const double *args);
-    // Defined by cases (abs, sign, step, min, max): not analytic, so an expression holding it may
-    // vanish on an open set of its arguments and not elsewhere, and vanishing at random points
-    // proves it zero nowhere else.
-    bool piecewise = false;
+    // Non-null for a function whose real value is defined by cases (abs, sign, step, min, max) or
+    // jumps (atan2, by 2 pi across its branch cut x < 0, y = 0): the phrase that says which, for
+    // the messages ("is defined by cases"). Such an expression may vanish on an open set of its
+    // arguments and not elsewhere (step(t - 20) for t in [0, 10]; atan2(sin(x), cos(x)) - x for x
+    // in [-3, 3], not beyond pi), so vanishing at random points proves it zero nowhere else. The
+    // others are analytic on their real domain (tan meromorphic: its poles are isolated points
+    // around which the continuation goes).
+    const char *piecewise = nullptr;
 };
 
 struct NoValue : std::runtime_error {

@@ -1,0 +1,37 @@
+// identity_proof.h - two expressions proved equal everywhere, not only on the box the random
+// points of expect_check.h are drawn from.
+//
+// Random points prove an analytic identity: vanishing on the open box, a - b vanishes wherever
+// it is defined. They do not prove one holding a piecewise function (BuiltinFunction::piecewise:
+// abs, sign, step, min, max, atan2), which may vanish on the box and not beyond it
+// (step(t - 20) for t in [0, 10], atan2(sin(x), cos(x)) - x for x in [-3, 3]). Such an identity
+// must be proved by simplification. Every proof whose result the generator relies on (expect
+// lines, kinematic lines, cyclic coordinates, the cyclic coordinates of eomgen linearize) goes
+// through here.
+#ifndef EOMGEN_IDENTITY_PROOF_H
+#define EOMGEN_IDENTITY_PROOF_H
+
+#include <string>
+#include <vector>
+
+#include "check/expect_check.h"
+#include "symbolic/builtin_functions.h"
+
+namespace eomgen {
+
+struct IdentityProof {
+    ExpectResult r;
+    // Where only the random points hold the identity and a side holds a piecewise function: the
+    // first one.
+    const BuiltinFunction *piecewise = nullptr;
+    bool holds() const { return r.equal && piecewise == nullptr; }
+    // With `piecewise`: "<holds> at the random points of the check, but it holds step(), which is
+    // defined by cases: the points do not prove <claim> elsewhere, and simplification does not"
+    std::string unproved(const std::string &holds, const std::string &claim) const;
+};
+
+IdentityProof prove_identity(const GiNaC::ex &a, const GiNaC::ex &b, const std::vector<ExpectVariable> &vars);
+
+}  // namespace eomgen
+
+#endif
