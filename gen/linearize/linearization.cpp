@@ -5,11 +5,13 @@
 #include <stdexcept>
 
 #include "check/expects.h"
+#include "check/identity_proof.h"
 #include "check/routh.h"
 #include "emit/emission_dag.h"
 #include "emit/emit.h"
 #include "ir/dag_jacobians.h"
 #include "linearize/dag_values.h"
+#include "linearize/spectrum.h"
 #include "mechanics/kane.h"
 #include "mechanics/lagrange.h"
 #include "mechanics/newton_euler.h"
@@ -340,7 +342,8 @@ void characteristic_of(SymbolicLinearization &L, const matrix &pencil)
 }
 
 // Coordinates whose columns of every equation (r = f - M a with a free, and the kinematic rows)
-// vanish identically, proved as expect lines are.
+// vanish identically, proved as expect lines are (identity_proof.h: by simplification where a
+// column holds a piecewise function, max(0, q - 5) being zero at every sampled q in [-3, 3]).
 std::vector<size_t> cyclic_coordinates(const MechModel &m, const std::vector<ex> &r, const std::vector<ex> &kinematic)
 {
     std::vector<size_t> out;
@@ -351,7 +354,7 @@ std::vector<size_t> cyclic_coordinates(const MechModel &m, const std::vector<ex>
         matrix col(static_cast<unsigned>(rows.size()), 1), zero(static_cast<unsigned>(rows.size()), 1);
         Differentiator dq(m.coords[j].sym);
         for (size_t i = 0; i < rows.size(); ++i) col(static_cast<unsigned>(i), 0) = dq(rows[i]);
-        if (check_expect(col, zero, vars).equal) out.push_back(j);
+        if (prove_identity(col, zero, vars).holds()) out.push_back(j);
     }
     return out;
 }
@@ -449,6 +452,15 @@ SymbolicLinearization symbolic_linearization(const DerivedModel &d, const Operat
     }
     characteristic_of(L, L.E.mul_scalar(L.s).sub(L.F));
     return L;
+}
+
+std::vector<size_t> cyclic_at_point(const std::vector<size_t> &cyclic, const Eigen::MatrixXd &A)
+{
+    const double limit = kMergeTolerance * A.norm();
+    std::vector<size_t> out;
+    for (size_t c : cyclic)
+        if (A.col(static_cast<long>(c)).cwiseAbs().maxCoeff() <= limit) out.push_back(c);
+    return out;
 }
 
 matrix symmetric_part(const matrix &a, int sign)

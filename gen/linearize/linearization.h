@@ -94,7 +94,9 @@ struct SymbolicLinearization {
     GiNaC::ex characteristic;
     bool characteristic_is_symbolic = false;
     double characteristic_terms_bound = 0;  // product over the rows of their terms: the budget's measure
-    std::vector<size_t> cyclic;  // coordinates no equation depends on (their columns vanish identically)
+    // coordinates no equation depends on (their columns vanish identically, proved as expect lines
+    // are); cyclic_at_point keeps those whose column of A at the point vanishes too
+    std::vector<size_t> cyclic;
     // Away from an equilibrium (f != 0 at the point) the accelerations a0 = M^-1 f stay symbols
     // (q_ddot) in the entries; here each with its value at the parameters (exact where M and f
     // are exact numbers there, else floats). Empty at an equilibrium, where a0 = 0.
@@ -102,6 +104,12 @@ struct SymbolicLinearization {
     GiNaC::exmap values;  // the parameters and those accelerations at their values
 };
 SymbolicLinearization symbolic_linearization(const DerivedModel &d, const OperatingPoint &pt);
+
+// The coordinates of `cyclic` whose column of A is zero at the point relative to A: every entry at
+// most kMergeTolerance ||A||_F (spectrum.h), the rounding of the entries. Only for those is
+// leaving their rows and columns out of A exact for the other eigenvalues (det(sI - A) = s det of
+// the rest when the column is 0), whatever the proof over the sample box said.
+std::vector<size_t> cyclic_at_point(const std::vector<size_t> &cyclic, const Eigen::MatrixXd &A);
 
 // GiNaC expands a determinant by minors: the symbolic one up to this many terms (a planar 3-link
 // pendulum away from equilibrium takes well under a second, 4 links minutes), the one of numbers

@@ -442,6 +442,7 @@ int run(const Options &opt)
                                   "cannot linearize model " + m.name + " at " + how + ": a function of its equations has a pole there (" +
                                       e.what() + ")");
             }
+        L.cyclic = cyclic_at_point(L.cyclic, A);
         Spectrum sp = analyse_spectrum(without_cyclic(A, L.cyclic));
         const Report r{d, pt, how, xdot, A, B, L, sp};
         if (opt.latex)

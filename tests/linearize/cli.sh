@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # eomgen linearize on the command line: the verdict and the closed-form values it prints, the
 # Newton failure as a positioned error (exit 1), and usage errors (exit 2 with a message).
-# Usage: cli.sh EOMGEN MODELS.def CASES.def OPERATING_POINTS.def
+# Usage: cli.sh EOMGEN MODELS.def CASES.def OPERATING_POINTS.def NOT_CYCLIC.def
 set -u
-eomgen=$1 models=$2 cases=$3 ops=$4
+eomgen=$1 models=$2 cases=$3 ops=$4 not_cyclic=$5
 fail=0
 out=$(mktemp) err=$(mktemp)
 trap 'rm -f "$out" "$err"' EXIT
@@ -84,6 +84,17 @@ expect_line "^  S\[q,q\] = -g\*l\*m = -981/100 \(-9.81\)"
 # a function at its pole at the operating point (log(x) at x = 0): a positioned error
 pole="$(dirname "$0")/../gen/errors/operating_point_pole.def"
 expect_status 1 "operating_point_pole.def:6:3: cannot linearize model m at the operating point \(line 6\): a function of its equations has a pole there \(log_eval\(\): log\(0\)\)" "$pole"
+
+# coordinates a proof over the sample box alone would call cyclic (not_cyclic.def): A's column is
+# not zero at the point, so they stay in the eigenvalues, +-sqrt(k/m) and +-sqrt(g/l)
+for spec in "lpw 2" "npu $(awk 'BEGIN { printf "%.5f", sqrt(9.81 / 1e-9) }')"; do
+  set -- $spec
+  "$eomgen" linearize --model "$1" "$not_cyclic" >"$out" 2>"$err" || { echo "FAIL: linearize $1"; cat "$err"; fail=1; }
+  if grep -q "^cyclic coordinates" "$out"; then echo "FAIL: $1: q called cyclic"; cat "$out"; fail=1; fi
+  expect_line "^stability: unstable"
+  grep -qE "^  $2[0-9]* \+ 0i " "$out" || { echo "FAIL: $1: no eigenvalue $2"; cat "$out"; fail=1; }
+  grep -qE "^  -$2[0-9]* \+ 0i " "$out" || { echo "FAIL: $1: no eigenvalue -$2"; cat "$out"; fail=1; }
+done
 
 # usage errors
 expect_status 2 "model pendulum has no state 'z' \(its states: q, q_dot\)" --model pendulum --at z=1 "$cases"

@@ -291,6 +291,11 @@ void sleeping_top(const std::string &cases)
         Eigen::MatrixXd A, B;
         linearize(c, xdot, A, B);
         check(A.col(2).cwiseAbs().maxCoeff() == 0, "sleeping top: A's column of c is zero");
+        check(cyclic_at_point(L.cyclic, A) == std::vector<size_t>{2}, "sleeping top: c stays cyclic at the point");
+        // a column of A that is not zero is never dropped, whatever the proof over the box said
+        Eigen::MatrixXd Ac = A;
+        Ac(3, 2) = 1e-9 * A.norm();
+        check(cyclic_at_point(L.cyclic, Ac).empty(), "sleeping top: c with a column of 1e-9 ||A|| is kept in A");
         std::vector<long> keep{0, 1, 3, 4, 5};
         Eigen::MatrixXd Ar(5, 5);
         for (int i = 0; i < 5; ++i)
