@@ -59,8 +59,9 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
     // all candidates on one DAG, converted once; CSE sees only what the printed assignments reach
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
     // operations), unless every entry is a monomial (nothing to cancel or factor); longer ones:
-    // nested or Newton-Euler
-    std::vector<std::pair<Spelling, SpelledSystem>> candidates{{Spelling::nested, on(e, Spelling::nested)}};
+    // nested or Newton-Euler; beyond kNestedMaxCoordinates, Newton-Euler alone where it exists
+    std::vector<std::pair<Spelling, SpelledSystem>> candidates;
+    if (s_.n <= kNestedMaxCoordinates || s_.residual.empty()) candidates.push_back({Spelling::nested, on(e, Spelling::nested)});
     if (s_.n > kSmallModelCoordinates) {
         if (!s_.residual.empty()) candidates.push_back({Spelling::newton_euler, on(e, Spelling::newton_euler)});
     } else if (expansion_may_change(e.dag, candidates[0].second.M) || expansion_may_change(e.dag, candidates[0].second.f)) {

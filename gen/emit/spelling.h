@@ -8,7 +8,9 @@
 //
 // Every emitted function that computes M and f (rhs, mass_forcing, jac_x, jac_u) uses the spelling
 // whose M (lower triangle) and f need the fewest operations, as estimated on the DAG
-// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties).
+// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties). A model
+// of more than kNestedMaxCoordinates coordinates with a Newton-Euler residual takes newton_euler
+// without building the other candidates.
 //
 //   articulated   udot by the articulated-body recursion (articulated.h), no M, f or
 //                 factorization: O(n) operations on a chain or tree of n links
@@ -51,6 +53,13 @@ inline bool articulated_chosen(SpellingChoice choice, long articulated_ops, long
 // Models of up to this many coordinates count as small: they try the expanded spelling (and jac_x
 // also tries f - M a spelled with M and f); longer ones the Newton-Euler spelling.
 constexpr size_t kSmallModelCoordinates = 4;
+
+// Models of more coordinates that have the Newton-Euler residual take the Newton-Euler spelling
+// without building the nested one: the nested M of an n-link chain is O(n^3) nodes (sums over the
+// links below each pair), whose conversion to the DAG alone took 8.1 of the 32 CPU seconds of a
+// 100-link chain's generation, and it counted 1.3 (10 links) to 2.1 (100 links) times the
+// Newton-Euler spelling's operations on the chains and trees of bench/aba.md.
+constexpr size_t kNestedMaxCoordinates = 12;
 
 // M (n x n row-major, both triangles) and f on one DAG.
 struct SpelledSystem {
