@@ -1,5 +1,6 @@
 #include "mechanics/newton_euler.h"
 
+#include "symbolic/functions.h"
 #include "symbolic/matrix_ops.h"
 
 #include <algorithm>
@@ -148,12 +149,17 @@ private:
                     residual_[i] += dot3(d_.dq(i, f.offset), l.force);
                 }
             }
+            // the subtree's load handed on as grouped sums: GiNaC would flatten a component that
+            // a rotation passes unchanged (the moment about a revolute joint's own axis) into the
+            // parent's sum, so that link i's would hold a term per link below it, O(n^2) terms
+            // on an n-link chain and O(n^3) operations for M's derivatives
+            const matrix force = GiNaC::ex_to<matrix>(grouped(l.force)), moment = GiNaC::ex_to<matrix>(grouped(l.moment));
             if (f.rotation) {
-                up.force = sum(up.force, product(f.R, l.force));
-                up.moment = sum(up.moment, product(f.R, l.moment));
+                up.force = sum(up.force, product(f.R, force));
+                up.moment = sum(up.moment, product(f.R, moment));
             } else {
-                up.force = sum(up.force, l.force);
-                up.moment = sum(sum(up.moment, l.moment), cross3(f.offset, l.force));
+                up.force = sum(up.force, force);
+                up.moment = sum(sum(up.moment, moment), cross3(f.offset, force));
             }
         }
     }
