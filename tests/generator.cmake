@@ -82,6 +82,14 @@ add_test(NAME gen_skeleton_long_chain
           _ ${PROJECT_SOURCE_DIR}/scripts/nlink.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates)
 set_tests_properties(gen_skeleton_long_chain PROPERTIES TIMEOUT 120 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
+# mass_forcing's operations grow no faster than n^2 from 10 to 20 links (planar) and from 10 to 20
+# coordinates (3-D): the Newton-Euler spelling's M, whose subtree loads GiNaC would otherwise
+# flatten into O(n^3) operations (tests/gen/mass_forcing_growth.sh).
+add_test(NAME gen_mass_forcing_growth
+  COMMAND bash ${EOM_GEN_TESTS}/mass_forcing_growth.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
+          ${PROJECT_SOURCE_DIR}/scripts/nlink.sh)
+set_tests_properties(gen_mass_forcing_growth PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
 # Units with fractional exponents parse and reach the descriptor's units table as written.
 add_test(NAME gen_unit_fractions
   COMMAND bash -c "set -eu; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$1\" --templates \"$2\" -o $d \"$3\"; grep -q '\"m^(1/2)\", \"kg\\*m^(-1/2)\"' $d/unit_fractions.c"
