@@ -56,23 +56,23 @@ add_test(NAME gen_stability_unknown_method COMMAND eomgen stability --method nos
 set_tests_properties(gen_stability_unknown_method PROPERTIES WILL_FAIL TRUE)
 
 # A model whose jac_x exceeds the per-function operation budget is emitted in pieces; the
-# 15-link pendulum (scripts/nlink.sh) is generated at build time and its jac_x checked.
+# 20-link pendulum (scripts/nlink.sh) is generated at build time and its jac_x checked.
 set(_pieces_dir ${CMAKE_CURRENT_BINARY_DIR}/pieces)
 add_custom_command(
-  OUTPUT ${_pieces_dir}/nlink_planar_15.c ${_pieces_dir}/nlink_planar_15.h
+  OUTPUT ${_pieces_dir}/nlink_planar_20.c ${_pieces_dir}/nlink_planar_20.h
   COMMAND ${CMAKE_COMMAND} -E make_directory ${_pieces_dir}
-  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/nlink.sh 15 planar > ${_pieces_dir}/nlink.def
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/nlink.sh 20 planar > ${_pieces_dir}/nlink.def
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:eomgen>
           --templates ${PROJECT_SOURCE_DIR}/templates -o ${_pieces_dir} ${_pieces_dir}/nlink.def
   DEPENDS eomgen ${PROJECT_SOURCE_DIR}/scripts/nlink.sh ${EOM_TEMPLATE_FILES}
-  COMMENT "eomgen: generating the 15-link pendulum (jac_x in pieces)"
+  COMMENT "eomgen: generating the 20-link pendulum (jac_x in pieces)"
   VERBATIM)
-add_executable(gen_pieces_test ${EOM_GEN_TESTS}/test_pieces.c ${_pieces_dir}/nlink_planar_15.c)
+add_executable(gen_pieces_test ${EOM_GEN_TESTS}/test_pieces.c ${_pieces_dir}/nlink_planar_20.c)
 target_include_directories(gen_pieces_test PRIVATE ${_pieces_dir})
 target_compile_options(gen_pieces_test PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(gen_pieces_test PRIVATE eom_runtime)
 add_test(NAME gen_jac_x_in_pieces COMMAND gen_pieces_test)
-add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_15_jac_x_column29(" ${_pieces_dir}/nlink_planar_15.c)
+add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_20_jac_x_column39(" ${_pieces_dir}/nlink_planar_20.c)
 
 # The skeleton of a 30-link chain (model/skeleton.h): every point hangs from the one before it, the
 # first from the origin. Expanding the chain's positions to compare them costs 2^n; the test's

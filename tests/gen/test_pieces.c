@@ -8,7 +8,7 @@
 #include <stdlib.h>
 
 #include "eom_difftest.h"
-#include "nlink_planar_15.h"
+#include "nlink_planar_20.h"
 
 static double energy(const eom_model *m, const double *x, const void *p)
 {
@@ -24,8 +24,8 @@ static double energy(const eom_model *m, const double *x, const void *p)
  * this chain the Newton-Euler one), so this is an independent check of the accelerations. */
 static int energy_is_conserved(const eom_model *m)
 {
-    enum { NX = 2 * NLINK_PLANAR_15_NQ, POINTS = 40 };
-    nlink_planar_15_params p;
+    enum { NX = 2 * NLINK_PLANAR_20_NQ, POINTS = 40 };
+    nlink_planar_20_params p;
     double x[NX], xdot[NX], xp[NX], xm[NX], worst = 0.0;
     const double h = 1e-6;
     unsigned seed = 4242u;
@@ -69,8 +69,8 @@ static int energy_is_conserved(const eom_model *m)
  * two are independent. Relative to the largest |M_ij|, at random q. */
 static int mass_matrix_matches_energy(const eom_model *m)
 {
-    enum { N = NLINK_PLANAR_15_NQ, NX = 2 * N, POINTS = 10 };
-    nlink_planar_15_params p;
+    enum { N = NLINK_PLANAR_20_NQ, NX = 2 * N, POINTS = 10 };
+    nlink_planar_20_params p;
     static double M[N * N], f[N], T[N][N];
     double x[NX], T0, U, worst = 0.0;
     unsigned seed = 777u;
@@ -115,7 +115,7 @@ static int mass_matrix_matches_energy(const eom_model *m)
 
 int main(void)
 {
-    const eom_model *m = &nlink_planar_15_model;
+    const eom_model *m = &nlink_planar_20_model;
     eom_difftest_options o;
     eom_difftest_report r;
     size_t len = eom_difftest_work_size(m);
