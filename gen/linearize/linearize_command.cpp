@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cfloat>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -47,10 +48,12 @@ const char *const kUsage =
     "                      models: for the coordinates; explicit ODE models: for every state)\n"
     "  -h, --help          this text\n"
     "Without --at, a model's operating_point line gives the point.\n"
-    "VALUE is a number literal with an optional sign, read exactly (0.1 is 1/10).\n"
+    "VALUE is a number literal with an optional sign, read exactly (0.1 is 1/10), within the\n"
+    "range of a normal double (as eomsim reads numbers).\n"
     "\n"
-    "Exit status: 0; 1 on an error in the model file or when Newton does not converge\n"
-    "(file:line:col: message); 2 on bad usage or an I/O error.\n";
+    "Exit status: 0; 1 on an error in the model file, when Newton does not converge or when the\n"
+    "model's equations are not real and finite at the point (file:line:col: message); 2 on bad\n"
+    "usage or an I/O error.\n";
 
 [[noreturn]] void usage_error(const std::string &msg)
 {
@@ -104,6 +107,10 @@ NamedValue split(const std::string &flag, const std::string &arg)
     if (eq == std::string::npos || eq == 0) usage_error(flag + " takes NAME=VALUE, not '" + arg + "'");
     NamedValue a{arg.substr(0, eq), arg.substr(eq + 1)};
     if (!is_number(a.value)) usage_error(flag + " " + a.name + ": '" + a.value + "' is not a number");
+    // the range eomsim reads (eom_sim_parse_number): a normal double, or zero
+    const double v = std::fabs(number_of(a.value).to_double());
+    if (!(v <= DBL_MAX) || (v < DBL_MIN && !number_of(a.value).is_zero()))
+        usage_error(flag + " " + a.name + ": '" + a.value + "' is outside the range of a double");
     return a;
 }
 
@@ -378,6 +385,60 @@ void print_csv(const Report &r)
     std::printf("stability,verdict,,%s\n", stability_name(r.sp.verdict));
 }
 
+// The line state i's rate comes from: its der() line in an explicit ODE model, else the state's
+// own line (a mechanical model's coordinate or speed, whose equation gives that rate).
+SourcePos rate_position(const ModelAst &ast, const SystemInterface &m, size_t i)
+{
+    for (const Decl &d : ast.decls)
+        if (d.keyword == "der" && d.name == m.states[i].name) return d.pos;
+    return m.states[i].pos;
+}
+
+std::string point_text(const SystemInterface &m, const OperatingPoint &pt)
+{
+    std::string s;
+    for (size_t i = 0; i < m.states.size(); ++i) s += (i ? ", " : "") + m.states[i].name + " = " + fmt(pt.x[i].to_double());
+    return s;
+}
+
+// Refuses a point where a rate or a derivative of the model is not a finite number (a square root
+// or logarithm of a negative number, a division by zero in double), at the first such row's line.
+void require_finite(const ModelAst &ast, const SystemInterface &m, const OperatingPoint &pt, const std::string &how,
+                    const Eigen::VectorXd &xdot, const Eigen::MatrixXd &A, const Eigen::MatrixXd &B)
+{
+    for (long i = 0; i < xdot.size(); ++i) {
+        const std::string &x = m.states[static_cast<size_t>(i)].name;
+        std::string bad;
+        if (!std::isfinite(xdot(i))) bad = "its rate d" + x + " = " + fmt(xdot(i));
+        for (long j = 0; bad.empty() && j < A.cols(); ++j)
+            if (!std::isfinite(A(i, j))) bad = "A[d" + x + "," + m.states[static_cast<size_t>(j)].name + "] = " + fmt(A(i, j));
+        for (long j = 0; bad.empty() && j < B.cols(); ++j)
+            if (!std::isfinite(B(i, j))) bad = "B[d" + x + "," + m.inputs[static_cast<size_t>(j)].name + "] = " + fmt(B(i, j));
+        if (!bad.empty())
+            throw SourceError(rate_position(ast, m, static_cast<size_t>(i)),
+                              "cannot linearize model " + m.name + " at " + how + " (" + point_text(m, pt) + "): the equation of " + x +
+                                  " is not real and finite there (" + bad + ")");
+    }
+}
+
+// Refuses symbolic matrices or coefficients whose exact value at the parameters is not real.
+void require_real(const SystemInterface &m, const OperatingPoint &pt, const std::string &how, SourcePos pos,
+                  const SymbolicLinearization &L)
+{
+    auto check = [&](const ex &e, const std::string &what) {
+        const ex v = at_parameters(L, e);
+        if (is_a<numeric>(v) && !ex_to<numeric>(v).is_real())
+            throw SourceError(pos, "cannot linearize model " + m.name + " at " + how + " (" + point_text(m, pt) + "): " + what +
+                                       " is not real there (" + symbolic_text(v) + ")");
+    };
+    for (const auto *a : {&L.M, &L.C, &L.K, &L.Bu, &L.E, &L.F, &L.G})
+        for (unsigned i = 0; i < a->rows(); ++i)
+            for (unsigned j = 0; j < a->cols(); ++j) check((*a)(i, j), "an entry of its symbolic matrices");
+    const ex poly = L.characteristic.expand();
+    for (int k = poly.is_zero() ? -1 : poly.degree(L.s); k >= 0; --k)
+        check(poly.coeff(L.s, k), "the coefficient of s^" + std::to_string(k) + " of its characteristic polynomial");
+}
+
 int run(const Options &opt)
 {
     std::string source;
@@ -431,6 +492,7 @@ int run(const Options &opt)
         } catch (const std::runtime_error &e) {
             throw SourceError(m.pos, std::string("cannot linearize model ") + m.name + ": " + e.what());
         }
+        const SourcePos point_pos = from_point ? m.operating_point->pos : m.pos;
         SymbolicLinearization L;
         if (numeric_blocks)
             L.unavailable = no_symbolic;
@@ -438,11 +500,17 @@ int run(const Options &opt)
             try {
                 L = symbolic_linearization(d, pt);
             } catch (const GiNaC::pole_error &e) {  // a function at its pole there: "log_eval(): log(0)"
-                throw SourceError(from_point ? m.operating_point->pos : m.pos,
-                                  "cannot linearize model " + m.name + " at " + how + ": a function of its equations has a pole there (" +
-                                      e.what() + ")");
+                throw SourceError(point_pos, "cannot linearize model " + m.name + " at " + how +
+                                                 ": a function of its equations has a pole there (" + e.what() + ")");
             }
-        Spectrum sp = analyse_spectrum(without_cyclic(A, L.cyclic));
+        require_finite(*ast, m, pt, how, xdot, A, B);
+        require_real(m, pt, how, point_pos, L);
+        Spectrum sp;
+        try {
+            sp = analyse_spectrum(without_cyclic(A, L.cyclic));
+        } catch (const std::runtime_error &e) {
+            throw SourceError(point_pos, "cannot linearize model " + m.name + " at " + how + ": " + e.what());
+        }
         const Report r{d, pt, how, xdot, A, B, L, sp};
         if (opt.latex)
             print_latex_report(std::cout, d, pt, how, L);

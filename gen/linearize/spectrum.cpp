@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace eomgen {
 
@@ -53,7 +54,10 @@ Spectrum analyse_spectrum(const Eigen::MatrixXd &A)
         out.reason = "there are no states";
         return out;
     }
+    if (!A.allFinite()) throw std::runtime_error("A has entries that are not finite numbers");
     Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+    // without convergence the eigenvalues are not set (not even to NaN)
+    if (es.info() != Eigen::Success) throw std::runtime_error("the eigenvalue solver did not converge on A");
     const Eigen::VectorXcd lambda = es.eigenvalues();
     const Eigen::MatrixXcd V = es.eigenvectors();
     Eigen::FullPivLU<Eigen::MatrixXcd> lu(V);

@@ -42,7 +42,8 @@ constexpr double kMergeTolerance = 1e4 * 2.220446049250313e-16;
 // with |Re| <= tol semisimple (its cluster, the eigenvalues within 100 tol of it and within the
 // sum of the two condition numbers times tol, has as many independent eigenvectors as members:
 // singular values of A - lambda I below tol). Unstable
-// otherwise. An empty A (no states) is asymptotically stable.
+// otherwise. An empty A (no states) is asymptotically stable. Throws std::runtime_error if A has
+// an entry that is not finite or the QR iteration does not converge.
 Spectrum analyse_spectrum(const Eigen::MatrixXd &A);
 
 const char *stability_name(Stability s);

@@ -85,7 +85,19 @@ expect_line "^  S\[q,q\] = -g\*l\*m = -981/100 \(-9.81\)"
 pole="$(dirname "$0")/../gen/errors/operating_point_pole.def"
 expect_status 1 "operating_point_pole.def:6:3: cannot linearize model m at the operating point \(line 6\): a function of its equations has a pole there \(log_eval\(\): log\(0\)\)" "$pole"
 
+# a point where the equations are not real (sqrt(h) at h < 0): an error at the der line of the
+# first such state, no report; at a pole (1/h at h = 0 in der(T)) an error at the model line
+tline=$(grep -n '^  der(h) = ' "$models" | cut -d: -f1)
+expect_status 1 "models.def:${tline}:3: cannot linearize model tank at the given state \(h = -1, T = 340, Tc = 300\): the equation of h is not real and finite there \(its rate dh = nan\)" --model tank --at h=-1 "$models"
+[ -s "$out" ] && { echo "FAIL: tank at h = -1 printed a report:"; cat "$out"; fail=1; }
+mline=$(grep -n '^model tank ' "$models" | cut -d: -f1)
+expect_status 1 "models.def:${mline}:1: cannot linearize model tank at the given state: a function of its equations has a pole there" --model tank --at h=0 "$models"
+expect_status 1 "cannot linearize model tank .* the equation of h is not real and finite there" --model tank --at h=-1 --format csv "$models"
+
 # usage errors
+expect_status 2 "--at h: '1e999' is outside the range of a double" --model tank --at h=1e999 "$models"
+expect_status 2 "--at h: '-1e999' is outside the range of a double" --model tank --at h=-1e999 "$models"
+expect_status 2 "--set A: '1e-999' is outside the range of a double" --model tank --set A=1e-999 "$models"
 expect_status 2 "model pendulum has no state 'z' \(its states: q, q_dot\)" --model pendulum --at z=1 "$cases"
 expect_status 2 "--at q: 'abc' is not a number" --model pendulum --at q=abc "$cases"
 expect_status 2 "--at takes NAME=VALUE" --model pendulum --at q "$cases"

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -381,6 +382,23 @@ void spectrum_clusters()
     }
 }
 
+// A matrix with an entry that is not a finite number has no spectrum: analyse_spectrum throws
+// rather than return eigenvalues the solver never set.
+void spectrum_refuses_non_finite()
+{
+    for (double bad : {std::nan(""), HUGE_VAL}) {
+        Eigen::MatrixXd A = Eigen::MatrixXd::Identity(3, 3);
+        A(1, 2) = bad;
+        bool threw = false;
+        try {
+            analyse_spectrum(A);
+        } catch (const std::runtime_error &) {
+            threw = true;
+        }
+        check(threw, "analyse_spectrum of a matrix holding " + std::to_string(bad) + ": an error, not a spectrum");
+    }
+}
+
 }  // namespace
 
 // Polaris (numerically solved kinematic blocks): the numeric A and B, whose W = B^-1 the numeric
@@ -426,6 +444,7 @@ int main(int argc, char **argv)
         first_order(argv[1]);
         polaris(argv[1]);
         spectrum_clusters();
+        spectrum_refuses_non_finite();
     } catch (const std::exception &e) {
         std::printf("FAIL exception: %s\n", e.what());
         return 1;
