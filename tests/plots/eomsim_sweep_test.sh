@@ -97,4 +97,31 @@ check $? "--summarize after the array"
 cmp -s s1/summary.csv s5/summary.csv
 check $? "the array's summary differs from the sweep's: $(cat s5/summary.csv)"
 
+# 6. Checks before anything is written (exit 2): the number of runs against --max-runs (10^9
+# grid points are refused, not planned), an unknown parameter, an unknown --final column.
+"$sweep" damped_pendulum --sweep l=1:2:1000000000 --plan-only --out s6 > /dev/null 2> err6.txt
+[ $? -eq 2 ] && [ ! -e s6 ] && grep -q "the plan has more than 100000 runs" err6.txt
+check $? "a plan of 10^9 runs: $(cat err6.txt; ls -d s6 2> /dev/null)"
+"$sweep" damped_pendulum --sweep l=1:2:4 --sweep c=0:1:3 --monte-carlo 2 --normal k=1,0.1 --max-runs 23 --plan-only --out s6 > /dev/null 2> err6.txt
+[ $? -eq 2 ] && [ ! -e s6 ] && grep -q "the plan has more than 23 runs" err6.txt
+check $? "4 x 3 x 2 runs over --max-runs 23: $(cat err6.txt)"
+"$sweep" damped_pendulum --sweep l=1:2:4 --sweep c=0:1:3 --monte-carlo 2 --normal k=1,0.1 --max-runs 24 --plan-only --out s6 > /dev/null
+[ $? -eq 0 ] && [ "$(wc -l < s6/commands.txt)" = 24 ]
+check $? "4 x 3 x 2 runs within --max-runs 24"
+"$sweep" damped_pendulum --sweep nosuch=1:2:3 --out s7 -- --t-end 3 > /dev/null 2> err7.txt
+[ $? -eq 2 ] && [ ! -e s7 ] && grep -q "model damped_pendulum has no parameter 'nosuch'" err7.txt
+check $? "an unknown --sweep parameter: $(cat err7.txt)"
+"$sweep" damped_pendulum --sweep l=1:2:2 --final nosuch --out s7 -- --t-end 3 > /dev/null 2> err7.txt
+[ $? -eq 2 ] && [ ! -e s7 ] && grep -q "^eomsim-sweep: --final nosuch: model damped_pendulum has no column 'nosuch' (its columns: t, q, q_dot)" err7.txt
+check $? "an unknown --final column: $(cat err7.txt)"
+"$sweep" damped_pendulum --sweep l=1:2:2 --final T --out s7 -- --t-end 3 --extra > /dev/null
+check $? "--final T of --extra's columns"
+
+# 7. An interrupted plan (10^6 runs, stopped while it writes) leaves no plan file, or only whole
+# ones: never a commands.txt shorter than runs.csv.
+timeout 2 "$sweep" damped_pendulum --sweep l=1:2:1000000 --max-runs 1000000 --plan-only --out s8 > /dev/null 2>&1
+ls -A s8 > ls8.txt 2> /dev/null
+[ ! -s ls8.txt ] || { [ "$(wc -l < s8/runs.csv)" = 1000001 ] && [ "$(wc -l < s8/commands.txt)" = 1000000 ]; }
+check $? "an interrupted plan left: $(cat ls8.txt; wc -l s8/* 2> /dev/null)"
+
 finish "eomsim-sweep"
