@@ -71,7 +71,9 @@ int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
     } else if (!(o->opt.h0 > EOM_LIT(0.0)) || !isfinite(o->opt.h0)) {
         return EOM_ERR_BAD_ARGUMENT;
     }
-    if (!(o->opt.h_min >= EOM_LIT(0.0)) || !(o->opt.h_max >= EOM_LIT(0.0)) || !(o->opt.h0 >= EOM_LIT(0.0)))
+    if (!(o->opt.h_min >= EOM_LIT(0.0)) || !(o->opt.h_max >= EOM_LIT(0.0)) || !(o->opt.h0 >= EOM_LIT(0.0)) ||
+        !isfinite(o->opt.h_min) || !isfinite(o->opt.h_max) ||
+        (o->opt.h_max > EOM_LIT(0.0) && o->opt.h_min > o->opt.h_max))
         return EOM_ERR_BAD_ARGUMENT;
     nx = sys->model->nx;
     o->x = work + sw;
@@ -87,7 +89,7 @@ int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
 int eom_ode_reset(eom_ode *o, eom_real t0, const eom_real *x0, eom_real t_stop)
 {
     if (o == NULL || o->st.method == NULL || x0 == NULL || !isfinite(t0) || !isfinite(t_stop) ||
-        t_stop < t0)
+        t_stop < t0 || !eom_vec_all_finite(o->st.sys.model->nx, x0))
         return EOM_ERR_BAD_ARGUMENT;
     eom_vec_copy(o->st.sys.model->nx, x0, o->x);
     o->t = t0;
@@ -113,11 +115,11 @@ int eom_ode_reset(eom_ode *o, eom_real t0, const eom_real *x0, eom_real t_stop)
     return EOM_OK;
 }
 
-static int eval_events(eom_ode *o, eom_real t, const eom_real *x, eom_real *g)
+static int eval_events_of(const eom_event *events, int n, eom_real t, const eom_real *x, eom_real *g)
 {
     int i, rc;
-    for (i = 0; i < o->nevents; ++i) {
-        rc = o->events[i].g(o->events[i].ctx, t, x, &g[i]);
+    for (i = 0; i < n; ++i) {
+        rc = events[i].g(events[i].ctx, t, x, &g[i]);
         if (rc != EOM_OK)
             return rc;
         if (!isfinite(g[i]))
@@ -126,21 +128,32 @@ static int eval_events(eom_ode *o, eom_real t, const eom_real *x, eom_real *g)
     return EOM_OK;
 }
 
+static int eval_events(eom_ode *o, eom_real t, const eom_real *x, eom_real *g)
+{
+    return eval_events_of(o->events, o->nevents, t, x, g);
+}
+
 int eom_ode_set_events(eom_ode *o, const eom_event *events, int n)
 {
+    eom_real g[EOM_ODE_MAX_EVENTS];
     int i, rc;
     if (o == NULL || n < 0 || n > EOM_ODE_MAX_EVENTS || (n > 0 && events == NULL))
         return EOM_ERR_BAD_ARGUMENT;
     for (i = 0; i < n; ++i)
         if (events[i].g == NULL)
             return EOM_ERR_BAD_ARGUMENT;
-    o->events = events;
-    o->nevents = n;
-    rc = eval_events(o, o->t, o->x, o->g_old);
-    if (rc != EOM_OK)
+    /* evaluated before they are installed: on failure the events watched stay as they were */
+    rc = eval_events_of(events, n, o->t, o->x, g);
+    if (rc != EOM_OK) {
         eom_format_message(o->message, sizeof o->message,
                            "event function failed at t = %.17g: %s", (double)o->t, eom_strerror(rc));
-    return rc;
+        return rc;
+    }
+    o->events = events;
+    o->nevents = n;
+    for (i = 0; i < n; ++i)
+        o->g_old[i] = g[i];
+    return EOM_OK;
 }
 
 /* Scaled RMS norm with weights atol_i + rtol |x_i|. */
@@ -189,11 +202,20 @@ static int initial_step(eom_ode *o, eom_real hmax, eom_real *h_out)
     return EOM_OK;
 }
 
+/* "METHOD on MODEL at t = T (WHERE): WHAT", WHERE the step size attempted or, before the first
+ * step, the evaluations that choose it. */
+static void fail_where(eom_ode *o, int rc, const char *where, const char *what)
+{
+    eom_format_message(o->message, sizeof o->message, "%s on %s at t = %.17g (%s): %s",
+                       o->st.method->name, o->st.sys.model->name, (double)o->t, where,
+                       what != NULL ? what : eom_strerror(rc));
+}
+
 static void fail(eom_ode *o, int rc, const char *what)
 {
-    eom_format_message(o->message, sizeof o->message, "%s on %s at t = %.17g (h = %.3g): %s",
-                       o->st.method->name, o->st.sys.model->name, (double)o->t, (double)o->h,
-                       what != NULL ? what : eom_strerror(rc));
+    char where[32];
+    eom_format_message(where, sizeof where, "h = %.3g", (double)o->h);
+    fail_where(o, rc, where, what);
 }
 
 /* Locate the earliest event in the last step; returns its index or -1, the time in *te. */
@@ -265,7 +287,7 @@ int eom_ode_step(eom_ode *o)
             if (o->opt.h0 > EOM_LIT(0.0))
                 o->h = o->opt.h0;
             else if ((rc = initial_step(o, hmax, &o->h)) != EOM_OK) {
-                fail(o, rc, NULL);
+                fail_where(o, rc, "evaluating the rhs to choose the first step, before any step", NULL);
                 return rc;
             }
         } else {

@@ -82,16 +82,20 @@ size_t eom_ode_work_size(const eom_method *method, const eom_model *model);
 
 /* Bind; opt may be NULL (defaults). Codes as eom_stepper_init, plus EOM_ERR_BAD_ARGUMENT for
  * bad tolerances (rtol, atol and every entry of atol_vec must be > 0 and finite for adaptive
- * methods; atol_vec must outlive o) or a fixed-step method without options.h0 > 0. The
+ * methods; atol_vec must outlive o), a fixed-step method without options.h0 > 0, or step bounds
+ * that are negative, not finite, or h_min > h_max (h_max > 0). The
  * tolerances enter every adaptive method's error norm and the implicit methods' Newton test. */
 int eom_ode_init(eom_ode *o, const eom_method *method, const eom_system *sys,
                  const eom_ode_options *opt, eom_real *work, size_t work_len);
 
-/* Start (again) at (t0, x0); no step goes past t_stop (>= t0). */
+/* Start (again) at (t0, x0); no step goes past t_stop (>= t0). EOM_ERR_BAD_ARGUMENT, o
+ * unchanged, for t0 or t_stop not finite, t_stop < t0, or an entry of x0 not finite. */
 int eom_ode_reset(eom_ode *o, eom_real t0, const eom_real *x0, eom_real t_stop);
 
 /* Watch n (<= EOM_ODE_MAX_EVENTS) events; the array must outlive the integration. Call after
- * eom_ode_reset (which clears them) and before the first step. */
+ * eom_ode_reset (which clears them) and before the first step. Each g is evaluated at (t, x)
+ * first: its own code if one fails, EOM_ERR_NONFINITE if one is not finite there (o.message
+ * says so); on any error the events watched before stay as they were. */
 int eom_ode_set_events(eom_ode *o, const eom_event *events, int n);
 
 /* One accepted step (shortened at t_stop, or at an event, which is then pending). */

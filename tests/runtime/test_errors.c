@@ -2,6 +2,7 @@
  * driver with the state left at the last good step; non-finite states (NaN and Inf) become
  * EOM_ERR_NONFINITE; bad arguments are refused with EOM_ERR_BAD_ARGUMENT / EOM_ERR_NO_MEMORY. */
 #include "eom_errors.h"
+#include "eom_ode.h"
 #include "eom_sim.h"
 #include "eom_stepper.h"
 #include "test_util.h"
@@ -315,6 +316,91 @@ static void test_bad_arguments(void)
     CHECK(eom_sim_run(&sim, NULL, NULL, NULL) == EOM_ERR_BAD_ARGUMENT, "NULL span");
 }
 
+/* x' = 1 (ok_rhs) and an event function that is NaN everywhere, one that is x - 2. */
+static int nan_event(void *ctx, double t, const double *x, double *g)
+{
+    (void)ctx;
+    (void)t;
+    (void)x;
+    *g = (double)NAN;
+    return EOM_OK;
+}
+static int x_minus_2(void *ctx, double t, const double *x, double *g)
+{
+    (void)ctx;
+    (void)t;
+    *g = x[0] - 2.0;
+    return EOM_OK;
+}
+static int nonfinite_rhs(double t, const double *x, const double *u, const void *p, double *xdot)
+{
+    (void)t;
+    (void)x;
+    (void)u;
+    (void)p;
+    xdot[0] = (double)NAN;
+    return EOM_ERR_NONFINITE;
+}
+static const eom_model ones_model = {
+    .name = "ones", .nx = 1, .x0 = one_x0, .state_names = one_state, .rhs = ok_rhs};
+static const eom_model nonfinite_model = {
+    .name = "nonfinite", .nx = 1, .x0 = one_x0, .state_names = one_state, .rhs = nonfinite_rhs};
+
+/* The driver's argument checks (eom_ode.h): a refused call returns its documented code and leaves
+ * the integration as it was. */
+static void test_ode_arguments(void)
+{
+    static double work[256];
+    const eom_event nan_ev = {nan_event, 0, 0, NULL, NULL}, x2_ev = {x_minus_2, 0, 1, NULL, NULL};
+    eom_system sys = {&ones_model, NULL, NULL};
+    eom_ode_options opt = {1e-8, 1e-10, 0, 0.5, 0.1, 0, NULL}; /* h_min 0.5 > h_max 0.1 */
+    eom_ode o;
+    double x[1], bad[1] = {(double)NAN}, inf[1] = {(double)INFINITY};
+    const size_t n = eom_ode_work_size(&eom_method_dopri5, &ones_model);
+    if (n > 256) {
+        CHECK(0, "workspace of %zu doubles", n);
+        return;
+    }
+    CHECK(eom_ode_init(&o, &eom_method_dopri5, &sys, &opt, work, n) == EOM_ERR_BAD_ARGUMENT,
+          "h_min 0.5 > h_max 0.1 accepted");
+    opt.h_max = (double)INFINITY;
+    CHECK(eom_ode_init(&o, &eom_method_dopri5, &sys, &opt, work, n) == EOM_ERR_BAD_ARGUMENT,
+          "h_max = Inf accepted");
+    opt.h_max = 0.0; /* unlimited: any h_min */
+    CHECK(eom_ode_init(&o, &eom_method_dopri5, &sys, &opt, work, n) == EOM_OK, "h_min 0.5, h_max 0");
+    opt.h_min = 0.0;
+    opt.h_max = 0.1;
+    CHECK(eom_ode_init(&o, &eom_method_dopri5, &sys, &opt, work, n) == EOM_OK, "h_min 0, h_max 0.1");
+
+    CHECK(eom_ode_reset(&o, 0.25, one_x0, 5.0) == EOM_OK, "reset");
+    CHECK(eom_ode_reset(&o, 0.0, bad, 5.0) == EOM_ERR_BAD_ARGUMENT, "NaN x0 accepted");
+    CHECK(eom_ode_reset(&o, 0.0, inf, 5.0) == EOM_ERR_BAD_ARGUMENT, "Inf x0 accepted");
+    CHECK(o.t == 0.25 && o.x[0] == 1.0 && o.t_stop == 5.0, "a refused reset changed the state: t = %g, x = %g",
+          o.t, o.x[0]);
+
+    /* an event function NaN at the start: EOM_ERR_NONFINITE, nothing installed; the integration
+     * then runs without it (x = 1 + (t - 0.25) at t = 1) */
+    CHECK(eom_ode_set_events(&o, &nan_ev, 1) == EOM_ERR_NONFINITE && o.nevents == 0 && o.events == NULL,
+          "a NaN event function was installed (%d events)", o.nevents);
+    CHECK(eom_ode_advance(&o, 1.0, x) == EOM_OK && fabs(x[0] - 1.75) < 1e-12,
+          "advance after the refused events: %s, x = %g", o.message, x[0]);
+    /* a watched event stays watched when a replacement is refused: it stops at x = 2, t = 1.25 */
+    CHECK(eom_ode_set_events(&o, &x2_ev, 1) == EOM_OK, "set_events x - 2");
+    CHECK(eom_ode_set_events(&o, &nan_ev, 1) == EOM_ERR_NONFINITE && o.nevents == 1 && o.events == &x2_ev,
+          "a refused set_events replaced the events watched");
+    CHECK(eom_ode_advance(&o, 3.0, x) == EOM_OK && o.stopped && fabs(o.t - 1.25) < 1e-9,
+          "the kept event did not stop at t = 1.25: stopped %d, t = %g, %s", o.stopped, o.t, o.message);
+
+    /* the rhs fails before the first step: the message says so rather than show h = 0 */
+    sys.model = &nonfinite_model;
+    CHECK(eom_ode_init(&o, &eom_method_dopri5, &sys, NULL, work, n) == EOM_OK &&
+              eom_ode_reset(&o, 0.0, one_x0, 1.0) == EOM_OK,
+          "init on the non-finite model");
+    CHECK(eom_ode_step(&o) == EOM_ERR_NONFINITE && strstr(o.message, "to choose the first step") != NULL &&
+              strstr(o.message, "h = 0") == NULL,
+          "failure before the first step: %s", o.message);
+}
+
 static void test_error_names(void)
 {
     int code;
@@ -334,6 +420,7 @@ int main(void)
     test_generated_model_domain();
     test_outputs_and_observer_errors();
     test_bad_arguments();
+    test_ode_arguments();
     test_error_names();
     return test_exit_status("runtime_errors");
 }
