@@ -42,6 +42,8 @@ const char *const kUsage =
     "       eomgen linearize [--model NAME] [--at STATE=VALUE ...] [--equilibrium] ... MODELS.def\n"
     "                        (see eomgen linearize --help)\n"
     "       eomgen latex [--model NAME] [-o FILE] MODELS.def   (the equations as LaTeX; see eomgen latex --help)\n"
+    "A subcommand (stability, erk-kernels, linearize, latex) comes first; the options below are\n"
+    "the generator's, not the subcommands'.\n"
     "\n"
     "Derives the equations of motion of every model in MODELS.def and emits C into the output\n"
     "directory: <model>.h and <model>.c per model, and eom_models.c (the registry).\n"
@@ -108,6 +110,14 @@ private:
     std::exit(2);
 }
 
+// The subcommands main() dispatches on argv[1]; one given later is a usage error, not a file name.
+bool is_subcommand(const std::string &a)
+{
+    for (const char *s : {"stability", "erk-kernels", "linearize", "latex"})
+        if (a == s) return true;
+    return false;
+}
+
 Options parse_args(int argc, char **argv)
 {
     Options o;
@@ -158,6 +168,9 @@ Options parse_args(int argc, char **argv)
                 usage_error("--symbol-offset takes a whole number from 0 to 100000, not '" + n + "'");
         } else if (!a.empty() && a[0] == '-') {
             usage_error("unknown option '" + a + "'");
+        } else if (struct stat st; is_subcommand(a) && stat(a.c_str(), &st) != 0) {  // not a file of that name
+            usage_error("the subcommand '" + a + "' must come first, before any option: eomgen " + a +
+                        " [options] (see eomgen " + a + " --help)");
         } else if (o.input.empty()) {
             o.input = a;
         } else {

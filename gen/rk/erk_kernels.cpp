@@ -321,8 +321,8 @@ int eomgen_erk_kernels_command(int argc, char **argv)
         }
     }
     std::vector<Tableau> all;
-    if (!read_tableaus(path, all))
-        return 1;
+    if (const int rc = read_tableaus(path, all))
+        return rc;
     std::vector<const Tableau *> tabs;
     for (const Tableau &t : all)
         if (!t.bhat.empty() && is_explicit(t))

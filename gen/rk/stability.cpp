@@ -494,7 +494,9 @@ int eomgen_stability_command(int argc, char **argv)
                          "grid (default 301); --contour keeps the boundary's points (\"Re Im\" rows).\n"
                          "Coefficients whose rational form is longer than 20 characters (tableaus\n"
                          "given as decimals: dop853, vern8, vern9) are printed as 20-digit decimals;\n"
-                         "--exact prints every coefficient as its exact rational.\n";
+                         "--exact prints every coefficient as its exact rational.\n"
+                         "Exit status: 0; 1 on an error in the tableau file (FILE:LINE: message) or a\n"
+                         "failed plot; 2 on bad usage or an unreadable tableau file.\n";
             return 0;
         } else {
             std::cerr << "eomgen stability: unknown or incomplete option " << a << "\n";
@@ -510,8 +512,8 @@ int eomgen_stability_command(int argc, char **argv)
         return 2;
     }
     std::vector<Tableau> tabs;
-    if (!read_tableaus(path, tabs))
-        return 1;
+    if (const int rc = read_tableaus(path, tabs))
+        return rc;
     bool any = false;
     try {
         for (const auto &t : tabs)

@@ -106,12 +106,12 @@ struct EntryParser {
 
 } // namespace
 
-bool read_tableaus(const std::string &path, std::vector<Tableau> &out)
+int read_tableaus(const std::string &path, std::vector<Tableau> &out)
 {
     std::ifstream in(path);
     if (!in) {
         std::cerr << path << ": cannot open\n";
-        return false;
+        return 2;
     }
     std::string line;
     int lineno = 0;
@@ -119,7 +119,7 @@ bool read_tableaus(const std::string &path, std::vector<Tableau> &out)
     bool open = false;
     auto fail = [&](const std::string &msg) {
         std::cerr << path << ":" << lineno << ": " << msg << "\n";
-        return false;
+        return 1;
     };
     while (std::getline(in, line)) {
         ++lineno;
@@ -180,7 +180,7 @@ bool read_tableaus(const std::string &path, std::vector<Tableau> &out)
     }
     if (open)
         return fail("missing 'end'");
-    return true;
+    return 0;
 }
 
 

@@ -24,9 +24,10 @@ struct Tableau {
 #define EOM_TABLEAUS_DEFAULT "runtime/tableaus.txt"
 #endif
 
-// Appends the file's methods to out. On failure prints `file:line: message` on stderr and
-// returns false.
-bool read_tableaus(const std::string &path, std::vector<Tableau> &out);
+// Appends the file's methods to out and returns 0. Prints on stderr and returns 2 if the file
+// cannot be opened (an I/O error), 1 with `file:line: message` for an error in its text: the
+// exit statuses of the commands that read it.
+int read_tableaus(const std::string &path, std::vector<Tableau> &out);
 
 // The double nearest to an exact coefficient (40 digits from GiNaC, rounded once by strtod), and
 // it as a C literal of the runtime's real type: EOM_LIT(0.5), -EOM_LIT(0.25) (eom_config.h).

@@ -41,6 +41,25 @@ expect_usage "unknown option '--bogus'" --bogus "$m"
 expect_usage "more than one model file given" "$m" "$m"
 expect_usage "no model file given"
 expect_usage "option --model needs a value" "$m" --model
+# a subcommand after the generator's options (no file of that name in $work)
+cd "$work" || exit 1
+for sub in latex linearize stability erk-kernels; do
+  expect_usage "the subcommand '$sub' must come first, before any option" "$sub" "$m"
+  expect_usage "the subcommand '$sub' must come first, before any option" "$sub"
+done
+
+# eomgen stability and erk-kernels: an unreadable tableau file is an I/O error (2), an error in
+# its text exits 1 with FILE:LINE
+printf 'method x 1 1\nfoo 1\nend\n' > "$work/bad.tab"
+for sub in stability erk-kernels; do
+  args=(-o "$work/k" --tableaus); [ "$sub" = stability ] && args=(--all --tableaus)
+  "$eomgen" "$sub" "${args[@]}" "$work/nonexistent.tab" > /dev/null 2> "$work/stderr"
+  [ $? -eq 2 ] && grep -q "nonexistent.tab: cannot open" "$work/stderr" ||
+    { echo "FAIL: $sub on a missing tableau file: not exit 2:"; cat "$work/stderr"; fail=1; }
+  "$eomgen" "$sub" "${args[@]}" "$work/bad.tab" > /dev/null 2> "$work/stderr"
+  [ $? -eq 1 ] && grep -q "bad.tab:2: unknown key 'foo'" "$work/stderr" ||
+    { echo "FAIL: $sub on a malformed tableau file: not exit 1 at line 2:"; cat "$work/stderr"; fail=1; }
+done
 
 for ok in 0 7 100000; do
   rm -rf "$work/out"
