@@ -174,6 +174,7 @@ void no_cyclic_in_operating_point(const MechModel &m, const ModelAst &ast)
 void check_kane_model(MechModel &m, const std::vector<SourcePos> &coordinate_speed_pos, const std::vector<MassDecl> &masses,
                       const std::vector<std::pair<SourcePos, const Expr *>> &outputs, const Scope &scope);
 void no_changing_mass_on_accelerating_base(const MechModel &m, const std::vector<MassDecl> &masses);
+void no_massless_coordinate(const MechModel &m);
 
 // The rotation of a unit quaternion q = (q0, q1, q2, q3), scalar first, child axes to parent
 // axes (x_parent = q (x) (0, x_child) (x) q*, Hamilton product), written homogeneous: for any q
@@ -664,6 +665,7 @@ MechModel build_mech_model(const ModelAst &ast)
         throw SourceError(m.pos, "option explicit inverts the mass matrix symbolically: allowed up to 3 coordinates, this model has " + std::to_string(m.coords.size()));
     if (m.particles.empty() && m.bodies.empty())
         throw SourceError(m.pos, "mechanical model '" + m.name + "' has no particle or body: it has no mass");
+    no_massless_coordinate(m);
     scope.set_mechanical_functions(nullptr);  // the hook refers to this function's locals
     if (!m.orientations.empty() && m.method != Method::kane)
         throw SourceError(m.orientations[0].pos, "orientation " + m.orientations[0].name +
@@ -698,6 +700,27 @@ const MassDecl *first_changing_mass(const MechModel &m, const std::vector<MassDe
         if (changing) return &md;
     }
     return nullptr;
+}
+
+// In Lagrange's method without cyclic coordinates M = sum of J^T m J over the particles and
+// bodies, J the Jacobian of a position or orientation in q: a coordinate that no particle or body
+// of nonzero mass or inertia depends on has a zero column of M at every state, and the emitted
+// rhs could only return EOM_ERR_SINGULAR_MASS. A mass or inertia given as a parameter may be
+// nonzero at run time and counts as mass. (With Kane's speeds, u may map to fewer q rates, and
+// the Routh reduction regroups the coordinates: not checked there.)
+void no_massless_coordinate(const MechModel &m)
+{
+    if (m.method != Method::lagrange || !m.cyclic.empty()) return;
+    for (const Variable &q : m.coords) {
+        Dependence on_q({q.sym});
+        bool moved = false;
+        for (const Particle &p : m.particles) moved = moved || (!p.mass.is_zero() && on_q.in(p.r));
+        for (const RigidBody &b : m.bodies)
+            moved = moved || ((!b.mass.is_zero() || !b.inertia.is_zero_matrix()) && (on_q.in(b.R) || on_q.in(b.r_com)));
+        if (!moved)
+            throw SourceError(q.pos, "coordinate " + q.name + " moves no mass: no particle or body of nonzero mass or inertia depends on it, "
+                                     "so its column of the mass matrix is zero and the mass matrix is singular at every state");
+    }
 }
 
 // Lagrange's terms of a changing mass (changing_mass_forcing, kinematics.h) are those of
