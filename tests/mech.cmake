@@ -126,9 +126,10 @@ mech_generated_library(eom_mech_articulated_mm ${_mech_dir}/articulated.def MODE
   ARGS --spelling mass_matrix)
 eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_support eom_mech_articulated eom_mech_articulated_mm)
 # the _ab models really are spelled by the recursion (--spelling articulated falls back silently
-# where a model is not a candidate), and the _mm ones not
+# where a model is not a candidate), their jac_x by the residual's derivatives solved with the
+# recursion's factors (articulated_jacobian.h), and the _mm ones not
 add_test(NAME mech_articulated_spelled
-  COMMAND bash -c "grep -q 'by the articulated-body recursion' tree_ab.h && grep -q 'by the articulated-body recursion' tree_kab.h && grep -q 'by the articulated-body recursion' arm_ab.h && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h"
+  COMMAND bash -c "for m in tree_ab tree_kab arm_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -q _jac_x_column0 $m.c || exit 1; done; ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated)
 
 # Models where the default choice takes the articulated spelling: strict C99, and byte-identical

@@ -27,13 +27,24 @@
 #include <vector>
 
 #include "emit/emission_dag.h"
+#include "emit/spatial_algebra.h"
 #include "mechanics/equations_of_motion.h"
 
 namespace eomgen {
 
+// A link of the recursion as the Jacobian's solves need it (articulated_jacobian.h).
+struct ArticulatedLink {
+    int parent;  // index into the links, -1: the base
+    int coord;   // the coordinate whose joint this is, -1: none
+    spatial::M6 X;
+    spatial::V6 S, Ud;  // U / D, U = I^A S
+    Scaled Dinv;        // 1 / D
+};
+
 struct ArticulatedDynamics {
     std::vector<Scaled> udot;    // one per speed
     std::vector<Scaled> pivots;  // D of each joint, per speed: udot needs them positive
+    std::vector<ArticulatedLink> links;  // parents before children
 };
 
 // The recursion on e's DAG, or nothing when the model is not a candidate (see above).

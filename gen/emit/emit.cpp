@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "emit/articulated.h"
+#include "emit/articulated_jacobian.h"
 #include "emit/c_printer.h"
 #include "ir/dag.h"
 #include "ir/dag_jacobians.h"
@@ -229,7 +230,7 @@ TemplateValues interface_values(const SystemInterface &m, const PrintContext &ct
                             "DEPENDENT_NAMES"})
         v[key] = "";
     for (const char *key : {"KINEMATIC_SOLVE", "W_PARAM", "W_PARAM_FIRST", "W_ARG", "W_VOID"}) v[key] = "";
-    for (const char *key : {"ARTICULATED_RHS", "LDLT_RHS", "ARTICULATED_JAC_X", "LDLT_JAC_X", "ARTICULATED_JAC_U", "LDLT_JAC_U", "LDLT_USED",
+    for (const char *key : {"ARTICULATED_RHS", "LDLT_RHS", "ARTICULATED_JAC_X", "ARTICULATED_PIECES_JAC_X", "JAC_X_NA", "LDLT_JAC_X", "ARTICULATED_JAC_U", "LDLT_JAC_U", "LDLT_USED",
                             "MASS_FORCING_LOWER_BODY", "MASS_FORCING_LOWER_OPS", "JAC_U_NOTE"})
         v[key] = "";
     v["JAC_U_USES_A"] = "";
@@ -363,6 +364,19 @@ std::vector<Assignment> concatenated(std::vector<Assignment> a, const std::vecto
     return a;
 }
 
+// Appends to v["JAC_X_PIECES"] the piece function <model>_jac_x_column<j> with body b; returns its call.
+std::string jac_x_piece(TemplateValues &v, const MechModel &m, const Templates &tpl, const PrintContext &ctx, size_t j,
+                        const std::string &what, const Body &b, const std::string &args)
+{
+    TemplateValues pv = v;
+    pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
+    pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of " + what + "; " + std::to_string(b.ops) +
+                          " operations";
+    pv["PIECE_BODY"] = b.code[0];
+    v["JAC_X_PIECES"] += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
+    return "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + args + ");\n";
+}
+
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
                         Spelling spelling, const Templates &tpl, std::set<std::string> &helpers, const PrintContext &ctx,
                         const Blocks &blocks)
@@ -373,20 +387,35 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
     const SpelledSystem sp = spellings.on(e, spelling);
     Body main_body = print_sections(e.dag, {concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"))}, helpers, ctx);
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
-    std::string pieces, calls;
+    std::string calls;
     std::vector<Scaled> residual = residual_on(e, s, sp);
+    v["JAC_X_PIECES"] = "";
     for (size_t j = 0; j < e.x.size(); ++j) {
         Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers, ctx);
-        TemplateValues pv = v;
-        pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
-        pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of the jac_x bracket G; " +
-                              std::to_string(b.ops) + " operations";
-        pv["PIECE_BODY"] = b.code[0];
-        pieces += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
-        calls += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + ", a, G);\n";
+        calls += jac_x_piece(v, m, tpl, ctx, j, "the jac_x bracket G", b, ", a, G");
         main_body.ops += b.ops;
     }
-    v["JAC_X_PIECES"] = pieces;
+    main_body.code.push_back(calls);
+    return main_body;
+}
+
+// jac_x of the articulated spelling in pieces (articulated_jacobian.h): the body's sections are
+// the pivots d, then udot and the recursion's factors into the workspace a, then the calls of the
+// pieces, each of which writes its column of J. na: the reals of a.
+Body articulated_jacobian_in_pieces(TemplateValues &v, EmissionDag &e, const MechModel &m, const EquationsOfMotion &s,
+                                    const ArticulatedDynamics &aba, const std::vector<Assignment> &pivots, const Templates &tpl,
+                                    std::set<std::string> &helpers, const PrintContext &ctx, long &na)
+{
+    const ArticulatedJacobian jac = articulated_jacobian(e, aba, e.convert(s.residual), m.coords.size());
+    Body main_body = print_sections(e.dag, {pivots, jac.workspace}, helpers, ctx);
+    na = static_cast<long>(jac.workspace.size());
+    std::string calls;
+    v["JAC_X_PIECES"] = "";
+    for (size_t j = 0; j < jac.columns.size(); ++j) {
+        Body b = print_sections(e.dag, {jac.columns[j]}, helpers, ctx);
+        calls += jac_x_piece(v, m, tpl, ctx, j, "jac_x by the articulated-body recursion", b, ", a, J");
+        main_body.ops += b.ops;
+    }
     main_body.code.push_back(calls);
     return main_body;
 }
@@ -572,35 +601,56 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             set_body(v, out, "RHS_BODY", "rhs", print_sections(e.dag, {pivots, udot_rows("xdot", {})}, helpers, ctx), nl);
         else
             set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);
-        bool aba_jac_x = false, aba_jac_u = false;
-        // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
+        bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false;
+        // jac_x, the cheapest by operation count of: the mass-matrix route (section 1 M (lower)
+        // and f, section 2 the bracket G at a = M^-1 f, then the factorization and nx + 1 solves;
+        // in one function or in pieces), and where rhs is articulated, the DAG derivative of the
+        // recursion's udot (one function) or the bracket solved by the recursion's factors
+        // (articulated_jacobian.h, in pieces)
         {
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
+            const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
             // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
-            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G")}, jac_helpers, ctx);
-            if (n <= kSmallModelCoordinates && !s.residual.empty()) {
+            Body whole{{}, 0};
+            if (!forced) whole = print_sections(e.dag, {first, state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G")}, jac_helpers, ctx);
+            if (!forced && n <= kSmallModelCoordinates && !s.residual.empty()) {
                 std::set<std::string> product_helpers;
                 Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
                                               product_helpers, ctx);
                 if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
             }
+            const long mass_matrix_ops = whole.ops + factor_ops + static_cast<long>(nx + 1) * solve_ops;
             v["JAC_X_PIECES"] = "";
-            std::set<std::string> aba_helpers;
-            Body recursive{{}, 0};
+            std::set<std::string> aba_helpers, piece_helpers;
+            Body recursive{{}, 0}, pieces{{}, 0};
+            long na = 0;
             if (aba_rhs) {
+                pieces = articulated_jacobian_in_pieces(v, e, m, s, *aba, pivots, tpl, piece_helpers, ctx, na);
+                aba_pieces = forced || articulated_chosen(tpl.spelling, pieces.ops, mass_matrix_ops);
+            }
+            // the recursion's derivative prints about 1.3 to 1.5 n times rhs's operations (planar
+            // chains, n = 10 to 30): not built where half of that exceeds one function's limit
+            const long rhs_ops = out.stats.back().operations;
+            if (aba_rhs && !forced && rhs_ops * static_cast<long>(n) / 2 <= kMaxOperationsPerFunction) {
                 recursive = print_sections(e.dag, {pivots, udot_rows("J", e.x)}, aba_helpers, ctx);
                 // one function, so no larger than a piece of the mass-matrix jac_x may be (compile time)
-                aba_jac_x = recursive.ops <= kMaxOperationsPerFunction &&
-                            articulated_chosen(tpl.spelling, recursive.ops,
-                                               whole.ops + factor_ops + static_cast<long>(nx + 1) * solve_ops);
+                aba_jac_x = recursive.ops <= kMaxOperationsPerFunction && (!aba_pieces || recursive.ops <= pieces.ops) &&
+                            articulated_chosen(tpl.spelling, recursive.ops, mass_matrix_ops);
             }
             if (aba_jac_x) {
+                aba_pieces = false;
+                v["JAC_X_PIECES"] = "";
                 helpers.insert(aba_helpers.begin(), aba_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", recursive, nl);
+            } else if (aba_pieces) {
+                helpers.insert(piece_helpers.begin(), piece_helpers.end());
+                set_body(v, out, "JAC_X_BODY", "jac_x", pieces, nl + na);
+                v["JAC_X_NA"] = std::to_string(na);
             } else if (whole.ops <= kMaxOperationsPerFunction) {
+                v["JAC_X_PIECES"] = "";
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", whole, nn + 3 * nl + nl * nxl + factor + out.solve_reals);
             } else {
@@ -635,16 +685,19 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["ARTICULATED_RHS"] = aba_rhs ? "1" : "";
         v["LDLT_RHS"] = aba_rhs ? "" : "1";
         v["ARTICULATED_JAC_X"] = aba_jac_x ? "1" : "";
-        v["LDLT_JAC_X"] = aba_jac_x ? "" : "1";
+        v["ARTICULATED_PIECES_JAC_X"] = aba_pieces ? "1" : "";
+        v["LDLT_JAC_X"] = aba_jac_x || aba_pieces ? "" : "1";
         v["ARTICULATED_JAC_U"] = aba_jac_u ? "1" : "";
         v["LDLT_JAC_U"] = aba_jac_u || m.inputs.empty() ? "" : "1";
-        v["LDLT_USED"] = !aba_rhs || !aba_jac_x || v["LDLT_JAC_U"] == "1" || m.operating_point ? "1" : "";
+        v["LDLT_USED"] = !aba_rhs || !(aba_jac_x || aba_pieces) || v["LDLT_JAC_U"] == "1" || m.operating_point ? "1" : "";
         const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
         const std::string recursion = " by the articulated-body recursion (no mass matrix)";
         v["JAC_U_NOTE"] = aba_jac_u ? " by differentiating the articulated-body recursion (the pivots d first, as in rhs)"
                                     : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
         v["RHS_NOTE"] = aba_rhs ? recursion : factorization + " and one solve";
-        v["JAC_NOTE"] = aba_jac_x ? ", the derivatives of the articulated-body recursion" : factorization + " and " + std::to_string(nx + 1) + " solves";
+        v["JAC_NOTE"] = aba_jac_x    ? ", the derivatives of the articulated-body recursion"
+                        : aba_pieces ? ", the Newton-Euler residual's derivatives solved by the articulated-body recursion's factors"
+                                     : factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
             mass_matrix_linearization(v, out, m, s, helpers, ctx, nn + 3 * nl + nl * nxl + nl * nul + factor);
             v["LINEARIZATION_NOTE"] = factorization + " and " + std::to_string(nx + m.inputs.size() + 1) + " solves";

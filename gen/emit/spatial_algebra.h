@@ -1,0 +1,127 @@
+// spatial_algebra.h - spatial vectors (angular; linear) and 6x6 matrices of DAG nodes, and the
+// operations of the articulated-body recursion (articulated.h) on them; a term with a zero factor
+// is never built.
+#ifndef EOMGEN_SPATIAL_ALGEBRA_H
+#define EOMGEN_SPATIAL_ALGEBRA_H
+
+#include <array>
+#include <vector>
+
+#include "ir/dag.h"
+
+namespace eomgen {
+namespace spatial {
+
+using V6 = std::array<Scaled, 6>;   // (angular; linear)
+using M6 = std::array<Scaled, 36>;  // row-major
+
+const Scaled kZero{0, Dag::kOne};
+
+class Algebra {
+public:
+    explicit Algebra(Dag &d) : d_(d) {}
+    static bool zero(const Scaled &s) { return s.c == 0; }
+    Scaled mul(const Scaled &a, const Scaled &b) { return zero(a) || zero(b) ? kZero : d_.product(a, b); }
+    Scaled sum(std::vector<Scaled> terms)
+    {
+        std::vector<Scaled> kept;
+        for (const Scaled &t : terms)
+            if (!zero(t)) kept.push_back(t);
+        if (kept.empty()) return kZero;
+        if (kept.size() == 1) return kept[0];
+        return d_.sum(kept);
+    }
+    Scaled add(const Scaled &a, const Scaled &b) { return sum({a, b}); }
+    Scaled sub(const Scaled &a, const Scaled &b) { return sum({a, {-b.c, b.node}}); }
+    Scaled inverse(const Scaled &a)
+    {
+        if (a.node == Dag::kOne) return {1 / a.c, Dag::kOne};
+        Scaled r = d_.raised(a.node, -1);
+        return {r.c / a.c, r.node};
+    }
+    V6 add(const V6 &a, const V6 &b)
+    {
+        V6 r;
+        for (size_t i = 0; i < 6; ++i) r[i] = add(a[i], b[i]);
+        return r;
+    }
+    V6 scale(const V6 &a, const Scaled &s)
+    {
+        V6 r;
+        for (size_t i = 0; i < 6; ++i) r[i] = mul(a[i], s);
+        return r;
+    }
+    Scaled dot(const V6 &a, const V6 &b)
+    {
+        std::vector<Scaled> t;
+        for (size_t i = 0; i < 6; ++i) t.push_back(mul(a[i], b[i]));
+        return sum(t);
+    }
+    // A v, or A^T v
+    V6 times(const M6 &A, const V6 &v, bool transposed = false)
+    {
+        V6 r;
+        for (size_t i = 0; i < 6; ++i) {
+            std::vector<Scaled> t;
+            for (size_t j = 0; j < 6; ++j) t.push_back(mul(transposed ? A[j * 6 + i] : A[i * 6 + j], v[j]));
+            r[i] = sum(t);
+        }
+        return r;
+    }
+    // X^T I X of a symmetric I, its upper triangle computed and mirrored
+    M6 congruence(const M6 &X, const M6 &I)
+    {
+        M6 P, R;
+        for (size_t i = 0; i < 6; ++i)
+            for (size_t j = 0; j < 6; ++j) {
+                std::vector<Scaled> t;
+                for (size_t k = 0; k < 6; ++k) t.push_back(mul(I[i * 6 + k], X[k * 6 + j]));
+                P[i * 6 + j] = sum(t);
+            }
+        for (size_t i = 0; i < 6; ++i)
+            for (size_t j = i; j < 6; ++j) {
+                std::vector<Scaled> t;
+                for (size_t k = 0; k < 6; ++k) t.push_back(mul(X[k * 6 + i], P[k * 6 + j]));
+                R[i * 6 + j] = R[j * 6 + i] = sum(t);
+            }
+        return R;
+    }
+    std::array<Scaled, 3> cross(const Scaled *a, const Scaled *b)
+    {
+        return {sub(mul(a[1], b[2]), mul(a[2], b[1])), sub(mul(a[2], b[0]), mul(a[0], b[2])), sub(mul(a[0], b[1]), mul(a[1], b[0]))};
+    }
+    // v x m of motion vectors: (w x mw, w x mv + vo x mw)
+    V6 cross_motion(const V6 &v, const V6 &m)
+    {
+        auto a = cross(&v[0], &m[0]), b = cross(&v[0], &m[3]), c = cross(&v[3], &m[0]);
+        return {a[0], a[1], a[2], add(b[0], c[0]), add(b[1], c[1]), add(b[2], c[2])};
+    }
+    // v x* f of a force: (w x n + vo x f, w x f)
+    V6 cross_force(const V6 &v, const V6 &f)
+    {
+        auto a = cross(&v[0], &f[0]), b = cross(&v[3], &f[3]), c = cross(&v[0], &f[3]);
+        return {add(a[0], b[0]), add(a[1], b[1]), add(a[2], b[2]), c[0], c[1], c[2]};
+    }
+
+private:
+    Dag &d_;
+};
+
+inline V6 zero6()
+{
+    V6 r;
+    r.fill(kZero);
+    return r;
+}
+
+inline M6 zero36()
+{
+    M6 r;
+    r.fill(kZero);
+    return r;
+}
+
+}  // namespace spatial
+}  // namespace eomgen
+
+#endif
