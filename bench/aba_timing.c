@@ -17,6 +17,11 @@
  * call; a code's figure of the round is its least block (a block cut by a preemption drops out),
  * and each ratio of a round pairs figures taken within milliseconds of each other. Prints
  * "<code> ns min <a> median <b> max <c>" and "ratio <name> min .. median .. max .." over rounds.
+ *
+ * With -DABH_PAIR, a second emitted copy of the model, m2 (m2.h, m2_jac_x: the same model under
+ * other eomgen options, e.g. another jac_x route), is checked against m_jac_x at the 20 states
+ * (relative 1e-10, "agree jac_x2 <d>") and timed as a fifth code: "jac_x2 ns" and "ratio
+ * jac_x2/jac_x", paired like the others.
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -29,6 +34,9 @@
 #include "eom_bench_rounds.h"
 
 #include "m.h"
+#ifdef ABH_PAIR
+#include "m2.h"
+#endif
 
 #ifdef ABH_3D
 #define NQ ABH_NQ_3D
@@ -42,7 +50,11 @@
 #define NX (2 * NQ)
 #define MAX_ROUNDS 1001
 #define SUB 5
+#ifdef ABH_PAIR
+#define NCODE 5
+#else
 #define NCODE 4
+#endif
 
 static m_params p_emit;
 static abh_params p_hand;
@@ -67,6 +79,30 @@ static double run_jac(long iters, double *sink)
 {
     TIMED_LOOP(if (m_jac_x(0.0, x, NULL, &p_emit, jac) != EOM_OK) exit(2), jac[NX * NX - 1]);
 }
+
+#ifdef ABH_PAIR
+static m2_params p_emit2;
+static double jac2[NX * NX];
+
+static double run_jac2(long iters, double *sink)
+{
+    TIMED_LOOP(if (m2_jac_x(0.0, x, NULL, &p_emit2, jac2) != EOM_OK) exit(2), jac2[NX * NX - 1]);
+}
+
+/* The largest |m2_jac_x - m_jac_x| over max |m_jac_x| at the state in x. */
+static double jac_disagreement(void)
+{
+    double num = 0.0, den = 0.0;
+    int k;
+    if (m_jac_x(0.0, x, NULL, &p_emit, jac) != EOM_OK || m2_jac_x(0.0, x, NULL, &p_emit2, jac2) != EOM_OK)
+        exit(2);
+    for (k = 0; k < NX * NX; ++k) {
+        num = fmax(num, fabs(jac2[k] - jac[k]));
+        den = fmax(den, fabs(jac[k]));
+    }
+    return num / den;
+}
+#endif
 
 static double run_aba(long iters, double *sink)
 {
@@ -113,9 +149,15 @@ static double disagreement(void (*hand)(const double *, const double *, const ab
 
 int main(int argc, char **argv)
 {
-    static double ns[NCODE][MAX_ROUNDS], ratio[3][MAX_ROUNDS];
+    static double ns[NCODE][MAX_ROUNDS], ratio[4][MAX_ROUNDS];
+#ifdef ABH_PAIR
+    static double (*const run[NCODE])(long, double *) = {run_rhs, run_jac, run_aba, run_crba, run_jac2};
+    static const char *const label[NCODE] = {"rhs ns", "jac_x ns", "aba ns", "crba ns", "jac_x2 ns"};
+    double worst_jac = 0.0;
+#else
     static double (*const run[NCODE])(long, double *) = {run_rhs, run_jac, run_aba, run_crba};
     static const char *const label[NCODE] = {"rhs ns", "jac_x ns", "aba ns", "crba ns"};
+#endif
     int rounds = argc > 1 ? atoi(argv[1]) : 31, i, r, c;
     double sink = 0.0, worst_aba = 0.0, worst_crba = 0.0;
     long iters[NCODE];
@@ -125,6 +167,9 @@ int main(int argc, char **argv)
         return 2;
     }
     m_default_params(&p_emit);
+#ifdef ABH_PAIR
+    m2_default_params(&p_emit2);
+#endif
     if (!copy_params()) {
         fprintf(stderr, "aba_timing: the emitted model is not the n-link pendulum of ABH_N = %d\n", ABH_N);
         return 2;
@@ -136,12 +181,22 @@ int main(int argc, char **argv)
         }
         worst_aba = fmax(worst_aba, disagreement(HAND_ABA));
         worst_crba = fmax(worst_crba, disagreement(HAND_CRBA));
+#ifdef ABH_PAIR
+        worst_jac = fmax(worst_jac, jac_disagreement());
+#endif
     }
     printf("agree aba %.2e crba %.2e\n", worst_aba, worst_crba);
     if (!(worst_aba <= 1e-12 && worst_crba <= 1e-12)) {
         fprintf(stderr, "aba_timing: a hand-written qdd differs from the emitted rhs by more than 1e-12\n");
         return 1;
     }
+#ifdef ABH_PAIR
+    printf("agree jac_x2 %.2e\n", worst_jac);
+    if (!(worst_jac <= 1e-10)) {
+        fprintf(stderr, "aba_timing: m2_jac_x differs from m_jac_x by more than 1e-10\n");
+        return 1;
+    }
+#endif
 
     for (i = 0; i < NQ; ++i) {
         x[i] = 0.5 * sin((double)(i + 1));
@@ -162,12 +217,18 @@ int main(int argc, char **argv)
         ratio[0][r] = ns[0][r] / ns[2][r];
         ratio[1][r] = ns[0][r] / ns[3][r];
         ratio[2][r] = ns[1][r] / ns[0][r];
+#ifdef ABH_PAIR
+        ratio[3][r] = ns[4][r] / ns[1][r];
+#endif
     }
     for (c = 0; c < NCODE; ++c)
         eom_bench_spread(label[c], ns[c], rounds, 1e9);
     eom_bench_spread("ratio rhs/aba", ratio[0], rounds, 1.0);
     eom_bench_spread("ratio rhs/crba", ratio[1], rounds, 1.0);
     eom_bench_spread("ratio jac_x/rhs", ratio[2], rounds, 1.0);
+#ifdef ABH_PAIR
+    eom_bench_spread("ratio jac_x2/jac_x", ratio[3], rounds, 1.0);
+#endif
     printf("sink %g\n", sink);
     return 0;
 }

@@ -124,12 +124,18 @@ mech_generated_library(eom_mech_articulated ${_mech_dir}/articulated.def MODELS 
   ARGS --spelling articulated)
 mech_generated_library(eom_mech_articulated_mm ${_mech_dir}/articulated.def MODELS tree_mm arm_mm arm_ex
   ARGS --spelling mass_matrix)
-eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_support eom_mech_articulated eom_mech_articulated_mm)
+# a long chain and a tree of full bodies (tests/mech/articulated_chain.def), the same two ways
+mech_generated_library(eom_mech_articulated_chain ${_mech_dir}/articulated_chain.def MODELS chain12_ab tree8_ab
+  ARGS --spelling articulated)
+mech_generated_library(eom_mech_articulated_chain_mm ${_mech_dir}/articulated_chain.def MODELS chain12_mm tree8_mm
+  ARGS --spelling mass_matrix)
+eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_support eom_mech_articulated eom_mech_articulated_mm
+  eom_mech_articulated_chain eom_mech_articulated_chain_mm)
 # the _ab models really are spelled by the recursion (--spelling articulated falls back silently
 # where a model is not a candidate), their jac_x by the residual's derivatives solved with the
 # recursion's factors (articulated_jacobian.h), and the _mm ones not
 add_test(NAME mech_articulated_spelled
-  COMMAND bash -c "for m in tree_ab tree_kab arm_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -q _jac_x_column0 $m.c || exit 1; done; ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h"
+  COMMAND bash -c "for m in tree_ab tree_kab arm_ab ../eom_mech_articulated_chain/chain12_ab ../eom_mech_articulated_chain/tree8_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -q _jac_x_column0 $m.c || exit 1; done; ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h && ! grep -q 'articulated-body' ../eom_mech_articulated_chain_mm/tree8_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated)
 
 # Models where the default choice takes the articulated spelling: strict C99, and byte-identical
@@ -142,7 +148,7 @@ add_test(NAME gen_deterministic_articulated
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gen/determinism.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
           ${PROJECT_SOURCE_DIR}/tests/gen/articulated_cases.def ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
 add_test(NAME gen_articulated_chosen
-  COMMAND bash -c "grep -q 'by the articulated-body recursion' chain7_planar.h && grep -q 'by the articulated-body recursion' chain5_3d.h"
+  COMMAND bash -c "grep -q 'by the articulated-body recursion' chain7_planar.h && grep -q 'by the articulated-body recursion' chain5_3d.h && grep -q \"solved by the articulated-body recursion's factors\" chain24_planar.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
 
 # Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).

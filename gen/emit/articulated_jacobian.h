@@ -26,6 +26,7 @@ struct ArticulatedJacobian {
     std::vector<Assignment> workspace;
     // per state column j: G[(nq + i) * nx + j] = d udot_i / dx_j (the emitted piece writes J)
     std::vector<std::vector<Assignment>> columns;
+    std::vector<std::vector<Scaled>> brackets;  // per state column j: G's column, by coordinate
 };
 
 // The workspace and the columns of jac_x on e's DAG: residual is the Newton-Euler residual with

@@ -401,23 +401,29 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
 
 // jac_x of the articulated spelling in pieces (articulated_jacobian.h): the body's sections are
 // the pivots d, then udot and the recursion's factors into the workspace a, then the calls of the
-// pieces, each of which writes its column of J. na: the reals of a.
-Body articulated_jacobian_in_pieces(TemplateValues &v, EmissionDag &e, const MechModel &m, const EquationsOfMotion &s,
-                                    const ArticulatedDynamics &aba, const std::vector<Assignment> &pivots, const Templates &tpl,
-                                    std::set<std::string> &helpers, const PrintContext &ctx, long &na)
+// pieces, each of which writes its column of J.
+Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac,
+                                    const std::vector<Assignment> &pivots, const Templates &tpl, std::set<std::string> &helpers,
+                                    const PrintContext &ctx)
 {
-    const ArticulatedJacobian jac = articulated_jacobian(e, aba, e.convert(s.residual), m.coords.size());
-    Body main_body = print_sections(e.dag, {pivots, jac.workspace}, helpers, ctx);
-    na = static_cast<long>(jac.workspace.size());
+    Body main_body = print_sections(dag, {pivots, jac.workspace}, helpers, ctx);
     std::string calls;
     v["JAC_X_PIECES"] = "";
     for (size_t j = 0; j < jac.columns.size(); ++j) {
-        Body b = print_sections(e.dag, {jac.columns[j]}, helpers, ctx);
+        Body b = print_sections(dag, {jac.columns[j]}, helpers, ctx);
         calls += jac_x_piece(v, m, tpl, ctx, j, "jac_x by the articulated-body recursion", b, ", a, J");
         main_body.ops += b.ops;
     }
     main_body.code.push_back(calls);
     return main_body;
+}
+
+// The values of assignments, for Dag::operation_count.
+std::vector<Scaled> values_of(const std::vector<Assignment> &a)
+{
+    std::vector<Scaled> r;
+    for (const Assignment &x : a) r.push_back(x.value);
+    return r;
 }
 
 // <model>_linearization of M udot = f: section 1 M (lower) and f at the point, and the rows of
@@ -604,53 +610,65 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false;
         // jac_x, the cheapest by operation count of: the mass-matrix route (section 1 M (lower)
         // and f, section 2 the bracket G at a = M^-1 f, then the factorization and nx + 1 solves;
-        // in one function or in pieces), and where rhs is articulated, the DAG derivative of the
-        // recursion's udot (one function) or the bracket solved by the recursion's factors
-        // (articulated_jacobian.h, in pieces)
+        // in one function, or in pieces where that exceeds kMaxOperationsPerFunction), and where
+        // rhs is articulated, the DAG derivative of the recursion's udot (one function) or G
+        // solved by the recursion's factors (articulated_jacobian.h, in pieces). The routes in
+        // pieces are compared by Dag::operation_count, before any of them is printed; a single
+        // function is printed only where its estimate is not far above the limit.
         {
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
             const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
+            const std::vector<Assignment> bracket = state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
+            const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
+            // the mass-matrix route in pieces: M and f, and each column of G with its own CSE
+            long mass_matrix_ops = mass_forcing.ops + ldlt_ops;
+            for (size_t j = 0; j < nx; ++j) {
+                std::vector<Scaled> column;
+                for (size_t i = 0; i < n; ++i) column.push_back(bracket[i * nx + j].value);
+                mass_matrix_ops += e.dag.operation_count(column);
+            }
             // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
             Body whole{{}, 0};
-            if (!forced) whole = print_sections(e.dag, {first, state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G")}, jac_helpers, ctx);
-            if (!forced && n <= kSmallModelCoordinates && !s.residual.empty()) {
+            const bool print_whole = !forced && e.dag.operation_count(values_of(concatenated(first, bracket))) <= 2 * kMaxOperationsPerFunction;
+            if (print_whole) whole = print_sections(e.dag, {first, bracket}, jac_helpers, ctx);
+            if (print_whole && n <= kSmallModelCoordinates && !s.residual.empty()) {
                 std::set<std::string> product_helpers;
                 Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
                                               product_helpers, ctx);
                 if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
             }
-            const long mass_matrix_ops = whole.ops + factor_ops + static_cast<long>(nx + 1) * solve_ops;
+            if (print_whole && whole.ops <= kMaxOperationsPerFunction) mass_matrix_ops = whole.ops + ldlt_ops;
             v["JAC_X_PIECES"] = "";
-            std::set<std::string> aba_helpers, piece_helpers;
-            Body recursive{{}, 0}, pieces{{}, 0};
-            long na = 0;
+            std::optional<ArticulatedJacobian> jac;
+            long pieces_ops = 0;
             if (aba_rhs) {
-                pieces = articulated_jacobian_in_pieces(v, e, m, s, *aba, pivots, tpl, piece_helpers, ctx, na);
-                aba_pieces = forced || articulated_chosen(tpl.spelling, pieces.ops, mass_matrix_ops);
+                jac = articulated_jacobian(e, *aba, residual_on(e, s, sp), nq);
+                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
+                for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
+                aba_pieces = forced || articulated_chosen(tpl.spelling, pieces_ops, mass_matrix_ops);
             }
             // the recursion's derivative prints about 1.3 to 1.5 n times rhs's operations (planar
             // chains, n = 10 to 30): not built where half of that exceeds one function's limit
-            const long rhs_ops = out.stats.back().operations;
-            if (aba_rhs && !forced && rhs_ops * static_cast<long>(n) / 2 <= kMaxOperationsPerFunction) {
+            std::set<std::string> aba_helpers;
+            Body recursive{{}, 0};
+            if (aba_rhs && !forced && out.stats.back().operations * static_cast<long>(n) / 2 <= kMaxOperationsPerFunction) {
                 recursive = print_sections(e.dag, {pivots, udot_rows("J", e.x)}, aba_helpers, ctx);
                 // one function, so no larger than a piece of the mass-matrix jac_x may be (compile time)
-                aba_jac_x = recursive.ops <= kMaxOperationsPerFunction && (!aba_pieces || recursive.ops <= pieces.ops) &&
+                aba_jac_x = recursive.ops <= kMaxOperationsPerFunction && (!aba_pieces || recursive.ops <= pieces_ops) &&
                             articulated_chosen(tpl.spelling, recursive.ops, mass_matrix_ops);
             }
             if (aba_jac_x) {
                 aba_pieces = false;
-                v["JAC_X_PIECES"] = "";
                 helpers.insert(aba_helpers.begin(), aba_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", recursive, nl);
             } else if (aba_pieces) {
-                helpers.insert(piece_helpers.begin(), piece_helpers.end());
-                set_body(v, out, "JAC_X_BODY", "jac_x", pieces, nl + na);
+                const long na = static_cast<long>(jac->workspace.size());
+                set_body(v, out, "JAC_X_BODY", "jac_x", articulated_jacobian_in_pieces(v, e.dag, m, *jac, pivots, tpl, helpers, ctx), nl + na);
                 v["JAC_X_NA"] = std::to_string(na);
-            } else if (whole.ops <= kMaxOperationsPerFunction) {
-                v["JAC_X_PIECES"] = "";
+            } else if (print_whole && whole.ops <= kMaxOperationsPerFunction) {
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", whole, nn + 3 * nl + nl * nxl + factor + out.solve_reals);
             } else {

@@ -9,20 +9,29 @@
  * genforce, a potential and a dissipation function, and a three-link spatial arm. The copies
  * share the parameter list, so one parameter block serves all of them. At an exactly singular M
  * (zero masses) the articulated spelling returns EOM_ERR_SINGULAR_MASS like the mass-matrix one
- * (docs/generator.md: its pivot test is d > 0, not relative). */
+ * (docs/generator.md: its pivot test is d > 0, not relative). tests/mech/articulated_chain.def adds
+ * a 12-link planar chain and a 10-coordinate tree of full bodies (scripts/nlink.sh, tree.sh),
+ * whose _ab jac_x is the one in pieces solved by the recursion's factors: against the _mm copy
+ * (relative 1e-11 or absolute 1e-10: their rhs already differ by 6e-12 absolute there) and
+ * against central differences of its own rhs (step cbrt(eps) times the variable's scale,
+ * eom_difftest.c; 1e-9 and 1e-8). */
 #include <stdio.h>
 #include <string.h>
 
 #include "arm_ab.h"
 #include "arm_ex.h"
 #include "arm_mm.h"
+#include "chain12_ab.h"
+#include "chain12_mm.h"
 #include "eom_difftest.h"
 #include "mech_util.h"
 #include "tree_ab.h"
 #include "tree_kab.h"
 #include "tree_mm.h"
+#include "tree8_ab.h"
+#include "tree8_mm.h"
 
-static void compare(const eom_model *tested, const eom_model *reference, unsigned long seed, double scale_x)
+static void compare(const eom_model *tested, const eom_model *reference, unsigned long seed, double scale_x, double abs_tol)
 {
     eom_difftest_options o;
     char label[128];
@@ -38,27 +47,35 @@ static void compare(const eom_model *tested, const eom_model *reference, unsigne
     o.scale_p = 0.3;
     o.t_max = 3.0;
     o.rel_tol = 1e-11;
+    if (abs_tol > 0.0)
+        o.abs_tol = abs_tol;
     snprintf(label, sizeof label, "%s rhs vs %s", tested->name, reference->name);
     e[0] = mech_difftest(label, tested, EOM_FN_RHS, 0, NULL, reference->rhs, &o);
     snprintf(label, sizeof label, "%s jac_x vs %s", tested->name, reference->name);
     e[1] = mech_difftest(label, tested, EOM_FN_JAC_X, 0, NULL, reference->jac_x, &o);
-    snprintf(label, sizeof label, "%s jac_u vs %s", tested->name, reference->name);
-    e[2] = mech_difftest(label, tested, EOM_FN_JAC_U, 0, NULL, reference->jac_u, &o);
+    if (tested->nu > 0) {
+        snprintf(label, sizeof label, "%s jac_u vs %s", tested->name, reference->name);
+        e[2] = mech_difftest(label, tested, EOM_FN_JAC_U, 0, NULL, reference->jac_u, &o);
+    }
     printf("%s vs %s: worst rel err rhs %.3g, jac_x %.3g, jac_u %.3g\n", tested->name, reference->name, e[0], e[1],
            e[2]);
 }
 
-static void finite_differences(const eom_model *m, unsigned long seed)
+static void finite_differences(const eom_model *m, unsigned long seed, double rel_tol)
 {
     eom_difftest_options o;
     char label[128];
     eom_difftest_fd_defaults(&o);
+    if (rel_tol > 0.0)
+        o.rel_tol = rel_tol;
     o.seed = seed;
     o.scale_x = 1.0;
     o.scale_u = 2.0;
     o.t_max = 3.0;
     snprintf(label, sizeof label, "%s jac_x vs central differences", m->name);
     mech_difftest(label, m, EOM_FN_JAC_X, 1, NULL, NULL, &o);
+    if (m->nu == 0)
+        return;
     snprintf(label, sizeof label, "%s jac_u vs central differences", m->name);
     mech_difftest(label, m, EOM_FN_JAC_U, 1, NULL, NULL, &o);
 }
@@ -83,14 +100,23 @@ static void check_singular(const eom_model *m)
 
 int main(void)
 {
-    compare(&tree_ab_model, &tree_mm_model, 11ul, 1.0);
-    compare(&tree_ab_model, &tree_mm_model, 12ul, 3.0);
-    compare(&tree_kab_model, &tree_mm_model, 13ul, 1.0);
-    compare(&arm_ab_model, &arm_mm_model, 14ul, 1.0);
-    compare(&arm_ab_model, &arm_ex_model, 15ul, 2.0);
-    finite_differences(&tree_ab_model, 16ul);
-    finite_differences(&tree_kab_model, 17ul);
-    finite_differences(&arm_ab_model, 18ul);
+    compare(&tree_ab_model, &tree_mm_model, 11ul, 1.0, 0.0);
+    compare(&tree_ab_model, &tree_mm_model, 12ul, 3.0, 0.0);
+    compare(&tree_kab_model, &tree_mm_model, 13ul, 1.0, 0.0);
+    compare(&arm_ab_model, &arm_mm_model, 14ul, 1.0, 0.0);
+    compare(&arm_ab_model, &arm_ex_model, 15ul, 2.0, 0.0);
+    finite_differences(&tree_ab_model, 16ul, 0.0);
+    finite_differences(&tree_kab_model, 17ul, 0.0);
+    finite_differences(&arm_ab_model, 18ul, 0.0);
+    /* the two spellings' rhs differ by up to 6.4e-12 absolute on the 12-link chain, 4e-10 of a
+     * small entry (the recursion and the LDL^T solve round differently where M is
+     * ill-conditioned): relative 1e-11 or absolute 1e-10 there */
+    compare(&chain12_ab_model, &chain12_mm_model, 19ul, 1.0, 1e-10);
+    compare(&tree8_ab_model, &tree8_mm_model, 20ul, 1.0, 1e-10);
+    /* central differences: their truncation error (the step squared times the third derivative)
+     * reaches 1.4e-9 of a row's scale on the tree */
+    finite_differences(&chain12_ab_model, 21ul, 1e-9);
+    finite_differences(&tree8_ab_model, 22ul, 1e-8);
     check_singular(&tree_ab_model);
     return mech_exit("mech_articulated");
 }
