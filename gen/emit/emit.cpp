@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "emit/articulated.h"
 #include "emit/articulated_jacobian.h"
@@ -607,7 +608,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             set_body(v, out, "RHS_BODY", "rhs", print_sections(e.dag, {pivots, udot_rows("xdot", {})}, helpers, ctx), nl);
         else
             set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);
-        bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false;
+        bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false, jac_u_solved = false;
         // jac_x, the cheapest by operation count of: the mass-matrix route (section 1 M (lower)
         // and f, section 2 the bracket G at a = M^-1 f, then the factorization and nx + 1 solves;
         // in one function, or in pieces where that exceeds kMaxOperationsPerFunction), and where
@@ -692,10 +693,35 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             G.temps += mass_forcing.temps;
             long locals = nul == 0 ? 0 : nn + 2 * nl + nl * nul + (uses_a ? nl : 0) + factor + out.solve_reals;
             if (aba_rhs && !e.u.empty()) {
+                // the DAG derivative of the recursion's udot, or d residual/du solved by the
+                // recursion's factors (articulated_solve) where that residual is free of a: the
+                // fewer operations
                 Body recursive = print_sections(e.dag, {pivots, udot_rows("B", e.u)}, aba_helpers, ctx);
+                const std::vector<Assignment> by_inputs = dag_jacobian(e.dag, residual_on(e, s, sp), e.u, "B");
+                std::unordered_map<int, Scaled> memo;
+                bool free_of_a = true;
+                for (const Assignment &b : by_inputs) {
+                    const Scaled z = e.dag.with_zero(b.value, e.a, memo);
+                    free_of_a = free_of_a && z.node == b.value.node && z.c == b.value.c;
+                }
+                if (free_of_a) {
+                    const size_t nu = e.u.size();
+                    std::vector<Assignment> rows;
+                    for (size_t j = 0; j < nu; ++j) {
+                        std::vector<Scaled> column;
+                        for (size_t i = 0; i < n; ++i) column.push_back(by_inputs[i * nu + j].value);
+                        const std::vector<Scaled> z = articulated_solve(e.dag, aba->links, column);
+                        for (size_t i = 0; i < n; ++i) rows.push_back({PrintContext::element("B", (nq + i) * nu + j), z[i]});
+                    }
+                    std::set<std::string> solved_helpers;
+                    Body solved = print_sections(e.dag, {pivots, rows}, solved_helpers, ctx);
+                    jac_u_solved = solved.ops < recursive.ops;
+                    if (jac_u_solved) recursive = solved, aba_helpers = solved_helpers;
+                }
                 aba_jac_u = articulated_chosen(tpl.spelling, recursive.ops,
                                                G.ops + factor_ops + static_cast<long>(m.inputs.size() + (uses_a ? 1 : 0)) * solve_ops);
                 if (aba_jac_u) G = recursive, G_helpers = aba_helpers, locals = nl;
+                jac_u_solved = jac_u_solved && aba_jac_u;
             }
             helpers.insert(G_helpers.begin(), G_helpers.end());
             set_body(v, out, "JAC_U_BODY", "jac_u", G, locals);
@@ -710,8 +736,9 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["LDLT_USED"] = !aba_rhs || !(aba_jac_x || aba_pieces) || v["LDLT_JAC_U"] == "1" || m.operating_point ? "1" : "";
         const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
         const std::string recursion = " by the articulated-body recursion (no mass matrix)";
-        v["JAC_U_NOTE"] = aba_jac_u ? " by differentiating the articulated-body recursion (the pivots d first, as in rhs)"
-                                    : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
+        v["JAC_U_NOTE"] = jac_u_solved ? " = M^-1 d(f - M a)/du, M^-1 applied by the articulated-body recursion's factors (the pivots d first, as in rhs)"
+                          : aba_jac_u  ? " by differentiating the articulated-body recursion (the pivots d first, as in rhs)"
+                                       : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
         v["RHS_NOTE"] = aba_rhs ? recursion : factorization + " and one solve";
         v["JAC_NOTE"] = aba_jac_x    ? ", the derivatives of the articulated-body recursion"
                         : aba_pieces ? ", the Newton-Euler residual's derivatives solved by the articulated-body recursion's factors"
