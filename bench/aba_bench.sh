@@ -9,16 +9,21 @@
 # (scripts/tree.sh 9): generation time, peak memory, operation counts, compile time.
 #   bench/aba_bench.sh [--planar-n 2,5,10,20,30] [--3d-n 1,2,5,10] [--rounds R] [--repeat K]
 #                      [--no-scale | --scale-only] [--scale-timeout S] [--compile-timeout S]
+#                      [--pair "EOMGEN OPTIONS"]
 # --rounds R (default 31): rounds of aba_timing; --repeat K (default 3): generations of each
 # pendulum, the least --timings total kept (a generation of milliseconds spreads by 1.5x on this
 # machine); --scale-timeout S (default 900): limit of each scale generation and compile;
 # --compile-timeout S (default 300): limit of each pendulum's compile (the row then shows >S and
-# no timing). Peak memory is GNU time's maximum resident set size (Debian package `time`,
+# no timing). --pair OPTS: each pendulum also generated as model m2 with the eomgen options OPTS
+# (e.g. "--spelling articulated": another jac_x route), compiled right after m (the pair's compile
+# seconds under the same load), its jac_x checked against m's and timed in the same binary
+# (aba_timing.c -DABH_PAIR): four more columns, jac2_ops, cc2_s, jac2_ns and jac2/jac (paired
+# ratio). Peak memory is GNU time's maximum resident set size (Debian package `time`,
 # bench/setup.sh). eomgen from build/ (cmake --build build --target eomgen first), or EOMGEN=path with
 # EOM_TEMPLATES=dir (another build's eomgen and templates, for a before/after pair of runs).
 set -eu
 cd "$(dirname "$0")/.."
-planar_ns=2,5,10,20,30 d3_ns=1,2,5,10 rounds=31 repeat=3 scale=yes pendulums=yes scale_timeout=900 compile_timeout=300
+planar_ns=2,5,10,20,30 d3_ns=1,2,5,10 rounds=31 repeat=3 scale=yes pendulums=yes scale_timeout=900 compile_timeout=300 pair=
 while [ $# -gt 0 ]; do
   case "$1" in
     --planar-n) planar_ns=$2; shift 2 ;;
@@ -29,7 +34,8 @@ while [ $# -gt 0 ]; do
     --scale-only) pendulums=no; shift ;;
     --scale-timeout) scale_timeout=$2; shift 2 ;;
     --compile-timeout) compile_timeout=$2; shift 2 ;;
-    *) echo "usage: $0 [--planar-n LIST] [--3d-n LIST] [--rounds R] [--repeat K] [--no-scale | --scale-only] [--scale-timeout S] [--compile-timeout S]" >&2; exit 2 ;;
+    --pair) pair=$2; shift 2 ;;
+    *) echo "usage: $0 [--planar-n LIST] [--3d-n LIST] [--rounds R] [--repeat K] [--no-scale | --scale-only] [--scale-timeout S] [--compile-timeout S] [--pair OPTS]" >&2; exit 2 ;;
   esac
 done
 eomgen=${EOMGEN:-build/gen/eomgen} templates=${EOM_TEMPLATES:-templates}
@@ -79,6 +85,18 @@ pendulum_row() {
   rhs_ops=$(awk '$2 == "rhs" {print $3}' "$d/stats")
   jac_ops=$(awk '$2 == "jac_x" {print $3}' "$d/stats")
   compile=$(timed "$compile_timeout" $cc -O2 -std=c99 -fstack-usage -Iruntime -I"$d" -c "$d/m.c" -o "$d/m.o")
+  local pair_cols="" pair_flags="" pair_obj="" compile2=-
+  if [ -n "$pair" ]; then
+    mkdir -p "$d/pair"
+    sed 's/^model m /model m2 /' "$d/m.def" > "$d/pair/m2.def"
+    # shellcheck disable=SC2086
+    "$eomgen" --templates "$templates" --stats $pair -o "$d/pair" "$d/pair/m2.def" > "$d/pair/stats"
+    compile2=$(timed "$compile_timeout" $cc -O2 -std=c99 -Iruntime -I"$d/pair" -c "$d/pair/m2.c" -o "$d/pair/m2.o")
+    pair_cols="$(awk '$2 == "jac_x" {print $3}' "$d/pair/stats") $compile2 - -"
+    if [ -f "$d/pair/m2.o" ] && [ "${compile2#>}" = "$compile2" ] && [ "$compile2" != failed ]; then
+      pair_flags="-DABH_PAIR -I$d/pair" pair_obj=$d/pair/m2.o
+    fi
+  fi
   $cc -O2 -std=c99 -fstack-usage -DABH_N="$n" $flag -Ibench -c "$src" -o "$d/hand.o"
   local su_hand=$d/hand.su out=$d/timing.out
   local s_rhs=- s_jac=- s_aba s_crba
@@ -87,15 +105,19 @@ pendulum_row() {
   else s_aba=$(stack_of "$su_hand" abh_planar_aba) s_crba=$(stack_of "$su_hand" abh_planar_crba); fi
   local rhs="- - -" aba="- - -" crba="- - -" jac="- - -" ra="- - -" rc="- - -" rj="- - -" agree=-
   if [ -f "$d/m.o" ] && [ "${compile#>}" = "$compile" ] && [ "$compile" != failed ]; then
-    $cc -O2 -std=c99 -DABH_N="$n" $flag -Ibench -Iruntime -I"$d" bench/aba_timing.c "$d/hand.o" "$d/m.o" -lm -o "$d/timing"
+    # shellcheck disable=SC2086
+    $cc -O2 -std=c99 -DABH_N="$n" $flag $pair_flags -Ibench -Iruntime -I"$d" bench/aba_timing.c "$d/hand.o" "$d/m.o" $pair_obj -lm -o "$d/timing"
     if ! "$d/timing" "$rounds" > "$out"; then
       echo "$kind n = $n: the hand-written reference disagrees with the emitted rhs (or the timing failed):" >&2
       cat "$out" >&2
       exit 1
     fi
-    agree=$(awk '$1 == "agree" {print ($3 > $5 ? $3 : $5)}' "$out")
+    agree=$(awk '$1 == "agree" && $2 == "aba" {print ($3 > $5 ? $3 : $5)}' "$out")
     rhs=$(spread_of "$out" "rhs ns") jac=$(spread_of "$out" "jac_x ns") aba=$(spread_of "$out" "aba ns") crba=$(spread_of "$out" "crba ns")
     ra=$(spread_of "$out" "ratio rhs/aba") rc=$(spread_of "$out" "ratio rhs/crba") rj=$(spread_of "$out" "ratio jac_x/rhs")
+    if [ -n "$pair_obj" ]; then
+      pair_cols="$(echo "$pair_cols" | cut -d' ' -f1-2) $(spread_of "$out" "jac_x2 ns" | cut -d' ' -f2) $(spread_of "$out" "ratio jac_x2/jac_x" | awk '{print $2 "(" $1 "-" $3 ")"}')"
+    fi
   fi
   # the medians, and the ratios as median (min-max)
   printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
@@ -103,7 +125,8 @@ pendulum_row() {
     "$(echo "$rhs" | cut -d' ' -f2)" "$(echo "$aba" | cut -d' ' -f2)" "$(echo "$ra" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
     "$(echo "$crba" | cut -d' ' -f2)" "$(echo "$rc" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
     "$(echo "$jac" | cut -d' ' -f2)" "$(echo "$rj" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
-    "$s_rhs" "$s_jac" "$s_aba" "$s_crba" "$agree" "$(load1)"
+    "$s_rhs" "$s_jac" "$s_aba" "$s_crba" "$agree" "$(load1)" | tr -d '\n'
+  echo "${pair_cols:+ $pair_cols}"
 }
 
 scale_row() {
@@ -127,7 +150,8 @@ scale_row() {
 echo "aba_bench: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg), $(cc --version | head -1)"
 if [ "$pendulums" = yes ]; then
   printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
-    kind n nq gen_s gen_cpu peakMiB rhs_ops jac_ops cc_s rhs_ns aba_ns rhs/aba crba_ns rhs/crba jac_ns jac/rhs st_rhs st_jac st_ab st_cr agree load
+    kind n nq gen_s gen_cpu peakMiB rhs_ops jac_ops cc_s rhs_ns aba_ns rhs/aba crba_ns rhs/crba jac_ns jac/rhs st_rhs st_jac st_ab st_cr agree load | tr -d '\n'
+  echo "${pair:+ jac2_ops cc2_s jac2_ns jac2/jac}"
   for n in ${planar_ns//,/ }; do pendulum_row planar "$n"; done
   for n in ${d3_ns//,/ }; do pendulum_row 3d "$n"; done
   echo "(gen_s: eomgen's --timings total (wall), gen_cpu: its process's user + sys seconds, each the least of $repeat;"
