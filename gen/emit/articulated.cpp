@@ -264,7 +264,7 @@ private:
             for (size_t i = 0; i < 36; ++i) up.IA[i] = al_.add(up.IA[i], moved[i]);
             up.pA = al_.add(up.pA, al_.times(l.X, pa, true));
         }
-        ArticulatedDynamics out{std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero), {}};
+        ArticulatedDynamics out{std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero), {}, {}, zero6()};
         V6 base = zero6();  // the base accelerates against gravity
         for (unsigned k = 0; k < 3; ++k) {
             const Scaled g = e_.dag.from_ginac(m_.gravity(k, 0));
@@ -279,7 +279,10 @@ private:
             out.udot[static_cast<size_t>(l.coord)] = udot;
             out.pivots[static_cast<size_t>(l.coord)] = l.D;
         }
-        for (const Link &l : links_) out.links.push_back({l.parent, l.coord, l.X, l.S, al_.scale(l.U, l.Dinv), l.Dinv});
+        for (const Link &l : links_)
+            out.links.push_back({l.parent, l.coord, l.X, l.S, al_.scale(l.U, l.Dinv), l.Dinv, l.inertia, l.applied, l.v, l.c});
+        out.tau = tau;
+        out.base = base;
         return out;
     }
 

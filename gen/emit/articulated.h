@@ -39,12 +39,16 @@ struct ArticulatedLink {
     spatial::M6 X;
     spatial::V6 S, Ud;  // U / D, U = I^A S
     Scaled Dinv;        // 1 / D
+    spatial::M6 inertia;                // the link's own masses
+    spatial::V6 applied, v, c;          // its loads, velocity and bias acceleration
 };
 
 struct ArticulatedDynamics {
     std::vector<Scaled> udot;    // one per speed
     std::vector<Scaled> pivots;  // D of each joint, per speed: udot needs them positive
     std::vector<ArticulatedLink> links;  // parents before children
+    std::vector<Scaled> tau;             // per coordinate: genforce, -dU/dq, -dD/dqdot
+    spatial::V6 base;                    // the base's acceleration, against gravity
 };
 
 // The recursion on e's DAG, or nothing when the model is not a candidate (see above).

@@ -34,6 +34,27 @@ std::vector<Scaled> articulated_solve(Dag &dag, const std::vector<ArticulatedLin
     return z;
 }
 
+std::vector<Scaled> recursive_residual(Dag &dag, const ArticulatedDynamics &aba, const std::vector<int> &a)
+{
+    Algebra al(dag);
+    const std::vector<ArticulatedLink> &links = aba.links;
+    std::vector<V6> acc(links.size()), f(links.size());
+    for (size_t r = 0; r < links.size(); ++r) {
+        const ArticulatedLink &l = links[r];
+        acc[r] = al.add(al.times(l.X, l.parent < 0 ? aba.base : acc[static_cast<size_t>(l.parent)]), l.c);
+        if (l.coord >= 0) acc[r] = al.add(acc[r], al.scale(l.S, {1, a[static_cast<size_t>(l.coord)]}));
+        f[r] = al.add(al.add(al.times(l.inertia, acc[r]), al.cross_force(l.v, al.times(l.inertia, l.v))),
+                      al.scale(l.applied, {-1, Dag::kOne}));
+    }
+    std::vector<Scaled> residual(aba.tau.size(), kZero);
+    for (size_t r = links.size(); r-- > 0;) {
+        const ArticulatedLink &l = links[r];
+        if (l.coord >= 0) residual[static_cast<size_t>(l.coord)] = al.sub(aba.tau[static_cast<size_t>(l.coord)], al.dot(l.S, f[r]));
+        if (l.parent >= 0) f[static_cast<size_t>(l.parent)] = al.add(f[static_cast<size_t>(l.parent)], al.times(l.X, f[r], true));
+    }
+    return residual;
+}
+
 namespace {
 
 // The recursion's factors as leaves a[first], a[first + 1], ...: constants and model symbols stay

@@ -27,6 +27,7 @@ struct ArticulatedJacobian {
     // per state column j: G[(nq + i) * nx + j] = d udot_i / dx_j (the emitted piece writes J)
     std::vector<std::vector<Assignment>> columns;
     std::vector<std::vector<Scaled>> brackets;  // per state column j: G's column, by coordinate
+    bool recursive = false;                      // G of recursive_residual (below), not the model's residual
 };
 
 // The workspace and the columns of jac_x on e's DAG: residual is the Newton-Euler residual with
@@ -34,6 +35,16 @@ struct ArticulatedJacobian {
 // one piece function each (emit.cpp).
 ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, const std::vector<Scaled> &residual,
                                          size_t nq);
+
+// The residual tau - (M a + h) by the recursive Newton-Euler algorithm on the recursion's links,
+// with the accelerations the variable nodes a (one per coordinate):
+//   out:  a_i = X_i a_parent + c_i + S_i a_(coord i),  a_0 = the base's acceleration
+//         f_i = I_i a_i + v_i x* I_i v_i - (the link's loads)
+//   in:   f_parent += X_i^T f_i;  residual_(coord i) = tau_i - S_i.f_i
+// It equals the model's own Newton-Euler residual; its derivative by a state is O(n) nodes (only
+// the links below a joint move with its coordinate), where that of the derived residual grows
+// faster on a long chain.
+std::vector<Scaled> recursive_residual(Dag &dag, const ArticulatedDynamics &aba, const std::vector<int> &a);
 
 // M^-1 b by the recursion (see above), b indexed by coordinate.
 std::vector<Scaled> articulated_solve(Dag &dag, const std::vector<ArticulatedLink> &links, const std::vector<Scaled> &b);
