@@ -109,7 +109,6 @@ ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynami
         std::vector<Assignment> column;
         for (size_t i = 0; i < n; ++i) column.push_back({PrintContext::element("G", (nq + i) * nx + j), z[i]});
         out.columns.push_back(column);
-        out.brackets.push_back(b);
     }
     return out;
 }

@@ -26,7 +26,6 @@ struct ArticulatedJacobian {
     std::vector<Assignment> workspace;
     // per state column j: G[(nq + i) * nx + j] = d udot_i / dx_j (the emitted piece writes J)
     std::vector<std::vector<Assignment>> columns;
-    std::vector<std::vector<Scaled>> brackets;  // per state column j: G's column, by coordinate
     bool recursive = false;                      // G of recursive_residual (below), not the model's residual
 };
 
