@@ -29,9 +29,21 @@
 #include <vector>
 
 #include "emit/emission_dag.h"
+#include "emit/spatial_algebra.h"
 #include "mechanics/equations_of_motion.h"
 
 namespace eomgen {
+
+// A link of the recursion as the Jacobian's solves need it (articulated_jacobian.h).
+struct ArticulatedLink {
+    int parent;  // index into the links, -1: the base
+    int coord;   // the coordinate whose joint this is, -1: none
+    spatial::M6 X;
+    spatial::V6 S, Ud;  // U / D, U = I^A S
+    Scaled Dinv;        // 1 / D
+    spatial::M6 inertia;                // the link's own masses
+    spatial::V6 applied, v, c;          // its loads, velocity and bias acceleration
+};
 
 struct ArticulatedDynamics {
     std::vector<Scaled> udot;    // one per speed
@@ -41,6 +53,9 @@ struct ArticulatedDynamics {
     // inertia with the joints of its subtree b free, M_ii - M_ib M_bb^-1 M_bi (the pivot of an
     // LDL^T that eliminates b first), so 0 < D <= M_ii where M is positive definite, and D is
     // rounding noise of about eps M_ii, of either sign, where M is singular in exact arithmetic.
+    std::vector<ArticulatedLink> links;  // parents before children
+    std::vector<Scaled> tau;             // per coordinate: genforce, -dU/dq, -dD/dqdot
+    spatial::V6 base;                    // the base's acceleration, against gravity
 };
 
 // The recursion on e's DAG, or nothing when the model is not a candidate (see above).

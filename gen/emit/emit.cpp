@@ -5,8 +5,10 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "emit/articulated.h"
+#include "emit/articulated_jacobian.h"
 #include "emit/c_printer.h"
 #include "ir/dag.h"
 #include "ir/dag_jacobians.h"
@@ -229,7 +231,7 @@ TemplateValues interface_values(const SystemInterface &m, const PrintContext &ct
                             "DEPENDENT_NAMES"})
         v[key] = "";
     for (const char *key : {"KINEMATIC_SOLVE", "W_PARAM", "W_PARAM_FIRST", "W_ARG", "W_VOID"}) v[key] = "";
-    for (const char *key : {"ARTICULATED_RHS", "LDLT_RHS", "ARTICULATED_JAC_X", "LDLT_JAC_X", "ARTICULATED_JAC_U", "LDLT_JAC_U", "LDLT_USED",
+    for (const char *key : {"ARTICULATED_RHS", "LDLT_RHS", "ARTICULATED_JAC_X", "ARTICULATED_PIECES_JAC_X", "JAC_X_NA", "LDLT_JAC_X", "ARTICULATED_JAC_U", "LDLT_JAC_U", "LDLT_USED",
                             "MASS_FORCING_LOWER_BODY", "MASS_FORCING_LOWER_OPS", "JAC_U_NOTE"})
         v[key] = "";
     v["JAC_U_USES_A"] = "";
@@ -366,6 +368,19 @@ std::vector<Assignment> concatenated(std::vector<Assignment> a, const std::vecto
     return a;
 }
 
+// Appends to v["JAC_X_PIECES"] the piece function <model>_jac_x_column<j> with body b; returns its call.
+std::string jac_x_piece(TemplateValues &v, const MechModel &m, const Templates &tpl, const PrintContext &ctx, size_t j,
+                        const std::string &what, const Body &b, const std::string &args)
+{
+    TemplateValues pv = v;
+    pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
+    pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of " + what + "; " + std::to_string(b.ops) +
+                          " operations";
+    pv["PIECE_BODY"] = b.code[0];
+    v["JAC_X_PIECES"] += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
+    return "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + args + ");\n";
+}
+
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
                         Spelling spelling, const Templates &tpl, std::set<std::string> &helpers, const PrintContext &ctx,
                         const Blocks &blocks)
@@ -376,22 +391,46 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
     const SpelledSystem sp = spellings.on(e, spelling);
     Body main_body = print_sections(e.dag, {concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"))}, helpers, ctx);
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
-    std::string pieces, calls;
+    std::string calls;
     std::vector<Scaled> residual = residual_on(e, s, sp);
+    v["JAC_X_PIECES"] = "";
     for (size_t j = 0; j < e.x.size(); ++j) {
         Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers, ctx);
-        TemplateValues pv = v;
-        pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
-        pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of the jac_x bracket G; " +
-                              std::to_string(b.ops) + " operations";
-        pv["PIECE_BODY"] = b.code[0];
-        pieces += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
-        calls += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + ", a, G);\n";
+        calls += jac_x_piece(v, m, tpl, ctx, j, "the jac_x bracket G", b, ", a, G");
         main_body.ops += b.ops;
     }
-    v["JAC_X_PIECES"] = pieces;
     main_body.code.push_back(calls);
     return main_body;
+}
+
+// jac_x of the articulated spelling in pieces (articulated_jacobian.h): the body's sections are
+// the pivots d, then udot and the recursion's factors into the workspace a, then the calls of the
+// pieces, each of which writes its column of J.
+Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac,
+                                    const std::vector<Assignment> &pivots, const Templates &tpl, std::set<std::string> &helpers,
+                                    const PrintContext &ctx)
+{
+    Body main_body = print_sections(dag, {pivots, jac.workspace}, helpers, ctx);
+    std::string calls;
+    v["JAC_X_PIECES"] = "";
+    for (size_t j = 0; j < jac.columns.size(); ++j) {
+        Body b = print_sections(dag, {jac.columns[j]}, helpers, ctx);
+        calls += jac_x_piece(v, m, tpl, ctx, j,
+                             std::string("jac_x: the ") + (jac.recursive ? "recursive" : "derived") +
+                                 " Newton-Euler residual's derivative, solved by the articulated-body recursion",
+                             b, ", a, J");
+        main_body.ops += b.ops;
+    }
+    main_body.code.push_back(calls);
+    return main_body;
+}
+
+// The values of assignments, for Dag::operation_count.
+std::vector<Scaled> values_of(const std::vector<Assignment> &a)
+{
+    std::vector<Scaled> r;
+    for (const Assignment &x : a) r.push_back(x.value);
+    return r;
 }
 
 // <model>_linearization of M udot = f: section 1 M (lower) and f at the point, and the rows of
@@ -618,35 +657,76 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             set_body(v, out, "RHS_BODY", "rhs", print_sections(e.dag, {pivots, udot_rows("xdot", {})}, helpers, ctx), 2 * nl);
         else
             set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);
-        bool aba_jac_x = false, aba_jac_u = false;
-        // jac_x: section 1 computes M (lower) and f, section 2 the bracket G (uses a = M^-1 f)
+        bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false, jac_u_solved = false;
+        // jac_x, the cheapest by operation count of: the mass-matrix route (section 1 M (lower)
+        // and f, section 2 the bracket G at a = M^-1 f, then the factorization and nx + 1 solves;
+        // in one function, or in pieces where that exceeds kMaxOperationsPerFunction), and where
+        // rhs is articulated, the DAG derivative of the recursion's udot (one function) or G
+        // solved by the recursion's factors (articulated_jacobian.h, in pieces). The routes in
+        // pieces are compared by Dag::operation_count, before any of them is printed; a single
+        // function is printed only where its estimate is not far above the limit.
         {
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
+            const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
+            const std::vector<Assignment> bracket = state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
+            const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
+            // the mass-matrix route in pieces: M and f, and each column of G with its own CSE
+            long mass_matrix_ops = mass_forcing.ops + ldlt_ops;
+            for (size_t j = 0; j < nx; ++j) {
+                std::vector<Scaled> column;
+                for (size_t i = 0; i < n; ++i) column.push_back(bracket[i * nx + j].value);
+                mass_matrix_ops += e.dag.operation_count(column);
+            }
             // f - M a by Newton-Euler (s.residual) is O(n) where the spelling with M and f is O(n^3);
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
-            Body whole = print_sections(e.dag, {first, state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G")}, jac_helpers, ctx);
-            if (n <= kSmallModelCoordinates && !s.residual.empty()) {
+            Body whole{{}, 0};
+            const bool print_whole = !forced && e.dag.operation_count(values_of(concatenated(first, bracket))) <= 2 * kMaxOperationsPerFunction;
+            if (print_whole) whole = print_sections(e.dag, {first, bracket}, jac_helpers, ctx);
+            if (print_whole && n <= kSmallModelCoordinates && !s.residual.empty()) {
                 std::set<std::string> product_helpers;
                 Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
                                               product_helpers, ctx);
                 if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
             }
+            if (print_whole && whole.ops <= kMaxOperationsPerFunction) mass_matrix_ops = whole.ops + ldlt_ops;
             v["JAC_X_PIECES"] = "";
+            std::optional<ArticulatedJacobian> jac;
+            long pieces_ops = 0;
+            if (aba_rhs) {
+                // with the derived Newton-Euler residual or the recursive one (articulated_jacobian.h),
+                // whichever counts fewer operations
+                for (bool recursive : {false, true}) {
+                    ArticulatedJacobian candidate =
+                        articulated_jacobian(e, *aba, recursive ? recursive_residual(e.dag, *aba, e.a) : residual_on(e, s, sp), nq);
+                    candidate.recursive = recursive;
+                    long ops = e.dag.operation_count(values_of(concatenated(pivots, candidate.workspace)));
+                    for (const auto &column : candidate.columns) ops += e.dag.operation_count(values_of(column));
+                    if (!jac || ops < pieces_ops) jac = std::move(candidate), pieces_ops = ops;
+                }
+                aba_pieces = forced || articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, mass_matrix_ops);
+            }
+            // the recursion's derivative prints about 1.3 to 1.5 n times rhs's operations (planar
+            // chains, n = 10 to 30): not built where half of that exceeds one function's limit
             std::set<std::string> aba_helpers;
             Body recursive{{}, 0};
-            if (aba_rhs) {
+            if (aba_rhs && !forced && out.stats.back().operations * static_cast<long>(n) / 2 <= kMaxOperationsPerFunction) {
                 recursive = print_sections(e.dag, {pivots, udot_rows("J", e.x)}, aba_helpers, ctx);
                 // one function, so no larger than a piece of the mass-matrix jac_x may be (compile time)
-                aba_jac_x = recursive.ops <= kMaxOperationsPerFunction &&
-                            articulated_chosen(tpl.spelling, recursive.ops + pivot_test_ops,
-                                               whole.ops + factor_ops + static_cast<long>(nx + 1) * solve_ops);
+                aba_jac_x = recursive.ops <= kMaxOperationsPerFunction && (!aba_pieces || recursive.ops <= pieces_ops) &&
+                            articulated_chosen(tpl.spelling, recursive.ops + pivot_test_ops, mass_matrix_ops);
             }
             if (aba_jac_x) {
+                aba_pieces = false;
                 helpers.insert(aba_helpers.begin(), aba_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", recursive, 2 * nl);
-            } else if (whole.ops <= kMaxOperationsPerFunction) {
+            } else if (aba_pieces) {
+                const long na = static_cast<long>(jac->workspace.size());
+                set_body(v, out, "JAC_X_BODY", "jac_x", articulated_jacobian_in_pieces(v, e.dag, m, *jac, pivots, tpl, helpers, ctx),
+                         2 * nl + na);
+                v["JAC_X_NA"] = std::to_string(na);
+            } else if (print_whole && whole.ops <= kMaxOperationsPerFunction) {
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", whole, nn + 3 * nl + nl * nxl + factor + out.solve_reals);
             } else {
@@ -672,10 +752,35 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             }
             long locals = nul == 0 ? 0 : nn + 2 * nl + nl * nul + (uses_a ? nl : 0) + factor + out.solve_reals;
             if (aba_rhs && !e.u.empty()) {
+                // the DAG derivative of the recursion's udot, or d residual/du solved by the
+                // recursion's factors (articulated_solve) where that residual is free of a: the
+                // fewer operations
                 Body recursive = print_sections(e.dag, {pivots, udot_rows("B", e.u)}, aba_helpers, ctx);
+                const std::vector<Assignment> by_inputs = dag_jacobian(e.dag, residual_on(e, s, sp), e.u, "B");
+                std::unordered_map<int, Scaled> memo;
+                bool free_of_a = true;
+                for (const Assignment &b : by_inputs) {
+                    const Scaled z = e.dag.with_zero(b.value, e.a, memo);
+                    free_of_a = free_of_a && z.node == b.value.node && z.c == b.value.c;
+                }
+                if (free_of_a) {
+                    const size_t nu = e.u.size();
+                    std::vector<Assignment> rows;
+                    for (size_t j = 0; j < nu; ++j) {
+                        std::vector<Scaled> column;
+                        for (size_t i = 0; i < n; ++i) column.push_back(by_inputs[i * nu + j].value);
+                        const std::vector<Scaled> z = articulated_solve(e.dag, aba->links, column);
+                        for (size_t i = 0; i < n; ++i) rows.push_back({PrintContext::element("B", (nq + i) * nu + j), z[i]});
+                    }
+                    std::set<std::string> solved_helpers;
+                    Body solved = print_sections(e.dag, {pivots, rows}, solved_helpers, ctx);
+                    jac_u_solved = solved.ops < recursive.ops;
+                    if (jac_u_solved) recursive = solved, aba_helpers = solved_helpers;
+                }
                 aba_jac_u = articulated_chosen(tpl.spelling, recursive.ops + pivot_test_ops,
                                                G.ops + factor_ops + static_cast<long>(m.inputs.size() + (uses_a ? 1 : 0)) * solve_ops);
                 if (aba_jac_u) G = recursive, G_helpers = aba_helpers, locals = 2 * nl;
+                jac_u_solved = jac_u_solved && aba_jac_u;
             }
             helpers.insert(G_helpers.begin(), G_helpers.end());
             set_body(v, out, "JAC_U_BODY", "jac_u", G, locals);
@@ -683,17 +788,22 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["ARTICULATED_RHS"] = aba_rhs ? "1" : "";
         v["LDLT_RHS"] = aba_rhs ? "" : "1";
         v["ARTICULATED_JAC_X"] = aba_jac_x ? "1" : "";
-        v["LDLT_JAC_X"] = aba_jac_x ? "" : "1";
+        v["ARTICULATED_PIECES_JAC_X"] = aba_pieces ? "1" : "";
+        v["LDLT_JAC_X"] = aba_jac_x || aba_pieces ? "" : "1";
         v["ARTICULATED_JAC_U"] = aba_jac_u ? "1" : "";
         v["LDLT_JAC_U"] = aba_jac_u || m.inputs.empty() ? "" : "1";
-        v["LDLT_USED"] = !aba_rhs || !aba_jac_x || v["LDLT_JAC_U"] == "1" || m.operating_point ? "1" : "";
+        v["LDLT_USED"] = !aba_rhs || !(aba_jac_x || aba_pieces) || v["LDLT_JAC_U"] == "1" || m.operating_point ? "1" : "";
         const std::string factorization = " plus an LDL^T factorization of M (n = " + std::to_string(n) + ")";
         const std::string recursion = " by the articulated-body recursion (no mass matrix)";
         v["JAC_U_NOTE"] = m.inputs.empty() ? ": none, the model has no inputs (B has no entries)"
+                          : jac_u_solved
+                              ? " = M^-1 d(f - M a)/du, M^-1 applied by the articulated-body recursion's factors (the pivots d first, as in rhs)"
                           : aba_jac_u ? " by differentiating the articulated-body recursion (the pivots d first, as in rhs)"
                                       : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
         v["RHS_NOTE"] = aba_rhs ? recursion : factorization + " and one solve";
-        v["JAC_NOTE"] = aba_jac_x ? ", the derivatives of the articulated-body recursion" : factorization + " and " + std::to_string(nx + 1) + " solves";
+        v["JAC_NOTE"] = aba_jac_x    ? ", the derivatives of the articulated-body recursion"
+                        : aba_pieces ? ", the Newton-Euler residual's derivatives solved by the articulated-body recursion's factors"
+                                     : factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
             mass_matrix_linearization(v, out, m, s, helpers, ctx, nn + 3 * nl + nl * nxl + nl * nul + factor);
             v["LINEARIZATION_NOTE"] = factorization + " and " + std::to_string(nx + m.inputs.size() + 1) + " solves";
