@@ -227,13 +227,22 @@ private:
         return ctx_.literal(c) + "*" + factor(id);
     }
 
+    // x^k is written as k factors up to this k (exact and fast), as pow(x, k) beyond
+    static constexpr long kMaxRepeatedFactor = 16;
+
     std::string product(double c, const Node &n)
     {
         std::vector<std::string> num, den;
         for (size_t i = 0; i < n.kids.size(); ++i) {
-            int e = n.exps[i];
+            const long e = n.exps[i], m = std::labs(e);
             std::string f = factor(n.kids[i]);
-            for (int k = 0; k < std::abs(e); ++k) (e > 0 ? num : den).push_back(f);
+            auto &side = e > 0 ? num : den;
+            if (m > kMaxRepeatedFactor) {
+                body_.operations++;
+                side.push_back(ctx_.math("pow") + "(" + ref(n.kids[i]) + ", " + ctx_.literal(static_cast<double>(m)) + ")");
+            } else {
+                for (long k = 0; k < m; ++k) side.push_back(f);
+            }
         }
         std::string s;
         bool negative = c < 0;

@@ -247,6 +247,16 @@ bool is_group(const ex &e)
     return is_exactly_a<function>(e) && ex_to<function>(e).get_serial() == eom_group_SERIAL::serial;
 }
 
+// An integer exponent that a product node keeps as a factor's multiplicity. The model builder
+// bounds the exponents of a model's powers (lang/budget.h); a derivation's products of them may
+// exceed that, and a larger exponent than this is converted as a pow() call, never as an int.
+constexpr long kMaxMultiplicity = 1L << 16;
+
+bool is_multiplicity(const ex &x)
+{
+    return x.info(info_flags::integer) && abs(ex_to<numeric>(x)) <= kMaxMultiplicity;
+}
+
 // The subexpressions Dag::convert reads, in its order: a product's integer powers are read as
 // base and exponent, a square root as its base, a group as the terms of its sum.
 exvector operands_to_convert(const ex &e)
@@ -257,12 +267,12 @@ exvector operands_to_convert(const ex &e)
     } else if (is_exactly_a<mul>(e)) {
         for (size_t i = 0; i < e.nops(); ++i) {
             const ex f = e.op(i);
-            v.push_back(is_exactly_a<power>(f) && f.op(1).info(info_flags::integer) ? f.op(0) : f);
+            v.push_back(is_exactly_a<power>(f) && is_multiplicity(f.op(1)) ? f.op(0) : f);
         }
     } else if (is_exactly_a<power>(e)) {
         v.push_back(e.op(0));
         const ex x = e.op(1);
-        if (!x.info(info_flags::integer) && !x.is_equal(numeric(1, 2)) && !x.is_equal(numeric(-1, 2))) v.push_back(x);
+        if (!is_multiplicity(x) && !x.is_equal(numeric(1, 2)) && !x.is_equal(numeric(-1, 2))) v.push_back(x);
     } else if (is_group(e)) {
         return operands_to_convert(e.op(0));
     } else if (is_a<function>(e)) {
@@ -325,7 +335,7 @@ Scaled Dag::convert(const ex &e, const std::vector<Scaled> &operands)
         std::vector<std::pair<int, int>> factors;
         for (size_t i = 0; i < e.nops(); ++i) {
             const ex f = e.op(i);
-            const int k = is_exactly_a<power>(f) && f.op(1).info(info_flags::integer) ? ex_to<numeric>(f.op(1)).to_int() : 1;
+            const int k = is_exactly_a<power>(f) && is_multiplicity(f.op(1)) ? ex_to<numeric>(f.op(1)).to_int() : 1;
             const Scaled &s = operands[i];
             c *= std::pow(s.c, k);
             factors.push_back({s.node, k});
@@ -335,7 +345,7 @@ Scaled Dag::convert(const ex &e, const std::vector<Scaled> &operands)
     if (is_exactly_a<power>(e)) {
         const ex x = e.op(1);
         const Scaled base = operands[0];
-        if (x.info(info_flags::integer)) {
+        if (is_multiplicity(x)) {
             int k = ex_to<numeric>(x).to_int();
             return make_mul(std::pow(base.c, k), {{base.node, k}});
         }

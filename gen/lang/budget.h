@@ -21,6 +21,9 @@ constexpr int kMaxComposedDepth = 20000;
 // The exponent of a power of two numbers, which GiNaC computes exactly: 2^(1e300) would not end.
 // A larger exponent is allowed for a base of 0 or 1.
 constexpr int kMaxConstantExponent = 1024;
+// The integer exponent of a power of a non-constant (x^k, also as GiNaC folds (x^a)^b and x^a*x^b):
+// (2*x)^k holds 2^k, which overflows a double beyond 1024, and a larger k is no model's.
+constexpr int kMaxIntegerExponent = 1024;
 // The stack of the thread that parses, derives and emits: reserved, committed only as touched.
 constexpr size_t kGeneratorStackBytes = size_t(1) << 30;
 

@@ -274,6 +274,37 @@ void check_constant_power(const Expr &at, const ex &base, const ex &exponent)
                                       " in magnitude: its exact value cannot be computed (write the power with a parameter)");
 }
 
+bool is_large_integer(const ex &x)
+{
+    return GiNaC::is_exactly_a<GiNaC::numeric>(x) && x.info(GiNaC::info_flags::integer) &&
+           abs(GiNaC::ex_to<GiNaC::numeric>(x)) > kMaxIntegerExponent;
+}
+
+[[noreturn]] void integer_exponent_error(const SourcePos &at)
+{
+    throw SourceError(at, "an integer exponent larger than " + std::to_string(kMaxIntegerExponent) +
+                              " in magnitude is not allowed (powers of powers and products of powers count folded)");
+}
+
+// The integer exponents of a built power or product, and of its factors: GiNaC folds (x^a)^b and
+// x^a*x^b, so a let chain can reach any exponent from small ones.
+void check_integer_exponents(const ex &e, const SourcePos &at)
+{
+    auto check = [&](const ex &f) {
+        if (GiNaC::is_exactly_a<GiNaC::power>(f) && is_large_integer(f.op(1))) integer_exponent_error(at);
+    };
+    check(e);
+    if (GiNaC::is_exactly_a<GiNaC::mul>(e))
+        for (size_t i = 0; i < e.nops(); ++i) check(e.op(i));
+}
+
+SourcePos start_of(const Expr &e)
+{
+    const Expr *at = &e;
+    while (at->kind == Expr::Kind::Binary) at = at->args[0].get();
+    return at->pos;
+}
+
 std::string what_is_undefined(const Expr &e)
 {
     if (e.kind == Expr::Kind::Number) return "this number is outside the range of a double (|value| > 1.8e308)";
@@ -400,12 +431,21 @@ ex Scope::combine(const Expr &e, const Operands &kids, const std::vector<ex> &v)
     case Expr::Kind::List: return list_value(e, v);
     case Expr::Kind::Binary:
         if (is_additive(e)) return sum_chain(kids, v);
-        if (is_multiplicative(e)) return product_chain(kids, v);
+        if (is_multiplicative(e)) {
+            ex p = product_chain(kids, v);
+            check_integer_exponents(p, e.pos);
+            return p;
+        }
         if (e.text == "^") {
             if (!is_scalar(v[0]) || !is_scalar(v[1]))
                 shape_error(e, "'^' takes scalars, not a " + shape_name(is_scalar(v[0]) ? v[1] : v[0]));
             check_constant_power(e, v[0], v[1]);
-            return GiNaC::pow(v[0], v[1]);
+            // before GiNaC distributes the power over a product's numeric factor: (2*x)^(10^9)
+            const SourcePos exponent_at = start_of(*e.args[1]);
+            if (!GiNaC::is_exactly_a<GiNaC::numeric>(v[0]) && is_large_integer(v[1])) integer_exponent_error(exponent_at);
+            ex p = GiNaC::pow(v[0], v[1]);
+            check_integer_exponents(p, exponent_at);
+            return p;
         }
         throw SourceError(e.pos, "operator '" + e.text + "' is not allowed here");
     case Expr::Kind::Call:

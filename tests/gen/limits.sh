@@ -6,6 +6,8 @@
 #   deepest the budget admits, generates on the generator thread's stack (no crash), and its rhs
 #   at x = 1, a = 0.5 is w_4999 from the recurrence in awk; one more let is rejected at its value
 #   with the depth limit's message;
+# - the largest integer exponents, der(x) = (x + 1/1000)^1024 - (x + 1/1000)^(-1024), generate as
+#   pow() calls (not as 1024 factors) and the rhs at x = 1 is 1.001^1024 - 1.001^-1024 from awk;
 # - a file one byte over 1 MiB (a model padded with a comment) is rejected at 1:1.
 set -u
 eomgen=$1 templates=$2 cc=$3 runtime=$4
@@ -63,6 +65,11 @@ got=$("$eomgen" --check "$work/chain5000.def" 2>&1)
 status=$?
 want="$work/chain5000.def:5004:15: expression 20002 levels deep with the definitions of the names it uses substituted: at most 20000 are allowed (split a chain of lets into independent parts)"
 [ "$status" = 1 ] && [ "$got" = "$want" ] || { printf 'let chain beyond the limit: exit %s\n  got:  %s\n  want: %s\n' "$status" "$got" "$want"; fail=1; }
+
+printf 'model m "powers"\n  state x = 1\n  der(x) = (x + 1/1000)^1024 - (x + 1/1000)^(-1024)\nend\n' > "$work/pow.def"
+expect_rhs "integer exponents of 1024 (pow)" "$work/pow.def" "$work/pow" \
+  "$(awk 'BEGIN { b = 1.001; printf "%.17g", exp(1024 * log(b)) - exp(-1024 * log(b)) }')"
+grep -q 'pow(' "$work/pow/m.c" || { echo "x^1024 is not emitted as a pow() call"; fail=1; }
 
 { printf 'model m "d"\n  state x = 1\n  der(x) = -x\nend\n#'; head -c $((1048576 + 1 - 45)) /dev/zero | tr '\0' c; } > "$work/big.def"
 got=$("$eomgen" --check "$work/big.def" 2>&1)
