@@ -5,6 +5,7 @@
 #define EOMGEN_BUDGET_H
 
 #include <cstddef>
+#include <cstdint>
 
 namespace eomgen {
 
@@ -18,6 +19,11 @@ constexpr int kMaxNesting = 256;
 // points, ...), a chain of + and - counting as one level: the derivation, GiNaC and the DAG
 // recurse this deep (docs/generator.md gives the stack this needs).
 constexpr int kMaxComposedDepth = 20000;
+// The size of such an expression (its nodes, a definition counted at each use): a let used twice
+// in the next doubles it, and GiNaC's evaluation walks the tree without its sharing. A file of
+// kMaxFileBytes holds at most one node per byte, so only shared definitions reach this; the
+// largest in models.def is 341, in a 40-link 3-D pendulum 679.
+constexpr uint64_t kMaxComposedSize = 4000000;
 // The exponent of a power of two numbers, which GiNaC computes exactly: 2^(1e300) would not end.
 // A larger exponent is allowed for a base of 0 or 1.
 constexpr int kMaxConstantExponent = 1024;

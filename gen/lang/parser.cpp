@@ -1,5 +1,6 @@
 #include "lang/parser.h"
 
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -50,10 +51,15 @@ public:
     }
 
 private:
+    struct Composed {
+        int depth = 0;
+        uint64_t size = 0;  // nodes, shared definitions counted at every use; saturates
+    };
     std::vector<Token> toks_;
     size_t at_ = 0;
     int nesting_ = 0;                       // active parse_unary frames: the expression's nesting
-    std::map<std::string, int> composed_;   // declared name -> composed depth of its definition
+    // declared name -> composed depth and size of its definition
+    std::map<std::string, Composed> composed_;
     int real_line_ = 0;                     // the line of the model's `real` line
 
     // Counts one level of nesting for the life of a parse_unary frame; the limit keeps the
@@ -150,7 +156,7 @@ private:
                 continue;
             }
             m.decls.push_back(parse_decl());
-            check_composed_depth(m.decls.back());
+            check_composed(m.decls.back());
         }
     }
 
@@ -169,26 +175,37 @@ private:
         expect_end_of_line();
     }
 
-    // The depth of each value with the definitions of the names it uses substituted (a +/- chain
-    // is one level: the later stages handle long sums iteratively), rejected beyond
-    // kMaxComposedDepth at the value; a declared name remembers its depth for later uses.
-    void check_composed_depth(const Decl &d)
+    // The depth and size of each value with the definitions of the names it uses substituted (a
+    // +/- chain is one level of depth: the later stages handle long sums iteratively), rejected
+    // beyond kMaxComposedDepth or kMaxComposedSize at the value; a declared name remembers both
+    // for later uses.
+    void check_composed(const Decl &d)
     {
-        int depth = 0;
+        Composed all;
         std::vector<ExprPtr> values = d.values;
         if (d.rhs) values.push_back(d.rhs);
         for (const auto &v : values) {
-            int k = composed_depth(*v);
-            if (k > kMaxComposedDepth)
-                throw SourceError(start_pos(*v), "expression " + std::to_string(k) +
+            const Composed k = composed(*v);
+            if (k.depth > kMaxComposedDepth)
+                throw SourceError(start_pos(*v), "expression " + std::to_string(k.depth) +
                                               " levels deep with the definitions of the names it uses substituted: at most " +
                                               std::to_string(kMaxComposedDepth) + " are allowed (split a chain of lets into independent parts)");
-            depth = std::max(depth, k);
+            if (k.size > kMaxComposedSize)
+                throw SourceError(start_pos(*v), "expression of more than " + std::to_string(kMaxComposedSize) +
+                                              " terms and operators with the definitions of the names it uses substituted "
+                                              "(a let used twice in the next doubles it): write fewer uses of each let");
+            all.depth = std::max(all.depth, k.depth);
+            all.size = saturating_add(all.size, k.size);
         }
         // der(x), kinematic x and cyclic x define no name; a speed is a symbol, not its definition
         if (!d.name.empty() && d.keyword != "der" && d.keyword != "kinematic" && d.keyword != "speed" &&
             d.keyword != "cyclic")
-            composed_[d.name] = depth;
+            composed_[d.name] = all;
+    }
+
+    static uint64_t saturating_add(uint64_t a, uint64_t b)
+    {
+        return a > UINT64_MAX - b ? UINT64_MAX : a + b;
     }
 
     // Where the text of e begins: its leftmost operand's position.
@@ -200,38 +217,44 @@ private:
     }
 
     // Iterative post-order walk: an expression may be a chain of millions of operators.
-    int composed_depth(const Expr &root) const
+    Composed composed(const Expr &root) const
     {
         struct Frame {
             const Expr *e;
-            size_t next;  // the next child to visit
-            int depth;    // the deepest child so far, as it counts for e
+            size_t next;    // the next child to visit
+            int depth;      // the deepest child so far, as it counts for e
+            uint64_t size;  // the children's sizes so far
         };
-        std::vector<Frame> stack{{&root, 0, 0}};
-        int result = 0;
+        std::vector<Frame> stack{{&root, 0, 0, 0}};
+        Composed result;
         auto is_sum = [](const Expr *e) { return e->kind == Expr::Kind::Binary && (e->text == "+" || e->text == "-"); };
         while (!stack.empty()) {
             Frame &f = stack.back();
             if (f.next < f.e->args.size()) {
                 const Expr *child = f.e->args[f.next++].get();
-                stack.push_back({child, 0, 0});
+                stack.push_back({child, 0, 0, 0});
                 continue;
             }
             int own = 1 + f.depth;
+            uint64_t size = saturating_add(1, f.size);
             if (f.e->kind == Expr::Kind::Name) {
                 auto it = composed_.find(f.e->text);
-                if (it != composed_.end()) own += it->second;
+                if (it != composed_.end()) {
+                    own += it->second.depth;
+                    size = saturating_add(size, it->second.size);
+                }
             }
             const Expr *done = f.e;
             stack.pop_back();
             if (stack.empty()) {
-                result = own;
+                result = {own, size};
                 break;
             }
             Frame &parent = stack.back();
             // the left operand of a sum that is itself a sum continues the parent's chain
             bool chain = is_sum(parent.e) && is_sum(done) && parent.next == 1;
             parent.depth = std::max(parent.depth, chain ? own - 1 : own);
+            parent.size = saturating_add(parent.size, size);
         }
         return result;
     }
