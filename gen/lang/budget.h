@@ -30,6 +30,10 @@ constexpr int kMaxConstantExponent = 1024;
 // The integer exponent of a power of a non-constant (x^k, also as GiNaC folds (x^a)^b and x^a*x^b):
 // (2*x)^k holds 2^k, which overflows a double beyond 1024, and a larger k is no model's.
 constexpr int kMaxIntegerExponent = 1024;
+// The states of a model (a coordinate counts twice, with its speed) and its inputs: the emitted
+// jac_x (states x states) and jac_u (states x inputs) are dense (docs/generator.md gives the cost).
+constexpr size_t kMaxStates = 500;
+constexpr size_t kMaxInputs = 500;
 // The stack of the thread that parses, derives and emits: reserved, committed only as touched.
 constexpr size_t kGeneratorStackBytes = size_t(1) << 30;
 

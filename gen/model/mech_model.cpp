@@ -271,6 +271,7 @@ void declare_orientation(MechModel &m, const Decl &d, Scope &scope, ChainBuilder
         scope.declare(a.text, a.pos, "coordinate", q.sym);
         m.coords.push_back(q);
         m.speeds.push_back(qd);
+        SharedDeclarations::check_state_count(m.coords.size() + m.speeds.size(), a.pos);
         m.coordinate_rates.push_back(qd.sym);
         m.accelerations.push_back(GiNaC::symbol(a.text + "_ddot"));
         states.push_back(q.sym);
@@ -416,6 +417,7 @@ MechModel build_mech_model(const ModelAst &ast)
             coordinate_speed_pos.push_back(d.values.size() > 1 ? start_of(*d.values[1]) : SourcePos{});
             m.coords.push_back(q);
             m.speeds.push_back(qd);
+            SharedDeclarations::check_state_count(m.coords.size() + m.speeds.size(), d.name_pos);
             m.coordinate_rates.push_back(qd.sym);
             m.accelerations.push_back(acc);
         } else if (SharedDeclarations::is_shared(k)) {

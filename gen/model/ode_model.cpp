@@ -91,6 +91,7 @@ OdeSystem build_ode_model(const ModelAst &ast)
             scope.declare(d.name, d.name_pos, k, v.sym);
             state_index[d.name] = m.states.size();
             m.states.push_back(v);
+            SharedDeclarations::check_state_count(m.states.size(), d.name_pos);
         } else if (k == "der") {
             auto it = state_index.find(d.name);
             if (it == state_index.end()) {

@@ -1,10 +1,19 @@
 #include "model/shared_declarations.h"
 
+#include "lang/budget.h"
+
 namespace eomgen {
 
 bool SharedDeclarations::is_shared(const std::string &k)
 {
     return k == "parameter" || k == "input" || k == "constant" || k == "let" || k == "output";
+}
+
+void SharedDeclarations::check_state_count(size_t states, const SourcePos &at)
+{
+    if (states > kMaxStates)
+        throw SourceError(at, "more than " + std::to_string(kMaxStates) +
+                                  " states: a model's state Jacobian is dense, its cost grows with the square of the states");
 }
 
 void SharedDeclarations::declare(const Decl &d)
@@ -13,6 +22,9 @@ void SharedDeclarations::declare(const Decl &d)
     if (k == "parameter" || k == "input") {
         Variable v{d.name, GiNaC::symbol(d.name), literal_value(*d.value, "the default value of '" + d.name + "'"), d.name_pos, d.unit};
         scope_.declare(d.name, d.name_pos, k, v.sym);
+        if (k == "input" && m_.inputs.size() == kMaxInputs)
+            throw SourceError(d.name_pos, "more than " + std::to_string(kMaxInputs) +
+                                              " inputs: a model's input Jacobian is dense, its cost grows with states times inputs");
         (k == "input" ? m_.inputs : m_.params).push_back(v);
     } else if (k == "constant") {
         scope_.declare(d.name, d.name_pos, k, constant_value(*d.value, scope_, d.name));

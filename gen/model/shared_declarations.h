@@ -19,6 +19,9 @@ public:
     static bool is_shared(const std::string &keyword);
     // Declares d (one of is_shared's keywords) in the scope and the model. Throws SourceError.
     void declare(const Decl &d);
+    // A SourceError at `at` if a model would have more than kMaxStates states (lang/budget.h):
+    // the emitted Jacobians are dense, so time and memory grow with their square.
+    static void check_state_count(size_t states, const SourcePos &at);
 
 private:
     SystemInterface &m_;
