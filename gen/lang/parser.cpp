@@ -128,8 +128,8 @@ private:
         m.pos = kw.pos;
         const Token &name = expect_ident("a model name after 'model'");
         m.name = name.text;
-        if (is_reserved_c_name(m.name))
-            throw SourceError(name.pos, "'" + m.name + "' is reserved in the emitted C (a C keyword or the eom_ prefix); choose another model name");
+        if (const char *why = reserved_model_name(m.name))
+            throw SourceError(name.pos, "'" + m.name + "' is reserved in the emitted C (" + why + "); choose another model name");
         if (peek().kind != Tok::String)
             throw SourceError(peek().pos, "expected a one-line description string after 'model " + m.name + "'");
         m.description = next().text;

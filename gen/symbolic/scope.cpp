@@ -21,8 +21,8 @@ Scope::Scope()
 
 void Scope::declare(const std::string &name, SourcePos pos, const std::string &kind, const ex &value)
 {
-    if (is_reserved_c_name(name))
-        throw SourceError(pos, "'" + name + "' is reserved in the emitted C (a C keyword or the eom_ prefix); choose another name");
+    if (const char *why = reserved_c_name(name))
+        throw SourceError(pos, "'" + name + "' is reserved in the emitted C (" + why + "); choose another name");
     size_t lo = 0, hi = 0;
     if (is_language_function(name, &lo, &hi) || name == "der" || is_mechanical_function(name))
         throw SourceError(pos, "'" + name + "' is a built-in function and cannot be declared");
