@@ -1,6 +1,7 @@
 #include "lang/parser.h"
 
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -60,6 +61,7 @@ private:
     int nesting_ = 0;                       // active parse_unary frames: the expression's nesting
     // declared name -> composed depth and size of its definition
     std::map<std::string, Composed> composed_;
+    int unit_nesting_ = 0;                  // open parentheses of the unit being read
     int real_line_ = 0;                     // the line of the model's `real` line
 
     // Counts one level of nesting for the life of a parse_unary frame; the limit keeps the
@@ -385,10 +387,13 @@ private:
         if (is_op("[")) throw SourceError(peek().pos, "second unit for '" + d.name + "' (the first at column " +
                                                           std::to_string(d.unit_pos.col) + ")");
     }
+    // A unit is a C string literal in the descriptor: at most kMaxStringChars, as a description.
     std::string unit_product()
     {
         std::string text = unit_power();
         for (;;) {
+            if (text.size() > kMaxStringChars)
+                throw SourceError(peek().pos, "unit of more than " + std::to_string(kMaxStringChars) + " characters");
             if (is_op("*") || is_op("/")) {
                 text += next().text;
                 text += unit_power();
@@ -406,7 +411,11 @@ private:
             text = next().text;
         } else if (is_op("(")) {
             SourcePos open = next().pos;
+            if (++unit_nesting_ > kMaxNesting) {
+                throw SourceError(open, "unit nested more than " + std::to_string(kMaxNesting) + " parentheses deep");
+            }
             text = "(" + unit_product();
+            --unit_nesting_;
             if (!is_op(")")) {
                 if (peek().kind == Tok::Newline || peek().kind == Tok::End)
                     throw SourceError(open, "unbalanced '(' in the unit: no matching ')' before the end of the line");
@@ -423,7 +432,11 @@ private:
             text += unit_exponent_number(true);
             if (is_op("/")) {
                 text += next().text;
-                text += unit_exponent_number(false);
+                const SourcePos at = peek().pos;
+                const std::string q = unit_exponent_number(false);
+                if (q.find_first_not_of("0.") == std::string::npos || std::strtod(q.c_str(), nullptr) == 0)
+                    throw SourceError(at, "the exponent's denominator in the unit is zero");
+                text += q;
             }
             if (!is_op(")")) throw SourceError(peek().pos, "expected ')' to close the exponent but found " + describe(peek()));
             return text + next().text;
