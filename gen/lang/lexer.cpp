@@ -47,6 +47,22 @@ bool is_control(char c)
     return (u < 0x20 && c != '\t') || u == 0x7f;
 }
 
+// The first byte of a Unicode bidirectional control in src[from, to) in UTF-8 (U+061C,
+// U+200E-200F, U+202A-202E, U+2066-2069), or npos: a description carrying one would reorder
+// how the emitted C reads, which gcc's -Wbidi-chars refuses.
+size_t bidi_control_at(const std::string &src, size_t from, size_t to)
+{
+    for (size_t k = from; k + 1 < to; ++k) {
+        const unsigned char a = static_cast<unsigned char>(src[k]), b = static_cast<unsigned char>(src[k + 1]);
+        if (a == 0xd8 && b == 0x9c) return k;
+        if (a != 0xe2 || k + 2 >= to) continue;
+        const unsigned char c = static_cast<unsigned char>(src[k + 2]);
+        if (b == 0x80 && (c == 0x8e || c == 0x8f || (c >= 0xaa && c <= 0xae))) return k;
+        if (b == 0x81 && c >= 0xa6 && c <= 0xa9) return k;
+    }
+    return std::string::npos;
+}
+
 std::string shown_char(char c)
 {
     if (std::isprint(static_cast<unsigned char>(c))) return std::string(1, c);
@@ -143,6 +159,10 @@ std::vector<Token> tokenize(const std::string &src)
                 throw SourceError({line, col + static_cast<int>(j - i)},
                                   "control character '" + shown_char(src[j]) + "' in a string");
             if (j >= src.size() || src[j] != '"') throw SourceError(pos, "unterminated string");
+            if (size_t b = bidi_control_at(src, i + 1, j); b != std::string::npos)
+                throw SourceError({line, col + static_cast<int>(b - i)},
+                                  "Unicode bidirectional control character in a string (it would reorder how the emitted C "
+                                  "reads, which gcc's -Wbidi-chars refuses)");
             if (j - i - 1 > kMaxStringChars)
                 throw SourceError(pos, "string of " + std::to_string(j - i - 1) + " characters: at most " +
                                            std::to_string(kMaxStringChars) + " are allowed");
