@@ -1,5 +1,7 @@
 #include "lang/parser.h"
 
+#include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -50,10 +52,16 @@ public:
     }
 
 private:
+    struct Composed {
+        int depth = 0;
+        uint64_t size = 0;  // nodes, shared definitions counted at every use; saturates
+    };
     std::vector<Token> toks_;
     size_t at_ = 0;
     int nesting_ = 0;                       // active parse_unary frames: the expression's nesting
-    std::map<std::string, int> composed_;   // declared name -> composed depth of its definition
+    // declared name -> composed depth and size of its definition
+    std::map<std::string, Composed> composed_;
+    int unit_nesting_ = 0;                  // open parentheses of the unit being read
     int real_line_ = 0;                     // the line of the model's `real` line
 
     // Counts one level of nesting for the life of a parse_unary frame; the limit keeps the
@@ -122,8 +130,8 @@ private:
         m.pos = kw.pos;
         const Token &name = expect_ident("a model name after 'model'");
         m.name = name.text;
-        if (is_reserved_c_name(m.name))
-            throw SourceError(name.pos, "'" + m.name + "' is reserved in the emitted C (a C keyword or the eom_ prefix); choose another model name");
+        if (const char *why = reserved_model_name(m.name))
+            throw SourceError(name.pos, "'" + m.name + "' is reserved in the emitted C (" + why + "); choose another model name");
         if (peek().kind != Tok::String)
             throw SourceError(peek().pos, "expected a one-line description string after 'model " + m.name + "'");
         m.description = next().text;
@@ -150,7 +158,7 @@ private:
                 continue;
             }
             m.decls.push_back(parse_decl());
-            check_composed_depth(m.decls.back());
+            check_composed(m.decls.back());
         }
     }
 
@@ -169,26 +177,37 @@ private:
         expect_end_of_line();
     }
 
-    // The depth of each value with the definitions of the names it uses substituted (a +/- chain
-    // is one level: the later stages handle long sums iteratively), rejected beyond
-    // kMaxComposedDepth at the value; a declared name remembers its depth for later uses.
-    void check_composed_depth(const Decl &d)
+    // The depth and size of each value with the definitions of the names it uses substituted (a
+    // +/- chain is one level of depth: the later stages handle long sums iteratively), rejected
+    // beyond kMaxComposedDepth or kMaxComposedSize at the value; a declared name remembers both
+    // for later uses.
+    void check_composed(const Decl &d)
     {
-        int depth = 0;
+        Composed all;
         std::vector<ExprPtr> values = d.values;
         if (d.rhs) values.push_back(d.rhs);
         for (const auto &v : values) {
-            int k = composed_depth(*v);
-            if (k > kMaxComposedDepth)
-                throw SourceError(start_pos(*v), "expression " + std::to_string(k) +
+            const Composed k = composed(*v);
+            if (k.depth > kMaxComposedDepth)
+                throw SourceError(start_pos(*v), "expression " + std::to_string(k.depth) +
                                               " levels deep with the definitions of the names it uses substituted: at most " +
                                               std::to_string(kMaxComposedDepth) + " are allowed (split a chain of lets into independent parts)");
-            depth = std::max(depth, k);
+            if (k.size > kMaxComposedSize)
+                throw SourceError(start_pos(*v), "expression of more than " + std::to_string(kMaxComposedSize) +
+                                              " terms and operators with the definitions of the names it uses substituted "
+                                              "(a let used twice in the next doubles it): write fewer uses of each let");
+            all.depth = std::max(all.depth, k.depth);
+            all.size = saturating_add(all.size, k.size);
         }
         // der(x), kinematic x and cyclic x define no name; a speed is a symbol, not its definition
         if (!d.name.empty() && d.keyword != "der" && d.keyword != "kinematic" && d.keyword != "speed" &&
             d.keyword != "cyclic")
-            composed_[d.name] = depth;
+            composed_[d.name] = all;
+    }
+
+    static uint64_t saturating_add(uint64_t a, uint64_t b)
+    {
+        return a > UINT64_MAX - b ? UINT64_MAX : a + b;
     }
 
     // Where the text of e begins: its leftmost operand's position.
@@ -200,38 +219,44 @@ private:
     }
 
     // Iterative post-order walk: an expression may be a chain of millions of operators.
-    int composed_depth(const Expr &root) const
+    Composed composed(const Expr &root) const
     {
         struct Frame {
             const Expr *e;
-            size_t next;  // the next child to visit
-            int depth;    // the deepest child so far, as it counts for e
+            size_t next;    // the next child to visit
+            int depth;      // the deepest child so far, as it counts for e
+            uint64_t size;  // the children's sizes so far
         };
-        std::vector<Frame> stack{{&root, 0, 0}};
-        int result = 0;
+        std::vector<Frame> stack{{&root, 0, 0, 0}};
+        Composed result;
         auto is_sum = [](const Expr *e) { return e->kind == Expr::Kind::Binary && (e->text == "+" || e->text == "-"); };
         while (!stack.empty()) {
             Frame &f = stack.back();
             if (f.next < f.e->args.size()) {
                 const Expr *child = f.e->args[f.next++].get();
-                stack.push_back({child, 0, 0});
+                stack.push_back({child, 0, 0, 0});
                 continue;
             }
             int own = 1 + f.depth;
+            uint64_t size = saturating_add(1, f.size);
             if (f.e->kind == Expr::Kind::Name) {
                 auto it = composed_.find(f.e->text);
-                if (it != composed_.end()) own += it->second;
+                if (it != composed_.end()) {
+                    own += it->second.depth;
+                    size = saturating_add(size, it->second.size);
+                }
             }
             const Expr *done = f.e;
             stack.pop_back();
             if (stack.empty()) {
-                result = own;
+                result = {own, size};
                 break;
             }
             Frame &parent = stack.back();
             // the left operand of a sum that is itself a sum continues the parent's chain
             bool chain = is_sum(parent.e) && is_sum(done) && parent.next == 1;
             parent.depth = std::max(parent.depth, chain ? own - 1 : own);
+            parent.size = saturating_add(parent.size, size);
         }
         return result;
     }
@@ -368,10 +393,13 @@ private:
         if (is_op("[")) throw SourceError(peek().pos, "second unit for '" + d.name + "' (the first at column " +
                                                           std::to_string(d.unit_pos.col) + ")");
     }
+    // A unit is a C string literal in the descriptor: at most kMaxStringChars, as a description.
     std::string unit_product()
     {
         std::string text = unit_power();
         for (;;) {
+            if (text.size() > kMaxStringChars)
+                throw SourceError(peek().pos, "unit of more than " + std::to_string(kMaxStringChars) + " characters");
             if (is_op("*") || is_op("/")) {
                 text += next().text;
                 text += unit_power();
@@ -389,7 +417,11 @@ private:
             text = next().text;
         } else if (is_op("(")) {
             SourcePos open = next().pos;
+            if (++unit_nesting_ > kMaxNesting) {
+                throw SourceError(open, "unit nested more than " + std::to_string(kMaxNesting) + " parentheses deep");
+            }
             text = "(" + unit_product();
+            --unit_nesting_;
             if (!is_op(")")) {
                 if (peek().kind == Tok::Newline || peek().kind == Tok::End)
                     throw SourceError(open, "unbalanced '(' in the unit: no matching ')' before the end of the line");
@@ -406,7 +438,11 @@ private:
             text += unit_exponent_number(true);
             if (is_op("/")) {
                 text += next().text;
-                text += unit_exponent_number(false);
+                const SourcePos at = peek().pos;
+                const std::string q = unit_exponent_number(false);
+                if (q.find_first_not_of("0.") == std::string::npos || std::strtod(q.c_str(), nullptr) == 0)
+                    throw SourceError(at, "the exponent's denominator in the unit is zero");
+                text += q;
             }
             if (!is_op(")")) throw SourceError(peek().pos, "expected ')' to close the exponent but found " + describe(peek()));
             return text + next().text;
