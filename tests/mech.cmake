@@ -148,10 +148,11 @@ mech_generated_library(eom_mech_pivot_mm ${_mech_dir}/articulated_pivot.def MODE
 mech_generated_library(eom_mech_pivot_auto ${_mech_dir}/articulated_pivot.def MODELS coax_auto)
 eom_c_test(mech_articulated_pivot ${_mech_dir}/test_articulated_pivot.c
   LIBS eom_mech_support eom_mech_pivot_ab eom_mech_pivot_mm eom_mech_pivot_auto)
-# coax_ab and coax_auto are spelled by the recursion (rhs), pair_ab, chain_ab and near_ab in rhs,
-# jac_x and jac_u, coax_mm not
+# coax_ab and coax_auto are spelled by the recursion (rhs); pair_ab, chain_ab and near_ab in rhs,
+# jac_x (in pieces solved by its factors, as --spelling articulated takes it) and jac_u (either of
+# its routes); coax_mm not
 add_test(NAME mech_articulated_pivot_spelled
-  COMMAND bash -c "grep -q 'by the articulated-body recursion' ../eom_mech_pivot_ab/coax_ab.h || exit 1; for m in ../eom_mech_pivot_ab/pair_ab ../eom_mech_pivot_ab/chain_ab ../eom_mech_pivot_ab/near_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -c 'differentiating the articulated-body recursion' $m.c | grep -qx 2 || exit 1; done; grep -q 'by the articulated-body recursion' coax_auto.h && ! grep -q 'articulated-body' ../eom_mech_pivot_mm/coax_mm.h"
+  COMMAND bash -c "grep -q 'by the articulated-body recursion' ../eom_mech_pivot_ab/coax_ab.h || exit 1; for m in ../eom_mech_pivot_ab/pair_ab ../eom_mech_pivot_ab/chain_ab ../eom_mech_pivot_ab/near_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -Eq '^/[*] d udot/du (by differentiating the articulated-body recursion|= M.-1 d.f - M a./du, M.-1 applied by the articulated-body)' $m.c || exit 1; done; grep -q 'by the articulated-body recursion' coax_auto.h && ! grep -q 'articulated-body' ../eom_mech_pivot_mm/coax_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_pivot_auto)
 
 # Models where the default choice takes the articulated spelling: strict C99, and byte-identical
@@ -164,7 +165,7 @@ add_test(NAME gen_deterministic_articulated
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gen/determinism.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
           ${PROJECT_SOURCE_DIR}/tests/gen/articulated_cases.def ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
 add_test(NAME gen_articulated_chosen
-  COMMAND bash -c "grep -q 'by the articulated-body recursion' chain7_planar.h && grep -q 'by the articulated-body recursion' chain6_3d.h && grep -q \"solved by the articulated-body recursion's factors\" chain24_planar.h"
+  COMMAND bash -c "grep -q 'by the articulated-body recursion' chain8_planar.h && grep -q 'by the articulated-body recursion' chain6_3d.h && grep -q \"solved by the articulated-body recursion's factors\" chain24_planar.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
 
 # Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).
