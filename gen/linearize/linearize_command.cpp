@@ -353,7 +353,7 @@ void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const st
               << " (condition number ||y|| ||x|| / |y^H x| of left and right eigenvectors):\n";
     for (const auto &e : sp.eigenvalues) std::cout << "  " << eigen_text(e.value) << "   condition " << fmt(e.condition) << "\n";
     std::cout << "stability: " << stability_name(sp.verdict) << " (|Re| <= " << fmt(sp.tolerance)
-              << " counts as zero: 1.49e-08 * max(1, ||A||_F)): " << sp.reason << "\n";
+              << " counts as zero: 1.49e-08 * ||A||_F): " << sp.reason << "\n";
 }
 
 // One line per number, "section,row,column,value", values with 17 significant digits.

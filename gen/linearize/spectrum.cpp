@@ -48,7 +48,9 @@ Spectrum analyse_spectrum(const Eigen::MatrixXd &A)
 {
     Spectrum out;
     const long n = A.rows();
-    out.tolerance = kRelativeTolerance * std::max(1.0, A.norm());
+    // relative to ||A|| alone, so that A and c A (the same model on another time scale) get the
+    // same verdict; A == 0 gives tolerance 0, and its eigenvalues are exactly 0, semisimple
+    out.tolerance = kRelativeTolerance * A.norm();
     if (n == 0) {
         out.verdict = Stability::asymptotically_stable;
         out.reason = "there are no states";
@@ -69,7 +71,7 @@ Spectrum analyse_spectrum(const Eigen::MatrixXd &A)
         out.eigenvalues.push_back({lambda(i), kappa});
     }
     const double tol = out.tolerance;
-    const double merge = kMergeTolerance * std::max(1.0, A.norm());
+    const double merge = kMergeTolerance * A.norm();
     // real parts within the tolerance of zero order as zero: rounding does not reorder the output
     auto re = [tol](const Eigenvalue &e) { return std::fabs(e.value.real()) <= tol ? 0.0 : e.value.real(); };
     std::sort(out.eigenvalues.begin(), out.eigenvalues.end(), [&](const Eigenvalue &a, const Eigenvalue &b) {

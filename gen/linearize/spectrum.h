@@ -24,7 +24,8 @@ enum class Stability { asymptotically_stable, marginally_stable, unstable };
 struct Spectrum {
     // by decreasing real part (those within the tolerance of 0 as 0), then decreasing imaginary part
     std::vector<Eigenvalue> eigenvalues;
-    // |Re| <= tolerance counts as on the imaginary axis: kRelativeTolerance * max(1, ||A||_F)
+    // |Re| <= tolerance counts as on the imaginary axis: kRelativeTolerance * ||A||_F
+    // (0 for A == 0, whose eigenvalues are exactly 0 and semisimple)
     double tolerance = 0;
     Stability verdict = Stability::unstable;
     std::string reason;  // one sentence: which eigenvalues decide the verdict

@@ -353,6 +353,38 @@ void first_order(const std::string &models)
 // mode (the gyrocompass: slow pairs at 0.0016i and 0.0063i, nutations at 2400 rad/s, so that
 // 100 tol = 5e-3): distinct and well-conditioned, they are semisimple (marginally stable); a
 // Jordan block at 0 beside the same fast mode stays not semisimple (unstable).
+// The verdict does not depend on the time unit: A and c A (the same model with time in units
+// 1/c) have the eigenvalues c lambda and the same verdict. The reference: the closed-form
+// eigenvalues of x'' + 2 z w x' + s w^2 x = 0, -z w +- w sqrt(z^2 - s), at every scale.
+void spectrum_time_scale()
+{
+    struct Oscillator { double w, z, sign; Stability want; const char *name; };
+    const Oscillator cases[] = {{3.13, 0.1, 1.0, Stability::asymptotically_stable, "damped pendulum"},
+                                {3.13, 0.0, -1.0, Stability::unstable, "inverted pendulum"},
+                                {3.13, 0.0, 1.0, Stability::marginally_stable, "undamped pendulum"},
+                                {3.13, -1e-3, 1.0, Stability::unstable, "negatively damped pendulum"}};
+    for (const Oscillator &o : cases)
+        for (double c : {1.0, 1e-20, 1e20}) {
+            Eigen::MatrixXd A(2, 2);
+            A << 0.0, 1.0, -o.sign * o.w * o.w, -2 * o.z * o.w;
+            const Spectrum s = analyse_spectrum(c * A);
+            char scale[32];
+            std::snprintf(scale, sizeof scale, "%g", c);
+            const std::string what = std::string(o.name) + " with A scaled by " + scale;
+            check(s.verdict == o.want, what + ": " + stability_name(o.want) + ", not " + stability_name(s.verdict) + " (" + s.reason + ")");
+            const std::complex<double> root = o.w * std::sqrt(std::complex<double>(o.z * o.z - o.sign));
+            std::vector<std::complex<double>> want = {c * (-o.z * o.w + root), c * (-o.z * o.w - root)};
+            for (const auto &e : s.eigenvalues) {
+                double best = INFINITY;
+                for (const auto &l : want) best = std::min(best, std::abs(e.value - l));
+                check(best <= 1e-12 * c * o.w, what + ": eigenvalue c (-z w +- w sqrt(z^2 - s))");
+            }
+        }
+    // A == 0: tolerance 0, every eigenvalue exactly 0 and semisimple
+    const Spectrum z = analyse_spectrum(Eigen::MatrixXd::Zero(3, 3));
+    check(z.tolerance == 0 && z.verdict == Stability::marginally_stable, "A = 0: marginally stable with tolerance 0");
+}
+
 void spectrum_clusters()
 {
     auto rotation = [](Eigen::MatrixXd &A, int k, double w) { A(k, k + 1) = w, A(k + 1, k) = -w; };
@@ -449,6 +481,7 @@ int main(int argc, char **argv)
         first_order(argv[1]);
         polaris(argv[1]);
         spectrum_clusters();
+        spectrum_time_scale();
         spectrum_refuses_non_finite();
     } catch (const std::exception &e) {
         std::printf("FAIL exception: %s\n", e.what());
