@@ -1,5 +1,7 @@
 #include "lang/parser.h"
 
+#include <climits>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <map>
@@ -455,7 +457,14 @@ private:
         if (sign && is_op("-")) text = next().text;
         if (peek().kind != Tok::Number)
             throw SourceError(peek().pos, "expected a number as the exponent in the unit but found " + describe(peek()));
-        return text + next().text;
+        // a reader of the descriptor's unit text holds an exponent in a C int: a number beyond
+        // INT_MAX (or one that is not finite) is no exponent it can represent
+        const Token &t = next();
+        const double v = std::strtod(t.text.c_str(), nullptr);
+        if (!(std::fabs(v) <= static_cast<double>(INT_MAX)))
+            throw SourceError(t.pos, "the exponent " + t.text + " in the unit is out of range: at most " + std::to_string(INT_MAX) +
+                                         " in magnitude");
+        return text + t.text;
     }
 
     // expr := term (('+'|'-') term)* ; term := unary (('*'|'/') unary)* ;
