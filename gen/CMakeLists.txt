@@ -31,8 +31,11 @@ eom_gen_library(eom_symbolic symbolic SOURCES builtin_functions.cpp dependence.c
 # the runtime's header holds the one definition of the numeric kinematic solve's pivot threshold
 target_include_directories(eom_symbolic PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 eom_gen_library(eom_model model SOURCES shared_declarations.cpp ode_model.cpp chain.cpp mech_model.cpp operating_point.cpp skeleton.cpp units.cpp DEPENDS eom_symbolic)
-eom_gen_library(eom_mechanics mechanics SOURCES kinematics.cpp lagrange.cpp kane.cpp linear_blocks.cpp newton_euler.cpp DEPENDS eom_model)
-eom_gen_library(eom_check check SOURCES expects.cpp expect_check.cpp identity_proof.cpp routh.cpp DEPENDS eom_mechanics)
+# check/expect_check (on symbolic/ only) below mechanics: its term-magnitude zero test at a point
+# is the one the linear blocks' solve decides a pivot's zero by (mechanics/linear_blocks.cpp)
+eom_gen_library(eom_expect check SOURCES expect_check.cpp DEPENDS eom_symbolic)
+eom_gen_library(eom_mechanics mechanics SOURCES kinematics.cpp lagrange.cpp kane.cpp linear_blocks.cpp newton_euler.cpp DEPENDS eom_model eom_expect)
+eom_gen_library(eom_check check SOURCES expects.cpp identity_proof.cpp routh.cpp DEPENDS eom_mechanics)
 eom_gen_library(eom_ir ir SOURCES dag.cpp dag_jacobians.cpp expanded_form.cpp DEPENDS eom_symbolic)
 eom_gen_library(eom_emit emit SOURCES c_printer.cpp print_context.cpp line_wrap.cpp emission_dag.cpp ldlt.cpp articulated.cpp articulated_jacobian.cpp spelling.cpp templates.cpp emit.cpp operating_point_shift.cpp
                 DEPENDS eom_ir eom_mechanics)

@@ -650,6 +650,30 @@ private:
     std::vector<ex> keep_;
 };
 
+// The tape at var_values, each inverse block's W (at var_index of its W[0] on) first, from its B
+// there (which may hold the W of the blocks before it); false where a B is singular or cannot be
+// computed. Throws NotNumeric.
+bool evaluate_with_blocks(const Tape &tape, const std::vector<const InverseBlock *> &blocks,
+                          const std::vector<std::vector<uint32_t>> &block_roots, const std::map<ex, size_t, ex_is_less> &var_index,
+                          std::vector<cln::cl_N> &var_values, std::vector<cln::cl_N> &values, std::vector<cln::cl_R> &magnitudes,
+                          std::vector<char> &bad_node)
+{
+    bool regular = true;
+    for (size_t k = 0; k < blocks.size() && regular; ++k) {
+        tape.evaluate(var_values, values, magnitudes, bad_node);
+        std::vector<numeric> B, W;
+        for (uint32_t id : block_roots[k]) {
+            regular = regular && !bad_node[id];
+            B.push_back(regular ? numeric(values[id]) : numeric(0));
+        }
+        regular = regular && invert_numeric(blocks[k]->k, B, W);
+        size_t at = var_index.at(blocks[k]->W[0]);
+        for (size_t i = 0; regular && i < W.size(); ++i) var_values[at + i] = W[i].to_cl_N();
+    }
+    if (regular) tape.evaluate(var_values, values, magnitudes, bad_node);
+    return regular;
+}
+
 // A variable's sampling grid: values m * 10^k with m in [m_lo, m_hi].
 struct Grid {
     long long m_lo = 0, m_hi = 0;
@@ -930,24 +954,10 @@ ExpectResult check_expect_impl(const ex &derived_in, const ex &expected_in, cons
             s.var_text.push_back(vars[i].sym.get_name() + "=" + grid_text(m, g.k));
         }
         try {
-            // each block's W from its B (which may hold the W of the blocks before it), then all
-            bool regular = true;
-            for (size_t k = 0; k < blocks.size() && regular; ++k) {
-                tape.evaluate(var_values, values, magnitudes, bad_node);
-                std::vector<numeric> B, W;
-                for (uint32_t id : block_roots[k]) {
-                    regular = regular && !bad_node[id];
-                    B.push_back(regular ? numeric(values[id]) : numeric(0));
-                }
-                regular = regular && invert_numeric(blocks[k]->k, B, W);
-                size_t at = var_index.at(blocks[k]->W[0]);
-                for (size_t i = 0; regular && i < W.size(); ++i) var_values[at + i] = W[i].to_cl_N();
-            }
-            if (!regular) {  // B singular or not computable here: another point
-                for (size_t &b : bad) ++b;
+            if (!evaluate_with_blocks(tape, blocks, block_roots, var_index, var_values, values, magnitudes, bad_node)) {
+                for (size_t &b : bad) ++b;  // a B singular or not computable here: another point
                 continue;
             }
-            tape.evaluate(var_values, values, magnitudes, bad_node);
         } catch (const NotNumeric &n) {
             res.error = ExpectError::not_numeric;
             res.shape_error = "cannot evaluate numerically: " + n.what;
@@ -1054,6 +1064,42 @@ ExpectResult check_expect(const ex &derived, const ex &expected, const std::vect
         res.error = ExpectError::internal;
         res.shape_error = std::string("the comparison failed: ") + x.what();
         return res;
+    }
+}
+
+bool zero_at_point(const ex &e, const exmap &at, const ExpectOptions &o)
+{
+    DigitsGuard digits(o.digits);
+    try {
+        std::map<ex, size_t, ex_is_less> var_index;
+        std::vector<cln::cl_N> var_values;
+        for (const auto &kv : at) {
+            if (!is_a<symbol>(kv.first) || !is_a<numeric>(kv.second)) continue;
+            var_index.emplace(kv.first, var_values.size());
+            var_values.push_back(as_float(exact_of(ex_to<numeric>(kv.second))));
+        }
+        const std::vector<const InverseBlock *> blocks = inverse_blocks_in({e});
+        for (const InverseBlock *b : blocks)
+            for (const symbol &w : b->W) {
+                var_index.emplace(w, var_values.size());
+                var_values.push_back(0);
+            }
+        Tape tape(var_index);
+        const uint32_t root = tape.node(e);
+        std::vector<std::vector<uint32_t>> block_roots(blocks.size());
+        for (size_t k = 0; k < blocks.size(); ++k)
+            for (const ex &b : blocks[k]->B) block_roots[k].push_back(tape.node(b));
+        std::vector<cln::cl_N> values;
+        std::vector<cln::cl_R> magnitudes;
+        std::vector<char> bad_node;
+        if (!evaluate_with_blocks(tape, blocks, block_roots, var_index, var_values, values, magnitudes, bad_node) || bad_node[root])
+            return false;
+        const numeric v(values[root]), tol_scale = numeric(10).power(o.tolerance_exponent) * numeric(magnitudes[root]);
+        return abs(v.real()) <= tol_scale && abs(v.imag()) <= tol_scale;
+    } catch (const NotNumeric &) {
+        return false;
+    } catch (const std::exception &) {
+        return false;
     }
 }
 

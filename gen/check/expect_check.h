@@ -87,6 +87,12 @@ ExpectResult check_expect(const GiNaC::ex &derived, const GiNaC::ex &expected, c
 ExpectResult check_expect(const GiNaC::ex &derived, const GiNaC::ex &expected, const std::vector<ExpectVariable> &vars,
                           const ExpectOptions &options);
 
+// Whether e is zero at the point `at` (a number for every symbol of e; the W of inverse blocks in e
+// from their B there) by the random points' test: |e| <= 10^tolerance_exponent |e|_t at `digits`
+// digits, |e|_t e's magnitude, so in any units. False where e cannot be computed there (a symbol
+// without a value, a pole, a singular B).
+bool zero_at_point(const GiNaC::ex &e, const GiNaC::exmap &at, const ExpectOptions &options = ExpectOptions());
+
 // The deterministic printer used for derived_text / expected_text: sums and products with their
 // operands ordered by their printed text, so the output does not depend on GiNaC's hash order.
 // Returns false (and a note in *out) if the text would exceed max_chars.

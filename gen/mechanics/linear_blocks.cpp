@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 
+#include "check/expect_check.h"
 #include "symbolic/derivative.h"
 #include "symbolic/functions.h"
 #include "symbolic/inverse_blocks.h"
@@ -76,12 +77,9 @@ bool value_at(const ex &e, const exmap &at, GiNaC::numeric &out)
     return true;
 }
 
-// Where a value cannot be computed at `at` (not a real number there), nothing is refused.
-bool zero_at(const ex &e, const exmap &at)
-{
-    GiNaC::numeric v;
-    return value_at(e, at, v) && GiNaC::abs(v) < 1e-12;
-}
+// Zero relative to the magnitude of e's terms at `at` (the expect checks' test: in any units, a
+// mass matrix of 1e-46 kg m^2 as one of 1); where e cannot be computed there, nothing is refused.
+bool zero_at(const ex &e, const exmap &at) { return zero_at_point(e, at); }
 
 // B (k x k) singular at `at` by the numeric solve's threshold.
 bool singular_at(size_t k, const std::vector<ex> &B, const exmap &at)

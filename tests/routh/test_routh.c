@@ -13,6 +13,10 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "co1_full.h"
+#include "co1_routh.h"
+#include "co_full.h"
+#include "co_routh.h"
 #include "mech_util.h"
 #include "rpend_full.h"
 #include "rpend_routh.h"
@@ -136,6 +140,10 @@ static void set_rpend_C(void *p, const double *C) { ((rpend_routh_params *)p)->C
 
 static void set_turn_C(void *p, const double *C) { ((turn_routh_params *)p)->C = C[0]; }
 
+static void set_co_C(void *p, const double *C) { ((co_routh_params *)p)->C = C[0]; }
+
+static void set_co1_C(void *p, const double *C) { ((co1_routh_params *)p)->C = C[0]; }
+
 static void check_against_full(const char *what, const eom_model *full, const void *pf, const eom_model *red, void *pr,
                                const double *u, const double *x0, int nc, const int *cyc,
                                void (*set_C)(void *, const double *), double h)
@@ -227,6 +235,23 @@ int main(void)
     turn_routh_default_params(&ur);
     check_against_full("turn (phi cyclic, T linear in its rate, frame turning with t)", &turn_full_model, &uf, &turn_routh_model,
                        &ur, NULL, turn_x0, 1, turn_cyc, set_turn_C, 1e-3);
+    {
+        /* the CO rotor in SI units (M ~ 1e-46) and in units of 1: the same reduction */
+        co_full_params cf;
+        co_routh_params cr;
+        co1_full_params c1f;
+        co1_routh_params c1r;
+        const int co_cyc[1] = {1};
+        const double co_x0[4] = {0.7, 0.0, 0.3, 2.0};
+        co_full_default_params(&cf);
+        co_routh_default_params(&cr);
+        co1_full_default_params(&c1f);
+        co1_routh_default_params(&c1r);
+        check_against_full("CO rotor in SI units (ph cyclic, M_ph,ph ~ 1e-46)", &co_full_model, &cf, &co_routh_model, &cr, NULL,
+                           co_x0, 1, co_cyc, set_co_C, 1e-3);
+        check_against_full("CO rotor in units of 1 (ph cyclic)", &co1_full_model, &c1f, &co1_routh_model, &c1r, NULL, co_x0, 1,
+                           co_cyc, set_co1_C, 1e-3);
+    }
     check_energy();
     check_jacobians(&top_routh_model);
     check_jacobians(&rpend_routh_model);
