@@ -251,6 +251,8 @@ TemplateValues interface_values(const SystemInterface &m, const PrintContext &ct
     for (const char *key : {"JOINTS", "JOINT_NAMES", "JOINT_PARENTS", "JOINT_LIST", "POINT_JOINTS", "POINT_JOINTS_LIST"}) v[key] = "";
     v["NJOINTS"] = "0";
     for (const char *key : {"JOINT_NAMES_REF", "JOINT_PARENTS_REF", "POINT_JOINTS_REF", "JOINT_ORIGINS_REF"}) v[key] = "NULL";
+    v["POINTS"] = "";
+    v["POINT_NAMES_REF"] = v["POINT_PARENTS_REF"] = "NULL";
     return v;
 }
 
@@ -563,7 +565,7 @@ void joint_values(TemplateValues &v, EmittedModel &out, const MechModel &m, std:
     v["POINT_JOINTS_LIST"] = hang_list.empty() ? "none" : join(hang_list, ", ");
     v["JOINT_NAMES_REF"] = any ? m.name + "_joint_names" : "NULL";
     v["JOINT_PARENTS_REF"] = any ? m.name + "_joint_parents" : "NULL";
-    v["POINT_JOINTS_REF"] = any ? m.name + "_point_joints" : "NULL";
+    v["POINT_JOINTS_REF"] = any && !m.points.empty() ? m.name + "_point_joints" : "NULL";
     v["JOINT_ORIGINS_REF"] = any ? m.name + "_joint_origins_any" : "NULL";
     if (any) set_body(v, out, "JOINT_ORIGINS_BODY", "joint_origins", function_body(m, {origins}, helpers, ctx));
 }
@@ -880,6 +882,12 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     v["MECHANICAL"] = "1";
     v["NOT_MECHANICAL"] = "";
     v["NPOINTS"] = std::to_string(m.points.size());
+    // C99 has no arrays of size 0: a model whose every point is left out (e.g. turned by a cyclic
+    // coordinate) has no point arrays, and its descriptor NULL for them
+    const bool points = !m.points.empty();
+    v["POINTS"] = points ? "1" : "";
+    v["POINT_NAMES_REF"] = points ? m.name + "_point_names" : "NULL";
+    v["POINT_PARENTS_REF"] = points ? m.name + "_point_parents" : "NULL";
     v["POINT_NAMES"] = join(point_names, ", ");
     v["POINT_LIST"] = join(point_list, ", ");
     std::vector<std::string> parents, parent_list;

@@ -8,7 +8,9 @@
  *    (outputs) equal the full model's rates, and the difference shrinks as h^4;
  *  - the reduced energy (the full T + U) against the full model's at the same motion, and its
  *    conservation along the reduced simulation of the conservative top;
- *  - rhs, jac_x and jac_u of the reduced models against finite differences. */
+ *  - rhs, jac_x and jac_u of the reduced models against finite differences;
+ *  - bead_routh, whose only point turns with the cyclic angle (so it has no named point, and its
+ *    C has no arrays of size 0), against r'' = C^2 / (m^2 r^3) - k (r - 1) / m by hand. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -16,6 +18,7 @@
 #include "co1_full.h"
 #include "co1_routh.h"
 #include "co_full.h"
+#include "bead_routh.h"
 #include "co_routh.h"
 #include "mech_util.h"
 #include "rpend_full.h"
@@ -59,6 +62,30 @@ static void check_textbook_top(void)
         worst = fmax(worst, fabs(xdot[1] - ref) / fmax(1.0, fabs(ref)));
     }
     printf("top_routh theta'' vs the textbook Routhian equation: 200 states, worst rel err %.2e\n", worst);
+}
+
+static void check_bead(void)
+{
+    int k;
+    double worst = 0.0;
+    MECH_CHECK(bead_routh_model.npoints == 0 && bead_routh_model.point_names == NULL && bead_routh_model.point_parents == NULL,
+               "bead_routh: no named point, and the descriptor's point arrays NULL");
+    for (k = 0; k < 200; ++k) {
+        bead_routh_params p;
+        double x[2], xdot[2], ref;
+        bead_routh_default_params(&p);
+        p.C = uniform(-3.0, 3.0);
+        p.m = uniform(0.5, 2.0);
+        p.k = uniform(0.0, 10.0);
+        x[0] = uniform(0.3, 3.0);
+        x[1] = uniform(-2.0, 2.0);
+        MECH_CHECK(bead_routh_rhs(0.0, x, NULL, &p, xdot) == EOM_OK, "bead_routh rhs at r %g", x[0]);
+        ref = p.C * p.C / (p.m * p.m * x[0] * x[0] * x[0]) - p.k * (x[0] - 1.0) / p.m;
+        MECH_CHECK(xdot[0] == x[1], "r' = r_dot");
+        MECH_CHECK(mech_close(xdot[1], ref, 1e-12), "r'' %.17g, by hand %.17g at r %g", xdot[1], ref, x[0]);
+        worst = fmax(worst, fabs(xdot[1] - ref) / fmax(1.0, fabs(ref)));
+    }
+    printf("bead_routh r'' vs the hand-derived equation: 200 states, worst rel err %.2e\n", worst);
 }
 
 typedef int (*rhs_fn)(double t, const double *x, const double *u, const void *p, double *xdot);
@@ -253,6 +280,7 @@ int main(void)
                            co_cyc, set_co1_C, 1e-3);
     }
     check_energy();
+    check_bead();
     check_jacobians(&top_routh_model);
     check_jacobians(&rpend_routh_model);
     check_jacobians(&turn_routh_model);
