@@ -35,6 +35,10 @@ const char *reserved_c_name(const std::string &name)
     if (macros.count(name) > 0 || starts_with(name, "FLT_") || starts_with(name, "DBL_") || starts_with(name, "LDBL_") ||
         starts_with(name, "FP_"))
         return "a macro of the C compiler or of the headers the emitted code includes";
+    // the include guard of an emitted header (model.h.in's {{GUARD}}: emit.cpp), of this model's
+    // or of another one included beside it
+    if (starts_with(name, "EOMGEN_") && name.size() > 9 && name.compare(name.size() - 2, 2, "_H") == 0)
+        return "the pattern EOMGEN_<MODEL>_H of an emitted header's include guard";
     // C99 7.1.3: reserved for any use (__LINE__, _X)
     if (starts_with(name, "__") || (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z'))
         return "reserved to the C implementation: a leading __ or _ and a capital";
