@@ -271,12 +271,12 @@ std::string query_text(const Expr &q)
 // `what` (a kinematic or expect line at pos) proved derived == expected everywhere
 // (identity_proof.h), else a SourceError that says why not.
 IdentityProof require_identity(SourcePos pos, const std::string &what, const ex &derived, const ex &expected,
-                               const std::vector<ExpectVariable> &vars)
+                               const std::vector<ExpectVariable> &vars, bool branches = true)
 {
-    IdentityProof p = prove_identity(without_groups(derived), without_groups(expected), vars);
+    IdentityProof p = prove_identity(without_groups(derived), without_groups(expected), vars, branches);
     if (!p.r.shape_error.empty()) throw SourceError(pos, what + ": " + p.r.shape_error);
     if (!p.r.equal) not_equal(pos, what, p.r);
-    if (p.piecewise) throw SourceError(pos, what + " is not proved: " + p.unproved("it is true", "it"));
+    if (p.restricted.why) throw SourceError(pos, what + " is not proved: " + p.unproved("it is true", "it"));
     return p;
 }
 
@@ -328,7 +328,7 @@ ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s, cons
         ex derived = resolve_routh(m, s, routh, *line.query).subs(rotations);
         ex expected = (speed ? line.expected : in_independent_speeds(m, s, line.expected)).subs(rotations);
         if (routh) derived = derived.subs(routh->rates), expected = expected.subs(routh->rates);
-        const IdentityProof p = require_identity(line.pos, "expect " + query_text(*line.query), derived, expected, vars);
+        const IdentityProof p = require_identity(line.pos, "expect " + query_text(*line.query), derived, expected, vars, false);
         ++sum.lines;
         (p.r.points == 0 ? sum.by_simplification : sum.by_sampling)++;
     }

@@ -3,11 +3,14 @@
 //
 // Random points prove an analytic identity: vanishing on the open box, a - b vanishes wherever
 // it is defined. They do not prove one holding a piecewise function (BuiltinFunction::piecewise:
-// abs, sign, step, min, max, atan2), which may vanish on the box and not beyond it
-// (step(t - 20) for t in [0, 10], atan2(sin(x), cos(x)) - x for x in [-3, 3]). Such an identity
-// must be proved by simplification. Every proof whose result the generator relies on (expect
-// lines, kinematic lines, cyclic coordinates, the cyclic coordinates of eomgen linearize) goes
-// through here.
+// abs, sign, step, min, max, atan2), a principal branch (asin, acos, atan) or a root (a power
+// with a non-integer exponent, sqrt among them: restricted_function_in), which may vanish on the
+// box and not beyond it (step(t - 20) for t in [0, 10], atan2(sin(x), cos(x)) - x for x in
+// [-3, 3], asin(sin(x)) - x beyond pi/2, sqrt(l^2) - l for the positive parameters sampled).
+// Such an identity must be proved by simplification. Every proof whose result the generator
+// relies on (expect lines, kinematic lines, cyclic coordinates, the cyclic coordinates of eomgen
+// linearize) goes through here; expect lines refuse only the piecewise functions (branches =
+// false), since they check the model and the emitted code does not take their expressions.
 #ifndef EOMGEN_IDENTITY_PROOF_H
 #define EOMGEN_IDENTITY_PROOF_H
 
@@ -21,16 +24,19 @@ namespace eomgen {
 
 struct IdentityProof {
     ExpectResult r;
-    // Where only the random points hold the identity and a side holds a piecewise function: the
-    // first one.
-    const BuiltinFunction *piecewise = nullptr;
-    bool holds() const { return r.equal && piecewise == nullptr; }
-    // With `piecewise`: "<holds> at the random points of the check, but it holds step(), which is
+    // Where only the random points hold the identity and a side holds a restricted part: the
+    // first one (restricted.why non-null).
+    RestrictedPart restricted;
+    bool holds() const { return r.equal && restricted.why == nullptr; }
+    // With `restricted`: "<holds> at the random points of the check, but it holds step(), which is
     // defined by cases: the points do not prove <claim> elsewhere, and simplification does not"
     std::string unproved(const std::string &holds, const std::string &claim) const;
 };
 
-IdentityProof prove_identity(const GiNaC::ex &a, const GiNaC::ex &b, const std::vector<ExpectVariable> &vars);
+// branches = false refuses only the piecewise functions: expect lines, a check of the model
+// against its source whose result the emitted code does not take (docs/language.md).
+IdentityProof prove_identity(const GiNaC::ex &a, const GiNaC::ex &b, const std::vector<ExpectVariable> &vars,
+                             bool branches = true);
 
 }  // namespace eomgen
 

@@ -27,7 +27,7 @@ struct ZeroProof {
 ZeroProof zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
 {
     const IdentityProof p = prove_identity(without_groups(e), ex(0), vars);
-    return {p.r, p.piecewise ? p.unproved("it vanishes", "it zero") : ""};
+    return {p.r, p.restricted.why ? p.unproved("it vanishes", "it zero") : ""};
 }
 
 // Whether d e/d q is identically zero. A piecewise function of q (step(q - 10)) has the

@@ -119,6 +119,7 @@ bool unequal(const double *x) { return x[0] != x[1]; }
 using B = Builtin;
 
 constexpr const char *kByCases = "is defined by cases";
+constexpr const char *kPrincipal = "takes the principal branch";
 
 const Formula a0 = arg(0), a1 = arg(1), d0 = der(0), d1 = der(1);
 
@@ -142,13 +143,15 @@ constexpr BuiltinFunction kTable[] = {
      [](const double *x) { return std::cos(x[0]) != 0; }},
     {B::asin, "asin", 1, &GiNaC::asin_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::asin(a[0]); },
      [] { return d0 / call(B::sqrt, {num(1) - power(a0, 2)}); },
-     "asin", nullptr, [](const double *x) { return std::asin(x[0]); }, nullptr, inside_unit_interval},
+     "asin", nullptr, [](const double *x) { return std::asin(x[0]); }, nullptr, inside_unit_interval, nullptr,
+     kPrincipal},
     {B::acos, "acos", 1, &GiNaC::acos_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::acos(a[0]); },
      [] { return -d0 / call(B::sqrt, {num(1) - power(a0, 2)}); },
-     "acos", nullptr, [](const double *x) { return std::acos(x[0]); }, nullptr, inside_unit_interval},
+     "acos", nullptr, [](const double *x) { return std::acos(x[0]); }, nullptr, inside_unit_interval, nullptr,
+     kPrincipal},
     {B::atan, "atan", 1, &GiNaC::atan_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::atan(a[0]); },
      [] { return d0 / (num(1) + power(a0, 2)); },
-     "atan", nullptr, [](const double *x) { return std::atan(x[0]); }, nullptr, everywhere},
+     "atan", nullptr, [](const double *x) { return std::atan(x[0]); }, nullptr, everywhere, nullptr, kPrincipal},
     {B::sinh, "sinh", 1, &GiNaC::sinh_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::sinh(a[0]); },
      [] { return call(B::cosh, {a0}) * d0; },
      "sinh", nullptr, [](const double *x) { return std::sinh(x[0]); },
@@ -266,6 +269,22 @@ const BuiltinFunction *piecewise_function_in(const ex &e, const ex *of)
         if (f != nullptr && f->piecewise && (of == nullptr || it->has(*of))) return f;
     }
     return nullptr;
+}
+
+RestrictedPart restricted_function_in(const ex &e, bool branches)
+{
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (const BuiltinFunction *f = builtin_of(*it)) {
+            if (f->piecewise) return {std::string(f->name) + "()", f->piecewise};
+            if (branches && f->principal) return {std::string(f->name) + "()", f->principal};
+        } else if (branches && GiNaC::is_a<GiNaC::power>(*it)) {
+            const ex &n = it->op(1);
+            if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) continue;
+            const bool root = n.is_equal(GiNaC::numeric(1, 2)) || n.is_equal(GiNaC::numeric(-1, 2));
+            return {root ? "sqrt()" : "a power with a non-integer exponent", "takes the principal root (never negative)"};
+        }
+    }
+    return {};
 }
 
 bool has_zero_derivative(const BuiltinFunction &f)

@@ -79,6 +79,11 @@ struct BuiltinFunction {
     // others are analytic on their real domain (tan meromorphic: its poles are isolated points
     // around which the continuation goes).
     const char *piecewise = nullptr;
+    // Non-null for a function that takes the principal branch of a many-valued inverse (asin,
+    // acos, atan): the phrase for the messages. asin(sin(x)) - x vanishes on a box around 0 and
+    // not beyond pi/2, so the random points do not prove such an identity either (see also
+    // restricted_function_in, which adds the roots: powers with a non-integer exponent).
+    const char *principal = nullptr;
 };
 
 struct NoValue : std::runtime_error {
@@ -102,6 +107,17 @@ const Formula &derivative_formula(const BuiltinFunction &f);
 // with of = nullptr), or nullptr.
 const BuiltinFunction *piecewise_function_in(const GiNaC::ex &e, const GiNaC::ex *of = nullptr);
 bool has_zero_derivative(const BuiltinFunction &f);
+
+// A part of an expression on which the random points of the check prove no identity: a piecewise
+// function (BuiltinFunction::piecewise), a principal branch (BuiltinFunction::principal), or a
+// power with a non-integer exponent (sqrt((1 + x)^2) is 1 + x only where 1 + x >= 0). `what` names
+// it for the messages ("max()", "sqrt()"), `why` says why ("is defined by cases"); why is
+// nullptr when e holds none. With branches = false only the piecewise functions count.
+struct RestrictedPart {
+    std::string what;
+    const char *why = nullptr;
+};
+RestrictedPart restricted_function_in(const GiNaC::ex &e, bool branches);
 
 // f at args (exact or floating-point numbers), at GiNaC's Digits. Throws NoValue when GiNaC's
 // evaluation gives no number, and CLN's or GiNaC's errors at a pole or outside the domain.
