@@ -4,7 +4,8 @@
 # and peak memory, operation counts, gcc -O2 compile time of the emitted file, gcc's stack bytes
 # (-fstack-usage) of the emitted rhs and jac_x and of the hand-written functions, and the emitted
 # rhs and jac_x against the hand-written ABA and CRBA + Cholesky (bench/aba_handwritten.h) in one
-# binary (bench/aba_timing.c: verified to 1e-12 first, then interleaved rounds, paired ratios).
+# binary (bench/aba_timing.c: each checked first against a long double ABA, within the forward
+# error bound 4 nq u kappa(M), then interleaved rounds, paired ratios).
 # Then the scale models: a 100-link planar chain (scripts/nlink.sh 100 planar) and a 40-body tree
 # (scripts/tree.sh 9): generation time, peak memory, operation counts, compile time.
 #   bench/aba_bench.sh [--planar-n 2,5,10,20,30] [--3d-n 1,2,5,10] [--rounds R] [--repeat K]
@@ -98,21 +99,23 @@ pendulum_row() {
     fi
   fi
   $cc -O2 -std=c99 -fstack-usage -DABH_N="$n" $flag -Ibench -c "$src" -o "$d/hand.o"
+  $cc -O2 -std=c99 -DABH_N="$n" $flag -DABH_LONG_DOUBLE -Ibench -c "$src" -o "$d/hand_ld.o"
   local su_hand=$d/hand.su out=$d/timing.out
   local s_rhs=- s_jac=- s_aba s_crba
   if [ -f "$d/m.su" ]; then s_rhs=$(stack_of "$d/m.su" m_rhs) s_jac=$(stack_of "$d/m.su" "m_jac_x*"); fi
   if [ "$kind" = 3d ]; then s_aba=$(stack_of "$su_hand" abh_3d_aba) s_crba=$(stack_of "$su_hand" abh_3d_crba)
   else s_aba=$(stack_of "$su_hand" abh_planar_aba) s_crba=$(stack_of "$su_hand" abh_planar_crba); fi
-  local rhs="- - -" aba="- - -" crba="- - -" jac="- - -" ra="- - -" rc="- - -" rj="- - -" agree=-
+  local rhs="- - -" aba="- - -" crba="- - -" jac="- - -" ra="- - -" rc="- - -" rj="- - -" agree=- bound=-
   if [ -f "$d/m.o" ] && [ "${compile#>}" = "$compile" ] && [ "$compile" != failed ]; then
     # shellcheck disable=SC2086
-    $cc -O2 -std=c99 -DABH_N="$n" $flag $pair_flags -Ibench -Iruntime -I"$d" bench/aba_timing.c "$d/hand.o" "$d/m.o" $pair_obj -lm -o "$d/timing"
+    $cc -O2 -std=c99 -DABH_N="$n" $flag $pair_flags -Ibench -Iruntime -I"$d" bench/aba_timing.c "$d/hand.o" "$d/hand_ld.o" "$d/m.o" $pair_obj -lm -o "$d/timing"
     if ! "$d/timing" "$rounds" > "$out"; then
-      echo "$kind n = $n: the hand-written reference disagrees with the emitted rhs (or the timing failed):" >&2
+      echo "$kind n = $n: a code disagrees with the long double reference (or the timing failed):" >&2
       cat "$out" >&2
       exit 1
     fi
-    agree=$(awk '$1 == "agree" && $2 == "aba" {print ($3 > $5 ? $3 : $5)}' "$out")
+    agree=$(awk '$1 == "agree" && $2 == "rhs" {m = $3; if ($5 > m) m = $5; if ($7 > m) m = $7; print m}' "$out")
+    bound=$(awk '$1 == "agree" && $2 == "rhs" {print $11}' "$out")
     rhs=$(spread_of "$out" "rhs ns") jac=$(spread_of "$out" "jac_x ns") aba=$(spread_of "$out" "aba ns") crba=$(spread_of "$out" "crba ns")
     ra=$(spread_of "$out" "ratio rhs/aba") rc=$(spread_of "$out" "ratio rhs/crba") rj=$(spread_of "$out" "ratio jac_x/rhs")
     if [ -n "$pair_obj" ]; then
@@ -120,12 +123,12 @@ pendulum_row() {
     fi
   fi
   # the medians, and the ratios as median (min-max)
-  printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
+  printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %8s %4s\n' \
     "$kind" "$n" "$nq" "$best" "$cpu" "$peak" "$rhs_ops" "$jac_ops" "$compile" \
     "$(echo "$rhs" | cut -d' ' -f2)" "$(echo "$aba" | cut -d' ' -f2)" "$(echo "$ra" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
     "$(echo "$crba" | cut -d' ' -f2)" "$(echo "$rc" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
     "$(echo "$jac" | cut -d' ' -f2)" "$(echo "$rj" | awk '{print $2 " (" $1 "-" $3 ")"}')" \
-    "$s_rhs" "$s_jac" "$s_aba" "$s_crba" "$agree" "$(load1)" | tr -d '\n'
+    "$s_rhs" "$s_jac" "$s_aba" "$s_crba" "$agree" "$bound" "$(load1)" | tr -d '\n'
   echo "${pair_cols:+ $pair_cols}"
 }
 
@@ -149,15 +152,16 @@ scale_row() {
 
 echo "aba_bench: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg), $(cc --version | head -1)"
 if [ "$pendulums" = yes ]; then
-  printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %4s\n' \
-    kind n nq gen_s gen_cpu peakMiB rhs_ops jac_ops cc_s rhs_ns aba_ns rhs/aba crba_ns rhs/crba jac_ns jac/rhs st_rhs st_jac st_ab st_cr agree load | tr -d '\n'
+  printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %8s %4s\n' \
+    kind n nq gen_s gen_cpu peakMiB rhs_ops jac_ops cc_s rhs_ns aba_ns rhs/aba crba_ns rhs/crba jac_ns jac/rhs st_rhs st_jac st_ab st_cr agree bound load | tr -d '\n'
   echo "${pair:+ jac2_ops cc2_s jac2_ns jac2/jac}"
   for n in ${planar_ns//,/ }; do pendulum_row planar "$n"; done
   for n in ${d3_ns//,/ }; do pendulum_row 3d "$n"; done
   echo "(gen_s: eomgen's --timings total (wall), gen_cpu: its process's user + sys seconds, each the least of $repeat;"
   echo " peakMiB: GNU time's maximum resident set; cc_s: wall/CPU seconds of gcc -O2 -c of the emitted file; *_ns: medians over $rounds rounds; ratios: median (min-max) over the rounds of paired figures;"
   echo " st_*: gcc -fstack-usage bytes of m_rhs, the largest m_jac_x* function, the hand-written ABA and CRBA;"
-  echo " agree: the larger relative difference of the hand-written qdd from the emitted rhs at 20 random states)"
+  echo " agree: the largest relative difference of the emitted rhs's, the ABA's and the CRBA's qdd from the long double ABA at 20 random states;"
+  echo " bound: the least over those states of the check's bound 4 nq u kappa(M), which every difference is within)"
 fi
 if [ "$scale" = yes ]; then
   echo

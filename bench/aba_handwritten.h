@@ -26,6 +26,21 @@
 #error "define ABH_N, the number of links (e.g. -DABH_N=10)"
 #endif
 
+/* The arithmetic: double, or long double with -DABH_LONG_DOUBLE, which names the functions
+ * <name>_ld and leaves out the CRBA: the ABA in long double is aba_timing.c's reference for the
+ * agreement check (bench/aba.md). */
+#ifdef ABH_LONG_DOUBLE
+typedef long double abh_real;
+#define ABH_FN(name) name##_ld
+#define ABH_SIN sinl
+#define ABH_COS cosl
+#else
+typedef double abh_real;
+#define ABH_FN(name) name
+#define ABH_SIN sin
+#define ABH_COS cos
+#endif
+
 /* The model's parameters, copied once from the emitted model's parameter struct. */
 typedef struct abh_params {
     double g;
@@ -39,5 +54,7 @@ void abh_planar_aba(const double *q, const double *qd, const abh_params *p, doub
 void abh_planar_crba(const double *q, const double *qd, const abh_params *p, double *qdd);
 void abh_3d_aba(const double *q, const double *qd, const abh_params *p, double *qdd);
 void abh_3d_crba(const double *q, const double *qd, const abh_params *p, double *qdd);
+void abh_planar_aba_ld(const long double *q, const long double *qd, const abh_params *p, long double *qdd);
+void abh_3d_aba_ld(const long double *q, const long double *qd, const abh_params *p, long double *qdd);
 
 #endif

@@ -14,25 +14,25 @@
 /* A symmetric planar spatial inertia (or articulated inertia): [[a00 a01 a02] [a01 a11 a12]
  * [a02 a12 a22]]. */
 typedef struct planar_inertia {
-    double a00, a01, a02, a11, a12, a22;
+    abh_real a00, a01, a02, a11, a12, a22;
 } planar_inertia;
 
 /* The pass both algorithms share: motion subspaces S, bob positions P, velocities, the
  * velocity-product accelerations cb = v x (S qd) (cb[0] = 0) and the bias forces
  * pb = v x* (I v). */
-static void planar_kinematics(const double *q, const double *qd, const abh_params *p, double (*S)[3],
-                              double (*P)[2], double (*cb)[3], double (*pb)[3])
+static void planar_kinematics(const abh_real *q, const abh_real *qd, const abh_params *p, abh_real (*S)[3],
+                              abh_real (*P)[2], abh_real (*cb)[3], abh_real (*pb)[3])
 {
-    double th = 0.0, jx = 0.0, jy = 0.0, w = 0.0, vx = 0.0, vy = 0.0;
+    abh_real th = 0.0, jx = 0.0, jy = 0.0, w = 0.0, vx = 0.0, vy = 0.0;
     int i;
     for (i = 0; i < N; ++i) {
-        double m = p->m[i], l = p->l[i], h1, h2;
+        abh_real m = p->m[i], l = p->l[i], h1, h2;
         th += q[i];
         S[i][0] = 1.0;
         S[i][1] = jy;
         S[i][2] = -jx;
-        jx += l * sin(th);
-        jy -= l * cos(th);
+        jx += l * ABH_SIN(th);
+        jy -= l * ABH_COS(th);
         P[i][0] = jx;
         P[i][1] = jy;
         w += qd[i];
@@ -51,7 +51,7 @@ static void planar_kinematics(const double *q, const double *qd, const abh_param
     }
 }
 
-static void point_mass(double m, const double *P, planar_inertia *I)
+static void point_mass(abh_real m, const abh_real *P, planar_inertia *I)
 {
     I->a00 = m * (P[0] * P[0] + P[1] * P[1]);
     I->a01 = -m * P[1];
@@ -61,9 +61,9 @@ static void point_mass(double m, const double *P, planar_inertia *I)
     I->a22 = m;
 }
 
-void abh_planar_aba(const double *q, const double *qd, const abh_params *p, double *qdd)
+void ABH_FN(abh_planar_aba)(const abh_real *q, const abh_real *qd, const abh_params *p, abh_real *qdd)
 {
-    double S[N][3], P[N][2], cb[N][3], pa[N][3], U[N][3], Dinv[N], u[N], a0 = 0.0, a1 = 0.0, a2 = p->g;
+    abh_real S[N][3], P[N][2], cb[N][3], pa[N][3], U[N][3], Dinv[N], u[N], a0 = 0.0, a1 = 0.0, a2 = p->g;
     planar_inertia IA[N];
     int i;
     planar_kinematics(q, qd, p, S, P, cb, pa);
@@ -71,11 +71,11 @@ void abh_planar_aba(const double *q, const double *qd, const abh_params *p, doub
         point_mass(p->m[i], P[i], &IA[i]);
     for (i = N - 1; i >= 0; --i) {
         const planar_inertia *A = &IA[i];
-        const double sy = S[i][1], sz = S[i][2];
-        double u0 = A->a00 + A->a01 * sy + A->a02 * sz;
-        double u1 = A->a01 + A->a11 * sy + A->a12 * sz;
-        double u2 = A->a02 + A->a12 * sy + A->a22 * sz;
-        double inv = 1.0 / (u0 + u1 * sy + u2 * sz), ui = -(pa[i][0] + pa[i][1] * sy + pa[i][2] * sz), w;
+        const abh_real sy = S[i][1], sz = S[i][2];
+        abh_real u0 = A->a00 + A->a01 * sy + A->a02 * sz;
+        abh_real u1 = A->a01 + A->a11 * sy + A->a12 * sz;
+        abh_real u2 = A->a02 + A->a12 * sy + A->a22 * sz;
+        abh_real inv = 1.0 / (u0 + u1 * sy + u2 * sz), ui = -(pa[i][0] + pa[i][1] * sy + pa[i][2] * sz), w;
         U[i][0] = u0;
         U[i][1] = u1;
         U[i][2] = u2;
@@ -96,7 +96,7 @@ void abh_planar_aba(const double *q, const double *qd, const abh_params *p, doub
         pa[i - 1][2] += pa[i][2] + A->a12 * cb[i][1] + A->a22 * cb[i][2] + u2 * w;
     }
     for (i = 0; i < N; ++i) {
-        double b1 = a1 + cb[i][1], b2 = a2 + cb[i][2];
+        abh_real b1 = a1 + cb[i][1], b2 = a2 + cb[i][2];
         qdd[i] = (u[i] - U[i][0] * a0 - U[i][1] * b1 - U[i][2] * b2) * Dinv[i];
         a0 += qdd[i];
         a1 = b1 + S[i][1] * qdd[i];
@@ -104,15 +104,17 @@ void abh_planar_aba(const double *q, const double *qd, const abh_params *p, doub
     }
 }
 
-void abh_planar_crba(const double *q, const double *qd, const abh_params *p, double *qdd)
+/* The CRBA in double only: its Cholesky solve (eom_bench_cholesky.h) is in double. */
+#ifndef ABH_LONG_DOUBLE
+void ABH_FN(abh_planar_crba)(const abh_real *q, const abh_real *qd, const abh_params *p, abh_real *qdd)
 {
-    double S[N][3], P[N][2], cb[N][3], f[N][3], M[N * N], a0 = 0.0, a1 = 0.0, a2 = p->g, F0 = 0.0, F1 = 0.0, F2 = 0.0;
+    abh_real S[N][3], P[N][2], cb[N][3], f[N][3], M[N * N], a0 = 0.0, a1 = 0.0, a2 = p->g, F0 = 0.0, F1 = 0.0, F2 = 0.0;
     planar_inertia Ic = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     int i, j;
     planar_kinematics(q, qd, p, S, P, cb, f);
     /* recursive Newton-Euler with qdd = 0: body forces I a + v x* (I v), summed from the tip */
     for (i = 0; i < N; ++i) {
-        double m = p->m[i], fx, fy;
+        abh_real m = p->m[i], fx, fy;
         a1 += cb[i][1];
         a2 += cb[i][2];
         fx = m * (a1 - P[i][1] * a0);
@@ -130,7 +132,7 @@ void abh_planar_crba(const double *q, const double *qd, const abh_params *p, dou
     /* composite inertias (sums: no transforms in ground coordinates); M_ij = S_i . Ic_j S_j, i <= j */
     for (j = N - 1; j >= 0; --j) {
         planar_inertia I;
-        double g0, g1, g2;
+        abh_real g0, g1, g2;
         point_mass(p->m[j], P[j], &I);
         Ic.a00 += I.a00;
         Ic.a01 += I.a01;
@@ -145,3 +147,4 @@ void abh_planar_crba(const double *q, const double *qd, const abh_params *p, dou
     }
     eom_bench_cholesky_solve(M, qdd, qdd, N);
 }
+#endif

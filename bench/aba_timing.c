@@ -8,10 +8,16 @@
  * scripts/nlink.sh, whose default values the hand-written code is given.
  *
  *   aba_timing [ROUNDS]     (default 31)
- * First the check: at 20 pseudo-random states (q and qdot uniform in [-1, 1]), the largest
- * difference of each hand-written qdd from the emitted rhs's, relative to the largest emitted
- * |qdd|, printed as "agree aba <a> crba <b>"; exit 1 above 1e-12, so that a wrong reference never
- * gives a ratio. Then, at sympy_nlink.py's test state (q_k = 0.5 sin(k + 1), qdot_k =
+ * First the check, so that a wrong code never gives a ratio: at 20 pseudo-random states (q and
+ * qdot uniform in [-1, 1]), each code's qdd (the emitted rhs, the hand-written ABA and CRBA)
+ * against the reference, the hand-written ABA in long double (ABH_LONG_DOUBLE: 64-bit mantissa),
+ * as max |qdd - qdd_ref| / max |qdd_ref|. Each must be at most the forward error bound of a
+ * backward stable solve in double, AGREE_C * NQ * u * kappa(M) with u = 2^-53 and kappa the
+ * infinity-norm condition number of M at that state (the emitted m_mass_forcing, inverted
+ * column by column with the Cholesky solve): a perturbation of M and of the forces by a few NQ
+ * rounding errors, relative to their norms, moves qdd by up to kappa times as much. Exit 1 above
+ * the bound. Prints "agree rhs <a> aba <b> crba <c> kappa <k> bound <d>" (the worst relative
+ * difference of each, the largest kappa, the least bound over the states). Then, at sympy_nlink.py's test state (q_k = 0.5 sin(k + 1), qdot_k =
  * 0.3 cos(k + 1)), ROUNDS rounds, each of SUB passes over the four codes (rhs, jac_x, aba, crba)
  * in a rotating order, one block of >= 0.3 ms of calls each, q[0] jiggled by 1e-9 on every other
  * call; a code's figure of the round is its least block (a block cut by a preemption drops out),
@@ -41,10 +47,12 @@
 #ifdef ABH_3D
 #define NQ ABH_NQ_3D
 #define HAND_ABA abh_3d_aba
+#define HAND_ABA_LD abh_3d_aba_ld
 #define HAND_CRBA abh_3d_crba
 #else
 #define NQ ABH_NQ_PLANAR
 #define HAND_ABA abh_planar_aba
+#define HAND_ABA_LD abh_planar_aba_ld
 #define HAND_CRBA abh_planar_crba
 #endif
 #define NX (2 * NQ)
@@ -132,19 +140,60 @@ static int copy_params(void)
     return found == 1 + 2 * ABH_N && M_NP == 1 + 2 * ABH_N && (int)M_NQ == NQ && M_NU == 0;
 }
 
-/* The largest |hand-written qdd - emitted qdd| over max |emitted qdd| at the state in x. */
-static double disagreement(void (*hand)(const double *, const double *, const abh_params *, double *))
+/* The bound of the check is AGREE_C * NQ * u * kappa (see above). */
+#define AGREE_C 4.0
+
+static long double qdd_ref[NQ];
+
+/* The reference qdd at the state in x: the hand-written ABA in long double. */
+static void reference(void)
 {
-    double num = 0.0, den = 0.0;
+    long double xl[NX];
     int k;
-    if (m_rhs(0.0, x, NULL, &p_emit, xdot) != EOM_OK)
-        exit(2);
-    hand(x, x + NQ, &p_hand, qdd);
+    for (k = 0; k < NX; ++k)
+        xl[k] = x[k];
+    HAND_ABA_LD(xl, xl + NQ, &p_hand, qdd_ref);
+}
+
+/* max |qdd - qdd_ref| / max |qdd_ref|. */
+static double reference_error(const double *qdd_code)
+{
+    long double num = 0.0L, den = 0.0L;
+    int k;
     for (k = 0; k < NQ; ++k) {
-        num = fmax(num, fabs(qdd[k] - xdot[NQ + k]));
-        den = fmax(den, fabs(xdot[NQ + k]));
+        num = fmaxl(num, fabsl(qdd_code[k] - qdd_ref[k]));
+        den = fmaxl(den, fabsl(qdd_ref[k]));
     }
-    return num / den;
+    return (double)(num / den);
+}
+
+/* kappa(M) = |M| |M^-1| in the infinity norm at the state in x, M from m_mass_forcing. */
+static double condition(void)
+{
+    static double M[NQ * NQ], L[NQ * NQ], f[NQ], e[NQ], col[NQ], inv_rows[NQ];
+    double norm = 0.0, inv_norm = 0.0;
+    int i, j;
+    if (m_mass_forcing(0.0, x, NULL, &p_emit, M, f) != EOM_OK)
+        exit(2);
+    for (i = 0; i < NQ; ++i) {
+        double row = 0.0;
+        for (j = 0; j < NQ; ++j)
+            row += fabs(M[i * NQ + j]);
+        norm = fmax(norm, row);
+        inv_rows[i] = 0.0;
+    }
+    for (j = 0; j < NQ; ++j) {
+        memcpy(L, M, sizeof L);
+        for (i = 0; i < NQ; ++i)
+            e[i] = i == j ? 1.0 : 0.0;
+        if (eom_bench_cholesky_solve(L, e, col, NQ))
+            exit(2);
+        for (i = 0; i < NQ; ++i)
+            inv_rows[i] += fabs(col[i]);
+    }
+    for (i = 0; i < NQ; ++i)
+        inv_norm = fmax(inv_norm, inv_rows[i]);
+    return norm * inv_norm;
 }
 
 int main(int argc, char **argv)
@@ -159,7 +208,8 @@ int main(int argc, char **argv)
     static const char *const label[NCODE] = {"rhs ns", "jac_x ns", "aba ns", "crba ns"};
 #endif
     int rounds = argc > 1 ? atoi(argv[1]) : 31, i, r, c;
-    double sink = 0.0, worst_aba = 0.0, worst_crba = 0.0;
+    double sink = 0.0, worst[3] = {0.0, 0.0, 0.0}, kappa_max = 0.0, bound_min = 1e300;
+    int within = 1;
     long iters[NCODE];
     unsigned seed = 2026u;
     if (rounds < 1 || rounds > MAX_ROUNDS) {
@@ -179,15 +229,31 @@ int main(int argc, char **argv)
             seed = seed * 1103515245u + 12345u;
             x[i] = 2.0 * ((double)(seed >> 8 & 0xffffu) / 65535.0) - 1.0;
         }
-        worst_aba = fmax(worst_aba, disagreement(HAND_ABA));
-        worst_crba = fmax(worst_crba, disagreement(HAND_CRBA));
+        {
+            const double kappa = condition(), bound = AGREE_C * NQ * 0x1p-53 * kappa;
+            double err[3];
+            reference();
+            if (m_rhs(0.0, x, NULL, &p_emit, xdot) != EOM_OK)
+                exit(2);
+            err[0] = reference_error(xdot + NQ);
+            HAND_ABA(x, x + NQ, &p_hand, qdd);
+            err[1] = reference_error(qdd);
+            HAND_CRBA(x, x + NQ, &p_hand, qdd);
+            err[2] = reference_error(qdd);
+            for (c = 0; c < 3; ++c) {
+                worst[c] = fmax(worst[c], err[c]);
+                within = within && err[c] <= bound;
+            }
+            kappa_max = fmax(kappa_max, kappa);
+            bound_min = fmin(bound_min, bound);
+        }
 #ifdef ABH_PAIR
         worst_jac = fmax(worst_jac, jac_disagreement());
 #endif
     }
-    printf("agree aba %.2e crba %.2e\n", worst_aba, worst_crba);
-    if (!(worst_aba <= 1e-12 && worst_crba <= 1e-12)) {
-        fprintf(stderr, "aba_timing: a hand-written qdd differs from the emitted rhs by more than 1e-12\n");
+    printf("agree rhs %.2e aba %.2e crba %.2e kappa %.3g bound %.2e\n", worst[0], worst[1], worst[2], kappa_max, bound_min);
+    if (!within) {
+        fprintf(stderr, "aba_timing: a qdd differs from the long double reference by more than %g NQ u kappa(M)\n", AGREE_C);
         return 1;
     }
 #ifdef ABH_PAIR
