@@ -133,10 +133,10 @@ eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_suppor
   eom_mech_articulated_chain eom_mech_articulated_chain_mm)
 # the _ab models really are spelled by the recursion (--spelling articulated falls back silently
 # where a model is not a candidate), their jac_x by the residual's derivatives solved with the
-# recursion's factors (articulated_jacobian.h), arm_ab's jac_u too, tree8_ab's G from the
+# recursion's factors (articulated_jacobian.h), arm_ab's jac_u by either articulated route (the fewer operations), tree8_ab's G from the
 # recursive residual and chain12_ab's from the derived one (both variants tested), and the _mm ones not
 add_test(NAME mech_articulated_spelled
-  COMMAND bash -c "for m in tree_ab tree_kab arm_ab ../eom_mech_articulated_chain/chain12_ab ../eom_mech_articulated_chain/tree8_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -q _jac_x_column0 $m.c || exit 1; done; grep -q \"d udot/du = M^-1 d(f - M a)/du, M^-1 applied by the articulated-body recursion's factors\" arm_ab.c && grep -q 'the recursive Newton-Euler residual' ../eom_mech_articulated_chain/tree8_ab.c && grep -q 'the derived Newton-Euler residual' ../eom_mech_articulated_chain/chain12_ab.c && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h && ! grep -q 'articulated-body' ../eom_mech_articulated_chain_mm/tree8_mm.h"
+  COMMAND bash -c "for m in tree_ab tree_kab arm_ab ../eom_mech_articulated_chain/chain12_ab ../eom_mech_articulated_chain/tree8_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -q _jac_x_column0 $m.c || exit 1; done; grep -Eq '^/[*] d udot/du (by differentiating the articulated-body recursion|= M.-1 d.f - M a./du, M.-1 applied by the articulated-body)' arm_ab.c && grep -q 'the recursive Newton-Euler residual' ../eom_mech_articulated_chain/tree8_ab.c && grep -q 'the derived Newton-Euler residual' ../eom_mech_articulated_chain/chain12_ab.c && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h && ! grep -q 'articulated-body' ../eom_mech_articulated_chain_mm/tree8_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated)
 
 # The articulated spelling's pivot test, relative to M_ii (tests/mech/articulated_pivot.def, one

@@ -26,7 +26,7 @@ struct Link {
     M6 inertia = zero36();
     V6 applied = zero6();  // forces and torques on the link, about its origin
     // the recursion's quantities
-    V6 v = zero6(), c = zero6(), pA = zero6(), U = zero6(), a = zero6();
+    V6 v = zero6(), c = zero6(), pA = zero6(), U = zero6(), Ud = zero6(), a = zero6();  // Ud = U / D
     M6 IA = zero36(), IC = zero36();  // articulated and composite inertias
     Scaled D = kZero, Dinv = kZero, w = kZero;
 };
@@ -256,10 +256,11 @@ private:
                 l.D = al_.dot(l.S, l.U);
                 l.Dinv = al_.inverse(l.D);
                 l.w = al_.sub(tau[static_cast<size_t>(l.coord)], al_.dot(l.S, l.pA));
-                const V6 Ud = al_.scale(l.U, l.Dinv);
+                for (size_t i = 0; i < 6; ++i) l.Ud[i] = al_.over(l.U[i], l.D, l.Dinv);
                 for (size_t i = 0; i < 6; ++i)
-                    for (size_t j = i; j < 6; ++j) Ia[i * 6 + j] = Ia[j * 6 + i] = al_.sub(l.IA[i * 6 + j], al_.mul(Ud[i], l.U[j]));
-                pa = al_.add(al_.add(pa, al_.times(Ia, l.c)), al_.scale(Ud, l.w));
+                    for (size_t j = i; j < 6; ++j)
+                        Ia[i * 6 + j] = Ia[j * 6 + i] = al_.sub(l.IA[i * 6 + j], al_.times_over(l.U[i], l.U[j], l.D, l.Dinv));
+                pa = al_.add(al_.add(pa, al_.times(Ia, l.c)), al_.scale(l.Ud, l.w));
             } else {
                 pa = al_.add(pa, al_.times(Ia, l.c));
             }
@@ -284,7 +285,7 @@ private:
             out.pivots[static_cast<size_t>(l.coord)] = l.D;
         }
         for (const Link &l : links_)
-            out.links.push_back({l.parent, l.coord, l.X, l.S, al_.scale(l.U, l.Dinv), l.Dinv, l.inertia, l.applied, l.v, l.c});
+            out.links.push_back({l.parent, l.coord, l.X, l.S, l.Ud, l.Dinv, l.inertia, l.applied, l.v, l.c});
         out.tau = tau;
         out.base = base;
         return out;

@@ -33,12 +33,30 @@ public:
     }
     Scaled add(const Scaled &a, const Scaled &b) { return sum({a, b}); }
     Scaled sub(const Scaled &a, const Scaled &b) { return sum({a, {-b.c, b.node}}); }
+    // 1 / a as a factor that products keep whole: a product node of coefficient 1 is flattened
+    // into the products it enters (dag.h), so every product with a^-1 would print its own
+    // division (planar 10 links: 53 divisions where the recursion needs 10). Wrapped as -(-a^-1)
+    // in a node of coefficient -1, the reciprocal is computed once and multiplied.
     Scaled inverse(const Scaled &a)
     {
         if (a.node == Dag::kOne) return {1 / a.c, Dag::kOne};
         Scaled r = d_.raised(a.node, -1);
-        return {r.c / a.c, r.node};
+        return {-r.c / a.c, d_.node_of({-1, r.node})};
     }
+    // a b / D with Dinv = inverse(D). Where D divides a b as products (U's entry on a joint about
+    // a frame axis is D itself; m l m l / (m l^2) = m at a point mass), the flattened product
+    // cancels it exactly, and has no division: taken then.
+    Scaled times_over(const Scaled &a, const Scaled &b, const Scaled &D, const Scaled &Dinv)
+    {
+        if (zero(a) || zero(b)) return kZero;
+        const Scaled flat = d_.product(d_.product(a, b), {1 / D.c, d_.raised(D.node, -1).node});
+        const Node &n = d_.at(flat.node);
+        bool divides = true;
+        if (n.op == NodeOp::Mul)
+            for (int e : n.exps) divides = divides && e > 0;
+        return divides ? flat : mul(mul(a, b), Dinv);
+    }
+    Scaled over(const Scaled &a, const Scaled &D, const Scaled &Dinv) { return times_over(a, {1, Dag::kOne}, D, Dinv); }
     V6 add(const V6 &a, const V6 &b)
     {
         V6 r;
