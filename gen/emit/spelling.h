@@ -43,9 +43,11 @@ enum class Spelling { nested, expanded, newton_euler };
 enum class SpellingChoice { automatic, articulated, mass_matrix };
 
 // Whether a function takes the articulated spelling at these operation counts (see above).
-// The recursion must count a fifth fewer operations: its divisions (one per joint) and the chain of
-// dependencies from link to link cost more than their count (planar 5 links: 452 against 531
-// operations ran 1.3x slower).
+// The recursion must count a fifth fewer operations: on the planar pendulums its chain of
+// dependencies from link to link costs more than its count (bench/aba.md, 2026-12-21, one
+// division per joint: planar 7 links 794 against 951 operations ran 1.11x slower, planar 5 529
+// against 485 1.18x), though on the 3-D ones less (3-D 5: 2142 against 2458 ran in 0.70 of the
+// time), so no margin of the count alone is right for both.
 inline bool articulated_chosen(SpellingChoice choice, long articulated_ops, long mass_matrix_ops)
 {
     return choice == SpellingChoice::articulated || (choice == SpellingChoice::automatic && 5 * articulated_ops < 4 * mass_matrix_ops);
