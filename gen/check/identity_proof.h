@@ -4,13 +4,14 @@
 // Random points prove an analytic identity: vanishing on the open box, a - b vanishes wherever
 // it is defined. They do not prove one holding a piecewise function (BuiltinFunction::piecewise:
 // abs, sign, step, min, max, atan2), a principal branch (asin, acos, atan) or a root (a power
-// with a non-integer exponent, sqrt among them: restricted_function_in), which may vanish on the
-// box and not beyond it (step(t - 20) for t in [0, 10], atan2(sin(x), cos(x)) - x for x in
-// [-3, 3], asin(sin(x)) - x beyond pi/2, sqrt(l^2) - l for the positive parameters sampled).
-// Such an identity must be proved by simplification. Every proof whose result the generator
-// relies on (expect lines, kinematic lines, cyclic coordinates, the cyclic coordinates of eomgen
-// linearize) goes through here; expect lines refuse only the piecewise functions (branches =
-// false), since they check the model and the emitted code does not take their expressions.
+// with a non-integer exponent and a base that holds a symbol), which may vanish on the box and
+// not beyond it (step(t - 20) for t in [0, 10], atan2(sin(x), cos(x)) - x for x in [-3, 3],
+// asin(sin(x)) - x beyond pi/2, sqrt((x - 5)^2) - (5 - x) beyond 5). Such an identity must be
+// proved by simplification, except for square roots (exponents odd multiples of 1/2): an
+// identity that holds at the points with every choice of the signs of its square roots holds
+// wherever it is defined (prove_identity). Every proof whose result the generator reports or
+// relies on (expect lines, kinematic lines, cyclic coordinates, the cyclic coordinates of
+// eomgen linearize) goes through here.
 #ifndef EOMGEN_IDENTITY_PROOF_H
 #define EOMGEN_IDENTITY_PROOF_H
 
@@ -24,8 +25,8 @@ namespace eomgen {
 
 struct IdentityProof {
     ExpectResult r;
-    // Where only the random points hold the identity and a side holds a restricted part: the
-    // first one (restricted.why non-null).
+    // Where only the random points hold the identity and a side holds a restricted part they do
+    // not prove it for: the first one (restricted.why non-null).
     RestrictedPart restricted;
     bool holds() const { return r.equal && restricted.why == nullptr; }
     // With `restricted`: "<holds> at the random points of the check, but it holds step(), which is
@@ -33,10 +34,12 @@ struct IdentityProof {
     std::string unproved(const std::string &holds, const std::string &claim) const;
 };
 
-// branches = false refuses only the piecewise functions: expect lines, a check of the model
-// against its source whose result the emitted code does not take (docs/language.md).
+// With `unbounded`, a root whose base holds none of these symbols is a function of the others
+// only, which the identity is claimed for on their sample ranges alone, where the points prove
+// it: an expect line's parameters (sqrt(l^2) = l for a positive parameter l). Without, every
+// root counts.
 IdentityProof prove_identity(const GiNaC::ex &a, const GiNaC::ex &b, const std::vector<ExpectVariable> &vars,
-                             bool branches = true);
+                             const GiNaC::exset *unbounded = nullptr);
 
 }  // namespace eomgen
 

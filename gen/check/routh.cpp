@@ -34,11 +34,11 @@ ZeroProof zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
 // derivative 0 where it is constant while e still depends on q: refused.
 ZeroProof derivative_zero(const ex &e, const symbol &q, const std::string &name, const std::vector<ExpectVariable> &vars)
 {
-    const ex of = q;
-    if (const BuiltinFunction *f = e.has(q) ? piecewise_function_in(e, &of) : nullptr) {
+    const GiNaC::exset of{q};
+    if (const RestrictedPart f = e.has(q) ? restricted_function_in(e, kRestrictPiecewise, &of) : RestrictedPart{}; f.why) {
         ZeroProof p;
-        p.unproved = "it holds " + name + " in " + std::string(f->name) + "(), which " + f->piecewise + ": its derivative by " +
-                     name + " does not prove it free of " + name;
+        p.unproved = "it holds " + name + " in " + f.what + ", which " + f.why + ": its derivative by " + name +
+                     " does not prove it free of " + name;
         return p;
     }
     ZeroProof p = zero_check(derivative(e, q), vars);

@@ -262,29 +262,70 @@ const Formula &derivative_formula(const BuiltinFunction &f)
     return *slot;
 }
 
-const BuiltinFunction *piecewise_function_in(const ex &e, const ex *of)
+namespace {
+
+bool holds_symbol(const ex &e)
 {
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        const BuiltinFunction *f = builtin_of(*it);
-        if (f != nullptr && f->piecewise && (of == nullptr || it->has(*of))) return f;
-    }
-    return nullptr;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) return true;
+    return false;
 }
 
-RestrictedPart restricted_function_in(const ex &e, bool branches)
+// The restricted part e is itself (why == nullptr: none, or not of `kinds`)
+RestrictedPart restricted_node(const ex &e, unsigned kinds)
+{
+    if (const BuiltinFunction *f = builtin_of(e)) {
+        if ((kinds & kRestrictPiecewise) && f->piecewise) return {std::string(f->name) + "()", f->piecewise, f, {}};
+        if ((kinds & kRestrictPrincipal) && f->principal) return {std::string(f->name) + "()", f->principal, f, {}};
+        return {};
+    }
+    if (!GiNaC::is_a<GiNaC::power>(e)) return {};
+    const ex &n = e.op(1);
+    const bool rational = GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_rational();
+    if (rational && GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) return {};
+    if (!holds_symbol(e)) return {};  // a number: sqrt(3) from cos(pi/6)
+    const char *why = "takes the principal root (never negative)";
+    if (rational && GiNaC::ex_to<GiNaC::numeric>(n).denom() == 2) {
+        if (!(kinds & kRestrictSquareRoots)) return {};
+        const bool sqrt = n.is_equal(GiNaC::numeric(1, 2)) || n.is_equal(GiNaC::numeric(-1, 2));
+        return {sqrt ? "sqrt()" : "a power with a half-integer exponent", why, nullptr, e.op(0)};
+    }
+    if (!(kinds & kRestrictRoots)) return {};
+    return {"a power with a non-integer exponent", why, nullptr, {}};
+}
+
+bool argument_holds(const ex &e, const GiNaC::exset *of)
+{
+    if (of == nullptr) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        for (const ex &x : *of)
+            if (e.op(i).has(x)) return true;
+    return false;
+}
+
+}  // namespace
+
+RestrictedPart restricted_function_in(const ex &e, unsigned kinds, const GiNaC::exset *of)
 {
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        if (const BuiltinFunction *f = builtin_of(*it)) {
-            if (f->piecewise) return {std::string(f->name) + "()", f->piecewise};
-            if (branches && f->principal) return {std::string(f->name) + "()", f->principal};
-        } else if (branches && GiNaC::is_a<GiNaC::power>(*it)) {
-            const ex &n = it->op(1);
-            if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) continue;
-            const bool root = n.is_equal(GiNaC::numeric(1, 2)) || n.is_equal(GiNaC::numeric(-1, 2));
-            return {root ? "sqrt()" : "a power with a non-integer exponent", "takes the principal root (never negative)"};
-        }
+        RestrictedPart p = restricted_node(*it, kinds);
+        if (p.why && argument_holds(*it, of)) return p;
     }
     return {};
+}
+
+std::vector<RestrictedPart> restricted_parts_in(const ex &e, unsigned kinds, const GiNaC::exset *of)
+{
+    std::vector<RestrictedPart> parts;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        RestrictedPart p = restricted_node(*it, kinds);
+        if (!p.why || !argument_holds(*it, of)) continue;
+        bool seen = false;
+        for (const RestrictedPart &q : parts)
+            seen = seen || (p.base.is_zero() ? p.function == q.function && p.what == q.what : p.base.is_equal(q.base));
+        if (!seen) parts.push_back(p);
+    }
+    return parts;
 }
 
 bool has_zero_derivative(const BuiltinFunction &f)

@@ -82,7 +82,7 @@ struct BuiltinFunction {
     // Non-null for a function that takes the principal branch of a many-valued inverse (asin,
     // acos, atan): the phrase for the messages. asin(sin(x)) - x vanishes on a box around 0 and
     // not beyond pi/2, so the random points do not prove such an identity either (see also
-    // restricted_function_in, which adds the roots: powers with a non-integer exponent).
+    // restricted_function_in, which adds the powers with a non-integer exponent).
     const char *principal = nullptr;
 };
 
@@ -103,21 +103,37 @@ const BuiltinFunction *builtin_named(const std::string &name);
 // The entry of the GiNaC function e, or nullptr when e is no function of the table.
 const BuiltinFunction *builtin_of(const GiNaC::ex &e);
 const Formula &derivative_formula(const BuiltinFunction &f);
-// The first piecewise function (BuiltinFunction::piecewise) in e whose arguments hold `of` (any
-// with of = nullptr), or nullptr.
-const BuiltinFunction *piecewise_function_in(const GiNaC::ex &e, const GiNaC::ex *of = nullptr);
 bool has_zero_derivative(const BuiltinFunction &f);
 
-// A part of an expression on which the random points of the check prove no identity: a piecewise
-// function (BuiltinFunction::piecewise), a principal branch (BuiltinFunction::principal), or a
-// power with a non-integer exponent (sqrt((1 + x)^2) is 1 + x only where 1 + x >= 0). `what` names
-// it for the messages ("max()", "sqrt()"), `why` says why ("is defined by cases"); why is
-// nullptr when e holds none. With branches = false only the piecewise functions count.
+// A part of an expression on which the random points of the check prove no identity by
+// themselves: a piecewise function (BuiltinFunction::piecewise), a principal branch
+// (BuiltinFunction::principal), or a power with a non-integer exponent and a base that holds a
+// symbol (sqrt((1 + x)^2) is 1 + x only where 1 + x >= 0; a power of numbers, sqrt(3), is a
+// number). `what` names it for the messages ("max()", "sqrt()"), `why` says why ("is defined by
+// cases"); why is nullptr when e holds none of the kinds asked for. `function` is the table's
+// entry (nullptr for a power); `base` is a square root's base.
 struct RestrictedPart {
     std::string what;
     const char *why = nullptr;
+    const BuiltinFunction *function = nullptr;
+    GiNaC::ex base;
 };
-RestrictedPart restricted_function_in(const GiNaC::ex &e, bool branches);
+// The kinds restricted_function_in looks for (a bit mask). A square root is a power whose
+// exponent is an odd multiple of 1/2 (x^(1/2), x^(-3/2)); roots are the other non-integer
+// powers (x^(1/3), x^0.7, x^y).
+enum RestrictedKind : unsigned {
+    kRestrictPiecewise = 1,
+    kRestrictPrincipal = 2,
+    kRestrictSquareRoots = 4,
+    kRestrictRoots = 8,
+    kRestrictAny = kRestrictPiecewise | kRestrictPrincipal | kRestrictSquareRoots | kRestrictRoots,
+};
+// The first restricted part of e of the given kinds, in preorder; with `of`, only the functions
+// whose arguments hold a symbol of `of` (and the powers whose base or exponent holds one) count.
+// restricted_parts_in gives all of them, in preorder, each once: a square root once per base
+// (is_equal), so that x^(1/2) and x^(-3/2) are one part, the other parts once per name.
+RestrictedPart restricted_function_in(const GiNaC::ex &e, unsigned kinds, const GiNaC::exset *of = nullptr);
+std::vector<RestrictedPart> restricted_parts_in(const GiNaC::ex &e, unsigned kinds, const GiNaC::exset *of = nullptr);
 
 // f at args (exact or floating-point numbers), at GiNaC's Digits. Throws NoValue when GiNaC's
 // evaluation gives no number, and CLN's or GiNaC's errors at a pole or outside the domain.

@@ -8,3 +8,10 @@ target_link_libraries(gen_expect_check_test PRIVATE eom_check)
 add_test(NAME gen_expect_check
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_expect_check_test>)
 set_tests_properties(gen_expect_check PROPERTIES TIMEOUT 120)
+
+# Unit test of gen/check/identity_proof: the identities the random points prove everywhere.
+add_executable(gen_identity_proof_test ${PROJECT_SOURCE_DIR}/tests/gen/identity_proof_test.cpp)
+target_compile_options(gen_identity_proof_test PRIVATE -Wall -Wextra)
+target_link_libraries(gen_identity_proof_test PRIVATE eom_check)
+add_test(NAME gen_identity_proof
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gen_identity_proof_test>)
