@@ -98,6 +98,14 @@ void check_number(const std::string &s, SourcePos pos)
                                    "' is smaller than the smallest normal double (about 2.225e-308); write 0 if zero is meant");
 }
 
+// A CR that does not begin a CRLF line end: the language reads LF and CRLF line ends, and a
+// file with CR-only ends (classic Mac OS) would otherwise read as one line.
+[[noreturn]] void lone_carriage_return(SourcePos pos)
+{
+    throw SourceError(pos, "carriage return (\\r) not followed by a line feed: line ends are LF or CRLF, not CR "
+                           "alone (convert the file, e.g. tr '\\r' '\\n')");
+}
+
 }  // namespace
 
 std::vector<Token> tokenize(const std::string &src)
@@ -117,10 +125,12 @@ std::vector<Token> tokenize(const std::string &src)
             // a CRLF line end is one end of line, at the column of its CR
             out.push_back({Tok::Newline, "\n", pos});
             i += c == '\r' ? 2 : 1, ++line, col = 1;
-        } else if (c == ' ' || c == '\t' || c == '\r') {
+        } else if (c == '\r') {
+            lone_carriage_return(pos);
+        } else if (c == ' ' || c == '\t') {
             advance(1);
         } else if (c == '#') {
-            while (i < src.size() && src[i] != '\n' && src.compare(i, 2, "\r\n") != 0) advance(1);
+            while (i < src.size() && src[i] != '\n' && src[i] != '\r') advance(1);
         } else if (c == '\\' && (src.compare(i + 1, 1, "\n") == 0 || src.compare(i + 1, 2, "\r\n") == 0)) {
             // line continuation: the next line belongs to this statement
             i += src[i + 1] == '\r' ? 3 : 2, ++line, col = 1;
@@ -155,6 +165,8 @@ std::vector<Token> tokenize(const std::string &src)
         } else if (c == '"') {
             size_t j = i + 1;
             while (j < src.size() && src[j] != '"' && src[j] != '\n' && !is_control(src[j])) ++j;
+            if (j < src.size() && src[j] == '\r' && src.compare(j, 2, "\r\n") != 0)
+                lone_carriage_return({line, col + static_cast<int>(j - i)});
             if (j < src.size() && src[j] != '\n' && is_control(src[j]) && src.compare(j, 2, "\r\n") != 0)
                 throw SourceError({line, col + static_cast<int>(j - i)},
                                   "control character '" + shown_char(src[j]) + "' in a string");

@@ -2,6 +2,7 @@
 # Lexical edge cases of the model file (docs/language.md, "Lexical rules"):
 # - CRLF line ends: an error at the end of a line is reported at the column of its CR, the column
 #   the same line has with LF ends (counted by hand: "  der(x) = x +" ends at column 15);
+# - a CR that does not end a CRLF line (CR-only files) is a positioned error at the CR;
 # - a UTF-8 byte-order mark is skipped: the file generates, into files identical to the same file
 #   without it;
 # - a description holding "*/", "/*", "??/", "??=" and backslashes, and a model file whose name
@@ -18,6 +19,19 @@ printf 'model m "d"\r\n  state x = 1\r\n  der(x) = x +\r\nend\r\n' > "$work/crlf
 got=$("$eomgen" --check "$work/crlf.def" 2>&1)
 [ "$got" = "$work/crlf.def:3:15: expected an expression but found end of line" ] ||
   { echo "CRLF: $got"; fail=1; }
+
+# CR-only line ends (and a CR alone anywhere: in a comment, a string, before a space) are refused
+# at the CR, counted by hand; the file is not read as one line
+cr_msg="carriage return (\\r) not followed by a line feed: line ends are LF or CRLF, not CR alone (convert the file, e.g. tr '\\r' '\\n')"
+printf 'model m "d"\r  state x = 1\r  der(x) = -x\rend\r' > "$work/cr.def"
+printf '# a comment\rmodel m "d"\n  state x = 1\n  der(x) = -x\nend\n' > "$work/cr_comment.def"
+printf 'model m "d\re"\n  state x = 1\n  der(x) = -x\nend\n' > "$work/cr_string.def"
+printf 'model m "d"\n  state x = 1 \r \n  der(x) = -x\nend\n' > "$work/cr_space.def"
+for case in cr:1:12 cr_comment:1:12 cr_string:1:11 cr_space:2:15; do
+  f=${case%%:*} at=${case#*:}
+  got=$("$eomgen" --check "$work/$f.def" 2>&1); rc=$?
+  [ $rc = 1 ] && [ "$got" = "$work/$f.def:$at: $cr_msg" ] || { echo "$f: exit $rc: $got"; fail=1; }
+done
 
 body='model m "d"\n  state x = 1\n  der(x) = -x\nend\n'
 printf "$body" > "$work/plain.def"
