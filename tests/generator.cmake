@@ -142,7 +142,7 @@ add_test(NAME gen_usage_errors
   COMMAND bash ${EOM_GEN_TESTS}/usage.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates)
 add_test(NAME gen_limits
   COMMAND bash ${EOM_GEN_TESTS}/limits.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${CMAKE_C_COMPILER}
-          ${PROJECT_SOURCE_DIR}/runtime)
+          ${PROJECT_SOURCE_DIR}/runtime $<BOOL:${EOM_SANITIZE}>)
 set_tests_properties(gen_limits PROPERTIES TIMEOUT 900)
 add_test(NAME gen_kill_during_write
   COMMAND bash ${EOM_GEN_TESTS}/kill_write.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates 40)

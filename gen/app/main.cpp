@@ -294,8 +294,9 @@ int generate(const Options &opt)
 }
 
 // The stages recurse as deep as the model's expressions (GiNaC, the derivation, the DAG): they run
-// on a thread whose stack is kGeneratorStackBytes, reserved but committed only as it is touched.
-// The parser bounds the depth to what that stack holds (budget.h).
+// on a thread whose stack is kGeneratorStackBytes (kGeneratorSmallStackBytes where the address
+// space limit refuses that), reserved but committed only as it is touched. The parser bounds the
+// depth to what either stack holds (budget.h).
 struct Job {
     std::function<int()> run;
     int status;
@@ -311,16 +312,21 @@ void *run_job(void *arg)
 int on_generator_stack(std::function<int()> run)
 {
     Job job{std::move(run), 2};
-    pthread_attr_t attr;
-    pthread_t thread;
-    if (pthread_attr_init(&attr) != 0 || pthread_attr_setstacksize(&attr, kGeneratorStackBytes) != 0 ||
-        pthread_create(&thread, &attr, run_job, &job) != 0) {
-        std::cerr << "eomgen: cannot start the generator thread with a stack of " << (kGeneratorStackBytes >> 20) << " MiB\n";
-        return 2;
+    int error = 0;
+    for (const size_t bytes : {kGeneratorStackBytes, kGeneratorSmallStackBytes}) {
+        pthread_attr_t attr;
+        pthread_t thread;
+        if ((error = pthread_attr_init(&attr)) != 0) break;
+        if ((error = pthread_attr_setstacksize(&attr, bytes)) == 0) error = pthread_create(&thread, &attr, run_job, &job);
+        pthread_attr_destroy(&attr);
+        if (error == 0) {
+            pthread_join(thread, nullptr);
+            return job.status;
+        }
     }
-    pthread_join(thread, nullptr);
-    pthread_attr_destroy(&attr);
-    return job.status;
+    std::cerr << "eomgen: cannot start the generator thread with a stack of " << (kGeneratorSmallStackBytes >> 20)
+              << " MiB (" << std::strerror(error) << "): the address space limit (ulimit -v) is too small\n";
+    return 2;
 }
 
 }  // namespace

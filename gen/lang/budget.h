@@ -35,7 +35,10 @@ constexpr int kMaxIntegerExponent = 1024;
 constexpr size_t kMaxStates = 500;
 constexpr size_t kMaxInputs = 500;
 // The stack of the thread that parses, derives and emits: reserved, committed only as touched.
+// Where the address space is limited (ulimit -v) below what that reservation needs, the smaller
+// one, which still holds kMaxComposedDepth with a margin (docs/generator.md, "The stack").
 constexpr size_t kGeneratorStackBytes = size_t(1) << 30;
+constexpr size_t kGeneratorSmallStackBytes = size_t(1) << 28;
 
 }  // namespace eomgen
 

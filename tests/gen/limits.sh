@@ -8,9 +8,11 @@
 #   with the depth limit's message;
 # - the largest integer exponents, der(x) = (x + 1/1000)^1024 - (x + 1/1000)^(-1024), generate as
 #   pow() calls (not as 1024 factors) and the rhs at x = 1 is 1.001^1024 - 1.001^-1024 from awk;
+# - the chain and models.def under an address space limit too small for the 1 GiB stack (on the
+#   smaller one), and the message and exit 2 below that one;
 # - a file one byte over 1 MiB (a model padded with a comment) is rejected at 1:1.
 set -u
-eomgen=$1 templates=$2 cc=$3 runtime=$4
+eomgen=$1 templates=$2 cc=$3 runtime=$4 sanitized=${5:-0}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
@@ -60,6 +62,25 @@ chain() {  # lines
 chain 4999
 expect_rhs "let chain of composed depth 19,998 (recurrence)" "$work/chain4999.def" "$work/chain" \
   "$(awk 'BEGIN { w = 1; for (k = 1; k <= 4999; k++) w = 0.5 * w * 1 + 1; printf "%.17g", w }')"
+# An address space limit below the 1 GiB stack's reservation (ulimit -v 1000000 KiB, as on
+# shared login nodes): the same chain generates on the smaller stack, and an unlimited run's
+# check of models.def reads the same; a limit below the small stack is exit 2 with the message,
+# nothing written. Not under the sanitizers, whose shadow memory needs no such limit.
+if [ "$sanitized" != 1 ]; then
+  expect_rhs_limited() { (ulimit -v 1000000; expect_rhs "$@"; exit $fail) || fail=1; }
+  expect_rhs_limited "let chain of composed depth 19,998 under ulimit -v 1000000" "$work/chain4999.def" \
+    "$work/chain_limited" "$(awk 'BEGIN { w = 1; for (k = 1; k <= 4999; k++) w = 0.5 * w * 1 + 1; printf "%.17g", w }')"
+  models=$(dirname "$templates")/models.def
+  want=$("$eomgen" --check "$models" 2>&1)
+  got=$(ulimit -v 1000000; "$eomgen" --check "$models" 2>&1) || { echo "models.def under ulimit -v 1000000: $got"; fail=1; }
+  [ "$got" = "$want" ] || { echo "models.def under ulimit -v 1000000 reads otherwise"; fail=1; }
+  got=$(ulimit -v 200000; "$eomgen" --templates "$templates" -o "$work/tiny" "$work/chain4999.def" 2>&1)
+  status=$?
+  want="eomgen: cannot start the generator thread with a stack of 256 MiB (Resource temporarily unavailable): the address space limit (ulimit -v) is too small"
+  [ "$status" = 2 ] && [ "$got" = "$want" ] && [ ! -e "$work/tiny/m.c" ] ||
+    { printf 'ulimit -v 200000: exit %s\n  got:  %s\n  want: %s\n' "$status" "$got" "$want"; fail=1; }
+fi
+
 chain 5000
 got=$("$eomgen" --check "$work/chain5000.def" 2>&1)
 status=$?
