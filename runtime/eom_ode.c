@@ -231,7 +231,9 @@ static int locate_events(eom_ode *o, const eom_real *g_new, eom_real *te, int *r
         int rising = ga < EOM_LIT(0.0) && gb >= EOM_LIT(0.0), falling = ga > EOM_LIT(0.0) && gb <= EOM_LIT(0.0);
         if (!((rising && ev->direction >= 0) || (falling && ev->direction <= 0)))
             continue;
-        /* Illinois variant of regula falsi on g(dense(t)). */
+        /* Illinois variant of regula falsi on g(dense(t)), keeping tb at or past the crossing
+         * (g <= 0 falling, g >= 0 rising) and ta before it: g may reach 0 and stay there (a
+         * clamped g, or a step ending on the surface), so a zero is past, not a side of its own. */
         for (it = 0; it < 200 && tb - ta > EOM_LIT(4.0) * EOM_REAL_EPSILON * eom_mathop(fmax)(eom_mathop(fabs)(ta), eom_mathop(fabs)(tb)); ++it) {
             eom_real tm = tb - gb * (tb - ta) / (gb - ga);
             if (!(tm > ta && tm < tb))
@@ -245,14 +247,11 @@ static int locate_events(eom_ode *o, const eom_real *g_new, eom_real *te, int *r
                 *rc_out = rc;
                 return -1;
             }
-            if ((g < EOM_LIT(0.0)) == (gb < EOM_LIT(0.0)) && g != EOM_LIT(0.0)) {
+            if (falling ? g <= EOM_LIT(0.0) : g >= EOM_LIT(0.0)) {
                 tb = tm, gb = g;
                 if (side == 1)
                     ga *= EOM_LIT(0.5);
                 side = 1;
-            } else if (g == EOM_LIT(0.0)) {
-                ta = tb = tm;
-                break;
             } else {
                 ta = tm, ga = g;
                 if (side == -1)

@@ -526,6 +526,52 @@ static void test_events(void)
     }
 }
 
+/* An event function that reaches 0 and stays there: g = max(x, 0) on x = 1 - t (falling) and
+ * g = min(x, 0) on x = t - 1 (rising) cross at t = 1 exactly, where g first reaches 0; every
+ * step that ends beyond it ends with g = 0 exactly. x is linear, so every method's dense output
+ * is exact but for rounding. */
+static int ramp_rhs(double t, const double *x, const double *u, const void *p, double *f)
+{
+    (void)t, (void)x, (void)u;
+    f[0] = *(const double *)p;
+    return 0;
+}
+static int clamped_above(void *ctx, double t, const double *x, double *g)
+{
+    (void)ctx, (void)t;
+    *g = fmax(x[0], 0.0);
+    return 0;
+}
+static int clamped_below(void *ctx, double t, const double *x, double *g)
+{
+    (void)ctx, (void)t;
+    *g = fmin(x[0], 0.0);
+    return 0;
+}
+
+static void test_event_reaching_zero(void)
+{
+    const eom_method *ms[] = {&eom_method_rk4, &eom_method_dopri5, &eom_method_dop853, &eom_method_radau5};
+    int i, falling;
+    for (falling = 0; falling <= 1; ++falling)
+        for (i = 0; i < (int)(sizeof ms / sizeof ms[0]); ++i) {
+            const double slope = falling ? -1.0 : 1.0, x0 = -slope;
+            const eom_model ramp = {.name = "ramp", .nx = 1, .x0 = &x0, .state_names = names8, .rhs = ramp_rhs};
+            eom_system sys = {&ramp, &slope, NULL};
+            eom_ode_options opt = {1e-8, 1e-8, i == 0 ? 0.3 : 0.0, 0.0, 0.0, 0, NULL};
+            eom_event stop = {falling ? clamped_above : clamped_below, falling ? -1 : 1, 1, NULL, NULL};
+            eom_ode o;
+            double x[1];
+            int rc = eom_ode_init(&o, ms[i], &sys, &opt, work, sizeof work / sizeof work[0]);
+            rc = rc ? rc : eom_ode_reset(&o, 0.0, &x0, 3.0);
+            rc = rc ? rc : eom_ode_set_events(&o, &stop, 1);
+            rc = rc ? rc : eom_ode_advance(&o, 3.0, x);
+            CHECK(rc == EOM_OK && o.stopped && fabs(o.event_t - 1.0) < 1e-12 && fabs(x[0]) < 1e-12,
+                  "%s, g %s reaching 0 at t = 1: rc %d stopped %d at t = %.17g, x %.3g", ms[i]->name,
+                  falling ? "falling" : "rising", rc, o.stopped, o.event_t, x[0]);
+        }
+}
+
 /* A non-terminal event without action cuts a step; dense output asked for before the event time
  * must not leave the cut step's end slope (at its uncut end point) for the next step to start
  * from. Output times cost no steps, so with or without an output at 1.2345 (before the event at
@@ -978,6 +1024,7 @@ int main(void)
     test_implicit_euler_stable();
     test_adaptive_accuracy();
     test_events();
+    test_event_reaching_zero();
     test_event_cut_then_dense();
     test_stiff();
     test_atol_vec();
