@@ -687,7 +687,11 @@ double pow10i(int k)
     return k < 0 ? 1 / r : r;
 }
 
-// Roughly 1000 to 10000 grid values across the range, never more than 15 significant digits.
+// Roughly 10^12 to 10^13 grid values across the range, never more than 15 significant digits.
+// A coarse grid would hide a periodic term: sin(2 pi 50 t) vanishes at every t on a grid of
+// 0.01, so an expect line that drops a 50 Hz drive would hold at every point; on this grid a
+// term of a frequency below about 10^10 per unit of the range vanishes at no point but by
+// chance.
 bool make_grid(double lo, double hi, Grid *g)
 {
     double width = hi - lo;
@@ -695,7 +699,7 @@ bool make_grid(double lo, double hi, Grid *g)
     int k_mag = mag > 0 ? static_cast<int>(std::floor(std::log10(mag))) - 15 : -300;
     int k;
     if (width > 0)
-        k = std::max(static_cast<int>(std::floor(std::log10(width))) - 3, k_mag);
+        k = std::max(static_cast<int>(std::floor(std::log10(width))) - 12, k_mag);
     else
         k = std::max(mag > 0 ? static_cast<int>(std::floor(std::log10(mag))) - 12 : 0, k_mag);
     if (k < -300 || k > 300) return false;

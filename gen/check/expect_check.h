@@ -7,8 +7,10 @@
 //      expressions only) after tan -> sin/cos, normal() and the same reduction of the numerator.
 //      Skipped for large components (tree size or estimated expanded size over the limits) so it
 //      never hangs.
-//   2. otherwise K random points (deterministic PRNG, values on a decimal grid inside each
-//      variable's range) evaluated at D digits with CLN floats, memoized over the expression DAG;
+//   2. otherwise K random points (deterministic PRNG, values on a decimal grid of about 10^12
+//      steps inside each variable's range, so fine that no periodic term of a plausible
+//      frequency vanishes at every point) evaluated at D digits with CLN floats, memoized over
+//      the expression DAG;
 //      a point passes when |a - b| <= tol * (|a|_t + |b|_t), |x|_t the magnitude of x: x evaluated
 //      alongside with every term at its absolute value (sums of the terms' magnitudes, products of
 //      the factors'; a number, a variable, a function's value, a power other than a positive
