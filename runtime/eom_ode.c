@@ -534,6 +534,14 @@ int eom_ode_advance(eom_ode *o, eom_real t_out, eom_real *x_out)
             eom_vec_copy(o->st.sys.model->nx, o->x, x_out);
             return EOM_OK;
         }
+        /* an event at t_out itself is handled before t_out is returned: a terminal one stops
+         * there, an action's state is the state at t_out */
+        if (o->event_pending && t_out >= o->t) {
+            rc = handle_event(o);
+            if (rc != EOM_OK)
+                return rc;
+            continue;
+        }
         if (t_out <= o->t) {
             if (t_out < o->t && !(o->dense_valid && t_out >= o->t_old))
                 return EOM_ERR_BAD_ARGUMENT;
@@ -543,12 +551,6 @@ int eom_ode_advance(eom_ode *o, eom_real t_out, eom_real *x_out)
                     return rc;
             }
             return eom_ode_dense(o, t_out, x_out);
-        }
-        if (o->event_pending) {
-            rc = handle_event(o);
-            if (rc != EOM_OK)
-                return rc;
-            continue;
         }
         rc = eom_ode_step(o);
         if (rc != EOM_OK)

@@ -569,6 +569,17 @@ static void test_event_reaching_zero(void)
             CHECK(rc == EOM_OK && o.stopped && fabs(o.event_t - 1.0) < 1e-12 && fabs(x[0]) < 1e-12,
                   "%s, g %s reaching 0 at t = 1: rc %d stopped %d at t = %.17g, x %.3g", ms[i]->name,
                   falling ? "falling" : "rising", rc, o.stopped, o.event_t, x[0]);
+            {
+                /* The same run advanced to the event time itself (the same steps find the same
+                 * time): the terminal event stops it there, as it stops a run asked for later. */
+                const double te = o.event_t;
+                rc = eom_ode_reset(&o, 0.0, &x0, 3.0);
+                rc = rc ? rc : eom_ode_set_events(&o, &stop, 1);
+                rc = rc ? rc : eom_ode_advance(&o, te, x);
+                CHECK(rc == EOM_OK && o.stopped && o.t == te,
+                      "%s, g %s: advanced to the event time %.17g itself: rc %d stopped %d at t = %.17g",
+                      ms[i]->name, falling ? "falling" : "rising", te, rc, o.stopped, o.t);
+            }
         }
 }
 
