@@ -103,6 +103,26 @@ ex partial(Builtin fn, const exvector &args, unsigned i)
 ex min_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::min, {a, b}, i); }
 ex max_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::max, {a, b}, i); }
 
+// GiNaC's abs takes complex arguments: abs(exp(x)) evaluates to exp(real_part(x)), which no C
+// function computes. Every value of a model is real: real_part(z) is z, imag_part(z) is 0 and
+// conjugate(z) is z.
+struct RealParts : GiNaC::map_function {
+    ex operator()(const ex &e) override
+    {
+        if (GiNaC::is_the_function<GiNaC::real_part_function_SERIAL>(e) ||
+            GiNaC::is_the_function<GiNaC::conjugate_function_SERIAL>(e))
+            return (*this)(e.op(0));
+        if (GiNaC::is_the_function<GiNaC::imag_part_function_SERIAL>(e)) return 0;
+        return e.map(*this);
+    }
+};
+
+ex real_abs(const ex &x)
+{
+    RealParts real;
+    return real(GiNaC::abs(x));
+}
+
 ex group_eval(const ex &x) { return GiNaC::is_exactly_a<GiNaC::add>(x) ? eom_group(x).hold() : x; }
 ex group_evalf(const ex &x) { return eom_group(x.evalf()); }
 ex group_deriv(const ex &x, unsigned i) { return partial(Builtin::group, {x}, i); }
@@ -177,7 +197,7 @@ constexpr BuiltinFunction kTable[] = {
      [] { return num(1, 2) / call(B::sqrt, {a0}) * d0; },
      "sqrt", nullptr, [](const double *x) { return std::sqrt(x[0]); },
      [](const cln::cl_N *x) { return cln::sqrt(as_float(x[0])); }, positive},
-    {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::abs(a[0]); },
+    {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return real_abs(a[0]); },
      [] { return call(B::sign, {a0}) * d0; },
      "fabs", nullptr, [](const double *x) { return std::fabs(x[0]); }, nullptr, nonzero, kByCases},
     // piecewise constant: derivative zero wherever it is defined

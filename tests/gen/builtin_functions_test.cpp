@@ -19,6 +19,7 @@
 #include <cstring>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -165,6 +166,13 @@ void check_entry(const BuiltinFunction &f, std::mt19937 &rng)
 
 }  // namespace
 
+std::string text(const GiNaC::ex &e)
+{
+    std::ostringstream os;
+    os << e;
+    return os.str();
+}
+
 int main()
 {
     GiNaC::Digits = 50;
@@ -174,6 +182,23 @@ int main()
         check(&builtin(f.id) == &f, "builtin(id) finds the entry");
         check_entry(f, rng);
         ++n;
+    }
+    {
+        // GiNaC's abs of a complex exp is exp(real_part(x)), which no C function computes; for a
+        // real x, |exp(x)| = exp(x) and |exp(x) sin(x)| = exp(x) |sin(x)| (by hand).
+        const GiNaC::symbol x("x");
+        const GiNaC::ex abs_exp = builtin(Builtin::abs).build({GiNaC::exp(x)});
+        const GiNaC::ex abs_product = builtin(Builtin::abs).build({GiNaC::exp(2 * x) * GiNaC::sin(x)});
+        for (const GiNaC::ex &e : {abs_exp, abs_product})
+            check(!e.has(GiNaC::real_part(GiNaC::wild())) && !e.has(GiNaC::imag_part(GiNaC::wild())),
+                  "abs builds no real_part or imag_part: " + text(e));
+        const double xv = -0.7;
+        const GiNaC::ex at = x == xv;
+        check(std::fabs(GiNaC::ex_to<GiNaC::numeric>(abs_exp.subs(at).evalf()).to_double() - std::exp(xv)) < 1e-15,
+              "abs(exp(x)) = exp(x) at x = -0.7: " + text(abs_exp));
+        check(std::fabs(GiNaC::ex_to<GiNaC::numeric>(abs_product.subs(at).evalf()).to_double() -
+                        std::exp(2 * xv) * std::fabs(std::sin(xv))) < 1e-15,
+              "abs(exp(2x) sin(x)) = exp(2x) |sin(x)| at x = -0.7: " + text(abs_product));
     }
     std::printf("%zu functions, %d failures\n", n, failures);
     return failures == 0 ? 0 : 1;
