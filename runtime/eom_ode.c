@@ -231,7 +231,9 @@ static int locate_events(eom_ode *o, const eom_real *g_new, eom_real *te, int *r
         int rising = ga < EOM_LIT(0.0) && gb >= EOM_LIT(0.0), falling = ga > EOM_LIT(0.0) && gb <= EOM_LIT(0.0);
         if (!((rising && ev->direction >= 0) || (falling && ev->direction <= 0)))
             continue;
-        /* Illinois variant of regula falsi on g(dense(t)). */
+        /* Illinois variant of regula falsi on g(dense(t)), keeping tb at or past the crossing
+         * (g <= 0 falling, g >= 0 rising) and ta before it: g may reach 0 and stay there (a
+         * clamped g, or a step ending on the surface), so a zero is past, not a side of its own. */
         for (it = 0; it < 200 && tb - ta > EOM_LIT(4.0) * EOM_REAL_EPSILON * eom_mathop(fmax)(eom_mathop(fabs)(ta), eom_mathop(fabs)(tb)); ++it) {
             eom_real tm = tb - gb * (tb - ta) / (gb - ga);
             if (!(tm > ta && tm < tb))
@@ -245,14 +247,11 @@ static int locate_events(eom_ode *o, const eom_real *g_new, eom_real *te, int *r
                 *rc_out = rc;
                 return -1;
             }
-            if ((g < EOM_LIT(0.0)) == (gb < EOM_LIT(0.0)) && g != EOM_LIT(0.0)) {
+            if (falling ? g <= EOM_LIT(0.0) : g >= EOM_LIT(0.0)) {
                 tb = tm, gb = g;
                 if (side == 1)
                     ga *= EOM_LIT(0.5);
                 side = 1;
-            } else if (g == EOM_LIT(0.0)) {
-                ta = tb = tm;
-                break;
             } else {
                 ta = tm, ga = g;
                 if (side == -1)
@@ -535,6 +534,14 @@ int eom_ode_advance(eom_ode *o, eom_real t_out, eom_real *x_out)
             eom_vec_copy(o->st.sys.model->nx, o->x, x_out);
             return EOM_OK;
         }
+        /* an event at t_out itself is handled before t_out is returned: a terminal one stops
+         * there, an action's state is the state at t_out */
+        if (o->event_pending && t_out >= o->t) {
+            rc = handle_event(o);
+            if (rc != EOM_OK)
+                return rc;
+            continue;
+        }
         if (t_out <= o->t) {
             if (t_out < o->t && !(o->dense_valid && t_out >= o->t_old))
                 return EOM_ERR_BAD_ARGUMENT;
@@ -544,12 +551,6 @@ int eom_ode_advance(eom_ode *o, eom_real t_out, eom_real *x_out)
                     return rc;
             }
             return eom_ode_dense(o, t_out, x_out);
-        }
-        if (o->event_pending) {
-            rc = handle_event(o);
-            if (rc != EOM_OK)
-                return rc;
-            continue;
         }
         rc = eom_ode_step(o);
         if (rc != EOM_OK)

@@ -103,6 +103,26 @@ ex partial(Builtin fn, const exvector &args, unsigned i)
 ex min_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::min, {a, b}, i); }
 ex max_deriv(const ex &a, const ex &b, unsigned i) { return partial(Builtin::max, {a, b}, i); }
 
+// GiNaC's abs takes complex arguments: abs(exp(x)) evaluates to exp(real_part(x)), which no C
+// function computes. Every value of a model is real: real_part(z) is z, imag_part(z) is 0 and
+// conjugate(z) is z.
+struct RealParts : GiNaC::map_function {
+    ex operator()(const ex &e) override
+    {
+        if (GiNaC::is_the_function<GiNaC::real_part_function_SERIAL>(e) ||
+            GiNaC::is_the_function<GiNaC::conjugate_function_SERIAL>(e))
+            return (*this)(e.op(0));
+        if (GiNaC::is_the_function<GiNaC::imag_part_function_SERIAL>(e)) return 0;
+        return e.map(*this);
+    }
+};
+
+ex real_abs(const ex &x)
+{
+    RealParts real;
+    return real(GiNaC::abs(x));
+}
+
 ex group_eval(const ex &x) { return GiNaC::is_exactly_a<GiNaC::add>(x) ? eom_group(x).hold() : x; }
 ex group_evalf(const ex &x) { return eom_group(x.evalf()); }
 ex group_deriv(const ex &x, unsigned i) { return partial(Builtin::group, {x}, i); }
@@ -177,7 +197,7 @@ constexpr BuiltinFunction kTable[] = {
      [] { return num(1, 2) / call(B::sqrt, {a0}) * d0; },
      "sqrt", nullptr, [](const double *x) { return std::sqrt(x[0]); },
      [](const cln::cl_N *x) { return cln::sqrt(as_float(x[0])); }, positive},
-    {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return GiNaC::abs(a[0]); },
+    {B::abs, "abs", 1, &GiNaC::abs_SERIAL::serial, [](const exvector &a) -> ex { return real_abs(a[0]); },
      [] { return call(B::sign, {a0}) * d0; },
      "fabs", nullptr, [](const double *x) { return std::fabs(x[0]); }, nullptr, nonzero, kByCases},
     // piecewise constant: derivative zero wherever it is defined
@@ -262,29 +282,70 @@ const Formula &derivative_formula(const BuiltinFunction &f)
     return *slot;
 }
 
-const BuiltinFunction *piecewise_function_in(const ex &e, const ex *of)
+namespace {
+
+bool holds_symbol(const ex &e)
 {
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        const BuiltinFunction *f = builtin_of(*it);
-        if (f != nullptr && f->piecewise && (of == nullptr || it->has(*of))) return f;
-    }
-    return nullptr;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) return true;
+    return false;
 }
 
-RestrictedPart restricted_function_in(const ex &e, bool branches)
+// The restricted part e is itself (why == nullptr: none, or not of `kinds`)
+RestrictedPart restricted_node(const ex &e, unsigned kinds)
+{
+    if (const BuiltinFunction *f = builtin_of(e)) {
+        if ((kinds & kRestrictPiecewise) && f->piecewise) return {std::string(f->name) + "()", f->piecewise, f, {}};
+        if ((kinds & kRestrictPrincipal) && f->principal) return {std::string(f->name) + "()", f->principal, f, {}};
+        return {};
+    }
+    if (!GiNaC::is_a<GiNaC::power>(e)) return {};
+    const ex &n = e.op(1);
+    const bool rational = GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_rational();
+    if (rational && GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) return {};
+    if (!holds_symbol(e)) return {};  // a number: sqrt(3) from cos(pi/6)
+    const char *why = "takes the principal root (never negative)";
+    if (rational && GiNaC::ex_to<GiNaC::numeric>(n).denom() == 2) {
+        if (!(kinds & kRestrictSquareRoots)) return {};
+        const bool sqrt = n.is_equal(GiNaC::numeric(1, 2)) || n.is_equal(GiNaC::numeric(-1, 2));
+        return {sqrt ? "sqrt()" : "a power with a half-integer exponent", why, nullptr, e.op(0)};
+    }
+    if (!(kinds & kRestrictRoots)) return {};
+    return {"a power with a non-integer exponent", why, nullptr, {}};
+}
+
+bool argument_holds(const ex &e, const GiNaC::exset *of)
+{
+    if (of == nullptr) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        for (const ex &x : *of)
+            if (e.op(i).has(x)) return true;
+    return false;
+}
+
+}  // namespace
+
+RestrictedPart restricted_function_in(const ex &e, unsigned kinds, const GiNaC::exset *of)
 {
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        if (const BuiltinFunction *f = builtin_of(*it)) {
-            if (f->piecewise) return {std::string(f->name) + "()", f->piecewise};
-            if (branches && f->principal) return {std::string(f->name) + "()", f->principal};
-        } else if (branches && GiNaC::is_a<GiNaC::power>(*it)) {
-            const ex &n = it->op(1);
-            if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) continue;
-            const bool root = n.is_equal(GiNaC::numeric(1, 2)) || n.is_equal(GiNaC::numeric(-1, 2));
-            return {root ? "sqrt()" : "a power with a non-integer exponent", "takes the principal root (never negative)"};
-        }
+        RestrictedPart p = restricted_node(*it, kinds);
+        if (p.why && argument_holds(*it, of)) return p;
     }
     return {};
+}
+
+std::vector<RestrictedPart> restricted_parts_in(const ex &e, unsigned kinds, const GiNaC::exset *of)
+{
+    std::vector<RestrictedPart> parts;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        RestrictedPart p = restricted_node(*it, kinds);
+        if (!p.why || !argument_holds(*it, of)) continue;
+        bool seen = false;
+        for (const RestrictedPart &q : parts)
+            seen = seen || (p.base.is_zero() ? p.function == q.function && p.what == q.what : p.base.is_equal(q.base));
+        if (!seen) parts.push_back(p);
+    }
+    return parts;
 }
 
 bool has_zero_derivative(const BuiltinFunction &f)
