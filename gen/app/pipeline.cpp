@@ -1,6 +1,7 @@
 #include "app/pipeline.h"
 
 #include "check/routh.h"
+#include "emit/spelling.h"
 #include "mechanics/kane.h"
 #include "mechanics/lagrange.h"
 #include "model/mech_model.h"
@@ -71,7 +72,9 @@ EmittedModel generate(const ModelAst &ast, const Templates &tpl, const std::func
     lap("model");
     ModelKinematics kinematics(m);
     const bool kane = m.method == Method::kane;
-    EquationsOfMotion s = kane ? derive_kane(m, kinematics) : derive_lagrange(m, kinematics);
+    // M and f on demand where the emission spells them from the Newton-Euler residual alone
+    const bool defer = m.speeds.size() > kNestedMaxCoordinates;
+    EquationsOfMotion s = kane ? derive_kane(m, kinematics, defer) : derive_lagrange(m, kinematics, defer);
     lap("derive");
     // f - M a by Newton-Euler when the speeds are the rates (Lagrange's, or Kane's without speed
     // lines: the same equations); otherwise the emission forms it from M and f. A Routh model

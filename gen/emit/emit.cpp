@@ -575,7 +575,10 @@ void joint_values(TemplateValues &v, EmittedModel &out, const MechModel &m, std:
 std::vector<const InverseBlock *> emitted_inverse_blocks(const MechModel &m, const EquationsOfMotion &s)
 {
     std::vector<GiNaC::ex> all = s.kinematic;
-    for (const auto *list : {&s.M, &s.f, &s.residual}) all.insert(all.end(), list->begin(), list->end());
+    // a deferred M and f (speeds the rates) hold none: speed lines and constraints make them
+    if (!s.M.deferred()) all.insert(all.end(), s.M.begin(), s.M.end());
+    if (!s.f.deferred()) all.insert(all.end(), s.f.begin(), s.f.end());
+    all.insert(all.end(), s.residual.begin(), s.residual.end());
     all.push_back(s.kinetic);
     all.push_back(s.potential);
     for (const auto &d : s.dependent) all.push_back(d.value);
@@ -597,9 +600,6 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         throw SourceError(m.operating_point->pos, "operating_point: model " + m.name + " has numerically solved kinematic blocks, "
                                                   "whose inverse the emitted linearization would need at the point");
     kinematic_solve_values(v, out, m, blocks, helpers, ctx);
-    Entries M_full, f = indexed("f", s.f);
-    for (size_t i = 0; i < n; ++i)
-        for (size_t j = 0; j < n; ++j) M_full.push_back({"M[" + std::to_string(i * n + j) + "]", s.M[i * n + j]});
     if (m.explicit_form) {
         std::vector<GiNaC::ex> rhs = s.kinematic;
         std::vector<GiNaC::ex> qdd = explicit_accelerations(s);
@@ -818,7 +818,10 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["JAC_NOTE"] += solve;
     }
     if (m.explicit_form) {
-        Entries mf_full = M_full;
+        Entries mf_full;
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = 0; j < n; ++j) mf_full.push_back({"M[" + std::to_string(i * n + j) + "]", s.M[i * n + j]});
+        const Entries f = indexed("f", s.f);
         mf_full.insert(mf_full.end(), f.begin(), f.end());
         set_body(v, out, "MASS_FORCING_BODY", "mass_forcing", function_body(m, {mf_full}, helpers, ctx, blocks), out.solve_reals);
     } else {  // calls <model>_mass_forcing_lower and mirrors the upper triangle

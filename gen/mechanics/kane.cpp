@@ -1,5 +1,7 @@
 #include "mechanics/kane.h"
 
+#include "mechanics/lagrange.h"
+
 #include "mechanics/linear_blocks.h"
 
 #include <functional>
@@ -193,7 +195,7 @@ ex in_independent_speeds(const MechModel &m, const EquationsOfMotion &s, const e
     return to.empty() ? e : e.subs(to);
 }
 
-EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k)
+EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k, bool defer_mass_forcing)
 {
     EquationsOfMotion s;
     s.model = &m;
@@ -248,20 +250,28 @@ EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k)
     ModelKinematics &ku = own ? *own : k;
     exmap to_speeds = independent_speed_map(m, s);
     auto in_speeds = [&](const ex &e) { return to_speeds.empty() ? e : e.subs(to_speeds); };
-    MassSums masses = mass_sums(m, ku, n);
-    s.M = masses.M;
-    s.f = masses.f;
+    // deferred only in the rates, whose kinematics defer_mass_sums rebuilds from the model alone
+    const bool defer = defer_mass_forcing && s.speeds_are_rates;
+    MassSums masses = mass_sums(m, ku, n, !defer);
     s.kinetic = masses.kinetic;
     s.potential = masses.potential;
     for (const auto &U : m.potentials) s.potential += U;
     s.applied = applied_forces(m, ku, n, in_speeds);
     CoordinateForces Q = coordinate_forces(m, s, k, ku, in_speeds);
+    std::vector<ex> rest(n);  // f less the mass sums'
     for (size_t r = 0; r < n; ++r) {
         s.applied[r] += Q.genforce[r];
-        s.f[r] += s.applied[r] + Q.conservative_dissipative[r];
+        rest[r] = s.applied[r] + Q.conservative_dissipative[r];
     }
+    if (defer) {
+        defer_mass_sums(s, rest);
+        return s;
+    }
+    for (size_t r = 0; r < n; ++r) masses.f[r] += rest[r];
+    s.M = masses.M;
+    s.f = masses.f;
     if (!s.speeds_are_rates)
-        for (auto *list : {&s.M, &s.f, &s.applied})
+        for (auto *list : {&s.M.values(), &s.f.values(), &s.applied})
             for (ex &e : *list) e = compact(e, orientation_states);
     return s;
 }

@@ -51,7 +51,8 @@ SpeedKinematics speed_kinematics(const MechModel &m, ModelKinematics &k);
 
 // k: the kinematics in the coordinate rates (ModelKinematics(m)), shared with the caller. Throws
 // SourceError for what the language cannot derive (kane.cpp lists it).
-EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k);
+// defer_mass_forcing: as derive_lagrange's, where the speeds are the rates (elsewhere ignored).
+EquationsOfMotion derive_kane(const MechModel &m, ModelKinematics &k, bool defer_mass_forcing = false);
 
 // The speed map of derived equations: the independent speeds and qdot = s.kinematic.
 SpeedMap speed_map_of(const MechModel &m, const EquationsOfMotion &s);

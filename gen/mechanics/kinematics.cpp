@@ -167,7 +167,7 @@ std::vector<ex> changing_mass_forcing(Derivatives &d, size_t n, const MassElemen
     return f;
 }
 
-MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n)
+MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n, bool with_mass_forcing)
 {
     Derivatives &d = k.d;
     ChainKinematics &kin = k.kin;
@@ -175,49 +175,53 @@ MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n)
     // the terms of every entry of M and f, and of T, summed once at the end: adding them one by
     // one rebuilds a sum of k terms at every step (GiNaC copies and sorts the operands), O(n^4)
     // for M on an n-link chain
-    std::vector<GiNaC::exvector> M_terms(n * n), f_terms(n);
+    std::vector<GiNaC::exvector> M_terms(with_mass_forcing ? n * n : 0), f_terms(with_mass_forcing ? n : 0);
     GiNaC::exvector kinetic_terms;
+    auto add_term = [](GiNaC::exvector &terms, const ex &t) {
+        if (!t.is_zero()) terms.push_back(t);
+    };
     // Each mass: partial velocities V_i (and angular Omega_i) in its own frame's axes;
     // M_ij += m V_i.V_j + Omega_i.I Omega_j,  f_i += V_i.(m g - m a) + Omega_i.(-I alpha - w x I w)
     auto add_mass = [&](const ex &mass, const PointRef &at, const matrix *inertia) {
         const LinkState &link = kin.at(at.chain);
         matrix v = kin.velocity(at);
-        matrix a = sum(d.rate(v), cross3(link.w, v));  // inertial acceleration at udot = 0, body axes
-        matrix load = scaled(difference(link.g, a), mass);
-        std::vector<matrix> V = partials(d, n, v), W;
-        matrix moment(3, 1), Iw(3, 1);
-        if (inertia) {
-            W = partials(d, n, link.w);
-            Iw = product(*inertia, link.w);
-            moment = scaled(sum(product(*inertia, d.rate(link.w)), cross3(link.w, Iw)), -1);
-        }
-        auto add_term = [](GiNaC::exvector &terms, const ex &t) {
-            if (!t.is_zero()) terms.push_back(t);
-        };
-        for (size_t i = 0; i < n; ++i) {
-            matrix IWi = inertia ? product(*inertia, W[i]) : matrix(3, 1);
-            for (size_t j = i; j < n; ++j) {
-                ex mij = mass * dot3(V[i], V[j]);
-                if (inertia) mij += dot3(W[j], IWi);
-                add_term(M_terms[i * n + j], mij);
+        matrix Iw = inertia ? product(*inertia, link.w) : matrix(3, 1);
+        if (with_mass_forcing) {
+            matrix a = sum(d.rate(v), cross3(link.w, v));  // inertial acceleration at udot = 0, body axes
+            matrix load = scaled(difference(link.g, a), mass);
+            std::vector<matrix> V = partials(d, n, v), W;
+            matrix moment(3, 1);
+            if (inertia) {
+                W = partials(d, n, link.w);
+                moment = scaled(sum(product(*inertia, d.rate(link.w)), cross3(link.w, Iw)), -1);
             }
-            add_term(f_terms[i], dot3(V[i], load));
-            if (inertia) add_term(f_terms[i], dot3(W[i], moment));
+            for (size_t i = 0; i < n; ++i) {
+                matrix IWi = inertia ? product(*inertia, W[i]) : matrix(3, 1);
+                for (size_t j = i; j < n; ++j) {
+                    ex mij = mass * dot3(V[i], V[j]);
+                    if (inertia) mij += dot3(W[j], IWi);
+                    add_term(M_terms[i * n + j], mij);
+                }
+                add_term(f_terms[i], dot3(V[i], load));
+                if (inertia) add_term(f_terms[i], dot3(W[i], moment));
+            }
+            std::vector<ex> changing = changing_mass_forcing(d, n, {mass, inertia, v, link.w});
+            for (size_t i = 0; i < n; ++i) add_term(f_terms[i], changing[i]);
         }
-        std::vector<ex> changing = changing_mass_forcing(d, n, {mass, inertia, v, link.w});
-        for (size_t i = 0; i < n; ++i) add_term(f_terms[i], changing[i]);
         add_term(kinetic_terms, mass * dot3(v, v) / 2);
         if (inertia) add_term(kinetic_terms, dot3(link.w, Iw) / 2);
     };
     for (const auto &p : m.particles) add_mass(p.mass, p.at, nullptr);
     for (const auto &b : m.bodies) add_mass(b.mass, b.com, &b.inertia);
     auto summed = [](const GiNaC::exvector &terms) { return terms.empty() ? ex(0) : ex(GiNaC::add(terms)); };
-    s.M.assign(n * n, ex(0));
-    s.f.assign(n, ex(0));
-    for (size_t i = 0; i < n; ++i) {
-        s.f[i] = summed(f_terms[i]);
-        for (size_t j = i; j < n; ++j) s.M[i * n + j] = summed(M_terms[i * n + j]);
-        for (size_t j = 0; j < i; ++j) s.M[i * n + j] = s.M[j * n + i];
+    if (with_mass_forcing) {
+        s.M.assign(n * n, ex(0));
+        s.f.assign(n, ex(0));
+        for (size_t i = 0; i < n; ++i) {
+            s.f[i] = summed(f_terms[i]);
+            for (size_t j = i; j < n; ++j) s.M[i * n + j] = summed(M_terms[i * n + j]);
+            for (size_t j = 0; j < i; ++j) s.M[i * n + j] = s.M[j * n + i];
+        }
     }
     s.kinetic = summed(kinetic_terms);
     // gravity and the base's translational inertial force -m base_a, uniform in base axes

@@ -147,11 +147,12 @@ std::vector<GiNaC::ex> changing_mass_forcing(Derivatives &d, size_t n, const Mas
 // plus changing_mass_forcing; kinetic += m v.v/2 + w.I w/2. Gravity enters as the applied force
 // m g (g: the links' field, gravity - base_a); potential is its potential -m g.r. Kane's method reads this as the generalized inertia
 // forces (and gravity's active force): F*_r = -(M udot)_r + (f_r less gravity).
+// Without with_mass_forcing, only kinetic and potential (M and f empty).
 struct MassSums {
     std::vector<GiNaC::ex> M, f;  // n*n (symmetric, both halves filled) and n
     GiNaC::ex kinetic = 0, potential = 0;
 };
-MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n);
+MassSums mass_sums(const MechModel &m, ModelKinematics &k, size_t n, bool with_mass_forcing = true);
 
 // The generalized active forces of the applied forces and torques per speed of k: V_r.F, W_r.tau
 // (F and tau in the axes of the frame they act on; to_speeds rewrites what they are written in,

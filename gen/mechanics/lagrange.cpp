@@ -67,7 +67,7 @@ matrix body_angular_velocity(const MechModel &m, const matrix &R)
     return vee_of_RtdR(R, d.rate(R));
 }
 
-EquationsOfMotion derive_lagrange(const MechModel &m, ModelKinematics &k)
+EquationsOfMotion derive_lagrange(const MechModel &m, ModelKinematics &k, bool defer_mass_forcing)
 {
     const size_t n = m.coords.size();
     Derivatives &d = k.d;
@@ -75,24 +75,45 @@ EquationsOfMotion derive_lagrange(const MechModel &m, ModelKinematics &k)
     EquationsOfMotion s;
     s.model = &m;
     s.n = n;
-    MassSums masses = mass_sums(m, k, n);
-    s.M = masses.M;
-    s.f = masses.f;
+    MassSums masses = mass_sums(m, k, n, !defer_mass_forcing);
     s.kinetic = masses.kinetic;
     s.potential = masses.potential;
     for (const auto &v : m.speeds) s.kinematic.push_back(v.sym);
 
     std::vector<ex> forces = applied_forces(m, k, n, [](const ex &e) { return e; });
     s.applied = m.genforces;
+    std::vector<ex> rest(n);  // f less the mass sums'
     for (size_t i = 0; i < n; ++i) {
         s.applied[i] += forces[i];
         ex potential_dissipative = 0;  // -dU/dq - dD/dqdot
         for (const auto &U : m.potentials) potential_dissipative -= d.dq(i, U);
         for (const auto &D : m.dissipations) potential_dissipative -= d.dqd(i, D);
-        s.f[i] += s.applied[i] + potential_dissipative;  // applied: genforces, forces, torques
+        rest[i] = s.applied[i] + potential_dissipative;  // applied: genforces, forces, torques
+    }
+    if (defer_mass_forcing) {
+        defer_mass_sums(s, rest);
+    } else {
+        s.M = masses.M;
+        for (size_t i = 0; i < n; ++i) masses.f[i] += rest[i];
+        s.f = masses.f;
     }
     for (const auto &U : m.potentials) s.potential += U;
     return s;
+}
+
+void defer_mass_sums(EquationsOfMotion &s, const std::vector<ex> &rest)
+{
+    const MechModel *m = s.model;
+    const size_t n = s.n;
+    std::array<DeferredExprs, 2> Mf = DeferredExprs::pair([m, n, rest]() {
+        // kinematics of its own: the derivation's may be gone by the first read
+        ModelKinematics k(*m);
+        MassSums masses = mass_sums(*m, k, n);
+        for (size_t i = 0; i < n; ++i) masses.f[i] += rest[i];
+        return std::array<std::vector<ex>, 2>{std::move(masses.M), std::move(masses.f)};
+    });
+    s.M = Mf[0];
+    s.f = Mf[1];
 }
 
 std::vector<ex> explicit_accelerations(const EquationsOfMotion &s)

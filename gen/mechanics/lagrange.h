@@ -20,8 +20,15 @@
 
 namespace eomgen {
 
-// k: the model's kinematics, shared with add_newton_euler_residual.
-EquationsOfMotion derive_lagrange(const MechModel &m, ModelKinematics &k);
+// k: the model's kinematics, shared with add_newton_euler_residual. With defer_mass_forcing, M
+// and f are computed on their first read (DeferredExprs, equations_of_motion.h), on kinematics of
+// their own, so that k need not outlive s.
+EquationsOfMotion derive_lagrange(const MechModel &m, ModelKinematics &k, bool defer_mass_forcing = false);
+
+// Makes s.M and s.f the mass sums (kinematics.h) of *s.model in the rates, f plus rest (what f
+// holds besides the mass sums), computed on the first read of either. The derivations'
+// (derive_lagrange, derive_kane with the speeds the rates).
+void defer_mass_sums(EquationsOfMotion &s, const std::vector<GiNaC::ex> &rest);
 
 // Velocity-level helpers shared with the expect checks.
 GiNaC::matrix point_velocity(const MechModel &m, const GiNaC::matrix &r);           // 3x1
