@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <unordered_map>
 #include <utility>
 #include <string>
@@ -73,10 +74,11 @@ private:
 // a == b, decided at two sample points to 1e-9 relative: a coincidence of distinct expressions
 // there is a measure-zero event, and a parent taken from one is a wrong line in a drawing, never
 // a wrong equation. Where a side does not evaluate (an object Sample does not know), the exact
-// comparison by expansion decides.
+// comparison by expansion decides. The samples come first: equal expressions evaluate alike,
+// and subtracting two positions costs their length (the comparisons of an n-link chain's joints
+// are O(n^2)).
 bool same_value(const ex &a, const ex &b, Sample *samples)
 {
-    if ((a - b).is_zero()) return true;
     for (unsigned k = 0; k < 2; ++k) {
         const double va = samples[k].value(a), vb = samples[k].value(b);
         if (!std::isfinite(va) || !std::isfinite(vb)) return (a - b).expand().is_zero();
@@ -92,28 +94,58 @@ bool same_position(const matrix &a, const matrix &b, Sample *samples)
     return true;
 }
 
-// The origins of the chain's prefixes, in inertial coordinates: the inertial origin first when the
-// chain starts with a rotation (a joint fixed there), then the origin after each translation.
-std::vector<matrix> joints(const Chain &chain)
-{
-    std::vector<matrix> out;
-    if (!chain.empty() && chain.front().rotation) out.push_back(matrix(3, 1));
-    matrix R = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)), o(3, 1);
-    for (const Factor &f : chain) {
-        if (f.rotation) {
-            R = R.mul(f.R);
-        } else {
-            o = o.add(R.mul(f.offset));
-            out.push_back(o);
+// The rotation and origin, in inertial coordinates, after every prefix of the chains asked for,
+// each multiplied out once: the chains of a model share their prefixes (an n-link chain's n
+// frames, its points' chains), and the samples' memo then sees the same expressions again.
+class Prefixes {
+public:
+    struct Frame {
+        matrix R, o;
+    };
+    // after each factor of the chain, in order
+    std::vector<const Frame *> of(const Chain &chain)
+    {
+        std::vector<const Frame *> out;
+        std::vector<int> key;
+        const Frame *at = &root_;
+        for (const Factor &f : chain) {
+            key.push_back(f.id);
+            auto it = frames_.find(key);
+            if (it == frames_.end()) {
+                Frame next = *at;
+                if (f.rotation)
+                    next.R = at->R.mul(f.R);
+                else
+                    next.o = at->o.add(at->R.mul(f.offset));
+                it = frames_.emplace(key, next).first;
+            }
+            at = &it->second;
+            out.push_back(at);
         }
+        return out;
     }
-    return out;
-}
 
-int parent_of(const MechModel &m, size_t k, Sample *samples)
+    // The origins of the chain's prefixes: the inertial origin first when the chain starts with a
+    // rotation (a joint fixed there), then the origin after each translation.
+    std::vector<matrix> joints(const Chain &chain)
+    {
+        std::vector<matrix> out;
+        if (!chain.empty() && chain.front().rotation) out.push_back(matrix(3, 1));
+        const std::vector<const Frame *> frames = of(chain);
+        for (size_t i = 0; i < chain.size(); ++i)
+            if (!chain[i].rotation) out.push_back(frames[i]->o);
+        return out;
+    }
+
+private:
+    Frame root_{GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)), matrix(3, 1)};
+    std::map<std::vector<int>, Frame> frames_;
+};
+
+int parent_of(const MechModel &m, size_t k, Sample *samples, Prefixes &prefixes)
 {
     const NamedPoint &p = m.points[k];
-    const std::vector<matrix> js = joints(p.at.chain);
+    const std::vector<matrix> js = prefixes.joints(p.at.chain);
     for (size_t j = js.size(); j-- > 0;) {
         if (same_position(js[j], p.r, samples)) continue;
         int found = -1;
@@ -131,7 +163,8 @@ std::vector<int> point_parents(const MechModel &m)
 {
     std::vector<int> parents;
     Sample samples[2] = {Sample(0), Sample(1)};
-    for (size_t k = 0; k < m.points.size(); ++k) parents.push_back(parent_of(m, k, samples));
+    Prefixes prefixes;
+    for (size_t k = 0; k < m.points.size(); ++k) parents.push_back(parent_of(m, k, samples, prefixes));
     for (size_t k = 0; k < parents.size(); ++k) {  // cut cycles (coincident points on each other's chains)
         size_t steps = 0;
         for (int at = parents[k]; at >= 0; at = parents[static_cast<size_t>(at)])
@@ -186,27 +219,25 @@ public:
     // JOINT_FIXED or JOINT_FREE).
     int walk(const Chain &chain, const std::string &name)
     {
-        matrix R = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)), o(3, 1);
+        const std::vector<const Prefixes::Frame *> frames = prefixes_.of(chain);
         int last = JOINT_FIXED, named = -1;
-        for (const Factor &f : chain) {
-            if (f.rotation) {
-                if (f.orientation >= 0 || moves(f.angle, m_)) {
-                    if (!has_cyclic(o, m_)) {
-                        int j = at(o);
-                        if (j < 0) {
-                            j = static_cast<int>(out_.joints.size());
-                            out_.joints.push_back({"", o, last});
-                        }
-                        last = named = j;
-                    } else {
-                        last = JOINT_FREE;
-                    }
+        for (size_t i = 0; i < chain.size(); ++i) {
+            const Factor &f = chain[i];
+            if (!moving(f)) continue;
+            if (!f.rotation) {
+                last = JOINT_FREE;
+                continue;
+            }
+            const matrix &o = frames[i]->o;  // a rotation leaves the origin where it was
+            if (!has_cyclic(o, m_)) {
+                int j = at(o);
+                if (j < 0) {
+                    j = static_cast<int>(out_.joints.size());
+                    out_.joints.push_back({"", o, last});
                 }
-                R = R.mul(f.R);
+                last = named = j;
             } else {
-                o = o.add(R.mul(f.offset));
-                for (unsigned i = 0; i < 3; ++i)
-                    if (moves(f.offset(i, 0), m_)) last = JOINT_FREE;
+                last = JOINT_FREE;
             }
         }
         if (named >= 0 && out_.joints[static_cast<size_t>(named)].name.empty()) out_.joints[static_cast<size_t>(named)].name = name;
@@ -219,7 +250,7 @@ public:
     {
         if (end < 0) return -1;
         const NamedPoint &p = m_.points[k];
-        const std::vector<matrix> js = joints(p.at.chain);
+        const std::vector<matrix> js = prefixes_.joints(p.at.chain);
         for (size_t j = js.size(); j-- > 0;) {
             if (same_position(js[j], p.r, samples_)) continue;
             for (size_t q = 0; q < m_.points.size(); ++q)
@@ -230,9 +261,24 @@ public:
     }
 
 private:
+    // a rotation whose angle moves (or an orientation), a translation whose offset moves; once
+    // per factor (the chains share theirs)
+    bool moving(const Factor &f)
+    {
+        auto it = moving_.find(f.id);
+        if (it != moving_.end()) return it->second;
+        bool moves_ = f.rotation && (f.orientation >= 0 || moves(f.angle, m_));
+        if (!f.rotation)
+            for (unsigned i = 0; i < 3; ++i) moves_ = moves_ || moves(f.offset(i, 0), m_);
+        moving_.emplace(f.id, moves_);
+        return moves_;
+    }
+
     const MechModel &m_;
     Joints &out_;
     Sample samples_[2];
+    Prefixes prefixes_;
+    std::map<int, bool> moving_;
 };
 
 }  // namespace
