@@ -210,6 +210,18 @@ add_test(NAME gen_kane_vs_lagrange COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=
          $<TARGET_FILE:gen_kane_test> ${EOM_MODELS_DEF})
 add_test(NAME gen_kane_cases_vs_lagrange COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
          $<TARGET_FILE:gen_kane_test> ${EOM_GEN_TESTS}/kane_cases.def)
+# M and f deferred to their first read above kNestedMaxCoordinates: the hand-derived expect lines
+# of deferred_cases.def proved by eomgen, and the deferred M and f against the kinetic energy by
+# polarization and the Newton-Euler residual (tests/gen/deferred_mass_test.cpp), on those models
+# and a 13-link chain.
+add_executable(gen_deferred_mass_test ${EOM_GEN_TESTS}/deferred_mass_test.cpp)
+target_compile_options(gen_deferred_mass_test PRIVATE -Wall -Wextra)
+target_link_libraries(gen_deferred_mass_test PRIVATE eom_check eom_linearize)
+add_test(NAME gen_deferred_mass_expects COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+         $<TARGET_FILE:eomgen> --check ${EOM_GEN_TESTS}/deferred_cases.def)
+add_test(NAME gen_deferred_mass
+  COMMAND bash -c "set -eu; d=$(mktemp -d); trap 'rm -rf $d' EXIT; bash \"$1\" 13 planar chain13 > $d/chain13.def; ASAN_OPTIONS=detect_leaks=0 \"$2\" \"$3\" $d/chain13.def"
+          _ ${PROJECT_SOURCE_DIR}/scripts/nlink.sh $<TARGET_FILE:gen_deferred_mass_test> ${EOM_GEN_TESTS}/deferred_cases.def)
 # Orientation states below a moving frame: the hand-derived expect lines of orientation_cases.def.
 add_test(NAME gen_orientation_cases COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
          $<TARGET_FILE:eomgen> --check ${EOM_GEN_TESTS}/orientation_cases.def)
