@@ -40,7 +40,7 @@ uint64_t mix_string(uint64_t h, std::string_view s)
 // depend on names only, never on the order of the function table.
 std::string_view name_of(const Node &n) { return n.op == NodeOp::Call ? builtin(n.fn).c_name : n.name; }
 
-uint64_t node_hash(const Node &n, const std::vector<Node> &all)
+uint64_t node_hash(const Node &n, const NodeChunks &all)
 {
     uint64_t h = 0xcbf29ce484222325ULL;
     h = mix(h, static_cast<uint64_t>(n.op));
@@ -410,7 +410,11 @@ Scaled Dag::derivative(const Scaled &s, int v)
 
 long Dag::operation_count(const std::vector<Scaled> &roots) const
 {
-    std::vector<char> seen(nodes_.size(), 0);
+    if (counted_.size() < nodes_.size()) counted_.resize(nodes_.size(), 0);
+    if (++count_epoch_ == 0) {  // wrapped: no mark may look current
+        std::fill(counted_.begin(), counted_.end(), 0);
+        count_epoch_ = 1;
+    }
     std::vector<int> stack;
     long ops = 0;
     for (const Scaled &r : roots) {
@@ -420,8 +424,8 @@ long Dag::operation_count(const std::vector<Scaled> &roots) const
     while (!stack.empty()) {
         const int id = stack.back();
         stack.pop_back();
-        if (seen[static_cast<size_t>(id)]) continue;
-        seen[static_cast<size_t>(id)] = 1;
+        if (counted_[static_cast<size_t>(id)] == count_epoch_) continue;
+        counted_[static_cast<size_t>(id)] = count_epoch_;
         const Node &n = at(id);
         if (n.op == NodeOp::Add) {
             ops += static_cast<long>(n.kids.size()) - 1 + (n.num != 0 ? 1 : 0);
@@ -451,7 +455,7 @@ Scaled Dag::with_zero(const Scaled &s, const std::vector<int> &vars, std::unorde
 // with_zero of one node whose operands are in memo
 Scaled Dag::zeroed(int id, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo, bool fold_calls)
 {
-    const Node n = at(id);  // a copy: nodes_ grows below
+    const Node &n = at(id);  // stays valid while nodes are added (NodeChunks)
     auto kid = [&](size_t i) { return memo.at(n.kids[i]); };
     if (n.op == NodeOp::Var) return std::find(vars.begin(), vars.end(), id) != vars.end() ? Scaled{0, kOne} : Scaled{1, id};
     if (n.op == NodeOp::Add) {
@@ -494,7 +498,7 @@ Scaled Dag::zeroed(int id, const std::vector<int> &vars, std::unordered_map<int,
 
 Scaled Dag::derive(int id, int v)
 {
-    const Node n = at(id);  // a copy: nodes_ grows below
+    const Node &n = at(id);  // stays valid while nodes are added (NodeChunks)
     const Scaled zero{0, kOne};
     switch (n.op) {
     case NodeOp::Num: return zero;

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -43,6 +44,25 @@ struct Scaled {
 };
 
 class Dag;
+
+// The nodes of a Dag, in chunks that never move: a reference to a node stays valid while the DAG
+// grows (derivatives read a node while they add others), and growing copies no node.
+class NodeChunks {
+public:
+    const Node &operator[](size_t i) const { return chunks_[i >> kShift][i & kMask]; }
+    size_t size() const { return size_; }
+    void push_back(Node &&n)
+    {
+        if ((size_ & kMask) == 0) chunks_.emplace_back(new Node[kChunk]);
+        chunks_.back()[size_ & kMask] = std::move(n);
+        ++size_;
+    }
+
+private:
+    static constexpr size_t kShift = 12, kChunk = size_t{1} << kShift, kMask = kChunk - 1;
+    std::vector<std::unique_ptr<Node[]>> chunks_;
+    size_t size_ = 0;
+};
 
 // Calls visit(id) once for every node under root (root included) that done(id) does not exclude,
 // each after the operands below it that descend(id, i) lets it go into (the i-th operand of id).
@@ -107,7 +127,7 @@ private:
     Scaled zeroed(int node, const std::vector<int> &vars, std::unordered_map<int, Scaled> &memo, bool fold_calls);
     bool less(int a, int b) const;  // canonical operand order
 
-    std::vector<Node> nodes_;
+    NodeChunks nodes_;
     Node scratch_;
     // nodes by hash: the latest node of each hash, and for every node the one before it of the
     // same hash (-1: none), so that interning allocates no bucket per node
@@ -118,6 +138,10 @@ private:
     std::unordered_map<const GiNaC::basic *, std::pair<GiNaC::ex, Scaled>> memo_;
     std::unordered_map<uint64_t, Scaled> derivative_memo_;  // key: node << 32 | var
     std::unordered_map<int, std::function<Scaled(int)>> leaf_rules_;
+    // operation_count's marks, counted_[id] == count_epoch_ for a node counted in this call: a
+    // call costs the nodes it reaches, not the DAG's size (jac_x's pieces count one column each)
+    mutable std::vector<uint32_t> counted_;
+    mutable uint32_t count_epoch_ = 0;
 };
 
 template <class Done, class Descend, class Visit>
