@@ -26,7 +26,7 @@ struct Link {
     M6 inertia = zero36();
     V6 applied = zero6();  // forces and torques on the link, about its origin
     // the recursion's quantities
-    V6 v = zero6(), c = zero6(), pA = zero6(), U = zero6(), a = zero6();
+    V6 v = zero6(), c = zero6(), pA = zero6(), U = zero6(), a = zero6(), vJ = zero6();
     M6 IA = zero36(), IC = zero36();  // articulated and composite inertias
     Scaled D = kZero, Dinv = kZero, w = kZero;
 };
@@ -238,10 +238,10 @@ private:
         }
         for (Link &l : links_) {  // outward: velocities, bias accelerations, the links' own loads
             const V6 vp = l.parent < 0 ? zero6() : links_[static_cast<size_t>(l.parent)].v;
-            V6 vJ = l.prescribed_v;
-            if (l.coord >= 0) vJ = al_.add(vJ, al_.scale(l.S, rate[static_cast<size_t>(l.coord)]));
-            l.v = al_.add(al_.times(l.X, vp), vJ);
-            l.c = al_.add(l.c_joint, al_.cross_motion(l.v, vJ));
+            l.vJ = l.prescribed_v;
+            if (l.coord >= 0) l.vJ = al_.add(l.vJ, al_.scale(l.S, rate[static_cast<size_t>(l.coord)]));
+            l.v = al_.add(al_.times(l.X, vp), l.vJ);
+            l.c = al_.add(l.c_joint, al_.cross_motion(l.v, l.vJ));
             l.IA = l.IC = l.inertia;
             l.pA = al_.add(al_.cross_force(l.v, al_.times(l.inertia, l.v)), al_.scale(l.applied, {-1, Dag::kOne}));
         }
@@ -284,7 +284,7 @@ private:
             out.pivots[static_cast<size_t>(l.coord)] = l.D;
         }
         for (const Link &l : links_)
-            out.links.push_back({l.parent, l.coord, l.X, l.S, al_.scale(l.U, l.Dinv), l.Dinv, l.inertia, l.applied, l.v, l.c});
+            out.links.push_back({l.parent, l.coord, l.X, l.S, al_.scale(l.U, l.Dinv), l.Dinv, l.inertia, l.applied, l.v, l.c, l.vJ});
         out.tau = tau;
         out.base = base;
         return out;

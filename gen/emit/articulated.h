@@ -43,6 +43,7 @@ struct ArticulatedLink {
     Scaled Dinv;        // 1 / D
     spatial::M6 inertia;                // the link's own masses
     spatial::V6 applied, v, c;          // its loads, velocity and bias acceleration
+    spatial::V6 vJ;                     // the joint's velocity: S times the rate, plus the prescribed motion
 };
 
 struct ArticulatedDynamics {

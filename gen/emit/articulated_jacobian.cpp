@@ -3,7 +3,6 @@
 #include <map>
 
 #include "emit/print_context.h"
-#include "ir/dag_jacobians.h"
 
 namespace eomgen {
 
@@ -34,40 +33,19 @@ std::vector<Scaled> articulated_solve(Dag &dag, const std::vector<ArticulatedLin
     return z;
 }
 
-std::vector<Scaled> recursive_residual(Dag &dag, const ArticulatedDynamics &aba, const std::vector<int> &a)
-{
-    Algebra al(dag);
-    const std::vector<ArticulatedLink> &links = aba.links;
-    std::vector<V6> acc(links.size()), f(links.size());
-    for (size_t r = 0; r < links.size(); ++r) {
-        const ArticulatedLink &l = links[r];
-        acc[r] = al.add(al.times(l.X, l.parent < 0 ? aba.base : acc[static_cast<size_t>(l.parent)]), l.c);
-        if (l.coord >= 0) acc[r] = al.add(acc[r], al.scale(l.S, {1, a[static_cast<size_t>(l.coord)]}));
-        f[r] = al.add(al.add(al.times(l.inertia, acc[r]), al.cross_force(l.v, al.times(l.inertia, l.v))),
-                      al.scale(l.applied, {-1, Dag::kOne}));
-    }
-    std::vector<Scaled> residual(aba.tau.size(), kZero);
-    for (size_t r = links.size(); r-- > 0;) {
-        const ArticulatedLink &l = links[r];
-        if (l.coord >= 0) residual[static_cast<size_t>(l.coord)] = al.sub(aba.tau[static_cast<size_t>(l.coord)], al.dot(l.S, f[r]));
-        if (l.parent >= 0) f[static_cast<size_t>(l.parent)] = al.add(f[static_cast<size_t>(l.parent)], al.times(l.X, f[r], true));
-    }
-    return residual;
-}
-
 namespace {
 
-// The recursion's factors as leaves a[first], a[first + 1], ...: constants and model symbols stay
-// as they are, every other node gets one leaf.
+// The shared quantities as leaves a[0], a[1], ...: constants and model symbols stay as they
+// are, every other node gets one leaf.
 class Workspace {
 public:
-    Workspace(Dag &dag, size_t first) : dag_(dag), next_(first) {}
+    explicit Workspace(Dag &dag) : dag_(dag) {}
     Scaled leaf(const Scaled &s)
     {
         if (s.c == 0 || s.node == Dag::kOne || dag_.at(s.node).op == NodeOp::Var || dag_.at(s.node).op == NodeOp::Num) return s;
         auto it = leaves_.find(s.node);
         if (it == leaves_.end()) {
-            const std::string name = PrintContext::element("a", next_++);
+            const std::string name = PrintContext::element("a", assignments.size());
             symbols_.emplace_back(name);
             dag_.bind(symbols_.back(), name);
             it = leaves_.emplace(s.node, dag_.variable(symbols_.back())).first;
@@ -75,36 +53,128 @@ public:
         }
         return {s.c, it->second};
     }
+    template <size_t N>
+    std::array<Scaled, N> leaves(const std::array<Scaled, N> &v)
+    {
+        std::array<Scaled, N> r;
+        for (size_t k = 0; k < N; ++k) r[k] = leaf(v[k]);
+        return r;
+    }
     std::vector<Assignment> assignments;
 
 private:
     Dag &dag_;
-    size_t next_;
     std::vector<GiNaC::symbol> symbols_;
     std::map<int, int> leaves_;
 };
 
+// What every column reads, per link, as workspace leaves.
+struct Shared {
+    M6 X;
+    V6 vJ, v, Xvp, Xap, Iv, F;  // X v_parent, X a_parent, I v, the subtree's force F
+};
+
+V6 derivative(Dag &dag, const V6 &v, int var)
+{
+    V6 r;
+    for (size_t k = 0; k < 6; ++k) r[k] = v[k].c == 0 ? kZero : dag.derivative(v[k], var);
+    return r;
+}
+
+bool is_zero(const V6 &v)
+{
+    for (const Scaled &s : v)
+        if (s.c != 0) return false;
+    return true;
+}
+
+// The recursive Newton-Euler algorithm at a = udot (see the header), its quantities as leaves.
+std::vector<Shared> shared_quantities(Dag &dag, const ArticulatedDynamics &aba, Workspace &ws)
+{
+    Algebra al(dag);
+    const std::vector<ArticulatedLink> &links = aba.links;
+    std::vector<V6> acc(links.size()), F(links.size());
+    std::vector<Shared> out(links.size());
+    for (size_t r = 0; r < links.size(); ++r) {
+        const ArticulatedLink &l = links[r];
+        const size_t p = static_cast<size_t>(l.parent);
+        const V6 Xvp = al.times(l.X, l.parent < 0 ? zero6() : links[p].v), Xap = al.times(l.X, l.parent < 0 ? aba.base : acc[p]);
+        acc[r] = al.add(Xap, l.c);
+        if (l.coord >= 0) acc[r] = al.add(acc[r], al.scale(l.S, aba.udot[static_cast<size_t>(l.coord)]));
+        const V6 Iv = al.times(l.inertia, l.v);
+        F[r] = al.add(al.add(al.times(l.inertia, acc[r]), al.cross_force(l.v, Iv)), al.scale(l.applied, {-1, Dag::kOne}));
+        Shared &s = out[r];
+        s.X = ws.leaves(l.X), s.vJ = ws.leaves(l.vJ), s.v = ws.leaves(l.v), s.Xvp = ws.leaves(Xvp), s.Xap = ws.leaves(Xap);
+        s.Iv = ws.leaves(Iv);
+    }
+    for (size_t r = links.size(); r-- > 0;) {
+        const ArticulatedLink &l = links[r];
+        if (l.parent >= 0) F[static_cast<size_t>(l.parent)] = al.add(F[static_cast<size_t>(l.parent)], al.times(l.X, F[r], true));
+    }
+    for (size_t r = 0; r < links.size(); ++r)
+        if (links[r].coord >= 0) out[r].F = ws.leaves(F[r]);  // read only at the joint whose coordinate a column moves
+    return out;
+}
+
+// G's column by the state node var, joint the link whose coordinate var is (-1: var is a rate).
+std::vector<Scaled> bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vector<Shared> &sh, int var, int joint)
+{
+    Algebra al(dag);
+    const std::vector<ArticulatedLink> &links = aba.links;
+    const size_t nl = links.size();
+    std::vector<V6> dv(nl), da(nl), dF(nl, zero6());
+    for (size_t r = 0; r < nl; ++r) {  // outward: v', a', f'
+        const ArticulatedLink &l = links[r];
+        const Shared &s = sh[r];
+        const V6 dvJ = derivative(dag, l.vJ, var);
+        V6 v = l.parent < 0 ? zero6() : al.times(s.X, dv[static_cast<size_t>(l.parent)]);
+        V6 a = l.parent < 0 ? zero6() : al.times(s.X, da[static_cast<size_t>(l.parent)]);
+        if (static_cast<int>(r) == joint) v = al.add(v, al.cross_motion(s.Xvp, l.S)), a = al.add(a, al.cross_motion(s.Xap, l.S));
+        v = al.add(v, dvJ);
+        a = al.add(al.add(a, al.cross_motion(v, s.vJ)), al.cross_motion(s.v, dvJ));
+        dv[r] = v, da[r] = a;
+        V6 f = al.scale(derivative(dag, l.applied, var), {-1, Dag::kOne});
+        if (!is_zero(v) || !is_zero(a))
+            f = al.add(f, al.add(al.times(l.inertia, a), al.add(al.cross_force(v, s.Iv), al.cross_force(s.v, al.times(l.inertia, v)))));
+        dF[r] = f;
+    }
+    std::vector<Scaled> G(aba.tau.size(), kZero);
+    for (size_t r = nl; r-- > 0;) {  // inward: F', G
+        const ArticulatedLink &l = links[r];
+        if (l.coord >= 0) {
+            const size_t i = static_cast<size_t>(l.coord);
+            G[i] = al.sub(aba.tau[i].c == 0 ? kZero : dag.derivative(aba.tau[i], var), al.dot(l.S, dF[r]));
+        }
+        if (l.parent < 0) continue;
+        V6 moved = dF[r];
+        if (static_cast<int>(r) == joint) moved = al.add(moved, al.cross_force(l.S, sh[r].F));
+        dF[static_cast<size_t>(l.parent)] = al.add(dF[static_cast<size_t>(l.parent)], al.times(sh[r].X, moved, true));
+    }
+    return G;
+}
+
 }  // namespace
 
-ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, const std::vector<Scaled> &residual,
-                                         size_t nq)
+ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, size_t nq)
 {
     const size_t n = aba.udot.size(), nx = e.x.size();
     ArticulatedJacobian out;
-    out.workspace = assign("a", aba.udot);
-    Workspace ws(e.dag, n);
-    // the solves read U/D and 1/D from the workspace
+    Workspace ws(e.dag);
+    const std::vector<Shared> sh = shared_quantities(e.dag, aba, ws);
+    // the solves read X, U/D and 1/D from the workspace
     std::vector<ArticulatedLink> factored = aba.links;
-    for (ArticulatedLink &l : factored) {
+    std::vector<int> joint_of(nq, -1);
+    for (size_t r = 0; r < factored.size(); ++r) {
+        ArticulatedLink &l = factored[r];
+        l.X = sh[r].X;
         if (l.coord < 0) continue;
-        for (size_t k = 0; k < 6; ++k) l.Ud[k] = ws.leaf(l.Ud[k]);
+        l.Ud = ws.leaves(l.Ud);
         l.Dinv = ws.leaf(l.Dinv);
+        if (static_cast<size_t>(l.coord) < nq) joint_of[static_cast<size_t>(l.coord)] = static_cast<int>(r);
     }
-    out.workspace.insert(out.workspace.end(), ws.assignments.begin(), ws.assignments.end());
-    std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
+    out.workspace = ws.assignments;
     for (size_t j = 0; j < nx; ++j) {
-        std::vector<Scaled> b;
-        for (const Assignment &g : state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))) b.push_back(g.value);
+        const std::vector<Scaled> b = bracket_column(e.dag, aba, sh, e.x[j], j < nq ? joint_of[j] : -1);
         const std::vector<Scaled> z = articulated_solve(e.dag, factored, b);
         std::vector<Assignment> column;
         for (size_t i = 0; i < n; ++i) column.push_back({PrintContext::element("G", (nq + i) * nx + j), z[i]});

@@ -418,9 +418,8 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     for (size_t j = 0; j < jac.columns.size(); ++j) {
         Body b = print_sections(dag, {jac.columns[j]}, helpers, ctx);
         calls += jac_x_piece(v, m, tpl, ctx, j,
-                             std::string("jac_x: the ") + (jac.recursive ? "recursive" : "derived") +
-                                 " Newton-Euler residual's derivative, solved by the articulated-body recursion",
-                             b, ", a, J");
+                             "jac_x: the recursive Newton-Euler algorithm's derivative, solved by the articulated-body recursion", b,
+                             ", a, J");
         main_body.ops += b.ops;
     }
     main_body.code.push_back(calls);
@@ -697,16 +696,10 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             std::optional<ArticulatedJacobian> jac;
             long pieces_ops = 0;
             if (aba_rhs) {
-                // with the derived Newton-Euler residual or the recursive one (articulated_jacobian.h),
-                // whichever counts fewer operations
-                for (bool recursive : {false, true}) {
-                    ArticulatedJacobian candidate =
-                        articulated_jacobian(e, *aba, recursive ? recursive_residual(e.dag, *aba, e.a) : residual_on(e, s, sp), nq);
-                    candidate.recursive = recursive;
-                    long ops = e.dag.operation_count(values_of(concatenated(pivots, candidate.workspace)));
-                    for (const auto &column : candidate.columns) ops += e.dag.operation_count(values_of(column));
-                    if (!jac || ops < pieces_ops) jac = std::move(candidate), pieces_ops = ops;
-                }
+                // G by the recursive Newton-Euler algorithm's analytic derivatives (articulated_jacobian.h)
+                jac = articulated_jacobian(e, *aba, nq);
+                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
+                for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
                 aba_pieces = forced || articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, mass_matrix_ops);
             }
             // the recursion's derivative prints about 1.3 to 1.5 n times rhs's operations (planar
