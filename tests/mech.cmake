@@ -120,9 +120,9 @@ set_tests_properties(mech_explicit_pair PROPERTIES TIMEOUT 60)
 
 # The articulated-body spelling against the mass-matrix spelling and the explicit form
 # (tests/mech/articulated.def, one file generated into two libraries with different spellings).
-mech_generated_library(eom_mech_articulated ${_mech_dir}/articulated.def MODELS tree_ab tree_kab arm_ab
+mech_generated_library(eom_mech_articulated ${_mech_dir}/articulated.def MODELS tree_ab tree_kab arm_ab rig_ab rig_kab
   ARGS --spelling articulated)
-mech_generated_library(eom_mech_articulated_mm ${_mech_dir}/articulated.def MODELS tree_mm arm_mm arm_ex
+mech_generated_library(eom_mech_articulated_mm ${_mech_dir}/articulated.def MODELS tree_mm arm_mm arm_ex rig_mm
   ARGS --spelling mass_matrix)
 # a long chain and a tree of full bodies (tests/mech/articulated_chain.def), the same two ways
 mech_generated_library(eom_mech_articulated_chain ${_mech_dir}/articulated_chain.def MODELS chain12_ab tree8_ab
@@ -132,11 +132,11 @@ mech_generated_library(eom_mech_articulated_chain_mm ${_mech_dir}/articulated_ch
 eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_support eom_mech_articulated eom_mech_articulated_mm
   eom_mech_articulated_chain eom_mech_articulated_chain_mm)
 # the _ab models really are spelled by the recursion (--spelling articulated falls back silently
-# where a model is not a candidate), their jac_x by the residual's derivatives solved with the
-# recursion's factors (articulated_jacobian.h), arm_ab's jac_u too, tree8_ab's G from the
-# recursive residual and chain12_ab's from the derived one (both variants tested), and the _mm ones not
+# where a model is not a candidate), their jac_x by the recursive Newton-Euler algorithm's
+# analytic derivatives solved with the recursion's factors (articulated_jacobian.h), arm_ab's
+# jac_u too, and the _mm ones not
 add_test(NAME mech_articulated_spelled
-  COMMAND bash -c "for m in tree_ab tree_kab arm_ab ../eom_mech_articulated_chain/chain12_ab ../eom_mech_articulated_chain/tree8_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -q _jac_x_column0 $m.c || exit 1; done; grep -q \"d udot/du = M^-1 d(f - M a)/du, M^-1 applied by the articulated-body recursion's factors\" arm_ab.c && grep -q 'the recursive Newton-Euler residual' ../eom_mech_articulated_chain/tree8_ab.c && grep -q 'the derived Newton-Euler residual' ../eom_mech_articulated_chain/chain12_ab.c && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h && ! grep -q 'articulated-body' ../eom_mech_articulated_chain_mm/tree8_mm.h"
+  COMMAND bash -c "for m in tree_ab tree_kab arm_ab rig_ab rig_kab ../eom_mech_articulated_chain/chain12_ab ../eom_mech_articulated_chain/tree8_ab; do grep -q 'by the articulated-body recursion' $m.h && grep -q \"solved by the articulated-body recursion's factors\" $m.h && grep -q _jac_x_column0 $m.c || exit 1; done; grep -q \"d udot/du = M^-1 d(f - M a)/du, M^-1 applied by the articulated-body recursion's factors\" arm_ab.c && grep -q \"the recursive Newton-Euler algorithm's derivative\" ../eom_mech_articulated_chain/tree8_ab.c && grep -q \"the recursive Newton-Euler algorithm's derivative\" ../eom_mech_articulated_chain/chain12_ab.c && ! grep -q 'articulated-body' ../eom_mech_articulated_mm/tree_mm.h && ! grep -q 'articulated-body' ../eom_mech_articulated_chain_mm/tree8_mm.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated)
 
 # The articulated spelling's pivot test, relative to M_ii (tests/mech/articulated_pivot.def, one

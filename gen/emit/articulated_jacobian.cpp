@@ -8,10 +8,11 @@ namespace eomgen {
 
 using namespace spatial;
 
-std::vector<Scaled> articulated_solve(Dag &dag, const std::vector<ArticulatedLink> &links, const std::vector<Scaled> &b)
+std::vector<Scaled> articulated_solve(Dag &dag, const std::vector<ArticulatedLink> &links, const std::vector<Scaled> &b,
+                                      const std::vector<V6> &loads)
 {
     Algebra al(dag);
-    std::vector<V6> p(links.size(), zero6()), acc(links.size(), zero6());
+    std::vector<V6> p = loads.empty() ? std::vector<V6>(links.size(), zero6()) : loads, acc(links.size(), zero6());
     std::vector<Scaled> w(links.size(), kZero), z(b.size(), kZero);
     for (size_t r = links.size(); r-- > 0;) {  // inward: the joint forces, moved to the base
         const ArticulatedLink &l = links[r];
@@ -116,13 +117,23 @@ std::vector<Shared> shared_quantities(Dag &dag, const ArticulatedDynamics &aba, 
     return out;
 }
 
-// G's column by the state node var, joint the link whose coordinate var is (-1: var is a rate).
-std::vector<Scaled> bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vector<Shared> &sh, int var, int joint)
+// The column of G by the state node var, as joint forces tau' (indexed by coordinate) and link
+// forces phi (G = tau' - S^T of phi summed over each joint's subtree, so that the solve's inward
+// pass does that sum): phi_i = f'_i, and at the joint whose coordinate var is (joint, -1: var is
+// a rate) also S x* F, which moves to the parent as X^T (S x* F) = (dX/dq)^T F; the joint's own
+// row does not see it, S.(S x* F) = 0.
+struct Column {
+    std::vector<Scaled> tau;
+    std::vector<V6> phi;
+};
+
+Column bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vector<Shared> &sh, int var, int joint)
 {
     Algebra al(dag);
     const std::vector<ArticulatedLink> &links = aba.links;
     const size_t nl = links.size();
-    std::vector<V6> dv(nl), da(nl), dF(nl, zero6());
+    std::vector<V6> dv(nl), da(nl);
+    Column out{std::vector<Scaled>(aba.tau.size(), kZero), std::vector<V6>(nl, zero6())};
     for (size_t r = 0; r < nl; ++r) {  // outward: v', a', f'
         const ArticulatedLink &l = links[r];
         const Shared &s = sh[r];
@@ -136,21 +147,14 @@ std::vector<Scaled> bracket_column(Dag &dag, const ArticulatedDynamics &aba, con
         V6 f = al.scale(derivative(dag, l.applied, var), {-1, Dag::kOne});
         if (!is_zero(v) || !is_zero(a))
             f = al.add(f, al.add(al.times(l.inertia, a), al.add(al.cross_force(v, s.Iv), al.cross_force(s.v, al.times(l.inertia, v)))));
-        dF[r] = f;
-    }
-    std::vector<Scaled> G(aba.tau.size(), kZero);
-    for (size_t r = nl; r-- > 0;) {  // inward: F', G
-        const ArticulatedLink &l = links[r];
+        if (static_cast<int>(r) == joint) f = al.add(f, al.cross_force(l.S, s.F));
+        out.phi[r] = f;
         if (l.coord >= 0) {
-            const size_t i = static_cast<size_t>(l.coord);
-            G[i] = al.sub(aba.tau[i].c == 0 ? kZero : dag.derivative(aba.tau[i], var), al.dot(l.S, dF[r]));
+            const Scaled &tau = aba.tau[static_cast<size_t>(l.coord)];
+            out.tau[static_cast<size_t>(l.coord)] = tau.c == 0 ? kZero : dag.derivative(tau, var);
         }
-        if (l.parent < 0) continue;
-        V6 moved = dF[r];
-        if (static_cast<int>(r) == joint) moved = al.add(moved, al.cross_force(l.S, sh[r].F));
-        dF[static_cast<size_t>(l.parent)] = al.add(dF[static_cast<size_t>(l.parent)], al.times(sh[r].X, moved, true));
     }
-    return G;
+    return out;
 }
 
 }  // namespace
@@ -174,8 +178,8 @@ ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynami
     }
     out.workspace = ws.assignments;
     for (size_t j = 0; j < nx; ++j) {
-        const std::vector<Scaled> b = bracket_column(e.dag, aba, sh, e.x[j], j < nq ? joint_of[j] : -1);
-        const std::vector<Scaled> z = articulated_solve(e.dag, factored, b);
+        const Column G = bracket_column(e.dag, aba, sh, e.x[j], j < nq ? joint_of[j] : -1);
+        const std::vector<Scaled> z = articulated_solve(e.dag, factored, G.tau, G.phi);
         std::vector<Assignment> column;
         for (size_t i = 0; i < n; ++i) column.push_back({PrintContext::element("G", (nq + i) * nx + j), z[i]});
         out.columns.push_back(column);

@@ -45,8 +45,10 @@ struct ArticulatedJacobian {
 // Column j's derivatives are one piece function each (emit.cpp).
 ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, size_t nq);
 
-// M^-1 b by the recursion (see above), b indexed by coordinate.
-std::vector<Scaled> articulated_solve(Dag &dag, const std::vector<ArticulatedLink> &links, const std::vector<Scaled> &b);
+// M^-1 (b - S^T of the loads summed over each joint's subtree) by the recursion (see above):
+// b indexed by coordinate, loads (none, or one force per link) the p_i the inward pass starts from.
+std::vector<Scaled> articulated_solve(Dag &dag, const std::vector<ArticulatedLink> &links, const std::vector<Scaled> &b,
+                                      const std::vector<spatial::V6> &loads = {});
 
 }  // namespace eomgen
 

@@ -6,7 +6,11 @@
  * --spelling articulated, _mm with --spelling mass_matrix, _ex with option explicit, _kab by
  * Kane's method with the rates as speeds (articulated). The mechanisms are a branched tree with
  * full inertias, a prismatic joint, a prescribed time-dependent rotation, a force, a torque, a
- * genforce, a potential and a dissipation function, and a three-link spatial arm. The copies
+ * genforce, a potential and a dissipation function, a three-link spatial arm, and a rig with a
+ * translation joint along a slanted axis with a prescribed t-part, a rotation about an
+ * unnormalized axis with a prescribed rate, forces and a torque in inertial axes and in another
+ * link's axes that depend on coordinates and rates, and a potential and a dissipation that couple
+ * two branches (jac_x of the _ab and _kab copies by route (3), gen/emit/articulated_jacobian.h). The copies
  * share the parameter list, so one parameter block serves all of them. At an exactly singular M
  * (zero masses) the articulated spelling returns EOM_ERR_SINGULAR_MASS like the mass-matrix one
  * (a mass matrix singular only in rounding: test_articulated_pivot.c). tests/mech/articulated_chain.def adds
@@ -25,6 +29,9 @@
 #include "chain12_mm.h"
 #include "eom_difftest.h"
 #include "mech_util.h"
+#include "rig_ab.h"
+#include "rig_kab.h"
+#include "rig_mm.h"
 #include "tree_ab.h"
 #include "tree_kab.h"
 #include "tree_mm.h"
@@ -105,6 +112,11 @@ int main(void)
     compare(&tree_kab_model, &tree_mm_model, 13ul, 1.0, 0.0);
     compare(&arm_ab_model, &arm_mm_model, 14ul, 1.0, 0.0);
     compare(&arm_ab_model, &arm_ex_model, 15ul, 2.0, 0.0);
+    compare(&rig_ab_model, &rig_mm_model, 23ul, 1.0, 0.0);
+    compare(&rig_ab_model, &rig_mm_model, 24ul, 3.0, 0.0);
+    compare(&rig_kab_model, &rig_mm_model, 25ul, 1.0, 0.0);
+    finite_differences(&rig_ab_model, 26ul, 0.0);
+    finite_differences(&rig_kab_model, 27ul, 0.0);
     finite_differences(&tree_ab_model, 16ul, 0.0);
     finite_differences(&tree_kab_model, 17ul, 0.0);
     finite_differences(&arm_ab_model, 18ul, 0.0);
