@@ -69,10 +69,11 @@ private:
     std::map<int, int> leaves_;
 };
 
-// What every column reads, per link, as workspace leaves.
+// What every column reads, per link, as workspace leaves (at a joint; X at every link).
 struct Shared {
-    M6 X;
-    V6 vJ, v, Xvp, Xap, Iv, F;  // X v_parent, X a_parent, I v, the subtree's force F
+    M6 X, IC, BC;       // the subtree's composite inertia I^C and B^C (see the header)
+    V6 Xvp, Xap, F;     // X v_parent, X a_parent, the subtree's force F
+    V6 Y, Z;            // I^C S and (B^C)^T S
 };
 
 V6 derivative(Dag &dag, const V6 &v, int var)
@@ -82,77 +83,134 @@ V6 derivative(Dag &dag, const V6 &v, int var)
     return r;
 }
 
-bool is_zero(const V6 &v)
+V6 negated(const V6 &v)
 {
-    for (const Scaled &s : v)
-        if (s.c != 0) return false;
-    return true;
+    V6 r;
+    for (size_t k = 0; k < 6; ++k) r[k] = Algebra::neg(v[k]);
+    return r;
 }
 
-// The recursive Newton-Euler algorithm at a = udot (see the header), its quantities as leaves.
+V6 minus(Algebra &al, const V6 &a, const V6 &b) { return al.add(a, negated(b)); }
+
+// B x = I (x x v) + x x* (I v) + v x* (I x), column by column
+M6 coriolis(Algebra &al, const M6 &I, const V6 &v)
+{
+    const V6 h = al.times(I, v);
+    M6 B;
+    for (size_t c = 0; c < 6; ++c) {
+        V6 e = zero6(), Ie;
+        e[c] = {1, Dag::kOne};
+        for (size_t r = 0; r < 6; ++r) Ie[r] = I[r * 6 + c];
+        const V6 col = al.add(al.add(al.times(I, al.cross_motion(e, v)), al.cross_force(e, h)), al.cross_force(v, Ie));
+        for (size_t r = 0; r < 6; ++r) B[r * 6 + c] = col[r];
+    }
+    return B;
+}
+
+// X^T A X of any A
+M6 moved(Algebra &al, const M6 &X, const M6 &A)
+{
+    M6 P, R;
+    for (size_t i = 0; i < 6; ++i)
+        for (size_t j = 0; j < 6; ++j) {
+            std::vector<Scaled> t;
+            for (size_t k = 0; k < 6; ++k) t.push_back(al.mul(A[i * 6 + k], X[k * 6 + j]));
+            P[i * 6 + j] = al.sum(t);
+        }
+    for (size_t i = 0; i < 6; ++i)
+        for (size_t j = 0; j < 6; ++j) {
+            std::vector<Scaled> t;
+            for (size_t k = 0; k < 6; ++k) t.push_back(al.mul(X[k * 6 + i], P[k * 6 + j]));
+            R[i * 6 + j] = al.sum(t);
+        }
+    return R;
+}
+
+// The recursive Newton-Euler algorithm at a = udot and the composites (see the header), what the
+// columns read as leaves.
 std::vector<Shared> shared_quantities(Dag &dag, const ArticulatedDynamics &aba, Workspace &ws)
 {
     Algebra al(dag);
     const std::vector<ArticulatedLink> &links = aba.links;
-    std::vector<V6> acc(links.size()), F(links.size());
-    std::vector<Shared> out(links.size());
-    for (size_t r = 0; r < links.size(); ++r) {
+    const size_t nl = links.size();
+    std::vector<V6> acc(nl), F(nl), Xvp(nl), Xap(nl);
+    std::vector<M6> IC(nl), BC(nl);
+    for (size_t r = 0; r < nl; ++r) {
         const ArticulatedLink &l = links[r];
         const size_t p = static_cast<size_t>(l.parent);
-        const V6 Xvp = al.times(l.X, l.parent < 0 ? zero6() : links[p].v), Xap = al.times(l.X, l.parent < 0 ? aba.base : acc[p]);
-        acc[r] = al.add(Xap, l.c);
+        Xvp[r] = al.times(l.X, l.parent < 0 ? zero6() : links[p].v), Xap[r] = al.times(l.X, l.parent < 0 ? aba.base : acc[p]);
+        acc[r] = al.add(Xap[r], l.c);
         if (l.coord >= 0) acc[r] = al.add(acc[r], al.scale(l.S, aba.udot[static_cast<size_t>(l.coord)]));
-        const V6 Iv = al.times(l.inertia, l.v);
-        F[r] = al.add(al.add(al.times(l.inertia, acc[r]), al.cross_force(l.v, Iv)), al.scale(l.applied, {-1, Dag::kOne}));
-        Shared &s = out[r];
-        s.X = ws.leaves(l.X), s.vJ = ws.leaves(l.vJ), s.v = ws.leaves(l.v), s.Xvp = ws.leaves(Xvp), s.Xap = ws.leaves(Xap);
-        s.Iv = ws.leaves(Iv);
+        F[r] = al.add(al.add(al.times(l.inertia, acc[r]), al.cross_force(l.v, al.times(l.inertia, l.v))), al.scale(l.applied, {-1, Dag::kOne}));
+        IC[r] = l.inertia, BC[r] = coriolis(al, l.inertia, l.v);
     }
-    for (size_t r = links.size(); r-- > 0;) {
+    for (size_t r = nl; r-- > 0;) {
         const ArticulatedLink &l = links[r];
-        if (l.parent >= 0) F[static_cast<size_t>(l.parent)] = al.add(F[static_cast<size_t>(l.parent)], al.times(l.X, F[r], true));
+        if (l.parent < 0) continue;
+        const size_t p = static_cast<size_t>(l.parent);
+        F[p] = al.add(F[p], al.times(l.X, F[r], true));
+        const M6 I = al.congruence(l.X, IC[r]), B = moved(al, l.X, BC[r]);
+        for (size_t k = 0; k < 36; ++k) IC[p][k] = al.add(IC[p][k], I[k]), BC[p][k] = al.add(BC[p][k], B[k]);
     }
-    for (size_t r = 0; r < links.size(); ++r)
-        if (links[r].coord >= 0) out[r].F = ws.leaves(F[r]);  // read only at the joint whose coordinate a column moves
+    std::vector<Shared> out(nl);
+    for (size_t r = 0; r < nl; ++r) {
+        const ArticulatedLink &l = links[r];
+        Shared &s = out[r];
+        s.X = ws.leaves(l.X);
+        if (l.coord < 0) continue;
+        s.Xvp = ws.leaves(Xvp[r]), s.Xap = ws.leaves(Xap[r]), s.F = ws.leaves(F[r]);
+        s.IC = ws.leaves(IC[r]), s.BC = ws.leaves(BC[r]);
+        s.Y = ws.leaves(al.times(IC[r], l.S)), s.Z = ws.leaves(al.times(BC[r], l.S, true));
+    }
     return out;
 }
 
-// The column of G by the state node var, as joint forces tau' (indexed by coordinate) and link
-// forces phi (G = tau' - S^T of phi summed over each joint's subtree, so that the solve's inward
-// pass does that sum): phi_i = f'_i, and at the joint whose coordinate var is (joint, -1: var is
-// a rate) also S x* F, which moves to the parent as X^T (S x* F) = (dX/dq)^T F; the joint's own
-// row does not see it, S.(S x* F) = 0.
+// The column of G by the state node var (see the header) as joint forces b (by coordinate) and
+// link forces phi, G = b - S^T of phi summed over each joint's subtree (the solve's inward pass
+// does that sum). joint: the link whose coordinate or rate var is; rate: var is its rate.
 struct Column {
-    std::vector<Scaled> tau;
+    std::vector<Scaled> b;
     std::vector<V6> phi;
 };
 
-Column bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vector<Shared> &sh, int var, int joint)
+Column bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vector<Shared> &sh, int var, int joint, bool rate)
 {
     Algebra al(dag);
     const std::vector<ArticulatedLink> &links = aba.links;
     const size_t nl = links.size();
-    std::vector<V6> dv(nl), da(nl);
     Column out{std::vector<Scaled>(aba.tau.size(), kZero), std::vector<V6>(nl, zero6())};
-    for (size_t r = 0; r < nl; ++r) {  // outward: v', a', f'
-        const ArticulatedLink &l = links[r];
-        const Shared &s = sh[r];
-        const V6 dvJ = derivative(dag, l.vJ, var);
-        V6 v = l.parent < 0 ? zero6() : al.times(s.X, dv[static_cast<size_t>(l.parent)]);
-        V6 a = l.parent < 0 ? zero6() : al.times(s.X, da[static_cast<size_t>(l.parent)]);
-        if (static_cast<int>(r) == joint) v = al.add(v, al.cross_motion(s.Xvp, l.S)), a = al.add(a, al.cross_motion(s.Xap, l.S));
-        v = al.add(v, dvJ);
-        a = al.add(al.add(a, al.cross_motion(v, s.vJ)), al.cross_motion(s.v, dvJ));
-        dv[r] = v, da[r] = a;
-        V6 f = al.scale(derivative(dag, l.applied, var), {-1, Dag::kOne});
-        if (!is_zero(v) || !is_zero(a))
-            f = al.add(f, al.add(al.times(l.inertia, a), al.add(al.cross_force(v, s.Iv), al.cross_force(s.v, al.times(l.inertia, v)))));
-        if (static_cast<int>(r) == joint) f = al.add(f, al.cross_force(l.S, s.F));
-        out.phi[r] = f;
-        if (l.coord >= 0) {
-            const Scaled &tau = aba.tau[static_cast<size_t>(l.coord)];
-            out.tau[static_cast<size_t>(l.coord)] = tau.c == 0 ? kZero : dag.derivative(tau, var);
+    for (size_t r = 0; r < nl; ++r) {  // the loads' and tau's own dependence on the state
+        out.phi[r] = negated(derivative(dag, links[r].applied, var));
+        if (links[r].coord >= 0) {
+            const Scaled &tau = aba.tau[static_cast<size_t>(links[r].coord)];
+            out.b[static_cast<size_t>(links[r].coord)] = tau.c == 0 ? kZero : dag.derivative(tau, var);
         }
+    }
+    if (joint < 0) return out;
+    const ArticulatedLink &lj = links[static_cast<size_t>(joint)];
+    const Shared &sj = sh[static_cast<size_t>(joint)];
+    // u the joint's motion per unit of var, w = u x v_parent; by q: psi = u x a_parent - w x v_parent
+    const V6 u = rate ? derivative(dag, lj.vJ, var) : lj.S, w = al.cross_motion(u, sj.Xvp);
+    const V6 psi = rate ? u : minus(al, al.cross_motion(u, sj.Xap), al.cross_motion(w, sj.Xvp));
+    // by q: phi_j = u x* F - I^C psi - B^C w,  G_i = Y_i.psi + Z_i.w below j
+    // by the rate: phi_j = B^C u - 2 I^C w,    G_i = 2 Y_i.w - Z_i.u below j (psi = u)
+    V6 load = rate ? minus(al, al.times(sj.BC, u), al.scale(al.times(sj.IC, w), {2, Dag::kOne}))
+                   : minus(al, al.cross_force(u, sj.F), al.add(al.times(sj.IC, psi), al.times(sj.BC, w)));
+    out.phi[static_cast<size_t>(joint)] = al.add(out.phi[static_cast<size_t>(joint)], load);
+    std::vector<V6> P(nl), W(nl);
+    std::vector<bool> below(nl, false);
+    P[static_cast<size_t>(joint)] = psi, W[static_cast<size_t>(joint)] = w;
+    below[static_cast<size_t>(joint)] = true;
+    for (size_t r = static_cast<size_t>(joint) + 1; r < nl; ++r) {  // outward through the subtree
+        const ArticulatedLink &l = links[r];
+        if (l.parent < 0 || !below[static_cast<size_t>(l.parent)]) continue;
+        below[r] = true;
+        P[r] = al.times(sh[r].X, P[static_cast<size_t>(l.parent)]), W[r] = al.times(sh[r].X, W[static_cast<size_t>(l.parent)]);
+        if (l.coord < 0) continue;
+        const Scaled g = rate ? al.sub(al.mul({2, Dag::kOne}, al.dot(sh[r].Y, W[r])), al.dot(sh[r].Z, P[r]))
+                              : al.add(al.dot(sh[r].Y, P[r]), al.dot(sh[r].Z, W[r]));
+        Scaled &b = out.b[static_cast<size_t>(l.coord)];
+        b = al.add(b, g);
     }
     return out;
 }
@@ -167,7 +225,7 @@ ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynami
     const std::vector<Shared> sh = shared_quantities(e.dag, aba, ws);
     // the solves read X, U/D and 1/D from the workspace
     std::vector<ArticulatedLink> factored = aba.links;
-    std::vector<int> joint_of(nq, -1);
+    std::vector<int> joint_of(nq, -1);  // per coordinate, its link
     for (size_t r = 0; r < factored.size(); ++r) {
         ArticulatedLink &l = factored[r];
         l.X = sh[r].X;
@@ -178,8 +236,8 @@ ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynami
     }
     out.workspace = ws.assignments;
     for (size_t j = 0; j < nx; ++j) {
-        const Column G = bracket_column(e.dag, aba, sh, e.x[j], j < nq ? joint_of[j] : -1);
-        const std::vector<Scaled> z = articulated_solve(e.dag, factored, G.tau, G.phi);
+        const Column G = bracket_column(e.dag, aba, sh, e.x[j], joint_of[j < nq ? j : j - nq], j >= nq);
+        const std::vector<Scaled> z = articulated_solve(e.dag, factored, G.b, G.phi);
         std::vector<Assignment> column;
         for (size_t i = 0; i < n; ++i) column.push_back({PrintContext::element("G", (nq + i) * nx + j), z[i]});
         out.columns.push_back(column);
