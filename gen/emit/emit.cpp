@@ -662,19 +662,21 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         // jac_x, the cheapest by operation count of: the mass-matrix route (section 1 M (lower)
         // and f, section 2 the bracket G at a = M^-1 f, then the factorization and nx + 1 solves;
         // in one function, or in pieces where that exceeds kMaxOperationsPerFunction), and where
-        // rhs is articulated, the DAG derivative of the recursion's udot (one function) or G
-        // solved by the recursion's factors (articulated_jacobian.h, in pieces). The routes in
+        // rhs is articulated, the DAG derivative of the recursion's udot (one function) or G by
+        // the recursive Newton-Euler algorithm's closed-form derivatives, solved by the
+        // recursion's factors (articulated_jacobian.h, in pieces). The routes in
         // pieces are compared by Dag::operation_count, before any of them is printed; a single
         // function is printed only where its estimate is not far above the limit.
         {
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
             const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
-            const std::vector<Assignment> bracket = state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
+            // the mass-matrix route is neither built nor counted where the spelling is forced
+            const std::vector<Assignment> bracket = forced ? std::vector<Assignment>{} : state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
             const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
             // the mass-matrix route in pieces: M and f, and each column of G with its own CSE
             long mass_matrix_ops = mass_forcing.ops + ldlt_ops;
-            for (size_t j = 0; j < nx; ++j) {
+            for (size_t j = 0; j < nx && !forced; ++j) {
                 std::vector<Scaled> column;
                 for (size_t i = 0; i < n; ++i) column.push_back(bracket[i * nx + j].value);
                 mass_matrix_ops += e.dag.operation_count(column);
@@ -797,7 +799,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                                       : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
         v["RHS_NOTE"] = aba_rhs ? recursion : factorization + " and one solve";
         v["JAC_NOTE"] = aba_jac_x    ? ", the derivatives of the articulated-body recursion"
-                        : aba_pieces ? ", the Newton-Euler residual's derivatives solved by the articulated-body recursion's factors"
+                        : aba_pieces ? ", the recursive Newton-Euler algorithm's closed-form derivatives solved by the articulated-body recursion's factors"
                                      : factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
             mass_matrix_linearization(v, out, m, s, helpers, ctx, nn + 3 * nl + nl * nxl + nl * nul + factor);

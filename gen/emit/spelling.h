@@ -20,8 +20,8 @@
 // articulated.h admits. By default (SpellingChoice::automatic) rhs uses it when the operation count
 // of its udot and pivots (Dag::operation_count) is below 4/5 of the printed M and f of the cheapest
 // spelling above plus the factorization and one solve (ldlt.h); jac_x and jac_u then use the
-// derivatives of the recursion on the DAG, or the Newton-Euler residual's derivatives solved by
-// the recursion's factors (articulated_jacobian.h), where those count below 4/5 of the
+// derivatives of the recursion on the DAG, or the recursive Newton-Euler algorithm's closed-form
+// derivatives solved by the recursion's factors (articulated_jacobian.h), where those count below 4/5 of the
 // mass-matrix Jacobians with their factorization and solves (emit.cpp; the derivatives of the
 // recursion only in one function of at most kMaxOperationsPerFunction: gcc's compile time).
 // `eomgen --spelling articulated` takes it wherever it is a candidate (jac_x solved by the
