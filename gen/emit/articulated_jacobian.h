@@ -1,30 +1,37 @@
 // articulated_jacobian.h - jac_x of the articulated spelling in pieces: the bracket G by the
-// analytic derivatives of the recursive Newton-Euler algorithm, M^-1 applied by the recursion's
-// own factors (no M, no LDL^T factorization, no DAG derivative of a residual).
+// closed-form derivatives of the recursive Newton-Euler algorithm, M^-1 applied by the
+// recursion's own factors (no M, no LDL^T factorization, no DAG derivative of a residual).
 //
 // d udot/dx = M^-1 G, G = d(tau - M a - h)/dx at a = udot fixed. The residual is the recursive
 // Newton-Euler algorithm on the recursion's links (articulated.h), at a = udot:
 //   out:  v_i = X_i v_p + vJ_i,  a_i = X_i a_p + c_J + v_i x vJ_i + S_i udot_i  (a_0 = the base's)
 //         f_i = I_i a_i + v_i x* I_i v_i - (the link's loads)
 //   in:   F_i = f_i + sum over the children k of X_k^T F_k;  residual_i = tau_i - S_i.F_i
-// A joint transform X(q) = X_J(a q + b(t)) about or along its axis has dX/dq = -(S x) X, so by a
-// state x (a primed quantity is its derivative, q' = dq_i/dx is 1 at the column's own joint):
-//   out:  v'_i = X_i v'_p + q' (X_i v_p) x S_i + vJ'_i
-//         a'_i = X_i a'_p + q' (X_i a_p) x S_i + v'_i x vJ_i + v_i x vJ'_i
-//         f'_i = I_i a'_i + v'_i x* I_i v_i + v_i x* I_i v'_i - (the loads)'
-//   in:   F'_i = f'_i + sum over the children k of X_k^T (F'_k + q'_k S_k x* F_k)
-//         G_i = tau'_i - S_i.F'_i
-// with vJ' = S (the rate)' and the loads' and tau's derivatives (genforces, potentials,
-// dissipation: local expressions) taken on the DAG. By q_k only the links below joint k move and
-// only the links on its path to the base collect forces; by a rate only those below it: O(n)
-// nodes per column, zeros dropped (a joint about a frame axis makes (X v) x S a permutation).
-// M^-1 b is the articulated-body recursion with no velocities, gravity or loads and the joint
-// forces b, one inward pass over force vectors, one outward pass over accelerations:
-//   in:   u_i = b_i - S_i.p_i,  p_parent += X_i^T (p_i + (U_i/D_i) u_i)
+// A joint transform X(q) = X_J(a q + b(t)) about or along its axis has dX/dq = -(S x) X: moving
+// q_j turns (or shifts) the subtree of link j rigidly about S_j, and the spatial quantities of
+// that subtree change by S_j x (motions) and S_j x* (forces) in any common frame, apart from
+// what the subtree's velocities and accelerations gain relative to j's parent (velocity v_p and
+// acceleration a_p of the parent, in j's frame): with u = S_j, w = u x v_p, psi = u x a_p - w x v_p,
+//   by q_j:     dF_i = u x* F_i - I^C_i psi - B^C_i w          (i in the subtree of j)
+//   by qdot_j:  dF_i = B^C_i u - 2 I^C_i w,  u = dvJ_j/dqdot_j
+// where I^C_i is the composite inertia of i's subtree and B^C_i the composite of
+// B_k x = I_k (x x v_k) + x x* (I_k v_k) + v_k x* (I_k x) (both added to the parent as X^T . X).
+// For a joint i below j the pairing S_i.F_i is invariant under the rigid turn, so
+//   by q_j:     G_i = Y_i.psi + Z_i.w,     by qdot_j:  G_i = 2 Y_i.w - Z_i.u,
+// Y_i = I^C_i S_i, Z_i = (B^C_i)^T S_i, with psi, w, u carried into i's frame by the X of the
+// links between; j and its ancestors see the load dF_j at link j (G_i = -S_i.(dF_j moved to i)),
+// which the solve below carries inward. The loads' and tau's own dependence on the state (a load
+// in inertial axes or another link's, genforces, potentials, dissipation) enters as their DAG
+// derivatives, link loads and joint forces. Per column: one load, and two dot products per joint
+// below j (zeros dropped: a joint about a frame axis makes S a unit vector).
+// M^-1 (b - S^T of link loads phi summed over each joint's subtree) is the articulated-body
+// recursion with no velocities or gravity, the joint forces b and the link loads phi, one inward
+// pass over force vectors and one outward pass over accelerations:
+//   in:   p_i = phi_i + sum over the children,  u_i = b_i - S_i.p_i,  p_parent += X_i^T (p_i + (U_i/D_i) u_i)
 //   out:  a'_i = X_i a_parent,  z_i = u_i/D_i - (U_i/D_i).a'_i,  a_i = a'_i + S_i z_i
-// (O(n) per column where an LDL^T solve takes 2n^2). Everything the columns share (X, v, vJ,
-// X v_p, X a_p, I v, F and the factors U/D, 1/D) is computed once into a workspace the column
-// pieces read; only the loads' and tau's derivatives are computed in the pieces.
+// (O(n) per column where an LDL^T solve takes 2n^2). Everything the columns share (X, X v_p,
+// X a_p, F, I^C, B^C, Y, Z at each joint, and the factors U/D, 1/D) is computed once into a
+// workspace the column pieces read; the loads' and tau's derivatives are computed in the pieces.
 #ifndef EOMGEN_ARTICULATED_JACOBIAN_H
 #define EOMGEN_ARTICULATED_JACOBIAN_H
 
