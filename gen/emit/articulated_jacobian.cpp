@@ -69,11 +69,13 @@ private:
     std::map<int, int> leaves_;
 };
 
-// What every column reads, per link, as workspace leaves (at a joint; X at every link).
+// What every column reads, per link, as workspace leaves: X at every link; at a joint, per
+// column kind (0: by its coordinate, 1: by its rate) the load at the joint and the two vectors
+// carried to the joints below (see the header), and Y = I^C S, Z = (B^C)^T S.
 struct Shared {
-    M6 X, IC, BC;       // the subtree's composite inertia I^C and B^C (see the header)
-    V6 Xvp, Xap, F;     // X v_parent, X a_parent, the subtree's force F
-    V6 Y, Z;            // I^C S and (B^C)^T S
+    M6 X;
+    std::array<V6, 2> load, P, W;  // by q: P = psi, W = w; by the rate: P = u, W = w
+    V6 Y, Z;
 };
 
 V6 derivative(Dag &dag, const V6 &v, int var)
@@ -128,7 +130,7 @@ M6 moved(Algebra &al, const M6 &X, const M6 &A)
 
 // The recursive Newton-Euler algorithm at a = udot and the composites (see the header), what the
 // columns read as leaves.
-std::vector<Shared> shared_quantities(Dag &dag, const ArticulatedDynamics &aba, Workspace &ws)
+std::vector<Shared> shared_quantities(Dag &dag, const ArticulatedDynamics &aba, const std::vector<int> &rates, Workspace &ws)
 {
     Algebra al(dag);
     const std::vector<ArticulatedLink> &links = aba.links;
@@ -158,8 +160,14 @@ std::vector<Shared> shared_quantities(Dag &dag, const ArticulatedDynamics &aba, 
         Shared &s = out[r];
         s.X = ws.leaves(l.X);
         if (l.coord < 0) continue;
-        s.Xvp = ws.leaves(Xvp[r]), s.Xap = ws.leaves(Xap[r]), s.F = ws.leaves(F[r]);
-        s.IC = ws.leaves(IC[r]), s.BC = ws.leaves(BC[r]);
+        // by q: u = S, w = u x v_p, psi = u x a_p - w x v_p, load u x* F - I^C psi - B^C w
+        const V6 w = al.cross_motion(l.S, Xvp[r]), psi = minus(al, al.cross_motion(l.S, Xap[r]), al.cross_motion(w, Xvp[r]));
+        s.P[0] = ws.leaves(psi), s.W[0] = ws.leaves(w);
+        s.load[0] = ws.leaves(minus(al, al.cross_force(l.S, F[r]), al.add(al.times(IC[r], psi), al.times(BC[r], w))));
+        // by the rate: u = dvJ/d(rate), w = u x v_p, load B^C u - 2 I^C w
+        const V6 u = derivative(dag, l.vJ, rates[static_cast<size_t>(l.coord)]), wr = al.cross_motion(u, Xvp[r]);
+        s.P[1] = ws.leaves(u), s.W[1] = ws.leaves(wr);
+        s.load[1] = ws.leaves(minus(al, al.times(BC[r], u), al.scale(al.times(IC[r], wr), {2, Dag::kOne})));
         s.Y = ws.leaves(al.times(IC[r], l.S)), s.Z = ws.leaves(al.times(BC[r], l.S, true));
     }
     return out;
@@ -187,19 +195,12 @@ Column bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vecto
         }
     }
     if (joint < 0) return out;
-    const ArticulatedLink &lj = links[static_cast<size_t>(joint)];
     const Shared &sj = sh[static_cast<size_t>(joint)];
-    // u the joint's motion per unit of var, w = u x v_parent; by q: psi = u x a_parent - w x v_parent
-    const V6 u = rate ? derivative(dag, lj.vJ, var) : lj.S, w = al.cross_motion(u, sj.Xvp);
-    const V6 psi = rate ? u : minus(al, al.cross_motion(u, sj.Xap), al.cross_motion(w, sj.Xvp));
-    // by q: phi_j = u x* F - I^C psi - B^C w,  G_i = Y_i.psi + Z_i.w below j
-    // by the rate: phi_j = B^C u - 2 I^C w,    G_i = 2 Y_i.w - Z_i.u below j (psi = u)
-    V6 load = rate ? minus(al, al.times(sj.BC, u), al.scale(al.times(sj.IC, w), {2, Dag::kOne}))
-                   : minus(al, al.cross_force(u, sj.F), al.add(al.times(sj.IC, psi), al.times(sj.BC, w)));
-    out.phi[static_cast<size_t>(joint)] = al.add(out.phi[static_cast<size_t>(joint)], load);
+    const size_t kind = rate ? 1 : 0;
+    out.phi[static_cast<size_t>(joint)] = al.add(out.phi[static_cast<size_t>(joint)], sj.load[kind]);
     std::vector<V6> P(nl), W(nl);
     std::vector<bool> below(nl, false);
-    P[static_cast<size_t>(joint)] = psi, W[static_cast<size_t>(joint)] = w;
+    P[static_cast<size_t>(joint)] = sj.P[kind], W[static_cast<size_t>(joint)] = sj.W[kind];
     below[static_cast<size_t>(joint)] = true;
     for (size_t r = static_cast<size_t>(joint) + 1; r < nl; ++r) {  // outward through the subtree
         const ArticulatedLink &l = links[r];
@@ -222,7 +223,8 @@ ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynami
     const size_t n = aba.udot.size(), nx = e.x.size();
     ArticulatedJacobian out;
     Workspace ws(e.dag);
-    const std::vector<Shared> sh = shared_quantities(e.dag, aba, ws);
+    const std::vector<int> rates(e.x.begin() + static_cast<long>(nq), e.x.end());  // speeds are the rates
+    const std::vector<Shared> sh = shared_quantities(e.dag, aba, rates, ws);
     // the solves read X, U/D and 1/D from the workspace
     std::vector<ArticulatedLink> factored = aba.links;
     std::vector<int> joint_of(nq, -1);  // per coordinate, its link
