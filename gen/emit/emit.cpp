@@ -671,12 +671,25 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
             const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
-            // the mass-matrix route is neither built nor counted where the spelling is forced
-            const std::vector<Assignment> bracket = forced ? std::vector<Assignment>{} : state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
             const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
+            std::optional<ArticulatedJacobian> jac;
+            long pieces_ops = 0;
+            if (aba_rhs) {
+                // G by the recursive Newton-Euler algorithm's closed-form derivatives (articulated_jacobian.h)
+                jac = articulated_jacobian(e, *aba, nq);
+                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
+                for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
+            }
+            // the mass-matrix route costs at least its factorization and solves: where route (3) is
+            // chosen against those alone, or forced, the mass-matrix route is neither built nor
+            // counted (its G is the costliest part of generation at 100 links)
+            const bool mass_matrix_loses =
+                forced || (aba_rhs && articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, ldlt_ops));
+            const std::vector<Assignment> bracket =
+                mass_matrix_loses ? std::vector<Assignment>{} : state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
             // the mass-matrix route in pieces: M and f, and each column of G with its own CSE
-            long mass_matrix_ops = mass_forcing.ops + ldlt_ops;
-            for (size_t j = 0; j < nx && !forced; ++j) {
+            long mass_matrix_ops = mass_matrix_loses ? ldlt_ops : mass_forcing.ops + ldlt_ops;
+            for (size_t j = 0; j < nx && !mass_matrix_loses; ++j) {
                 std::vector<Scaled> column;
                 for (size_t i = 0; i < n; ++i) column.push_back(bracket[i * nx + j].value);
                 mass_matrix_ops += e.dag.operation_count(column);
@@ -685,7 +698,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
             Body whole{{}, 0};
-            const bool print_whole = !forced && e.dag.operation_count(values_of(concatenated(first, bracket))) <= 2 * kMaxOperationsPerFunction;
+            const bool print_whole = !mass_matrix_loses && e.dag.operation_count(values_of(concatenated(first, bracket))) <= 2 * kMaxOperationsPerFunction;
             if (print_whole) whole = print_sections(e.dag, {first, bracket}, jac_helpers, ctx);
             if (print_whole && n <= kSmallModelCoordinates && !s.residual.empty()) {
                 std::set<std::string> product_helpers;
@@ -695,15 +708,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             }
             if (print_whole && whole.ops <= kMaxOperationsPerFunction) mass_matrix_ops = whole.ops + ldlt_ops;
             v["JAC_X_PIECES"] = "";
-            std::optional<ArticulatedJacobian> jac;
-            long pieces_ops = 0;
-            if (aba_rhs) {
-                // G by the recursive Newton-Euler algorithm's analytic derivatives (articulated_jacobian.h)
-                jac = articulated_jacobian(e, *aba, nq);
-                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
-                for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
-                aba_pieces = forced || articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, mass_matrix_ops);
-            }
+            aba_pieces = aba_rhs && (forced || articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, mass_matrix_ops));
             // the recursion's derivative prints about 1.3 to 1.5 n times rhs's operations (planar
             // chains, n = 10 to 30): not built where half of that exceeds one function's limit
             std::set<std::string> aba_helpers;
