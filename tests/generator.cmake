@@ -90,6 +90,13 @@ add_test(NAME gen_mass_forcing_growth
           ${PROJECT_SOURCE_DIR}/scripts/nlink.sh)
 set_tests_properties(gen_mass_forcing_growth PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
+# jac_x route (3)'s pieces are O(n) operations each: at most 55 per link at 20 and 40 planar
+# links, and at most 2.2 times larger at twice the links (tests/gen/jac_x_piece_growth.sh).
+add_test(NAME gen_jac_x_piece_growth
+  COMMAND bash ${EOM_GEN_TESTS}/jac_x_piece_growth.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
+          ${PROJECT_SOURCE_DIR}/scripts/nlink.sh)
+set_tests_properties(gen_jac_x_piece_growth PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
 # Units with fractional exponents parse and reach the descriptor's units table as written.
 add_test(NAME gen_unit_fractions
   COMMAND bash -c "set -eu; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$1\" --templates \"$2\" -o $d \"$3\"; grep -q '\"m^(1/2)\", \"kg\\*m^(-1/2)\"' $d/unit_fractions.c"
