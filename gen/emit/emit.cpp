@@ -418,9 +418,8 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     for (size_t j = 0; j < jac.columns.size(); ++j) {
         Body b = print_sections(dag, {jac.columns[j]}, helpers, ctx);
         calls += jac_x_piece(v, m, tpl, ctx, j,
-                             std::string("jac_x: the ") + (jac.recursive ? "recursive" : "derived") +
-                                 " Newton-Euler residual's derivative, solved by the articulated-body recursion",
-                             b, ", a, J");
+                             "jac_x: the recursive Newton-Euler algorithm's derivative, solved by the articulated-body recursion", b,
+                             ", a, J");
         main_body.ops += b.ops;
     }
     main_body.code.push_back(calls);
@@ -663,19 +662,34 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         // jac_x, the cheapest by operation count of: the mass-matrix route (section 1 M (lower)
         // and f, section 2 the bracket G at a = M^-1 f, then the factorization and nx + 1 solves;
         // in one function, or in pieces where that exceeds kMaxOperationsPerFunction), and where
-        // rhs is articulated, the DAG derivative of the recursion's udot (one function) or G
-        // solved by the recursion's factors (articulated_jacobian.h, in pieces). The routes in
+        // rhs is articulated, the DAG derivative of the recursion's udot (one function) or G by
+        // the recursive Newton-Euler algorithm's closed-form derivatives, solved by the
+        // recursion's factors (articulated_jacobian.h, in pieces). The routes in
         // pieces are compared by Dag::operation_count, before any of them is printed; a single
         // function is printed only where its estimate is not far above the limit.
         {
             std::vector<Assignment> first = concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"));
             std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
             const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
-            const std::vector<Assignment> bracket = state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
             const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
+            std::optional<ArticulatedJacobian> jac;
+            long pieces_ops = 0;
+            if (aba_rhs) {
+                // G by the recursive Newton-Euler algorithm's closed-form derivatives (articulated_jacobian.h)
+                jac = articulated_jacobian(e, *aba, nq);
+                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
+                for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
+            }
+            // the mass-matrix route costs at least its factorization and solves: where route (3) is
+            // chosen against those alone, or forced, the mass-matrix route is neither built nor
+            // counted (its G is the costliest part of generation at 100 links)
+            const bool mass_matrix_loses =
+                forced || (aba_rhs && articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, ldlt_ops));
+            const std::vector<Assignment> bracket =
+                mass_matrix_loses ? std::vector<Assignment>{} : state_bracket(e.dag, residual_on(e, s, sp), q, qd, "G");
             // the mass-matrix route in pieces: M and f, and each column of G with its own CSE
-            long mass_matrix_ops = mass_forcing.ops + ldlt_ops;
-            for (size_t j = 0; j < nx; ++j) {
+            long mass_matrix_ops = mass_matrix_loses ? ldlt_ops : mass_forcing.ops + ldlt_ops;
+            for (size_t j = 0; j < nx && !mass_matrix_loses; ++j) {
                 std::vector<Scaled> column;
                 for (size_t i = 0; i < n; ++i) column.push_back(bracket[i * nx + j].value);
                 mass_matrix_ops += e.dag.operation_count(column);
@@ -684,7 +698,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             // on small models, where M and f may be spelled expanded, whichever prints shorter
             std::set<std::string> jac_helpers;
             Body whole{{}, 0};
-            const bool print_whole = !forced && e.dag.operation_count(values_of(concatenated(first, bracket))) <= 2 * kMaxOperationsPerFunction;
+            const bool print_whole = !mass_matrix_loses && e.dag.operation_count(values_of(concatenated(first, bracket))) <= 2 * kMaxOperationsPerFunction;
             if (print_whole) whole = print_sections(e.dag, {first, bracket}, jac_helpers, ctx);
             if (print_whole && n <= kSmallModelCoordinates && !s.residual.empty()) {
                 std::set<std::string> product_helpers;
@@ -694,21 +708,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             }
             if (print_whole && whole.ops <= kMaxOperationsPerFunction) mass_matrix_ops = whole.ops + ldlt_ops;
             v["JAC_X_PIECES"] = "";
-            std::optional<ArticulatedJacobian> jac;
-            long pieces_ops = 0;
-            if (aba_rhs) {
-                // with the derived Newton-Euler residual or the recursive one (articulated_jacobian.h),
-                // whichever counts fewer operations
-                for (bool recursive : {false, true}) {
-                    ArticulatedJacobian candidate =
-                        articulated_jacobian(e, *aba, recursive ? recursive_residual(e.dag, *aba, e.a) : residual_on(e, s, sp), nq);
-                    candidate.recursive = recursive;
-                    long ops = e.dag.operation_count(values_of(concatenated(pivots, candidate.workspace)));
-                    for (const auto &column : candidate.columns) ops += e.dag.operation_count(values_of(column));
-                    if (!jac || ops < pieces_ops) jac = std::move(candidate), pieces_ops = ops;
-                }
-                aba_pieces = forced || articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, mass_matrix_ops);
-            }
+            aba_pieces = aba_rhs && (forced || articulated_chosen(tpl.spelling, pieces_ops + pivot_test_ops, mass_matrix_ops));
             // the recursion's derivative prints about 1.3 to 1.5 n times rhs's operations (planar
             // chains, n = 10 to 30): not built where half of that exceeds one function's limit
             std::set<std::string> aba_helpers;
@@ -804,7 +804,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                                       : " = M^-1 (df/du - d(M a)/du |a = udot fixed)";
         v["RHS_NOTE"] = aba_rhs ? recursion : factorization + " and one solve";
         v["JAC_NOTE"] = aba_jac_x    ? ", the derivatives of the articulated-body recursion"
-                        : aba_pieces ? ", the Newton-Euler residual's derivatives solved by the articulated-body recursion's factors"
+                        : aba_pieces ? ", the recursive Newton-Euler algorithm's closed-form derivatives solved by the articulated-body recursion's factors"
                                      : factorization + " and " + std::to_string(nx + 1) + " solves";
         if (m.operating_point) {
             mass_matrix_linearization(v, out, m, s, helpers, ctx, nn + 3 * nl + nl * nxl + nl * nul + factor);
