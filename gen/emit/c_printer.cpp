@@ -14,7 +14,10 @@ namespace {
 
 class Printer {
 public:
-    Printer(Dag &dag, const PrintContext &ctx, const std::string &prefix) : dag_(dag), ctx_(ctx), prefix_(prefix) {}
+    Printer(Dag &dag, const PrintContext &ctx, const std::string &prefix, const std::unordered_map<int, std::string> *known)
+        : dag_(dag), ctx_(ctx), prefix_(prefix), known_(known)
+    {
+    }
 
     SectionedBody run(const std::vector<std::vector<Assignment>> &sections)
     {
@@ -29,18 +32,23 @@ public:
             for (int r : rs) count_uses(r, seen);
         choose_temporaries(roots);
         SectionedBody out;
+        long output = 0;
         for (size_t k = 0; k < sections.size(); ++k) {
             temps_.clear();
             std::string assigns;
-            for (size_t i = 0; i < sections[k].size(); ++i) {
+            for (size_t i = 0; i < sections[k].size(); ++i, ++output) {
                 emit_temporaries(roots[k][i]);
+                const long before = body_.operations;
                 assigns += statement("    " + sections[k][i].lhs + " = ", ref(roots[k][i]));
+                statements_.push_back({-1, output, body_.operations - before});
             }
             out.code.push_back(temps_ + assigns);
         }
         out.operations = body_.operations;
         out.temporaries = ntemps_;
         out.helpers = body_.helpers;
+        out.statements = std::move(statements_);
+        out.temporary = wants_temp_;
         return out;
     }
 
@@ -48,6 +56,8 @@ private:
     Dag &dag_;
     const PrintContext &ctx_;
     std::string prefix_;
+    const std::unordered_map<int, std::string> *known_;
+    std::vector<PrintedStatement> statements_;
     std::vector<int> uses_;
     std::vector<int> temp_;  // temporary index of a node, or -1 while it is inline / not yet emitted
     std::vector<char> wants_temp_;
@@ -83,6 +93,7 @@ private:
     }
 
     static bool is_leaf(const Node &n) { return n.op == NodeOp::Num || n.op == NodeOp::Var; }
+    bool is_known(int id) const { return known_ != nullptr && known_->count(id) != 0; }
 
     // References from distinct parents; each node's own operands are counted only on its first visit.
     void count_uses(int root, std::vector<char> &seen)
@@ -92,7 +103,7 @@ private:
             const int id = stack.back();
             stack.pop_back();
             uses_[static_cast<size_t>(id)]++;
-            if (seen[static_cast<size_t>(id)]) continue;
+            if (seen[static_cast<size_t>(id)] || is_known(id)) continue;
             seen[static_cast<size_t>(id)] = 1;
             const Node &n = dag_.at(id);
             for (size_t i = 0; i < n.kids.size(); ++i) {
@@ -109,14 +120,14 @@ private:
     {
         static const int kMaxInlineDepth = 64;
         std::vector<int> depth(dag_.size(), -1);  // of the inline text; 0 for a temporary or a leaf
-        auto done = [&](int id) { return depth[static_cast<size_t>(id)] >= 0; };
+        auto done = [&](int id) { return depth[static_cast<size_t>(id)] >= 0 || is_known(id); };
         auto all = [](int, size_t) { return true; };
         for (const auto &rs : roots)
             for (int r : rs)
                 post_order(dag_, r, done, all, [&](int id) {
                     const Node &n = dag_.at(id);
                     int d = 0;
-                    for (int k : n.kids) d = std::max(d, depth[static_cast<size_t>(k)] + 1);
+                    for (int k : n.kids) d = std::max(d, is_known(k) ? 1 : depth[static_cast<size_t>(k)] + 1);
                     const bool temp = !is_leaf(n) && (uses_[static_cast<size_t>(id)] > 1 || d > kMaxInlineDepth);
                     wants_temp_[static_cast<size_t>(id)] = temp;
                     depth[static_cast<size_t>(id)] = temp ? 0 : d;
@@ -128,19 +139,22 @@ private:
     // Emits, kids first, the temporaries id needs that are not emitted yet.
     void emit_temporaries(int root)
     {
-        auto done = [&](int id) { return temp_[static_cast<size_t>(id)] >= 0; };
+        auto done = [&](int id) { return temp_[static_cast<size_t>(id)] >= 0 || is_known(id); };
         auto all = [](int, size_t) { return true; };
         post_order(dag_, root, done, all, [&](int id) {
             if (!wants_temp(id)) return;
+            const long before = body_.operations;
             std::string text = expr(id);
             temp_[static_cast<size_t>(id)] = ntemps_;
             temps_ += statement("    const " + ctx_.type() + " " + prefix_ + std::to_string(ntemps_++) + " = ", text);
+            statements_.push_back({id, -1, body_.operations - before});
         });
     }
 
     // The text of a node as an operand: temporaries by name, everything else inline.
     std::string ref(int id)
     {
+        if (is_known(id)) return known_->at(id);
         int t = temp_[static_cast<size_t>(id)];
         if (t >= 0) return prefix_ + std::to_string(t);
         return expr(id);
@@ -149,7 +163,7 @@ private:
     // Does the operand text need parentheses as a factor of a product?
     bool needs_parens_as_factor(int id) const
     {
-        if (temp_[static_cast<size_t>(id)] >= 0) return false;
+        if (temp_[static_cast<size_t>(id)] >= 0 || is_known(id)) return false;
         const Node &n = dag_.at(id);
         if (n.op == NodeOp::Add) return true;
         if (n.op == NodeOp::Num) return n.num < 0;
@@ -219,7 +233,7 @@ private:
         if (c == 1) {
             const Node &k = dag_.at(id);
             // a sum inside a sum keeps its parentheses: "a - (b + c)"
-            if (temp_[static_cast<size_t>(id)] < 0 && (k.op == NodeOp::Add || (k.op == NodeOp::Num && k.num < 0)))
+            if (temp_[static_cast<size_t>(id)] < 0 && !is_known(id) && (k.op == NodeOp::Add || (k.op == NodeOp::Num && k.num < 0)))
                 return "(" + expr(id) + ")";
             return ref(id);
         }
@@ -269,9 +283,10 @@ private:
 }  // namespace
 
 SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
-                                      const PrintContext &ctx, const std::string &temp_prefix)
+                                      const PrintContext &ctx, const std::string &temp_prefix,
+                                      const std::unordered_map<int, std::string> *known)
 {
-    Printer p(dag, ctx, temp_prefix);
+    Printer p(dag, ctx, temp_prefix, known);
     return p.run(sections);
 }
 

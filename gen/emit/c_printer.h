@@ -10,6 +10,7 @@
 
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "emit/print_context.h"
@@ -27,6 +28,15 @@ struct FunctionBody {
 FunctionBody print_function_body(Dag &dag, const std::vector<Assignment> &outputs, const PrintContext &ctx,
                                  const std::string &temp_prefix = "t");
 
+// One statement of a printed body, in the order printed: a temporary (node >= 0, the DAG node it
+// holds) or an output assignment (node = -1, output = its index over all sections), and the
+// operations its text counts.
+struct PrintedStatement {
+    int node = -1;
+    long output = -1;
+    long operations = 0;
+};
+
 // A function computed in stages with C code between them (e.g. factorize M, then use the solution):
 // CSE spans all sections, and a temporary is emitted in the first section that needs it, so later
 // sections may reuse it. code[k] is the text of section k; operations counts them all.
@@ -35,9 +45,14 @@ struct SectionedBody {
     long operations = 0;
     long temporaries = 0;
     std::set<std::string> helpers;
+    std::vector<PrintedStatement> statements;
+    std::vector<char> temporary;  // per DAG node: printed as a temporary
 };
+// known: nodes whose values the code reads under the given C text (e.g. a workspace element an
+// earlier function wrote); the printer neither descends into them nor computes them.
 SectionedBody print_function_sections(Dag &dag, const std::vector<std::vector<Assignment>> &sections,
-                                      const PrintContext &ctx, const std::string &temp_prefix = "t");
+                                      const PrintContext &ctx, const std::string &temp_prefix = "t",
+                                      const std::unordered_map<int, std::string> *known = nullptr);
 
 }  // namespace eomgen
 

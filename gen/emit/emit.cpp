@@ -13,6 +13,7 @@
 #include "ir/dag.h"
 #include "ir/dag_jacobians.h"
 #include "emit/emission_dag.h"
+#include "emit/function_splitter.h"
 #include "emit/ldlt.h"
 #include "emit/line_wrap.h"
 #include "emit/operating_point_shift.h"
@@ -96,6 +97,64 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
     SectionedBody b = print_function_sections(dag, assigns, ctx);
     helpers.insert(b.helpers.begin(), b.helpers.end());
     return {b.code, b.operations, b.temporaries};
+}
+
+// Functions longer than this are printed as piece functions of at most this many operations
+// (function_splitter.h). gcc -O2's time per operation grows with the length of a function: on the
+// planar chains' mass_forcing 0.19 ms at 5,200 operations, 0.35 ms at 11,300; the 30-link jac_x
+// compiles in 9.6 s in pieces of 2,000, 11.4 s in pieces of 4,000, 12.6 s in pieces of 8,000
+// (bench/compile.md).
+const long kMaxPieceOperations = 2000;
+
+// The body of <model>_<fn>, which writes its outputs through the pointer parameters `params`
+// (passed the arguments `args`, by default the same names): as printed where it has at most
+// kMaxPieceOperations, else a workspace w and the calls of piece functions <model>_<fn>_piece<k>,
+// whose definitions (piece_template filled) are appended to v["SPLIT_PIECES"]. The pieces read
+// W where with_W (the kinematic solve's result). temps counts the workspace and the temporaries
+// of the largest piece, the stack the function needs beside its own arrays.
+Body split_body(TemplateValues &v, const std::string &piece_template, Dag &dag, const std::vector<Assignment> &outputs,
+                const std::string &fn, const std::vector<std::string> &params, bool with_W, std::set<std::string> &helpers,
+                const PrintContext &ctx, std::vector<std::string> args = {})
+{
+    const SplitFunction split = split_function(dag, outputs, ctx, kMaxPieceOperations);
+    helpers.insert(split.helpers.begin(), split.helpers.end());
+    if (split.pieces.size() == 1) return {{split.pieces[0].code}, split.operations, split.pieces[0].temporaries};
+    if (args.empty()) args = params;
+    std::string decls = ctx.type() + " *w", call = "w", voids = " (void)w;";
+    for (size_t k = 0; k < params.size(); ++k)
+        decls += ", " + ctx.type() + " *" + params[k], call += ", " + args[k], voids += " (void)" + params[k] + ";";
+    const std::string w_arg = with_W ? ", W" : "";
+    std::string code = "    " + ctx.type() + " w[" + std::to_string(std::max(1L, split.workspace)) + "];\n";
+    long temps = 0;
+    for (size_t k = 0; k < split.pieces.size(); ++k) {
+        const SplitPiece &piece = split.pieces[k];
+        TemplateValues pv = v;
+        pv["PIECE_NAME"] = v["MODEL"] + "_" + fn + "_piece" + std::to_string(k);
+        pv["PIECE_COMMENT"] = "part " + std::to_string(k + 1) + " of " + std::to_string(split.pieces.size()) + " of " + v["MODEL"] + "_" + fn +
+                              " (values for later parts in w); " + std::to_string(piece.operations) + " operations";
+        pv["PIECE_BODY"] = piece.code;
+        pv["PIECE_W_PARAM"] = with_W ? v["W_PARAM"] : "";
+        pv["PIECE_W_VOID"] = with_W ? v["W_VOID"] : "";
+        pv["PIECE_PARAMS"] = decls;
+        pv["PIECE_VOIDS"] = voids;
+        v["SPLIT_PIECES"] += fill_template("piece.c.in", piece_template, pv) + "\n";
+        code += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + w_arg + ", " + call + ");\n";
+        temps = std::max(temps, piece.temporaries);
+    }
+    return {{code}, split.operations, temps + split.workspace};
+}
+
+// function_body of one section, in pieces where it is long (split_body).
+Body split_function_body(TemplateValues &v, EmittedModel &out, const SystemInterface &m, const Entries &entries, const std::string &fn,
+                         const std::vector<std::string> &params, std::set<std::string> &helpers, const PrintContext &ctx,
+                         const Blocks &blocks = {})
+{
+    Dag dag;
+    bind_symbols(dag, m);
+    bind_inverse_blocks(dag, blocks);
+    std::vector<Assignment> assigns;
+    for (const auto &e : entries) assigns.push_back({e.first, dag.from_ginac(e.second)});
+    return split_body(v, out.piece_template, dag, assigns, fn, params, !blocks.empty(), helpers, ctx);
 }
 
 Entries indexed(const std::string &array, const std::vector<GiNaC::ex> &values)
@@ -225,6 +284,7 @@ TemplateValues interface_values(const SystemInterface &m, const PrintContext &ct
     v["MECHANICAL"] = "";
     v["NOT_MECHANICAL"] = "1";
     v["JAC_X_PIECES"] = "";
+    v["SPLIT_PIECES"] = "";
     v["SECOND_ORDER_NQ"] = std::to_string(m.nq);
     for (const char *key : {"NSPEEDS", "SPEEDS_NOTE", "KINEMATIC_BODY", "KINEMATIC_OPS", "SPEEDS_ARE_RATES", "KINEMATIC_ROWS",
                             "JAC_X_KINEMATIC_NOTE", "DEPENDENT", "DEPENDENT_LIST", "DEPENDENT_BODY", "DEPENDENT_OPS",
@@ -336,6 +396,7 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl, RealType real)
     TemplateValues v = interface_values(m, ctx);
     EmittedModel out;
     out.real_bytes = real == RealType::Float ? 4 : 8;
+    out.piece_template = ctx.instantiate(tpl.piece_c);
     std::set<std::string> helpers;
     start_function(out);
     explicit_bodies(v, out, m, m.rhs, helpers, ctx);
@@ -379,8 +440,32 @@ std::string jac_x_piece(TemplateValues &v, const MechModel &m, const Templates &
     pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of " + what + "; " + std::to_string(b.ops) +
                           " operations";
     pv["PIECE_BODY"] = b.code[0];
+    pv["PIECE_W_PARAM"] = v["W_PARAM"];
+    pv["PIECE_W_VOID"] = v["W_VOID"];
+    pv["PIECE_PARAMS"] = "const " + ctx.type() + " *a, " + ctx.type() + " *G";
+    pv["PIECE_VOIDS"] = " (void)a;";
     v["JAC_X_PIECES"] += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
     return "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + args + ");\n";
+}
+
+// The values of assignments, for Dag::operation_count.
+std::vector<Scaled> values_of(const std::vector<Assignment> &a)
+{
+    std::vector<Scaled> r;
+    for (const Assignment &x : a) r.push_back(x.value);
+    return r;
+}
+
+// The columns of jac_x's bracket as one function cut into pieces (split_body), whose assignments
+// write the array `target` (their G): CSE runs over all the columns together, so the kinematics
+// they share is computed once and handed on through the workspace. The pieces read a.
+Body columns_in_pieces(TemplateValues &v, const Templates &tpl, Dag &dag, const std::vector<std::vector<Assignment>> &columns,
+                       const std::string &target, std::set<std::string> &helpers, const PrintContext &ctx)
+{
+    std::vector<Assignment> all;
+    for (const auto &column : columns)
+        for (const Assignment &g : column) all.push_back({target + g.lhs.substr(g.lhs.find('[')), g.value});
+    return split_body(v, ctx.instantiate(tpl.piece_c), dag, all, "jac_x", {"a", target}, !v["W_ARG"].empty(), helpers, ctx);
 }
 
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
@@ -388,20 +473,18 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
                         const Blocks &blocks)
 {
     const size_t n = s.n, nq = m.coords.size();
-    // one DAG (conversion and derivatives shared), printed piece by piece: CSE runs per piece
+    // one DAG (conversion and derivatives shared), the bracket's columns printed in pieces
     EmissionDag e(m, &m, blocks);
     const SpelledSystem sp = spellings.on(e, spelling);
     Body main_body = print_sections(e.dag, {concatenated(mass_forcing_assignments(sp, n), kinematic_rows(e, s, e.x, "J"))}, helpers, ctx);
     std::vector<int> q(e.x.begin(), e.x.begin() + static_cast<long>(nq)), qd(e.x.begin() + static_cast<long>(nq), e.x.end());
-    std::string calls;
     std::vector<Scaled> residual = residual_on(e, s, sp);
-    v["JAC_X_PIECES"] = "";
-    for (size_t j = 0; j < e.x.size(); ++j) {
-        Body b = print_sections(e.dag, {state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j))}, helpers, ctx);
-        calls += jac_x_piece(v, m, tpl, ctx, j, "the jac_x bracket G", b, ", a, G");
-        main_body.ops += b.ops;
-    }
-    main_body.code.push_back(calls);
+    std::vector<std::vector<Assignment>> columns;
+    for (size_t j = 0; j < e.x.size(); ++j) columns.push_back(state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j)));
+    const Body b = columns_in_pieces(v, tpl, e.dag, columns, "G", helpers, ctx);
+    main_body.code.push_back(b.code[0]);
+    main_body.ops += b.ops;
+    main_body.temps += b.temps;
     return main_body;
 }
 
@@ -415,6 +498,15 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     Body main_body = print_sections(dag, {pivots, jac.workspace}, helpers, ctx);
     std::string calls;
     v["JAC_X_PIECES"] = "";
+    long columns_ops = 0;
+    for (const auto &column : jac.columns) columns_ops += dag.operation_count(values_of(column));
+    if (columns_ops > kMaxOperationsPerFunction) {
+        const Body b = columns_in_pieces(v, tpl, dag, jac.columns, "J", helpers, ctx);
+        main_body.code.push_back(b.code[0]);
+        main_body.ops += b.ops;
+        main_body.temps += b.temps;
+        return main_body;
+    }
     for (size_t j = 0; j < jac.columns.size(); ++j) {
         Body b = print_sections(dag, {jac.columns[j]}, helpers, ctx);
         calls += jac_x_piece(v, m, tpl, ctx, j,
@@ -425,14 +517,6 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     }
     main_body.code.push_back(calls);
     return main_body;
-}
-
-// The values of assignments, for Dag::operation_count.
-std::vector<Scaled> values_of(const std::vector<Assignment> &a)
-{
-    std::vector<Scaled> r;
-    for (const Assignment &x : a) r.push_back(x.value);
-    return r;
 }
 
 // <model>_linearization of M udot = f: section 1 M (lower) and f at the point, and the rows of
@@ -530,7 +614,7 @@ void body_pose_values(TemplateValues &v, EmittedModel &out, const MechModel &m, 
     v["BODY_NAMES"] = join(names, ", ");
     v["BODY_NAMES_REF"] = names.empty() ? "NULL" : m.name + "_body_names";
     v["BODY_POSES_REF"] = names.empty() ? "NULL" : m.name + "_body_poses_any";
-    if (!names.empty()) set_body(v, out, "BODY_POSES_BODY", "body_poses", function_body(m, {poses}, helpers, ctx));
+    if (!names.empty()) set_body(v, out, "BODY_POSES_BODY", "body_poses", split_function_body(v, out, m, poses, "body_poses", {"r"}, helpers, ctx));
 }
 
 // <model>_joint_origins: the origin of each joint (model/skeleton.h), 3 values each; with
@@ -567,7 +651,8 @@ void joint_values(TemplateValues &v, EmittedModel &out, const MechModel &m, std:
     v["JOINT_PARENTS_REF"] = any ? m.name + "_joint_parents" : "NULL";
     v["POINT_JOINTS_REF"] = any && !m.points.empty() ? m.name + "_point_joints" : "NULL";
     v["JOINT_ORIGINS_REF"] = any ? m.name + "_joint_origins_any" : "NULL";
-    if (any) set_body(v, out, "JOINT_ORIGINS_BODY", "joint_origins", function_body(m, {origins}, helpers, ctx));
+    if (any) set_body(v, out, "JOINT_ORIGINS_BODY", "joint_origins",
+                      split_function_body(v, out, m, origins, "joint_origins", {"r"}, helpers, ctx));
 }
 
 }  // namespace
@@ -589,6 +674,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     TemplateValues v = interface_values(m, ctx);
     EmittedModel out;
     out.real_bytes = real == RealType::Float ? 4 : 8;
+    out.piece_template = ctx.instantiate(tpl.piece_c);
     std::set<std::string> helpers;
     start_function(out);
     const size_t n = s.n, nq = m.coords.size(), nx = nq + n;
@@ -619,6 +705,9 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         SpelledSystem sp;
         Body mass_forcing;
         const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx);
+        if (mass_forcing.ops > kMaxPieceOperations)
+            mass_forcing = split_body(v, out.piece_template, e.dag, mass_forcing_assignments(sp, n), "mass_forcing_lower", {"M", "f"}, !blocks.empty(),
+                                      helpers, ctx);
         // the local arrays of model.c.in's functions, in reals: M, f (rhs); M, f, a, G, column
         // (jac_x); M, f, G, column and a where it is solved for (jac_u); d and mii (the articulated ones)
         const long nn = static_cast<long>(n * n), nl = static_cast<long>(n), nxl = static_cast<long>(nx),
@@ -825,7 +914,8 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["MASS_FORCING_BODY"] = "";
         v["MASS_FORCING_OPS"] = v["MASS_FORCING_LOWER_OPS"];
     }
-    set_body(v, out, "ENERGY_BODY", "energy", function_body(m, {{{"*T", s.kinetic}, {"*U", s.potential}}}, helpers, ctx, blocks),
+    set_body(v, out, "ENERGY_BODY", "energy",
+             split_function_body(v, out, m, {{"*T", s.kinetic}, {"*U", s.potential}}, "energy", {"T", "U"}, helpers, ctx, blocks),
              out.solve_reals);
     set_body(v, out, "KINEMATIC_BODY", "kinematic", function_body(m, {indexed("qdot", s.kinematic)}, helpers, ctx, blocks),
              out.solve_reals);
@@ -876,7 +966,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         point_names.push_back("\"" + m.points[k].name + "\"");
         point_list.push_back(m.points[k].name);
     }
-    set_body(v, out, "POSITIONS_BODY", "positions", function_body(m, {pos}, helpers, ctx));
+    set_body(v, out, "POSITIONS_BODY", "positions", split_function_body(v, out, m, pos, "positions", {"r"}, helpers, ctx));
     body_pose_values(v, out, m, helpers, ctx);
     joint_values(v, out, m, helpers, ctx);
     v["MECHANICAL"] = "1";

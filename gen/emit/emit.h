@@ -44,6 +44,7 @@ struct EmittedModel {
     std::chrono::steady_clock::time_point mark;  // start of the function being emitted
     long real_bytes = 8;   // sizeof the emitted real type
     long solve_reals = 0;  // the reals of W and of the kinematic solve's frame, in every function that calls it
+    std::string piece_template;  // piece.c.in in the model's real type, for the functions emitted in pieces
 };
 
 // The C of one model in the real type `real` (the print context of every function).
