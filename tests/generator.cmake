@@ -55,8 +55,9 @@ set_tests_properties(gen_stability_decimal PROPERTIES TIMEOUT 120)
 add_test(NAME gen_stability_unknown_method COMMAND eomgen stability --method nosuch)
 set_tests_properties(gen_stability_unknown_method PROPERTIES WILL_FAIL TRUE)
 
-# A model whose jac_x exceeds the per-function operation budget is emitted in pieces; the
-# 20-link pendulum (scripts/nlink.sh) is generated at build time and its jac_x checked.
+# A model whose jac_x exceeds the per-function operation budget is emitted in pieces, and its
+# mass_forcing too (emit/function_splitter.h); the 20-link pendulum (scripts/nlink.sh) is generated
+# at build time and its jac_x and M checked.
 set(_pieces_dir ${CMAKE_CURRENT_BINARY_DIR}/pieces)
 add_custom_command(
   OUTPUT ${_pieces_dir}/nlink_planar_20.c ${_pieces_dir}/nlink_planar_20.h
@@ -72,7 +73,15 @@ target_include_directories(gen_pieces_test PRIVATE ${_pieces_dir})
 target_compile_options(gen_pieces_test PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(gen_pieces_test PRIVATE eom_runtime)
 add_test(NAME gen_jac_x_in_pieces COMMAND gen_pieces_test)
-add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_20_jac_x_column39(" ${_pieces_dir}/nlink_planar_20.c)
+add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_20_jac_x_piece1(" ${_pieces_dir}/nlink_planar_20.c)
+
+# Functions emitted in pieces (emit/function_splitter.h, eomgen --piece-operations) against the same
+# functions printed whole, and a broken workspace store caught (tests/gen/split_pieces.sh).
+add_test(NAME gen_split_pieces
+  COMMAND bash ${EOM_GEN_TESTS}/split_pieces.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
+          ${PROJECT_SOURCE_DIR}/scripts/nlink.sh ${PROJECT_SOURCE_DIR}/scripts/tree.sh ${PROJECT_SOURCE_DIR}/runtime
+          ${EOM_GEN_TESTS}/split_pieces.c)
+set_tests_properties(gen_split_pieces PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
 # The skeleton of a 30-link chain (model/skeleton.h): every point hangs from the one before it, the
 # first from the origin. Expanding the chain's positions to compare them costs 2^n; the test's

@@ -63,6 +63,8 @@ const char *const kUsage =
     "                    default) takes the articulated-body recursion where the model admits it and\n"
     "                    it counts fewer operations than M, f and the LDL^T solve; articulated takes\n"
     "                    it wherever the model admits it; mass_matrix never (docs/generator.md)\n"
+    "  --piece-operations N  print a function longer than N operations (default 2000) as piece\n"
+    "                    functions of at most N each that hand values on through a workspace\n"
     "  --timings         print the wall time of each generation stage (to stderr)\n"
     "  --symbol-offset N make N symbols first (the output must not change: a determinism test)\n"
     "  -h, --help        this text\n"
@@ -82,6 +84,7 @@ struct Options {
     bool timings = false;
     long symbol_offset = 0;
     SpellingChoice spelling = SpellingChoice::automatic;
+    long piece_operations = kDefaultPieceOperations;
 };
 
 // Wall time of each generation stage, printed to stderr with --timings.
@@ -155,6 +158,11 @@ Options parse_args(int argc, char **argv)
                 o.spelling = SpellingChoice::mass_matrix;
             else
                 usage_error("--spelling takes auto, articulated or mass_matrix, not '" + v + "'");
+        } else if (a == "--piece-operations") {
+            const std::string n = value("--piece-operations");
+            const bool digits = !n.empty() && n.size() <= 9 && n.find_first_not_of("0123456789") == std::string::npos;
+            o.piece_operations = digits ? std::strtol(n.c_str(), nullptr, 10) : 0;
+            if (o.piece_operations < 1) usage_error("--piece-operations takes a whole number from 1 to 999999999, not '" + n + "'");
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a == "--timings") {
@@ -236,8 +244,9 @@ int generate(const Options &opt)
         tpl.source_name = base_name(opt.input);
         tpl.real = opt.real;
         tpl.spelling = opt.spelling;
+        tpl.piece_operations = opt.piece_operations;
         tpl.digest_input += '\0' + tpl.source_name + '\0' + (tpl.real ? real_type_name(*tpl.real) : "") + '\0' +
-                            std::to_string(static_cast<int>(opt.spelling));
+                            std::to_string(static_cast<int>(opt.spelling)) + '\0' + std::to_string(opt.piece_operations);
         GenerationCache cache(opt.check ? "" : opt.cache_dir);
         const std::string gen_digest = opt.cache_dir.empty() ? "" : generator_digest();
 

@@ -99,26 +99,20 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
     return {b.code, b.operations, b.temporaries};
 }
 
-// Functions longer than this are printed as piece functions of at most this many operations
-// (function_splitter.h). gcc -O2's time per operation grows with the length of a function: on the
-// planar chains' mass_forcing 0.19 ms at 5,200 operations, 0.35 ms at 11,300; the 30-link jac_x
-// compiles in 9.6 s in pieces of 2,000, 11.4 s in pieces of 4,000, 12.6 s in pieces of 8,000
-// (bench/compile.md).
-const long kMaxPieceOperations = 2000;
-
 // The body of <model>_<fn>, which writes its outputs through the pointer parameters `params`
 // (passed the arguments `args`, by default the same names): as printed where it has at most
-// kMaxPieceOperations, else a workspace w and the calls of piece functions <model>_<fn>_piece<k>,
+// max_operations, else a workspace w and the calls of piece functions <model>_<fn>_piece<k>,
 // whose definitions (piece_template filled) are appended to v["SPLIT_PIECES"]. The pieces read
-// W where with_W (the kinematic solve's result). temps counts the workspace and the temporaries
+// W where with_W (the kinematic solve's result); always_pieces: a piece function even where one
+// suffices (the caller's body has temporaries of its own). temps counts the workspace and the temporaries
 // of the largest piece, the stack the function needs beside its own arrays.
-Body split_body(TemplateValues &v, const std::string &piece_template, Dag &dag, const std::vector<Assignment> &outputs,
+Body split_body(TemplateValues &v, const std::string &piece_template, long max_operations, Dag &dag, const std::vector<Assignment> &outputs,
                 const std::string &fn, const std::vector<std::string> &params, bool with_W, std::set<std::string> &helpers,
-                const PrintContext &ctx, std::vector<std::string> args = {})
+                const PrintContext &ctx, std::vector<std::string> args = {}, bool always_pieces = false)
 {
-    const SplitFunction split = split_function(dag, outputs, ctx, kMaxPieceOperations);
+    const SplitFunction split = split_function(dag, outputs, ctx, max_operations);
     helpers.insert(split.helpers.begin(), split.helpers.end());
-    if (split.pieces.size() == 1) return {{split.pieces[0].code}, split.operations, split.pieces[0].temporaries};
+    if (split.pieces.size() == 1 && !always_pieces) return {{split.pieces[0].code}, split.operations, split.pieces[0].temporaries};
     if (args.empty()) args = params;
     std::string decls = ctx.type() + " *w", call = "w", voids = " (void)w;";
     for (size_t k = 0; k < params.size(); ++k)
@@ -154,7 +148,7 @@ Body split_function_body(TemplateValues &v, EmittedModel &out, const SystemInter
     bind_inverse_blocks(dag, blocks);
     std::vector<Assignment> assigns;
     for (const auto &e : entries) assigns.push_back({e.first, dag.from_ginac(e.second)});
-    return split_body(v, out.piece_template, dag, assigns, fn, params, !blocks.empty(), helpers, ctx);
+    return split_body(v, out.piece_template, out.piece_operations, dag, assigns, fn, params, !blocks.empty(), helpers, ctx);
 }
 
 Entries indexed(const std::string &array, const std::vector<GiNaC::ex> &values)
@@ -397,6 +391,7 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl, RealType real)
     EmittedModel out;
     out.real_bytes = real == RealType::Float ? 4 : 8;
     out.piece_template = ctx.instantiate(tpl.piece_c);
+    out.piece_operations = tpl.piece_operations;
     std::set<std::string> helpers;
     start_function(out);
     explicit_bodies(v, out, m, m.rhs, helpers, ctx);
@@ -465,7 +460,7 @@ Body columns_in_pieces(TemplateValues &v, const Templates &tpl, Dag &dag, const 
     std::vector<Assignment> all;
     for (const auto &column : columns)
         for (const Assignment &g : column) all.push_back({target + g.lhs.substr(g.lhs.find('[')), g.value});
-    return split_body(v, ctx.instantiate(tpl.piece_c), dag, all, "jac_x", {"a", target}, !v["W_ARG"].empty(), helpers, ctx);
+    return split_body(v, ctx.instantiate(tpl.piece_c), tpl.piece_operations, dag, all, "jac_x", {"a", target}, !v["W_ARG"].empty(), helpers, ctx, {}, true);
 }
 
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
@@ -675,6 +670,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
     EmittedModel out;
     out.real_bytes = real == RealType::Float ? 4 : 8;
     out.piece_template = ctx.instantiate(tpl.piece_c);
+    out.piece_operations = tpl.piece_operations;
     std::set<std::string> helpers;
     start_function(out);
     const size_t n = s.n, nq = m.coords.size(), nx = nq + n;
@@ -705,8 +701,8 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         SpelledSystem sp;
         Body mass_forcing;
         const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx);
-        if (mass_forcing.ops > kMaxPieceOperations)
-            mass_forcing = split_body(v, out.piece_template, e.dag, mass_forcing_assignments(sp, n), "mass_forcing_lower", {"M", "f"}, !blocks.empty(),
+        if (mass_forcing.ops > out.piece_operations)
+            mass_forcing = split_body(v, out.piece_template, out.piece_operations, e.dag, mass_forcing_assignments(sp, n), "mass_forcing_lower", {"M", "f"}, !blocks.empty(),
                                       helpers, ctx);
         // the local arrays of model.c.in's functions, in reals: M, f (rhs); M, f, a, G, column
         // (jac_x); M, f, G, column and a where it is solved for (jac_u); d and mii (the articulated ones)

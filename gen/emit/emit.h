@@ -16,6 +16,11 @@
 
 namespace eomgen {
 
+// gcc -O2's time per operation grows with the length of a function: on the planar chains'
+// mass_forcing 0.19 ms at 5,200 operations, 0.35 ms at 11,300; the 30-link jac_x compiles in 9.6 s
+// in pieces of 2,000 operations, 11.4 s in pieces of 4,000, 12.6 s in pieces of 8,000 (bench/compile.md).
+const long kDefaultPieceOperations = 2000;
+
 struct Templates {
     std::string model_h, model_c, registry_c, piece_c;
     std::string digest_input;  // all template text, for the regeneration cache
@@ -24,6 +29,9 @@ struct Templates {
     // without one
     std::optional<RealType> real;
     SpellingChoice spelling = SpellingChoice::automatic;  // eomgen --spelling (spelling.h)
+    // eomgen --piece-operations: the longest function printed whole, in operations; a longer one
+    // is printed as piece functions of at most this length (emit/function_splitter.h)
+    long piece_operations = kDefaultPieceOperations;
 };
 Templates load_templates(const std::string &dir);  // throws std::runtime_error
 
@@ -45,6 +53,7 @@ struct EmittedModel {
     long real_bytes = 8;   // sizeof the emitted real type
     long solve_reals = 0;  // the reals of W and of the kinematic solve's frame, in every function that calls it
     std::string piece_template;  // piece.c.in in the model's real type, for the functions emitted in pieces
+    long piece_operations = kDefaultPieceOperations;  // Templates::piece_operations
 };
 
 // The C of one model in the real type `real` (the print context of every function).

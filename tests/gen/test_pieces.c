@@ -1,8 +1,9 @@
-/* A jac_x large enough to be emitted in pieces (one function per column of the bracket G, see
- * gen/emit.cpp) must still be the Jacobian of the rhs: checked against central differences, and
+/* A jac_x large enough to be emitted in pieces (the columns of the bracket G as one function cut
+ * into piece functions that share a workspace, gen/emit/emit.cpp and function_splitter.h) must
+ * still be the Jacobian of the rhs: checked against central differences, and
  * the model's energy must be conserved by the rhs it belongs to (d(T+U)/dt = 0 along xdot); its
  * mass_forcing's M (the Newton-Euler spelling, as every model beyond kNestedMaxCoordinates that
- * has the residual) must be the Hessian of T in the rates. */
+ * has the residual; in pieces at this size) must be the Hessian of T in the rates. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
