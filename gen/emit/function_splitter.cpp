@@ -1,6 +1,7 @@
 #include "emit/function_splitter.h"
 
 #include <algorithm>
+#include <set>
 #include <unordered_map>
 
 #include "emit/c_printer.h"
@@ -34,6 +35,7 @@ SplitFunction split_function(Dag &dag, const std::vector<Assignment> &outputs, c
     auto temporary = [&](int id) { return static_cast<size_t>(id) < whole.temporary.size() && whole.temporary[static_cast<size_t>(id)]; };
     // the temporaries each statement's text reads: below its node, down to the next temporaries
     std::unordered_map<int, std::string> stored;  // node -> its workspace element
+    std::unordered_map<int, size_t> last_use;     // node -> the last run that reads it
     std::vector<std::vector<int>> stores(runs);   // per run, the nodes it stores, in printed order
     for (size_t i = 0; i < st.size(); ++i) {
         const int root = st[i].node >= 0 ? st[i].node : dag.node_of(outputs[static_cast<size_t>(st[i].output)].value);
@@ -51,19 +53,31 @@ SplitFunction split_function(Dag &dag, const std::vector<Assignment> &outputs, c
                 continue;
             }
             const size_t r = run_of_node.at(id);
-            if (r == run_of[i] || stored.count(id)) continue;
+            if (r == run_of[i]) continue;
+            last_use[id] = std::max(last_use[id], run_of[i]);
+            if (stored.count(id)) continue;
             stored[id] = "";
             stores[r].push_back(id);
         }
     }
-    // workspace elements in the order the values are computed
-    for (size_t i = 0; i < st.size(); ++i)
-        if (st[i].node >= 0 && stored.count(st[i].node))
-            stored[st[i].node] = PrintContext::element(workspace, static_cast<size_t>(out.workspace++));
     std::unordered_map<int, size_t> order;
     for (size_t i = 0; i < st.size(); ++i)
         if (st[i].node >= 0) order[st[i].node] = i;
     for (std::vector<int> &r : stores) std::sort(r.begin(), r.end(), [&](int a, int b) { return order.at(a) < order.at(b); });
+    // workspace elements: a run's stores take the lowest elements whose values no run from this
+    // one on reads (a run reads all it reads before its stores, which come last in its code)
+    std::vector<std::vector<long>> freed(runs + 1);  // per run, the elements free from its start on
+    std::set<long> free;
+    for (size_t r = 0; r < runs; ++r) {
+        free.insert(freed[r].begin(), freed[r].end());
+        for (int id : stores[r]) {
+            long k = out.workspace;
+            if (!free.empty()) k = *free.begin(), free.erase(free.begin());
+            else ++out.workspace;
+            stored[id] = PrintContext::element(workspace, static_cast<size_t>(k));
+            freed[last_use.at(id) + 1].push_back(k);
+        }
+    }
     std::unordered_map<int, std::string> known;
     size_t next = 0;
     for (size_t r = 0; r < runs; ++r) {
