@@ -104,11 +104,12 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
 // max_operations, else a workspace w and the calls of piece functions <model>_<fn>_piece<k>,
 // whose definitions (piece_template filled) are appended to v["SPLIT_PIECES"]. The pieces read
 // W where with_W (the kinematic solve's result); always_pieces: a piece function even where one
-// suffices (the caller's body has temporaries of its own). temps counts the workspace and the temporaries
+// suffices (the caller's body has temporaries of its own); what: the pieces' comment says what
+// the function computes. temps counts the workspace and the temporaries
 // of the largest piece, the stack the function needs beside its own arrays.
 Body split_body(TemplateValues &v, const std::string &piece_template, long max_operations, Dag &dag, const std::vector<Assignment> &outputs,
                 const std::string &fn, const std::vector<std::string> &params, bool with_W, std::set<std::string> &helpers,
-                const PrintContext &ctx, std::vector<std::string> args = {}, bool always_pieces = false)
+                const PrintContext &ctx, std::vector<std::string> args = {}, bool always_pieces = false, const std::string &what = "")
 {
     const SplitFunction split = split_function(dag, outputs, ctx, max_operations);
     helpers.insert(split.helpers.begin(), split.helpers.end());
@@ -125,7 +126,8 @@ Body split_body(TemplateValues &v, const std::string &piece_template, long max_o
         TemplateValues pv = v;
         pv["PIECE_NAME"] = v["MODEL"] + "_" + fn + "_piece" + std::to_string(k);
         pv["PIECE_COMMENT"] = "part " + std::to_string(k + 1) + " of " + std::to_string(split.pieces.size()) + " of " + v["MODEL"] + "_" + fn +
-                              " (values for later parts in w); " + std::to_string(piece.operations) + " operations";
+                              (what.empty() ? "" : ", " + what) + " (values for later parts in w); " + std::to_string(piece.operations) +
+                              " operations";
         pv["PIECE_BODY"] = piece.code;
         pv["PIECE_W_PARAM"] = with_W ? v["W_PARAM"] : "";
         pv["PIECE_W_VOID"] = with_W ? v["W_VOID"] : "";
@@ -398,9 +400,10 @@ EmittedModel emit_model(const OdeSystem &m, const Templates &tpl, RealType real)
     return finish(v, out, m, tpl, helpers, ctx);
 }
 
-// Compilers take time superlinear in the length of one function (gcc -O2: 30 s for 17k operations),
-// so a larger jac_x is emitted as one function per column of the bracket G, each with its own CSE.
-// That recomputes some kinematics per column but keeps compile time linear in the model size.
+// The largest jac_x printed as one function (or as one piece function per column of the
+// bracket G): a larger one is printed as the columns' CSE cut into pieces (columns_in_pieces),
+// which computes the kinematics the columns share once, and keeps compile time linear in the
+// model's size.
 const long kMaxOperationsPerFunction = 12000;
 
 namespace {
@@ -455,12 +458,12 @@ std::vector<Scaled> values_of(const std::vector<Assignment> &a)
 // write the array `target` (their G): CSE runs over all the columns together, so the kinematics
 // they share is computed once and handed on through the workspace. The pieces read a.
 Body columns_in_pieces(TemplateValues &v, const Templates &tpl, Dag &dag, const std::vector<std::vector<Assignment>> &columns,
-                       const std::string &target, std::set<std::string> &helpers, const PrintContext &ctx)
+                       const std::string &target, const std::string &what, std::set<std::string> &helpers, const PrintContext &ctx)
 {
     std::vector<Assignment> all;
     for (const auto &column : columns)
         for (const Assignment &g : column) all.push_back({target + g.lhs.substr(g.lhs.find('[')), g.value});
-    return split_body(v, ctx.instantiate(tpl.piece_c), tpl.piece_operations, dag, all, "jac_x", {"a", target}, !v["W_ARG"].empty(), helpers, ctx, {}, true);
+    return split_body(v, ctx.instantiate(tpl.piece_c), tpl.piece_operations, dag, all, "jac_x", {"a", target}, !v["W_ARG"].empty(), helpers, ctx, {}, true, what);
 }
 
 Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOfMotion &s, const Spellings &spellings,
@@ -476,7 +479,7 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
     std::vector<Scaled> residual = residual_on(e, s, sp);
     std::vector<std::vector<Assignment>> columns;
     for (size_t j = 0; j < e.x.size(); ++j) columns.push_back(state_bracket(e.dag, residual, q, qd, "G", static_cast<int>(j)));
-    const Body b = columns_in_pieces(v, tpl, e.dag, columns, "G", helpers, ctx);
+    const Body b = columns_in_pieces(v, tpl, e.dag, columns, "G", "the jac_x bracket G", helpers, ctx);
     main_body.code.push_back(b.code[0]);
     main_body.ops += b.ops;
     main_body.temps += b.temps;
@@ -485,7 +488,8 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
 
 // jac_x of the articulated spelling in pieces (articulated_jacobian.h): the body's sections are
 // the pivots d, then udot and the recursion's factors into the workspace a, then the calls of the
-// pieces, each of which writes its column of J.
+// pieces: one per column of J where the columns count at most kMaxOperationsPerFunction in all,
+// else the columns as one function cut into pieces (columns_in_pieces).
 Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac,
                                     const std::vector<Assignment> &pivots, const Templates &tpl, std::set<std::string> &helpers,
                                     const PrintContext &ctx)
@@ -493,10 +497,12 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     Body main_body = print_sections(dag, {pivots, jac.workspace}, helpers, ctx);
     std::string calls;
     v["JAC_X_PIECES"] = "";
+    const std::string what = std::string("jac_x: the ") + (jac.recursive ? "recursive" : "derived") +
+                             " Newton-Euler residual's derivative, solved by the articulated-body recursion";
     long columns_ops = 0;
     for (const auto &column : jac.columns) columns_ops += dag.operation_count(values_of(column));
     if (columns_ops > kMaxOperationsPerFunction) {
-        const Body b = columns_in_pieces(v, tpl, dag, jac.columns, "J", helpers, ctx);
+        const Body b = columns_in_pieces(v, tpl, dag, jac.columns, "J", what, helpers, ctx);
         main_body.code.push_back(b.code[0]);
         main_body.ops += b.ops;
         main_body.temps += b.temps;
@@ -504,10 +510,7 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     }
     for (size_t j = 0; j < jac.columns.size(); ++j) {
         Body b = print_sections(dag, {jac.columns[j]}, helpers, ctx);
-        calls += jac_x_piece(v, m, tpl, ctx, j,
-                             std::string("jac_x: the ") + (jac.recursive ? "recursive" : "derived") +
-                                 " Newton-Euler residual's derivative, solved by the articulated-body recursion",
-                             b, ", a, J");
+        calls += jac_x_piece(v, m, tpl, ctx, j, what, b, ", a, J");
         main_body.ops += b.ops;
     }
     main_body.code.push_back(calls);
