@@ -34,13 +34,14 @@ public:
         SectionedBody out;
         long output = 0;
         for (size_t k = 0; k < sections.size(); ++k) {
+            section_ = k;
             temps_.clear();
             std::string assigns;
             for (size_t i = 0; i < sections[k].size(); ++i, ++output) {
                 emit_temporaries(roots[k][i]);
                 const long before = body_.operations;
                 assigns += statement("    " + sections[k][i].lhs + " = ", ref(roots[k][i]));
-                statements_.push_back({-1, output, body_.operations - before});
+                statements_.push_back({-1, output, body_.operations - before, k});
             }
             out.code.push_back(temps_ + assigns);
         }
@@ -58,6 +59,7 @@ private:
     std::string prefix_;
     const std::unordered_map<int, std::string> *known_;
     std::vector<PrintedStatement> statements_;
+    size_t section_ = 0;  // the section being printed
     std::vector<int> uses_;
     std::vector<int> temp_;  // temporary index of a node, or -1 while it is inline / not yet emitted
     std::vector<char> wants_temp_;
@@ -147,7 +149,7 @@ private:
             std::string text = expr(id);
             temp_[static_cast<size_t>(id)] = ntemps_;
             temps_ += statement("    const " + ctx_.type() + " " + prefix_ + std::to_string(ntemps_++) + " = ", text);
-            statements_.push_back({id, -1, body_.operations - before});
+            statements_.push_back({id, -1, body_.operations - before, section_});
         });
     }
 

@@ -35,6 +35,7 @@ struct PrintedStatement {
     int node = -1;
     long output = -1;
     long operations = 0;
+    size_t section = 0;
 };
 
 // A function computed in stages with C code between them (e.g. factorize M, then use the solution):

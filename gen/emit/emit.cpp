@@ -100,26 +100,33 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
 }
 
 // The body of <model>_<fn>, which writes its outputs through the pointer parameters `params`
-// (passed the arguments `args`, by default the same names): as printed where it has at most
-// max_operations, else a workspace w and the calls of piece functions <model>_<fn>_piece<k>,
-// whose definitions (piece_template filled) are appended to v["SPLIT_PIECES"]. The pieces read
-// W where with_W (the kinematic solve's result); always_pieces: a piece function even where one
-// suffices (the caller's body has temporaries of its own); what: the pieces' comment says what
-// the function computes. temps counts the workspace and the temporaries
-// of the largest piece, the stack the function needs beside its own arrays.
-Body split_body(TemplateValues &v, const std::string &piece_template, long max_operations, Dag &dag, const std::vector<Assignment> &outputs,
-                const std::string &fn, const std::vector<std::string> &params, bool with_W, std::set<std::string> &helpers,
-                const PrintContext &ctx, std::vector<std::string> args = {}, bool always_pieces = false, const std::string &what = "")
+// (passed the arguments `args`, by default the same names), in sections (c_printer.h): as printed
+// where it has at most max_operations, else a workspace w and, per section, the calls of its piece
+// functions <model>_<fn>_piece<k>, whose definitions (piece_template filled) are appended to
+// v["SPLIT_PIECES"]. The pieces read W where with_W (the kinematic solve's result);
+// always_pieces: piece functions even where the function is short (the caller's body has
+// temporaries of its own); what: the pieces' comment says what the function computes. temps
+// counts the workspace and the temporaries of the largest piece, the stack the function needs
+// beside its own arrays.
+Body split_sections_body(TemplateValues &v, const std::string &piece_template, long max_operations, Dag &dag,
+                         const std::vector<std::vector<Assignment>> &sections, const std::string &fn,
+                         const std::vector<std::string> &params, bool with_W, std::set<std::string> &helpers, const PrintContext &ctx,
+                         std::vector<std::string> args = {}, bool always_pieces = false, const std::string &what = "")
 {
-    const SplitFunction split = split_function(dag, outputs, ctx, max_operations);
+    const SplitFunction split = split_function(dag, sections, ctx, max_operations);
     helpers.insert(split.helpers.begin(), split.helpers.end());
-    if (split.pieces.size() == 1 && !always_pieces) return {{split.pieces[0].code}, split.operations, split.pieces[0].temporaries};
+    if (!split.cut && !always_pieces) {
+        Body b{{}, split.operations, split.pieces[0].temporaries};
+        for (const SplitPiece &piece : split.pieces) b.code.push_back(piece.code);
+        return b;
+    }
     if (args.empty()) args = params;
     std::string decls = ctx.type() + " *w", call = "w", voids = " (void)w;";
     for (size_t k = 0; k < params.size(); ++k)
         decls += ", " + ctx.type() + " *" + params[k], call += ", " + args[k], voids += " (void)" + params[k] + ";";
     const std::string w_arg = with_W ? ", W" : "";
-    std::string code = "    " + ctx.type() + " w[" + std::to_string(std::max(1L, split.workspace)) + "];\n";
+    std::vector<std::string> code(sections.size());
+    code[0] = "    " + ctx.type() + " w[" + std::to_string(std::max(1L, split.workspace)) + "];\n";
     long temps = 0;
     for (size_t k = 0; k < split.pieces.size(); ++k) {
         const SplitPiece &piece = split.pieces[k];
@@ -134,10 +141,19 @@ Body split_body(TemplateValues &v, const std::string &piece_template, long max_o
         pv["PIECE_PARAMS"] = decls;
         pv["PIECE_VOIDS"] = voids;
         v["SPLIT_PIECES"] += fill_template("piece.c.in", piece_template, pv) + "\n";
-        code += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + w_arg + ", " + call + ");\n";
+        code[split.section[k]] += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + w_arg + ", " + call + ");\n";
         temps = std::max(temps, piece.temporaries);
     }
-    return {{code}, split.operations, temps + split.workspace};
+    return {code, split.operations, temps + split.workspace};
+}
+
+// split_sections_body of a function of one section.
+Body split_body(TemplateValues &v, const std::string &piece_template, long max_operations, Dag &dag, const std::vector<Assignment> &outputs,
+                const std::string &fn, const std::vector<std::string> &params, bool with_W, std::set<std::string> &helpers,
+                const PrintContext &ctx, std::vector<std::string> args = {}, bool always_pieces = false, const std::string &what = "")
+{
+    return split_sections_body(v, piece_template, max_operations, dag, {outputs}, fn, params, with_W, helpers, ctx, std::move(args),
+                               always_pieces, what);
 }
 
 // function_body of one section, in pieces where it is long (split_body).
@@ -744,7 +760,12 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             return rows;
         };
         if (aba_rhs)
-            set_body(v, out, "RHS_BODY", "rhs", print_sections(e.dag, {pivots, udot_rows("xdot", {})}, helpers, ctx), 2 * nl);
+            // rhs, which integrators call most, in pieces of 6 times the length of the others':
+            // its workspace's loads and stores are not timed below that (bench/compile.md)
+            set_body(v, out, "RHS_BODY", "rhs",
+                     split_sections_body(v, out.piece_template, 6 * out.piece_operations, e.dag, {pivots, udot_rows("xdot", {})}, "rhs",
+                                         {"d", "mii", "xdot"}, !blocks.empty(), helpers, ctx),
+                     2 * nl);
         else
             set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);
         bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false, jac_u_solved = false;

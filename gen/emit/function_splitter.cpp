@@ -11,21 +11,37 @@ namespace eomgen {
 SplitFunction split_function(Dag &dag, const std::vector<Assignment> &outputs, const PrintContext &ctx, long max_operations,
                              const std::string &workspace)
 {
-    SectionedBody whole = print_function_sections(dag, {outputs}, ctx);
+    return split_function(dag, std::vector<std::vector<Assignment>>{outputs}, ctx, max_operations, workspace);
+}
+
+SplitFunction split_function(Dag &dag, const std::vector<std::vector<Assignment>> &sections, const PrintContext &ctx,
+                             long max_operations, const std::string &workspace)
+{
+    SectionedBody whole = print_function_sections(dag, sections, ctx);
     SplitFunction out;
     out.helpers = whole.helpers;
     if (whole.operations <= max_operations) {
-        out.pieces.push_back({whole.code[0], whole.operations, whole.temporaries});
+        for (size_t k = 0; k < sections.size(); ++k) {
+            out.pieces.push_back({whole.code[k], k == 0 ? whole.operations : 0, k == 0 ? whole.temporaries : 0});
+            out.section.push_back(k);
+        }
         out.operations = whole.operations;
         return out;
     }
+    out.cut = true;
+    std::vector<Assignment> outputs;
+    for (const auto &sec : sections) outputs.insert(outputs.end(), sec.begin(), sec.end());
     // the run of every statement, in the printed order
     const std::vector<PrintedStatement> &st = whole.statements;
     std::vector<size_t> run_of(st.size());
     size_t runs = 1;
     long in_run = 0;
+    std::vector<size_t> section_of_run{st.empty() ? 0 : st[0].section};
     for (size_t i = 0; i < st.size(); ++i) {
-        if (in_run > 0 && in_run + st[i].operations > max_operations) ++runs, in_run = 0;
+        if ((in_run > 0 && in_run + st[i].operations > max_operations) || st[i].section != section_of_run.back()) {
+            ++runs, in_run = 0;
+            section_of_run.push_back(st[i].section);
+        }
         in_run += st[i].operations;
         run_of[i] = runs - 1;
     }
@@ -87,6 +103,7 @@ SplitFunction split_function(Dag &dag, const std::vector<Assignment> &outputs, c
         for (int id : stores[r]) section.push_back({stored.at(id), {1, id}});
         SectionedBody b = print_function_sections(dag, {section}, ctx, "t", &known);
         out.pieces.push_back({b.code[0], b.operations, b.temporaries});
+        out.section.push_back(section_of_run[r]);
         out.operations += b.operations;
         out.helpers.insert(b.helpers.begin(), b.helpers.end());
         for (int id : stores[r]) known[id] = stored.at(id);

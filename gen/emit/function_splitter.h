@@ -30,6 +30,8 @@ struct SplitPiece {
 
 struct SplitFunction {
     std::vector<SplitPiece> pieces;  // one piece: the function is small enough as it is
+    std::vector<size_t> section;     // per piece, the section whose outputs it writes
+    bool cut = false;                // false: one piece per section, each section's code as printed whole
     long workspace = 0;              // elements of the workspace the pieces share
     long operations = 0;             // all pieces
     std::set<std::string> helpers;
@@ -39,6 +41,11 @@ struct SplitFunction {
 // than that is a piece of its own), the workspace named `workspace` in the code.
 SplitFunction split_function(Dag &dag, const std::vector<Assignment> &outputs, const PrintContext &ctx, long max_operations,
                              const std::string &workspace = "w");
+// The same for a function in sections (c_printer.h): no piece spans two sections, so that the
+// caller's code between two sections runs between their pieces. One piece per section where the
+// whole function has at most max_operations.
+SplitFunction split_function(Dag &dag, const std::vector<std::vector<Assignment>> &sections, const PrintContext &ctx,
+                             long max_operations, const std::string &workspace = "w");
 
 }  // namespace eomgen
 
