@@ -4,7 +4,7 @@
 # Each model is generated twice, with --piece-operations 40 (every function beyond 40 operations
 # in pieces) and with no limit that it reaches; the split copy must hold the pieces of
 # mass_forcing_lower, energy, positions and joint_origins (and body_poses where the model has
-# bodies), compile under the strict flags and agree with the whole copy. Then one workspace store
+# bodies, rhs where it is the articulated-body recursion), compile under the strict flags and agree with the whole copy. Then one workspace store
 # of the split copy is made to store 0 instead of its value: the comparison must then fail.
 set -eu
 eomgen=$1 templates=$2 nlink=$3 tree=$4 runtime=$5 driver=$6
@@ -23,13 +23,13 @@ run_pair() {
 }
 
 check() {
-  local name=$1 def=$2 dir=$d/$1
+  local name=$1 def=$2 extra=${3:-} dir=$d/$1
   mkdir -p "$dir/split" "$dir/whole"
   sed 's/^model [A-Za-z0-9_]*/model split_m/' "$def" > "$dir/split/split_m.def"
   sed 's/^model [A-Za-z0-9_]*/model whole_m/' "$def" > "$dir/whole/whole_m.def"
   "$eomgen" --templates "$templates" --piece-operations 40 -o "$dir/split" "$dir/split/split_m.def" > /dev/null
   "$eomgen" --templates "$templates" --piece-operations 999999999 -o "$dir/whole" "$dir/whole/whole_m.def" > /dev/null
-  local fns="mass_forcing_lower energy positions joint_origins"
+  local fns="mass_forcing_lower energy positions joint_origins $extra"
   grep -q 'split_m_body_poses(' "$dir/split/split_m.c" && fns="$fns body_poses"
   for f in $fns; do
     grep -q "split_m_${f}_piece1(" "$dir/split/split_m.c" || { echo "$name: $f is not in pieces"; exit 1; }
@@ -51,5 +51,5 @@ check() {
 bash "$nlink" 4 3d > "$d/chain.def"
 check chain_3d "$d/chain.def"
 bash "$tree" 1 > "$d/tree.def"
-check tree "$d/tree.def"
+check tree "$d/tree.def" rhs  # the tree's rhs is the articulated-body recursion, in sections
 echo "split pieces agree with the whole functions, and a broken store is caught"
