@@ -35,7 +35,7 @@ model_def() {
 # cpu seconds of one compile, ">S" when stopped at the timeout
 compile_cpu() {
   local rc=0
-  /usr/bin/time -f '%U %S' -o "$work/cpu" timeout "$limit" gcc $flags -Iruntime -I"$1" -c "$1"/*[!s].c -o /dev/null 2> "$work/cc.log" || rc=$?
+  /usr/bin/time -f '%U %S' -o "$work/cpu" timeout "$limit" gcc $flags -Iruntime -I"$1" -c "$1"/*.c -o /dev/null 2> "$work/cc.log" || rc=$?
   if [ "$rc" = 124 ]; then echo ">$limit"; return; fi
   [ "$rc" = 0 ] || { cat "$work/cc.log" >&2; echo failed; return; }
   awk 'END {printf "%.2f", $1 + $2}' "$work/cpu"
