@@ -99,8 +99,9 @@ add_test(NAME gen_mass_forcing_growth
           ${PROJECT_SOURCE_DIR}/scripts/nlink.sh)
 set_tests_properties(gen_mass_forcing_growth PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
-# jac_x route (3)'s pieces are O(n) operations each: at most 55 per link at 20 and 40 planar
-# links, and at most 2.2 times larger at twice the links (tests/gen/jac_x_piece_growth.sh).
+# jac_x route (3) is O(n) operations per state column: at most 55 per link and column at 20 and
+# 40 planar links, at most 4.4 times more at twice the links, in pieces of at most 2000
+# operations (tests/gen/jac_x_piece_growth.sh).
 add_test(NAME gen_jac_x_piece_growth
   COMMAND bash ${EOM_GEN_TESTS}/jac_x_piece_growth.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates
           ${PROJECT_SOURCE_DIR}/scripts/nlink.sh)
