@@ -46,7 +46,7 @@ target_compile_definitions(eom_rk PRIVATE EOM_TABLEAUS_DEFAULT="${PROJECT_SOURCE
 eom_gen_library(eom_app app SOURCES pipeline.cpp DEPENDS eom_check eom_emit eom_output eom_rk)
 # Eigen (Debian's libeigen3-dev, header-only): the eigenvalues of the linearization
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-eom_gen_library(eom_linearize linearize SOURCES dag_values.cpp linearization.cpp spectrum.cpp latex_report.cpp linearize_command.cpp
+eom_gen_library(eom_linearize linearize SOURCES dag_values.cpp linearization.cpp spectrum.cpp exact_verdict.cpp latex_report.cpp linearize_command.cpp
                 DEPENDS eom_check eom_emit eom_output Eigen3::Eigen)
 eom_gen_library(eom_tex tex SOURCES tex_printer.cpp latex_document.cpp latex_command.cpp DEPENDS eom_linearize)
 

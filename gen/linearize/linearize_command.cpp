@@ -13,6 +13,7 @@
 #include "emit/emit.h"
 #include "lang/diagnostics.h"
 #include "lang/parser.h"
+#include "linearize/exact_verdict.h"
 #include "linearize/latex_report.h"
 #include "linearize/linearization.h"
 #include "linearize/spectrum.h"
@@ -53,7 +54,7 @@ const char *const kUsage =
     "\n"
     "Exit status: 0; 1 on an error in the model file, when Newton does not converge or when the\n"
     "model's equations are not real and finite at the point (file:line:col: message); 2 on bad\n"
-    "usage or an I/O error.\n";
+    "usage or an I/O error; 3 when the verdict is undecided (the report is printed).\n";
 
 [[noreturn]] void usage_error(const std::string &msg)
 {
@@ -264,6 +265,69 @@ Eigen::MatrixXd without_cyclic(const Eigen::MatrixXd &A, const std::vector<size_
     return out;
 }
 
+// e with the parameters at their values, into v: false unless that is a rational number
+bool rational_at_point(const SymbolicLinearization &L, const ex &e, ex &v)
+{
+    v = at_parameters(L, e);
+    return is_a<numeric>(v) && ex_to<numeric>(v).is_rational();
+}
+
+// The characteristic polynomial and the state matrix A in exact rationals, where the symbolic
+// linearization has them (no cyclic coordinates left out, every coefficient and entry rational at
+// the point): A = [0, I; -M^-1 K, -M^-1 C] in the second-order form, E^-1 F in the descriptor form.
+bool exact_system(const SymbolicLinearization &L, ex &p, matrix &A)
+{
+    if (!L.unavailable.empty() || !L.cyclic.empty() || L.characteristic.is_zero()) return false;
+    const ex poly = L.characteristic.expand();
+    p = 0;
+    for (int k = poly.degree(L.s); k >= 0; --k) {
+        ex c;
+        if (!rational_at_point(L, poly.coeff(L.s, k), c)) return false;
+        p += c * pow(L.s, k);
+    }
+    auto exact = [&](const matrix &m, matrix &out) {
+        out = matrix(m.rows(), m.cols());
+        for (unsigned i = 0; i < m.rows(); ++i)
+            for (unsigned j = 0; j < m.cols(); ++j)
+                if (!rational_at_point(L, m(i, j), out(i, j))) return false;
+        return true;
+    };
+    if (L.second_order) {
+        matrix M, C, K;
+        if (!exact(L.M, M) || !exact(L.C, C) || !exact(L.K, K)) return false;
+        const unsigned n = M.rows();
+        const matrix Mi = M.inverse(), MK = Mi.mul(K), MC = Mi.mul(C);
+        A = matrix(2 * n, 2 * n);
+        for (unsigned i = 0; i < n; ++i) {
+            A(i, n + i) = 1;
+            for (unsigned j = 0; j < n; ++j) A(n + i, j) = -MK(i, j), A(n + i, n + j) = -MC(i, j);
+        }
+        return true;
+    }
+    matrix E, F;
+    if (!exact(L.E, E) || !exact(L.F, F)) return false;
+    A = E.inverse().mul(F);
+    return true;
+}
+
+// The verdict: exact where exact_system has the numbers; otherwise the numeric one, except that a
+// numeric cluster on the axis with too few eigenvectors is undecided (a Jordan block and distinct
+// eigenvalues closer than rounding resolves give the same doubles).
+void decide(const SymbolicLinearization &L, Spectrum &sp)
+{
+    ex p;
+    matrix A;
+    if (exact_system(L, p, A)) {
+        const ExactVerdict v = exact_verdict(p, L.s, A);
+        sp.verdict = v.verdict, sp.reason = v.reason, sp.exact = true;
+        return;
+    }
+    if (sp.defective_cluster) {
+        sp.verdict = Stability::undecided;
+        sp.reason += "; or distinct eigenvalues closer than double precision resolves: no exact characteristic polynomial decides";
+    }
+}
+
 void print_symbolic(const DerivedModel &d, const SymbolicLinearization &L, const std::vector<std::string> &xs,
                     const std::vector<std::string> &us, const std::vector<std::string> &dxs);
 void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const std::vector<std::string> &xs);
@@ -352,8 +416,11 @@ void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const st
     std::cout << "eigenvalues of A" << (L.cyclic.empty() ? "" : " without the cyclic coordinates")
               << " (condition number ||y|| ||x|| / |y^H x| of left and right eigenvectors):\n";
     for (const auto &e : sp.eigenvalues) std::cout << "  " << eigen_text(e.value) << "   condition " << fmt(e.condition) << "\n";
-    std::cout << "stability: " << stability_name(sp.verdict) << " (|Re| <= " << fmt(sp.tolerance)
-              << " counts as zero: 1.49e-08 * ||A||_F): " << sp.reason << "\n";
+    if (sp.exact)
+        std::cout << "stability: " << stability_name(sp.verdict) << " (decided in exact rational arithmetic): " << sp.reason << "\n";
+    else
+        std::cout << "stability: " << stability_name(sp.verdict) << " (|Re| <= " << fmt(sp.tolerance)
+                  << " counts as zero: 1.49e-08 * ||A||_F): " << sp.reason << "\n";
 }
 
 // One line per number, "section,row,column,value", values with 17 significant digits.
@@ -512,6 +579,7 @@ int run(const Options &opt)
         } catch (const std::runtime_error &e) {
             throw SourceError(point_pos, "cannot linearize model " + m.name + " at " + how + ": " + e.what());
         }
+        decide(L, sp);
         const Report r{d, pt, how, xdot, A, B, L, sp};
         if (opt.latex)
             print_latex_report(std::cout, d, pt, how, L);
@@ -519,7 +587,7 @@ int run(const Options &opt)
             print_csv(r);
         else
             print_text(r);
-        return 0;
+        return sp.verdict == Stability::undecided ? 3 : 0;
     });
 }
 

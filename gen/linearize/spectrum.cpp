@@ -15,6 +15,7 @@ const char *stability_name(Stability s)
     case Stability::asymptotically_stable: return "asymptotically stable";
     case Stability::marginally_stable: return "marginally stable";
     case Stability::unstable: return "unstable";
+    case Stability::undecided: return "undecided";
     }
     return "";
 }
@@ -104,6 +105,7 @@ Spectrum analyse_spectrum(const Eigen::MatrixXd &A)
         }
         if (cluster > 1 && geometric_multiplicity(A, li, merge) < cluster) {
             out.verdict = Stability::unstable;
+            out.defective_cluster = true;
             out.reason = "the eigenvalue " + text(li) + " on the imaginary axis is not semisimple (" + std::to_string(cluster) +
                          " eigenvalues, fewer independent eigenvectors): the solution grows like a power of t";
             return out;

@@ -19,7 +19,9 @@ struct Eigenvalue {
     double condition;
 };
 
-enum class Stability { asymptotically_stable, marginally_stable, unstable };
+// undecided: the numbers at hand cannot tell (linearize_command.cpp: a numeric cluster on the
+// imaginary axis where no exact polynomial decides)
+enum class Stability { asymptotically_stable, marginally_stable, unstable, undecided };
 
 struct Spectrum {
     // by decreasing real part (those within the tolerance of 0 as 0), then decreasing imaginary part
@@ -29,6 +31,12 @@ struct Spectrum {
     double tolerance = 0;
     Stability verdict = Stability::unstable;
     std::string reason;  // one sentence: which eigenvalues decide the verdict
+    // the verdict is unstable because a cluster on the imaginary axis has fewer independent
+    // eigenvectors than members: a Jordan block, or distinct eigenvalues closer than rounding
+    // resolves
+    bool defective_cluster = false;
+    // decided in exact arithmetic (exact_verdict.h), not from the double eigenvalues
+    bool exact = false;
 };
 
 // sqrt(machine epsilon): eigenvalues of a Jordan block of size 2 computed in double scatter by
