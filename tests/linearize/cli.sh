@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # eomgen linearize on the command line: the verdict and the closed-form values it prints, the
 # Newton failure as a positioned error (exit 1), and usage errors (exit 2 with a message).
-# Usage: cli.sh EOMGEN MODELS.def CASES.def OPERATING_POINTS.def NOT_CYCLIC.def
+# Usage: cli.sh EOMGEN MODELS.def CASES.def OPERATING_POINTS.def NOT_CYCLIC.def VERDICTS.def
 set -u
-eomgen=$1 models=$2 cases=$3 ops=$4 not_cyclic=$5
+eomgen=$1 models=$2 cases=$3 ops=$4 not_cyclic=$5 verdicts=$6
 fail=0
 out=$(mktemp) err=$(mktemp)
 trap 'rm -f "$out" "$err"' EXIT
@@ -28,7 +28,7 @@ expect_line() {  # expect_line PATTERN: a line of the last run's stdout
 "$eomgen" linearize --model double_pendulum --at q1=0 --at q2=0 "$models" >"$out" 2>"$err" || { echo "FAIL: run"; cat "$err"; fail=1; }
 hi=$(awk 'BEGIN { printf "%.6f", sqrt((2 + sqrt(2)) * 9.81) }')
 lo=$(awk 'BEGIN { printf "%.6f", sqrt((2 - sqrt(2)) * 9.81) }')
-expect_line "^stability: marginally stable \(\|Re\| <= "
+expect_line "^stability: marginally stable \(decided in exact rational arithmetic\): "
 grep -qF "+ ${hi}" "$out" || { echo "FAIL: no eigenvalue i*$hi"; cat "$out"; fail=1; }
 grep -qF "+ ${lo}" "$out" || { echo "FAIL: no eigenvalue i*$lo"; cat "$out"; fail=1; }
 expect_line "^  s\^4: l1\^2\*l2\^2\*m1\*m2 = 1$"
@@ -119,5 +119,27 @@ expect_status 2 "no model named 'nosuch'" --model nosuch "$cases"
 expect_status 2 "unknown option '--bogus'" --bogus "$cases"
 expect_status 2 "--format takes text, csv or latex, not 'json'" --model pendulum --format json "$cases"
 expect_status 2 "no model file given"
+# verdicts on and next to the imaginary axis (verdicts.def, each derived there by hand)
+expect_verdict() {  # expect_verdict STATUS VERDICT ARGS...: the exit status and the stability line
+  local want=$1 verdict=$2
+  shift 2
+  "$eomgen" linearize "$@" "$verdicts" >"$out" 2>"$err"
+  local got=$?
+  if [ "$got" -ne "$want" ] || ! grep -qE -- "^stability: $verdict" "$out"; then
+    echo "FAIL: eomgen linearize $* exited $got (want $want, verdict $verdict):"; grep "^stability" "$out"; cat "$err"; fail=1
+  fi
+}
+for d in 1e-8 1e-10 1e-14 1; do
+  expect_verdict 0 "marginally stable \(decided in exact" --model two_modes --set d=$d
+done
+expect_verdict 0 "unstable \(decided in exact.*not semisimple \(4 eigenvalues there, 2 independent" --model two_modes --set d=0
+expect_verdict 0 "unstable \(decided in exact.*positive real part" --model spring --set k=-1e-17
+expect_verdict 0 "marginally stable \(decided in exact" --model spring --set k=1e-40
+expect_verdict 0 "unstable \(decided in exact.*not semisimple \(2 eigenvalues there, 1 independent" --model double_integrator
+# no exact polynomial (sqrt(2) makes the entries floats): the doubles cannot tell, exit 3
+expect_verdict 3 "undecided \(\|Re\| <= " --model two_modes_irrational --set e=1e-12
+# far apart, the numeric verdict stands
+expect_verdict 0 "marginally stable \(\|Re\| <= " --model two_modes_irrational --set e=1
+
 [ "$fail" -eq 0 ] && echo "eomgen linearize command line: all checks pass"
 exit "$fail"

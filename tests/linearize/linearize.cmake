@@ -14,7 +14,7 @@ target_include_directories(linearize_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 add_test(NAME gen_linearize COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:linearize_test>
          ${EOM_MODELS_DEF} ${_lin_dir}/cases.def)
 add_test(NAME gen_linearize_cli COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 bash ${_lin_dir}/cli.sh $<TARGET_FILE:eomgen> ${EOM_MODELS_DEF} ${_lin_dir}/cases.def
-         ${_lin_dir}/operating_points.def ${_lin_dir}/not_cyclic.def)
+         ${_lin_dir}/operating_points.def ${_lin_dir}/not_cyclic.def ${_lin_dir}/verdicts.def)
 # The emitted <model>_linearization (operating_points.def) against jac_x, jac_u and central
 # differences of the rhs at the point.
 mech_generated_library(eom_linearize_op ${_lin_dir}/operating_points.def)
