@@ -73,11 +73,11 @@ struct Location {
 Location locate(const ex &r, const symbol &s)
 {
     Location out;
-    ex a = gcd(r, r.subs(s == -s).expand());
-    if (a.degree(s) > 0) a = a / a.lcoeff(s);
+    ex a = gcd(r, r.subs(s == -s).expand()).expand();
+    if (a.degree(s) > 0) a = (a / a.lcoeff(s)).expand();
     out.right = !hurwitz(quo(r, a, s), s);
     ex even = a;
-    if (a.degree(s) > 0 && a.subs(s == 0).is_zero()) even = quo(a, s, s);
+    if (a.degree(s) > 0 && a.subs(s == 0).is_zero()) even = quo(a, s, s).expand();
     const symbol z("z");
     ex b = 0;
     for (int k = 0; 2 * k <= even.degree(s); ++k) b += even.coeff(s, 2 * k) * pow(z, k);

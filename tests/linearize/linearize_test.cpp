@@ -16,6 +16,7 @@
 
 #include "eom_model.h"
 #include "lang/parser.h"
+#include "linearize/exact_verdict.h"
 #include "linearize/linearization.h"
 #include "linearize/spectrum.h"
 
@@ -27,6 +28,9 @@ extern const eom_model pendulum_model, sleeping_top_model, double_pendulum_input
 using namespace eomgen;
 using GiNaC::ex;
 using GiNaC::numeric;
+using GiNaC::matrix;
+using GiNaC::pow;
+using GiNaC::symbol;
 
 namespace {
 
@@ -421,6 +425,49 @@ void spectrum_clusters()
 
 // A matrix with an entry that is not a finite number has no spectrum: analyse_spectrum throws
 // rather than return eigenvalues the solver never set.
+// exact_verdict against roots known in closed form, A the companion matrix of p (one eigenvector
+// per eigenvalue: semisimple only where p is squarefree) or a block-diagonal A.
+matrix companion(const ex &p, const symbol &s)
+{
+    const int n = p.degree(s);
+    matrix A(n, n);
+    for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 1;
+    for (int j = 0; j < n; ++j) A(n - 1, j) = -p.coeff(s, j) / p.coeff(s, n);
+    return A;
+}
+
+void exact_verdicts()
+{
+    const symbol s("s");
+    struct Want {
+        ex p;
+        Stability verdict;
+        const char *what;
+    };
+    const std::vector<Want> cases = {
+        {(s + 1) * (s * s + s + 1), Stability::asymptotically_stable, "roots -1, (-1 +- i sqrt 3)/2"},
+        // a1 a2 - a0 a3 = 1 - 2 < 0: a real root near -1.35 and a pair with Re = (1.35 - 1)/2 > 0
+        {pow(s, 3) + s * s + s + 2, Stability::unstable, "s^3 + s^2 + s + 2"},
+        {(s * s - 2 * s + 5) * (s * s + 2 * s + 5), Stability::unstable, "roots +-1 +- 2i (b with complex roots)"},
+        {(s * s - numeric(1, 10000) * numeric(1, 10000)) * (s + 1), Stability::unstable, "roots +-1e-4, -1 (b with a positive root)"},
+        {(s * s + 1) * (s + 1), Stability::marginally_stable, "roots +-i, -1"},
+        {s * (s * s + 4) * (s * s + 4 + numeric(1, 1000000) * numeric(1, 1000000)), Stability::marginally_stable, "roots 0, +-2i, +-i sqrt(4 + 1e-12)"},
+        {pow(s * s + 1, 2), Stability::unstable, "companion of (s^2 + 1)^2: one eigenvector for each double +-i"},
+        {pow(s, 2) * (s + 2), Stability::unstable, "companion of s^2 (s + 2): a Jordan block at 0"},
+        {pow(s + 1, 2) * (s * s + 9), Stability::marginally_stable, "companion of (s + 1)^2 (s^2 + 9): the Jordan block off the axis"},
+    };
+    for (const Want &w : cases) {
+        const ExactVerdict v = exact_verdict(w.p, s, companion(w.p.expand(), s));
+        check(v.verdict == w.verdict, std::string("exact verdict, ") + w.what + ": " + stability_name(w.verdict) + ", not " +
+                                          stability_name(v.verdict) + " (" + v.reason + ")");
+    }
+    // (s^2 + 1)^2 from two uncoupled oscillators: the double +-i semisimple
+    matrix A(4, 4);
+    A(0, 1) = 1, A(1, 0) = -1, A(2, 3) = 1, A(3, 2) = -1;
+    check(exact_verdict(pow(s * s + 1, 2), s, A).verdict == Stability::marginally_stable,
+          "exact verdict, two uncoupled oscillators of frequency 1: marginally stable");
+}
+
 void spectrum_refuses_non_finite()
 {
     for (double bad : {std::nan(""), HUGE_VAL}) {
@@ -483,6 +530,7 @@ int main(int argc, char **argv)
         spectrum_clusters();
         spectrum_time_scale();
         spectrum_refuses_non_finite();
+        exact_verdicts();
     } catch (const std::exception &e) {
         std::printf("FAIL exception: %s\n", e.what());
         return 1;
