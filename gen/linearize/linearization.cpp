@@ -306,7 +306,37 @@ matrix negated(const matrix &a)
     return out;
 }
 
-ex determinant_of(const matrix &a) { return a.rows() == 0 ? ex(1) : a.determinant().expand(); }
+// det(a), the product of the determinants of the diagonal blocks a simultaneous permutation of
+// its rows and columns brings it to (the connected parts of the pattern of nonzero entries, so the
+// permutation's sign cancels), each by minor expansion unless it holds only numbers (Gauss).
+// GiNaC's own choice for a sparse symbolic matrix, fraction-free elimination, multiplies every
+// later row by the earlier pivots: with decoupled coordinates the intermediate entries grow with
+// the product of their rows and exhaust memory (13 coordinates, gigabytes).
+ex determinant_of(const matrix &a)
+{
+    const unsigned n = a.rows();
+    std::vector<char> seen(n, 0);
+    ex det = 1;
+    for (unsigned start = 0; start < n; ++start) {
+        if (seen[start]) continue;
+        std::vector<unsigned> block{start};
+        seen[start] = 1;
+        for (size_t k = 0; k < block.size(); ++k)
+            for (unsigned j = 0; j < n; ++j)
+                if (!seen[j] && (!a(block[k], j).is_zero() || !a(j, block[k]).is_zero())) seen[j] = 1, block.push_back(j);
+        std::sort(block.begin(), block.end());
+        const unsigned size = static_cast<unsigned>(block.size());
+        matrix b(size, size);
+        bool numbers = true;
+        for (unsigned i = 0; i < size; ++i)
+            for (unsigned j = 0; j < size; ++j) {
+                b(i, j) = a(block[i], block[j]);
+                numbers = numbers && is_a<numeric>(b(i, j));
+            }
+        det *= b.determinant(numbers ? determinant_algo::automatic : determinant_algo::laplace);
+    }
+    return det.expand();
+}
 
 size_t terms_of(const ex &e)
 {
