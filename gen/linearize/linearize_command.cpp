@@ -506,6 +506,30 @@ void require_real(const SystemInterface &m, const OperatingPoint &pt, const std:
         check(poly.coeff(L.s, k), "the coefficient of s^" + std::to_string(k) + " of its characteristic polynomial");
 }
 
+// The size of the largest set of states linked by nonzero entries of A (either direction): the
+// symbolic matrices of a mechanical model are derived only up to kMaxCoupledStates, as their
+// normal() forms in the parameters grow about fivefold per link of a chain (a planar 7-link
+// pendulum, 14 states, takes half a minute; 20 links exhaust memory), while decoupled parts (a
+// slider on its own) add only a factor to the polynomial.
+constexpr long kMaxCoupledStates = 14;
+
+long largest_coupled_states(const Eigen::MatrixXd &A)
+{
+    const long n = A.rows();
+    std::vector<char> seen(static_cast<size_t>(n), 0);
+    long largest = 0;
+    for (long start = 0; start < n; ++start) {
+        if (seen[static_cast<size_t>(start)]) continue;
+        std::vector<long> part{start};
+        seen[static_cast<size_t>(start)] = 1;
+        for (size_t k = 0; k < part.size(); ++k)
+            for (long j = 0; j < n; ++j)
+                if (!seen[static_cast<size_t>(j)] && (A(part[k], j) != 0 || A(j, part[k]) != 0)) seen[static_cast<size_t>(j)] = 1, part.push_back(j);
+        largest = std::max(largest, static_cast<long>(part.size()));
+    }
+    return largest;
+}
+
 int run(const Options &opt)
 {
     std::string source;
@@ -561,8 +585,15 @@ int run(const Options &opt)
         }
         const SourcePos point_pos = from_point ? m.operating_point->pos : m.pos;
         SymbolicLinearization L;
+        const long coupled = d.mech ? largest_coupled_states(A) : 0;
+        const std::string too_coupled = "model " + m.name + " couples " + std::to_string(coupled) +
+                                        " states in A (linked by nonzero entries), more than the " + std::to_string(kMaxCoupledStates) +
+                                        " its symbolic matrices are derived for";
+        if (coupled > kMaxCoupledStates && opt.latex) throw SourceError(m.pos, "no symbolic linearization to print: " + too_coupled);
         if (numeric_blocks)
             L.unavailable = no_symbolic;
+        else if (coupled > kMaxCoupledStates)
+            L.unavailable = too_coupled;
         else
             try {
                 L = symbolic_linearization(d, pt);
