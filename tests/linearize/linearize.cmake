@@ -23,3 +23,7 @@ target_compile_options(linearize_operating_point PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(linearize_operating_point PRIVATE eom_linearize_op)
 add_test(NAME gen_linearize_operating_point COMMAND linearize_operating_point)
 add_test(NAME gen_linearize_latex COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 bash ${_lin_dir}/latex.sh $<TARGET_FILE:eomgen> ${_lin_dir}/operating_points.def)
+# Beyond 12 coordinates within an address space limit: a double pendulum with eleven decoupled
+# sliders against its closed-form eigenvalues, a 20-link chain against det K / det M.
+add_test(NAME gen_linearize_decoupled COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 bash ${_lin_dir}/decoupled.sh $<TARGET_FILE:eomgen>
+         ${_lin_dir}/decoupled.def ${PROJECT_SOURCE_DIR}/scripts/nlink.sh $<BOOL:${EOM_SANITIZE}>)
