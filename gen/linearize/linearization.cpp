@@ -308,10 +308,10 @@ matrix negated(const matrix &a)
 
 // det(a), the product of the determinants of the diagonal blocks a simultaneous permutation of
 // its rows and columns brings it to (the connected parts of the pattern of nonzero entries, so the
-// permutation's sign cancels), each by minor expansion unless it holds only numbers (Gauss).
-// GiNaC's own choice for a sparse symbolic matrix, fraction-free elimination, multiplies every
-// later row by the earlier pivots: with decoupled coordinates the intermediate entries grow with
-// the product of their rows and exhaust memory (13 coordinates, gigabytes).
+// permutation's sign cancels), each by GiNaC's choice of method. On the whole of a matrix with
+// decoupled coordinates GiNaC sees a sparse matrix and takes fraction-free elimination, which
+// multiplies every later row by the earlier pivots: the intermediate entries grow with the
+// product of the decoupled rows and exhaust memory (13 coordinates, gigabytes).
 ex determinant_of(const matrix &a)
 {
     const unsigned n = a.rows();
@@ -327,13 +327,9 @@ ex determinant_of(const matrix &a)
         std::sort(block.begin(), block.end());
         const unsigned size = static_cast<unsigned>(block.size());
         matrix b(size, size);
-        bool numbers = true;
         for (unsigned i = 0; i < size; ++i)
-            for (unsigned j = 0; j < size; ++j) {
-                b(i, j) = a(block[i], block[j]);
-                numbers = numbers && is_a<numeric>(b(i, j));
-            }
-        det *= b.determinant(numbers ? determinant_algo::automatic : determinant_algo::laplace);
+            for (unsigned j = 0; j < size; ++j) b(i, j) = a(block[i], block[j]);
+        det *= b.determinant();
     }
     return det.expand();
 }

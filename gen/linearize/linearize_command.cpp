@@ -506,14 +506,14 @@ void require_real(const SystemInterface &m, const OperatingPoint &pt, const std:
         check(poly.coeff(L.s, k), "the coefficient of s^" + std::to_string(k) + " of its characteristic polynomial");
 }
 
-// The size of the largest set of states linked by nonzero entries of A (either direction): the
-// symbolic matrices of a mechanical model are derived only up to kMaxCoupledStates, as their
-// normal() forms in the parameters grow about fivefold per link of a chain (a planar 7-link
-// pendulum, 14 states, takes half a minute; 20 links exhaust memory), while decoupled parts (a
-// slider on its own) add only a factor to the polynomial.
-constexpr long kMaxCoupledStates = 14;
+// The most speeds in one set of states linked by nonzero entries of A (either direction; the
+// speeds are the states from first_speed on): the symbolic matrices of a mechanical model are
+// derived only up to kMaxCoupledSpeeds, as their normal() forms in the parameters grow about
+// fivefold per link of a chain (a planar 7-link pendulum takes half a minute, 20 links exhaust
+// memory), while decoupled parts (a slider on its own spring) add only a factor to the polynomial.
+constexpr long kMaxCoupledSpeeds = 7;
 
-long largest_coupled_states(const Eigen::MatrixXd &A)
+long largest_coupled_speeds(const Eigen::MatrixXd &A, long first_speed)
 {
     const long n = A.rows();
     std::vector<char> seen(static_cast<size_t>(n), 0);
@@ -522,10 +522,13 @@ long largest_coupled_states(const Eigen::MatrixXd &A)
         if (seen[static_cast<size_t>(start)]) continue;
         std::vector<long> part{start};
         seen[static_cast<size_t>(start)] = 1;
-        for (size_t k = 0; k < part.size(); ++k)
+        long speeds = 0;
+        for (size_t k = 0; k < part.size(); ++k) {
+            speeds += part[k] >= first_speed;
             for (long j = 0; j < n; ++j)
                 if (!seen[static_cast<size_t>(j)] && (A(part[k], j) != 0 || A(j, part[k]) != 0)) seen[static_cast<size_t>(j)] = 1, part.push_back(j);
-        largest = std::max(largest, static_cast<long>(part.size()));
+        }
+        largest = std::max(largest, speeds);
     }
     return largest;
 }
@@ -585,14 +588,14 @@ int run(const Options &opt)
         }
         const SourcePos point_pos = from_point ? m.operating_point->pos : m.pos;
         SymbolicLinearization L;
-        const long coupled = d.mech ? largest_coupled_states(A) : 0;
+        const long coupled = d.mech ? largest_coupled_speeds(A, static_cast<long>(d.mech->coords.size())) : 0;
         const std::string too_coupled = "model " + m.name + " couples " + std::to_string(coupled) +
-                                        " states in A (linked by nonzero entries), more than the " + std::to_string(kMaxCoupledStates) +
+                                        " speeds in A (linked by nonzero entries), more than the " + std::to_string(kMaxCoupledSpeeds) +
                                         " its symbolic matrices are derived for";
-        if (coupled > kMaxCoupledStates && opt.latex) throw SourceError(m.pos, "no symbolic linearization to print: " + too_coupled);
+        if (coupled > kMaxCoupledSpeeds && opt.latex) throw SourceError(m.pos, "no symbolic linearization to print: " + too_coupled);
         if (numeric_blocks)
             L.unavailable = no_symbolic;
-        else if (coupled > kMaxCoupledStates)
+        else if (coupled > kMaxCoupledSpeeds)
             L.unavailable = too_coupled;
         else
             try {

@@ -5,7 +5,7 @@
 #   +-i omega with omega = sqrt(k/m) for a slider and omega^2 the roots of det(K - omega^2 M) = 0 of
 #   the 2-coordinate pendulum (M = [(m1+m2) l1^2, m2 l1 l2; m2 l1 l2, m2 l2^2], K = diag((m1+m2) g l1,
 #   m2 g l2)), and the verdict is decided exactly;
-# - a planar 20-link chain hanging down (scripts/nlink.sh; beyond the coupled states the symbolic
+# - a planar 20-link chain hanging down (scripts/nlink.sh; beyond the coupled speeds the symbolic
 #   matrices are derived for): the eigenvalues +-i omega_k with prod omega_k^2 = det K / det M =
 #   g^20 20! (in absolute angles M_ij = 21 - max(i, j) has determinant 1, K = g diag(20, ..., 1)).
 # Usage: decoupled.sh EOMGEN DECOUPLED.def NLINK.sh SANITIZED(0|1)
@@ -46,7 +46,7 @@ awk -F, '$1 == "eigenvalue" && $3 == "re" { if ($4 > 1e-6 || $4 < -1e-6) { print
     got = s / 2; if (n != 40 || (got - want > 1e-9 * want || want - got > 1e-9 * want)) { print "FAIL: 20 links: " n " eigenvalues, sum log|omega| " got ", want " want; bad = 1 }
     exit bad }' "$work/n20.csv" || fail=1
 limited timeout 120 "$eomgen" linearize "${at[@]}" "$work/n20.def" >"$work/n20.txt" 2>&1
-grep -q "^symbolic matrices and characteristic polynomial: not available (model nlink_planar_20 couples 40 states in A" "$work/n20.txt" || { echo "FAIL: 20 links: no refusal of the symbolic part"; cat "$work/n20.txt"; fail=1; }
+grep -q "^symbolic matrices and characteristic polynomial: not available (model nlink_planar_20 couples 20 speeds in A" "$work/n20.txt" || { echo "FAIL: 20 links: no refusal of the symbolic part"; cat "$work/n20.txt"; fail=1; }
 limited timeout 120 "$eomgen" linearize "${at[@]}" --format latex "$work/n20.def" >"$work/n20.tex" 2>"$work/err"
 st=$?
 if [ "$st" -ne 1 ] || ! grep -qE "n20.def:[0-9]+:[0-9]+: .*no symbolic linearization to print" "$work/err" || [ -s "$work/n20.tex" ]; then
