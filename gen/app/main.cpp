@@ -63,6 +63,9 @@ const char *const kUsage =
     "                    default) takes the articulated-body recursion where the model admits it and\n"
     "                    it counts fewer operations than M, f and the LDL^T solve; articulated takes\n"
     "                    it wherever the model admits it; mass_matrix never (docs/generator.md)\n"
+    "  --jac-x-form F    how jac_x by the articulated recursion's closed-form derivatives prints its\n"
+    "                    state columns: auto (the default: loops from 12 speeds on), straight_line\n"
+    "                    (per column), or loops (over the columns, per link; docs/generator.md)\n"
     "  --piece-operations N  print a function longer than N operations (default 2000) as piece\n"
     "                    functions of at most N each that hand values on through a workspace\n"
     "  --timings         print the wall time of each generation stage (to stderr)\n"
@@ -84,6 +87,7 @@ struct Options {
     bool timings = false;
     long symbol_offset = 0;
     SpellingChoice spelling = SpellingChoice::automatic;
+    JacXForm jac_x_form = JacXForm::automatic;
     long piece_operations = kDefaultPieceOperations;
 };
 
@@ -158,6 +162,16 @@ Options parse_args(int argc, char **argv)
                 o.spelling = SpellingChoice::mass_matrix;
             else
                 usage_error("--spelling takes auto, articulated or mass_matrix, not '" + v + "'");
+        } else if (a == "--jac-x-form") {
+            const std::string v = value("--jac-x-form");
+            if (v == "auto")
+                o.jac_x_form = JacXForm::automatic;
+            else if (v == "straight_line")
+                o.jac_x_form = JacXForm::straight_line;
+            else if (v == "loops")
+                o.jac_x_form = JacXForm::loops;
+            else
+                usage_error("--jac-x-form takes auto, straight_line or loops, not '" + v + "'");
         } else if (a == "--piece-operations") {
             const std::string n = value("--piece-operations");
             const bool digits = !n.empty() && n.size() <= 9 && n.find_first_not_of("0123456789") == std::string::npos;
@@ -245,8 +259,10 @@ int generate(const Options &opt)
         tpl.real = opt.real;
         tpl.spelling = opt.spelling;
         tpl.piece_operations = opt.piece_operations;
+        tpl.jac_x_form = opt.jac_x_form;
         tpl.digest_input += '\0' + tpl.source_name + '\0' + (tpl.real ? real_type_name(*tpl.real) : "") + '\0' +
-                            std::to_string(static_cast<int>(opt.spelling)) + '\0' + std::to_string(opt.piece_operations);
+                            std::to_string(static_cast<int>(opt.spelling)) + '\0' + std::to_string(opt.piece_operations) + '\0' +
+                            std::to_string(static_cast<int>(opt.jac_x_form));
         GenerationCache cache(opt.check ? "" : opt.cache_dir);
         const std::string gen_digest = opt.cache_dir.empty() ? "" : generator_digest();
 

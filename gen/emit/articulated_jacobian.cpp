@@ -69,14 +69,7 @@ private:
     std::map<int, int> leaves_;
 };
 
-// What every column reads, per link, as workspace leaves: X at every link; at a joint, per
-// column kind (0: by its coordinate, 1: by its rate) the load at the joint and the two vectors
-// carried to the joints below (see the header), and Y = I^C S, Z = (B^C)^T S.
-struct Shared {
-    M6 X;
-    std::array<V6, 2> load, P, W;  // by q: P = psi, W = w; by the rate: P = u, W = w
-    V6 Y, Z;
-};
+using Shared = JacobianLink;
 
 V6 derivative(Dag &dag, const V6 &v, int var)
 {
@@ -173,27 +166,33 @@ std::vector<Shared> shared_quantities(Dag &dag, const ArticulatedDynamics &aba, 
     return out;
 }
 
-// The column of G by the state node var (see the header) as joint forces b (by coordinate) and
-// link forces phi, G = b - S^T of phi summed over each joint's subtree (the solve's inward pass
-// does that sum). joint: the link whose coordinate or rate var is; rate: var is its rate.
-struct Column {
-    std::vector<Scaled> b;
-    std::vector<V6> phi;
-};
+}  // namespace
 
-Column bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vector<Shared> &sh, int var, int joint, bool rate)
+BracketColumn own_dependence(Dag &dag, const ArticulatedDynamics &aba, int var)
 {
-    Algebra al(dag);
     const std::vector<ArticulatedLink> &links = aba.links;
-    const size_t nl = links.size();
-    Column out{std::vector<Scaled>(aba.tau.size(), kZero), std::vector<V6>(nl, zero6())};
-    for (size_t r = 0; r < nl; ++r) {  // the loads' and tau's own dependence on the state
+    BracketColumn out{std::vector<Scaled>(aba.tau.size(), kZero), std::vector<V6>(links.size(), zero6())};
+    for (size_t r = 0; r < links.size(); ++r) {
         out.phi[r] = negated(derivative(dag, links[r].applied, var));
         if (links[r].coord >= 0) {
             const Scaled &tau = aba.tau[static_cast<size_t>(links[r].coord)];
             out.b[static_cast<size_t>(links[r].coord)] = tau.c == 0 ? kZero : dag.derivative(tau, var);
         }
     }
+    return out;
+}
+
+namespace {
+
+// The column of G by the state node var (see the header) as joint forces b (by coordinate) and
+// link forces phi, G = b - S^T of phi summed over each joint's subtree (the solve's inward pass
+// does that sum). joint: the link whose coordinate or rate var is; rate: var is its rate.
+BracketColumn bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vector<Shared> &sh, int var, int joint, bool rate)
+{
+    Algebra al(dag);
+    const std::vector<ArticulatedLink> &links = aba.links;
+    const size_t nl = links.size();
+    BracketColumn out = own_dependence(dag, aba, var);
     if (joint < 0) return out;
     const Shared &sj = sh[static_cast<size_t>(joint)];
     const size_t kind = rate ? 1 : 0;
@@ -218,13 +217,14 @@ Column bracket_column(Dag &dag, const ArticulatedDynamics &aba, const std::vecto
 
 }  // namespace
 
-ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, size_t nq)
+ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, size_t nq, bool columns)
 {
     const size_t n = aba.udot.size(), nx = e.x.size();
     ArticulatedJacobian out;
     Workspace ws(e.dag);
     const std::vector<int> rates(e.x.begin() + static_cast<long>(nq), e.x.end());  // speeds are the rates
-    const std::vector<Shared> sh = shared_quantities(e.dag, aba, rates, ws);
+    out.shared = shared_quantities(e.dag, aba, rates, ws);
+    const std::vector<Shared> &sh = out.shared;
     // the solves read X, U/D and 1/D from the workspace
     std::vector<ArticulatedLink> factored = aba.links;
     std::vector<int> joint_of(nq, -1);  // per coordinate, its link
@@ -237,8 +237,9 @@ ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynami
         if (static_cast<size_t>(l.coord) < nq) joint_of[static_cast<size_t>(l.coord)] = static_cast<int>(r);
     }
     out.workspace = ws.assignments;
-    for (size_t j = 0; j < nx; ++j) {
-        const Column G = bracket_column(e.dag, aba, sh, e.x[j], joint_of[j < nq ? j : j - nq], j >= nq);
+    out.factored = factored;
+    for (size_t j = 0; j < nx && columns; ++j) {
+        const BracketColumn G = bracket_column(e.dag, aba, sh, e.x[j], joint_of[j < nq ? j : j - nq], j >= nq);
         const std::vector<Scaled> z = articulated_solve(e.dag, factored, G.b, G.phi);
         std::vector<Assignment> column;
         for (size_t i = 0; i < n; ++i) column.push_back({PrintContext::element("G", (nq + i) * nx + j), z[i]});

@@ -41,16 +41,37 @@
 
 namespace eomgen {
 
+// What every column reads at a link, as workspace leaves: X at every link; at a joint, per column
+// kind (0: by its coordinate, 1: by its rate) the load at the joint and the two vectors carried to
+// the joints below (by q: P = psi, W = w; by the rate: P = u, W = w), and Y = I^C S, Z = (B^C)^T S.
+struct JacobianLink {
+    spatial::M6 X;
+    std::array<spatial::V6, 2> load, P, W;
+    spatial::V6 Y, Z;
+};
+
 struct ArticulatedJacobian {
     // a[k] = the shared quantities the pieces read, in order
     std::vector<Assignment> workspace;
-    // per state column j: G[(nq + i) * nx + j] = d udot_i / dx_j (the emitted piece writes J)
+    std::vector<JacobianLink> shared;       // per link, the leaves above
+    std::vector<ArticulatedLink> factored;  // the recursion's links with X, U/D and 1/D as leaves
+    // per state column j: G[(nq + i) * nx + j] = d udot_i / dx_j (the emitted piece writes J);
+    // empty where not asked for (the loop form, articulated_loops.h, builds none)
     std::vector<std::vector<Assignment>> columns;
 };
 
-// The workspace and the columns of jac_x on e's DAG, aba the recursion built on the same DAG.
-// Column j's derivatives are one piece function each (emit.cpp).
-ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, size_t nq);
+// The workspace and, where columns, the columns of jac_x on e's DAG, aba the recursion built on
+// the same DAG. Column j's derivatives are one piece function each (emit.cpp).
+ArticulatedJacobian articulated_jacobian(EmissionDag &e, const ArticulatedDynamics &aba, size_t nq, bool columns = true);
+
+// The loads' and tau's own dependence on the state node var (a load in inertial axes or another
+// link's, genforces, potentials, dissipation), as their DAG derivatives: b per coordinate, the
+// link loads phi per link (G = b - S^T of phi summed over each joint's subtree).
+struct BracketColumn {
+    std::vector<Scaled> b;
+    std::vector<spatial::V6> phi;
+};
+BracketColumn own_dependence(Dag &dag, const ArticulatedDynamics &aba, int var);
 
 // M^-1 (b - S^T of the loads summed over each joint's subtree) by the recursion (see above):
 // b indexed by coordinate, loads (none, or one force per link) the p_i the inward pass starts from.

@@ -9,6 +9,7 @@
 
 #include "emit/articulated.h"
 #include "emit/articulated_jacobian.h"
+#include "emit/articulated_loops.h"
 #include "emit/c_printer.h"
 #include "ir/dag.h"
 #include "ir/dag_jacobians.h"
@@ -532,6 +533,38 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     return main_body;
 }
 
+// jac_x of the articulated spelling with its columns as loops (articulated_loops.h): the body's
+// sections are the pivots d, then udot and the recursion's factors into the workspace a, then the
+// scratch s and the calls of the loops' pieces.
+Body articulated_loops_body(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac, const JacobianLoops &loops,
+                            const std::vector<Assignment> &pivots, const Templates &tpl, std::set<std::string> &helpers,
+                            const PrintContext &ctx)
+{
+    Body main_body = print_sections(dag, {pivots, jac.workspace}, helpers, ctx);
+    helpers.insert(loops.helpers.begin(), loops.helpers.end());
+    std::string calls = "    " + ctx.type() + " s[" + std::to_string(std::max(1L, loops.scratch)) + "];\n";
+    v["JAC_X_PIECES"] = "";
+    for (size_t k = 0; k < loops.pieces.size(); ++k) {
+        TemplateValues pv = v;
+        pv["PIECE_NAME"] = m.name + "_jac_x_loops" + std::to_string(k);
+        pv["PIECE_COMMENT"] = "part " + std::to_string(k + 1) + " of " + std::to_string(loops.pieces.size()) +
+                              " of jac_x's columns as loops over the state columns (the recursive Newton-Euler algorithm's "
+                              "derivative, solved by the articulated-body recursion; vectors in s); " +
+                              std::to_string(loops.piece_operations[k]) + " operations";
+        pv["PIECE_BODY"] = loops.pieces[k];
+        pv["PIECE_W_PARAM"] = v["W_PARAM"];
+        pv["PIECE_W_VOID"] = v["W_VOID"];
+        pv["PIECE_PARAMS"] = "const " + ctx.type() + " *a, " + ctx.type() + " *s, " + ctx.type() + " *J";
+        pv["PIECE_VOIDS"] = " (void)a; (void)s; (void)J;";
+        v["JAC_X_PIECES"] += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
+        calls += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + ", a, s, J);\n";
+    }
+    main_body.code.push_back(calls);
+    main_body.ops += loops.operations;
+    main_body.temps += loops.temporaries + loops.scratch;
+    return main_body;
+}
+
 // <model>_linearization of M udot = f: section 1 M (lower) and f at the point, and the rows of
 // the kinematic equations; section 2 the brackets d(f - M a)/dx and d(f - M a)/du at a = M^-1 f,
 // solved with M's factorization as in jac_x and jac_u.
@@ -767,7 +800,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                      2 * nl);
         else
             set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);
-        bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false, jac_u_solved = false;
+        bool aba_jac_x = false, aba_jac_u = false, aba_pieces = false, jac_u_solved = false, jac_x_looped = false;
         // jac_x, the cheapest by operation count of: the mass-matrix route (section 1 M (lower)
         // and f, section 2 the bracket G at a = M^-1 f, then the factorization and nx + 1 solves;
         // in one function, or in pieces where that exceeds kMaxOperationsPerFunction), and where
@@ -782,11 +815,15 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
             const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
             std::optional<ArticulatedJacobian> jac;
+            std::optional<JacobianLoops> loops;
             long pieces_ops = 0;
             if (aba_rhs) {
-                // G by the recursive Newton-Euler algorithm's closed-form derivatives (articulated_jacobian.h)
-                jac = articulated_jacobian(e, *aba, nq);
+                // G by the recursive Newton-Euler algorithm's closed-form derivatives (articulated_jacobian.h),
+                // its columns as loops (articulated_loops.h, counted by the operations they run) or straight-line
+                const bool as_loops = jac_x_loops(tpl.jac_x_form, n);
+                jac = articulated_jacobian(e, *aba, nq, !as_loops);
                 pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
+                if (as_loops) loops = articulated_jacobian_loops(e, *aba, *jac, nq, ctx, out.piece_operations), pieces_ops += loops->executed;
                 for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
             }
             // the mass-matrix route costs at least its factorization and solves: where route (3) is
@@ -833,8 +870,11 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                 helpers.insert(aba_helpers.begin(), aba_helpers.end());
                 set_body(v, out, "JAC_X_BODY", "jac_x", recursive, 2 * nl);
             } else if (aba_pieces) {
+                jac_x_looped = loops.has_value();
                 const long na = static_cast<long>(jac->workspace.size());
-                set_body(v, out, "JAC_X_BODY", "jac_x", articulated_jacobian_in_pieces(v, e.dag, m, *jac, pivots, tpl, helpers, ctx),
+                set_body(v, out, "JAC_X_BODY", "jac_x",
+                         loops ? articulated_loops_body(v, e.dag, m, *jac, *loops, pivots, tpl, helpers, ctx)
+                               : articulated_jacobian_in_pieces(v, e.dag, m, *jac, pivots, tpl, helpers, ctx),
                          2 * nl + na);
                 v["JAC_X_NA"] = std::to_string(na);
             } else if (print_whole && whole.ops <= kMaxOperationsPerFunction) {
@@ -900,6 +940,13 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["LDLT_RHS"] = aba_rhs ? "" : "1";
         v["ARTICULATED_JAC_X"] = aba_jac_x ? "1" : "";
         v["ARTICULATED_PIECES_JAC_X"] = aba_pieces ? "1" : "";
+        v["JAC_X_COLUMNS_NOTE"] =
+            jac_x_looped ? "all state columns at once, as loops over the columns per link (d(f - M a)/dx by the\n"
+                           " * recursive Newton-Euler algorithm's closed-form derivatives, outward, then M^-1 applied by the\n"
+                           " * recursion, one inward and one outward pass; the vectors of the columns in s)."
+                         : "per state column a piece that writes the column of\n"
+                           " * d(f - M a)/dx by the recursive Newton-Euler algorithm's closed-form derivatives and applies M^-1\n"
+                           " * by the recursion (one inward and one outward pass over the links).";
         v["LDLT_JAC_X"] = aba_jac_x || aba_pieces ? "" : "1";
         v["ARTICULATED_JAC_U"] = aba_jac_u ? "1" : "";
         v["LDLT_JAC_U"] = aba_jac_u || m.inputs.empty() ? "" : "1";

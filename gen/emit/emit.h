@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "emit/articulated_loops.h"
 #include "emit/print_context.h"
 #include "emit/spelling.h"
 #include "mechanics/lagrange.h"
@@ -29,6 +30,7 @@ struct Templates {
     // without one
     std::optional<RealType> real;
     SpellingChoice spelling = SpellingChoice::automatic;  // eomgen --spelling (spelling.h)
+    JacXForm jac_x_form = JacXForm::automatic;            // eomgen --jac-x-form
     // eomgen --piece-operations: the longest function printed whole, in operations; a longer one
     // is printed as piece functions of at most this length (emit/function_splitter.h)
     long piece_operations = kDefaultPieceOperations;

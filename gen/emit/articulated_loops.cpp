@@ -1,0 +1,415 @@
+#include "emit/articulated_loops.h"
+
+#include <bitset>
+#include <functional>
+#include <map>
+#include <unordered_set>
+
+#include "emit/c_printer.h"
+
+namespace eomgen {
+
+using namespace spatial;
+
+namespace {
+
+using Pattern = std::bitset<12>;  // the entries of a slot that can be nonzero
+
+// Var nodes for C text the loops read as it is (array elements, locals): the DAG interns a Var
+// by its text, so one symbol rebound to each text in turn serves them all.
+class Names {
+public:
+    explicit Names(Dag &dag) : dag_(dag) {}
+    Scaled operator()(const std::string &text)
+    {
+        auto it = memo_.find(text);
+        if (it == memo_.end()) {
+            dag_.bind(symbol_, text);
+            it = memo_.emplace(text, dag_.variable(symbol_)).first;
+        }
+        return {1, it->second};
+    }
+
+private:
+    Dag &dag_;
+    GiNaC::symbol symbol_{"eom_loop_leaf"};
+    std::map<std::string, int> memo_;
+};
+
+// Slots of the scratch array: the lowest free one is taken first.
+class Slots {
+public:
+    int take()
+    {
+        if (free_.empty()) return count_++;
+        const int s = *free_.begin();
+        free_.erase(free_.begin());
+        return s;
+    }
+    void give(int s) { free_.insert(s); }
+    int count() const { return count_; }
+
+private:
+    std::set<int> free_;
+    int count_ = 0;
+};
+
+struct Chunk {
+    std::string code;
+    long operations;
+    long temporaries;
+    bool loop;
+};
+
+struct Input {
+    std::string local, element;
+};
+
+std::string indented(const std::string &code)
+{
+    std::string out;
+    size_t start = 0;
+    while (start < code.size()) {
+        const size_t end = code.find('\n', start);
+        const size_t stop = end == std::string::npos ? code.size() : end + 1;
+        out += "    " + code.substr(start, stop - start);
+        start = stop;
+    }
+    return out;
+}
+
+Pattern nonzero(const V6 &v, size_t first = 0)
+{
+    Pattern p;
+    for (size_t k = 0; k < 6; ++k) p[first + k] = !Algebra::zero(v[k]);
+    return p;
+}
+
+class LoopEmitter {
+public:
+    LoopEmitter(EmissionDag &e, const ArticulatedDynamics &aba, const ArticulatedJacobian &jac, size_t nq, const PrintContext &ctx)
+        : e_(e), al_(e.dag), names_(e.dag), links_(jac.factored), sh_(jac.shared), ctx_(ctx), nq_(nq), nx_(e.x.size())
+    {
+        const size_t nl = links_.size();
+        children_.resize(nl), need_.assign(nl, false), ancestors_.resize(nl), last_reader_.assign(nl, -1);
+        for (size_t r = 0; r < nl; ++r)
+            if (links_[r].parent >= 0) children_[static_cast<size_t>(links_[r].parent)].push_back(static_cast<int>(r));
+        for (size_t r = nl; r-- > 0;) {
+            const int p = links_[r].parent;
+            if (p >= 0 && (links_[r].coord >= 0 || need_[r])) need_[static_cast<size_t>(p)] = true;
+        }
+        for (size_t r = 0; r < nl; ++r) {
+            const int p = links_[r].parent;
+            if (p < 0) continue;
+            const ArticulatedLink &lp = links_[static_cast<size_t>(p)];
+            ancestors_[r] = ancestors_[static_cast<size_t>(p)];
+            if (lp.coord >= 0) ancestors_[r].insert(lp.coord);
+            if (links_[r].coord >= 0 || need_[r]) last_reader_[static_cast<size_t>(p)] = static_cast<int>(r);
+        }
+        std::function<void(int)> visit = [&](int r) {
+            preorder_.push_back(r);
+            for (int k : children_[static_cast<size_t>(r)]) visit(k);
+        };
+        for (size_t r = 0; r < nl; ++r)
+            if (links_[r].parent < 0) visit(static_cast<int>(r));
+        for (size_t j = 0; j < nx_; ++j) deps_.push_back(own_dependence(e.dag, aba, e.x[j]));
+    }
+
+    JacobianLoops run(long max_operations)
+    {
+        chunks_.push_back({"    for (c = " + std::to_string(nq_ * nx_) + "; c < " + std::to_string(nx_ * nx_) + "; ++c) J[c] = " +
+                               ctx_.literal(0.0) + ";\n",
+                           0, 0, true});
+        transport();
+        for (size_t r = 0; r < links_.size(); ++r) own_rows(r);
+        inward();
+        outward();
+        JacobianLoops out;
+        out.scratch = scratch_;
+        out.executed = executed_;
+        out.helpers = helpers_;
+        bool loop = false;
+        long temps = 0;
+        std::string code;
+        long ops = 0;
+        auto flush = [&] {
+            if (code.empty()) return;
+            out.pieces.push_back((loop ? "    int c;\n" : "") + code);
+            out.piece_operations.push_back(ops);
+            out.temporaries = std::max(out.temporaries, temps);
+            code.clear(), ops = 0, temps = 0, loop = false;
+        };
+        for (const Chunk &ch : chunks_) {
+            if (ops > 0 && ops + ch.operations > max_operations) flush();
+            code += ch.code, ops += ch.operations, out.operations += ch.operations;
+            temps = std::max(temps, ch.temporaries), loop = loop || ch.loop;
+        }
+        flush();
+        return out;
+    }
+
+private:
+    EmissionDag &e_;
+    Algebra al_;
+    Names names_;
+    const std::vector<ArticulatedLink> &links_;
+    const std::vector<JacobianLink> &sh_;
+    const PrintContext &ctx_;
+    size_t nq_, nx_;
+    std::vector<std::vector<int>> children_;
+    std::vector<bool> need_;                // a proper descendant has a joint: the link's vectors are read below
+    std::vector<std::set<int>> ancestors_;  // the coordinates of the proper ancestors' joints
+    std::vector<int> last_reader_;          // the last child (in order) that reads the link's vectors
+    std::vector<int> preorder_;
+    std::vector<BracketColumn> deps_;  // per state column, the loads' and tau's own dependence
+    std::vector<Chunk> chunks_;
+    long executed_ = 0, scratch_ = 0;
+    std::set<std::string> helpers_;
+
+    size_t row(size_t r) const { return (nq_ + static_cast<size_t>(links_[r].coord)) * nx_; }
+    static std::string at(const std::string &array, size_t base, const std::string &column)
+    {
+        return array + "[" + (base == 0 ? column : std::to_string(base) + " + " + column) + "]";
+    }
+    static std::string at(const std::string &array, size_t index) { return array + "[" + std::to_string(index) + "]"; }
+    // entry k of a slot of `stride` entries
+    size_t base(int slot, size_t stride, size_t k) const { return (static_cast<size_t>(slot) * stride + k) * nx_; }
+    void used(const Slots &s, size_t stride) { scratch_ = std::max(scratch_, static_cast<long>(s.count() * stride * nx_)); }
+
+    // the locals of a slot's entries in pattern, read from it in the loop
+    V6 locals(const std::string &stem, int slot, size_t stride, const Pattern &pattern, size_t first, std::vector<Input> &in)
+    {
+        V6 v = zero6();
+        for (size_t k = 0; k < 6; ++k) {
+            if (!pattern[first + k]) continue;
+            const std::string local = stem + std::to_string(first + k);
+            in.push_back({local, at("s", base(slot, stride, first + k), "c")});
+            v[k] = names_(local);
+        }
+        return v;
+    }
+
+    SectionedBody print(const std::vector<Assignment> &outputs)
+    {
+        SectionedBody b = print_function_sections(e_.dag, {outputs}, ctx_);
+        helpers_.insert(b.helpers.begin(), b.helpers.end());
+        return b;
+    }
+
+    // for (c = c0; c < c1; ++c) the outputs, from the inputs read into locals first (only the
+    // locals the outputs read)
+    void loop(size_t c0, size_t c1, const std::vector<Input> &in, const std::vector<Assignment> &outputs)
+    {
+        if (c0 >= c1 || outputs.empty()) return;
+        const SectionedBody b = print(outputs);
+        std::unordered_set<int> reached;
+        std::vector<int> stack;
+        for (const Assignment &o : outputs)
+            if (o.value.c != 0) stack.push_back(o.value.node);
+        while (!stack.empty()) {
+            const int n = stack.back();
+            stack.pop_back();
+            if (!reached.insert(n).second) continue;
+            for (int k : e_.dag.at(n).kids) stack.push_back(k);
+        }
+        std::string code = "    for (c = " + std::to_string(c0) + "; c < " + std::to_string(c1) + "; ++c) {\n";
+        for (const Input &i : in)
+            if (reached.count(names_(i.local).node)) code += "        const " + ctx_.type() + " " + i.local + " = " + i.element + ";\n";
+        code += indented(b.code[0]) + "    }\n";
+        chunks_.push_back({code, b.operations, b.temporaries, true});
+        executed_ += b.operations * static_cast<long>(c1 - c0);
+    }
+
+    // straight-line statements, in a block of their own where they declare temporaries
+    void block(const std::vector<Assignment> &outputs)
+    {
+        if (outputs.empty()) return;
+        const SectionedBody b = print(outputs);
+        const std::string code = b.temporaries > 0 ? "    {\n" + indented(b.code[0]) + "    }\n" : b.code[0];
+        chunks_.push_back({code, b.operations, b.temporaries, false});
+        executed_ += b.operations;
+    }
+
+    // 1. P and W of the ancestors' columns into each link's frame, and the joint forces of their
+    // dot products (see the header)
+    void transport()
+    {
+        Slots slots;
+        std::vector<int> slot(links_.size(), -1);
+        std::vector<Pattern> pattern(links_.size());
+        for (int ri : preorder_) {
+            const size_t r = static_cast<size_t>(ri);
+            const ArticulatedLink &l = links_[r];
+            const JacobianLink &s = sh_[r];
+            const size_t p = static_cast<size_t>(l.parent);
+            const bool reads = l.parent >= 0 && slot[p] >= 0, stores = need_[r] && (reads || l.coord >= 0);
+            if (!reads && !stores) continue;
+            std::vector<Input> in;
+            V6 P = zero6(), W = zero6();
+            if (reads) P = al_.times(s.X, locals("v", slot[p], 12, pattern[p], 0, in)), W = al_.times(s.X, locals("v", slot[p], 12, pattern[p], 6, in));
+            if (stores) {
+                pattern[r] = nonzero(P) | nonzero(W, 6);
+                if (l.coord >= 0)
+                    for (size_t kind = 0; kind < 2; ++kind) pattern[r] |= nonzero(s.P[kind]) | nonzero(s.W[kind], 6);
+                slot[r] = reads && last_reader_[p] == ri ? slot[p] : slots.take();
+            }
+            if (reads) {
+                for (size_t kind = 0; kind < 2; ++kind) {
+                    std::vector<Assignment> outputs;
+                    if (l.coord >= 0) {
+                        const Scaled g = kind == 1 ? al_.sub(al_.mul({2, Dag::kOne}, al_.dot(s.Y, W)), al_.dot(s.Z, P))
+                                                   : al_.add(al_.dot(s.Y, P), al_.dot(s.Z, W));
+                        outputs.push_back({at("J", row(r), "c"), g});
+                    }
+                    for (size_t k = 0; k < 12 && stores; ++k)
+                        if (pattern[r][k]) outputs.push_back({at("s", base(slot[r], 12, k), "c"), k < 6 ? P[k] : W[k - 6]});
+                    // one loop per run of consecutive coordinates
+                    const std::set<int> &a = ancestors_[r];
+                    for (auto it = a.begin(); it != a.end();) {
+                        const size_t c0 = static_cast<size_t>(*it);
+                        size_t c1 = c0 + 1;
+                        for (++it; it != a.end() && static_cast<size_t>(*it) == c1; ++it) ++c1;
+                        loop(kind * nq_ + c0, kind * nq_ + c1, in, outputs);
+                    }
+                }
+                if (last_reader_[p] == ri && slot[r] != slot[p]) slots.give(slot[p]);
+            }
+            if (stores && l.coord >= 0) {  // the joint's own columns start here
+                std::vector<Assignment> start;
+                for (size_t kind = 0; kind < 2; ++kind) {
+                    const size_t column = kind * nq_ + static_cast<size_t>(l.coord);
+                    for (size_t k = 0; k < 12; ++k)
+                        if (pattern[r][k]) start.push_back({at("s", base(slot[r], 12, k) + column), k < 6 ? s.P[kind][k] : s.W[kind][k - 6]});
+                }
+                block(start);
+            }
+        }
+        used(slots, 12);
+    }
+
+    // the joint forces' own dependence on the state (tau's DAG derivatives), added to row r
+    void own_rows(size_t r)
+    {
+        if (links_[r].coord < 0) return;
+        std::vector<Assignment> adds;
+        for (size_t j = 0; j < nx_; ++j) {
+            const Scaled &d = deps_[j].b[static_cast<size_t>(links_[r].coord)];
+            if (!Algebra::zero(d)) adds.push_back({at("J", row(r) + j), al_.add(names_(at("J", row(r) + j)), d)});
+        }
+        block(adds);
+    }
+
+    // 2. the solve's inward pass over all columns
+    void inward()
+    {
+        const size_t nl = links_.size();
+        std::vector<Pattern> pattern(nl), contribution(nl);
+        std::vector<bool> active(nl, false);
+        for (size_t o = nl; o-- > 0;) {  // the entries that can be nonzero, children first
+            const size_t r = static_cast<size_t>(preorder_[o]);
+            const ArticulatedLink &l = links_[r];
+            for (size_t j = 0; j < nx_; ++j) pattern[r] |= nonzero(deps_[j].phi[r]);
+            if (l.coord >= 0) pattern[r] |= nonzero(sh_[r].load[0]) | nonzero(sh_[r].load[1]);
+            active[r] = l.coord >= 0 || pattern[r].any();
+            if (!active[r] || l.parent < 0) continue;
+            Pattern v = pattern[r];
+            if (l.coord >= 0) v |= nonzero(l.Ud);
+            for (size_t i = 0; i < 6; ++i)
+                for (size_t k = 0; k < 6; ++k) contribution[r][i] = contribution[r][i] || (v[k] && !Algebra::zero(l.X[k * 6 + i]));
+            pattern[static_cast<size_t>(l.parent)] |= contribution[r];
+        }
+        Slots slots;
+        std::vector<int> slot(nl, -1);
+        for (size_t o = nl; o-- > 0;) {
+            const size_t r = static_cast<size_t>(preorder_[o]);
+            const ArticulatedLink &l = links_[r];
+            if (!active[r]) continue;
+            if (pattern[r].any()) {
+                if (slot[r] < 0) {  // no child has written it
+                    slot[r] = slots.take();
+                    std::vector<Assignment> zeros;
+                    for (size_t k = 0; k < 6; ++k)
+                        if (pattern[r][k]) zeros.push_back({at("s", base(slot[r], 6, k), "c"), kZero});
+                    loop(0, nx_, {}, zeros);
+                }
+                std::vector<Assignment> loads;  // the link's loads in each column
+                for (size_t j = 0; j < nx_; ++j)
+                    for (size_t k = 0; k < 6; ++k) {
+                        Scaled add = deps_[j].phi[r][k];
+                        if (l.coord >= 0 && (j == static_cast<size_t>(l.coord) || j == nq_ + static_cast<size_t>(l.coord)))
+                            add = al_.add(add, sh_[r].load[j < nq_ ? 0 : 1][k]);
+                        const std::string name = at("s", base(slot[r], 6, k) + j);
+                        if (!Algebra::zero(add)) loads.push_back({name, al_.add(names_(name), add)});
+                    }
+                block(loads);
+            }
+            std::vector<Input> in;
+            std::vector<Assignment> outputs;
+            V6 v = slot[r] >= 0 ? locals("v", slot[r], 6, pattern[r], 0, in) : zero6();
+            if (l.coord >= 0) {
+                in.push_back({"g", at("J", row(r), "c")});
+                const Scaled u = al_.sub(names_("g"), al_.dot(l.S, v));
+                outputs.push_back({at("J", row(r), "c"), u});
+                v = al_.add(v, al_.scale(l.Ud, u));
+            }
+            const size_t p = static_cast<size_t>(l.parent);
+            if (l.parent >= 0 && contribution[r].any()) {
+                const V6 f = al_.times(l.X, v, true);
+                if (slot[p] < 0) {  // the first child to reach the parent writes all its entries
+                    slot[p] = slot[r] >= 0 ? slot[r] : slots.take();
+                    for (size_t k = 0; k < 6; ++k)
+                        if (pattern[p][k]) outputs.push_back({at("s", base(slot[p], 6, k), "c"), f[k]});
+                } else {
+                    const V6 w = locals("w", slot[p], 6, contribution[r], 0, in);
+                    for (size_t k = 0; k < 6; ++k)
+                        if (contribution[r][k]) outputs.push_back({at("s", base(slot[p], 6, k), "c"), al_.add(w[k], f[k])});
+                }
+            }
+            loop(0, nx_, in, outputs);
+            if (slot[r] >= 0 && (l.parent < 0 || slot[p] != slot[r])) slots.give(slot[r]);
+        }
+        used(slots, 6);
+    }
+
+    // 3. the solve's outward pass over all columns, z into J
+    void outward()
+    {
+        Slots slots;
+        std::vector<int> slot(links_.size(), -1);
+        std::vector<Pattern> pattern(links_.size());
+        for (int ri : preorder_) {
+            const size_t r = static_cast<size_t>(ri);
+            const ArticulatedLink &l = links_[r];
+            const size_t p = static_cast<size_t>(l.parent);
+            const bool reads = l.parent >= 0 && slot[p] >= 0;
+            std::vector<Input> in;
+            std::vector<Assignment> outputs;
+            V6 a = reads ? al_.times(l.X, locals("v", slot[p], 6, pattern[p], 0, in)) : zero6();
+            if (l.coord >= 0) {
+                in.push_back({"g", at("J", row(r), "c")});
+                const Scaled z = al_.sub(al_.mul(names_("g"), l.Dinv), al_.dot(l.Ud, a));
+                outputs.push_back({at("J", row(r), "c"), z});
+                a = al_.add(a, al_.scale(l.S, z));
+            }
+            pattern[r] = need_[r] ? nonzero(a) : Pattern();
+            if (pattern[r].any()) {
+                slot[r] = reads && last_reader_[p] == ri ? slot[p] : slots.take();
+                for (size_t k = 0; k < 6; ++k)
+                    if (pattern[r][k]) outputs.push_back({at("s", base(slot[r], 6, k), "c"), a[k]});
+            }
+            loop(0, nx_, in, outputs);
+            if (reads && last_reader_[p] == ri && slot[r] != slot[p]) slots.give(slot[p]);
+        }
+        used(slots, 6);
+    }
+};
+
+}  // namespace
+
+JacobianLoops articulated_jacobian_loops(EmissionDag &e, const ArticulatedDynamics &aba, const ArticulatedJacobian &jac, size_t nq,
+                                         const PrintContext &ctx, long max_operations)
+{
+    return LoopEmitter(e, aba, jac, nq, ctx).run(max_operations);
+}
+
+}  // namespace eomgen
