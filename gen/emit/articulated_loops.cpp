@@ -91,7 +91,7 @@ public:
         : e_(e), al_(e.dag), names_(e.dag), links_(jac.factored), sh_(jac.shared), ctx_(ctx), nq_(nq), nx_(e.x.size())
     {
         const size_t nl = links_.size();
-        children_.resize(nl), need_.assign(nl, false), ancestors_.resize(nl), last_reader_.assign(nl, -1);
+        children_.resize(nl), need_.assign(nl, false), ancestors_.resize(nl), last_reader_.assign(nl, -1), readers_.assign(nl, 0);
         for (size_t r = 0; r < nl; ++r)
             if (links_[r].parent >= 0) children_[static_cast<size_t>(links_[r].parent)].push_back(static_cast<int>(r));
         for (size_t r = nl; r-- > 0;) {
@@ -104,7 +104,7 @@ public:
             const ArticulatedLink &lp = links_[static_cast<size_t>(p)];
             ancestors_[r] = ancestors_[static_cast<size_t>(p)];
             if (lp.coord >= 0) ancestors_[r].insert(lp.coord);
-            if (links_[r].coord >= 0 || need_[r]) last_reader_[static_cast<size_t>(p)] = static_cast<int>(r);
+            if (links_[r].coord >= 0 || need_[r]) last_reader_[static_cast<size_t>(p)] = static_cast<int>(r), ++readers_[static_cast<size_t>(p)];
         }
         std::function<void(int)> visit = [&](int r) {
             preorder_.push_back(r);
@@ -160,6 +160,7 @@ private:
     std::vector<bool> need_;                // a proper descendant has a joint: the link's vectors are read below
     std::vector<std::set<int>> ancestors_;  // the coordinates of the proper ancestors' joints
     std::vector<int> last_reader_;          // the last child (in order) that reads the link's vectors
+    std::vector<int> readers_;              // the children that read them
     std::vector<int> preorder_;
     std::vector<BracketColumn> deps_;  // per state column, the loads' and tau's own dependence
     std::vector<Chunk> chunks_;
@@ -200,11 +201,17 @@ private:
     // locals the outputs read)
     void loop(size_t c0, size_t c1, const std::vector<Input> &in, const std::vector<Assignment> &outputs)
     {
-        if (c0 >= c1 || outputs.empty()) return;
-        const SectionedBody b = print(outputs);
+        std::vector<Assignment> kept;  // an entry the loop leaves as it is is not written back
+        for (const Assignment &o : outputs) {
+            bool same = false;
+            for (const Input &i : in) same = same || (i.element == o.lhs && o.value.c == 1 && o.value.node == names_(i.local).node);
+            if (!same) kept.push_back(o);
+        }
+        if (c0 >= c1 || kept.empty()) return;
+        const SectionedBody b = print(kept);
         std::unordered_set<int> reached;
         std::vector<int> stack;
-        for (const Assignment &o : outputs)
+        for (const Assignment &o : kept)
             if (o.value.c != 0) stack.push_back(o.value.node);
         while (!stack.empty()) {
             const int n = stack.back();
@@ -230,6 +237,36 @@ private:
         executed_ += b.operations;
     }
 
+    // The vectors a link's loop starts from in an outward pass (count of them, 6 entries each, in
+    // slots of 6 count): its parent's, read from the parent's slot, or held as expressions by a
+    // parent without a joint that only this child reads (no loop of its own: fused).
+    struct Source {
+        int slot = -1;      // the slot its locals read, -1: none (the vectors are zero)
+        bool last = false;  // this reader is the slot's last
+        std::vector<Input> in;
+        std::array<V6, 2> v{zero6(), zero6()};
+    };
+    Source source(size_t r, const std::vector<Source> &held, const std::vector<int> &slot, const std::vector<Pattern> &pattern,
+                  size_t count)
+    {
+        const int p = links_[r].parent;
+        if (p < 0) return {};
+        const size_t q = static_cast<size_t>(p);
+        if (fused_out(q)) return held[q];
+        Source s;
+        if (slot[q] < 0) return s;
+        s.slot = slot[q], s.last = last_reader_[q] == static_cast<int>(r);
+        for (size_t k = 0; k < count; ++k) s.v[k] = locals("v", slot[q], 6 * count, pattern[q], 6 * k, s.in);
+        return s;
+    }
+    bool fused_out(size_t r) const { return links_[r].coord < 0 && readers_[r] == 1; }
+    // the slot link r writes in an outward pass: its source's where it is the last reader
+    int outward_slot(const Source &s, Slots &slots) { return s.last && s.slot >= 0 ? s.slot : slots.take(); }
+    void release(const Source &s, int kept, Slots &slots)
+    {
+        if (s.last && s.slot >= 0 && kept != s.slot) slots.give(s.slot);
+    }
+
     // 1. P and W of the ancestors' columns into each link's frame, and the joint forces of their
     // dot products (see the header)
     void transport()
@@ -237,21 +274,24 @@ private:
         Slots slots;
         std::vector<int> slot(links_.size(), -1);
         std::vector<Pattern> pattern(links_.size());
+        std::vector<Source> held(links_.size());
         for (int ri : preorder_) {
             const size_t r = static_cast<size_t>(ri);
             const ArticulatedLink &l = links_[r];
             const JacobianLink &s = sh_[r];
-            const size_t p = static_cast<size_t>(l.parent);
-            const bool reads = l.parent >= 0 && slot[p] >= 0, stores = need_[r] && (reads || l.coord >= 0);
+            Source src = source(r, held, slot, pattern, 2);
+            const bool reads = src.slot >= 0, stores = need_[r] && (reads || l.coord >= 0);
+            const V6 P = al_.times(s.X, src.v[0]), W = al_.times(s.X, src.v[1]);
+            if (fused_out(r)) {
+                held[r] = src, held[r].v = {P, W};
+                continue;
+            }
             if (!reads && !stores) continue;
-            std::vector<Input> in;
-            V6 P = zero6(), W = zero6();
-            if (reads) P = al_.times(s.X, locals("v", slot[p], 12, pattern[p], 0, in)), W = al_.times(s.X, locals("v", slot[p], 12, pattern[p], 6, in));
             if (stores) {
                 pattern[r] = nonzero(P) | nonzero(W, 6);
                 if (l.coord >= 0)
                     for (size_t kind = 0; kind < 2; ++kind) pattern[r] |= nonzero(s.P[kind]) | nonzero(s.W[kind], 6);
-                slot[r] = reads && last_reader_[p] == ri ? slot[p] : slots.take();
+                slot[r] = outward_slot(src, slots);
             }
             if (reads) {
                 for (size_t kind = 0; kind < 2; ++kind) {
@@ -269,10 +309,10 @@ private:
                         const size_t c0 = static_cast<size_t>(*it);
                         size_t c1 = c0 + 1;
                         for (++it; it != a.end() && static_cast<size_t>(*it) == c1; ++it) ++c1;
-                        loop(kind * nq_ + c0, kind * nq_ + c1, in, outputs);
+                        loop(kind * nq_ + c0, kind * nq_ + c1, src.in, outputs);
                     }
                 }
-                if (last_reader_[p] == ri && slot[r] != slot[p]) slots.give(slot[p]);
+                release(src, slot[r], slots);
             }
             if (stores && l.coord >= 0) {  // the joint's own columns start here
                 std::vector<Assignment> start;
@@ -304,12 +344,18 @@ private:
     {
         const size_t nl = links_.size();
         std::vector<Pattern> pattern(nl), contribution(nl);
-        std::vector<bool> active(nl, false);
+        std::vector<bool> active(nl, false), fused(nl, false);
+        std::vector<int> contributors(nl, 0);
         for (size_t o = nl; o-- > 0;) {  // the entries that can be nonzero, children first
             const size_t r = static_cast<size_t>(preorder_[o]);
             const ArticulatedLink &l = links_[r];
-            for (size_t j = 0; j < nx_; ++j) pattern[r] |= nonzero(deps_[j].phi[r]);
-            if (l.coord >= 0) pattern[r] |= nonzero(sh_[r].load[0]) | nonzero(sh_[r].load[1]);
+            Pattern own;
+            for (size_t j = 0; j < nx_; ++j) own |= nonzero(deps_[j].phi[r]);
+            if (l.coord >= 0) own |= nonzero(sh_[r].load[0]) | nonzero(sh_[r].load[1]);
+            // a link without a joint or loads that one child reaches passes that child's force on
+            // in the child's loop
+            fused[r] = l.coord < 0 && own.none() && contributors[r] == 1 && l.parent >= 0;
+            pattern[r] |= own;
             active[r] = l.coord >= 0 || pattern[r].any();
             if (!active[r] || l.parent < 0) continue;
             Pattern v = pattern[r];
@@ -317,13 +363,14 @@ private:
             for (size_t i = 0; i < 6; ++i)
                 for (size_t k = 0; k < 6; ++k) contribution[r][i] = contribution[r][i] || (v[k] && !Algebra::zero(l.X[k * 6 + i]));
             pattern[static_cast<size_t>(l.parent)] |= contribution[r];
+            if (contribution[r].any()) ++contributors[static_cast<size_t>(l.parent)];
         }
         Slots slots;
         std::vector<int> slot(nl, -1);
         for (size_t o = nl; o-- > 0;) {
             const size_t r = static_cast<size_t>(preorder_[o]);
             const ArticulatedLink &l = links_[r];
-            if (!active[r]) continue;
+            if (!active[r] || fused[r]) continue;
             if (pattern[r].any()) {
                 if (slot[r] < 0) {  // no child has written it
                     slot[r] = slots.take();
@@ -352,21 +399,24 @@ private:
                 outputs.push_back({at("J", row(r), "c"), u});
                 v = al_.add(v, al_.scale(l.Ud, u));
             }
-            const size_t p = static_cast<size_t>(l.parent);
-            if (l.parent >= 0 && contribution[r].any()) {
-                const V6 f = al_.times(l.X, v, true);
+            int target = l.parent;  // the link the force reaches, past the fused ones
+            V6 f = contribution[r].any() ? al_.times(l.X, v, true) : zero6();
+            for (; target >= 0 && fused[static_cast<size_t>(target)]; target = links_[static_cast<size_t>(target)].parent)
+                f = al_.times(links_[static_cast<size_t>(target)].X, f, true);
+            const size_t p = static_cast<size_t>(target);
+            if (target >= 0 && contribution[r].any()) {
                 if (slot[p] < 0) {  // the first child to reach the parent writes all its entries
                     slot[p] = slot[r] >= 0 ? slot[r] : slots.take();
                     for (size_t k = 0; k < 6; ++k)
                         if (pattern[p][k]) outputs.push_back({at("s", base(slot[p], 6, k), "c"), f[k]});
                 } else {
-                    const V6 w = locals("w", slot[p], 6, contribution[r], 0, in);
+                    const V6 w = locals("w", slot[p], 6, nonzero(f), 0, in);
                     for (size_t k = 0; k < 6; ++k)
-                        if (contribution[r][k]) outputs.push_back({at("s", base(slot[p], 6, k), "c"), al_.add(w[k], f[k])});
+                        if (!Algebra::zero(f[k])) outputs.push_back({at("s", base(slot[p], 6, k), "c"), al_.add(w[k], f[k])});
                 }
             }
             loop(0, nx_, in, outputs);
-            if (slot[r] >= 0 && (l.parent < 0 || slot[p] != slot[r])) slots.give(slot[r]);
+            if (slot[r] >= 0 && (target < 0 || slot[p] != slot[r])) slots.give(slot[r]);
         }
         used(slots, 6);
     }
@@ -377,14 +427,18 @@ private:
         Slots slots;
         std::vector<int> slot(links_.size(), -1);
         std::vector<Pattern> pattern(links_.size());
+        std::vector<Source> held(links_.size());
         for (int ri : preorder_) {
             const size_t r = static_cast<size_t>(ri);
             const ArticulatedLink &l = links_[r];
-            const size_t p = static_cast<size_t>(l.parent);
-            const bool reads = l.parent >= 0 && slot[p] >= 0;
-            std::vector<Input> in;
+            Source src = source(r, held, slot, pattern, 1);
+            V6 a = al_.times(l.X, src.v[0]);
+            if (fused_out(r)) {
+                held[r] = src, held[r].v[0] = a;
+                continue;
+            }
+            std::vector<Input> in = src.in;
             std::vector<Assignment> outputs;
-            V6 a = reads ? al_.times(l.X, locals("v", slot[p], 6, pattern[p], 0, in)) : zero6();
             if (l.coord >= 0) {
                 in.push_back({"g", at("J", row(r), "c")});
                 const Scaled z = al_.sub(al_.mul(names_("g"), l.Dinv), al_.dot(l.Ud, a));
@@ -393,12 +447,12 @@ private:
             }
             pattern[r] = need_[r] ? nonzero(a) : Pattern();
             if (pattern[r].any()) {
-                slot[r] = reads && last_reader_[p] == ri ? slot[p] : slots.take();
+                slot[r] = outward_slot(src, slots);
                 for (size_t k = 0; k < 6; ++k)
                     if (pattern[r][k]) outputs.push_back({at("s", base(slot[r], 6, k), "c"), a[k]});
             }
             loop(0, nx_, in, outputs);
-            if (reads && last_reader_[p] == ri && slot[r] != slot[p]) slots.give(slot[p]);
+            release(src, slot[r], slots);
         }
         used(slots, 6);
     }
