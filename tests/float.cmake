@@ -54,5 +54,12 @@ add_test(NAME float_strict_articulated
                  ${CMAKE_CURRENT_SOURCE_DIR}/mech/articulated.def ${CMAKE_CURRENT_SOURCE_DIR}/float/strict_compile.sh
                  ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated ${PROJECT_SOURCE_DIR}/runtime)
 set_tests_properties(float_strict_articulated PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+# the same with jac_x as loops over the state columns (gen/emit/articulated_loops.h)
+add_test(NAME float_strict_articulated_loops
+         COMMAND sh -c "rm -rf \"$3\" && \"$1\" --real float --spelling articulated --jac-x-form loops --templates \"$2\" -o \"$3\" \"$4\" && grep -q _jac_x_loops0 \"$3\"/rig_ab.c && sh \"$5\" \"$3\" \"$6\" \"$7\""
+                 sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${CMAKE_CURRENT_BINARY_DIR}/float_articulated_loops
+                 ${CMAKE_CURRENT_SOURCE_DIR}/mech/articulated.def ${CMAKE_CURRENT_SOURCE_DIR}/float/strict_compile.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated ${PROJECT_SOURCE_DIR}/runtime)
+set_tests_properties(float_strict_articulated_loops PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
 # A constant that float cannot hold is a positioned error of the model: tests/gen/errors/float_*.def.

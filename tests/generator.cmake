@@ -64,7 +64,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E make_directory ${_pieces_dir}
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/nlink.sh 20 planar > ${_pieces_dir}/nlink.def
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:eomgen>
-          --templates ${PROJECT_SOURCE_DIR}/templates -o ${_pieces_dir} ${_pieces_dir}/nlink.def
+          --templates ${PROJECT_SOURCE_DIR}/templates --jac-x-form straight_line -o ${_pieces_dir} ${_pieces_dir}/nlink.def
   DEPENDS eomgen ${PROJECT_SOURCE_DIR}/scripts/nlink.sh ${EOM_TEMPLATE_FILES}
   COMMENT "eomgen: generating the 20-link pendulum (jac_x in pieces)"
   VERBATIM)
@@ -74,6 +74,12 @@ target_compile_options(gen_pieces_test PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(gen_pieces_test PRIVATE eom_runtime)
 add_test(NAME gen_jac_x_in_pieces COMMAND gen_pieces_test)
 add_test(NAME gen_jac_x_is_pieced COMMAND grep -q "nlink_planar_20_jac_x_piece1(" ${_pieces_dir}/nlink_planar_20.c)
+
+# jac_x as loops over the state columns is code of O(n) size, the straight-line route (3) O(n^2)
+# (tests/gen/loops_size.sh: the 20- and 40-link planar pendulums).
+add_test(NAME gen_jac_x_loops_size
+  COMMAND bash ${EOM_GEN_TESTS}/loops_size.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${PROJECT_SOURCE_DIR}/scripts/nlink.sh)
+set_tests_properties(gen_jac_x_loops_size PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
 # Functions emitted in pieces (emit/function_splitter.h, eomgen --piece-operations) against the same
 # functions printed whole, and a broken workspace store caught (tests/gen/split_pieces.sh).

@@ -121,16 +121,45 @@ set_tests_properties(mech_explicit_pair PROPERTIES TIMEOUT 60)
 # The articulated-body spelling against the mass-matrix spelling and the explicit form
 # (tests/mech/articulated.def, one file generated into two libraries with different spellings).
 mech_generated_library(eom_mech_articulated ${_mech_dir}/articulated.def MODELS tree_ab tree_kab arm_ab rig_ab rig_kab
-  ARGS --spelling articulated)
+  ARGS --spelling articulated --jac-x-form straight_line)
 mech_generated_library(eom_mech_articulated_mm ${_mech_dir}/articulated.def MODELS tree_mm arm_mm arm_ex rig_mm
   ARGS --spelling mass_matrix)
 # a long chain and a tree of full bodies (tests/mech/articulated_chain.def), the same two ways
 mech_generated_library(eom_mech_articulated_chain ${_mech_dir}/articulated_chain.def MODELS chain12_ab tree8_ab
-  ARGS --spelling articulated)
+  ARGS --spelling articulated --jac-x-form straight_line)
 mech_generated_library(eom_mech_articulated_chain_mm ${_mech_dir}/articulated_chain.def MODELS chain12_mm tree8_mm
   ARGS --spelling mass_matrix)
+# jac_x as loops over the state columns (gen/emit/articulated_loops.h): the _ab and _kab models of
+# both files again as _abl and _kabl (renamed copies written when CMake configures), and a 3-D
+# chain of scripts/nlink.sh three ways (loops, straight-line, mass matrix)
+set(_loops_dir ${CMAKE_CURRENT_BINARY_DIR}/articulated_loops_defs)
+file(MAKE_DIRECTORY ${_loops_dir})
+foreach(_def articulated articulated_chain)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_mech_dir}/${_def}.def)
+  file(READ ${_mech_dir}/${_def}.def _text)
+  string(REGEX REPLACE "(\nmodel [a-z0-9]+_k?ab) " "\\1l " _text "${_text}")
+  file(WRITE ${_loops_dir}/${_def}.def.new "${_text}")
+  configure_file(${_loops_dir}/${_def}.def.new ${_loops_dir}/${_def}.def COPYONLY)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/nlink.sh)
+foreach(_way l s m)
+  execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/nlink.sh 5 3d chain5d_${_way} OUTPUT_FILE ${_loops_dir}/chain5d_${_way}.def.new)
+  configure_file(${_loops_dir}/chain5d_${_way}.def.new ${_loops_dir}/chain5d_${_way}.def COPYONLY)
+endforeach()
+mech_generated_library(eom_mech_articulated_loops ${_loops_dir}/articulated.def MODELS tree_abl tree_kabl arm_abl rig_abl rig_kabl
+  ARGS --spelling articulated --jac-x-form loops)
+mech_generated_library(eom_mech_articulated_chain_loops ${_loops_dir}/articulated_chain.def MODELS chain12_abl tree8_abl
+  ARGS --spelling articulated --jac-x-form loops)
+mech_generated_library(eom_mech_chain5d_l ${_loops_dir}/chain5d_l.def ARGS --spelling articulated --jac-x-form loops)
+mech_generated_library(eom_mech_chain5d_s ${_loops_dir}/chain5d_s.def ARGS --spelling articulated --jac-x-form straight_line)
+mech_generated_library(eom_mech_chain5d_m ${_loops_dir}/chain5d_m.def ARGS --spelling mass_matrix)
 eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_support eom_mech_articulated eom_mech_articulated_mm
-  eom_mech_articulated_chain eom_mech_articulated_chain_mm)
+  eom_mech_articulated_chain eom_mech_articulated_chain_mm eom_mech_articulated_loops eom_mech_articulated_chain_loops
+  eom_mech_chain5d_l eom_mech_chain5d_s eom_mech_chain5d_m)
+# the _abl models' jac_x really is the loop form, the _ab ones' not
+add_test(NAME mech_articulated_loops_spelled
+  COMMAND bash -c "for m in eom_mech_articulated_loops/tree_abl eom_mech_articulated_loops/tree_kabl eom_mech_articulated_loops/arm_abl eom_mech_articulated_loops/rig_abl eom_mech_articulated_loops/rig_kabl eom_mech_articulated_chain_loops/chain12_abl eom_mech_articulated_chain_loops/tree8_abl eom_mech_chain5d_l/chain5d_l; do grep -q '_jac_x_loops0(' $m.c && grep -q 'for (c = ' $m.c || exit 1; done; for m in eom_mech_articulated/rig_ab eom_mech_articulated_chain/chain12_ab eom_mech_chain5d_s/chain5d_s; do grep -q \"solved by the articulated-body recursion's factors\" $m.h && ! grep -q '_jac_x_loops0(' $m.c || exit 1; done"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the _ab models really are spelled by the recursion (--spelling articulated falls back silently
 # where a model is not a candidate), their jac_x by the recursive Newton-Euler algorithm's
 # analytic derivatives solved with the recursion's factors (articulated_jacobian.h), arm_ab's

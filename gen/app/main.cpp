@@ -64,7 +64,7 @@ const char *const kUsage =
     "                    it counts fewer operations than M, f and the LDL^T solve; articulated takes\n"
     "                    it wherever the model admits it; mass_matrix never (docs/generator.md)\n"
     "  --jac-x-form F    how jac_x by the articulated recursion's closed-form derivatives prints its\n"
-    "                    state columns: auto (the default: loops from 12 speeds on), straight_line\n"
+    "                    state columns: auto (the default: loops from 8 speeds on), straight_line\n"
     "                    (per column), or loops (over the columns, per link; docs/generator.md)\n"
     "  --piece-operations N  print a function longer than N operations (default 2000) as piece\n"
     "                    functions of at most N each that hand values on through a workspace\n"

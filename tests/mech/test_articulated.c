@@ -18,24 +18,38 @@
  * whose _ab jac_x is the one in pieces solved by the recursion's factors: against the _mm copy
  * (relative 1e-11 or absolute 1e-10: their rhs already differ by 6e-12 absolute there) and
  * against central differences of its own rhs (step cbrt(eps) times the variable's scale,
- * eom_difftest.c; 1e-9 and 1e-8). */
+ * eom_difftest.c; 1e-9 and 1e-8). The _abl and _kabl copies (the same models, generated with
+ * --jac-x-form loops: jac_x's columns as loops over the state columns, gen/emit/articulated_loops.h)
+ * against the straight-line route (3) of the _ab copies, the mass-matrix _mm copies and central
+ * differences, with the same tolerances; and a 3-D chain of 5 links (scripts/nlink.sh 5 3d) the
+ * three ways: loops, straight-line, mass matrix. */
 #include <stdio.h>
 #include <string.h>
 
 #include "arm_ab.h"
 #include "arm_ex.h"
+#include "arm_abl.h"
 #include "arm_mm.h"
+#include "chain12_abl.h"
+#include "chain5d_l.h"
+#include "chain5d_m.h"
+#include "chain5d_s.h"
 #include "chain12_ab.h"
 #include "chain12_mm.h"
 #include "eom_difftest.h"
 #include "mech_util.h"
 #include "rig_ab.h"
+#include "rig_abl.h"
 #include "rig_kab.h"
+#include "rig_kabl.h"
 #include "rig_mm.h"
 #include "tree_ab.h"
+#include "tree_abl.h"
 #include "tree_kab.h"
+#include "tree_kabl.h"
 #include "tree_mm.h"
 #include "tree8_ab.h"
+#include "tree8_abl.h"
 #include "tree8_mm.h"
 
 static void compare(const eom_model *tested, const eom_model *reference, unsigned long seed, double scale_x, double abs_tol)
@@ -129,6 +143,30 @@ int main(void)
      * reaches 1.4e-9 of a row's scale on the tree */
     finite_differences(&chain12_ab_model, 21ul, 1e-9);
     finite_differences(&tree8_ab_model, 22ul, 1e-8);
+    /* the loop form against the straight-line route (3), the mass-matrix spelling and central
+     * differences */
+    compare(&tree_abl_model, &tree_ab_model, 31ul, 1.0, 0.0);
+    compare(&tree_abl_model, &tree_mm_model, 32ul, 3.0, 0.0);
+    compare(&tree_kabl_model, &tree_kab_model, 33ul, 1.0, 0.0);
+    compare(&arm_abl_model, &arm_ab_model, 34ul, 1.0, 0.0);
+    compare(&arm_abl_model, &arm_mm_model, 35ul, 2.0, 0.0);
+    compare(&rig_abl_model, &rig_ab_model, 36ul, 1.0, 0.0);
+    compare(&rig_abl_model, &rig_mm_model, 37ul, 3.0, 0.0);
+    compare(&rig_kabl_model, &rig_mm_model, 38ul, 1.0, 0.0);
+    finite_differences(&rig_abl_model, 39ul, 0.0);
+    finite_differences(&rig_kabl_model, 40ul, 0.0);
+    finite_differences(&tree_abl_model, 41ul, 0.0);
+    finite_differences(&arm_abl_model, 42ul, 0.0);
+    compare(&chain12_abl_model, &chain12_ab_model, 43ul, 1.0, 1e-10);
+    compare(&chain12_abl_model, &chain12_mm_model, 44ul, 1.0, 1e-10);
+    compare(&tree8_abl_model, &tree8_ab_model, 45ul, 1.0, 1e-10);
+    compare(&tree8_abl_model, &tree8_mm_model, 46ul, 1.0, 1e-10);
+    finite_differences(&chain12_abl_model, 47ul, 1e-9);
+    finite_differences(&tree8_abl_model, 48ul, 1e-8);
+    compare(&chain5d_l_model, &chain5d_s_model, 49ul, 1.0, 1e-10);
+    compare(&chain5d_l_model, &chain5d_m_model, 50ul, 1.0, 1e-10);
+    finite_differences(&chain5d_l_model, 51ul, 1e-9);
     check_singular(&tree_ab_model);
+    check_singular(&tree_abl_model);
     return mech_exit("mech_articulated");
 }
