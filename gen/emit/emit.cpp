@@ -99,6 +99,23 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
     return {b.code, b.operations, b.temporaries};
 }
 
+// templates/piece.c.in (piece_template, in the model's real type) filled: the static function
+// `name` with the comment `comment` and the body `body`, whose parameters are t, x, u, p, then W
+// where with_W (the kinematic solve's result), then `params`; `voids` casts the params to void.
+std::string fill_piece(const TemplateValues &v, const std::string &piece_template, const std::string &name, const std::string &comment,
+                       const std::string &body, bool with_W, const std::string &params, const std::string &voids)
+{
+    TemplateValues pv = v;
+    pv["PIECE_NAME"] = name;
+    pv["PIECE_COMMENT"] = comment;
+    pv["PIECE_BODY"] = body;
+    pv["PIECE_W_PARAM"] = with_W ? v.at("W_PARAM") : "";
+    pv["PIECE_W_VOID"] = with_W ? v.at("W_VOID") : "";
+    pv["PIECE_PARAMS"] = params;
+    pv["PIECE_VOIDS"] = voids;
+    return fill_template("piece.c.in", piece_template, pv);
+}
+
 // The body of <model>_<fn>, which writes its outputs through the pointer parameters `params`
 // (passed the arguments `args`, by default the same names), in sections (c_printer.h): as printed
 // where it has at most max_operations, else a workspace w and, per section, the calls of its piece
@@ -130,18 +147,12 @@ Body split_sections_body(TemplateValues &v, const std::string &piece_template, l
     long temps = 0;
     for (size_t k = 0; k < split.pieces.size(); ++k) {
         const SplitPiece &piece = split.pieces[k];
-        TemplateValues pv = v;
-        pv["PIECE_NAME"] = v["MODEL"] + "_" + fn + "_piece" + std::to_string(k);
-        pv["PIECE_COMMENT"] = "part " + std::to_string(k + 1) + " of " + std::to_string(split.pieces.size()) + " of " + v["MODEL"] + "_" + fn +
-                              (what.empty() ? "" : ", " + what) + " (values for later parts in w); " + std::to_string(piece.operations) +
-                              " operations";
-        pv["PIECE_BODY"] = piece.code;
-        pv["PIECE_W_PARAM"] = with_W ? v["W_PARAM"] : "";
-        pv["PIECE_W_VOID"] = with_W ? v["W_VOID"] : "";
-        pv["PIECE_PARAMS"] = decls;
-        pv["PIECE_VOIDS"] = voids;
-        v["SPLIT_PIECES"] += fill_template("piece.c.in", piece_template, pv) + "\n";
-        code[split.section[k]] += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + w_arg + ", " + call + ");\n";
+        const std::string name = v["MODEL"] + "_" + fn + "_piece" + std::to_string(k);
+        const std::string comment = "part " + std::to_string(k + 1) + " of " + std::to_string(split.pieces.size()) + " of " + v["MODEL"] +
+                                    "_" + fn + (what.empty() ? "" : ", " + what) + " (values for later parts in w); " +
+                                    std::to_string(piece.operations) + " operations";
+        v["SPLIT_PIECES"] += fill_piece(v, piece_template, name, comment, piece.code, with_W, decls, voids) + "\n";
+        code[split.section[k]] += "    " + name + "(t, x, u, p" + w_arg + ", " + call + ");\n";
         temps = std::max(temps, piece.temporaries);
     }
     return {code, split.operations, temps + split.workspace};
@@ -449,17 +460,12 @@ std::vector<Assignment> concatenated(std::vector<Assignment> a, const std::vecto
 std::string jac_x_piece(TemplateValues &v, const MechModel &m, const Templates &tpl, const PrintContext &ctx, size_t j,
                         const std::string &what, const Body &b, const std::string &args)
 {
-    TemplateValues pv = v;
-    pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
-    pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of " + what + "; " + std::to_string(b.ops) +
-                          " operations";
-    pv["PIECE_BODY"] = b.code[0];
-    pv["PIECE_W_PARAM"] = v["W_PARAM"];
-    pv["PIECE_W_VOID"] = v["W_VOID"];
-    pv["PIECE_PARAMS"] = "const " + ctx.type() + " *a, " + ctx.type() + " *G";
-    pv["PIECE_VOIDS"] = " (void)a;";
-    v["JAC_X_PIECES"] += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
-    return "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + args + ");\n";
+    const std::string name = m.name + "_jac_x_column" + std::to_string(j);
+    const std::string comment =
+        "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of " + what + "; " + std::to_string(b.ops) + " operations";
+    v["JAC_X_PIECES"] += fill_piece(v, ctx.instantiate(tpl.piece_c), name, comment, b.code[0], true,
+                                    "const " + ctx.type() + " *a, " + ctx.type() + " *G", " (void)a;");
+    return "    " + name + "(t, x, u, p" + v["W_ARG"] + args + ");\n";
 }
 
 // The values of assignments, for Dag::operation_count.
