@@ -510,9 +510,10 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
 
 // jac_x of the articulated spelling in pieces (articulated_jacobian.h): the body's sections are
 // the pivots d, then udot and the recursion's factors into the workspace a, then the calls of the
-// pieces: one per column of J where the columns count at most kMaxOperationsPerFunction in all,
-// else the columns as one function cut into pieces (columns_in_pieces).
-Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac,
+// pieces: one per column of J where the columns count columns_ops <= kMaxOperationsPerFunction
+// operations in all (Dag::operation_count of each column, summed), else the columns as one
+// function cut into pieces (columns_in_pieces).
+Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac, long columns_ops,
                                     const std::vector<Assignment> &pivots, const Templates &tpl, std::set<std::string> &helpers,
                                     const PrintContext &ctx)
 {
@@ -520,8 +521,6 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     std::string calls;
     v["JAC_X_PIECES"] = "";
     const std::string what = "jac_x: the recursive Newton-Euler algorithm's derivative, solved by the articulated-body recursion";
-    long columns_ops = 0;
-    for (const auto &column : jac.columns) columns_ops += dag.operation_count(values_of(column));
     if (columns_ops > kMaxOperationsPerFunction) {
         const Body b = columns_in_pieces(v, tpl, dag, jac.columns, "J", what, helpers, ctx);
         main_body.code.push_back(b.code[0]);
@@ -788,12 +787,12 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             const bool forced = aba_rhs && tpl.spelling == SpellingChoice::articulated;
             const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
             std::optional<ArticulatedJacobian> jac;
-            long pieces_ops = 0;
+            long pieces_ops = 0, columns_ops = 0;
             if (aba_rhs) {
                 // G by the recursive Newton-Euler algorithm's closed-form derivatives (articulated_jacobian.h)
                 jac = articulated_jacobian(e, *aba, nq);
-                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
-                for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
+                for (const auto &column : jac->columns) columns_ops += e.dag.operation_count(values_of(column));
+                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace))) + columns_ops;
             }
             // the mass-matrix route costs at least its factorization and solves: where route (3) is
             // chosen against those alone, or forced, the mass-matrix route is neither built nor
@@ -840,8 +839,8 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                 set_body(v, out, "JAC_X_BODY", "jac_x", recursive, 2 * nl);
             } else if (aba_pieces) {
                 const long na = static_cast<long>(jac->workspace.size());
-                set_body(v, out, "JAC_X_BODY", "jac_x", articulated_jacobian_in_pieces(v, e.dag, m, *jac, pivots, tpl, helpers, ctx),
-                         2 * nl + na);
+                set_body(v, out, "JAC_X_BODY", "jac_x",
+                         articulated_jacobian_in_pieces(v, e.dag, m, *jac, columns_ops, pivots, tpl, helpers, ctx), 2 * nl + na);
                 v["JAC_X_NA"] = std::to_string(na);
             } else if (print_whole && whole.ops <= kMaxOperationsPerFunction) {
                 helpers.insert(jac_helpers.begin(), jac_helpers.end());
