@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# jac_x of the planar n-link pendulum (scripts/nlink.sh) from this build's eomgen (A) against
+# jac_x of the n-link pendulum (scripts/nlink.sh, planar or 3d) from this build's eomgen (A) against
 # another eomgen (B: EOMGEN_B, EOM_TEMPLATES_B, e.g. main's build), each with its own options, in
 # one binary (bench/jac_x_pair.c: agreement checked, then interleaved rounds, paired medians with
 # quartiles); also gcc -O2 CPU seconds of each emitted file and jac_x's operations. Not a test.
-#   EOMGEN_B=... EOM_TEMPLATES_B=... bench/jac_x_pair.sh N "A OPTIONS" "B OPTIONS" [ROUNDS]
+#   EOMGEN_B=... EOM_TEMPLATES_B=... bench/jac_x_pair.sh N "A OPTIONS" "B OPTIONS" [ROUNDS [planar|3d]]
 set -eu
 cd "$(dirname "$0")/.."
-n=${1:?usage: jac_x_pair.sh N "A options" "B options" [rounds]} opts_a=${2:-} opts_b=${3:-} rounds=${4:-31}
+n=${1:?usage: jac_x_pair.sh N "A options" "B options" [rounds [planar|3d]]} opts_a=${2:-} opts_b=${3:-} rounds=${4:-31} shape=${5:-planar}
 eomgen_b=${EOMGEN_B:?EOMGEN_B: the other eomgen} templates_b=${EOM_TEMPLATES_B:?EOM_TEMPLATES_B: its templates}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-bash scripts/nlink.sh "$n" planar pa > "$dir/a.def"
-bash scripts/nlink.sh "$n" planar pb > "$dir/b.def"
+bash scripts/nlink.sh "$n" "$shape" pa > "$dir/a.def"
+bash scripts/nlink.sh "$n" "$shape" pb > "$dir/b.def"
 # shellcheck disable=SC2086
 build/gen/eomgen $opts_a --templates templates -o "$dir/a" "$dir/a.def" >/dev/null
 # shellcheck disable=SC2086
