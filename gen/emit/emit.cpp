@@ -100,6 +100,23 @@ Body function_body(const SystemInterface &m, const std::vector<Entries> &section
     return {b.code, b.operations, b.temporaries};
 }
 
+// templates/piece.c.in (piece_template, in the model's real type) filled: the static function
+// `name` with the comment `comment` and the body `body`, whose parameters are t, x, u, p, then W
+// where with_W (the kinematic solve's result), then `params`; `voids` casts the params to void.
+std::string fill_piece(const TemplateValues &v, const std::string &piece_template, const std::string &name, const std::string &comment,
+                       const std::string &body, bool with_W, const std::string &params, const std::string &voids)
+{
+    TemplateValues pv = v;
+    pv["PIECE_NAME"] = name;
+    pv["PIECE_COMMENT"] = comment;
+    pv["PIECE_BODY"] = body;
+    pv["PIECE_W_PARAM"] = with_W ? v.at("W_PARAM") : "";
+    pv["PIECE_W_VOID"] = with_W ? v.at("W_VOID") : "";
+    pv["PIECE_PARAMS"] = params;
+    pv["PIECE_VOIDS"] = voids;
+    return fill_template("piece.c.in", piece_template, pv);
+}
+
 // The body of <model>_<fn>, which writes its outputs through the pointer parameters `params`
 // (passed the arguments `args`, by default the same names), in sections (c_printer.h): as printed
 // where it has at most max_operations, else a workspace w and, per section, the calls of its piece
@@ -131,18 +148,12 @@ Body split_sections_body(TemplateValues &v, const std::string &piece_template, l
     long temps = 0;
     for (size_t k = 0; k < split.pieces.size(); ++k) {
         const SplitPiece &piece = split.pieces[k];
-        TemplateValues pv = v;
-        pv["PIECE_NAME"] = v["MODEL"] + "_" + fn + "_piece" + std::to_string(k);
-        pv["PIECE_COMMENT"] = "part " + std::to_string(k + 1) + " of " + std::to_string(split.pieces.size()) + " of " + v["MODEL"] + "_" + fn +
-                              (what.empty() ? "" : ", " + what) + " (values for later parts in w); " + std::to_string(piece.operations) +
-                              " operations";
-        pv["PIECE_BODY"] = piece.code;
-        pv["PIECE_W_PARAM"] = with_W ? v["W_PARAM"] : "";
-        pv["PIECE_W_VOID"] = with_W ? v["W_VOID"] : "";
-        pv["PIECE_PARAMS"] = decls;
-        pv["PIECE_VOIDS"] = voids;
-        v["SPLIT_PIECES"] += fill_template("piece.c.in", piece_template, pv) + "\n";
-        code[split.section[k]] += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + w_arg + ", " + call + ");\n";
+        const std::string name = v["MODEL"] + "_" + fn + "_piece" + std::to_string(k);
+        const std::string comment = "part " + std::to_string(k + 1) + " of " + std::to_string(split.pieces.size()) + " of " + v["MODEL"] +
+                                    "_" + fn + (what.empty() ? "" : ", " + what) + " (values for later parts in w); " +
+                                    std::to_string(piece.operations) + " operations";
+        v["SPLIT_PIECES"] += fill_piece(v, piece_template, name, comment, piece.code, with_W, decls, voids) + "\n";
+        code[split.section[k]] += "    " + name + "(t, x, u, p" + w_arg + ", " + call + ");\n";
         temps = std::max(temps, piece.temporaries);
     }
     return {code, split.operations, temps + split.workspace};
@@ -450,17 +461,12 @@ std::vector<Assignment> concatenated(std::vector<Assignment> a, const std::vecto
 std::string jac_x_piece(TemplateValues &v, const MechModel &m, const Templates &tpl, const PrintContext &ctx, size_t j,
                         const std::string &what, const Body &b, const std::string &args)
 {
-    TemplateValues pv = v;
-    pv["PIECE_NAME"] = m.name + "_jac_x_column" + std::to_string(j);
-    pv["PIECE_COMMENT"] = "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of " + what + "; " + std::to_string(b.ops) +
-                          " operations";
-    pv["PIECE_BODY"] = b.code[0];
-    pv["PIECE_W_PARAM"] = v["W_PARAM"];
-    pv["PIECE_W_VOID"] = v["W_VOID"];
-    pv["PIECE_PARAMS"] = "const " + ctx.type() + " *a, " + ctx.type() + " *G";
-    pv["PIECE_VOIDS"] = " (void)a;";
-    v["JAC_X_PIECES"] += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
-    return "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + args + ");\n";
+    const std::string name = m.name + "_jac_x_column" + std::to_string(j);
+    const std::string comment =
+        "column " + std::to_string(j) + " (d/d" + m.states[j].name + ") of " + what + "; " + std::to_string(b.ops) + " operations";
+    v["JAC_X_PIECES"] += fill_piece(v, ctx.instantiate(tpl.piece_c), name, comment, b.code[0], true,
+                                    "const " + ctx.type() + " *a, " + ctx.type() + " *G", " (void)a;");
+    return "    " + name + "(t, x, u, p" + v["W_ARG"] + args + ");\n";
 }
 
 // The values of assignments, for Dag::operation_count.
@@ -505,9 +511,10 @@ Body jacobian_in_pieces(TemplateValues &v, const MechModel &m, const EquationsOf
 
 // jac_x of the articulated spelling in pieces (articulated_jacobian.h): the body's sections are
 // the pivots d, then udot and the recursion's factors into the workspace a, then the calls of the
-// pieces: one per column of J where the columns count at most kMaxOperationsPerFunction in all,
-// else the columns as one function cut into pieces (columns_in_pieces).
-Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac,
+// pieces: one per column of J where the columns count columns_ops <= kMaxOperationsPerFunction
+// operations in all (Dag::operation_count of each column, summed), else the columns as one
+// function cut into pieces (columns_in_pieces).
+Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac, long columns_ops,
                                     const std::vector<Assignment> &pivots, const Templates &tpl, std::set<std::string> &helpers,
                                     const PrintContext &ctx)
 {
@@ -515,8 +522,6 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
     std::string calls;
     v["JAC_X_PIECES"] = "";
     const std::string what = "jac_x: the recursive Newton-Euler algorithm's derivative, solved by the articulated-body recursion";
-    long columns_ops = 0;
-    for (const auto &column : jac.columns) columns_ops += dag.operation_count(values_of(column));
     if (columns_ops > kMaxOperationsPerFunction) {
         const Body b = columns_in_pieces(v, tpl, dag, jac.columns, "J", what, helpers, ctx);
         main_body.code.push_back(b.code[0]);
@@ -545,19 +550,15 @@ Body articulated_loops_body(TemplateValues &v, Dag &dag, const MechModel &m, con
     std::string calls = "    " + ctx.type() + " s[" + std::to_string(std::max(1L, loops.scratch)) + "];\n";
     v["JAC_X_PIECES"] = "";
     for (size_t k = 0; k < loops.pieces.size(); ++k) {
-        TemplateValues pv = v;
-        pv["PIECE_NAME"] = m.name + "_jac_x_loops" + std::to_string(k);
-        pv["PIECE_COMMENT"] = "part " + std::to_string(k + 1) + " of " + std::to_string(loops.pieces.size()) +
-                              " of jac_x's columns as loops over the state columns (the recursive Newton-Euler algorithm's "
-                              "derivative, solved by the articulated-body recursion; vectors in s); " +
-                              std::to_string(loops.piece_operations[k]) + " operations";
-        pv["PIECE_BODY"] = loops.pieces[k];
-        pv["PIECE_W_PARAM"] = v["W_PARAM"];
-        pv["PIECE_W_VOID"] = v["W_VOID"];
-        pv["PIECE_PARAMS"] = "const " + ctx.type() + " *a, " + ctx.type() + " *s, " + ctx.type() + " *J";
-        pv["PIECE_VOIDS"] = " (void)a; (void)s; (void)J;";
-        v["JAC_X_PIECES"] += fill_template("piece.c.in", ctx.instantiate(tpl.piece_c), pv);
-        calls += "    " + pv["PIECE_NAME"] + "(t, x, u, p" + v["W_ARG"] + ", a, s, J);\n";
+        const std::string name = m.name + "_jac_x_loops" + std::to_string(k);
+        const std::string comment = "part " + std::to_string(k + 1) + " of " + std::to_string(loops.pieces.size()) +
+                                    " of jac_x's columns as loops over the state columns (the recursive Newton-Euler algorithm's "
+                                    "derivative, solved by the articulated-body recursion; vectors in s); " +
+                                    std::to_string(loops.piece_operations[k]) + " operations";
+        const std::string params = "const " + ctx.type() + " *a, " + ctx.type() + " *s, " + ctx.type() + " *J";
+        v["JAC_X_PIECES"] += fill_piece(v, ctx.instantiate(tpl.piece_c), name, comment, loops.pieces[k], true, params,
+                                        " (void)a; (void)s; (void)J;");
+        calls += "    " + name + "(t, x, u, p" + v["W_ARG"] + ", a, s, J);\n";
     }
     main_body.code.push_back(calls);
     main_body.ops += loops.operations;
@@ -816,15 +817,15 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             const long ldlt_ops = factor_ops + static_cast<long>(nx + 1) * solve_ops;
             std::optional<ArticulatedJacobian> jac;
             std::optional<JacobianLoops> loops;
-            long pieces_ops = 0;
+            long pieces_ops = 0, columns_ops = 0;
             if (aba_rhs) {
                 // G by the recursive Newton-Euler algorithm's closed-form derivatives (articulated_jacobian.h),
                 // its columns as loops (articulated_loops.h, counted by the operations they run) or straight-line
                 const bool as_loops = jac_x_loops(tpl.jac_x_form, n);
                 jac = articulated_jacobian(e, *aba, nq, !as_loops);
-                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace)));
-                if (as_loops) loops = articulated_jacobian_loops(e, *aba, *jac, nq, ctx, out.piece_operations), pieces_ops += loops->executed;
-                for (const auto &column : jac->columns) pieces_ops += e.dag.operation_count(values_of(column));
+                if (as_loops) loops = articulated_jacobian_loops(e, *aba, *jac, nq, ctx, out.piece_operations), columns_ops = loops->executed;
+                for (const auto &column : jac->columns) columns_ops += e.dag.operation_count(values_of(column));
+                pieces_ops = e.dag.operation_count(values_of(concatenated(pivots, jac->workspace))) + columns_ops;
             }
             // the mass-matrix route costs at least its factorization and solves: where route (3) is
             // chosen against those alone, or forced, the mass-matrix route is neither built nor
@@ -874,7 +875,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                 const long na = static_cast<long>(jac->workspace.size());
                 set_body(v, out, "JAC_X_BODY", "jac_x",
                          loops ? articulated_loops_body(v, e.dag, m, *jac, *loops, pivots, tpl, helpers, ctx)
-                               : articulated_jacobian_in_pieces(v, e.dag, m, *jac, pivots, tpl, helpers, ctx),
+                               : articulated_jacobian_in_pieces(v, e.dag, m, *jac, columns_ops, pivots, tpl, helpers, ctx),
                          2 * nl + na);
                 v["JAC_X_NA"] = std::to_string(na);
             } else if (print_whole && whole.ops <= kMaxOperationsPerFunction) {
