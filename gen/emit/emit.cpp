@@ -539,13 +539,16 @@ Body articulated_jacobian_in_pieces(TemplateValues &v, Dag &dag, const MechModel
 }
 
 // jac_x of the articulated spelling with its columns as loops (articulated_loops.h): the body's
-// sections are the pivots d, then udot and the recursion's factors into the workspace a, then the
-// scratch s and the calls of the loops' pieces.
+// sections are the pivots d, then udot and the recursion's factors into the workspace a (in
+// pieces where long, split_sections_body), then the scratch s and the calls of the loops' pieces.
 Body articulated_loops_body(TemplateValues &v, Dag &dag, const MechModel &m, const ArticulatedJacobian &jac, const JacobianLoops &loops,
                             const std::vector<Assignment> &pivots, const Templates &tpl, std::set<std::string> &helpers,
                             const PrintContext &ctx)
 {
-    Body main_body = print_sections(dag, {pivots, jac.workspace}, helpers, ctx);
+    // the workspace is O(n) but long (the 40-body tree: 1673 elements), so in pieces too
+    Body main_body = split_sections_body(v, ctx.instantiate(tpl.piece_c), tpl.piece_operations, dag, {pivots, jac.workspace}, "jac_x_shared",
+                                         {"d", "mii", "a"}, !v["W_ARG"].empty(), helpers, ctx, {}, false,
+                                         "the pivots, udot and what jac_x's columns share");
     helpers.insert(loops.helpers.begin(), loops.helpers.end());
     std::string calls = "    " + ctx.type() + " s[" + std::to_string(std::max(1L, loops.scratch)) + "];\n";
     v["JAC_X_PIECES"] = "";
