@@ -42,8 +42,8 @@ namespace eomgen {
 enum class JacXForm { automatic, straight_line, loops };
 
 // Whether jac_x of a model of `speeds` speeds takes the loops: from kLoopsFromSpeeds speeds on,
-// where automatic (bench/aba.md, "jac_x as loops over the state columns": the loops ran 0.93 of the
-// straight-line time at planar 5, 0.75 at 10, 0.43 at 30).
+// where automatic (bench/aba.md, "jac_x as loops over the state columns": the loops ran 0.88 of the
+// straight-line time at planar 5, 0.82 to 0.87 at 10, 0.46 to 0.48 at 30, level at 3-D 5).
 const size_t kLoopsFromSpeeds = 8;
 inline bool jac_x_loops(JacXForm form, size_t speeds)
 {
