@@ -150,12 +150,24 @@ mech_generated_library(eom_mech_articulated_loops ${_loops_dir}/articulated.def 
   ARGS --spelling articulated --jac-x-form loops)
 mech_generated_library(eom_mech_articulated_chain_loops ${_loops_dir}/articulated_chain.def MODELS chain12_abl tree8_abl
   ARGS --spelling articulated --jac-x-form loops)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/tree.sh)
+execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/tree.sh 1 tree8l OUTPUT_FILE ${_loops_dir}/tree8l.def.new)
+configure_file(${_loops_dir}/tree8l.def.new ${_loops_dir}/tree8l.def COPYONLY)
+mech_generated_library(eom_mech_tree8l ${_loops_dir}/tree8l.def ARGS --spelling articulated --jac-x-form loops)
 mech_generated_library(eom_mech_chain5d_l ${_loops_dir}/chain5d_l.def ARGS --spelling articulated --jac-x-form loops)
 mech_generated_library(eom_mech_chain5d_s ${_loops_dir}/chain5d_s.def ARGS --spelling articulated --jac-x-form straight_line)
 mech_generated_library(eom_mech_chain5d_m ${_loops_dir}/chain5d_m.def ARGS --spelling mass_matrix)
 eom_c_test(mech_articulated ${_mech_dir}/test_articulated.c LIBS eom_mech_support eom_mech_articulated eom_mech_articulated_mm
   eom_mech_articulated_chain eom_mech_articulated_chain_mm eom_mech_articulated_loops eom_mech_articulated_chain_loops
   eom_mech_chain5d_l eom_mech_chain5d_s eom_mech_chain5d_m)
+# the loop form byte-identical across processes, model orders and symbol offsets
+# (tests/gen/determinism.sh, with eomgen's options given by a wrapper) on a 3-D chain and a tree
+add_test(NAME gen_deterministic_loops
+  COMMAND bash -c "set -eu; d=$(mktemp -d); trap 'rm -rf $d' EXIT; printf '#!/bin/sh\\nexec \"%s\" --spelling articulated --jac-x-form loops \"$@\"\\n' \"$1\" > $d/eomgen; chmod +x $d/eomgen; grep -q _jac_x_loops0 \"$4\"/chain5d_l.c; grep -q _jac_x_loops0 \"$6\"/tree8l.c; bash \"$2\" $d/eomgen \"$7\" \"$3\" \"$4\"; bash \"$2\" $d/eomgen \"$7\" \"$5\" \"$6\""
+          bash $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/tests/gen/determinism.sh ${_loops_dir}/chain5d_l.def
+          ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_chain5d_l ${_loops_dir}/tree8l.def ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_tree8l
+          ${PROJECT_SOURCE_DIR}/templates)
+set_tests_properties(gen_deterministic_loops PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 # the _abl models' jac_x really is the loop form, the _ab ones' not
 add_test(NAME mech_articulated_loops_spelled
   COMMAND bash -c "for m in eom_mech_articulated_loops/tree_abl eom_mech_articulated_loops/tree_kabl eom_mech_articulated_loops/arm_abl eom_mech_articulated_loops/rig_abl eom_mech_articulated_loops/rig_kabl eom_mech_articulated_chain_loops/chain12_abl eom_mech_articulated_chain_loops/tree8_abl eom_mech_chain5d_l/chain5d_l; do grep -q '_jac_x_loops0(' $m.c && grep -q 'for (c = ' $m.c || exit 1; done; for m in eom_mech_articulated/rig_ab eom_mech_articulated_chain/chain12_ab eom_mech_chain5d_s/chain5d_s; do grep -q \"solved by the articulated-body recursion's factors\" $m.h && ! grep -q '_jac_x_loops0(' $m.c || exit 1; done"
