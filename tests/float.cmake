@@ -61,5 +61,30 @@ add_test(NAME float_strict_articulated_loops
                  ${CMAKE_CURRENT_SOURCE_DIR}/mech/articulated.def ${CMAKE_CURRENT_SOURCE_DIR}/float/strict_compile.sh
                  ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated ${PROJECT_SOURCE_DIR}/runtime)
 set_tests_properties(float_strict_articulated_loops PROPERTIES TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+# The loop form in float against its double (float_dump.c and float_compare.c with the tree of
+# scripts/tree.sh 1 as their registry: tests/mech.cmake's tree8l, jac_x as loops, both types).
+if(TARGET eom_mech_tree8l)
+  set(_float_loops_dir ${CMAKE_CURRENT_BINARY_DIR}/float_loops)
+  add_custom_command(
+    OUTPUT ${_float_loops_dir}/tree8l.c ${_float_loops_dir}/eom_models.c
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_float_loops_dir}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:eomgen> --real float --spelling articulated
+            --jac-x-form loops --templates ${PROJECT_SOURCE_DIR}/templates -o ${_float_loops_dir} ${_loops_dir}/tree8l.def
+    DEPENDS eomgen ${_loops_dir}/tree8l.def ${EOM_TEMPLATE_FILES}
+    COMMENT "eomgen --real float: the tree with jac_x as loops"
+    VERBATIM)
+  add_executable(float_dump_loops ${CMAKE_CURRENT_SOURCE_DIR}/float/float_dump.c ${_float_loops_dir}/tree8l.c ${_float_loops_dir}/eom_models.c)
+  target_include_directories(float_dump_loops PRIVATE ${_float_loops_dir} ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR}/float)
+  target_compile_options(float_dump_loops PRIVATE ${EOM_FLOAT_C_FLAGS})
+  target_link_libraries(float_dump_loops PRIVATE m)
+  add_executable(float_compare_loops ${CMAKE_CURRENT_SOURCE_DIR}/float/float_compare.c)
+  target_include_directories(float_compare_loops PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/float)
+  target_compile_options(float_compare_loops PRIVATE ${EOM_STRICT_C_FLAGS})
+  target_link_libraries(float_compare_loops PRIVATE eom_mech_tree8l m)
+  add_test(NAME float_vs_double_loops
+           COMMAND sh -c "grep -q _jac_x_loops0 \"$3\"/tree8l.c && \"$1\" > float_dump_loops.txt && \"$2\" < float_dump_loops.txt"
+                   sh $<TARGET_FILE:float_dump_loops> $<TARGET_FILE:float_compare_loops> ${_float_loops_dir})
+  set_tests_properties(float_vs_double_loops PROPERTIES TIMEOUT 120)
+endif()
 
 # A constant that float cannot hold is a positioned error of the model: tests/gen/errors/float_*.def.

@@ -153,7 +153,7 @@ mech_generated_library(eom_mech_articulated_chain_loops ${_loops_dir}/articulate
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/tree.sh)
 execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/tree.sh 1 tree8l OUTPUT_FILE ${_loops_dir}/tree8l.def.new)
 configure_file(${_loops_dir}/tree8l.def.new ${_loops_dir}/tree8l.def COPYONLY)
-mech_generated_library(eom_mech_tree8l ${_loops_dir}/tree8l.def ARGS --spelling articulated --jac-x-form loops)
+mech_generated_library(eom_mech_tree8l ${_loops_dir}/tree8l.def WITH_REGISTRY ARGS --spelling articulated --jac-x-form loops)
 mech_generated_library(eom_mech_chain5d_l ${_loops_dir}/chain5d_l.def ARGS --spelling articulated --jac-x-form loops)
 mech_generated_library(eom_mech_chain5d_s ${_loops_dir}/chain5d_s.def ARGS --spelling articulated --jac-x-form straight_line)
 mech_generated_library(eom_mech_chain5d_m ${_loops_dir}/chain5d_m.def ARGS --spelling mass_matrix)
