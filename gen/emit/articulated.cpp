@@ -1,5 +1,7 @@
 #include "emit/articulated.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "mechanics/kinematics.h"
@@ -25,6 +27,14 @@ struct Link {
     V6 prescribed_v = zero6(), c_joint = zero6();  // a prescribed transform's motion and its rate
     M6 inertia = zero36();
     V6 applied = zero6();  // forces and torques on the link, about its origin
+    // The diagonal bound's sums over the link and its descendants (ArticulatedDynamics::
+    // diagonal_bound): sum |m|, sum of the squared offsets (masses from their links' origins,
+    // translations from their parents'), the most offsets on a path from the origin to a mass,
+    // sum of |J_jk| of the bodies' inertias; unbounded: a translation by a coordinate or by a
+    // function of t below the origin. hop: the squared offset of a constant translation.
+    Scaled mass_abs = kZero, reach = kZero, spin = kZero, hop = kZero;
+    int terms = 0;
+    bool unbounded = false, moving_offset = false;
     // the recursion's quantities
     V6 v = zero6(), c = zero6(), pA = zero6(), U = zero6(), Ud = zero6(), a = zero6(), vJ = zero6();  // Ud = U / D
     M6 IA = zero36(), IC = zero36();  // articulated and composite inertias
@@ -188,6 +198,8 @@ private:
             // (w, v) -> (w, v - p x w)
             std::array<Scaled, 3> &p = l.offset;
             for (unsigned k = 0; k < 3; ++k) p[k] = e_.dag.from_ginac(f.offset(k, 0));
+            l.moving_offset = coord >= 0 || !constant(f.offset);
+            l.hop = al_.sum({al_.mul(p[0], p[0]), al_.mul(p[1], p[1]), al_.mul(p[2], p[2])});
             for (size_t i = 0; i < 6; ++i) l.X[i * 6 + i] = {1, Dag::kOne};
             // -[p]x = [[0, p3, -p2], [-p3, 0, p1], [p2, -p1, 0]] in the lower left block
             l.X[3 * 6 + 1] = p[2], l.X[3 * 6 + 2] = {-p[1].c, p[1].node};
@@ -221,7 +233,39 @@ private:
             }
         const Scaled ms = e_.dag.from_ginac(mass);
         for (unsigned i = 0; i < 3; ++i) I[(3 + i) * 6 + 3 + i] = al_.add(I[(3 + i) * 6 + 3 + i], ms);
+        Link &link = links_[static_cast<size_t>(l)];
+        link.mass_abs = al_.add(link.mass_abs, magnitude(ms));
+        const Scaled cc_node = e_.dag.from_ginac(cc.expand());
+        if (!Algebra::zero(cc_node)) link.reach = al_.add(link.reach, cc_node), link.terms = std::max(link.terms, 1);
+        if (inertia)
+            for (unsigned i = 0; i < 3; ++i)
+                for (unsigned k = 0; k < 3; ++k) link.spin = al_.add(link.spin, magnitude(e_.dag.from_ginac((*inertia)(i, k))));
         return true;
+    }
+
+    // |s| on the DAG
+    Scaled magnitude(const Scaled &s)
+    {
+        if (Algebra::zero(s)) return kZero;
+        if (s.node == Dag::kOne) return {std::fabs(s.c), Dag::kOne};
+        return {std::fabs(s.c), e_.dag.apply(Builtin::abs, {s.node}).node};
+    }
+
+    // B >= S.I^C S = M_ii for the joint of link l from its subtree's sums (see Link), or nothing
+    // where the subtree's distances from the axis are unbounded. A rotation, S = (s, 0): each mass
+    // contributes m |r x s|^2 <= |m| |r|^2 |s|^2, with |r| at most the sum of the k <= terms offsets
+    // on its path, so |r|^2 <= terms * reach (Cauchy-Schwarz), and each body's rotated inertia
+    // s.E^T J E s <= |s|^2 max_j sum_k |J_jk| <= |s|^2 spin; so B = |s|^2 (mass_abs terms reach +
+    // spin). A translation, S = (0, s): M_ii = |s|^2 sum m exactly, B = |s|^2 mass_abs.
+    std::optional<Scaled> diagonal_bound(const Link &l)
+    {
+        const bool rotation = l.rotation;
+        Scaled ss = kZero;
+        for (size_t k = 0; k < 3; ++k) ss = al_.add(ss, al_.mul(l.S[rotation ? k : 3 + k], l.S[rotation ? k : 3 + k]));
+        if (!rotation) return al_.mul(ss, l.mass_abs);
+        if (l.unbounded) return std::nullopt;
+        const Scaled masses = al_.mul(l.mass_abs, al_.mul(l.reach, {static_cast<double>(l.terms), Dag::kOne}));
+        return al_.mul(ss, al_.add(masses, l.spin));
     }
 
     std::optional<ArticulatedDynamics> recursion()
@@ -245,10 +289,15 @@ private:
             l.IA = l.IC = l.inertia;
             l.pA = al_.add(al_.cross_force(l.v, al_.times(l.inertia, l.v)), al_.scale(l.applied, {-1, Dag::kOne}));
         }
-        ArticulatedDynamics out{std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero), {}, {}, zero6()};
+        ArticulatedDynamics out{std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero), std::vector<Scaled>(n, kZero), {}, {}, zero6(),
+                                std::vector<Scaled>(n, kZero)};
         for (size_t r = links_.size(); r-- > 0;) {  // inward: articulated and composite inertias, bias forces
             Link &l = links_[r];
-            if (l.coord >= 0) out.diagonal[static_cast<size_t>(l.coord)] = al_.dot(l.S, al_.times(l.IC, l.S));
+            if (l.coord >= 0) {
+                const size_t i = static_cast<size_t>(l.coord);
+                out.diagonal[i] = al_.dot(l.S, al_.times(l.IC, l.S));
+                out.diagonal_bound[i] = diagonal_bound(l).value_or(out.diagonal[i]);
+            }
             M6 Ia = l.IA;
             V6 pa = l.pA;
             if (l.coord >= 0) {
@@ -266,6 +315,12 @@ private:
             }
             if (l.parent < 0) continue;
             Link &up = links_[static_cast<size_t>(l.parent)];
+            const bool hop = !l.rotation && !Algebra::zero(l.hop);
+            up.mass_abs = al_.add(up.mass_abs, l.mass_abs);
+            up.spin = al_.add(up.spin, l.spin);
+            up.reach = al_.add(up.reach, hop ? al_.add(l.reach, l.hop) : l.reach);
+            up.terms = std::max(up.terms, l.terms + (hop ? 1 : 0));
+            up.unbounded = up.unbounded || l.unbounded || (!l.rotation && l.moving_offset);
             const M6 moved = al_.congruence(l.X, Ia), composite = al_.moved_composite(l.IC, l.X, l.rotation, l.offset);
             for (size_t i = 0; i < 36; ++i) up.IA[i] = al_.add(up.IA[i], moved[i]), up.IC[i] = al_.add(up.IC[i], composite[i]);
             up.pA = al_.add(up.pA, al_.times(l.X, pa, true));

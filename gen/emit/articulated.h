@@ -57,6 +57,11 @@ struct ArticulatedDynamics {
     std::vector<ArticulatedLink> links;  // parents before children
     std::vector<Scaled> tau;             // per coordinate: genforce, -dU/dq, -dD/dqdot
     spatial::V6 base;                    // the base's acceleration, against gravity
+    // B_i >= M_ii per speed for every value of the parameters, from them alone where the joint's
+    // subtree has bounded distances from its axis (a rotation with no translation by a coordinate
+    // or by a function of t below it; every translation joint), else M_ii itself: d > thr B_i
+    // proves d > thr M_ii, so rhs computes M_ii only where that fails (docs/generator.md).
+    std::vector<Scaled> diagonal_bound;
 };
 
 // The recursion on e's DAG, or nothing when the model is not a candidate (see above).

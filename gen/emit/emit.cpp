@@ -748,6 +748,15 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         v["PIVOT_THRESHOLD"] = ctx.literal(ldlt_pivot_threshold(ctx));
         const std::vector<Assignment> pivots =
             aba_rhs ? concatenated(assign("d", aba->pivots), assign("mii", aba->diagonal)) : std::vector<Assignment>{};
+        // rhs tests d > PIVOT_BOUND_THRESHOLD b with the bounds b >= mii (articulated.h), and
+        // calls <model>_pivot_test, the exact test, only where that fails: the threshold's margin
+        // of 1/16 covers the rounding of b and mii, so the cheap test passing proves the exact one
+        v["PIVOT_BOUND_THRESHOLD"] = ctx.literal(ldlt_pivot_threshold(ctx) * 1.0625);
+        const std::vector<Assignment> rhs_pivots =
+            aba_rhs ? concatenated(assign("d", aba->pivots), assign("b", aba->diagonal_bound)) : std::vector<Assignment>{};
+        if (aba_rhs)
+            v["PIVOT_TEST_BODY"] = split_body(v, out.piece_template, 6 * out.piece_operations, e.dag, pivots, "pivot_test", {"d", "mii"},
+                                              !blocks.empty(), helpers, ctx).code[0];
         // the rows of udot in the states' array (xdot, J or B) of nx or nu columns, by `by` (none: udot)
         auto udot_rows = [&](const std::string &array, const std::vector<int> &by) {
             std::vector<Assignment> rows;
@@ -762,8 +771,8 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             // rhs, which integrators call most, in pieces of 6 times the length of the others':
             // its workspace's loads and stores are not timed below that (bench/compile.md)
             set_body(v, out, "RHS_BODY", "rhs",
-                     split_sections_body(v, out.piece_template, 6 * out.piece_operations, e.dag, {pivots, udot_rows("xdot", {})}, "rhs",
-                                         {"d", "mii", "xdot"}, !blocks.empty(), helpers, ctx),
+                     split_sections_body(v, out.piece_template, 6 * out.piece_operations, e.dag, {rhs_pivots, udot_rows("xdot", {})}, "rhs",
+                                         {"d", "b", "xdot"}, !blocks.empty(), helpers, ctx),
                      2 * nl);
         else
             set_body(v, out, "RHS_BODY", "rhs", mass_forcing, nn + nl + factor + out.solve_reals);

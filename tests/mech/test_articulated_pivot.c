@@ -7,7 +7,13 @@
  *     return what the mass-matrix spelling returns, which is EOM_ERR_SINGULAR_MASS at every state;
  *   chain (regular): EOM_OK everywhere and the same udot as the mass-matrix spelling to 1e-11;
  *   near (regular, d / M_11 = 1e-8): EOM_OK everywhere in both spellings, and udot equal to the
- *     analytic one to a tolerance from M's condition number (check_near). */
+ *     analytic one to a tolerance from M's condition number (check_near);
+ *   far (near with a bob on the hub's axis, so that rhs's cheap test against the diagonal bound
+ *     fails and the exact test decides): the same as near;
+ *   tight (the hub's diagonal bound equals M_11, d = J): at 400 random parameter values with
+ *     J / M_11 = r * 1e-13, r in [0.5, 0.97] or [1.03, 2], and random states, both spellings
+ *     return EOM_ERR_SINGULAR_MASS exactly where r < 1, else udot equal to the analytic one (a
+ *     bound below M_11 by more than the test's margin makes rhs pass where r is just below 1). */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -17,11 +23,15 @@
 #include "coax_ab.h"
 #include "coax_auto.h"
 #include "coax_mm.h"
+#include "far_ab.h"
+#include "far_mm.h"
 #include "mech_util.h"
 #include "near_ab.h"
 #include "near_mm.h"
 #include "pair_ab.h"
 #include "pair_mm.h"
+#include "tight_ab.h"
+#include "tight_mm.h"
 
 #define POINTS 200
 #define MAXX 32
@@ -100,37 +110,80 @@ static void check_chain(void)
     printf("chain: rhs EOM_OK at every state, worst rel err against the mass-matrix spelling %.3g\n", worst);
 }
 
-/* near: M = [[J + m l^2, m l^2], [m l^2, m l^2]] (the pendulum turns by theta = q1 + q2 about the
- * hub's axis), f = (a J - m g l sin theta, -m g l sin theta), so exactly q1dd = a and
- * q2dd = -(g / l) sin theta - a. A backward-stable solve's error is about eps kappa |udot| with
- * kappa = |M|_inf |M^-1|_inf = (J + 2 m l^2)^2 / (J m l^2) (4e8 here): the tolerance is
- * 4 eps kappa max(1, |udot|_inf), in each spelling; their pivot d / M_11 is J / (J + m l^2). */
+/* The analytic udot of near, far and tight: M = [[J + m L^2, m L^2], [m L^2, m L^2]] (the bob
+ * turns by theta = q1 + q2 at L from the axis), f = (a J - m g L sin theta, -m g L sin theta), so
+ * q1dd = a and q2dd = -(g / L) sin theta - a; tolerance 4 eps kappa max(1, |udot|_inf) with
+ * kappa = (J + 2 m L^2)^2 / (J m L^2). Returns the error over the tolerance (> 1: a failure). */
+static double near_error(const double *x, const double *xdot, double g, double mL2, double L, double J, double a)
+{
+    const double kappa = (J + 2.0 * mL2) * (J + 2.0 * mL2) / (J * mL2);
+    const double ref0 = a, ref1 = -(g / L) * sin(x[0] + x[1]) - a;
+    const double tol = 4.0 * DBL_EPSILON * kappa * fmax(1.0, fmax(fabs(ref0), fabs(ref1)));
+    return fmax(fabs(xdot[2] - ref0), fabs(xdot[3] - ref1)) / tol;
+}
+
+/* near and far at random states: EOM_OK, udot as near_error says, and jac_x EOM_OK. */
 static void check_near(const eom_model *m)
 {
     double x[4], xdot[4], J_x[16], p[16], worst = 0.0;
     const double g = 9.81, ml2 = 1.0, J = 1e-8, a = 0.7, l = 1.0;
-    const double kappa = (J + 2.0 * ml2) * (J + 2.0 * ml2) / (J * ml2);
     int k;
     MECH_CHECK(m->nx == 4, "%s: nx %d", m->name, m->nx);
     m->default_params(p);
     for (k = 0; k < POINTS; ++k) {
         int rc;
-        double ref[2], tol;
+        double err;
         random_state(m, x);
         rc = m->rhs(0.0, x, m->u0, p, xdot);
         MECH_CHECK(rc == EOM_OK, "%s rhs at point %d: rc %d", m->name, k, rc);
         if (rc != EOM_OK) continue;
-        ref[0] = a;
-        ref[1] = -(g / l) * sin(x[0] + x[1]) - a;
-        tol = 4.0 * DBL_EPSILON * kappa * fmax(1.0, fmax(fabs(ref[0]), fabs(ref[1])));
-        MECH_CHECK(fabs(xdot[2] - ref[0]) <= tol && fabs(xdot[3] - ref[1]) <= tol,
-                   "%s rhs at point %d: udot (%.17g, %.17g), analytic (%.17g, %.17g), tol %.3g", m->name, k, xdot[2],
-                   xdot[3], ref[0], ref[1], tol);
-        worst = fmax(worst, fmax(fabs(xdot[2] - ref[0]), fabs(xdot[3] - ref[1])) / tol);
+        err = near_error(x, xdot, g, ml2, l, J, a);
+        MECH_CHECK(err <= 1.0, "%s rhs at point %d: udot (%.17g, %.17g) off the analytic one by %.3g x tolerance", m->name, k,
+                   xdot[2], xdot[3], err);
+        worst = fmax(worst, err);
         rc = m->jac_x(0.0, x, m->u0, p, J_x);
         MECH_CHECK(rc == EOM_OK, "%s jac_x at point %d: rc %d", m->name, k, rc);
     }
     printf("%s: rhs EOM_OK at every state, worst error against the analytic udot %.3g x tolerance\n", m->name, worst);
+}
+
+/* tight: with J / (J + 4 m l^2) = r * 1e-13 (the LDL^T threshold) the pivot test fails exactly
+ * where r < 1, in either spelling (d = J against 1e-13 M_11, or d_2 = M_22 J / M_11 against
+ * 1e-13 M_22). The exact decision near r = 1 is rounding (M_22 J / M_11 loses 3 digits at
+ * r = 1), so r keeps 3 % away from it. */
+static void check_tight(void)
+{
+    int k, singular = 0, wrong = 0;
+    double worst = 0.0;
+    for (k = 0; k < 2 * POINTS; ++k) {
+        tight_ab_params pa;
+        tight_mm_params pm;
+        double x[4], xa[4], xm[4];
+        const double m = 1.25 + uniform(0.75), l = 1.25 + uniform(0.75), u = uniform(1.0);
+        const double r = u < 0.0 ? 0.735 + 0.235 * (2.0 * u + 1.0) : 1.515 + 0.485 * (2.0 * u - 1.0);
+        const double rel = r * 1e-13, J = rel * 4.0 * m * l * l / (1.0 - rel);
+        int rc_ab, rc_mm, expected = r < 1.0 ? EOM_ERR_SINGULAR_MASS : EOM_OK;
+        tight_ab_default_params(&pa);
+        tight_mm_default_params(&pm);
+        pa.m = pm.m = m, pa.l = pm.l = l, pa.J = pm.J = J;
+        random_state(&tight_ab_model, x);
+        rc_ab = tight_ab_rhs(0.0, x, tight_ab_model.u0, &pa, xa);
+        rc_mm = tight_mm_rhs(0.0, x, tight_mm_model.u0, &pm, xm);
+        MECH_CHECK(rc_ab == expected && rc_mm == expected, "tight at point %d (r = %.4f): rc %d (ab), %d (mm), expected %d", k, r,
+                   rc_ab, rc_mm, expected);
+        singular += expected == EOM_ERR_SINGULAR_MASS;
+        wrong += rc_ab != expected || rc_mm != expected;
+        if (expected == EOM_OK && rc_ab == EOM_OK && rc_mm == EOM_OK) {
+            const double ea = near_error(x, xa, pa.g, 4.0 * m * l * l, 2.0 * l, J, pa.a),
+                         em = near_error(x, xm, pm.g, 4.0 * m * l * l, 2.0 * l, J, pm.a);
+            MECH_CHECK(ea <= 1.0 && em <= 1.0, "tight at point %d: udot off the analytic one by %.3g (ab), %.3g (mm) x tolerance", k,
+                       ea, em);
+            worst = fmax(worst, fmax(ea, em));
+        }
+    }
+    MECH_CHECK(singular > POINTS / 2 && singular < 3 * POINTS / 2, "tight: %d singular of %d", singular, 2 * POINTS);
+    printf("tight: %d states (%d singular), rc not as predicted at %d, worst udot error %.3g x tolerance\n", 2 * POINTS, singular,
+           wrong, worst);
 }
 
 int main(void)
@@ -140,5 +193,8 @@ int main(void)
     check_chain();
     check_near(&near_ab_model);
     check_near(&near_mm_model);
+    check_near(&far_ab_model);
+    check_near(&far_mm_model);
+    check_tight();
     return mech_exit("mech_articulated_pivot");
 }
