@@ -17,9 +17,11 @@
 # --compile-timeout S (default 300): limit of each pendulum's compile (the row then shows >S and
 # no timing). --pair OPTS: each pendulum also generated as model m2 with the eomgen options OPTS
 # (e.g. "--spelling articulated": another jac_x route), compiled right after m (the pair's compile
-# seconds under the same load), its jac_x checked against m's and timed in the same binary
-# (aba_timing.c -DABH_PAIR): four more columns, jac2_ops, cc2_s, jac2_ns and jac2/jac (paired
-# ratio). Peak memory is GNU time's maximum resident set size (Debian package `time`,
+# seconds under the same load), its rhs checked like m's and its jac_x against m's, both timed in
+# the same binary (aba_timing.c -DABH_PAIR): seven more columns, jac2_ops, cc2_s, jac2_ns,
+# jac2/jac, rhs2_ops, rhs2/rhs and rhs2/aba (paired ratios). m2 comes from EOMGEN_PAIR with
+# EOM_TEMPLATES_PAIR where they are set (another build: a before/after pair in one binary, e.g.
+# --pair "--spelling auto"), else from the same eomgen. Peak memory is GNU time's maximum resident set size (Debian package `time`,
 # bench/setup.sh). eomgen from build/ (cmake --build build --target eomgen first), or EOMGEN=path with
 # EOM_TEMPLATES=dir (another build's eomgen and templates, for a before/after pair of runs).
 set -eu
@@ -91,7 +93,7 @@ pendulum_row() {
     mkdir -p "$d/pair"
     sed 's/^model m /model m2 /' "$d/m.def" > "$d/pair/m2.def"
     # shellcheck disable=SC2086
-    "$eomgen" --templates "$templates" --stats $pair -o "$d/pair" "$d/pair/m2.def" > "$d/pair/stats"
+    "${EOMGEN_PAIR:-$eomgen}" --templates "${EOM_TEMPLATES_PAIR:-$templates}" --stats $pair -o "$d/pair" "$d/pair/m2.def" > "$d/pair/stats"
     compile2=$(timed "$compile_timeout" $cc -O2 -std=c99 -Iruntime -I"$d/pair" -c "$d/pair/m2.c" -o "$d/pair/m2.o")
     pair_cols="$(awk '$2 == "jac_x" {print $3}' "$d/pair/stats") $compile2 - -"
     if [ -f "$d/pair/m2.o" ] && [ "${compile2#>}" = "$compile2" ] && [ "$compile2" != failed ]; then
@@ -120,6 +122,7 @@ pendulum_row() {
     ra=$(spread_of "$out" "ratio rhs/aba") rc=$(spread_of "$out" "ratio rhs/crba") rj=$(spread_of "$out" "ratio jac_x/rhs")
     if [ -n "$pair_obj" ]; then
       pair_cols="$(echo "$pair_cols" | cut -d' ' -f1-2) $(spread_of "$out" "jac_x2 ns" | cut -d' ' -f2) $(spread_of "$out" "ratio jac_x2/jac_x" | awk '{print $2 "(" $1 "-" $3 ")"}')"
+      pair_cols="$pair_cols $(awk '$2 == "rhs" {print $3}' "$d/pair/stats") $(spread_of "$out" "ratio rhs2/rhs" | awk '{print $2 "(" $1 "-" $3 ")"}') $(spread_of "$out" "ratio rhs2/aba" | awk '{print $2 "(" $1 "-" $3 ")"}')"
     fi
   fi
   # the medians, and the ratios as median (min-max)
@@ -154,7 +157,7 @@ echo "aba_bench: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cut -d
 if [ "$pendulums" = yes ]; then
   printf '%-6s %3s %3s %8s %6s %7s %7s %8s %11s %8s %8s %-19s %8s %-19s %9s %-19s %6s %6s %5s %5s %8s %8s %4s\n' \
     kind n nq gen_s gen_cpu peakMiB rhs_ops jac_ops cc_s rhs_ns aba_ns rhs/aba crba_ns rhs/crba jac_ns jac/rhs st_rhs st_jac st_ab st_cr agree bound load | tr -d '\n'
-  echo "${pair:+ jac2_ops cc2_s jac2_ns jac2/jac}"
+  echo "${pair:+ jac2_ops cc2_s jac2_ns jac2/jac rhs2_ops rhs2/rhs rhs2/aba}"
   for n in ${planar_ns//,/ }; do pendulum_row planar "$n"; done
   for n in ${d3_ns//,/ }; do pendulum_row 3d "$n"; done
   echo "(gen_s: eomgen's --timings total (wall), gen_cpu: its process's user + sys seconds, each the least of $repeat;"

@@ -24,10 +24,12 @@
  * and each ratio of a round pairs figures taken within milliseconds of each other. Prints
  * "<code> ns min <a> median <b> max <c>" and "ratio <name> min .. median .. max .." over rounds.
  *
- * With -DABH_PAIR, a second emitted copy of the model, m2 (m2.h, m2_jac_x: the same model under
- * other eomgen options, e.g. another jac_x route), is checked against m_jac_x at the 20 states
- * (relative 1e-10, "agree jac_x2 <d>") and timed as a fifth code: "jac_x2 ns" and "ratio
- * jac_x2/jac_x", paired like the others.
+ * With -DABH_PAIR, a second emitted copy of the model, m2 (m2.h, m2_rhs, m2_jac_x: the same model
+ * under other eomgen options, e.g. another jac_x route, or from another build), is checked at the
+ * 20 states, its rhs against the long double reference like m_rhs ("agree rhs2 <d>") and its
+ * jac_x against m_jac_x (relative 1e-10, "agree jac_x2 <d>"), and timed as a fifth and sixth
+ * code: "jac_x2 ns", "rhs2 ns", "ratio jac_x2/jac_x", "ratio rhs2/rhs" and "ratio rhs2/aba",
+ * paired like the others.
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -59,7 +61,7 @@
 #define MAX_ROUNDS 1001
 #define SUB 5
 #ifdef ABH_PAIR
-#define NCODE 5
+#define NCODE 6
 #else
 #define NCODE 4
 #endif
@@ -95,6 +97,11 @@ static double jac2[NX * NX];
 static double run_jac2(long iters, double *sink)
 {
     TIMED_LOOP(if (m2_jac_x(0.0, x, NULL, &p_emit2, jac2) != EOM_OK) exit(2), jac2[NX * NX - 1]);
+}
+
+static double run_rhs2(long iters, double *sink)
+{
+    TIMED_LOOP(if (m2_rhs(0.0, x, NULL, &p_emit2, xdot) != EOM_OK) exit(2), xdot[NX - 1]);
 }
 
 /* The largest |m2_jac_x - m_jac_x| over max |m_jac_x| at the state in x. */
@@ -198,11 +205,11 @@ static double condition(void)
 
 int main(int argc, char **argv)
 {
-    static double ns[NCODE][MAX_ROUNDS], ratio[4][MAX_ROUNDS];
+    static double ns[NCODE][MAX_ROUNDS], ratio[6][MAX_ROUNDS];
 #ifdef ABH_PAIR
-    static double (*const run[NCODE])(long, double *) = {run_rhs, run_jac, run_aba, run_crba, run_jac2};
-    static const char *const label[NCODE] = {"rhs ns", "jac_x ns", "aba ns", "crba ns", "jac_x2 ns"};
-    double worst_jac = 0.0;
+    static double (*const run[NCODE])(long, double *) = {run_rhs, run_jac, run_aba, run_crba, run_jac2, run_rhs2};
+    static const char *const label[NCODE] = {"rhs ns", "jac_x ns", "aba ns", "crba ns", "jac_x2 ns", "rhs2 ns"};
+    double worst_jac = 0.0, worst_rhs2 = 0.0;
 #else
     static double (*const run[NCODE])(long, double *) = {run_rhs, run_jac, run_aba, run_crba};
     static const char *const label[NCODE] = {"rhs ns", "jac_x ns", "aba ns", "crba ns"};
@@ -244,6 +251,12 @@ int main(int argc, char **argv)
                 worst[c] = fmax(worst[c], err[c]);
                 within = within && err[c] <= bound;
             }
+#ifdef ABH_PAIR
+            if (m2_rhs(0.0, x, NULL, &p_emit2, xdot) != EOM_OK)
+                exit(2);
+            worst_rhs2 = fmax(worst_rhs2, reference_error(xdot + NQ));
+            within = within && reference_error(xdot + NQ) <= bound;
+#endif
             kappa_max = fmax(kappa_max, kappa);
             bound_min = fmin(bound_min, bound);
         }
@@ -257,6 +270,7 @@ int main(int argc, char **argv)
         return 1;
     }
 #ifdef ABH_PAIR
+    printf("agree rhs2 %.2e\n", worst_rhs2);
     printf("agree jac_x2 %.2e\n", worst_jac);
     if (!(worst_jac <= 1e-10)) {
         fprintf(stderr, "aba_timing: m2_jac_x differs from m_jac_x by more than 1e-10\n");
@@ -285,6 +299,8 @@ int main(int argc, char **argv)
         ratio[2][r] = ns[1][r] / ns[0][r];
 #ifdef ABH_PAIR
         ratio[3][r] = ns[4][r] / ns[1][r];
+        ratio[4][r] = ns[5][r] / ns[0][r];
+        ratio[5][r] = ns[5][r] / ns[2][r];
 #endif
     }
     for (c = 0; c < NCODE; ++c)
@@ -294,6 +310,8 @@ int main(int argc, char **argv)
     eom_bench_spread("ratio jac_x/rhs", ratio[2], rounds, 1.0);
 #ifdef ABH_PAIR
     eom_bench_spread("ratio jac_x2/jac_x", ratio[3], rounds, 1.0);
+    eom_bench_spread("ratio rhs2/rhs", ratio[4], rounds, 1.0);
+    eom_bench_spread("ratio rhs2/aba", ratio[5], rounds, 1.0);
 #endif
     printf("sink %g\n", sink);
     return 0;
