@@ -141,9 +141,9 @@ add_test(NAME mech_articulated_spelled
 
 # The articulated spelling's pivot test, relative to M_ii (tests/mech/articulated_pivot.def, one
 # file generated into three libraries: articulated, mass-matrix and default spelling).
-mech_generated_library(eom_mech_pivot_ab ${_mech_dir}/articulated_pivot.def MODELS coax_ab pair_ab chain_ab near_ab far_ab tight_ab
+mech_generated_library(eom_mech_pivot_ab ${_mech_dir}/articulated_pivot.def MODELS coax_ab pair_ab chain_ab near_ab far_ab tight_ab slide_ab
   ARGS --spelling articulated)
-mech_generated_library(eom_mech_pivot_mm ${_mech_dir}/articulated_pivot.def MODELS coax_mm pair_mm chain_mm near_mm far_mm tight_mm
+mech_generated_library(eom_mech_pivot_mm ${_mech_dir}/articulated_pivot.def MODELS coax_mm pair_mm chain_mm near_mm far_mm tight_mm slide_mm
   ARGS --spelling mass_matrix)
 mech_generated_library(eom_mech_pivot_auto ${_mech_dir}/articulated_pivot.def MODELS coax_auto)
 eom_c_test(mech_articulated_pivot ${_mech_dir}/test_articulated_pivot.c

@@ -10,13 +10,15 @@
  *     analytic one to a tolerance from M's condition number (check_near);
  *   far (near with a bob on the hub's axis, so that rhs's cheap test against the diagonal bound
  *     fails and the exact test decides): the same as near;
- *   tight (the hub's diagonal bound equals M_11, d = J): at 400 random parameter values with
- *     J / M_11 = r * 1e-13, r in [0.5, 0.97] or [1.03, 2], and random states, both spellings
- *     return EOM_ERR_SINGULAR_MASS exactly where r < 1, else udot equal to the analytic one (a
- *     bound below M_11 by more than the test's margin makes rhs pass where r is just below 1). */
+ *   tight and slide (the first joint's diagonal bound equals M_11: a revolute and a prismatic
+ *     joint): at 400 random parameter values with d / M_11 = r * 1e-13, r in [0.5, 0.97] or
+ *     [1.03, 2], and random states, both spellings return EOM_ERR_SINGULAR_MASS exactly where
+ *     r < 1, else udot equal to the analytic one (a bound below M_11 by more than the test's
+ *     margin makes rhs pass where r is just below 1; check_tight). */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "chain_ab.h"
 #include "chain_mm.h"
@@ -30,6 +32,8 @@
 #include "near_mm.h"
 #include "pair_ab.h"
 #include "pair_mm.h"
+#include "slide_ab.h"
+#include "slide_mm.h"
 #include "tight_ab.h"
 #include "tight_mm.h"
 
@@ -147,43 +151,56 @@ static void check_near(const eom_model *m)
     printf("%s: rhs EOM_OK at every state, worst error against the analytic udot %.3g x tolerance\n", m->name, worst);
 }
 
-/* tight: with J / (J + 4 m l^2) = r * 1e-13 (the LDL^T threshold) the pivot test fails exactly
- * where r < 1, in either spelling (d = J against 1e-13 M_11, or d_2 = M_22 J / M_11 against
- * 1e-13 M_22). The exact decision near r = 1 is rounding (M_22 J / M_11 loses 3 digits at
- * r = 1), so r keeps 3 % away from it. */
-static void check_tight(void)
+/* The parameter called name in the parameter block p of m. */
+static double *param(const eom_model *m, double *p, const char *name)
 {
+    int k;
+    for (k = 0; k < m->np; ++k)
+        if (strcmp(m->param_names[k], name) == 0) return p + m->param_offsets[k] / sizeof(double);
+    MECH_CHECK(0, "%s has no parameter %s", m->name, name);
+    return p;
+}
+
+/* tight (a pendulum, the bob 2 l from the axis: M_11 = J + 4 m l^2, d = J) and slide (M_11 =
+ * ms + m, d = ms): with small / (small + W) = r * 1e-13 (the LDL^T threshold; small = J, W =
+ * 4 m l^2, or small = ms, W = m) the pivot test fails exactly where r < 1, in either spelling
+ * (d against 1e-13 M_11, or d_2 = M_22 small / M_11 against 1e-13 M_22). The exact decision near
+ * r = 1 is rounding (M_22 small / M_11 loses 3 digits), so r keeps 3 % away from it. Where the
+ * test passes, udot is near's (near_error; slide's gravity is across its rails: g = 0 there). */
+static void check_tight(const eom_model *ab, const eom_model *mm, const char *small)
+{
+    const int slide = strcmp(small, "ms") == 0;
     int k, singular = 0, wrong = 0;
     double worst = 0.0;
     for (k = 0; k < 2 * POINTS; ++k) {
-        tight_ab_params pa;
-        tight_mm_params pm;
-        double x[4], xa[4], xm[4];
+        double pa[16], pm[16], x[4], xa[4], xm[4];
         const double m = 1.25 + uniform(0.75), l = 1.25 + uniform(0.75), u = uniform(1.0);
         const double r = u < 0.0 ? 0.735 + 0.235 * (2.0 * u + 1.0) : 1.515 + 0.485 * (2.0 * u - 1.0);
-        const double rel = r * 1e-13, J = rel * 4.0 * m * l * l / (1.0 - rel);
+        const double W = slide ? m : 4.0 * m * l * l, rel = r * 1e-13, J = rel * W / (1.0 - rel);
         int rc_ab, rc_mm, expected = r < 1.0 ? EOM_ERR_SINGULAR_MASS : EOM_OK;
-        tight_ab_default_params(&pa);
-        tight_mm_default_params(&pm);
-        pa.m = pm.m = m, pa.l = pm.l = l, pa.J = pm.J = J;
-        random_state(&tight_ab_model, x);
-        rc_ab = tight_ab_rhs(0.0, x, tight_ab_model.u0, &pa, xa);
-        rc_mm = tight_mm_rhs(0.0, x, tight_mm_model.u0, &pm, xm);
-        MECH_CHECK(rc_ab == expected && rc_mm == expected, "tight at point %d (r = %.4f): rc %d (ab), %d (mm), expected %d", k, r,
-                   rc_ab, rc_mm, expected);
+        ab->default_params(pa);
+        mm->default_params(pm);
+        *param(ab, pa, "m") = *param(mm, pm, "m") = m;
+        *param(ab, pa, small) = *param(mm, pm, small) = J;
+        if (!slide) *param(ab, pa, "l") = *param(mm, pm, "l") = l;
+        random_state(ab, x);
+        rc_ab = ab->rhs(0.0, x, ab->u0, pa, xa);
+        rc_mm = mm->rhs(0.0, x, mm->u0, pm, xm);
+        MECH_CHECK(rc_ab == expected && rc_mm == expected, "%s at point %d (r = %.4f): rc %d, %s %d, expected %d", ab->name, k, r,
+                   rc_ab, mm->name, rc_mm, expected);
         singular += expected == EOM_ERR_SINGULAR_MASS;
         wrong += rc_ab != expected || rc_mm != expected;
         if (expected == EOM_OK && rc_ab == EOM_OK && rc_mm == EOM_OK) {
-            const double ea = near_error(x, xa, pa.g, 4.0 * m * l * l, 2.0 * l, J, pa.a),
-                         em = near_error(x, xm, pm.g, 4.0 * m * l * l, 2.0 * l, J, pm.a);
-            MECH_CHECK(ea <= 1.0 && em <= 1.0, "tight at point %d: udot off the analytic one by %.3g (ab), %.3g (mm) x tolerance", k,
-                       ea, em);
+            const double g = slide ? 0.0 : *param(ab, pa, "g"), a = *param(ab, pa, "a"), L = slide ? 1.0 : 2.0 * l;
+            const double ea = near_error(x, xa, g, W, L, J, a), em = near_error(x, xm, g, W, L, J, a);
+            MECH_CHECK(ea <= 1.0 && em <= 1.0, "%s at point %d: udot off the analytic one by %.3g, %s %.3g x tolerance", ab->name, k,
+                       ea, mm->name, em);
             worst = fmax(worst, fmax(ea, em));
         }
     }
-    MECH_CHECK(singular > POINTS / 2 && singular < 3 * POINTS / 2, "tight: %d singular of %d", singular, 2 * POINTS);
-    printf("tight: %d states (%d singular), rc not as predicted at %d, worst udot error %.3g x tolerance\n", 2 * POINTS, singular,
-           wrong, worst);
+    MECH_CHECK(singular > POINTS / 2 && singular < 3 * POINTS / 2, "%s: %d singular of %d", ab->name, singular, 2 * POINTS);
+    printf("%s: %d states (%d singular), rc not as predicted at %d, worst udot error %.3g x tolerance\n", ab->name, 2 * POINTS,
+           singular, wrong, worst);
 }
 
 int main(void)
@@ -195,6 +212,7 @@ int main(void)
     check_near(&near_mm_model);
     check_near(&far_ab_model);
     check_near(&far_mm_model);
-    check_tight();
+    check_tight(&tight_ab_model, &tight_mm_model, "J");
+    check_tight(&slide_ab_model, &slide_mm_model, "ms");
     return mech_exit("mech_articulated_pivot");
 }
