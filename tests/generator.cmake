@@ -260,3 +260,25 @@ target_include_directories(gen_ldlt_test PRIVATE ${EOM_GEN_TESTS})
 target_compile_options(gen_ldlt_test PRIVATE ${EOM_STRICT_C_FLAGS})
 target_link_libraries(gen_ldlt_test PRIVATE eom_runtime m)
 add_test(NAME gen_ldlt COMMAND gen_ldlt_test)
+# M by the composite-rigid-body algorithm and f by the recursive Newton-Euler algorithm on the
+# articulated recursion's links (gen/emit/articulated_mass.h) against the derived M and f at random
+# states, and M positive definite (tests/gen/articulated_mass_test.cpp), on the adversarial
+# mechanisms of tests/mech/articulated.def, the chain and tree of articulated_chain.def, a 3-D
+# chain and the tree of scripts/tree.sh 1; and two builds of the spelling with a deliberate
+# mistake (a child left out of the composite inertias; the walk to the base without its
+# transforms), which must fail.
+set(_crba_models ${PROJECT_SOURCE_DIR}/tests/mech/articulated.def ${PROJECT_SOURCE_DIR}/tests/mech/articulated_chain.def)
+set(_crba_run "set -eu; d=$(mktemp -d); trap 'rm -rf $d' EXIT; bash \"$1\" 4 3d chain4_3d > $d/chain.def; bash \"$2\" 1 tree_8 > $d/tree.def; t=$3; shift 3; ASAN_OPTIONS=detect_leaks=0 \"$t\" \"$@\" $d/chain.def $d/tree.def")
+add_executable(gen_articulated_mass_test ${EOM_GEN_TESTS}/articulated_mass_test.cpp)
+target_compile_options(gen_articulated_mass_test PRIVATE -Wall -Wextra)
+target_link_libraries(gen_articulated_mass_test PRIVATE eom_check eom_linearize)
+add_test(NAME gen_articulated_mass COMMAND bash -c "${_crba_run}" _ ${PROJECT_SOURCE_DIR}/scripts/nlink.sh ${PROJECT_SOURCE_DIR}/scripts/tree.sh
+         $<TARGET_FILE:gen_articulated_mass_test> ${_crba_models})
+foreach(_mutant 1 2)
+  # the mutant's own copy of the spelling comes before the library's in the link
+  add_executable(gen_articulated_mass_mutant${_mutant} ${EOM_GEN_TESTS}/articulated_mass_test.cpp ${PROJECT_SOURCE_DIR}/gen/emit/articulated_mass.cpp)
+  target_compile_definitions(gen_articulated_mass_mutant${_mutant} PRIVATE EOMGEN_CRBA_MUTANT=${_mutant})
+  target_link_libraries(gen_articulated_mass_mutant${_mutant} PRIVATE eom_check eom_linearize)
+  add_test(NAME gen_articulated_mass_mutant${_mutant} COMMAND bash -c "${_crba_run}" _ ${PROJECT_SOURCE_DIR}/scripts/nlink.sh ${PROJECT_SOURCE_DIR}/scripts/tree.sh
+           $<TARGET_FILE:gen_articulated_mass_mutant${_mutant}> --expect-failure ${_crba_models})
+endforeach()

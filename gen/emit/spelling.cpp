@@ -1,5 +1,6 @@
 #include "emit/spelling.h"
 
+#include "emit/articulated_mass.h"
 #include "ir/expanded_form.h"
 
 #include <optional>
@@ -20,7 +21,11 @@ SpelledSystem Spellings::on(EmissionDag &e, Spelling which) const
 {
     const size_t n = s_.n;
     SpelledSystem sp;
-    if (which == Spelling::newton_euler) {
+    if (which == Spelling::composite) {
+        const std::optional<ArticulatedDynamics> d = articulated_dynamics(e, m_, s_);
+        if (!d) throw std::runtime_error("internal error: the composite spelling is not available");
+        sp = composite_mass_forcing(e.dag, *d, n);
+    } else if (which == Spelling::newton_euler) {
         std::vector<Scaled> R = e.convert(s_.residual);
         sp.M.assign(n * n, Scaled{0, Dag::kOne});
         for (size_t i = 0; i < n; ++i)
@@ -59,7 +64,8 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
     // all candidates on one DAG, converted once; CSE sees only what the printed assignments reach
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
     // operations), unless every entry is a monomial (nothing to cancel or factor); longer ones:
-    // nested or Newton-Euler; beyond kNestedMaxCoordinates, Newton-Euler alone where it exists
+    // nested or Newton-Euler; beyond kNestedMaxCoordinates, Newton-Euler alone where it exists;
+    // and the composite-rigid-body one wherever the articulated recursion admits the model
     std::vector<std::pair<Spelling, SpelledSystem>> candidates;
     if (s_.n <= kNestedMaxCoordinates || s_.residual.empty()) candidates.push_back({Spelling::nested, on(e, Spelling::nested)});
     if (s_.n > kSmallModelCoordinates) {
@@ -69,6 +75,8 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
         auto f = M ? expanded_spelling(e.dag, candidates[0].second.f, kExpandedFormMaxTerms) : std::nullopt;
         if (M && f) candidates.push_back({Spelling::expanded, SpelledSystem{*M, *f}});
     }
+    if (const std::optional<ArticulatedDynamics> d = articulated_dynamics(e, m_, s_))
+        candidates.push_back({Spelling::composite, composite_mass_forcing(e.dag, *d, s_.n)});
     // chosen by the DAG's operation count (a lone candidate is not counted), then only the
     // winner is printed
     size_t best = 0;

@@ -5,12 +5,17 @@
 //   expanded      expanded, sin^2 = 1 - cos^2, greedy Horner (expanded_form.h); up to 4 coordinates
 //   newton_euler  f = the Newton-Euler residual at a = 0, M_ij = -d residual_i / d a_j on the DAG:
 //                 O(n) terms for f on an n-link chain where the nested f has O(n^2)
+//   composite     M by the composite-rigid-body algorithm, f by the recursive Newton-Euler
+//                 algorithm at udot = 0, on the links of the articulated-body recursion
+//                 (articulated_mass.h): O(n^2) operations for M where the others have O(n^3)
+//                 on a chain; a candidate for the models articulated.h admits, whatever
+//                 --spelling says
 //
 // Every emitted function that computes M and f (rhs, mass_forcing, jac_x, jac_u) uses the spelling
 // whose M (lower triangle) and f need the fewest operations, as estimated on the DAG
-// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties). A model
-// of more than kNestedMaxCoordinates coordinates with a Newton-Euler residual takes newton_euler
-// without building the other candidates.
+// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties; a tie
+// keeps the earlier in the order above). A model of more than kNestedMaxCoordinates coordinates
+// with a Newton-Euler residual does not build the nested spelling.
 //
 //   articulated   udot by the articulated-body recursion (articulated.h), no M, f or
 //                 factorization: O(n) operations on a chain or tree of n links
@@ -37,7 +42,7 @@
 
 namespace eomgen {
 
-enum class Spelling { nested, expanded, newton_euler };
+enum class Spelling { nested, expanded, newton_euler, composite };
 
 // How rhs, jac_x and jac_u are spelled (eomgen --spelling).
 enum class SpellingChoice { automatic, articulated, mass_matrix };

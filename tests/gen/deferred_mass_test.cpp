@@ -25,6 +25,7 @@
 #include "mechanics/kane.h"
 #include "mechanics/lagrange.h"
 #include "mechanics/newton_euler.h"
+#include "mech_model_files.h"
 #include "symbolic/derivative.h"
 #include "symbolic/functions.h"
 
@@ -146,31 +147,8 @@ int main(int argc, char **argv)
         return 2;
     }
     std::mt19937 rng(18);
-    int models = 0;
-    try {
-        for (int a = 1; a < argc; ++a) {
-            std::ifstream in(argv[a]);
-            std::stringstream text;
-            text << in.rdbuf();
-            const FileAst file = parse_models(argv[a], text.str());
-            for (const auto &ast : file.models) {
-                if (!is_mechanical(ast)) continue;
-                const MechModel m = build_mech_model(ast);
-                check_model(m, rng);
-                ++models;
-            }
-        }
-    } catch (const SourceError &e) {
-        std::printf("%s\n", e.what());
-        return 1;
-    } catch (const std::exception &e) {
-        std::printf("error: %s\n", e.what());
-        return 1;
-    }
-    if (models == 0) {
-        std::printf("no mechanical model\n");
-        return 1;
-    }
+    const int models = for_each_mech_model(argc, argv, 1, [&](const MechModel &m) { check_model(m, rng); });
+    if (models <= 0) return 1;
     if (failures) std::printf("%d comparisons failed\n", failures);
     return failures ? 1 : 0;
 }
