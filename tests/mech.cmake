@@ -167,6 +167,11 @@ add_test(NAME gen_deterministic_articulated
 add_test(NAME gen_articulated_chosen
   COMMAND bash -c "grep -q 'by the articulated-body recursion' chain8_planar.h && grep -q 'by the articulated-body recursion' chain6_3d.h && grep -q \"solved by the articulated-body recursion's factors\" chain24_planar.h"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
+# mass_forcing by the composite-rigid-body algorithm where it counts fewer operations than the
+# derived spellings (gen/emit/spelling.h): on these chains, not on the double pendulum of models.def
+add_test(NAME gen_composite_chosen
+  COMMAND bash -c "for m in chain8_planar chain6_3d chain24_planar; do grep -q 'composite-rigid-body algorithm, f by Newton-Euler' $m.c || exit 1; done; ! grep -q 'composite-rigid-body' \"$0\"/double_pendulum.c" ${PROJECT_SOURCE_DIR}/generated
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eom_mech_articulated_cases)
 
 # Kane's method against Lagrange's on the same mechanisms (tests/mech/kane_pairs.def).
 mech_generated_library(eom_mech_kane_pairs ${_mech_dir}/kane_pairs.def WITH_REGISTRY)

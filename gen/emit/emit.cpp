@@ -304,7 +304,7 @@ TemplateValues interface_values(const SystemInterface &m, const PrintContext &ct
         v[key] = "";
     for (const char *key : {"KINEMATIC_SOLVE", "W_PARAM", "W_PARAM_FIRST", "W_ARG", "W_VOID"}) v[key] = "";
     for (const char *key : {"ARTICULATED_RHS", "LDLT_RHS", "ARTICULATED_JAC_X", "ARTICULATED_PIECES_JAC_X", "JAC_X_NA", "LDLT_JAC_X", "ARTICULATED_JAC_U", "LDLT_JAC_U", "LDLT_USED",
-                            "MASS_FORCING_LOWER_BODY", "MASS_FORCING_LOWER_OPS", "JAC_U_NOTE"})
+                            "MASS_FORCING_LOWER_BODY", "MASS_FORCING_LOWER_OPS", "MASS_FORCING_LOWER_HOW", "JAC_U_NOTE"})
         v[key] = "";
     v["JAC_U_USES_A"] = "";
     v["JAC_U_F_ONLY"] = "1";
@@ -718,7 +718,8 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         EmissionDag e(m, &m, blocks);  // rhs, jac_x and jac_u print on one DAG: M and f are spelled once
         SpelledSystem sp;
         Body mass_forcing;
-        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx);
+        long derived_ops = 0;  // the derived spellings' fewest operations, rhs's reference (spelling.h)
+        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx, derived_ops);
         if (mass_forcing.ops > out.piece_operations)
             mass_forcing = split_body(v, out.piece_template, out.piece_operations, e.dag, mass_forcing_assignments(sp, n), "mass_forcing_lower", {"M", "f"}, !blocks.empty(),
                                       helpers, ctx);
@@ -729,6 +730,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         const long factor = kLdltFactorLocals;  // the frame of <model>_factor, called after M and f
         v["MASS_FORCING_LOWER_BODY"] = mass_forcing.code[0];
         v["MASS_FORCING_LOWER_OPS"] = std::to_string(mass_forcing.ops);
+        v["MASS_FORCING_LOWER_HOW"] = spelling == Spelling::composite ? " (M by the composite-rigid-body algorithm, f by Newton-Euler)" : "";
         v["MASS_FORCING_STACK"] = std::to_string((mass_forcing.temps + out.solve_reals) * out.real_bytes);
         const long factor_ops = ldlt_factor_operations(static_cast<int>(n)), solve_ops = ldlt_solve_operations(static_cast<int>(n));
         // rhs, jac_x and jac_u by the articulated-body recursion where it counts fewer operations
@@ -743,7 +745,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             roots.insert(roots.end(), aba->pivots.begin(), aba->pivots.end());
             roots.insert(roots.end(), aba->diagonal.begin(), aba->diagonal.end());
             aba_rhs = articulated_chosen(tpl.spelling, e.dag.operation_count(roots) + pivot_test_ops,
-                                         mass_forcing.ops + factor_ops + solve_ops);
+                                         derived_ops + factor_ops + solve_ops);
         }
         v["PIVOT_THRESHOLD"] = ctx.literal(ldlt_pivot_threshold(ctx));
         const std::vector<Assignment> pivots =

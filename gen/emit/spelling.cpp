@@ -59,7 +59,7 @@ std::vector<Assignment> mass_forcing_assignments(const SpelledSystem &sp, size_t
 }
 
 Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers,
-                             const PrintContext &ctx) const
+                             const PrintContext &ctx, long &derived_ops) const
 {
     // all candidates on one DAG, converted once; CSE sees only what the printed assignments reach
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
@@ -79,7 +79,7 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
         candidates.push_back({Spelling::composite, composite_mass_forcing(e.dag, *d, s_.n)});
     // chosen by the DAG's operation count (a lone candidate is not counted), then only the
     // winner is printed
-    size_t best = 0;
+    size_t best = 0, best_derived = 0;
     long best_ops = 0;
     if (candidates.size() > 1)
         for (size_t c = 0; c < candidates.size(); ++c) {
@@ -88,11 +88,16 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
                 for (size_t j = 0; j <= i; ++j) roots.push_back(candidates[c].second.M[i * s_.n + j]);
             long ops = e.dag.operation_count(roots);
             if (c == 0 || ops < best_ops) best = c, best_ops = ops;
+            if (candidates[c].first != Spelling::composite && best == c) best_derived = c;
         }
     std::set<std::string> best_helpers;
     winner = candidates[best].second;
     body = print_sections(e.dag, {mass_forcing_assignments(winner, s_.n)}, best_helpers, ctx);
     helpers.insert(best_helpers.begin(), best_helpers.end());
+    // the derived spelling's count as printed (Dag::operation_count ranks, but does not equal it)
+    std::set<std::string> derived_helpers;
+    derived_ops = best == best_derived ? body.ops
+                                       : print_sections(e.dag, {mass_forcing_assignments(candidates[best_derived].second, s_.n)}, derived_helpers, ctx).ops;
     return candidates[best].first;
 }
 

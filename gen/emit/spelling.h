@@ -24,7 +24,10 @@
 // mass_forcing, energy, positions or the linearization. It is a candidate only for the models
 // articulated.h admits. By default (SpellingChoice::automatic) rhs uses it when the operation count
 // of its udot and pivots (Dag::operation_count) is below 4/5 of the printed M and f of the cheapest
-// spelling above plus the factorization and one solve (ldlt.h); jac_x and jac_u then use the
+// spelling above other than composite plus the factorization and one solve (ldlt.h): the margin
+// was set against those spellings, and against the composite one the 3-D chains' recursion runs
+// faster than the LDL^T route of fewer operations (bench/compile.md, 2026-12-22: 3-D 6 links,
+// 2664 against 2156 operations plus the LDL^T, ran in 0.63 of its time); jac_x and jac_u then use the
 // derivatives of the recursion on the DAG, or the recursive Newton-Euler algorithm's closed-form
 // derivatives solved by the recursion's factors (articulated_jacobian.h), where those count below 4/5 of the
 // mass-matrix Jacobians with their factorization and solves (emit.cpp; the derivatives of the
@@ -80,8 +83,10 @@ public:
     SpelledSystem on(EmissionDag &e, Spelling which) const;
     // The spelling of fewest estimated operations on e (winner: its M and f there) and its printed
     // <model>_mass_forcing_lower body. The other functions can then print on the same DAG.
+    // derived_ops: the printed operations of the cheapest spelling other than composite, against
+    // which rhs weighs the articulated spelling (see above).
     Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers,
-                      const PrintContext &ctx) const;
+                      const PrintContext &ctx, long &derived_ops) const;
 
 private:
     const MechModel &m_;
