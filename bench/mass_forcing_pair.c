@@ -7,27 +7,15 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "eom_bench_clock.h"
+#include "eom_bench_rounds.h"
 #include HA
 #include HB
 
 #define CAT(a, b) a##b
 #define F(m, s) CAT(m, s)
 #define N F(MAU, _NSPEEDS)
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int by_value(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 static double sink;
 
@@ -51,22 +39,22 @@ int main(int argc, char **argv)
         return 1;
     }
     for (;;) { /* calls per round: about 20 ms */
-        t0 = now();
+        t0 = eom_bench_now();
         for (k = 0; k < calls; ++k) F(MA, _mass_forcing)(0.3, F(MA, _x0), NULL, &pa, MA_, fa), sink += fa[N - 1];
-        if (now() - t0 > 0.02 || calls > 1 << 20) break;
+        if (eom_bench_now() - t0 > 0.02 || calls > 1 << 20) break;
         calls *= 2;
     }
     for (r = 0; r < rounds && r < 101; ++r) {
-        t0 = now();
+        t0 = eom_bench_now();
         for (k = 0; k < calls; ++k) F(MA, _mass_forcing)(0.3, F(MA, _x0), NULL, &pa, MA_, fa), sink += fa[N - 1];
-        t_a = now() - t0, t0 = now();
+        t_a = eom_bench_now() - t0, t0 = eom_bench_now();
         for (k = 0; k < calls; ++k) F(MB, _mass_forcing)(0.3, F(MB, _x0), NULL, &pb, MB_, fb), sink += fb[N - 1];
-        t_b = now() - t0;
+        t_b = eom_bench_now() - t0;
         ratio[r] = t_a / t_b, ta[r] = 1e9 * t_a / calls, tb[r] = 1e9 * t_b / calls;
     }
-    qsort(ratio, (size_t)r, sizeof ratio[0], by_value);
-    qsort(ta, (size_t)r, sizeof ta[0], by_value);
-    qsort(tb, (size_t)r, sizeof tb[0], by_value);
+    qsort(ratio, (size_t)r, sizeof ratio[0], eom_bench_by_value);
+    qsort(ta, (size_t)r, sizeof ta[0], eom_bench_by_value);
+    qsort(tb, (size_t)r, sizeof tb[0], eom_bench_by_value);
     printf("mass_forcing A %.0f ns, B %.0f ns, A/B %.3f (%.3f-%.3f), agree M %.2g f %.2g%s\n", ta[r / 2], tb[r / 2], ratio[r / 2],
            ratio[r / 4], ratio[3 * r / 4], worst_M, worst_f, sink == 12345.678 ? " " : "");
     return 0;

@@ -29,6 +29,6 @@ for m in a b; do
   cc=$( { /usr/bin/time -f '%U %S' nice gcc -std=c99 -O2 -c -I runtime -o "$dir/$m.o" "$c"; } 2>&1 | awk '{print $1 + $2}')
   echo "$m: generation ${g% *} s CPU, ${g#* } KiB; mass_forcing $ops, mass_forcing_lower $bytes bytes; file $(wc -c < "$c") bytes, gcc -O2 $cc s CPU"
 done
-gcc -std=c99 -O2 -I runtime -I "$dir/a" -I "$dir/b" -DHA='"pa.h"' -DHB='"pb.h"' -DMA=pa -DMAU=PA -DMB=pb \
+gcc -std=c99 -O2 -I runtime -I bench -I "$dir/a" -I "$dir/b" -DHA='"pa.h"' -DHB='"pb.h"' -DMA=pa -DMAU=PA -DMB=pb \
   -o "$dir/t" bench/mass_forcing_pair.c "$dir/a.o" "$dir/b.o" -lm
 "$dir/t" "$rounds"
