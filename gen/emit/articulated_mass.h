@@ -10,7 +10,7 @@
 //         F_i = I_i a_i + v_i x* I_i v_i - (the link's loads)
 //   in:   F_parent += X_i^T F_i;  f_i = tau_i - S_i.F_i
 // M has one dot product per pair of a joint and its ancestors, each after the transforms between
-// them: O(n^2) operations on an n-link chain (about 8 per entry on a planar one), where the
+// them: O(n^2) operations on an n-link chain (about 9 per entry on a planar one), where the
 // derived M's entry (i, j) sums over the links below both; f is O(n).
 #ifndef EOMGEN_ARTICULATED_MASS_H
 #define EOMGEN_ARTICULATED_MASS_H
