@@ -24,7 +24,7 @@ gen() {  # side, eomgen, templates
 for m in a b; do
   if [ $m = a ]; then g=$(gen a build/gen/eomgen templates); else g=$(gen b "$eomgen_b" "$templates_b"); fi
   c=$dir/$m/p$m.c
-  ops=$(grep -h -A1 'M (lower triangle' "$c" | tr '\n' ' ' | grep -o '[0-9]* operations' | head -1)
+  ops=$(grep -h -A1 'M (lower triangle' "$c" | tr '\n' ' ' | sed 's/ \* / /g' | grep -o '[0-9]* operations' | head -1)
   bytes=$(awk '/^(static )?(void|int) p[ab]_mass_forcing_lower(_piece[0-9]+)?\(/ { on = 1 } /^(static )?(void|int) / && !/mass_forcing_lower/ { on = 0 } on { s += length($0) + 1 } END { print s }' "$c")
   cc=$( { /usr/bin/time -f '%U %S' nice gcc -std=c99 -O2 -c -I runtime -o "$dir/$m.o" "$c"; } 2>&1 | awk '{print $1 + $2}')
   echo "$m: generation ${g% *} s CPU, ${g#* } KiB; mass_forcing $ops, mass_forcing_lower $bytes bytes; file $(wc -c < "$c") bytes, gcc -O2 $cc s CPU"

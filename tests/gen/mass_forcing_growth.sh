@@ -11,7 +11,8 @@ trap 'rm -rf "$d"' EXIT
 ops() {  # ops KIND N: mass_forcing's operations of scripts/nlink.sh N KIND
   bash "$nlink" "$2" "$1" "m_$1_$2" > "$d/$1_$2.def"
   "$eomgen" --templates "$templates" -o "$d" "$d/$1_$2.def"
-  sed -n 's/.* of M udot = f; \([0-9]*\) operations.*/\1/p' "$d/m_$1_$2.c"
+  # the comment may name the spelling and run over two lines
+  grep -A1 '^/\* M (lower triangle' "$d/m_$1_$2.c" | tr '\n' ' ' | sed 's/ \* / /g' | sed -n 's/.* of M udot = f[^;]*; \([0-9]*\) operations.*/\1/p'
 }
 status=0
 for pair in "planar 10 20" "3d 5 10"; do
