@@ -5,12 +5,17 @@
 //   expanded      expanded, sin^2 = 1 - cos^2, greedy Horner (expanded_form.h); up to 4 coordinates
 //   newton_euler  f = the Newton-Euler residual at a = 0, M_ij = -d residual_i / d a_j on the DAG:
 //                 O(n) terms for f on an n-link chain where the nested f has O(n^2)
+//   composite     M by the composite-rigid-body algorithm, f by the recursive Newton-Euler
+//                 algorithm at udot = 0, on the links of the articulated-body recursion
+//                 (articulated_mass.h): O(n^2) operations for M where the others have O(n^3)
+//                 on a chain; a candidate for the models articulated.h admits, whatever
+//                 --spelling says
 //
 // Every emitted function that computes M and f (rhs, mass_forcing, jac_x, jac_u) uses the spelling
 // whose M (lower triangle) and f need the fewest operations, as estimated on the DAG
-// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties). A model
-// of more than kNestedMaxCoordinates coordinates with a Newton-Euler residual takes newton_euler
-// without building the other candidates.
+// (Dag::operation_count; it ranks the candidates as their printed counts do, up to ties; a tie
+// keeps the earlier in the order above). A model of more than kNestedMaxCoordinates coordinates
+// with a Newton-Euler residual does not build the nested spelling.
 //
 //   articulated   udot by the articulated-body recursion (articulated.h), no M, f or
 //                 factorization: O(n) operations on a chain or tree of n links
@@ -19,7 +24,10 @@
 // mass_forcing, energy, positions or the linearization. It is a candidate only for the models
 // articulated.h admits. By default (SpellingChoice::automatic) rhs uses it when the operation count
 // of its udot and pivots (Dag::operation_count) is below 4/5 of the printed M and f of the cheapest
-// spelling above plus the factorization and one solve (ldlt.h); jac_x and jac_u then use the
+// spelling above other than composite plus the factorization and one solve (ldlt.h): the margin
+// was set against those spellings, and against the composite one the 3-D chains' recursion runs
+// faster than the LDL^T route of fewer operations (bench/compile.md, 2026-12-22: 3-D 6 links,
+// 2664 against 2156 operations plus the LDL^T, ran in 0.63 of its time); jac_x and jac_u then use the
 // derivatives of the recursion on the DAG, or the recursive Newton-Euler algorithm's closed-form
 // derivatives solved by the recursion's factors (articulated_jacobian.h), where those count below 4/5 of the
 // mass-matrix Jacobians with their factorization and solves (emit.cpp; the derivatives of the
@@ -37,7 +45,7 @@
 
 namespace eomgen {
 
-enum class Spelling { nested, expanded, newton_euler };
+enum class Spelling { nested, expanded, newton_euler, composite };
 
 // How rhs, jac_x and jac_u are spelled (eomgen --spelling).
 enum class SpellingChoice { automatic, articulated, mass_matrix };
@@ -75,8 +83,10 @@ public:
     SpelledSystem on(EmissionDag &e, Spelling which) const;
     // The spelling of fewest estimated operations on e (winner: its M and f there) and its printed
     // <model>_mass_forcing_lower body. The other functions can then print on the same DAG.
+    // derived_ops: the printed operations of the cheapest spelling other than composite, against
+    // which rhs weighs the articulated spelling (see above).
     Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers,
-                      const PrintContext &ctx) const;
+                      const PrintContext &ctx, long &derived_ops) const;
 
 private:
     const MechModel &m_;
