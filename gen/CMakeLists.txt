@@ -35,7 +35,7 @@ eom_gen_library(eom_model model SOURCES shared_declarations.cpp ode_model.cpp ch
 # is the one the linear blocks' solve decides a pivot's zero by (mechanics/linear_blocks.cpp)
 eom_gen_library(eom_expect check SOURCES expect_check.cpp DEPENDS eom_symbolic)
 eom_gen_library(eom_mechanics mechanics SOURCES kinematics.cpp lagrange.cpp kane.cpp linear_blocks.cpp newton_euler.cpp DEPENDS eom_model eom_expect)
-eom_gen_library(eom_check check SOURCES expects.cpp identity_proof.cpp routh.cpp DEPENDS eom_mechanics)
+eom_gen_library(eom_check check SOURCES expects.cpp identity_proof.cpp parameter_signs.cpp routh.cpp DEPENDS eom_mechanics)
 eom_gen_library(eom_ir ir SOURCES dag.cpp dag_jacobians.cpp expanded_form.cpp DEPENDS eom_symbolic)
 eom_gen_library(eom_emit emit SOURCES c_printer.cpp function_splitter.cpp print_context.cpp line_wrap.cpp emission_dag.cpp ldlt.cpp articulated.cpp articulated_jacobian.cpp spelling.cpp templates.cpp emit.cpp operating_point_shift.cpp
                 DEPENDS eom_ir eom_mechanics)

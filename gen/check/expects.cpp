@@ -271,9 +271,9 @@ std::string query_text(const Expr &q)
 // `what` (a kinematic or expect line at pos) proved derived == expected everywhere
 // (identity_proof.h), else a SourceError that says why not.
 IdentityProof require_identity(SourcePos pos, const std::string &what, const ex &derived, const ex &expected,
-                               const std::vector<ExpectVariable> &vars, const GiNaC::exset *unbounded = nullptr)
+                               const std::vector<ExpectVariable> &vars, const ParameterSigns *parameters = nullptr)
 {
-    IdentityProof p = prove_identity(without_groups(derived), without_groups(expected), vars, unbounded);
+    IdentityProof p = prove_identity(without_groups(derived), without_groups(expected), vars, parameters);
     if (!p.r.shape_error.empty()) throw SourceError(pos, what + ": " + p.r.shape_error);
     if (!p.r.equal) not_equal(pos, what, p.r);
     if (p.restricted.why) throw SourceError(pos, what + " is not proved: " + p.unproved("it is true", "it"));
@@ -323,18 +323,17 @@ ExpectSummary check_expects(const MechModel &m, const EquationsOfMotion &s, cons
     std::vector<ExpectVariable> vars = sample_ranges(m);
     const GiNaC::exmap rotations = on_rotations(m, vars);
     check_kinematic_lines(m, s, vars, rotations);
-    // an expect line states what holds at the parameters' sample ranges (their signs kept), and
-    // every value of the other variables
-    GiNaC::exset unbounded;
-    for (const ExpectVariable &v : vars) unbounded.insert(v.sym);
-    for (const auto &p : m.params) unbounded.erase(p.sym);
+    // an expect line states what holds at every value of each parameter of its default's sign,
+    // and every value of the other variables
+    ParameterSigns parameters;
+    for (const auto &p : m.params) parameters[p.sym] = p.value.is_zero() ? 0 : p.value.is_positive() ? 1 : -1;
     for (const auto &line : m.expects) {
         const bool speed = line.query->kind == Expr::Kind::Call && line.query->text == "speed";
         ex derived = resolve_routh(m, s, routh, *line.query).subs(rotations);
         ex expected = (speed ? line.expected : in_independent_speeds(m, s, line.expected)).subs(rotations);
         if (routh) derived = derived.subs(routh->rates), expected = expected.subs(routh->rates);
         const IdentityProof p = require_identity(line.pos, "expect " + query_text(*line.query), derived, expected, vars,
-                                                   &unbounded);
+                                                   &parameters);
         ++sum.lines;
         (p.r.points == 0 ? sum.by_simplification : sum.by_sampling)++;
     }

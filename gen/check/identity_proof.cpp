@@ -30,6 +30,19 @@ struct NegatedRoots : GiNaC::map_function {
     }
 };
 
+// A root (or exp of a log) of the parameters alone whose base (every log's argument) is analytic
+// and positive on their orthant: analytic there.
+bool analytic_on_orthant(const GiNaC::ex &part, const ParameterSigns &signs)
+{
+    for (GiNaC::const_preorder_iterator it = part.preorder_begin(); it != part.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && !signs.count(*it)) return false;
+    if (GiNaC::is_a<GiNaC::power>(part)) return positive_on_orthant(part.op(0), signs);
+    for (GiNaC::const_preorder_iterator it = part.preorder_begin(); it != part.preorder_end(); ++it)
+        if (const BuiltinFunction *f = builtin_of(*it); f && f->id == Builtin::log && !positive_on_orthant(it->op(0), signs))
+            return false;
+    return true;
+}
+
 }  // namespace
 
 std::string IdentityProof::unproved(const std::string &holds, const std::string &claim) const
@@ -38,18 +51,20 @@ std::string IdentityProof::unproved(const std::string &holds, const std::string 
 }
 
 IdentityProof prove_identity(const GiNaC::ex &a, const GiNaC::ex &b, const std::vector<ExpectVariable> &vars,
-                             const GiNaC::exset *unbounded)
+                             const ParameterSigns *parameters)
 {
+    RestrictedFilter counts;
+    if (parameters) counts = [parameters](const GiNaC::ex &part) { return !analytic_on_orthant(part, *parameters); };
     IdentityProof p{check_expect(a, b, vars), {}};
     if (!p.r.equal || p.r.points == 0) return p;
     const GiNaC::lst sides{a, b};
     p.restricted = restricted_function_in(sides, kRestrictPiecewise | kRestrictPrincipal);
-    if (!p.restricted.why) p.restricted = restricted_function_in(sides, kRestrictRoots, unbounded);
+    if (!p.restricted.why) p.restricted = restricted_function_in(sides, kRestrictRoots, counts);
     if (p.restricted.why) return p;
     // Square roots: a - b with r_i = sqrt(B_i) is analytic in x and the r_i, and its continuation
     // from the box reaches every real point with each r_i either sign. So the identity holds
     // wherever it is defined when it holds on the box with every choice of the roots' signs.
-    const std::vector<RestrictedPart> roots = restricted_parts_in(sides, kRestrictSquareRoots, unbounded);
+    const std::vector<RestrictedPart> roots = restricted_parts_in(sides, kRestrictSquareRoots, counts);
     if (roots.size() > kMaxSignedRoots) {
         p.restricted = roots.front();
         p.restricted.why = "takes the principal root (never negative), and the line holds more than 5 distinct roots, "

@@ -9,7 +9,8 @@
 // asin(sin(x)) - x beyond pi/2, sqrt((x - 5)^2) - (5 - x) beyond 5). Such an identity must be
 // proved by simplification, except for square roots (exponents odd multiples of 1/2): an
 // identity that holds at the points with every choice of the signs of its square roots holds
-// wherever it is defined (prove_identity). Every proof whose result the generator reports or
+// wherever it is defined (prove_identity); roots of parameters alone with a positive base hold on
+// the parameters' orthant (parameter_signs.h). Every proof whose result the generator reports or
 // relies on (expect lines, kinematic lines, cyclic coordinates, the cyclic coordinates of
 // eomgen linearize) goes through here.
 #ifndef EOMGEN_IDENTITY_PROOF_H
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "check/expect_check.h"
+#include "check/parameter_signs.h"
 #include "symbolic/builtin_functions.h"
 
 namespace eomgen {
@@ -34,12 +36,14 @@ struct IdentityProof {
     std::string unproved(const std::string &holds, const std::string &claim) const;
 };
 
-// With `unbounded`, a root whose base holds none of these symbols is a function of the others
-// only, which the identity is claimed for on their sample ranges alone, where the points prove
-// it: an expect line's parameters (sqrt(l^2) = l for a positive parameter l). Without, every
-// root counts.
+// With `parameters`, the identity is claimed for every value of each of these parameters of its
+// sign (parameter_signs.h) and every value of the other symbols: a root (or exp of a log) of
+// these parameters alone whose base (the log's argument) is analytic and positive on that
+// orthant is analytic there, so the points prove it and it counts as no root (sqrt(l^2) = l for
+// a positive parameter l). Without, and for every other root, the identity is claimed wherever
+// it is defined.
 IdentityProof prove_identity(const GiNaC::ex &a, const GiNaC::ex &b, const std::vector<ExpectVariable> &vars,
-                             const GiNaC::exset *unbounded = nullptr);
+                             const ParameterSigns *parameters = nullptr);
 
 }  // namespace eomgen
 

@@ -35,7 +35,7 @@ ZeroProof zero_check(const ex &e, const std::vector<ExpectVariable> &vars)
 ZeroProof derivative_zero(const ex &e, const symbol &q, const std::string &name, const std::vector<ExpectVariable> &vars)
 {
     const GiNaC::exset of{q};
-    if (const RestrictedPart f = e.has(q) ? restricted_function_in(e, kRestrictPiecewise, &of) : RestrictedPart{}; f.why) {
+    if (const RestrictedPart f = e.has(q) ? restricted_function_in(e, kRestrictPiecewise, arguments_holding(of)) : RestrictedPart{}; f.why) {
         ZeroProof p;
         p.unproved = "it holds " + name + " in " + f.what + ", which " + f.why + ": its derivative by " + name +
                      " does not prove it free of " + name;

@@ -291,12 +291,29 @@ bool holds_symbol(const ex &e)
     return false;
 }
 
+bool holds_log(const ex &e)
+{
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (const BuiltinFunction *f = builtin_of(*it); f && f->id == Builtin::log) return true;
+    return false;
+}
+
+// exp(c log B) = B^c, and sinh, cosh, tanh are sums and quotients of exp: of a log, a root.
+bool exponential(const BuiltinFunction &f)
+{
+    return f.id == Builtin::exp || f.id == Builtin::sinh || f.id == Builtin::cosh || f.id == Builtin::tanh;
+}
+
 // The restricted part e is itself (why == nullptr: none, or not of `kinds`)
 RestrictedPart restricted_node(const ex &e, unsigned kinds)
 {
+    const char *root = "takes the principal root (never negative)";
     if (const BuiltinFunction *f = builtin_of(e)) {
         if ((kinds & kRestrictPiecewise) && f->piecewise) return {std::string(f->name) + "()", f->piecewise, f, {}};
         if ((kinds & kRestrictPrincipal) && f->principal) return {std::string(f->name) + "()", f->principal, f, {}};
+        if ((kinds & kRestrictRoots) && exponential(*f) && holds_log(e.op(0)) && holds_symbol(e))
+            return {std::string(f->name) + "() of a log()",
+                    "is a power of the log's argument (exp(c*log(B)) = B^c) and takes the principal root (never negative)", f, {}};
         return {};
     }
     if (!GiNaC::is_a<GiNaC::power>(e)) return {};
@@ -304,42 +321,42 @@ RestrictedPart restricted_node(const ex &e, unsigned kinds)
     const bool rational = GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_rational();
     if (rational && GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) return {};
     if (!holds_symbol(e)) return {};  // a number: sqrt(3) from cos(pi/6)
-    const char *why = "takes the principal root (never negative)";
     if (rational && GiNaC::ex_to<GiNaC::numeric>(n).denom() == 2) {
         if (!(kinds & kRestrictSquareRoots)) return {};
         const bool sqrt = n.is_equal(GiNaC::numeric(1, 2)) || n.is_equal(GiNaC::numeric(-1, 2));
-        return {sqrt ? "sqrt()" : "a power with a half-integer exponent", why, nullptr, e.op(0)};
+        return {sqrt ? "sqrt()" : "a power with a half-integer exponent", root, nullptr, e.op(0)};
     }
     if (!(kinds & kRestrictRoots)) return {};
-    return {"a power with a non-integer exponent", why, nullptr, {}};
-}
-
-bool argument_holds(const ex &e, const GiNaC::exset *of)
-{
-    if (of == nullptr) return true;
-    for (size_t i = 0; i < e.nops(); ++i)
-        for (const ex &x : *of)
-            if (e.op(i).has(x)) return true;
-    return false;
+    return {"a power with a non-integer exponent", root, nullptr, {}};
 }
 
 }  // namespace
 
-RestrictedPart restricted_function_in(const ex &e, unsigned kinds, const GiNaC::exset *of)
+RestrictedFilter arguments_holding(const GiNaC::exset &of)
+{
+    return [of](const ex &e) {
+        for (size_t i = 0; i < e.nops(); ++i)
+            for (const ex &x : of)
+                if (e.op(i).has(x)) return true;
+        return false;
+    };
+}
+
+RestrictedPart restricted_function_in(const ex &e, unsigned kinds, const RestrictedFilter &counts)
 {
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
         RestrictedPart p = restricted_node(*it, kinds);
-        if (p.why && argument_holds(*it, of)) return p;
+        if (p.why && (!counts || counts(*it))) return p;
     }
     return {};
 }
 
-std::vector<RestrictedPart> restricted_parts_in(const ex &e, unsigned kinds, const GiNaC::exset *of)
+std::vector<RestrictedPart> restricted_parts_in(const ex &e, unsigned kinds, const RestrictedFilter &counts)
 {
     std::vector<RestrictedPart> parts;
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
         RestrictedPart p = restricted_node(*it, kinds);
-        if (!p.why || !argument_holds(*it, of)) continue;
+        if (!p.why || (counts && !counts(*it))) continue;
         bool seen = false;
         for (const RestrictedPart &q : parts)
             seen = seen || (p.base.is_zero() ? p.function == q.function && p.what == q.what : p.base.is_equal(q.base));

@@ -11,6 +11,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -107,11 +108,12 @@ bool has_zero_derivative(const BuiltinFunction &f);
 
 // A part of an expression on which the random points of the check prove no identity by
 // themselves: a piecewise function (BuiltinFunction::piecewise), a principal branch
-// (BuiltinFunction::principal), or a power with a non-integer exponent and a base that holds a
-// symbol (sqrt((1 + x)^2) is 1 + x only where 1 + x >= 0; a power of numbers, sqrt(3), is a
-// number). `what` names it for the messages ("max()", "sqrt()"), `why` says why ("is defined by
-// cases"); why is nullptr when e holds none of the kinds asked for. `function` is the table's
-// entry (nullptr for a power); `base` is a square root's base.
+// (BuiltinFunction::principal), or a root: a power with a non-integer exponent and a base that
+// holds a symbol (sqrt((1 + x)^2) is 1 + x only where 1 + x >= 0; a power of numbers, sqrt(3), is a
+// number), or exp, sinh, cosh or tanh of an argument that holds a log, a power in disguise
+// (exp(log((x - 5)^2)/2) is |x - 5|). `what` names it for the messages ("max()", "sqrt()"), `why`
+// says why ("is defined by cases"); why is nullptr when e holds none of the kinds asked for.
+// `function` is the table's entry (nullptr for a power); `base` is a square root's base.
 struct RestrictedPart {
     std::string what;
     const char *why = nullptr;
@@ -120,7 +122,7 @@ struct RestrictedPart {
 };
 // The kinds restricted_function_in looks for (a bit mask). A square root is a power whose
 // exponent is an odd multiple of 1/2 (x^(1/2), x^(-3/2)); roots are the other non-integer
-// powers (x^(1/3), x^0.7, x^y).
+// powers (x^(1/3), x^0.7, x^y) and the powers in disguise (exp(log(x)/3)).
 enum RestrictedKind : unsigned {
     kRestrictPiecewise = 1,
     kRestrictPrincipal = 2,
@@ -128,12 +130,16 @@ enum RestrictedKind : unsigned {
     kRestrictRoots = 8,
     kRestrictAny = kRestrictPiecewise | kRestrictPrincipal | kRestrictSquareRoots | kRestrictRoots,
 };
-// The first restricted part of e of the given kinds, in preorder; with `of`, only the functions
-// whose arguments hold a symbol of `of` (and the powers whose base or exponent holds one) count.
+// Which restricted parts count, given the node that is the part (a function call or a power);
+// an empty filter counts every part.
+using RestrictedFilter = std::function<bool(const GiNaC::ex &part)>;
+// The parts whose arguments hold a symbol of `of` (a power: whose base or exponent holds one).
+RestrictedFilter arguments_holding(const GiNaC::exset &of);
+// The first restricted part of e of the given kinds that `counts`, in preorder.
 // restricted_parts_in gives all of them, in preorder, each once: a square root once per base
 // (is_equal), so that x^(1/2) and x^(-3/2) are one part, the other parts once per name.
-RestrictedPart restricted_function_in(const GiNaC::ex &e, unsigned kinds, const GiNaC::exset *of = nullptr);
-std::vector<RestrictedPart> restricted_parts_in(const GiNaC::ex &e, unsigned kinds, const GiNaC::exset *of = nullptr);
+RestrictedPart restricted_function_in(const GiNaC::ex &e, unsigned kinds, const RestrictedFilter &counts = {});
+std::vector<RestrictedPart> restricted_parts_in(const GiNaC::ex &e, unsigned kinds, const RestrictedFilter &counts = {});
 
 // f at args (exact or floating-point numbers), at GiNaC's Digits. Throws NoValue when GiNaC's
 // evaluation gives no number, and CLN's or GiNaC's errors at a pole or outside the domain.

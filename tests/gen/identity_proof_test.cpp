@@ -27,10 +27,10 @@ double at(const ex &e, double xv, double lv = 1)
 
 // `truth`: the hand derivation's verdict; `beyond`: for a false identity, a point outside the box
 // where the two sides differ (checked here, so the case is false for the reason stated).
-void expect(const char *name, const ex &a, const ex &b, bool truth, double beyond = 0, const exset *unbounded = nullptr,
-            double l_beyond = 1)
+void expect(const char *name, const ex &a, const ex &b, bool truth, double beyond = 0,
+            const eomgen::ParameterSigns *parameters = nullptr, double l_beyond = 1)
 {
-    const IdentityProof p = prove_identity(a, b, vars, unbounded);
+    const IdentityProof p = prove_identity(a, b, vars, parameters);
     if (!p.r.equal) {
         ++failures;
         std::cerr << "FAILED " << name << ": the points do not even hold it\n";
@@ -74,12 +74,25 @@ int main()
            false, 6);
     // asin(sin(x/2)) = x/2 for |x| <= pi only (at x = 4: asin(sin 2) = pi - 2)
     expect("principal branch", 2 * asin(sin(x / 2)), x, false, 4);
-    // sqrt(l^2) = l for l > 0: true on the parameter's sample range, false for l = -1
-    const exset coordinates{x, y};
-    expect("root of a parameter, bounded", sqrt(l * l) * x, l * x, true, 0, &coordinates);
-    expect("root of a parameter, unbounded", sqrt(l * l) * x, l * x, false, 1, nullptr, -1);
-    // the same root of a coordinate is refused even where parameters are bounded
-    expect("negated root of a square, bounded", -sqrt(pow(x - 5, 2)) * l, (x - 5) * l, false, 6, &coordinates);
+    // sqrt(l^2) = l for l > 0: true for every positive l (an expect line's claim for a parameter
+    // of positive default), false for l = -1 (a kinematic line's claim: every l)
+    const eomgen::ParameterSigns positive_l{{l, 1}}, any_l{{l, 0}};
+    expect("root of a parameter, positive", sqrt(l * l) * x, l * x, true, 0, &positive_l);
+    expect("root of a parameter, any value", sqrt(l * l) * x, l * x, false, 1, nullptr, -1);
+    expect("root of a parameter of either sign", sqrt(l * l) * x, l * x, false, 1, &any_l, -1);
+    // sqrt((l - 2)^2) = |l - 2| is 2 - l on the sample box [0.5, 1.5] and l - 2 at the positive l = 3
+    expect("root of a parameter reaching zero", sqrt(pow(l - 2, 2)) * x, (2 - l) * x, false, 1, &positive_l, 3);
+    // l^(1/3) (1 + l^2)^(1/2) with l > 0: both bases positive, so analytic for every l > 0;
+    // (l^(1/3))^3 = l there
+    expect("roots of positive bases", pow(pow(l, numeric(1, 3)), 3) * sqrt(1 + l * l) * sin(2 * x),
+           2 * l * sqrt(1 + l * l) * sin(x) * cos(x), true, 0, &positive_l);
+    // the same root of a coordinate is refused whatever the parameters' signs
+    expect("negated root of a square, positive parameter", -sqrt(pow(x - 5, 2)) * l, (x - 5) * l, false, 6, &positive_l);
+    // exp(log(B)/2) is sqrt(B): exp(log((x - 5)^2)/2) = |x - 5| is 5 - x for x <= 5 only
+    expect("a root as exp of a log", exp(log(pow(x - 5, 2)) / 2), 5 - x, false, 6);
+    expect("a root as cosh of a log", 2 * cosh(log(pow(x - 5, 2)) / 2), 5 - x + 1 / (5 - x), false, 6);
+    // exp(log(l^2)/2) = l for every l > 0
+    expect("exp of a log of a positive parameter", exp(log(l * l) / 2) * x, l * x, true, 0, &positive_l);
     if (failures) std::cerr << failures << " failed\n";
     return failures ? 1 : 0;
 }
