@@ -155,6 +155,11 @@ add_test(NAME gen_builtin_functions COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS
 add_test(NAME gen_lexical
   COMMAND bash ${EOM_GEN_TESTS}/lexical.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${CMAKE_C_COMPILER}
           ${PROJECT_SOURCE_DIR}/runtime)
+# Constants whose double arithmetic would cancel or meet a pole are emitted as their exact value
+# rounded once (against Taylor series in awk).
+add_test(NAME gen_constant_folding
+  COMMAND bash ${EOM_GEN_TESTS}/constant_folding.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates ${CMAKE_C_COMPILER}
+          ${PROJECT_SOURCE_DIR}/runtime)
 add_test(NAME gen_usage_errors
   COMMAND bash ${EOM_GEN_TESTS}/usage.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates)
 add_test(NAME gen_limits
@@ -165,7 +170,7 @@ add_test(NAME gen_kill_during_write
   COMMAND bash ${EOM_GEN_TESTS}/kill_write.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates 40)
 add_test(NAME gen_write_failure
   COMMAND bash ${EOM_GEN_TESTS}/write_failure.sh $<TARGET_FILE:eomgen> ${PROJECT_SOURCE_DIR}/templates)
-set_tests_properties(gen_lexical gen_limits gen_kill_during_write gen_write_failure PROPERTIES
+set_tests_properties(gen_lexical gen_limits gen_kill_during_write gen_write_failure gen_constant_folding PROPERTIES
   ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
 # The libFuzzer target (fuzz/), in the sanitizer build where clang is present: built as a project

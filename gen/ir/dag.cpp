@@ -325,6 +325,10 @@ Scaled Dag::convert(const ex &e, const std::vector<Scaled> &operands)
         if (!n.is_real()) throw std::runtime_error("complex number in an expression");
         return {n.to_double(), kOne};
     }
+    // A part without symbols is one number, its exact value rounded once: in double, its
+    // operations could cancel (1 - cos(1e-10) would be 0) or meet a pole (tan(pi/2 - 1e-300)).
+    if (!operands.empty() && std::all_of(operands.begin(), operands.end(), [](const Scaled &s) { return s.node == kOne; }))
+        if (double value; constant_as_double(e, &value)) return {value, kOne};
     if (is_exactly_a<add>(e) || is_group(e)) {
         std::vector<Scaled> terms;
         terms = operands;

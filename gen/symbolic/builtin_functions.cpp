@@ -385,6 +385,32 @@ cln::cl_N numeric_value(const ex &e)
     return GiNaC::ex_to<GiNaC::numeric>(r).to_cl_N();
 }
 
+bool constant_as_double(const ex &e, double *out)
+{
+    struct DigitsGuard {
+        long old = GiNaC::Digits;
+        ~DigitsGuard() { GiNaC::Digits = old; }
+    } guard;
+    try {
+        GiNaC::numeric previous;
+        for (long digits = 40; digits <= 1280; digits *= 2) {
+            GiNaC::Digits = digits;
+            const ex r = e.evalf();
+            if (!GiNaC::is_a<GiNaC::numeric>(r) || !GiNaC::ex_to<GiNaC::numeric>(r).is_real()) return false;
+            const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(r);
+            if (digits > 40 && abs(v - previous) <= GiNaC::numeric(1, 10).power(25) * abs(v)) {
+                const double d = v.to_double();
+                if (!std::isfinite(d)) return false;
+                *out = d;
+                return true;
+            }
+            previous = v;
+        }
+    } catch (const std::exception &) {  // a pole met at this precision, an argument outside the domain
+    }
+    return false;
+}
+
 cln::cl_N precise_value(const BuiltinFunction &f, const cln::cl_N *args)
 {
     if (f.precise != nullptr) return f.precise(args);

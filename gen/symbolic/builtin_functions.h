@@ -149,6 +149,12 @@ cln::cl_N precise_value(const BuiltinFunction &f, const cln::cl_N *args);
 cln::cl_N as_float(const cln::cl_N &z);
 // The number e evaluates to at Digits; throws NoValue if it evaluates to no number.
 cln::cl_N numeric_value(const GiNaC::ex &e);
+// The double nearest the value of e, an expression of numbers alone (pi, functions of numbers),
+// into *out: e evaluated at 40, 80, ... 1280 digits until two precisions agree to 25 digits, so
+// that a cancellation or a pole in e (1 - cos(1e-10), tan(pi/2 - 1e-300)) costs no accuracy.
+// False (out untouched) where no two precisions agree (a value that is exactly zero without
+// GiNaC seeing it, sin(1)^2 + cos(1)^2 - 1), or e has no real finite value.
+bool constant_as_double(const GiNaC::ex &e, double *out);
 
 // The formula in GiNaC: args[i] for a_i, derivatives[i] for d_i.
 GiNaC::ex formula_in_ginac(const Formula &f, const GiNaC::exvector &args, const GiNaC::exvector &derivatives);
