@@ -221,6 +221,7 @@ NewtonResult find_equilibrium(const DerivedModel &d, const NumericJacobians &jac
     for (long i = unknowns; i < nx; ++i) x[static_cast<size_t>(i)] = 0;  // the speeds
     const int kMaxIterations = 50;
     NewtonResult r;
+    double last_size = 0;
     Eigen::VectorXd xdot;
     Eigen::MatrixXd A, B;
     for (r.iterations = 0;; ++r.iterations) {
@@ -248,12 +249,15 @@ NewtonResult find_equilibrium(const DerivedModel &d, const NumericJacobians &jac
             return r;
         }
         Eigen::VectorXd step = cod.solve(res);
+        r.previous = x;
         double size = 0, scale = 1;
         for (long i = 0; i < unknowns; ++i) {
             x[static_cast<size_t>(i)] -= step(i);
             size = std::max(size, std::fabs(step(i)));
             scale = std::max(scale, std::fabs(x[static_cast<size_t>(i)]));
         }
+        r.contraction = last_size > 0 ? size / last_size : 0;
+        last_size = size;
         // a step at the level of rounding: one more evaluation reports the residual there
         if (size <= 1e-13 * scale) {
             jac.evaluate(x, u, p, xdot, A, B);

@@ -75,6 +75,11 @@ struct NewtonResult {
     int iterations = 0;
     double residual = 0;  // max |f| at the last iterate
     std::string failure;  // why it did not converge
+    // The iterate before the last step (empty when the start was the equilibrium), and the last
+    // step's size over the one before (0 after fewer than two steps): how far the equilibrium
+    // returned may be from the true one (linearize_command.cpp, equilibrium_uncertainty).
+    std::vector<double> previous;
+    double contraction = 0;
 };
 NewtonResult find_equilibrium(const DerivedModel &d, const NumericJacobians &jac, OperatingPoint &pt);
 

@@ -328,6 +328,39 @@ void decide(const SymbolicLinearization &L, Spectrum &sp)
     }
 }
 
+// A numeric verdict at an equilibrium found by Newton: the equilibrium is off the true one by
+// about the last step (after linear convergence with ratio rho, by rho/(1 - rho) of it), and A
+// there by about `band`, the change of A over that step scaled alike, and doubled since both
+// estimates are first order (at a double root, rho = 1/2, the error is exactly the last step). An eigenvalue moves by at
+// most its condition number times that. Where that could carry an eigenvalue across the
+// tolerance band of the axis, the doubles cannot tell its side: undecided, unless another
+// eigenvalue lies beyond the axis by more than its own move (unstable whatever the error).
+void equilibrium_uncertainty(double band, Spectrum &sp)
+{
+    if (sp.exact || band <= 0) return;
+    bool crosses = false;
+    for (const Eigenvalue &e : sp.eigenvalues) {
+        const double move = e.condition * band;
+        if (e.value.real() > sp.tolerance + move) return;
+        crosses = crosses || (move > sp.tolerance && std::fabs(e.value.real()) <= sp.tolerance + move);
+    }
+    if (!crosses) return;
+    sp.verdict = Stability::undecided;
+    sp.reason += "; but the equilibrium is known only to the last Newton step, and A's change over it (" + fmt(band) +
+                 ", times each eigenvalue's condition number) could move an eigenvalue across the tolerance of the axis";
+}
+
+double equilibrium_band(const NumericJacobians &jac, const OperatingPoint &pt, const NewtonResult &r,
+                        const std::vector<size_t> &cyclic, const Eigen::MatrixXd &A)
+{
+    if (r.previous.empty()) return 0;
+    Eigen::VectorXd xdot;
+    Eigen::MatrixXd A_previous, B;
+    jac.evaluate(r.previous, doubles(pt.u), doubles(pt.p), xdot, A_previous, B);
+    const double rho = std::min(r.contraction, 0.99);
+    return 2 * (without_cyclic(A_previous, cyclic) - without_cyclic(A, cyclic)).norm() * std::max(1.0, rho / (1 - rho));
+}
+
 void print_symbolic(const DerivedModel &d, const SymbolicLinearization &L, const std::vector<std::string> &xs,
                     const std::vector<std::string> &us, const std::vector<std::string> &dxs);
 void print_spectrum(const SymbolicLinearization &L, const Spectrum &sp, const std::vector<std::string> &xs);
@@ -570,9 +603,11 @@ int run(const Options &opt)
                     if (m.inputs[k].name == g.name) pt.exact_u[k] = pt.u[k];
         assign(opt.at, m.states, "state", m.name, pt.x);
         NumericJacobians jac(d);
+        NewtonResult newton;
         if (opt.equilibrium) {
             pt.exact_x.clear(), pt.exact_u.clear();
-            NewtonResult r = find_equilibrium(d, jac, pt);
+            newton = find_equilibrium(d, jac, pt);
+            const NewtonResult &r = newton;
             if (!r.converged)
                 throw SourceError(m.pos, "no equilibrium of model " + m.name + " found by Newton from " + how + ": " + r.failure +
                                              " (last max |f| = " + fmt(r.residual) + ")");
@@ -614,6 +649,7 @@ int run(const Options &opt)
             throw SourceError(point_pos, "cannot linearize model " + m.name + " at " + how + ": " + e.what());
         }
         decide(L, sp);
+        if (opt.equilibrium) equilibrium_uncertainty(equilibrium_band(jac, pt, newton, L.cyclic, A), sp);
         const Report r{d, pt, how, xdot, A, B, L, sp};
         if (opt.latex)
             print_latex_report(std::cout, d, pt, how, L);

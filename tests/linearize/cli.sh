@@ -140,6 +140,9 @@ expect_verdict 0 "unstable \(decided in exact.*not semisimple \(2 eigenvalues th
 expect_verdict 3 "undecided \(\|Re\| <= " --model two_modes_irrational --set e=1e-12
 # far apart, the numeric verdict stands
 expect_verdict 0 "marginally stable \(\|Re\| <= " --model two_modes_irrational --set e=1
+# an equilibrium found by Newton: its error may decide the sign of an eigenvalue (undecided) or not
+expect_verdict 3 "undecided \(\|Re\| <= .*equilibrium" --model double_root --equilibrium
+expect_verdict 0 "asymptotically stable \(\|Re\| <= " --model simple_root --equilibrium
 
 [ "$fail" -eq 0 ] && echo "eomgen linearize command line: all checks pass"
 exit "$fail"
