@@ -391,6 +391,9 @@ bool constant_as_double(const ex &e, double *out)
         long old = GiNaC::Digits;
         ~DigitsGuard() { GiNaC::Digits = old; }
     } guard;
+    // a piecewise function jumps where its argument is zero, which no precision tells from tiny
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (const BuiltinFunction *f = builtin_of(*it); f && f->piecewise) return false;
     try {
         GiNaC::numeric previous;
         for (long digits = 40; digits <= 1280; digits *= 2) {
@@ -398,7 +401,8 @@ bool constant_as_double(const ex &e, double *out)
             const ex r = e.evalf();
             if (!GiNaC::is_a<GiNaC::numeric>(r) || !GiNaC::ex_to<GiNaC::numeric>(r).is_real()) return false;
             const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(r);
-            if (digits > 40 && abs(v - previous) <= GiNaC::numeric(1, 10).power(25) * abs(v)) {
+            // a 0 at two precisions may be a cancellation below both (1 - cos(1e-100))
+            if (digits > 40 && !v.is_zero() && abs(v - previous) <= GiNaC::numeric(1, 10).power(25) * abs(v)) {
                 const double d = v.to_double();
                 if (!std::isfinite(d)) return false;
                 *out = d;

@@ -8,6 +8,9 @@
 #   (the literal is the double nearest pi, so the difference would be 0);
 # - tan(pi/2 - e), e = 1e-300: cot(e) = 1/e - e/3 (pi/2 - e is pi/2 in double, and tan of that
 #   1.6e16);
+# - 1 - cos(h), h = 1e-100: h^2/2, below the first precisions tried (at 40 and 80 digits it is 0);
+# - step(1 - cos(1e-100)): 1 (the step of a positive number; its argument is folded, the step is
+#   not: a precision at which its argument is 0 would give 1/2);
 # - sin(pi*10^20 + 1/2): sin(1/2), an integer multiple of 2 pi apart (pi*10^20 is far from a
 #   multiple of 2 pi in double).
 set -u
@@ -30,5 +33,7 @@ check "1 - cos(1e-10)" "1 - cos(1e-10)" "$(awk 'BEGIN { h = 1e-10; printf "%.17g
 check "exp(1e-20) - 1" "exp(1e-20) - 1" "$(awk 'BEGIN { h = 1e-20; printf "%.17g", h + h * h / 2 }')"
 check "pi - 3.141592653589793" "pi - 3.141592653589793" "2.3846264338327950288e-16"
 check "tan(pi/2 - 1e-300)" "tan(pi/2 - 1e-300)" "$(awk 'BEGIN { e = 1e-300; printf "%.17g", 1 / e - e / 3 }')"
+check "1 - cos(1e-100)" "1 - cos(1e-100)" "$(awk 'BEGIN { h = 1e-100; printf "%.17g", h * h / 2 }')"
+check "step(1 - cos(1e-100))" "step(1 - cos(1e-100))" 1
 check "sin(pi*10^20 + 1/2)" "sin(pi*10^20 + 1/2)" "$(awk 'BEGIN { printf "%.17g", sin(0.5) }')"
 exit $fail
