@@ -391,9 +391,13 @@ bool constant_as_double(const ex &e, double *out)
         long old = GiNaC::Digits;
         ~DigitsGuard() { GiNaC::Digits = old; }
     } guard;
-    // a piecewise function jumps where its argument is zero, which no precision tells from tiny
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    // a piecewise function jumps where its argument is zero, which no precision tells from tiny;
+    // a large part is left to its folded operands, so that a chain of n constants costs O(n)
+    size_t nodes = 0;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (++nodes > kMaxFoldedNodes) return false;
         if (const BuiltinFunction *f = builtin_of(*it); f && f->piecewise) return false;
+    }
     try {
         GiNaC::numeric previous;
         for (long digits = 40; digits <= 1280; digits *= 2) {

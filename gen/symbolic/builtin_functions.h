@@ -154,7 +154,9 @@ cln::cl_N numeric_value(const GiNaC::ex &e);
 // that a cancellation or a pole in e (1 - cos(1e-10), tan(pi/2 - 1e-300)) costs no accuracy.
 // False (out untouched) where no two precisions agree on a nonzero value (a value that is
 // exactly zero without GiNaC seeing it, sin(1)^2 + cos(1)^2 - 1), where e holds a piecewise
-// function (step(1 - cos(1e-100)): its argument is folded alone), or e has no real finite value.
+// function (step(1 - cos(1e-100)): its argument is folded alone), where e has more than
+// kMaxFoldedNodes nodes (its operands are folded alone), or e has no real finite value.
+constexpr size_t kMaxFoldedNodes = 256;
 bool constant_as_double(const GiNaC::ex &e, double *out);
 
 // The formula in GiNaC: args[i] for a_i, derivatives[i] for d_i.
