@@ -38,7 +38,7 @@ const Expr &first_use(const Expr &e, const Scope &scope, const std::function<boo
     return e;
 }
 
-GiNaC::ex constant_value(const Expr &e, const Scope &scope, const std::string &name)
+GiNaC::ex constant_value(const Expr &e, const Scope &scope, const std::string &name, GiNaC::ex *approx_out)
 {
     auto has_symbol = [](const GiNaC::ex &v) {
         for (GiNaC::const_preorder_iterator it = v.preorder_begin(); it != v.preorder_end(); ++it)
@@ -46,16 +46,21 @@ GiNaC::ex constant_value(const Expr &e, const Scope &scope, const std::string &n
         return false;
     };
     const std::string what = "constant '" + name + "' must be a number or an expression of numbers, pi and earlier constants";
-    GiNaC::ex v = scope.build(e);
+    // the build approximates a value of numbers from its operands' approximations, the earlier
+    // constants' included: no walk of a constant's whole definition per line
+    GiNaC::ex approx;
+    bool constant = false;
+    GiNaC::ex v = scope.build(e, &approx, &constant);
     if (!is_scalar(v)) throw SourceError(e.pos, what + ", not a " + shape_name(v));
-    if (has_symbol(v)) {
+    if (!constant && has_symbol(v)) {
         const Expr &culprit = first_use(e, scope, has_symbol);
         const ScopeEntry *entry = culprit.kind == Expr::Kind::Name ? scope.find(culprit.text) : nullptr;
         throw SourceError(culprit.pos, what + (entry ? ": '" + culprit.text + "' is " + (entry->kind == "time" ? std::string("the time") : "a " + entry->kind) : std::string()));
     }
-    GiNaC::ex approx = GiNaC::evalf(v);
+    if (!constant) approx = GiNaC::evalf(v);
     if (!GiNaC::is_a<GiNaC::numeric>(approx) || !GiNaC::ex_to<GiNaC::numeric>(approx).is_real())
         throw SourceError(e.pos, "constant '" + name + "' is not a real number");
+    *approx_out = approx;
     return v;
 }
 

@@ -65,8 +65,9 @@ const Expr &first_use(const Expr &e, const Scope &scope, const std::function<boo
 
 // The exact value of `constant name = e`: numbers, pi and earlier constants, combined by any
 // operator or function (folded by GiNaC). Throws SourceError at the first name that is not a
-// constant, or if the value is not a finite real number.
-GiNaC::ex constant_value(const Expr &e, const Scope &scope, const std::string &name);
+// constant, or if the value is not a finite real number. *approx: its value as a float (the
+// exact value if rational), for Scope::declare_constant.
+GiNaC::ex constant_value(const Expr &e, const Scope &scope, const std::string &name, GiNaC::ex *approx);
 
 // Resolves a model of explicit first-order equations (`der(x) = ...`). Throws SourceError.
 OdeSystem build_ode_model(const ModelAst &ast);

@@ -27,7 +27,9 @@ void SharedDeclarations::declare(const Decl &d)
                                               " inputs: a model's input Jacobian is dense, its cost grows with states times inputs");
         (k == "input" ? m_.inputs : m_.params).push_back(v);
     } else if (k == "constant") {
-        scope_.declare(d.name, d.name_pos, k, constant_value(*d.value, scope_, d.name));
+        GiNaC::ex approx;
+        const GiNaC::ex value = constant_value(*d.value, scope_, d.name, &approx);
+        scope_.declare_constant(d.name, d.name_pos, value, approx);
     } else if (k == "let") {
         scope_.declare(d.name, d.name_pos, k, scope_.build(*d.value));
     } else if (k == "output") {

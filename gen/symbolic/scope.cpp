@@ -74,6 +74,13 @@ GiNaC::numeric literal_value(const Expr &e, const std::string &what)
     throw SourceError(e.pos, what + " must be a number (a numeric literal such as 9.81 or -2e-3)");
 }
 
+void Scope::declare_constant(const std::string &name, SourcePos pos, const ex &value, const ex &approx)
+{
+    declare(name, pos, "constant", value);
+    entries_[name].approx = approx;
+    entries_[name].has_approx = true;
+}
+
 void Scope::declare_derivatives(const std::string &coordinate, const ex &speed, const ex &acceleration)
 {
     derivatives_[coordinate] = {speed, acceleration};
@@ -319,6 +326,13 @@ std::string what_is_undefined(const Expr &e)
 // of terms), one frame per node; a chain of + - or * / is one node.
 ex Scope::build(const Expr &root) const
 {
+    ex approx;
+    bool constant = false;
+    return build(root, &approx, &constant);
+}
+
+ex Scope::build(const Expr &root, ex *approx_out, bool *constant_out) const
+{
     struct Frame {
         const Expr *e;
         Operands kids;
@@ -371,8 +385,9 @@ ex Scope::build(const Expr &root) const
                 const ScopeEntry *entry = find(e.text);
                 if (!entry) throw SourceError(e.pos, "unknown identifier '" + e.text + "'");
                 v.exact = entry->value;
-                constant = GiNaC::is_exactly_a<GiNaC::numeric>(v.exact) || GiNaC::is_exactly_a<GiNaC::constant>(v.exact);
-                if (constant) approx = {v.exact.evalf()};
+                constant = GiNaC::is_exactly_a<GiNaC::numeric>(v.exact) || GiNaC::is_exactly_a<GiNaC::constant>(v.exact) ||
+                           entry->has_approx;
+                if (constant) approx = {entry->has_approx ? entry->approx : v.exact.evalf()};
             } else if (e.kind == Expr::Kind::Call && e.text == "der") {
                 v.exact = build_der(e);
                 constant = false;
@@ -405,6 +420,8 @@ ex Scope::build(const Expr &root) const
         frames.pop_back();
         if (frames.empty()) break;
     }
+    *constant_out = values.back().constant;
+    if (*constant_out) *approx_out = values.back().approx;
     return values.back().exact;
 }
 

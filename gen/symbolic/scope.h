@@ -19,6 +19,10 @@ struct ScopeEntry {
     std::string kind;  // "state", "parameter", "constant", "input", "let", "time", ...
     GiNaC::ex value;   // the symbol, or the folded value / definition
     SourcePos pos;     // where it was declared (line 0 for built-ins)
+    // A constant of numbers alone: its value as a float, so that an expression using it is
+    // approximated from this instead of from its whole definition (declare_constant)
+    GiNaC::ex approx;
+    bool has_approx = false;
 };
 
 class Scope {
@@ -27,6 +31,8 @@ public:
     Scope();
     // Throws SourceError if the name is already declared (or is reserved).
     void declare(const std::string &name, SourcePos pos, const std::string &kind, const GiNaC::ex &value);
+    // A constant whose value holds no symbol, with its approximation (build's *approx).
+    void declare_constant(const std::string &name, SourcePos pos, const GiNaC::ex &value, const GiNaC::ex &approx);
     const ScopeEntry *find(const std::string &name) const;
     // der(name) and der(der(name)) of a coordinate: its speed and acceleration symbols.
     void declare_derivatives(const std::string &coordinate, const GiNaC::ex &speed, const GiNaC::ex &acceleration);
@@ -44,6 +50,9 @@ public:
     // and constants without a finite real value (log(0), sqrt(-1), 1e400). A parenthesized sum
     // is kept as one group (eom_group).
     GiNaC::ex build(const Expr &e) const;
+    // The same; where the value is a scalar of numbers alone, also its approximation (a float
+    // numeric, or the exact value if rational) into *approx, and true.
+    GiNaC::ex build(const Expr &e, GiNaC::ex *approx, bool *constant) const;
 
 private:
     std::map<std::string, ScopeEntry> entries_;

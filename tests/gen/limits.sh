@@ -10,6 +10,8 @@
 #   pow() calls (not as 1024 factors) and the rhs at x = 1 is 1.001^1024 - 1.001^-1024 from awk;
 # - the chain and models.def under an address space limit too small for the 1 GiB stack (on the
 #   smaller one), and the message and exit 2 below that one;
+# - a chain of 6,000 constants a_k = sin(a_(k-1)) + 1 generates within 30 s of CPU, and its rhs at
+#   x = 1 is a_6000 from the recurrence in awk;
 # - a file one byte over 1 MiB (a model padded with a comment) is rejected at 1:1.
 set -u
 eomgen=$1 templates=$2 cc=$3 runtime=$4 sanitized=${5:-0}
@@ -67,6 +69,22 @@ got=$("$eomgen" --check "$work/chain5000.def" 2>&1)
 status=$?
 want="$work/chain5000.def:5004:15: expression 20002 levels deep with the definitions of the names it uses substituted: at most 20000 are allowed (split a chain of lets into independent parts)"
 [ "$status" = 1 ] && [ "$got" = "$want" ] || { printf 'let chain beyond the limit: exit %s\n  got:  %s\n  want: %s\n' "$status" "$got" "$want"; fail=1; }
+
+# 6,000 constants a_k = sin(a_(k-1)) + 1 (a_0 = 1): each line's check approximates from the
+# earlier constants' approximations, not from its whole definition (which made the chain
+# quadratic in its length: 35 s of CPU at 5,000 lines, 1.5 s now); under a CPU limit of 30 s
+# against such a hang, and the rhs at x = 1 is a_6000 from the recurrence in awk.
+{ echo 'model m "constant chain"'; echo '  constant a0 = 1'
+  for k in $(seq 1 6000); do echo "  constant a$k = sin(a$((k - 1))) + 1"; done
+  echo '  state x = 1'; echo '  der(x) = a6000*x'; echo 'end'; } > "$work/constants.def"
+mkdir -p "$work/constants"
+if (ulimit -t 30; "$eomgen" --templates "$templates" -o "$work/constants" "$work/constants.def"); then
+  got=$(rhs_at_one "$work/constants")
+  want=$(awk 'BEGIN { a = 1; for (k = 1; k <= 6000; k++) a = sin(a) + 1; printf "%.17g", a }')
+  close "$got" "$want" || { echo "constant chain: rhs $got, expected $want"; fail=1; }
+else
+  echo "constant chain: generation failed within 30 s of CPU"; fail=1
+fi
 
 printf 'model m "powers"\n  state x = 1\n  der(x) = (x + 1/1000)^1024 - (x + 1/1000)^(-1024)\nend\n' > "$work/pow.def"
 expect_rhs "integer exponents of 1024 (pow)" "$work/pow.def" "$work/pow" \
