@@ -10,6 +10,8 @@
 #   pow() calls (not as 1024 factors) and the rhs at x = 1 is 1.001^1024 - 1.001^-1024 from awk;
 # - the chain and models.def under an address space limit too small for the 1 GiB stack (on the
 #   smaller one), and the message and exit 2 below that one;
+# - a chain of 6,000 constants a_k = sin(a_(k-1)) + 1 generates within 30 s of CPU, and its rhs at
+#   x = 1 is a_6000 from the recurrence in awk;
 # - a file one byte over 1 MiB (a model padded with a comment) is rejected at 1:1.
 set -u
 eomgen=$1 templates=$2 cc=$3 runtime=$4 sanitized=${5:-0}
@@ -18,26 +20,7 @@ trap 'rm -rf "$work"' EXIT
 fail=0
 flags="-std=c99 -Wall -Wextra -Wpedantic -Werror"
 
-# prints m_rhs at x = 1 with the default parameters
-rhs_at_one() {
-  cat > "$work/main.c" <<'CEOF'
-#include <stdio.h>
-#include "m.h"
-int main(void)
-{
-    m_params p;
-    double x = 1, xdot;
-    m_default_params(&p);
-    if (m_rhs(0, &x, NULL, &p, &xdot) != 0) return 1;
-    printf("%.17g\n", xdot);
-    return 0;
-}
-CEOF
-  $cc $flags -I"$1" -I"$runtime" "$work/main.c" "$1/m.c" -lm -o "$work/prog" && "$work/prog"
-}
-close() {  # got want
-  awk -v g="$1" -v w="$2" 'BEGIN { d = g - w; if (d < 0) d = -d; exit !(d <= 1e-12 * (w < 0 ? -w : w)) }'
-}
+. "$(dirname "$0")/rhs_at_one.sh"
 
 { echo 'model m "flat sum"'; echo '  state x = 1'; printf '  der(x) = x/1'
   for k in $(seq 2 20000); do printf ' + x/%d' "$k"; done; printf '\nend\n'; } > "$work/flat.def"
@@ -86,6 +69,22 @@ got=$("$eomgen" --check "$work/chain5000.def" 2>&1)
 status=$?
 want="$work/chain5000.def:5004:15: expression 20002 levels deep with the definitions of the names it uses substituted: at most 20000 are allowed (split a chain of lets into independent parts)"
 [ "$status" = 1 ] && [ "$got" = "$want" ] || { printf 'let chain beyond the limit: exit %s\n  got:  %s\n  want: %s\n' "$status" "$got" "$want"; fail=1; }
+
+# 6,000 constants a_k = sin(a_(k-1)) + 1 (a_0 = 1): each line's check approximates from the
+# earlier constants' approximations, not from its whole definition (which made the chain
+# quadratic in its length: 35 s of CPU at 5,000 lines, 1.5 s now); under a CPU limit of 30 s
+# against such a hang, and the rhs at x = 1 is a_6000 from the recurrence in awk.
+{ echo 'model m "constant chain"'; echo '  constant a0 = 1'
+  for k in $(seq 1 6000); do echo "  constant a$k = sin(a$((k - 1))) + 1"; done
+  echo '  state x = 1'; echo '  der(x) = a6000*x'; echo 'end'; } > "$work/constants.def"
+mkdir -p "$work/constants"
+if (ulimit -t 30; "$eomgen" --templates "$templates" -o "$work/constants" "$work/constants.def"); then
+  got=$(rhs_at_one "$work/constants")
+  want=$(awk 'BEGIN { a = 1; for (k = 1; k <= 6000; k++) a = sin(a) + 1; printf "%.17g", a }')
+  close "$got" "$want" || { echo "constant chain: rhs $got, expected $want"; fail=1; }
+else
+  echo "constant chain: generation failed within 30 s of CPU"; fail=1
+fi
 
 printf 'model m "powers"\n  state x = 1\n  der(x) = (x + 1/1000)^1024 - (x + 1/1000)^(-1024)\nend\n' > "$work/pow.def"
 expect_rhs "integer exponents of 1024 (pow)" "$work/pow.def" "$work/pow" \
