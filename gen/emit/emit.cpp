@@ -755,8 +755,8 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
         EmissionDag e(m, &m, blocks);  // rhs, jac_x and jac_u print on one DAG: M and f are spelled once
         SpelledSystem sp;
         Body mass_forcing;
-        long derived_ops = 0;  // the derived spellings' fewest operations, rhs's reference (spelling.h)
-        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx, derived_ops);
+        DerivedSpelling derived;  // the derived spellings' cheapest, rhs's reference (spelling.h)
+        const Spelling spelling = spellings.cheapest(e, sp, mass_forcing, helpers, ctx, derived);
         if (mass_forcing.ops > out.piece_operations)
             mass_forcing = split_body(v, out.piece_template, out.piece_operations, e.dag, mass_forcing_assignments(sp, n), "mass_forcing_lower", {"M", "f"}, !blocks.empty(),
                                       helpers, ctx);
@@ -782,7 +782,7 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
             roots.insert(roots.end(), aba->pivots.begin(), aba->pivots.end());
             roots.insert(roots.end(), aba->diagonal.begin(), aba->diagonal.end());
             aba_rhs = articulated_chosen(tpl.spelling, e.dag.operation_count(roots) + pivot_test_ops,
-                                         derived_ops + factor_ops + solve_ops);
+                                         derived.ops + factor_ops + solve_ops);
         }
         v["PIVOT_THRESHOLD"] = ctx.literal(ldlt_pivot_threshold(ctx));
         const std::vector<Assignment> pivots =
@@ -866,6 +866,15 @@ EmittedModel emit_mechanical(const MechModel &m, const EquationsOfMotion &s, con
                 Body product = print_sections(e.dag, {first, state_bracket(e.dag, residual_of(e.dag, sp.M, sp.f, e.a), q, qd, "G")},
                                               product_helpers, ctx);
                 if (product.ops < whole.ops) whole = product, jac_helpers = product_helpers;
+            }
+            if (print_whole && spelling == Spelling::composite) {
+                // the composite M and f can feed a bracket of the same count that runs slower than
+                // the derived spelling's (bench/aba.md, 3-D 5): the shorter of the two, the
+                // derived one on a tie
+                std::set<std::string> derived_helpers;
+                Body by_derived = print_sections(e.dag, {concatenated(mass_forcing_assignments(derived.system, n), kinematic_rows(e, s, e.x, "J")), bracket},
+                                                 derived_helpers, ctx);
+                if (by_derived.ops <= whole.ops) whole = by_derived, jac_helpers = derived_helpers;
             }
             if (print_whole && whole.ops <= kMaxOperationsPerFunction) mass_matrix_ops = whole.ops + ldlt_ops;
             v["JAC_X_PIECES"] = "";

@@ -59,7 +59,7 @@ std::vector<Assignment> mass_forcing_assignments(const SpelledSystem &sp, size_t
 }
 
 Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers,
-                             const PrintContext &ctx, long &derived_ops) const
+                             const PrintContext &ctx, DerivedSpelling &derived) const
 {
     // all candidates on one DAG, converted once; CSE sees only what the printed assignments reach
     // small models: nested or expanded (where the Newton-Euler spelling rarely wins, by a few
@@ -96,7 +96,8 @@ Spelling Spellings::cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, 
     helpers.insert(best_helpers.begin(), best_helpers.end());
     // the derived spelling's count as printed (Dag::operation_count ranks, but does not equal it)
     std::set<std::string> derived_helpers;
-    derived_ops = best == best_derived ? body.ops
+    derived.system = candidates[best_derived].second;
+    derived.ops = best == best_derived ? body.ops
                                        : print_sections(e.dag, {mass_forcing_assignments(candidates[best_derived].second, s_.n)}, derived_helpers, ctx).ops;
     return candidates[best].first;
 }

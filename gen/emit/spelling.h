@@ -77,16 +77,22 @@ struct SpelledSystem {
     std::vector<Scaled> M, f;
 };
 
+// The cheapest spelling other than composite: its M and f on the DAG and its printed operations.
+struct DerivedSpelling {
+    SpelledSystem system;
+    long ops = 0;
+};
+
 class Spellings {
 public:
     Spellings(const MechModel &m, const EquationsOfMotion &s);
     SpelledSystem on(EmissionDag &e, Spelling which) const;
     // The spelling of fewest estimated operations on e (winner: its M and f there) and its printed
     // <model>_mass_forcing_lower body. The other functions can then print on the same DAG.
-    // derived_ops: the printed operations of the cheapest spelling other than composite, against
-    // which rhs weighs the articulated spelling (see above).
+    // derived: the cheapest spelling other than composite, against whose printed operations rhs
+    // weighs the articulated spelling (see above), and which jac_x prints where it is shorter.
     Spelling cheapest(EmissionDag &e, SpelledSystem &winner, Body &body, std::set<std::string> &helpers,
-                      const PrintContext &ctx, long &derived_ops) const;
+                      const PrintContext &ctx, DerivedSpelling &derived) const;
 
 private:
     const MechModel &m_;
