@@ -259,6 +259,15 @@ private:
         for (size_t k = 0; k < count; ++k) s.v[k] = locals("v", slot[q], 6 * count, pattern[q], 6 * k, s.in);
         return s;
     }
+    // what an outward pass keeps per link: the free slots, each link's slot (-1: none), the
+    // entries of it that can be nonzero, and what a fused link hands to its one reader
+    struct OutwardPass {
+        explicit OutwardPass(size_t links) : slot(links, -1), pattern(links), held(links) {}
+        Slots slots;
+        std::vector<int> slot;
+        std::vector<Pattern> pattern;
+        std::vector<Source> held;
+    };
     bool fused_out(size_t r) const { return links_[r].coord < 0 && readers_[r] == 1; }
     // the slot link r writes in an outward pass: its source's where it is the last reader
     int outward_slot(const Source &s, Slots &slots) { return s.last && s.slot >= 0 ? s.slot : slots.take(); }
@@ -271,10 +280,8 @@ private:
     // dot products (see the header)
     void transport()
     {
-        Slots slots;
-        std::vector<int> slot(links_.size(), -1);
-        std::vector<Pattern> pattern(links_.size());
-        std::vector<Source> held(links_.size());
+        OutwardPass pass(links_.size());
+        auto &[slots, slot, pattern, held] = pass;
         for (int ri : preorder_) {
             const size_t r = static_cast<size_t>(ri);
             const ArticulatedLink &l = links_[r];
@@ -424,10 +431,8 @@ private:
     // 3. the solve's outward pass over all columns, z into J
     void outward()
     {
-        Slots slots;
-        std::vector<int> slot(links_.size(), -1);
-        std::vector<Pattern> pattern(links_.size());
-        std::vector<Source> held(links_.size());
+        OutwardPass pass(links_.size());
+        auto &[slots, slot, pattern, held] = pass;
         for (int ri : preorder_) {
             const size_t r = static_cast<size_t>(ri);
             const ArticulatedLink &l = links_[r];
