@@ -38,6 +38,12 @@ for bad in x 1x -1 100001 99999999999999999999 " 5" "+5" "5 " "" 0x10 1e3; do
 done
 expect_usage "option --symbol-offset needs a value" "$m" --symbol-offset
 expect_usage "unknown option '--bogus'" --bogus "$m"
+# the choices of how rhs and jac_x are spelled: a value outside the documented ones, or none
+for bad in bogus "" Loops "loops "; do
+  expect_usage "--jac-x-form takes auto, straight_line or loops, not '" --jac-x-form "$bad" "$m"
+  expect_usage "--spelling takes auto, articulated or mass_matrix, not '" --spelling "$bad" "$m"
+done
+expect_usage "option --jac-x-form needs a value" "$m" --jac-x-form
 expect_usage "more than one model file given" "$m" "$m"
 expect_usage "no model file given"
 expect_usage "option --model needs a value" "$m" --model
